@@ -1,0 +1,82 @@
+cmake_minimum_required(VERSION 3.20)
+project(cutfold VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+
+option(CUTFOLD_WERROR "Treat warnings as errors" OFF)
+option(CUTFOLD_BUILD_TESTS "Build the test suite" ON)
+option(CUTFOLD_BUILD_BENCHMARKS "Build the benchmarks" ON)
+
+find_program(CCACHE_PROGRAM ccache)
+if(CCACHE_PROGRAM)
+  set(CMAKE_CXX_COMPILER_LAUNCHER "${CCACHE_PROGRAM}")
+endif()
+
+add_compile_options(-Wall -Wextra -Wpedantic)
+# GCC 12 reports -Wrestrict inside libstdc++ string concatenation (GCC bug
+# 105329, a false positive); it would break -Werror builds.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  add_compile_options(-Wno-restrict)
+endif()
+if(CUTFOLD_WERROR)
+  add_compile_options(-Werror)
+endif()
+
+find_package(CGAL REQUIRED)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(Boost REQUIRED)
+find_package(PNG REQUIRED)
+find_package(CLI11 CONFIG REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_library(GMP_LIBRARY gmp REQUIRED)
+find_library(GMPXX_LIBRARY gmpxx REQUIRED)
+find_library(MPFR_LIBRARY mpfr REQUIRED)
+
+# The CGAL data set (Debian package libcgal-demo) is shipped as a tarball;
+# the set-up script unpacks it here.
+set(CUTFOLD_DATA_DIR "${CMAKE_BINARY_DIR}/cgal-data/data/meshes" CACHE PATH
+    "Folder holding CGAL's meshes (data/meshes of libcgal-demo)")
+
+# The library: every stage in one static library, compiled once and linked
+# by the command, the tests and the benchmarks.
+add_library(cutfold STATIC
+  src/error.cpp
+  src/pipeline.cpp
+  src/mesh/soup_readers.cpp
+  src/mesh/build_surface.cpp
+  src/mesh/generate.cpp
+  src/topology/topology.cpp
+  src/cut/find_cut.cpp
+  src/cut/open_along_cut.cpp
+  src/cut/disc.cpp
+  src/boundary/split_chords.cpp
+  src/boundary/place_boundary.cpp
+  src/draw/tutte.cpp
+  src/certify/certify.cpp
+  src/render/image.cpp
+  src/render/render.cpp
+  src/io/write_texture.cpp
+  src/texture/texture.cpp
+)
+target_include_directories(cutfold PUBLIC include)
+target_link_libraries(cutfold
+  PUBLIC CGAL::CGAL
+  PRIVATE Eigen3::Eigen PNG::PNG nlohmann_json::nlohmann_json
+          ${MPFR_LIBRARY} ${GMPXX_LIBRARY} ${GMP_LIBRARY})
+
+add_executable(cutfold_cli src/cli/main.cpp)
+set_target_properties(cutfold_cli PROPERTIES OUTPUT_NAME cutfold)
+target_link_libraries(cutfold_cli PRIVATE cutfold CLI11::CLI11 nlohmann_json::nlohmann_json)
+
+if(CUTFOLD_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(CUTFOLD_BUILD_BENCHMARKS)
+  add_subdirectory(benchmarks)
+endif()

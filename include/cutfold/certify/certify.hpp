@@ -1,0 +1,38 @@
+// certify_drawing: the exact bijectivity certificate (DESIGN: the one promise).
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "cutfold/cut/disc.hpp"
+#include "cutfold/draw/drawing.hpp"
+
+namespace cutfold {
+
+struct Certificate {
+  bool bijective = false;           // all faces positive and the boundary simple and counter-clockwise
+  std::string arithmetic;           // the number type of the coordinates checked ("double")
+  std::string predicate;            // how the signs were decided
+  std::size_t faces_checked = 0;
+  std::size_t positive = 0, zero_area = 0, flipped = 0;
+  std::vector<std::uint32_t> bad_faces;  // the first (up to 16) zero-area or flipped disc faces
+  std::size_t boundary_vertices = 0;
+  bool boundary_simple = false;
+  bool boundary_ccw = false;
+  std::string boundary_problem;     // empty, or the first witness: which boundary edges meet
+};
+
+// Decides, exactly on the doubles in `drawing`, that the piecewise linear
+// map from the disc to the plane is a homeomorphism onto the closed region
+// bounded by the boundary polygon: every face is strictly positively
+// oriented (orient2d > 0) and the boundary polygon is simple and
+// counter-clockwise. Soundness: proofs/certificate_soundness.md. Signs come
+// from CGAL's Epick orient2d, which is exact for double input (a filtered
+// interval test, falling back to exact arithmetic). Simplicity: every pair of
+// boundary edges whose bounding boxes meet (CGAL box_intersection_d) is
+// tested with exact predicates; neighbours may only share their common end.
+// Cost: O(F + B log B + k), k the number of box pairs.
+Certificate certify_drawing(const Disc& disc, const Drawing& drawing);
+
+}  // namespace cutfold

@@ -1,0 +1,39 @@
+// tutte_drawing: §2.2 item 1, with the paper's relaxation weights as an option.
+#pragma once
+
+#include "cutfold/boundary/place_boundary.hpp"
+#include "cutfold/cut/disc.hpp"
+#include "cutfold/draw/drawing.hpp"
+
+namespace cutfold {
+
+enum class TutteWeights {
+  Uniform,  // every edge weight 1: each interior vertex at the centroid of its neighbours (Tutte)
+  Length,   // spring strength proportional to the 3D edge length (the paper's relaxation remark)
+};
+
+const char* weights_name(TutteWeights w);
+
+struct TutteStats {
+  std::size_t interior_vertices = 0;
+  std::size_t nonzeros = 0;
+  double max_residual = 0;  // max over interior vertices of |sum_j w_ij (x_i - x_j)| / sum_j w_ij, in doubles
+};
+
+// Fixes the boundary where `placement` says and puts every interior vertex
+// at the weighted mean of its neighbours: L x = b with L the weighted
+// Laplacian restricted to interior vertices. All weights are positive (a
+// length weight is at least 1e-12 of the mean), L is symmetric positive
+// definite and is factored once by Eigen's SimplicialLLT (AMD ordering)
+// for both coordinates.
+// Theorem relied on (Tutte 1963; Floater 2003; proofs/tutte_floater.md):
+// with positive weights, a convex boundary polygon and no interior edge with
+// both ends on one side of it, the exact solution is an embedding. The
+// solution computed here is in doubles: that it is one is decided by
+// certify_drawing, never assumed. Throws InternalError if the factorization
+// fails (impossible for a connected disc with positive weights).
+// Cost: one sparse Cholesky factorization of an n x n matrix, n interior vertices.
+Drawing tutte_drawing(const Disc& disc, const BoundaryPlacement& placement, TutteWeights weights,
+                      TutteStats* stats = nullptr);
+
+}  // namespace cutfold

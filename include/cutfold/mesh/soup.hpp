@@ -1,0 +1,42 @@
+// A polygon soup: what a mesh file says, before any check of its topology.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace cutfold {
+
+// Points and polygons exactly as read. Polygons are stored compressed:
+// polygon f has the vertex indices indices[offsets[f] .. offsets[f+1]).
+// Invariant (established by the readers): every index is < points.size(),
+// offsets is non-decreasing and starts at 0. Nothing else is checked here:
+// polygons may be degenerate, non-manifold, inconsistently oriented.
+struct PolygonSoup {
+  std::string source;                          // file path or a description
+  std::vector<std::array<double, 3>> points;
+  std::vector<std::uint32_t> offsets{0};       // size = polygon count + 1
+  std::vector<std::uint32_t> indices;
+  std::vector<std::int64_t> polygon_line;      // 1-based line (text) or record (binary); per polygon
+  std::vector<std::int64_t> point_line;        // same, per point
+  std::size_t welded_points = 0;               // STL only: duplicate corners merged
+
+  std::size_t polygon_count() const { return offsets.size() - 1; }
+  std::size_t polygon_size(std::size_t f) const { return offsets[f + 1] - offsets[f]; }
+};
+
+// Reads OFF (also COFF/NOFF and friends, ASCII), OBJ, PLY (ASCII, binary
+// little and big endian) and STL (ASCII and binary; identical corners are
+// welded). The format is chosen by the file's extension, case-insensitive.
+// Throws IoError (cannot read), ParseError (malformed, with file and line;
+// also a header count the file cannot hold: counts never size an
+// allocation), BadIndex (a polygon refers to a missing vertex, with line),
+// Unsupported (unknown extension, binary OFF). Cost: linear in file size.
+PolygonSoup read_polygon_soup(const std::string& path);
+
+// The same, from bytes already in memory; `name` is used in messages and to
+// pick the format by extension.
+PolygonSoup parse_polygon_soup(const std::string& name, const std::string& bytes);
+
+}  // namespace cutfold

@@ -1,0 +1,31 @@
+// A small z-buffer rasterizer for pictures of textured surfaces.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <vector>
+
+#include "cutfold/render/image.hpp"
+
+namespace cutfold {
+
+// A mesh as written to OBJ: positions and uv indexed separately per corner.
+struct TexturedMesh {
+  std::vector<std::array<double, 3>> positions;
+  std::vector<std::array<double, 2>> uv;
+  std::vector<std::array<std::uint32_t, 3>> position_faces;
+  std::vector<std::array<std::uint32_t, 3>> uv_faces;  // same count and order as position_faces
+};
+
+struct RenderOptions {
+  int view_size = 600;  // pixels per view (square)
+};
+
+// Two perspective views side by side, front and back, looking along the
+// axis of least spread of the vertices (so a flat object shows its face),
+// like the paper's Figure 8. Per pixel: depth test, perspective-correct uv
+// (u/w, v/w, 1/w interpolated in screen space), bilinear texture lookup,
+// two-sided Lambert shading with a head light. Cost: O(F + pixels covered).
+Image render_front_back(const TexturedMesh& mesh, const Image& texture, const RenderOptions& options = {});
+
+}  // namespace cutfold

@@ -1,0 +1,36 @@
+// The texture application (§3): a certified map of a closed surface onto the
+// unit square, written as a textured OBJ with its certificate and a picture.
+#pragma once
+
+#include <string>
+
+#include "cutfold/pipeline.hpp"
+
+namespace cutfold {
+
+struct TextureOptions {
+  UnfoldOptions unfold;     // boundary shape, weights, cut steps
+  std::string image_path;   // PNG to map; empty: default_texture()
+  int picture_size = 600;   // pixels per view in NAME.png
+  double load_ms = 0;       // reported in the certificate's timings, measured by the caller
+};
+
+struct TextureRun {
+  UnfoldResult result;
+  std::string certificate_json;  // what NAME.certificate.json holds
+  double write_ms = 0;
+  std::string obj_path, mtl_path, texture_path, certificate_path, picture_path;
+};
+
+// Unfolds `mesh` and writes, in out_dir: NAME.obj (v, vt, f v/vt; every
+// number the shortest decimal that reads back as the certified double),
+// NAME.mtl, NAME_texture.png, NAME.certificate.json and NAME.png (front and
+// back views). The written vt text is parsed back and compared bit for bit
+// with the certified doubles before anything is moved into place.
+// If the certificate is not bijective, only NAME.certificate.json is
+// written, and NotCertified is thrown: no uncertified map leaves.
+// Throws IoError on write failures (leaving no partial files).
+TextureRun texture(const ClosedMesh& mesh, const std::string& name, const std::string& out_dir,
+                   const TextureOptions& options = {});
+
+}  // namespace cutfold

@@ -1,0 +1,36 @@
+#!/usr/bin/env bash
+# Installs what cutfold needs (Debian 12 packages), unpacks CGAL's data set,
+# configures and builds. Safe to run again: it only does what is missing.
+set -euo pipefail
+root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+build="${CUTFOLD_BUILD_DIR:-$root/build}"
+
+packages=(build-essential cmake ccache libcgal-dev libcgal-demo libgmp-dev
+          libmpfr-dev libboost-dev libboost-graph-dev libeigen3-dev libpng-dev
+          libgtest-dev googletest libbenchmark-dev libcli11-dev
+          nlohmann-json3-dev python3)
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" \
+    || missing+=("$p")
+done
+if ((${#missing[@]})); then
+  echo "setup: installing ${missing[*]}" >&2
+  sudo_cmd=()
+  [[ $(id -u) -ne 0 ]] && sudo_cmd=(sudo)
+  "${sudo_cmd[@]}" apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive "${sudo_cmd[@]}" apt-get install -y -qq \
+    --no-install-recommends "${missing[@]}" >/dev/null
+fi
+
+mkdir -p "$build"
+if [[ ! -d "$build/cgal-data/data/meshes" ]]; then
+  tarball=/usr/share/doc/libcgal-demo/data.tar.gz
+  mkdir -p "$build/cgal-data"
+  tar -xzf "$tarball" -C "$build/cgal-data" data/meshes
+fi
+
+cmake_args=(-S "$root" -B "$build" -DCMAKE_BUILD_TYPE=Release)
+[[ "${CI:-}" == "true" ]] && cmake_args+=(-DCUTFOLD_WERROR=ON)
+cmake "${cmake_args[@]}" >/dev/null
+cmake --build "$build" -j2

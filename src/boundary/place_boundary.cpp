@@ -1,0 +1,76 @@
+#include "cutfold/boundary/place_boundary.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+#include "cutfold/error.hpp"
+
+namespace cutfold {
+
+const char* shape_name(BoundaryShape s) {
+  switch (s) {
+    case BoundaryShape::Square: return "square";
+    case BoundaryShape::Circle: return "circle";
+  }
+  return "square";
+}
+
+BoundaryPlacement place_boundary(const Disc& disc, BoundaryShape shape) {
+  const auto& d = disc.data();
+  const auto& B = d.boundary;
+  const std::size_t n = B.size();
+  BoundaryPlacement out;
+  out.shape = shape;
+  if (shape == BoundaryShape::Square && n < 4)
+    throw Unsupported("place_boundary: a square needs a boundary of at least 4 vertices, found " + std::to_string(n));
+
+  // Arc length: s[i] is the length from B[0] to B[i]; s[n] the whole loop.
+  std::vector<double> len(n);
+  double total = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    const auto& p = d.points[d.surface_vertex[B[i]]];
+    const auto& q = d.points[d.surface_vertex[B[(i + 1) % n]]];
+    len[i] = std::sqrt((p[0] - q[0]) * (p[0] - q[0]) + (p[1] - q[1]) * (p[1] - q[1]) + (p[2] - q[2]) * (p[2] - q[2]));
+    total += len[i];
+  }
+  const double floor_len = total > 0 ? 1e-9 * total / n : 1.0;
+  std::vector<double> s(n + 1, 0.0);
+  for (std::size_t i = 0; i < n; ++i) s[i + 1] = s[i] + std::max(len[i], floor_len);
+  const double L = s[n];
+  out.uv.resize(n);
+
+  if (shape == BoundaryShape::Circle) {
+    for (std::size_t i = 0; i < n; ++i) {
+      double a = 2 * std::numbers::pi * s[i] / L;
+      out.uv[i] = {0.5 + 0.5 * std::cos(a), 0.5 + 0.5 * std::sin(a)};
+    }
+    return out;
+  }
+
+  // Corners: nearest the quarter points, strictly increasing, room left for
+  // the corners still to come.
+  std::array<std::size_t, 5> c{0, 0, 0, 0, n};
+  for (std::size_t k = 1; k < 4; ++k) {
+    double target = L * k / 4.0;
+    auto it = std::lower_bound(s.begin(), s.begin() + n, target);
+    std::size_t j = static_cast<std::size_t>(it - s.begin());
+    if (j > 0 && (j == n || target - s[j - 1] <= s[j] - target)) --j;
+    j = std::clamp(j, c[k - 1] + 1, n - (4 - k));
+    c[k] = j;
+  }
+  for (std::size_t k = 0; k < 4; ++k) out.corners[k] = c[k];
+  static const double corner_uv[5][2] = {{0, 0}, {1, 0}, {1, 1}, {0, 1}, {0, 0}};
+  for (std::size_t k = 0; k < 4; ++k) {
+    const double s0 = s[c[k]], s1 = s[c[k + 1]];
+    for (std::size_t i = c[k]; i < c[k + 1]; ++i) {
+      const double t = (s[i] - s0) / (s1 - s0);
+      out.uv[i] = {corner_uv[k][0] + t * (corner_uv[k + 1][0] - corner_uv[k][0]),
+                   corner_uv[k][1] + t * (corner_uv[k + 1][1] - corner_uv[k][1])};
+    }
+    out.uv[c[k]] = {corner_uv[k][0], corner_uv[k][1]};
+  }
+  return out;
+}
+
+}  // namespace cutfold

@@ -1,0 +1,122 @@
+// The cutfold command: parse, call the library, print, map errors to exit
+// codes (README.md lists them).
+#include <CLI/CLI.hpp>
+#include <chrono>
+#include <filesystem>
+#include <iostream>
+#include <nlohmann/json.hpp>
+
+#include "cutfold/error.hpp"
+#include "cutfold/mesh/generate.hpp"
+#include "cutfold/mesh/surface.hpp"
+#include "cutfold/texture/texture.hpp"
+#include "cutfold/topology/topology.hpp"
+
+namespace {
+
+using namespace cutfold;
+
+int run_info(const std::string& file, bool json) {
+  Surface s = build_surface(read_polygon_soup(file));
+  Topology t = topology_of(s);
+  if (json) {
+    nlohmann::json j;
+    j["file"] = file;
+    j["vertices"] = t.vertices;
+    j["edges"] = t.edges;
+    j["faces"] = t.faces;
+    j["euler_characteristic"] = t.euler_characteristic;
+    j["genus"] = t.genus;
+    j["components"] = t.components;
+    j["boundary_loops"] = t.boundary_loops;
+    j["closed"] = t.boundary_loops == 0;
+    j["notices"] = s.report().notices;
+    nlohmann::json comps = nlohmann::json::array();
+    for (const auto& c : t.per_component)
+      comps.push_back({{"vertices", c.vertices}, {"edges", c.edges}, {"faces", c.faces},
+                       {"euler_characteristic", c.euler_characteristic}, {"boundary_loops", c.boundary_loops},
+                       {"genus", c.genus}});
+    j["per_component"] = comps;
+    std::cout << j.dump(2) << "\n";
+  } else {
+    std::cout << file << "\n"
+              << "  vertices              " << t.vertices << "\n"
+              << "  edges                 " << t.edges << "\n"
+              << "  faces                 " << t.faces << "\n"
+              << "  euler characteristic  " << t.euler_characteristic << "\n"
+              << "  genus                 " << t.genus << (t.components > 1 ? " (sum over components)" : "") << "\n"
+              << "  components            " << t.components << "\n"
+              << "  boundary loops        " << t.boundary_loops << "\n";
+    for (const auto& n : s.report().notices) std::cout << "  note: " << n << "\n";
+  }
+  return 0;
+}
+
+int run_texture(const std::string& file, const std::string& out, const std::string& image,
+                const std::string& boundary, const std::string& weights, int picture) {
+  TextureOptions o;
+  o.unfold.boundary = boundary == "circle" ? BoundaryShape::Circle : BoundaryShape::Square;
+  o.unfold.weights = weights == "length" ? TutteWeights::Length : TutteWeights::Uniform;
+  o.image_path = image;
+  o.picture_size = picture;
+  auto t0 = std::chrono::steady_clock::now();
+  std::string name;
+  std::optional<ClosedMesh> mesh;
+  if (file.empty()) {
+    mesh.emplace(ClosedMesh::from(build_surface(double_torus())));
+    name = "double-torus";
+  } else {
+    mesh.emplace(load_closed_mesh(file));
+    name = std::filesystem::path(file).stem().string();
+  }
+  o.load_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  for (const auto& n : mesh->surface().report().notices) std::cerr << "cutfold: note: " << n << "\n";
+  TextureRun run = texture(*mesh, name, out, o);
+  const auto& c = run.result.certificate;
+  std::cout << "certified bijective: " << c.positive << " of " << c.faces_checked
+            << " faces positively oriented (exact), boundary simple and counter-clockwise\n"
+            << "cut: " << run.result.cut.final_cut.edges << " edges; chords split: " << run.result.chords_split
+            << "\n"
+            << "wrote " << run.obj_path << ", " << run.mtl_path << ", " << run.texture_path << ", "
+            << run.picture_path << ", " << run.certificate_path << "\n";
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"cutfold: certified bijective maps of closed surfaces onto the unit square"};
+  app.require_subcommand(1);
+  std::string file, out = "out", image, boundary = "square", weights = "uniform";
+  bool json = false;
+  int picture = 600;
+  auto* info = app.add_subcommand("info", "V, E, F, Euler characteristic, genus, components, boundary loops");
+  info->add_option("FILE", file, "mesh file (.off .obj .ply .stl)")->required();
+  info->add_flag("--json", json, "print JSON");
+  auto* tex = app.add_subcommand("texture", "certified texture map: OBJ + MTL + image + certificate + picture");
+  tex->add_option("FILE", file, "closed mesh file; omitted: the built-in two-holed torus");
+  tex->add_option("--out", out, "output folder (created)")->capture_default_str();
+  tex->add_option("--image", image, "PNG texture; default: a checkerboard with a colour gradient");
+  tex->add_option("--boundary", boundary, "boundary shape")->check(CLI::IsMember({"square", "circle"}))->capture_default_str();
+  tex->add_option("--weights", weights, "Tutte weights")->check(CLI::IsMember({"uniform", "length"}))->capture_default_str();
+  tex->add_option("--picture-size", picture, "pixels per view in NAME.png")->check(CLI::Range(64, 4096))->capture_default_str();
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    int code = app.exit(e);
+    return code == 0 ? 0 : 2;
+  }
+  try {
+    if (*info) return run_info(file, json);
+    return run_texture(file, out, image, boundary, weights, picture);
+  } catch (const cutfold::Error& e) {
+    std::cerr << "cutfold: error (" << cutfold::kind_name(e.kind()) << "): " << e.what() << "\n";
+    return cutfold::exit_code(e.kind());
+  } catch (const std::bad_alloc&) {
+    std::cerr << "cutfold: error (out-of-memory): the input is too large for this machine\n";
+    return 9;
+  } catch (const std::exception& e) {
+    std::cerr << "cutfold: error (internal): " << e.what() << "\n";
+    return 70;
+  }
+}

@@ -1,0 +1,85 @@
+#include "cutfold/cut/disc.hpp"
+
+#include <algorithm>
+#include <numeric>
+#include <string>
+#include <unordered_map>
+
+#include "cutfold/error.hpp"
+
+namespace cutfold {
+
+Disc Disc::make(DiscData d, const char* made_by) {
+  auto fail = [&](const std::string& what) {
+    throw InternalError(std::string(made_by) + ": the result is not a disc: " + what);
+  };
+  const std::size_t V = d.surface_vertex.size();
+  const std::size_t F = d.triangles.size();
+  if (F == 0) fail("it has no faces");
+  for (auto s : d.surface_vertex)
+    if (s >= d.points.size()) fail("a disc vertex maps to a missing surface point");
+  if (d.input_vertex.size() != d.points.size()) fail("input_vertex and points differ in size");
+  if (d.midpoint_of.size() + d.mesh_vertices != d.points.size()) fail("midpoint table and points differ in size");
+
+  // Directed sides sorted by undirected key.
+  struct Side {
+    std::uint64_t key;
+    std::uint32_t from, to, tri;
+  };
+  std::vector<Side> sides;
+  sides.reserve(3 * F);
+  std::vector<char> used(V, 0);
+  for (std::uint32_t t = 0; t < F; ++t)
+    for (int k = 0; k < 3; ++k) {
+      std::uint32_t a = d.triangles[t][k], b = d.triangles[t][(k + 1) % 3];
+      if (a >= V || b >= V) fail("face " + std::to_string(t) + " uses a missing vertex");
+      if (a == b) fail("face " + std::to_string(t) + " repeats a vertex");
+      used[a] = 1;
+      sides.push_back({std::uint64_t(std::min(a, b)) << 32 | std::max(a, b), a, b, t});
+    }
+  for (std::size_t v = 0; v < V; ++v)
+    if (!used[v]) fail("vertex " + std::to_string(v) + " is in no face");
+  std::sort(sides.begin(), sides.end(), [](const Side& x, const Side& y) { return x.key < y.key; });
+
+  std::vector<std::uint32_t> parent(F);
+  std::iota(parent.begin(), parent.end(), 0u);
+  auto find = [&](std::uint32_t x) {
+    while (parent[x] != x) x = parent[x] = parent[parent[x]];
+    return x;
+  };
+  std::size_t E = 0;
+  std::unordered_map<std::uint32_t, std::uint32_t> border_next;  // boundary side from -> to
+  border_next.reserve(d.boundary.size() * 2 + 1);
+  for (std::size_t i = 0; i < sides.size();) {
+    std::size_t j = i;
+    while (j < sides.size() && sides[j].key == sides[i].key) ++j;
+    ++E;
+    if (j - i > 2) fail("an edge has " + std::to_string(j - i) + " faces");
+    if (j - i == 2) {
+      if (sides[i].from == sides[i + 1].from) fail("two faces run an edge in the same direction");
+      parent[find(sides[i].tri)] = find(sides[i + 1].tri);
+    } else {
+      if (!border_next.emplace(sides[i].from, sides[i].to).second)
+        fail("boundary vertex " + std::to_string(sides[i].from) + " starts two boundary edges");
+    }
+    i = j;
+  }
+  for (std::uint32_t t = 0; t < F; ++t)
+    if (find(t) != find(0)) fail("face " + std::to_string(t) + " is not connected to face 0");
+  const std::int64_t chi = std::int64_t(V) - std::int64_t(E) + std::int64_t(F);
+  if (chi != 1) fail("Euler characteristic " + std::to_string(chi) + ", expected 1");
+  // The boundary sides must form exactly the loop `boundary`.
+  const auto& B = d.boundary;
+  if (B.size() != border_next.size())
+    fail("the boundary has " + std::to_string(border_next.size()) + " edges but the loop lists " +
+         std::to_string(B.size()) + " vertices");
+  if (B.size() < 3) fail("the boundary loop has fewer than 3 vertices");
+  for (std::size_t i = 0; i < B.size(); ++i) {
+    auto it = border_next.find(B[i]);
+    if (it == border_next.end() || it->second != B[(i + 1) % B.size()])
+      fail("the boundary loop does not follow the boundary edges at position " + std::to_string(i));
+  }
+  return Disc(std::move(d));
+}
+
+}  // namespace cutfold

@@ -1,0 +1,46 @@
+#include "cutfold/error.hpp"
+
+namespace cutfold {
+
+Error::Error(ErrorKind kind, std::string message, Location where)
+    : std::runtime_error(std::move(message)), kind_(kind), where_(std::move(where)) {}
+
+const char* kind_name(ErrorKind kind) {
+  switch (kind) {
+    case ErrorKind::Io: return "io";
+    case ErrorKind::Parse: return "parse";
+    case ErrorKind::NonFinite: return "non-finite";
+    case ErrorKind::BadIndex: return "bad-index";
+    case ErrorKind::DegenerateFace: return "degenerate-face";
+    case ErrorKind::NotManifold: return "not-manifold";
+    case ErrorKind::NonOrientable: return "non-orientable";
+    case ErrorKind::HasBoundary: return "has-boundary";
+    case ErrorKind::NotConnected: return "not-connected";
+    case ErrorKind::Empty: return "empty";
+    case ErrorKind::Unsupported: return "unsupported";
+    case ErrorKind::NotCertified: return "not-certified";
+    case ErrorKind::Internal: return "internal";
+  }
+  return "internal";
+}
+
+int exit_code(ErrorKind kind) {
+  switch (kind) {
+    case ErrorKind::Io: return 3;
+    case ErrorKind::Parse: return 4;
+    case ErrorKind::NonFinite: return 4;
+    case ErrorKind::BadIndex: return 4;
+    case ErrorKind::DegenerateFace: return 5;
+    case ErrorKind::NotManifold: return 5;
+    case ErrorKind::NonOrientable: return 5;
+    case ErrorKind::HasBoundary: return 6;
+    case ErrorKind::NotConnected: return 6;
+    case ErrorKind::Empty: return 5;
+    case ErrorKind::Unsupported: return 7;
+    case ErrorKind::NotCertified: return 8;
+    case ErrorKind::Internal: return 70;
+  }
+  return 70;
+}
+
+}  // namespace cutfold

@@ -1,0 +1,87 @@
+#include "cutfold/io/write_texture.hpp"
+
+#include <charconv>
+#include <cstdio>
+#include <filesystem>
+#include <system_error>
+#include <unistd.h>
+
+#include "cutfold/error.hpp"
+
+namespace cutfold {
+
+std::string format_double(double x) {
+  char buf[64];
+  auto [p, ec] = std::to_chars(buf, buf + sizeof buf, x);
+  if (ec != std::errc()) throw InternalError("format_double: to_chars failed");
+  return std::string(buf, p);
+}
+
+TexturedMesh textured_mesh(const Disc& disc, const Drawing& drawing) {
+  const auto& d = disc.data();
+  TexturedMesh t;
+  t.positions = d.points;
+  t.uv = drawing.uv;
+  t.position_faces.reserve(d.triangles.size());
+  t.uv_faces = d.triangles;
+  for (const auto& f : d.triangles)
+    t.position_faces.push_back({d.surface_vertex[f[0]], d.surface_vertex[f[1]], d.surface_vertex[f[2]]});
+  return t;
+}
+
+void write_obj(std::ostream& out, const TexturedMesh& m, const std::string& mtl_file, const std::string& material,
+               const std::string& header_comment) {
+  std::string s;
+  s.reserve(64 * (m.positions.size() + m.uv.size() + m.position_faces.size()));
+  for (std::size_t i = 0; i < header_comment.size();) {
+    std::size_t e = header_comment.find('\n', i);
+    if (e == std::string::npos) e = header_comment.size();
+    s += "# " + header_comment.substr(i, e - i) + "\n";
+    i = e + 1;
+  }
+  s += "mtllib " + mtl_file + "\nusemtl " + material + "\n";
+  for (const auto& p : m.positions)
+    s += "v " + format_double(p[0]) + " " + format_double(p[1]) + " " + format_double(p[2]) + "\n";
+  for (const auto& t : m.uv) s += "vt " + format_double(t[0]) + " " + format_double(t[1]) + "\n";
+  for (std::size_t f = 0; f < m.position_faces.size(); ++f) {
+    s += "f";
+    for (int k = 0; k < 3; ++k)
+      s += " " + std::to_string(m.position_faces[f][k] + 1) + "/" + std::to_string(m.uv_faces[f][k] + 1);
+    s += "\n";
+  }
+  out << s;
+}
+
+AtomicOutput::AtomicOutput(std::string dir) : dir_(std::move(dir)) {
+  std::error_code ec;
+  std::filesystem::create_directories(dir_, ec);
+  if (ec || !std::filesystem::is_directory(dir_))
+    throw IoError(dir_ + ": cannot create the output folder (" + ec.message() + ")", Location{dir_});
+}
+
+std::string AtomicOutput::stage(const std::string& name) {
+  std::string final_path = (std::filesystem::path(dir_) / name).string();
+  std::string temp = final_path + ".part" + std::to_string(::getpid());
+  files_.emplace_back(temp, final_path);
+  return temp;
+}
+
+void AtomicOutput::commit() {
+  for (const auto& [temp, final_path] : files_) {
+    std::error_code ec;
+    std::filesystem::rename(temp, final_path, ec);
+    if (ec) throw IoError(final_path + ": cannot move the finished file into place (" + ec.message() + ")",
+                          Location{final_path});
+  }
+  committed_ = true;
+}
+
+AtomicOutput::~AtomicOutput() {
+  if (committed_) return;
+  for (const auto& f : files_) {
+    std::error_code ec;
+    std::filesystem::remove(f.first, ec);
+  }
+}
+
+}  // namespace cutfold

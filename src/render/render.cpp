@@ -1,0 +1,110 @@
+#include "cutfold/render/render.hpp"
+
+#include <Eigen/Dense>
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace cutfold {
+namespace {
+
+std::array<double, 3> sample(const Image& t, double u, double v) {
+  u = std::clamp(u, 0.0, 1.0);
+  v = std::clamp(v, 0.0, 1.0);
+  double x = u * (t.width - 1), y = (1.0 - v) * (t.height - 1);
+  int x0 = static_cast<int>(x), y0 = static_cast<int>(y);
+  int x1 = std::min(x0 + 1, t.width - 1), y1 = std::min(y0 + 1, t.height - 1);
+  double fx = x - x0, fy = y - y0;
+  std::array<double, 3> c{};
+  for (int k = 0; k < 3; ++k)
+    c[k] = (1 - fx) * (1 - fy) * t.at(x0, y0)[k] + fx * (1 - fy) * t.at(x1, y0)[k] +
+           (1 - fx) * fy * t.at(x0, y1)[k] + fx * fy * t.at(x1, y1)[k];
+  return c;
+}
+
+}  // namespace
+
+Image render_front_back(const TexturedMesh& mesh, const Image& texture, const RenderOptions& options) {
+  const int S = options.view_size;
+  Image out;
+  out.width = 2 * S;
+  out.height = S;
+  out.rgb.assign(3 * static_cast<std::size_t>(out.width) * out.height, 235);
+  if (mesh.positions.empty()) return out;
+
+  Eigen::Vector3d c = Eigen::Vector3d::Zero();
+  for (const auto& p : mesh.positions) c += Eigen::Vector3d(p[0], p[1], p[2]);
+  c /= static_cast<double>(mesh.positions.size());
+  Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
+  double radius = 0;
+  for (const auto& p : mesh.positions) {
+    Eigen::Vector3d d = Eigen::Vector3d(p[0], p[1], p[2]) - c;
+    cov += d * d.transpose();
+    radius = std::max(radius, d.norm());
+  }
+  if (radius == 0) radius = 1;
+  Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(cov);
+  Eigen::Vector3d axis = es.eigenvectors().col(0);  // least spread
+  Eigen::Vector3d right = es.eigenvectors().col(2);  // most spread: horizontal
+  Eigen::Vector3d up = axis.cross(right).normalized();
+
+  const double dist = 3.2 * radius;
+  const double focal = 0.5 * S * dist / (1.08 * radius);
+  for (int view = 0; view < 2; ++view) {
+    // Front looks along -axis from +axis; back from the other side, mirrored
+    // horizontally so the picture is not a reflection.
+    Eigen::Vector3d fwd = view == 0 ? -axis : axis;
+    Eigen::Vector3d rgt = view == 0 ? right : -right;
+    Eigen::Vector3d eye = c - fwd * dist;
+    std::vector<double> zbuf(static_cast<std::size_t>(S) * S, std::numeric_limits<double>::infinity());
+    for (std::size_t f = 0; f < mesh.position_faces.size(); ++f) {
+      Eigen::Vector3d P[3];
+      double sx[3], sy[3], iz[3];
+      bool behind = false;
+      for (int k = 0; k < 3; ++k) {
+        const auto& p = mesh.positions[mesh.position_faces[f][k]];
+        P[k] = Eigen::Vector3d(p[0], p[1], p[2]);
+        Eigen::Vector3d d = P[k] - eye;
+        double z = d.dot(fwd);
+        if (z <= 1e-9) behind = true;
+        iz[k] = 1.0 / z;
+        sx[k] = 0.5 * S + focal * d.dot(rgt) * iz[k];
+        sy[k] = 0.5 * S - focal * d.dot(up) * iz[k];
+      }
+      if (behind) continue;
+      Eigen::Vector3d n = (P[1] - P[0]).cross(P[2] - P[0]);
+      double nn = n.norm();
+      double shade = nn > 0 ? 0.3 + 0.7 * std::abs(n.dot(fwd)) / nn : 0.3;
+      const auto& U0 = mesh.uv[mesh.uv_faces[f][0]];
+      const auto& U1 = mesh.uv[mesh.uv_faces[f][1]];
+      const auto& U2 = mesh.uv[mesh.uv_faces[f][2]];
+      double area = (sx[1] - sx[0]) * (sy[2] - sy[0]) - (sx[2] - sx[0]) * (sy[1] - sy[0]);
+      if (area == 0) continue;
+      int x0 = std::max(0, static_cast<int>(std::floor(std::min({sx[0], sx[1], sx[2]}))));
+      int x1 = std::min(S - 1, static_cast<int>(std::ceil(std::max({sx[0], sx[1], sx[2]}))));
+      int y0 = std::max(0, static_cast<int>(std::floor(std::min({sy[0], sy[1], sy[2]}))));
+      int y1 = std::min(S - 1, static_cast<int>(std::ceil(std::max({sy[0], sy[1], sy[2]}))));
+      for (int y = y0; y <= y1; ++y)
+        for (int x = x0; x <= x1; ++x) {
+          double px = x + 0.5, py = y + 0.5;
+          double b0 = ((sx[1] - px) * (sy[2] - py) - (sx[2] - px) * (sy[1] - py)) / area;
+          double b1 = ((sx[2] - px) * (sy[0] - py) - (sx[0] - px) * (sy[2] - py)) / area;
+          double b2 = 1 - b0 - b1;
+          if (b0 < 0 || b1 < 0 || b2 < 0) continue;
+          double w = b0 * iz[0] + b1 * iz[1] + b2 * iz[2];  // 1/z, linear on screen
+          double z = 1.0 / w;
+          double& zb = zbuf[static_cast<std::size_t>(y) * S + x];
+          if (z >= zb) continue;
+          zb = z;
+          double u = (b0 * U0[0] * iz[0] + b1 * U1[0] * iz[1] + b2 * U2[0] * iz[2]) * z;
+          double v = (b0 * U0[1] * iz[0] + b1 * U1[1] * iz[1] + b2 * U2[1] * iz[2]) * z;
+          auto col = sample(texture, u, v);
+          std::uint8_t* o = out.at(view * S + x, y);
+          for (int k = 0; k < 3; ++k) o[k] = static_cast<std::uint8_t>(std::clamp(col[k] * shade, 0.0, 255.0));
+        }
+    }
+  }
+  return out;
+}
+
+}  // namespace cutfold

@@ -1,0 +1,158 @@
+#include "cutfold/texture/texture.hpp"
+
+#include <charconv>
+#include <chrono>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "cutfold/error.hpp"
+#include "cutfold/io/write_texture.hpp"
+#include "cutfold/render/image.hpp"
+#include "cutfold/render/render.hpp"
+#include "cutfold/topology/topology.hpp"
+
+namespace cutfold {
+namespace {
+
+nlohmann::json cut_length_json(const CutLength& c) { return {{"edges", c.edges}, {"length", c.length}}; }
+
+nlohmann::json certificate_json(const ClosedMesh& mesh, const UnfoldResult& r, const TextureOptions& o,
+                                double write_ms) {
+  const Certificate& c = r.certificate;
+  const Topology topo = topology_of(mesh.surface());
+  const auto& rep = mesh.surface().report();
+  nlohmann::json j;
+  j["bijective"] = c.bijective;
+  j["arithmetic"] = c.arithmetic;
+  j["predicate"] = c.predicate;
+  j["faces_checked"] = c.faces_checked;
+  j["positive"] = c.positive;
+  j["zero_area"] = c.zero_area;
+  j["flipped"] = c.flipped;
+  j["bad_faces"] = c.bad_faces;
+  j["boundary"] = {{"vertices", c.boundary_vertices},
+                   {"simple", c.boundary_simple},
+                   {"counter_clockwise", c.boundary_ccw},
+                   {"problem", c.boundary_problem},
+                   {"shape", shape_name(r.placement.shape)}};
+  if (r.placement.shape == BoundaryShape::Square)
+    j["boundary"]["corners"] = {r.placement.corners[0], r.placement.corners[1], r.placement.corners[2],
+                                r.placement.corners[3]};
+  j["cut"] = {{"edges", r.cut.final_cut.edges},
+              {"length", r.cut.final_cut.length},
+              {"after_growing", cut_length_json(r.cut.after_growing)},
+              {"after_pruning", cut_length_json(r.cut.after_pruning)},
+              {"after_switching", cut_length_json(r.cut.after_switching)},
+              {"pruned_edges", r.cut.pruned_edges},
+              {"switched_faces", r.cut.switched_faces},
+              {"genus_zero_slit", r.cut.genus_zero_slit}};
+  j["chords_split"] = r.chords_split;
+  j["drawing"] = {{"method", r.drawing.method},
+                  {"weights", weights_name(o.unfold.weights)},
+                  {"interior_vertices", r.solve.interior_vertices},
+                  {"nonzeros", r.solve.nonzeros},
+                  {"max_relative_residual", r.solve.max_residual}};
+  j["input"] = {{"file", mesh.source()},
+                {"vertices", topo.vertices},
+                {"edges", topo.edges},
+                {"faces", topo.faces},
+                {"euler_characteristic", topo.euler_characteristic},
+                {"genus", topo.genus},
+                {"reoriented_faces", rep.reoriented_faces},
+                {"triangulated_polygons", rep.triangulated_polygons},
+                {"unreferenced_points", rep.unreferenced_points},
+                {"notices", rep.notices}};
+  j["output"] = {{"positions", r.disc.data().points.size()},
+                 {"midpoints", r.disc.data().midpoint_of.size()},
+                 {"uv", r.disc.vertex_count()},
+                 {"faces", r.disc.triangles().size()},
+                 {"digits", "shortest round-trip decimal (std::to_chars); re-read and compared bit for bit"}};
+  const auto& t = r.times;
+  j["timings_ms"] = {{"load", o.load_ms},   {"cut", t.cut},         {"open", t.open},
+                     {"split", t.split},    {"place", t.place},     {"solve", t.solve},
+                     {"certify", t.certify}, {"write", write_ms}};
+  return j;
+}
+
+// Parses the vt lines back and checks each number is bit-identical to the
+// certified double.
+void check_round_trip(const std::string& obj_text, const Drawing& drawing, const std::string& path) {
+  std::istringstream in(obj_text);
+  std::string line;
+  std::size_t k = 0;
+  while (std::getline(in, line)) {
+    if (line.rfind("vt ", 0) != 0) continue;
+    std::istringstream ls(line.substr(3));
+    std::string a, b;
+    ls >> a >> b;
+    double u = 0, v = 0;
+    std::from_chars(a.data(), a.data() + a.size(), u);
+    std::from_chars(b.data(), b.data() + b.size(), v);
+    if (k >= drawing.uv.size() || u != drawing.uv[k][0] || v != drawing.uv[k][1])
+      throw InternalError(path + ": vt " + std::to_string(k + 1) + " does not read back as the certified numbers");
+    ++k;
+  }
+  if (k != drawing.uv.size()) throw InternalError(path + ": wrote " + std::to_string(k) + " vt lines, expected " +
+                                                  std::to_string(drawing.uv.size()));
+}
+
+void write_text(const std::string& path, const std::string& text) {
+  std::ofstream f(path, std::ios::binary);
+  f << text;
+  f.close();
+  if (!f) throw IoError(path + ": write failed", Location{path});
+}
+
+}  // namespace
+
+TextureRun texture(const ClosedMesh& mesh, const std::string& name, const std::string& out_dir,
+                   const TextureOptions& o) {
+  // Read the image first: a bad --image fails before any work or output.
+  Image tex = o.image_path.empty() ? default_texture() : read_png(o.image_path);
+  UnfoldResult r = unfold(mesh, o.unfold);
+  auto t0 = std::chrono::steady_clock::now();
+  AtomicOutput out(out_dir);
+  TextureRun run{std::move(r), "", 0, "", "", "", "", ""};
+  const UnfoldResult& res = run.result;
+  run.certificate_path = out.dir() + "/" + name + ".certificate.json";
+  if (!res.certificate.bijective) {
+    run.certificate_json = certificate_json(mesh, res, o, 0).dump(2) + "\n";
+    write_text(out.stage(name + ".certificate.json"), run.certificate_json);
+    out.commit();
+    const auto& c = res.certificate;
+    throw NotCertified("texture: the drawing of " + mesh.source() + " is not a certified bijection: " +
+                           std::to_string(c.flipped) + " flipped and " + std::to_string(c.zero_area) +
+                           " zero-area faces" + (c.boundary_problem.empty() ? "" : ", " + c.boundary_problem) +
+                           "; no map was written (see " + run.certificate_path + ")",
+                       Location{mesh.source()});
+  }
+  TexturedMesh tm = textured_mesh(res.disc, res.drawing);
+  const std::string tex_name = name + "_texture.png";
+  {
+    std::ostringstream s;
+    write_obj(s, tm, name + ".mtl", "cutfold",
+              "cutfold texture map of " + mesh.source() + "\nuv certified bijective onto the " +
+                  shape_name(res.placement.shape) + " (see " + name + ".certificate.json)");
+    std::string text = s.str();
+    check_round_trip(text, res.drawing, name + ".obj");
+    run.obj_path = out.dir() + "/" + name + ".obj";
+    write_text(out.stage(name + ".obj"), text);
+  }
+  run.mtl_path = out.dir() + "/" + name + ".mtl";
+  write_text(out.stage(name + ".mtl"),
+             "newmtl cutfold\nKa 1 1 1\nKd 1 1 1\nKs 0 0 0\nillum 1\nmap_Kd " + tex_name + "\n");
+  run.texture_path = out.dir() + "/" + tex_name;
+  write_png(out.stage(tex_name), tex);
+  RenderOptions ro;
+  ro.view_size = o.picture_size;
+  run.picture_path = out.dir() + "/" + name + ".png";
+  write_png(out.stage(name + ".png"), render_front_back(tm, tex, ro));
+  run.write_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  run.certificate_json = certificate_json(mesh, res, o, run.write_ms).dump(2) + "\n";
+  write_text(out.stage(name + ".certificate.json"), run.certificate_json);
+  out.commit();
+  return run;
+}
+
+}  // namespace cutfold
