@@ -47,6 +47,7 @@ set(CUTFOLD_DATA_DIR "${CMAKE_BINARY_DIR}/cgal-data/data/meshes" CACHE PATH
 add_library(cutfold STATIC
   src/error.cpp
   src/pipeline.cpp
+  src/exact/dyadic.cpp
   src/mesh/soup_readers.cpp
   src/mesh/build_surface.cpp
   src/mesh/generate.cpp

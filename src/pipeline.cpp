@@ -26,13 +26,29 @@ UnfoldResult unfold(const ClosedMesh& mesh, const UnfoldOptions& options) {
   times.place = ms_since(t);
   t = clock::now();
   TutteStats stats;
-  Drawing drawing = tutte_drawing(split.disc, placement, options.weights, &stats);
+  TutteSolver solver(split.disc, placement, options.weights);
+  Drawing drawing = solver.solve_double(&stats);
   times.solve = ms_since(t);
   t = clock::now();
   Certificate cert = certify_drawing(split.disc, drawing);
   times.certify = ms_since(t);
+  std::vector<LadderRung> ladder{{"double", 53, 0, cert.bijective, cert.flipped, cert.zero_area,
+                                  times.solve + times.certify}};
+  Certificate double_cert = cert;
+  for (int bits = 128; !cert.bijective && bits <= options.max_bits; bits *= 2) {
+    t = clock::now();
+    RefineStats rs;
+    drawing = solver.refine(drawing, bits, &rs);
+    cert = certify_drawing(split.disc, drawing);
+    ladder.push_back({"bigfloat", bits, rs.iterations, cert.bijective, cert.flipped, cert.zero_area, ms_since(t)});
+  }
+  if (!drawing.exact_uv.empty()) {
+    Drawing nearest;
+    nearest.uv = drawing.uv;
+    double_cert = certify_drawing(split.disc, nearest);
+  }
   return UnfoldResult{std::move(cut), std::move(split.disc), split.chords_split, std::move(placement),
-                      std::move(drawing), stats, std::move(cert), times};
+                      std::move(drawing), stats, std::move(cert), std::move(double_cert), std::move(ladder), times};
 }
 
 }  // namespace cutfold

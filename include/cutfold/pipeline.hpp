@@ -16,6 +16,17 @@ struct UnfoldOptions {
   BoundaryShape boundary = BoundaryShape::Square;  // the paper's unit square
   TutteWeights weights = TutteWeights::Uniform;    // the paper's Tutte drawing
   CutOptions cut;                                  // both shortening steps on
+  int max_bits = 8192;  // the precision ladder's last refinement rung (bits of MPFR precision)
+};
+
+// One rung of the precision ladder: the drawing it produced and its verdict.
+struct LadderRung {
+  std::string arithmetic;  // "double" or "bigfloat"
+  int bits = 53;
+  int iterations = 0;      // refinement steps (0 for the double solve)
+  bool bijective = false;
+  std::size_t flipped = 0, zero_area = 0;
+  double ms = 0;
 };
 
 // Wall-clock milliseconds per stage.
@@ -30,12 +41,18 @@ struct UnfoldResult {
   BoundaryPlacement placement;
   Drawing drawing;
   TutteStats solve;
-  Certificate certificate;    // computed on drawing.uv exactly
+  Certificate certificate;    // computed exactly on the drawing's own numbers
+  // When the drawing is big-float: the certificate of its nearest doubles
+  // (what an OBJ can hold); otherwise equal to `certificate`.
+  Certificate double_certificate;
+  std::vector<LadderRung> ladder;  // every rung tried, in order
   StageTimes times;
 };
 
 // find_cut -> open_along_cut -> split_chords -> place_boundary ->
-// tutte_drawing -> certify_drawing. Returns whatever the certificate says;
+// Tutte solve -> certify_drawing, and while the certificate fails, the
+// precision ladder: refine to 128, 256, ... max_bits bits and certify each
+// (proofs/precision_ladder.md). Returns whatever the last certificate says;
 // callers must not hand out a map whose certificate is not bijective
 // (the texture command refuses to write one).
 UnfoldResult unfold(const ClosedMesh& mesh, const UnfoldOptions& options = {});

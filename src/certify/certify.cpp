@@ -4,6 +4,7 @@
 #include <CGAL/box_intersection_d.h>
 
 #include <algorithm>
+#include <cmath>
 
 #include "cutfold/error.hpp"
 
@@ -24,7 +25,7 @@ Certificate certify_drawing(const Disc& disc, const Drawing& drawing) {
   c.arithmetic = drawing.arithmetic;
   c.predicate = "CGAL Epick orientation (interval filter, exact fallback)";
   auto pt = [&](std::uint32_t v) { return P2(drawing.uv[v][0], drawing.uv[v][1]); };
-  for (const auto& uv : drawing.uv)
+  for (const auto& uv : drawing.uv)  // a double drawing only; big floats are finite by construction
     if (!std::isfinite(uv[0]) || !std::isfinite(uv[1])) {
       c.boundary_problem = "a coordinate is not finite";
       c.faces_checked = d.triangles.size();
@@ -32,12 +33,27 @@ Certificate certify_drawing(const Disc& disc, const Drawing& drawing) {
       return c;
     }
 
+  const bool exact = !drawing.exact_uv.empty();
+  if (exact && drawing.exact_uv.size() != disc.vertex_count())
+    throw InternalError("certify_drawing: the exact coordinates do not match the disc");
+  if (exact) {
+    c.predicate = "orient2d on dyadic coordinates in GMP integers (exact)";
+    // The boundary of a big-float drawing holds the placement's doubles:
+    // they must be the very numbers the double path below checks.
+    for (auto v : d.boundary)
+      for (int k = 0; k < 2; ++k)
+        if (dyadic_compare(drawing.exact_uv[v][k], dyadic_from_double(drawing.uv[v][k])) != 0)
+          throw InternalError("certify_drawing: a boundary vertex is not held exactly as a double");
+  }
   for (std::uint32_t t = 0; t < d.triangles.size(); ++t) {
     const auto& f = d.triangles[t];
-    switch (CGAL::orientation(pt(f[0]), pt(f[1]), pt(f[2]))) {
-      case CGAL::LEFT_TURN: ++c.positive; break;
-      case CGAL::COLLINEAR: ++c.zero_area; if (c.bad_faces.size() < 16) c.bad_faces.push_back(t); break;
-      case CGAL::RIGHT_TURN: ++c.flipped; if (c.bad_faces.size() < 16) c.bad_faces.push_back(t); break;
+    int sign = exact ? dyadic_orientation(drawing.exact_uv[f[0]], drawing.exact_uv[f[1]], drawing.exact_uv[f[2]])
+                     : static_cast<int>(CGAL::orientation(pt(f[0]), pt(f[1]), pt(f[2])));
+    if (sign > 0) {
+      ++c.positive;
+    } else {
+      ++(sign == 0 ? c.zero_area : c.flipped);
+      if (c.bad_faces.size() < 16) c.bad_faces.push_back(t);
     }
   }
   c.faces_checked = d.triangles.size();

@@ -73,8 +73,13 @@ int run_texture(const std::string& file, const std::string& out, const std::stri
   for (const auto& n : mesh->surface().report().notices) std::cerr << "cutfold: note: " << n << "\n";
   TextureRun run = texture(*mesh, name, out, o);
   const auto& c = run.result.certificate;
-  std::cout << "certified bijective: " << c.positive << " of " << c.faces_checked
-            << " faces positively oriented (exact), boundary simple and counter-clockwise\n"
+  std::cout << "certified bijective (" << c.arithmetic << ", " << run.result.drawing.bits << " bits): " << c.positive
+            << " of " << c.faces_checked << " faces positively oriented (exact), boundary simple and counter-clockwise\n";
+  if (!run.exact_uv_path.empty())
+    std::cout << "doubles could not hold it: the OBJ has the nearest doubles ("
+              << (run.result.double_certificate.bijective ? "which also certify" : "which do not certify")
+              << "), the exact coordinates are in " << run.exact_uv_path << "\n";
+  std::cout
             << "cut: " << run.result.cut.final_cut.edges << " edges; chords split: " << run.result.chords_split
             << "\n"
             << "wrote " << run.obj_path << ", " << run.mtl_path << ", " << run.texture_path << ", "

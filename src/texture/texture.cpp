@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "cutfold/error.hpp"
+#include "cutfold/exact/dyadic.hpp"
 #include "cutfold/io/write_texture.hpp"
 #include "cutfold/render/image.hpp"
 #include "cutfold/render/render.hpp"
@@ -25,6 +26,17 @@ nlohmann::json certificate_json(const ClosedMesh& mesh, const UnfoldResult& r, c
   nlohmann::json j;
   j["bijective"] = c.bijective;
   j["arithmetic"] = c.arithmetic;
+  j["bits"] = r.drawing.bits;
+  nlohmann::json ladder = nlohmann::json::array();
+  for (const auto& l : r.ladder)
+    ladder.push_back({{"arithmetic", l.arithmetic}, {"bits", l.bits}, {"iterations", l.iterations},
+                      {"bijective", l.bijective}, {"flipped", l.flipped}, {"zero_area", l.zero_area},
+                      {"ms", l.ms}});
+  j["ladder"] = ladder;
+  const bool big = !r.drawing.exact_uv.empty();
+  j["obj_doubles_bijective"] = r.double_certificate.bijective;
+  j["obj_doubles"] = {{"flipped", r.double_certificate.flipped}, {"zero_area", r.double_certificate.zero_area}};
+  j["exact_uv_file"] = big ? nlohmann::json(o.exact_uv_name) : nlohmann::json(nullptr);
   j["predicate"] = c.predicate;
   j["faces_checked"] = c.faces_checked;
   j["positive"] = c.positive;
@@ -113,11 +125,13 @@ TextureRun texture(const ClosedMesh& mesh, const std::string& name, const std::s
   UnfoldResult r = unfold(mesh, o.unfold);
   auto t0 = std::chrono::steady_clock::now();
   AtomicOutput out(out_dir);
-  TextureRun run{std::move(r), "", 0, "", "", "", "", ""};
+  TextureRun run{std::move(r)};
+  TextureOptions opts = o;
+  opts.exact_uv_name = name + ".exact-uv.txt";
   const UnfoldResult& res = run.result;
   run.certificate_path = out.dir() + "/" + name + ".certificate.json";
   if (!res.certificate.bijective) {
-    run.certificate_json = certificate_json(mesh, res, o, 0).dump(2) + "\n";
+    run.certificate_json = certificate_json(mesh, res, opts, 0).dump(2) + "\n";
     write_text(out.stage(name + ".certificate.json"), run.certificate_json);
     out.commit();
     const auto& c = res.certificate;
@@ -139,6 +153,15 @@ TextureRun texture(const ClosedMesh& mesh, const std::string& name, const std::s
     run.obj_path = out.dir() + "/" + name + ".obj";
     write_text(out.stage(name + ".obj"), text);
   }
+  if (!res.drawing.exact_uv.empty()) {
+    std::string text = "cutfold exact-uv 1\n# one line per vt of " + name +
+                       ".obj, in order: U_MANTISSA U_EXPONENT V_MANTISSA V_EXPONENT,\n"
+                       "# each coordinate exactly MANTISSA * 2^EXPONENT\nvertices " +
+                       std::to_string(res.drawing.exact_uv.size()) + "\n";
+    for (const auto& uv : res.drawing.exact_uv) text += dyadic_text(uv[0]) + " " + dyadic_text(uv[1]) + "\n";
+    run.exact_uv_path = out.dir() + "/" + name + ".exact-uv.txt";
+    write_text(out.stage(name + ".exact-uv.txt"), text);
+  }
   run.mtl_path = out.dir() + "/" + name + ".mtl";
   write_text(out.stage(name + ".mtl"),
              "newmtl cutfold\nKa 1 1 1\nKd 1 1 1\nKs 0 0 0\nillum 1\nmap_Kd " + tex_name + "\n");
@@ -149,7 +172,7 @@ TextureRun texture(const ClosedMesh& mesh, const std::string& name, const std::s
   run.picture_path = out.dir() + "/" + name + ".png";
   write_png(out.stage(name + ".png"), render_front_back(tm, tex, ro));
   run.write_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-  run.certificate_json = certificate_json(mesh, res, o, run.write_ms).dump(2) + "\n";
+  run.certificate_json = certificate_json(mesh, res, opts, run.write_ms).dump(2) + "\n";
   write_text(out.stage(name + ".certificate.json"), run.certificate_json);
   out.commit();
   return run;

@@ -23,13 +23,15 @@ struct Certificate {
   std::string boundary_problem;     // empty, or the first witness: which boundary edges meet
 };
 
-// Decides, exactly on the doubles in `drawing`, that the piecewise linear
+// Decides, exactly on the numbers in `drawing` (its exact_uv when present,
+// else its doubles), that the piecewise linear
 // map from the disc to the plane is a homeomorphism onto the closed region
 // bounded by the boundary polygon: every face is strictly positively
 // oriented (orient2d > 0) and the boundary polygon is simple and
-// counter-clockwise. Soundness: proofs/certificate_soundness.md. Signs come
-// from CGAL's Epick orient2d, which is exact for double input (a filtered
-// interval test, falling back to exact arithmetic). Simplicity: every pair of
+// counter-clockwise. Soundness: proofs/certificate_soundness.md. Face signs
+// come from CGAL's Epick orient2d, exact for double input (a filtered
+// interval test, falling back to exact arithmetic), or for big floats from
+// dyadic_orientation in GMP integers. The boundary always holds doubles. Simplicity: every pair of
 // boundary edges whose bounding boxes meet (CGAL box_intersection_d) is
 // tested with exact predicates; neighbours may only share their common end.
 // Cost: O(F + B log B + k), k the number of box pairs.

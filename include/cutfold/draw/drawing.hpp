@@ -5,12 +5,20 @@
 #include <string>
 #include <vector>
 
+#include "cutfold/exact/dyadic.hpp"
+
 namespace cutfold {
 
 struct Drawing {
-  std::vector<std::array<double, 2>> uv;  // per disc vertex
-  std::string arithmetic = "double";      // the number type the coordinates are held in
-  std::string method;                     // e.g. "tutte/uniform"
+  // Per disc vertex: the coordinates as doubles. For a big-float drawing,
+  // the nearest doubles to exact_uv.
+  std::vector<std::array<double, 2>> uv;
+  // Empty for a double drawing; otherwise per disc vertex the big-float
+  // coordinates, exactly, and these are what the certificate checks.
+  std::vector<std::array<Dyadic, 2>> exact_uv;
+  std::string arithmetic = "double";  // "double" or "bigfloat"
+  int bits = 53;                      // mantissa bits of the coordinates
+  std::string method;                 // e.g. "tutte/uniform"
 };
 
 }  // namespace cutfold

@@ -1,6 +1,8 @@
 // tutte_drawing: §2.2 item 1, with the paper's relaxation weights as an option.
 #pragma once
 
+#include <memory>
+
 #include "cutfold/boundary/place_boundary.hpp"
 #include "cutfold/cut/disc.hpp"
 #include "cutfold/draw/drawing.hpp"
@@ -35,5 +37,38 @@ struct TutteStats {
 // Cost: one sparse Cholesky factorization of an n x n matrix, n interior vertices.
 Drawing tutte_drawing(const Disc& disc, const BoundaryPlacement& placement, TutteWeights weights,
                       TutteStats* stats = nullptr);
+
+struct RefineStats {
+  int bits = 0;             // MPFR precision of the iterate
+  int iterations = 0;       // refinement steps taken
+  long final_residual_exponent = 0;  // max |residual| < 2^this, relative to the weights
+};
+
+// The Tutte system factored once, for the double solve and for the
+// precision ladder's refinement rungs (proofs/precision_ladder.md).
+class TutteSolver {
+ public:
+  TutteSolver(const Disc& disc, const BoundaryPlacement& placement, TutteWeights weights);
+  ~TutteSolver();
+  TutteSolver(const TutteSolver&) = delete;
+  TutteSolver& operator=(const TutteSolver&) = delete;
+
+  // As tutte_drawing.
+  Drawing solve_double(TutteStats* stats = nullptr);
+
+  // Iterative refinement of `start` (a drawing of the same system) in MPFR
+  // at `bits` of precision: the residual b - Lx is evaluated in MPFR (the
+  // weights and boundary values are doubles, held exactly), scaled to
+  // double range, corrected through the double factorization, and added in
+  // MPFR; it stops when the residual is below 2^(8 - bits) of the weights
+  // or stops shrinking. Converges while cond(L) * 2^-53 < 1; the
+  // certificate, not this, decides whether the result is an embedding.
+  // Cost per step: O(nonzeros) MPFR operations and one double back-solve.
+  Drawing refine(const Drawing& start, int bits, RefineStats* stats = nullptr);
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
 
 }  // namespace cutfold

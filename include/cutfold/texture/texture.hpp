@@ -13,6 +13,7 @@ struct TextureOptions {
   std::string image_path;   // PNG to map; empty: default_texture()
   int picture_size = 600;   // pixels per view in NAME.png
   double load_ms = 0;       // reported in the certificate's timings, measured by the caller
+  std::string exact_uv_name;  // set by texture(): the side file's name
 };
 
 struct TextureRun {
@@ -20,12 +21,16 @@ struct TextureRun {
   std::string certificate_json;  // what NAME.certificate.json holds
   double write_ms = 0;
   std::string obj_path, mtl_path, texture_path, certificate_path, picture_path;
+  std::string exact_uv_path;  // empty unless the map needed big floats
 };
 
 // Unfolds `mesh` and writes, in out_dir: NAME.obj (v, vt, f v/vt; every
 // number the shortest decimal that reads back as the certified double),
 // NAME.mtl, NAME_texture.png, NAME.certificate.json and NAME.png (front and
-// back views). The written vt text is parsed back and compared bit for bit
+// back views). When the certified drawing is big-float (the precision
+// ladder climbed), the OBJ gets the nearest doubles, the certificate says
+// whether those certify too, and NAME.exact-uv.txt holds the exact
+// coordinates (format in README.md). The written vt text is parsed back and compared bit for bit
 // with the certified doubles before anything is moved into place.
 // If the certificate is not bijective, only NAME.certificate.json is
 // written, and NotCertified is thrown: no uncertified map leaves.
