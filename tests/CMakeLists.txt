@@ -1,1 +1,24 @@
-# tests are added below
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+add_library(cutfold_checker STATIC support/independent_checker.cpp)
+target_include_directories(cutfold_checker PUBLIC support)
+target_link_libraries(cutfold_checker PUBLIC ${GMPXX_LIBRARY} ${GMP_LIBRARY})
+
+function(cutfold_test name)
+  add_executable(${name} ${ARGN})
+  target_link_libraries(${name} PRIVATE cutfold cutfold_checker GTest::gtest GTest::gtest_main
+                        ${MPFR_LIBRARY} ${GMPXX_LIBRARY} ${GMP_LIBRARY})
+  target_compile_definitions(${name} PRIVATE
+    CUTFOLD_DATA_DIR="${CUTFOLD_DATA_DIR}"
+    CUTFOLD_MANIFEST="${CMAKE_CURRENT_SOURCE_DIR}/data/cgal_meshes.txt"
+    CUTFOLD_CLI="$<TARGET_FILE:cutfold_cli>")
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+endfunction()
+
+cutfold_test(test_mesh mesh/test_readers.cpp mesh/test_build_surface.cpp topology/test_topology.cpp)
+cutfold_test(test_pipeline cut/test_cut.cpp boundary/test_boundary.cpp certify/test_certify.cpp
+             texture/test_chain.cpp)
+cutfold_test(test_dataset texture/test_dataset.cpp)
+cutfold_test(test_cli texture/test_cli.cpp)
+add_dependencies(test_cli cutfold_cli)

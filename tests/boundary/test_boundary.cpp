@@ -1,0 +1,86 @@
+#include <gtest/gtest.h>
+
+#include <map>
+#include <set>
+
+#include "cutfold/boundary/place_boundary.hpp"
+#include "cutfold/boundary/split_chords.hpp"
+#include "cutfold/cut/open_along_cut.hpp"
+#include "generated.hpp"
+
+using namespace cutfold;
+
+namespace {
+Disc disc_of(int genus, int resolution, std::uint64_t seed) {
+  PlateOptions o;
+  o.genus = genus;
+  o.resolution = resolution;
+  o.seed = seed;
+  ClosedMesh m = ClosedMesh::from(build_surface(generate_plate_surface(o)));
+  return open_along_cut(m, find_cut(m));
+}
+
+// Chords counted from the definition: an edge with two faces whose ends
+// are both boundary vertices.
+std::size_t count_chords(const Disc& d) {
+  std::set<std::uint32_t> on(d.boundary().begin(), d.boundary().end());
+  std::map<std::pair<std::uint32_t, std::uint32_t>, int> faces;
+  for (const auto& t : d.triangles())
+    for (int k = 0; k < 3; ++k) ++faces[{std::min(t[k], t[(k + 1) % 3]), std::max(t[k], t[(k + 1) % 3])}];
+  std::size_t n = 0;
+  for (const auto& [e, c] : faces) n += c == 2 && on.count(e.first) && on.count(e.second);
+  return n;
+}
+}  // namespace
+
+TEST(SplitChords, RemovesEveryChord) {
+  for (const auto& c : generated_cases()) {
+    SCOPED_TRACE(c.label());
+    Disc d = disc_of(c.options.genus, c.options.resolution, c.options.seed);
+    std::size_t before = count_chords(d);
+    ChordSplitResult r = split_chords(d);
+    EXPECT_EQ(r.chords_split, before);
+    EXPECT_EQ(count_chords(r.disc), 0u);
+    EXPECT_EQ(r.disc.triangles().size(), d.triangles().size() + 2 * before);
+    EXPECT_EQ(r.disc.data().midpoint_of.size(), before);
+    // Each midpoint is the midpoint of its edge's two surface points.
+    const auto& dd = r.disc.data();
+    for (std::size_t i = 0; i < dd.midpoint_of.size(); ++i) {
+      const auto& p = dd.points[dd.mesh_vertices + i];
+      const auto& a = dd.points[dd.midpoint_of[i][0]];
+      const auto& b = dd.points[dd.midpoint_of[i][1]];
+      for (int k = 0; k < 3; ++k) EXPECT_DOUBLE_EQ(p[k], 0.5 * (a[k] + b[k]));
+    }
+  }
+}
+
+TEST(SplitChords, GenusZeroSlitHasAtLeastFourBoundaryVertices) {
+  Disc d = disc_of(0, 1, 3);
+  EXPECT_EQ(d.boundary().size(), 4u);
+}
+
+TEST(PlaceBoundary, SquareCornersAndSides) {
+  Disc d = split_chords(disc_of(2, 1, 0)).disc;
+  BoundaryPlacement p = place_boundary(d, BoundaryShape::Square);
+  const std::array<std::array<double, 2>, 4> corner{{{0, 0}, {1, 0}, {1, 1}, {0, 1}}};
+  for (int k = 0; k < 4; ++k) EXPECT_EQ(p.uv[p.corners[k]], corner[k]);
+  // Every point exactly on a side, in counter-clockwise order along it.
+  for (std::size_t i = 0; i < p.uv.size(); ++i) {
+    auto [u, v] = p.uv[i];
+    EXPECT_TRUE(u == 0 || u == 1 || v == 0 || v == 1);
+  }
+  for (int k = 0; k < 4; ++k) {
+    std::size_t a = p.corners[k], b = k == 3 ? p.uv.size() : p.corners[k + 1];
+    for (std::size_t i = a + 1; i < b; ++i) {
+      const auto &x = p.uv[i - 1], &y = p.uv[i];
+      double along = k == 0 ? y[0] - x[0] : k == 1 ? y[1] - x[1] : k == 2 ? x[0] - y[0] : x[1] - y[1];
+      EXPECT_GT(along, 0);
+    }
+  }
+}
+
+TEST(PlaceBoundary, CircleIsOnTheCircle) {
+  Disc d = split_chords(disc_of(1, 1, 0)).disc;
+  BoundaryPlacement p = place_boundary(d, BoundaryShape::Circle);
+  for (const auto& q : p.uv) EXPECT_NEAR((q[0] - 0.5) * (q[0] - 0.5) + (q[1] - 0.5) * (q[1] - 0.5), 0.25, 1e-15);
+}

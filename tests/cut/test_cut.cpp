@@ -1,0 +1,118 @@
+// find_cut and open_along_cut, judged by checks written here from the
+// definitions (cycle rank of the cut, the disc's Euler characteristic and
+// boundary from its triangles alone).
+#include <gtest/gtest.h>
+
+#include <map>
+#include <set>
+
+#include "cutfold/cut/find_cut.hpp"
+#include "cutfold/cut/open_along_cut.hpp"
+#include "cutfold/topology/topology.hpp"
+#include "generated.hpp"
+
+using namespace cutfold;
+
+namespace {
+
+// Euler characteristic and number of boundary loops of a triangle list.
+std::pair<long, long> disc_invariants(const std::vector<std::array<std::uint32_t, 3>>& tris) {
+  std::map<std::pair<std::uint32_t, std::uint32_t>, int> und;
+  std::map<std::uint32_t, std::uint32_t> next;
+  std::set<std::uint32_t> verts;
+  std::set<std::pair<std::uint32_t, std::uint32_t>> dir;
+  for (const auto& t : tris)
+    for (int k = 0; k < 3; ++k) {
+      auto a = t[k], b = t[(k + 1) % 3];
+      verts.insert(a);
+      dir.insert({a, b});
+      ++und[{std::min(a, b), std::max(a, b)}];
+    }
+  for (const auto& [a, b] : dir)
+    if (!dir.count({b, a})) next[a] = b;
+  long loops = 0;
+  std::set<std::uint32_t> seen;
+  for (const auto& [a, b] : next) {
+    if (seen.count(a)) continue;
+    ++loops;
+    auto v = a;
+    while (!seen.count(v)) {
+      seen.insert(v);
+      v = next.at(v);
+    }
+  }
+  long chi = static_cast<long>(verts.size()) - static_cast<long>(und.size()) + static_cast<long>(tris.size());
+  return {chi, loops};
+}
+
+}  // namespace
+
+TEST(FindCut, PropertiesOverGeneratedSurfaces) {
+  for (const auto& c : generated_cases()) {
+    SCOPED_TRACE(c.label());
+    ClosedMesh m = ClosedMesh::from(build_surface(generate_plate_surface(c.options)));
+    const int g = c.options.genus;
+    CutGraph cut = find_cut(m);
+    const auto& sm = m.mesh();
+    // Every cut edge appears twice on the walk, once each way.
+    std::map<std::size_t, int> count;
+    for (auto h : cut.walk) ++count[sm.edge(SurfaceMesh::Halfedge_index(h)).idx()];
+    for (const auto& [e, k] : count) EXPECT_EQ(k, 2);
+    EXPECT_EQ(cut.walk.size(), 2 * cut.final_cut.edges);
+    // Consecutive walk halfedges share a vertex.
+    for (std::size_t i = 0; i < cut.walk.size(); ++i)
+      EXPECT_EQ(sm.target(SurfaceMesh::Halfedge_index(cut.walk[i])),
+                sm.source(SurfaceMesh::Halfedge_index(cut.walk[(i + 1) % cut.walk.size()])));
+    // The cut graph is connected with cycle rank 2g (a tree for genus 0).
+    std::set<std::size_t> cut_vertices;
+    std::map<std::size_t, int> degree;
+    for (const auto& [e, k] : count) {
+      auto h = sm.halfedge(SurfaceMesh::Edge_index(static_cast<SurfaceMesh::size_type>(e)));
+      for (auto v : {sm.source(h), sm.target(h)}) {
+        cut_vertices.insert(v.idx());
+        ++degree[v.idx()];
+      }
+    }
+    long rank = static_cast<long>(count.size()) - static_cast<long>(cut_vertices.size()) + 1;
+    if (g == 0) {
+      EXPECT_TRUE(cut.genus_zero_slit);
+      EXPECT_EQ(cut.final_cut.edges, 2u);
+      EXPECT_EQ(rank, 0);
+    } else {
+      EXPECT_EQ(rank, 2 * g);
+      for (const auto& [v, d] : degree) EXPECT_GE(d, 2) << "dangling edge left at vertex " << v;
+    }
+    // Shortening never lengthens.
+    EXPECT_LE(cut.after_pruning.edges, cut.after_growing.edges);
+    EXPECT_LE(cut.after_switching.edges, cut.after_pruning.edges);
+    EXPECT_LE(cut.after_switching.length, cut.after_pruning.length * (1 + 1e-12));
+    // Opening: a disc, with one extra disc vertex per extra wedge.
+    Disc d = open_along_cut(m, cut);
+    auto [chi, loops] = disc_invariants(d.triangles());
+    EXPECT_EQ(chi, 1);
+    EXPECT_EQ(loops, 1);
+    std::size_t extra = 0;
+    for (const auto& [v, k] : degree) extra += k - 1;
+    EXPECT_EQ(d.vertex_count(), sm.number_of_vertices() + extra);
+    EXPECT_EQ(d.boundary().size(), cut.walk.size());
+  }
+}
+
+TEST(FindCut, WithoutShorteningStillADisc) {
+  PlateOptions o;
+  o.genus = 3;
+  o.resolution = 2;
+  ClosedMesh m = ClosedMesh::from(build_surface(generate_plate_surface(o)));
+  CutOptions none;
+  none.prune = false;
+  none.switch_faces = false;
+  CutGraph raw = find_cut(m, none);
+  CutGraph full = find_cut(m);
+  EXPECT_EQ(raw.final_cut.edges, raw.after_growing.edges);
+  // Growing leaves (F + 2) / 2 cut edges: the complement of a dual spanning tree.
+  EXPECT_EQ(raw.after_growing.edges, (m.mesh().number_of_faces() + 2) / 2);
+  EXPECT_LT(full.final_cut.edges, raw.final_cut.edges / 4);
+  auto [chi, loops] = disc_invariants(open_along_cut(m, raw).triangles());
+  EXPECT_EQ(chi, 1);
+  EXPECT_EQ(loops, 1);
+}

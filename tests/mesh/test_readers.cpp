@@ -1,0 +1,134 @@
+#include <gtest/gtest.h>
+
+#include <cstring>
+#include <limits>
+
+#include "cutfold/error.hpp"
+#include "cutfold/mesh/soup.hpp"
+
+using namespace cutfold;
+
+namespace {
+template <class E>
+E expect_throw(const std::string& name, const std::string& bytes) {
+  try {
+    parse_polygon_soup(name, bytes);
+  } catch (const E& e) {
+    return e;
+  } catch (const std::exception& e) {
+    ADD_FAILURE() << "wrong exception: " << e.what();
+    throw;
+  }
+  ADD_FAILURE() << "no exception for " << name;
+  throw std::runtime_error("no exception");
+}
+}  // namespace
+
+TEST(Readers, OffWithCommentsAndColours) {
+  auto s = parse_polygon_soup("a.off",
+                              "# comment\nCOFF\n4 2 0\n0 0 0 255 0 0 255\n1 0 0 1 1 1 1\n0 1 0 1 1 1 1\n"
+                              "0 0 1 1 1 1 1\n3 0 1 2 255 0 0\n4 0 1 2 3\n");
+  ASSERT_EQ(s.points.size(), 4u);
+  ASSERT_EQ(s.polygon_count(), 2u);
+  EXPECT_EQ(s.polygon_size(1), 4u);
+  EXPECT_EQ(s.polygon_line[0], 8);
+  EXPECT_EQ(s.points[1][0], 1.0);
+}
+
+TEST(Readers, OffCountsOnHeaderLine) {
+  auto s = parse_polygon_soup("a.off", "OFF 3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n");
+  EXPECT_EQ(s.polygon_count(), 1u);
+}
+
+TEST(Readers, HugeHeaderCountIsAnErrorNotAnAllocation) {
+  auto e = expect_throw<ParseError>("big.off", "OFF\n4000000000 1 0\n0 0 0\n");
+  EXPECT_EQ(e.where().line, 2);
+  EXPECT_NE(std::string(e.what()).find("4000000000"), std::string::npos);
+}
+
+TEST(Readers, TruncatedOffNamesTheLine) {
+  auto e = expect_throw<ParseError>("t.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1\n");
+  EXPECT_NE(std::string(e.what()).find("end of file"), std::string::npos);
+}
+
+TEST(Readers, BadIndexNamesFaceAndLine) {
+  auto e = expect_throw<BadIndex>("i.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 7\n");
+  EXPECT_EQ(e.where().line, 6);
+  EXPECT_EQ(e.where().face, 0);
+  EXPECT_EQ(e.where().vertex, 7);
+}
+
+TEST(Readers, GarbageNumber) {
+  auto e = expect_throw<ParseError>("g.off", "OFF\n3 1 0\n0 0 0\n1 x 0\n0 1 0\n3 0 1 2\n");
+  EXPECT_EQ(e.where().line, 4);
+}
+
+TEST(Readers, ObjWithSlashesAndNegativeIndices) {
+  auto s = parse_polygon_soup("a.obj", "v 0 0 0\nv 1 0 0\nvt 0 0\nv 0 1 0\nf 1/1 2/1/3 -1\n# c\nl 1 2\n");
+  ASSERT_EQ(s.polygon_count(), 1u);
+  EXPECT_EQ(s.indices[2], 2u);
+  EXPECT_EQ(s.polygon_line[0], 5);
+}
+
+TEST(Readers, ObjIndexZeroIsAnError) {
+  auto e = expect_throw<ParseError>("z.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 0 1 2\n");
+  EXPECT_EQ(e.where().line, 4);
+}
+
+TEST(Readers, PlyAsciiAndBinaryAgree) {
+  std::string header_tail =
+      "element vertex 3\nproperty float x\nproperty float y\nproperty float z\n"
+      "element face 1\nproperty list uchar int vertex_indices\nend_header\n";
+  auto a = parse_polygon_soup("a.ply", "ply\nformat ascii 1.0\n" + header_tail + "0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n");
+  std::string bin = "ply\nformat binary_little_endian 1.0\n" + header_tail;
+  float coords[9] = {0, 0, 0, 1, 0, 0, 0, 1, 0};
+  bin.append(reinterpret_cast<const char*>(coords), sizeof coords);
+  bin.push_back(3);
+  std::int32_t idx[3] = {0, 1, 2};
+  bin.append(reinterpret_cast<const char*>(idx), sizeof idx);
+  auto b = parse_polygon_soup("b.ply", bin);
+  EXPECT_EQ(a.points, b.points);
+  EXPECT_EQ(a.indices, b.indices);
+}
+
+TEST(Readers, PlyBinaryCountBeyondFileIsAnError) {
+  std::string bin =
+      "ply\nformat binary_little_endian 1.0\nelement vertex 4000000000\nproperty float x\nproperty float y\n"
+      "property float z\nend_header\n";
+  expect_throw<ParseError>("c.ply", bin + std::string(12, '\0'));
+}
+
+TEST(Readers, StlBinaryWeldsCorners) {
+  std::string s(80, ' ');
+  std::uint32_t n = 2;
+  s.append(reinterpret_cast<const char*>(&n), 4);
+  float tri[2][12] = {{0, 0, 1, 0, 0, 0, 1, 0, 0, 0, 1, 0}, {0, 0, 1, 1, 0, 0, 1, 1, 0, 0, 1, 0}};
+  for (auto& t : tri) {
+    s.append(reinterpret_cast<const char*>(t), sizeof t);
+    s.append(2, '\0');
+  }
+  auto soup = parse_polygon_soup("a.stl", s);
+  EXPECT_EQ(soup.points.size(), 4u);
+  EXPECT_EQ(soup.welded_points, 2u);
+}
+
+TEST(Readers, StlBinarySizeMismatch) {
+  std::string s(80, ' ');
+  std::uint32_t n = 1000;
+  s.append(reinterpret_cast<const char*>(&n), 4);
+  s.append(50, '\0');
+  expect_throw<ParseError>("m.stl", s);
+}
+
+TEST(Readers, StlAscii) {
+  auto soup = parse_polygon_soup("a.stl",
+                                 "solid x\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex 1 0 0\nvertex 0 1 0\n"
+                                 "endloop\nendfacet\nendsolid x\n");
+  EXPECT_EQ(soup.polygon_count(), 1u);
+}
+
+TEST(Readers, UnknownExtension) { expect_throw<Unsupported>("a.xyz", "1 2 3"); }
+
+TEST(Readers, MissingFileIsIoError) {
+  EXPECT_THROW(read_polygon_soup("/nonexistent/file.off"), IoError);
+}

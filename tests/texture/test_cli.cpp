@@ -1,0 +1,83 @@
+// The command: exit codes, messages, and no half-written output.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+
+namespace fs = std::filesystem;
+
+namespace {
+struct CommandResult {
+  int code;
+  std::string out;
+};
+CommandResult run(const std::string& args) {
+  std::string cmd = std::string(CUTFOLD_CLI) + " " + args + " 2>&1";
+  FILE* p = popen(cmd.c_str(), "r");
+  std::string out;
+  char buf[4096];
+  while (std::size_t n = fread(buf, 1, sizeof buf, p)) out.append(buf, n);
+  int status = pclose(p);
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
+}
+fs::path temp(const std::string& name) {
+  return fs::temp_directory_path() / ("cutfold-cli-" + std::to_string(::getpid()) + "-" + name);
+}
+void write(const fs::path& p, const std::string& text) { std::ofstream(p) << text; }
+}  // namespace
+
+TEST(Cli, DefaultTextureRunsAndWritesEverything) {
+  fs::path dir = temp("demo");
+  CommandResult r = run("texture --out " + dir.string() + " --picture-size 64");
+  EXPECT_EQ(r.code, 0) << r.out;
+  for (const char* f : {"double-torus.obj", "double-torus.mtl", "double-torus_texture.png", "double-torus.png",
+                        "double-torus.certificate.json"})
+    EXPECT_TRUE(fs::exists(dir / f)) << f;
+  std::ifstream j(dir / "double-torus.certificate.json");
+  std::string text((std::istreambuf_iterator<char>(j)), {});
+  EXPECT_NE(text.find("\"bijective\": true"), std::string::npos);
+  fs::remove_all(dir);
+}
+
+TEST(Cli, InfoJson) {
+  fs::path f = temp("t.off");
+  write(f, "OFF\n4 4 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 2 1\n3 0 1 3\n3 1 2 3\n3 0 3 2\n");
+  CommandResult r = run("info --json " + f.string());
+  EXPECT_EQ(r.code, 0);
+  EXPECT_NE(r.out.find("\"genus\": 0"), std::string::npos);
+  EXPECT_NE(r.out.find("\"euler_characteristic\": 2"), std::string::npos);
+  fs::remove(f);
+}
+
+TEST(Cli, ErrorsHaveDocumentedCodesAndNoOutput) {
+  struct Case {
+    std::string name, text;
+    int code;
+    std::string kind;
+  };
+  std::vector<Case> cases = {
+      {"parse.off", "OFF\n3 1 0\n0 0 0\n1 x 0\n", 4, "parse"},
+      {"huge.off", "OFF\n4000000000 1 0\n0 0 0\n", 4, "parse"},
+      {"index.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 9\n", 4, "bad-index"},
+      {"open.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n", 6, "has-boundary"},
+      {"nonmanifold.off", "OFF\n5 3 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n0 -1 0\n3 0 1 2\n3 1 0 3\n3 0 1 4\n", 5,
+       "not-manifold"},
+      {"bad.xyz", "nothing", 7, "unsupported"},
+  };
+  for (const auto& c : cases) {
+    SCOPED_TRACE(c.name);
+    fs::path f = temp(c.name), dir = temp("out-" + c.name);
+    write(f, c.text);
+    CommandResult r = run("texture " + f.string() + " --out " + dir.string());
+    EXPECT_EQ(r.code, c.code) << r.out;
+    EXPECT_NE(r.out.find("error (" + c.kind + ")"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find(c.name), std::string::npos) << "the message names the file: " << r.out;
+    EXPECT_FALSE(fs::exists(dir) && !fs::is_empty(dir)) << "no output on error";
+    fs::remove(f);
+    fs::remove_all(dir);
+  }
+  EXPECT_EQ(run("texture /nonexistent/x.off --out " + temp("none").string()).code, 3);
+  EXPECT_EQ(run("frobnicate").code, 2);
+}

@@ -1,0 +1,75 @@
+// Every mesh of CGAL's data set in the manifest: closed ones must give a
+// certified map that the independent checker accepts from the written
+// files; the others must fail with the listed error kind.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "cutfold/error.hpp"
+#include "cutfold/texture/texture.hpp"
+#include "cutfold/topology/topology.hpp"
+#include "independent_checker.hpp"
+
+using namespace cutfold;
+namespace fs = std::filesystem;
+
+namespace {
+struct Entry {
+  std::string family, file, expect;
+};
+void PrintTo(const Entry& e, std::ostream* os) { *os << e.family << " " << e.file << " " << e.expect; }
+std::vector<Entry> manifest() {
+  std::vector<Entry> out;
+  std::ifstream in(CUTFOLD_MANIFEST);
+  std::string line;
+  while (std::getline(in, line)) {
+    if (line.empty() || line[0] == '#') continue;
+    std::istringstream ls(line);
+    Entry e;
+    ls >> e.family >> e.file >> e.expect;
+    out.push_back(e);
+  }
+  return out;
+}
+std::string test_name(const testing::TestParamInfo<Entry>& info) {
+  std::string n = info.param.file;
+  for (char& c : n)
+    if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
+  return n;
+}
+}  // namespace
+
+class DataSet : public testing::TestWithParam<Entry> {};
+
+TEST_P(DataSet, BehavesAsListed) {
+  const Entry& e = GetParam();
+  const std::string path = std::string(CUTFOLD_DATA_DIR) + "/" + e.file;
+  ASSERT_TRUE(fs::exists(path)) << path << " is missing: the set-up unpacks libcgal-demo's data";
+  if (e.family == "reject") {
+    try {
+      ClosedMesh m = load_closed_mesh(path);
+      FAIL() << "expected " << e.expect;
+    } catch (const Error& err) {
+      EXPECT_EQ(kind_name(err.kind()), e.expect) << err.what();
+      EXPECT_NE(std::string(err.what()).find(e.file), std::string::npos) << "the message must name the file";
+    }
+    return;
+  }
+  ClosedMesh m = load_closed_mesh(path);
+  EXPECT_EQ(std::to_string(topology_of(m.surface()).genus), e.expect);
+  fs::path dir = fs::temp_directory_path() / ("cutfold-data-" + std::to_string(::getpid()) + "-" + e.file);
+  TextureOptions o;
+  o.picture_size = 64;
+  TextureRun run = texture(m, "map", dir.string(), o);
+  ASSERT_TRUE(run.result.certificate.bijective);
+  auto map = checker::read_obj_map(run.obj_path, run.exact_uv_path);
+  auto v = checker::check_map(map);
+  EXPECT_TRUE(v.bijective) << v.why;
+  EXPECT_TRUE(v.surface_closed);
+  EXPECT_EQ(v.surface_euler, topology_of(m.surface()).euler_characteristic);
+  fs::remove_all(dir);
+}
+
+INSTANTIATE_TEST_SUITE_P(Cgal, DataSet, testing::ValuesIn(manifest()), test_name);
