@@ -1,0 +1,251 @@
+// Per-stage timings of the texture pipeline, with CGAL's
+// Barycentric_mapping_parameterizer_3 as the peer on the same disc with the
+// same boundary, in the same run. Peak memory is measured by run.py.
+//
+//   bench_pipeline DATA_DIR [google-benchmark flags]
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Surface_mesh_parameterization/Barycentric_mapping_parameterizer_3.h>
+#include <CGAL/Surface_mesh_parameterization/Square_border_parameterizer_3.h>
+#include <CGAL/Surface_mesh_parameterization/parameterize.h>
+#include <benchmark/benchmark.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <map>
+#include <memory>
+#include <sstream>
+
+#include "cutfold/io/write_texture.hpp"
+#include "cutfold/pipeline.hpp"
+
+using namespace cutfold;
+namespace SMP = CGAL::Surface_mesh_parameterization;
+using Epick = CGAL::Exact_predicates_inexact_constructions_kernel;
+using PeerMesh = CGAL::Surface_mesh<Epick::Point_3>;
+using PeerV = PeerMesh::Vertex_index;
+using PeerH = PeerMesh::Halfedge_index;
+
+namespace {
+
+// Puts the border vertices where cutfold's placement put them, so the peer
+// solves the same Dirichlet problem.
+class GivenBorder {
+ public:
+  explicit GivenBorder(std::shared_ptr<const std::map<std::uint32_t, Epick::Point_2>> uv) : uv_(std::move(uv)) {}
+  template <typename VertexUVmap, typename VertexIndexMap, typename VertexParameterizedMap>
+  SMP::Error_code parameterize(const PeerMesh& mesh, PeerH bhd, VertexUVmap uvmap, VertexIndexMap,
+                               VertexParameterizedMap vpmap) {
+    for (PeerH h : CGAL::halfedges_around_face(bhd, mesh)) {
+      PeerV v = CGAL::source(h, mesh);
+      put(uvmap, v, uv_->at(static_cast<std::uint32_t>(v.idx())));
+      put(vpmap, v, true);
+    }
+    return SMP::OK;
+  }
+  bool is_border_convex() const { return true; }
+
+ private:
+  std::shared_ptr<const std::map<std::uint32_t, Epick::Point_2>> uv_;
+};
+
+// A border halfedge (face-less) of a mesh with one boundary loop.
+PeerH border_halfedge(const PeerMesh& sm) {
+  for (auto h : sm.halfedges())
+    if (sm.is_border(h)) return h;
+  return PeerH();
+}
+
+struct PeerResult {
+  std::size_t flipped = 0, zero = 0;
+  bool ok = false;
+};
+
+PeerMesh peer_mesh(const Disc& disc) {
+  PeerMesh sm;
+  const auto& d = disc.data();
+  for (std::size_t v = 0; v < disc.vertex_count(); ++v) {
+    const auto& p = d.points[d.surface_vertex[v]];
+    sm.add_vertex(Epick::Point_3(p[0], p[1], p[2]));
+  }
+  for (const auto& t : d.triangles) sm.add_face(PeerV(t[0]), PeerV(t[1]), PeerV(t[2]));
+  return sm;
+}
+
+// Exact orientation count of a uv map on the peer mesh.
+template <class UVMap>
+PeerResult count_peer(const PeerMesh& sm, const UVMap& uv) {
+  PeerResult r;
+  r.ok = true;
+  for (auto f : sm.faces()) {
+    auto h = sm.halfedge(f);
+    auto o = CGAL::orientation(uv[sm.target(h)], uv[sm.target(sm.next(h))], uv[sm.target(sm.next(sm.next(h)))]);
+    r.flipped += o == CGAL::RIGHT_TURN;
+    r.zero += o == CGAL::COLLINEAR;
+  }
+  // A map that is mirrored as a whole is still one-to-one: flipped means
+  // the faces against the majority orientation.
+  std::size_t positive = sm.number_of_faces() - r.flipped - r.zero;
+  r.flipped = std::min(r.flipped, positive);
+  return r;
+}
+
+// CGAL's Tutte with the given border; returns its exact verdict.
+PeerResult peer_given_border(PeerMesh& sm, const Disc& disc, const BoundaryPlacement& place) {
+  auto uv_of = std::make_shared<std::map<std::uint32_t, Epick::Point_2>>();
+  for (std::size_t i = 0; i < disc.boundary().size(); ++i)
+    (*uv_of)[disc.boundary()[i]] = Epick::Point_2(place.uv[i][0], place.uv[i][1]);
+  auto uvmap = sm.add_property_map<PeerV, Epick::Point_2>("v:uv").first;
+  PeerH bhd = border_halfedge(sm);
+  SMP::Barycentric_mapping_parameterizer_3<PeerMesh, GivenBorder> param{GivenBorder(uv_of)};
+  SMP::Error_code err = SMP::parameterize(sm, param, bhd, uvmap);
+  PeerResult r = count_peer(sm, uvmap);
+  r.ok = err == SMP::OK;
+  sm.remove_property_map(uvmap);
+  return r;
+}
+
+struct Prepared {
+  std::string path;
+  std::optional<ClosedMesh> mesh;
+  std::optional<CutGraph> cut;
+  std::optional<Disc> opened, disc;
+  BoundaryPlacement place;
+  Drawing drawing;
+  PeerMesh peer;
+};
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  if (argc < 2) {
+    std::cerr << "usage: bench_pipeline DATA_DIR [benchmark flags]\n";
+    return 2;
+  }
+  const std::string dir = argv[1];
+  std::vector<std::unique_ptr<Prepared>> all;
+  for (const char* name : {"bunny00.off", "refined_elephant.off", "cheese.off"}) {
+    auto p = std::make_unique<Prepared>();
+    p->path = dir + "/" + name;
+    if (!std::filesystem::exists(p->path)) continue;
+    p->mesh.emplace(load_closed_mesh(p->path));
+    p->cut.emplace(find_cut(*p->mesh));
+    p->opened.emplace(open_along_cut(*p->mesh, *p->cut));
+    p->disc.emplace(split_chords(*p->opened).disc);
+    p->place = place_boundary(*p->disc, BoundaryShape::Square);
+    p->drawing = tutte_drawing(*p->disc, p->place, TutteWeights::Uniform);
+    p->peer = peer_mesh(*p->disc);
+    Prepared* q = p.get();
+    std::string n = std::filesystem::path(name).stem().string();
+    auto reg = [&](const std::string& stage, auto fn) {
+      benchmark::RegisterBenchmark((n + "/" + stage).c_str(), fn)->Unit(benchmark::kMillisecond)->MinTime(1.0);
+    };
+    reg("load", [q](benchmark::State& s) {
+      for (auto _ : s) benchmark::DoNotOptimize(load_closed_mesh(q->path));
+    });
+    reg("cut", [q](benchmark::State& s) {
+      for (auto _ : s) {
+        CutGraph c = find_cut(*q->mesh);
+        benchmark::DoNotOptimize(open_along_cut(*q->mesh, c));
+      }
+    });
+    reg("split", [q](benchmark::State& s) {
+      for (auto _ : s) benchmark::DoNotOptimize(split_chords(*q->opened));
+    });
+    reg("place", [q](benchmark::State& s) {
+      for (auto _ : s) benchmark::DoNotOptimize(place_boundary(*q->disc, BoundaryShape::Square));
+    });
+    reg("solve", [q](benchmark::State& s) {
+      for (auto _ : s) benchmark::DoNotOptimize(tutte_drawing(*q->disc, q->place, TutteWeights::Uniform));
+    });
+    reg("certify", [q](benchmark::State& s) {
+      for (auto _ : s) benchmark::DoNotOptimize(certify_drawing(*q->disc, q->drawing));
+    });
+    // What a user waits for: solve, certify, and the precision ladder's
+    // rungs while the certificate fails.
+    reg("certified_drawing", [q](benchmark::State& s) {
+      int bits = 53;
+      for (auto _ : s) {
+        TutteSolver solver(*q->disc, q->place, TutteWeights::Uniform);
+        Drawing d = solver.solve_double();
+        Certificate c = certify_drawing(*q->disc, d);
+        for (int b = 128; !c.bijective && b <= 8192; b *= 2) {
+          d = solver.refine(d, b);
+          c = certify_drawing(*q->disc, d);
+        }
+        bits = d.bits;
+        if (!c.bijective) s.SkipWithError("not certified");
+      }
+      s.counters["bits"] = bits;
+    });
+    reg("write", [q](benchmark::State& s) {
+      TexturedMesh tm = textured_mesh(*q->disc, q->drawing);
+      std::string out = (std::filesystem::temp_directory_path() / "cutfold-bench.obj").string();
+      for (auto _ : s) {
+        std::ofstream f(out);
+        write_obj(f, tm, "x.mtl", "m", "bench");
+      }
+      std::filesystem::remove(out);
+    });
+    reg("peer_cgal_tutte", [q](benchmark::State& s) {
+      PeerResult r;
+      for (auto _ : s) r = peer_given_border(q->peer, *q->disc, q->place);
+      s.counters["flipped"] = static_cast<double>(r.flipped);
+      s.counters["zero_area"] = static_cast<double>(r.zero);
+      if (!r.ok) s.SkipWithError("CGAL reported an error");
+    });
+    all.push_back(std::move(p));
+  }
+  // CGAL's own square border on the data set's open discs: its zero-area
+  // triangles, counted exactly, against cutfold's stages on the same disc.
+  for (const char* name : {"mesh_with_border.off", "three_peaks.off", "mannequin-devil.off"}) {
+    std::string path = dir + "/" + name;
+    if (!std::filesystem::exists(path)) continue;
+    std::ifstream in(path);
+    PeerMesh sm;
+    if (!CGAL::IO::read_OFF(in, sm)) continue;
+    auto uv = sm.add_property_map<PeerV, Epick::Point_2>("v:uv").first;
+    PeerH bhd = border_halfedge(sm);
+    using Square = SMP::Square_border_arc_length_parameterizer_3<PeerMesh>;
+    SMP::Barycentric_mapping_parameterizer_3<PeerMesh, Square> param;
+    SMP::parameterize(sm, param, bhd, uv);
+    PeerResult r = count_peer(sm, uv);
+    // cutfold on the same disc: split chords, square, Tutte, certificate.
+    DiscData dd;
+    dd.mesh_vertices = sm.number_of_vertices();
+    for (auto v : sm.vertices()) {
+      const auto& p = sm.point(v);
+      dd.points.push_back({p.x(), p.y(), p.z()});
+      dd.input_vertex.push_back(v.idx());
+      dd.surface_vertex.push_back(v.idx());
+    }
+    for (auto f : sm.faces()) {
+      std::array<std::uint32_t, 3> t{};
+      int k = 0;
+      for (auto v : CGAL::vertices_around_face(sm.halfedge(f), sm)) t[k++] = v.idx();
+      dd.triangles.push_back(t);
+    }
+    for (auto h : CGAL::halfedges_around_face(bhd, sm)) dd.boundary.push_back(sm.target(sm.opposite(h)).idx());
+    std::reverse(dd.boundary.begin(), dd.boundary.end());
+    std::string verdict;
+    try {
+      Disc d = Disc::make(std::move(dd), "bench");
+      ChordSplitResult sp = split_chords(d);
+      BoundaryPlacement pl = place_boundary(sp.disc, BoundaryShape::Square);
+      Certificate c = certify_drawing(sp.disc, tutte_drawing(sp.disc, pl, TutteWeights::Uniform));
+      verdict = "cutfold: " + std::to_string(sp.chords_split) + " chords split, " + std::to_string(c.flipped) +
+                " flipped, " + std::to_string(c.zero_area) + " zero-area, certified " + (c.bijective ? "yes" : "no");
+    } catch (const std::exception& e) {
+      verdict = std::string("cutfold: ") + e.what();
+    }
+    std::cout << "open-disc " << name << " peer_square_tutte flipped " << r.flipped << " zero_area " << r.zero
+              << " faces " << sm.number_of_faces() << " | " << verdict << "\n";
+  }
+  int bargc = argc - 1;
+  argv[1] = argv[0];
+  benchmark::Initialize(&bargc, argv + 1);
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}
