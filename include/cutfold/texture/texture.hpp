@@ -18,10 +18,10 @@ struct TextureOptions {
 
 struct TextureRun {
   UnfoldResult result;
-  std::string certificate_json;  // what NAME.certificate.json holds
+  std::string certificate_json{};  // what NAME.certificate.json holds
   double write_ms = 0;
-  std::string obj_path, mtl_path, texture_path, certificate_path, picture_path;
-  std::string exact_uv_path;  // empty unless the map needed big floats
+  std::string obj_path{}, mtl_path{}, texture_path{}, certificate_path{}, picture_path{};
+  std::string exact_uv_path{};  // empty unless the map needed big floats
 };
 
 // Unfolds `mesh` and writes, in out_dir: NAME.obj (v, vt, f v/vt; every
