@@ -1,13 +1,15 @@
 // Per-stage timings of the texture pipeline, with CGAL's
 // Barycentric_mapping_parameterizer_3 as the peer on the same disc with the
-// same boundary, in the same run. Peak memory is measured by run.py.
+// same boundary, in the same run. Peak memory per stage: --stage-memory.
 //
 //   bench_pipeline DATA_DIR [google-benchmark flags]
+//   bench_pipeline --stage-memory FILE
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Surface_mesh_parameterization/Barycentric_mapping_parameterizer_3.h>
 #include <CGAL/Surface_mesh_parameterization/Square_border_parameterizer_3.h>
 #include <CGAL/Surface_mesh_parameterization/parameterize.h>
 #include <benchmark/benchmark.h>
+#include <sys/resource.h>
 
 #include <algorithm>
 #include <filesystem>
@@ -118,9 +120,46 @@ struct Prepared {
 
 }  // namespace
 
+// Peak resident memory of this process so far, in MB.
+double peak_mb() {
+  rusage u{};
+  getrusage(RUSAGE_SELF, &u);
+  return u.ru_maxrss / 1024.0;
+}
+
+// `bench_pipeline --stage-memory FILE`: the texture stages once, in order,
+// printing the peak memory after each (peaks only grow, so each line is the
+// peak of all stages up to it).
+int stage_memory(const std::string& path) {
+  std::cout << "start " << peak_mb() << "\n";
+  ClosedMesh m = load_closed_mesh(path);
+  std::cout << "load " << peak_mb() << "\n";
+  CutGraph c = find_cut(m);
+  Disc opened = open_along_cut(m, c);
+  std::cout << "cut " << peak_mb() << "\n";
+  Disc d = split_chords(opened).disc;
+  std::cout << "split " << peak_mb() << "\n";
+  BoundaryPlacement p = place_boundary(d, BoundaryShape::Square);
+  std::cout << "place " << peak_mb() << "\n";
+  TutteSolver solver(d, p, TutteWeights::Uniform);
+  Drawing dr = solver.solve_double();
+  std::cout << "solve " << peak_mb() << "\n";
+  Certificate cert = certify_drawing(d, dr);
+  for (int b = 128; !cert.bijective && b <= 8192; b *= 2) {
+    dr = solver.refine(dr, b);
+    cert = certify_drawing(d, dr);
+  }
+  std::cout << "certify " << peak_mb() << "\n";
+  std::ostringstream obj;
+  write_obj(obj, textured_mesh(d, dr), "x.mtl", "m", "bench");
+  std::cout << "write " << peak_mb() << "\n";
+  return cert.bijective ? 0 : 1;
+}
+
 int main(int argc, char** argv) {
+  if (argc == 3 && std::string(argv[1]) == "--stage-memory") return stage_memory(argv[2]);
   if (argc < 2) {
-    std::cerr << "usage: bench_pipeline DATA_DIR [benchmark flags]\n";
+    std::cerr << "usage: bench_pipeline DATA_DIR [benchmark flags] | bench_pipeline --stage-memory FILE\n";
     return 2;
   }
   const std::string dir = argv[1];

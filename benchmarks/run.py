@@ -50,5 +50,15 @@ for mesh, s in t.items():
     print(f"| {mesh} | " + " | ".join(f"{ms[k]:.1f}" for k in stages) +
           f" | {ratio:.3f} | {full:.3f} ({bits} bits) | {int(pf['flipped'])} / {int(pf['zero_area'])} | {peak_mb(mesh):.0f} |")
 print()
+print("Peak memory (MB) after each stage, one fresh process per mesh:")
+print()
+print("| mesh | start | load | cut | split | place | solve | certify | write |")
+print("|---|---|---|---|---|---|---|---|---|")
+for mesh in t:
+    mem = subprocess.run([os.path.join(a.build, "benchmarks", "bench_pipeline"), "--stage-memory",
+                          os.path.join(data, mesh + ".off")], check=True, capture_output=True, text=True).stdout
+    vals = [float(l.split()[1]) for l in mem.splitlines()]
+    print(f"| {mesh} | " + " | ".join(f"{v:.0f}" for v in vals) + " |")
+print()
 for l in open_disc:
     print("- " + l[len("open-disc "):])
