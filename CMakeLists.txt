@@ -55,6 +55,10 @@ add_library(cutfold STATIC
   src/cut/find_cut.cpp
   src/cut/open_along_cut.cpp
   src/cut/disc.cpp
+  src/graph/skeleton.cpp
+  src/graph/planarity.cpp
+  src/graph/embedding.cpp
+  src/graph/triconnectivity.cpp
   src/boundary/split_chords.cpp
   src/boundary/place_boundary.cpp
   src/draw/tutte.cpp
@@ -81,3 +85,8 @@ endif()
 if(CUTFOLD_BUILD_BENCHMARKS)
   add_subdirectory(benchmarks)
 endif()
+
+# Boost 1.74's Boyer-Myrvold implementation trips GCC 12's
+# -Wmaybe-uninitialized inside its own headers (false positives in
+# boyer_myrvold_impl.hpp); silence it for the one file that instantiates it.
+set_source_files_properties(src/graph/planarity.cpp PROPERTIES COMPILE_OPTIONS "-Wno-maybe-uninitialized")

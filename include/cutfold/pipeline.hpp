@@ -8,6 +8,10 @@
 #include "cutfold/cut/find_cut.hpp"
 #include "cutfold/cut/open_along_cut.hpp"
 #include "cutfold/draw/tutte.hpp"
+#include "cutfold/graph/embedding.hpp"
+#include "cutfold/graph/planarity.hpp"
+#include "cutfold/graph/skeleton.hpp"
+#include "cutfold/graph/triconnectivity.hpp"
 #include "cutfold/mesh/surface.hpp"
 
 namespace cutfold {
@@ -17,6 +21,25 @@ struct UnfoldOptions {
   TutteWeights weights = TutteWeights::Uniform;    // the paper's Tutte drawing
   CutOptions cut;                                  // both shortening steps on
   int max_bits = 8192;  // the precision ladder's last refinement rung (bits of MPFR precision)
+  // Boyer-Myrvold runs as a cross-check on skeletons of at most this many
+  // vertices (it is far from linear on mesh graphs), or always when asked.
+  std::size_t boyer_myrvold_limit = 20000;
+  bool boyer_myrvold = false;
+};
+
+// The three facts §2.2 rests on, each checked on the disc's skeleton (after
+// chord splitting), and the drawing's agreement with the embedding.
+struct GraphChecks {
+  bool planar = false;               // the rotation system is a planar embedding (and Boyer-Myrvold agrees when run)
+  std::string planar_method;
+  bool boyer_myrvold_run = false;
+  bool boyer_myrvold_planar = false;
+  bool embedding_verified = false;   // the drawing's exact angular orders are the rotation system's
+  std::string embedding_method;
+  std::string problem;               // the first failure of any check, with its place
+  bool triconnected = false;
+  std::string triconnected_method;
+  double rotation_ms = 0, triconnected_ms = 0, boyer_myrvold_ms = 0, drawing_order_ms = 0;
 };
 
 // One rung of the precision ladder: the drawing it produced and its verdict.
@@ -46,6 +69,7 @@ struct UnfoldResult {
   // (what an OBJ can hold); otherwise equal to `certificate`.
   Certificate double_certificate;
   std::vector<LadderRung> ladder;  // every rung tried, in order
+  GraphChecks graph;
   StageTimes times;
 };
 

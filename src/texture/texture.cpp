@@ -60,6 +60,17 @@ nlohmann::json certificate_json(const ClosedMesh& mesh, const UnfoldResult& r, c
               {"switched_faces", r.cut.switched_faces},
               {"genus_zero_slit", r.cut.genus_zero_slit}};
   j["chords_split"] = r.chords_split;
+  const GraphChecks& g = r.graph;
+  j["planar"] = g.planar;
+  j["planar_method"] = g.planar_method;
+  j["embedding_verified"] = g.embedding_verified;
+  j["embedding_method"] = g.embedding_method;
+  j["triconnected"] = g.triconnected;
+  j["triconnected_method"] = g.triconnected_method;
+  j["graph_problem"] = g.problem;
+  j["graph_ms"] = {{"rotation_system", g.rotation_ms}, {"triconnected", g.triconnected_ms},
+                   {"boyer_myrvold", g.boyer_myrvold_run ? nlohmann::json(g.boyer_myrvold_ms) : nlohmann::json(nullptr)},
+                   {"drawing_order", g.drawing_order_ms}};
   j["drawing"] = {{"method", r.drawing.method},
                   {"weights", weights_name(o.unfold.weights)},
                   {"interior_vertices", r.solve.interior_vertices},

@@ -1,0 +1,40 @@
+// Embedding verification: the mesh's rotation system is a planar embedding
+// with the boundary as outer face, and a drawing realizes it.
+#pragma once
+
+#include <string>
+
+#include "cutfold/draw/drawing.hpp"
+#include "cutfold/graph/skeleton.hpp"
+
+namespace cutfold {
+
+struct EmbeddingCheck {
+  bool ok = false;
+  std::size_t faces_traced = 0;  // by boost::planar_face_traversal
+  std::string problem;           // empty, or the first failure with its place
+};
+
+// Traces the faces of the rotation system (the face left of u->w goes on
+// with the edge before u-w in w's counter-clockwise rotation) and checks
+// Euler's formula V - E + F = 2 on them, that one traced face is the
+// boundary loop and every other traced face is one of the skeleton's
+// triangles, each once. Then the rotation system is a planar embedding with
+// the boundary as outer face (proofs/skeleton_is_planar.md).
+// Cost: O(V + E) for the tracing on arrays, O(F log F) to match triangles.
+EmbeddingCheck verify_rotation_system(const Skeleton& s);
+
+// The same judgement on faces traced by boost::planar_face_traversal: the
+// cross-check (Boost's traversal keeps per-vertex sets and costs several
+// times the Tutte solve on 1e5-vertex discs).
+EmbeddingCheck verify_rotation_system_boost(const Skeleton& s);
+
+// At every vertex, the exact counter-clockwise angular order of its
+// neighbours in the drawing must be the rotation system's, with no two
+// neighbours in the same direction. Exact: directions are compared by
+// half-plane and orient2d, on the drawing's own numbers (CGAL's exact
+// predicates for doubles, dyadic_orientation for big floats).
+// Cost: O(E) predicates.
+EmbeddingCheck drawing_realizes_rotation(const Skeleton& s, const Drawing& drawing);
+
+}  // namespace cutfold
