@@ -63,6 +63,7 @@ add_library(cutfold STATIC
   src/boundary/place_boundary.cpp
   src/draw/tutte.cpp
   src/certify/certify.cpp
+  src/certify/straight_line.cpp
   src/render/image.cpp
   src/render/render.cpp
   src/io/write_texture.cpp

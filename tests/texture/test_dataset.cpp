@@ -64,6 +64,10 @@ TEST_P(DataSet, BehavesAsListed) {
   o.picture_size = 64;
   TextureRun run = texture(m, "map", dir.string(), o);
   ASSERT_TRUE(run.result.certificate.bijective);
+  const GraphChecks& g = run.result.graph;
+  EXPECT_TRUE(g.planar) << g.problem;
+  EXPECT_TRUE(g.embedding_verified) << g.problem;
+  EXPECT_TRUE(g.triconnected) << g.problem;
   auto map = checker::read_obj_map(run.obj_path, run.exact_uv_path);
   auto v = checker::check_map(map);
   EXPECT_TRUE(v.bijective) << v.why;
