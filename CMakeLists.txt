@@ -67,6 +67,7 @@ add_library(cutfold STATIC
   src/render/image.cpp
   src/render/render.cpp
   src/io/write_texture.cpp
+  src/io/write_cut.cpp
   src/texture/texture.cpp
 )
 target_include_directories(cutfold PUBLIC include)

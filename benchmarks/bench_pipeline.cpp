@@ -218,6 +218,25 @@ int main(int argc, char** argv) {
       }
       s.counters["bits"] = bits;
     });
+    // §2.2's checks as the pipeline runs them: skeleton, face tracing,
+    // chord test, exact drawing order. Boost's traversal and Boyer-Myrvold
+    // are the cross-checks, measured separately.
+    reg("graph_checks", [q](benchmark::State& s) {
+      for (auto _ : s) {
+        Skeleton sk = skeleton_of(*q->disc);
+        benchmark::DoNotOptimize(verify_rotation_system(sk));
+        benchmark::DoNotOptimize(triconnected_disc(*q->disc));
+        benchmark::DoNotOptimize(drawing_realizes_rotation(sk, q->drawing));
+      }
+    });
+    reg("boost_face_traversal", [q](benchmark::State& s) {
+      Skeleton sk = skeleton_of(*q->disc);
+      for (auto _ : s) benchmark::DoNotOptimize(verify_rotation_system_boost(sk));
+    });
+    reg("boyer_myrvold", [q](benchmark::State& s) {
+      Skeleton sk = skeleton_of(*q->disc);
+      for (auto _ : s) benchmark::DoNotOptimize(boyer_myrvold(sk.vertices, sk.edges, false));
+    });
     reg("write", [q](benchmark::State& s) {
       TexturedMesh tm = textured_mesh(*q->disc, q->drawing);
       std::string out = (std::filesystem::temp_directory_path() / "cutfold-bench.obj").string();

@@ -50,6 +50,12 @@ for mesh, s in t.items():
     print(f"| {mesh} | " + " | ".join(f"{ms[k]:.1f}" for k in stages) +
           f" | {ratio:.3f} | {full:.3f} ({bits} bits) | {int(pf['flipped'])} / {int(pf['zero_area'])} | {peak_mb(mesh):.0f} |")
 print()
+print("| mesh | graph checks | Boost face traversal | Boyer-Myrvold | solve | graph checks / solve |")
+print("|---|---|---|---|---|---|")
+for mesh, s in t.items():
+    g = s["graph_checks"]["real_time"]; solve = s["solve"]["real_time"]
+    print(f"| {mesh} | {g:.1f} | {s['boost_face_traversal']['real_time']:.1f} | {s['boyer_myrvold']['real_time']:.1f} | {solve:.1f} | {g / solve:.3f} |")
+print()
 print("Peak memory (MB) after each stage, one fresh process per mesh:")
 print()
 print("| mesh | start | load | cut | split | place | solve | certify | write |")

@@ -26,8 +26,8 @@ UnfoldResult unfold(const ClosedMesh& mesh, const UnfoldOptions& options) {
   times.place = ms_since(t);
   // §2.2's facts as checks: planar embedding, 3-connected.
   GraphChecks graph;
-  Skeleton skeleton = skeleton_of(split.disc);
   t = clock::now();
+  Skeleton skeleton = skeleton_of(split.disc);
   EmbeddingCheck rot = verify_rotation_system(skeleton);
   graph.rotation_ms = ms_since(t);
   graph.planar = rot.ok;

@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cutfold/error.hpp"
+#include "cutfold/io/write_cut.hpp"
 #include "cutfold/mesh/generate.hpp"
 #include "cutfold/mesh/surface.hpp"
 #include "cutfold/texture/texture.hpp"
@@ -87,6 +88,31 @@ int run_texture(const std::string& file, const std::string& out, const std::stri
   return 0;
 }
 
+int run_cut(const std::string& file, const std::string& out, int picture) {
+  std::optional<ClosedMesh> mesh;
+  std::string name;
+  if (file.empty()) {
+    mesh.emplace(ClosedMesh::from(build_surface(double_torus())));
+    name = "double-torus";
+  } else {
+    mesh.emplace(load_closed_mesh(file));
+    name = std::filesystem::path(file).stem().string();
+  }
+  CutReport r = write_cut_report(*mesh, name, out, {}, picture);
+  auto line = [](const char* what, const CutLength& c) {
+    std::cout << "  " << what << c.edges << " edges, surface length " << c.length << "\n";
+  };
+  std::cout << "cut of " << mesh->source() << ":\n";
+  line("after growing    ", r.cut.after_growing);
+  line("after pruning    ", r.cut.after_pruning);
+  line("after switching  ", r.cut.after_switching);
+  if (r.cut.genus_zero_slit) std::cout << "  genus 0: the paper's two-edge slit\n";
+  line("final            ", r.cut.final_cut);
+  std::cout << "wrote " << r.cut_obj_path << ", " << r.disc_obj_path << ", " << r.picture_path << ", " << r.json_path
+            << "\n";
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -105,6 +131,10 @@ int main(int argc, char** argv) {
   tex->add_option("--boundary", boundary, "boundary shape")->check(CLI::IsMember({"square", "circle"}))->capture_default_str();
   tex->add_option("--weights", weights, "Tutte weights")->check(CLI::IsMember({"uniform", "length"}))->capture_default_str();
   tex->add_option("--picture-size", picture, "pixels per view in NAME.png")->check(CLI::Range(64, 4096))->capture_default_str();
+  auto* cut = app.add_subcommand("cut", "the cut of §2.1: OBJ polylines, the opened disc, a picture, lengths");
+  cut->add_option("FILE", file, "closed mesh file; omitted: the built-in two-holed torus");
+  cut->add_option("--out", out, "output folder (created)")->capture_default_str();
+  cut->add_option("--picture-size", picture, "pixels per view in NAME.cut.png")->check(CLI::Range(64, 4096))->capture_default_str();
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -113,6 +143,7 @@ int main(int argc, char** argv) {
   }
   try {
     if (*info) return run_info(file, json);
+    if (*cut) return run_cut(file, out, picture);
     return run_texture(file, out, image, boundary, weights, picture);
   } catch (const cutfold::Error& e) {
     std::cerr << "cutfold: error (" << cutfold::kind_name(e.kind()) << "): " << e.what() << "\n";

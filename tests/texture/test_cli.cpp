@@ -5,6 +5,9 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <set>
+#include <sstream>
+#include <vector>
 
 namespace fs = std::filesystem;
 
@@ -80,4 +83,50 @@ TEST(Cli, ErrorsHaveDocumentedCodesAndNoOutput) {
   }
   EXPECT_EQ(run("texture /nonexistent/x.off --out " + temp("none").string()).code, 3);
   EXPECT_EQ(run("frobnicate").code, 2);
+}
+
+TEST(Cli, CutWritesPolylinesDiscPictureAndLengths) {
+  fs::path dir = temp("cut");
+  CommandResult r = run("cut --out " + dir.string() + " --picture-size 64");
+  ASSERT_EQ(r.code, 0) << r.out;
+  EXPECT_NE(r.out.find("after pruning"), std::string::npos);
+  // The polylines' segments, counted from the file, are the cut's edges,
+  // each once; the JSON's final count must match.
+  std::ifstream cut(dir / "double-torus.cut.obj");
+  std::set<std::pair<int, int>> segs;
+  std::size_t segments = 0;
+  for (std::string line; std::getline(cut, line);) {
+    if (line.rfind("l ", 0) != 0) continue;
+    std::istringstream ls(line.substr(2));
+    std::vector<int> v;
+    for (int x; ls >> x;) v.push_back(x);
+    for (std::size_t i = 0; i + 1 < v.size(); ++i) {
+      segs.insert({std::min(v[i], v[i + 1]), std::max(v[i], v[i + 1])});
+      ++segments;
+    }
+  }
+  EXPECT_EQ(segs.size(), segments) << "an edge appears in two polylines";
+  std::ifstream js(dir / "double-torus.cut.json");
+  std::string json((std::istreambuf_iterator<char>(js)), {});
+  auto final_at = json.find("\"final\"");
+  ASSERT_NE(final_at, std::string::npos);
+  auto edges_at = json.find("\"edges\":", final_at);
+  EXPECT_EQ(std::stoul(json.substr(edges_at + 8)), segments);
+  // The disc file is a disc: V - E + F = 1 from its faces.
+  std::ifstream disc(dir / "double-torus.disc.obj");
+  std::set<int> verts;
+  std::set<std::pair<int, int>> edges;
+  std::size_t faces = 0;
+  for (std::string line; std::getline(disc, line);) {
+    if (line.rfind("f ", 0) != 0) continue;
+    std::istringstream ls(line.substr(2));
+    int a, b, c;
+    ls >> a >> b >> c;
+    ++faces;
+    for (auto [x, y] : {std::pair{a, b}, {b, c}, {c, a}}) edges.insert({std::min(x, y), std::max(x, y)});
+    verts.insert({a, b, c});
+  }
+  EXPECT_EQ(static_cast<long>(verts.size()) - static_cast<long>(edges.size()) + static_cast<long>(faces), 1);
+  EXPECT_TRUE(fs::exists(dir / "double-torus.cut.png"));
+  fs::remove_all(dir);
 }
