@@ -64,10 +64,12 @@ add_library(cutfold STATIC
   src/draw/tutte.cpp
   src/certify/certify.cpp
   src/certify/straight_line.cpp
+  src/certify/uv_map.cpp
   src/render/image.cpp
   src/render/render.cpp
   src/io/write_texture.cpp
   src/io/write_cut.cpp
+  src/io/read_uv_map.cpp
   src/texture/texture.cpp
 )
 target_include_directories(cutfold PUBLIC include)

@@ -1,7 +1,7 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-add_library(cutfold_checker STATIC support/independent_checker.cpp)
+add_library(cutfold_checker STATIC support/independent_checker.cpp support/overlap_checker.cpp)
 target_include_directories(cutfold_checker PUBLIC support)
 target_link_libraries(cutfold_checker PUBLIC ${GMPXX_LIBRARY} ${GMP_LIBRARY})
 
@@ -20,6 +20,7 @@ cutfold_test(test_mesh mesh/test_readers.cpp mesh/test_build_surface.cpp topolog
 cutfold_test(test_pipeline cut/test_cut.cpp boundary/test_boundary.cpp certify/test_certify.cpp
              texture/test_chain.cpp)
 cutfold_test(test_graph graph/test_graph.cpp)
+cutfold_test(test_uv_map certify/test_uv_map.cpp)
 target_compile_options(test_graph PRIVATE -Wno-maybe-uninitialized)
 cutfold_test(test_dataset texture/test_dataset.cpp)
 cutfold_test(test_cli texture/test_cli.cpp)

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 
 #include "cutfold/error.hpp"
 
@@ -45,9 +46,11 @@ Certificate certify_drawing(const Disc& disc, const Drawing& drawing) {
         if (dyadic_compare(drawing.exact_uv[v][k], dyadic_from_double(drawing.uv[v][k])) != 0)
           throw InternalError("certify_drawing: a boundary vertex is not held exactly as a double");
   }
+  std::optional<FixedPointSet> fixed;
+  if (exact) fixed.emplace(drawing.exact_uv);
   for (std::uint32_t t = 0; t < d.triangles.size(); ++t) {
     const auto& f = d.triangles[t];
-    int sign = exact ? dyadic_orientation(drawing.exact_uv[f[0]], drawing.exact_uv[f[1]], drawing.exact_uv[f[2]])
+    int sign = exact ? fixed->orientation(f[0], f[1], f[2])
                      : static_cast<int>(CGAL::orientation(pt(f[0]), pt(f[1]), pt(f[2])));
     if (sign > 0) {
       ++c.positive;

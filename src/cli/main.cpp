@@ -6,7 +6,9 @@
 #include <iostream>
 #include <nlohmann/json.hpp>
 
+#include "cutfold/certify/uv_map.hpp"
 #include "cutfold/error.hpp"
+#include "cutfold/render/render.hpp"
 #include "cutfold/io/write_cut.hpp"
 #include "cutfold/mesh/generate.hpp"
 #include "cutfold/mesh/surface.hpp"
@@ -113,6 +115,63 @@ int run_cut(const std::string& file, const std::string& out, int picture) {
   return 0;
 }
 
+int run_certify(const std::string& file, const std::string& exact, const std::string& picture, bool json) {
+  UvMap map = read_uv_map(file);
+  if (!exact.empty()) read_exact_uv(exact, map);
+  UvMapVerdict v = certify_uv_map(map);
+  if (!picture.empty()) {
+    std::vector<std::array<std::uint8_t, 3>> colour(map.uv_faces.size(), {170, 200, 230});
+    for (auto f : v.bad_faces) colour[f] = {220, 30, 30};
+    for (const auto& w : v.overlap_witnesses)
+      for (auto f : w) colour[f] = {200, 0, 200};
+    write_png(picture, render_uv_layout(map.uv, map.uv_faces, colour));
+  }
+  if (json) {
+    nlohmann::json j;
+    j["file"] = file;
+    j["injective"] = v.injective;
+    j["arithmetic"] = v.arithmetic;
+    j["faces"] = map.uv_faces.size();
+    j["triangulated_polygons"] = map.triangulated_polygons;
+    j["zero_area"] = v.zero_area;
+    j["flipped"] = v.flipped;
+    j["overlapping_pairs"] = v.overlapping_pairs;
+    j["overlapping_chart_pairs"] = v.overlapping_chart_pairs;
+    j["shared_uv_conflicts"] = v.shared_uv_conflicts;
+    j["bad_faces"] = v.bad_faces;
+    j["overlap_witnesses"] = v.overlap_witnesses;
+    nlohmann::json charts = nlohmann::json::array();
+    for (const auto& c : v.charts)
+      charts.push_back({{"faces", c.faces}, {"uv_vertices", c.uv_vertices}, {"flipped", c.flipped},
+                        {"zero_area", c.zero_area}, {"counter_clockwise", c.counter_clockwise},
+                        {"is_disc", c.is_disc}, {"boundary_loops", c.boundary_loops},
+                        {"euler_characteristic", c.euler_characteristic}, {"boundary_simple", c.boundary_simple}});
+    j["charts"] = charts;
+    std::cout << j.dump(2) << "\n";
+  } else {
+    std::size_t discs = 0;
+    for (const auto& c : v.charts) discs += c.is_disc;
+    std::cout << file << ": " << (v.injective ? "injective" : "NOT injective") << " (exact, " << v.arithmetic
+              << ")\n"
+              << "  faces " << map.uv_faces.size() << ", charts " << v.charts.size() << " (" << discs << " discs)\n"
+              << "  zero-area " << v.zero_area << ", flipped " << v.flipped << ", overlapping face pairs "
+              << v.overlapping_pairs << " (" << v.overlapping_chart_pairs << " between charts)";
+    if (v.shared_uv_conflicts) std::cout << ", vt shared by different v " << v.shared_uv_conflicts;
+    std::cout << "\n";
+    if (!v.bad_faces.empty()) {
+      std::cout << "  bad faces (0-based, first " << v.bad_faces.size() << "):";
+      for (auto f : v.bad_faces) std::cout << " " << f << " (line " << map.polygon_line[map.face_polygon[f]] << ")";
+      std::cout << "\n";
+    }
+    if (!v.overlap_witnesses.empty()) {
+      std::cout << "  overlapping pairs (first " << v.overlap_witnesses.size() << "):";
+      for (const auto& w : v.overlap_witnesses) std::cout << " " << w[0] << "/" << w[1];
+      std::cout << "\n";
+    }
+  }
+  return v.injective ? 0 : 10;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -135,6 +194,12 @@ int main(int argc, char** argv) {
   cut->add_option("FILE", file, "closed mesh file; omitted: the built-in two-holed torus");
   cut->add_option("--out", out, "output folder (created)")->capture_default_str();
   cut->add_option("--picture-size", picture, "pixels per view in NAME.cut.png")->check(CLI::Range(64, 4096))->capture_default_str();
+  std::string exact, uv_picture;
+  auto* cert = app.add_subcommand("certify", "exact injectivity verdict on any mesh with uv (exit 0 iff injective)");
+  cert->add_option("FILE", file, "OBJ with vt and f v/vt")->required();
+  cert->add_option("--exact", exact, "exact side file (cutfold exact-uv 1)");
+  cert->add_option("--picture", uv_picture, "write the uv layout with the faces at fault marked to this PNG");
+  cert->add_flag("--json", json, "print JSON");
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -144,6 +209,7 @@ int main(int argc, char** argv) {
   try {
     if (*info) return run_info(file, json);
     if (*cut) return run_cut(file, out, picture);
+    if (*cert) return run_certify(file, exact, uv_picture, json);
     return run_texture(file, out, image, boundary, weights, picture);
   } catch (const cutfold::Error& e) {
     std::cerr << "cutfold: error (" << cutfold::kind_name(e.kind()) << "): " << e.what() << "\n";

@@ -225,16 +225,19 @@ struct DoubleNums {
 };
 
 struct DyadicNums {
-  const std::vector<std::array<Dyadic, 2>>& uv;
-  int cmp_x(std::uint32_t a, std::uint32_t b) const { return dyadic_compare(uv[a][0], uv[b][0]); }
-  int cmp_y(std::uint32_t a, std::uint32_t b) const { return dyadic_compare(uv[a][1], uv[b][1]); }
-  int orient(std::uint32_t v, std::uint32_t a, std::uint32_t b) const { return dyadic_orientation(uv[v], uv[a], uv[b]); }
+  const FixedPointSet& uv;
+  int cmp_x(std::uint32_t a, std::uint32_t b) const { return uv.compare_x(a, b); }
+  int cmp_y(std::uint32_t a, std::uint32_t b) const { return uv.compare_y(a, b); }
+  int orient(std::uint32_t v, std::uint32_t a, std::uint32_t b) const { return uv.orientation(v, a, b); }
 };
 
 }  // namespace
 
 EmbeddingCheck drawing_realizes_rotation(const Skeleton& s, const Drawing& drawing) {
-  if (!drawing.exact_uv.empty()) return check_orders(s, DyadicNums{drawing.exact_uv});
+  if (!drawing.exact_uv.empty()) {
+    FixedPointSet fixed(drawing.exact_uv);
+    return check_orders(s, DyadicNums{fixed});
+  }
   return check_orders(s, DoubleNums{drawing.uv});
 }
 

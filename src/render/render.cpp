@@ -107,4 +107,60 @@ Image render_front_back(const TexturedMesh& mesh, const Image& texture, const Re
   return out;
 }
 
+Image render_uv_layout(const std::vector<std::array<double, 2>>& uv,
+                       const std::vector<std::array<std::uint32_t, 3>>& faces,
+                       const std::vector<std::array<std::uint8_t, 3>>& colour, int size) {
+  Image out;
+  out.width = out.height = size;
+  out.rgb.assign(3 * static_cast<std::size_t>(size) * size, 255);
+  if (uv.empty()) return out;
+  double lo[2] = {uv[0][0], uv[0][1]}, hi[2] = {uv[0][0], uv[0][1]};
+  for (const auto& p : uv)
+    for (int k = 0; k < 2; ++k) {
+      lo[k] = std::min(lo[k], p[k]);
+      hi[k] = std::max(hi[k], p[k]);
+    }
+  double span = std::max({hi[0] - lo[0], hi[1] - lo[1], 1e-300});
+  double scale = 0.94 * size / span, off = 0.03 * size;
+  auto X = [&](const std::array<double, 2>& p) { return off + (p[0] - lo[0]) * scale; };
+  auto Y = [&](const std::array<double, 2>& p) { return size - off - (p[1] - lo[1]) * scale; };
+  for (std::size_t f = 0; f < faces.size(); ++f) {
+    double sx[3], sy[3];
+    for (int k = 0; k < 3; ++k) {
+      sx[k] = X(uv[faces[f][k]]);
+      sy[k] = Y(uv[faces[f][k]]);
+    }
+    double area = (sx[1] - sx[0]) * (sy[2] - sy[0]) - (sx[2] - sx[0]) * (sy[1] - sy[0]);
+    int x0 = std::max(0, static_cast<int>(std::floor(std::min({sx[0], sx[1], sx[2]}))));
+    int x1 = std::min(size - 1, static_cast<int>(std::ceil(std::max({sx[0], sx[1], sx[2]}))));
+    int y0 = std::max(0, static_cast<int>(std::floor(std::min({sy[0], sy[1], sy[2]}))));
+    int y1 = std::min(size - 1, static_cast<int>(std::ceil(std::max({sy[0], sy[1], sy[2]}))));
+    const bool tiny = std::abs(area) < 1.0;  // smaller than a pixel: mark its box so it stays visible
+    for (int y = y0; y <= y1; ++y)
+      for (int x = x0; x <= x1; ++x) {
+        bool inside = tiny;
+        if (!tiny) {
+          double px = x + 0.5, py = y + 0.5;
+          double b0 = ((sx[1] - px) * (sy[2] - py) - (sx[2] - px) * (sy[1] - py)) / area;
+          double b1 = ((sx[2] - px) * (sy[0] - py) - (sx[0] - px) * (sy[2] - py)) / area;
+          double b2 = 1 - b0 - b1;
+          inside = b0 >= 0 && b1 >= 0 && b2 >= 0;
+          double edge = std::min({b0, b1, b2}) * std::abs(area) /
+                        std::max({std::hypot(sx[1] - sx[0], sy[1] - sy[0]), std::hypot(sx[2] - sx[1], sy[2] - sy[1]),
+                                  std::hypot(sx[0] - sx[2], sy[0] - sy[2])});
+          if (inside && edge < 0.6) {  // outline
+            std::uint8_t* o = out.at(x, y);
+            for (int k = 0; k < 3; ++k) o[k] = static_cast<std::uint8_t>(colour[f][k] / 2);
+            continue;
+          }
+        }
+        if (inside) {
+          std::uint8_t* o = out.at(x, y);
+          for (int k = 0; k < 3; ++k) o[k] = colour[f][k];
+        }
+      }
+  }
+  return out;
+}
+
 }  // namespace cutfold

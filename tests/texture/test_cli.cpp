@@ -130,3 +130,21 @@ TEST(Cli, CutWritesPolylinesDiscPictureAndLengths) {
   EXPECT_TRUE(fs::exists(dir / "double-torus.cut.png"));
   fs::remove_all(dir);
 }
+
+TEST(Cli, CertifyExitCodeIsZeroIffInjective) {
+  fs::path good = temp("good.obj"), bad = temp("bad.obj"), pic = temp("bad.png");
+  write(good, "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 1 1 0\nvt 0 0\nvt 1 0\nvt 0 1\nvt 1 1\nf 1/1 2/2 4/4\nf 1/1 4/4 3/3\n");
+  // Second face folded over the first.
+  write(bad, "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 1 1 0\nvt 0 0\nvt 1 0\nvt 0 1\nvt 0.5 -1\nf 1/1 2/2 3/3\nf 2/2 4/4 3/3\n");
+  CommandResult g = run("certify " + good.string());
+  EXPECT_EQ(g.code, 0) << g.out;
+  EXPECT_NE(g.out.find("injective"), std::string::npos);
+  CommandResult b = run("certify " + bad.string() + " --picture " + pic.string());
+  EXPECT_EQ(b.code, 10) << b.out;
+  EXPECT_NE(b.out.find("NOT injective"), std::string::npos);
+  EXPECT_TRUE(fs::exists(pic));
+  CommandResult j = run("certify --json " + bad.string());
+  EXPECT_NE(j.out.find("\"injective\": false"), std::string::npos);
+  EXPECT_EQ(run("certify /nonexistent.obj").code, 3);
+  for (const auto& f : {good, bad, pic}) fs::remove(f);
+}

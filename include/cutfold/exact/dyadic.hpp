@@ -6,6 +6,7 @@
 
 #include <array>
 #include <string>
+#include <vector>
 
 namespace cutfold {
 
@@ -25,6 +26,27 @@ int dyadic_orientation(const std::array<Dyadic, 2>& a, const std::array<Dyadic, 
 
 // Compares two dyadics exactly: -1, 0, +1.
 int dyadic_compare(const Dyadic& a, const Dyadic& b);
+
+// Points with dyadic coordinates brought to one common exponent once, so
+// that predicates are plain GMP integer arithmetic (exact; integers grow as
+// needed, about bits + exponent range). Built in O(n); each predicate O(1)
+// big-integer operations.
+class FixedPointSet {
+ public:
+  explicit FixedPointSet(const std::vector<std::array<Dyadic, 2>>& points);
+  int orientation(std::size_t a, std::size_t b, std::size_t c) const;  // sign of orient2d
+  int compare_x(std::size_t a, std::size_t b) const { return cmp(p_[a][0], p_[b][0]); }
+  int compare_y(std::size_t a, std::size_t b) const { return cmp(p_[a][1], p_[b][1]); }
+  std::size_t size() const { return p_.size(); }
+
+ private:
+  std::vector<std::array<mpz_class, 2>> p_;
+  mutable mpz_class t1_, t2_, t3_, t4_;  // scratch: no allocation per call
+};
+
+// A double within one unit in the last place of d (truncating), for
+// bounding boxes that are then widened: never used for a decision.
+double dyadic_approx(const Dyadic& d);
 
 // The text form used in side files: "MANTISSA EXPONENT" (decimal integers).
 std::string dyadic_text(const Dyadic& d);

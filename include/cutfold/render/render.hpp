@@ -28,4 +28,11 @@ struct RenderOptions {
 // two-sided Lambert shading with a head light. Cost: O(F + pixels covered).
 Image render_front_back(const TexturedMesh& mesh, const Image& texture, const RenderOptions& options = {});
 
+// The uv layout: every face filled with its colour (RGB per face) and
+// outlined, scaled to fit a size x size picture (uv bounding box, aspect
+// kept, v up). Cost: O(F + pixels covered).
+Image render_uv_layout(const std::vector<std::array<double, 2>>& uv,
+                       const std::vector<std::array<std::uint32_t, 3>>& faces,
+                       const std::vector<std::array<std::uint8_t, 3>>& face_colour, int size = 800);
+
 }  // namespace cutfold
