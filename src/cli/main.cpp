@@ -121,10 +121,17 @@ int run_certify(const std::string& file, const std::string& exact, const std::st
   UvMapVerdict v = certify_uv_map(map);
   if (!picture.empty()) {
     std::vector<std::array<std::uint8_t, 3>> colour(map.uv_faces.size(), {170, 200, 230});
-    for (auto f : v.bad_faces) colour[f] = {220, 30, 30};
+    std::vector<std::uint32_t> marked;
     for (const auto& w : v.overlap_witnesses)
-      for (auto f : w) colour[f] = {200, 0, 200};
-    write_png(picture, render_uv_layout(map.uv, map.uv_faces, colour));
+      for (auto f : w) {
+        colour[f] = {200, 0, 200};
+        marked.push_back(f);
+      }
+    for (auto f : v.bad_faces) {
+      colour[f] = {220, 30, 30};
+      marked.push_back(f);
+    }
+    write_png(picture, render_uv_layout(map.uv, map.uv_faces, colour, marked));
   }
   if (json) {
     nlohmann::json j;

@@ -109,7 +109,8 @@ Image render_front_back(const TexturedMesh& mesh, const Image& texture, const Re
 
 Image render_uv_layout(const std::vector<std::array<double, 2>>& uv,
                        const std::vector<std::array<std::uint32_t, 3>>& faces,
-                       const std::vector<std::array<std::uint8_t, 3>>& colour, int size) {
+                       const std::vector<std::array<std::uint8_t, 3>>& colour,
+                       const std::vector<std::uint32_t>& marked, int size) {
   Image out;
   out.width = out.height = size;
   out.rgb.assign(3 * static_cast<std::size_t>(size) * size, 255);
@@ -124,7 +125,13 @@ Image render_uv_layout(const std::vector<std::array<double, 2>>& uv,
   double scale = 0.94 * size / span, off = 0.03 * size;
   auto X = [&](const std::array<double, 2>& p) { return off + (p[0] - lo[0]) * scale; };
   auto Y = [&](const std::array<double, 2>& p) { return size - off - (p[1] - lo[1]) * scale; };
-  for (std::size_t f = 0; f < faces.size(); ++f) {
+  std::vector<char> is_marked(faces.size(), 0);
+  for (auto f : marked) is_marked[f] = 1;
+  std::vector<std::uint32_t> order;
+  for (std::uint32_t f = 0; f < faces.size(); ++f)
+    if (!is_marked[f]) order.push_back(f);
+  order.insert(order.end(), marked.begin(), marked.end());
+  for (std::uint32_t f : order) {
     double sx[3], sy[3];
     for (int k = 0; k < 3; ++k) {
       sx[k] = X(uv[faces[f][k]]);
@@ -158,6 +165,21 @@ Image render_uv_layout(const std::vector<std::array<double, 2>>& uv,
           std::uint8_t* o = out.at(x, y);
           for (int k = 0; k < 3; ++k) o[k] = colour[f][k];
         }
+      }
+  }
+  for (auto f : marked) {
+    double cx = 0, cy = 0;
+    for (int k = 0; k < 3; ++k) {
+      cx += X(uv[faces[f][k]]) / 3;
+      cy += Y(uv[faces[f][k]]) / 3;
+    }
+    for (int dy = -4; dy <= 4; ++dy)
+      for (int dx = -4; dx <= 4; ++dx) {
+        int x = static_cast<int>(cx) + dx, y = static_cast<int>(cy) + dy;
+        if (x < 0 || y < 0 || x >= size || y >= size) continue;
+        bool ring = std::max(std::abs(dx), std::abs(dy)) == 4;
+        std::uint8_t* o = out.at(x, y);
+        for (int k = 0; k < 3; ++k) o[k] = ring ? 0 : colour[f][k];
       }
   }
   return out;

@@ -30,9 +30,12 @@ Image render_front_back(const TexturedMesh& mesh, const Image& texture, const Re
 
 // The uv layout: every face filled with its colour (RGB per face) and
 // outlined, scaled to fit a size x size picture (uv bounding box, aspect
-// kept, v up). Cost: O(F + pixels covered).
+// kept, v up). The `marked` faces are drawn last, each with a 9-pixel
+// ringed marker at its centroid so that faces smaller than a pixel show.
+// Cost: O(F + pixels covered).
 Image render_uv_layout(const std::vector<std::array<double, 2>>& uv,
                        const std::vector<std::array<std::uint32_t, 3>>& faces,
-                       const std::vector<std::array<std::uint8_t, 3>>& face_colour, int size = 800);
+                       const std::vector<std::array<std::uint8_t, 3>>& face_colour,
+                       const std::vector<std::uint32_t>& marked = {}, int size = 800);
 
 }  // namespace cutfold
