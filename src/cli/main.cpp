@@ -59,7 +59,10 @@ int run_texture(const std::string& file, const std::string& out, const std::stri
                 const std::string& boundary, const std::string& weights, int picture) {
   TextureOptions o;
   o.unfold.boundary = boundary == "circle" ? BoundaryShape::Circle : BoundaryShape::Square;
-  o.unfold.weights = weights == "length" ? TutteWeights::Length : TutteWeights::Uniform;
+  o.unfold.weights = weights == "length"       ? TutteWeights::Length
+                     : weights == "mean-value" ? TutteWeights::MeanValue
+                     : weights == "stretch"    ? TutteWeights::Stretch
+                                               : TutteWeights::Uniform;
   o.image_path = image;
   o.picture_size = picture;
   auto t0 = std::chrono::steady_clock::now();
@@ -195,7 +198,7 @@ int main(int argc, char** argv) {
   tex->add_option("--out", out, "output folder (created)")->capture_default_str();
   tex->add_option("--image", image, "PNG texture; default: a checkerboard with a colour gradient");
   tex->add_option("--boundary", boundary, "boundary shape")->check(CLI::IsMember({"square", "circle"}))->capture_default_str();
-  tex->add_option("--weights", weights, "Tutte weights")->check(CLI::IsMember({"uniform", "length"}))->capture_default_str();
+  tex->add_option("--weights", weights, "Tutte weights")->check(CLI::IsMember({"uniform", "length", "mean-value", "stretch"}))->capture_default_str();
   tex->add_option("--picture-size", picture, "pixels per view in NAME.png")->check(CLI::Range(64, 4096))->capture_default_str();
   auto* cut = app.add_subcommand("cut", "the cut of §2.1: OBJ polylines, the opened disc, a picture, lengths");
   cut->add_option("FILE", file, "closed mesh file; omitted: the built-in two-holed torus");

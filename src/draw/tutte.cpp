@@ -10,6 +10,7 @@
 
 #include <Eigen/Sparse>
 #include <Eigen/SparseCholesky>
+#include <Eigen/SparseLU>
 #include <algorithm>
 #include <cmath>
 
@@ -22,6 +23,8 @@ const char* weights_name(TutteWeights w) {
   switch (w) {
     case TutteWeights::Uniform: return "uniform";
     case TutteWeights::Length: return "length";
+    case TutteWeights::MeanValue: return "mean-value";
+    case TutteWeights::Stretch: return "stretch";
   }
   return "uniform";
 }
@@ -51,15 +54,115 @@ struct TutteSolver::Impl {
   std::string method;
   std::size_t V = 0;
   std::uint32_t n = 0;
+  bool symmetric = true;                 // w_ij == w_ji: Cholesky; otherwise LU
   std::vector<std::uint32_t> unknown;
-  std::vector<std::uint32_t> interior;  // unknown index -> disc vertex
+  std::vector<std::uint32_t> interior;   // unknown index -> disc vertex
   std::vector<std::array<double, 2>> fixed_uv;  // per disc vertex (boundary only meaningful)
-  std::vector<std::vector<std::pair<std::uint32_t, double>>> nbr;
+  std::vector<std::vector<std::pair<std::uint32_t, double>>> nbr;  // per unknown: (disc neighbour, w_ij > 0)
   std::vector<double> diag;
   Eigen::SparseMatrix<double> L;
   Eigen::MatrixXd rhs;
-  Eigen::SimplicialLLT<Eigen::SparseMatrix<double>, Eigen::Lower, Eigen::AMDOrdering<int>> solver;
+  Eigen::SimplicialLLT<Eigen::SparseMatrix<double>, Eigen::Lower, Eigen::AMDOrdering<int>> llt;
+  Eigen::SparseLU<Eigen::SparseMatrix<double>, Eigen::COLAMDOrdering<int>> lu;
+  int stretch_iterations = 0;
+
+  Eigen::MatrixXd solve(const Eigen::MatrixXd& b) { return symmetric ? Eigen::MatrixXd(llt.solve(b)) : Eigen::MatrixXd(lu.solve(b)); }
+
+  // L x = rhs from nbr: row i is sum_j w_ij (x_i - x_j) = 0, boundary x_j moved right.
+  void assemble_and_factor() {
+    diag.assign(n, 0.0);
+    rhs = Eigen::MatrixXd::Zero(n, 2);
+    std::vector<Eigen::Triplet<double>> trip;
+    for (std::uint32_t i = 0; i < n; ++i) {
+      for (const auto& [v, w] : nbr[i]) {
+        diag[i] += w;
+        if (unknown[v] != kNone) {
+          trip.emplace_back(i, unknown[v], -w);
+        } else {
+          rhs(i, 0) += w * fixed_uv[v][0];
+          rhs(i, 1) += w * fixed_uv[v][1];
+        }
+      }
+      trip.emplace_back(i, i, diag[i]);
+    }
+    L.resize(n, n);
+    L.setFromTriplets(trip.begin(), trip.end());
+    bool ok;
+    if (symmetric) {
+      llt.compute(L);
+      ok = llt.info() == Eigen::Success;
+    } else {
+      lu.compute(L);
+      ok = lu.info() == Eigen::Success;
+    }
+    if (!ok)
+      throw InternalError(std::string("tutte_drawing: the ") + (symmetric ? "Cholesky" : "LU") + " factorization of the " +
+                          std::to_string(n) + "x" + std::to_string(n) + " system failed");
+  }
 };
+
+namespace {
+
+double dist3(const std::array<double, 3>& p, const std::array<double, 3>& q) {
+  return std::sqrt((p[0] - q[0]) * (p[0] - q[0]) + (p[1] - q[1]) * (p[1] - q[1]) + (p[2] - q[2]) * (p[2] - q[2]));
+}
+
+// tan(theta / 2) of the angle at p between p->a and p->b: |u x v| / (|u||v| + u.v).
+double tan_half_angle(const std::array<double, 3>& p, const std::array<double, 3>& a, const std::array<double, 3>& b) {
+  double u[3] = {a[0] - p[0], a[1] - p[1], a[2] - p[2]}, v[3] = {b[0] - p[0], b[1] - p[1], b[2] - p[2]};
+  double cx = u[1] * v[2] - u[2] * v[1], cy = u[2] * v[0] - u[0] * v[2], cz = u[0] * v[1] - u[1] * v[0];
+  double cross = std::sqrt(cx * cx + cy * cy + cz * cz);
+  double dot = u[0] * v[0] + u[1] * v[1] + u[2] * v[2];
+  double nu = std::sqrt(u[0] * u[0] + u[1] * u[1] + u[2] * u[2]), nv = std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
+  double den = nu * nv + dot;
+  return den > 0 ? cross / den : 1e12;  // an angle of pi: tan(pi/2)
+}
+
+// Per-vertex L2 stretch (Sander et al. 2001) of a drawing over the surface,
+// area-weighted over each vertex's faces and normalized so that a map with
+// uniform scale has stretch 1.
+std::vector<double> vertex_stretch(const DiscData& d, const std::vector<std::array<double, 2>>& uv) {
+  const std::size_t V = d.surface_vertex.size();
+  std::vector<double> num(V, 0.0), den(V, 0.0);
+  double area3 = 0, area2 = 0;
+  std::vector<double> sig(d.triangles.size(), 1.0), a3(d.triangles.size(), 0.0);
+  for (std::size_t f = 0; f < d.triangles.size(); ++f) {
+    const auto& t = d.triangles[f];
+    const auto &q1 = d.points[d.surface_vertex[t[0]]], &q2 = d.points[d.surface_vertex[t[1]]],
+               &q3 = d.points[d.surface_vertex[t[2]]];
+    double s1 = uv[t[0]][0], t1 = uv[t[0]][1], s2 = uv[t[1]][0], t2 = uv[t[1]][1], s3 = uv[t[2]][0], t3 = uv[t[2]][1];
+    double A = ((s2 - s1) * (t3 - t1) - (s3 - s1) * (t2 - t1)) / 2;
+    double e1[3] = {q2[0] - q1[0], q2[1] - q1[1], q2[2] - q1[2]}, e2[3] = {q3[0] - q1[0], q3[1] - q1[1], q3[2] - q1[2]};
+    double cx = e1[1] * e2[2] - e1[2] * e2[1], cy = e1[2] * e2[0] - e1[0] * e2[2], cz = e1[0] * e2[1] - e1[1] * e2[0];
+    a3[f] = 0.5 * std::sqrt(cx * cx + cy * cy + cz * cz);
+    area3 += a3[f];
+    area2 += std::abs(A);
+    if (std::abs(A) < 1e-300) {
+      sig[f] = 1e6;
+      continue;
+    }
+    double Ss[3], St[3];
+    for (int k = 0; k < 3; ++k) {
+      Ss[k] = (q1[k] * (t2 - t3) + q2[k] * (t3 - t1) + q3[k] * (t1 - t2)) / (2 * A);
+      St[k] = (q1[k] * (s3 - s2) + q2[k] * (s1 - s3) + q3[k] * (s2 - s1)) / (2 * A);
+    }
+    double a = Ss[0] * Ss[0] + Ss[1] * Ss[1] + Ss[2] * Ss[2], c = St[0] * St[0] + St[1] * St[1] + St[2] * St[2];
+    sig[f] = std::sqrt((a + c) / 2);
+  }
+  const double norm = area3 > 0 ? std::sqrt(area2 / area3) : 1.0;
+  for (std::size_t f = 0; f < d.triangles.size(); ++f)
+    for (auto v : d.triangles[f]) {
+      double sf = sig[f] * norm;
+      num[v] += a3[f] * sf * sf;
+      den[v] += a3[f];
+    }
+  std::vector<double> out(V, 1.0);
+  for (std::size_t v = 0; v < V; ++v)
+    if (den[v] > 0) out[v] = std::clamp(std::sqrt(num[v] / den[v]), 1e-6, 1e6);
+  return out;
+}
+
+}  // namespace
 
 TutteSolver::TutteSolver(const Disc& disc, const BoundaryPlacement& placement, TutteWeights weights)
     : impl_(std::make_unique<Impl>()) {
@@ -79,68 +182,104 @@ TutteSolver::TutteSolver(const Disc& disc, const BoundaryPlacement& placement, T
       s.unknown[v] = s.n++;
       s.interior.push_back(v);
     }
-
-  std::vector<std::pair<std::uint32_t, std::uint32_t>> edges;
-  edges.reserve(3 * d.triangles.size());
-  for (const auto& t : d.triangles)
-    for (int k = 0; k < 3; ++k) {
-      std::uint32_t a = t[k], b = t[(k + 1) % 3];
-      edges.emplace_back(std::min(a, b), std::max(a, b));
-    }
-  std::sort(edges.begin(), edges.end());
-  edges.erase(std::unique(edges.begin(), edges.end()), edges.end());
-
-  std::vector<double> w(edges.size(), 1.0);
-  if (weights == TutteWeights::Length) {
-    // Spring strength proportional to 3D length, scaled to mean 1 (the
-    // drawing does not change under scaling; the refinement's stopping
-    // rule is relative to weights of about 1).
-    double mean = 0;
-    for (std::size_t e = 0; e < edges.size(); ++e) {
-      const auto& p = d.points[d.surface_vertex[edges[e].first]];
-      const auto& q = d.points[d.surface_vertex[edges[e].second]];
-      w[e] = std::sqrt((p[0] - q[0]) * (p[0] - q[0]) + (p[1] - q[1]) * (p[1] - q[1]) + (p[2] - q[2]) * (p[2] - q[2]));
-      mean += w[e];
-    }
-    mean /= static_cast<double>(std::max<std::size_t>(1, edges.size()));
-    for (double& x : w) x = mean > 0 ? std::max(x / mean, 1e-12) : 1.0;
-  }
-
   s.nbr.resize(s.n);
-  s.diag.assign(s.n, 0.0);
-  s.rhs = Eigen::MatrixXd::Zero(s.n, 2);
-  std::vector<Eigen::Triplet<double>> trip;
-  trip.reserve(2 * edges.size() + s.n);
-  for (std::size_t e = 0; e < edges.size(); ++e) {
-    auto [a, b] = edges[e];
-    std::uint32_t ia = s.unknown[a], ib = s.unknown[b];
-    if (ia != kNone) {
-      s.diag[ia] += w[e];
-      s.nbr[ia].emplace_back(b, w[e]);
+  auto point = [&](std::uint32_t v) -> const std::array<double, 3>& { return d.points[d.surface_vertex[v]]; };
+
+  if (weights == TutteWeights::Uniform || weights == TutteWeights::Length) {
+    std::vector<std::pair<std::uint32_t, std::uint32_t>> edges;
+    edges.reserve(3 * d.triangles.size());
+    for (const auto& t : d.triangles)
+      for (int k = 0; k < 3; ++k) edges.emplace_back(std::min(t[k], t[(k + 1) % 3]), std::max(t[k], t[(k + 1) % 3]));
+    std::sort(edges.begin(), edges.end());
+    edges.erase(std::unique(edges.begin(), edges.end()), edges.end());
+    std::vector<double> w(edges.size(), 1.0);
+    if (weights == TutteWeights::Length) {
+      // Spring strength proportional to 3D length, scaled to mean 1 (the
+      // drawing does not change under scaling; the refinement's stopping
+      // rule is relative to weights of about 1).
+      double mean = 0;
+      for (std::size_t e = 0; e < edges.size(); ++e) mean += w[e] = dist3(point(edges[e].first), point(edges[e].second));
+      mean /= static_cast<double>(std::max<std::size_t>(1, edges.size()));
+      for (double& x : w) x = mean > 0 ? std::max(x / mean, 1e-12) : 1.0;
     }
-    if (ib != kNone) {
-      s.diag[ib] += w[e];
-      s.nbr[ib].emplace_back(a, w[e]);
+    for (std::size_t e = 0; e < edges.size(); ++e) {
+      auto [a, b] = edges[e];
+      if (s.unknown[a] != kNone) s.nbr[s.unknown[a]].emplace_back(b, w[e]);
+      if (s.unknown[b] != kNone) s.nbr[s.unknown[b]].emplace_back(a, w[e]);
     }
-    if (ia != kNone && ib != kNone) {
-      trip.emplace_back(ia, ib, -w[e]);
-      trip.emplace_back(ib, ia, -w[e]);
-    } else if (ia != kNone) {
-      s.rhs(ia, 0) += w[e] * s.fixed_uv[b][0];
-      s.rhs(ia, 1) += w[e] * s.fixed_uv[b][1];
-    } else if (ib != kNone) {
-      s.rhs(ib, 0) += w[e] * s.fixed_uv[a][0];
-      s.rhs(ib, 1) += w[e] * s.fixed_uv[a][1];
+    s.symmetric = true;
+  } else {
+    // Floater's mean value weights: w_ij = (tan(a/2) + tan(b/2)) / |p_i - p_j|,
+    // a, b the angles at i of the two faces on edge ij; positive, not
+    // symmetric. Each row is scaled to sum 1 (same solution, weights about 1).
+    std::vector<std::vector<std::pair<std::uint32_t, double>>> acc(s.n);
+    for (const auto& t : d.triangles)
+      for (int k = 0; k < 3; ++k) {
+        std::uint32_t i = t[k], a = t[(k + 1) % 3], b = t[(k + 2) % 3];
+        if (s.unknown[i] == kNone) continue;
+        double th = tan_half_angle(point(i), point(a), point(b));
+        acc[s.unknown[i]].emplace_back(a, th);
+        acc[s.unknown[i]].emplace_back(b, th);
+      }
+    for (std::uint32_t i = 0; i < s.n; ++i) {
+      auto& l = acc[i];
+      std::sort(l.begin(), l.end());
+      std::vector<std::pair<std::uint32_t, double>> row;
+      for (std::size_t k = 0; k < l.size();) {
+        std::size_t m = k;
+        double sum = 0;
+        while (m < l.size() && l[m].first == l[k].first) sum += l[m++].second;
+        double len = dist3(point(s.interior[i]), point(l[k].first));
+        row.emplace_back(l[k].first, len > 0 ? sum / len : 1e12);
+        k = m;
+      }
+      double total = 0, mean = 0;
+      for (const auto& [v, w] : row) mean += w;
+      mean /= static_cast<double>(row.size());
+      for (auto& [v, w] : row) {
+        w = std::max(w, 1e-12 * mean);  // zero only for degenerate 3D faces
+        total += w;
+      }
+      for (auto& [v, w] : row) w /= total;
+      s.nbr[i] = std::move(row);
     }
+    s.symmetric = false;
   }
   if (s.n == 0) return;
-  for (std::uint32_t i = 0; i < s.n; ++i) trip.emplace_back(i, i, s.diag[i]);
-  s.L.resize(s.n, s.n);
-  s.L.setFromTriplets(trip.begin(), trip.end());
-  s.solver.compute(s.L);
-  if (s.solver.info() != Eigen::Success)
-    throw InternalError("tutte_drawing: the Cholesky factorization of the " + std::to_string(s.n) + "x" +
-                        std::to_string(s.n) + " Laplacian failed");
+  s.assemble_and_factor();
+
+  if (weights == TutteWeights::Stretch) {
+    // Yoshizawa, Belyaev and Seidel (2004): w_ij <- w_ij / sigma(j), sigma
+    // the vertex's L2 stretch in the current drawing. Every iterate keeps
+    // positive weights, so each is a Tutte drawing under Floater's theorem;
+    // the best by total stretch is kept (at most 6 rounds).
+    auto total_stretch = [&](const std::vector<std::array<double, 2>>& uv, std::vector<double>& sigma) {
+      sigma = vertex_stretch(d, uv);
+      double t = 0;
+      for (double x : sigma) t += x * x;
+      return t;
+    };
+    auto current = solve_double();
+    std::vector<double> sigma;
+    double best = total_stretch(current.uv, sigma);
+    auto best_nbr = s.nbr;
+    for (int round = 0; round < 6; ++round) {
+      for (auto& row : s.nbr) {
+        double total = 0;
+        for (auto& [v, w] : row) total += w /= sigma[v];
+        for (auto& [v, w] : row) w /= total;
+      }
+      s.assemble_and_factor();
+      current = solve_double();
+      double t = total_stretch(current.uv, sigma);
+      if (!(t < best)) break;
+      best = t;
+      best_nbr = s.nbr;
+      s.stretch_iterations = round + 1;
+    }
+    s.nbr = best_nbr;
+    s.assemble_and_factor();
+  }
 }
 
 TutteSolver::~TutteSolver() = default;
@@ -151,7 +290,7 @@ Drawing TutteSolver::solve_double(TutteStats* stats) {
   out.method = s.method;
   out.uv = s.fixed_uv;
   if (s.n == 0) return out;
-  Eigen::MatrixXd x = s.solver.solve(s.rhs);
+  Eigen::MatrixXd x = s.solve(s.rhs);
   for (std::uint32_t i = 0; i < s.n; ++i) out.uv[s.interior[i]] = {x(i, 0), x(i, 1)};
   if (stats) {
     stats->interior_vertices = s.n;
@@ -222,7 +361,7 @@ Drawing TutteSolver::refine(const Drawing& start, int bits, RefineStats* stats) 
         mpfr_mul_2si(diff, r[2 * i + k], -emax, MPFR_RNDN);
         rd(i, k) = mpfr_get_d(diff, MPFR_RNDN);
       }
-    Eigen::MatrixXd dx = s.solver.solve(rd);
+    Eigen::MatrixXd dx = s.solve(rd);
     for (std::uint32_t i = 0; i < s.n; ++i)
       for (int k = 0; k < 2; ++k) {
         mpfr_set_d(corr, dx(i, k), MPFR_RNDN);

@@ -12,6 +12,8 @@ namespace cutfold {
 enum class TutteWeights {
   Uniform,  // every edge weight 1: each interior vertex at the centroid of its neighbours (Tutte)
   Length,   // spring strength proportional to the 3D edge length (the paper's relaxation remark)
+  MeanValue,  // Floater's mean value weights (2003): positive, not symmetric; LU
+  Stretch,    // mean value weights reweighted to reduce L2 stretch (Yoshizawa, Belyaev, Seidel 2004)
 };
 
 const char* weights_name(TutteWeights w);
@@ -25,9 +27,11 @@ struct TutteStats {
 // Fixes the boundary where `placement` says and puts every interior vertex
 // at the weighted mean of its neighbours: L x = b with L the weighted
 // Laplacian restricted to interior vertices. All weights are positive (a
-// length weight is at least 1e-12 of the mean), L is symmetric positive
-// definite and is factored once by Eigen's SimplicialLLT (AMD ordering)
-// for both coordinates.
+// weight is at least 1e-12 of its row's mean). Uniform and length weights
+// make L symmetric positive definite: Eigen's SimplicialLLT (AMD ordering);
+// mean value and stretch weights are not symmetric: Eigen's SparseLU
+// (COLAMD). One factorization serves both coordinates. Stretch weights run
+// up to 6 reweighting rounds, each a new factorization.
 // Theorem relied on (Tutte 1963; Floater 2003; proofs/tutte_floater.md):
 // with positive weights, a convex boundary polygon and no interior edge with
 // both ends on one side of it, the exact solution is an embedding. The
