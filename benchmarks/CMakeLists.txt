@@ -2,3 +2,7 @@ find_package(benchmark REQUIRED)
 add_executable(bench_pipeline bench_pipeline.cpp)
 target_link_libraries(bench_pipeline PRIVATE cutfold benchmark::benchmark Eigen3::Eigen
                       ${MPFR_LIBRARY} ${GMPXX_LIBRARY} ${GMP_LIBRARY})
+
+add_executable(bench_hard hard/bench_hard.cpp hard/hard_inputs.cpp)
+target_include_directories(bench_hard PRIVATE hard)
+target_link_libraries(bench_hard PRIVATE cutfold Eigen3::Eigen ${MPFR_LIBRARY} ${GMPXX_LIBRARY} ${GMP_LIBRARY})

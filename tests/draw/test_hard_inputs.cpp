@@ -1,0 +1,61 @@
+// The precision ladder on generated hard inputs (benchmarks/hard): nested
+// layers beyond what doubles hold, many chords, extreme coordinates. The
+// written maps are judged by the independent checker from the files,
+// exact side file included.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+#include "cutfold/texture/texture.hpp"
+#include "hard_inputs.hpp"
+#include "independent_checker.hpp"
+
+using namespace cutfold;
+namespace fs = std::filesystem;
+
+TEST(HardInputs, NestedLayersNeedBigFloatsAndCertify) {
+  for (int k : {20, 40, 120}) {
+    SCOPED_TRACE("k = " + std::to_string(k));
+    ClosedMesh m = ClosedMesh::from(build_surface(hard::nested_squares_sphere(k)));
+    fs::path dir = fs::temp_directory_path() / ("cutfold-hard-" + std::to_string(::getpid()) + "-" + std::to_string(k));
+    TextureOptions o;
+    o.picture_size = 64;
+    TextureRun run = texture(m, "nested", dir.string(), o);
+    ASSERT_TRUE(run.result.certificate.bijective);
+    if (k >= 40) {
+      EXPECT_EQ(run.result.drawing.arithmetic, "bigfloat");
+      EXPECT_FALSE(run.result.double_certificate.bijective) << "doubles were expected to fail at k = " << k;
+      ASSERT_FALSE(run.exact_uv_path.empty());
+    }
+    auto v = checker::check_map(checker::read_obj_map(run.obj_path, run.exact_uv_path));
+    EXPECT_TRUE(v.bijective) << v.why;
+    fs::remove_all(dir);
+  }
+}
+
+TEST(HardInputs, ChordStripIsSplitEverywhere) {
+  Disc d = hard::chord_strip_disc(50);
+  ChordSplitResult s = split_chords(d);
+  EXPECT_EQ(s.chords_split, 99u);
+  BoundaryPlacement p = place_boundary(s.disc, BoundaryShape::Square);
+  EXPECT_TRUE(certify_drawing(s.disc, tutte_drawing(s.disc, p, TutteWeights::Uniform)).bijective);
+}
+
+TEST(HardInputs, ExtremeCoordinatesAndWeights) {
+  for (auto w : {TutteWeights::Uniform, TutteWeights::Length, TutteWeights::MeanValue, TutteWeights::Stretch}) {
+    SCOPED_TRACE(weights_name(w));
+    UnfoldOptions o;
+    o.weights = w;
+    for (const auto& soup : {hard::transformed_plate(1, 1, 1, 1e9, "offset"),
+                             hard::transformed_plate(1e-12, 1e-12, 1e-12, 0, "scaled"),
+                             hard::transformed_plate(1, 1, 1e-6, 0, "slivers")}) {
+      SCOPED_TRACE(soup.source);
+      EXPECT_TRUE(unfold(ClosedMesh::from(build_surface(soup)), o).certificate.bijective);
+    }
+  }
+}
+
+TEST(HardInputs, HighValenceVertex) {
+  UnfoldResult r = unfold(ClosedMesh::from(build_surface(hard::bipyramid(400))));
+  EXPECT_TRUE(r.certificate.bijective);
+}
