@@ -84,8 +84,8 @@ PolygonSoup generate_plate_surface(const PlateOptions& o) {
   }
   auto& P = soup.points;
   std::vector<std::array<double, 3>> Q(n);
-  for (int it = 0; it < 2 * o.smoothing; ++it) {
-    double f = it % 2 == 0 ? 0.5 : -0.53;
+  for (int it = 0; it < (o.taubin ? 2 : 1) * o.smoothing; ++it) {
+    double f = !o.taubin ? 0.5 : it % 2 == 0 ? 0.5 : -0.53;
     for (std::size_t i = 0; i < n; ++i) {
       std::array<double, 3> c{0, 0, 0};
       for (auto j : nb[i])
@@ -124,7 +124,9 @@ PolygonSoup generate_plate_surface(const PlateOptions& o) {
 PolygonSoup double_torus() {
   PlateOptions o;
   o.genus = 2;
-  o.resolution = 4;
+  o.resolution = 5;
+  o.smoothing = 12;
+  o.taubin = false;
   PolygonSoup s = generate_plate_surface(o);
   s.source = "double-torus (built in)";
   return s;

@@ -11,7 +11,8 @@ namespace cutfold {
 struct PlateOptions {
   int genus = 2;          // number of holes through the plate (>= 0; 0 gives a rounded box)
   int resolution = 4;     // cells per unit: hole side 2r, wall r, thickness 2r
-  int smoothing = 30;     // Taubin smoothing rounds (lambda 0.5, mu -0.53); topology is untouched
+  int smoothing = 30;     // smoothing rounds; topology is untouched
+  bool taubin = true;     // Taubin (lambda 0.5, mu -0.53: keeps the size and the blocky shape); false: plain Laplacian (rounds the plate)
   std::uint64_t seed = 0; // 0: as built; otherwise diagonals, a small jitter, vertex labels and face order are shuffled
 };
 
@@ -22,7 +23,8 @@ struct PlateOptions {
 // Cost: O(genus * resolution^3 + smoothing * V).
 PolygonSoup generate_plate_surface(const PlateOptions& options);
 
-// The default input: generate_plate_surface with genus 2 and resolution 4.
+// The default input: generate_plate_surface with genus 2, resolution 5 and
+// 12 rounds of plain Laplacian smoothing (a rounded two-holed torus).
 PolygonSoup double_torus();
 
 }  // namespace cutfold
