@@ -1,4 +1,5 @@
 #include "cutfold/io/write_cut.hpp"
+#include "cut_json.hpp"
 
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -15,15 +16,6 @@ namespace cutfold {
 namespace {
 
 using H = SurfaceMesh::Halfedge_index;
-
-void write_text(const std::string& path, const std::string& text) {
-  std::ofstream f(path, std::ios::binary);
-  f << text;
-  f.close();
-  if (!f) throw IoError(path + ": write failed", Location{path});
-}
-
-nlohmann::json length_json(const CutLength& c) { return {{"edges", c.edges}, {"length", c.length}}; }
 
 // The cut's edges chained into polylines (1-based OBJ vertex numbers).
 std::vector<std::vector<std::uint32_t>> polylines(const SurfaceMesh& m, const CutGraph& cut) {
@@ -87,7 +79,7 @@ CutReport write_cut_report(const ClosedMesh& mesh, const std::string& name, cons
       text += "\n";
     }
     r.cut_obj_path = out.dir() + "/" + name + ".cut.obj";
-    write_text(out.stage(name + ".cut.obj"), text);
+    write_text_file(out.stage(name + ".cut.obj"), text);
   }
   {
     const auto& d = disc.data();
@@ -99,7 +91,7 @@ CutReport write_cut_report(const ClosedMesh& mesh, const std::string& name, cons
     for (const auto& t : d.triangles)
       text += "f " + std::to_string(t[0] + 1) + " " + std::to_string(t[1] + 1) + " " + std::to_string(t[2] + 1) + "\n";
     r.disc_obj_path = out.dir() + "/" + name + ".disc.obj";
-    write_text(out.stage(name + ".disc.obj"), text);
+    write_text_file(out.stage(name + ".disc.obj"), text);
   }
   {
     // Colours through a three-band texture: dark red, red, grey.
@@ -145,10 +137,10 @@ CutReport write_cut_report(const ClosedMesh& mesh, const std::string& name, cons
   j["file"] = mesh.source();
   j["genus"] = topo.genus;
   j["faces"] = topo.faces;
-  j["cut"] = {{"after_growing", length_json(r.cut.after_growing)},
-              {"after_pruning", length_json(r.cut.after_pruning)},
-              {"after_switching", length_json(r.cut.after_switching)},
-              {"final", length_json(r.cut.final_cut)},
+  j["cut"] = {{"after_growing", cut_length_json(r.cut.after_growing)},
+              {"after_pruning", cut_length_json(r.cut.after_pruning)},
+              {"after_switching", cut_length_json(r.cut.after_switching)},
+              {"final", cut_length_json(r.cut.final_cut)},
               {"pruned_edges", r.cut.pruned_edges},
               {"switched_faces", r.cut.switched_faces},
               {"genus_zero_slit", r.cut.genus_zero_slit},
@@ -156,7 +148,7 @@ CutReport write_cut_report(const ClosedMesh& mesh, const std::string& name, cons
   j["disc"] = {{"vertices", disc.vertex_count()}, {"faces", disc.triangles().size()}, {"boundary", disc.boundary().size()}};
   r.json = j.dump(2) + "\n";
   r.json_path = out.dir() + "/" + name + ".cut.json";
-  write_text(out.stage(name + ".cut.json"), r.json);
+  write_text_file(out.stage(name + ".cut.json"), r.json);
   out.commit();
   return r;
 }

@@ -52,6 +52,14 @@ void write_obj(std::ostream& out, const TexturedMesh& m, const std::string& mtl_
   out << s;
 }
 
+void write_text_file(const std::string& path, const std::string& text) {
+  std::FILE* f = std::fopen(path.c_str(), "wb");
+  if (!f) throw IoError(path + ": cannot open for writing", Location{path});
+  bool ok = std::fwrite(text.data(), 1, text.size(), f) == text.size();
+  ok = std::fclose(f) == 0 && ok;
+  if (!ok) throw IoError(path + ": write failed", Location{path});
+}
+
 AtomicOutput::AtomicOutput(std::string dir) : dir_(std::move(dir)) {
   std::error_code ec;
   std::filesystem::create_directories(dir_, ec);

@@ -9,14 +9,13 @@
 #include "cutfold/error.hpp"
 #include "cutfold/exact/dyadic.hpp"
 #include "cutfold/io/write_texture.hpp"
+#include "../io/cut_json.hpp"
 #include "cutfold/render/image.hpp"
 #include "cutfold/render/render.hpp"
 #include "cutfold/topology/topology.hpp"
 
 namespace cutfold {
 namespace {
-
-nlohmann::json cut_length_json(const CutLength& c) { return {{"edges", c.edges}, {"length", c.length}}; }
 
 nlohmann::json certificate_json(const ClosedMesh& mesh, const UnfoldResult& r, const TextureOptions& o,
                                 double write_ms) {
@@ -120,13 +119,6 @@ void check_round_trip(const std::string& obj_text, const Drawing& drawing, const
                                                   std::to_string(drawing.uv.size()));
 }
 
-void write_text(const std::string& path, const std::string& text) {
-  std::ofstream f(path, std::ios::binary);
-  f << text;
-  f.close();
-  if (!f) throw IoError(path + ": write failed", Location{path});
-}
-
 }  // namespace
 
 TextureRun texture(const ClosedMesh& mesh, const std::string& name, const std::string& out_dir,
@@ -143,7 +135,7 @@ TextureRun texture(const ClosedMesh& mesh, const std::string& name, const std::s
   run.certificate_path = out.dir() + "/" + name + ".certificate.json";
   if (!res.certificate.bijective) {
     run.certificate_json = certificate_json(mesh, res, opts, 0).dump(2) + "\n";
-    write_text(out.stage(name + ".certificate.json"), run.certificate_json);
+    write_text_file(out.stage(name + ".certificate.json"), run.certificate_json);
     out.commit();
     const auto& c = res.certificate;
     throw NotCertified("texture: the drawing of " + mesh.source() + " is not a certified bijection: " +
@@ -162,7 +154,7 @@ TextureRun texture(const ClosedMesh& mesh, const std::string& name, const std::s
     std::string text = s.str();
     check_round_trip(text, res.drawing, name + ".obj");
     run.obj_path = out.dir() + "/" + name + ".obj";
-    write_text(out.stage(name + ".obj"), text);
+    write_text_file(out.stage(name + ".obj"), text);
   }
   if (!res.drawing.exact_uv.empty()) {
     std::string text = "cutfold exact-uv 1\n# one line per vt of " + name +
@@ -171,10 +163,10 @@ TextureRun texture(const ClosedMesh& mesh, const std::string& name, const std::s
                        std::to_string(res.drawing.exact_uv.size()) + "\n";
     for (const auto& uv : res.drawing.exact_uv) text += dyadic_text(uv[0]) + " " + dyadic_text(uv[1]) + "\n";
     run.exact_uv_path = out.dir() + "/" + name + ".exact-uv.txt";
-    write_text(out.stage(name + ".exact-uv.txt"), text);
+    write_text_file(out.stage(name + ".exact-uv.txt"), text);
   }
   run.mtl_path = out.dir() + "/" + name + ".mtl";
-  write_text(out.stage(name + ".mtl"),
+  write_text_file(out.stage(name + ".mtl"),
              "newmtl cutfold\nKa 1 1 1\nKd 1 1 1\nKs 0 0 0\nillum 1\nmap_Kd " + tex_name + "\n");
   run.texture_path = out.dir() + "/" + tex_name;
   write_png(out.stage(tex_name), tex);
@@ -184,7 +176,7 @@ TextureRun texture(const ClosedMesh& mesh, const std::string& name, const std::s
   write_png(out.stage(name + ".png"), render_front_back(tm, tex, ro));
   run.write_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   run.certificate_json = certificate_json(mesh, res, opts, run.write_ms).dump(2) + "\n";
-  write_text(out.stage(name + ".certificate.json"), run.certificate_json);
+  write_text_file(out.stage(name + ".certificate.json"), run.certificate_json);
   out.commit();
   return run;
 }

@@ -11,14 +11,6 @@
 using namespace cutfold;
 
 namespace {
-Disc disc_of(int genus, int resolution, std::uint64_t seed) {
-  PlateOptions o;
-  o.genus = genus;
-  o.resolution = resolution;
-  o.seed = seed;
-  ClosedMesh m = ClosedMesh::from(build_surface(generate_plate_surface(o)));
-  return open_along_cut(m, find_cut(m));
-}
 
 // Chords counted from the definition: an edge with two faces whose ends
 // are both boundary vertices.
@@ -36,7 +28,7 @@ std::size_t count_chords(const Disc& d) {
 TEST(SplitChords, RemovesEveryChord) {
   for (const auto& c : generated_cases()) {
     SCOPED_TRACE(c.label());
-    Disc d = disc_of(c.options.genus, c.options.resolution, c.options.seed);
+    Disc d = opened_plate(c.options.genus, c.options.resolution, c.options.seed);
     std::size_t before = count_chords(d);
     ChordSplitResult r = split_chords(d);
     EXPECT_EQ(r.chords_split, before);
@@ -55,12 +47,12 @@ TEST(SplitChords, RemovesEveryChord) {
 }
 
 TEST(SplitChords, GenusZeroSlitHasAtLeastFourBoundaryVertices) {
-  Disc d = disc_of(0, 1, 3);
+  Disc d = opened_plate(0, 1, 3);
   EXPECT_EQ(d.boundary().size(), 4u);
 }
 
 TEST(PlaceBoundary, SquareCornersAndSides) {
-  Disc d = split_chords(disc_of(2, 1, 0)).disc;
+  Disc d = split_chords(opened_plate(2, 1, 0)).disc;
   BoundaryPlacement p = place_boundary(d, BoundaryShape::Square);
   const std::array<std::array<double, 2>, 4> corner{{{0, 0}, {1, 0}, {1, 1}, {0, 1}}};
   for (int k = 0; k < 4; ++k) EXPECT_EQ(p.uv[p.corners[k]], corner[k]);
@@ -80,7 +72,7 @@ TEST(PlaceBoundary, SquareCornersAndSides) {
 }
 
 TEST(PlaceBoundary, CircleIsOnTheCircle) {
-  Disc d = split_chords(disc_of(1, 1, 0)).disc;
+  Disc d = split_chords(opened_plate(1, 1, 0)).disc;
   BoundaryPlacement p = place_boundary(d, BoundaryShape::Circle);
   for (const auto& q : p.uv) EXPECT_NEAR((q[0] - 0.5) * (q[0] - 0.5) + (q[1] - 0.5) * (q[1] - 0.5), 0.25, 1e-15);
 }

@@ -50,14 +50,6 @@ bool brute_triconnected(std::size_t n, const EdgeList& edges) {
   return true;
 }
 
-Disc opened_plate(int genus, int resolution, std::uint64_t seed) {
-  PlateOptions o;
-  o.genus = genus;
-  o.resolution = resolution;
-  o.seed = seed;
-  ClosedMesh m = ClosedMesh::from(build_surface(generate_plate_surface(o)));
-  return open_along_cut(m, find_cut(m));
-}
 
 }  // namespace
 

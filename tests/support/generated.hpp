@@ -4,6 +4,7 @@
 #include <string>
 #include <vector>
 
+#include "cutfold/cut/open_along_cut.hpp"
 #include "cutfold/mesh/generate.hpp"
 
 struct GeneratedCase {
@@ -29,4 +30,14 @@ inline std::vector<GeneratedCase> generated_cases() {
         out.push_back(c);
       }
   return out;
+}
+
+// A generated plate, cut and opened into a disc (before chord splitting).
+inline cutfold::Disc opened_plate(int genus, int resolution, std::uint64_t seed) {
+  cutfold::PlateOptions o;
+  o.genus = genus;
+  o.resolution = resolution;
+  o.seed = seed;
+  cutfold::ClosedMesh m = cutfold::ClosedMesh::from(cutfold::build_surface(cutfold::generate_plate_surface(o)));
+  return cutfold::open_along_cut(m, cutfold::find_cut(m));
 }

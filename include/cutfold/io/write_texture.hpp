@@ -24,6 +24,9 @@ TexturedMesh textured_mesh(const Disc& disc, const Drawing& drawing);
 void write_obj(std::ostream& out, const TexturedMesh& mesh, const std::string& mtl_file,
                const std::string& material, const std::string& header_comment);
 
+// Writes text to path; throws IoError naming the path on failure.
+void write_text_file(const std::string& path, const std::string& text);
+
 // Files written under temporary names and renamed into place only by
 // commit(); destroyed without commit, it removes them: a failed run leaves
 // no half-written output. Throws IoError on any write failure.
