@@ -6,6 +6,7 @@
 
 #include <filesystem>
 
+#include "cutfold/error.hpp"
 #include "cutfold/texture/texture.hpp"
 #include "hard_inputs.hpp"
 #include "independent_checker.hpp"
@@ -58,4 +59,20 @@ TEST(HardInputs, ExtremeCoordinatesAndWeights) {
 TEST(HardInputs, HighValenceVertex) {
   UnfoldResult r = unfold(ClosedMesh::from(build_surface(hard::bipyramid(400))));
   EXPECT_TRUE(r.certificate.bijective);
+}
+
+TEST(HardInputs, UncertifiedRunWritesNoMap) {
+  // Nested layers beyond doubles, with the ladder cut off after doubles.
+  ClosedMesh m = ClosedMesh::from(build_surface(hard::nested_squares_sphere(60)));
+  fs::path dir = fs::temp_directory_path() / ("cutfold-nomap-" + std::to_string(::getpid()));
+  TextureOptions o;
+  o.unfold.max_bits = 64;  // no refinement rung
+  o.picture_size = 64;
+  EXPECT_THROW(texture(m, "nested", dir.string(), o), NotCertified);
+  EXPECT_TRUE(fs::exists(dir / "nested.certificate.json"));
+  for (const char* f : {"nested.obj", "nested.mtl", "nested.png", "nested_texture.png", "nested.exact-uv.txt"})
+    EXPECT_FALSE(fs::exists(dir / f)) << f;
+  for (const auto& e : fs::directory_iterator(dir))
+    EXPECT_EQ(e.path().string().find(".part"), std::string::npos) << "a temporary file was left: " << e.path();
+  fs::remove_all(dir);
 }
