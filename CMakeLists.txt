@@ -48,6 +48,7 @@ add_library(cutfold STATIC
   src/error.cpp
   src/pipeline.cpp
   src/exact/dyadic.cpp
+  src/exact/dixon.cpp
   src/mesh/soup_readers.cpp
   src/mesh/build_surface.cpp
   src/mesh/generate.cpp

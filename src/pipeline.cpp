@@ -2,6 +2,8 @@
 
 #include <chrono>
 
+#include "cutfold/error.hpp"
+
 namespace cutfold {
 namespace {
 double ms_since(std::chrono::steady_clock::time_point t0) {
@@ -75,6 +77,20 @@ UnfoldResult unfold(const ClosedMesh& mesh, const UnfoldOptions& options) {
     drawing = solver.refine(drawing, bits, &rs);
     cert = certify_drawing(split.disc, drawing);
     ladder.push_back({"bigfloat", bits, rs.iterations, cert.bijective, cert.flipped, cert.zero_area, ms_since(t)});
+  }
+  if (!cert.bijective && options.exact_rung) {
+    t = clock::now();
+    std::size_t steps = 0;
+    try {
+      drawing = solver.exact_drawing(&steps);
+      cert = certify_drawing(split.disc, drawing);
+    } catch (const Unsupported&) {
+      // the exact answer would be too large to hold: stay uncertified
+    } catch (const InternalError&) {
+      // the exact solver's own check failed: stay uncertified
+    }
+    ladder.push_back({"rational", drawing.bits, static_cast<int>(steps), cert.bijective, cert.flipped,
+                      cert.zero_area, ms_since(t)});
   }
   t = clock::now();
   EmbeddingCheck order = drawing_realizes_rotation(skeleton, drawing);

@@ -24,6 +24,7 @@ struct Ladder {
   int bits = 0;
   double ms = 0;
   std::size_t chords = 0;
+  bool rational = false;
 };
 
 Ladder run_ladder(const Disc& input, TutteWeights w, Disc* split_out = nullptr, BoundaryPlacement* place_out = nullptr) {
@@ -38,6 +39,14 @@ Ladder run_ladder(const Disc& input, TutteWeights w, Disc* split_out = nullptr, 
   for (int b = 128; !c.bijective && b <= 8192; b *= 2) {
     d = solver.refine(d, b);
     c = certify_drawing(split.disc, d);
+  }
+  if (!c.bijective) {
+    try {
+      d = solver.exact_drawing();
+      c = certify_drawing(split.disc, d);
+      l.rational = true;
+    } catch (const Error&) {
+    }
   }
   l.certified = c.bijective;
   l.bits = d.bits;
@@ -59,7 +68,8 @@ void disc_row(const std::string& name, const Disc& disc) {
   double peer_ms = ms_since(t);
   std::cout << "| " << name << " | " << disc.vertex_count() << " | " << l.chords << " | " << p.flipped << " / " << p.zero
             << " | " << peer_ms << " | " << (l.double_certified ? "yes" : "no") << " | "
-            << (l.certified ? (l.bits == 53 ? "double" : "bigfloat") : "NOT CERTIFIED") << " | " << l.bits << " | "
+            << (l.certified ? (l.rational ? "rational" : l.bits == 53 ? "double" : "bigfloat") : "NOT CERTIFIED") << " | "
+            << l.bits << " | "
             << l.ms << " |\n";
 }
 
@@ -73,7 +83,7 @@ void closed_row(const std::string& name, const PolygonSoup& soup, TutteWeights w
     double ms = ms_since(t);
     std::cout << "| " << name << " | " << weights_name(w) << " | " << m.mesh().number_of_vertices() << " | "
               << (r.ladder.front().bijective ? "yes" : "no") << " | "
-              << (r.certificate.bijective ? r.certificate.arithmetic : "NOT CERTIFIED") << " | " << r.drawing.bits
+              << (r.certificate.bijective ? r.ladder.back().arithmetic : "NOT CERTIFIED") << " | " << r.drawing.bits
               << " | " << ms << " |\n";
   } catch (const Error& e) {
     std::cout << "| " << name << " | " << weights_name(w) << " | error: " << e.what() << " | | | | |\n";
@@ -89,6 +99,20 @@ int main() {
             << "|---|---|---|---|---|---|---|---|---|\n";
   for (int k : {5, 10, 15, 20, 25, 30, 35, 40, 45, 50, 60, 80, 100, 150, 200})
     disc_row("nested squares k=" + std::to_string(k), hard::nested_squares_disc(k));
+  std::cout << "\n| exact rung alone (refinement skipped) | weights | vertices | bits | certified | ms |\n|---|---|---|---|---|---|\n";
+  for (int k : {50, 100, 200})
+    for (auto w : {TutteWeights::Uniform, TutteWeights::MeanValue}) {
+      Disc d = split_chords(hard::nested_squares_disc(k)).disc;
+      BoundaryPlacement p = place_boundary(d, BoundaryShape::Square);
+      TutteSolver solver(d, p, w);
+      auto t = std::chrono::steady_clock::now();
+      Drawing x = solver.exact_drawing();
+      bool ok = certify_drawing(d, x).bijective;
+      std::cout << "| nested squares k=" << k << " | " << weights_name(w) << " | " << d.vertex_count() << " | " << x.bits
+                << " | " << (ok ? "yes" : "no") << " | " << ms_since(t) << " |\n";
+    }
+  std::cout << "\n| disc | vertices | chords split | CGAL flipped / zero-area | CGAL ms | doubles certify | cutfold rung | bits | cutfold ms |\n"
+            << "|---|---|---|---|---|---|---|---|---|\n";
   for (int m : {10, 1000, 100000}) disc_row("chord strip m=" + std::to_string(m), hard::chord_strip_disc(m));
   std::cout << "\n| closed mesh | weights | vertices | doubles certify | cutfold rung | bits | cutfold ms (all stages) |\n"
             << "|---|---|---|---|---|---|---|\n";

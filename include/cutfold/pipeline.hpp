@@ -21,6 +21,7 @@ struct UnfoldOptions {
   TutteWeights weights = TutteWeights::Uniform;    // the paper's Tutte drawing
   CutOptions cut;                                  // both shortening steps on
   int max_bits = 8192;  // the precision ladder's last refinement rung (bits of MPFR precision)
+  bool exact_rung = true;  // after the refinement rungs: the exact rational solution (Dixon lifting)
   // Boyer-Myrvold runs as a cross-check on skeletons of at most this many
   // vertices (it is far from linear on mesh graphs), or always when asked.
   std::size_t boyer_myrvold_limit = 20000;
@@ -44,7 +45,7 @@ struct GraphChecks {
 
 // One rung of the precision ladder: the drawing it produced and its verdict.
 struct LadderRung {
-  std::string arithmetic;  // "double" or "bigfloat"
+  std::string arithmetic;  // "double", "bigfloat" (a refinement rung) or "rational" (the exact rung, rounded)
   int bits = 53;
   int iterations = 0;      // refinement steps (0 for the double solve)
   bool bijective = false;

@@ -11,10 +11,13 @@
 #include <Eigen/Sparse>
 #include <Eigen/SparseCholesky>
 #include <Eigen/SparseLU>
+#include <Eigen/OrderingMethods>
+#include <gmpxx.h>
 #include <algorithm>
 #include <cmath>
 
 #include "cutfold/draw/tutte.hpp"
+#include "cutfold/exact/dixon.hpp"
 #include "cutfold/error.hpp"
 
 namespace cutfold {
@@ -393,6 +396,85 @@ Drawing TutteSolver::refine(const Drawing& start, int bits, RefineStats* stats) 
     stats->iterations = it;
     stats->final_residual_exponent = emax;
   }
+  return out;
+}
+
+Drawing TutteSolver::exact_drawing(std::size_t* lifting_steps) {
+  Impl& s = *impl_;
+  IntegerSystem sys;
+  sys.n = s.n;
+  sys.rows.resize(s.n);
+  sys.rhs.resize(s.n);
+  for (std::uint32_t i = 0; i < s.n; ++i) {
+    // Row i over the rationals, then scaled by the largest denominator (a
+    // power of two: every number is a double).
+    std::vector<std::pair<std::uint32_t, mpq_class>> row;
+    mpq_class diag = 0, b0 = 0, b1 = 0;
+    for (const auto& [v, w] : s.nbr[i]) {
+      mpq_class wq(w);
+      diag += wq;
+      if (s.unknown[v] != kNone) row.emplace_back(s.unknown[v], -wq);
+      else {
+        b0 += wq * mpq_class(s.fixed_uv[v][0]);
+        b1 += wq * mpq_class(s.fixed_uv[v][1]);
+      }
+    }
+    row.emplace_back(i, diag);
+    mpz_class scale = 1;
+    auto take = [&](const mpq_class& q) { mpz_lcm(scale.get_mpz_t(), scale.get_mpz_t(), q.get_den_mpz_t()); };
+    for (const auto& [c, q] : row) take(q);
+    take(b0);
+    take(b1);
+    std::sort(row.begin(), row.end(), [](const auto& x, const auto& y) { return x.first < y.first; });
+    for (const auto& [c, q] : row) {
+      mpq_class t = q * scale;
+      sys.rows[i].emplace_back(c, t.get_num());
+    }
+    sys.rhs[i] = {mpq_class(b0 * scale).get_num(), mpq_class(b1 * scale).get_num()};
+  }
+  // Elimination order: AMD on the (symmetric) pattern.
+  std::vector<std::uint32_t> order(s.n);
+  {
+    Eigen::SparseMatrix<double> pattern(s.n, s.n);
+    std::vector<Eigen::Triplet<double>> trip;
+    for (std::uint32_t i = 0; i < s.n; ++i)
+      for (const auto& [c, a] : sys.rows[i]) trip.emplace_back(i, c, 1.0);
+    pattern.setFromTriplets(trip.begin(), trip.end());
+    Eigen::PermutationMatrix<Eigen::Dynamic, Eigen::Dynamic, int> perm;
+    Eigen::AMDOrdering<int> amd;
+    amd(pattern, perm);
+    for (std::uint32_t v = 0; v < s.n; ++v) order[perm.indices()[v]] = v;
+  }
+  ExactSolution x = solve_exact(sys, order);
+  if (lifting_steps) *lifting_steps = x.lifting_steps;
+  const long bits = 2 * static_cast<long>(mpz_sizeinbase(x.denominator.get_mpz_t(), 2)) + 16;
+  Drawing out;
+  out.method = s.method;
+  out.arithmetic = "bigfloat";
+  out.bits = static_cast<int>(bits);
+  out.uv = s.fixed_uv;
+  out.exact_uv.resize(s.V);
+  mpz_class t, half = x.denominator / 2;
+  mpfr_t nearest;
+  mpfr_init2(nearest, 53);
+  for (std::uint32_t v = 0; v < s.V; ++v)
+    for (int k = 0; k < 2; ++k) {
+      std::uint32_t j = s.unknown[v];
+      if (j == kNone) {
+        out.exact_uv[v][k] = dyadic_from_double(s.fixed_uv[v][k]);
+        continue;
+      }
+      const mpz_class& num = x.numerator[j][k];
+      mpz_mul_2exp(t.get_mpz_t(), num.get_mpz_t(), static_cast<mp_bitcnt_t>(bits));
+      t += half;
+      mpz_fdiv_q(t.get_mpz_t(), t.get_mpz_t(), x.denominator.get_mpz_t());  // round(num * 2^bits / D)
+      out.exact_uv[v][k] = Dyadic{t, -bits};
+      mpq_class q(num, x.denominator);
+      q.canonicalize();
+      mpfr_set_q(nearest, q.get_mpq_t(), MPFR_RNDN);
+      out.uv[v][k] = mpfr_get_d(nearest, MPFR_RNDN);
+    }
+  mpfr_clear(nearest);
   return out;
 }
 

@@ -7,6 +7,7 @@
 #include <filesystem>
 
 #include "cutfold/error.hpp"
+#include "cutfold/exact/dixon.hpp"
 #include "cutfold/texture/texture.hpp"
 #include "hard_inputs.hpp"
 #include "independent_checker.hpp"
@@ -67,6 +68,7 @@ TEST(HardInputs, UncertifiedRunWritesNoMap) {
   fs::path dir = fs::temp_directory_path() / ("cutfold-nomap-" + std::to_string(::getpid()));
   TextureOptions o;
   o.unfold.max_bits = 64;  // no refinement rung
+  o.unfold.exact_rung = false;
   o.picture_size = 64;
   EXPECT_THROW(texture(m, "nested", dir.string(), o), NotCertified);
   EXPECT_TRUE(fs::exists(dir / "nested.certificate.json"));
@@ -75,4 +77,60 @@ TEST(HardInputs, UncertifiedRunWritesNoMap) {
   for (const auto& e : fs::directory_iterator(dir))
     EXPECT_EQ(e.path().string().find(".part"), std::string::npos) << "a temporary file was left: " << e.path();
   fs::remove_all(dir);
+}
+
+TEST(HardInputs, ExactRungCertifiesWhereRefinementIsSkipped) {
+  for (auto w : {TutteWeights::Uniform, TutteWeights::MeanValue}) {
+    SCOPED_TRACE(weights_name(w));
+    ClosedMesh m = ClosedMesh::from(build_surface(hard::nested_squares_sphere(w == TutteWeights::Uniform ? 40 : 50)));
+    fs::path dir = fs::temp_directory_path() / ("cutfold-exact-" + std::to_string(::getpid()));
+    TextureOptions o;
+    o.unfold.max_bits = 64;  // no refinement rung: doubles, then the exact rung
+    o.unfold.weights = w;
+    o.picture_size = 64;
+    TextureRun run = texture(m, "nested", dir.string(), o);
+    ASSERT_TRUE(run.result.certificate.bijective);
+    if (!run.result.ladder.front().bijective) {
+      EXPECT_EQ(run.result.ladder.back().arithmetic, "rational");
+    }
+    auto v = checker::check_map(checker::read_obj_map(run.obj_path, run.exact_uv_path));
+    EXPECT_TRUE(v.bijective) << v.why;
+    fs::remove_all(dir);
+  }
+}
+
+TEST(HardInputs, ExactSolverAgreesWithRefinementAndRefusesHugeAnswers) {
+  Disc d = split_chords(hard::nested_squares_disc(25)).disc;
+  BoundaryPlacement p = place_boundary(d, BoundaryShape::Square);
+  TutteSolver s(d, p, TutteWeights::Uniform);
+  Drawing exact = s.exact_drawing();
+  Drawing refined = s.refine(s.solve_double(), 512);
+  // The refined solution is within 2^-400 of the exact one, which is
+  // rounded at exact.bits.
+  const long tol = std::min(exact.bits, 400) - 2;
+  for (std::size_t v = 0; v < d.vertex_count(); ++v)
+    for (int k = 0; k < 2; ++k) {
+      mpq_class a = mpq_class(exact.exact_uv[v][k].mantissa), b = mpq_class(refined.exact_uv[v][k].mantissa);
+      auto scale = [](mpq_class q, long e) {
+        if (e >= 0) return mpq_class(q * mpq_class(mpz_class(1) << static_cast<mp_bitcnt_t>(e)));
+        return mpq_class(q / mpq_class(mpz_class(1) << static_cast<mp_bitcnt_t>(-e)));
+      };
+      mpq_class diff = abs(scale(a, exact.exact_uv[v][k].exponent) - scale(b, refined.exact_uv[v][k].exponent));
+      EXPECT_LT(diff, mpq_class(1, mpz_class(1) << static_cast<mp_bitcnt_t>(tol)));
+    }
+  // An integer system whose answer would be too large is refused up front.
+  IntegerSystem big;
+  big.n = 2;
+  big.rows = {{{0, mpz_class(1) << 4000}, {1, 1}}, {{0, 1}, {1, mpz_class(1) << 4000}}};
+  big.rhs = {{mpz_class(1), mpz_class(1)}, {mpz_class(1), mpz_class(1)}};
+  EXPECT_THROW(solve_exact(big, {0, 1}, 1e3), Unsupported);
+  // And a small one is solved exactly: [[2,1],[1,3]] x = [1, 2] -> x = (1/5, 3/5).
+  IntegerSystem small;
+  small.n = 2;
+  small.rows = {{{0, 2}, {1, 1}}, {{0, 1}, {1, 3}}};
+  small.rhs = {{mpz_class(1), mpz_class(0)}, {mpz_class(2), mpz_class(0)}};
+  ExactSolution x = solve_exact(small, {1, 0});
+  EXPECT_EQ(mpq_class(x.numerator[0][0], x.denominator), mpq_class(1, 5));
+  EXPECT_EQ(mpq_class(x.numerator[1][0], x.denominator), mpq_class(3, 5));
+  EXPECT_EQ(x.numerator[0][1], 0);
 }

@@ -70,6 +70,16 @@ class TutteSolver {
   // Cost per step: O(nonzeros) MPFR operations and one double back-solve.
   Drawing refine(const Drawing& start, int bits, RefineStats* stats = nullptr);
 
+  // The ladder's last rung: the exact rational solution of the same system
+  // (weights and boundary values are doubles, taken exactly; rows scaled to
+  // integers), by solve_exact, then rounded to dyadics at
+  // 2 * log2(denominator) + 16 bits. By Tutte's and Floater's theorems the
+  // exact solution is an embedding whose face areas are nonzero multiples
+  // of 1 / (2 D^2), so the rounding keeps every sign
+  // (proofs/precision_ladder.md); the certificate still decides.
+  // Throws InternalError if the exact solver's own check fails.
+  Drawing exact_drawing(std::size_t* lifting_steps = nullptr);
+
  private:
   struct Impl;
   std::unique_ptr<Impl> impl_;
