@@ -164,6 +164,63 @@ void add_polygon(PolygonSoup& soup, const std::vector<std::int64_t>& idx, std::i
 }
 
 // ---------------------------------------------------------------- OFF
+class BigEndian {
+ public:
+  BigEndian(const PolygonSoup& soup, const std::string& s, std::size_t pos) : soup_(soup), s_(s), pos_(pos) {}
+  template <class T>
+  T read(const char* what) {
+    if (pos_ + 4 > s_.size())
+      parse_fail(soup_.source, -1, std::string("binary OFF ends in the middle of ") + what + " at byte " + std::to_string(pos_));
+    unsigned char b[4];
+    std::memcpy(b, s_.data() + pos_, 4);
+    pos_ += 4;
+    if (std::endian::native == std::endian::little) std::reverse(b, b + 4);
+    T v;
+    std::memcpy(&v, b, 4);
+    return v;
+  }
+  std::size_t remaining() const { return s_.size() - pos_; }
+
+ private:
+  const PolygonSoup& soup_;
+  const std::string& s_;
+  std::size_t pos_;
+};
+
+void read_binary_off(PolygonSoup& soup, const std::string& text, std::size_t pos, std::int64_t header_line,
+                     bool has_normals, bool has_colors, bool has_tex) {
+  if (has_colors || has_tex)
+    throw Unsupported(soup.source + ":" + std::to_string(header_line) +
+                          ": binary OFF with per-vertex colours or texture coordinates is not supported",
+                      Location{soup.source, header_line, -1, -1});
+  BigEndian in(soup, text, pos);
+  std::int32_t nv = in.read<std::int32_t>("the vertex count"), nf = in.read<std::int32_t>("the face count");
+  in.read<std::int32_t>("the edge count");
+  const std::size_t per_vertex = has_normals ? 24 : 12;
+  check_count(soup.source, header_line, "vertices", nv, in.remaining(), per_vertex);
+  check_count(soup.source, header_line, "faces", nf, in.remaining(), 16);
+  for (std::int32_t i = 0; i < nv; ++i) {
+    std::array<double, 3> p{};
+    for (auto& c : p) c = in.read<float>("a vertex");
+    if (has_normals)
+      for (int k = 0; k < 3; ++k) in.read<float>("a normal");
+    soup.points.push_back(p);
+    soup.point_line.push_back(-1);
+  }
+  std::vector<std::int64_t> idx;
+  for (std::int32_t f = 0; f < nf; ++f) {
+    std::int32_t k = in.read<std::int32_t>("a face size");
+    if (k < 0 || static_cast<std::uint64_t>(k) > in.remaining() / 4)
+      parse_fail(soup.source, -1, "binary OFF face " + std::to_string(f) + " claims " + std::to_string(k) + " vertices");
+    idx.clear();
+    for (std::int32_t j = 0; j < k; ++j) idx.push_back(in.read<std::int32_t>("a vertex index"));
+    std::int32_t colours = in.read<std::int32_t>("a colour count");
+    if (colours < 0 || colours > 4) parse_fail(soup.source, -1, "binary OFF face " + std::to_string(f) + " has " + std::to_string(colours) + " colour components");
+    for (std::int32_t c = 0; c < colours; ++c) in.read<float>("a face colour");
+    add_polygon(soup, idx, f + 1);
+  }
+}
+
 void read_off(PolygonSoup& soup, const std::string& text) {
   Scanner sc(soup.source, text);
   std::string_view head = sc.next();
@@ -179,14 +236,18 @@ void read_off(PolygonSoup& soup, const std::string& text) {
     else if (c == '4' || c == 'n') sc.fail("OFF variant '" + h + "' (4D or nD) is not supported");
     else sc.fail("unknown OFF header '" + h + "'");
   }
-  // "OFF BINARY" on the header line: the counts may share that line, so
-  // the scan restarts after the check.
+  // "OFF BINARY" on the header line: the rest of the file is big-endian
+  // binary (int32 counts, float32 coordinates, int32 face sizes and
+  // indices, then per face an int32 colour count and that many float32s).
   {
     std::int64_t header_line = sc.current_line();
     std::string_view r = sc.rest_of_line();
-    if (r.rfind("BINARY", 0) == 0)
-      throw Unsupported(soup.source + ":" + std::to_string(header_line) + ": binary OFF is not supported",
-                        Location{soup.source, header_line, -1, -1});
+    if (r.rfind("BINARY", 0) == 0) {
+      std::size_t pos = text.find('\n', sc.pos() > 0 ? sc.pos() - 1 : 0);
+      pos = pos == std::string::npos ? text.size() : pos + 1;
+      read_binary_off(soup, text, pos, header_line, has_normals, has_colors, has_tex);
+      return;
+    }
   }
   // Re-scan: the counts may be on the header line or later.
   Scanner s2(soup.source, text);

@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstring>
 #include <limits>
 
@@ -131,4 +132,34 @@ TEST(Readers, UnknownExtension) { expect_throw<Unsupported>("a.xyz", "1 2 3"); }
 
 TEST(Readers, MissingFileIsIoError) {
   EXPECT_THROW(read_polygon_soup("/nonexistent/file.off"), IoError);
+}
+
+TEST(Readers, BinaryOffAgreesWithAscii) {
+  std::string bin = "OFF BINARY\n";
+  auto put_i = [&](std::int32_t v) {
+    unsigned char b[4];
+    std::memcpy(b, &v, 4);
+    std::reverse(b, b + 4);  // big endian on a little-endian machine
+    bin.append(reinterpret_cast<char*>(b), 4);
+  };
+  auto put_f = [&](float v) {
+    std::int32_t i;
+    std::memcpy(&i, &v, 4);
+    put_i(i);
+  };
+  put_i(3);
+  put_i(1);
+  put_i(0);
+  for (float c : {0.f, 0.f, 0.f, 1.f, 0.f, 0.f, 0.f, 1.f, 0.f}) put_f(c);
+  put_i(3);
+  put_i(0);
+  put_i(1);
+  put_i(2);
+  put_i(0);  // no colour
+  auto b = parse_polygon_soup("b.off", bin);
+  auto a = parse_polygon_soup("a.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n");
+  EXPECT_EQ(a.points, b.points);
+  EXPECT_EQ(a.indices, b.indices);
+  // Truncated: the face is cut short.
+  EXPECT_THROW(parse_polygon_soup("t.off", bin.substr(0, bin.size() - 6)), ParseError);
 }

@@ -26,13 +26,13 @@ struct PolygonSoup {
   std::size_t polygon_size(std::size_t f) const { return offsets[f + 1] - offsets[f]; }
 };
 
-// Reads OFF (also COFF/NOFF and friends, ASCII), OBJ, PLY (ASCII, binary
-// little and big endian) and STL (ASCII and binary; identical corners are
-// welded). The format is chosen by the file's extension, case-insensitive.
+// Reads OFF (ASCII, also COFF/NOFF and friends; and "OFF BINARY", big
+// endian), OBJ, PLY (ASCII, binary little and big endian) and STL (ASCII
+// and binary; identical corners are welded). The format is chosen by the file's extension, case-insensitive.
 // Throws IoError (cannot read), ParseError (malformed, with file and line;
 // also a header count the file cannot hold: counts never size an
 // allocation), BadIndex (a polygon refers to a missing vertex, with line),
-// Unsupported (unknown extension, binary OFF). Cost: linear in file size.
+// Unsupported (unknown extension; binary OFF with per-vertex colours). Cost: linear in file size.
 PolygonSoup read_polygon_soup(const std::string& path);
 
 // The same, from bytes already in memory; `name` is used in messages and to
