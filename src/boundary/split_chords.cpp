@@ -43,7 +43,7 @@ ChordSplitResult split_chords(const Disc& disc) {
       if (v != a && v != b) return v;
     throw InternalError("split_chords: face " + std::to_string(t) + " lost its third corner");
   };
-  ChordSplitResult r{disc, 0};
+  std::size_t split = 0;
   for (std::uint64_t k : chords) {
     auto [f1, f2] = faces_of.at(k);
     std::uint32_t a = static_cast<std::uint32_t>(k >> 32), b = static_cast<std::uint32_t>(k);
@@ -77,10 +77,9 @@ ChordSplitResult split_chords(const Disc& disc) {
     replace(key(b, c), f1, n1);
     replace(key(a, e), f2, n2);
     faces_of.erase(k);
-    ++r.chords_split;
+    ++split;
   }
-  r.disc = Disc::make(std::move(d), "split_chords");
-  return r;
+  return ChordSplitResult{Disc::make(std::move(d), "split_chords"), split};
 }
 
 }  // namespace cutfold

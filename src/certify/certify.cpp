@@ -1,20 +1,18 @@
 #include "cutfold/certify/certify.hpp"
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
-#include <CGAL/box_intersection_d.h>
 
 #include <algorithm>
 #include <cmath>
 #include <optional>
 
+#include "cutfold/certify/straight_line.hpp"
 #include "cutfold/error.hpp"
 
 namespace cutfold {
 namespace {
 using K = CGAL::Exact_predicates_inexact_constructions_kernel;
 using P2 = K::Point_2;
-using S2 = K::Segment_2;
-using Box = CGAL::Box_intersection_d::Box_with_info_d<double, 2, std::size_t>;
 }  // namespace
 
 Certificate certify_drawing(const Disc& disc, const Drawing& drawing) {
@@ -65,49 +63,28 @@ Certificate certify_drawing(const Disc& disc, const Drawing& drawing) {
   const auto& B = d.boundary;
   const std::size_t n = B.size();
   c.boundary_vertices = n;
-  std::vector<P2> P;
-  P.reserve(n);
-  for (auto v : B) P.push_back(pt(v));
+  std::vector<std::array<double, 2>> polygon;
+  std::vector<std::array<std::uint32_t, 2>> sides;
+  polygon.reserve(n);
+  for (std::uint32_t i = 0; i < n; ++i) {
+    polygon.push_back(drawing.uv[B[i]]);
+    sides.push_back({i, static_cast<std::uint32_t>((i + 1) % n)});
+  }
   bool simple = n >= 3;
   std::string problem = n >= 3 ? "" : "fewer than 3 boundary vertices";
-  for (std::size_t i = 0; i < n && simple; ++i) {
-    const P2 &p = P[(i + n - 1) % n], &q = P[i], &r = P[(i + 1) % n];
-    if (q == r) {
-      simple = false;
-      problem = "boundary vertices " + std::to_string(i) + " and " + std::to_string((i + 1) % n) + " coincide";
-    } else if (CGAL::collinear(p, q, r) && !CGAL::collinear_are_ordered_along_line(p, q, r)) {
-      simple = false;
-      problem = "boundary edges " + std::to_string((i + n - 1) % n) + " and " + std::to_string(i) +
-                " fold back on each other";
-    }
-  }
-  if (simple && n > 3) {
-    std::vector<Box> boxes;
-    boxes.reserve(n);
-    for (std::size_t i = 0; i < n; ++i) {
-      const P2 &a = P[i], &b = P[(i + 1) % n];
-      double lo[2] = {std::min(a.x(), b.x()), std::min(a.y(), b.y())};
-      double hi[2] = {std::max(a.x(), b.x()), std::max(a.y(), b.y())};
-      boxes.emplace_back(lo, hi, i);
-    }
-    // Closed boxes: touching boxes are reported too, so touching edges are tested.
-    CGAL::box_self_intersection_d(
-        boxes.begin(), boxes.end(),
-        [&](const Box& x, const Box& y) {
-          if (!simple) return;
-          std::size_t i = x.info(), j = y.info();
-          if (i > j) std::swap(i, j);
-          if (j == i + 1 || (i == 0 && j == n - 1)) return;  // neighbours: checked above
-          if (CGAL::do_intersect(S2(P[i], P[(i + 1) % n]), S2(P[j], P[(j + 1) % n]))) {
-            simple = false;
-            problem = "boundary edges " + std::to_string(i) + " and " + std::to_string(j) + " intersect";
-          }
-        },
-        std::ptrdiff_t(1), CGAL::Box_intersection_d::CLOSED);
+  if (simple) {
+    // The boundary polygon is a plane straight-line drawing of a cycle
+    // exactly when it is simple.
+    StraightLineCheck sl = check_straight_line_drawing(polygon, sides);
+    simple = sl.plane;
+    if (!simple) problem = "boundary polygon: " + sl.problem;
   }
   c.boundary_simple = simple;
   c.boundary_problem = problem;
   if (simple) {
+    std::vector<P2> P;
+    P.reserve(n);
+    for (auto v : B) P.push_back(pt(v));
     // At the lexicographically smallest vertex a simple polygon is strictly
     // convex, so its turn there gives the orientation.
     std::size_t m = static_cast<std::size_t>(std::min_element(P.begin(), P.end()) - P.begin());

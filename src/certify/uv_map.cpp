@@ -20,6 +20,7 @@
 #include <numeric>
 #include <set>
 
+#include "../exact/exact_points.hpp"
 #include "cutfold/error.hpp"
 
 namespace cutfold {
@@ -27,23 +28,6 @@ namespace {
 
 using K = CGAL::Exact_predicates_inexact_constructions_kernel;
 using Box = CGAL::Box_intersection_d::Box_with_info_d<double, 2, std::size_t>;
-
-struct DoubleNums {
-  const std::vector<std::array<double, 2>>& p;
-  int orient(std::uint32_t a, std::uint32_t b, std::uint32_t c) const {
-    return static_cast<int>(
-        CGAL::orientation(K::Point_2(p[a][0], p[a][1]), K::Point_2(p[b][0], p[b][1]), K::Point_2(p[c][0], p[c][1])));
-  }
-  int cmp_x(std::uint32_t a, std::uint32_t b) const { return (p[a][0] > p[b][0]) - (p[a][0] < p[b][0]); }
-  int cmp_y(std::uint32_t a, std::uint32_t b) const { return (p[a][1] > p[b][1]) - (p[a][1] < p[b][1]); }
-};
-
-struct DyadicNums {
-  const FixedPointSet& p;
-  int orient(std::uint32_t a, std::uint32_t b, std::uint32_t c) const { return p.orientation(a, b, c); }
-  int cmp_x(std::uint32_t a, std::uint32_t b) const { return p.compare_x(a, b); }
-  int cmp_y(std::uint32_t a, std::uint32_t b) const { return p.compare_y(a, b); }
-};
 
 template <class Nums>
 struct Geometry {
@@ -276,11 +260,11 @@ UvMapVerdict certify_uv_map(const UvMap& m) {
     for (std::size_t i = 0; i < approx.size(); ++i)
       approx[i] = {dyadic_approx(m.exact_uv[i][0]), dyadic_approx(m.exact_uv[i][1])};
     FixedPointSet fixed(m.exact_uv);
-    UvMapVerdict v = run(m, DyadicNums{fixed}, approx, true);
+    UvMapVerdict v = run(m, FixedPoints{fixed}, approx, true);
     v.arithmetic = "dyadic (exact side file)";
     return v;
   }
-  UvMapVerdict v = run(m, DoubleNums{m.uv}, m.uv, false);
+  UvMapVerdict v = run(m, DoublePoints{m.uv}, m.uv, false);
   v.arithmetic = "double";
   return v;
 }

@@ -266,6 +266,7 @@ TutteSolver::TutteSolver(const Disc& disc, const BoundaryPlacement& placement, T
     std::vector<double> sigma;
     double best = total_stretch(current.uv, sigma);
     auto best_nbr = s.nbr;
+    bool factored_best = true;  // the current factorization is of best_nbr
     for (int round = 0; round < 6; ++round) {
       for (auto& row : s.nbr) {
         double total = 0;
@@ -275,13 +276,18 @@ TutteSolver::TutteSolver(const Disc& disc, const BoundaryPlacement& placement, T
       s.assemble_and_factor();
       current = solve_double();
       double t = total_stretch(current.uv, sigma);
-      if (!(t < best)) break;
+      if (!(t < best)) {
+        factored_best = false;
+        break;
+      }
       best = t;
       best_nbr = s.nbr;
       s.stretch_iterations = round + 1;
     }
-    s.nbr = best_nbr;
-    s.assemble_and_factor();
+    if (!factored_best) {
+      s.nbr = std::move(best_nbr);
+      s.assemble_and_factor();
+    }
   }
 }
 

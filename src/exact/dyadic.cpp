@@ -29,17 +29,6 @@ int dyadic_compare(const Dyadic& a, const Dyadic& b) {
   return cmp(shifted(a, e), shifted(b, e));
 }
 
-int dyadic_orientation(const std::array<Dyadic, 2>& a, const std::array<Dyadic, 2>& b,
-                       const std::array<Dyadic, 2>& c) {
-  long e = a[0].exponent;
-  for (const auto* p : {&a, &b, &c}) e = std::min({e, (*p)[0].exponent, (*p)[1].exponent});
-  mpz_class ax = shifted(a[0], e), ay = shifted(a[1], e);
-  mpz_class bx = shifted(b[0], e) - ax, by = shifted(b[1], e) - ay;
-  mpz_class cx = shifted(c[0], e) - ax, cy = shifted(c[1], e) - ay;
-  mpz_class det = bx * cy - cx * by;
-  return sgn(det);
-}
-
 double dyadic_approx(const Dyadic& d) {
   long e = 0;
   double m = mpz_get_d_2exp(&e, d.mantissa.get_mpz_t());

@@ -1,6 +1,6 @@
 #include "cutfold/graph/embedding.hpp"
 
-#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include "../exact/exact_points.hpp"
 
 #include <algorithm>
 #include <boost/graph/adjacency_list.hpp>
@@ -213,32 +213,14 @@ EmbeddingCheck check_orders(const Skeleton& s, const Num& num) {
   return r;
 }
 
-struct DoubleNums {
-  using K = CGAL::Exact_predicates_inexact_constructions_kernel;
-  const std::vector<std::array<double, 2>>& uv;
-  int cmp_x(std::uint32_t a, std::uint32_t b) const { return (uv[a][0] > uv[b][0]) - (uv[a][0] < uv[b][0]); }
-  int cmp_y(std::uint32_t a, std::uint32_t b) const { return (uv[a][1] > uv[b][1]) - (uv[a][1] < uv[b][1]); }
-  int orient(std::uint32_t v, std::uint32_t a, std::uint32_t b) const {
-    return static_cast<int>(CGAL::orientation(K::Point_2(uv[v][0], uv[v][1]), K::Point_2(uv[a][0], uv[a][1]),
-                                              K::Point_2(uv[b][0], uv[b][1])));
-  }
-};
-
-struct DyadicNums {
-  const FixedPointSet& uv;
-  int cmp_x(std::uint32_t a, std::uint32_t b) const { return uv.compare_x(a, b); }
-  int cmp_y(std::uint32_t a, std::uint32_t b) const { return uv.compare_y(a, b); }
-  int orient(std::uint32_t v, std::uint32_t a, std::uint32_t b) const { return uv.orientation(v, a, b); }
-};
-
 }  // namespace
 
 EmbeddingCheck drawing_realizes_rotation(const Skeleton& s, const Drawing& drawing) {
   if (!drawing.exact_uv.empty()) {
     FixedPointSet fixed(drawing.exact_uv);
-    return check_orders(s, DyadicNums{fixed});
+    return check_orders(s, FixedPoints{fixed});
   }
-  return check_orders(s, DoubleNums{drawing.uv});
+  return check_orders(s, DoublePoints{drawing.uv});
 }
 
 }  // namespace cutfold

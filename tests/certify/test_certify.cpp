@@ -99,6 +99,7 @@ TEST(Certify, DyadicOrientationAgreesWithDoubles) {
     // Reference: exact rationals.
     mpq_class det = (mpq_class(p[1][0]) - p[0][0]) * (mpq_class(p[2][1]) - p[0][1]) -
                     (mpq_class(p[2][0]) - p[0][0]) * (mpq_class(p[1][1]) - p[0][1]);
-    EXPECT_EQ(dyadic_orientation(d[0], d[1], d[2]), sgn(det));
+    FixedPointSet fixed({d[0], d[1], d[2]});
+    EXPECT_EQ(fixed.orientation(0, 1, 2), sgn(det));
   }
 }

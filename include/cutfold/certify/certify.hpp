@@ -31,7 +31,7 @@ struct Certificate {
 // counter-clockwise. Soundness: proofs/certificate_soundness.md. Face signs
 // come from CGAL's Epick orient2d, exact for double input (a filtered
 // interval test, falling back to exact arithmetic), or for big floats from
-// dyadic_orientation in GMP integers. The boundary always holds doubles. Simplicity: every pair of
+// FixedPointSet in GMP integers. The boundary always holds doubles. Simplicity: every pair of
 // boundary edges whose bounding boxes meet (CGAL box_intersection_d) is
 // tested with exact predicates; neighbours may only share their common end.
 // Cost: O(F + B log B + k), k the number of box pairs.

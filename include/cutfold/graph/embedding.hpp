@@ -33,7 +33,7 @@ EmbeddingCheck verify_rotation_system_boost(const Skeleton& s);
 // neighbours in the drawing must be the rotation system's, with no two
 // neighbours in the same direction. Exact: directions are compared by
 // half-plane and orient2d, on the drawing's own numbers (CGAL's exact
-// predicates for doubles, dyadic_orientation for big floats).
+// predicates for doubles, FixedPointSet for big floats).
 // Cost: O(E) predicates.
 EmbeddingCheck drawing_realizes_rotation(const Skeleton& s, const Drawing& drawing);
 
