@@ -36,6 +36,9 @@ find_package(nlohmann_json 3 REQUIRED)
 find_library(GMP_LIBRARY gmp REQUIRED)
 find_library(GMPXX_LIBRARY gmpxx REQUIRED)
 find_library(MPFR_LIBRARY mpfr REQUIRED)
+# SuiteSparse's CHOLMOD (supernodal Cholesky) for the optimizer's systems.
+find_library(CHOLMOD_LIBRARY cholmod REQUIRED)
+find_path(CHOLMOD_INCLUDE_DIR cholmod.h PATH_SUFFIXES suitesparse REQUIRED)
 
 # The CGAL data set (Debian package libcgal-demo) is shipped as a tarball;
 # the set-up script unpacks it here.
@@ -54,6 +57,7 @@ add_library(cutfold STATIC
   src/mesh/generate.cpp
   src/topology/topology.cpp
   src/cut/find_cut.cpp
+  src/cut/short_loops_cut.cpp
   src/cut/open_along_cut.cpp
   src/cut/disc.cpp
   src/graph/skeleton.cpp
@@ -63,6 +67,8 @@ add_library(cutfold STATIC
   src/boundary/split_chords.cpp
   src/boundary/place_boundary.cpp
   src/draw/tutte.cpp
+  src/draw/optimize.cpp
+  src/quality/quality.cpp
   src/certify/certify.cpp
   src/certify/straight_line.cpp
   src/certify/uv_map.cpp
@@ -74,10 +80,11 @@ add_library(cutfold STATIC
   src/texture/texture.cpp
 )
 target_include_directories(cutfold PUBLIC include)
+target_include_directories(cutfold PRIVATE ${CHOLMOD_INCLUDE_DIR})
 target_link_libraries(cutfold
   PUBLIC CGAL::CGAL
   PRIVATE Eigen3::Eigen PNG::PNG nlohmann_json::nlohmann_json
-          ${MPFR_LIBRARY} ${GMPXX_LIBRARY} ${GMP_LIBRARY})
+          ${MPFR_LIBRARY} ${GMPXX_LIBRARY} ${GMP_LIBRARY} ${CHOLMOD_LIBRARY})
 
 add_executable(cutfold_cli src/cli/main.cpp)
 set_target_properties(cutfold_cli PROPERTIES OUTPUT_NAME cutfold)

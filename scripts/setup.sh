@@ -6,7 +6,7 @@ root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 build="${CUTFOLD_BUILD_DIR:-$root/build}"
 
 packages=(build-essential cmake ccache libcgal-dev libcgal-demo libgmp-dev
-          libmpfr-dev libboost-dev libboost-graph-dev libeigen3-dev libpng-dev
+          libmpfr-dev libsuitesparse-dev libboost-dev libboost-graph-dev libeigen3-dev libpng-dev
           libgtest-dev googletest libbenchmark-dev libcli11-dev
           nlohmann-json3-dev python3)
 missing=()

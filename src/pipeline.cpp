@@ -1,6 +1,8 @@
 #include "cutfold/pipeline.hpp"
 
 #include <chrono>
+#include <cmath>
+#include <sstream>
 
 #include "cutfold/error.hpp"
 
@@ -9,23 +11,131 @@ namespace {
 double ms_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
 }
+
+// A cut opened, chords split, boundary placed: a disc ready to draw.
+struct PlacedDisc {
+  Disc disc;
+  std::size_t chords_split = 0;
+  BoundaryPlacement placement;
+};
+
+PlacedDisc place_cut(const ConnectedMesh& mesh, const CutGraph& cut, BoundaryShape shape, StageTimes* times) {
+  auto t = std::chrono::steady_clock::now();
+  Disc opened = open_along_cut(mesh, cut);
+  if (times) times->open += ms_since(t);
+  t = std::chrono::steady_clock::now();
+  ChordSplitResult split = split_chords(opened);
+  if (times) times->split += ms_since(t);
+  t = std::chrono::steady_clock::now();
+  BoundaryPlacement placement = place_boundary(split.disc, shape);
+  if (times) times->place += ms_since(t);
+  return PlacedDisc{std::move(split.disc), split.chords_split, std::move(placement)};
+}
+
+// The augmentation's measure of a cut: its Tutte drawing's faces without
+// positive area, then its L2 stretch (smaller is better).
+struct CutScore {
+  std::size_t degenerate = 0;
+  double l2 = 0;
+  bool better_than(const CutScore& o, double margin) const {
+    if (degenerate != o.degenerate) return degenerate < o.degenerate;
+    return l2 < o.l2 * (1 - margin);
+  }
+};
+
+// Gu, Gortler and Hoppe (2002), section 3.2: draw, find the vertex of worst
+// stretch off the cut, add the shortest path from it to the cut, draw again;
+// keep the new cut while it lowers the score by the margin.
+CutGraph augment_cut(const ConnectedMesh& mesh, CutGraph cut, const UnfoldOptions& o, std::vector<AugmentRound>& rounds) {
+  auto score_of = [&](const CutGraph& c, std::vector<double>* worst) {
+    PlacedDisc pd = place_cut(mesh, c, o.boundary, nullptr);
+    Drawing d = tutte_drawing(pd.disc, pd.placement, o.augment_weights);
+    QualityReport q = measure_quality(pd.disc, d.uv);
+    if (worst) {
+      // Per mesh vertex off the cut: the largest stretch of its disc copies.
+      const auto& dd = pd.disc.data();
+      std::vector<double> vs = vertex_stretch(pd.disc, d.uv);
+      worst->assign(mesh.mesh().number_of_vertices(), 0.0);
+      for (std::size_t v = 0; v < vs.size(); ++v) {
+        const auto p = dd.surface_vertex[v];
+        if (p < dd.mesh_vertices) (*worst)[p] = std::max((*worst)[p], vs[v]);
+      }
+      // Candidates are the surface's extremities as seen from the cut: the
+      // local maxima of the distance to it (a slit's tip, where Tutte's
+      // drawing is also squeezed, is never one).
+      const std::vector<double> dist = distance_to_cut(mesh, c);
+      const SurfaceMesh& m = mesh.mesh();
+      for (auto v : m.vertices()) {
+        bool peak = dist[v.idx()] > 0;
+        for (auto h : CGAL::halfedges_around_target(v, m)) peak = peak && dist[m.source(h).idx()] <= dist[v.idx()];
+        if (!peak) (*worst)[v.idx()] = -1;
+      }
+    }
+    return CutScore{q.degenerate_faces, q.l2_stretch};
+  };
+  std::vector<double> worst;
+  CutScore best = score_of(cut, &worst), last = best;
+  CutGraph best_cut = cut;
+  int since_best = 0;
+  for (int round = 0; round < o.max_augment && since_best < std::max(1, o.augment_patience); ++round) {
+    std::uint32_t from = 0;
+    for (std::uint32_t v = 1; v < worst.size(); ++v)
+      if (worst[v] > worst[from]) from = v;
+    if (worst.empty() || !(worst[from] > 0)) break;
+    cut = extend_cut(mesh, cut, from);
+    last = score_of(cut, &worst);
+    AugmentRound r{static_cast<std::uint32_t>(mesh.surface().input_vertex()[from]), cut.final_cut.edges,
+                   cut.final_cut.length, last.l2, last.degenerate, last.better_than(best, o.augment_margin)};
+    if (r.kept) {
+      // Paths tried since the best cut, and this one, are kept with it.
+      for (std::size_t k = rounds.size() - static_cast<std::size_t>(since_best); k < rounds.size(); ++k)
+        rounds[k].kept = true;
+      best = last;
+      best_cut = cut;
+      since_best = 0;
+    } else {
+      ++since_best;
+    }
+    rounds.push_back(r);
+    if (o.progress) {
+      std::ostringstream s;
+      s << "cut: path " << round + 1 << " from vertex " << r.from_vertex << ", Tutte L2 " << last.l2
+        << (r.kept ? " (gain)" : " (no gain)");
+      o.progress(s.str());
+    }
+  }
+  cut = std::move(best_cut);
+  return cut;
+}
 }  // namespace
 
-UnfoldResult unfold(const ClosedMesh& mesh, const UnfoldOptions& options) {
+const char* drawing_method_name(DrawingMethod m) {
+  switch (m) {
+    case DrawingMethod::Tutte: return "tutte";
+    case DrawingMethod::Optimized: return "optimized";
+  }
+  return "tutte";
+}
+
+UnfoldResult unfold(const ConnectedMesh& mesh, const UnfoldOptions& options) {
   using clock = std::chrono::steady_clock;
+  auto say = [&](const std::string& s) {
+    if (options.progress) options.progress(s);
+  };
   StageTimes times;
   auto t = clock::now();
+  say("cut: " + std::string(cut_method_name(options.cut.method)));
   CutGraph cut = find_cut(mesh, options.cut);
   times.cut = ms_since(t);
-  t = clock::now();
-  Disc opened = open_along_cut(mesh, cut);
-  times.open = ms_since(t);
-  t = clock::now();
-  ChordSplitResult split = split_chords(opened);
-  times.split = ms_since(t);
-  t = clock::now();
-  BoundaryPlacement placement = place_boundary(split.disc, options.boundary);
-  times.place = ms_since(t);
+  std::vector<AugmentRound> rounds;
+  if (options.cut.method == CutMethod::ShortLoops && options.augment) {
+    t = clock::now();
+    cut = augment_cut(mesh, std::move(cut), options, rounds);
+    times.augment = ms_since(t);
+  }
+  PlacedDisc pd = place_cut(mesh, cut, options.boundary, &times);
+  ChordSplitResult split{std::move(pd.disc), pd.chords_split};
+  BoundaryPlacement placement = std::move(pd.placement);
   // §2.2's facts as checks: planar embedding, 3-connected.
   GraphChecks graph;
   t = clock::now();
@@ -60,51 +170,127 @@ UnfoldResult unfold(const ClosedMesh& mesh, const UnfoldOptions& options) {
                                                      std::to_string(tri.separation[1])
                                                : "fewer than 4 vertices";
 
+  say("drawing: Tutte (" + std::string(weights_name(options.weights)) + " weights)");
   t = clock::now();
   TutteStats stats;
-  TutteSolver solver(split.disc, placement, options.weights);
-  Drawing drawing = solver.solve_double(&stats);
+  TutteWeights weights = options.weights;
+  auto solver = std::make_unique<TutteSolver>(split.disc, placement, weights);
+  Drawing drawing = solver->solve_double(&stats);
   times.solve = ms_since(t);
   t = clock::now();
-  Certificate cert = certify_drawing(split.disc, drawing);
+  Certificate cert = certify_drawing(split.disc, drawing, &placement);
   times.certify = ms_since(t);
+  if (!cert.bijective && options.drawing == DrawingMethod::Optimized && weights != TutteWeights::Uniform) {
+    // The optimizer needs a certified double start; uniform weights are the
+    // best conditioned Tutte system.
+    t = clock::now();
+    weights = TutteWeights::Uniform;
+    solver = std::make_unique<TutteSolver>(split.disc, placement, weights);
+    Drawing uniform = solver->solve_double(&stats);
+    Certificate uc = certify_drawing(split.disc, uniform, &placement);
+    times.solve += ms_since(t);
+    if (uc.bijective) {
+      drawing = std::move(uniform);
+      cert = uc;
+    }
+  }
   std::vector<LadderRung> ladder{{"double", 53, 0, cert.bijective, cert.flipped, cert.zero_area,
                                   times.solve + times.certify}};
   Certificate double_cert = cert;
   for (int bits = 128; !cert.bijective && bits <= options.max_bits; bits *= 2) {
     t = clock::now();
     RefineStats rs;
-    drawing = solver.refine(drawing, bits, &rs);
-    cert = certify_drawing(split.disc, drawing);
+    say("drawing: precision ladder, " + std::to_string(bits) + " bits");
+    drawing = solver->refine(drawing, bits, &rs);
+    cert = certify_drawing(split.disc, drawing, &placement);
     ladder.push_back({"bigfloat", bits, rs.iterations, cert.bijective, cert.flipped, cert.zero_area, ms_since(t)});
   }
   if (!cert.bijective && options.exact_rung) {
     t = clock::now();
     std::size_t steps = 0;
     try {
-      drawing = solver.exact_drawing(&steps);
-      cert = certify_drawing(split.disc, drawing);
+      say("drawing: exact rung");
+      drawing = solver->exact_drawing(&steps);
+      cert = certify_drawing(split.disc, drawing, &placement);
     } catch (const Unsupported&) {
       // the exact answer would be too large to hold: stay uncertified
-    } catch (const InternalError&) {
-      // the exact solver's own check failed: stay uncertified
     }
     ladder.push_back({"rational", drawing.bits, static_cast<int>(steps), cert.bijective, cert.flipped,
                       cert.zero_area, ms_since(t)});
   }
+  OptimizeResult opt;
+  bool optimized = false;
+  if (options.drawing == DrawingMethod::Optimized && cert.bijective && drawing.exact_uv.empty()) {
+    t = clock::now();
+    OptimizeOptions oo = options.optimize;
+    const Disc& disc = split.disc;
+    oo.accept = [&](const Drawing& d) { return certify_drawing(disc, d, &placement).bijective; };
+    if (options.progress)
+      oo.progress = [&](int it, double e) {
+        std::ostringstream s;
+        s << "drawing: optimizer iteration " << it << ", energy " << e << " (4 = isometric), certified";
+        options.progress(s.str());
+      };
+    opt = optimize_drawing(disc, placement, drawing, oo);
+    optimized = true;
+    drawing = opt.drawing;
+    drawing.method = "optimized/symmetric-dirichlet from tutte/" + std::string(weights_name(weights));
+    cert = certify_drawing(split.disc, drawing, &placement);
+    double_cert = cert;
+    times.optimize = ms_since(t);
+  }
+  if (!drawing.exact_uv.empty()) {
+    Drawing nearest;
+    nearest.uv = drawing.uv;
+    double_cert = certify_drawing(split.disc, nearest, &placement);
+  }
+  // float32: what GPUs and glTF hold.
+  t = clock::now();
+  Drawing f32;
+  f32.uv = drawing.uv;
+  bool already = true;
+  for (auto& p : f32.uv)
+    for (double& c : p) {
+      const double r = static_cast<double>(static_cast<float>(c));
+      already = already && r == c;
+      c = r;
+    }
+  f32.method = drawing.method;
+  Certificate c32 = certify_drawing(split.disc, f32, &placement);
+  bool float32_written = false;
+  if (c32.bijective && drawing.exact_uv.empty() && (already || (options.float32 && optimized))) {
+    drawing.uv = std::move(f32.uv);
+    cert = double_cert = c32;
+    float32_written = true;
+  }
+  times.certify += ms_since(t);
   t = clock::now();
   EmbeddingCheck order = drawing_realizes_rotation(skeleton, drawing);
   graph.drawing_order_ms = ms_since(t);
   graph.embedding_verified = rot.ok && order.ok;
   graph.embedding_method = "exact angular order of neighbours at every vertex equals the rotation system";
   if (!order.ok && graph.problem.empty()) graph.problem = order.problem;
-  if (!drawing.exact_uv.empty()) {
-    Drawing nearest;
-    nearest.uv = drawing.uv;
-    double_cert = certify_drawing(split.disc, nearest);
+  t = clock::now();
+  QualityReport quality = measure_quality(split.disc, drawing.uv);
+  times.quality = ms_since(t);
+  double area = 0;
+  for (auto f : mesh.mesh().faces()) {
+    auto h = mesh.mesh().halfedge(f);
+    area += std::sqrt(CGAL::squared_area(mesh.mesh().point(mesh.mesh().source(h)), mesh.mesh().point(mesh.mesh().target(h)),
+                                         mesh.mesh().point(mesh.mesh().target(mesh.mesh().next(h)))));
   }
-  return UnfoldResult{std::move(cut), std::move(split.disc), split.chords_split, std::move(placement),
-                      std::move(drawing), stats, std::move(cert), std::move(double_cert), std::move(ladder), std::move(graph), times};
+  UnfoldResult out{std::move(cut), std::move(split.disc), split.chords_split, std::move(placement),
+                   std::move(drawing), stats, std::move(cert), std::move(double_cert), std::move(ladder),
+                   std::move(graph), times, {}, {}, false, false, false, {}, 0.0};
+  out.augmentation = std::move(rounds);
+  out.optimization = std::move(opt);
+  out.optimization.drawing = Drawing{};
+  out.optimized = optimized;
+  out.float32_bijective = c32.bijective;
+  out.float32_written = float32_written;
+  out.quality = quality;
+  out.surface_area = area;
+  return out;
 }
 
 }  // namespace cutfold

@@ -7,19 +7,48 @@
 #include "cutfold/certify/certify.hpp"
 #include "cutfold/cut/find_cut.hpp"
 #include "cutfold/cut/open_along_cut.hpp"
+#include "cutfold/draw/optimize.hpp"
 #include "cutfold/draw/tutte.hpp"
 #include "cutfold/graph/embedding.hpp"
 #include "cutfold/graph/planarity.hpp"
 #include "cutfold/graph/skeleton.hpp"
 #include "cutfold/graph/triconnectivity.hpp"
 #include "cutfold/mesh/surface.hpp"
+#include "cutfold/quality/quality.hpp"
+
+#include <functional>
 
 namespace cutfold {
 
+enum class DrawingMethod {
+  Tutte,      // §2.2 item 1 with `weights`: the paper's drawing (with uniform weights)
+  Optimized,  // a certified Tutte drawing, then optimize_drawing: low distortion, every kept iterate certified
+};
+
+const char* drawing_method_name(DrawingMethod m);
+
 struct UnfoldOptions {
   BoundaryShape boundary = BoundaryShape::Square;  // the paper's unit square
-  TutteWeights weights = TutteWeights::Uniform;    // the paper's Tutte drawing
-  CutOptions cut;                                  // both shortening steps on
+  DrawingMethod drawing = DrawingMethod::Optimized;  // what users want by default; Tutte for the paper's
+  // Tutte's weights; for Optimized, the start (mean value: one solve, and
+  // closer to isometric than uniform, so fewer iterations).
+  TutteWeights weights = TutteWeights::MeanValue;
+  CutOptions cut;                                  // short loops by default; CutMethod::Paper for §2.1
+  // Gu, Gortler and Hoppe's augmentation of a ShortLoops cut: while the
+  // Tutte drawing's L2 stretch drops by more than augment_margin, add the
+  // shortest path from the vertex of worst stretch to the cut.
+  bool augment = true;
+  int max_augment = 32;          // paths tried at most
+  double augment_margin = 0.03;  // a path counts as a gain when it lowers L2 by at least this fraction
+  int augment_patience = 3;      // stop after this many paths in a row without a gain (at least 1); the best cut is kept
+  // The drawing that scores each cut: uniform (one sparse Cholesky
+  // factorization; protrusions shrink geometrically in it, which is what
+  // the augmentation looks for).
+  TutteWeights augment_weights = TutteWeights::Uniform;
+  OptimizeOptions optimize;      // Optimized: its `accept` is set by unfold (the exact certificate)
+  bool float32 = true;           // write uv rounded to float32 when that rounding certifies (then doubles and float32 are one certified map)
+  // Called with a one-line description at each stage and iteration; may be empty.
+  std::function<void(const std::string&)> progress;
   int max_bits = 8192;  // the precision ladder's last refinement rung (bits of MPFR precision)
   bool exact_rung = true;  // after the refinement rungs: the exact rational solution (Dixon lifting)
   // Boyer-Myrvold runs as a cross-check on skeletons of at most this many
@@ -55,7 +84,17 @@ struct LadderRung {
 
 // Wall-clock milliseconds per stage.
 struct StageTimes {
-  double cut = 0, open = 0, split = 0, place = 0, solve = 0, certify = 0;
+  double cut = 0, augment = 0, open = 0, split = 0, place = 0, solve = 0, certify = 0, optimize = 0, quality = 0;
+};
+
+// One round of the cut's augmentation.
+struct AugmentRound {
+  std::uint32_t from_vertex = 0;  // mesh vertex the path starts at
+  std::size_t seam_edges = 0;     // the cut's seams after adding it
+  double seam_length = 0;
+  double l2_stretch = 0;          // of the Tutte drawing on the new cut
+  std::size_t degenerate_faces = 0;
+  bool kept = false;
 };
 
 struct UnfoldResult {
@@ -72,14 +111,26 @@ struct UnfoldResult {
   std::vector<LadderRung> ladder;  // every rung tried, in order
   GraphChecks graph;
   StageTimes times;
+  std::vector<AugmentRound> augmentation;  // every path tried, in order
+  OptimizeResult optimization;    // Optimized: iterations, energies (its drawing is moved to `drawing`)
+  bool optimized = false;         // the optimizer ran
+  // The written uv (the drawing's doubles) rounded to float32, certified:
+  bool float32_bijective = false;
+  bool float32_written = false;   // the doubles are float32 values (then `certificate` covers both)
+  QualityReport quality;          // of the drawing's doubles
+  double surface_area = 0;        // of the mesh, for seam length over sqrt(area)
 };
 
-// find_cut -> open_along_cut -> split_chords -> place_boundary ->
-// Tutte solve -> certify_drawing, and while the certificate fails, the
-// precision ladder: refine to 128, 256, ... max_bits bits and certify each
-// (proofs/precision_ladder.md). Returns whatever the last certificate says;
+// find_cut (-> augmentation: extend_cut while Tutte's L2 stretch improves)
+// -> open_along_cut -> split_chords -> place_boundary -> Tutte solve ->
+// certify_drawing, and while the certificate fails, the precision ladder:
+// refine to 128, 256, ... max_bits bits and certify each
+// (proofs/precision_ladder.md). Optimized: from the certified double Tutte
+// drawing (the uniform one if `weights` does not certify), optimize_drawing
+// with the exact certificate accepting each iterate; then the float32
+// rounding, kept when it certifies. Returns whatever the last certificate says;
 // callers must not hand out a map whose certificate is not bijective
 // (the texture command refuses to write one).
-UnfoldResult unfold(const ClosedMesh& mesh, const UnfoldOptions& options = {});
+UnfoldResult unfold(const ConnectedMesh& mesh, const UnfoldOptions& options = {});
 
 }  // namespace cutfold

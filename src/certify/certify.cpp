@@ -15,7 +15,36 @@ using K = CGAL::Exact_predicates_inexact_constructions_kernel;
 using P2 = K::Point_2;
 }  // namespace
 
-Certificate certify_drawing(const Disc& disc, const Drawing& drawing) {
+namespace {
+// The first boundary position (index into Disc::boundary()) off the
+// placement, or npos.
+std::size_t off_placement(const Disc& disc, const Drawing& drawing, const BoundaryPlacement& p) {
+  const auto& B = disc.boundary();
+  const std::size_t n = B.size();
+  if (p.uv.size() != n) return 0;
+  if (p.shape != BoundaryShape::Square) {
+    for (std::size_t i = 0; i < n; ++i)
+      if (drawing.uv[B[i]] != p.uv[i]) return i;
+    return std::string::npos;
+  }
+  std::vector<int> side(n, -1);  // -1: a corner
+  for (int k = 0; k < 4; ++k)
+    for (std::size_t i = (p.corners[k] + 1) % n; i != p.corners[(k + 1) % 4]; i = (i + 1) % n) side[i] = k;
+  for (std::size_t i = 0; i < n; ++i) {
+    const auto& uv = drawing.uv[B[i]];
+    switch (side[i]) {
+      case -1: if (uv != p.uv[i]) return i; break;
+      case 0: if (uv[1] != 0.0) return i; break;
+      case 1: if (uv[0] != 1.0) return i; break;
+      case 2: if (uv[1] != 1.0) return i; break;
+      case 3: if (uv[0] != 0.0) return i; break;
+    }
+  }
+  return std::string::npos;
+}
+}  // namespace
+
+Certificate certify_drawing(const Disc& disc, const Drawing& drawing, const BoundaryPlacement* placement) {
   const auto& d = disc.data();
   if (drawing.uv.size() != disc.vertex_count())
     throw InternalError("certify_drawing: the drawing has " + std::to_string(drawing.uv.size()) +
@@ -92,6 +121,17 @@ Certificate certify_drawing(const Disc& disc, const Drawing& drawing) {
     if (!c.boundary_ccw) c.boundary_problem = "the boundary polygon runs clockwise";
   }
   c.bijective = c.zero_area == 0 && c.flipped == 0 && c.boundary_simple && c.boundary_ccw;
+  if (placement) {
+    c.placement_checked = true;
+    const std::size_t i = off_placement(disc, drawing, *placement);
+    c.boundary_on_placement = i == std::string::npos;
+    if (!c.boundary_on_placement) {
+      c.bijective = false;
+      if (c.boundary_problem.empty())
+        c.boundary_problem = "boundary vertex at position " + std::to_string(i) + " is off its place on the " +
+                             shape_name(placement->shape);
+    }
+  }
   return c;
 }
 

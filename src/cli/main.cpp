@@ -1,7 +1,10 @@
 // The cutfold command: parse, call the library, print, map errors to exit
 // codes (README.md lists them).
+#include <unistd.h>
+
 #include <CLI/CLI.hpp>
 #include <chrono>
+#include <cmath>
 #include <filesystem>
 #include <iostream>
 #include <nlohmann/json.hpp>
@@ -55,39 +58,67 @@ int run_info(const std::string& file, bool json) {
   return 0;
 }
 
-int run_texture(const std::string& file, const std::string& out, const std::string& image,
-                const std::string& boundary, const std::string& weights, int picture) {
+struct TextureArgs {
+  std::string image, boundary = "square", weights, drawing, cut = "short-loops";
+  int picture = 600;
+};
+
+int run_texture(const std::string& file, const std::string& out, const TextureArgs& a) {
   TextureOptions o;
-  o.unfold.boundary = boundary == "circle" ? BoundaryShape::Circle : BoundaryShape::Square;
+  const std::string& image = a.image;
+  const int picture = a.picture;
+  o.unfold.boundary = a.boundary == "circle" ? BoundaryShape::Circle : BoundaryShape::Square;
+  // --weights alone asks for that Tutte drawing; --drawing optimized starts from it.
+  const std::string drawing = !a.drawing.empty() ? a.drawing : a.weights.empty() ? "optimized" : "tutte";
+  const std::string weights = !a.weights.empty() ? a.weights : drawing == "tutte" ? "uniform" : "mean-value";
+  o.unfold.drawing = drawing == "tutte" ? DrawingMethod::Tutte : DrawingMethod::Optimized;
   o.unfold.weights = weights == "length"       ? TutteWeights::Length
                      : weights == "mean-value" ? TutteWeights::MeanValue
                      : weights == "stretch"    ? TutteWeights::Stretch
                                                : TutteWeights::Uniform;
+  o.unfold.cut.method = a.cut == "paper" ? CutMethod::Paper : CutMethod::ShortLoops;
+  if (isatty(STDERR_FILENO))
+    o.unfold.progress = [](const std::string& line) { std::cerr << "\r\033[K" << line << std::flush; };
   o.image_path = image;
   o.picture_size = picture;
   auto t0 = std::chrono::steady_clock::now();
   std::string name;
-  std::optional<ClosedMesh> mesh;
+  std::optional<ConnectedMesh> mesh;
   if (file.empty()) {
-    mesh.emplace(ClosedMesh::from(build_surface(double_torus())));
+    mesh.emplace(ConnectedMesh::from(build_surface(double_torus())));
     name = "double-torus";
   } else {
-    mesh.emplace(load_closed_mesh(file));
+    mesh.emplace(load_connected_mesh(file));
     name = std::filesystem::path(file).stem().string();
   }
   o.load_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   for (const auto& n : mesh->surface().report().notices) std::cerr << "cutfold: note: " << n << "\n";
   TextureRun run = texture(*mesh, name, out, o);
+  if (o.unfold.progress) std::cerr << "\r\033[K" << std::flush;
   const auto& c = run.result.certificate;
+  const auto& q = run.result.quality;
   std::cout << "certified bijective (" << c.arithmetic << ", " << run.result.drawing.bits << " bits): " << c.positive
             << " of " << c.faces_checked << " faces positively oriented (exact), boundary simple and counter-clockwise\n";
   if (!run.exact_uv_path.empty())
     std::cout << "doubles could not hold it: the OBJ has the nearest doubles ("
               << (run.result.double_certificate.bijective ? "which also certify" : "which do not certify")
               << "), the exact coordinates are in " << run.exact_uv_path << "\n";
-  std::cout
-            << "cut: " << run.result.cut.final_cut.edges << " edges; chords split: " << run.result.chords_split
-            << "\n"
+  std::cout << "float32: " << (run.result.float32_bijective ? "certified bijective" : "NOT bijective")
+            << (run.result.float32_written ? " (the written uv are float32 values)" : "") << "\n";
+  std::cout << "quality: L2 stretch " << q.l2_stretch << ", Linf " << q.linf_stretch << ", area distortion "
+            << q.area_distortion << ", angle distortion " << q.angle_distortion_mean << " (mean) "
+            << q.angle_distortion_max << " (max), smallest face " << q.min_area_over_mean << " of the mean, starved "
+            << q.starved_faces << " (" << 100 * q.starved_share << "%), below one texel of " << q.texel_size << "^2 "
+            << q.faces_below_texel << "\n";
+  std::cout << "cut (" << cut_method_name(run.result.cut.method) << "): " << run.result.cut.final_cut.edges
+            << " seam edges, length " << run.result.cut.final_cut.length / std::sqrt(run.result.surface_area)
+            << " sqrt(area), " << run.result.cut.augmented_paths << " paths added; chords split: "
+            << run.result.chords_split << "\n"
+            << "drawing: " << run.result.drawing.method;
+  if (run.result.optimized)
+    std::cout << ", " << run.result.optimization.iterations << " certified iterations, energy "
+              << run.result.optimization.start_energy << " -> " << run.result.optimization.energy;
+  std::cout << "\n"
             << "wrote " << run.obj_path << ", " << run.mtl_path << ", " << run.texture_path << ", "
             << run.picture_path << ", " << run.certificate_path << "\n";
   return 0;
@@ -187,19 +218,27 @@ int run_certify(const std::string& file, const std::string& exact, const std::st
 int main(int argc, char** argv) {
   CLI::App app{"cutfold: certified bijective maps of closed surfaces onto the unit square"};
   app.require_subcommand(1);
-  std::string file, out = "out", image, boundary = "square", weights = "uniform";
+  std::string file, out = "out";
+  TextureArgs ta;
   bool json = false;
   int picture = 600;
   auto* info = app.add_subcommand("info", "V, E, F, Euler characteristic, genus, components, boundary loops");
   info->add_option("FILE", file, "mesh file (.off .obj .ply .stl)")->required();
   info->add_flag("--json", json, "print JSON");
   auto* tex = app.add_subcommand("texture", "certified texture map: OBJ + MTL + image + certificate + picture");
-  tex->add_option("FILE", file, "closed mesh file; omitted: the built-in two-holed torus");
+  tex->add_option("FILE", file, "connected mesh file (closed or with boundary); omitted: the built-in two-holed torus");
   tex->add_option("--out", out, "output folder (created)")->capture_default_str();
-  tex->add_option("--image", image, "PNG texture; default: a checkerboard with a colour gradient");
-  tex->add_option("--boundary", boundary, "boundary shape")->check(CLI::IsMember({"square", "circle"}))->capture_default_str();
-  tex->add_option("--weights", weights, "Tutte weights")->check(CLI::IsMember({"uniform", "length", "mean-value", "stretch"}))->capture_default_str();
-  tex->add_option("--picture-size", picture, "pixels per view in NAME.png")->check(CLI::Range(64, 4096))->capture_default_str();
+  tex->add_option("--image", ta.image, "PNG texture; default: a checkerboard with a colour gradient");
+  tex->add_option("--boundary", ta.boundary, "boundary shape")->check(CLI::IsMember({"square", "circle"}))->capture_default_str();
+  tex->add_option("--cut", ta.cut, "short-loops (augmented, default) or paper (section 2.1)")
+      ->check(CLI::IsMember({"short-loops", "paper"}))->capture_default_str();
+  tex->add_option("--drawing", ta.drawing,
+                  "optimized (default: certified low-distortion) or tutte (default when --weights is given)")
+      ->check(CLI::IsMember({"optimized", "tutte"}));
+  tex->add_option("--weights", ta.weights,
+                  "Tutte weights (tutte: default uniform, the paper's; optimized: the start, default mean-value)")
+      ->check(CLI::IsMember({"uniform", "length", "mean-value", "stretch"}));
+  tex->add_option("--picture-size", ta.picture, "pixels per view in NAME.png")->check(CLI::Range(64, 4096))->capture_default_str();
   auto* cut = app.add_subcommand("cut", "the cut of §2.1: OBJ polylines, the opened disc, a picture, lengths");
   cut->add_option("FILE", file, "closed mesh file; omitted: the built-in two-holed torus");
   cut->add_option("--out", out, "output folder (created)")->capture_default_str();
@@ -220,7 +259,7 @@ int main(int argc, char** argv) {
     if (*info) return run_info(file, json);
     if (*cut) return run_cut(file, out, picture);
     if (*cert) return run_certify(file, exact, uv_picture, json);
-    return run_texture(file, out, image, boundary, weights, picture);
+    return run_texture(file, out, ta);
   } catch (const cutfold::Error& e) {
     std::cerr << "cutfold: error (" << cutfold::kind_name(e.kind()) << "): " << e.what() << "\n";
     return cutfold::exit_code(e.kind());

@@ -70,9 +70,23 @@ CutLength measure(const SurfaceMesh& m, const Walk& w) {
 
 }  // namespace
 
-CutGraph find_cut(const ClosedMesh& mesh, const CutOptions& options) {
+const char* cut_method_name(CutMethod m) {
+  switch (m) {
+    case CutMethod::Paper: return "paper";
+    case CutMethod::ShortLoops: return "short-loops";
+  }
+  return "paper";
+}
+
+CutGraph find_cut(const ConnectedMesh& mesh, const CutOptions& options) {
+  if (options.method == CutMethod::ShortLoops) return short_loops_cut(mesh);
+  if (!mesh.closed())
+    throw HasBoundary(mesh.source() + ": find_cut: the paper's cut (section 2.1) needs a closed surface; "
+                          "the default cut (short loops) opens surfaces with boundary",
+                      Location{mesh.source()});
   const SurfaceMesh& m = mesh.mesh();
   CutGraph out;
+  out.method = CutMethod::Paper;
   Walk w(m);
 
   // ---- Growing (Figure 3).

@@ -16,7 +16,7 @@
 
 namespace cutfold {
 
-Disc open_along_cut(const ClosedMesh& mesh, const CutGraph& cut) {
+Disc open_along_cut(const ConnectedMesh& mesh, const CutGraph& cut) {
   using H = SurfaceMesh::Halfedge_index;
   const SurfaceMesh& m = mesh.mesh();
   constexpr std::uint32_t kNone = UINT32_MAX;

@@ -57,7 +57,7 @@ std::vector<std::vector<std::uint32_t>> polylines(const SurfaceMesh& m, const Cu
 
 }  // namespace
 
-CutReport write_cut_report(const ClosedMesh& mesh, const std::string& name, const std::string& out_dir,
+CutReport write_cut_report(const ConnectedMesh& mesh, const std::string& name, const std::string& out_dir,
                            const CutOptions& options, int picture_size) {
   const SurfaceMesh& m = mesh.mesh();
   CutReport r{find_cut(mesh, options)};

@@ -271,30 +271,10 @@ Surface build_surface(const PolygonSoup& soup) {
   return s;
 }
 
-ClosedMesh ClosedMesh::from(Surface surface) {
+namespace {
+// Throws NotConnected when the surface has several components.
+void require_connected(const Surface& surface) {
   const SurfaceMesh& m = surface.mesh();
-  if (surface.boundary_edges() > 0) {
-    // Count boundary loops and name the first boundary edge.
-    std::vector<char> seen(m.number_of_halfedges(), 0);
-    std::size_t loops = 0;
-    SurfaceMesh::Halfedge_index first;
-    for (auto h : m.halfedges()) {
-      if (!m.is_border(h) || seen[h.idx()]) continue;
-      if (loops == 0) first = h;
-      ++loops;
-      auto g = h;
-      do {
-        seen[g.idx()] = 1;
-        g = m.next(g);
-      } while (g != h);
-    }
-    auto a = surface.input_vertex()[m.source(first).idx()], b = surface.input_vertex()[m.target(first).idx()];
-    auto f = surface.input_face()[m.face(m.opposite(first)).idx()];
-    throw HasBoundary(surface.source() + ": expected a closed surface, found " + std::to_string(loops) +
-                          " boundary loop" + (loops == 1 ? "" : "s") + " (first along edge " + std::to_string(a) +
-                          "-" + std::to_string(b) + " of face " + std::to_string(f) + ")",
-                      Location{surface.source(), -1, static_cast<std::int64_t>(f), static_cast<std::int64_t>(a)});
-  }
   if (surface.components() > 1) {
     // Name a face outside the first face's component.
     std::vector<char> seen(m.number_of_faces(), 0);
@@ -319,11 +299,48 @@ ClosedMesh ClosedMesh::from(Surface surface) {
                            " is not in the component of face " + std::to_string(surface.input_face()[0]) + ")",
                        Location{surface.source(), -1, static_cast<std::int64_t>(f), -1});
   }
+}
+}  // namespace
+
+ConnectedMesh ConnectedMesh::from(Surface surface) {
+  require_connected(surface);
+  return ConnectedMesh(std::move(surface));
+}
+
+ClosedMesh ClosedMesh::from(Surface surface) {
+  const SurfaceMesh& m = surface.mesh();
+  if (surface.boundary_edges() > 0) {
+    // Count boundary loops and name the first boundary edge.
+    std::vector<char> seen(m.number_of_halfedges(), 0);
+    std::size_t loops = 0;
+    SurfaceMesh::Halfedge_index first;
+    for (auto h : m.halfedges()) {
+      if (!m.is_border(h) || seen[h.idx()]) continue;
+      if (loops == 0) first = h;
+      ++loops;
+      auto g = h;
+      do {
+        seen[g.idx()] = 1;
+        g = m.next(g);
+      } while (g != h);
+    }
+    auto a = surface.input_vertex()[m.source(first).idx()], b = surface.input_vertex()[m.target(first).idx()];
+    auto f = surface.input_face()[m.face(m.opposite(first)).idx()];
+    throw HasBoundary(surface.source() + ": expected a closed surface, found " + std::to_string(loops) +
+                          " boundary loop" + (loops == 1 ? "" : "s") + " (first along edge " + std::to_string(a) +
+                          "-" + std::to_string(b) + " of face " + std::to_string(f) + ")",
+                      Location{surface.source(), -1, static_cast<std::int64_t>(f), static_cast<std::int64_t>(a)});
+  }
+  require_connected(surface);
   return ClosedMesh(std::move(surface));
 }
 
 ClosedMesh load_closed_mesh(const std::string& path) {
   return ClosedMesh::from(build_surface(read_polygon_soup(path)));
+}
+
+ConnectedMesh load_connected_mesh(const std::string& path) {
+  return ConnectedMesh::from(build_surface(read_polygon_soup(path)));
 }
 
 }  // namespace cutfold

@@ -4,6 +4,7 @@
 #include <chrono>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <cmath>
 #include <sstream>
 
 #include "cutfold/error.hpp"
@@ -17,7 +18,29 @@
 namespace cutfold {
 namespace {
 
-nlohmann::json certificate_json(const ClosedMesh& mesh, const UnfoldResult& r, const TextureOptions& o,
+// JSON has no infinity: an infinite measure is written as null.
+nlohmann::json json_number(double x) { return std::isfinite(x) ? nlohmann::json(x) : nlohmann::json(nullptr); }
+
+nlohmann::json quality_json(const QualityReport& q) {
+  return {{"l2_stretch", json_number(q.l2_stretch)},
+          {"linf_stretch", json_number(q.linf_stretch)},
+          {"area_distortion", json_number(q.area_distortion)},
+          {"area_ratio_min", q.area_ratio_min},
+          {"area_ratio_max", q.area_ratio_max},
+          {"angle_distortion_mean", json_number(q.angle_distortion_mean)},
+          {"angle_distortion_max", json_number(q.angle_distortion_max)},
+          {"min_area_over_mean", q.min_area_over_mean},
+          {"starved_faces", q.starved_faces},
+          {"starved_share", q.starved_share},
+          {"faces_below_texel", q.faces_below_texel},
+          {"texel_size", q.texel_size},
+          {"degenerate_faces", q.degenerate_faces},
+          {"definitions", "Sander et al. 2001 stretch with uv scaled to the surface area (1 = isometric); area ratio = "
+                          "a face's share of the uv area over its share of the surface area; starved: ratio < 1/100; "
+                          "angle distortion: ratio of singular values"}};
+}
+
+nlohmann::json certificate_json(const ConnectedMesh& mesh, const UnfoldResult& r, const TextureOptions& o,
                                 double write_ms) {
   const Certificate& c = r.certificate;
   const Topology topo = topology_of(mesh.surface());
@@ -50,8 +73,24 @@ nlohmann::json certificate_json(const ClosedMesh& mesh, const UnfoldResult& r, c
   if (r.placement.shape == BoundaryShape::Square)
     j["boundary"]["corners"] = {r.placement.corners[0], r.placement.corners[1], r.placement.corners[2],
                                 r.placement.corners[3]};
-  j["cut"] = {{"edges", r.cut.final_cut.edges},
+  const double sqrt_area = std::sqrt(std::max(r.surface_area, 1e-300));
+  j["float32_bijective"] = r.float32_bijective;
+  j["float32_written"] = r.float32_written;
+  j["boundary_on_placement"] = c.boundary_on_placement;
+  j["quality"] = quality_json(r.quality);
+  j["seam"] = {{"edges", r.cut.final_cut.edges}, {"length_over_sqrt_area", r.cut.final_cut.length / sqrt_area}};
+  nlohmann::json aug = nlohmann::json::array();
+  for (const auto& a : r.augmentation)
+    aug.push_back({{"from_vertex", a.from_vertex}, {"seam_edges", a.seam_edges},
+                   {"seam_length_over_sqrt_area", a.seam_length / sqrt_area}, {"tutte_l2_stretch", json_number(a.l2_stretch)},
+                   {"degenerate_faces", a.degenerate_faces}, {"kept", a.kept}});
+  j["cut"] = {{"method", cut_method_name(r.cut.method)},
+              {"edges", r.cut.final_cut.edges},
               {"length", r.cut.final_cut.length},
+              {"length_over_sqrt_area", r.cut.final_cut.length / sqrt_area},
+              {"surface_boundary_edges", r.cut.surface_boundary.edges},
+              {"augmented_paths", r.cut.augmented_paths},
+              {"augmentation", aug},
               {"after_growing", cut_length_json(r.cut.after_growing)},
               {"after_pruning", cut_length_json(r.cut.after_pruning)},
               {"after_switching", cut_length_json(r.cut.after_switching)},
@@ -71,7 +110,20 @@ nlohmann::json certificate_json(const ClosedMesh& mesh, const UnfoldResult& r, c
                    {"boyer_myrvold", g.boyer_myrvold_run ? nlohmann::json(g.boyer_myrvold_ms) : nlohmann::json(nullptr)},
                    {"drawing_order", g.drawing_order_ms}};
   j["drawing"] = {{"method", r.drawing.method},
+                  {"kind", drawing_method_name(o.unfold.drawing)},
                   {"weights", weights_name(o.unfold.weights)},
+                  {"optimizer", r.optimized ? nlohmann::json{{"energy", "symmetric Dirichlet per unit area (4 = isometric)"},
+                                                             {"start_energy", json_number(r.optimization.start_energy)},
+                                                             {"energy_reached", json_number(r.optimization.energy)},
+                                                             {"iterations", r.optimization.iterations},
+                                                             {"rejected_by_certificate", r.optimization.rejected},
+                                                             {"ms", {{"assemble", r.optimization.assemble_ms}, {"factor", r.optimization.factor_ms},
+                                                                     {"solve", r.optimization.solve_ms},
+                                                                     {"line_search_and_certify", r.optimization.certify_ms}}},
+                                                             {"max_iterations", o.unfold.optimize.max_iterations},
+                                                             {"tolerance", o.unfold.optimize.tolerance},
+                                                             {"slide_boundary", o.unfold.optimize.slide_boundary}}
+                                            : nlohmann::json(nullptr)},
                   {"interior_vertices", r.solve.interior_vertices},
                   {"nonzeros", r.solve.nonzeros},
                   {"max_relative_residual", r.solve.max_residual}};
@@ -93,7 +145,8 @@ nlohmann::json certificate_json(const ClosedMesh& mesh, const UnfoldResult& r, c
   const auto& t = r.times;
   j["timings_ms"] = {{"load", o.load_ms},   {"cut", t.cut},         {"open", t.open},
                      {"split", t.split},    {"place", t.place},     {"solve", t.solve},
-                     {"certify", t.certify}, {"write", write_ms}};
+                     {"certify", t.certify}, {"write", write_ms},
+                     {"augment", t.augment}, {"optimize", t.optimize}, {"quality", t.quality}};
   return j;
 }
 
@@ -121,7 +174,7 @@ void check_round_trip(const std::string& obj_text, const Drawing& drawing, const
 
 }  // namespace
 
-TextureRun texture(const ClosedMesh& mesh, const std::string& name, const std::string& out_dir,
+TextureRun texture(const ConnectedMesh& mesh, const std::string& name, const std::string& out_dir,
                    const TextureOptions& o) {
   // Read the image first: a bad --image fails before any work or output.
   Image tex = o.image_path.empty() ? default_texture() : read_png(o.image_path);

@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "cutfold/boundary/place_boundary.hpp"
 #include "cutfold/cut/disc.hpp"
 #include "cutfold/draw/drawing.hpp"
 
@@ -21,6 +22,12 @@ struct Certificate {
   bool boundary_simple = false;
   bool boundary_ccw = false;
   std::string boundary_problem;     // empty, or the first witness: which boundary edges meet
+  // With a placement: every boundary vertex where the placement allows
+  // (square: corners on their corners, every other vertex on its own side
+  // with that side's coordinate exactly 0 or 1; circle: exactly placed).
+  // With a simple boundary this makes the polygon the square itself.
+  bool placement_checked = false;
+  bool boundary_on_placement = false;
 };
 
 // Decides, exactly on the numbers in `drawing` (its exact_uv when present,
@@ -35,6 +42,8 @@ struct Certificate {
 // boundary edges whose bounding boxes meet (CGAL box_intersection_d) is
 // tested with exact predicates; neighbours may only share their common end.
 // Cost: O(F + B log B + k), k the number of box pairs.
-Certificate certify_drawing(const Disc& disc, const Drawing& drawing);
+// With `placement`, the boundary must also lie on it as described above
+// (proofs/optimized_drawing.md), which makes the image the unit square.
+Certificate certify_drawing(const Disc& disc, const Drawing& drawing, const BoundaryPlacement* placement = nullptr);
 
 }  // namespace cutfold

@@ -12,6 +12,6 @@ namespace cutfold {
 // the cut's walk. The result is checked by Disc::make (connected, one
 // boundary loop, Euler characteristic 1; libigl's habit of checking a cut
 // another way). Cost: O(V + E + F).
-Disc open_along_cut(const ClosedMesh& mesh, const CutGraph& cut);
+Disc open_along_cut(const ConnectedMesh& mesh, const CutGraph& cut);
 
 }  // namespace cutfold

@@ -1,5 +1,6 @@
-// The validated surfaces: an oriented triangulated 2-manifold (Surface), and
-// the closed connected one every later stage needs (ClosedMesh). Only the
+// The validated surfaces: an oriented triangulated 2-manifold (Surface), the
+// connected one every later stage needs (ConnectedMesh, closed or with
+// boundary) and the closed one of the paper (ClosedMesh). Only the
 // checking factories below make them, so a stage handed one need not check.
 #pragma once
 
@@ -68,24 +69,38 @@ class Surface {
 // orientation conflicts), EmptyMesh. Cost: O(n log n) in the corner count.
 Surface build_surface(const PolygonSoup& soup);
 
+// A connected, oriented triangulated 2-manifold, closed or with boundary:
+// what the default cut can open into a disc.
+class ConnectedMesh {
+ public:
+  // Throws NotConnected (naming a face of the second component).
+  static ConnectedMesh from(Surface surface);
+
+  const SurfaceMesh& mesh() const { return surface_.mesh(); }
+  const Surface& surface() const { return surface_; }
+  const std::string& source() const { return surface_.source(); }
+  bool closed() const { return surface_.boundary_edges() == 0; }
+
+ protected:
+  explicit ConnectedMesh(Surface s) : surface_(std::move(s)) {}
+  Surface surface_;
+};
+
 // A closed, connected, oriented triangulated 2-manifold: the paper's input
 // (§2.1, footnote 3).
-class ClosedMesh {
+class ClosedMesh : public ConnectedMesh {
  public:
   // Throws HasBoundary (naming a boundary edge and the number of boundary
   // loops) or NotConnected (naming a face of the second component).
   static ClosedMesh from(Surface surface);
 
-  const SurfaceMesh& mesh() const { return surface_.mesh(); }
-  const Surface& surface() const { return surface_; }
-  const std::string& source() const { return surface_.source(); }
-
  private:
-  explicit ClosedMesh(Surface s) : surface_(std::move(s)) {}
-  Surface surface_;
+  explicit ClosedMesh(Surface s) : ConnectedMesh(std::move(s)) {}
 };
 
 // read_polygon_soup + build_surface + ClosedMesh::from.
 ClosedMesh load_closed_mesh(const std::string& path);
+// read_polygon_soup + build_surface + ConnectedMesh::from.
+ConnectedMesh load_connected_mesh(const std::string& path);
 
 }  // namespace cutfold

@@ -35,7 +35,7 @@ struct TextureRun {
 // If the certificate is not bijective, only NAME.certificate.json is
 // written, and NotCertified is thrown: no uncertified map leaves.
 // Throws IoError on write failures (leaving no partial files).
-TextureRun texture(const ClosedMesh& mesh, const std::string& name, const std::string& out_dir,
+TextureRun texture(const ConnectedMesh& mesh, const std::string& name, const std::string& out_dir,
                    const TextureOptions& options = {});
 
 }  // namespace cutfold

@@ -1,0 +1,59 @@
+// optimize_drawing: lowers the distortion of a certified drawing without
+// ever leaving certainty (symmetric Dirichlet energy, SLIM iterations, a
+// line search that keeps every triangle positive).
+#pragma once
+
+#include <functional>
+#include <vector>
+
+#include "cutfold/boundary/place_boundary.hpp"
+#include "cutfold/cut/disc.hpp"
+#include "cutfold/draw/drawing.hpp"
+
+namespace cutfold {
+
+struct OptimizeOptions {
+  int max_iterations = 200;    // SLIM iterations at most
+  double tolerance = 2e-3;     // stop when an iteration lowers the energy by less than this fraction of its excess over the isometric minimum
+  int patience = 3;            // ... in this many iterations in a row
+  bool slide_boundary = true;  // square: non-corner boundary vertices move along their own side (a circle stays fixed)
+  // The exact certificate, supplied by the caller: an iterate is kept only
+  // when it says yes. Required.
+  std::function<bool(const Drawing&)> accept;
+  // Called after each kept iterate (iteration, energy); may be empty.
+  std::function<void(int, double)> progress;
+};
+
+struct OptimizeResult {
+  Drawing drawing;          // the last iterate `accept` said yes to (the start when none was)
+  int iterations = 0;       // iterates kept
+  int rejected = 0;         // steps `accept` refused (each was halved and retried)
+  double start_energy = 0;  // symmetric Dirichlet, per unit of surface area (4 = isometric)
+  double energy = 0;
+  double assemble_ms = 0, factor_ms = 0, solve_ms = 0, certify_ms = 0;  // where the time went
+};
+
+// Minimizes the symmetric Dirichlet energy sum_t A_t (|J_t|^2 + |J_t^-1|^2)
+// (J_t the 2x2 Jacobian from the surface triangle, scaled to the placement's
+// area, to its uv triangle; infinite at zero uv area) by SLIM (Rabinovich,
+// Poranne, Panozzo and Sorkine-Hornung 2017): each iteration fixes, per
+// face, the weights and rotation from the SVD of J_t, solves one sparse
+// symmetric positive definite system for all free coordinates (pattern
+// analysed once, Eigen's SimplicialLDLT), and moves towards its solution
+// by the largest step that keeps every triangle positive along the whole
+// segment (Smith and Schaefer 2015: each signed area is a quadratic in the
+// step; 0.8 of its smallest positive root), halved until the energy drops.
+// Boundary: the placement's corners stay; with slide_boundary on a square
+// every other boundary vertex keeps its side's fixed coordinate exactly and
+// moves along the side (proofs/optimized_drawing.md: positive faces keep the
+// order). Every kept iterate has been accepted by options.accept on its own
+// doubles, so the result is certified whatever the energy did.
+// Precondition: `start` is a double drawing of `disc` that options.accept
+// accepts; throws InternalError otherwise. Faces of (almost) zero surface
+// area get an equilateral rest shape of 1e-6 of the mean face area.
+// Cost per iteration: one sparse Cholesky factorization of 2n x 2n (n
+// interior vertices) and O(F) work.
+OptimizeResult optimize_drawing(const Disc& disc, const BoundaryPlacement& placement, const Drawing& start,
+                                const OptimizeOptions& options);
+
+}  // namespace cutfold

@@ -1,0 +1,47 @@
+// measure_quality: how far a drawing is from isometric (DESIGN: certified is
+// necessary, not sufficient).
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <vector>
+
+#include "cutfold/cut/disc.hpp"
+
+namespace cutfold {
+
+struct QualityReport {
+  // Sander, Snyder, Gortler and Hoppe (2001): with Gamma >= gamma the
+  // singular values of the map from uv to the surface, uv scaled so that
+  // its area equals the surface's, L2 = sqrt(sum A (Gamma^2 + gamma^2) / 2 /
+  // sum A) and Linf = max Gamma (A: surface area). 1 = isometric. Infinite
+  // when a face has no positive uv area.
+  double l2_stretch = 0;
+  double linf_stretch = 0;
+  // A face's area ratio: its share of the uv area over its share of the
+  // surface area (1 = as on the surface). Area distortion = max / min.
+  double area_ratio_min = 0, area_ratio_max = 0, area_distortion = 0;
+  // Gamma / gamma per face (1 = conformal): surface-area-weighted mean, max.
+  double angle_distortion_mean = 0, angle_distortion_max = 0;
+  double min_area_over_mean = 0;       // smallest uv face area over the mean uv face area
+  std::size_t starved_faces = 0;       // area ratio below 1/100: texture density 100x below average
+  double starved_share = 0;            // starved_faces / faces
+  std::size_t faces_below_texel = 0;   // uv area below one texel of a texel_size^2 texture of the unit square
+  int texel_size = 4096;
+  std::size_t degenerate_faces = 0;    // uv area <= 0 in doubles (infinite stretch)
+  std::size_t faces = 0;
+  double surface_area = 0;             // 3D area of the disc's faces
+};
+
+// Measures `uv` (one position per disc vertex, doubles) over the disc's
+// surface points. Faces of zero surface area count in the area sums only.
+// Cost: O(F).
+QualityReport measure_quality(const Disc& disc, const std::vector<std::array<double, 2>>& uv, int texel_size = 4096);
+
+// Per disc vertex: the surface-area-weighted root mean square of the L2
+// stretch of its faces (normalized as above), with a face of no positive
+// uv area counted as stretch 1e30. What a cut is extended towards (Gu,
+// Gortler and Hoppe 2002). Cost: O(F).
+std::vector<double> vertex_stretch(const Disc& disc, const std::vector<std::array<double, 2>>& uv);
+
+}  // namespace cutfold

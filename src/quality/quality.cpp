@@ -1,0 +1,134 @@
+// measure_quality, vertex_stretch.
+#include "cutfold/quality/quality.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace cutfold {
+namespace {
+
+struct FaceMap {
+  double area3 = 0;   // surface area
+  double area2 = 0;   // signed uv area
+  double a = 0, b = 0, c = 0;  // metric of the map uv -> surface: a = |S_s|^2, b = S_s . S_t, c = |S_t|^2
+};
+
+// Sander et al.'s per-face quantities, for the uv triangle (s_k, t_k) and
+// the surface triangle q_k.
+FaceMap face_map(const std::array<double, 3>& q1, const std::array<double, 3>& q2, const std::array<double, 3>& q3,
+                 const std::array<double, 2>& p1, const std::array<double, 2>& p2, const std::array<double, 2>& p3) {
+  FaceMap f;
+  const double s1 = p1[0], t1 = p1[1], s2 = p2[0], t2 = p2[1], s3 = p3[0], t3 = p3[1];
+  f.area2 = ((s2 - s1) * (t3 - t1) - (s3 - s1) * (t2 - t1)) / 2;
+  double e1[3], e2[3];
+  for (int k = 0; k < 3; ++k) {
+    e1[k] = q2[k] - q1[k];
+    e2[k] = q3[k] - q1[k];
+  }
+  const double cx = e1[1] * e2[2] - e1[2] * e2[1], cy = e1[2] * e2[0] - e1[0] * e2[2],
+               cz = e1[0] * e2[1] - e1[1] * e2[0];
+  f.area3 = 0.5 * std::sqrt(cx * cx + cy * cy + cz * cz);
+  if (!(f.area2 > 0)) return f;
+  double Ss[3], St[3];
+  for (int k = 0; k < 3; ++k) {
+    Ss[k] = (q1[k] * (t2 - t3) + q2[k] * (t3 - t1) + q3[k] * (t1 - t2)) / (2 * f.area2);
+    St[k] = (q1[k] * (s3 - s2) + q2[k] * (s1 - s3) + q3[k] * (s2 - s1)) / (2 * f.area2);
+  }
+  f.a = Ss[0] * Ss[0] + Ss[1] * Ss[1] + Ss[2] * Ss[2];
+  f.b = Ss[0] * St[0] + Ss[1] * St[1] + Ss[2] * St[2];
+  f.c = St[0] * St[0] + St[1] * St[1] + St[2] * St[2];
+  return f;
+}
+
+std::vector<FaceMap> face_maps(const Disc& disc, const std::vector<std::array<double, 2>>& uv, double& area3,
+                               double& area2) {
+  const auto& d = disc.data();
+  std::vector<FaceMap> out(d.triangles.size());
+  area3 = area2 = 0;
+  for (std::size_t f = 0; f < d.triangles.size(); ++f) {
+    const auto& t = d.triangles[f];
+    out[f] = face_map(d.points[d.surface_vertex[t[0]]], d.points[d.surface_vertex[t[1]]],
+                      d.points[d.surface_vertex[t[2]]], uv[t[0]], uv[t[1]], uv[t[2]]);
+    area3 += out[f].area3;
+    area2 += std::max(0.0, out[f].area2);
+  }
+  return out;
+}
+
+}  // namespace
+
+QualityReport measure_quality(const Disc& disc, const std::vector<std::array<double, 2>>& uv, int texel_size) {
+  QualityReport q;
+  double A3 = 0, A2 = 0;
+  const auto maps = face_maps(disc, uv, A3, A2);
+  q.faces = maps.size();
+  q.surface_area = A3;
+  q.texel_size = texel_size;
+  const double inf = std::numeric_limits<double>::infinity();
+  // uv scaled to the surface's area: lengths on the surface per uv length
+  // shrink by sqrt(A2 / A3).
+  const double norm2 = A3 > 0 ? A2 / A3 : 1.0;
+  double sum = 0, angle_sum = 0, weight = 0;
+  q.area_ratio_min = inf;
+  q.area_ratio_max = 0;
+  double min_area = inf;
+  const double texel = 1.0 / (static_cast<double>(texel_size) * texel_size);
+  for (const auto& f : maps) {
+    if (f.area2 < texel) ++q.faces_below_texel;
+    min_area = std::min(min_area, f.area2);
+    if (!(f.area2 > 0)) {
+      ++q.degenerate_faces;
+      ++q.starved_faces;
+      q.area_ratio_min = 0;
+      continue;
+    }
+    if (!(f.area3 > 0)) continue;
+    const double ratio = (f.area2 / A2) / (f.area3 / A3);
+    q.area_ratio_min = std::min(q.area_ratio_min, ratio);
+    q.area_ratio_max = std::max(q.area_ratio_max, ratio);
+    if (ratio < 0.01) ++q.starved_faces;
+    const double disc_ = std::sqrt((f.a - f.c) * (f.a - f.c) + 4 * f.b * f.b);
+    const double G2 = (f.a + f.c + disc_) / 2 * norm2, g2 = std::max(0.0, (f.a + f.c - disc_) / 2) * norm2;
+    sum += f.area3 * (G2 + g2) / 2;
+    weight += f.area3;
+    q.linf_stretch = std::max(q.linf_stretch, std::sqrt(G2));
+    const double angle = g2 > 0 ? std::sqrt(G2 / g2) : inf;
+    angle_sum += f.area3 * angle;
+    q.angle_distortion_max = std::max(q.angle_distortion_max, angle);
+  }
+  if (q.degenerate_faces) {
+    q.l2_stretch = q.linf_stretch = q.angle_distortion_mean = q.angle_distortion_max = q.area_distortion = inf;
+  } else {
+    q.l2_stretch = weight > 0 ? std::sqrt(sum / weight) : 1.0;
+    q.angle_distortion_mean = weight > 0 ? angle_sum / weight : 1.0;
+    q.area_distortion = q.area_ratio_min > 0 ? q.area_ratio_max / q.area_ratio_min : inf;
+  }
+  if (q.area_ratio_min == inf) q.area_ratio_min = 0;
+  q.min_area_over_mean = maps.empty() ? 0 : min_area / (A2 / static_cast<double>(maps.size()));
+  q.starved_share = maps.empty() ? 0 : static_cast<double>(q.starved_faces) / static_cast<double>(maps.size());
+  return q;
+}
+
+std::vector<double> vertex_stretch(const Disc& disc, const std::vector<std::array<double, 2>>& uv) {
+  double A3 = 0, A2 = 0;
+  const auto maps = face_maps(disc, uv, A3, A2);
+  const double norm2 = A3 > 0 ? A2 / A3 : 1.0;
+  const std::size_t V = disc.vertex_count();
+  std::vector<double> num(V, 0.0), den(V, 0.0);
+  const auto& tris = disc.triangles();
+  for (std::size_t f = 0; f < maps.size(); ++f) {
+    const double s2 = maps[f].area2 > 0 ? std::min(1e60, (maps[f].a + maps[f].c) / 2 * norm2) : 1e60;
+    const double w = std::max(maps[f].area3, 1e-300);
+    for (auto v : tris[f]) {
+      num[v] += w * s2;
+      den[v] += w;
+    }
+  }
+  std::vector<double> out(V, 1.0);
+  for (std::size_t v = 0; v < V; ++v)
+    if (den[v] > 0) out[v] = std::sqrt(num[v] / den[v]);
+  return out;
+}
+
+}  // namespace cutfold
