@@ -34,10 +34,10 @@ std::size_t off_placement(const Disc& disc, const Drawing& drawing, const Bounda
     const auto& uv = drawing.uv[B[i]];
     switch (side[i]) {
       case -1: if (uv != p.uv[i]) return i; break;
-      case 0: if (uv[1] != 0.0) return i; break;
-      case 1: if (uv[0] != 1.0) return i; break;
-      case 2: if (uv[1] != 1.0) return i; break;
-      case 3: if (uv[0] != 0.0) return i; break;
+      case 0: if (uv[1] != 0.0 || !(uv[0] > 0 && uv[0] < 1)) return i; break;
+      case 1: if (uv[0] != 1.0 || !(uv[1] > 0 && uv[1] < 1)) return i; break;
+      case 2: if (uv[1] != 1.0 || !(uv[0] > 0 && uv[0] < 1)) return i; break;
+      case 3: if (uv[0] != 0.0 || !(uv[1] > 0 && uv[1] < 1)) return i; break;
     }
   }
   return std::string::npos;

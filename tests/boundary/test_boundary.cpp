@@ -47,8 +47,11 @@ TEST(SplitChords, RemovesEveryChord) {
 }
 
 TEST(SplitChords, GenusZeroSlitHasAtLeastFourBoundaryVertices) {
-  Disc d = opened_plate(0, 1, 3);
-  EXPECT_EQ(d.boundary().size(), 4u);
+  for (int seed : {3, 4, 5}) {
+    Disc d = opened_plate(0, 1, static_cast<std::uint64_t>(seed));
+    EXPECT_GE(d.boundary().size(), 4u);
+    EXPECT_EQ(d.boundary().size() % 2, 0u);  // a slit is walked twice
+  }
 }
 
 TEST(PlaceBoundary, SquareCornersAndSides) {

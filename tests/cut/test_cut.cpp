@@ -48,11 +48,15 @@ std::pair<long, long> disc_invariants(const std::vector<std::array<std::uint32_t
 }  // namespace
 
 TEST(FindCut, PropertiesOverGeneratedSurfaces) {
-  for (const auto& c : generated_cases()) {
-    SCOPED_TRACE(c.label());
+  for (const auto& c : generated_cases())
+   for (CutMethod method : {CutMethod::Paper, CutMethod::ShortLoops}) {
+    SCOPED_TRACE(c.label() + " cut " + cut_method_name(method));
     ClosedMesh m = ClosedMesh::from(build_surface(generate_plate_surface(c.options)));
     const int g = c.options.genus;
-    CutGraph cut = find_cut(m);
+    CutOptions co;
+    co.method = method;
+    CutGraph cut = find_cut(m, co);
+    EXPECT_EQ(cut.method, method);
     const auto& sm = m.mesh();
     // Every cut edge appears twice on the walk, once each way.
     std::map<std::size_t, int> count;
@@ -74,10 +78,36 @@ TEST(FindCut, PropertiesOverGeneratedSurfaces) {
       }
     }
     long rank = static_cast<long>(count.size()) - static_cast<long>(cut_vertices.size()) + 1;
+    // Connected: every cut vertex reached from the first through cut edges.
+    {
+      std::map<std::size_t, std::vector<std::size_t>> adj;
+      for (const auto& [e, k] : count) {
+        auto h = sm.halfedge(SurfaceMesh::Edge_index(static_cast<SurfaceMesh::size_type>(e)));
+        adj[sm.source(h).idx()].push_back(sm.target(h).idx());
+        adj[sm.target(h).idx()].push_back(sm.source(h).idx());
+      }
+      std::set<std::size_t> seen{*cut_vertices.begin()};
+      std::vector<std::size_t> stack{*cut_vertices.begin()};
+      while (!stack.empty()) {
+        auto v = stack.back();
+        stack.pop_back();
+        for (auto w : adj[v])
+          if (seen.insert(w).second) stack.push_back(w);
+      }
+      EXPECT_EQ(seen.size(), cut_vertices.size()) << "the cut is not connected";
+    }
     if (g == 0) {
       EXPECT_TRUE(cut.genus_zero_slit);
-      EXPECT_EQ(cut.final_cut.edges, 2u);
+      if (method == CutMethod::Paper) EXPECT_EQ(cut.final_cut.edges, 2u);
+      else EXPECT_GE(cut.final_cut.edges, 2u);
       EXPECT_EQ(rank, 0);
+      // A slit is a simple path: two ends of degree 1, the rest degree 2.
+      int ends = 0;
+      for (const auto& [v, d] : degree) {
+        EXPECT_LE(d, 2);
+        ends += d == 1;
+      }
+      EXPECT_EQ(ends, 2);
     } else {
       EXPECT_EQ(rank, 2 * g);
       for (const auto& [v, d] : degree) EXPECT_GE(d, 2) << "dangling edge left at vertex " << v;
@@ -104,10 +134,13 @@ TEST(FindCut, WithoutShorteningStillADisc) {
   o.resolution = 2;
   ClosedMesh m = ClosedMesh::from(build_surface(generate_plate_surface(o)));
   CutOptions none;
+  none.method = CutMethod::Paper;
   none.prune = false;
   none.switch_faces = false;
   CutGraph raw = find_cut(m, none);
-  CutGraph full = find_cut(m);
+  CutOptions paper;
+  paper.method = CutMethod::Paper;
+  CutGraph full = find_cut(m, paper);
   EXPECT_EQ(raw.final_cut.edges, raw.after_growing.edges);
   // Growing leaves (F + 2) / 2 cut edges: the complement of a dual spanning tree.
   EXPECT_EQ(raw.after_growing.edges, (m.mesh().number_of_faces() + 2) / 2);

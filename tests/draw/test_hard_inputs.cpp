@@ -4,6 +4,7 @@
 // exact side file included.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 
 #include "cutfold/error.hpp"
@@ -15,12 +16,45 @@
 using namespace cutfold;
 namespace fs = std::filesystem;
 
+namespace {
+// The paper's method: §2.1's cut, uniform Tutte; the precision ladder's ground.
+UnfoldOptions paper_method() {
+  UnfoldOptions o;
+  o.cut.method = CutMethod::Paper;
+  o.drawing = DrawingMethod::Tutte;
+  o.weights = TutteWeights::Uniform;
+  return o;
+}
+}  // namespace
+
+TEST(HardInputs, DefaultHoldsNestedLayersInDoublesAndFloat32) {
+  // Where the paper's method needs big floats (k >= 40), the default's cut
+  // and optimizer give a map certified in doubles and in float32.
+  for (int k : {40, 120}) {
+    SCOPED_TRACE("k = " + std::to_string(k));
+    ClosedMesh m = ClosedMesh::from(build_surface(hard::nested_squares_sphere(k)));
+    fs::path dir = fs::temp_directory_path() / ("cutfold-hard-default-" + std::to_string(::getpid()));
+    TextureOptions o;
+    o.picture_size = 64;
+    TextureRun run = texture(m, "nested", dir.string(), o);
+    ASSERT_TRUE(run.result.certificate.bijective);
+    EXPECT_EQ(run.result.drawing.arithmetic, "double");
+    EXPECT_TRUE(run.exact_uv_path.empty());
+    EXPECT_TRUE(run.result.float32_bijective);
+    EXPECT_TRUE(std::isfinite(run.result.quality.l2_stretch));
+    auto v = checker::check_map(checker::read_obj_map(run.obj_path, ""));
+    EXPECT_TRUE(v.bijective) << v.why;
+    fs::remove_all(dir);
+  }
+}
+
 TEST(HardInputs, NestedLayersNeedBigFloatsAndCertify) {
   for (int k : {20, 40, 120}) {
     SCOPED_TRACE("k = " + std::to_string(k));
     ClosedMesh m = ClosedMesh::from(build_surface(hard::nested_squares_sphere(k)));
     fs::path dir = fs::temp_directory_path() / ("cutfold-hard-" + std::to_string(::getpid()) + "-" + std::to_string(k));
     TextureOptions o;
+    o.unfold = paper_method();
     o.picture_size = 64;
     TextureRun run = texture(m, "nested", dir.string(), o);
     ASSERT_TRUE(run.result.certificate.bijective);
@@ -67,6 +101,7 @@ TEST(HardInputs, UncertifiedRunWritesNoMap) {
   ClosedMesh m = ClosedMesh::from(build_surface(hard::nested_squares_sphere(60)));
   fs::path dir = fs::temp_directory_path() / ("cutfold-nomap-" + std::to_string(::getpid()));
   TextureOptions o;
+  o.unfold = paper_method();
   o.unfold.max_bits = 64;  // no refinement rung
   o.unfold.exact_rung = false;
   o.picture_size = 64;
@@ -85,14 +120,15 @@ TEST(HardInputs, ExactRungCertifiesWhereRefinementIsSkipped) {
     ClosedMesh m = ClosedMesh::from(build_surface(hard::nested_squares_sphere(w == TutteWeights::Uniform ? 40 : 50)));
     fs::path dir = fs::temp_directory_path() / ("cutfold-exact-" + std::to_string(::getpid()));
     TextureOptions o;
+    o.unfold = paper_method();
     o.unfold.max_bits = 64;  // no refinement rung: doubles, then the exact rung
     o.unfold.weights = w;
     o.picture_size = 64;
     TextureRun run = texture(m, "nested", dir.string(), o);
     ASSERT_TRUE(run.result.certificate.bijective);
-    if (!run.result.ladder.front().bijective) {
-      EXPECT_EQ(run.result.ladder.back().arithmetic, "rational");
-    }
+    // The input is chosen so that doubles fail: the exact rung must be what certified.
+    ASSERT_FALSE(run.result.ladder.front().bijective);
+    EXPECT_EQ(run.result.ladder.back().arithmetic, "rational");
     auto v = checker::check_map(checker::read_obj_map(run.obj_path, run.exact_uv_path));
     EXPECT_TRUE(v.bijective) << v.why;
     fs::remove_all(dir);

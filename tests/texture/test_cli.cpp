@@ -64,7 +64,7 @@ TEST(Cli, ErrorsHaveDocumentedCodesAndNoOutput) {
       {"parse.off", "OFF\n3 1 0\n0 0 0\n1 x 0\n", 4, "parse"},
       {"huge.off", "OFF\n4000000000 1 0\n0 0 0\n", 4, "parse"},
       {"index.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 9\n", 4, "bad-index"},
-      {"open.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n", 6, "has-boundary"},
+      {"triangle.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n", 7, "unsupported"},
       {"nonmanifold.off", "OFF\n5 3 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n0 -1 0\n3 0 1 2\n3 1 0 3\n3 0 1 4\n", 5,
        "not-manifold"},
       {"bad.xyz", "nothing", 7, "unsupported"},
@@ -78,6 +78,19 @@ TEST(Cli, ErrorsHaveDocumentedCodesAndNoOutput) {
     EXPECT_NE(r.out.find("error (" + c.kind + ")"), std::string::npos) << r.out;
     EXPECT_NE(r.out.find(c.name), std::string::npos) << "the message names the file: " << r.out;
     EXPECT_FALSE(fs::exists(dir) && !fs::is_empty(dir)) << "no output on error";
+    fs::remove(f);
+    fs::remove_all(dir);
+  }
+  {
+    // The paper's cut is for closed surfaces only.
+    fs::path f = temp("open.off"), dir = temp("out-open");
+    write(f, "OFF\n4 2 0\n0 0 0\n1 0 0\n1 1 0\n0 1 0\n3 0 1 2\n3 0 2 3\n");
+    CommandResult r = run("texture " + f.string() + " --cut paper --out " + dir.string());
+    EXPECT_EQ(r.code, 6) << r.out;
+    EXPECT_NE(r.out.find("error (has-boundary)"), std::string::npos) << r.out;
+    EXPECT_FALSE(fs::exists(dir) && !fs::is_empty(dir));
+    r = run("texture " + f.string() + " --out " + dir.string());
+    EXPECT_EQ(r.code, 0) << r.out;
     fs::remove(f);
     fs::remove_all(dir);
   }
@@ -138,7 +151,8 @@ TEST(Cli, CertifyExitCodeIsZeroIffInjective) {
   write(bad, "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 1 1 0\nvt 0 0\nvt 1 0\nvt 0 1\nvt 0.5 -1\nf 1/1 2/2 3/3\nf 2/2 4/4 3/3\n");
   CommandResult g = run("certify " + good.string());
   EXPECT_EQ(g.code, 0) << g.out;
-  EXPECT_NE(g.out.find("injective"), std::string::npos);
+  EXPECT_NE(g.out.find(": injective"), std::string::npos) << g.out;
+  EXPECT_EQ(g.out.find("NOT injective"), std::string::npos) << g.out;
   CommandResult b = run("certify " + bad.string() + " --picture " + pic.string());
   EXPECT_EQ(b.code, 10) << b.out;
   EXPECT_NE(b.out.find("NOT injective"), std::string::npos);

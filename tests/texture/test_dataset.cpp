@@ -49,7 +49,10 @@ TEST_P(DataSet, BehavesAsListed) {
   ASSERT_TRUE(fs::exists(path)) << path << " is missing: the set-up unpacks libcgal-demo's data";
   if (e.family == "reject") {
     try {
-      ClosedMesh m = load_closed_mesh(path);
+      ConnectedMesh m = load_connected_mesh(path);
+      TextureOptions o;
+      o.picture_size = 64;
+      texture(m, "map", (fs::temp_directory_path() / ("cutfold-reject-" + std::to_string(::getpid()))).string(), o);
       FAIL() << "expected " << e.expect;
     } catch (const Error& err) {
       EXPECT_EQ(kind_name(err.kind()), e.expect) << err.what();
@@ -57,13 +60,18 @@ TEST_P(DataSet, BehavesAsListed) {
     }
     return;
   }
-  ClosedMesh m = load_closed_mesh(path);
+  ConnectedMesh m = load_connected_mesh(path);
   EXPECT_EQ(std::to_string(topology_of(m.surface()).genus), e.expect);
+  EXPECT_EQ(m.closed(), e.family == "closed");
   fs::path dir = fs::temp_directory_path() / ("cutfold-data-" + std::to_string(::getpid()) + "-" + e.file);
   TextureOptions o;
   o.picture_size = 64;
   TextureRun run = texture(m, "map", dir.string(), o);
   ASSERT_TRUE(run.result.certificate.bijective);
+  // The promise: the written doubles hold the map (no side file
+  // needed) and so does float32 (reported; not every mesh reaches it).
+  RecordProperty("doubles_bijective", run.result.double_certificate.bijective);
+  RecordProperty("float32_bijective", run.result.float32_bijective);
   const GraphChecks& g = run.result.graph;
   EXPECT_TRUE(g.planar) << g.problem;
   EXPECT_TRUE(g.embedding_verified) << g.problem;
@@ -71,7 +79,7 @@ TEST_P(DataSet, BehavesAsListed) {
   auto map = checker::read_obj_map(run.obj_path, run.exact_uv_path);
   auto v = checker::check_map(map);
   EXPECT_TRUE(v.bijective) << v.why;
-  EXPECT_TRUE(v.surface_closed);
+  EXPECT_EQ(v.surface_closed, e.family == "closed");
   EXPECT_EQ(v.surface_euler, topology_of(m.surface()).euler_characteristic);
   fs::remove_all(dir);
 }

@@ -24,7 +24,8 @@ struct Certificate {
   std::string boundary_problem;     // empty, or the first witness: which boundary edges meet
   // With a placement: every boundary vertex where the placement allows
   // (square: corners on their corners, every other vertex on its own side
-  // with that side's coordinate exactly 0 or 1; circle: exactly placed).
+  // with that side's coordinate exactly 0 or 1 and the other strictly
+  // between; circle: exactly placed).
   // With a simple boundary this makes the polygon the square itself.
   bool placement_checked = false;
   bool boundary_on_placement = false;

@@ -1,0 +1,91 @@
+#!/usr/bin/env python3
+"""Map quality over CGAL's data set: the paper's method (--cut paper
+--weights uniform), the stretch weights on the paper's cut (--cut paper
+--weights stretch), and the default (short-loops cut with augmentation,
+optimized drawing), each run by the `cutfold texture` command in the same
+run. Writes benchmarks/results/quality.csv and prints a Markdown table and
+a summary (medians, worst cases, time ratios default / paper).
+
+    python3 benchmarks/quality.py [--build build] [--family closed,open] [--timeout 600]
+"""
+import argparse, csv, json, os, statistics, subprocess, sys, tempfile, time
+
+root = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+ap = argparse.ArgumentParser()
+ap.add_argument("--build", default=os.path.join(root, "build"))
+ap.add_argument("--family", default="closed,open")
+ap.add_argument("--timeout", type=float, default=600)
+a = ap.parse_args()
+data = os.path.join(a.build, "cgal-data", "data", "meshes")
+exe = os.path.join(a.build, "cutfold")
+families = a.family.split(",")
+entries = []
+for line in open(os.path.join(root, "tests", "data", "cgal_meshes.txt")):
+    p = line.split()
+    if len(p) == 3 and p[0] in families:
+        entries.append((p[0], p[1]))
+
+methods = {"paper": ["--cut", "paper", "--weights", "uniform"],
+           "stretch": ["--cut", "paper", "--weights", "stretch"],
+           "default": []}
+rows = []
+for fam, f in entries:
+    for name, args in methods.items():
+        if fam == "open" and name != "default":
+            continue  # the paper's cut needs a closed surface
+        with tempfile.TemporaryDirectory() as d:
+            t0 = time.time()
+            try:
+                r = subprocess.run([exe, "texture", os.path.join(data, f), "--out", d, "--picture-size", "64"] + args,
+                                   capture_output=True, text=True, timeout=a.timeout)
+                code = r.returncode
+            except subprocess.TimeoutExpired:
+                code = "timeout"
+            wall = time.time() - t0
+            stem = os.path.splitext(f)[0]
+            cert = os.path.join(d, stem + ".certificate.json")
+            row = {"family": fam, "mesh": f, "method": name, "exit": code, "seconds": round(wall, 3)}
+            if os.path.exists(cert):
+                j = json.load(open(cert))
+                q = j.get("quality", {})
+                row.update({"faces": j["faces_checked"], "bijective": j["bijective"],
+                            "doubles_bijective": j["obj_doubles_bijective"],
+                            "float32_bijective": j.get("float32_bijective"),
+                            "l2": q.get("l2_stretch"), "linf": q.get("linf_stretch"),
+                            "starved_share": q.get("starved_share"),
+                            "below_texel": q.get("faces_below_texel"),
+                            "seam_edges": j["cut"]["edges"], "seam_over_sqrt_area": j["cut"].get("length_over_sqrt_area")})
+            rows.append(row)
+            print(row, file=sys.stderr)
+
+os.makedirs(os.path.join(root, "benchmarks", "results"), exist_ok=True)
+keys = ["family", "mesh", "method", "exit", "seconds", "faces", "bijective", "doubles_bijective", "float32_bijective",
+        "l2", "linf", "starved_share", "below_texel", "seam_edges", "seam_over_sqrt_area"]
+with open(os.path.join(root, "benchmarks", "results", "quality.csv"), "w", newline="") as out:
+    w = csv.DictWriter(out, fieldnames=keys)
+    w.writeheader()
+    for r in rows:
+        w.writerow({k: r.get(k) for k in keys})
+
+def l2txt(x):
+    return "inf" if x is None else ("%.3g" % x)
+
+by = {}
+for r in rows:
+    by.setdefault(r["mesh"], {})[r["method"]] = r
+print("| mesh | faces | paper L2 | stretch L2 | default L2 | default starved | default doubles / float32 | seam / sqrt(area) | time default / paper |")
+print("|---|---|---|---|---|---|---|---|---|")
+for m, d in by.items():
+    de, pa, st = d.get("default", {}), d.get("paper", {}), d.get("stretch", {})
+    ratio = "%.2f" % (de["seconds"] / pa["seconds"]) if pa and pa.get("seconds") else "-"
+    print("| %s | %s | %s | %s | %s | %.3g%% | %s / %s | %.3g | %s |" % (
+        m, de.get("faces", "-"), l2txt(pa.get("l2")) if pa else "-", l2txt(st.get("l2")) if st else "-",
+        l2txt(de.get("l2")), 100 * (de.get("starved_share") or 0), de.get("doubles_bijective"),
+        de.get("float32_bijective"), de.get("seam_over_sqrt_area") or 0, ratio))
+for name in methods:
+    l2 = [r["l2"] if r.get("l2") is not None else float("inf") for r in rows if r["method"] == name and "l2" in r]
+    if l2:
+        print("%s: %d maps, median L2 %.3g, worst %.3g, doubles bijective %d, float32 bijective %d" % (
+            name, len(l2), statistics.median(l2), max(l2),
+            sum(1 for r in rows if r["method"] == name and r.get("doubles_bijective")),
+            sum(1 for r in rows if r["method"] == name and r.get("float32_bijective"))))

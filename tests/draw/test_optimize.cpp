@@ -1,0 +1,171 @@
+// The default map (short-loops cut with augmentation, optimized drawing):
+// certified in doubles and float32 on closed and open generated surfaces,
+// every kept optimizer iterate bijective by an independent check, and
+// measurably better than the paper's method on an elongated shape.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+#include "cutfold/draw/optimize.hpp"
+#include "cutfold/error.hpp"
+#include "cutfold/texture/texture.hpp"
+#include "cutfold/topology/topology.hpp"
+#include "generated.hpp"
+#include "independent_checker.hpp"
+#include "shapes.hpp"
+
+using namespace cutfold;
+namespace fs = std::filesystem;
+
+namespace {
+// The written map, re-judged from the files by the independent checker.
+void expect_written_map_bijective(const TextureRun& run, const ConnectedMesh& m, bool closed) {
+  auto v = checker::check_map(checker::read_obj_map(run.obj_path, run.exact_uv_path));
+  EXPECT_TRUE(v.bijective) << v.why;
+  EXPECT_EQ(v.surface_closed, closed);
+  EXPECT_EQ(v.surface_euler, topology_of(m.surface()).euler_characteristic);
+}
+
+// An in-memory ObjMap of a drawing, for the independent checker.
+checker::ObjMap obj_map(const Disc& disc, const Drawing& d) {
+  checker::ObjMap map;
+  const auto& dd = disc.data();
+  for (const auto& p : dd.points) map.v.push_back(p);
+  for (const auto& uv : d.uv) map.vt.push_back({mpq_class(uv[0]), mpq_class(uv[1])});
+  for (const auto& t : dd.triangles) {
+    map.ft.push_back({static_cast<int>(t[0]), static_cast<int>(t[1]), static_cast<int>(t[2])});
+    map.fv.push_back({static_cast<int>(dd.surface_vertex[t[0]]), static_cast<int>(dd.surface_vertex[t[1]]),
+                      static_cast<int>(dd.surface_vertex[t[2]])});
+  }
+  return map;
+}
+}  // namespace
+
+TEST(DefaultMap, ClosedGeneratedSurfacesCertifyInDoublesAndFloat32) {
+  // Doubles always; float32 is not yet reached on every surface (high
+  // genus with many short loops through one root): at least 90% here.
+  std::size_t cases = 0, float32 = 0;
+  for (const auto& c : generated_cases()) {
+    if (c.options.seed == 11) continue;  // two seeds per size keep the suite short
+    SCOPED_TRACE(c.label());
+    ClosedMesh m = ClosedMesh::from(build_surface(generate_plate_surface(c.options)));
+    fs::path dir = fs::temp_directory_path() / ("cutfold-default-" + std::to_string(::getpid()));
+    TextureOptions o;
+    o.picture_size = 64;
+    TextureRun run = texture(m, "map", dir.string(), o);
+    ASSERT_TRUE(run.result.certificate.bijective);
+    EXPECT_EQ(run.result.drawing.arithmetic, "double");
+    EXPECT_TRUE(run.exact_uv_path.empty());
+    ++cases;
+    float32 += run.result.float32_bijective;
+    EXPECT_EQ(run.result.float32_written, run.result.float32_bijective);
+    EXPECT_TRUE(run.result.certificate.boundary_on_placement);
+    EXPECT_TRUE(run.result.optimized);
+    EXPECT_LE(run.result.optimization.energy, run.result.optimization.start_energy);
+    expect_written_map_bijective(run, m, true);
+    fs::remove_all(dir);
+  }
+  EXPECT_GE(10 * float32, 9 * cases) << float32 << " of " << cases << " maps certified in float32";
+}
+
+TEST(DefaultMap, OpenGeneratedSurfacesCertify) {
+  for (int genus : {0, 1, 3})
+    for (int holes : {1, 2, 4}) {
+      SCOPED_TRACE("genus " + std::to_string(genus) + " holes " + std::to_string(holes));
+      ConnectedMesh m = ConnectedMesh::from(build_surface(opened_plate_soup(genus, 2, holes, 99)));
+      ASSERT_EQ(topology_of(m.surface()).boundary_loops, static_cast<std::size_t>(holes));
+      EXPECT_THROW(
+          {
+            CutOptions paper;
+            paper.method = CutMethod::Paper;
+            find_cut(m, paper);
+          },
+          HasBoundary);
+      CutGraph cut = find_cut(m);
+      EXPECT_EQ(cut.surface_boundary.edges, 3u * static_cast<std::size_t>(holes));
+      fs::path dir = fs::temp_directory_path() / ("cutfold-open-" + std::to_string(::getpid()));
+      TextureOptions o;
+      o.picture_size = 64;
+      TextureRun run = texture(m, "map", dir.string(), o);
+      ASSERT_TRUE(run.result.certificate.bijective);
+      EXPECT_TRUE(run.result.float32_bijective);
+      EXPECT_TRUE(run.exact_uv_path.empty());
+      expect_written_map_bijective(run, m, false);
+      fs::remove_all(dir);
+    }
+}
+
+TEST(DefaultMap, ElongatedCapsuleIsNotSqueezedAndBeatsThePaper) {
+  // A capsule 20 wide-units long, cut pole to pole, unrolls to a strip of
+  // aspect about 20 / (2 pi) = 3.2; the affine map of such a strip onto the
+  // square has L2 stretch sqrt((3.2 + 1 / 3.2) / 2) = 1.32, and the
+  // optimizer starts below that bound's neighbourhood or improves on it.
+  ClosedMesh m = ClosedMesh::from(build_surface(capsule_soup(20.0)));
+  UnfoldResult best = unfold(m);
+  ASSERT_TRUE(best.certificate.bijective);
+  EXPECT_TRUE(best.float32_bijective);
+  EXPECT_LT(best.quality.l2_stretch, 1.5);
+  EXPECT_EQ(best.quality.starved_faces, 0u);
+  UnfoldOptions paper;
+  paper.cut.method = CutMethod::Paper;
+  paper.drawing = DrawingMethod::Tutte;
+  paper.weights = TutteWeights::Uniform;
+  UnfoldResult p = unfold(m, paper);
+  ASSERT_TRUE(p.certificate.bijective);
+  // The paper's two-edge slit pins the sphere to 4 boundary vertices.
+  EXPECT_GT(p.quality.l2_stretch, 10 * best.quality.l2_stretch);
+  EXPECT_GT(p.quality.starved_faces, p.quality.faces / 10);
+}
+
+TEST(Optimizer, EveryKeptIterateIsBijectiveByTheIndependentChecker) {
+  Disc disc = split_chords(opened_plate(2, 1, 12345)).disc;
+  BoundaryPlacement place = place_boundary(disc, BoundaryShape::Square);
+  Drawing start = tutte_drawing(disc, place, TutteWeights::Uniform);
+  ASSERT_TRUE(certify_drawing(disc, start, &place).bijective);
+  std::vector<Drawing> kept;
+  OptimizeOptions o;
+  o.accept = [&](const Drawing& d) {
+    bool ok = certify_drawing(disc, d, &place).bijective;
+    if (ok) kept.push_back(d);
+    return ok;
+  };
+  OptimizeResult r = optimize_drawing(disc, place, start, o);
+  ASSERT_GT(r.iterations, 0);
+  EXPECT_EQ(kept.size(), static_cast<std::size_t>(r.iterations) + 1);  // the start, then each kept iterate
+  EXPECT_LT(r.energy, r.start_energy);
+  for (std::size_t i = 0; i < kept.size(); ++i) {
+    SCOPED_TRACE("iterate " + std::to_string(i));
+    auto v = checker::check_map(obj_map(disc, kept[i]));
+    EXPECT_TRUE(v.bijective) << v.why;
+  }
+  EXPECT_EQ(r.drawing.uv, kept.back().uv);
+}
+
+TEST(Optimizer, SlidingKeepsTheBoundaryOnItsSides) {
+  Disc disc = split_chords(opened_plate(1, 2, 11)).disc;
+  BoundaryPlacement place = place_boundary(disc, BoundaryShape::Square);
+  Drawing start = tutte_drawing(disc, place, TutteWeights::MeanValue);
+  OptimizeOptions o;
+  o.accept = [&](const Drawing& d) { return certify_drawing(disc, d, &place).bijective; };
+  OptimizeResult r = optimize_drawing(disc, place, start, o);
+  const auto& B = disc.boundary();
+  std::size_t moved = 0;
+  for (std::size_t i = 0; i < B.size(); ++i) {
+    const auto& a = r.drawing.uv[B[i]];
+    const auto& p = place.uv[i];
+    moved += a != p;
+    // Each vertex keeps its side: one coordinate unchanged and 0 or 1.
+    EXPECT_TRUE((a[0] == p[0] && (p[0] == 0 || p[0] == 1)) || (a[1] == p[1] && (p[1] == 0 || p[1] == 1)));
+  }
+  for (auto c : place.corners) EXPECT_EQ(r.drawing.uv[B[c]], place.uv[c]);
+  EXPECT_GT(moved, 0u) << "sliding was expected to move some boundary vertex";
+  // A drawing moved off its side must fail the certificate.
+  Drawing off = r.drawing;
+  for (std::size_t i = 0; i < B.size(); ++i)
+    if (std::find(place.corners.begin(), place.corners.end(), i) == place.corners.end()) {
+      off.uv[B[i]][0] = off.uv[B[i]][0] * 0.999 + 0.0005;
+      off.uv[B[i]][1] = off.uv[B[i]][1] * 0.999 + 0.0005;
+      break;
+    }
+  EXPECT_FALSE(certify_drawing(disc, off, &place).bijective);
+}
