@@ -273,15 +273,9 @@ UnfoldResult unfold(const ConnectedMesh& mesh, const UnfoldOptions& options) {
   t = clock::now();
   QualityReport quality = measure_quality(split.disc, drawing.uv);
   times.quality = ms_since(t);
-  double area = 0;
-  for (auto f : mesh.mesh().faces()) {
-    auto h = mesh.mesh().halfedge(f);
-    area += std::sqrt(CGAL::squared_area(mesh.mesh().point(mesh.mesh().source(h)), mesh.mesh().point(mesh.mesh().target(h)),
-                                         mesh.mesh().point(mesh.mesh().target(mesh.mesh().next(h)))));
-  }
   UnfoldResult out{std::move(cut), std::move(split.disc), split.chords_split, std::move(placement),
                    std::move(drawing), stats, std::move(cert), std::move(double_cert), std::move(ladder),
-                   std::move(graph), times, {}, {}, false, false, false, {}, 0.0};
+                   std::move(graph), times, {}, {}, false, false, false, {}};
   out.augmentation = std::move(rounds);
   out.optimization = std::move(opt);
   out.optimization.drawing = Drawing{};
@@ -289,7 +283,6 @@ UnfoldResult unfold(const ConnectedMesh& mesh, const UnfoldOptions& options) {
   out.float32_bijective = c32.bijective;
   out.float32_written = float32_written;
   out.quality = quality;
-  out.surface_area = area;
   return out;
 }
 

@@ -117,8 +117,7 @@ struct UnfoldResult {
   // The written uv (the drawing's doubles) rounded to float32, certified:
   bool float32_bijective = false;
   bool float32_written = false;   // the doubles are float32 values (then `certificate` covers both)
-  QualityReport quality;          // of the drawing's doubles
-  double surface_area = 0;        // of the mesh, for seam length over sqrt(area)
+  QualityReport quality;          // of the drawing's doubles (its surface_area: for seam length over sqrt(area))
 };
 
 // find_cut (-> augmentation: extend_cut while Tutte's L2 stretch improves)

@@ -73,4 +73,13 @@ BoundaryPlacement place_boundary(const Disc& disc, BoundaryShape shape) {
   return out;
 }
 
+std::vector<int> square_sides(const BoundaryPlacement& p) {
+  const std::size_t n = p.uv.size();
+  std::vector<int> side(n, -1);
+  if (p.shape != BoundaryShape::Square || n == 0) return side;
+  for (int k = 0; k < 4; ++k)
+    for (std::size_t i = (p.corners[k] + 1) % n; i != p.corners[(k + 1) % 4]; i = (i + 1) % n) side[i] = k;
+  return side;
+}
+
 }  // namespace cutfold

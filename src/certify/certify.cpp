@@ -27,9 +27,7 @@ std::size_t off_placement(const Disc& disc, const Drawing& drawing, const Bounda
       if (drawing.uv[B[i]] != p.uv[i]) return i;
     return std::string::npos;
   }
-  std::vector<int> side(n, -1);  // -1: a corner
-  for (int k = 0; k < 4; ++k)
-    for (std::size_t i = (p.corners[k] + 1) % n; i != p.corners[(k + 1) % 4]; i = (i + 1) % n) side[i] = k;
+  const std::vector<int> side = square_sides(p);  // -1: a corner
   for (std::size_t i = 0; i < n; ++i) {
     const auto& uv = drawing.uv[B[i]];
     switch (side[i]) {

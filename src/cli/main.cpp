@@ -111,7 +111,7 @@ int run_texture(const std::string& file, const std::string& out, const TextureAr
             << q.starved_faces << " (" << 100 * q.starved_share << "%), below one texel of " << q.texel_size << "^2 "
             << q.faces_below_texel << "\n";
   std::cout << "cut (" << cut_method_name(run.result.cut.method) << "): " << run.result.cut.final_cut.edges
-            << " seam edges, length " << run.result.cut.final_cut.length / std::sqrt(run.result.surface_area)
+            << " seam edges, length " << run.result.cut.final_cut.length / std::sqrt(run.result.quality.surface_area)
             << " sqrt(area), " << run.result.cut.augmented_paths << " paths added; chords split: "
             << run.result.chords_split << "\n"
             << "drawing: " << run.result.drawing.method;

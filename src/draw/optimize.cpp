@@ -75,12 +75,10 @@ OptimizeResult optimize_drawing(const Disc& disc, const BoundaryPlacement& place
   const std::size_t nb = B.size();
   for (std::size_t i = 0; i < nb; ++i) coord[2 * B[i]] = coord[2 * B[i] + 1] = kNone;
   if (o.slide_boundary && placement.shape == BoundaryShape::Square) {
-    // Side k runs from corner k to corner k+1: bottom (v = 0), right (u = 1),
-    // top (v = 1), left (u = 0); its free coordinate is u, v, u, v.
-    for (int k = 0; k < 4; ++k) {
-      const std::size_t c0 = placement.corners[k], c1 = placement.corners[(k + 1) % 4];
-      for (std::size_t i = (c0 + 1) % nb; i != c1; i = (i + 1) % nb) coord[2 * B[i] + (k % 2 == 0 ? 0 : 1)] = 0;
-    }
+    // Bottom and top (sides 0, 2) free u; right and left (1, 3) free v.
+    const std::vector<int> side = square_sides(placement);
+    for (std::size_t i = 0; i < nb; ++i)
+      if (side[i] >= 0) coord[2 * B[i] + (side[i] % 2 == 0 ? 0 : 1)] = 0;
   }
   std::uint32_t n = 0;
   for (auto& c : coord)

@@ -19,6 +19,7 @@
 #include "cutfold/draw/tutte.hpp"
 #include "cutfold/exact/dixon.hpp"
 #include "cutfold/error.hpp"
+#include "cutfold/quality/quality.hpp"
 
 namespace cutfold {
 
@@ -121,50 +122,6 @@ double tan_half_angle(const std::array<double, 3>& p, const std::array<double, 3
   return den > 0 ? cross / den : 1e12;  // an angle of pi: tan(pi/2)
 }
 
-// Per-vertex L2 stretch (Sander et al. 2001) of a drawing over the surface,
-// area-weighted over each vertex's faces and normalized so that a map with
-// uniform scale has stretch 1.
-std::vector<double> vertex_stretch(const DiscData& d, const std::vector<std::array<double, 2>>& uv) {
-  const std::size_t V = d.surface_vertex.size();
-  std::vector<double> num(V, 0.0), den(V, 0.0);
-  double area3 = 0, area2 = 0;
-  std::vector<double> sig(d.triangles.size(), 1.0), a3(d.triangles.size(), 0.0);
-  for (std::size_t f = 0; f < d.triangles.size(); ++f) {
-    const auto& t = d.triangles[f];
-    const auto &q1 = d.points[d.surface_vertex[t[0]]], &q2 = d.points[d.surface_vertex[t[1]]],
-               &q3 = d.points[d.surface_vertex[t[2]]];
-    double s1 = uv[t[0]][0], t1 = uv[t[0]][1], s2 = uv[t[1]][0], t2 = uv[t[1]][1], s3 = uv[t[2]][0], t3 = uv[t[2]][1];
-    double A = ((s2 - s1) * (t3 - t1) - (s3 - s1) * (t2 - t1)) / 2;
-    double e1[3] = {q2[0] - q1[0], q2[1] - q1[1], q2[2] - q1[2]}, e2[3] = {q3[0] - q1[0], q3[1] - q1[1], q3[2] - q1[2]};
-    double cx = e1[1] * e2[2] - e1[2] * e2[1], cy = e1[2] * e2[0] - e1[0] * e2[2], cz = e1[0] * e2[1] - e1[1] * e2[0];
-    a3[f] = 0.5 * std::sqrt(cx * cx + cy * cy + cz * cz);
-    area3 += a3[f];
-    area2 += std::abs(A);
-    if (std::abs(A) < 1e-300) {
-      sig[f] = 1e6;
-      continue;
-    }
-    double Ss[3], St[3];
-    for (int k = 0; k < 3; ++k) {
-      Ss[k] = (q1[k] * (t2 - t3) + q2[k] * (t3 - t1) + q3[k] * (t1 - t2)) / (2 * A);
-      St[k] = (q1[k] * (s3 - s2) + q2[k] * (s1 - s3) + q3[k] * (s2 - s1)) / (2 * A);
-    }
-    double a = Ss[0] * Ss[0] + Ss[1] * Ss[1] + Ss[2] * Ss[2], c = St[0] * St[0] + St[1] * St[1] + St[2] * St[2];
-    sig[f] = std::sqrt((a + c) / 2);
-  }
-  const double norm = area3 > 0 ? std::sqrt(area2 / area3) : 1.0;
-  for (std::size_t f = 0; f < d.triangles.size(); ++f)
-    for (auto v : d.triangles[f]) {
-      double sf = sig[f] * norm;
-      num[v] += a3[f] * sf * sf;
-      den[v] += a3[f];
-    }
-  std::vector<double> out(V, 1.0);
-  for (std::size_t v = 0; v < V; ++v)
-    if (den[v] > 0) out[v] = std::clamp(std::sqrt(num[v] / den[v]), 1e-6, 1e6);
-  return out;
-}
-
 }  // namespace
 
 TutteSolver::TutteSolver(const Disc& disc, const BoundaryPlacement& placement, TutteWeights weights)
@@ -257,7 +214,8 @@ TutteSolver::TutteSolver(const Disc& disc, const BoundaryPlacement& placement, T
     // positive weights, so each is a Tutte drawing under Floater's theorem;
     // the best by total stretch is kept (at most 6 rounds).
     auto total_stretch = [&](const std::vector<std::array<double, 2>>& uv, std::vector<double>& sigma) {
-      sigma = vertex_stretch(d, uv);
+      sigma = vertex_stretch(disc, uv);
+      for (double& x : sigma) x = std::clamp(x, 1e-6, 1e6);
       double t = 0;
       for (double x : sigma) t += x * x;
       return t;

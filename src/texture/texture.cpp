@@ -73,7 +73,7 @@ nlohmann::json certificate_json(const ConnectedMesh& mesh, const UnfoldResult& r
   if (r.placement.shape == BoundaryShape::Square)
     j["boundary"]["corners"] = {r.placement.corners[0], r.placement.corners[1], r.placement.corners[2],
                                 r.placement.corners[3]};
-  const double sqrt_area = std::sqrt(std::max(r.surface_area, 1e-300));
+  const double sqrt_area = std::sqrt(std::max(r.quality.surface_area, 1e-300));
   j["float32_bijective"] = r.float32_bijective;
   j["float32_written"] = r.float32_written;
   j["boundary_on_placement"] = c.boundary_on_placement;

@@ -35,4 +35,9 @@ BoundaryPlacement place_boundary(const Disc& disc, BoundaryShape shape);
 
 const char* shape_name(BoundaryShape s);
 
+// Square: per position in Disc::boundary(), the side it lies on (0 bottom
+// v = 0, 1 right u = 1, 2 top v = 1, 3 left u = 0: side k runs from corner
+// k to corner k+1), or -1 for a corner. Circle: every entry -1. Cost: O(boundary).
+std::vector<int> square_sides(const BoundaryPlacement& placement);
+
 }  // namespace cutfold
