@@ -75,6 +75,7 @@ add_library(cutfold STATIC
   src/render/image.cpp
   src/render/render.cpp
   src/io/write_texture.cpp
+  src/io/output_set.cpp
   src/io/write_cut.cpp
   src/io/read_uv_map.cpp
   src/texture/texture.cpp

@@ -7,6 +7,7 @@
 
 #include "cutfold/cut/open_along_cut.hpp"
 #include "cutfold/error.hpp"
+#include "cutfold/io/output_set.hpp"
 #include "cutfold/io/write_texture.hpp"
 #include "cutfold/render/image.hpp"
 #include "cutfold/render/render.hpp"
@@ -60,9 +61,10 @@ std::vector<std::vector<std::uint32_t>> polylines(const SurfaceMesh& m, const Cu
 CutReport write_cut_report(const ConnectedMesh& mesh, const std::string& name, const std::string& out_dir,
                            const CutOptions& options, int picture_size) {
   const SurfaceMesh& m = mesh.mesh();
+  OutputSet out(out_dir, name, {name + ".cut.obj", name + ".disc.obj", name + ".cut.png", name + ".cut.json"},
+                OutputSetOptions{{mesh.source()}, {}});
   CutReport r{find_cut(mesh, options)};
   Disc disc = open_along_cut(mesh, r.cut);
-  AtomicOutput out(out_dir);
 
   std::string verts;
   for (auto v : m.vertices()) {
@@ -78,7 +80,7 @@ CutReport write_cut_report(const ConnectedMesh& mesh, const std::string& name, c
       for (auto v : l) text += " " + std::to_string(v + 1);
       text += "\n";
     }
-    r.cut_obj_path = out.dir() + "/" + name + ".cut.obj";
+    r.cut_obj_path = out.final_path(name + ".cut.obj");
     write_text_file(out.stage(name + ".cut.obj"), text);
   }
   {
@@ -90,7 +92,7 @@ CutReport write_cut_report(const ConnectedMesh& mesh, const std::string& name, c
     }
     for (const auto& t : d.triangles)
       text += "f " + std::to_string(t[0] + 1) + " " + std::to_string(t[1] + 1) + " " + std::to_string(t[2] + 1) + "\n";
-    r.disc_obj_path = out.dir() + "/" + name + ".disc.obj";
+    r.disc_obj_path = out.final_path(name + ".disc.obj");
     write_text_file(out.stage(name + ".disc.obj"), text);
   }
   {
@@ -129,7 +131,7 @@ CutReport write_cut_report(const ConnectedMesh& mesh, const std::string& name, c
     }
     RenderOptions ro;
     ro.view_size = picture_size;
-    r.picture_path = out.dir() + "/" + name + ".cut.png";
+    r.picture_path = out.final_path(name + ".cut.png");
     write_png(out.stage(name + ".cut.png"), render_front_back(tm, tex, ro));
   }
   const Topology topo = topology_of(mesh.surface());
@@ -147,9 +149,9 @@ CutReport write_cut_report(const ConnectedMesh& mesh, const std::string& name, c
               {"polylines", r.polylines}};
   j["disc"] = {{"vertices", disc.vertex_count()}, {"faces", disc.triangles().size()}, {"boundary", disc.boundary().size()}};
   r.json = j.dump(2) + "\n";
-  r.json_path = out.dir() + "/" + name + ".cut.json";
+  r.json_path = out.final_path(name + ".cut.json");
   write_text_file(out.stage(name + ".cut.json"), r.json);
-  out.commit();
+  out.commit(name + ".cut.json");
   return r;
 }
 

@@ -2,9 +2,6 @@
 
 #include <charconv>
 #include <cstdio>
-#include <filesystem>
-#include <system_error>
-#include <unistd.h>
 
 #include "cutfold/error.hpp"
 
@@ -58,38 +55,6 @@ void write_text_file(const std::string& path, const std::string& text) {
   bool ok = std::fwrite(text.data(), 1, text.size(), f) == text.size();
   ok = std::fclose(f) == 0 && ok;
   if (!ok) throw IoError(path + ": write failed", Location{path});
-}
-
-AtomicOutput::AtomicOutput(std::string dir) : dir_(std::move(dir)) {
-  std::error_code ec;
-  std::filesystem::create_directories(dir_, ec);
-  if (ec || !std::filesystem::is_directory(dir_))
-    throw IoError(dir_ + ": cannot create the output folder (" + ec.message() + ")", Location{dir_});
-}
-
-std::string AtomicOutput::stage(const std::string& name) {
-  std::string final_path = (std::filesystem::path(dir_) / name).string();
-  std::string temp = final_path + ".part" + std::to_string(::getpid());
-  files_.emplace_back(temp, final_path);
-  return temp;
-}
-
-void AtomicOutput::commit() {
-  for (const auto& [temp, final_path] : files_) {
-    std::error_code ec;
-    std::filesystem::rename(temp, final_path, ec);
-    if (ec) throw IoError(final_path + ": cannot move the finished file into place (" + ec.message() + ")",
-                          Location{final_path});
-  }
-  committed_ = true;
-}
-
-AtomicOutput::~AtomicOutput() {
-  if (committed_) return;
-  for (const auto& f : files_) {
-    std::error_code ec;
-    std::filesystem::remove(f.first, ec);
-  }
 }
 
 }  // namespace cutfold

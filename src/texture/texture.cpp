@@ -9,6 +9,7 @@
 
 #include "cutfold/error.hpp"
 #include "cutfold/exact/dyadic.hpp"
+#include "cutfold/io/output_set.hpp"
 #include "cutfold/io/write_texture.hpp"
 #include "../io/cut_json.hpp"
 #include "cutfold/render/image.hpp"
@@ -174,22 +175,35 @@ void check_round_trip(const std::string& obj_text, const Drawing& drawing, const
 
 }  // namespace
 
+std::vector<std::string> texture_files(const std::string& name) {
+  return {name + ".obj", name + ".mtl", name + "_texture.png", name + ".png", name + ".exact-uv.txt",
+          name + ".certificate.json"};
+}
+
 TextureRun texture(const ConnectedMesh& mesh, const std::string& name, const std::string& out_dir,
                    const TextureOptions& o) {
+  // Every target is checked before any work: a run that would overwrite its
+  // input, or a folder in the way of a file, fails at once.
+  OutputSetOptions so = o.output;
+  so.inputs.push_back(mesh.source());
+  if (!o.image_path.empty()) so.inputs.push_back(o.image_path);
+  OutputSet out(out_dir, name, texture_files(name), so);
+  const std::string cert_name = name + ".certificate.json";
   // Read the image first: a bad --image fails before any work or output.
   Image tex = o.image_path.empty() ? default_texture() : read_png(o.image_path);
   UnfoldResult r = unfold(mesh, o.unfold);
   auto t0 = std::chrono::steady_clock::now();
-  AtomicOutput out(out_dir);
   TextureRun run{std::move(r)};
   TextureOptions opts = o;
   opts.exact_uv_name = name + ".exact-uv.txt";
   const UnfoldResult& res = run.result;
-  run.certificate_path = out.dir() + "/" + name + ".certificate.json";
+  run.certificate_path = out.final_path(cert_name);
   if (!res.certificate.bijective) {
+    // The certificate alone, and every earlier file of NAME removed: the
+    // folder never holds a map beside a certificate that disowns it.
     run.certificate_json = certificate_json(mesh, res, opts, 0).dump(2) + "\n";
-    write_text_file(out.stage(name + ".certificate.json"), run.certificate_json);
-    out.commit();
+    write_text_file(out.stage(cert_name), run.certificate_json);
+    out.commit(cert_name);
     const auto& c = res.certificate;
     throw NotCertified("texture: the drawing of " + mesh.source() + " is not a certified bijection: " +
                            std::to_string(c.flipped) + " flipped and " + std::to_string(c.zero_area) +
@@ -203,10 +217,10 @@ TextureRun texture(const ConnectedMesh& mesh, const std::string& name, const std
     std::ostringstream s;
     write_obj(s, tm, name + ".mtl", "cutfold",
               "cutfold texture map of " + mesh.source() + "\nuv certified bijective onto the " +
-                  shape_name(res.placement.shape) + " (see " + name + ".certificate.json)");
+                  shape_name(res.placement.shape) + " (see " + cert_name + ")");
     std::string text = s.str();
     check_round_trip(text, res.drawing, name + ".obj");
-    run.obj_path = out.dir() + "/" + name + ".obj";
+    run.obj_path = out.final_path(name + ".obj");
     write_text_file(out.stage(name + ".obj"), text);
   }
   if (!res.drawing.exact_uv.empty()) {
@@ -215,22 +229,22 @@ TextureRun texture(const ConnectedMesh& mesh, const std::string& name, const std
                        "# each coordinate exactly MANTISSA * 2^EXPONENT\nvertices " +
                        std::to_string(res.drawing.exact_uv.size()) + "\n";
     for (const auto& uv : res.drawing.exact_uv) text += dyadic_text(uv[0]) + " " + dyadic_text(uv[1]) + "\n";
-    run.exact_uv_path = out.dir() + "/" + name + ".exact-uv.txt";
+    run.exact_uv_path = out.final_path(name + ".exact-uv.txt");
     write_text_file(out.stage(name + ".exact-uv.txt"), text);
   }
-  run.mtl_path = out.dir() + "/" + name + ".mtl";
+  run.mtl_path = out.final_path(name + ".mtl");
   write_text_file(out.stage(name + ".mtl"),
              "newmtl cutfold\nKa 1 1 1\nKd 1 1 1\nKs 0 0 0\nillum 1\nmap_Kd " + tex_name + "\n");
-  run.texture_path = out.dir() + "/" + tex_name;
+  run.texture_path = out.final_path(tex_name);
   write_png(out.stage(tex_name), tex);
   RenderOptions ro;
   ro.view_size = o.picture_size;
-  run.picture_path = out.dir() + "/" + name + ".png";
+  run.picture_path = out.final_path(name + ".png");
   write_png(out.stage(name + ".png"), render_front_back(tm, tex, ro));
   run.write_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   run.certificate_json = certificate_json(mesh, res, opts, run.write_ms).dump(2) + "\n";
-  write_text_file(out.stage(name + ".certificate.json"), run.certificate_json);
-  out.commit();
+  write_text_file(out.stage(cert_name), run.certificate_json);
+  out.commit(cert_name);
   return run;
 }
 

@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <filesystem>
+#include <fstream>
 
 #include "cutfold/error.hpp"
 #include "cutfold/exact/dixon.hpp"
@@ -96,21 +97,43 @@ TEST(HardInputs, HighValenceVertex) {
   EXPECT_TRUE(r.certificate.bijective);
 }
 
-TEST(HardInputs, UncertifiedRunWritesNoMap) {
-  // Nested layers beyond doubles, with the ladder cut off after doubles.
+TEST(HardInputs, EachRunReplacesEveryFileOfItsName) {
+  // Three runs for one NAME in one folder: the paper's method (big floats,
+  // a side file), the default (doubles: the side file must go), and the
+  // paper's method with the ladder cut off after doubles (not certified:
+  // only the certificate may remain, every earlier map must go).
   ClosedMesh m = ClosedMesh::from(build_surface(hard::nested_squares_sphere(60)));
   fs::path dir = fs::temp_directory_path() / ("cutfold-nomap-" + std::to_string(::getpid()));
+  auto read = [&](const char* f) {
+    std::ifstream in(dir / f);
+    return std::string((std::istreambuf_iterator<char>(in)), {});
+  };
+  auto no_staging_left = [&] {
+    for (const auto& e : fs::directory_iterator(dir))
+      EXPECT_EQ(e.path().filename().string().find(".cutfold-"), std::string::npos) << "left: " << e.path();
+  };
   TextureOptions o;
+  o.picture_size = 64;
+  o.unfold = paper_method();
+  TextureRun big = texture(m, "nested", dir.string(), o);
+  ASSERT_FALSE(big.exact_uv_path.empty()) << "the paper's method was expected to need big floats here";
+  EXPECT_TRUE(fs::exists(dir / "nested.exact-uv.txt"));
+
+  o.unfold = UnfoldOptions{};
+  TextureRun doubles = texture(m, "nested", dir.string(), o);
+  ASSERT_TRUE(doubles.exact_uv_path.empty());
+  EXPECT_FALSE(fs::exists(dir / "nested.exact-uv.txt")) << "a side file of the earlier run was left";
+  EXPECT_NE(read("nested.certificate.json").find("\"exact_uv_file\": null"), std::string::npos);
+  no_staging_left();
+
   o.unfold = paper_method();
   o.unfold.max_bits = 64;  // no refinement rung
   o.unfold.exact_rung = false;
-  o.picture_size = 64;
   EXPECT_THROW(texture(m, "nested", dir.string(), o), NotCertified);
-  EXPECT_TRUE(fs::exists(dir / "nested.certificate.json"));
+  EXPECT_NE(read("nested.certificate.json").find("\"bijective\": false"), std::string::npos);
   for (const char* f : {"nested.obj", "nested.mtl", "nested.png", "nested_texture.png", "nested.exact-uv.txt"})
-    EXPECT_FALSE(fs::exists(dir / f)) << f;
-  for (const auto& e : fs::directory_iterator(dir))
-    EXPECT_EQ(e.path().string().find(".part"), std::string::npos) << "a temporary file was left: " << e.path();
+    EXPECT_FALSE(fs::exists(dir / f)) << f << " of an earlier run sits beside a certificate saying not bijective";
+  no_staging_left();
   fs::remove_all(dir);
 }
 

@@ -162,3 +162,21 @@ TEST(Cli, CertifyExitCodeIsZeroIffInjective) {
   EXPECT_EQ(run("certify /nonexistent.obj").code, 3);
   for (const auto& f : {good, bad, pic}) fs::remove(f);
 }
+
+TEST(Cli, TextureRefusesToOverwriteItsInput) {
+  // texture DIR/x.obj --out DIR would write DIR/x.obj: refused before any
+  // work, the input untouched, nothing written.
+  fs::path dir = temp("own-input");
+  fs::create_directories(dir);
+  const std::string mesh = "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\nf 1 3 2\nf 1 2 4\nf 2 3 4\nf 1 4 3\n";
+  write(dir / "x.obj", mesh);
+  CommandResult r = run("texture " + (dir / "x.obj").string() + " --out " + dir.string() + " --picture-size 64");
+  EXPECT_EQ(r.code, 3) << r.out;
+  EXPECT_NE(r.out.find("is the input file"), std::string::npos) << r.out;
+  std::ifstream in(dir / "x.obj");
+  EXPECT_EQ(std::string(std::istreambuf_iterator<char>(in), {}), mesh);
+  std::size_t entries = 0;
+  for (const auto& e : fs::directory_iterator(dir)) entries += e.path().filename() != "x.obj";
+  EXPECT_EQ(entries, 0u) << "something was written";
+  fs::remove_all(dir);
+}

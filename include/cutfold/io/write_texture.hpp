@@ -1,9 +1,8 @@
-// Writers for textured meshes, and all-or-nothing output.
+// Writers for textured meshes.
 #pragma once
 
 #include <ostream>
 #include <string>
-#include <vector>
 
 #include "cutfold/cut/disc.hpp"
 #include "cutfold/draw/drawing.hpp"
@@ -26,25 +25,5 @@ void write_obj(std::ostream& out, const TexturedMesh& mesh, const std::string& m
 
 // Writes text to path; throws IoError naming the path on failure.
 void write_text_file(const std::string& path, const std::string& text);
-
-// Files written under temporary names and renamed into place only by
-// commit(); destroyed without commit, it removes them: a failed run leaves
-// no half-written output. Throws IoError on any write failure.
-class AtomicOutput {
- public:
-  explicit AtomicOutput(std::string dir);
-  ~AtomicOutput();
-  AtomicOutput(const AtomicOutput&) = delete;
-  AtomicOutput& operator=(const AtomicOutput&) = delete;
-  // The temporary path to write `name` (a file name inside dir) to.
-  std::string stage(const std::string& name);
-  void commit();
-  const std::string& dir() const { return dir_; }
-
- private:
-  std::string dir_;
-  std::vector<std::pair<std::string, std::string>> files_;  // temp, final
-  bool committed_ = false;
-};
 
 }  // namespace cutfold

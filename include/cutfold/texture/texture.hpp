@@ -4,6 +4,7 @@
 
 #include <string>
 
+#include "cutfold/io/output_set.hpp"
 #include "cutfold/pipeline.hpp"
 
 namespace cutfold {
@@ -14,6 +15,7 @@ struct TextureOptions {
   int picture_size = 600;   // pixels per view in NAME.png
   double load_ms = 0;       // reported in the certificate's timings, measured by the caller
   std::string exact_uv_name;  // set by texture(): the side file's name
+  OutputSetOptions output;    // extra inputs to protect, and the test hook; the mesh and image are always protected
 };
 
 struct TextureRun {
@@ -34,7 +36,15 @@ struct TextureRun {
 // with the certified doubles before anything is moved into place.
 // If the certificate is not bijective, only NAME.certificate.json is
 // written, and NotCertified is thrown: no uncertified map leaves.
-// Throws IoError on write failures (leaving no partial files).
+// The run owns every file texture_files(name) lists in out_dir: they appear
+// together, and files of an earlier run for NAME that this run does not
+// write (a side file, or the map of a run now not certified) are removed
+// (OutputSet). Throws IoError before any work when a target is the mesh or
+// the image, or is a folder; IoError on write failures, leaving the folder
+// as it was.
+// The file names a texture run for NAME owns in its folder.
+std::vector<std::string> texture_files(const std::string& name);
+
 TextureRun texture(const ConnectedMesh& mesh, const std::string& name, const std::string& out_dir,
                    const TextureOptions& options = {});
 
