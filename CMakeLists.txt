@@ -51,6 +51,7 @@ add_library(cutfold STATIC
   src/error.cpp
   src/pipeline.cpp
   src/exact/dyadic.cpp
+  src/exact/exact_points.cpp
   src/exact/dixon.cpp
   src/mesh/soup_readers.cpp
   src/mesh/build_surface.cpp
@@ -70,6 +71,7 @@ add_library(cutfold STATIC
   src/draw/optimize.cpp
   src/quality/quality.cpp
   src/certify/certify.cpp
+  src/certify/drawing_order.cpp
   src/certify/straight_line.cpp
   src/certify/uv_map.cpp
   src/render/image.cpp

@@ -1,9 +1,30 @@
 #include "cutfold/error.hpp"
 
+#include <algorithm>
+
 namespace cutfold {
 
 Error::Error(ErrorKind kind, std::string message, Location where)
     : std::runtime_error(std::move(message)), kind_(kind), where_(std::move(where)) {}
+
+std::string quote_input(std::string_view text, std::size_t max) {
+  static const char* hex = "0123456789abcdef";
+  std::string out = "'";
+  const std::size_t n = std::min(text.size(), max);
+  for (std::size_t i = 0; i < n; ++i) {
+    const auto c = static_cast<unsigned char>(text[i]);
+    if (c >= 0x20 && c < 0x7f && c != '\\' && c != '\'') {
+      out += static_cast<char>(c);
+    } else {
+      out += "\\x";
+      out += hex[c >> 4];
+      out += hex[c & 15];
+    }
+  }
+  out += "'";
+  if (text.size() > max) out += "... (" + std::to_string(text.size()) + " bytes)";
+  return out;
+}
 
 const char* kind_name(ErrorKind kind) {
   switch (kind) {

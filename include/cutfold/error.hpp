@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <stdexcept>
 #include <string>
+#include <string_view>
 
 namespace cutfold {
 
@@ -68,6 +69,12 @@ CUTFOLD_DECLARE_ERROR(NotCertified, NotCertified)
 CUTFOLD_DECLARE_ERROR(InternalError, Internal)
 
 #undef CUTFOLD_DECLARE_ERROR
+
+// Input text as an error message may show it: in single quotes, bytes
+// outside printable ASCII written as \xNN, cut to at most `max` characters
+// of the input with "..." after. Every reader uses it for what it echoes, so
+// a message is one short printable line whatever the file holds.
+std::string quote_input(std::string_view text, std::size_t max = 80);
 
 // A short stable name for the kind ("parse", "not-manifold", ...), used in
 // JSON reports and in the command's messages.

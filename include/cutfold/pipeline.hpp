@@ -9,6 +9,7 @@
 #include "cutfold/cut/open_along_cut.hpp"
 #include "cutfold/draw/optimize.hpp"
 #include "cutfold/draw/tutte.hpp"
+#include "cutfold/certify/drawing_order.hpp"
 #include "cutfold/graph/embedding.hpp"
 #include "cutfold/graph/planarity.hpp"
 #include "cutfold/graph/skeleton.hpp"

@@ -1,17 +1,18 @@
 // certify_uv_map.
 //
 // Glossary:
-//   Nums        exact predicates on one number type (doubles through CGAL's
-//               Epick, or dyadics through GMP): orient, cmp_x, cmp_y, equal
-//   shared      corners of two faces that are one surface point drawn at
-//               one place: the same v index and equal uv
-//   charts      faces joined across uv edges (the same two vt indices)
-// The verdict is the conjunction: no zero-area face, no vt used by two v, no
-// pair of faces whose closed images meet outside the hull of their shared
-// corners (proofs/uv_injectivity.md).
+//   ExactPoints  exact predicates on the vt points (doubles through CGAL's
+//                Epick, or the side file's dyadics through GMP)
+//   triangles    the polygons split: ear clipping for simple uv polygons,
+//                a fan for the others; each remembers its polygon
+//   shared       corners of two triangles that are one surface point drawn
+//                at one place: the same v index and equal uv
+//   charts       triangles joined across uv edges (the same two vt indices)
+// The verdict is the conjunction: every uv polygon simple, no zero-area
+// triangle, no vt used by two v, no pair of polygons whose closed images
+// meet outside the hull of their shared corners (proofs/uv_injectivity.md).
 #include "cutfold/certify/uv_map.hpp"
 
-#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/box_intersection_d.h>
 
 #include <algorithm>
@@ -19,20 +20,30 @@
 #include <map>
 #include <numeric>
 #include <set>
+#include <unordered_map>
 
-#include "../exact/exact_points.hpp"
 #include "cutfold/error.hpp"
+#include "cutfold/exact/exact_points.hpp"
 
 namespace cutfold {
+
+void UvMap::add_polygon(const std::vector<std::uint32_t>& v, const std::vector<std::uint32_t>& vt, std::int64_t line) {
+  if (v.size() != vt.size()) throw InternalError("UvMap::add_polygon: v and vt lists differ in length");
+  corner_v.insert(corner_v.end(), v.begin(), v.end());
+  corner_vt.insert(corner_vt.end(), vt.begin(), vt.end());
+  polygon_offsets.push_back(static_cast<std::uint32_t>(corner_v.size()));
+  polygon_line.push_back(line);
+}
+
 namespace {
 
-using K = CGAL::Exact_predicates_inexact_constructions_kernel;
 using Box = CGAL::Box_intersection_d::Box_with_info_d<double, 2, std::size_t>;
+using Tri = std::array<std::uint32_t, 3>;
+constexpr std::size_t kMaxPolygonCorners = 2000;
 
-template <class Nums>
 struct Geometry {
-  const Nums& n;
-  bool equal(std::uint32_t a, std::uint32_t b) const { return n.cmp_x(a, b) == 0 && n.cmp_y(a, b) == 0; }
+  const ExactPoints& n;
+  bool equal(std::uint32_t a, std::uint32_t b) const { return n.equal(a, b); }
   // r on the closed segment pq, given collinear
   bool within(std::uint32_t p, std::uint32_t q, std::uint32_t r) const {
     return n.cmp_x(r, p) * n.cmp_x(r, q) <= 0 && n.cmp_y(r, p) * n.cmp_y(r, q) <= 0;
@@ -48,31 +59,170 @@ struct Geometry {
     if (n.orient(p, a, b) != 0) return false;
     return n.cmp_x(a, p) * n.cmp_x(b, p) > 0 || n.cmp_y(a, p) * n.cmp_y(b, p) > 0;
   }
-  bool in_closed_triangle(const std::array<std::uint32_t, 3>& t, std::uint32_t q) const {
+  bool in_closed_triangle(const Tri& t, std::uint32_t q) const {
     int a = n.orient(t[0], t[1], q), b = n.orient(t[1], t[2], q), c = n.orient(t[2], t[0], q);
     return (a >= 0 && b >= 0 && c >= 0) || (a <= 0 && b <= 0 && c <= 0);
   }
+  // Closed triangles T (sign st) and U (sign su), both of non-zero area:
+  // do their interiors meet? Two convex polygons have disjoint interiors
+  // iff the line of some edge of one weakly separates them.
+  bool interiors_overlap(const Tri& T, int st, const Tri& U, int su) const {
+    auto separates = [&](const Tri& A, int sa, const Tri& B) {
+      for (int i = 0; i < 3; ++i) {
+        bool all_outside = true;
+        for (int j = 0; j < 3 && all_outside; ++j) all_outside = n.orient(A[i], A[(i + 1) % 3], B[j]) * sa <= 0;
+        if (all_outside) return true;
+      }
+      return false;
+    };
+    return !separates(T, st, U) && !separates(U, su, T);
+  }
 };
 
-template <class Nums>
-UvMapVerdict run(const UvMap& m, const Nums& nums, const std::vector<std::array<double, 2>>& box_uv, bool widen) {
-  Geometry<Nums> geo{nums};
-  const std::size_t F = m.uv_faces.size();
-  UvMapVerdict r;
-  // Orientation of every face.
-  std::vector<int> sign(F);
-  for (std::size_t f = 0; f < F; ++f) {
-    const auto& t = m.uv_faces[f];
-    sign[f] = nums.orient(t[0], t[1], t[2]);
+// The uv polygon on corners c (vt indices) is simple: corners at distinct
+// points, adjacent edges not folding back, other edges disjoint. O(k^2).
+bool simple_polygon(const Geometry& g, const std::vector<std::uint32_t>& c) {
+  const std::size_t k = c.size();
+  for (std::size_t i = 0; i < k; ++i)
+    for (std::size_t j = i + 1; j < k; ++j)
+      if (c[i] == c[j] || g.equal(c[i], c[j])) return false;
+  for (std::size_t i = 0; i < k; ++i)
+    for (std::size_t j = i + 1; j < k; ++j) {
+      const std::uint32_t a = c[i], b = c[(i + 1) % k], p = c[j], q = c[(j + 1) % k];
+      if (j == i + 1) {
+        if (g.overlap_from(b, a, q)) return false;
+      } else if (i == 0 && j == k - 1) {
+        if (g.overlap_from(a, b, p)) return false;
+      } else if (g.segments_meet(a, b, p, q)) {
+        return false;
+      }
+    }
+  return true;
+}
+
+// Orientation of a simple polygon: the turn at its lexicographically
+// smallest corner, which is strictly convex.
+int polygon_orientation(const Geometry& g, const std::vector<std::uint32_t>& c) {
+  const std::size_t k = c.size();
+  std::size_t m = 0;
+  for (std::size_t i = 1; i < k; ++i) {
+    int dx = g.n.cmp_x(c[i], c[m]);
+    if (dx < 0 || (dx == 0 && g.n.cmp_y(c[i], c[m]) < 0)) m = i;
   }
-  // vt used with two different v.
+  return g.n.orient(c[(m + k - 1) % k], c[m], c[(m + 1) % k]);
+}
+
+// Ear clipping of a simple polygon of orientation `sign`: an ear is a
+// corner turning with the polygon (strictly) whose closed triangle holds no
+// other remaining corner; its diagonal is then interior, and every simple
+// polygon has one (Meisters' two-ears theorem, which holds with collinear
+// corners). Emits positions into c, in the polygon's orientation.
+bool ear_clip(const Geometry& g, const std::vector<std::uint32_t>& c, int sign,
+              std::vector<std::array<std::size_t, 3>>& out) {
+  std::vector<std::size_t> r(c.size());
+  std::iota(r.begin(), r.end(), std::size_t{0});
+  while (r.size() > 3) {
+    bool found = false;
+    for (std::size_t i = 0; i < r.size() && !found; ++i) {
+      const std::size_t p = r[(i + r.size() - 1) % r.size()], v = r[i], q = r[(i + 1) % r.size()];
+      if (g.n.orient(c[p], c[v], c[q]) != sign) continue;
+      bool empty = true;
+      for (std::size_t w : r)
+        if (w != p && w != v && w != q && g.in_closed_triangle({c[p], c[v], c[q]}, c[w])) {
+          empty = false;
+          break;
+        }
+      if (!empty) continue;
+      out.push_back({p, v, q});
+      r.erase(r.begin() + static_cast<std::ptrdiff_t>(i));
+      found = true;
+    }
+    if (!found) return false;
+  }
+  out.push_back({r[0], r[1], r[2]});
+  return true;
+}
+
+// Area of the intersection of two triangles given counter-clockwise, in
+// doubles (Sutherland-Hodgman): for reports only, never for a decision.
+double overlap_area(std::array<std::array<double, 2>, 3> a, std::array<std::array<double, 2>, 3> b) {
+  std::vector<std::array<double, 2>> poly(b.begin(), b.end()), next;
+  for (int i = 0; i < 3 && !poly.empty(); ++i) {
+    const auto &p = a[i], &q = a[(i + 1) % 3];
+    auto side = [&](const std::array<double, 2>& x) {
+      return (q[0] - p[0]) * (x[1] - p[1]) - (q[1] - p[1]) * (x[0] - p[0]);
+    };
+    next.clear();
+    for (std::size_t j = 0; j < poly.size(); ++j) {
+      const auto &s = poly[j], &e = poly[(j + 1) % poly.size()];
+      const double ss = side(s), se = side(e);
+      if (ss >= 0) next.push_back(s);
+      if ((ss >= 0) != (se >= 0)) {
+        const double t = ss / (ss - se);
+        next.push_back({s[0] + t * (e[0] - s[0]), s[1] + t * (e[1] - s[1])});
+      }
+    }
+    poly.swap(next);
+  }
+  double area = 0;
+  for (std::size_t j = 0; j < poly.size(); ++j) {
+    const auto &s = poly[j], &e = poly[(j + 1) % poly.size()];
+    area += s[0] * e[1] - e[0] * s[1];
+  }
+  return std::max(0.0, area / 2);
+}
+
+UvMapVerdict run(const UvMap& m, const ExactPoints& nums, const std::vector<std::array<double, 2>>& box_uv,
+                 bool widen) {
+  Geometry geo{nums};
+  UvMapVerdict r;
+  const std::size_t P = m.polygon_count();
+
+  // Triangles.
+  std::vector<char> polygon_bad(P, 0);
+  std::vector<std::uint32_t> cvt, cv;
+  std::vector<std::array<std::size_t, 3>> ears;
+  for (std::size_t p = 0; p < P; ++p) {
+    const std::size_t b = m.polygon_offsets[p], k = m.polygon_size(p);
+    if (k > kMaxPolygonCorners)
+      throw Unsupported(m.source + ":" + std::to_string(m.polygon_line[p]) + ": face " + std::to_string(p) + " has " +
+                            std::to_string(k) + " corners; certify splits polygons of up to " +
+                            std::to_string(kMaxPolygonCorners),
+                        Location{m.source, m.polygon_line[p], static_cast<std::int64_t>(p), -1});
+    cvt.assign(m.corner_vt.begin() + b, m.corner_vt.begin() + b + k);
+    cv.assign(m.corner_v.begin() + b, m.corner_v.begin() + b + k);
+    ears.clear();
+    if (k == 3) {
+      ears.push_back({0, 1, 2});
+    } else if (simple_polygon(geo, cvt)) {
+      if (!ear_clip(geo, cvt, polygon_orientation(geo, cvt), ears))
+        throw InternalError("certify_uv_map: no ear in the simple polygon of face " + std::to_string(p));
+    } else {
+      ++r.not_simple_polygons;
+      polygon_bad[p] = 1;
+      for (std::size_t i = 1; i + 1 < k; ++i) ears.push_back({0, i, i + 1});
+    }
+    for (const auto& e : ears) {
+      r.triangle_uv.push_back({cvt[e[0]], cvt[e[1]], cvt[e[2]]});
+      r.triangle_v.push_back({cv[e[0]], cv[e[1]], cv[e[2]]});
+      r.triangle_polygon.push_back(static_cast<std::uint32_t>(p));
+    }
+  }
+  const auto& TU = r.triangle_uv;
+  const auto& TV = r.triangle_v;
+  const std::size_t F = TU.size();
+  std::vector<int> sign(F);
+  for (std::size_t f = 0; f < F; ++f) sign[f] = nums.orient(TU[f][0], TU[f][1], TU[f][2]);
+
+  // vt used with two different v, counted once per vt.
   {
     std::vector<std::uint32_t> v_of(m.uv.size(), UINT32_MAX);
+    std::vector<char> conflict(m.uv.size(), 0);
     for (std::size_t f = 0; f < F; ++f)
       for (int k = 0; k < 3; ++k) {
-        auto t = m.uv_faces[f][k], v = m.position_faces[f][k];
+        auto t = TU[f][k], v = TV[f][k];
         if (v_of[t] == UINT32_MAX) v_of[t] = v;
-        else if (v_of[t] != v) ++r.shared_uv_conflicts;
+        else if (v_of[t] != v && !conflict[t]) conflict[t] = 1, ++r.shared_uv_conflicts;
       }
   }
   // Charts over uv edges.
@@ -85,33 +235,37 @@ UvMapVerdict run(const UvMap& m, const Nums& nums, const std::vector<std::array<
   std::map<std::pair<std::uint32_t, std::uint32_t>, std::vector<std::uint32_t>> edge_faces;
   for (std::uint32_t f = 0; f < F; ++f)
     for (int k = 0; k < 3; ++k) {
-      auto a = m.uv_faces[f][k], b = m.uv_faces[f][(k + 1) % 3];
+      auto a = TU[f][k], b = TU[f][(k + 1) % 3];
       edge_faces[{std::min(a, b), std::max(a, b)}].push_back(f);
     }
   for (const auto& [e, fs] : edge_faces)
     for (std::size_t i = 1; i < fs.size(); ++i) parent[find(fs[i])] = find(fs[0]);
   std::map<std::uint32_t, std::uint32_t> chart_id;
-  r.chart_of_face.resize(F);
+  std::vector<std::uint32_t> chart_of_tri(F);
   for (std::uint32_t f = 0; f < F; ++f) {
     auto [it, inserted] = chart_id.try_emplace(find(f), static_cast<std::uint32_t>(chart_id.size()));
-    r.chart_of_face[f] = it->second;
+    chart_of_tri[f] = it->second;
   }
+  r.chart_of_face.assign(P, 0);
+  for (std::uint32_t f = 0; f < F; ++f) r.chart_of_face[r.triangle_polygon[f]] = chart_of_tri[f];
   r.charts.resize(chart_id.size());
   std::vector<long> positive(r.charts.size(), 0), negative(r.charts.size(), 0);
   std::vector<std::vector<std::uint32_t>> chart_vts(r.charts.size());
+  for (std::size_t p = 0; p < P; ++p) ++r.charts[r.chart_of_face[p]].faces;
   for (std::uint32_t f = 0; f < F; ++f) {
-    auto c = r.chart_of_face[f];
-    ++r.charts[c].faces;
+    auto c = chart_of_tri[f];
     if (sign[f] > 0) ++positive[c];
     else if (sign[f] < 0) ++negative[c];
     else ++r.charts[c].zero_area;
-    for (auto t : m.uv_faces[f]) chart_vts[c].push_back(t);
+    const auto &a = box_uv[TU[f][0]], &b = box_uv[TU[f][1]], &d = box_uv[TU[f][2]];
+    r.charts[c].area += std::fabs((b[0] - a[0]) * (d[1] - a[1]) - (d[0] - a[0]) * (b[1] - a[1])) / 2;
+    for (auto t : TU[f]) chart_vts[c].push_back(t);
   }
   std::vector<long> edges_of(r.charts.size(), 0);
   std::vector<std::vector<std::pair<std::uint32_t, std::uint32_t>>> boundary_of(r.charts.size());
   std::vector<char> nonmanifold(r.charts.size(), 0);
   for (const auto& [e, fs] : edge_faces) {
-    auto c = r.chart_of_face[fs[0]];
+    auto c = chart_of_tri[fs[0]];
     ++edges_of[c];
     if (fs.size() > 2) nonmanifold[c] = 1;
     if (fs.size() == 1) boundary_of[c].push_back(e);
@@ -124,7 +278,9 @@ UvMapVerdict run(const UvMap& m, const Nums& nums, const std::vector<std::array<
     ch.uv_vertices = vts.size();
     ch.counter_clockwise = positive[c] >= negative[c];
     ch.flipped = static_cast<std::size_t>(ch.counter_clockwise ? negative[c] : positive[c]);
-    ch.euler_characteristic = static_cast<long>(vts.size()) - edges_of[c] + static_cast<long>(ch.faces);
+    // Diagonals add as many edges as triangles: the polygons' V - E + F.
+    long triangles = positive[c] + negative[c] + static_cast<long>(ch.zero_area);
+    ch.euler_characteristic = static_cast<long>(vts.size()) - edges_of[c] + triangles;
     // Boundary loops: components of the boundary edges' graph.
     std::map<std::uint32_t, std::uint32_t> up;
     auto f2 = [&](std::uint32_t x) {
@@ -150,13 +306,15 @@ UvMapVerdict run(const UvMap& m, const Nums& nums, const std::vector<std::array<
     r.zero_area += ch.zero_area;
     r.flipped += ch.flipped;
   }
-  for (std::uint32_t f = 0; f < F && r.bad_faces.size() < 64; ++f) {
-    const auto& ch = r.charts[r.chart_of_face[f]];
-    if (sign[f] == 0 || (sign[f] > 0) != ch.counter_clockwise) r.bad_faces.push_back(f);
+  for (std::uint32_t f = 0; f < F; ++f) {
+    const auto& ch = r.charts[chart_of_tri[f]];
+    if (sign[f] == 0 || (sign[f] > 0) != ch.counter_clockwise) polygon_bad[r.triangle_polygon[f]] = 1;
   }
+  for (std::uint32_t p = 0; p < P && r.bad_faces.size() < 64; ++p)
+    if (polygon_bad[p]) r.bad_faces.push_back(p);
 
-  // Pairs of faces.
-  auto make_box = [&](const std::array<std::uint32_t, 3>& t, std::size_t info) {
+  // Pairs of triangles of different polygons.
+  auto make_box = [&](const Tri& t, std::size_t info) {
     double lo[2] = {INFINITY, INFINITY}, hi[2] = {-INFINITY, -INFINITY};
     for (auto v : t)
       for (int k = 0; k < 2; ++k) {
@@ -174,50 +332,100 @@ UvMapVerdict run(const UvMap& m, const Nums& nums, const std::vector<std::array<
   std::vector<Box> boxes;
   boxes.reserve(F);
   for (std::size_t f = 0; f < F; ++f)
-    if (sign[f] != 0) boxes.push_back(make_box(m.uv_faces[f], f));
-  auto record = [&](std::uint32_t f, std::uint32_t g) {
-    ++r.overlapping_pairs;
-    if (r.chart_of_face[f] != r.chart_of_face[g]) ++r.overlapping_chart_pairs;
-    if (r.overlap_witnesses.size() < 32) r.overlap_witnesses.push_back({std::min(f, g), std::max(f, g)});
+    if (sign[f] != 0) boxes.push_back(make_box(TU[f], f));
+  // Closed images of triangles f and g meet beyond the hull of their shared
+  // corners; `same` decides which corners count as shared.
+  auto meet = [&](std::uint32_t f, std::uint32_t g, auto same) {
+    const auto &T = TU[f], &U = TU[g];
+    std::array<int, 3> shared{-1, -1, -1};  // shared[i] = corner of U equal to corner i of T, or -1
+    std::array<char, 3> u_shared{0, 0, 0};
+    int count = 0;
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j)
+        if (shared[i] < 0 && !u_shared[j] && same(TV[f][i], TV[g][j]) && (T[i] == U[j] || geo.equal(T[i], U[j]))) {
+          shared[i] = j;
+          u_shared[j] = 1;
+          ++count;
+        }
+    if (count == 3) return true;  // one triangle drawn twice
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j) {
+        int i2 = (i + 1) % 3, j2 = (j + 1) % 3;
+        bool s_ii = shared[i] == j || shared[i] == j2, s_i2 = shared[i2] == j || shared[i2] == j2;
+        if (s_ii && s_i2) continue;  // the shared edge itself
+        if (s_ii || s_i2) {
+          // one common end: they may meet only there
+          int ti = s_ii ? i : i2, to = s_ii ? i2 : i;
+          int uj = shared[ti], uo = uj == j ? j2 : j;
+          if (geo.overlap_from(T[ti], T[to], U[uo])) return true;
+          continue;
+        }
+        if (geo.segments_meet(T[i], T[i2], U[j], U[j2])) return true;
+      }
+    for (int i = 0; i < 3; ++i)
+      if (shared[i] < 0 && geo.in_closed_triangle(U, T[i])) return true;
+    for (int j = 0; j < 3; ++j)
+      if (!u_shared[j] && geo.in_closed_triangle(T, U[j])) return true;
+    return false;
+  };
+  auto same_v = [](std::uint32_t a, std::uint32_t b) { return a == b; };
+  auto same_point = [&](std::uint32_t a, std::uint32_t b) { return a == b || m.positions[a] == m.positions[b]; };
+  struct PairState {
+    bool overlap = false, only_same_point = true;
+  };
+  std::unordered_map<std::uint64_t, PairState> pairs;
+  std::map<std::pair<std::uint32_t, std::uint32_t>, ChartOverlap> chart_pairs;
+  auto ccw = [&](std::uint32_t f) {
+    std::array<std::array<double, 2>, 3> t{box_uv[TU[f][0]], box_uv[TU[f][1]], box_uv[TU[f][2]]};
+    if (sign[f] < 0) std::swap(t[1], t[2]);
+    return t;
   };
   CGAL::box_self_intersection_d(
       boxes.begin(), boxes.end(),
       [&](const Box& bx, const Box& by) {
         auto f = static_cast<std::uint32_t>(bx.info()), g = static_cast<std::uint32_t>(by.info());
-        const auto &T = m.uv_faces[f], &U = m.uv_faces[g];
-        const auto &PT = m.position_faces[f], &PU = m.position_faces[g];
-        // shared[i] = corner of U equal to corner i of T, or -1
-        std::array<int, 3> shared{-1, -1, -1};
-        std::array<char, 3> u_shared{0, 0, 0};
-        int count = 0;
-        for (int i = 0; i < 3; ++i)
-          for (int j = 0; j < 3; ++j)
-            if (PT[i] == PU[j] && (T[i] == U[j] || geo.equal(T[i], U[j]))) {
-              shared[i] = j;
-              u_shared[j] = 1;
-              ++count;
-            }
-        if (count == 3) return record(f, g);  // one triangle drawn twice
-        for (int i = 0; i < 3; ++i)
-          for (int j = 0; j < 3; ++j) {
-            int i2 = (i + 1) % 3, j2 = (j + 1) % 3;
-            bool s_ii = shared[i] == j || shared[i] == j2, s_i2 = shared[i2] == j || shared[i2] == j2;
-            if (s_ii && s_i2) continue;  // the shared edge itself
-            if (s_ii || s_i2) {
-              // one common end: they may meet only there
-              int ti = s_ii ? i : i2, to = s_ii ? i2 : i;
-              int uj = shared[ti], uo = uj == j ? j2 : j;
-              if (geo.overlap_from(T[ti], T[to], U[uo])) return record(f, g);
-              continue;
-            }
-            if (geo.segments_meet(T[i], T[i2], U[j], U[j2])) return record(f, g);
-          }
-        for (int i = 0; i < 3; ++i)
-          if (shared[i] < 0 && geo.in_closed_triangle(U, T[i])) return record(f, g);
-        for (int j = 0; j < 3; ++j)
-          if (!u_shared[j] && geo.in_closed_triangle(T, U[j])) return record(f, g);
+        const std::uint32_t pf = r.triangle_polygon[f], pg = r.triangle_polygon[g];
+        if (pf == pg) return;  // triangles of one polygon: split along interior diagonals, or the polygon is bad
+        if (!meet(f, g, same_v)) return;
+        const bool overlap = geo.interiors_overlap(TU[f], sign[f], TU[g], sign[g]);
+        PairState& st = pairs[(std::uint64_t{std::min(pf, pg)} << 32) | std::max(pf, pg)];
+        if (overlap) {
+          st.overlap = true;
+          std::uint32_t ca = r.chart_of_face[pf], cb = r.chart_of_face[pg];
+          if (ca > cb) std::swap(ca, cb);
+          ChartOverlap& co = chart_pairs[{ca, cb}];
+          co.a = ca, co.b = cb;
+          co.area += overlap_area(ccw(f), ccw(g));
+        } else if (st.only_same_point && meet(f, g, same_point)) {
+          st.only_same_point = false;
+        }
       },
       std::ptrdiff_t(1), CGAL::Box_intersection_d::CLOSED);
+  std::vector<std::pair<std::uint64_t, PairState>> sorted(pairs.begin(), pairs.end());
+  std::sort(sorted.begin(), sorted.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+  std::set<std::pair<std::uint32_t, std::uint32_t>> touching_charts;
+  for (const auto& [key, st] : sorted) {
+    const auto a = static_cast<std::uint32_t>(key >> 32), b = static_cast<std::uint32_t>(key & 0xffffffffu);
+    std::uint32_t ca = r.chart_of_face[a], cb = r.chart_of_face[b];
+    if (ca > cb) std::swap(ca, cb);
+    if (st.overlap) {
+      ++r.overlapping_pairs;
+      ++chart_pairs[{ca, cb}].face_pairs;
+      if (r.overlap_witnesses.size() < 32) r.overlap_witnesses.push_back({a, b});
+    } else {
+      ++r.touching_pairs;
+      r.touching_same_point_pairs += st.only_same_point;
+      if (ca != cb) touching_charts.insert({ca, cb});
+      if (r.touch_witnesses.size() < 32) r.touch_witnesses.push_back({a, b});
+    }
+  }
+  for (const auto& [key, co] : chart_pairs) {
+    r.chart_overlaps.push_back(co);
+    if (key.first != key.second) ++r.overlapping_chart_pairs;
+  }
+  for (const auto& key : touching_charts) r.touching_chart_pairs += !chart_pairs.count(key);
+  std::stable_sort(r.chart_overlaps.begin(), r.chart_overlaps.end(),
+                   [](const ChartOverlap& x, const ChartOverlap& y) { return x.area > y.area; });
 
   // Boundary simplicity per chart: boundary edges meeting other than at ends.
   {
@@ -243,28 +451,32 @@ UvMapVerdict run(const UvMap& m, const Nums& nums, const std::vector<std::array<
         },
         std::ptrdiff_t(1), CGAL::Box_intersection_d::CLOSED);
   }
-  r.injective = r.zero_area == 0 && r.overlapping_pairs == 0 && r.shared_uv_conflicts == 0;
+  r.injective = r.zero_area == 0 && r.not_simple_polygons == 0 && r.overlapping_pairs == 0 &&
+                r.touching_pairs == 0 && r.shared_uv_conflicts == 0;
   return r;
 }
 
 }  // namespace
 
 UvMapVerdict certify_uv_map(const UvMap& m) {
-  for (const auto& p : m.uv)
-    if (!std::isfinite(p[0]) || !std::isfinite(p[1]))
-      throw NonFinite(m.source + ": a texture coordinate is not finite", Location{m.source});
+  for (std::size_t i = 0; i < m.uv.size(); ++i)
+    if (!std::isfinite(m.uv[i][0]) || !std::isfinite(m.uv[i][1])) {
+      const std::int64_t line = i < m.uv_line.size() ? m.uv_line[i] : -1;
+      throw NonFinite(m.source + (line > 0 ? ":" + std::to_string(line) : std::string()) + ": texture coordinate " +
+                          std::to_string(i + 1) + " (vt) is not finite",
+                      Location{m.source, line, -1, static_cast<std::int64_t>(i)});
+    }
   if (!m.exact_uv.empty()) {
     if (m.exact_uv.size() != m.uv.size()) throw InternalError("certify_uv_map: exact and double uv differ in size");
     // Boxes from the dyadics themselves (within an ulp), widened by two.
     std::vector<std::array<double, 2>> approx(m.exact_uv.size());
     for (std::size_t i = 0; i < approx.size(); ++i)
       approx[i] = {dyadic_approx(m.exact_uv[i][0]), dyadic_approx(m.exact_uv[i][1])};
-    FixedPointSet fixed(m.exact_uv);
-    UvMapVerdict v = run(m, FixedPoints{fixed}, approx, true);
+    UvMapVerdict v = run(m, ExactPoints(m.exact_uv), approx, true);
     v.arithmetic = "dyadic (exact side file)";
     return v;
   }
-  UvMapVerdict v = run(m, DoublePoints{m.uv}, m.uv, false);
+  UvMapVerdict v = run(m, ExactPoints(m.uv), m.uv, false);
   v.arithmetic = "double";
   return v;
 }

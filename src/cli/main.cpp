@@ -7,9 +7,11 @@
 #include <cmath>
 #include <filesystem>
 #include <iostream>
+#include <sstream>
 #include <nlohmann/json.hpp>
 
 #include "cutfold/certify/uv_map.hpp"
+#include "cutfold/io/read_uv_map.hpp"
 #include "cutfold/error.hpp"
 #include "cutfold/render/render.hpp"
 #include "cutfold/io/write_cut.hpp"
@@ -149,44 +151,85 @@ int run_cut(const std::string& file, const std::string& out, int picture) {
   return 0;
 }
 
+// One line per chart pair with overlapping faces, the largest first.
+std::string describe_overlap(const UvMapVerdict& v, const ChartOverlap& o) {
+  const auto& A = v.charts[o.a];
+  const auto& B = v.charts[o.b];
+  auto chart = [](std::uint32_t id, const ChartReport& c) {
+    return "chart " + std::to_string(id) + " (" + std::to_string(c.faces) + " faces)";
+  };
+  std::ostringstream s;
+  s.precision(3);
+  if (o.a == o.b) {
+    s << chart(o.a, A) << " folds over itself: " << o.face_pairs << " face pairs overlap";
+    return s.str();
+  }
+  const double share_a = A.area > 0 ? o.area / A.area : 0, share_b = B.area > 0 ? o.area / B.area : 0;
+  if (share_a >= 0.99 && share_b >= 0.99)
+    s << chart(o.a, A) << " and " << chart(o.b, B) << " lie on each other";
+  else if (share_a >= 0.99)
+    s << chart(o.a, A) << " lies on " << chart(o.b, B);
+  else if (share_b >= 0.99)
+    s << chart(o.b, B) << " lies on " << chart(o.a, A);
+  else
+    s << chart(o.a, A) << " overlaps " << chart(o.b, B);
+  s << ": " << o.face_pairs << " face pairs, overlap area about " << o.area << " (" << 100 * share_a << "% of chart "
+    << o.a << ", " << 100 * share_b << "% of chart " << o.b << ")";
+  return s.str();
+}
+
 int run_certify(const std::string& file, const std::string& exact, const std::string& picture, bool json) {
   UvMap map = read_uv_map(file);
   if (!exact.empty()) read_exact_uv(exact, map);
   UvMapVerdict v = certify_uv_map(map);
   if (!picture.empty()) {
-    std::vector<std::array<std::uint8_t, 3>> colour(map.uv_faces.size(), {170, 200, 230});
+    // Whole overlapping charts purple, faces at fault red, touching faces orange.
+    std::vector<char> overlapping_chart(v.charts.size(), 0);
+    for (const auto& o : v.chart_overlaps) overlapping_chart[o.a] = overlapping_chart[o.b] = 1;
+    std::vector<std::array<std::uint8_t, 3>> colour(v.triangle_uv.size(), {170, 200, 230});
     std::vector<std::uint32_t> marked;
-    for (const auto& w : v.overlap_witnesses)
-      for (auto f : w) {
-        colour[f] = {200, 0, 200};
-        marked.push_back(f);
-      }
-    for (auto f : v.bad_faces) {
-      colour[f] = {220, 30, 30};
-      marked.push_back(f);
+    std::vector<char> bad(map.polygon_count(), 0), touching(map.polygon_count(), 0);
+    for (auto f : v.bad_faces) bad[f] = 1;
+    for (const auto& w : v.touch_witnesses) touching[w[0]] = touching[w[1]] = 1;
+    for (std::size_t t = 0; t < v.triangle_uv.size(); ++t) {
+      const std::uint32_t p = v.triangle_polygon[t];
+      if (overlapping_chart[v.chart_of_face[p]]) colour[t] = {190, 90, 200};
+      if (touching[p]) colour[t] = {240, 150, 30}, marked.push_back(static_cast<std::uint32_t>(t));
+      if (bad[p]) colour[t] = {220, 30, 30}, marked.push_back(static_cast<std::uint32_t>(t));
     }
-    write_png(picture, render_uv_layout(map.uv, map.uv_faces, colour, marked));
+    write_png(picture, render_uv_layout(map.uv, v.triangle_uv, colour, marked));
   }
   if (json) {
     nlohmann::json j;
     j["file"] = file;
     j["injective"] = v.injective;
     j["arithmetic"] = v.arithmetic;
-    j["faces"] = map.uv_faces.size();
-    j["triangulated_polygons"] = map.triangulated_polygons;
+    j["faces"] = map.polygon_count();
+    j["triangles"] = v.triangle_uv.size();
+    j["not_simple_polygons"] = v.not_simple_polygons;
     j["zero_area"] = v.zero_area;
     j["flipped"] = v.flipped;
     j["overlapping_pairs"] = v.overlapping_pairs;
+    j["touching_pairs"] = v.touching_pairs;
+    j["touching_same_point_pairs"] = v.touching_same_point_pairs;
     j["overlapping_chart_pairs"] = v.overlapping_chart_pairs;
+    j["touching_chart_pairs"] = v.touching_chart_pairs;
     j["shared_uv_conflicts"] = v.shared_uv_conflicts;
     j["bad_faces"] = v.bad_faces;
     j["overlap_witnesses"] = v.overlap_witnesses;
+    j["touch_witnesses"] = v.touch_witnesses;
+    nlohmann::json overlaps = nlohmann::json::array();
+    for (const auto& o : v.chart_overlaps)
+      overlaps.push_back({{"chart_a", o.a}, {"chart_b", o.b}, {"face_pairs", o.face_pairs}, {"area", o.area},
+                          {"summary", describe_overlap(v, o)}});
+    j["chart_overlaps"] = overlaps;
     nlohmann::json charts = nlohmann::json::array();
     for (const auto& c : v.charts)
       charts.push_back({{"faces", c.faces}, {"uv_vertices", c.uv_vertices}, {"flipped", c.flipped},
                         {"zero_area", c.zero_area}, {"counter_clockwise", c.counter_clockwise},
                         {"is_disc", c.is_disc}, {"boundary_loops", c.boundary_loops},
-                        {"euler_characteristic", c.euler_characteristic}, {"boundary_simple", c.boundary_simple}});
+                        {"euler_characteristic", c.euler_characteristic}, {"boundary_simple", c.boundary_simple},
+                        {"area", c.area}});
     j["charts"] = charts;
     std::cout << j.dump(2) << "\n";
   } else {
@@ -194,19 +237,35 @@ int run_certify(const std::string& file, const std::string& exact, const std::st
     for (const auto& c : v.charts) discs += c.is_disc;
     std::cout << file << ": " << (v.injective ? "injective" : "NOT injective") << " (exact, " << v.arithmetic
               << ")\n"
-              << "  faces " << map.uv_faces.size() << ", charts " << v.charts.size() << " (" << discs << " discs)\n"
-              << "  zero-area " << v.zero_area << ", flipped " << v.flipped << ", overlapping face pairs "
-              << v.overlapping_pairs << " (" << v.overlapping_chart_pairs << " between charts)";
-    if (v.shared_uv_conflicts) std::cout << ", vt shared by different v " << v.shared_uv_conflicts;
+              << "  faces " << map.polygon_count() << " (" << v.triangle_uv.size() << " triangles), charts "
+              << v.charts.size() << " (" << discs << " discs)\n"
+              << "  zero-area triangles " << v.zero_area << ", flipped " << v.flipped;
+    if (v.not_simple_polygons) std::cout << ", polygons not simple in uv " << v.not_simple_polygons;
+    std::cout << "\n  face pairs whose interiors overlap " << v.overlapping_pairs << " (" << v.overlapping_chart_pairs
+              << " pairs of charts), that only touch " << v.touching_pairs;
+    if (v.touching_pairs)
+      std::cout << " (" << v.touching_same_point_pairs
+                << " only where corners of one 3D position but distinct v meet: unwelded duplicates)";
     std::cout << "\n";
+    if (v.shared_uv_conflicts) std::cout << "  vt used by more than one v: " << v.shared_uv_conflicts << "\n";
+    const std::size_t shown = std::min<std::size_t>(v.chart_overlaps.size(), 10);
+    for (std::size_t i = 0; i < shown; ++i) std::cout << "  " << describe_overlap(v, v.chart_overlaps[i]) << "\n";
+    if (v.chart_overlaps.size() > shown)
+      std::cout << "  ... and " << v.chart_overlaps.size() - shown << " more chart pairs (see --json)\n";
+    auto line_of = [&](std::uint32_t p) { return map.polygon_line[p]; };
     if (!v.bad_faces.empty()) {
       std::cout << "  bad faces (0-based, first " << v.bad_faces.size() << "):";
-      for (auto f : v.bad_faces) std::cout << " " << f << " (line " << map.polygon_line[map.face_polygon[f]] << ")";
+      for (auto f : v.bad_faces) std::cout << " " << f << " (line " << line_of(f) << ")";
       std::cout << "\n";
     }
     if (!v.overlap_witnesses.empty()) {
-      std::cout << "  overlapping pairs (first " << v.overlap_witnesses.size() << "):";
+      std::cout << "  overlapping face pairs (first " << v.overlap_witnesses.size() << "):";
       for (const auto& w : v.overlap_witnesses) std::cout << " " << w[0] << "/" << w[1];
+      std::cout << "\n";
+    }
+    if (!v.touch_witnesses.empty()) {
+      std::cout << "  touching face pairs (first " << v.touch_witnesses.size() << "):";
+      for (const auto& w : v.touch_witnesses) std::cout << " " << w[0] << "/" << w[1];
       std::cout << "\n";
     }
   }

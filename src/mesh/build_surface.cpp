@@ -24,10 +24,11 @@ namespace {
 
 constexpr std::uint32_t kNone = UINT32_MAX;
 
-std::string where(const PolygonSoup& soup, std::int64_t line) {
-  if (line < 0) return soup.source;
-  return soup.source + ":" + std::to_string(line);
+std::string where(const std::string& source, std::int64_t line) {
+  if (line < 0) return source;
+  return source + ":" + std::to_string(line);
 }
+std::string where(const PolygonSoup& soup, std::int64_t line) { return where(soup.source, line); }
 
 struct UnionFind {
   std::vector<std::uint32_t> parent;
@@ -73,12 +74,27 @@ Surface build_surface(const PolygonSoup& soup) {
     corners.assign(soup.indices.begin() + soup.offsets[f], soup.indices.begin() + soup.offsets[f + 1]);
     std::vector<std::uint32_t> sorted = corners;
     std::sort(sorted.begin(), sorted.end());
-    if (k < 3 || std::adjacent_find(sorted.begin(), sorted.end()) != sorted.end())
-      throw DegenerateFace(where(soup, line) + ": face " + std::to_string(f) + " has " + std::to_string(k) +
-                               " corners of which " +
-                               std::to_string(std::unique(sorted.begin(), sorted.end()) - sorted.begin()) +
-                               " are distinct; a face needs at least 3 distinct vertices",
+    const std::size_t distinct = static_cast<std::size_t>(std::unique(sorted.begin(), sorted.end()) - sorted.begin());
+    if (k < 3 || distinct < k) {
+      // Say what is wrong: too few corners, or which vertex repeats.
+      std::string what;
+      if (k < 3) {
+        what = "has " + std::to_string(k) + " corners; a face needs at least 3";
+      } else {
+        std::size_t first = 0, second = 0;
+        for (std::size_t i = 0; i < k && second == 0; ++i)
+          for (std::size_t j = i + 1; j < k; ++j)
+            if (corners[i] == corners[j]) {
+              first = i, second = j;
+              break;
+            }
+        what = "repeats vertex " + std::to_string(corners[first]) + " (corners " + std::to_string(first + 1) +
+               " and " + std::to_string(second + 1) + " of " + std::to_string(k) + "); a face must visit " +
+               "each vertex once";
+      }
+      throw DegenerateFace(where(soup, line) + ": face " + std::to_string(f) + " " + what,
                            Location{soup.source, line, static_cast<std::int64_t>(f), -1});
+    }
     if (k > 3) ++rep.triangulated_polygons;
     for (std::size_t i = 1; i + 1 < k; ++i) {
       tris.push_back({corners[0], corners[i], corners[i + 1]});
@@ -255,11 +271,13 @@ Surface build_surface(const PolygonSoup& soup) {
                               " after it passed the manifold checks",
                           face_loc(t));
     s.input_face_.push_back(origin[t]);
+    s.input_line_.push_back(soup.polygon_line[origin[t]]);
   }
   rep.unreferenced_points = soup.points.size() - nv;
   s.boundary_edges_ = boundary_sides;
   s.components_ = ncomp;
 
+  rep.notices.insert(rep.notices.end(), soup.notices.begin(), soup.notices.end());
   if (rep.triangulated_polygons)
     rep.notices.push_back(std::to_string(rep.triangulated_polygons) + " polygons with more than 3 corners were triangulated");
   if (rep.reoriented_faces)
@@ -294,10 +312,11 @@ void require_connected(const Surface& surface) {
     std::size_t other = 0;
     while (seen[other]) ++other;
     auto f = surface.input_face()[other];
-    throw NotConnected(surface.source() + ": expected a connected surface, found " +
+    const std::int64_t line = surface.input_line()[other];
+    throw NotConnected(where(surface.source(), line) + ": expected a connected surface, found " +
                            std::to_string(surface.components()) + " components (face " + std::to_string(f) +
                            " is not in the component of face " + std::to_string(surface.input_face()[0]) + ")",
-                       Location{surface.source(), -1, static_cast<std::int64_t>(f), -1});
+                       Location{surface.source(), line, static_cast<std::int64_t>(f), -1});
   }
 }
 }  // namespace
@@ -326,10 +345,11 @@ ClosedMesh ClosedMesh::from(Surface surface) {
     }
     auto a = surface.input_vertex()[m.source(first).idx()], b = surface.input_vertex()[m.target(first).idx()];
     auto f = surface.input_face()[m.face(m.opposite(first)).idx()];
-    throw HasBoundary(surface.source() + ": expected a closed surface, found " + std::to_string(loops) +
+    const std::int64_t line = surface.input_line()[m.face(m.opposite(first)).idx()];
+    throw HasBoundary(where(surface.source(), line) + ": expected a closed surface, found " + std::to_string(loops) +
                           " boundary loop" + (loops == 1 ? "" : "s") + " (first along edge " + std::to_string(a) +
                           "-" + std::to_string(b) + " of face " + std::to_string(f) + ")",
-                      Location{surface.source(), -1, static_cast<std::int64_t>(f), static_cast<std::int64_t>(a)});
+                      Location{surface.source(), line, static_cast<std::int64_t>(f), static_cast<std::int64_t>(a)});
   }
   require_connected(surface);
   return ClosedMesh(std::move(surface));

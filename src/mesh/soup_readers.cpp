@@ -8,8 +8,10 @@
 #include <algorithm>
 #include <bit>
 #include <charconv>
+#include <cctype>
 #include <cmath>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <unordered_map>
@@ -82,7 +84,7 @@ class Scanner {
       // the scale so that NonFinite names the vertex later.
       v = std::strtod(std::string(t).c_str(), nullptr);
     } else if (ec != std::errc() || p != t.data() + t.size()) {
-      fail(std::string("expected ") + what + ", found '" + std::string(t) + "'");
+      fail(std::string("expected ") + what + ", found " + quote_input(t));
     }
     return v;
   }
@@ -95,7 +97,7 @@ class Scanner {
     if (*first == '+') ++first;
     auto [p, ec] = std::from_chars(first, t.data() + t.size(), v);
     if (ec != std::errc() || p != t.data() + t.size())
-      fail(std::string("expected ") + what + ", found '" + std::string(t) + "'");
+      fail(std::string("expected ") + what + ", found " + quote_input(t));
     return v;
   }
 
@@ -134,6 +136,83 @@ class Scanner {
   std::int64_t line_ = 1;
   std::int64_t token_line_ = 1;
 };
+
+// Lines of whitespace-separated tokens, '#' comments stripped, blank lines
+// skipped; the ASCII OFF body is read with it.
+class LineTokens {
+ public:
+  LineTokens(const std::string& name, const std::string& text, std::size_t pos) : name_(name), s_(text), pos_(pos) {
+    for (std::size_t i = 0; i < pos; ++i) line_ += s_[i] == '\n';
+    --line_;  // next_line() counts the line it reads
+  }
+  // What follows the header token on its line.
+  std::vector<std::string_view> tokens_after_header() {
+    std::vector<std::string_view> tk;
+    read_line(tk);
+    return tk;
+  }
+  // The next line with a token; false at the end of the file.
+  bool next_line(std::vector<std::string_view>& tk) {
+    while (pos_ < s_.size()) {
+      read_line(tk);
+      if (!tk.empty()) return true;
+    }
+    tk.clear();
+    return false;
+  }
+  double number(std::string_view t, const char* what) const {
+    double v = 0;
+    const char* first = t.data();
+    if (*first == '+') ++first;
+    auto [p, ec] = std::from_chars(first, t.data() + t.size(), v);
+    if (ec == std::errc::result_out_of_range) v = std::strtod(std::string(t).c_str(), nullptr);  // NonFinite later
+    else if (ec != std::errc() || p != t.data() + t.size())
+      parse_fail_at(std::string("expected ") + what + ", found " + quote_input(t));
+    return v;
+  }
+  std::int64_t integer(std::string_view t, const char* what) const {
+    std::int64_t v = 0;
+    const char* first = t.data();
+    if (*first == '+') ++first;
+    auto [p, ec] = std::from_chars(first, t.data() + t.size(), v);
+    if (ec != std::errc() || p != t.data() + t.size()) parse_fail_at(std::string("expected ") + what + ", found " + quote_input(t));
+    return v;
+  }
+  std::int64_t line() const { return line_; }
+  std::size_t remaining() const { return s_.size() - pos_; }
+
+ private:
+  [[noreturn]] void parse_fail_at(const std::string& msg) const {
+    throw ParseError(name_ + ":" + std::to_string(line_) + ": " + msg, Location{name_, line_, -1, -1});
+  }
+  void read_line(std::vector<std::string_view>& tk) {
+    tk.clear();
+    ++line_;
+    std::size_t e = s_.find('\n', pos_);
+    if (e == std::string::npos) e = s_.size();
+    std::string_view l(s_.data() + pos_, e - pos_);
+    pos_ = e < s_.size() ? e + 1 : e;
+    if (auto c = l.find('#'); c != std::string_view::npos) l = l.substr(0, c);
+    std::size_t i = 0;
+    while (i < l.size()) {
+      while (i < l.size() && std::isspace(static_cast<unsigned char>(l[i]))) ++i;
+      std::size_t b = i;
+      while (i < l.size() && !std::isspace(static_cast<unsigned char>(l[i]))) ++i;
+      if (i > b) tk.push_back(l.substr(b, i - b));
+    }
+  }
+  const std::string& name_;
+  const std::string& s_;
+  std::size_t pos_;
+  std::int64_t line_ = 1;
+};
+
+std::string format_number(double v) {
+  std::ostringstream o;
+  o.precision(17);
+  o << v;
+  return o.str();
+}
 
 [[noreturn]] void parse_fail(const std::string& name, std::int64_t line, const std::string& msg) {
   throw ParseError(name + ":" + std::to_string(line) + ": " + msg, Location{name, line, -1, -1});
@@ -224,17 +303,18 @@ void read_binary_off(PolygonSoup& soup, const std::string& text, std::size_t pos
 void read_off(PolygonSoup& soup, const std::string& text) {
   Scanner sc(soup.source, text);
   std::string_view head = sc.next();
+  const std::size_t after_head = static_cast<std::size_t>(head.data() - text.data()) + head.size();
   std::string h(head);
   // [ST][C][N][4][n]OFF, possibly followed by BINARY.
-  if (h.size() < 3 || h.substr(h.size() - 3) != "OFF") sc.fail("expected an OFF header, found '" + h + "'");
+  if (h.size() < 3 || h.substr(h.size() - 3) != "OFF") sc.fail("expected an OFF header, found " + quote_input(h));
   std::string prefix = h.substr(0, h.size() - 3);
   bool has_normals = false, has_colors = false, has_tex = false;
   for (char c : prefix) {
     if (c == 'N') has_normals = true;
     else if (c == 'C') has_colors = true;
     else if (c == 'S' || c == 'T') has_tex = true;
-    else if (c == '4' || c == 'n') sc.fail("OFF variant '" + h + "' (4D or nD) is not supported");
-    else sc.fail("unknown OFF header '" + h + "'");
+    else if (c == '4' || c == 'n') sc.fail("OFF variant " + quote_input(h) + " (4D or nD) is not supported");
+    else sc.fail("unknown OFF header " + quote_input(h));
   }
   // "OFF BINARY" on the header line: the rest of the file is big-endian
   // binary (int32 counts, float32 coordinates, int32 face sizes and
@@ -249,60 +329,63 @@ void read_off(PolygonSoup& soup, const std::string& text) {
       return;
     }
   }
-  // Re-scan: the counts may be on the header line or later.
-  Scanner s2(soup.source, text);
-  s2.next();
-  std::int64_t nv = s2.integer("vertex count");
-  std::int64_t count_line = s2.line();
-  std::int64_t nf = s2.integer("face count");
-  s2.integer("edge count");
-  check_count(soup.source, count_line, "vertices", nv, s2.remaining(), 6);
-  check_count(soup.source, count_line, "faces", nf, s2.remaining(), 6);
-
-  // Per-vertex extra values: normals (3), colors and texture coordinates are
-  // of unknown width, so the rest of the vertex line is skipped. Vertices
-  // are one per line in every OFF variant with extras; plain OFF allows any
-  // layout, so tokens are read freely there.
-  bool line_based = has_normals || has_colors || has_tex;
+  // ASCII OFF, read line by line as other readers do: after the header
+  // and the counts, one vertex per line (x y z, then values of unknown
+  // width: normals, colours with or without the C prefix, texture
+  // coordinates, all ignored) and one face per line (k, k indices, then
+  // optional colour values, ignored). The counts may share the header line.
+  const bool extras_declared = has_normals || has_colors || has_tex;
+  LineTokens lt(soup.source, text, after_head);
+  std::vector<std::string_view> tk = lt.tokens_after_header();
+  if (tk.empty() && !lt.next_line(tk)) parse_fail(soup.source, lt.line(), "unexpected end of file, expected the counts");
+  if (tk.size() < 2) parse_fail(soup.source, lt.line(), "expected the vertex, face and edge counts");
+  const std::int64_t count_line = lt.line();
+  const std::int64_t nv = lt.integer(tk[0], "vertex count"), nf = lt.integer(tk[1], "face count");
+  check_count(soup.source, count_line, "vertices", nv, lt.remaining(), 6);
+  check_count(soup.source, count_line, "faces", nf, lt.remaining(), 6);
+  std::size_t extra_lines = 0;
+  std::int64_t first_extra = -1;
   for (std::int64_t i = 0; i < nv; ++i) {
+    if (!lt.next_line(tk))
+      parse_fail(soup.source, lt.line(), "the file ends after " + std::to_string(i) + " of " + std::to_string(nv) + " vertices");
+    if (tk.size() < 3)
+      parse_fail(soup.source, lt.line(),
+                 "vertex " + std::to_string(i) + " has " + std::to_string(tk.size()) +
+                     " values on its line; a vertex needs x y z (OFF is read one vertex per line)");
     std::array<double, 3> p{};
-    p[0] = s2.number("vertex x coordinate");
-    std::int64_t line = s2.line();
-    p[1] = s2.number("vertex y coordinate");
-    p[2] = s2.number("vertex z coordinate");
-    if (s2.line() != line && line_based) s2.fail("vertex " + std::to_string(i) + " spans lines");
+    for (int k = 0; k < 3; ++k) p[k] = lt.number(tk[k], "a vertex coordinate");
+    if (tk.size() > 3 && !extras_declared && extra_lines++ == 0) first_extra = lt.line();
     soup.points.push_back(p);
-    soup.point_line.push_back(line);
-    if (line_based) s2.rest_of_line();
+    soup.point_line.push_back(lt.line());
   }
+  if (extra_lines)
+    soup.notices.push_back(std::to_string(extra_lines) + " vertex lines of this OFF file carry values after x y z " +
+                           "(colours without the C prefix?), ignored; the first is line " + std::to_string(first_extra));
   std::vector<std::int64_t> idx;
   for (std::int64_t f = 0; f < nf; ++f) {
-    std::int64_t k = s2.integer("face vertex count");
-    std::int64_t line = s2.line();
-    if (k < 0 || static_cast<std::uint64_t>(k) > s2.remaining() / 2 + 1)
-      s2.fail("face " + std::to_string(f) + " claims " + std::to_string(k) + " vertices");
+    if (!lt.next_line(tk))
+      parse_fail(soup.source, lt.line(), "the file ends after " + std::to_string(f) + " of " + std::to_string(nf) + " faces");
+    const std::int64_t k = lt.integer(tk[0], "face vertex count");
+    if (k < 0 || static_cast<std::uint64_t>(k) > tk.size() - 1)
+      parse_fail(soup.source, lt.line(),
+                 "face " + std::to_string(f) + " says " + std::to_string(k) + " vertices but its line has " +
+                     std::to_string(tk.size() - 1) + " indices");
     idx.clear();
-    for (std::int64_t j = 0; j < k; ++j) idx.push_back(s2.integer("vertex index"));
-    add_polygon(soup, idx, line);
-    // Face colors may follow on the same line.
-    if (s2.current_line() == line) s2.rest_of_line();
+    for (std::int64_t j = 0; j < k; ++j) idx.push_back(lt.integer(tk[1 + j], "vertex index"));
+    add_polygon(soup, idx, lt.line());  // values after the k indices: a face colour
   }
 }
 
 // ---------------------------------------------------------------- OBJ
 void read_obj(PolygonSoup& soup, const std::string& text) {
+  ObjLines lines_of(text);
   std::vector<std::int64_t> idx;
-  std::vector<std::pair<std::vector<std::int64_t>, std::int64_t>> pending;  // relative indices resolved on the fly
-  std::size_t pos = 0;
   std::int64_t line = 0;
   std::vector<std::vector<std::int64_t>> faces;
   std::vector<std::int64_t> lines;
-  while (pos < text.size()) {
-    ++line;
-    std::size_t e = text.find('\n', pos);
-    if (e == std::string::npos) e = text.size();
-    std::string_view l(text.data() + pos, e - pos);
-    pos = e + 1;
+  std::string_view l;
+  while (lines_of.next(l)) {
+    line = lines_of.line();
     if (auto c = l.find('#'); c != std::string_view::npos) l = l.substr(0, c);
     auto skip_ws = [&](std::size_t i) {
       while (i < l.size() && (l[i] == ' ' || l[i] == '\t' || l[i] == '\r')) ++i;
@@ -329,7 +412,7 @@ void read_obj(PolygonSoup& soup, const std::string& text) {
         auto [ptr, ec] = std::from_chars(first, t.data() + t.size(), p[k]);
         if (ec == std::errc::result_out_of_range) p[k] = std::strtod(std::string(t).c_str(), nullptr);
         else if (ec != std::errc() || ptr != t.data() + t.size())
-          parse_fail(soup.source, line, "expected a coordinate, found '" + std::string(t) + "'");
+          parse_fail(soup.source, line, "expected a coordinate, found " + quote_input(t));
       }
       soup.points.push_back(p);
       soup.point_line.push_back(line);
@@ -345,7 +428,7 @@ void read_obj(PolygonSoup& soup, const std::string& text) {
         if (!first_part.empty() && *b == '+') ++b;
         auto [ptr, ec] = std::from_chars(b, first_part.data() + first_part.size(), v);
         if (ec != std::errc() || ptr != first_part.data() + first_part.size() || v == 0)
-          parse_fail(soup.source, line, "expected a vertex index, found '" + std::string(t) + "'");
+          parse_fail(soup.source, line, "expected a vertex index, found " + quote_input(t));
         // 1-based; negative counts back from the last vertex read so far.
         idx.push_back(v > 0 ? v - 1 : static_cast<std::int64_t>(soup.points.size()) + v);
       }
@@ -369,7 +452,7 @@ PlyType ply_type(const std::string& name, std::int64_t line, const std::string& 
   if (t == "uint" || t == "uint32") return PlyType::U32;
   if (t == "float" || t == "float32") return PlyType::F32;
   if (t == "double" || t == "float64") return PlyType::F64;
-  parse_fail(name, line, "unknown PLY property type '" + t + "'");
+  parse_fail(name, line, "unknown PLY property type " + quote_input(t));
 }
 
 std::size_t ply_size(PlyType t) {
@@ -454,14 +537,14 @@ void read_ply(PolygonSoup& soup, const std::string& text) {
     if (key == "format") {
       is >> format;
       if (format != "ascii" && format != "binary_little_endian" && format != "binary_big_endian")
-        parse_fail(soup.source, line, "unknown PLY format '" + format + "'");
+        parse_fail(soup.source, line, "unknown PLY format " + quote_input(format));
     } else if (key == "element") {
       PlyElement el;
       std::string count;
       is >> el.name >> count;
       auto [p, ec] = std::from_chars(count.data(), count.data() + count.size(), el.count);
       if (ec != std::errc() || p != count.data() + count.size() || el.count < 0)
-        parse_fail(soup.source, line, "bad element count '" + count + "'");
+        parse_fail(soup.source, line, "bad element count " + quote_input(count));
       el.line = line;
       elements.push_back(el);
     } else if (key == "property") {
@@ -475,6 +558,8 @@ void read_ply(PolygonSoup& soup, const std::string& text) {
         pr.is_list = true;
         pr.count_type = ply_type(soup.source, line, ct);
         pr.type = ply_type(soup.source, line, it);
+        if (pr.count_type == PlyType::F32 || pr.count_type == PlyType::F64)
+          parse_fail(soup.source, line, "a PLY list count must have an integer type, found " + quote_input(ct));
       } else {
         pr.type = ply_type(soup.source, line, t);
         is >> pr.name;
@@ -485,7 +570,7 @@ void read_ply(PolygonSoup& soup, const std::string& text) {
       break;
     } else if (key == "comment" || key == "obj_info" || key.empty()) {
     } else {
-      parse_fail(soup.source, line, "unknown PLY header line '" + l + "'");
+      parse_fail(soup.source, line, "unknown PLY header line " + quote_input(l));
     }
   }
   if (format.empty()) parse_fail(soup.source, line, "PLY header has no format line");
@@ -494,7 +579,7 @@ void read_ply(PolygonSoup& soup, const std::string& text) {
   for (const auto& el : elements) {
     std::size_t min_bytes = 0;
     for (const auto& pr : el.props) min_bytes += ascii ? 2 : ply_size(pr.is_list ? pr.count_type : pr.type);
-    check_count(soup.source, el.line, ("'" + el.name + "' elements").c_str(), el.count, remaining,
+    check_count(soup.source, el.line, (quote_input(el.name) + " elements").c_str(), el.count, remaining,
                 std::max<std::size_t>(min_bytes, 1));
   }
   bool seen_vertex = false;
@@ -528,12 +613,18 @@ void read_ply(PolygonSoup& soup, const std::string& text) {
         if (pr.is_list) {
           double c = ascii ? static_cast<double>(sc.integer("list count")) : bin.read(pr.count_type, record);
           if (ascii && rec_line < 0) rec_line = sc.line();
-          if (c < 0 || c > static_cast<double>(ascii ? sc.remaining() : bin.remaining()))
-            parse_fail(soup.source, ascii ? sc.line() : record, "list of " + std::to_string(c) + " items cannot fit");
+          if (!(c >= 0) || c > static_cast<double>(ascii ? sc.remaining() : bin.remaining()))
+            parse_fail(soup.source, ascii ? sc.line() : record, "list of " + format_number(c) + " items cannot fit");
           auto n = static_cast<std::int64_t>(c);
           for (std::int64_t j = 0; j < n; ++j) {
             double v = ascii ? static_cast<double>(sc.integer("list item")) : bin.read(pr.type, record);
-            if (static_cast<int>(k) == fi) idx.push_back(static_cast<std::int64_t>(v));
+            if (static_cast<int>(k) != fi) continue;
+            // Float-typed indices (outside the PLY spec, but written) must
+            // hold an integer before they are converted.
+            if (!(std::fabs(v) <= 9007199254740992.0) || v != std::floor(v))
+              parse_fail(soup.source, ascii ? sc.line() : record,
+                         "face vertex index " + format_number(v) + " is not an integer");
+            idx.push_back(static_cast<std::int64_t>(v));
           }
         } else {
           double v = ascii ? sc.number(("property " + pr.name).c_str()) : bin.read(pr.type, record);
@@ -627,7 +718,7 @@ void read_stl(PolygonSoup& soup, const std::string& text) {
     std::string_view t = sc.next();
     if (t.empty()) sc.fail("ASCII STL ends without 'endsolid'");
     if (t == "endsolid") break;
-    if (t != "facet") sc.fail("expected 'facet', found '" + std::string(t) + "'");
+    if (t != "facet") sc.fail("expected 'facet', found " + quote_input(t));
     std::int64_t line = sc.line();
     if (sc.next() != "normal") sc.fail("expected 'normal'");
     for (int k = 0; k < 3; ++k) sc.number("normal component");
@@ -636,7 +727,7 @@ void read_stl(PolygonSoup& soup, const std::string& text) {
     for (;;) {
       std::string_view w = sc.next();
       if (w == "endloop") break;
-      if (w != "vertex") sc.fail("expected 'vertex' or 'endloop', found '" + std::string(w) + "'");
+      if (w != "vertex") sc.fail("expected 'vertex' or 'endloop', found " + quote_input(w));
       std::array<double, 3> p{};
       for (int k = 0; k < 3; ++k) p[k] = sc.number("vertex coordinate");
       idx.push_back(weld.add(p, sc.line()));
@@ -648,6 +739,42 @@ void read_stl(PolygonSoup& soup, const std::string& text) {
 
 }  // namespace
 
+bool ObjLines::next(std::string_view& out) {
+  if (pos_ >= text_.size()) return false;
+  auto physical = [&]() {
+    ++physical_;
+    std::size_t e = text_.find('\n', pos_);
+    if (e == std::string_view::npos) e = text_.size();
+    std::string_view l = text_.substr(pos_, e - pos_);
+    pos_ = e < text_.size() ? e + 1 : e;
+    return l;
+  };
+  auto continued = [](std::string_view& l) {
+    std::size_t e = l.size();
+    while (e > 0 && (l[e - 1] == '\r' || l[e - 1] == ' ' || l[e - 1] == '\t')) --e;
+    if (e == 0 || l[e - 1] != '\\') return false;
+    l = l.substr(0, e - 1);
+    return true;
+  };
+  std::string_view l = physical();
+  first_line_ = physical_;
+  if (!continued(l)) {
+    out = l;
+    return true;
+  }
+  joined_.assign(l);
+  for (;;) {
+    joined_ += ' ';
+    if (pos_ >= text_.size()) break;
+    std::string_view n = physical();
+    const bool more = continued(n);
+    joined_ += n;
+    if (!more) break;
+  }
+  out = joined_;
+  return true;
+}
+
 PolygonSoup parse_polygon_soup(const std::string& name, const std::string& bytes) {
   PolygonSoup soup;
   soup.source = name;
@@ -657,12 +784,13 @@ PolygonSoup parse_polygon_soup(const std::string& name, const std::string& bytes
   else if (ext == ".ply") read_ply(soup, bytes);
   else if (ext == ".stl") read_stl(soup, bytes);
   else
-    throw Unsupported(name + ": unknown mesh format '" + ext + "' (expected .off, .obj, .ply or .stl)",
+    throw Unsupported(name + ": unknown mesh format " + quote_input(ext) + " (expected .off, .obj, .ply or .stl)",
                       Location{name, -1, -1, -1});
   return soup;
 }
 
 PolygonSoup read_polygon_soup(const std::string& path) {
+  if (std::filesystem::is_directory(path)) throw IoError(path + ": is a folder, not a file", Location{path});
   std::ifstream in(path, std::ios::binary);
   if (!in) throw IoError(path + ": cannot open for reading", Location{path, -1, -1, -1});
   std::ostringstream ss;

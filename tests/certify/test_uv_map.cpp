@@ -7,6 +7,7 @@
 #include <random>
 
 #include "cutfold/certify/uv_map.hpp"
+#include "cutfold/io/read_uv_map.hpp"
 #include "cutfold/error.hpp"
 #include "cutfold/mesh/generate.hpp"
 #include "cutfold/texture/texture.hpp"
@@ -28,10 +29,7 @@ struct Builder {
     return static_cast<std::uint32_t>(map.uv.size() - 1);
   }
   void add_face(std::array<std::uint32_t, 3> t, std::array<std::uint32_t, 3> v) {
-    map.uv_faces.push_back(t);
-    map.position_faces.push_back(v);
-    map.face_polygon.push_back(static_cast<std::uint32_t>(map.polygon_line.size()));
-    map.polygon_line.push_back(static_cast<std::int64_t>(map.polygon_line.size()) + 1);
+    map.add_polygon({t[0], t[1], t[2]}, {v[0], v[1], v[2]}, static_cast<std::int64_t>(map.polygon_line.size()) + 1);
     small.uv_faces.push_back({int(t[0]), int(t[1]), int(t[2])});
     small.v_faces.push_back({int(v[0]), int(v[1]), int(v[2])});
   }
@@ -114,7 +112,7 @@ TEST(CertifyUvMap, AgreesWithBruteForceOnThousandsOfSmallMaps) {
         break;
       case 5: {  // a zero-area sliver: one corner exactly between the other two
         b.chart(1, 0, 0, 1.0 / 8, rng, mirror);
-        const auto& t = b.map.uv_faces[0];
+        const std::array<std::uint32_t, 3> t{b.map.corner_vt[0], b.map.corner_vt[1], b.map.corner_vt[2]};
         auto& p = b.map.uv[t[0]];
         const auto &q = b.map.uv[t[1]], &r = b.map.uv[t[2]];
         p = {0.5 * (q[0] + r[0]), 0.5 * (q[1] + r[1])};

@@ -52,6 +52,18 @@ TEST(BuildSurface, DegenerateFace) {
   }
 }
 
+// "8 corners of which 4 are distinct; a face needs at least 3 distinct
+// vertices" contradicted itself: the fault is the repeated corner.
+TEST(BuildSurface, RepeatedCornerIsNamed) {
+  try {
+    build("r.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 1 1 0\nf 1 2 4 3 1 2 4 3\n");
+    FAIL();
+  } catch (const DegenerateFace& e) {
+    EXPECT_EQ(e.where().line, 5);
+    EXPECT_NE(std::string(e.what()).find("repeats vertex 0 (corners 1 and 5 of 8)"), std::string::npos) << e.what();
+  }
+}
+
 TEST(BuildSurface, EdgeWithThreeFaces) {
   try {
     build("e.off", "OFF\n5 3 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n0 -1 0\n3 0 1 2\n3 1 0 3\n3 0 1 4\n");
@@ -92,6 +104,8 @@ TEST(ClosedMesh, BoundaryIsRejectedWithAnEdge) {
     FAIL();
   } catch (const HasBoundary& e) {
     EXPECT_EQ(e.where().face, 0);
+    EXPECT_EQ(e.where().line, 6);
+    EXPECT_NE(std::string(e.what()).find("b.off:6: "), std::string::npos) << e.what();
     EXPECT_NE(std::string(e.what()).find("1 boundary loop"), std::string::npos);
   }
 }
@@ -104,6 +118,8 @@ TEST(ClosedMesh, TwoComponentsAreRejected) {
     FAIL();
   } catch (const NotConnected& e) {
     EXPECT_EQ(e.where().face, 4);
+    EXPECT_EQ(e.where().line, 15);
+    EXPECT_NE(std::string(e.what()).find("two.off:15: "), std::string::npos) << e.what();
   }
 }
 

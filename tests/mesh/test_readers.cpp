@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cstring>
+#include <filesystem>
 #include <limits>
 
 #include "cutfold/error.hpp"
@@ -49,7 +50,10 @@ TEST(Readers, HugeHeaderCountIsAnErrorNotAnAllocation) {
 
 TEST(Readers, TruncatedOffNamesTheLine) {
   auto e = expect_throw<ParseError>("t.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1\n");
-  EXPECT_NE(std::string(e.what()).find("end of file"), std::string::npos);
+  EXPECT_EQ(e.where().line, 5);
+  EXPECT_NE(std::string(e.what()).find("vertex 2 has 2 values"), std::string::npos) << e.what();
+  auto f = expect_throw<ParseError>("t.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n");
+  EXPECT_NE(std::string(f.what()).find("ends after 0 of 1 faces"), std::string::npos) << f.what();
 }
 
 TEST(Readers, BadIndexNamesFaceAndLine) {
@@ -162,4 +166,83 @@ TEST(Readers, BinaryOffAgreesWithAscii) {
   EXPECT_EQ(a.indices, b.indices);
   // Truncated: the face is cut short.
   EXPECT_THROW(parse_polygon_soup("t.off", bin.substr(0, bin.size() - 6)), ParseError);
+}
+
+// Issue: plain OFF with colours on vertex lines but no C prefix was read
+// token by token, so the colour values became the next vertices' coordinates.
+TEST(Readers, OffExtraValuesOnVertexLinesAreIgnoredWithOneNotice) {
+  auto s = parse_polygon_soup("c.off",
+                              "OFF\n4 4 0\n0 0 0 255 0 0\n1 0 0 0 255 0\n0 1 0 0 0 255\n0 0 1 9 9 9\n"
+                              "3 0 2 1\n3 0 1 3\n3 1 2 3 200 10 10\n3 0 3 2\n");
+  ASSERT_EQ(s.points.size(), 4u);
+  EXPECT_EQ(s.points[3], (std::array<double, 3>{0, 0, 1}));
+  ASSERT_EQ(s.polygon_count(), 4u);
+  EXPECT_EQ(s.indices[6], 1u);  // the face with a colour keeps its indices
+  ASSERT_EQ(s.notices.size(), 1u);
+  EXPECT_NE(s.notices[0].find("4 vertex lines"), std::string::npos) << s.notices[0];
+  EXPECT_NE(s.notices[0].find("line 3"), std::string::npos) << s.notices[0];
+}
+
+TEST(Readers, OffFaceLineWithTooFewIndicesNamesItsLine) {
+  auto e = expect_throw<ParseError>("f.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n4 0 1 2\n");
+  EXPECT_EQ(e.where().line, 6);
+  EXPECT_NE(std::string(e.what()).find("says 4 vertices but its line has 3"), std::string::npos) << e.what();
+}
+
+// Rhino writes long f lines continued with a trailing backslash.
+TEST(Readers, ObjBackslashContinuesTheLine) {
+  auto s = parse_polygon_soup("r.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 1 1 0\nf 1 2 \\\r\n  4 3\n");
+  ASSERT_EQ(s.polygon_count(), 1u);
+  EXPECT_EQ(s.polygon_size(0), 4u);
+  EXPECT_EQ(s.polygon_line[0], 5);
+}
+
+// Float-typed PLY indices holding NaN or 1e30 were cast with undefined
+// behaviour; a float-typed list count is outside the PLY specification.
+TEST(Readers, PlyFloatIndicesAndCountsAreCheckedBeforeConversion) {
+  const std::string vertices =
+      "element vertex 3\nproperty float x\nproperty float y\nproperty float z\n";
+  float coords[9] = {0, 0, 0, 1, 0, 0, 0, 1, 0};
+  for (float bad : {std::numeric_limits<float>::quiet_NaN(), 1e30f, 1.5f}) {
+    std::string bin = "ply\nformat binary_little_endian 1.0\n" + vertices +
+                      "element face 1\nproperty list uchar float vertex_indices\nend_header\n";
+    bin.append(reinterpret_cast<const char*>(coords), sizeof coords);
+    bin.push_back(3);
+    float idx[3] = {0, 1, bad};
+    bin.append(reinterpret_cast<const char*>(idx), sizeof idx);
+    auto e = expect_throw<ParseError>("f.ply", bin);
+    EXPECT_NE(std::string(e.what()).find("is not an integer"), std::string::npos) << e.what();
+  }
+  std::string counted = "ply\nformat binary_little_endian 1.0\n" + vertices +
+                        "element face 1\nproperty list float int vertex_indices\nend_header\n";
+  auto e = expect_throw<ParseError>("g.ply", counted);
+  EXPECT_EQ(e.where().line, 8);
+}
+
+// One huge token, or control bytes, must not be echoed whole.
+TEST(Readers, ErrorsQuoteAndTruncateWhatTheyShow) {
+  std::string token(1 << 20, 'x');
+  token[5] = '\x1b';
+  auto e = expect_throw<ParseError>("h.obj", "v 0 0 " + token + "\n");
+  const std::string msg = e.what();
+  EXPECT_LT(msg.size(), 200u) << msg.substr(0, 300);
+  EXPECT_EQ(msg.find('\x1b'), std::string::npos);
+  EXPECT_NE(msg.find("\\x1b"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("..."), std::string::npos) << msg;
+  EXPECT_EQ(quote_input("ab"), "'ab'");
+  EXPECT_EQ(quote_input(std::string(100, 'a'), 80), "'" + std::string(80, 'a') + "'... (100 bytes)");
+}
+
+TEST(Readers, AFolderIsAnIoError) {
+  for (const char* ext : {".off", ".obj"}) {
+    std::string dir = ::testing::TempDir() + "cutfold-folder-input" + ext;
+    std::filesystem::create_directories(dir);
+    try {
+      read_polygon_soup(dir);
+      ADD_FAILURE() << "no error for a folder";
+    } catch (const IoError& e) {
+      EXPECT_NE(std::string(e.what()).find("is a folder"), std::string::npos) << e.what();
+    }
+    std::filesystem::remove(dir);
+  }
 }

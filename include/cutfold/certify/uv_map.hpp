@@ -6,45 +6,96 @@
 #include <string>
 #include <vector>
 
-#include "cutfold/io/read_uv_map.hpp"
+#include "cutfold/exact/dyadic.hpp"
 
 namespace cutfold {
 
+// A surface with texture coordinates, as a file holds it: positions (v),
+// texture coordinates (vt) and polygons (f lines) whose corners name one v
+// and one vt each. Polygons are kept as written; certify_uv_map decides how
+// to split them.
+struct UvMap {
+  std::string source;
+  std::vector<std::array<double, 3>> positions;        // v
+  std::vector<std::array<double, 2>> uv;               // vt, as doubles (the nearest double to the text)
+  std::vector<std::int64_t> uv_line;                   // 1-based line of each vt (-1: none)
+  std::vector<std::array<Dyadic, 2>> exact_uv;         // empty, or the side file's exact coordinates
+  std::vector<std::uint32_t> polygon_offsets{0};       // polygon p has corners [offsets[p], offsets[p+1])
+  std::vector<std::uint32_t> corner_v, corner_vt;      // 0-based v and vt index of each corner
+  std::vector<std::int64_t> polygon_line;              // 1-based line of each polygon's f line (-1: none)
+
+  std::size_t polygon_count() const { return polygon_offsets.size() - 1; }
+  std::size_t polygon_size(std::size_t p) const { return polygon_offsets[p + 1] - polygon_offsets[p]; }
+  void add_polygon(const std::vector<std::uint32_t>& v, const std::vector<std::uint32_t>& vt, std::int64_t line);
+};
+
 struct ChartReport {
-  std::size_t faces = 0;
+  std::size_t faces = 0;         // polygons
   std::size_t uv_vertices = 0;
-  std::size_t flipped = 0;      // faces against the chart's majority orientation
-  std::size_t zero_area = 0;
-  bool counter_clockwise = true; // the chart's majority orientation
+  std::size_t flipped = 0;       // triangles against the chart's majority orientation
+  std::size_t zero_area = 0;     // triangles of zero area
+  bool counter_clockwise = true; // the majority orientation of its triangles; a tie counts as counter-clockwise
   bool is_disc = false;          // edges with at most 2 faces, connected, V - E + F = 1, one boundary loop
   std::size_t boundary_loops = 0;
   long euler_characteristic = 0;
   bool boundary_simple = false;  // its boundary edges meet only at shared ends
+  double area = 0;               // uv area (doubles, approximate: for reports only)
+};
+
+// Two charts whose faces overlap (interiors meet), or one chart folded
+// over itself (a == b).
+struct ChartOverlap {
+  std::uint32_t a = 0, b = 0;    // chart ids, a <= b
+  std::size_t face_pairs = 0;    // pairs of polygons, one of a and one of b, whose interiors overlap
+  double area = 0;               // uv area of the overlap (doubles, approximate; a sum over triangle pairs)
 };
 
 struct UvMapVerdict {
   bool injective = false;
   std::string arithmetic;        // "double" or "dyadic (exact side file)"
   std::vector<ChartReport> charts;
-  std::vector<std::uint32_t> chart_of_face;
-  std::size_t zero_area = 0, flipped = 0;
-  std::size_t overlapping_pairs = 0;        // pairs of faces whose images meet beyond their shared corners
-  std::size_t overlapping_chart_pairs = 0;  // of those, pairs in different charts
-  std::size_t shared_uv_conflicts = 0;      // a vt used with two different v
-  std::vector<std::array<std::uint32_t, 2>> overlap_witnesses;  // the first 32 face pairs
-  std::vector<std::uint32_t> bad_faces;     // the first 64 zero-area or flipped faces
+  std::vector<std::uint32_t> chart_of_face;  // per polygon
+  // The triangles checked: simple polygons split by ear clipping on the
+  // exact uv (proofs/uv_injectivity.md), others by a fan.
+  std::vector<std::array<std::uint32_t, 3>> triangle_uv, triangle_v;
+  std::vector<std::uint32_t> triangle_polygon;
+  std::size_t zero_area = 0, flipped = 0;    // triangles
+  std::size_t not_simple_polygons = 0;       // polygons of 4+ corners whose uv polygon is not simple
+  // Pairs of polygons whose closed uv images meet beyond the hull of their
+  // shared corners (a shared corner: one v drawn at one point), split into:
+  std::size_t overlapping_pairs = 0;         // their interiors overlap
+  std::size_t touching_pairs = 0;            // they only touch (at points or along segments)
+  std::size_t touching_same_point_pairs = 0; // of those, pairs touching only where corners of equal 3D position
+                                             // (distinct v, e.g. unwelded duplicates) meet at one uv point
+  std::size_t overlapping_chart_pairs = 0;   // pairs of distinct charts with overlapping faces
+  std::size_t touching_chart_pairs = 0;      // pairs of distinct charts that touch but do not overlap
+  std::size_t shared_uv_conflicts = 0;       // vt used by more than one v (counted once per vt)
+  std::vector<ChartOverlap> chart_overlaps;  // every chart pair with overlapping faces, largest area first
+  std::vector<std::array<std::uint32_t, 2>> overlap_witnesses;  // the first 32 overlapping polygon pairs
+  std::vector<std::array<std::uint32_t, 2>> touch_witnesses;    // the first 32 touching polygon pairs
+  std::vector<std::uint32_t> bad_faces;      // the first 64 polygons with a zero-area or flipped triangle, or not simple
 };
 
 // Decides exactly whether the map from the surface (faces glued by v
-// indices) to the plane given by vt is injective. A face of zero area is a
-// failure; every other pair of faces whose closed images meet anywhere but
-// in the convex hull of their shared vt corners is a failure (found by CGAL
-// box_self_intersection_d on the faces' boxes and exact tests: every edge
-// pair, every corner in the other face); a vt used by two different v
-// glues two surface points onto one. A mirrored chart is injective and is
-// reported with counter_clockwise = false. Numbers: the doubles, or the
-// side file's dyadics when present (proofs/uv_injectivity.md).
-// Cost: O(F log F + k), k the pairs of overlapping boxes.
+// indices) to the plane given by vt is injective. A polygon of 4 or more
+// corners is checked as what it is: its uv polygon must be simple (corners
+// at distinct points, edges meeting only at shared ends), and it is then
+// split by ear clipping with exact predicates, which never invents a fault
+// (a simple polygon, convex or not, with collinear corners or not, is split
+// into positive triangles covering exactly it); a polygon that is not simple
+// is a failure and is split by a fan for the remaining checks. A triangle of
+// zero area is a failure; every pair of polygons whose closed images meet
+// anywhere but in the convex hull of their shared corners is a failure,
+// reported as overlapping (interiors meet: decided by the separating-edge
+// test) or touching; a vt used by two different v glues two surface points
+// onto one. Pairs involving a zero-area triangle are not in the pair counts
+// (the triangle is already a failure). A mirrored chart is injective and is
+// reported with counter_clockwise = false. Numbers: the doubles, or the side
+// file's dyadics when present (proofs/uv_injectivity.md).
+// Throws NonFinite (naming the file, line and vt) for a non-finite vt, and
+// Unsupported for a polygon of more than 2000 corners.
+// Cost: O(F log F + k) for F triangles and k pairs of overlapping boxes,
+// plus O(c^2) per polygon of c corners.
 UvMapVerdict certify_uv_map(const UvMap& map);
 
 }  // namespace cutfold

@@ -1,10 +1,10 @@
 // Embedding verification: the mesh's rotation system is a planar embedding
-// with the boundary as outer face, and a drawing realizes it.
+// with the boundary as outer face (that a drawing realizes it:
+// certify/drawing_order.hpp).
 #pragma once
 
 #include <string>
 
-#include "cutfold/draw/drawing.hpp"
 #include "cutfold/graph/skeleton.hpp"
 
 namespace cutfold {
@@ -28,13 +28,5 @@ EmbeddingCheck verify_rotation_system(const Skeleton& s);
 // cross-check (Boost's traversal keeps per-vertex sets and costs several
 // times the Tutte solve on 1e5-vertex discs).
 EmbeddingCheck verify_rotation_system_boost(const Skeleton& s);
-
-// At every vertex, the exact counter-clockwise angular order of its
-// neighbours in the drawing must be the rotation system's, with no two
-// neighbours in the same direction. Exact: directions are compared by
-// half-plane and orient2d, on the drawing's own numbers (CGAL's exact
-// predicates for doubles, FixedPointSet for big floats).
-// Cost: O(E) predicates.
-EmbeddingCheck drawing_realizes_rotation(const Skeleton& s, const Drawing& drawing);
 
 }  // namespace cutfold

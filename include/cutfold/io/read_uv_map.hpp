@@ -7,32 +7,31 @@
 #include <string>
 #include <vector>
 
-#include "cutfold/exact/dyadic.hpp"
+#include "cutfold/certify/uv_map.hpp"
 
 namespace cutfold {
 
-struct UvMap {
-  std::string source;
-  std::vector<std::array<double, 3>> positions;        // v
-  std::vector<std::array<double, 2>> uv;               // vt, as doubles (strtod: the nearest double to the text)
-  std::vector<std::array<Dyadic, 2>> exact_uv;         // empty, or the side file's exact coordinates
-  std::vector<std::array<std::uint32_t, 3>> position_faces;  // 0-based v indices
-  std::vector<std::array<std::uint32_t, 3>> uv_faces;        // 0-based vt indices
-  std::vector<std::uint32_t> face_polygon;             // triangle -> polygon (f line) it came from
-  std::vector<std::int64_t> polygon_line;              // 1-based line of each f line
-  std::size_t triangulated_polygons = 0;               // f lines with more than 3 corners, split by a fan
-};
-
-// OBJ: v, vt and f lines (v/vt, v/vt/vn; negative indices relative), other
-// lines ignored; polygons are fan-triangulated in the order written.
-// Throws IoError, ParseError (with line), BadIndex (a face's v or vt out of
-// range, with line), Unsupported (a face without vt, naming its line).
+// OBJ: v, vt and f lines (v/vt, v/vt/vn; negative indices relative; a line
+// ending in '\\' continues on the next; "vt u" means v = 0), other lines
+// ignored; polygons kept as written (certify_uv_map splits them).
+// Throws IoError (also for a folder), ParseError (with line), BadIndex (a
+// face's v or vt out of range, with line and corner), Unsupported (a corner
+// without vt, naming its line), EmptyMesh (no f lines).
 UvMap read_uv_map(const std::string& path);
+
+// Bounds on what a side file may hold: what `texture` can ever write (the
+// exact rung's limit of 4e8 bits in all, dixon.hpp) with margin.
+inline constexpr std::size_t kMaxSideFileMantissaDigits = 400'000'000;  // about 1.3e9 bits
+inline constexpr std::int64_t kMaxSideFileExponent = std::int64_t{1} << 31;
 
 // The side file written by `cutfold texture` (README: "cutfold exact-uv 1",
 // then "vertices N", then N lines of U_MANTISSA U_EXPONENT V_MANTISSA
-// V_EXPONENT). Sets map.exact_uv. Throws ParseError (with line) when the
-// file is malformed or its count differs from the map's vt count.
+// V_EXPONENT). Sets map.exact_uv (unchanged on error). Throws IoError, and
+// ParseError (with line) when the file is malformed, its count differs from
+// the map's vt count, a mantissa or exponent is beyond the bounds above, or
+// the coordinates span more bits (lowest exponent to highest top bit) than
+// 2200 plus 8 per byte of the file per coordinate: the check's cost, which
+// holds every coordinate with that span, stays proportional to the file.
 void read_exact_uv(const std::string& path, UvMap& map);
 
 }  // namespace cutfold

@@ -4,6 +4,7 @@
 #include <array>
 #include <cstdint>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace cutfold {
@@ -21,9 +22,29 @@ struct PolygonSoup {
   std::vector<std::int64_t> polygon_line;      // 1-based line (text) or record (binary); per polygon
   std::vector<std::int64_t> point_line;        // same, per point
   std::size_t welded_points = 0;               // STL only: duplicate corners merged
+  std::vector<std::string> notices;            // what the reader ignored or guessed, one line each
 
   std::size_t polygon_count() const { return offsets.size() - 1; }
   std::size_t polygon_size(std::size_t f) const { return offsets[f + 1] - offsets[f]; }
+};
+
+// OBJ text as logical lines: a line whose last character (before any
+// '\r' and trailing blanks) is '\' continues on the next line, as Rhino
+// writes long f lines; the backslash becomes a blank. Shared by the mesh
+// reader and the uv map reader.
+class ObjLines {
+ public:
+  explicit ObjLines(std::string_view text) : text_(text) {}
+  // The next logical line, without its newline; false at the end.
+  bool next(std::string_view& line);
+  // The 1-based physical line the last logical line started on.
+  std::int64_t line() const { return first_line_; }
+
+ private:
+  std::string_view text_;
+  std::size_t pos_ = 0;
+  std::int64_t physical_ = 0, first_line_ = 0;
+  std::string joined_;
 };
 
 // Reads OFF (ASCII, also COFF/NOFF and friends; and "OFF BINARY", big

@@ -43,6 +43,8 @@ class Surface {
   const std::vector<std::uint32_t>& input_vertex() const { return input_vertex_; }
   // mesh face index -> index of the polygon in the file it came from
   const std::vector<std::uint32_t>& input_face() const { return input_face_; }
+  // mesh face index -> 1-based line (or record) of that polygon in the file, -1 if none
+  const std::vector<std::int64_t>& input_line() const { return input_line_; }
   const BuildReport& report() const { return report_; }
   const std::string& source() const { return source_; }
   std::size_t boundary_edges() const { return boundary_edges_; }
@@ -53,6 +55,7 @@ class Surface {
   SurfaceMesh mesh_;
   std::vector<std::uint32_t> input_vertex_;
   std::vector<std::uint32_t> input_face_;
+  std::vector<std::int64_t> input_line_;
   BuildReport report_;
   std::string source_;
   std::size_t boundary_edges_ = 0;
