@@ -1,5 +1,6 @@
 #include "cutfold/io/read_uv_map.hpp"
 
+#include <algorithm>
 #include <charconv>
 #include <filesystem>
 #include <fstream>
@@ -184,19 +185,20 @@ void read_exact_uv(const std::string& path, UvMap& map) {
       exact[i][k] = std::move(d);
     }
   }
-  // Every coordinate is held with (highest - lowest) bits in the check: cap
-  // that by what the file's own digits justify (about 3.3 bits per digit),
-  // plus the range of doubles, so the work stays proportional to the file.
+  // Every coordinate is held with (highest - lowest) bits in the check:
+  // cap that memory by the file's size (64 bytes per byte read, at least
+  // 16 MB), so the work stays proportional to the file.
   if (any) {
     const double span = static_cast<double>(highest) - static_cast<double>(lowest);
-    const double allowed = 2200.0 + 8.0 * static_cast<double>(bytes) / static_cast<double>(2 * n);
-    if (span > allowed)
+    const double total_bits = 2.0 * static_cast<double>(n) * span;
+    const double allowed_bits = std::max(double(1 << 27), 512.0 * static_cast<double>(bytes));
+    if (total_bits > allowed_bits)
       fail(path, lowest_line,
            "the coordinates span 2^" + std::to_string(lowest) + " (line " + std::to_string(lowest_line) +
                ") to 2^" + std::to_string(highest) + " (line " + std::to_string(highest_line) + "): " +
-               std::to_string(static_cast<long long>(span)) + " bits per coordinate, more than the " +
-               std::to_string(static_cast<long long>(allowed)) + " its " + std::to_string(bytes) +
-               " bytes can justify; not a side file cutfold writes");
+               std::to_string(static_cast<long long>(span)) + " bits per coordinate, " +
+               std::to_string(static_cast<long long>(total_bits / 8e6)) + " MB to check a file of " +
+               std::to_string(bytes) + " bytes; not a side file cutfold writes");
   }
   map.exact_uv = std::move(exact);
 }

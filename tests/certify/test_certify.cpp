@@ -2,9 +2,13 @@
 // drawings built to be right and drawings broken on purpose.
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <limits>
 #include <random>
 
 #include "cutfold/certify/certify.hpp"
+#include "cutfold/error.hpp"
+#include "cutfold/exact/dyadic.hpp"
 #include "cutfold/pipeline.hpp"
 #include "generated.hpp"
 
@@ -87,19 +91,60 @@ TEST(Certify, ClockwiseBoundaryIsRejected) {
   EXPECT_FALSE(c.boundary_ccw);
 }
 
-TEST(Certify, DyadicOrientationAgreesWithDoubles) {
+// FixedPointSet against exact rationals on dyadics with long mantissas (up
+// to 400 bits) and exponents spread over thousands of binades, a third of
+// the triples exactly collinear (a corner at the exact midpoint).
+TEST(Certify, DyadicOrientationAgreesWithRationals) {
   std::mt19937_64 rng(5);
-  std::uniform_real_distribution<double> u(-1, 1);
-  for (int i = 0; i < 2000; ++i) {
-    std::array<std::array<double, 2>, 3> p;
-    for (auto& q : p) q = {u(rng), u(rng)};
-    if (i % 3 == 0) p[2] = {0.5 * p[0][0] + 0.5 * p[1][0], 0.5 * p[0][1] + 0.5 * p[1][1]};
+  auto value = [](const Dyadic& d) {
+    mpq_class q(d.mantissa);
+    mpz_class pow2 = 1;
+    mpz_mul_2exp(pow2.get_mpz_t(), pow2.get_mpz_t(), static_cast<mp_bitcnt_t>(std::labs(d.exponent)));
+    if (d.exponent >= 0) q *= pow2;
+    else q /= pow2;
+    q.canonicalize();
+    return q;
+  };
+  auto random_dyadic = [&](long exponent_centre) {
+    Dyadic d;
+    const int bits = 1 + static_cast<int>(rng() % 400);
+    for (int b = 0; b < bits; b += 60) d.mantissa = (d.mantissa << 60) + mpz_class(std::to_string(rng() >> 4));
+    if (rng() % 2) d.mantissa = -d.mantissa;
+    d.exponent = exponent_centre + static_cast<long>(rng() % 2001) - 1000;
+    return d;
+  };
+  for (int i = 0; i < 600; ++i) {
+    SCOPED_TRACE(i);
+    const long centre = static_cast<long>(rng() % 8001) - 4000;
     std::array<std::array<Dyadic, 2>, 3> d;
-    for (int k = 0; k < 3; ++k) d[k] = {dyadic_from_double(p[k][0]), dyadic_from_double(p[k][1])};
-    // Reference: exact rationals.
-    mpq_class det = (mpq_class(p[1][0]) - p[0][0]) * (mpq_class(p[2][1]) - p[0][1]) -
-                    (mpq_class(p[2][0]) - p[0][0]) * (mpq_class(p[1][1]) - p[0][1]);
+    for (auto& q : d) q = {random_dyadic(centre), random_dyadic(centre)};
+    if (i % 3 == 0)
+      for (int k = 0; k < 2; ++k) {
+        // The exact midpoint, brought to one exponent: still a dyadic.
+        const long e = std::min(d[0][k].exponent, d[1][k].exponent) - 1;
+        mpz_class a, b;
+        mpz_mul_2exp(a.get_mpz_t(), d[0][k].mantissa.get_mpz_t(), static_cast<mp_bitcnt_t>(d[0][k].exponent - e - 1));
+        mpz_mul_2exp(b.get_mpz_t(), d[1][k].mantissa.get_mpz_t(), static_cast<mp_bitcnt_t>(d[1][k].exponent - e - 1));
+        d[2][k] = Dyadic{a + b, e};
+      }
+    std::array<std::array<mpq_class, 2>, 3> q;
+    for (int j = 0; j < 3; ++j) q[j] = {value(d[j][0]), value(d[j][1])};
+    const mpq_class det = (q[1][0] - q[0][0]) * (q[2][1] - q[0][1]) - (q[2][0] - q[0][0]) * (q[1][1] - q[0][1]);
+    if (i % 3 == 0) ASSERT_EQ(sgn(det), 0) << "the midpoint construction is not collinear";
     FixedPointSet fixed({d[0], d[1], d[2]});
     EXPECT_EQ(fixed.orientation(0, 1, 2), sgn(det));
+    EXPECT_EQ(fixed.compare_x(0, 1), sgn(q[0][0] - q[1][0]));
+    EXPECT_EQ(dyadic_compare(d[0][1], d[2][1]), sgn(q[0][1] - q[2][1]));
+    // dyadic_approx is within a relative 2^-50 (when in double range).
+    const double approx = dyadic_approx(d[0][0]), exact = q[0][0].get_d();
+    if (std::isnormal(exact)) EXPECT_LE(std::fabs(approx - exact), std::ldexp(std::fabs(exact), -50));
   }
+}
+
+// Exponents near the range of long must neither overflow nor allocate.
+TEST(Certify, DyadicExtremesAreRefusedOrClamped) {
+  Dyadic huge{mpz_class(3), std::numeric_limits<long>::max() - 2}, tiny{mpz_class(5), std::numeric_limits<long>::min() + 2};
+  EXPECT_EQ(dyadic_approx(huge), std::ldexp(0.75, 2000));
+  EXPECT_EQ(dyadic_approx(tiny), std::ldexp(0.625, -2000));
+  EXPECT_THROW(FixedPointSet({{huge, tiny}}), Unsupported);
 }

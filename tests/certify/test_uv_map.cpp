@@ -177,3 +177,218 @@ TEST(CertifyUvMap, FacesWithoutTextureCoordinatesAreRejected) {
   }
   fs::remove(f);
 }
+
+namespace {
+namespace fs = std::filesystem;
+
+fs::path write_temp(const std::string& name, const std::string& text) {
+  fs::path p = fs::temp_directory_path() / ("cutfold-uvt-" + std::to_string(::getpid()) + "-" + name);
+  std::ofstream(p, std::ios::binary) << text;
+  return p;
+}
+
+UvMap map_of(const std::string& obj) {
+  fs::path p = write_temp("m.obj", obj);
+  UvMap m = read_uv_map(p.string());
+  fs::remove(p);
+  return m;
+}
+
+// Exact twice-area of a polygon given by vt indices, with rationals.
+mpq_class twice_area(const UvMap& m, const std::vector<std::uint32_t>& c) {
+  mpq_class a = 0;
+  for (std::size_t i = 0; i < c.size(); ++i) {
+    const auto &p = m.uv[c[i]], &q = m.uv[c[(i + 1) % c.size()]];
+    a += mpq_class(p[0]) * mpq_class(q[1]) - mpq_class(q[0]) * mpq_class(p[1]);
+  }
+  return a;
+}
+}  // namespace
+
+TEST(CertifyUvMap, TouchingIsToldFromOverlappingAndFromUnweldedDuplicates) {
+  // Two triangles meeting at one uv point. Same 3D position, distinct v:
+  // an unwelded duplicate; a different position: two surface points.
+  const std::string base = "vt 0 0\nvt 1 0\nvt 1 1\nvt 2 1\nvt 1 2\n";
+  UvMap dup = map_of("v 0 0 0\nv 1 0 0\nv 1 1 0\nv 1 1 0\nv 2 1 0\nv 1 2 0\n" + base +
+                     "f 1/1 2/2 3/3\nf 4/3 5/4 6/5\n");
+  UvMapVerdict v = certify_uv_map(dup);
+  EXPECT_FALSE(v.injective);
+  EXPECT_EQ(v.overlapping_pairs, 0u);
+  EXPECT_EQ(v.touching_pairs, 1u);
+  EXPECT_EQ(v.touching_same_point_pairs, 1u);
+  EXPECT_EQ(v.touching_chart_pairs, 1u);
+  UvMap two = map_of("v 0 0 0\nv 1 0 0\nv 1 1 0\nv 1 1 7\nv 2 1 0\nv 1 2 0\n" + base +
+                     "f 1/1 2/2 3/3\nf 4/3 5/4 6/5\n");
+  v = certify_uv_map(two);
+  EXPECT_EQ(v.touching_pairs, 1u);
+  EXPECT_EQ(v.touching_same_point_pairs, 0u);
+  // Interiors overlapping.
+  UvMap over = map_of("v 0 0 0\nv 1 0 0\nv 0 1 0\nv 5 0 0\nv 6 0 0\nv 5 1 0\n"
+                      "vt 0 0\nvt 1 0\nvt 0 1\nvt 0.25 0.25\nvt 1.25 0.25\nvt 0.25 1.25\n"
+                      "f 1/1 2/2 3/3\nf 4/4 5/5 6/6\n");
+  v = certify_uv_map(over);
+  EXPECT_EQ(v.overlapping_pairs, 1u);
+  EXPECT_EQ(v.touching_pairs, 0u);
+  EXPECT_EQ(v.overlapping_chart_pairs, 1u);
+}
+
+TEST(CertifyUvMap, StackedChartsAreSummarizedAsChartPairs) {
+  // Two mirrored-and-stacked islands: one 3x3 grid chart drawn twice on the
+  // same uv points for two different parts of the surface.
+  std::string obj;
+  const int k = 3;
+  for (int part = 0; part < 2; ++part)
+    for (int i = 0; i <= k; ++i)
+      for (int j = 0; j <= k; ++j) obj += "v " + std::to_string(i) + " " + std::to_string(j) + " " + std::to_string(part) + "\n";
+  for (int part = 0; part < 2; ++part)
+    for (int i = 0; i <= k; ++i)
+      for (int j = 0; j <= k; ++j) obj += "vt " + std::to_string(i / 4.0) + " " + std::to_string(j / 4.0) + "\n";
+  const int n = (k + 1) * (k + 1);
+  for (int part = 0; part < 2; ++part)
+    for (int i = 0; i < k; ++i)
+      for (int j = 0; j < k; ++j) {
+        auto id = [&](int a, int b) { return std::to_string(part * n + a * (k + 1) + b + 1); };
+        auto c = [&](int a, int b) { return id(a, b) + "/" + id(a, b); };
+        obj += "f " + c(i, j) + " " + c(i + 1, j) + " " + c(i + 1, j + 1) + " " + c(i, j + 1) + "\n";
+      }
+  UvMapVerdict v = certify_uv_map(map_of(obj));
+  EXPECT_FALSE(v.injective);
+  ASSERT_EQ(v.charts.size(), 2u);
+  EXPECT_EQ(v.overlapping_chart_pairs, 1u) << "counts chart pairs, not face pairs";
+  ASSERT_EQ(v.chart_overlaps.size(), 1u);
+  const ChartOverlap& o = v.chart_overlaps[0];
+  EXPECT_EQ(o.a, 0u);
+  EXPECT_EQ(o.b, 1u);
+  EXPECT_GE(o.face_pairs, 9u);
+  EXPECT_NEAR(o.area, v.charts[0].area, 1e-12) << "chart 0 lies on chart 1";
+  EXPECT_NEAR(v.charts[0].area, 0.5625, 1e-12);
+}
+
+TEST(CertifyUvMap, SharedUvConflictsCountVtNotCorners) {
+  // 3 vt shared by many v: 3 conflicts, whatever the number of corners.
+  std::string obj = "vt 0 0\nvt 1 0\nvt 0 1\n";
+  for (int f = 0; f < 20; ++f) {
+    obj += "v 0 0 " + std::to_string(f) + "\nv 1 0 " + std::to_string(f) + "\nv 0 1 " + std::to_string(f) + "\n";
+    obj += "f " + std::to_string(3 * f + 1) + "/1 " + std::to_string(3 * f + 2) + "/2 " + std::to_string(3 * f + 3) + "/3\n";
+  }
+  EXPECT_EQ(certify_uv_map(map_of(obj)).shared_uv_conflicts, 3u);
+}
+
+// A polygon that is simple in uv is injective whatever its shape; a fan
+// from the wrong corner would report a flip (the dart) or a zero-area
+// triangle (the collinear corner). Each polygon's triangles must also
+// cover it exactly: their areas, computed with rationals, add up to its.
+TEST(CertifyUvMap, PolygonsAreCheckedAsPolygons) {
+  const std::string v4 = "v 0 0 0\nv 1 0 0\nv 0.3 0.3 0\nv 0 1 0\n";
+  UvMap dart = map_of(v4 + "vt 0 0\nvt 1 0\nvt 0.3 0.3\nvt 0 1\nf 2/2 3/3 4/4 1/1\n");
+  UvMapVerdict v = certify_uv_map(dart);
+  EXPECT_TRUE(v.injective) << v.flipped << " flipped";
+  EXPECT_EQ(v.triangle_uv.size(), 2u);
+  UvMap flat = map_of("v 0 0 0\nv 0.5 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\n"
+                      "vt 0 0\nvt 0.5 0\nvt 1 0\nvt 1 1\nvt 0 1\nf 1/1 2/2 3/3 4/4 5/5\n");
+  v = certify_uv_map(flat);
+  EXPECT_TRUE(v.injective) << v.zero_area << " zero-area";
+  UvMap bowtie = map_of(v4 + "vt 0 0\nvt 1 1\nvt 1 0\nvt 0 1\nf 1/1 2/2 3/3 4/4\n");
+  v = certify_uv_map(bowtie);
+  EXPECT_FALSE(v.injective);
+  EXPECT_EQ(v.not_simple_polygons, 1u);
+  EXPECT_EQ(v.bad_faces, std::vector<std::uint32_t>{0});
+
+  // Random star-shaped polygons with collinear corners inserted, listed
+  // from a random corner, mirrored half the time.
+  std::mt19937_64 rng(11);
+  int simple = 0;
+  for (int t = 0; t < 300; ++t) {
+    SCOPED_TRACE(t);
+    const int k = 4 + static_cast<int>(rng() % 12);
+    std::vector<std::array<double, 2>> pts;
+    std::vector<double> angles;
+    for (int i = 0; i < k; ++i) angles.push_back(static_cast<double>(rng() % 1000000) / 1000000 * 6.283185307179586);
+    std::sort(angles.begin(), angles.end());
+    angles.erase(std::unique(angles.begin(), angles.end()), angles.end());
+    if (angles.size() < 3) continue;
+    for (double a : angles) {
+      const double r = 0.2 + static_cast<double>(rng() % 64) / 64;
+      pts.push_back({std::ldexp(std::round(std::ldexp(r * std::cos(a), 20)), -20),
+                     std::ldexp(std::round(std::ldexp(r * std::sin(a), 20)), -20)});
+    }
+    // Exact midpoints of some edges: collinear corners.
+    std::vector<std::array<double, 2>> with_mid;
+    for (std::size_t i = 0; i < pts.size(); ++i) {
+      with_mid.push_back(pts[i]);
+      if (rng() % 3 == 0) {
+        const auto& q = pts[(i + 1) % pts.size()];
+        with_mid.push_back({(pts[i][0] + q[0]) / 2, (pts[i][1] + q[1]) / 2});
+      }
+    }
+    if (rng() % 2) std::reverse(with_mid.begin(), with_mid.end());
+    std::rotate(with_mid.begin(), with_mid.begin() + static_cast<long>(rng() % with_mid.size()), with_mid.end());
+    UvMap m;
+    m.source = "star";
+    std::vector<std::uint32_t> ids;
+    for (const auto& p : with_mid) {
+      m.positions.push_back({p[0], p[1], 0});
+      m.uv.push_back(p);
+      ids.push_back(static_cast<std::uint32_t>(ids.size()));
+    }
+    // Corners in angular order about the origin with gaps below pi make a
+    // simple polygon; with a larger gap it may still be simple. Either way
+    // a simple verdict must come with an exact cover.
+    m.add_polygon(ids, ids, 1);
+    v = certify_uv_map(m);
+    if (v.not_simple_polygons) continue;
+    ++simple;
+    const mpq_class area = twice_area(m, ids);
+    mpq_class covered = 0;
+    for (const auto& tri : v.triangle_uv) {
+      const mpq_class a = twice_area(m, {tri[0], tri[1], tri[2]});
+      EXPECT_EQ(sgn(a), sgn(area)) << "a triangle against the polygon's orientation";
+      covered += a;
+    }
+    EXPECT_TRUE(v.injective);
+    EXPECT_EQ(covered, area) << "the triangles do not cover the polygon exactly";
+    EXPECT_EQ(v.triangle_uv.size(), with_mid.size() - 2);
+  }
+  EXPECT_GE(simple, 200) << "too few simple polygons generated for the test to mean much";
+}
+
+TEST(CertifyUvMap, ObjContinuationLinesAndOneComponentVt) {
+  UvMap m = map_of("v 0 0 0\nv 1 0 0\nv 0 1 0\nvt 0\nvt 1 0\nvt 0 1\nf 1/1 \\\n 2/2 \\\r\n 3/3\n");
+  ASSERT_EQ(m.polygon_count(), 1u);
+  EXPECT_EQ(m.polygon_size(0), 3u);
+  EXPECT_EQ(m.uv[0], (std::array<double, 2>{0, 0}));
+  EXPECT_TRUE(certify_uv_map(m).injective);
+}
+
+// Side files: exponents near 2^63 aborted the process in GMP; an exponent
+// of 4e9 in 60 bytes cost 2 GB. Both, and spans the file cannot justify,
+// are parse errors naming the line; an honest file is read.
+TEST(CertifyUvMap, SideFileBoundsAreParseErrorsWithTheLine) {
+  UvMap m = map_of("v 0 0 0\nv 1 0 0\nv 0 1 0\nvt 0 0\nvt 1 0\nvt 0 1\nf 1/1 2/2 3/3\n");
+  auto side = [&](const std::string& lines) {
+    fs::path p = write_temp("side.txt", "cutfold exact-uv 1\nvertices 3\n" + lines);
+    UvMap copy = m;
+    try {
+      read_exact_uv(p.string(), copy);
+    } catch (const ParseError& e) {
+      fs::remove(p);
+      return std::make_pair(e.where().line, std::string(e.what()));
+    }
+    fs::remove(p);
+    return std::make_pair(std::int64_t{0}, std::string(certify_uv_map(copy).injective ? "injective" : "not"));
+  };
+  EXPECT_EQ(side("0 0 0 0\n1 0 0 0\n0 0 1 0\n").second, "injective");
+  EXPECT_EQ(side("0 0 0 0\n1 0 0 0\n1 9223372036854775800 1 0\n").first, 5);
+  EXPECT_EQ(side("0 0 0 0\n1 0 0 0\n1 -9223372036854775807 1 0\n").first, 5);
+  auto wide = side("0 0 0 0\n1 0 0 0\n1 -4000000000 1 0\n");
+  EXPECT_EQ(wide.first, 5) << wide.second;
+  auto span = side("0 0 0 0\n1 0 0 0\n1 -40000000 1 0\n");
+  EXPECT_EQ(span.first, 5) << span.second;
+  EXPECT_NE(span.second.find("bits per coordinate"), std::string::npos) << span.second;
+  EXPECT_EQ(side("0 0 0 0\n1 0 0 0\n1 -2000000 1 0\n").second, "injective") << "a small span in a small file is fine";
+  EXPECT_EQ(side("0 0 0 0\n1 0 0 0\n0x1 0 1 0\n").first, 5);
+  EXPECT_EQ(side("0 0 0 0\n1 0 0 0\n").first, 4);
+  // Honest big floats: 3000-bit mantissas at exponent -3000 are read.
+  std::string big(903, '1');
+  EXPECT_EQ(side("0 0 0 0\n" + big + " -3000 0 0\n0 0 " + big + " -3000\n").second, "injective");
+}

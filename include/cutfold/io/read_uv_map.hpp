@@ -29,9 +29,10 @@ inline constexpr std::int64_t kMaxSideFileExponent = std::int64_t{1} << 31;
 // V_EXPONENT). Sets map.exact_uv (unchanged on error). Throws IoError, and
 // ParseError (with line) when the file is malformed, its count differs from
 // the map's vt count, a mantissa or exponent is beyond the bounds above, or
-// the coordinates span more bits (lowest exponent to highest top bit) than
-// 2200 plus 8 per byte of the file per coordinate: the check's cost, which
-// holds every coordinate with that span, stays proportional to the file.
+// the fixed-point form the check builds (every coordinate with the span
+// from the lowest exponent to the highest top bit) would need more than 64
+// bytes per byte of the file (and more than 16 MB): the check's cost stays
+// proportional to the file.
 void read_exact_uv(const std::string& path, UvMap& map);
 
 }  // namespace cutfold
