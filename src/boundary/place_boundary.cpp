@@ -5,6 +5,7 @@
 #include <numbers>
 
 #include "cutfold/error.hpp"
+#include "cutfold/exact/exact_points.hpp"
 
 namespace cutfold {
 
@@ -41,10 +42,24 @@ BoundaryPlacement place_boundary(const Disc& disc, BoundaryShape shape) {
   out.uv.resize(n);
 
   if (shape == BoundaryShape::Circle) {
+    // Angle steps proportional to arc length, but none below kMinStep: the
+    // rounded points are then strictly convex (proofs/tutte_floater.md,
+    // "The circle in doubles"), which is checked exactly below.
+    constexpr double kMinStep = 1e-6;
+    if (static_cast<double>(n) * kMinStep >= std::numbers::pi)
+      throw Unsupported("place_boundary: a circle in doubles holds at most " +
+                        std::to_string(static_cast<long>(std::numbers::pi / kMinStep)) +
+                        " boundary vertices strictly convex, found " + std::to_string(n) + "; use the square");
+    const double f = kMinStep * total / (2 * std::numbers::pi - static_cast<double>(n) * kMinStep);
+    std::vector<double> a(n + 1, 0.0);
+    for (std::size_t i = 0; i < n; ++i) a[i + 1] = a[i] + std::max({len[i], f, floor_len});
     for (std::size_t i = 0; i < n; ++i) {
-      double a = 2 * std::numbers::pi * s[i] / L;
-      out.uv[i] = {0.5 + 0.5 * std::cos(a), 0.5 + 0.5 * std::sin(a)};
+      double t = 2 * std::numbers::pi * a[i] / a[n];
+      out.uv[i] = {0.5 + 0.5 * std::cos(t), 0.5 + 0.5 * std::sin(t)};
     }
+    if (!strictly_convex_circle_placement(out.uv))
+      throw InternalError("place_boundary: the rounded circle points are not strictly convex (" +
+                          std::to_string(n) + " vertices)");
     return out;
   }
 
@@ -71,6 +86,25 @@ BoundaryPlacement place_boundary(const Disc& disc, BoundaryShape shape) {
     out.uv[c[k]] = {corner_uv[k][0], corner_uv[k][1]};
   }
   return out;
+}
+
+bool strictly_convex_circle_placement(const std::vector<std::array<double, 2>>& uv) {
+  const std::size_t n = uv.size();
+  if (n < 3) return false;
+  std::vector<std::array<double, 2>> p = uv;
+  p.push_back({0.5, 0.5});
+  const ExactPoints e(p);
+  const auto c = static_cast<std::uint32_t>(n);
+  std::size_t crossings = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    const auto a = static_cast<std::uint32_t>((i + n - 1) % n), b = static_cast<std::uint32_t>(i),
+               d = static_cast<std::uint32_t>((i + 1) % n);
+    if (e.orient(a, b, d) <= 0 || e.orient(c, b, d) <= 0) return false;
+    // Each step turns counter-clockwise about the centre by less than pi;
+    // count the steps that cross the ray to the right of it upwards.
+    crossings += p[b][1] < 0.5 && p[d][1] >= 0.5;
+  }
+  return crossings == 1;
 }
 
 std::vector<int> square_sides(const BoundaryPlacement& p) {

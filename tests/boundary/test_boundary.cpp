@@ -1,6 +1,10 @@
 #include <gtest/gtest.h>
 
+#include <gmpxx.h>
+
+#include <cmath>
 #include <map>
+#include <numbers>
 #include <set>
 
 #include "cutfold/boundary/place_boundary.hpp"
@@ -78,4 +82,51 @@ TEST(PlaceBoundary, CircleIsOnTheCircle) {
   Disc d = split_chords(opened_plate(1, 1, 0)).disc;
   BoundaryPlacement p = place_boundary(d, BoundaryShape::Circle);
   for (const auto& q : p.uv) EXPECT_NEAR((q[0] - 0.5) * (q[0] - 0.5) + (q[1] - 0.5) * (q[1] - 0.5), 0.25, 1e-15);
+}
+
+// A fan disc whose boundary has 5000 vertices, 4000 of them packed into a
+// 1e-9 long arc. Placing by arc length alone (what place_boundary did)
+// rounds many of those to reflex or collinear doubles; the placement must
+// be strictly convex, judged exactly.
+TEST(PlaceBoundary, CircleStaysStrictlyConvexWithShortEdges) {
+  const std::uint32_t n = 5000;
+  DiscData d;
+  d.points.push_back({0, 0, 0});
+  for (std::uint32_t i = 0; i < n; ++i) {
+    const double a = i < 4000 ? 1e-9 * i / 4000 : 1e-9 + 6.28 * (i - 4000) / 1000.0;
+    d.points.push_back({std::cos(a), std::sin(a), 0});
+  }
+  for (std::uint32_t i = 0; i <= n; ++i) {
+    d.surface_vertex.push_back(i);
+    d.input_vertex.push_back(i);
+  }
+  for (std::uint32_t i = 1; i <= n; ++i) {
+    d.triangles.push_back({0, i, i % n + 1});
+    d.boundary.push_back(i);
+  }
+  d.mesh_vertices = d.points.size();
+  Disc disc = Disc::make(std::move(d), "test");
+  BoundaryPlacement p = place_boundary(disc, BoundaryShape::Circle);
+  EXPECT_TRUE(strictly_convex_circle_placement(p.uv));
+  // Independently of that check: every turn strictly left, with rationals.
+  std::size_t not_left = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    const auto &a = p.uv[(i + n - 1) % n], &b = p.uv[i], &c = p.uv[(i + 1) % n];
+    mpq_class det = (mpq_class(b[0]) - a[0]) * (mpq_class(c[1]) - a[1]) - (mpq_class(c[0]) - a[0]) * (mpq_class(b[1]) - a[1]);
+    not_left += sgn(det) <= 0;
+  }
+  EXPECT_EQ(not_left, 0u);
+  // Arc length alone, as before: not convex in doubles.
+  std::vector<std::array<double, 2>> old(n);
+  const auto& B = disc.boundary();
+  std::vector<double> s(n + 1, 0);
+  for (std::size_t i = 0; i < n; ++i) {
+    const auto &P = disc.data().points[disc.data().surface_vertex[B[i]]], &Q = disc.data().points[disc.data().surface_vertex[B[(i + 1) % n]]];
+    s[i + 1] = s[i] + std::max(std::hypot(P[0] - Q[0], P[1] - Q[1]), 1e-9 * 6.28 / n);
+  }
+  for (std::size_t i = 0; i < n; ++i) {
+    const double a = 2 * std::numbers::pi * s[i] / s[n];
+    old[i] = {0.5 + 0.5 * std::cos(a), 0.5 + 0.5 * std::sin(a)};
+  }
+  EXPECT_FALSE(strictly_convex_circle_placement(old)) << "the test input no longer shows the old fault";
 }

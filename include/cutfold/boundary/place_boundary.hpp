@@ -23,17 +23,26 @@ struct BoundaryPlacement {
 // Square: the boundary vertices nearest the quarter points of arc length
 // (3D edge lengths, measured from boundary()[0]) go to the four corners, in
 // counter-clockwise order; the others are spread along each side by arc
-// length. Circle: on the circle of radius 1/2 about (1/2, 1/2), angle
-// proportional to arc length. Every edge counts at least 1e-9 of the mean
-// boundary edge, so coincident surface points still get distinct, strictly
-// ordered positions. Both polygons are convex and counter-clockwise by
-// construction; the certificate checks the rounded numbers.
+// length (exact: each side's fixed coordinate is exactly 0 or 1). Circle:
+// on the circle of radius 1/2 about (1/2, 1/2), angle proportional to arc
+// length with every step at least 1e-6 radians, rounded to doubles; the
+// rounded polygon is then strictly convex (proofs/tutte_floater.md) and
+// strictly_convex_circle_placement checks it exactly before it is returned.
+// Every edge counts at least 1e-9 of the mean boundary edge, so coincident
+// surface points still get distinct, strictly ordered positions.
 // Throws Unsupported when a square is asked for a boundary of fewer than 4
-// vertices (cutfold's cuts always give at least 4: proofs/chord_free_disc.md).
+// vertices (cutfold's cuts always give at least 4: proofs/chord_free_disc.md),
+// or a circle for more than pi * 1e6 vertices.
 // Cost: O(boundary).
 BoundaryPlacement place_boundary(const Disc& disc, BoundaryShape shape);
 
 const char* shape_name(BoundaryShape s);
+
+// The points, in order, are in strictly convex position and wind once
+// counter-clockwise about (1/2, 1/2): every turn is strictly left, every
+// step strictly counter-clockwise about the centre, and exactly one step
+// crosses the ray to its right. Exact (ExactPoints on the doubles). O(n).
+bool strictly_convex_circle_placement(const std::vector<std::array<double, 2>>& uv);
 
 // Square: per position in Disc::boundary(), the side it lies on (0 bottom
 // v = 0, 1 right u = 1, 2 top v = 1, 3 left u = 0: side k runs from corner
