@@ -28,3 +28,7 @@ add_dependencies(test_cli cutfold_cli)
 cutfold_test(test_hard_inputs draw/test_hard_inputs.cpp ${CMAKE_SOURCE_DIR}/benchmarks/hard/hard_inputs.cpp)
 target_include_directories(test_hard_inputs PRIVATE ${CMAKE_SOURCE_DIR}/benchmarks/hard)
 cutfold_test(test_usable_maps draw/test_optimize.cpp quality/test_quality.cpp)
+
+find_package(Python3 COMPONENTS Interpreter REQUIRED)
+add_test(NAME Layers.IncludesPointDownThePipeline
+         COMMAND ${Python3_EXECUTABLE} ${CMAKE_SOURCE_DIR}/scripts/check_layers.py ${CMAKE_SOURCE_DIR})

@@ -1,5 +1,5 @@
 #include "cutfold/io/write_cut.hpp"
-#include "cut_json.hpp"
+#include "cutfold/io/cut_json.hpp"
 
 #include <fstream>
 #include <nlohmann/json.hpp>

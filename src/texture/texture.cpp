@@ -11,7 +11,7 @@
 #include "cutfold/exact/dyadic.hpp"
 #include "cutfold/io/output_set.hpp"
 #include "cutfold/io/write_texture.hpp"
-#include "../io/cut_json.hpp"
+#include "cutfold/io/cut_json.hpp"
 #include "cutfold/render/image.hpp"
 #include "cutfold/render/render.hpp"
 #include "cutfold/topology/topology.hpp"

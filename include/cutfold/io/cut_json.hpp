@@ -1,4 +1,4 @@
-// Internal: the JSON form of a cut's length, shared by the texture
+// The JSON form of a cut's length, shared by the texture
 // certificate and the cut report.
 #pragma once
 
