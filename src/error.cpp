@@ -10,8 +10,8 @@ Error::Error(ErrorKind kind, std::string message, Location where)
 std::string quote_input(std::string_view text, std::size_t max) {
   static const char* hex = "0123456789abcdef";
   std::string out = "'";
-  const std::size_t n = std::min(text.size(), max);
-  for (std::size_t i = 0; i < n; ++i) {
+  std::size_t i = 0;
+  for (; i < text.size() && out.size() < max + 1; ++i) {
     const auto c = static_cast<unsigned char>(text[i]);
     if (c >= 0x20 && c < 0x7f && c != '\\' && c != '\'') {
       out += static_cast<char>(c);
@@ -22,7 +22,7 @@ std::string quote_input(std::string_view text, std::size_t max) {
     }
   }
   out += "'";
-  if (text.size() > max) out += "... (" + std::to_string(text.size()) + " bytes)";
+  if (i < text.size()) out += "... (" + std::to_string(text.size()) + " bytes)";
   return out;
 }
 

@@ -1,6 +1,7 @@
 #include "cutfold/pipeline.hpp"
 
 #include <chrono>
+#include <cstdio>
 #include <cmath>
 #include <sstream>
 
@@ -117,11 +118,47 @@ const char* drawing_method_name(DrawingMethod m) {
   return "tutte";
 }
 
+namespace {
+// Lengths, areas and weights are computed in doubles: a surface must lie
+// within 2^200 of the origin and span more than 2^-200, so that the fourth
+// powers of its coordinates (cross products squared, in the mean value
+// weights and the quality measures) neither overflow nor underflow.
+std::string short_number(double x) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.3g", x);
+  return buf;
+}
+
+void require_representable_scale(const ConnectedMesh& mesh) {
+  const SurfaceMesh& m = mesh.mesh();
+  double lo[3] = {INFINITY, INFINITY, INFINITY}, hi[3] = {-INFINITY, -INFINITY, -INFINITY};
+  for (auto v : m.vertices()) {
+    const auto& p = m.point(v);
+    const double c[3] = {p.x(), p.y(), p.z()};
+    for (int k = 0; k < 3; ++k) {
+      if (std::fabs(c[k]) > 0x1p200)
+        throw Unsupported(mesh.source() + ": vertex " + std::to_string(mesh.surface().input_vertex()[v.idx()]) +
+                              " has a coordinate of magnitude " + short_number(std::fabs(c[k])) +
+                              ", beyond 2^200: lengths and areas would overflow doubles; scale the model down",
+                          Location{mesh.source(), -1, -1, static_cast<std::int64_t>(mesh.surface().input_vertex()[v.idx()])});
+      lo[k] = std::min(lo[k], c[k]);
+      hi[k] = std::max(hi[k], c[k]);
+    }
+  }
+  const double extent = std::max({hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2]});
+  if (!(extent > 0x1p-200))
+    throw Unsupported(mesh.source() + ": the surface spans " + short_number(extent) +
+                          " (below 2^-200): lengths and areas would underflow doubles; scale the model up",
+                      Location{mesh.source()});
+}
+}  // namespace
+
 UnfoldResult unfold(const ConnectedMesh& mesh, const UnfoldOptions& options) {
   using clock = std::chrono::steady_clock;
   auto say = [&](const std::string& s) {
     if (options.progress) options.progress(s);
   };
+  require_representable_scale(mesh);
   StageTimes times;
   auto t = clock::now();
   say("cut: " + std::string(cut_method_name(options.cut.method)));

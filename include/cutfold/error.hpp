@@ -71,8 +71,8 @@ CUTFOLD_DECLARE_ERROR(InternalError, Internal)
 #undef CUTFOLD_DECLARE_ERROR
 
 // Input text as an error message may show it: in single quotes, bytes
-// outside printable ASCII written as \xNN, cut to at most `max` characters
-// of the input with "..." after. Every reader uses it for what it echoes, so
+// outside printable ASCII (and backslash and quote) written as \xNN, cut
+// after about `max` characters of output with "... (N bytes)" after. Every reader uses it for what it echoes, so
 // a message is one short printable line whatever the file holds.
 std::string quote_input(std::string_view text, std::size_t max = 80);
 

@@ -130,7 +130,9 @@ struct UnfoldResult {
 // with the exact certificate accepting each iterate; then the float32
 // rounding, kept when it certifies. Returns whatever the last certificate says;
 // callers must not hand out a map whose certificate is not bijective
-// (the texture command refuses to write one).
+// (the texture command refuses to write one). Throws Unsupported (naming the
+// vertex) when a coordinate exceeds 2^200 in magnitude or the surface spans
+// less than 2^-200: its lengths and areas would overflow or underflow.
 UnfoldResult unfold(const ConnectedMesh& mesh, const UnfoldOptions& options = {});
 
 }  // namespace cutfold

@@ -92,6 +92,16 @@ TEST(HardInputs, ExtremeCoordinatesAndWeights) {
   }
 }
 
+// Found by the fuzzer: a vertex at -1e308 overflowed the weights into an
+// internal error; such scales are refused up front with a typed error.
+TEST(HardInputs, ScalesBeyondDoublesAreRefusedNotCrashed) {
+  EXPECT_THROW(unfold(ClosedMesh::from(build_surface(hard::transformed_plate(1e300, 1, 1, 0, "huge")))), Unsupported);
+  EXPECT_THROW(unfold(ClosedMesh::from(build_surface(hard::transformed_plate(1e-300, 1e-300, 1e-300, 0, "tiny")))),
+               Unsupported);
+  EXPECT_TRUE(unfold(ClosedMesh::from(build_surface(hard::transformed_plate(1e-50, 1e-50, 1e-50, 0, "small")))).certificate.bijective);
+  EXPECT_TRUE(unfold(ClosedMesh::from(build_surface(hard::transformed_plate(1e50, 1e50, 1e50, 0, "big")))).certificate.bijective);
+}
+
 TEST(HardInputs, HighValenceVertex) {
   UnfoldResult r = unfold(ClosedMesh::from(build_surface(hard::bipyramid(400))));
   EXPECT_TRUE(r.certificate.bijective);
