@@ -183,6 +183,7 @@ OptimizeResult optimize_drawing(const Disc& disc, const BoundaryPlacement& place
   trip.clear();
   trip.shrink_to_fit();
   Eigen::CholmodSimplicialLLT<Eigen::SparseMatrix<double>, Eigen::Lower> ldlt;
+  ldlt.cholmod().print = 0;  // the library never prints: a failed factorization is reported by info()
   ldlt.analyzePattern(K);
 
   double E = energy(x);

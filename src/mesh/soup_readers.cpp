@@ -521,7 +521,7 @@ void read_ply(PolygonSoup& soup, const std::string& text) {
     if (e == std::string::npos) e = text.size();
     out.assign(text, pos, e - pos);
     if (!out.empty() && out.back() == '\r') out.pop_back();
-    pos = e + 1;
+    pos = std::min(e + 1, text.size());
     ++line;
   };
   std::string l;

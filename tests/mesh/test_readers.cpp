@@ -246,3 +246,11 @@ TEST(Readers, AFolderIsAnIoError) {
     std::filesystem::remove(dir);
   }
 }
+
+// Found by the fuzzer: a header ending at end_header without a newline read
+// past the end of the text (std::out_of_range, not a cutfold::Error).
+TEST(Readers, PlyHeaderEndingAtEndOfFile) {
+  expect_throw<ParseError>("e.ply",
+                           "ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\nproperty float y\n"
+                           "property float z\nend_header");
+}
