@@ -310,8 +310,12 @@ UvMapVerdict run(const UvMap& m, const ExactPoints& nums, const std::vector<std:
     const auto& ch = r.charts[chart_of_tri[f]];
     if (sign[f] == 0 || (sign[f] > 0) != ch.counter_clockwise) polygon_bad[r.triangle_polygon[f]] = 1;
   }
-  for (std::uint32_t p = 0; p < P && r.bad_faces.size() < 64; ++p)
-    if (polygon_bad[p]) r.bad_faces.push_back(p);
+  r.face_faults.assign(P, 0);
+  for (std::uint32_t p = 0; p < P; ++p)
+    if (polygon_bad[p]) {
+      r.face_faults[p] |= UvMapVerdict::kFaceBad;
+      if (r.bad_faces.size() < 64) r.bad_faces.push_back(p);
+    }
 
   // Pairs of triangles of different polygons.
   auto make_box = [&](const Tri& t, std::size_t info) {
@@ -408,6 +412,9 @@ UvMapVerdict run(const UvMap& m, const ExactPoints& nums, const std::vector<std:
     const auto a = static_cast<std::uint32_t>(key >> 32), b = static_cast<std::uint32_t>(key & 0xffffffffu);
     std::uint32_t ca = r.chart_of_face[a], cb = r.chart_of_face[b];
     if (ca > cb) std::swap(ca, cb);
+    const std::uint8_t bit = st.overlap ? UvMapVerdict::kFaceOverlaps : UvMapVerdict::kFaceTouches;
+    r.face_faults[a] |= bit;
+    r.face_faults[b] |= bit;
     if (st.overlap) {
       ++r.overlapping_pairs;
       ++chart_pairs[{ca, cb}].face_pairs;

@@ -183,19 +183,20 @@ int run_certify(const std::string& file, const std::string& exact, const std::st
   if (!exact.empty()) read_exact_uv(exact, map);
   UvMapVerdict v = certify_uv_map(map);
   if (!picture.empty()) {
-    // Whole overlapping charts purple, faces at fault red, touching faces orange.
+    // Charts with overlapping faces light purple, overlapping faces dark
+    // purple, touching faces orange, faces at fault red (drawn last, ringed).
     std::vector<char> overlapping_chart(v.charts.size(), 0);
     for (const auto& o : v.chart_overlaps) overlapping_chart[o.a] = overlapping_chart[o.b] = 1;
     std::vector<std::array<std::uint8_t, 3>> colour(v.triangle_uv.size(), {170, 200, 230});
     std::vector<std::uint32_t> marked;
-    std::vector<char> bad(map.polygon_count(), 0), touching(map.polygon_count(), 0);
-    for (auto f : v.bad_faces) bad[f] = 1;
-    for (const auto& w : v.touch_witnesses) touching[w[0]] = touching[w[1]] = 1;
     for (std::size_t t = 0; t < v.triangle_uv.size(); ++t) {
       const std::uint32_t p = v.triangle_polygon[t];
-      if (overlapping_chart[v.chart_of_face[p]]) colour[t] = {190, 90, 200};
-      if (touching[p]) colour[t] = {240, 150, 30}, marked.push_back(static_cast<std::uint32_t>(t));
-      if (bad[p]) colour[t] = {220, 30, 30}, marked.push_back(static_cast<std::uint32_t>(t));
+      const std::uint8_t f = v.face_faults[p];
+      if (overlapping_chart[v.chart_of_face[p]]) colour[t] = {215, 175, 225};
+      if (f & UvMapVerdict::kFaceTouches) colour[t] = {240, 150, 30};
+      if (f & UvMapVerdict::kFaceOverlaps) colour[t] = {140, 40, 160};
+      if (f & UvMapVerdict::kFaceBad) colour[t] = {220, 30, 30};
+      if (f) marked.push_back(static_cast<std::uint32_t>(t));
     }
     write_png(picture, render_uv_layout(map.uv, v.triangle_uv, colour, marked));
   }

@@ -74,6 +74,10 @@ struct UvMapVerdict {
   std::vector<std::array<std::uint32_t, 2>> overlap_witnesses;  // the first 32 overlapping polygon pairs
   std::vector<std::array<std::uint32_t, 2>> touch_witnesses;    // the first 32 touching polygon pairs
   std::vector<std::uint32_t> bad_faces;      // the first 64 polygons with a zero-area or flipped triangle, or not simple
+  // Per polygon, a bit set of its faults: kFaceBad (zero-area or flipped
+  // triangle, or not simple), kFaceOverlaps, kFaceTouches.
+  std::vector<std::uint8_t> face_faults;
+  static constexpr std::uint8_t kFaceBad = 1, kFaceOverlaps = 2, kFaceTouches = 4;
 };
 
 // Decides exactly whether the map from the surface (faces glued by v
