@@ -69,6 +69,7 @@ add_library(cutfold STATIC
   src/boundary/place_boundary.cpp
   src/draw/tutte.cpp
   src/draw/optimize.cpp
+  src/draw/lattice.cpp
   src/quality/quality.cpp
   src/certify/certify.cpp
   src/certify/drawing_order.cpp
@@ -82,6 +83,8 @@ add_library(cutfold STATIC
   src/io/read_uv_map.cpp
   src/texture/texture.cpp
 )
+# Boost's chrobak_payne_drawing.hpp trips GCC 12's -Wmaybe-uninitialized.
+set_source_files_properties(src/draw/lattice.cpp PROPERTIES COMPILE_OPTIONS -Wno-maybe-uninitialized)
 target_include_directories(cutfold PUBLIC include)
 target_include_directories(cutfold PRIVATE ${CHOLMOD_INCLUDE_DIR})
 target_link_libraries(cutfold

@@ -24,6 +24,7 @@ namespace cutfold {
 enum class DrawingMethod {
   Tutte,      // §2.2 item 1 with `weights`: the paper's drawing (with uniform weights)
   Optimized,  // a certified Tutte drawing, then optimize_drawing: low distortion, every kept iterate certified
+  Fpp,        // de Fraysseix-Pach-Pollack on the integer lattice (fpp_drawing): the disc's own boundary, not the square
 };
 
 const char* drawing_method_name(DrawingMethod m);

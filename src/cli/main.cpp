@@ -73,7 +73,9 @@ int run_texture(const std::string& file, const std::string& out, const TextureAr
   // --weights alone asks for that Tutte drawing; --drawing optimized starts from it.
   const std::string drawing = !a.drawing.empty() ? a.drawing : a.weights.empty() ? "optimized" : "tutte";
   const std::string weights = !a.weights.empty() ? a.weights : drawing == "tutte" ? "uniform" : "mean-value";
-  o.unfold.drawing = drawing == "tutte" ? DrawingMethod::Tutte : DrawingMethod::Optimized;
+  o.unfold.drawing = drawing == "tutte"   ? DrawingMethod::Tutte
+                     : drawing == "fpp" ? DrawingMethod::Fpp
+                                        : DrawingMethod::Optimized;
   o.unfold.weights = weights == "length"       ? TutteWeights::Length
                      : weights == "mean-value" ? TutteWeights::MeanValue
                      : weights == "stretch"    ? TutteWeights::Stretch
@@ -122,7 +124,7 @@ int run_texture(const std::string& file, const std::string& out, const TextureAr
               << run.result.optimization.start_energy << " -> " << run.result.optimization.energy;
   std::cout << "\n"
             << "wrote " << run.obj_path << ", " << run.mtl_path << ", " << run.texture_path << ", "
-            << run.picture_path << ", " << run.certificate_path << "\n";
+            << run.picture_path << ", " << run.drawing_picture_path << " (and .svg), " << run.certificate_path << "\n";
   return 0;
 }
 
@@ -293,8 +295,9 @@ int main(int argc, char** argv) {
   tex->add_option("--cut", ta.cut, "short-loops (augmented, default) or paper (section 2.1)")
       ->check(CLI::IsMember({"short-loops", "paper"}))->capture_default_str();
   tex->add_option("--drawing", ta.drawing,
-                  "optimized (default: certified low-distortion) or tutte (default when --weights is given)")
-      ->check(CLI::IsMember({"optimized", "tutte"}));
+                  "optimized (default: certified low-distortion), tutte (default when --weights is given), or fpp "
+                  "(de Fraysseix-Pach-Pollack on the integer lattice: the disc's own boundary inside the square)")
+      ->check(CLI::IsMember({"optimized", "tutte", "fpp"}));
   tex->add_option("--weights", ta.weights,
                   "Tutte weights (tutte: default uniform, the paper's; optimized: the start, default mean-value)")
       ->check(CLI::IsMember({"uniform", "length", "mean-value", "stretch"}));

@@ -58,6 +58,18 @@ std::vector<FaceMap> face_maps(const Disc& disc, const std::vector<std::array<do
 
 }  // namespace
 
+std::vector<double> face_area_ratios(const Disc& disc, const std::vector<std::array<double, 2>>& uv) {
+  double A3 = 0, A2 = 0;
+  const auto maps = face_maps(disc, uv, A3, A2);
+  std::vector<double> out(maps.size(), 0.0);
+  for (std::size_t f = 0; f < maps.size(); ++f)
+    if (maps[f].area2 > 0 && maps[f].area3 > 0 && A2 > 0 && A3 > 0)
+      out[f] = (maps[f].area2 / A2) / (maps[f].area3 / A3);
+    else if (maps[f].area2 > 0)
+      out[f] = std::numeric_limits<double>::infinity();
+  return out;
+}
+
 QualityReport measure_quality(const Disc& disc, const std::vector<std::array<double, 2>>& uv, int texel_size) {
   QualityReport q;
   double A3 = 0, A2 = 0;

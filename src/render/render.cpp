@@ -107,21 +107,28 @@ Image render_front_back(const TexturedMesh& mesh, const Image& texture, const Re
   return out;
 }
 
-Image render_uv_layout(const std::vector<std::array<double, 2>>& uv,
-                       const std::vector<std::array<std::uint32_t, 3>>& faces,
-                       const std::vector<std::array<std::uint8_t, 3>>& colour,
-                       const std::vector<std::uint32_t>& marked, int size) {
-  Image out;
-  out.width = out.height = size;
-  out.rgb.assign(3 * static_cast<std::size_t>(size) * size, 255);
-  if (uv.empty()) return out;
-  double lo[2] = {uv[0][0], uv[0][1]}, hi[2] = {uv[0][0], uv[0][1]};
-  for (const auto& p : uv)
-    for (int k = 0; k < 2; ++k) {
-      lo[k] = std::min(lo[k], p[k]);
-      hi[k] = std::max(hi[k], p[k]);
-    }
-  double span = std::max({hi[0] - lo[0], hi[1] - lo[1], 1e-300});
+namespace {
+// Pixels of a segment, `r` pixels thick.
+void draw_segment(Image& out, double x0, double y0, double x1, double y1, int r, std::array<std::uint8_t, 3> c) {
+  const int steps = 1 + static_cast<int>(std::ceil(std::max(std::abs(x1 - x0), std::abs(y1 - y0))));
+  for (int i = 0; i <= steps; ++i) {
+    const double t = static_cast<double>(i) / steps;
+    const int x = static_cast<int>(x0 + t * (x1 - x0)), y = static_cast<int>(y0 + t * (y1 - y0));
+    for (int dy = -r; dy <= r; ++dy)
+      for (int dx = -r; dx <= r; ++dx) {
+        if (x + dx < 0 || y + dy < 0 || x + dx >= out.width || y + dy >= out.height) continue;
+        std::uint8_t* o = out.at(x + dx, y + dy);
+        for (int k = 0; k < 3; ++k) o[k] = c[k];
+      }
+  }
+}
+
+// Fills and outlines faces into `out`, the box [lo, lo + span]^2 mapped to
+// the picture with a 3% margin, v up; marked faces last, with a marker.
+void draw_layout(Image& out, const double lo[2], double span, const std::vector<std::array<double, 2>>& uv,
+                 const std::vector<std::array<std::uint32_t, 3>>& faces,
+                 const std::vector<std::array<std::uint8_t, 3>>& colour, const std::vector<std::uint32_t>& marked) {
+  const int size = out.width;
   double scale = 0.94 * size / span, off = 0.03 * size;
   auto X = [&](const std::array<double, 2>& p) { return off + (p[0] - lo[0]) * scale; };
   auto Y = [&](const std::array<double, 2>& p) { return size - off - (p[1] - lo[1]) * scale; };
@@ -142,7 +149,16 @@ Image render_uv_layout(const std::vector<std::array<double, 2>>& uv,
     int x1 = std::min(size - 1, static_cast<int>(std::ceil(std::max({sx[0], sx[1], sx[2]}))));
     int y0 = std::max(0, static_cast<int>(std::floor(std::min({sy[0], sy[1], sy[2]}))));
     int y1 = std::min(size - 1, static_cast<int>(std::ceil(std::max({sy[0], sy[1], sy[2]}))));
-    const bool tiny = std::abs(area) < 1.0;  // smaller than a pixel: mark its box so it stays visible
+    const bool tiny = std::abs(area) < 1.0 && x1 - x0 <= 2 && y1 - y0 <= 2;  // a speck: fill its box so it shows
+    if (std::abs(area) < 1.0 && !tiny) {
+      // A sliver thinner than a pixel: its edges, so it shows without
+      // painting its bounding box.
+      const std::array<std::uint8_t, 3> c{static_cast<std::uint8_t>(colour[f][0] / 2),
+                                          static_cast<std::uint8_t>(colour[f][1] / 2),
+                                          static_cast<std::uint8_t>(colour[f][2] / 2)};
+      for (int k = 0; k < 3; ++k) draw_segment(out, sx[k], sy[k], sx[(k + 1) % 3], sy[(k + 1) % 3], 0, c);
+      continue;
+    }
     for (int y = y0; y <= y1; ++y)
       for (int x = x0; x <= x1; ++x) {
         bool inside = tiny;
@@ -182,6 +198,47 @@ Image render_uv_layout(const std::vector<std::array<double, 2>>& uv,
         for (int k = 0; k < 3; ++k) o[k] = ring ? 0 : colour[f][k];
       }
   }
+}
+
+}  // namespace
+
+Image render_uv_layout(const std::vector<std::array<double, 2>>& uv,
+                       const std::vector<std::array<std::uint32_t, 3>>& faces,
+                       const std::vector<std::array<std::uint8_t, 3>>& colour,
+                       const std::vector<std::uint32_t>& marked, int size) {
+  Image out;
+  out.width = out.height = size;
+  out.rgb.assign(3 * static_cast<std::size_t>(size) * size, 255);
+  if (uv.empty()) return out;
+  double lo[2] = {uv[0][0], uv[0][1]}, hi[2] = {uv[0][0], uv[0][1]};
+  for (const auto& p : uv)
+    for (int k = 0; k < 2; ++k) {
+      lo[k] = std::min(lo[k], p[k]);
+      hi[k] = std::max(hi[k], p[k]);
+    }
+  draw_layout(out, lo, std::max({hi[0] - lo[0], hi[1] - lo[1], 1e-300}), uv, faces, colour, marked);
+  return out;
+}
+
+Image render_drawing(const std::vector<std::array<double, 2>>& uv, const std::vector<std::array<std::uint32_t, 3>>& faces,
+                     const std::vector<std::array<std::uint8_t, 3>>& colour, const std::vector<std::uint32_t>& boundary,
+                     const std::vector<std::uint32_t>& corners, int size) {
+  Image out;
+  out.width = out.height = size;
+  out.rgb.assign(3 * static_cast<std::size_t>(size) * size, 255);
+  const double lo[2] = {0, 0};
+  draw_layout(out, lo, 1.0, uv, faces, colour, {});
+  const double scale = 0.94 * size, off = 0.03 * size;
+  auto X = [&](double u) { return off + u * scale; };
+  auto Y = [&](double v) { return size - off - v * scale; };
+  const std::array<std::uint8_t, 3> grey{150, 150, 150}, black{0, 0, 0}, red{220, 20, 20};
+  const double sq[5][2] = {{0, 0}, {1, 0}, {1, 1}, {0, 1}, {0, 0}};
+  for (int k = 0; k < 4; ++k) draw_segment(out, X(sq[k][0]), Y(sq[k][1]), X(sq[k + 1][0]), Y(sq[k + 1][1]), 0, grey);
+  for (std::size_t i = 0; i < boundary.size(); ++i) {
+    const auto &p = uv[boundary[i]], &q = uv[boundary[(i + 1) % boundary.size()]];
+    draw_segment(out, X(p[0]), Y(p[1]), X(q[0]), Y(q[1]), 1, black);
+  }
+  for (auto c : corners) draw_segment(out, X(uv[c][0]), Y(uv[c][1]), X(uv[c][0]), Y(uv[c][1]), 5, red);
   return out;
 }
 

@@ -130,14 +130,18 @@ TEST(Certify, DyadicOrientationAgreesWithRationals) {
     std::array<std::array<mpq_class, 2>, 3> q;
     for (int j = 0; j < 3; ++j) q[j] = {value(d[j][0]), value(d[j][1])};
     const mpq_class det = (q[1][0] - q[0][0]) * (q[2][1] - q[0][1]) - (q[2][0] - q[0][0]) * (q[1][1] - q[0][1]);
-    if (i % 3 == 0) ASSERT_EQ(sgn(det), 0) << "the midpoint construction is not collinear";
+    if (i % 3 == 0) {
+      ASSERT_EQ(sgn(det), 0) << "the midpoint construction is not collinear";
+    }
     FixedPointSet fixed({d[0], d[1], d[2]});
     EXPECT_EQ(fixed.orientation(0, 1, 2), sgn(det));
     EXPECT_EQ(fixed.compare_x(0, 1), sgn(q[0][0] - q[1][0]));
     EXPECT_EQ(dyadic_compare(d[0][1], d[2][1]), sgn(q[0][1] - q[2][1]));
     // dyadic_approx is within a relative 2^-50 (when in double range).
     const double approx = dyadic_approx(d[0][0]), exact = q[0][0].get_d();
-    if (std::isnormal(exact)) EXPECT_LE(std::fabs(approx - exact), std::ldexp(std::fabs(exact), -50));
+    if (std::isnormal(exact)) {
+      EXPECT_LE(std::fabs(approx - exact), std::ldexp(std::fabs(exact), -50));
+    }
   }
 }
 

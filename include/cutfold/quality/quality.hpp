@@ -38,6 +38,11 @@ struct QualityReport {
 // Cost: O(F).
 QualityReport measure_quality(const Disc& disc, const std::vector<std::array<double, 2>>& uv, int texel_size = 4096);
 
+// Per disc face: its area ratio (share of the uv area over share of the
+// surface area; 0 when its uv area is not positive, infinity when its
+// surface area is zero). What the drawing picture colours. Cost: O(F).
+std::vector<double> face_area_ratios(const Disc& disc, const std::vector<std::array<double, 2>>& uv);
+
 // Per disc vertex: the surface-area-weighted root mean square of the L2
 // stretch of its faces (normalized as above), with a face of no positive
 // uv area counted as stretch 1e30. What a cut is extended towards (Gu,

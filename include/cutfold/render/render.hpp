@@ -38,4 +38,13 @@ Image render_uv_layout(const std::vector<std::array<double, 2>>& uv,
                        const std::vector<std::array<std::uint8_t, 3>>& face_colour,
                        const std::vector<std::uint32_t>& marked = {}, int size = 800);
 
+// A planar drawing in the unit square (NAME.drawing.png): faces filled with
+// their colour and outlined, the square in grey, the drawing's boundary
+// loop (vertex ids, in order) in black, its `corners` as red dots. The
+// square fills the picture with a 3% margin, v up. Cost: O(F + pixels).
+Image render_drawing(const std::vector<std::array<double, 2>>& uv, const std::vector<std::array<std::uint32_t, 3>>& faces,
+                     const std::vector<std::array<std::uint8_t, 3>>& face_colour,
+                     const std::vector<std::uint32_t>& boundary, const std::vector<std::uint32_t>& corners,
+                     int size = 800);
+
 }  // namespace cutfold

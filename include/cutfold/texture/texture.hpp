@@ -23,13 +23,15 @@ struct TextureRun {
   std::string certificate_json{};  // what NAME.certificate.json holds
   double write_ms = 0;
   std::string obj_path{}, mtl_path{}, texture_path{}, certificate_path{}, picture_path{};
+  std::string drawing_picture_path{};  // NAME.drawing.png (and NAME.drawing.svg beside it)
   std::string exact_uv_path{};  // empty unless the map needed big floats
 };
 
 // Unfolds `mesh` and writes, in out_dir: NAME.obj (v, vt, f v/vt; every
 // number the shortest decimal that reads back as the certified double),
-// NAME.mtl, NAME_texture.png, NAME.certificate.json and NAME.png (front and
-// back views). When the certified drawing is big-float (the precision
+// NAME.mtl, NAME_texture.png, NAME.certificate.json, NAME.png (front and
+// back views) and NAME.drawing.png and .svg (the planar drawing in the
+// square, faces coloured by area ratio on a log scale, boundary and corners). When the certified drawing is big-float (the precision
 // ladder climbed), the OBJ gets the nearest doubles, the certificate says
 // whether those certify too, and NAME.exact-uv.txt holds the exact
 // coordinates (format in README.md). The written vt text is parsed back and compared bit for bit

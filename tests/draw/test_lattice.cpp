@@ -1,0 +1,100 @@
+// de Fraysseix-Pach-Pollack lattice drawings of discs: certified, on the
+// stated grid, and judged by checkers that share no code with cutfold
+// (the disc and simple-boundary check of independent_checker on rationals,
+// and every pair of triangles clipped exactly on small discs).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+
+#include "cutfold/boundary/split_chords.hpp"
+#include "cutfold/certify/certify.hpp"
+#include "cutfold/draw/lattice.hpp"
+#include "cutfold/texture/texture.hpp"
+#include "generated.hpp"
+#include "independent_checker.hpp"
+#include "overlap_checker.hpp"
+
+using namespace cutfold;
+
+namespace {
+checker::ObjMap as_obj_map(const Disc& disc, const Drawing& d) {
+  checker::ObjMap m;
+  for (const auto& p : disc.data().points) m.v.push_back(p);
+  for (const auto& p : d.uv) m.vt.push_back({mpq_class(p[0]), mpq_class(p[1])});
+  for (const auto& t : disc.triangles()) {
+    m.ft.push_back({int(t[0]), int(t[1]), int(t[2])});
+    const auto& sv = disc.data().surface_vertex;
+    m.fv.push_back({int(sv[t[0]]), int(sv[t[1]]), int(sv[t[2]])});
+  }
+  return m;
+}
+}  // namespace
+
+TEST(Fpp, DiscsOfEveryGenusAreCertifiedOnTheGrid) {
+  for (int genus = 0; genus <= 6; ++genus)
+    for (int resolution : {1, 2})
+      for (std::uint64_t seed : {1u, 7u}) {
+        SCOPED_TRACE("genus " + std::to_string(genus) + " resolution " + std::to_string(resolution) + " seed " +
+                     std::to_string(seed));
+        Disc disc = split_chords(opened_plate(genus, resolution, seed)).disc;
+        LatticeStats st;
+        Drawing d = fpp_drawing(disc, &st);
+        EXPECT_EQ(d.arithmetic, "integer lattice");
+        EXPECT_TRUE(certify_drawing(disc, d, nullptr).bijective);
+        const std::size_t n = disc.vertex_count() + 1;  // with the apex
+        EXPECT_LE(st.grid_width, 2 * n - 4);
+        EXPECT_LE(st.grid_height, n - 2);
+        for (const auto& p : d.uv) {
+          // On the lattice: integer after undoing the power-of-two scaling.
+          const double x = std::ldexp(p[0], st.scale_exponent), y = std::ldexp(p[1], st.scale_exponent_y);
+          EXPECT_EQ(x, std::floor(x));
+          EXPECT_EQ(y, std::floor(y));
+          EXPECT_GE(p[0], 0.0);
+          EXPECT_LE(p[1], 1.0);
+        }
+        const checker::Verdict v = checker::check_map(as_obj_map(disc, d));
+        EXPECT_TRUE(v.bijective) << v.why;
+      }
+}
+
+TEST(Fpp, SmallDiscsHaveNoOverlappingPairByBruteForce) {
+  for (int genus = 0; genus <= 2; ++genus) {
+    SCOPED_TRACE(genus);
+    Disc disc = split_chords(opened_plate(genus, 1, 3)).disc;
+    Drawing d = fpp_drawing(disc);
+    checker::SmallMap m;
+    for (const auto& p : d.uv) m.uv.push_back({mpq_class(p[0]), mpq_class(p[1])});
+    for (const auto& t : disc.triangles()) {
+      m.uv_faces.push_back({int(t[0]), int(t[1]), int(t[2])});
+      const auto& sv = disc.data().surface_vertex;
+      m.v_faces.push_back({int(sv[t[0]]), int(sv[t[1]]), int(sv[t[2]])});
+    }
+    EXPECT_TRUE(checker::brute_force_injective(m));
+  }
+}
+
+TEST(Fpp, TextureWritesACertifiedLatticeMapAndItsPicture) {
+  namespace fs = std::filesystem;
+  fs::path dir = fs::temp_directory_path() / ("cutfold-fpp-" + std::to_string(::getpid()));
+  TextureOptions o;
+  o.unfold.drawing = DrawingMethod::Fpp;
+  o.picture_size = 64;
+  PlateOptions p;
+  p.genus = 3;
+  TextureRun run = texture(ClosedMesh::from(build_surface(generate_plate_surface(p))), "plate", dir.string(), o);
+  EXPECT_TRUE(run.result.certificate.bijective);
+  EXPECT_EQ(run.result.certificate.arithmetic, "integer lattice");
+  EXPECT_TRUE(run.result.float32_written) << "lattice coordinates below 2^24 are float32 values";
+  const checker::Verdict v = checker::check_map(checker::read_obj_map(run.obj_path));
+  EXPECT_TRUE(v.bijective) << v.why;
+  EXPECT_TRUE(fs::exists(dir / "plate.drawing.png"));
+  std::ifstream svg(dir / "plate.drawing.svg");
+  const std::string text((std::istreambuf_iterator<char>(svg)), {});
+  EXPECT_EQ(text.rfind("<svg", 0), 0u);
+  EXPECT_EQ(static_cast<std::size_t>(std::count(text.begin(), text.end(), '\n')),
+            run.result.disc.triangles().size() + 7)
+      << "one polygon per face, plus the frame";
+  fs::remove_all(dir);
+}
