@@ -70,6 +70,7 @@ add_library(cutfold STATIC
   src/draw/tutte.cpp
   src/draw/optimize.cpp
   src/draw/lattice.cpp
+  src/draw/draw_disc.cpp
   src/quality/quality.cpp
   src/certify/certify.cpp
   src/certify/drawing_order.cpp

@@ -5,7 +5,6 @@
 #include <cmath>
 #include <sstream>
 
-#include "cutfold/draw/lattice.hpp"
 #include "cutfold/error.hpp"
 
 namespace cutfold {
@@ -111,14 +110,6 @@ CutGraph augment_cut(const ConnectedMesh& mesh, CutGraph cut, const UnfoldOption
 }
 }  // namespace
 
-const char* drawing_method_name(DrawingMethod m) {
-  switch (m) {
-    case DrawingMethod::Tutte: return "tutte";
-    case DrawingMethod::Optimized: return "optimized";
-    case DrawingMethod::Fpp: return "fpp";
-  }
-  return "tutte";
-}
 
 namespace {
 // Lengths, areas and weights are computed in doubles: a surface must lie
@@ -209,94 +200,33 @@ UnfoldResult unfold(const ConnectedMesh& mesh, const UnfoldOptions& options) {
                                                      std::to_string(tri.separation[1])
                                                : "fewer than 4 vertices";
 
-  TutteStats stats;
-  TutteWeights weights = options.weights;
-  Drawing drawing;
-  Certificate cert, double_cert;
-  std::vector<LadderRung> ladder;
-  OptimizeResult opt;
-  bool optimized = false;
-  const bool on_placement = options.drawing != DrawingMethod::Fpp;  // lattice drawings have their own boundary
-  if (options.drawing == DrawingMethod::Fpp) {
-    // A lattice drawing: exact by construction, certified like any other.
-    say("drawing: de Fraysseix-Pach-Pollack on the integer lattice");
-    t = clock::now();
-    LatticeStats ls;
-    drawing = fpp_drawing(split.disc, &ls);
-    times.solve = ms_since(t);
-    t = clock::now();
-    cert = certify_drawing(split.disc, drawing, nullptr);
-    times.certify = ms_since(t);
-    ladder = {{"integer lattice", drawing.bits, 0, cert.bijective, cert.flipped, cert.zero_area,
-               times.solve + times.certify}};
-    double_cert = cert;
-  } else {
-    say("drawing: Tutte (" + std::string(weights_name(options.weights)) + " weights)");
-    t = clock::now();
-    weights = options.weights;
-    auto solver = std::make_unique<TutteSolver>(split.disc, placement, weights);
-    drawing = solver->solve_double(&stats);
-    times.solve = ms_since(t);
-    t = clock::now();
-    cert = certify_drawing(split.disc, drawing, &placement);
-    times.certify = ms_since(t);
-    if (!cert.bijective && options.drawing == DrawingMethod::Optimized && weights != TutteWeights::Uniform) {
-      // The optimizer needs a certified double start; uniform weights are the
-      // best conditioned Tutte system.
-      t = clock::now();
-      weights = TutteWeights::Uniform;
-      solver = std::make_unique<TutteSolver>(split.disc, placement, weights);
-      Drawing uniform = solver->solve_double(&stats);
-      Certificate uc = certify_drawing(split.disc, uniform, &placement);
-      times.solve += ms_since(t);
-      if (uc.bijective) {
-        drawing = std::move(uniform);
-        cert = uc;
-      }
-    }
-    ladder = {{"double", 53, 0, cert.bijective, cert.flipped, cert.zero_area, times.solve + times.certify}};
-    double_cert = cert;
-    for (int bits = 128; !cert.bijective && bits <= options.max_bits; bits *= 2) {
-      t = clock::now();
-      RefineStats rs;
-      say("drawing: precision ladder, " + std::to_string(bits) + " bits");
-      drawing = solver->refine(drawing, bits, &rs);
-      cert = certify_drawing(split.disc, drawing, &placement);
-      ladder.push_back({"bigfloat", bits, rs.iterations, cert.bijective, cert.flipped, cert.zero_area, ms_since(t)});
-    }
-    if (!cert.bijective && options.exact_rung) {
-      t = clock::now();
-      std::size_t steps = 0;
-      try {
-        say("drawing: exact rung");
-        drawing = solver->exact_drawing(&steps);
-        cert = certify_drawing(split.disc, drawing, &placement);
-      } catch (const Unsupported&) {
-        // the exact answer would be too large to hold: stay uncertified
-      }
-      ladder.push_back({"rational", drawing.bits, static_cast<int>(steps), cert.bijective, cert.flipped,
-                        cert.zero_area, ms_since(t)});
-    }
-    if (options.drawing == DrawingMethod::Optimized && cert.bijective && drawing.exact_uv.empty()) {
-      t = clock::now();
-      OptimizeOptions oo = options.optimize;
-      const Disc& disc = split.disc;
-      oo.accept = [&](const Drawing& d) { return certify_drawing(disc, d, &placement).bijective; };
-      if (options.progress)
-        oo.progress = [&](int it, double e) {
-          std::ostringstream s;
-          s << "drawing: optimizer iteration " << it << ", energy " << e << " (4 = isometric), certified";
-          options.progress(s.str());
-        };
-      opt = optimize_drawing(disc, placement, drawing, oo);
-      optimized = true;
-      drawing = opt.drawing;
-      drawing.method = "optimized/symmetric-dirichlet from tutte/" + std::string(weights_name(weights));
-      cert = certify_drawing(split.disc, drawing, &placement);
-      double_cert = cert;
-      times.optimize = ms_since(t);
-    }
-  }
+  // The drawing stage, judged by the exact certificate; the judge keeps the
+  // certificate of the drawing it saw last, which draw_disc returns.
+  const bool on_placement = uses_placement(options.drawing);
+  Certificate cert;
+  const Disc& disc = split.disc;
+  DrawingJudge judge = [&](const Drawing& d) {
+    cert = certify_drawing(disc, d, on_placement ? &placement : nullptr);
+    return DrawVerdict{cert.bijective, cert.flipped, cert.zero_area};
+  };
+  DrawOptions dopt;
+  dopt.method = options.drawing;
+  dopt.weights = options.weights;
+  dopt.max_bits = options.max_bits;
+  dopt.exact_rung = options.exact_rung;
+  dopt.optimize = options.optimize;
+  dopt.progress = options.progress;
+  t = clock::now();
+  DrawResult drawn = draw_disc(disc, placement, dopt, judge);
+  times.solve = drawn.solve_ms;
+  times.certify = drawn.judge_ms;
+  times.optimize = drawn.optimize_ms;
+  Drawing drawing = std::move(drawn.drawing);
+  TutteStats stats = drawn.stats;
+  std::vector<LadderRung> ladder = std::move(drawn.ladder);
+  OptimizeResult opt = std::move(drawn.optimization);
+  const bool optimized = drawn.optimized;
+  Certificate double_cert = cert;
   if (!drawing.exact_uv.empty()) {
     Drawing nearest;
     nearest.uv = drawing.uv;
@@ -314,8 +244,8 @@ UnfoldResult unfold(const ConnectedMesh& mesh, const UnfoldOptions& options) {
       c = r;
     }
   f32.method = drawing.method;
-  f32.arithmetic = drawing.arithmetic;
-  f32.bits = drawing.bits;
+  f32.arithmetic = drawing.exact_uv.empty() ? drawing.arithmetic : "double";
+  f32.bits = drawing.exact_uv.empty() ? drawing.bits : 53;
   Certificate c32 = certify_drawing(split.disc, f32, on_placement ? &placement : nullptr);
   bool float32_written = false;
   if (c32.bijective && drawing.exact_uv.empty() && (already || (options.float32 && optimized))) {

@@ -7,6 +7,7 @@
 #include "cutfold/certify/certify.hpp"
 #include "cutfold/cut/find_cut.hpp"
 #include "cutfold/cut/open_along_cut.hpp"
+#include "cutfold/draw/draw_disc.hpp"
 #include "cutfold/draw/optimize.hpp"
 #include "cutfold/draw/tutte.hpp"
 #include "cutfold/certify/drawing_order.hpp"
@@ -21,13 +22,7 @@
 
 namespace cutfold {
 
-enum class DrawingMethod {
-  Tutte,      // §2.2 item 1 with `weights`: the paper's drawing (with uniform weights)
-  Optimized,  // a certified Tutte drawing, then optimize_drawing: low distortion, every kept iterate certified
-  Fpp,        // de Fraysseix-Pach-Pollack on the integer lattice (fpp_drawing): the disc's own boundary, not the square
-};
 
-const char* drawing_method_name(DrawingMethod m);
 
 struct UnfoldOptions {
   BoundaryShape boundary = BoundaryShape::Square;  // the paper's unit square
@@ -74,15 +69,6 @@ struct GraphChecks {
   double rotation_ms = 0, triconnected_ms = 0, boyer_myrvold_ms = 0, drawing_order_ms = 0;
 };
 
-// One rung of the precision ladder: the drawing it produced and its verdict.
-struct LadderRung {
-  std::string arithmetic;  // "double", "bigfloat" (a refinement rung) or "rational" (the exact rung, rounded)
-  int bits = 53;
-  int iterations = 0;      // refinement steps (0 for the double solve)
-  bool bijective = false;
-  std::size_t flipped = 0, zero_area = 0;
-  double ms = 0;
-};
 
 // Wall-clock milliseconds per stage.
 struct StageTimes {

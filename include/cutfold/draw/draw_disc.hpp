@@ -1,0 +1,86 @@
+// The drawing stage's one entry point: a disc (chords split) and its
+// boundary placement in, a drawing judged by the caller's certificate out,
+// with the precision ladder inside for the drawings that can be repeated at
+// higher precision (Tutte's). The stage does not know the certificate (it
+// comes later in the pipeline): the caller passes a judge.
+#pragma once
+
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "cutfold/boundary/place_boundary.hpp"
+#include "cutfold/cut/disc.hpp"
+#include "cutfold/draw/drawing.hpp"
+#include "cutfold/draw/lattice.hpp"
+#include "cutfold/draw/optimize.hpp"
+#include "cutfold/draw/tutte.hpp"
+
+namespace cutfold {
+
+enum class DrawingMethod {
+  Tutte,      // §2.2 item 1 with `weights`: the paper's drawing (with uniform weights)
+  Optimized,  // a certified Tutte drawing, then optimize_drawing: low distortion, every kept iterate certified
+  Fpp,        // de Fraysseix-Pach-Pollack on the integer lattice (fpp_drawing): the disc's own boundary, not the square
+};
+
+const char* drawing_method_name(DrawingMethod m);
+
+// Whether a drawing uses the boundary placement (the square or circle);
+// lattice drawings have a boundary of their own.
+bool uses_placement(DrawingMethod m);
+
+// One rung of the precision ladder: the drawing it produced and its verdict.
+struct LadderRung {
+  std::string arithmetic;  // "double", "bigfloat" (a refinement rung), "rational" (the exact rung, rounded), "integer lattice"
+  int bits = 53;
+  int iterations = 0;      // refinement steps (0 for the double solve)
+  bool bijective = false;
+  std::size_t flipped = 0, zero_area = 0;
+  double ms = 0;
+};
+
+// What the caller's certificate says of a drawing.
+struct DrawVerdict {
+  bool bijective = false;
+  std::size_t flipped = 0, zero_area = 0;
+};
+using DrawingJudge = std::function<DrawVerdict(const Drawing&)>;
+
+struct DrawOptions {
+  DrawingMethod method = DrawingMethod::Optimized;
+  // Tutte's weights; for Optimized the start (if it does not certify in
+  // doubles, uniform weights are tried, then the ladder climbs on those).
+  TutteWeights weights = TutteWeights::MeanValue;
+  int max_bits = 8192;     // the ladder's last refinement rung (bits of MPFR precision)
+  bool exact_rung = true;  // after the refinement rungs: the exact rational solution (Dixon lifting)
+  OptimizeOptions optimize;  // Optimized: its `accept` is set by draw_disc (the judge)
+  std::function<void(const std::string&)> progress;  // one line per step; may be empty
+};
+
+struct DrawResult {
+  Drawing drawing;
+  DrawVerdict verdict;             // the judge's verdict on `drawing`: the judge's last call was on it
+  std::vector<LadderRung> ladder;  // every rung tried, in order
+  TutteStats stats;                // of the double Tutte solve (empty for lattice drawings)
+  TutteWeights weights = TutteWeights::Uniform;  // the Tutte weights of the drawing (or of its start)
+  OptimizeResult optimization;     // Optimized: iterations, energies (its drawing moved to `drawing`)
+  bool optimized = false;
+  LatticeStats lattice;            // Fpp: the grid
+  double solve_ms = 0, judge_ms = 0, optimize_ms = 0;  // judge_ms: outside the optimizer (its own split is in `optimization`)
+};
+
+// Tutte: the double solve, judged; while the judge refuses, refinement at
+// 128, 256, ... max_bits bits, then the exact rung (proofs/precision_ladder.md).
+// Optimized: the same Tutte drawing, then, if it is a judged double drawing,
+// optimize_drawing with the judge accepting each iterate
+// (proofs/optimized_drawing.md). Fpp: fpp_drawing, judged once
+// (proofs/lattice_drawings.md). The returned drawing is the one the judge
+// saw last, so a caller that keeps the judge's last certificate has the
+// drawing's. Whatever the verdict, the caller must not hand out a drawing
+// the judge refused. Cost: the method's, plus one judge call per rung or
+// iterate.
+DrawResult draw_disc(const Disc& disc, const BoundaryPlacement& placement, const DrawOptions& options,
+                     const DrawingJudge& judge);
+
+}  // namespace cutfold

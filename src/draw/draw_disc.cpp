@@ -1,0 +1,124 @@
+#include "cutfold/draw/draw_disc.hpp"
+
+#include <chrono>
+#include <memory>
+#include <sstream>
+
+#include "cutfold/error.hpp"
+
+namespace cutfold {
+namespace {
+double ms_since(std::chrono::steady_clock::time_point t) {
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t).count();
+}
+}  // namespace
+
+const char* drawing_method_name(DrawingMethod m) {
+  switch (m) {
+    case DrawingMethod::Tutte: return "tutte";
+    case DrawingMethod::Optimized: return "optimized";
+    case DrawingMethod::Fpp: return "fpp";
+  }
+  return "tutte";
+}
+
+bool uses_placement(DrawingMethod m) {
+  switch (m) {
+    case DrawingMethod::Tutte:
+    case DrawingMethod::Optimized: return true;
+    case DrawingMethod::Fpp: return false;
+  }
+  return true;
+}
+
+DrawResult draw_disc(const Disc& disc, const BoundaryPlacement& placement, const DrawOptions& options,
+                     const DrawingJudge& judge) {
+  using clock = std::chrono::steady_clock;
+  auto say = [&](const std::string& s) {
+    if (options.progress) options.progress(s);
+  };
+  DrawResult r;
+  auto judged = [&](const Drawing& d) {
+    auto t = clock::now();
+    DrawVerdict v = judge(d);
+    r.judge_ms += ms_since(t);
+    return v;
+  };
+  if (options.method == DrawingMethod::Fpp) {
+    // A lattice drawing: exact by construction, judged like any other.
+    say("drawing: de Fraysseix-Pach-Pollack on the integer lattice");
+    auto t = clock::now();
+    r.drawing = fpp_drawing(disc, &r.lattice);
+    r.solve_ms = ms_since(t);
+    r.verdict = judged(r.drawing);
+    r.ladder = {{r.drawing.arithmetic, r.drawing.bits, 0, r.verdict.bijective, r.verdict.flipped, r.verdict.zero_area,
+                 r.solve_ms + r.judge_ms}};
+    return r;
+  }
+
+  say("drawing: Tutte (" + std::string(weights_name(options.weights)) + " weights)");
+  auto t = clock::now();
+  r.weights = options.weights;
+  auto solver = std::make_unique<TutteSolver>(disc, placement, r.weights);
+  r.drawing = solver->solve_double(&r.stats);
+  r.solve_ms = ms_since(t);
+  r.verdict = judged(r.drawing);
+  if (!r.verdict.bijective && options.method == DrawingMethod::Optimized && r.weights != TutteWeights::Uniform) {
+    // The optimizer needs a certified double start; uniform weights are the
+    // best conditioned Tutte system, and the ladder climbs on them if
+    // they do not certify either.
+    t = clock::now();
+    r.weights = TutteWeights::Uniform;
+    solver = std::make_unique<TutteSolver>(disc, placement, r.weights);
+    r.drawing = solver->solve_double(&r.stats);
+    r.solve_ms += ms_since(t);
+    r.verdict = judged(r.drawing);
+  }
+  r.ladder.push_back({"double", 53, 0, r.verdict.bijective, r.verdict.flipped, r.verdict.zero_area,
+                      r.solve_ms + r.judge_ms});
+  for (int bits = 128; !r.verdict.bijective && bits <= options.max_bits; bits *= 2) {
+    t = clock::now();
+    RefineStats rs;
+    say("drawing: precision ladder, " + std::to_string(bits) + " bits");
+    r.drawing = solver->refine(r.drawing, bits, &rs);
+    r.verdict = judged(r.drawing);
+    r.ladder.push_back({"bigfloat", bits, rs.iterations, r.verdict.bijective, r.verdict.flipped, r.verdict.zero_area,
+                        ms_since(t)});
+  }
+  if (!r.verdict.bijective && options.exact_rung) {
+    t = clock::now();
+    std::size_t steps = 0;
+    bool held = true;
+    try {
+      say("drawing: exact rung");
+      r.drawing = solver->exact_drawing(&steps);
+    } catch (const Unsupported&) {
+      held = false;  // the exact answer would be too large to hold: stay uncertified
+    }
+    if (held) r.verdict = judged(r.drawing);
+    r.ladder.push_back({"rational", r.drawing.bits, static_cast<int>(steps), held && r.verdict.bijective,
+                        r.verdict.flipped, r.verdict.zero_area, ms_since(t)});
+  }
+  if (options.method == DrawingMethod::Optimized && r.verdict.bijective && r.drawing.exact_uv.empty()) {
+    t = clock::now();
+    OptimizeOptions oo = options.optimize;
+    oo.accept = [&](const Drawing& d) { return judge(d).bijective; };  // timed by the optimizer
+    if (options.progress)
+      oo.progress = [&](int it, double e) {
+        std::ostringstream s;
+        s << "drawing: optimizer iteration " << it << ", energy " << e << " (4 = isometric), certified";
+        options.progress(s.str());
+      };
+    r.optimization = optimize_drawing(disc, placement, r.drawing, oo);
+    r.optimized = true;
+    r.drawing = std::move(r.optimization.drawing);
+    r.optimization.drawing = Drawing{};
+    r.drawing.method = "optimized/symmetric-dirichlet from tutte/" + std::string(weights_name(r.weights));
+    // The judge's last call may have been on a refused candidate.
+    r.verdict = judged(r.drawing);
+    r.optimize_ms = ms_since(t);
+  }
+  return r;
+}
+
+}  // namespace cutfold
