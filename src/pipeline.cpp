@@ -215,6 +215,7 @@ UnfoldResult unfold(const ConnectedMesh& mesh, const UnfoldOptions& options) {
   dopt.max_bits = options.max_bits;
   dopt.exact_rung = options.exact_rung;
   dopt.optimize = options.optimize;
+  dopt.relax = options.relax;
   dopt.progress = options.progress;
   t = clock::now();
   DrawResult drawn = draw_disc(disc, placement, dopt, judge);
@@ -265,11 +266,14 @@ UnfoldResult unfold(const ConnectedMesh& mesh, const UnfoldOptions& options) {
   times.quality = ms_since(t);
   UnfoldResult out{std::move(cut), std::move(split.disc), split.chords_split, std::move(placement),
                    std::move(drawing), stats, std::move(cert), std::move(double_cert), std::move(ladder),
-                   std::move(graph), times, {}, {}, false, false, false, {}};
+                   std::move(graph), times, {}, {}, false, {}, false, {}, false, false, {}};
   out.augmentation = std::move(rounds);
   out.optimization = std::move(opt);
   out.optimization.drawing = Drawing{};
   out.optimized = optimized;
+  out.relaxation = drawn.relaxation;
+  out.relaxed = drawn.relaxed;
+  out.lattice = drawn.lattice;
   out.float32_bijective = c32.bijective;
   out.float32_written = float32_written;
   out.quality = quality;

@@ -43,6 +43,7 @@ struct UnfoldOptions {
   // the augmentation looks for).
   TutteWeights augment_weights = TutteWeights::Uniform;
   OptimizeOptions optimize;      // Optimized: its `accept` is set by unfold (the exact certificate)
+  RelaxOptions relax;            // Relax: the stopping rule; its `accept` is set by unfold
   bool float32 = true;           // write uv rounded to float32 when that rounding certifies (then doubles and float32 are one certified map)
   // Called with a one-line description at each stage and iteration; may be empty.
   std::function<void(const std::string&)> progress;
@@ -102,6 +103,9 @@ struct UnfoldResult {
   std::vector<AugmentRound> augmentation;  // every path tried, in order
   OptimizeResult optimization;    // Optimized: iterations, energies (its drawing is moved to `drawing`)
   bool optimized = false;         // the optimizer ran
+  RelaxStats relaxation;          // Relax: sweeps and checkpoints
+  bool relaxed = false;           // the relaxation ran
+  LatticeStats lattice;           // Fpp: the grid and its scaling
   // The written uv (the drawing's doubles) rounded to float32, certified:
   bool float32_bijective = false;
   bool float32_written = false;   // the doubles are float32 values (then `certificate` covers both)

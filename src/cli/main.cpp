@@ -74,8 +74,9 @@ int run_texture(const std::string& file, const std::string& out, const TextureAr
   const std::string drawing = !a.drawing.empty() ? a.drawing : a.weights.empty() ? "optimized" : "tutte";
   const std::string weights = !a.weights.empty() ? a.weights : drawing == "tutte" ? "uniform" : "mean-value";
   o.unfold.drawing = drawing == "tutte"   ? DrawingMethod::Tutte
-                     : drawing == "fpp" ? DrawingMethod::Fpp
-                                        : DrawingMethod::Optimized;
+                     : drawing == "fpp"   ? DrawingMethod::Fpp
+                     : drawing == "relax" ? DrawingMethod::Relax
+                                          : DrawingMethod::Optimized;
   o.unfold.weights = weights == "length"       ? TutteWeights::Length
                      : weights == "mean-value" ? TutteWeights::MeanValue
                      : weights == "stretch"    ? TutteWeights::Stretch
@@ -296,8 +297,9 @@ int main(int argc, char** argv) {
       ->check(CLI::IsMember({"short-loops", "paper"}))->capture_default_str();
   tex->add_option("--drawing", ta.drawing,
                   "optimized (default: certified low-distortion), tutte (default when --weights is given), or fpp "
-                  "(de Fraysseix-Pach-Pollack on the integer lattice: the disc's own boundary inside the square)")
-      ->check(CLI::IsMember({"optimized", "tutte", "fpp"}));
+                  "(de Fraysseix-Pach-Pollack on the integer lattice: the disc's own boundary inside the square), or relax "
+                  "(section 2.2's springs, stiffness proportional to 3D length, relaxed from the uniform Tutte drawing)")
+      ->check(CLI::IsMember({"optimized", "tutte", "fpp", "relax"}));
   tex->add_option("--weights", ta.weights,
                   "Tutte weights (tutte: default uniform, the paper's; optimized: the start, default mean-value)")
       ->check(CLI::IsMember({"uniform", "length", "mean-value", "stretch"}));

@@ -18,6 +18,7 @@ const char* drawing_method_name(DrawingMethod m) {
     case DrawingMethod::Tutte: return "tutte";
     case DrawingMethod::Optimized: return "optimized";
     case DrawingMethod::Fpp: return "fpp";
+    case DrawingMethod::Relax: return "relax";
   }
   return "tutte";
 }
@@ -25,7 +26,8 @@ const char* drawing_method_name(DrawingMethod m) {
 bool uses_placement(DrawingMethod m) {
   switch (m) {
     case DrawingMethod::Tutte:
-    case DrawingMethod::Optimized: return true;
+    case DrawingMethod::Optimized:
+    case DrawingMethod::Relax: return true;
     case DrawingMethod::Fpp: return false;
   }
   return true;
@@ -56,9 +58,9 @@ DrawResult draw_disc(const Disc& disc, const BoundaryPlacement& placement, const
     return r;
   }
 
-  say("drawing: Tutte (" + std::string(weights_name(options.weights)) + " weights)");
+  r.weights = options.method == DrawingMethod::Relax ? TutteWeights::Uniform : options.weights;
+  say("drawing: Tutte (" + std::string(weights_name(r.weights)) + " weights)");
   auto t = clock::now();
-  r.weights = options.weights;
   auto solver = std::make_unique<TutteSolver>(disc, placement, r.weights);
   r.drawing = solver->solve_double(&r.stats);
   r.solve_ms = ms_since(t);
@@ -98,6 +100,17 @@ DrawResult draw_disc(const Disc& disc, const BoundaryPlacement& placement, const
     if (held) r.verdict = judged(r.drawing);
     r.ladder.push_back({"rational", r.drawing.bits, static_cast<int>(steps), held && r.verdict.bijective,
                         r.verdict.flipped, r.verdict.zero_area, ms_since(t)});
+  }
+  if (options.method == DrawingMethod::Relax && r.verdict.bijective && r.drawing.exact_uv.empty()) {
+    say("drawing: spring relaxation (stiffness proportional to 3D length)");
+    t = clock::now();
+    TutteSolver springs(disc, placement, TutteWeights::Length);
+    RelaxOptions ro = options.relax;
+    ro.accept = [&](const Drawing& d) { return judge(d).bijective; };
+    r.drawing = springs.relax(r.drawing, ro, &r.relaxation);
+    r.relaxed = true;
+    r.verdict = judged(r.drawing);  // the judge's last call may have been on a refused checkpoint
+    r.optimize_ms = ms_since(t);
   }
   if (options.method == DrawingMethod::Optimized && r.verdict.bijective && r.drawing.exact_uv.empty()) {
     t = clock::now();

@@ -442,6 +442,46 @@ Drawing TutteSolver::exact_drawing(std::size_t* lifting_steps) {
   return out;
 }
 
+Drawing TutteSolver::relax(const Drawing& start, const RelaxOptions& o, RelaxStats* stats) {
+  Impl& s = *impl_;
+  if (!o.accept) throw InternalError("TutteSolver::relax: no certificate to accept iterates");
+  if (start.uv.size() != s.V) throw InternalError("TutteSolver::relax: the start has the wrong size");
+  RelaxStats st;
+  std::vector<std::array<double, 2>> x = start.uv;
+  for (std::uint32_t v = 0; v < s.V; ++v)
+    if (s.unknown[v] == kNone) x[v] = s.fixed_uv[v];
+  Drawing best = start;
+  Drawing current;
+  current.method = "relax/" + s.method.substr(s.method.find('/') + 1);
+  for (int sweep = 1; sweep <= o.max_sweeps; ++sweep) {
+    double move = 0;
+    for (std::uint32_t i = 0; i < s.n; ++i) {
+      double wx = 0, wy = 0, w = 0;
+      for (const auto& [v, wij] : s.nbr[i]) {
+        wx += wij * x[v][0];
+        wy += wij * x[v][1];
+        w += wij;
+      }
+      auto& p = x[s.interior[i]];
+      const double nx = wx / w, ny = wy / w;
+      move = std::max({move, std::fabs(nx - p[0]), std::fabs(ny - p[1])});
+      p = {nx, ny};
+    }
+    st.sweeps = sweep;
+    st.last_move = move;
+    st.converged = move <= o.tolerance;
+    if (sweep % o.check_every == 0 || st.converged || sweep == o.max_sweeps) {
+      current.uv = x;
+      ++st.checkpoints;
+      if (o.accept(current)) best = current;
+      else ++st.rejected;
+    }
+    if (st.converged) break;
+  }
+  if (stats) *stats = st;
+  return best;
+}
+
 Drawing tutte_drawing(const Disc& disc, const BoundaryPlacement& placement, TutteWeights weights,
                       TutteStats* stats) {
   TutteSolver s(disc, placement, weights);

@@ -128,6 +128,22 @@ nlohmann::json certificate_json(const ConnectedMesh& mesh, const UnfoldResult& r
                                                              {"tolerance", o.unfold.optimize.tolerance},
                                                              {"slide_boundary", o.unfold.optimize.slide_boundary}}
                                             : nlohmann::json(nullptr)},
+                  {"relaxation", r.relaxed ? nlohmann::json{{"springs", "zero rest length, stiffness proportional to 3D length (mean 1)"},
+                                                            {"first_guess", "tutte/uniform"},
+                                                            {"sweeps", r.relaxation.sweeps},
+                                                            {"checkpoints", r.relaxation.checkpoints},
+                                                            {"rejected_by_certificate", r.relaxation.rejected},
+                                                            {"last_move", r.relaxation.last_move},
+                                                            {"converged", r.relaxation.converged},
+                                                            {"tolerance", o.unfold.relax.tolerance},
+                                                            {"max_sweeps", o.unfold.relax.max_sweeps}}
+                                           : nlohmann::json(nullptr)},
+                  {"lattice", o.unfold.drawing == DrawingMethod::Fpp
+                                  ? nlohmann::json{{"grid", {r.lattice.grid_width, r.lattice.grid_height}},
+                                                   {"u_scale_exponent", r.lattice.scale_exponent},
+                                                   {"v_scale_exponent", r.lattice.scale_exponent_y},
+                                                   {"mirrored", r.lattice.mirrored}}
+                                  : nlohmann::json(nullptr)},
                   {"interior_vertices", r.solve.interior_vertices},
                   {"nonzeros", r.solve.nonzeros},
                   {"max_relative_residual", r.solve.max_residual}};

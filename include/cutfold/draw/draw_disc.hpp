@@ -22,6 +22,7 @@ enum class DrawingMethod {
   Tutte,      // §2.2 item 1 with `weights`: the paper's drawing (with uniform weights)
   Optimized,  // a certified Tutte drawing, then optimize_drawing: low distortion, every kept iterate certified
   Fpp,        // de Fraysseix-Pach-Pollack on the integer lattice (fpp_drawing): the disc's own boundary, not the square
+  Relax,      // §2.2 item 3: springs of stiffness proportional to 3D length, relaxed from the uniform Tutte drawing
 };
 
 const char* drawing_method_name(DrawingMethod m);
@@ -55,6 +56,7 @@ struct DrawOptions {
   int max_bits = 8192;     // the ladder's last refinement rung (bits of MPFR precision)
   bool exact_rung = true;  // after the refinement rungs: the exact rational solution (Dixon lifting)
   OptimizeOptions optimize;  // Optimized: its `accept` is set by draw_disc (the judge)
+  RelaxOptions relax;        // Relax: its `accept` is set by draw_disc (the judge)
   std::function<void(const std::string&)> progress;  // one line per step; may be empty
 };
 
@@ -67,6 +69,8 @@ struct DrawResult {
   OptimizeResult optimization;     // Optimized: iterations, energies (its drawing moved to `drawing`)
   bool optimized = false;
   LatticeStats lattice;            // Fpp: the grid
+  RelaxStats relaxation;           // Relax: sweeps, checkpoints
+  bool relaxed = false;            // the relaxation ran (from a certified double start)
   double solve_ms = 0, judge_ms = 0, optimize_ms = 0;  // judge_ms: outside the optimizer (its own split is in `optimization`)
 };
 
@@ -74,7 +78,10 @@ struct DrawResult {
 // 128, 256, ... max_bits bits, then the exact rung (proofs/precision_ladder.md).
 // Optimized: the same Tutte drawing, then, if it is a judged double drawing,
 // optimize_drawing with the judge accepting each iterate
-// (proofs/optimized_drawing.md). Fpp: fpp_drawing, judged once
+// (proofs/optimized_drawing.md). Relax: the uniform Tutte drawing as the
+// first guess (the paper suggests Chiba's drawing, which cutfold does not
+// have yet), then TutteSolver::relax on the length-weighted springs, every
+// checkpoint judged, the last accepted kept. Fpp: fpp_drawing, judged once
 // (proofs/lattice_drawings.md). The returned drawing is the one the judge
 // saw last, so a caller that keeps the judge's last certificate has the
 // drawing's. Whatever the verdict, the caller must not hand out a drawing

@@ -1,6 +1,7 @@
 // tutte_drawing: §2.2 item 1, with the paper's relaxation weights as an option.
 #pragma once
 
+#include <functional>
 #include <memory>
 
 #include "cutfold/boundary/place_boundary.hpp"
@@ -50,6 +51,28 @@ struct RefineStats {
 
 // The Tutte system factored once, for the double solve and for the
 // precision ladder's refinement rungs (proofs/precision_ladder.md).
+// Spring relaxation (§2.2 item 3) on a Tutte system: Gauss-Seidel sweeps,
+// each interior vertex moved to the weighted mean of its neighbours (the
+// equilibrium of zero-rest-length springs of stiffness w_ij), the boundary
+// fixed. Stopping rule: a sweep that moves no vertex by more than
+// `tolerance` (in the square's units), or max_sweeps. Every check_every
+// sweeps, and at the stop, the current drawing is offered to `accept`; the
+// last accepted one is returned (the start if none is), so a relaxed
+// drawing that fails to certify is never returned.
+struct RelaxOptions {
+  int max_sweeps = 5000;     // Gauss-Seidel sweeps at most
+  int check_every = 250;     // sweeps between certified checkpoints
+  double tolerance = 1e-12;  // the stop: largest move in one sweep
+  std::function<bool(const Drawing&)> accept;  // required: the certificate
+};
+
+struct RelaxStats {
+  int sweeps = 0;
+  int checkpoints = 0, rejected = 0;  // drawings offered to accept, and refused
+  double last_move = 0;               // largest move in the last sweep
+  bool converged = false;             // stopped by the tolerance, not by max_sweeps
+};
+
 class TutteSolver {
  public:
   TutteSolver(const Disc& disc, const BoundaryPlacement& placement, TutteWeights weights);
@@ -79,6 +102,12 @@ class TutteSolver {
   // (proofs/precision_ladder.md); the certificate still decides.
   // Throws InternalError if the exact solver's own check fails.
   Drawing exact_drawing(std::size_t* lifting_steps = nullptr);
+
+  // Spring relaxation of this system from `start` (RelaxOptions). Its
+  // fixed point is this system's solution, a Tutte drawing (Floater's
+  // theorem); Gauss-Seidel converges to it because the matrix is an
+  // irreducibly diagonally dominant M-matrix. Cost per sweep: O(nonzeros).
+  Drawing relax(const Drawing& start, const RelaxOptions& options, RelaxStats* stats = nullptr);
 
  private:
   struct Impl;
