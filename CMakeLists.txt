@@ -64,6 +64,7 @@ add_library(cutfold STATIC
   src/graph/skeleton.cpp
   src/graph/planarity.cpp
   src/graph/embedding.cpp
+  src/graph/boost_skeleton.cpp
   src/graph/triconnectivity.cpp
   src/boundary/split_chords.cpp
   src/boundary/place_boundary.cpp

@@ -1,6 +1,6 @@
 #include "cutfold/draw/lattice.hpp"
 
-#include <boost/graph/adjacency_list.hpp>
+#include <boost/graph/adjacency_list.hpp>  // before Boost's planar algorithms, which need its properties
 #include <boost/graph/chrobak_payne_drawing.hpp>
 #include <boost/graph/planar_canonical_ordering.hpp>
 #include <boost/property_map/property_map.hpp>
@@ -8,16 +8,12 @@
 #include <cmath>
 
 #include "cutfold/error.hpp"
-#include "cutfold/graph/skeleton.hpp"
+#include "cutfold/graph/boost_skeleton.hpp"
 
 namespace cutfold {
 namespace {
 
-using G = boost::adjacency_list<boost::vecS, boost::vecS, boost::undirectedS,
-                                boost::property<boost::vertex_index_t, int>,
-                                boost::property<boost::edge_index_t, int>>;
-using Edge = boost::graph_traits<G>::edge_descriptor;
-using Vertex = boost::graph_traits<G>::vertex_descriptor;
+using Vertex = boost::graph_traits<BoostGraph>::vertex_descriptor;
 
 struct Coord {
   std::size_t x = 0, y = 0;
@@ -36,31 +32,20 @@ Drawing fpp_drawing(const Disc& disc, LatticeStats* stats) {
     throw Unsupported("fpp_drawing: " + std::to_string(V) + " vertices, beyond the 2^25 whose lattice coordinates "
                       "cutfold keeps exact in doubles");
   auto t = std::chrono::steady_clock::now();
-  G g(n);
-  std::vector<Edge> by_id;
-  by_id.reserve(s.edges.size() + s.outer.size());
-  int id = 0;
-  for (const auto& e : s.edges) {
-    Edge d = boost::add_edge(e[0] + 1, e[1] + 1, g).first;
+  BoostSkeleton b = boost_skeleton(s, 1);
+  BoostGraph& g = b.g;
+  int id = static_cast<int>(s.edges.size());
+  std::vector<BoostEdge> apex_edge(V);
+  for (auto v : s.outer) {
+    BoostEdge d = boost::add_edge(0, v + 1, g).first;
     boost::put(boost::edge_index, g, d, id++);
-    by_id.push_back(d);
-  }
-  std::vector<Edge> apex_edge(V);
-  for (auto b : s.outer) {
-    Edge d = boost::add_edge(0, b + 1, g).first;
-    boost::put(boost::edge_index, g, d, id++);
-    apex_edge[b] = d;
+    apex_edge[v] = d;
   }
   // The rotation system of the closed sphere: a boundary vertex's list ends
   // with the edge from its predecessor, the outer face follows, so the apex
   // goes last; around the apex the boundary runs backwards.
-  std::vector<std::vector<Edge>> emb(n);
-  std::vector<char> on_boundary(V, 0);
-  for (auto b : s.outer) on_boundary[b] = 1;
-  for (std::size_t v = 0; v < V; ++v) {
-    for (auto e : s.rotation[v]) emb[v + 1].push_back(by_id[e]);
-    if (on_boundary[v]) emb[v + 1].push_back(apex_edge[v]);
-  }
+  std::vector<std::vector<BoostEdge>>& emb = b.embedding;
+  for (auto v : s.outer) emb[v + 1].push_back(apex_edge[v]);
   for (auto it = s.outer.rbegin(); it != s.outer.rend(); ++it) emb[0].push_back(apex_edge[*it]);
   auto embedding = boost::make_iterator_property_map(emb.begin(), boost::get(boost::vertex_index, g));
   std::vector<Vertex> order;

@@ -1,17 +1,13 @@
 #include "cutfold/graph/embedding.hpp"
 
+#include "cutfold/graph/boost_skeleton.hpp"
+
 #include <algorithm>
-#include <boost/graph/adjacency_list.hpp>
 #include <boost/graph/planar_face_traversal.hpp>
 #include <set>
 
 namespace cutfold {
 namespace {
-
-using G = boost::adjacency_list<boost::vecS, boost::vecS, boost::undirectedS,
-                                boost::property<boost::vertex_index_t, int>,
-                                boost::property<boost::edge_index_t, int>>;
-using Edge = boost::graph_traits<G>::edge_descriptor;
 
 struct FaceCollector : public boost::planar_face_traversal_visitor {
   std::vector<std::vector<std::uint32_t>> faces;
@@ -150,21 +146,10 @@ EmbeddingCheck verify_rotation_system(const Skeleton& s) {
 EmbeddingCheck verify_rotation_system_boost(const Skeleton& s) {
   EmbeddingCheck r;
   if (!rotation_lists_ok(s, r)) return r;
-  G g(s.vertices);
-  std::vector<Edge> by_id;
-  by_id.reserve(s.edges.size());
-  int id = 0;
-  for (const auto& e : s.edges) {
-    Edge d = boost::add_edge(e[0], e[1], g).first;
-    boost::put(boost::edge_index, g, d, id++);
-    by_id.push_back(d);
-  }
-  std::vector<std::vector<Edge>> emb(s.vertices);
-  for (std::size_t v = 0; v < s.vertices; ++v)
-    for (auto e : s.rotation[v]) emb[v].push_back(by_id[e]);
+  BoostSkeleton b = boost_skeleton(s);
   FaceCollector fc;
-  boost::planar_face_traversal(g, boost::make_iterator_property_map(emb.begin(), boost::get(boost::vertex_index, g)), fc,
-                               boost::get(boost::edge_index, g));
+  boost::planar_face_traversal(b.g, boost::make_iterator_property_map(b.embedding.begin(), boost::get(boost::vertex_index, b.g)),
+                               fc, boost::get(boost::edge_index, b.g));
   return judge_faces(s, fc.faces);
 }
 
