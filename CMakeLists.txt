@@ -72,6 +72,7 @@ add_library(cutfold STATIC
   src/draw/optimize.cpp
   src/draw/lattice.cpp
   src/draw/draw_disc.cpp
+  src/draw/float32.cpp
   src/quality/quality.cpp
   src/certify/certify.cpp
   src/certify/drawing_order.cpp

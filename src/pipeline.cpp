@@ -5,6 +5,7 @@
 #include <cmath>
 #include <sstream>
 
+#include "cutfold/draw/float32.hpp"
 #include "cutfold/error.hpp"
 
 namespace cutfold {
@@ -235,21 +236,20 @@ UnfoldResult unfold(const ConnectedMesh& mesh, const UnfoldOptions& options) {
   }
   // float32: what GPUs and glTF hold.
   t = clock::now();
+  // Repaired (interior vertices nudged by a few float32 ulps) only when the
+  // result will be written; otherwise the verdict is on the nearest
+  // float32 values, what a GPU would load from the written doubles.
+  const bool write32 = options.float32 && optimized && drawing.exact_uv.empty();
+  Float32Rounding rounded = round_to_float32(split.disc, drawing.uv, write32 ? 4 : 0);
+  const bool already = rounded.unchanged;
   Drawing f32;
-  f32.uv = drawing.uv;
-  bool already = true;
-  for (auto& p : f32.uv)
-    for (double& c : p) {
-      const double r = static_cast<double>(static_cast<float>(c));
-      already = already && r == c;
-      c = r;
-    }
+  f32.uv = std::move(rounded.uv);
   f32.method = drawing.method;
   f32.arithmetic = drawing.exact_uv.empty() ? drawing.arithmetic : "double";
   f32.bits = drawing.exact_uv.empty() ? drawing.bits : 53;
   Certificate c32 = certify_drawing(split.disc, f32, on_placement ? &placement : nullptr);
   bool float32_written = false;
-  if (c32.bijective && drawing.exact_uv.empty() && (already || (options.float32 && optimized))) {
+  if (c32.bijective && drawing.exact_uv.empty() && (already || write32)) {
     drawing.uv = std::move(f32.uv);
     cert = double_cert = c32;
     float32_written = true;

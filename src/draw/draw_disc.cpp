@@ -61,11 +61,18 @@ DrawResult draw_disc(const Disc& disc, const BoundaryPlacement& placement, const
   r.weights = options.method == DrawingMethod::Relax ? TutteWeights::Uniform : options.weights;
   say("drawing: Tutte (" + std::string(weights_name(r.weights)) + " weights)");
   auto t = clock::now();
-  auto solver = std::make_unique<TutteSolver>(disc, placement, r.weights);
-  r.drawing = solver->solve_double(&r.stats);
+  std::unique_ptr<TutteSolver> solver;
+  const bool may_fall_back = options.method == DrawingMethod::Optimized && r.weights != TutteWeights::Uniform;
+  try {
+    solver = std::make_unique<TutteSolver>(disc, placement, r.weights);
+    r.drawing = solver->solve_double(&r.stats);
+    r.verdict = judged(r.drawing);
+  } catch (const Unsupported&) {
+    if (!may_fall_back) throw;  // the weights asked for are degenerate on this surface
+    r.verdict = DrawVerdict{};  // singular geometric weights: go on with uniform ones
+  }
   r.solve_ms = ms_since(t);
-  r.verdict = judged(r.drawing);
-  if (!r.verdict.bijective && options.method == DrawingMethod::Optimized && r.weights != TutteWeights::Uniform) {
+  if (!r.verdict.bijective && may_fall_back) {
     // The optimizer needs a certified double start; uniform weights are the
     // best conditioned Tutte system, and the ladder climbs on them if
     // they do not certify either.

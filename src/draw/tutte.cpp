@@ -99,9 +99,18 @@ struct TutteSolver::Impl {
       lu.compute(L);
       ok = lu.info() == Eigen::Success;
     }
-    if (!ok)
-      throw InternalError(std::string("tutte_drawing: the ") + (symmetric ? "Cholesky" : "LU") + " factorization of the " +
-                          std::to_string(n) + "x" + std::to_string(n) + " system failed");
+    if (ok) return;
+    const std::string what = std::string("tutte_drawing: the ") + (symmetric ? "Cholesky" : "LU") +
+                             " factorization of the " + std::to_string(n) + "x" + std::to_string(n) + " " + method +
+                             " system failed";
+    // Uniform weights do not depend on the geometry: their matrix is an
+    // irreducibly diagonally dominant M-matrix, so a failure is a bug.
+    // Geometric weights on a degenerate surface (coincident vertices,
+    // faces of zero area) may be singular in doubles: a property of the
+    // input, reported as such (draw_disc then falls back to uniform).
+    if (method == "tutte/uniform") throw InternalError(what);
+    throw Unsupported(what + ": the weights are degenerate on this surface (coincident vertices or faces of zero "
+                             "area?); uniform weights do not depend on the geometry");
   }
 };
 

@@ -102,6 +102,20 @@ TEST(HardInputs, ScalesBeyondDoublesAreRefusedNotCrashed) {
   EXPECT_TRUE(unfold(ClosedMesh::from(build_surface(hard::transformed_plate(1e50, 1e50, 1e50, 0, "big")))).certificate.bijective);
 }
 
+// Found by the fuzzer: a tetrahedron with two vertices at one point made the
+// mean value system singular, an internal error. Geometric weights that are
+// singular on a degenerate surface are an input property (unsupported), and
+// the default drawing falls back to uniform weights.
+TEST(HardInputs, CoincidentVerticesFallBackToUniformWeights) {
+  const std::string off = "OFF\n4 4 0\n0 1 0\n0 1 0\n0 1 0\n0 0 1\n3 0 2 1\n3 0 1 3\n3 1 2 3\n3 0 3 2\n";
+  auto mesh = [&] { return ClosedMesh::from(build_surface(parse_polygon_soup("dup.off", off))); };
+  EXPECT_TRUE(unfold(mesh()).certificate.bijective);
+  UnfoldOptions mv;
+  mv.drawing = DrawingMethod::Tutte;
+  mv.weights = TutteWeights::MeanValue;
+  EXPECT_THROW(unfold(mesh(), mv), Unsupported);
+}
+
 TEST(HardInputs, HighValenceVertex) {
   UnfoldResult r = unfold(ClosedMesh::from(build_surface(hard::bipyramid(400))));
   EXPECT_TRUE(r.certificate.bijective);
