@@ -138,6 +138,14 @@ void draw_layout(Image& out, const double lo[2], double span, const std::vector<
   for (std::uint32_t f = 0; f < faces.size(); ++f)
     if (!is_marked[f]) order.push_back(f);
   order.insert(order.end(), marked.begin(), marked.end());
+  // Outlines only when the faces are large enough on average (30 pixels):
+  // on dense meshes they would hide the colours.
+  double pixel_area = 0;
+  for (const auto& t : faces) {
+    const auto &a = uv[t[0]], &b = uv[t[1]], &c = uv[t[2]];
+    pixel_area += std::abs((b[0] - a[0]) * (c[1] - a[1]) - (c[0] - a[0]) * (b[1] - a[1])) / 2 * scale * scale;
+  }
+  const bool outline = faces.empty() || pixel_area >= 30.0 * static_cast<double>(faces.size());
   for (std::uint32_t f : order) {
     double sx[3], sy[3];
     for (int k = 0; k < 3; ++k) {
@@ -171,7 +179,7 @@ void draw_layout(Image& out, const double lo[2], double span, const std::vector<
           double edge = std::min({b0, b1, b2}) * std::abs(area) /
                         std::max({std::hypot(sx[1] - sx[0], sy[1] - sy[0]), std::hypot(sx[2] - sx[1], sy[2] - sy[1]),
                                   std::hypot(sx[0] - sx[2], sy[0] - sy[2])});
-          if (inside && edge < 0.6) {  // outline
+          if (inside && edge < 0.6 && outline) {  // outline
             std::uint8_t* o = out.at(x, y);
             for (int k = 0; k < 3; ++k) o[k] = static_cast<std::uint8_t>(colour[f][k] / 2);
             continue;
