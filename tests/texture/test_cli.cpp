@@ -180,3 +180,19 @@ TEST(Cli, TextureRefusesToOverwriteItsInput) {
   EXPECT_EQ(entries, 0u) << "something was written";
   fs::remove_all(dir);
 }
+
+TEST(Cli, EveryDrawingCertifiesThroughTheCommand) {
+  for (const char* drawing : {"tutte", "relax", "fpp", "optimized"}) {
+    SCOPED_TRACE(drawing);
+    fs::path dir = temp(std::string("drawing-") + drawing);
+    CommandResult r = run(std::string("texture --drawing ") + drawing + " --out " + dir.string() + " --picture-size 64");
+    EXPECT_EQ(r.code, 0) << r.out;
+    EXPECT_NE(r.out.find("certified bijective"), std::string::npos) << r.out;
+    EXPECT_TRUE(fs::exists(dir / "double-torus.drawing.png"));
+    EXPECT_TRUE(fs::exists(dir / "double-torus.drawing.svg"));
+    std::ifstream j(dir / "double-torus.certificate.json");
+    std::string text((std::istreambuf_iterator<char>(j)), {});
+    EXPECT_NE(text.find(std::string("\"kind\": \"") + drawing + "\""), std::string::npos) << "the certificate names the drawing";
+    fs::remove_all(dir);
+  }
+}
