@@ -627,7 +627,7 @@ void read_ply(PolygonSoup& soup, const std::string& text) {
             idx.push_back(static_cast<std::int64_t>(v));
           }
         } else {
-          double v = ascii ? sc.number(("property " + pr.name).c_str()) : bin.read(pr.type, record);
+          double v = ascii ? sc.number(("property " + quote_input(pr.name)).c_str()) : bin.read(pr.type, record);
           if (ascii && rec_line < 0) rec_line = sc.line();
           if (static_cast<int>(k) == xi) p[0] = v;
           if (static_cast<int>(k) == yi) p[1] = v;

@@ -254,3 +254,12 @@ TEST(Readers, PlyHeaderEndingAtEndOfFile) {
                            "ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\nproperty float y\n"
                            "property float z\nend_header");
 }
+
+// Found by libFuzzer: a PLY property name with raw bytes was echoed
+// unquoted in "expected property NAME".
+TEST(Readers, PlyPropertyNamesAreQuotedInMessages) {
+  auto e = expect_throw<ParseError>("q.ply",
+                                    "ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\x16\xff\n"
+                                    "property float y\nproperty float z\nend_header\nzz 0 0\n");
+  for (unsigned char c : std::string(e.what())) EXPECT_TRUE(c >= 0x20 && c < 0x7f) << e.what();
+}
