@@ -27,6 +27,30 @@ std::string lower(std::string s) {
   return s;
 }
 
+// A number token: an optional '+', then what std::from_chars accepts, the
+// whole token. from_chars reports overflow and underflow alike; strtod
+// keeps the sign and the scale so that NonFinite names the vertex later.
+// False when the token is not a number.
+bool parse_number(std::string_view t, double& v) {
+  if (t.empty()) return false;
+  const char* first = t.data() + (t[0] == '+');
+  auto [p, ec] = std::from_chars(first, t.data() + t.size(), v);
+  if (ec == std::errc::result_out_of_range) {
+    v = std::strtod(std::string(t).c_str(), nullptr);
+    return true;
+  }
+  return ec == std::errc() && p == t.data() + t.size();
+}
+
+// An integer token: an optional '+', then decimal digits (with a '-'), the
+// whole token, within int64. False otherwise.
+bool parse_integer(std::string_view t, std::int64_t& v) {
+  if (t.empty()) return false;
+  const char* first = t.data() + (t[0] == '+');
+  auto [p, ec] = std::from_chars(first, t.data() + t.size(), v);
+  return ec == std::errc() && p == t.data() + t.size();
+}
+
 // Whitespace-separated tokens with line tracking. '#' starts a comment that
 // runs to the end of the line when `hash_comments` is set.
 class Scanner {
@@ -76,16 +100,7 @@ class Scanner {
     std::string_view t = next();
     if (t.empty()) fail(std::string("unexpected end of file, expected ") + what);
     double v = 0;
-    const char* first = t.data();
-    if (*first == '+') ++first;
-    auto [p, ec] = std::from_chars(first, t.data() + t.size(), v);
-    if (ec == std::errc::result_out_of_range) {
-      // from_chars reports overflow and underflow alike; keep the sign and
-      // the scale so that NonFinite names the vertex later.
-      v = std::strtod(std::string(t).c_str(), nullptr);
-    } else if (ec != std::errc() || p != t.data() + t.size()) {
-      fail(std::string("expected ") + what + ", found " + quote_input(t));
-    }
+    if (!parse_number(t, v)) fail(std::string("expected ") + what + ", found " + quote_input(t));
     return v;
   }
 
@@ -93,11 +108,7 @@ class Scanner {
     std::string_view t = next();
     if (t.empty()) fail(std::string("unexpected end of file, expected ") + what);
     std::int64_t v = 0;
-    const char* first = t.data();
-    if (*first == '+') ++first;
-    auto [p, ec] = std::from_chars(first, t.data() + t.size(), v);
-    if (ec != std::errc() || p != t.data() + t.size())
-      fail(std::string("expected ") + what + ", found " + quote_input(t));
+    if (!parse_integer(t, v)) fail(std::string("expected ") + what + ", found " + quote_input(t));
     return v;
   }
 
@@ -162,20 +173,12 @@ class LineTokens {
   }
   double number(std::string_view t, const char* what) const {
     double v = 0;
-    const char* first = t.data();
-    if (*first == '+') ++first;
-    auto [p, ec] = std::from_chars(first, t.data() + t.size(), v);
-    if (ec == std::errc::result_out_of_range) v = std::strtod(std::string(t).c_str(), nullptr);  // NonFinite later
-    else if (ec != std::errc() || p != t.data() + t.size())
-      parse_fail_at(std::string("expected ") + what + ", found " + quote_input(t));
+    if (!parse_number(t, v)) parse_fail_at(std::string("expected ") + what + ", found " + quote_input(t));
     return v;
   }
   std::int64_t integer(std::string_view t, const char* what) const {
     std::int64_t v = 0;
-    const char* first = t.data();
-    if (*first == '+') ++first;
-    auto [p, ec] = std::from_chars(first, t.data() + t.size(), v);
-    if (ec != std::errc() || p != t.data() + t.size()) parse_fail_at(std::string("expected ") + what + ", found " + quote_input(t));
+    if (!parse_integer(t, v)) parse_fail_at(std::string("expected ") + what + ", found " + quote_input(t));
     return v;
   }
   std::int64_t line() const { return line_; }
@@ -407,12 +410,7 @@ void read_obj(PolygonSoup& soup, const std::string& text) {
       for (int k = 0; k < 3; ++k) {
         std::string_view t = next_token(at);
         if (t.empty()) parse_fail(soup.source, line, "vertex needs 3 coordinates");
-        const char* first = t.data();
-        if (*first == '+') ++first;
-        auto [ptr, ec] = std::from_chars(first, t.data() + t.size(), p[k]);
-        if (ec == std::errc::result_out_of_range) p[k] = std::strtod(std::string(t).c_str(), nullptr);
-        else if (ec != std::errc() || ptr != t.data() + t.size())
-          parse_fail(soup.source, line, "expected a coordinate, found " + quote_input(t));
+        if (!parse_number(t, p[k])) parse_fail(soup.source, line, "expected a coordinate, found " + quote_input(t));
       }
       soup.points.push_back(p);
       soup.point_line.push_back(line);
@@ -422,12 +420,8 @@ void read_obj(PolygonSoup& soup, const std::string& text) {
       for (;;) {
         std::string_view t = next_token(at);
         if (t.empty()) break;
-        std::string_view first_part = t.substr(0, t.find('/'));
         std::int64_t v = 0;
-        const char* b = first_part.data();
-        if (!first_part.empty() && *b == '+') ++b;
-        auto [ptr, ec] = std::from_chars(b, first_part.data() + first_part.size(), v);
-        if (ec != std::errc() || ptr != first_part.data() + first_part.size() || v == 0)
+        if (!parse_integer(t.substr(0, t.find('/')), v) || v == 0)
           parse_fail(soup.source, line, "expected a vertex index, found " + quote_input(t));
         // 1-based; negative counts back from the last vertex read so far.
         idx.push_back(v > 0 ? v - 1 : static_cast<std::int64_t>(soup.points.size()) + v);

@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <charconv>
-#include <cstdio>
 #include <chrono>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -168,54 +167,6 @@ nlohmann::json certificate_json(const ConnectedMesh& mesh, const UnfoldResult& r
                      {"certify", t.certify}, {"write", write_ms},
                      {"augment", t.augment}, {"optimize", t.optimize}, {"quality", t.quality}};
   return j;
-}
-
-// Area ratio on a log scale: blue below 1 (less texture than its share),
-// white at 1, red above; saturated at 1/1000 and 1000.
-std::vector<std::array<std::uint8_t, 3>> area_ratio_colours(const std::vector<double>& ratio) {
-  std::vector<std::array<std::uint8_t, 3>> out(ratio.size());
-  for (std::size_t f = 0; f < ratio.size(); ++f) {
-    const double r = ratio[f];
-    const double t = r > 0 ? std::clamp(std::log10(r) / 3, -1.0, 1.0) : -1.0;
-    const auto fade = [](double x) { return static_cast<std::uint8_t>(std::lround(255 * (1 - 0.85 * x))); };
-    out[f] = t < 0 ? std::array<std::uint8_t, 3>{fade(-t), fade(-t * 0.6), 255}
-                   : std::array<std::uint8_t, 3>{255, fade(t * 0.8), fade(t)};
-  }
-  return out;
-}
-
-// The drawing as SVG: the unit square, every face with its colour, the
-// boundary and corners; coordinates with 9 digits (a picture, not data).
-std::string drawing_svg(const std::vector<std::array<double, 2>>& uv,
-                        const std::vector<std::array<std::uint32_t, 3>>& faces,
-                        const std::vector<std::array<std::uint8_t, 3>>& colour, const std::vector<std::uint32_t>& boundary,
-                        const std::vector<std::uint32_t>& corners, const std::string& method) {
-  std::string s;
-  s.reserve(80 * faces.size() + 1000);
-  char buf[160];
-  auto P = [&](std::uint32_t v) {
-    std::snprintf(buf, sizeof buf, "%.9g,%.9g", 1000 * uv[v][0], 1000 * (1 - uv[v][1]));
-    return std::string(buf);
-  };
-  s += "<svg xmlns=\"http://www.w3.org/2000/svg\" viewBox=\"-30 -30 1060 1060\" width=\"1060\" height=\"1060\">\n";
-  s += "<title>cutfold drawing (" + method + "): faces coloured by area ratio, log scale (blue 1/1000, white 1, red 1000)</title>\n";
-  s += "<rect x=\"0\" y=\"0\" width=\"1000\" height=\"1000\" fill=\"none\" stroke=\"#999\" stroke-width=\"1\"/>\n";
-  s += "<g stroke=\"#333\" stroke-width=\"0.3\" stroke-linejoin=\"round\">\n";
-  for (std::size_t f = 0; f < faces.size(); ++f) {
-    std::snprintf(buf, sizeof buf, "#%02x%02x%02x", colour[f][0], colour[f][1], colour[f][2]);
-    const std::string fill = buf;
-    s += "<polygon points=\"" + P(faces[f][0]) + " " + P(faces[f][1]) + " " + P(faces[f][2]) + "\" fill=\"" + fill + "\"/>\n";
-  }
-  s += "</g>\n<polygon fill=\"none\" stroke=\"#000\" stroke-width=\"2\" points=\"";
-  for (auto v : boundary) s += P(v) + " ";
-  s += "\"/>\n";
-  for (auto c : corners) {
-    std::snprintf(buf, sizeof buf, "<circle cx=\"%.9g\" cy=\"%.9g\" r=\"7\" fill=\"#d01010\"/>\n", 1000 * uv[c][0],
-                  1000 * (1 - uv[c][1]));
-    s += buf;
-  }
-  s += "</svg>\n";
-  return s;
 }
 
 // Parses the vt lines back and checks each number is bit-identical to the

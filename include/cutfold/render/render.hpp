@@ -3,6 +3,7 @@
 
 #include <array>
 #include <cstdint>
+#include <string>
 #include <vector>
 
 #include "cutfold/render/image.hpp"
@@ -46,5 +47,18 @@ Image render_drawing(const std::vector<std::array<double, 2>>& uv, const std::ve
                      const std::vector<std::array<std::uint8_t, 3>>& face_colour,
                      const std::vector<std::uint32_t>& boundary, const std::vector<std::uint32_t>& corners,
                      int size = 800);
+
+// Face colours for an area ratio (a face's share of the uv area over its
+// share of the surface area) on a log scale: blue below 1, white at 1, red
+// above, saturated at 1/1000 and 1000. Cost: O(F).
+std::vector<std::array<std::uint8_t, 3>> area_ratio_colours(const std::vector<double>& ratio);
+
+// The same picture as render_drawing, as SVG text (NAME.drawing.svg):
+// one polygon per face, the boundary, the corners, `method` in the title;
+// coordinates with 9 digits (a picture, not data). Cost: O(F).
+std::string drawing_svg(const std::vector<std::array<double, 2>>& uv, const std::vector<std::array<std::uint32_t, 3>>& faces,
+                        const std::vector<std::array<std::uint8_t, 3>>& face_colour,
+                        const std::vector<std::uint32_t>& boundary, const std::vector<std::uint32_t>& corners,
+                        const std::string& method);
 
 }  // namespace cutfold
