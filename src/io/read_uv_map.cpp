@@ -30,20 +30,13 @@ std::vector<std::string_view> tokens(std::string_view l) {
 
 double number(const std::string& file, std::int64_t line, std::string_view t) {
   double v = 0;
-  const char* b = t.data();
-  if (!t.empty() && *b == '+') ++b;
-  auto [p, ec] = std::from_chars(b, t.data() + t.size(), v);
-  if (ec != std::errc() || p != t.data() + t.size()) fail(file, line, "expected a number, found " + quote_input(t));
-  return v;
+  if (!parse_number(t, v)) fail(file, line, "expected a number, found " + quote_input(t));
+  return v;  // an overflow is an infinity: certify_uv_map names it as NonFinite
 }
 
 std::int64_t index(const std::string& file, std::int64_t line, std::string_view t, std::size_t count) {
   std::int64_t v = 0;
-  const char* b = t.data();
-  if (!t.empty() && *b == '+') ++b;
-  auto [p, ec] = std::from_chars(b, t.data() + t.size(), v);
-  if (ec != std::errc() || p != t.data() + t.size() || v == 0)
-    fail(file, line, "expected an index, found " + quote_input(t));
+  if (!parse_integer(t, v) || v == 0) fail(file, line, "expected an index, found " + quote_input(t));
   return v > 0 ? v - 1 : static_cast<std::int64_t>(count) + v;
 }
 

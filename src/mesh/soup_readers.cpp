@@ -27,30 +27,6 @@ std::string lower(std::string s) {
   return s;
 }
 
-// A number token: an optional '+', then what std::from_chars accepts, the
-// whole token. from_chars reports overflow and underflow alike; strtod
-// keeps the sign and the scale so that NonFinite names the vertex later.
-// False when the token is not a number.
-bool parse_number(std::string_view t, double& v) {
-  if (t.empty()) return false;
-  const char* first = t.data() + (t[0] == '+');
-  auto [p, ec] = std::from_chars(first, t.data() + t.size(), v);
-  if (ec == std::errc::result_out_of_range) {
-    v = std::strtod(std::string(t).c_str(), nullptr);
-    return true;
-  }
-  return ec == std::errc() && p == t.data() + t.size();
-}
-
-// An integer token: an optional '+', then decimal digits (with a '-'), the
-// whole token, within int64. False otherwise.
-bool parse_integer(std::string_view t, std::int64_t& v) {
-  if (t.empty()) return false;
-  const char* first = t.data() + (t[0] == '+');
-  auto [p, ec] = std::from_chars(first, t.data() + t.size(), v);
-  return ec == std::errc() && p == t.data() + t.size();
-}
-
 // Whitespace-separated tokens with line tracking. '#' starts a comment that
 // runs to the end of the line when `hash_comments` is set.
 class Scanner {
@@ -732,6 +708,24 @@ void read_stl(PolygonSoup& soup, const std::string& text) {
 }
 
 }  // namespace
+
+bool parse_number(std::string_view t, double& v) {
+  if (t.empty()) return false;
+  const char* first = t.data() + (t[0] == '+');
+  auto [p, ec] = std::from_chars(first, t.data() + t.size(), v);
+  if (ec == std::errc::result_out_of_range) {
+    v = std::strtod(std::string(t).c_str(), nullptr);
+    return true;
+  }
+  return ec == std::errc() && p == t.data() + t.size();
+}
+
+bool parse_integer(std::string_view t, std::int64_t& v) {
+  if (t.empty()) return false;
+  const char* first = t.data() + (t[0] == '+');
+  auto [p, ec] = std::from_chars(first, t.data() + t.size(), v);
+  return ec == std::errc() && p == t.data() + t.size();
+}
 
 bool ObjLines::next(std::string_view& out) {
   if (pos_ >= text_.size()) return false;

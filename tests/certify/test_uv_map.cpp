@@ -392,3 +392,15 @@ TEST(CertifyUvMap, SideFileBoundsAreParseErrorsWithTheLine) {
   std::string big(903, '1');
   EXPECT_EQ(side("0 0 0 0\n" + big + " -3000 0 0\n0 0 " + big + " -3000\n").second, "injective");
 }
+
+TEST(CertifyUvMap, NonFiniteTextureCoordinateNamesItsLine) {
+  UvMap m = map_of("v 0 0 0\nv 1 0 0\nv 0 1 0\nvt 0 0\nvt 1e999 0\nvt 0 1\nf 1/1 2/2 3/3\n");
+  try {
+    certify_uv_map(m);
+    FAIL() << "no error";
+  } catch (const NonFinite& e) {
+    EXPECT_EQ(e.where().line, 5);
+    EXPECT_EQ(e.where().vertex, 1);
+    EXPECT_NE(std::string(e.what()).find(":5: texture coordinate 2"), std::string::npos) << e.what();
+  }
+}

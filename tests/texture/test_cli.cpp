@@ -196,3 +196,45 @@ TEST(Cli, EveryDrawingCertifiesThroughTheCommand) {
     fs::remove_all(dir);
   }
 }
+
+TEST(Cli, CertifySummarizesStackedChartsByChart) {
+  // One 2x2 grid of quads drawn twice on the same uv points for two parts
+  // of the surface: the summary names the two charts, not face pairs.
+  std::string obj;
+  for (int part = 0; part < 2; ++part)
+    for (int i = 0; i <= 2; ++i)
+      for (int j = 0; j <= 2; ++j) obj += "v " + std::to_string(i) + " " + std::to_string(j) + " " + std::to_string(part) + "\n";
+  for (int i = 0; i <= 2; ++i)
+    for (int j = 0; j <= 2; ++j) obj += "vt " + std::to_string(i / 2.0) + " " + std::to_string(j / 2.0) + "\n";
+  for (int part = 0; part < 2; ++part)
+    for (int i = 0; i < 2; ++i)
+      for (int j = 0; j < 2; ++j) {
+        auto c = [&](int a, int b) {
+          return std::to_string(part * 9 + a * 3 + b + 1) + "/" + std::to_string(a * 3 + b + 1 + part * 0);
+        };
+        obj += "f " + c(i, j) + " " + c(i + 1, j) + " " + c(i + 1, j + 1) + " " + c(i, j + 1) + "\n";
+      }
+  fs::path f = temp("stacked.obj");
+  write(f, obj);
+  CommandResult r = run("certify " + f.string());
+  EXPECT_EQ(r.code, 10) << r.out;
+  fs::remove(f);
+  // Shared vt between parts glue two surface points: say so, and also
+  // with separate vt per part the charts must be named as lying on each other.
+  std::string separate = obj.substr(0, obj.find("vt "));
+  for (int part = 0; part < 2; ++part)
+    for (int i = 0; i <= 2; ++i)
+      for (int j = 0; j <= 2; ++j) separate += "vt " + std::to_string(i / 2.0) + " " + std::to_string(j / 2.0) + "\n";
+  for (int part = 0; part < 2; ++part)
+    for (int i = 0; i < 2; ++i)
+      for (int j = 0; j < 2; ++j) {
+        auto c = [&](int a, int b) { return std::to_string(part * 9 + a * 3 + b + 1) + "/" + std::to_string(part * 9 + a * 3 + b + 1); };
+        separate += "f " + c(i, j) + " " + c(i + 1, j) + " " + c(i + 1, j + 1) + " " + c(i, j + 1) + "\n";
+      }
+  write(f, separate);
+  r = run("certify " + f.string());
+  EXPECT_EQ(r.code, 10) << r.out;
+  EXPECT_NE(r.out.find("chart 0 (4 faces) and chart 1 (4 faces) lie on each other"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("1 pairs of charts"), std::string::npos) << r.out;
+  fs::remove(f);
+}

@@ -28,6 +28,17 @@ struct PolygonSoup {
   std::size_t polygon_size(std::size_t f) const { return offsets[f + 1] - offsets[f]; }
 };
 
+// A number token: an optional '+', then what std::from_chars accepts, the
+// whole token. from_chars reports overflow and underflow alike; strtod
+// keeps the sign and the scale (an overflow becomes an infinity), so that
+// the NonFinite check names the vertex later. False when the token is not a
+// number. Shared by every text reader.
+bool parse_number(std::string_view token, double& value);
+
+// An integer token: an optional '+' or '-', then decimal digits, the whole
+// token, within int64. False otherwise.
+bool parse_integer(std::string_view token, std::int64_t& value);
+
 // OBJ text as logical lines: a line whose last character (before any
 // '\r' and trailing blanks) is '\' continues on the next line, as Rhino
 // writes long f lines; the backslash becomes a blank. Shared by the mesh
