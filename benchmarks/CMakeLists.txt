@@ -6,3 +6,7 @@ target_link_libraries(bench_pipeline PRIVATE cutfold benchmark::benchmark Eigen3
 add_executable(bench_hard hard/bench_hard.cpp hard/hard_inputs.cpp)
 target_include_directories(bench_hard PRIVATE hard)
 target_link_libraries(bench_hard PRIVATE cutfold Eigen3::Eigen ${MPFR_LIBRARY} ${GMPXX_LIBRARY} ${GMP_LIBRARY})
+
+add_executable(bench_peer_maps peer_maps.cpp)
+target_link_libraries(bench_peer_maps PRIVATE cutfold Eigen3::Eigen nlohmann_json::nlohmann_json
+                      ${MPFR_LIBRARY} ${GMPXX_LIBRARY} ${GMP_LIBRARY})

@@ -45,7 +45,7 @@ class GivenBorder {
 };
 
 // A border halfedge (face-less) of a mesh with one boundary loop.
-PeerH border_halfedge(const PeerMesh& sm) {
+inline PeerH border_halfedge(const PeerMesh& sm) {
   for (auto h : sm.halfedges())
     if (sm.is_border(h)) return h;
   return PeerH();
@@ -56,7 +56,7 @@ struct PeerResult {
   bool ok = false;
 };
 
-PeerMesh peer_mesh(const cutfold::Disc& disc) {
+inline PeerMesh peer_mesh(const cutfold::Disc& disc) {
   PeerMesh sm;
   const auto& d = disc.data();
   for (std::size_t v = 0; v < disc.vertex_count(); ++v) {
@@ -69,7 +69,7 @@ PeerMesh peer_mesh(const cutfold::Disc& disc) {
 
 // Exact orientation count of a uv map on the peer mesh.
 template <class UVMap>
-PeerResult count_peer(const PeerMesh& sm, const UVMap& uv) {
+inline PeerResult count_peer(const PeerMesh& sm, const UVMap& uv) {
   PeerResult r;
   r.ok = true;
   for (auto f : sm.faces()) {
@@ -86,7 +86,7 @@ PeerResult count_peer(const PeerMesh& sm, const UVMap& uv) {
 }
 
 // CGAL's Tutte with the given border; returns its exact verdict.
-PeerResult peer_given_border(PeerMesh& sm, const cutfold::Disc& disc, const cutfold::BoundaryPlacement& place) {
+inline PeerResult peer_given_border(PeerMesh& sm, const cutfold::Disc& disc, const cutfold::BoundaryPlacement& place) {
   auto uv_of = std::make_shared<std::map<std::uint32_t, Epick::Point_2>>();
   for (std::size_t i = 0; i < disc.boundary().size(); ++i)
     (*uv_of)[disc.boundary()[i]] = Epick::Point_2(place.uv[i][0], place.uv[i][1]);

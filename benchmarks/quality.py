@@ -1,10 +1,15 @@
 #!/usr/bin/env python3
 """Map quality over CGAL's data set: the paper's method (--cut paper
 --weights uniform), the stretch weights on the paper's cut (--cut paper
---weights stretch), and the default (short-loops cut with augmentation,
-optimized drawing), each run by the `cutfold texture` command in the same
-run. Writes benchmarks/results/quality.csv and prints a Markdown table and
-a summary (medians, worst cases, time ratios default / paper).
+--weights stretch), the default (short-loops cut with augmentation,
+optimized drawing), the default without augmentation (--augment 0: the
+loops alone, for the L2 gained per unit of added seam), each run by the
+`cutfold texture` command in the same run, and CGAL's mean value
+coordinates (the default's square boundary) and ARAP (free boundary) on the
+default's own disc (bench_peer_maps: cutfold's exact verdict on their
+doubles, flips counted exactly). Writes benchmarks/results/quality.csv and
+prints a Markdown table and a summary (medians, worst cases, time ratios
+default / paper).
 
     python3 benchmarks/quality.py [--build build] [--family closed,open] [--timeout 600]
 """
@@ -27,11 +32,14 @@ for line in open(os.path.join(root, "tests", "data", "cgal_meshes.txt")):
 
 methods = {"paper": ["--cut", "paper", "--weights", "uniform"],
            "stretch": ["--cut", "paper", "--weights", "stretch"],
-           "default": []}
+           "default": [],
+           "loops": ["--augment", "0"]}
+peer_exe = os.path.join(a.build, "benchmarks", "bench_peer_maps")
+peer_keys = ["bijective", "flipped", "zero_area", "l2", "l2_unsigned", "starved_share", "ms", "status"]
 rows = []
 for fam, f in entries:
     for name, args in methods.items():
-        if fam == "open" and name != "default":
+        if fam == "open" and name in ("paper", "stretch"):
             continue  # the paper's cut needs a closed surface
         with tempfile.TemporaryDirectory() as d:
             t0 = time.time()
@@ -55,12 +63,23 @@ for fam, f in entries:
                             "starved_share": q.get("starved_share"),
                             "below_texel": q.get("faces_below_texel"),
                             "seam_edges": j["cut"]["edges"], "seam_over_sqrt_area": j["cut"].get("length_over_sqrt_area")})
+            obj = os.path.join(d, stem + ".obj")
+            if name == "default" and os.path.exists(obj) and os.path.exists(peer_exe):
+                try:
+                    pr = subprocess.run([peer_exe, obj], capture_output=True, text=True, timeout=a.timeout)
+                    pj = json.loads(pr.stdout.strip().splitlines()[-1])
+                except (subprocess.TimeoutExpired, ValueError, IndexError):
+                    pj = {"error": "peer run failed or timed out"}
+                for peer in ("mvc", "arap"):
+                    for k in peer_keys:
+                        row[peer + "_" + k] = pj.get(peer, {}).get(k)
             rows.append(row)
             print(row, file=sys.stderr)
 
 os.makedirs(os.path.join(root, "benchmarks", "results"), exist_ok=True)
 keys = ["family", "mesh", "method", "exit", "seconds", "faces", "bijective", "doubles_bijective", "float32_bijective",
-        "l2", "linf", "starved_share", "below_texel", "seam_edges", "seam_over_sqrt_area"]
+        "l2", "linf", "starved_share", "below_texel", "seam_edges", "seam_over_sqrt_area"] + \
+       [p + "_" + k for p in ("mvc", "arap") for k in peer_keys]
 with open(os.path.join(root, "benchmarks", "results", "quality.csv"), "w", newline="") as out:
     w = csv.DictWriter(out, fieldnames=keys)
     w.writeheader()
@@ -70,22 +89,47 @@ with open(os.path.join(root, "benchmarks", "results", "quality.csv"), "w", newli
 def l2txt(x):
     return "inf" if x is None else ("%.3g" % x)
 
+def fin(x):
+    return float("inf") if x is None else x
+
 by = {}
 for r in rows:
     by.setdefault(r["mesh"], {})[r["method"]] = r
-print("| mesh | faces | paper L2 | stretch L2 | default L2 | default starved | default doubles / float32 | seam / sqrt(area) | time default / paper |")
-print("|---|---|---|---|---|---|---|---|---|")
+gains = []
+print("| mesh | faces | paper L2 | stretch L2 | default L2 | default starved | default doubles / float32 "
+      "| seam / sqrt(area): loops -> default | L2 gained per unit of added seam "
+      "| MVC L2 (bijective) | ARAP L2, unsigned (flipped faces) | time default / paper |")
+print("|---|---|---|---|---|---|---|---|---|---|---|---|")
 for m, d in by.items():
-    de, pa, st = d.get("default", {}), d.get("paper", {}), d.get("stretch", {})
+    de, pa, st, lo = d.get("default", {}), d.get("paper", {}), d.get("stretch", {}), d.get("loops", {})
     ratio = "%.2f" % (de["seconds"] / pa["seconds"]) if pa and pa.get("seconds") else "-"
-    print("| %s | %s | %s | %s | %s | %.3g%% | %s / %s | %.3g | %s |" % (
+    added = (de.get("seam_over_sqrt_area") or 0) - (lo.get("seam_over_sqrt_area") or 0)
+    if lo.get("exit") == 0 and de.get("exit") == 0 and added > 1e-9:
+        g = (fin(lo.get("l2")) - fin(de.get("l2"))) / added
+        gains.append(g)
+        gain = l2txt(g) if g != float("inf") else "inf"
+    else:
+        gain = "-"
+    print("| %s | %s | %s | %s | %s | %.3g%% | %s / %s | %.3g -> %.3g | %s | %s (%s) | %s (%s) | %s |" % (
         m, de.get("faces", "-"), l2txt(pa.get("l2")) if pa else "-", l2txt(st.get("l2")) if st else "-",
         l2txt(de.get("l2")), 100 * (de.get("starved_share") or 0), de.get("doubles_bijective"),
-        de.get("float32_bijective"), de.get("seam_over_sqrt_area") or 0, ratio))
+        de.get("float32_bijective"), lo.get("seam_over_sqrt_area") or 0, de.get("seam_over_sqrt_area") or 0, gain,
+        l2txt(de.get("mvc_l2")), de.get("mvc_bijective"), l2txt(de.get("arap_l2_unsigned")), de.get("arap_flipped"),
+        ratio))
 for name in methods:
-    l2 = [r["l2"] if r.get("l2") is not None else float("inf") for r in rows if r["method"] == name and "l2" in r]
+    l2 = [fin(r.get("l2")) for r in rows if r["method"] == name and r.get("exit") == 0]
     if l2:
         print("%s: %d maps, median L2 %.3g, worst %.3g, doubles bijective %d, float32 bijective %d" % (
             name, len(l2), statistics.median(l2), max(l2),
             sum(1 for r in rows if r["method"] == name and r.get("doubles_bijective")),
             sum(1 for r in rows if r["method"] == name and r.get("float32_bijective"))))
+for peer, key in (("mvc", "mvc_l2"), ("arap", "arap_l2_unsigned")):
+    ran = [r for r in rows if r["method"] == "default" and r.get(peer + "_status") is not None]
+    if ran:
+        print("%s on the default's disc: %d runs, %d bijective (exact), median L2 %.3g (%s), median flipped %g" % (
+            peer, len(ran), sum(1 for r in ran if r.get(peer + "_bijective")),
+            statistics.median([fin(r.get(key)) for r in ran]), key,
+            statistics.median([r.get(peer + "_flipped") or 0 for r in ran])))
+if gains:
+    print("L2 gained per unit of added seam (seam over sqrt(area)): median %.3g over %d meshes where augmentation added seam"
+          % (statistics.median(gains), len(gains)))

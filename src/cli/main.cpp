@@ -64,6 +64,7 @@ struct TextureArgs {
   std::string image, boundary = "square", weights, drawing, cut = "short-loops";
   int picture = 600;
   int optimizer_iterations = -1;  // -1: the library's default
+  int augment = -1;               // -1: the library's default
 };
 
 int run_texture(const std::string& file, const std::string& out, const TextureArgs& a) {
@@ -84,6 +85,10 @@ int run_texture(const std::string& file, const std::string& out, const TextureAr
                                                : TutteWeights::Uniform;
   o.unfold.cut.method = a.cut == "paper" ? CutMethod::Paper : CutMethod::ShortLoops;
   if (a.optimizer_iterations >= 0) o.unfold.optimize.max_iterations = a.optimizer_iterations;
+  if (a.augment >= 0) {
+    o.unfold.max_augment = a.augment;
+    o.unfold.augment = a.augment > 0;
+  }
   if (isatty(STDERR_FILENO))
     o.unfold.progress = [](const std::string& line) { std::cerr << "\r\033[K" << line << std::flush; };
   o.image_path = image;
@@ -310,6 +315,10 @@ int main(int argc, char** argv) {
                   "optimized: the most certified optimizer iterations (default " +
                       std::to_string(OptimizeOptions{}.max_iterations) + ")")
       ->check(CLI::Range(0, 100000));
+  tex->add_option("--augment", ta.augment,
+                  "short-loops: the most paths added from the vertex of worst stretch to the cut (0: the loops alone; "
+                  "default " + std::to_string(UnfoldOptions{}.max_augment) + ")")
+      ->check(CLI::Range(0, 1000));
   tex->add_option("--picture-size", ta.picture, "pixels per view in NAME.png")->check(CLI::Range(64, 4096))->capture_default_str();
   auto* cut = app.add_subcommand("cut", "the cut of §2.1: OBJ polylines, the opened disc, a picture, lengths");
   cut->add_option("FILE", file, "closed mesh file; omitted: the built-in two-holed torus");
