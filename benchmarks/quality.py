@@ -20,6 +20,7 @@ ap = argparse.ArgumentParser()
 ap.add_argument("--build", default=os.path.join(root, "build"))
 ap.add_argument("--family", default="closed,open")
 ap.add_argument("--timeout", type=float, default=600)
+ap.add_argument("--from-csv", action="store_true", help="print the tables from benchmarks/results/quality.csv without running")
 a = ap.parse_args()
 data = os.path.join(a.build, "cgal-data", "data", "meshes")
 exe = os.path.join(a.build, "cutfold")
@@ -37,6 +38,16 @@ methods = {"paper": ["--cut", "paper", "--weights", "uniform"],
 peer_exe = os.path.join(a.build, "benchmarks", "bench_peer_maps")
 peer_keys = ["bijective", "flipped", "zero_area", "l2", "l2_unsigned", "starved_share", "ms", "status"]
 rows = []
+def parsed(v):
+    if v in ("", None): return None
+    if v in ("True", "False"): return v == "True"
+    try: return int(v)
+    except ValueError: pass
+    try: return float(v)
+    except ValueError: return v
+if a.from_csv:
+    rows = [{k: parsed(v) for k, v in r.items()} for r in csv.DictReader(open(os.path.join(root, "benchmarks", "results", "quality.csv")))]
+    entries = []
 for fam, f in entries:
     for name, args in methods.items():
         if fam == "open" and name in ("paper", "stretch"):
@@ -76,11 +87,11 @@ for fam, f in entries:
             rows.append(row)
             print(row, file=sys.stderr)
 
-os.makedirs(os.path.join(root, "benchmarks", "results"), exist_ok=True)
 keys = ["family", "mesh", "method", "exit", "seconds", "faces", "bijective", "doubles_bijective", "float32_bijective",
         "l2", "linf", "starved_share", "below_texel", "seam_edges", "seam_over_sqrt_area"] + \
        [p + "_" + k for p in ("mvc", "arap") for k in peer_keys]
-with open(os.path.join(root, "benchmarks", "results", "quality.csv"), "w", newline="") as out:
+os.makedirs(os.path.join(root, "benchmarks", "results"), exist_ok=True)
+with open(os.path.join(root, "benchmarks", "results", "quality.csv") if not a.from_csv else os.devnull, "w", newline="") as out:
     w = csv.DictWriter(out, fieldnames=keys)
     w.writeheader()
     for r in rows:
@@ -133,3 +144,17 @@ for peer, key in (("mvc", "mvc_l2"), ("arap", "arap_l2_unsigned")):
 if gains:
     print("L2 gained per unit of added seam (seam over sqrt(area)): median %.3g over %d meshes where augmentation added seam"
           % (statistics.median(gains), len(gains)))
+closed = [d for d in by.values() if d.get("default", {}).get("family") == "closed"]
+def meets(r):
+    return (r.get("exit") == 0 and r.get("doubles_bijective") and r.get("float32_bijective")
+            and fin(r.get("l2")) <= 3 and (r.get("starved_share") or 0) < 0.001)
+ratios = [d["default"]["seconds"] / d["paper"]["seconds"] for d in closed
+          if d.get("paper", {}).get("seconds") and d["default"].get("exit") == 0]
+print("closed meshes meeting every target (doubles and float32 bijective, L2 <= 3, starved < 0.1%%): %d of %d; misses: %s"
+      % (sum(1 for d in closed if meets(d["default"])), len(closed),
+         ", ".join("%s (L2 %s, starved %.2g%%)" % (d["default"]["mesh"], l2txt(d["default"].get("l2")),
+                                                   100 * (d["default"].get("starved_share") or 0))
+                   for d in closed if not meets(d["default"]))))
+if ratios:
+    print("time default / paper over closed meshes: median %.2f, max %.2f, at most 5x on %d of %d"
+          % (statistics.median(ratios), max(ratios), sum(1 for x in ratios if x <= 5), len(ratios)))

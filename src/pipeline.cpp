@@ -279,7 +279,7 @@ UnfoldResult unfold(const ConnectedMesh& mesh, const UnfoldOptions& options) {
   times.quality = ms_since(t);
   UnfoldResult out{std::move(cut), std::move(split.disc), split.chords_split, std::move(placement),
                    std::move(drawing), stats, std::move(cert), std::move(double_cert), std::move(ladder),
-                   std::move(graph), times, {}, {}, false, {}, false, {}, false, false, {}, {}, false, {}};
+                   std::move(graph), times, {}, {}, false, {}, false, {}, false, false, {}, {}, false, {}, false, false};
   out.augmentation = std::move(rounds);
   out.optimization = std::move(opt);
   out.optimization.drawing = Drawing{};
@@ -292,6 +292,8 @@ UnfoldResult unfold(const ConnectedMesh& mesh, const UnfoldOptions& options) {
   out.quality = quality;
   out.untangling = std::move(drawn.untangling);
   out.untangle_ran = drawn.untangle_ran;
+  out.retried = drawn.retried;
+  out.retry_kept = drawn.retry_kept;
   // The short-loops cut can leave regions whose every Tutte drawing is
   // beyond doubles and beyond the untangler (a system of loops far from
   // much of the surface); the paper's cut of a closed surface, whose

@@ -118,9 +118,13 @@ struct UnfoldResult {
   bool float32_bijective = false;
   bool float32_written = false;   // the doubles are float32 values (then `certificate` covers both)
   QualityReport quality;          // of the drawing's doubles (its surface_area: for seam length over sqrt(area))
-  UntangleResult untangling;      // Optimized, when untangle_ran: no Tutte solve certified in doubles
+  // Optimized, when untangle_ran: no Tutte solve certified in doubles, or
+  // the optimizer stalled and the retry polished the start (retried).
+  UntangleResult untangling;
   bool untangle_ran = false;
   std::string cut_fallback;       // non-empty: why the paper's cut replaced the short-loops cut
+  bool retried = false;           // Optimized: the optimizer stalled above DrawOptions::retry_energy and the untangler polished the start
+  bool retry_kept = false;        // ... and the map optimized from the polished start was kept (lower energy)
 };
 
 // find_cut (-> augmentation: extend_cut while Tutte's L2 stretch improves)

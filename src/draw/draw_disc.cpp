@@ -156,10 +156,32 @@ DrawResult draw_disc(const Disc& disc, const BoundaryPlacement& placement, const
       };
     r.optimization = optimize_drawing(disc, placement, r.drawing, oo);
     r.optimized = true;
+    std::string from = std::string(r.untangling.untangled ? "untangled " : "") + "tutte/" + weights_name(r.weights);
+    if (options.untangle && !r.untangle_ran && r.optimization.energy > options.retry_energy) {
+      // SLIM stalled on a degenerate start: the untangler's regularized
+      // energy lets the tiny faces grow; its polished result starts SLIM again.
+      say("drawing: the optimizer stalled at energy " + std::to_string(r.optimization.energy) +
+          "; polishing the Tutte drawing with the untangler's energy");
+      UntangleOptions uo = options.untangling;
+      uo.polish_rounds = options.retry_polish_rounds;
+      uo.accept = [&](const Drawing& d) { return judge(d).bijective; };
+      UntangleResult polished = untangle_drawing(disc, placement, r.drawing, uo);
+      r.retried = true;
+      if (polished.untangled) {
+        OptimizeResult second = optimize_drawing(disc, placement, polished.drawing, oo);
+        if (second.energy < r.optimization.energy) {
+          r.optimization = std::move(second);
+          r.retry_kept = true;
+          from = "polished " + from;
+        }
+      }
+      polished.drawing = Drawing{};
+      r.untangling = std::move(polished);
+      r.untangle_ran = true;
+    }
     r.drawing = std::move(r.optimization.drawing);
     r.optimization.drawing = Drawing{};
-    r.drawing.method = std::string("optimized/symmetric-dirichlet from ") +
-                       (r.untangling.untangled ? "untangled " : "") + "tutte/" + weights_name(r.weights);
+    r.drawing.method = "optimized/symmetric-dirichlet from " + from;
     // The judge's last call may have been on a refused candidate.
     r.verdict = judged(r.drawing);
     r.optimize_ms = ms_since(t);

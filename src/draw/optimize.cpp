@@ -27,7 +27,7 @@
 namespace cutfold {
 namespace {
 
-constexpr std::uint32_t kNone = UINT32_MAX;
+constexpr std::uint32_t kNone = detail::kFixed;
 
 double ms_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
@@ -142,35 +142,9 @@ OptimizeResult optimize_drawing(const Disc& disc, const BoundaryPlacement& place
   };
 
   // ---- The matrix pattern, once: each face couples its six coordinates.
-  std::vector<Eigen::Triplet<double>> trip;
-  trip.reserve(36 * nF);
-  for (std::size_t t = 0; t < nF; ++t) {
-    const auto& tri = dd.triangles[t];
-    for (int i = 0; i < 6; ++i)
-      for (int j = 0; j < 6; ++j) {
-        const std::uint32_t ci = coord[2 * tri[i % 3] + i / 3], cj = coord[2 * tri[j % 3] + j / 3];
-        if (ci != kNone && cj != kNone && ci >= cj) trip.emplace_back(ci, cj, 1.0);
-      }
-  }
-  Eigen::SparseMatrix<double> K(n, n);
-  K.setFromTriplets(trip.begin(), trip.end());
-  K.makeCompressed();
-  std::vector<int> slot(36 * nF, -1);
-  for (std::size_t t = 0; t < nF; ++t) {
-    const auto& tri = dd.triangles[t];
-    for (int i = 0; i < 6; ++i)
-      for (int j = 0; j < 6; ++j) {
-        const std::uint32_t ci = coord[2 * tri[i % 3] + i / 3], cj = coord[2 * tri[j % 3] + j / 3];
-        if (ci == kNone || cj == kNone || ci < cj) continue;
-        // Column cj, row ci, in the lower triangle.
-        const int* rows = K.innerIndexPtr() + K.outerIndexPtr()[cj];
-        const int len = K.outerIndexPtr()[cj + 1] - K.outerIndexPtr()[cj];
-        const int* at = std::lower_bound(rows, rows + len, static_cast<int>(ci));
-        slot[36 * t + 6 * i + j] = static_cast<int>(K.outerIndexPtr()[cj] + (at - rows));
-      }
-  }
-  trip.clear();
-  trip.shrink_to_fit();
+  detail::FacePattern pattern = detail::face_pattern(disc, coord, n);
+  Eigen::SparseMatrix<double>& K = pattern.matrix;
+  const std::vector<int>& slot = pattern.slot;
   Eigen::CholmodSimplicialLLT<Eigen::SparseMatrix<double>, Eigen::Lower> ldlt;
   ldlt.cholmod().print = 0;  // the library never prints: a failed factorization is reported by info()
   ldlt.analyzePattern(K);

@@ -1,5 +1,6 @@
 #include "rest_shapes.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace cutfold::detail {
@@ -52,6 +53,37 @@ RestShapes rest_shapes(const Disc& disc, const BoundaryPlacement& placement) {
   }
   r.valid = true;
   return r;
+}
+
+FacePattern face_pattern(const Disc& disc, const std::vector<std::uint32_t>& coord, std::uint32_t n) {
+  const auto& tris = disc.data().triangles;
+  const std::size_t nF = tris.size();
+  auto index = [&](std::size_t t, int i) { return coord[2 * tris[t][i % 3] + i / 3]; };
+  std::vector<Eigen::Triplet<double>> trip;
+  trip.reserve(21 * nF);
+  for (std::size_t t = 0; t < nF; ++t)
+    for (int i = 0; i < 6; ++i)
+      for (int j = 0; j < 6; ++j) {
+        const std::uint32_t ci = index(t, i), cj = index(t, j);
+        if (ci != kFixed && cj != kFixed && ci >= cj) trip.emplace_back(ci, cj, 0.0);
+      }
+  FacePattern p;
+  p.matrix.resize(n, n);
+  p.matrix.setFromTriplets(trip.begin(), trip.end());
+  p.matrix.makeCompressed();
+  p.slot.assign(36 * nF, -1);
+  const auto* outer = p.matrix.outerIndexPtr();
+  const auto* inner = p.matrix.innerIndexPtr();
+  for (std::size_t t = 0; t < nF; ++t)
+    for (int i = 0; i < 6; ++i)
+      for (int j = 0; j < 6; ++j) {
+        const std::uint32_t ci = index(t, i), cj = index(t, j);
+        if (ci == kFixed || cj == kFixed || ci < cj) continue;
+        // Column cj, row ci, in the lower triangle.
+        const int* at = std::lower_bound(inner + outer[cj], inner + outer[cj + 1], static_cast<int>(ci));
+        p.slot[36 * t + 6 * i + j] = static_cast<int>(at - inner);
+      }
+  return p;
 }
 
 }  // namespace cutfold::detail

@@ -5,6 +5,7 @@
 // Not a public header: the distortion energies of draw/ are its only users.
 #pragma once
 
+#include <Eigen/SparseCore>
 #include <array>
 #include <cstdint>
 #include <string>
@@ -38,6 +39,22 @@ struct RestShapes {
 // equilateral rest shape of 1e-6 of the mean face area, so every energy
 // stays finite on positive uv triangles. Cost O(F).
 RestShapes rest_shapes(const Disc& disc, const BoundaryPlacement& placement);
+
+// The unknowns' index of every interleaved coordinate (u of vertex v at
+// 2v, v at 2v + 1), or kFixed.
+inline constexpr std::uint32_t kFixed = UINT32_MAX;
+
+// The sparse pattern of a per-face energy's Hessian (or of SLIM's
+// system): each face couples its six coordinates, laid out as u of its
+// corners 0, 1, 2, then v of its corners 0, 1, 2. `matrix` holds the lower
+// triangle (n x n, zero values, compressed); slot[36 t + 6 i + j] is where
+// entry (i, j) of face t's 6x6 block goes in matrix.valuePtr(), -1 when a
+// coordinate is fixed or the entry is above the diagonal. Cost: O(F log F).
+struct FacePattern {
+  Eigen::SparseMatrix<double> matrix;
+  std::vector<int> slot;
+};
+FacePattern face_pattern(const Disc& disc, const std::vector<std::uint32_t>& coord, std::uint32_t n);
 
 // A double drawing's coordinates interleaved (u of vertex v at 2v, v at
 // 2v + 1), the optimizers' unknowns, and back.

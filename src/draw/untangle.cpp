@@ -1,18 +1,22 @@
-// untangle_drawing (regularized barrier energy, L-BFGS, a shrinking eps).
+// untangle_drawing (regularized barrier energy, projected Newton, a
+// shrinking eps).
 //
 // Glossary:
-//   free[k]   the disc vertex of the k-th pair of unknowns (interior vertices only)
+//   coord[2v + r]  index among the unknowns of coordinate r (0 = u, 1 = v) of
+//                  disc vertex v, or kFixed on the boundary
 //   y         interleaved coordinates of every disc vertex (u at 2v, v at 2v + 1);
 //             boundary entries never change
-//   g         the energy's gradient, interleaved like y (zero on the boundary)
-//   S, Yg     the last `memory` steps and gradient changes (L-BFGS pairs)
+//   g         the energy's gradient over the unknowns
+//   H         its Hessian with each face's 4x4 block (in J) projected to
+//             positive semidefinite, lower triangle (pattern.matrix)
 // Loop invariant: y holds the best iterate of the current round.
 #include "cutfold/draw/untangle.hpp"
 
+#include <Eigen/CholmodSupport>
+#include <Eigen/Dense>
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <deque>
 #include <limits>
 
 #include "cutfold/error.hpp"
@@ -30,10 +34,10 @@ double chi(double d, double eps) {
 }
 double chi_prime(double d, double eps) { return (1 + d / std::sqrt(eps * eps + d * d)) / 2; }
 
-double dot(const std::vector<double>& a, const std::vector<double>& b) {
-  double s = 0;
-  for (std::size_t i = 0; i < a.size(); ++i) s += a[i] * b[i];
-  return s;
+// chi''(d, eps).
+double chi_second(double d, double eps) {
+  const double r = std::sqrt(eps * eps + d * d);
+  return eps * eps / (2 * r * r * r);
 }
 }  // namespace
 
@@ -50,8 +54,11 @@ UntangleResult untangle_drawing(const Disc& disc, const BoundaryPlacement& place
   const detail::RestShapes rs = detail::rest_shapes(disc, placement);
   if (!rs.valid) return res;
 
-  std::vector<char> fixed(nV, 0);
-  for (auto b : dd.boundary) fixed[b] = 1;
+  std::vector<std::uint32_t> coord(2 * nV, 0);
+  for (auto b : dd.boundary) coord[2 * b] = coord[2 * b + 1] = detail::kFixed;
+  std::uint32_t n = 0;
+  for (auto& c : coord)
+    if (c != detail::kFixed) c = n++;
   std::vector<double> y = detail::interleaved(start);
   auto min_det = [&](const std::vector<double>& z) {
     double m = std::numeric_limits<double>::infinity();
@@ -63,109 +70,133 @@ UntangleResult untangle_drawing(const Disc& disc, const BoundaryPlacement& place
     }
     return std::pair{m, bad};
   };
-  // Energy and gradient (g may be null: energy only).
-  auto evaluate = [&](const std::vector<double>& z, double eps, std::vector<double>* g) {
-    ++res.evaluations;
-    if (g) std::fill(g->begin(), g->end(), 0.0);
-    double e = 0;
-    for (std::size_t t = 0; t < nF; ++t) {
-      const auto& tri = dd.triangles[t];
-      const Mat2& M = rs.inverse[t];
-      const Mat2 J = mul(detail::uv_edges(tri, z), M);
-      const double d = J.det(), T = J.frob2(), c = chi(d, eps);
-      const double num = T + d * d + 1;
-      e += rs.area[t] * num / (2 * c);
-      if (!g) continue;
-      // dE/dJ = (2 J + 2 d cof J) / (2 c) - num chi' cof J / (2 c^2), cof J = dd/dJ.
-      const double cp = chi_prime(d, eps);
-      const double k1 = 1 / c, k2 = d / c - num * cp / (2 * c * c);
-      const Mat2 G{k1 * J.a + k2 * J.d, k1 * J.b - k2 * J.c, k1 * J.c - k2 * J.b, k1 * J.d + k2 * J.a};
-      // dE/dX = G M^T; columns are the edges x2 - x1 and x3 - x1.
-      const Mat2 GX = mul(G, Mat2{M.a, M.c, M.b, M.d});
-      const double w = rs.area[t];
-      const double du2 = w * GX.a, du3 = w * GX.b, dv2 = w * GX.c, dv3 = w * GX.d;
-      auto& gg = *g;
-      gg[2 * tri[1]] += du2;
-      gg[2 * tri[1] + 1] += dv2;
-      gg[2 * tri[2]] += du3;
-      gg[2 * tri[2] + 1] += dv3;
-      gg[2 * tri[0]] -= du2 + du3;
-      gg[2 * tri[0] + 1] -= dv2 + dv3;
-    }
-    if (g)
-      for (std::size_t v = 0; v < nV; ++v)
-        if (fixed[v]) (*g)[2 * v] = (*g)[2 * v + 1] = 0;
-    return e;
-  };
-  auto as_drawing = [&](const std::vector<double>& z) { return detail::drawing_of(z, start.method); };
-
   auto [dmin, bad] = min_det(y);
   res.start_nonpositive = bad;
+  if (n == 0) return res;
+
+  // Face t's coordinates in the pattern's order (u of corners 0, 1, 2, then
+  // v) and the coefficients of J in them: J.a = sum_k cu[k] u_k,
+  // J.b = sum_k cb[k] u_k, J.c = sum_k cu[k] v_k, J.d = sum_k cb[k] v_k.
+  auto at = [&](std::size_t t, int i) { return 2 * dd.triangles[t][i % 3] + i / 3; };
+  auto coefficients = [&](std::size_t t, double cu[3], double cb[3]) {
+    const Mat2& M = rs.inverse[t];
+    cu[0] = -(M.a + M.c), cu[1] = M.a, cu[2] = M.c;
+    cb[0] = -(M.b + M.d), cb[1] = M.b, cb[2] = M.d;
+  };
+  // Energy only (for the line search).
+  auto energy = [&](const std::vector<double>& z, double eps) {
+    ++res.evaluations;
+    double e = 0;
+    for (std::size_t t = 0; t < nF; ++t) {
+      const Mat2 J = mul(detail::uv_edges(dd.triangles[t], z), rs.inverse[t]);
+      const double d = J.det();
+      e += rs.area[t] * (J.frob2() + d * d + 1) / (2 * chi(d, eps));
+    }
+    return e;
+  };
+  // Energy, gradient over the unknowns, and the projected Hessian into
+  // pattern.matrix. With N = |J|^2 + d^2 + 1, h = 1 / (2 chi), C = cof J
+  // (= dd/dJ) and Q = d^2 d/dJ^2 (constant):
+  //   f = N h,  df = h dN + N h' C,
+  //   d^2 f = h d^2N + h' (dN C^T + C dN^T) + N h'' C C^T + N h' Q,
+  //   dN = 2 J + 2 d C,  d^2N = 2 I + 2 C C^T + 2 d Q.
+  detail::FacePattern pattern = detail::face_pattern(disc, coord, n);
+  Eigen::VectorXd g(n);
+  auto evaluate = [&](const std::vector<double>& z, double eps) {
+    ++res.evaluations;
+    g.setZero();
+    std::fill(pattern.matrix.valuePtr(), pattern.matrix.valuePtr() + pattern.matrix.nonZeros(), 0.0);
+    double e = 0;
+    Eigen::Matrix4d Q = Eigen::Matrix4d::Zero();
+    Q(0, 3) = Q(3, 0) = 1;
+    Q(1, 2) = Q(2, 1) = -1;
+    for (std::size_t t = 0; t < nF; ++t) {
+      const Mat2 J = mul(detail::uv_edges(dd.triangles[t], z), rs.inverse[t]);
+      const double d = J.det(), c = chi(d, eps), N = J.frob2() + d * d + 1, w = rs.area[t];
+      e += w * N / (2 * c);
+      const double cp = chi_prime(d, eps), cpp = chi_second(d, eps);
+      const double h = 1 / (2 * c), h1 = -cp / (2 * c * c), h2 = -cpp / (2 * c * c) + cp * cp / (c * c * c);
+      const Eigen::Vector4d Jv(J.a, J.b, J.c, J.d), C(J.d, -J.c, -J.b, J.a);
+      const Eigen::Vector4d dN = 2 * Jv + 2 * d * C;
+      const Eigen::Vector4d df = h * dN + N * h1 * C;
+      Eigen::Matrix4d H = h * (2 * Eigen::Matrix4d::Identity() + 2 * C * C.transpose() + 2 * d * Q) +
+                          h1 * (dN * C.transpose() + C * dN.transpose()) + N * h2 * C * C.transpose() + N * h1 * Q;
+      Eigen::SelfAdjointEigenSolver<Eigen::Matrix4d> eig(H);
+      const Eigen::Vector4d lam = eig.eigenvalues().cwiseMax(0.0);
+      H = eig.eigenvectors() * lam.asDiagonal() * eig.eigenvectors().transpose();
+      // Chain rule through J = D x: D is 4 x 6.
+      double cu[3], cb[3];
+      coefficients(t, cu, cb);
+      Eigen::Matrix<double, 4, 6> D = Eigen::Matrix<double, 4, 6>::Zero();
+      for (int k = 0; k < 3; ++k) {
+        D(0, k) = cu[k];
+        D(1, k) = cb[k];
+        D(2, 3 + k) = cu[k];
+        D(3, 3 + k) = cb[k];
+      }
+      const Eigen::Matrix<double, 6, 1> gx = w * D.transpose() * df;
+      const Eigen::Matrix<double, 6, 6> Hx = w * D.transpose() * H * D;
+      for (int i = 0; i < 6; ++i) {
+        const std::uint32_t ci = coord[at(t, i)];
+        if (ci == detail::kFixed) continue;
+        g[ci] += gx[i];
+        for (int j = 0; j < 6; ++j) {
+          const int sl = pattern.slot[36 * t + 6 * i + j];
+          if (sl >= 0) pattern.matrix.valuePtr()[sl] += Hx(i, j);
+        }
+      }
+    }
+    return e;
+  };
+  Eigen::CholmodSimplicialLLT<Eigen::SparseMatrix<double>, Eigen::Lower> llt;
+  llt.cholmod().print = 0;  // failures are reported by info()
+  llt.analyzePattern(pattern.matrix);
+  std::vector<std::uint32_t> diagonal(n);  // where each unknown's diagonal entry is in the values
+  for (std::uint32_t k = 0; k < n; ++k) diagonal[k] = pattern.matrix.outerIndexPtr()[k];  // lower: first in its column
+
   double eps = std::max(1e-3, std::abs(std::min(dmin, 0.0)));
-  std::vector<double> g(2 * nV), gn(2 * nV), dir(2 * nV), trial(2 * nV);
+  std::vector<double> trial(y.size());
   int stuck = 0;  // rounds in a row whose non-positive triangles did not decrease
   for (int round = 0; round < o.max_rounds; ++round) {
     ++res.rounds;
-    std::deque<std::vector<double>> S, Yg;
-    double E = evaluate(y, eps, &g);
+    double E = 0;
+    const double E_before = energy(y, eps);
     for (int step = 0; step < o.max_steps; ++step) {
-      // Two-loop recursion: dir = -H g.
-      dir = g;
-      std::vector<double> alpha(S.size());
-      for (std::size_t i = S.size(); i-- > 0;) {
-        alpha[i] = dot(S[i], dir) / dot(Yg[i], S[i]);
-        for (std::size_t k = 0; k < dir.size(); ++k) dir[k] -= alpha[i] * Yg[i][k];
+      E = evaluate(y, eps);
+      // A small multiple of the mean diagonal keeps the projected Hessian
+      // (semidefinite) invertible; raised when the factorization fails.
+      double mean = 0;
+      for (std::uint32_t k = 0; k < n; ++k) mean += pattern.matrix.valuePtr()[diagonal[k]];
+      mean = std::max(mean / n, 1e-300);
+      double shift = 1e-8 * mean;
+      Eigen::VectorXd dir;
+      for (int tries = 0; tries < 8; ++tries, shift *= 100) {
+        for (std::uint32_t k = 0; k < n; ++k) pattern.matrix.valuePtr()[diagonal[k]] += shift;
+        llt.factorize(pattern.matrix);
+        for (std::uint32_t k = 0; k < n; ++k) pattern.matrix.valuePtr()[diagonal[k]] -= shift;
+        if (llt.info() != Eigen::Success) continue;
+        dir = llt.solve(-g);
+        if (llt.info() == Eigen::Success && dir.allFinite()) break;
+        dir.resize(0);
       }
-      double gamma = 1;
-      if (!S.empty()) gamma = dot(S.back(), Yg.back()) / dot(Yg.back(), Yg.back());
-      else {
-        const double gnorm = std::sqrt(dot(g, g));
-        if (!(gnorm > 0)) break;
-        gamma = 1e-2 / gnorm;  // the first step moves the coordinates by about 1e-2
-      }
-      for (auto& x : dir) x *= gamma;
-      for (std::size_t i = 0; i < S.size(); ++i) {
-        const double beta = dot(Yg[i], dir) / dot(Yg[i], S[i]);
-        for (std::size_t k = 0; k < dir.size(); ++k) dir[k] += (alpha[i] - beta) * S[i][k];
-      }
-      for (auto& x : dir) x = -x;
-      double slope = dot(g, dir);
-      if (!(slope < 0)) {  // not a descent direction: restart from the gradient
-        S.clear();
-        Yg.clear();
-        const double gnorm = std::sqrt(dot(g, g));
-        if (!(gnorm > 0)) break;
-        for (std::size_t k = 0; k < dir.size(); ++k) dir[k] = -g[k] * 1e-2 / gnorm;
-        slope = dot(g, dir);
-      }
+      if (dir.size() == 0) break;
+      const double slope = g.dot(dir);
+      if (!(slope < 0)) break;
       double s = 1, En = E;
       bool moved = false;
-      for (int tries = 0; tries < 30; ++tries, s /= 2) {
-        for (std::size_t k = 0; k < y.size(); ++k) trial[k] = y[k] + s * dir[k];
-        En = evaluate(trial, eps, nullptr);
+      for (int tries = 0; tries < 40; ++tries, s /= 2) {
+        trial = y;
+        for (std::size_t v = 0; v < 2 * nV; ++v)
+          if (coord[v] != detail::kFixed) trial[v] += s * dir[coord[v]];
+        En = energy(trial, eps);
         if (En <= E + 1e-4 * s * slope) {
           moved = true;
           break;
         }
       }
       if (!moved) break;
-      evaluate(trial, eps, &gn);
       ++res.steps;
-      std::vector<double> sk(y.size()), yk(y.size());
-      for (std::size_t k = 0; k < y.size(); ++k) {
-        sk[k] = trial[k] - y[k];
-        yk[k] = gn[k] - g[k];
-      }
-      if (dot(sk, yk) > 1e-300) {
-        S.push_back(std::move(sk));
-        Yg.push_back(std::move(yk));
-        if (S.size() > static_cast<std::size_t>(o.memory)) {
-          S.pop_front();
-          Yg.pop_front();
-        }
-      }
       y.swap(trial);
-      g.swap(gn);
       const double gain = E - En;
       E = En;
       if (gain <= 1e-9 * std::abs(E)) break;
@@ -176,16 +207,29 @@ UntangleResult untangle_drawing(const Disc& disc, const BoundaryPlacement& place
     stuck = bad < before ? 0 : stuck + 1;
     if (bad > 0 && stuck >= o.patience) break;
     if (bad == 0) {
-      Drawing cand = as_drawing(y);
+      Drawing cand = detail::drawing_of(y, start.method);
       if (o.accept(cand)) {
+        const bool polishing = res.untangled;
         res.drawing = std::move(cand);
         res.untangled = true;
-        break;
+        if (polishing) ++res.polished;
+        if (res.polished >= o.polish_rounds || (polishing && !(E < 0.99 * E_before))) break;
+      } else if (res.untangled) {
+        break;  // keep the last accepted drawing
       }
+    } else if (res.untangled) {
+      break;
     }
-    eps = std::max(1e-300, std::sqrt(eps * eps + std::pow(std::min(dmin, 0.0), 2)) / 2);
+    // Garanzha et al.'s schedule: sigma measures how much this round's
+    // minimization achieved; mu = (1 - sigma) chi(d_min, eps) is the
+    // target for the smallest determinant, and eps shrinks so that a
+    // triangle at d_min reaches chi = mu (eps = 2 sqrt(mu (mu - d_min)));
+    // with every determinant above mu, eps all but vanishes.
+    const double sigma = std::max(1 - E / E_before, 0.1);
+    const double mu = (1 - sigma) * chi(dmin, eps);
+    eps = dmin < mu ? 2 * std::sqrt(mu * (mu - dmin)) : 1e-10;
   }
-  if (!res.untangled) res.drawing = as_drawing(y);
+  if (!res.untangled) res.drawing = detail::drawing_of(y, start.method);
   res.ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t_start).count();
   return res;
 }

@@ -130,7 +130,11 @@ nlohmann::json certificate_json(const ConnectedMesh& mesh, const UnfoldResult& r
                                             : nlohmann::json(nullptr)},
                   {"untangling", r.untangle_ran ? nlohmann::json{{"energy", "regularized barrier (Garanzha et al. 2021)"},
                                                                 {"start_nonpositive_faces", r.untangling.start_nonpositive},
+                                                                {"purpose", r.retried ? "polish: the optimizer stalled on the Tutte start"
+                                                                                      : "untangle: no Tutte solve certified in doubles"},
                                                                 {"untangled", r.untangling.untangled},
+                                                                {"polished_rounds", r.untangling.polished},
+                                                                {"polished_map_kept", r.retry_kept},
                                                                 {"rounds", r.untangling.rounds},
                                                                 {"steps", r.untangling.steps},
                                                                 {"evaluations", r.untangling.evaluations},

@@ -31,9 +31,8 @@ void expect_written_map_bijective(const TextureRun& run, const ConnectedMesh& m,
 }  // namespace
 
 TEST(DefaultMap, ClosedGeneratedSurfacesCertifyInDoublesAndFloat32) {
-  // Doubles always; float32 is not yet reached on every surface (high
-  // genus with many short loops through one root): at least 90% here.
-  std::size_t cases = 0, float32 = 0;
+  // Doubles and float32 on every surface (the optimizer's stalls on
+  // genus 5 and 6 are retried from a polished start).
   for (const auto& c : generated_cases()) {
     if (c.options.seed == 11) continue;  // two seeds per size keep the suite short
     SCOPED_TRACE(c.label());
@@ -45,16 +44,14 @@ TEST(DefaultMap, ClosedGeneratedSurfacesCertifyInDoublesAndFloat32) {
     ASSERT_TRUE(run.result.certificate.bijective);
     EXPECT_EQ(run.result.drawing.arithmetic, "double");
     EXPECT_TRUE(run.exact_uv_path.empty());
-    ++cases;
-    float32 += run.result.float32_bijective;
-    EXPECT_EQ(run.result.float32_written, run.result.float32_bijective);
+    EXPECT_TRUE(run.result.float32_bijective);
+    EXPECT_TRUE(run.result.float32_written);
     EXPECT_TRUE(run.result.certificate.boundary_on_placement);
     EXPECT_TRUE(run.result.optimized);
     EXPECT_LE(run.result.optimization.energy, run.result.optimization.start_energy);
     expect_written_map_bijective(run, m, true);
     fs::remove_all(dir);
   }
-  EXPECT_GE(10 * float32, 9 * cases) << float32 << " of " << cases << " maps certified in float32";
 }
 
 TEST(DefaultMap, OpenGeneratedSurfacesCertify) {

@@ -107,3 +107,37 @@ TEST(Optimizer, ProgressiveReferencesRecoverFromFacesOf1e10TheirShare) {
   // The result is the kept iterate of lowest energy.
   EXPECT_TRUE(std::any_of(kept.begin(), kept.end(), [&](const Drawing& d) { return d.uv == r.drawing.uv; }));
 }
+
+TEST(Untangle, PolishRoundsLowerTheStretchOfACertifiedDegenerateStart) {
+  // The capsule's paper cut again, from the certified uniform Tutte drawing
+  // (faces down to 1e-10 of their share): polish rounds move it by the
+  // regularized energy, every result accepted by the exact certificate,
+  // and the kept one is far less stretched than the start.
+  UnfoldOptions uo;
+  uo.cut.method = CutMethod::Paper;
+  uo.drawing = DrawingMethod::Tutte;
+  uo.weights = TutteWeights::Uniform;
+  UnfoldResult u = unfold(ClosedMesh::from(build_surface(capsule_soup(20.0))), uo);
+  ASSERT_TRUE(u.certificate.bijective);
+  ASSERT_EQ(u.drawing.arithmetic, "double");
+  const QualityReport before = measure_quality(u.disc, u.drawing.uv);
+  std::vector<Drawing> accepted;
+  UntangleOptions o;
+  o.polish_rounds = 5;
+  o.accept = [&](const Drawing& d) {
+    const bool ok = certify_drawing(u.disc, d, &u.placement).bijective;
+    if (ok) accepted.push_back(d);
+    return ok;
+  };
+  UntangleResult r = untangle_drawing(u.disc, u.placement, u.drawing, o);
+  ASSERT_TRUE(r.untangled);
+  EXPECT_EQ(r.start_nonpositive, 0u);
+  ASSERT_FALSE(accepted.empty());
+  EXPECT_EQ(accepted.back().uv, r.drawing.uv) << "the result is the last accepted drawing";
+  for (const Drawing& d : accepted) EXPECT_TRUE(checker::check_map(obj_map(u.disc, d)).bijective);
+  for (auto b : u.disc.boundary()) EXPECT_EQ(r.drawing.uv[b], u.drawing.uv[b]) << "the boundary must stay";
+  const QualityReport after = measure_quality(u.disc, r.drawing.uv);
+  EXPECT_GT(before.l2_stretch, 1e3);
+  EXPECT_LT(after.l2_stretch, before.l2_stretch / 100) << "from " << before.l2_stretch;
+  EXPECT_LT(after.starved_faces, before.starved_faces);
+}

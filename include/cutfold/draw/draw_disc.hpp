@@ -61,6 +61,13 @@ struct DrawOptions {
   // on the doubles before the ladder (its `accept` is set by draw_disc).
   bool untangle = true;
   UntangleOptions untangling;
+  // Optimized: when the optimizer ends above this symmetric Dirichlet
+  // energy (per unit area; 4 = isometric) from a Tutte start, the start is
+  // also run through untangle_drawing with polish rounds (its regularized
+  // energy moves degenerate faces that SLIM's barrier holds back), that
+  // result is optimized too, and the map of lower energy is kept.
+  double retry_energy = 50;
+  int retry_polish_rounds = 10;
   RelaxOptions relax;        // Relax: its `accept` is set by draw_disc (the judge)
   std::function<void(const std::string&)> progress;  // one line per step; may be empty
 };
@@ -75,6 +82,8 @@ struct DrawResult {
   bool optimized = false;
   UntangleResult untangling;       // Optimized: when untangle_ran (its drawing moved to `drawing` when untangled)
   bool untangle_ran = false;
+  bool retried = false;            // Optimized: the retry through the untangler ran (see DrawOptions::retry_energy)
+  bool retry_kept = false;         // ... and its map was kept
   LatticeStats lattice;            // Fpp: the grid
   RelaxStats relaxation;           // Relax: sweeps, checkpoints
   bool relaxed = false;            // the relaxation ran (from a certified double start)

@@ -12,10 +12,15 @@
 namespace cutfold {
 
 struct UntangleOptions {
-  int max_rounds = 20;  // rounds of the regularization schedule (each a quasi-Newton minimization)
-  int max_steps = 80;   // L-BFGS steps per round at most
-  int memory = 8;       // L-BFGS correction pairs
+  int max_rounds = 20;  // rounds of the regularization schedule (each a projected Newton minimization)
+  int max_steps = 80;   // Newton steps per round at most
   int patience = 10;    // stop after this many rounds in a row without fewer non-positive triangles
+  // Rounds to go on after the first accepted drawing, each result judged
+  // and the last accepted one kept, while a round lowers the energy by
+  // more than 1%: the energy is then a distortion measure, and its
+  // minimizer a start for the optimizer when Tutte's drawing is too
+  // degenerate for it (0: stop at the first accepted drawing).
+  int polish_rounds = 0;
   // The exact certificate, supplied by the caller: the result counts as
   // untangled only when it says yes. Required.
   std::function<bool(const Drawing&)> accept;
@@ -25,6 +30,7 @@ struct UntangleResult {
   Drawing drawing;          // the accepted drawing, or the last iterate when none was accepted
   bool untangled = false;   // `accept` said yes to `drawing`
   int rounds = 0, steps = 0, evaluations = 0;
+  int polished = 0;         // rounds after the first accepted drawing whose result was accepted and kept
   std::size_t start_nonpositive = 0;  // triangles of non-positive area (in doubles) in the start
   double ms = 0;
 };
