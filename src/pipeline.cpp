@@ -229,6 +229,7 @@ UnfoldResult unfold(const ConnectedMesh& mesh, const UnfoldOptions& options) {
   dopt.optimize = options.optimize;
   dopt.untangle = options.untangle;
   dopt.untangling = options.untangling;
+  dopt.retry_energy = options.retry_energy;
   dopt.relax = options.relax;
   dopt.progress = options.progress;
   t = clock::now();

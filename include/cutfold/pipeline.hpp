@@ -50,6 +50,9 @@ struct UnfoldOptions {
   // paper's cut and keep that map if it is optimized and has fewer starved faces.
   bool cut_fallback = true;
   UntangleOptions untangling;    // ... its settings (`accept` is set by unfold)
+  // Optimized: the optimizer's energy above which the Tutte start is
+  // polished and optimized again (DrawOptions::retry_energy; infinity: never).
+  double retry_energy = DrawOptions{}.retry_energy;
   RelaxOptions relax;            // Relax: the stopping rule; its `accept` is set by unfold
   bool float32 = true;           // write uv rounded to float32 when that rounding certifies (then doubles and float32 are one certified map)
   // Called with a one-line description at each stage and iteration; may be empty.

@@ -157,7 +157,8 @@ DrawResult draw_disc(const Disc& disc, const BoundaryPlacement& placement, const
     r.optimization = optimize_drawing(disc, placement, r.drawing, oo);
     r.optimized = true;
     std::string from = std::string(r.untangling.untangled ? "untangled " : "") + "tutte/" + weights_name(r.weights);
-    if (options.untangle && !r.untangle_ran && r.optimization.energy > options.retry_energy) {
+    if (options.untangle && !r.untangle_ran && r.optimization.energy > options.retry_energy &&
+        r.optimization.start_energy > options.retry_start_energy) {
       // SLIM stalled on a degenerate start: the untangler's regularized
       // energy lets the tiny faces grow; its polished result starts SLIM again.
       say("drawing: the optimizer stalled at energy " + std::to_string(r.optimization.energy) +

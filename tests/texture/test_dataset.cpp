@@ -68,13 +68,15 @@ TEST_P(DataSet, BehavesAsListed) {
   o.picture_size = 64;
   TextureRun run = texture(m, "map", dir.string(), o);
   ASSERT_TRUE(run.result.certificate.bijective);
-  // The promise: the written doubles hold the map (no side file
-  // needed) and so does float32 (reported; not every mesh reaches it).
-  RecordProperty("doubles_bijective", run.result.double_certificate.bijective);
-  RecordProperty("float32_bijective", run.result.float32_bijective);
+  // The written doubles hold the map (no side file needed), and so does
+  // their rounding to float32, on every mesh of the data set.
+  EXPECT_TRUE(run.result.double_certificate.bijective);
+  EXPECT_TRUE(run.exact_uv_path.empty());
+  EXPECT_TRUE(run.result.float32_bijective);
+  EXPECT_TRUE(run.result.float32_written);
   if (!run.result.cut_fallback.empty()) {
     // The paper's cut replaced the short-loops cut only for an optimized
-    // map in doubles (refined_elephant.off is such a mesh today).
+    // map in doubles.
     EXPECT_EQ(run.result.cut.method, CutMethod::Paper);
     EXPECT_TRUE(run.result.optimized);
     EXPECT_TRUE(run.result.double_certificate.bijective);

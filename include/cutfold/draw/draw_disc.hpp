@@ -62,11 +62,15 @@ struct DrawOptions {
   bool untangle = true;
   UntangleOptions untangling;
   // Optimized: when the optimizer ends above this symmetric Dirichlet
-  // energy (per unit area; 4 = isometric) from a Tutte start, the start is
-  // also run through untangle_drawing with polish rounds (its regularized
-  // energy moves degenerate faces that SLIM's barrier holds back), that
-  // result is optimized too, and the map of lower energy is kept.
+  // energy (per unit area; 4 = isometric) from a degenerate Tutte start
+  // (energy above retry_start_energy: faces far below their share), the
+  // start is also run through untangle_drawing with polish rounds (its
+  // regularized energy moves degenerate faces that SLIM's barrier holds
+  // back), that result is optimized too, and the map of lower energy is
+  // kept. A start of moderate energy that stays high (a long tube's strip
+  // pressed into the square) is what the disc costs, not a stall.
   double retry_energy = 50;
+  double retry_start_energy = 1e6;
   int retry_polish_rounds = 10;
   RelaxOptions relax;        // Relax: its `accept` is set by draw_disc (the judge)
   std::function<void(const std::string&)> progress;  // one line per step; may be empty
