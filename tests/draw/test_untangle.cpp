@@ -36,6 +36,15 @@ void expect_untangles(const Disc& disc, const BoundaryPlacement& place, const Dr
   EXPECT_TRUE(v.bijective) << v.why;
   for (auto b : disc.boundary()) EXPECT_EQ(r.drawing.uv[b], tangled.uv[b]) << "the boundary must stay";
 }
+// The paper's cut on a 20:1 capsule and its certified Tutte drawing with
+// the given weights, in doubles: faces down to 1e-10 of their share.
+UnfoldResult capsule_paper_tutte(TutteWeights weights) {
+  UnfoldOptions uo;
+  uo.cut.method = CutMethod::Paper;
+  uo.drawing = DrawingMethod::Tutte;
+  uo.weights = weights;
+  return unfold(ClosedMesh::from(build_surface(capsule_soup(20.0))), uo);
+}
 }  // namespace
 
 TEST(Untangle, FoldedInteriorVerticesAreUnfolded) {
@@ -78,11 +87,7 @@ TEST(Optimizer, ProgressiveReferencesRecoverFromFacesOf1e10TheirShare) {
   // (symmetric Dirichlet energy above 1e10, 4 = isometric). Plain SLIM's
   // systems from there have weights near 1e30; against references within
   // a factor 8 of the iterate they stay well-conditioned.
-  UnfoldOptions uo;
-  uo.cut.method = CutMethod::Paper;
-  uo.drawing = DrawingMethod::Tutte;
-  uo.weights = TutteWeights::MeanValue;
-  UnfoldResult u = unfold(ClosedMesh::from(build_surface(capsule_soup(20.0))), uo);
+  UnfoldResult u = capsule_paper_tutte(TutteWeights::MeanValue);
   ASSERT_TRUE(u.certificate.bijective);
   ASSERT_EQ(u.drawing.arithmetic, "double");
   std::vector<Drawing> kept;
@@ -113,11 +118,7 @@ TEST(Untangle, PolishRoundsLowerTheStretchOfACertifiedDegenerateStart) {
   // (faces down to 1e-10 of their share): polish rounds move it by the
   // regularized energy, every result accepted by the exact certificate,
   // and the kept one is far less stretched than the start.
-  UnfoldOptions uo;
-  uo.cut.method = CutMethod::Paper;
-  uo.drawing = DrawingMethod::Tutte;
-  uo.weights = TutteWeights::Uniform;
-  UnfoldResult u = unfold(ClosedMesh::from(build_surface(capsule_soup(20.0))), uo);
+  UnfoldResult u = capsule_paper_tutte(TutteWeights::Uniform);
   ASSERT_TRUE(u.certificate.bijective);
   ASSERT_EQ(u.drawing.arithmetic, "double");
   const QualityReport before = measure_quality(u.disc, u.drawing.uv);
