@@ -167,6 +167,7 @@ OptimizeResult optimize_drawing(const Disc& disc, const BoundaryPlacement& place
   double best = E;        // the progressive phase's best surface energy
   int stale = 0;          // its iterations without improvement
   double cycle_start = E;  // the energy when the last progressive phase began
+  std::vector<double> surface_lowest;  // `lowest` after each kept iterate
   auto next_phase = [&] {  // false: stop
     small = 0;
     if (progressive) {
@@ -309,6 +310,14 @@ OptimizeResult optimize_drawing(const Disc& disc, const BoundaryPlacement& place
     }
     ++res.iterations;
     if (o.progress) o.progress(res.iterations, E);
+    if (o.window > 0) {
+      surface_lowest.push_back(lowest);
+      const std::size_t w = static_cast<std::size_t>(o.window);
+      if (surface_lowest.size() > w) {
+        const double then = surface_lowest[surface_lowest.size() - 1 - w];
+        if (then - lowest < o.window_gain * std::max(then - 4.0, 1e-12)) break;
+      }
+    }
     // A step cut short by the flip barrier gains little and the next may
     // gain much: stop after `patience` small gains in a row of the
     // surface's energy. While references are intermediate, a stall ends

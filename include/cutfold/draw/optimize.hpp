@@ -16,6 +16,16 @@ struct OptimizeOptions {
   int max_iterations = 1000;   // SLIM iterations at most (the patience rule ends most runs far earlier)
   double tolerance = 2e-3;     // stop when an iteration lowers the energy by less than this fraction of its excess over the isometric minimum
   int patience = 3;            // ... in this many iterations in a row
+  // And stop when, over the last `window` iterations (any phase), the
+  // lowest surface energy fell by less than window_gain of its excess
+  // over the isometric minimum: the slow tail of repeated progressive
+  // cycles (on man.off, iterations 100 to 170 took the energy from 9.96
+  // to 9.89 and L2 from 1.672 to 1.670). The window is long enough to
+  // span the rests of the surface energy while progressive references
+  // move (diplodocus.off stays near 22 from iteration 31 to 40, then falls
+  // to 10.8 at 41). window = 0: no such rule.
+  int window = 20;
+  double window_gain = 0.02;
   // Progressive references: while some face's singular values leave
   // [1/K, K], each iteration works against intermediate rest shapes within
   // that bound (well-conditioned systems from starts with tiny faces).
