@@ -75,6 +75,8 @@ add_library(cutfold STATIC
   src/draw/float32.cpp
   src/draw/rest_shapes.cpp
   src/draw/untangle.cpp
+  src/locate/locate.cpp
+  src/patch/patch.cpp
   src/quality/quality.cpp
   src/certify/certify.cpp
   src/certify/drawing_order.cpp

@@ -10,3 +10,6 @@ target_link_libraries(bench_hard PRIVATE cutfold Eigen3::Eigen ${MPFR_LIBRARY} $
 add_executable(bench_peer_maps peer_maps.cpp)
 target_link_libraries(bench_peer_maps PRIVATE cutfold Eigen3::Eigen nlohmann_json::nlohmann_json
                       ${MPFR_LIBRARY} ${GMPXX_LIBRARY} ${GMP_LIBRARY})
+
+add_executable(bench_locate bench_locate.cpp)
+target_link_libraries(bench_locate PRIVATE cutfold ${MPFR_LIBRARY} ${GMPXX_LIBRARY} ${GMP_LIBRARY})

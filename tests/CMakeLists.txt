@@ -53,3 +53,6 @@ if(CUTFOLD_FUZZ)
     math(EXPR index "${index} + 1")
   endforeach()
 endif()
+
+cutfold_test(test_patch patch/test_patch.cpp)
+target_link_libraries(test_patch PRIVATE nlohmann_json::nlohmann_json)

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <filesystem>
 #include <iostream>
+#include <optional>
 #include <sstream>
 #include <nlohmann/json.hpp>
 
@@ -17,6 +18,7 @@
 #include "cutfold/io/write_cut.hpp"
 #include "cutfold/mesh/generate.hpp"
 #include "cutfold/mesh/surface.hpp"
+#include "cutfold/patch/patch.hpp"
 #include "cutfold/texture/texture.hpp"
 #include "cutfold/topology/topology.hpp"
 
@@ -67,34 +69,36 @@ struct TextureArgs {
   int augment = -1;               // -1: the library's default
 };
 
-int run_texture(const std::string& file, const std::string& out, const TextureArgs& a) {
-  TextureOptions o;
-  const std::string& image = a.image;
-  const int picture = a.picture;
-  o.unfold.boundary = a.boundary == "circle" ? BoundaryShape::Circle : BoundaryShape::Square;
+// The map's options as texture, patch and morph take them.
+UnfoldOptions unfold_options(const TextureArgs& a) {
+  UnfoldOptions u;
+  u.boundary = a.boundary == "circle" ? BoundaryShape::Circle : BoundaryShape::Square;
   // --weights alone asks for that Tutte drawing; --drawing optimized starts from it.
   const std::string drawing = !a.drawing.empty() ? a.drawing : a.weights.empty() ? "optimized" : "tutte";
   const std::string weights = !a.weights.empty() ? a.weights : drawing == "tutte" ? "uniform" : "mean-value";
-  o.unfold.drawing = drawing == "tutte"   ? DrawingMethod::Tutte
-                     : drawing == "fpp"   ? DrawingMethod::Fpp
-                     : drawing == "relax" ? DrawingMethod::Relax
-                                          : DrawingMethod::Optimized;
-  o.unfold.weights = weights == "length"       ? TutteWeights::Length
-                     : weights == "mean-value" ? TutteWeights::MeanValue
-                     : weights == "stretch"    ? TutteWeights::Stretch
-                                               : TutteWeights::Uniform;
-  o.unfold.cut.method = a.cut == "paper" ? CutMethod::Paper : CutMethod::ShortLoops;
-  if (a.optimizer_iterations >= 0) o.unfold.optimize.max_iterations = a.optimizer_iterations;
+  u.drawing = drawing == "tutte"   ? DrawingMethod::Tutte
+              : drawing == "fpp"   ? DrawingMethod::Fpp
+              : drawing == "relax" ? DrawingMethod::Relax
+                                   : DrawingMethod::Optimized;
+  u.weights = weights == "length"       ? TutteWeights::Length
+              : weights == "mean-value" ? TutteWeights::MeanValue
+              : weights == "stretch"    ? TutteWeights::Stretch
+                                        : TutteWeights::Uniform;
+  u.cut.method = a.cut == "paper" ? CutMethod::Paper : CutMethod::ShortLoops;
+  if (a.optimizer_iterations >= 0) u.optimize.max_iterations = a.optimizer_iterations;
   if (a.augment >= 0) {
-    o.unfold.max_augment = a.augment;
-    o.unfold.augment = a.augment > 0;
+    u.max_augment = a.augment;
+    u.augment = a.augment > 0;
   }
   if (isatty(STDERR_FILENO))
-    o.unfold.progress = [](const std::string& line) { std::cerr << "\r\033[K" << line << std::flush; };
-  o.image_path = image;
-  o.picture_size = picture;
+    u.progress = [](const std::string& line) { std::cerr << "\r\033[K" << line << std::flush; };
+  return u;
+}
+
+// The mesh named on the command line, or the built-in two-holed torus; its
+// NAME (the file's stem); the load time in ms.
+ConnectedMesh load_input(const std::string& file, std::string& name, double& load_ms) {
   auto t0 = std::chrono::steady_clock::now();
-  std::string name;
   std::optional<ConnectedMesh> mesh;
   if (file.empty()) {
     mesh.emplace(ConnectedMesh::from(build_surface(double_torus())));
@@ -103,9 +107,21 @@ int run_texture(const std::string& file, const std::string& out, const TextureAr
     mesh.emplace(load_connected_mesh(file));
     name = std::filesystem::path(file).stem().string();
   }
-  o.load_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  load_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   for (const auto& n : mesh->surface().report().notices) std::cerr << "cutfold: note: " << n << "\n";
-  TextureRun run = texture(*mesh, name, out, o);
+  return std::move(*mesh);
+}
+
+int run_texture(const std::string& file, const std::string& out, const TextureArgs& a) {
+  TextureOptions o;
+  const std::string& image = a.image;
+  const int picture = a.picture;
+  o.unfold = unfold_options(a);
+  o.image_path = image;
+  o.picture_size = picture;
+  std::string name;
+  const ConnectedMesh mesh = load_input(file, name, o.load_ms);
+  TextureRun run = texture(mesh, name, out, o);
   if (o.unfold.progress) std::cerr << "\r\033[K" << std::flush;
   const auto& c = run.result.certificate;
   const auto& q = run.result.quality;
@@ -284,6 +300,64 @@ int run_certify(const std::string& file, const std::string& exact, const std::st
   return v.injective ? 0 : 10;
 }
 
+struct PatchArgs {
+  int grid = 70, resolution = 0, picture = 500;
+  std::string surface = "interpolating", move;
+};
+
+// --move I,J,DX,DY,DZ
+PatchMove parse_move(const std::string& text) {
+  std::vector<std::string> parts;
+  std::stringstream ss(text);
+  std::string item;
+  while (std::getline(ss, item, ',')) parts.push_back(item);
+  PatchMove m;
+  try {
+    if (parts.size() != 5) throw std::invalid_argument("count");
+    std::size_t used = 0;
+    m.i = std::stoi(parts[0], &used);
+    if (used != parts[0].size()) throw std::invalid_argument("i");
+    m.j = std::stoi(parts[1], &used);
+    if (used != parts[1].size()) throw std::invalid_argument("j");
+    for (int k = 0; k < 3; ++k) {
+      m.delta[k] = std::stod(parts[2 + k], &used);
+      if (used != parts[2 + k].size() || !std::isfinite(m.delta[k])) throw std::invalid_argument("d");
+    }
+  } catch (const std::exception&) {
+    throw Unsupported("--move " + quote_input(text) + " is not I,J,DX,DY,DZ (two integers, three finite numbers)");
+  }
+  return m;
+}
+
+int run_patch(const std::string& file, const std::string& out, const TextureArgs& ta, const PatchArgs& pa) {
+  PatchOptions o;
+  o.unfold = unfold_options(ta);
+  o.grid = pa.grid;
+  o.resolution = pa.resolution;
+  o.surface = pa.surface == "bezier"   ? PatchSurface::Bezier
+              : pa.surface == "bspline" ? PatchSurface::BSpline
+                                        : PatchSurface::Interpolating;
+  o.picture_size = pa.picture;
+  if (!pa.move.empty()) o.move = parse_move(pa.move);
+  std::string name;
+  const ConnectedMesh mesh = load_input(file, name, o.load_ms);
+  PatchRun run = patch(mesh, name, out, o);
+  if (o.unfold.progress) std::cerr << "\r\033[K" << std::flush;
+  const PatchReport& r = run.report;
+  std::cout << "map: certified bijective (" << run.result.drawing.arithmetic << "), " << run.result.drawing.method
+            << ", L2 stretch " << run.result.quality.l2_stretch << "\n"
+            << "control net: " << o.grid << " x " << o.grid << " points located exactly in " << run.net.locate_ms
+            << " ms (" << run.net.locate.exact_tests << " exact face tests)\n"
+            << "patch (" << patch_surface_name(o.surface) << "): Hausdorff over the diagonal " << r.two_sided
+            << " (patch to surface " << r.patch_to_surface << ", surface to patch " << r.surface_to_patch << ")\n"
+            << "spread: neighbour distances " << r.spacing_min << " .. " << r.spacing_median << " .. " << r.spacing_max
+            << " of the diagonal; " << 100 * r.far_area_share << "% of the area farther than two spacings; gap along the cut "
+            << r.cut_gap << "\n"
+            << "wrote " << run.net_path << ", " << run.patch_path << (run.moved_path.empty() ? "" : ", " + run.moved_path)
+            << ", " << run.picture_path << ", " << run.json_path << "\n";
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -324,6 +398,27 @@ int main(int argc, char** argv) {
   cut->add_option("FILE", file, "closed mesh file; omitted: the built-in two-holed torus");
   cut->add_option("--out", out, "output folder (created)")->capture_default_str();
   cut->add_option("--picture-size", picture, "pixels per view in NAME.cut.png")->check(CLI::Range(64, 4096))->capture_default_str();
+  PatchArgs pa;
+  auto* pat = app.add_subcommand("patch", "section 4: an N x N control net through the certified map, a patch surface, "
+                                          "its distance to the object, a picture");
+  pat->add_option("FILE", file, "connected mesh file; omitted: the built-in two-holed torus");
+  pat->add_option("--out", out, "output folder (created)")->capture_default_str();
+  pat->add_option("--grid", pa.grid, "control points per side")->check(CLI::Range(4, 4096))->capture_default_str();
+  pat->add_option("--surface", pa.surface,
+                  "interpolating (bicubic B-spline through every net point), bspline (bicubic, the net as its control "
+                  "points) or bezier (one patch of degree N-1)")
+      ->check(CLI::IsMember({"interpolating", "bspline", "bezier"}))->capture_default_str();
+  pat->add_option("--resolution", pa.resolution, "tessellation samples per side (default 3 (N-1) + 1)")
+      ->check(CLI::Range(2, 4096));
+  pat->add_option("--move", pa.move, "I,J,DX,DY,DZ: also write the patch with control point (I, J) displaced");
+  pat->add_option("--boundary", ta.boundary, "boundary shape")->check(CLI::IsMember({"square", "circle"}))->capture_default_str();
+  pat->add_option("--cut", ta.cut, "short-loops (default) or paper")->check(CLI::IsMember({"short-loops", "paper"}))
+      ->capture_default_str();
+  pat->add_option("--drawing", ta.drawing, "as for texture")->check(CLI::IsMember({"optimized", "tutte", "fpp", "relax"}));
+  pat->add_option("--weights", ta.weights, "as for texture")
+      ->check(CLI::IsMember({"uniform", "length", "mean-value", "stretch"}));
+  pat->add_option("--picture-size", pa.picture, "pixels per view in NAME.patch.png")->check(CLI::Range(64, 4096))
+      ->capture_default_str();
   std::string exact, uv_picture;
   auto* cert = app.add_subcommand("certify", "exact injectivity verdict on any mesh with uv (exit 0 iff injective)");
   cert->add_option("FILE", file, "OBJ with vt and f v/vt")->required();
@@ -340,6 +435,7 @@ int main(int argc, char** argv) {
     if (*info) return run_info(file, json);
     if (*cut) return run_cut(file, out, picture);
     if (*cert) return run_certify(file, exact, uv_picture, json);
+    if (*pat) return run_patch(file, out, ta, pa);
     return run_texture(file, out, ta);
   } catch (const cutfold::Error& e) {
     std::cerr << "cutfold: error (" << cutfold::kind_name(e.kind()) << "): " << e.what() << "\n";

@@ -26,86 +26,137 @@ std::array<double, 3> sample(const Image& t, double u, double v) {
 
 }  // namespace
 
-Image render_front_back(const TexturedMesh& mesh, const Image& texture, const RenderOptions& options) {
-  const int S = options.view_size;
-  Image out;
-  out.width = 2 * S;
-  out.height = S;
-  out.rgb.assign(3 * static_cast<std::size_t>(out.width) * out.height, 235);
-  if (mesh.positions.empty()) return out;
+namespace {
 
+// A perspective camera fitted to a point set: looking along the axis of
+// least spread, the axis of most spread horizontal.
+struct Camera {
+  Eigen::Vector3d centre = Eigen::Vector3d::Zero(), axis = Eigen::Vector3d::UnitZ(), right = Eigen::Vector3d::UnitX(),
+                  up = Eigen::Vector3d::UnitY();
+  double radius = 1;
+};
+
+Camera fit_camera(const std::vector<std::array<double, 3>>& positions) {
+  Camera cam;
+  if (positions.empty()) return cam;
   Eigen::Vector3d c = Eigen::Vector3d::Zero();
-  for (const auto& p : mesh.positions) c += Eigen::Vector3d(p[0], p[1], p[2]);
-  c /= static_cast<double>(mesh.positions.size());
+  for (const auto& p : positions) c += Eigen::Vector3d(p[0], p[1], p[2]);
+  c /= static_cast<double>(positions.size());
   Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
   double radius = 0;
-  for (const auto& p : mesh.positions) {
+  for (const auto& p : positions) {
     Eigen::Vector3d d = Eigen::Vector3d(p[0], p[1], p[2]) - c;
     cov += d * d.transpose();
     radius = std::max(radius, d.norm());
   }
-  if (radius == 0) radius = 1;
   Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(cov);
-  Eigen::Vector3d axis = es.eigenvectors().col(0);  // least spread
-  Eigen::Vector3d right = es.eigenvectors().col(2);  // most spread: horizontal
-  Eigen::Vector3d up = axis.cross(right).normalized();
+  cam.centre = c;
+  cam.axis = es.eigenvectors().col(0);   // least spread
+  cam.right = es.eigenvectors().col(2);  // most spread: horizontal
+  cam.up = cam.axis.cross(cam.right).normalized();
+  cam.radius = radius > 0 ? radius : 1;
+  return cam;
+}
 
-  const double dist = 3.2 * radius;
-  const double focal = 0.5 * S * dist / (1.08 * radius);
-  for (int view = 0; view < 2; ++view) {
-    // Front looks along -axis from +axis; back from the other side, mirrored
-    // horizontally so the picture is not a reflection.
-    Eigen::Vector3d fwd = view == 0 ? -axis : axis;
-    Eigen::Vector3d rgt = view == 0 ? right : -right;
-    Eigen::Vector3d eye = c - fwd * dist;
-    std::vector<double> zbuf(static_cast<std::size_t>(S) * S, std::numeric_limits<double>::infinity());
-    for (std::size_t f = 0; f < mesh.position_faces.size(); ++f) {
-      Eigen::Vector3d P[3];
-      double sx[3], sy[3], iz[3];
-      bool behind = false;
-      for (int k = 0; k < 3; ++k) {
-        const auto& p = mesh.positions[mesh.position_faces[f][k]];
-        P[k] = Eigen::Vector3d(p[0], p[1], p[2]);
-        Eigen::Vector3d d = P[k] - eye;
-        double z = d.dot(fwd);
-        if (z <= 1e-9) behind = true;
-        iz[k] = 1.0 / z;
-        sx[k] = 0.5 * S + focal * d.dot(rgt) * iz[k];
-        sy[k] = 0.5 * S - focal * d.dot(up) * iz[k];
+// One S x S view of `mesh` into `out` at column offset `x_offset`: front
+// (view 0) looks along -axis from +axis; back (1) from the other side,
+// mirrored horizontally so the picture is not a reflection.
+void draw_view(Image& out, int x_offset, int S, const TexturedMesh& mesh, const Image& texture, const Camera& cam,
+               int view) {
+  const double dist = 3.2 * cam.radius;
+  const double focal = 0.5 * S * dist / (1.08 * cam.radius);
+  const Eigen::Vector3d fwd = view == 0 ? Eigen::Vector3d(-cam.axis) : cam.axis;
+  const Eigen::Vector3d rgt = view == 0 ? cam.right : Eigen::Vector3d(-cam.right);
+  const Eigen::Vector3d& up = cam.up;
+  const Eigen::Vector3d eye = cam.centre - fwd * dist;
+  std::vector<double> zbuf(static_cast<std::size_t>(S) * S, std::numeric_limits<double>::infinity());
+  for (std::size_t f = 0; f < mesh.position_faces.size(); ++f) {
+    Eigen::Vector3d P[3];
+    double sx[3], sy[3], iz[3];
+    bool behind = false;
+    for (int k = 0; k < 3; ++k) {
+      const auto& p = mesh.positions[mesh.position_faces[f][k]];
+      P[k] = Eigen::Vector3d(p[0], p[1], p[2]);
+      Eigen::Vector3d d = P[k] - eye;
+      double z = d.dot(fwd);
+      if (z <= 1e-9) behind = true;
+      iz[k] = 1.0 / z;
+      sx[k] = 0.5 * S + focal * d.dot(rgt) * iz[k];
+      sy[k] = 0.5 * S - focal * d.dot(up) * iz[k];
+    }
+    if (behind) continue;
+    Eigen::Vector3d n = (P[1] - P[0]).cross(P[2] - P[0]);
+    double nn = n.norm();
+    double shade = nn > 0 ? 0.3 + 0.7 * std::abs(n.dot(fwd)) / nn : 0.3;
+    const auto& U0 = mesh.uv[mesh.uv_faces[f][0]];
+    const auto& U1 = mesh.uv[mesh.uv_faces[f][1]];
+    const auto& U2 = mesh.uv[mesh.uv_faces[f][2]];
+    double area = (sx[1] - sx[0]) * (sy[2] - sy[0]) - (sx[2] - sx[0]) * (sy[1] - sy[0]);
+    if (area == 0) continue;
+    int x0 = std::max(0, static_cast<int>(std::floor(std::min({sx[0], sx[1], sx[2]}))));
+    int x1 = std::min(S - 1, static_cast<int>(std::ceil(std::max({sx[0], sx[1], sx[2]}))));
+    int y0 = std::max(0, static_cast<int>(std::floor(std::min({sy[0], sy[1], sy[2]}))));
+    int y1 = std::min(S - 1, static_cast<int>(std::ceil(std::max({sy[0], sy[1], sy[2]}))));
+    for (int y = y0; y <= y1; ++y)
+      for (int x = x0; x <= x1; ++x) {
+        double px = x + 0.5, py = y + 0.5;
+        double b0 = ((sx[1] - px) * (sy[2] - py) - (sx[2] - px) * (sy[1] - py)) / area;
+        double b1 = ((sx[2] - px) * (sy[0] - py) - (sx[0] - px) * (sy[2] - py)) / area;
+        double b2 = 1 - b0 - b1;
+        if (b0 < 0 || b1 < 0 || b2 < 0) continue;
+        double w = b0 * iz[0] + b1 * iz[1] + b2 * iz[2];  // 1/z, linear on screen
+        double z = 1.0 / w;
+        double& zb = zbuf[static_cast<std::size_t>(y) * S + x];
+        if (z >= zb) continue;
+        zb = z;
+        double u = (b0 * U0[0] * iz[0] + b1 * U1[0] * iz[1] + b2 * U2[0] * iz[2]) * z;
+        double v = (b0 * U0[1] * iz[0] + b1 * U1[1] * iz[1] + b2 * U2[1] * iz[2]) * z;
+        auto col = sample(texture, u, v);
+        std::uint8_t* o = out.at(x_offset + x, y);
+        for (int k = 0; k < 3; ++k) o[k] = static_cast<std::uint8_t>(std::clamp(col[k] * shade, 0.0, 255.0));
       }
-      if (behind) continue;
-      Eigen::Vector3d n = (P[1] - P[0]).cross(P[2] - P[0]);
-      double nn = n.norm();
-      double shade = nn > 0 ? 0.3 + 0.7 * std::abs(n.dot(fwd)) / nn : 0.3;
-      const auto& U0 = mesh.uv[mesh.uv_faces[f][0]];
-      const auto& U1 = mesh.uv[mesh.uv_faces[f][1]];
-      const auto& U2 = mesh.uv[mesh.uv_faces[f][2]];
-      double area = (sx[1] - sx[0]) * (sy[2] - sy[0]) - (sx[2] - sx[0]) * (sy[1] - sy[0]);
-      if (area == 0) continue;
-      int x0 = std::max(0, static_cast<int>(std::floor(std::min({sx[0], sx[1], sx[2]}))));
-      int x1 = std::min(S - 1, static_cast<int>(std::ceil(std::max({sx[0], sx[1], sx[2]}))));
-      int y0 = std::max(0, static_cast<int>(std::floor(std::min({sy[0], sy[1], sy[2]}))));
-      int y1 = std::min(S - 1, static_cast<int>(std::ceil(std::max({sy[0], sy[1], sy[2]}))));
-      for (int y = y0; y <= y1; ++y)
-        for (int x = x0; x <= x1; ++x) {
-          double px = x + 0.5, py = y + 0.5;
-          double b0 = ((sx[1] - px) * (sy[2] - py) - (sx[2] - px) * (sy[1] - py)) / area;
-          double b1 = ((sx[2] - px) * (sy[0] - py) - (sx[0] - px) * (sy[2] - py)) / area;
-          double b2 = 1 - b0 - b1;
-          if (b0 < 0 || b1 < 0 || b2 < 0) continue;
-          double w = b0 * iz[0] + b1 * iz[1] + b2 * iz[2];  // 1/z, linear on screen
-          double z = 1.0 / w;
-          double& zb = zbuf[static_cast<std::size_t>(y) * S + x];
-          if (z >= zb) continue;
-          zb = z;
-          double u = (b0 * U0[0] * iz[0] + b1 * U1[0] * iz[1] + b2 * U2[0] * iz[2]) * z;
-          double v = (b0 * U0[1] * iz[0] + b1 * U1[1] * iz[1] + b2 * U2[1] * iz[2]) * z;
-          auto col = sample(texture, u, v);
-          std::uint8_t* o = out.at(view * S + x, y);
-          for (int k = 0; k < 3; ++k) o[k] = static_cast<std::uint8_t>(std::clamp(col[k] * shade, 0.0, 255.0));
-        }
+  }
+}
+
+Image blank(int width, int height) {
+  Image out;
+  out.width = width;
+  out.height = height;
+  out.rgb.assign(3 * static_cast<std::size_t>(out.width) * out.height, 235);
+  return out;
+}
+
+}  // namespace
+
+Image render_front_back(const TexturedMesh& mesh, const Image& texture, const RenderOptions& options) {
+  const int S = options.view_size;
+  Image out = blank(2 * S, S);
+  if (mesh.positions.empty()) return out;
+  const Camera cam = fit_camera(mesh.positions);
+  for (int view = 0; view < 2; ++view) draw_view(out, view * S, S, mesh, texture, cam, view);
+  return out;
+}
+
+Image render_side_by_side(const std::vector<TexturedMesh>& meshes, const Image& texture, const RenderOptions& options,
+                          const std::array<double, 3>* facing) {
+  const int S = options.view_size;
+  Image out = blank(S * static_cast<int>(std::max<std::size_t>(1, meshes.size())), S);
+  if (meshes.empty() || meshes[0].positions.empty()) return out;
+  Camera cam = fit_camera(meshes[0].positions);
+  if (facing) {
+    // Look at the centre from the side of `facing`: the front view's eye
+    // is at centre + axis * distance.
+    Eigen::Vector3d a = Eigen::Vector3d((*facing)[0], (*facing)[1], (*facing)[2]) - cam.centre;
+    if (a.norm() > 0) {
+      a.normalize();
+      Eigen::Vector3d r = cam.right - cam.right.dot(a) * a;
+      if (r.norm() < 1e-6) r = cam.up - cam.up.dot(a) * a;
+      cam.axis = a;
+      cam.right = r.normalized();
+      cam.up = cam.axis.cross(cam.right).normalized();
     }
   }
+  for (std::size_t m = 0; m < meshes.size(); ++m) draw_view(out, static_cast<int>(m) * S, S, meshes[m], texture, cam, 0);
   return out;
 }
 

@@ -238,3 +238,30 @@ TEST(Cli, CertifySummarizesStackedChartsByChart) {
   EXPECT_NE(r.out.find("1 pairs of charts"), std::string::npos) << r.out;
   fs::remove(f);
 }
+
+TEST(Cli, PatchWritesTheNetTheSurfaceThePictureAndTheReport) {
+  fs::path dir = temp("patch");
+  CommandResult r = run("patch --grid 12 --move 3,4,0,0,0.5 --picture-size 64 --out " + dir.string());
+  EXPECT_EQ(r.code, 0) << r.out;
+  for (const char* f : {"double-torus.patch-net.obj", "double-torus.patch.obj", "double-torus.patch-moved.obj",
+                        "double-torus.patch.png", "double-torus.patch.json"})
+    EXPECT_TRUE(fs::exists(dir / f)) << f;
+  EXPECT_NE(r.out.find("Hausdorff"), std::string::npos) << r.out;
+  // A run without a move removes the earlier run's moved surface.
+  r = run("patch --grid 12 --surface bezier --picture-size 64 --out " + dir.string());
+  EXPECT_EQ(r.code, 0) << r.out;
+  EXPECT_FALSE(fs::exists(dir / "double-torus.patch-moved.obj"));
+  // Bad arguments: a clean error and its code, nothing written.
+  fs::path bad = temp("patch-bad");
+  r = run("patch --grid 12 --move 12,0,0,0,1 --out " + bad.string());
+  EXPECT_EQ(r.code, 7) << r.out;
+  EXPECT_NE(r.out.find("outside the 12 x 12 net"), std::string::npos) << r.out;
+  r = run("patch --grid 12 --move 1,2,x,0,1 --out " + bad.string());
+  EXPECT_EQ(r.code, 7) << r.out;
+  EXPECT_NE(r.out.find("I,J,DX,DY,DZ"), std::string::npos) << r.out;
+  r = run("patch --grid 3 --out " + bad.string());
+  EXPECT_EQ(r.code, 2) << r.out;
+  EXPECT_FALSE(fs::exists(bad / "double-torus.patch.json"));
+  fs::remove_all(dir);
+  fs::remove_all(bad);
+}

@@ -29,6 +29,14 @@ struct RenderOptions {
 // two-sided Lambert shading with a head light. Cost: O(F + pixels covered).
 Image render_front_back(const TexturedMesh& mesh, const Image& texture, const RenderOptions& options = {});
 
+// Each mesh in its own view, side by side, all from the one camera fitted
+// to the first mesh (front view, same light): an object beside surfaces
+// that approximate it (the patch picture). With `facing`, the camera looks
+// at the first mesh's centre from the side of that point (a moved control
+// point shows). Cost: O(sum of F + pixels).
+Image render_side_by_side(const std::vector<TexturedMesh>& meshes, const Image& texture,
+                          const RenderOptions& options = {}, const std::array<double, 3>* facing = nullptr);
+
 // The uv layout: every face filled with its colour (RGB per face) and
 // outlined, scaled to fit a size x size picture (uv bounding box, aspect
 // kept, v up). The `marked` faces are drawn last, each with a 9-pixel

@@ -1,0 +1,74 @@
+// Exact point location in a certified drawing: for a point of the unit
+// square given as rationals, the drawing's face that holds it and its
+// barycentric coordinates in that face, exactly. Shared by patchifying
+// (grid points) and the overlay of two drawings.
+#pragma once
+
+#include <gmpxx.h>
+
+#include <array>
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+#include "cutfold/cut/disc.hpp"
+#include "cutfold/draw/drawing.hpp"
+
+namespace cutfold {
+
+struct FaceLocation {
+  std::uint32_t face = 0;              // disc face index
+  std::array<mpq_class, 3> bary;       // of the face's corners, in its order; non-negative, sum 1
+  // Which of the face's closed features the point is on: 0 (interior),
+  // 1 (one edge: bary has one zero), 2 (a vertex: bary has two zeros).
+  int zeros() const { return (bary[0] == 0) + (bary[1] == 0) + (bary[2] == 0); }
+};
+
+struct LocateStats {
+  std::size_t cells = 0;             // bucket grid cells
+  std::size_t face_entries = 0;      // face references in the cells
+  std::size_t exact_tests = 0;       // faces tested exactly
+};
+
+// The tie rule (proofs/point_location.md): a point p belongs to the face
+// that holds p + e d1 + e^2 d2 for every small enough e > 0, with
+// d1 = (1/2, 1/2) - p (towards the square's centre; (1, 0) at the centre)
+// and d2 = d1 turned a quarter turn counter-clockwise. So a point inside a
+// face gets that face; on an edge or a vertex, exactly one of the faces
+// around it, the same one every time; on the square's boundary, the face
+// inside the square. Requires a drawing certified as a bijection onto the
+// square (the faces tile it), in the drawing's own numbers: the doubles,
+// or the big-float coordinates when exact_uv is set.
+//
+// Structure: a uniform bucket grid of about F cells over the square, each
+// face listed in the cells its bounding box meets; a query tests the faces
+// of its cell, first with a double filter (a margin of 1e-9 of the square),
+// then exactly (GMP rationals) on the survivors. Cost: O(F + total bounding
+// box cells) to build, O(faces per cell) per query.
+class PointLocator {
+ public:
+  PointLocator(const Disc& disc, const Drawing& drawing);
+  ~PointLocator();
+  PointLocator(PointLocator&&) noexcept;
+  // (u, v) need not be canonical. Throws Unsupported when (u, v) is outside the
+  // closed unit square, InternalError when no face holds it (the drawing
+  // was not a bijection onto the square).
+  FaceLocation locate(const mpq_class& u, const mpq_class& v) const;
+  // The same, testing every face (no bucket grid): the reference for tests
+  // and benchmarks.
+  FaceLocation locate_brute_force(const mpq_class& u, const mpq_class& v) const;
+  const LocateStats& stats() const { return stats_; }
+  // The drawing's coordinates of disc vertex i, exactly.
+  const std::array<mpq_class, 2>& point(std::uint32_t i) const { return q_[i]; }
+
+ private:
+  bool holds(std::uint32_t f, const mpq_class& u, const mpq_class& v, FaceLocation* out) const;
+  const Disc* disc_;
+  std::vector<std::array<mpq_class, 2>> q_;      // exact coordinates
+  std::vector<std::array<double, 2>> d_;         // their doubles (filter)
+  int G_ = 1;                                    // cells per side
+  std::vector<std::uint32_t> cell_start_, cell_faces_;
+  mutable LocateStats stats_;
+};
+
+}  // namespace cutfold

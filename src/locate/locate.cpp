@@ -1,0 +1,148 @@
+// PointLocator: bucket grid, double filter, exact rational test with the
+// tie rule of proofs/point_location.md.
+//
+// Glossary:
+//   q_[i]         disc vertex i's drawing coordinates as rationals (exact)
+//   d_[i]         the same as doubles (the filter's copy)
+//   cell (cx, cy) the square [cx / G, (cx + 1) / G] x [cy / G, (cy + 1) / G]
+//   cell_faces_   the faces whose bounding box meets each cell, cell after
+//                 cell; cell c's run starts at cell_start_[c]
+#include "cutfold/locate/locate.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "cutfold/error.hpp"
+
+namespace cutfold {
+namespace {
+
+mpq_class rational(const Dyadic& x) {
+  mpq_class r(x.mantissa);
+  if (x.exponent > 0) mpq_mul_2exp(r.get_mpq_t(), r.get_mpq_t(), static_cast<mp_bitcnt_t>(x.exponent));
+  if (x.exponent < 0) mpq_div_2exp(r.get_mpq_t(), r.get_mpq_t(), static_cast<mp_bitcnt_t>(-x.exponent));
+  return r;
+}
+
+int sign(const mpq_class& x) { return sgn(x); }
+
+// cross(b - a, w) for a rational vector w.
+mpq_class cross(const std::array<mpq_class, 2>& a, const std::array<mpq_class, 2>& b, const mpq_class& wx,
+                const mpq_class& wy) {
+  return (b[0] - a[0]) * wy - (b[1] - a[1]) * wx;
+}
+
+}  // namespace
+
+PointLocator::PointLocator(const Disc& disc, const Drawing& drawing) : disc_(&disc) {
+  const std::size_t nV = disc.vertex_count(), nF = disc.triangles().size();
+  if (drawing.uv.size() != nV || (!drawing.exact_uv.empty() && drawing.exact_uv.size() != nV))
+    throw InternalError("PointLocator: the drawing does not match the disc");
+  q_.resize(nV);
+  d_ = drawing.uv;
+  for (std::size_t i = 0; i < nV; ++i)
+    for (int k = 0; k < 2; ++k)
+      q_[i][k] = drawing.exact_uv.empty() ? mpq_class(drawing.uv[i][k]) : rational(drawing.exact_uv[i][k]);
+  G_ = std::max(1, static_cast<int>(std::sqrt(static_cast<double>(nF))));
+  auto cell_of = [&](double x) { return std::clamp(static_cast<int>(std::floor(x * G_)), 0, G_ - 1); };
+  // Two passes (count, then fill): each face in every cell its bounding box
+  // meets, widened by the filter's margin so a point the exact test may
+  // accept is never in a cell that misses the face.
+  const double margin = 1e-9;
+  std::vector<std::array<int, 4>> box(nF);
+  std::vector<std::uint32_t> count(static_cast<std::size_t>(G_) * G_ + 1, 0);
+  const auto& tris = disc.triangles();
+  for (std::size_t f = 0; f < nF; ++f) {
+    double lo[2] = {1e300, 1e300}, hi[2] = {-1e300, -1e300};
+    for (auto v : tris[f])
+      for (int k = 0; k < 2; ++k) lo[k] = std::min(lo[k], d_[v][k]), hi[k] = std::max(hi[k], d_[v][k]);
+    box[f] = {cell_of(lo[0] - margin), cell_of(hi[0] + margin), cell_of(lo[1] - margin), cell_of(hi[1] + margin)};
+    for (int y = box[f][2]; y <= box[f][3]; ++y)
+      for (int x = box[f][0]; x <= box[f][1]; ++x) ++count[static_cast<std::size_t>(y) * G_ + x + 1];
+  }
+  for (std::size_t c = 1; c < count.size(); ++c) count[c] += count[c - 1];
+  cell_start_ = count;
+  cell_faces_.assign(count.back(), 0);
+  for (std::size_t f = 0; f < nF; ++f)
+    for (int y = box[f][2]; y <= box[f][3]; ++y)
+      for (int x = box[f][0]; x <= box[f][1]; ++x)
+        cell_faces_[count[static_cast<std::size_t>(y) * G_ + x]++] = static_cast<std::uint32_t>(f);
+  stats_.cells = static_cast<std::size_t>(G_) * G_;
+  stats_.face_entries = cell_faces_.size();
+}
+
+PointLocator::~PointLocator() = default;
+PointLocator::PointLocator(PointLocator&&) noexcept = default;
+
+// Face f holds the perturbed point p + e d1 + e^2 d2 (proofs/point_location.md):
+// for each edge (a, b) of the counter-clockwise face, the first non-zero of
+// orient(a, b, p), cross(b - a, d1), cross(b - a, d2) is positive.
+bool PointLocator::holds(std::uint32_t f, const mpq_class& u, const mpq_class& v, FaceLocation* out) const {
+  const auto& t = disc_->triangles()[f];
+  // Double filter: a face whose closed triangle misses p by more than the
+  // margin cannot hold the perturbed point.
+  {
+    const double pu = u.get_d(), pv = v.get_d();
+    for (int k = 0; k < 3; ++k) {
+      const auto& a = d_[t[k]];
+      const auto& b = d_[t[(k + 1) % 3]];
+      const double ex = b[0] - a[0], ey = b[1] - a[1];
+      const double o = ex * (pv - a[1]) - ey * (pu - a[0]);
+      if (o < -1e-9 * (std::abs(ex) + std::abs(ey)) - 1e-12) return false;
+    }
+  }
+  ++stats_.exact_tests;
+  mpq_class d1x = mpq_class(1, 2) - u, d1y = mpq_class(1, 2) - v;
+  if (d1x == 0 && d1y == 0) d1x = 1;
+  const mpq_class d2x = -d1y, d2y = d1x;
+  std::array<mpq_class, 3> o;
+  for (int k = 0; k < 3; ++k) {
+    const auto& a = q_[t[k]];
+    const auto& b = q_[t[(k + 1) % 3]];
+    o[k] = (b[0] - a[0]) * (v - a[1]) - (b[1] - a[1]) * (u - a[0]);
+    int s = sign(o[k]);
+    if (s == 0) s = sign(cross(a, b, d1x, d1y));
+    if (s == 0) s = sign(cross(a, b, d2x, d2y));
+    if (s <= 0) return false;
+  }
+  if (out) {
+    // o[k] is twice the area of (corner k, corner k + 1, p): the weight of
+    // the corner opposite that edge, corner k + 2.
+    const mpq_class total = o[0] + o[1] + o[2];
+    out->face = f;
+    for (int k = 0; k < 3; ++k) out->bary[(k + 2) % 3] = o[k] / total;
+  }
+  return true;
+}
+
+FaceLocation PointLocator::locate(const mpq_class& u_in, const mpq_class& v_in) const {
+  // GMP's rationals must be canonical for arithmetic and comparison;
+  // mpq_class(i, n) is not until canonicalized.
+  mpq_class u(u_in), v(v_in);
+  u.canonicalize();
+  v.canonicalize();
+  if (u < 0 || u > 1 || v < 0 || v > 1) throw Unsupported("locate: the point is outside the unit square");
+  const double du = u.get_d(), dv = v.get_d();
+  const int cx = std::clamp(static_cast<int>(std::floor(du * G_)), 0, G_ - 1);
+  const int cy = std::clamp(static_cast<int>(std::floor(dv * G_)), 0, G_ - 1);
+  const std::size_t c = static_cast<std::size_t>(cy) * G_ + cx;
+  FaceLocation loc;
+  for (std::uint32_t i = cell_start_[c]; i < cell_start_[c + 1]; ++i)
+    if (holds(cell_faces_[i], u, v, &loc)) return loc;
+  // The filter's margin covers the cell's own faces; a miss means the
+  // drawing does not tile the square.
+  throw InternalError("locate: no face of the drawing holds the point (" + u.get_str() + ", " + v.get_str() + ")");
+}
+
+FaceLocation PointLocator::locate_brute_force(const mpq_class& u_in, const mpq_class& v_in) const {
+  mpq_class u(u_in), v(v_in);
+  u.canonicalize();
+  v.canonicalize();
+  if (u < 0 || u > 1 || v < 0 || v > 1) throw Unsupported("locate: the point is outside the unit square");
+  FaceLocation loc;
+  for (std::uint32_t f = 0; f < disc_->triangles().size(); ++f)
+    if (holds(f, u, v, &loc)) return loc;
+  throw InternalError("locate: no face of the drawing holds the point (" + u.get_str() + ", " + v.get_str() + ")");
+}
+
+}  // namespace cutfold

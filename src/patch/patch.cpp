@@ -1,0 +1,496 @@
+// Patchifying: the control net through exact point location, the patch
+// surfaces, their distance to the object, and the files of a patch run.
+//
+// Glossary:
+//   n         control points per side; net point (i, j) at index j n + i,
+//             grid position (i / (n - 1), j / (n - 1))
+//   (s, t)    the patch's parameters, s along i, t along j
+//   twin      the boundary edge of the disc that is the other side of the
+//             same cut edge (same surface vertices, opposite direction)
+#include "cutfold/patch/patch.hpp"
+
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Orthogonal_k_neighbor_search.h>
+#include <CGAL/Polygon_mesh_processing/distance.h>
+#include <CGAL/Search_traits_3.h>
+#include <CGAL/Surface_mesh.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <functional>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "cutfold/error.hpp"
+#include "cutfold/io/write_texture.hpp"
+#include "cutfold/render/image.hpp"
+#include "cutfold/render/render.hpp"
+
+namespace cutfold {
+namespace {
+
+using Vec3 = std::array<double, 3>;
+using K = CGAL::Exact_predicates_inexact_constructions_kernel;
+using CgalMesh = CGAL::Surface_mesh<K::Point_3>;
+
+double ms_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+}
+
+Vec3 lerp(const Vec3& a, const Vec3& b, double t) {
+  return {a[0] + t * (b[0] - a[0]), a[1] + t * (b[1] - a[1]), a[2] + t * (b[2] - a[2])};
+}
+double dist(const Vec3& a, const Vec3& b) {
+  return std::sqrt((a[0] - b[0]) * (a[0] - b[0]) + (a[1] - b[1]) * (a[1] - b[1]) + (a[2] - b[2]) * (a[2] - b[2]));
+}
+
+// de Casteljau on the points in place (they are overwritten).
+Vec3 de_casteljau(std::vector<Vec3>& p, double t) {
+  for (std::size_t r = p.size(); r-- > 1;)
+    for (std::size_t k = 0; k < r; ++k) p[k] = lerp(p[k], p[k + 1], t);
+  return p[0];
+}
+
+// The four non-zero cubic B-spline basis values at x of the clamped
+// uniform knot vector for n control points (0 four times, (k - 3) / (n - 3)
+// for k = 4 .. n - 1, 1 four times), and the first of the four control
+// points they weigh (Cox-de Boor).
+int cubic_basis(int n, double x, double w[4]) {
+  const int spans = n - 3;
+  auto knot = [&](int k) { return std::clamp(static_cast<double>(k - 3) / spans, 0.0, 1.0); };
+  int span = std::clamp(static_cast<int>(std::floor(x * spans)), 0, spans - 1) + 3;  // t_span <= x < t_span+1
+  double left[4], right[4];
+  w[0] = 1;
+  for (int j = 1; j <= 3; ++j) {
+    left[j] = x - knot(span + 1 - j);
+    right[j] = knot(span + j) - x;
+    double saved = 0;
+    for (int r = 0; r < j; ++r) {
+      const double den = right[r + 1] + left[j - r];
+      const double tmp = den != 0 ? w[r] / den : 0;
+      w[r] = saved + right[r + 1] * tmp;
+      saved = left[j - r] * tmp;
+    }
+    w[j] = saved;
+  }
+  return span - 3;
+}
+
+CgalMesh cgal_mesh(const std::vector<Vec3>& points, const std::vector<std::array<std::uint32_t, 3>>& faces) {
+  CgalMesh m;
+  for (const auto& p : points) m.add_vertex(K::Point_3(p[0], p[1], p[2]));
+  using V = CgalMesh::Vertex_index;
+  // Both callers give an oriented manifold (the disc, the sample grid).
+  for (const auto& f : faces) m.add_face(V(f[0]), V(f[1]), V(f[2]));
+  return m;
+}
+
+std::vector<Vec3> surface_points_of_disc(const Disc& disc) {
+  const auto& d = disc.data();
+  std::vector<Vec3> p(disc.vertex_count());
+  for (std::size_t v = 0; v < p.size(); ++v) p[v] = d.points[d.surface_vertex[v]];
+  return p;
+}
+
+}  // namespace
+
+const char* patch_surface_name(PatchSurface s) {
+  switch (s) {
+    case PatchSurface::BSpline: return "bspline";
+    case PatchSurface::Interpolating: return "interpolating";
+    case PatchSurface::Bezier: return "bezier";
+  }
+  return "bspline";
+}
+
+ControlNet control_net(const UnfoldResult& unfolded, int n) {
+  if (!unfolded.certificate.bijective) throw NotCertified("control_net: the map is not certified");
+  if (n < 4) throw Unsupported("control_net: a grid of " + std::to_string(n) + " is below 4 points per side");
+  const auto t0 = std::chrono::steady_clock::now();
+  PointLocator loc(unfolded.disc, unfolded.drawing);
+  const auto& d = unfolded.disc.data();
+  ControlNet net;
+  net.n = n;
+  const std::size_t count = static_cast<std::size_t>(n) * n;
+  net.points.resize(count);
+  net.face.resize(count);
+  net.zeros.resize(count);
+  net.bary.resize(count);
+  for (int j = 0; j < n; ++j)
+    for (int i = 0; i < n; ++i) {
+      mpq_class u(i, n - 1), v(j, n - 1);
+      u.canonicalize();
+      v.canonicalize();
+      const FaceLocation f = loc.locate(u, v);
+      const std::size_t at = static_cast<std::size_t>(j) * n + i;
+      const auto& tri = unfolded.disc.triangles()[f.face];
+      // The surface point, exactly in rationals, rounded once; on the
+      // square's boundary it lies on the cut (proofs/point_location.md §4).
+      for (int c = 0; c < 3; ++c) {
+        mpq_class x = 0;
+        for (int k = 0; k < 3; ++k) x += f.bary[k] * mpq_class(d.points[d.surface_vertex[tri[k]]][c]);
+        net.points[at][c] = x.get_d();
+      }
+      for (int k = 0; k < 3; ++k) net.bary[at][k] = f.bary[k].get_d();
+      net.face[at] = f.face;
+      net.zeros[at] = static_cast<std::uint8_t>(f.zeros());
+    }
+  net.locate = loc.stats();
+  net.locate_ms = ms_since(t0);
+  return net;
+}
+
+std::array<double, 3> patch_point(const std::vector<std::array<double, 3>>& net, int n, PatchSurface surface,
+                                  double s, double t) {
+  if (surface == PatchSurface::Bezier) {
+    std::vector<Vec3> column(n), row(n);
+    for (int j = 0; j < n; ++j) {
+      std::copy(net.begin() + static_cast<std::ptrdiff_t>(j) * n, net.begin() + static_cast<std::ptrdiff_t>(j + 1) * n,
+                row.begin());
+      column[j] = de_casteljau(row, s);
+    }
+    return de_casteljau(column, t);
+  }
+  if (surface == PatchSurface::Interpolating) {
+    // Catmull-Rom in both directions: cell (i, j) of the grid, local
+    // parameters (a, b) in [0, 1], weights over net points i - 1 .. i + 2;
+    // beyond the net, points are extrapolated linearly (P_-1 = 2 P_0 - P_1),
+    // so the surface passes through every net point with C1 continuity.
+    auto cell = [&](double x, double& local) {
+      const double g = x * (n - 1);
+      const int c = std::clamp(static_cast<int>(std::floor(g)), 0, n - 2);
+      local = g - c;
+      return c;
+    };
+    auto weights = [](double u, double w[4]) {
+      const double u2 = u * u, u3 = u2 * u;
+      w[0] = (-u3 + 2 * u2 - u) / 2;
+      w[1] = (3 * u3 - 5 * u2 + 2) / 2;
+      w[2] = (-3 * u3 + 4 * u2 + u) / 2;
+      w[3] = (u3 - u2) / 2;
+    };
+    std::function<Vec3(int, int)> at = [&](int i, int j) -> Vec3 {
+      if (i < 0) return lerp(at(1, j), at(0, j), 2.0);
+      if (i > n - 1) return lerp(at(n - 2, j), at(n - 1, j), 2.0);
+      if (j < 0) return lerp(at(i, 1), at(i, 0), 2.0);
+      if (j > n - 1) return lerp(at(i, n - 2), at(i, n - 1), 2.0);
+      return net[static_cast<std::size_t>(j) * n + i];
+    };
+    double a, b, wa[4], wb[4];
+    const int ci = cell(s, a), cj = cell(t, b);
+    weights(a, wa);
+    weights(b, wb);
+    Vec3 p{0, 0, 0};
+    for (int y = 0; y < 4; ++y)
+      for (int x = 0; x < 4; ++x) {
+        const Vec3 c = at(ci - 1 + x, cj - 1 + y);
+        for (int k = 0; k < 3; ++k) p[k] += wa[x] * wb[y] * c[k];
+      }
+    return p;
+  }
+  double ws[4], wt[4];
+  const int i0 = cubic_basis(n, s, ws), j0 = cubic_basis(n, t, wt);
+  Vec3 p{0, 0, 0};
+  for (int b = 0; b < 4; ++b)
+    for (int a = 0; a < 4; ++a) {
+      const Vec3& c = net[static_cast<std::size_t>(j0 + b) * n + (i0 + a)];
+      for (int k = 0; k < 3; ++k) p[k] += ws[a] * wt[b] * c[k];
+    }
+  return p;
+}
+
+Tessellation tessellate(const std::vector<std::array<double, 3>>& net, int n, PatchSurface surface, int R) {
+  Tessellation out;
+  out.resolution = R;
+  out.points.resize(static_cast<std::size_t>(R) * R);
+  if (surface == PatchSurface::Bezier) {
+    // Reduce every row once per s, then each column per t.
+    std::vector<Vec3> row(n), column(n), work(n);
+    for (int a = 0; a < R; ++a) {
+      const double s = static_cast<double>(a) / (R - 1);
+      for (int j = 0; j < n; ++j) {
+        std::copy(net.begin() + static_cast<std::ptrdiff_t>(j) * n,
+                  net.begin() + static_cast<std::ptrdiff_t>(j + 1) * n, row.begin());
+        column[j] = de_casteljau(row, s);
+      }
+      for (int b = 0; b < R; ++b) {
+        work = column;
+        out.points[static_cast<std::size_t>(b) * R + a] = de_casteljau(work, static_cast<double>(b) / (R - 1));
+      }
+    }
+  } else {
+    for (int b = 0; b < R; ++b)
+      for (int a = 0; a < R; ++a)
+        out.points[static_cast<std::size_t>(b) * R + a] =
+            patch_point(net, n, surface, static_cast<double>(a) / (R - 1), static_cast<double>(b) / (R - 1));
+  }
+  for (int b = 0; b + 1 < R; ++b)
+    for (int a = 0; a + 1 < R; ++a) {
+      const auto v = static_cast<std::uint32_t>(b * R + a);
+      const auto r = static_cast<std::uint32_t>(R);
+      out.faces.push_back({v, v + 1, v + r + 1});
+      out.faces.push_back({v, v + r + 1, v + r});
+    }
+  out.normals.assign(out.points.size(), Vec3{0, 0, 0});
+  for (const auto& f : out.faces) {
+    const Vec3 &p0 = out.points[f[0]], &p1 = out.points[f[1]], &p2 = out.points[f[2]];
+    const Vec3 e1{p1[0] - p0[0], p1[1] - p0[1], p1[2] - p0[2]}, e2{p2[0] - p0[0], p2[1] - p0[1], p2[2] - p0[2]};
+    const Vec3 c{e1[1] * e2[2] - e1[2] * e2[1], e1[2] * e2[0] - e1[0] * e2[2], e1[0] * e2[1] - e1[1] * e2[0]};
+    for (auto v : f)
+      for (int k = 0; k < 3; ++k) out.normals[v][k] += c[k];  // |c| = twice the area: area weights
+  }
+  for (auto& nrm : out.normals) {
+    const double l = std::sqrt(nrm[0] * nrm[0] + nrm[1] * nrm[1] + nrm[2] * nrm[2]);
+    if (l > 0)
+      for (auto& x : nrm) x /= l;
+  }
+  return out;
+}
+
+PatchReport measure_patch(const UnfoldResult& u, const ControlNet& net, PatchSurface surface, const Tessellation& tess) {
+  PatchReport r;
+  const auto& d = u.disc.data();
+  const std::vector<Vec3> sp = surface_points_of_disc(u.disc);
+  Vec3 lo{1e300, 1e300, 1e300}, hi{-1e300, -1e300, -1e300};
+  for (const auto& p : sp)
+    for (int k = 0; k < 3; ++k) lo[k] = std::min(lo[k], p[k]), hi[k] = std::max(hi[k], p[k]);
+  r.diagonal = dist(lo, hi);
+  const double diag = r.diagonal > 0 ? r.diagonal : 1;
+
+  // ---- Hausdorff, both ways, by CGAL's sampling on the first mesh.
+  auto t0 = std::chrono::steady_clock::now();
+  namespace PMP = CGAL::Polygon_mesh_processing;
+  const CgalMesh original = cgal_mesh(sp, d.triangles);
+  const CgalMesh patch = cgal_mesh(tess.points, tess.faces);
+  r.hausdorff_samples = 40000;
+  const auto np = CGAL::parameters::number_of_points_on_faces(r.hausdorff_samples).random_seed(1);
+  r.patch_to_surface = PMP::approximate_Hausdorff_distance<CGAL::Sequential_tag>(patch, original, np) / diag;
+  r.surface_to_patch = PMP::approximate_Hausdorff_distance<CGAL::Sequential_tag>(original, patch, np) / diag;
+  r.two_sided = std::max(r.patch_to_surface, r.surface_to_patch);
+  r.hausdorff_ms = ms_since(t0);
+
+  // ---- Spread of the control points.
+  const int n = net.n;
+  std::vector<double> gaps;
+  for (int j = 0; j < n; ++j)
+    for (int i = 0; i < n; ++i) {
+      const Vec3& p = net.points[static_cast<std::size_t>(j) * n + i];
+      if (i + 1 < n) gaps.push_back(dist(p, net.points[static_cast<std::size_t>(j) * n + i + 1]));
+      if (j + 1 < n) gaps.push_back(dist(p, net.points[static_cast<std::size_t>(j + 1) * n + i]));
+    }
+  std::sort(gaps.begin(), gaps.end());
+  r.spacing_min = gaps.front() / diag;
+  r.spacing_max = gaps.back() / diag;
+  const double median = gaps[gaps.size() / 2];
+  r.spacing_median = median / diag;
+  using Traits = CGAL::Search_traits_3<K>;
+  using Search = CGAL::Orthogonal_k_neighbor_search<Traits>;
+  std::vector<K::Point_3> cps;
+  for (const auto& p : net.points) cps.emplace_back(p[0], p[1], p[2]);
+  Search::Tree tree(cps.begin(), cps.end());
+  double far = 0, total = 0;
+  for (const auto& t : d.triangles) {
+    const Vec3 &a = sp[t[0]], &b = sp[t[1]], &c = sp[t[2]];
+    const Vec3 e1{b[0] - a[0], b[1] - a[1], b[2] - a[2]}, e2{c[0] - a[0], c[1] - a[1], c[2] - a[2]};
+    const double area = 0.5 * std::sqrt(std::pow(e1[1] * e2[2] - e1[2] * e2[1], 2) +
+                                        std::pow(e1[2] * e2[0] - e1[0] * e2[2], 2) +
+                                        std::pow(e1[0] * e2[1] - e1[1] * e2[0], 2));
+    const K::Point_3 centroid((a[0] + b[0] + c[0]) / 3, (a[1] + b[1] + c[1]) / 3, (a[2] + b[2] + c[2]) / 3);
+    Search search(tree, centroid, 1);
+    const double nearest = std::sqrt(search.begin()->second);
+    total += area;
+    if (nearest > 2 * median) far += area;
+  }
+  r.far_area_share = total > 0 ? far / total : 0;
+
+  // ---- The gap along the cut: the patch at both sides of each cut edge.
+  t0 = std::chrono::steady_clock::now();
+  const auto& B = d.boundary;
+  std::map<std::pair<std::uint32_t, std::uint32_t>, std::size_t> edge_at;  // (surface a, surface b) -> boundary position
+  for (std::size_t k = 0; k < B.size(); ++k)
+    edge_at[{d.surface_vertex[B[k]], d.surface_vertex[B[(k + 1) % B.size()]]}] = k;
+  const auto& uv = u.drawing.uv;
+  const std::vector<Vec3>& control = net.points;
+  for (std::size_t k = 0; k < B.size(); ++k) {
+    const std::uint32_t a = B[k], b = B[(k + 1) % B.size()];
+    auto twin = edge_at.find({d.surface_vertex[b], d.surface_vertex[a]});
+    if (twin == edge_at.end()) continue;  // a boundary edge of the surface itself
+    const std::uint32_t a2 = B[twin->second], b2 = B[(twin->second + 1) % B.size()];  // a2 ~ b, b2 ~ a
+    for (double t : {0.0, 0.25, 0.5, 0.75}) {
+      // (1 - t) a + t b on this side is t a2 + (1 - t) b2 on the twin.
+      const double s1 = (1 - t) * uv[a][0] + t * uv[b][0], t1 = (1 - t) * uv[a][1] + t * uv[b][1];
+      const double s2 = t * uv[a2][0] + (1 - t) * uv[b2][0], t2 = t * uv[a2][1] + (1 - t) * uv[b2][1];
+      const Vec3 p = patch_point(control, n, surface, std::clamp(s1, 0.0, 1.0), std::clamp(t1, 0.0, 1.0));
+      const Vec3 q = patch_point(control, n, surface, std::clamp(s2, 0.0, 1.0), std::clamp(t2, 0.0, 1.0));
+      r.cut_gap = std::max(r.cut_gap, dist(p, q) / diag);
+      ++r.gap_samples;
+    }
+  }
+  r.evaluate_ms = ms_since(t0);
+  return r;
+}
+
+std::vector<std::string> patch_files(const std::string& name) {
+  return {name + ".patch-net.obj", name + ".patch.obj", name + ".patch-moved.obj", name + ".patch.png",
+          name + ".patch.json"};
+}
+
+namespace {
+
+std::string net_obj(const ControlNet& net) {
+  std::ostringstream o;
+  o << "# cutfold control net: " << net.n << " x " << net.n << " points, point (i, j) is v " << "j*N+i+1\n";
+  for (const auto& p : net.points)
+    o << "v " << format_double(p[0]) << ' ' << format_double(p[1]) << ' ' << format_double(p[2]) << '\n';
+  for (int j = 0; j < net.n; ++j) {
+    o << 'l';
+    for (int i = 0; i < net.n; ++i) o << ' ' << j * net.n + i + 1;
+    o << '\n';
+  }
+  for (int i = 0; i < net.n; ++i) {
+    o << 'l';
+    for (int j = 0; j < net.n; ++j) o << ' ' << j * net.n + i + 1;
+    o << '\n';
+  }
+  return o.str();
+}
+
+std::string surface_obj(const Tessellation& t, const std::string& what) {
+  std::ostringstream o;
+  o << "# cutfold patch surface (" << what << "), " << t.resolution << " x " << t.resolution << " samples\n";
+  for (const auto& p : t.points)
+    o << "v " << format_double(p[0]) << ' ' << format_double(p[1]) << ' ' << format_double(p[2]) << '\n';
+  for (const auto& n : t.normals)
+    o << "vn " << format_double(n[0]) << ' ' << format_double(n[1]) << ' ' << format_double(n[2]) << '\n';
+  for (int b = 0; b < t.resolution; ++b)
+    for (int a = 0; a < t.resolution; ++a)
+      o << "vt " << format_double(static_cast<double>(a) / (t.resolution - 1)) << ' '
+        << format_double(static_cast<double>(b) / (t.resolution - 1)) << '\n';
+  for (const auto& f : t.faces)
+    o << "f " << f[0] + 1 << '/' << f[0] + 1 << '/' << f[0] + 1 << ' ' << f[1] + 1 << '/' << f[1] + 1 << '/' << f[1] + 1
+      << ' ' << f[2] + 1 << '/' << f[2] + 1 << '/' << f[2] + 1 << '\n';
+  return o.str();
+}
+
+TexturedMesh textured(const Tessellation& t) {
+  TexturedMesh m;
+  m.positions = t.points;
+  for (int b = 0; b < t.resolution; ++b)
+    for (int a = 0; a < t.resolution; ++a)
+      m.uv.push_back({static_cast<double>(a) / (t.resolution - 1), static_cast<double>(b) / (t.resolution - 1)});
+  m.position_faces = t.faces;
+  m.uv_faces = t.faces;
+  return m;
+}
+
+}  // namespace
+
+PatchRun patch(const ConnectedMesh& mesh, const std::string& name, const std::string& out_dir, const PatchOptions& o) {
+  const int n = o.grid;
+  if (n < 4) throw Unsupported("patch: a grid of " + std::to_string(n) + " is below 4 points per side");
+  if (n > 4096) throw Unsupported("patch: a grid of " + std::to_string(n) + " is above 4096 points per side");
+  if (o.move && (o.move->i < 0 || o.move->i >= n || o.move->j < 0 || o.move->j >= n))
+    throw Unsupported("patch: --move names control point (" + std::to_string(o.move->i) + ", " +
+                      std::to_string(o.move->j) + ") outside the " + std::to_string(n) + " x " + std::to_string(n) +
+                      " net");
+  const int R = o.resolution > 0 ? o.resolution : 3 * (n - 1) + 1;
+  if (R < 2 || R > 4096) throw Unsupported("patch: a resolution of " + std::to_string(R) + " is outside 2 .. 4096");
+  OutputSetOptions so = o.output;
+  OutputSet out(out_dir, name, patch_files(name), so);  // checks every target before any work
+  auto t0 = std::chrono::steady_clock::now();
+  PatchRun run{unfold(mesh, o.unfold)};
+  const double unfold_ms = ms_since(t0);
+  if (!run.result.certificate.bijective)
+    throw NotCertified("patch: the map of " + name + " is not certified; no patch is written");
+  run.net = control_net(run.result, n);
+  t0 = std::chrono::steady_clock::now();
+  run.surface = tessellate(run.net.points, n, o.surface, R);
+  const double tessellate_ms = ms_since(t0);
+  std::vector<Vec3> moved_net;
+  if (o.move) {
+    moved_net = run.net.points;
+    auto& p = moved_net[static_cast<std::size_t>(o.move->j) * n + o.move->i];
+    for (int k = 0; k < 3; ++k) p[k] += o.move->delta[k];
+    run.moved = tessellate(moved_net, n, o.surface, R);
+  }
+  run.report = measure_patch(run.result, run.net, o.surface, run.surface);
+  const PatchReport& r = run.report;
+
+  std::size_t on_edge = 0, on_vertex = 0;
+  for (auto z : run.net.zeros) on_edge += z == 1, on_vertex += z == 2;
+  nlohmann::json j{
+      {"grid", n},
+      {"surface", patch_surface_name(o.surface)},
+      {"resolution", R},
+      {"map", {{"bijective", run.result.certificate.bijective},
+               {"arithmetic", run.result.drawing.arithmetic},
+               {"drawing", run.result.drawing.method},
+               {"l2_stretch", std::isfinite(run.result.quality.l2_stretch) ? nlohmann::json(run.result.quality.l2_stretch)
+                                                                             : nlohmann::json(nullptr)},
+               {"starved_share", run.result.quality.starved_share}}},
+      {"location", {{"structure", "uniform bucket grid over the square, double filter, exact rational test"},
+                    {"tie_rule", "p + e d1 + e^2 d2, d1 towards the square's centre, d2 its quarter turn"},
+                    {"cells", run.net.locate.cells},
+                    {"face_entries", run.net.locate.face_entries},
+                    {"exact_tests", run.net.locate.exact_tests},
+                    {"points_on_an_edge", on_edge},
+                    {"points_on_a_vertex", on_vertex},
+                    {"ms", run.net.locate_ms}}},
+      {"hausdorff_over_diagonal", {{"patch_to_surface", r.patch_to_surface},
+                                   {"surface_to_patch", r.surface_to_patch},
+                                   {"two_sided", r.two_sided},
+                                   {"samples_per_direction", r.hausdorff_samples},
+                                   {"method", "CGAL approximate_Hausdorff_distance (samples on the first mesh)"}}},
+      {"diagonal", r.diagonal},
+      {"spread", {{"neighbour_distance_over_diagonal", {{"min", r.spacing_min}, {"median", r.spacing_median},
+                                                         {"max", r.spacing_max}}},
+                  {"area_share_farther_than_two_spacings", r.far_area_share}}},
+      {"cut_gap_over_diagonal", r.cut_gap},
+      {"cut_gap_samples", r.gap_samples},
+      {"move", o.move ? nlohmann::json{{"i", o.move->i}, {"j", o.move->j}, {"delta", o.move->delta}}
+                      : nlohmann::json(nullptr)},
+      {"timings_ms", {{"load", o.load_ms}, {"unfold", unfold_ms}, {"locate", run.net.locate_ms},
+                      {"tessellate", tessellate_ms}, {"hausdorff", r.hausdorff_ms}, {"cut_gap", r.evaluate_ms}}}};
+  run.json = j.dump(2) + "\n";
+
+  run.net_path = out.stage(name + ".patch-net.obj");
+  write_text_file(run.net_path, net_obj(run.net));
+  write_text_file(out.stage(name + ".patch.obj"), surface_obj(run.surface, patch_surface_name(o.surface)));
+  if (o.move)
+    write_text_file(out.stage(name + ".patch-moved.obj"),
+                    surface_obj(run.moved, std::string(patch_surface_name(o.surface)) + ", one control point moved"));
+  std::vector<TexturedMesh> views{textured_mesh(run.result.disc, run.result.drawing), textured(run.surface)};
+  if (o.move) views.push_back(textured(run.moved));
+  RenderOptions ro;
+  ro.view_size = o.picture_size;
+  // With a move, look from the side of the moved point, across the
+  // displacement, so the bump shows in profile.
+  std::optional<Vec3> facing;
+  if (o.move) {
+    Vec3 c{0, 0, 0};
+    for (const auto& p : views[0].positions)
+      for (int k = 0; k < 3; ++k) c[k] += p[k] / static_cast<double>(views[0].positions.size());
+    const Vec3& p = run.net.points[static_cast<std::size_t>(o.move->j) * n + o.move->i];
+    const Vec3& dlt = o.move->delta;
+    const double dd = dlt[0] * dlt[0] + dlt[1] * dlt[1] + dlt[2] * dlt[2];
+    Vec3 w{p[0] - c[0], p[1] - c[1], p[2] - c[2]};
+    const double along = dd > 0 ? (w[0] * dlt[0] + w[1] * dlt[1] + w[2] * dlt[2]) / dd : 0;
+    for (int k = 0; k < 3; ++k) w[k] -= along * dlt[k];
+    facing = Vec3{c[0] + w[0], c[1] + w[1], c[2] + w[2]};
+  }
+  write_png(out.stage(name + ".patch.png"),
+            render_side_by_side(views, default_texture(), ro, facing ? &*facing : nullptr));
+  write_text_file(out.stage(name + ".patch.json"), run.json);
+  out.commit(name + ".patch.json");
+  const std::string dir = out_dir.empty() ? "." : out_dir;
+  run.net_path = dir + "/" + name + ".patch-net.obj";
+  run.patch_path = dir + "/" + name + ".patch.obj";
+  run.moved_path = o.move ? dir + "/" + name + ".patch-moved.obj" : "";
+  run.picture_path = dir + "/" + name + ".patch.png";
+  run.json_path = dir + "/" + name + ".patch.json";
+  return run;
+}
+
+}  // namespace cutfold
