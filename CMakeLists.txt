@@ -76,6 +76,7 @@ add_library(cutfold STATIC
   src/draw/rest_shapes.cpp
   src/draw/untangle.cpp
   src/locate/locate.cpp
+  src/overlay/overlay.cpp
   src/patch/patch.cpp
   src/quality/quality.cpp
   src/certify/certify.cpp

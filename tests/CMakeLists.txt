@@ -56,3 +56,4 @@ endif()
 
 cutfold_test(test_patch patch/test_patch.cpp)
 target_link_libraries(test_patch PRIVATE nlohmann_json::nlohmann_json)
+cutfold_test(test_overlay overlay/test_overlay.cpp)

@@ -5,8 +5,8 @@
 //   q_[i]         disc vertex i's drawing coordinates as rationals (exact)
 //   d_[i]         the same as doubles (the filter's copy)
 //   cell (cx, cy) the square [cx / G, (cx + 1) / G] x [cy / G, (cy + 1) / G]
-//   cell_faces_   the faces whose bounding box meets each cell, cell after
-//                 cell; cell c's run starts at cell_start_[c]
+//   faces_        (FaceGrid) the faces whose bounding box meets each cell,
+//                 cell after cell; cell c's run starts at start_[c]
 #include "cutfold/locate/locate.hpp"
 
 #include <algorithm>
@@ -34,41 +34,48 @@ mpq_class cross(const std::array<mpq_class, 2>& a, const std::array<mpq_class, 2
 
 }  // namespace
 
-PointLocator::PointLocator(const Disc& disc, const Drawing& drawing) : disc_(&disc) {
-  const std::size_t nV = disc.vertex_count(), nF = disc.triangles().size();
-  if (drawing.uv.size() != nV || (!drawing.exact_uv.empty() && drawing.exact_uv.size() != nV))
-    throw InternalError("PointLocator: the drawing does not match the disc");
-  q_.resize(nV);
-  d_ = drawing.uv;
-  for (std::size_t i = 0; i < nV; ++i)
+std::vector<std::array<mpq_class, 2>> exact_drawing_points(const Drawing& drawing) {
+  std::vector<std::array<mpq_class, 2>> q(drawing.uv.size());
+  for (std::size_t i = 0; i < q.size(); ++i)
     for (int k = 0; k < 2; ++k)
-      q_[i][k] = drawing.exact_uv.empty() ? mpq_class(drawing.uv[i][k]) : rational(drawing.exact_uv[i][k]);
+      q[i][k] = drawing.exact_uv.empty() ? mpq_class(drawing.uv[i][k]) : rational(drawing.exact_uv[i][k]);
+  return q;
+}
+
+FaceGrid::FaceGrid(const Disc& disc, const std::vector<std::array<double, 2>>& uv, double margin) {
+  const auto& tris = disc.triangles();
+  const std::size_t nF = tris.size();
   G_ = std::max(1, static_cast<int>(std::sqrt(static_cast<double>(nF))));
-  auto cell_of = [&](double x) { return std::clamp(static_cast<int>(std::floor(x * G_)), 0, G_ - 1); };
-  // Two passes (count, then fill): each face in every cell its bounding box
-  // meets, widened by the filter's margin so a point the exact test may
-  // accept is never in a cell that misses the face.
-  const double margin = 1e-9;
+  // Two passes (count, then fill).
   std::vector<std::array<int, 4>> box(nF);
   std::vector<std::uint32_t> count(static_cast<std::size_t>(G_) * G_ + 1, 0);
-  const auto& tris = disc.triangles();
   for (std::size_t f = 0; f < nF; ++f) {
     double lo[2] = {1e300, 1e300}, hi[2] = {-1e300, -1e300};
     for (auto v : tris[f])
-      for (int k = 0; k < 2; ++k) lo[k] = std::min(lo[k], d_[v][k]), hi[k] = std::max(hi[k], d_[v][k]);
+      for (int k = 0; k < 2; ++k) lo[k] = std::min(lo[k], uv[v][k]), hi[k] = std::max(hi[k], uv[v][k]);
     box[f] = {cell_of(lo[0] - margin), cell_of(hi[0] + margin), cell_of(lo[1] - margin), cell_of(hi[1] + margin)};
     for (int y = box[f][2]; y <= box[f][3]; ++y)
-      for (int x = box[f][0]; x <= box[f][1]; ++x) ++count[static_cast<std::size_t>(y) * G_ + x + 1];
+      for (int x = box[f][0]; x <= box[f][1]; ++x) ++count[index(x, y) + 1];
   }
   for (std::size_t c = 1; c < count.size(); ++c) count[c] += count[c - 1];
-  cell_start_ = count;
-  cell_faces_.assign(count.back(), 0);
+  start_ = count;
+  faces_.assign(count.back(), 0);
   for (std::size_t f = 0; f < nF; ++f)
     for (int y = box[f][2]; y <= box[f][3]; ++y)
-      for (int x = box[f][0]; x <= box[f][1]; ++x)
-        cell_faces_[count[static_cast<std::size_t>(y) * G_ + x]++] = static_cast<std::uint32_t>(f);
-  stats_.cells = static_cast<std::size_t>(G_) * G_;
-  stats_.face_entries = cell_faces_.size();
+      for (int x = box[f][0]; x <= box[f][1]; ++x) faces_[count[index(x, y)]++] = static_cast<std::uint32_t>(f);
+}
+
+int FaceGrid::cell_of(double x) const { return std::clamp(static_cast<int>(std::floor(x * G_)), 0, G_ - 1); }
+
+// The filter's margin, 1e-9 of the square, widens every bounding box, so a
+// point the exact test may accept is never in a cell that misses the face.
+PointLocator::PointLocator(const Disc& disc, const Drawing& drawing)
+    : disc_(&disc), q_(exact_drawing_points(drawing)), d_(drawing.uv), grid_(disc, drawing.uv, 1e-9) {
+  if (drawing.uv.size() != disc.vertex_count() ||
+      (!drawing.exact_uv.empty() && drawing.exact_uv.size() != disc.vertex_count()))
+    throw InternalError("PointLocator: the drawing does not match the disc");
+  stats_.cells = static_cast<std::size_t>(grid_.cells_per_side()) * grid_.cells_per_side();
+  stats_.face_entries = grid_.entries();
 }
 
 PointLocator::~PointLocator() = default;
@@ -122,13 +129,10 @@ FaceLocation PointLocator::locate(const mpq_class& u_in, const mpq_class& v_in) 
   u.canonicalize();
   v.canonicalize();
   if (u < 0 || u > 1 || v < 0 || v > 1) throw Unsupported("locate: the point is outside the unit square");
-  const double du = u.get_d(), dv = v.get_d();
-  const int cx = std::clamp(static_cast<int>(std::floor(du * G_)), 0, G_ - 1);
-  const int cy = std::clamp(static_cast<int>(std::floor(dv * G_)), 0, G_ - 1);
-  const std::size_t c = static_cast<std::size_t>(cy) * G_ + cx;
+  const int cx = grid_.cell_of(u.get_d()), cy = grid_.cell_of(v.get_d());
   FaceLocation loc;
-  for (std::uint32_t i = cell_start_[c]; i < cell_start_[c + 1]; ++i)
-    if (holds(cell_faces_[i], u, v, &loc)) return loc;
+  for (const std::uint32_t* f = grid_.begin(cx, cy); f != grid_.end(cx, cy); ++f)
+    if (holds(*f, u, v, &loc)) return loc;
   // The filter's margin covers the cell's own faces; a miss means the
   // drawing does not tile the square.
   throw InternalError("locate: no face of the drawing holds the point (" + u.get_str() + ", " + v.get_str() + ")");

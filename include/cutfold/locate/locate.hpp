@@ -24,6 +24,30 @@ struct FaceLocation {
   int zeros() const { return (bary[0] == 0) + (bary[1] == 0) + (bary[2] == 0); }
 };
 
+// A drawing's coordinates as exact rationals: its doubles, or its big
+// floats when exact_uv is set (what its certificate judged).
+std::vector<std::array<mpq_class, 2>> exact_drawing_points(const Drawing& drawing);
+
+// A drawing's faces bucketed on a uniform G x G grid of the unit square
+// (G about the square root of the face count): each face listed in every
+// cell its bounding box, widened by `margin`, meets. Cost: O(F + total
+// bounding-box cells) to build.
+class FaceGrid {
+ public:
+  FaceGrid(const Disc& disc, const std::vector<std::array<double, 2>>& uv, double margin);
+  int cells_per_side() const { return G_; }
+  int cell_of(double x) const;  // clamped to 0 .. G - 1
+  // The faces listed in cell (cx, cy): [first, last).
+  const std::uint32_t* begin(int cx, int cy) const { return faces_.data() + start_[index(cx, cy)]; }
+  const std::uint32_t* end(int cx, int cy) const { return faces_.data() + start_[index(cx, cy) + 1]; }
+  std::size_t entries() const { return faces_.size(); }
+
+ private:
+  std::size_t index(int cx, int cy) const { return static_cast<std::size_t>(cy) * G_ + cx; }
+  int G_ = 1;
+  std::vector<std::uint32_t> start_, faces_;
+};
+
 struct LocateStats {
   std::size_t cells = 0;             // bucket grid cells
   std::size_t face_entries = 0;      // face references in the cells
@@ -66,8 +90,7 @@ class PointLocator {
   const Disc* disc_;
   std::vector<std::array<mpq_class, 2>> q_;      // exact coordinates
   std::vector<std::array<double, 2>> d_;         // their doubles (filter)
-  int G_ = 1;                                    // cells per side
-  std::vector<std::uint32_t> cell_start_, cell_faces_;
+  FaceGrid grid_;
   mutable LocateStats stats_;
 };
 

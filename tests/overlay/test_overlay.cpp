@@ -1,0 +1,153 @@
+// The exact overlay of two drawings of the square and its common
+// refinement: hand-made triangulations with the degenerate cases (shared
+// boundary, a shared diagonal, a vertex on an edge, crossings at corners),
+// and maps of CGAL's meshes onto each other, judged by exact areas computed
+// here (every overlay face convex and counter-clockwise, the faces' areas
+// summing to the square's and to each triangle's of A and of B, every
+// vertex reproduced by its barycentric coordinates in both).
+#include <gtest/gtest.h>
+
+#include <map>
+
+#include "cutfold/overlay/overlay.hpp"
+#include "cutfold/pipeline.hpp"
+
+using namespace cutfold;
+
+namespace {
+
+using Q = std::array<mpq_class, 2>;
+
+mpq_class twice_area(const std::vector<Q>& p) {
+  mpq_class s = 0;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    const Q& a = p[i];
+    const Q& b = p[(i + 1) % p.size()];
+    s += a[0] * b[1] - a[1] * b[0];
+  }
+  return s;
+}
+
+// A disc in the plane (z = 0) from uv points and counter-clockwise triangles.
+std::pair<Disc, Drawing> planar(const std::vector<std::array<double, 2>>& uv,
+                                const std::vector<std::array<std::uint32_t, 3>>& tris) {
+  DiscData d;
+  d.triangles = tris;
+  for (std::size_t i = 0; i < uv.size(); ++i) {
+    d.points.push_back({uv[i][0], uv[i][1], 0});
+    d.surface_vertex.push_back(static_cast<std::uint32_t>(i));
+    d.input_vertex.push_back(static_cast<std::int64_t>(i));
+  }
+  d.mesh_vertices = uv.size();
+  std::map<std::pair<std::uint32_t, std::uint32_t>, int> e;
+  for (const auto& t : tris)
+    for (int k = 0; k < 3; ++k) ++e[{t[k], t[(k + 1) % 3]}];
+  std::map<std::uint32_t, std::uint32_t> next;
+  for (const auto& [k, n] : e)
+    if (!e.count({k.second, k.first})) next[k.first] = k.second;
+  std::uint32_t v = next.begin()->first;
+  do {
+    d.boundary.push_back(v);
+    v = next[v];
+  } while (v != d.boundary.front());
+  Drawing dr;
+  dr.uv = uv;
+  return {Disc::make(std::move(d), "test"), dr};
+}
+
+// Every invariant the issue names, checked with areas computed here.
+void expect_overlay_invariants(const Disc& a, const Drawing& da, const Disc& b, const Drawing& db) {
+  const Overlay o = overlay_drawings(a, da, b, db);
+  const CommonRefinement r = common_refinement(o, a, da, b, db);
+  ASSERT_FALSE(o.faces.empty());
+  mpq_class total = 0;
+  std::vector<mpq_class> by_a(a.triangles().size(), 0), by_b(b.triangles().size(), 0);
+  for (const auto& f : o.faces) {
+    std::vector<Q> poly;
+    for (auto c : f.corners) poly.push_back(o.points[c]);
+    ASSERT_GE(poly.size(), 3u);
+    for (std::size_t i = 0; i < poly.size(); ++i) {  // convex, counter-clockwise, no straight corners
+      const Q &p = poly[i], &q = poly[(i + 1) % poly.size()], &s = poly[(i + 2) % poly.size()];
+      EXPECT_GT((q[0] - p[0]) * (s[1] - p[1]) - (q[1] - p[1]) * (s[0] - p[0]), 0);
+    }
+    const mpq_class A = twice_area(poly);
+    total += A;
+    by_a[f.face_a] += A;
+    by_b[f.face_b] += A;
+  }
+  EXPECT_EQ(total, 2) << "the faces' areas sum to the square's";
+  auto tri_area = [](const Disc& d, const Drawing& dr, std::size_t t) {
+    std::vector<Q> p;
+    for (auto v : d.triangles()[t]) p.push_back({mpq_class(dr.uv[v][0]), mpq_class(dr.uv[v][1])});
+    return twice_area(p);
+  };
+  for (std::size_t t = 0; t < by_a.size(); ++t) EXPECT_EQ(by_a[t], tri_area(a, da, t)) << "A triangle " << t;
+  for (std::size_t t = 0; t < by_b.size(); ++t) EXPECT_EQ(by_b[t], tri_area(b, db, t)) << "B triangle " << t;
+  // Every vertex on both drawings, exactly.
+  for (std::size_t v = 0; v < o.points.size(); ++v) {
+    const RefinementVertex& rv = r.vertices[v];
+    for (int side = 0; side < 2; ++side) {
+      const Disc& d = side == 0 ? a : b;
+      const Drawing& dr = side == 0 ? da : db;
+      const auto& w = side == 0 ? rv.bary_a : rv.bary_b;
+      const auto& t = d.triangles()[side == 0 ? rv.face_a : rv.face_b];
+      mpq_class x = 0, y = 0, s = 0;
+      for (int k = 0; k < 3; ++k) {
+        EXPECT_GE(w[k], 0);
+        x += w[k] * mpq_class(dr.uv[t[k]][0]);
+        y += w[k] * mpq_class(dr.uv[t[k]][1]);
+        s += w[k];
+      }
+      EXPECT_EQ(s, 1);
+      EXPECT_EQ(x, o.points[v][0]);
+      EXPECT_EQ(y, o.points[v][1]);
+    }
+  }
+  // The refinement's triangles cover the faces: as many as corners - 2 per face.
+  std::size_t expect = 0;
+  for (const auto& f : o.faces) expect += f.corners.size() - 2;
+  EXPECT_EQ(r.triangles.size(), expect);
+}
+
+const std::vector<std::array<double, 2>> kSquare{{0, 0}, {1, 0}, {1, 1}, {0, 1}};
+
+}  // namespace
+
+TEST(Overlay, HandMadeTriangulationsWithEveryDegenerateCase) {
+  auto [diag1, d1] = planar(kSquare, {{0, 1, 2}, {0, 2, 3}});
+  auto [diag2, d2] = planar(kSquare, {{0, 1, 3}, {1, 2, 3}});
+  std::vector<std::array<double, 2>> centred = kSquare;
+  centred.push_back({0.5, 0.5});  // on both diagonals
+  auto [fan, d3] = planar(centred, {{0, 1, 4}, {1, 2, 4}, {2, 3, 4}, {3, 0, 4}});
+  std::vector<std::array<double, 2>> sides = kSquare;
+  sides.push_back({0.5, 0});  // a boundary vertex of one on the other's boundary edge
+  sides.push_back({1, 0.25});
+  auto [split, d4] = planar(sides, {{0, 4, 3}, {4, 5, 3}, {4, 1, 5}, {5, 2, 3}});
+  // Crossing diagonals: four faces meeting at the centre.
+  EXPECT_EQ(overlay_drawings(diag1, d1, diag2, d2).faces.size(), 4u);
+  expect_overlay_invariants(diag1, d1, diag2, d2);
+  // The same diagonal (collinear overlapping edges): the two triangles.
+  EXPECT_EQ(overlay_drawings(diag1, d1, diag1, d1).faces.size(), 2u);
+  expect_overlay_invariants(diag1, d1, diag1, d1);
+  // A vertex of B on A's diagonal, B's edges along it: four faces.
+  EXPECT_EQ(overlay_drawings(diag1, d1, fan, d3).faces.size(), 4u);
+  expect_overlay_invariants(diag1, d1, fan, d3);
+  expect_overlay_invariants(fan, d3, split, d4);
+  expect_overlay_invariants(split, d4, diag2, d2);
+}
+
+TEST(Overlay, MapsOfCgalMeshesOntoEachOther) {
+  const std::string dir = CUTFOLD_DATA_DIR;
+  UnfoldResult sphere = unfold(load_connected_mesh(dir + "/sphere.off"));
+  UnfoldResult torus = unfold(load_connected_mesh(dir + "/torus_quad.off"));
+  UnfoldOptions paper;
+  paper.cut.method = CutMethod::Paper;
+  paper.drawing = DrawingMethod::Tutte;
+  UnfoldResult genus2 = unfold(load_connected_mesh(dir + "/elk.off"), paper);
+  for (const UnfoldResult* u : {&sphere, &torus, &genus2}) ASSERT_TRUE(u->certificate.bijective);
+  expect_overlay_invariants(sphere.disc, sphere.drawing, torus.disc, torus.drawing);
+  expect_overlay_invariants(torus.disc, torus.drawing, genus2.disc, genus2.drawing);
+  // A drawing on itself: exactly its triangles.
+  EXPECT_EQ(overlay_drawings(sphere.disc, sphere.drawing, sphere.disc, sphere.drawing).faces.size(),
+            sphere.disc.triangles().size());
+}
