@@ -78,6 +78,7 @@ add_library(cutfold STATIC
   src/locate/locate.cpp
   src/overlay/overlay.cpp
   src/patch/patch.cpp
+  src/morph/morph.cpp
   src/quality/quality.cpp
   src/certify/certify.cpp
   src/certify/drawing_order.cpp

@@ -18,6 +18,7 @@
 #include "cutfold/io/write_cut.hpp"
 #include "cutfold/mesh/generate.hpp"
 #include "cutfold/mesh/surface.hpp"
+#include "cutfold/morph/morph.hpp"
 #include "cutfold/patch/patch.hpp"
 #include "cutfold/texture/texture.hpp"
 #include "cutfold/topology/topology.hpp"
@@ -358,6 +359,29 @@ int run_patch(const std::string& file, const std::string& out, const TextureArgs
   return 0;
 }
 
+int run_morph(const std::string& file_a, const std::string& file_b, const std::string& out, const TextureArgs& ta,
+              int frames, const std::string& normals, int picture) {
+  MorphOptions o;
+  o.unfold = unfold_options(ta);
+  o.frames = frames;
+  o.normals = normals == "linear" ? NormalInterpolation::Linear : NormalInterpolation::Frames;
+  o.picture_size = picture;
+  std::string name_a, name_b;
+  double ms = 0;
+  const ConnectedMesh a = load_input(file_a, name_a, ms);
+  const ConnectedMesh b = load_input(file_b, name_b, ms);
+  MorphRun run = morph(a, b, name_a + "-" + name_b, out, o);
+  if (o.unfold.progress) std::cerr << "\r\033[K" << std::flush;
+  std::cout << "maps: both certified bijective (" << run.a.drawing.arithmetic << ", " << run.b.drawing.arithmetic
+            << ")\n"
+            << "overlay: " << run.overlay.faces.size() << " faces, " << run.overlay.points.size() << " points (exact, at most "
+            << run.overlay.max_bits << " bits per coordinate) in " << run.overlay.ms << " ms\n"
+            << "common refinement: " << run.refinement.triangles.size() << " triangles, one connectivity for A and B\n"
+            << "wrote " << o.frames << " frames (" << run.frame_paths.front() << " .. " << run.frame_paths.back()
+            << "), " << run.strip_path << ", " << run.json_path << "\n";
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -419,6 +443,22 @@ int main(int argc, char** argv) {
       ->check(CLI::IsMember({"uniform", "length", "mean-value", "stretch"}));
   pat->add_option("--picture-size", pa.picture, "pixels per view in NAME.patch.png")->check(CLI::Range(64, 4096))
       ->capture_default_str();
+  std::string file_b, normals = "frames";
+  int frames = 10, strip_size = 240;
+  auto* mor = app.add_subcommand("morph", "section 5: the exact overlay of two maps, the common refinement, frames");
+  mor->add_option("A", file, "first connected mesh file")->required();
+  mor->add_option("B", file_b, "second connected mesh file")->required();
+  mor->add_option("--out", out, "output folder (created)")->capture_default_str();
+  mor->add_option("--frames", frames, "frames, A first and B last")->check(CLI::Range(2, 200))->capture_default_str();
+  mor->add_option("--normals", normals, "frames (section 5.2: in local bases) or linear")
+      ->check(CLI::IsMember({"frames", "linear"}))->capture_default_str();
+  mor->add_option("--cut", ta.cut, "short-loops (default) or paper")->check(CLI::IsMember({"short-loops", "paper"}))
+      ->capture_default_str();
+  mor->add_option("--drawing", ta.drawing, "as for texture")->check(CLI::IsMember({"optimized", "tutte", "fpp", "relax"}));
+  mor->add_option("--weights", ta.weights, "as for texture")
+      ->check(CLI::IsMember({"uniform", "length", "mean-value", "stretch"}));
+  mor->add_option("--picture-size", strip_size, "pixels per frame in NAME.frames.png")->check(CLI::Range(64, 4096))
+      ->capture_default_str();
   std::string exact, uv_picture;
   auto* cert = app.add_subcommand("certify", "exact injectivity verdict on any mesh with uv (exit 0 iff injective)");
   cert->add_option("FILE", file, "OBJ with vt and f v/vt")->required();
@@ -436,6 +476,7 @@ int main(int argc, char** argv) {
     if (*cut) return run_cut(file, out, picture);
     if (*cert) return run_certify(file, exact, uv_picture, json);
     if (*pat) return run_patch(file, out, ta, pa);
+    if (*mor) return run_morph(file, file_b, out, ta, frames, normals, strip_size);
     return run_texture(file, out, ta);
   } catch (const cutfold::Error& e) {
     std::cerr << "cutfold: error (" << cutfold::kind_name(e.kind()) << "): " << e.what() << "\n";

@@ -138,11 +138,14 @@ Image render_front_back(const TexturedMesh& mesh, const Image& texture, const Re
 }
 
 Image render_side_by_side(const std::vector<TexturedMesh>& meshes, const Image& texture, const RenderOptions& options,
-                          const std::array<double, 3>* facing) {
+                          const std::array<double, 3>* facing, bool fit_all) {
   const int S = options.view_size;
   Image out = blank(S * static_cast<int>(std::max<std::size_t>(1, meshes.size())), S);
   if (meshes.empty() || meshes[0].positions.empty()) return out;
-  Camera cam = fit_camera(meshes[0].positions);
+  std::vector<std::array<double, 3>> all;
+  if (fit_all)
+    for (const auto& m : meshes) all.insert(all.end(), m.positions.begin(), m.positions.end());
+  Camera cam = fit_camera(fit_all ? all : meshes[0].positions);
   if (facing) {
     // Look at the centre from the side of `facing`: the front view's eye
     // is at centre + axis * distance.

@@ -7,8 +7,13 @@
 // vertex reproduced by its barycentric coordinates in both).
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <filesystem>
+#include <fstream>
 #include <map>
 
+#include "cutfold/error.hpp"
+#include "cutfold/morph/morph.hpp"
 #include "cutfold/overlay/overlay.hpp"
 #include "cutfold/pipeline.hpp"
 
@@ -150,4 +155,78 @@ TEST(Overlay, MapsOfCgalMeshesOntoEachOther) {
   // A drawing on itself: exactly its triangles.
   EXPECT_EQ(overlay_drawings(sphere.disc, sphere.drawing, sphere.disc, sphere.drawing).faces.size(),
             sphere.disc.triangles().size());
+}
+
+namespace {
+// Distance from p to the surface, for a point expected on it: the least
+// distance to its projection onto a triangle whose closed face holds that
+// projection (brute force over the triangles, written here).
+double distance_to_surface(const std::array<double, 3>& p, const Disc& disc) {
+  const auto& d = disc.data();
+  double best = 1e300;
+  for (const auto& t : d.triangles) {
+    std::array<double, 3> a = d.points[d.surface_vertex[t[0]]], b = d.points[d.surface_vertex[t[1]]],
+                          c = d.points[d.surface_vertex[t[2]]];
+    // p lies on the surface: on some triangle, where its projection onto
+    // the triangle's plane falls inside the triangle and is p itself.
+    auto sub = [](const std::array<double, 3>& x, const std::array<double, 3>& y) {
+      return std::array<double, 3>{x[0] - y[0], x[1] - y[1], x[2] - y[2]};
+    };
+    auto dot = [](const std::array<double, 3>& x, const std::array<double, 3>& y) {
+      return x[0] * y[0] + x[1] * y[1] + x[2] * y[2];
+    };
+    const auto e1 = sub(b, a), e2 = sub(c, a), w = sub(p, a);
+    const double d11 = dot(e1, e1), d12 = dot(e1, e2), d22 = dot(e2, e2), den = d11 * d22 - d12 * d12;
+    if (!(den > 0)) continue;
+    const double s = (d22 * dot(w, e1) - d12 * dot(w, e2)) / den, u = (d11 * dot(w, e2) - d12 * dot(w, e1)) / den;
+    if (s < -1e-9 || u < -1e-9 || s + u > 1 + 1e-9) continue;  // projection outside: not the triangle holding p
+    std::array<double, 3> q;
+    for (int k = 0; k < 3; ++k) q[k] = a[k] + s * e1[k] + u * e2[k];
+    const auto r = sub(p, q);
+    best = std::min(best, std::sqrt(dot(r, r)));
+  }
+  return best;
+}
+}  // namespace
+
+TEST(Morph, FramesRunFromAOntoBWithOneConnectivity) {
+  const std::string dir = CUTFOLD_DATA_DIR;
+  ConnectedMesh a = load_connected_mesh(dir + "/sphere.off");
+  ConnectedMesh b = load_connected_mesh(dir + "/torus_quad.off");
+  const auto out = std::filesystem::temp_directory_path() / ("cutfold-morph-" + std::to_string(::getpid()));
+  MorphOptions o;
+  o.frames = 4;
+  o.picture_size = 64;
+  MorphRun run = morph(a, b, "s-t", out.string(), o);
+  ASSERT_EQ(run.frames.size(), 4u);
+  ASSERT_EQ(run.frame_paths.size(), 4u);
+  for (const auto& p : run.frame_paths) EXPECT_TRUE(std::filesystem::exists(p)) << p;
+  EXPECT_TRUE(std::filesystem::exists(run.strip_path));
+  // Frame 0 lies on A, the last frame on B (up to the rounding of the points).
+  for (std::size_t v = 0; v < run.frames[0].points.size(); v += 5) {
+    EXPECT_LT(distance_to_surface(run.frames.front().points[v], run.a.disc), 1e-12) << v;
+    EXPECT_LT(distance_to_surface(run.frames.back().points[v], run.b.disc), 1e-12) << v;
+  }
+  for (const auto& f : run.frames)
+    for (const auto& n : f.normals) EXPECT_NEAR(n[0] * n[0] + n[1] * n[1] + n[2] * n[2], 1.0, 1e-9);
+  // The frames share the refinement's triangles: every OBJ has the same f lines.
+  auto faces_of = [](const std::string& path) {
+    std::ifstream in(path);
+    std::string line, all;
+    while (std::getline(in, line))
+      if (line.rfind("f ", 0) == 0) all += line + "\n";
+    return all;
+  };
+  const std::string f0 = faces_of(run.frame_paths.front());
+  EXPECT_FALSE(f0.empty());
+  for (const auto& p : run.frame_paths) EXPECT_EQ(faces_of(p), f0) << p;
+  // Linear normals differ from the frames' only in between.
+  o.normals = NormalInterpolation::Linear;
+  MorphRun lin = morph(a, b, "s-t", out.string(), o);
+  EXPECT_EQ(lin.frames.front().normals, run.frames.front().normals);
+  EXPECT_EQ(lin.frames.back().normals, run.frames.back().normals);
+  EXPECT_NE(lin.frames[1].normals, run.frames[1].normals);
+  o.frames = 1;
+  EXPECT_THROW(morph(a, b, "s-t", out.string(), o), Unsupported);
+  std::filesystem::remove_all(out);
 }

@@ -265,3 +265,20 @@ TEST(Cli, PatchWritesTheNetTheSurfaceThePictureAndTheReport) {
   fs::remove_all(dir);
   fs::remove_all(bad);
 }
+
+TEST(Cli, MorphWritesFramesStripAndReport) {
+  fs::path dir = temp("morph");
+  const std::string data = CUTFOLD_DATA_DIR;
+  CommandResult r = run("morph " + data + "/sphere.off " + data + "/torus_quad.off --frames 3 --picture-size 64 --out " +
+                        dir.string());
+  EXPECT_EQ(r.code, 0) << r.out;
+  for (const char* f : {"sphere-torus_quad.frame-0.obj", "sphere-torus_quad.frame-2.obj", "sphere-torus_quad.frames.png",
+                        "sphere-torus_quad.morph.json"})
+    EXPECT_TRUE(fs::exists(dir / f)) << f;
+  EXPECT_FALSE(fs::exists(dir / "sphere-torus_quad.frame-3.obj"));
+  r = run("morph " + data + "/sphere.off --out " + dir.string());
+  EXPECT_EQ(r.code, 2) << r.out;
+  r = run("morph " + data + "/sphere.off " + data + "/sphere.off --frames 1 --out " + dir.string());
+  EXPECT_EQ(r.code, 2) << r.out;
+  fs::remove_all(dir);
+}

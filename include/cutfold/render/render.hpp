@@ -33,9 +33,11 @@ Image render_front_back(const TexturedMesh& mesh, const Image& texture, const Re
 // to the first mesh (front view, same light): an object beside surfaces
 // that approximate it (the patch picture). With `facing`, the camera looks
 // at the first mesh's centre from the side of that point (a moved control
-// point shows). Cost: O(sum of F + pixels).
+// point shows). With `fit_all`, the camera is fitted to every mesh's points
+// together (frames of a morph that moves). Cost: O(sum of F + pixels).
 Image render_side_by_side(const std::vector<TexturedMesh>& meshes, const Image& texture,
-                          const RenderOptions& options = {}, const std::array<double, 3>* facing = nullptr);
+                          const RenderOptions& options = {}, const std::array<double, 3>* facing = nullptr,
+                          bool fit_all = false);
 
 // The uv layout: every face filled with its colour (RGB per face) and
 // outlined, scaled to fit a size x size picture (uv bounding box, aspect

@@ -1,0 +1,73 @@
+// Metamorphosis (§5): two objects mapped to the unit square, their exact
+// overlay and common refinement (modified-A and modified-B, one
+// connectivity), and frames interpolating between them: positions
+// linearly, vertex normals either linearly or in the local frames of §5.2.
+#pragma once
+
+#include <array>
+#include <string>
+#include <vector>
+
+#include "cutfold/io/output_set.hpp"
+#include "cutfold/overlay/overlay.hpp"
+#include "cutfold/pipeline.hpp"
+
+namespace cutfold {
+
+enum class NormalInterpolation { Frames, Linear };
+
+struct MorphOptions {
+  int frames = 10;                                        // at least 2: frame 0 is A, the last is B
+  NormalInterpolation normals = NormalInterpolation::Frames;
+  UnfoldOptions unfold;                                   // both maps
+  int picture_size = 240;                                 // pixels per frame in the strip
+  OutputSetOptions output;
+};
+
+// One frame: positions and unit vertex normals over the refinement's
+// triangles (shared by every frame).
+struct MorphFrame {
+  std::vector<std::array<double, 3>> points, normals;
+};
+
+// Vertex normals of modified-A (or B) as the surface's own smooth normals:
+// per original vertex the area-weighted normal of its faces, interpolated
+// at each refinement vertex by its barycentric coordinates, normalized.
+std::vector<std::array<double, 3>> surface_normals_at(const Disc& disc, const std::vector<std::uint32_t>& face,
+                                                      const std::vector<std::array<double, 3>>& bary);
+
+// The frames at t = k / (frames - 1). Frames (§5.2): each vertex normal is
+// written in the basis (e, n x e, n) at its vertex, n the average of the
+// normals of the refinement triangles around it, e the first edge of the
+// vertex made orthogonal to n; the coordinates are interpolated linearly,
+// the basis rebuilt from the frame's positions, and the normal taken back
+// to world space. Where n vanishes or e is parallel to n (a degenerate
+// fan), the normal is interpolated linearly instead (proofs/morph.md).
+std::vector<MorphFrame> morph_frames(const CommonRefinement& r, const std::vector<std::array<double, 3>>& normals_a,
+                                     const std::vector<std::array<double, 3>>& normals_b, int frames,
+                                     NormalInterpolation how);
+
+struct MorphRun {
+  UnfoldResult a, b;
+  Overlay overlay{};
+  CommonRefinement refinement{};
+  std::vector<MorphFrame> frames{};
+  std::string json{};
+  std::vector<std::string> frame_paths{};
+  std::string strip_path{}, json_path{};
+};
+
+// The files a morph run for NAME (A-B) owns.
+std::vector<std::string> morph_files(const std::string& name, int frames);
+
+// Maps both objects, overlays them, refines, interpolates and writes in
+// out_dir (together or not at all): NAME.frame-K.obj for every frame (v,
+// vn, f v//vn; K from 0), NAME.frames.png (the frames rendered side by
+// side from one camera, the square's checkerboard on every frame so the
+// correspondence shows) and NAME.morph.json (both maps' verdicts, the
+// overlay's counts, bits and times). Throws NotCertified when a map is not
+// certified, Unsupported for fewer than 2 or more than 200 frames.
+MorphRun morph(const ConnectedMesh& a, const ConnectedMesh& b, const std::string& name, const std::string& out_dir,
+               const MorphOptions& options = {});
+
+}  // namespace cutfold

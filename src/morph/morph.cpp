@@ -1,0 +1,221 @@
+// Metamorphosis: both maps, the overlay and refinement, the frames and the
+// files of a morph run.
+//
+// Glossary:
+//   r          the common refinement: vertices are overlay points, its
+//              triangles are shared by modified-A, modified-B and every frame
+//   first[v]   the corner after v in the first refinement triangle holding v
+//              (the edge e of v's local basis)
+#include "cutfold/morph/morph.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "cutfold/error.hpp"
+#include "cutfold/io/write_texture.hpp"
+#include "cutfold/render/image.hpp"
+#include "cutfold/render/render.hpp"
+
+namespace cutfold {
+namespace {
+
+using Vec3 = std::array<double, 3>;
+
+Vec3 sub(const Vec3& a, const Vec3& b) { return {a[0] - b[0], a[1] - b[1], a[2] - b[2]}; }
+Vec3 cross(const Vec3& a, const Vec3& b) {
+  return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
+}
+double dot(const Vec3& a, const Vec3& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
+double norm(const Vec3& a) { return std::sqrt(dot(a, a)); }
+Vec3 scaled(const Vec3& a, double s) { return {a[0] * s, a[1] * s, a[2] * s}; }
+Vec3 add(const Vec3& a, const Vec3& b) { return {a[0] + b[0], a[1] + b[1], a[2] + b[2]}; }
+Vec3 unit(const Vec3& a) {
+  const double l = norm(a);
+  return l > 0 ? scaled(a, 1 / l) : Vec3{0, 0, 0};
+}
+
+double ms_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+}
+
+// The local basis (e, b, n) of every vertex from positions p, or invalid
+// where the average face normal vanishes or the edge is parallel to it.
+struct Basis {
+  Vec3 e, b, n;
+  bool valid = false;
+};
+std::vector<Basis> bases(const std::vector<std::array<std::uint32_t, 3>>& tris, const std::vector<std::uint32_t>& first,
+                         const std::vector<Vec3>& p) {
+  std::vector<Vec3> sum(p.size(), Vec3{0, 0, 0});
+  for (const auto& t : tris) {
+    const Vec3 c = cross(sub(p[t[1]], p[t[0]]), sub(p[t[2]], p[t[0]]));  // twice the area: area weights
+    for (auto v : t) sum[v] = add(sum[v], c);
+  }
+  std::vector<Basis> out(p.size());
+  for (std::size_t v = 0; v < p.size(); ++v) {
+    const double l = norm(sum[v]);
+    if (!(l > 0) || first[v] == UINT32_MAX) continue;
+    Basis& B = out[v];
+    B.n = scaled(sum[v], 1 / l);
+    const Vec3 e = sub(p[first[v]], p[v]);
+    const Vec3 ep = sub(e, scaled(B.n, dot(e, B.n)));
+    const double le = norm(ep);
+    if (!(le > 1e-12 * norm(e))) continue;
+    B.e = scaled(ep, 1 / le);
+    B.b = cross(B.n, B.e);
+    B.valid = true;
+  }
+  return out;
+}
+
+std::string frame_obj(const MorphFrame& f, const std::vector<std::array<std::uint32_t, 3>>& tris, int k, double t) {
+  std::ostringstream o;
+  o << "# cutfold morph frame " << k << " (t = " << format_double(t) << ")\n";
+  for (const auto& p : f.points) o << "v " << format_double(p[0]) << ' ' << format_double(p[1]) << ' ' << format_double(p[2]) << '\n';
+  for (const auto& n : f.normals) o << "vn " << format_double(n[0]) << ' ' << format_double(n[1]) << ' ' << format_double(n[2]) << '\n';
+  for (const auto& tr : tris)
+    o << "f " << tr[0] + 1 << "//" << tr[0] + 1 << ' ' << tr[1] + 1 << "//" << tr[1] + 1 << ' ' << tr[2] + 1 << "//"
+      << tr[2] + 1 << '\n';
+  return o.str();
+}
+
+}  // namespace
+
+std::vector<std::array<double, 3>> surface_normals_at(const Disc& disc, const std::vector<std::uint32_t>& face,
+                                                      const std::vector<std::array<double, 3>>& bary) {
+  const auto& d = disc.data();
+  std::vector<Vec3> N(d.points.size(), Vec3{0, 0, 0});
+  for (const auto& t : d.triangles) {
+    const Vec3 &a = d.points[d.surface_vertex[t[0]]], &b = d.points[d.surface_vertex[t[1]]],
+               &c = d.points[d.surface_vertex[t[2]]];
+    const Vec3 n = cross(sub(b, a), sub(c, a));
+    for (auto v : t) N[d.surface_vertex[v]] = add(N[d.surface_vertex[v]], n);
+  }
+  std::vector<Vec3> out(face.size());
+  for (std::size_t i = 0; i < face.size(); ++i) {
+    const auto& t = d.triangles[face[i]];
+    Vec3 n{0, 0, 0};
+    for (int k = 0; k < 3; ++k) n = add(n, scaled(unit(N[d.surface_vertex[t[k]]]), bary[i][k]));
+    out[i] = unit(n);
+  }
+  return out;
+}
+
+std::vector<MorphFrame> morph_frames(const CommonRefinement& r, const std::vector<std::array<double, 3>>& na,
+                                     const std::vector<std::array<double, 3>>& nb, int frames,
+                                     NormalInterpolation how) {
+  const std::size_t nV = r.on_a.size();
+  std::vector<std::uint32_t> first(nV, UINT32_MAX);
+  for (const auto& t : r.triangles)
+    for (int k = 0; k < 3; ++k)
+      if (first[t[k]] == UINT32_MAX) first[t[k]] = t[(k + 1) % 3];
+  const std::vector<Basis> ba = bases(r.triangles, first, r.on_a), bb = bases(r.triangles, first, r.on_b);
+  // Coordinates of each end's normal in that end's basis.
+  std::vector<Vec3> ca(nV), cb(nV);
+  for (std::size_t v = 0; v < nV; ++v) {
+    if (ba[v].valid) ca[v] = {dot(na[v], ba[v].e), dot(na[v], ba[v].b), dot(na[v], ba[v].n)};
+    if (bb[v].valid) cb[v] = {dot(nb[v], bb[v].e), dot(nb[v], bb[v].b), dot(nb[v], bb[v].n)};
+  }
+  std::vector<MorphFrame> out(frames);
+  for (int k = 0; k < frames; ++k) {
+    const double t = static_cast<double>(k) / (frames - 1);
+    MorphFrame& f = out[k];
+    f.points.resize(nV);
+    for (std::size_t v = 0; v < nV; ++v) f.points[v] = add(scaled(r.on_a[v], 1 - t), scaled(r.on_b[v], t));
+    f.normals.resize(nV);
+    const std::vector<Basis> bt = how == NormalInterpolation::Frames ? bases(r.triangles, first, f.points)
+                                                                      : std::vector<Basis>(nV);
+    for (std::size_t v = 0; v < nV; ++v) {
+      const Vec3 linear = unit(add(scaled(na[v], 1 - t), scaled(nb[v], t)));
+      if (k == 0 || k == frames - 1) {
+        f.normals[v] = k == 0 ? na[v] : nb[v];  // the ends are A's and B's own normals
+      } else if (how == NormalInterpolation::Frames && ba[v].valid && bb[v].valid && bt[v].valid) {
+        const Vec3 c = add(scaled(ca[v], 1 - t), scaled(cb[v], t));
+        const Vec3 n = unit(add(add(scaled(bt[v].e, c[0]), scaled(bt[v].b, c[1])), scaled(bt[v].n, c[2])));
+        f.normals[v] = norm(n) > 0 ? n : linear;
+      } else {
+        f.normals[v] = norm(linear) > 0 ? linear : (bt[v].valid ? bt[v].n : Vec3{0, 0, 1});
+      }
+    }
+  }
+  return out;
+}
+
+std::vector<std::string> morph_files(const std::string& name, int) {
+  std::vector<std::string> f;
+  for (int k = 0; k < 200; ++k) f.push_back(name + ".frame-" + std::to_string(k) + ".obj");
+  f.push_back(name + ".frames.png");
+  f.push_back(name + ".morph.json");
+  return f;
+}
+
+MorphRun morph(const ConnectedMesh& ma, const ConnectedMesh& mb, const std::string& name, const std::string& out_dir,
+               const MorphOptions& o) {
+  if (o.frames < 2 || o.frames > 200)
+    throw Unsupported("morph: " + std::to_string(o.frames) + " frames is outside 2 .. 200");
+  OutputSet out(out_dir, name, morph_files(name, o.frames), o.output);  // every target checked before any work
+  auto t0 = std::chrono::steady_clock::now();
+  MorphRun run{unfold(ma, o.unfold), unfold(mb, o.unfold)};
+  const double unfold_ms = ms_since(t0);
+  if (!run.a.certificate.bijective || !run.b.certificate.bijective)
+    throw NotCertified("morph: a map of " + name + " is not certified; no morph is written");
+  run.overlay = overlay_drawings(run.a.disc, run.a.drawing, run.b.disc, run.b.drawing);
+  t0 = std::chrono::steady_clock::now();
+  run.refinement = common_refinement(run.overlay, run.a.disc, run.a.drawing, run.b.disc, run.b.drawing);
+  const double refine_ms = ms_since(t0);
+  const auto& rv = run.refinement.vertices;
+  std::vector<std::uint32_t> fa(rv.size()), fb(rv.size());
+  std::vector<Vec3> wa(rv.size()), wb(rv.size());
+  for (std::size_t v = 0; v < rv.size(); ++v) {
+    fa[v] = rv[v].face_a;
+    fb[v] = rv[v].face_b;
+    for (int k = 0; k < 3; ++k) wa[v][k] = rv[v].bary_a[k].get_d(), wb[v][k] = rv[v].bary_b[k].get_d();
+  }
+  t0 = std::chrono::steady_clock::now();
+  run.frames = morph_frames(run.refinement, surface_normals_at(run.a.disc, fa, wa),
+                            surface_normals_at(run.b.disc, fb, wb), o.frames, o.normals);
+  const double frames_ms = ms_since(t0);
+
+  nlohmann::json j{
+      {"a", {{"bijective", run.a.certificate.bijective}, {"faces", run.a.disc.triangles().size()},
+             {"drawing", run.a.drawing.method}, {"arithmetic", run.a.drawing.arithmetic}}},
+      {"b", {{"bijective", run.b.certificate.bijective}, {"faces", run.b.disc.triangles().size()},
+             {"drawing", run.b.drawing.method}, {"arithmetic", run.b.drawing.arithmetic}}},
+      {"overlay", {{"method", "triangle pairs from a bucket grid, clipped exactly in rationals"},
+                   {"faces", run.overlay.faces.size()},
+                   {"points", run.overlay.points.size()},
+                   {"candidate_pairs", run.overlay.candidate_pairs},
+                   {"max_bits_per_coordinate", run.overlay.max_bits}}},
+      {"refinement", {{"triangles", run.refinement.triangles.size()}, {"vertices", rv.size()}}},
+      {"frames", o.frames},
+      {"normals", o.normals == NormalInterpolation::Frames ? "frames (section 5.2)" : "linear"},
+      {"timings_ms", {{"unfold_both", unfold_ms}, {"overlay", run.overlay.ms}, {"refine", refine_ms},
+                      {"frames", frames_ms}}}};
+  run.json = j.dump(2) + "\n";
+  for (int k = 0; k < o.frames; ++k)
+    write_text_file(out.stage(name + ".frame-" + std::to_string(k) + ".obj"),
+                    frame_obj(run.frames[k], run.refinement.triangles, k, static_cast<double>(k) / (o.frames - 1)));
+  std::vector<TexturedMesh> views;
+  for (const auto& f : run.frames) {
+    TexturedMesh m;
+    m.positions = f.points;
+    for (const auto& p : run.overlay.points) m.uv.push_back({p[0].get_d(), p[1].get_d()});
+    m.position_faces = run.refinement.triangles;
+    m.uv_faces = run.refinement.triangles;
+    views.push_back(std::move(m));
+  }
+  RenderOptions ro;
+  ro.view_size = o.picture_size;
+  write_png(out.stage(name + ".frames.png"), render_side_by_side(views, default_texture(), ro, nullptr, true));
+  write_text_file(out.stage(name + ".morph.json"), run.json);
+  out.commit(name + ".morph.json");
+  const std::string dir = out_dir.empty() ? "." : out_dir;
+  for (int k = 0; k < o.frames; ++k) run.frame_paths.push_back(dir + "/" + name + ".frame-" + std::to_string(k) + ".obj");
+  run.strip_path = dir + "/" + name + ".frames.png";
+  run.json_path = dir + "/" + name + ".morph.json";
+  return run;
+}
+
+}  // namespace cutfold
