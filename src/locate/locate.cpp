@@ -42,6 +42,18 @@ std::vector<std::array<mpq_class, 2>> exact_drawing_points(const Drawing& drawin
   return q;
 }
 
+std::array<double, 3> surface_point(const Disc& disc, std::uint32_t face, const std::array<mpq_class, 3>& bary) {
+  const auto& d = disc.data();
+  const auto& t = d.triangles[face];
+  std::array<double, 3> x{};
+  for (int c = 0; c < 3; ++c) {
+    mpq_class s = 0;
+    for (int k = 0; k < 3; ++k) s += bary[k] * mpq_class(d.points[d.surface_vertex[t[k]]][c]);
+    x[c] = s.get_d();
+  }
+  return x;
+}
+
 FaceGrid::FaceGrid(const Disc& disc, const std::vector<std::array<double, 2>>& uv, double margin) {
   const auto& tris = disc.triangles();
   const std::size_t nF = tris.size();
@@ -84,32 +96,26 @@ PointLocator::PointLocator(PointLocator&&) noexcept = default;
 // Face f holds the perturbed point p + e d1 + e^2 d2 (proofs/point_location.md):
 // for each edge (a, b) of the counter-clockwise face, the first non-zero of
 // orient(a, b, p), cross(b - a, d1), cross(b - a, d2) is positive.
-bool PointLocator::holds(std::uint32_t f, const mpq_class& u, const mpq_class& v, FaceLocation* out) const {
+bool PointLocator::holds(std::uint32_t f, const Query& q, FaceLocation* out) const {
   const auto& t = disc_->triangles()[f];
   // Double filter: a face whose closed triangle misses p by more than the
   // margin cannot hold the perturbed point.
-  {
-    const double pu = u.get_d(), pv = v.get_d();
-    for (int k = 0; k < 3; ++k) {
-      const auto& a = d_[t[k]];
-      const auto& b = d_[t[(k + 1) % 3]];
-      const double ex = b[0] - a[0], ey = b[1] - a[1];
-      const double o = ex * (pv - a[1]) - ey * (pu - a[0]);
-      if (o < -1e-9 * (std::abs(ex) + std::abs(ey)) - 1e-12) return false;
-    }
+  for (int k = 0; k < 3; ++k) {
+    const auto& a = d_[t[k]];
+    const auto& b = d_[t[(k + 1) % 3]];
+    const double ex = b[0] - a[0], ey = b[1] - a[1];
+    const double o = ex * (q.dv - a[1]) - ey * (q.du - a[0]);
+    if (o < -1e-9 * (std::abs(ex) + std::abs(ey)) - 1e-12) return false;
   }
   ++stats_.exact_tests;
-  mpq_class d1x = mpq_class(1, 2) - u, d1y = mpq_class(1, 2) - v;
-  if (d1x == 0 && d1y == 0) d1x = 1;
-  const mpq_class d2x = -d1y, d2y = d1x;
   std::array<mpq_class, 3> o;
   for (int k = 0; k < 3; ++k) {
     const auto& a = q_[t[k]];
     const auto& b = q_[t[(k + 1) % 3]];
-    o[k] = (b[0] - a[0]) * (v - a[1]) - (b[1] - a[1]) * (u - a[0]);
+    o[k] = (b[0] - a[0]) * (q.v - a[1]) - (b[1] - a[1]) * (q.u - a[0]);
     int s = sign(o[k]);
-    if (s == 0) s = sign(cross(a, b, d1x, d1y));
-    if (s == 0) s = sign(cross(a, b, d2x, d2y));
+    if (s == 0) s = sign(cross(a, b, q.d1x, q.d1y));
+    if (s == 0) s = sign(cross(a, b, q.d2x, q.d2y));
     if (s <= 0) return false;
   }
   if (out) {
@@ -122,31 +128,40 @@ bool PointLocator::holds(std::uint32_t f, const mpq_class& u, const mpq_class& v
   return true;
 }
 
-FaceLocation PointLocator::locate(const mpq_class& u_in, const mpq_class& v_in) const {
+PointLocator::Query PointLocator::query(const mpq_class& u, const mpq_class& v) {
   // GMP's rationals must be canonical for arithmetic and comparison;
   // mpq_class(i, n) is not until canonicalized.
-  mpq_class u(u_in), v(v_in);
-  u.canonicalize();
-  v.canonicalize();
-  if (u < 0 || u > 1 || v < 0 || v > 1) throw Unsupported("locate: the point is outside the unit square");
-  const int cx = grid_.cell_of(u.get_d()), cy = grid_.cell_of(v.get_d());
-  FaceLocation loc;
-  for (const std::uint32_t* f = grid_.begin(cx, cy); f != grid_.end(cx, cy); ++f)
-    if (holds(*f, u, v, &loc)) return loc;
-  // The filter's margin covers the cell's own faces; a miss means the
-  // drawing does not tile the square.
-  throw InternalError("locate: no face of the drawing holds the point (" + u.get_str() + ", " + v.get_str() + ")");
+  Query q{u, v, 0, 0, 0, 0};
+  q.u.canonicalize();
+  q.v.canonicalize();
+  if (q.u < 0 || q.u > 1 || q.v < 0 || q.v > 1) throw Unsupported("locate: the point is outside the unit square");
+  q.d1x = mpq_class(1, 2) - q.u;
+  q.d1y = mpq_class(1, 2) - q.v;
+  if (q.d1x == 0 && q.d1y == 0) q.d1x = 1;
+  q.d2x = -q.d1y;
+  q.d2y = q.d1x;
+  q.du = q.u.get_d();
+  q.dv = q.v.get_d();
+  return q;
 }
 
-FaceLocation PointLocator::locate_brute_force(const mpq_class& u_in, const mpq_class& v_in) const {
-  mpq_class u(u_in), v(v_in);
-  u.canonicalize();
-  v.canonicalize();
-  if (u < 0 || u > 1 || v < 0 || v > 1) throw Unsupported("locate: the point is outside the unit square");
+FaceLocation PointLocator::locate(const mpq_class& u, const mpq_class& v) const {
+  const Query q = query(u, v);
+  const int cx = grid_.cell_of(q.du), cy = grid_.cell_of(q.dv);
+  FaceLocation loc;
+  for (const std::uint32_t* f = grid_.begin(cx, cy); f != grid_.end(cx, cy); ++f)
+    if (holds(*f, q, &loc)) return loc;
+  // The filter's margin covers the cell's own faces; a miss means the
+  // drawing does not tile the square.
+  throw InternalError("locate: no face of the drawing holds the point (" + q.u.get_str() + ", " + q.v.get_str() + ")");
+}
+
+FaceLocation PointLocator::locate_brute_force(const mpq_class& u, const mpq_class& v) const {
+  const Query q = query(u, v);
   FaceLocation loc;
   for (std::uint32_t f = 0; f < disc_->triangles().size(); ++f)
-    if (holds(f, u, v, &loc)) return loc;
-  throw InternalError("locate: no face of the drawing holds the point (" + u.get_str() + ", " + v.get_str() + ")");
+    if (holds(f, q, &loc)) return loc;
+  throw InternalError("locate: no face of the drawing holds the point (" + q.u.get_str() + ", " + q.v.get_str() + ")");
 }
 
 }  // namespace cutfold

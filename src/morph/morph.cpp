@@ -143,7 +143,7 @@ std::vector<MorphFrame> morph_frames(const CommonRefinement& r, const std::vecto
   return out;
 }
 
-std::vector<std::string> morph_files(const std::string& name, int) {
+std::vector<std::string> morph_files(const std::string& name) {
   std::vector<std::string> f;
   for (int k = 0; k < 200; ++k) f.push_back(name + ".frame-" + std::to_string(k) + ".obj");
   f.push_back(name + ".frames.png");
@@ -155,7 +155,7 @@ MorphRun morph(const ConnectedMesh& ma, const ConnectedMesh& mb, const std::stri
                const MorphOptions& o) {
   if (o.frames < 2 || o.frames > 200)
     throw Unsupported("morph: " + std::to_string(o.frames) + " frames is outside 2 .. 200");
-  OutputSet out(out_dir, name, morph_files(name, o.frames), o.output);  // every target checked before any work
+  OutputSet out(out_dir, name, morph_files(name), o.output);  // every target checked before any work
   auto t0 = std::chrono::steady_clock::now();
   MorphRun run{unfold(ma, o.unfold), unfold(mb, o.unfold)};
   const double unfold_ms = ms_since(t0);

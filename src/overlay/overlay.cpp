@@ -135,16 +135,6 @@ CommonRefinement common_refinement(const Overlay& o, const Disc& a, const Drawin
     for (int k = 0; k < 3; ++k) w[k] = orient(q[t[(k + 1) % 3]], q[t[(k + 2) % 3]], p) / total;
     return w;
   };
-  auto on_surface = [](const Disc& disc, const std::array<std::uint32_t, 3>& t, const std::array<mpq_class, 3>& w) {
-    const auto& d = disc.data();
-    std::array<double, 3> x{};
-    for (int c = 0; c < 3; ++c) {
-      mpq_class s = 0;
-      for (int k = 0; k < 3; ++k) s += w[k] * mpq_class(d.points[d.surface_vertex[t[k]]][c]);
-      x[c] = s.get_d();
-    }
-    return x;
-  };
   for (std::uint32_t f = 0; f < o.faces.size(); ++f) {
     const OverlayFace& face = o.faces[f];
     for (std::size_t k = 1; k + 1 < face.corners.size(); ++k) {
@@ -159,8 +149,8 @@ CommonRefinement common_refinement(const Overlay& o, const Disc& a, const Drawin
       v.face_b = face.face_b;
       v.bary_a = bary(a.triangles()[face.face_a], qa, o.points[c]);
       v.bary_b = bary(b.triangles()[face.face_b], qb, o.points[c]);
-      r.on_a[c] = on_surface(a, a.triangles()[face.face_a], v.bary_a);
-      r.on_b[c] = on_surface(b, b.triangles()[face.face_b], v.bary_b);
+      r.on_a[c] = surface_point(a, face.face_a, v.bary_a);
+      r.on_b[c] = surface_point(b, face.face_b, v.bary_b);
     }
   }
   return r;

@@ -110,7 +110,6 @@ ControlNet control_net(const UnfoldResult& unfolded, int n) {
   if (n < 4) throw Unsupported("control_net: a grid of " + std::to_string(n) + " is below 4 points per side");
   const auto t0 = std::chrono::steady_clock::now();
   PointLocator loc(unfolded.disc, unfolded.drawing);
-  const auto& d = unfolded.disc.data();
   ControlNet net;
   net.n = n;
   const std::size_t count = static_cast<std::size_t>(n) * n;
@@ -125,14 +124,8 @@ ControlNet control_net(const UnfoldResult& unfolded, int n) {
       v.canonicalize();
       const FaceLocation f = loc.locate(u, v);
       const std::size_t at = static_cast<std::size_t>(j) * n + i;
-      const auto& tri = unfolded.disc.triangles()[f.face];
-      // The surface point, exactly in rationals, rounded once; on the
-      // square's boundary it lies on the cut (proofs/point_location.md §4).
-      for (int c = 0; c < 3; ++c) {
-        mpq_class x = 0;
-        for (int k = 0; k < 3; ++k) x += f.bary[k] * mpq_class(d.points[d.surface_vertex[tri[k]]][c]);
-        net.points[at][c] = x.get_d();
-      }
+      // On the square's boundary the point lies on the cut (proofs/point_location.md §4).
+      net.points[at] = surface_point(unfolded.disc, f.face, f.bary);
       for (int k = 0; k < 3; ++k) net.bary[at][k] = f.bary[k].get_d();
       net.face[at] = f.face;
       net.zeros[at] = static_cast<std::uint8_t>(f.zeros());
@@ -455,8 +448,7 @@ PatchRun patch(const ConnectedMesh& mesh, const std::string& name, const std::st
                       {"tessellate", tessellate_ms}, {"hausdorff", r.hausdorff_ms}, {"cut_gap", r.evaluate_ms}}}};
   run.json = j.dump(2) + "\n";
 
-  run.net_path = out.stage(name + ".patch-net.obj");
-  write_text_file(run.net_path, net_obj(run.net));
+  write_text_file(out.stage(name + ".patch-net.obj"), net_obj(run.net));
   write_text_file(out.stage(name + ".patch.obj"), surface_obj(run.surface, patch_surface_name(o.surface)));
   if (o.move)
     write_text_file(out.stage(name + ".patch-moved.obj"),

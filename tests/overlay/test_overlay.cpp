@@ -16,6 +16,7 @@
 #include "cutfold/morph/morph.hpp"
 #include "cutfold/overlay/overlay.hpp"
 #include "cutfold/pipeline.hpp"
+#include "point_distance.hpp"
 
 using namespace cutfold;
 
@@ -158,33 +159,14 @@ TEST(Overlay, MapsOfCgalMeshesOntoEachOther) {
 }
 
 namespace {
-// Distance from p to the surface, for a point expected on it: the least
-// distance to its projection onto a triangle whose closed face holds that
-// projection (brute force over the triangles, written here).
+// Distance from p to the nearest triangle of the disc's surface (brute force).
 double distance_to_surface(const std::array<double, 3>& p, const Disc& disc) {
   const auto& d = disc.data();
   double best = 1e300;
-  for (const auto& t : d.triangles) {
-    std::array<double, 3> a = d.points[d.surface_vertex[t[0]]], b = d.points[d.surface_vertex[t[1]]],
-                          c = d.points[d.surface_vertex[t[2]]];
-    // p lies on the surface: on some triangle, where its projection onto
-    // the triangle's plane falls inside the triangle and is p itself.
-    auto sub = [](const std::array<double, 3>& x, const std::array<double, 3>& y) {
-      return std::array<double, 3>{x[0] - y[0], x[1] - y[1], x[2] - y[2]};
-    };
-    auto dot = [](const std::array<double, 3>& x, const std::array<double, 3>& y) {
-      return x[0] * y[0] + x[1] * y[1] + x[2] * y[2];
-    };
-    const auto e1 = sub(b, a), e2 = sub(c, a), w = sub(p, a);
-    const double d11 = dot(e1, e1), d12 = dot(e1, e2), d22 = dot(e2, e2), den = d11 * d22 - d12 * d12;
-    if (!(den > 0)) continue;
-    const double s = (d22 * dot(w, e1) - d12 * dot(w, e2)) / den, u = (d11 * dot(w, e2) - d12 * dot(w, e1)) / den;
-    if (s < -1e-9 || u < -1e-9 || s + u > 1 + 1e-9) continue;  // projection outside: not the triangle holding p
-    std::array<double, 3> q;
-    for (int k = 0; k < 3; ++k) q[k] = a[k] + s * e1[k] + u * e2[k];
-    const auto r = sub(p, q);
-    best = std::min(best, std::sqrt(dot(r, r)));
-  }
+  for (const auto& t : d.triangles)
+    best = std::min(best, checker::point_triangle_distance(p, d.points[d.surface_vertex[t[0]]],
+                                                           d.points[d.surface_vertex[t[1]]],
+                                                           d.points[d.surface_vertex[t[2]]]));
   return best;
 }
 }  // namespace

@@ -28,6 +28,11 @@ struct FaceLocation {
 // floats when exact_uv is set (what its certificate judged).
 std::vector<std::array<mpq_class, 2>> exact_drawing_points(const Drawing& drawing);
 
+// The point of the surface at exact barycentric coordinates in disc face
+// `face`: the combination of its corners' surface points, computed in
+// rationals and rounded once (truncated towards zero, GMP's mpq_get_d).
+std::array<double, 3> surface_point(const Disc& disc, std::uint32_t face, const std::array<mpq_class, 3>& bary);
+
 // A drawing's faces bucketed on a uniform G x G grid of the unit square
 // (G about the square root of the face count): each face listed in every
 // cell its bounding box, widened by `margin`, meets. Cost: O(F + total
@@ -86,7 +91,14 @@ class PointLocator {
   const std::array<mpq_class, 2>& point(std::uint32_t i) const { return q_[i]; }
 
  private:
-  bool holds(std::uint32_t f, const mpq_class& u, const mpq_class& v, FaceLocation* out) const;
+  // A query point, canonical and inside the square, with its perturbation
+  // directions d1, d2 and its doubles (the filter's), made once per query.
+  struct Query {
+    mpq_class u, v, d1x, d1y, d2x, d2y;
+    double du = 0, dv = 0;
+  };
+  static Query query(const mpq_class& u, const mpq_class& v);
+  bool holds(std::uint32_t f, const Query& q, FaceLocation* out) const;
   const Disc* disc_;
   std::vector<std::array<mpq_class, 2>> q_;      // exact coordinates
   std::vector<std::array<double, 2>> d_;         // their doubles (filter)

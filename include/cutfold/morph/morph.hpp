@@ -57,8 +57,10 @@ struct MorphRun {
   std::string strip_path{}, json_path{};
 };
 
-// The files a morph run for NAME (A-B) owns.
-std::vector<std::string> morph_files(const std::string& name, int frames);
+// The files a morph run for NAME (A-B) owns: frames 0 .. 199 (the most a
+// run writes, so an earlier run's extra frames are removed), the strip and
+// the report.
+std::vector<std::string> morph_files(const std::string& name);
 
 // Maps both objects, overlays them, refines, interpolates and writes in
 // out_dir (together or not at all): NAME.frame-K.obj for every frame (v,
