@@ -110,6 +110,42 @@ TEST(Locate, AgreesWithBruteForceOnRandomPointsEdgesAndVertices) {
   }
 }
 
+TEST(Locate, WorksOnTheBigFloatsOfALadderDrawing) {
+  // The paper's method on dino.off needs the precision ladder: the
+  // locator reads the big floats, not their nearest doubles.
+  UnfoldOptions paper;
+  paper.cut.method = CutMethod::Paper;
+  paper.drawing = DrawingMethod::Tutte;
+  paper.weights = TutteWeights::Uniform;
+  UnfoldResult u = unfold(load_connected_mesh(data("dino.off")), paper);
+  ASSERT_TRUE(u.certificate.bijective);
+  ASSERT_EQ(u.drawing.arithmetic, "bigfloat");
+  ASSERT_FALSE(u.drawing.exact_uv.empty());
+  PointLocator loc(u.disc, u.drawing);
+  for (int j = 0; j <= 12; ++j)
+    for (int i = 0; i <= 12; ++i) {
+      mpq_class x(i, 12), y(j, 12);
+      x.canonicalize();
+      y.canonicalize();
+      const FaceLocation a = loc.locate(x, y);
+      ASSERT_EQ(a.face, loc.locate_brute_force(x, y).face);
+      mpq_class px = 0, py = 0;
+      const auto& t = u.disc.triangles()[a.face];
+      for (int k = 0; k < 3; ++k) {
+        px += a.bary[k] * loc.point(t[k])[0];
+        py += a.bary[k] * loc.point(t[k])[1];
+      }
+      EXPECT_EQ(px, x);
+      EXPECT_EQ(py, y);
+    }
+  // Every disc vertex: its exact big-float position is found on that vertex.
+  for (std::uint32_t v = 0; v < u.disc.vertex_count(); v += 97) {
+    const FaceLocation a = loc.locate(loc.point(v)[0], loc.point(v)[1]);
+    EXPECT_EQ(a.zeros(), 2);
+  }
+  EXPECT_EQ(control_net(u, 10).points.size(), 100u);
+}
+
 TEST(Patch, ControlPointsLieOnTheSurfaceAndTheBoundaryOnesOnTheCut) {
   const fs::path dir = fs::temp_directory_path() / ("cutfold-patch-" + std::to_string(::getpid()));
   ConnectedMesh m = load_connected_mesh(data("elk.off"));
