@@ -53,6 +53,7 @@ add_library(cutfold STATIC
   src/exact/dyadic.cpp
   src/exact/exact_points.cpp
   src/exact/dixon.cpp
+  src/exact/rational_points.cpp
   src/mesh/soup_readers.cpp
   src/mesh/build_surface.cpp
   src/mesh/generate.cpp
@@ -79,6 +80,7 @@ add_library(cutfold STATIC
   src/overlay/overlay.cpp
   src/patch/patch.cpp
   src/morph/morph.cpp
+  src/morph/correspondence.cpp
   src/quality/quality.cpp
   src/certify/certify.cpp
   src/certify/drawing_order.cpp

@@ -56,4 +56,5 @@ endif()
 
 cutfold_test(test_patch patch/test_patch.cpp)
 target_link_libraries(test_patch PRIVATE nlohmann_json::nlohmann_json)
-cutfold_test(test_overlay overlay/test_overlay.cpp)
+cutfold_test(test_overlay overlay/test_overlay.cpp exact/test_rational_points.cpp)
+cutfold_test(test_correspondence morph/test_correspondence.cpp)

@@ -378,8 +378,33 @@ int run_morph(const std::string& file_a, const std::string& file_b, const std::s
             << run.overlay.max_bits << " bits per coordinate) in " << run.overlay.ms << " ms\n"
             << "common refinement: " << run.refinement.triangles.size() << " triangles, one connectivity for A and B\n"
             << "wrote " << o.frames << " frames (" << run.frame_paths.front() << " .. " << run.frame_paths.back()
-            << "), " << run.strip_path << ", " << run.json_path << "\n";
+            << "), " << run.strip_path << ", " << run.correspondence_path << " (verified: "
+            << run.correspondence.claims.size() << " claims hold), " << run.json_path << "\n";
   return 0;
+}
+
+int run_verify_correspondence(const std::string& file_a, const std::string& file_b, const std::string& file,
+                              bool json) {
+  std::string name_a, name_b;
+  double ms = 0;
+  const ConnectedMesh a = load_input(file_a, name_a, ms);
+  const ConnectedMesh b = load_input(file_b, name_b, ms);
+  const Correspondence c = read_correspondence(file);
+  const CorrespondenceVerdict v = verify_correspondence(a, b, c);
+  if (json) {
+    nlohmann::json claims = nlohmann::json::object();
+    for (const auto& [what, held] : v.claims) claims[what] = held;
+    std::cout << nlohmann::json{{"holds", v.holds}, {"problem", v.problem}, {"claims", claims},
+                                {"vertices", v.vertices}, {"triangles", v.triangles}, {"ms", v.ms}}
+                     .dump(2)
+              << "\n";
+  } else {
+    for (const auto& [what, held] : v.claims) std::cout << (held ? "holds: " : "FAILS: ") << what << "\n";
+    std::cout << (v.holds ? "the correspondence holds: " : "the correspondence does not hold: ") << v.vertices
+              << " vertices, " << v.triangles << " triangles, checked exactly in " << v.ms << " ms\n";
+    if (!v.holds) std::cout << v.problem << "\n";
+  }
+  return v.holds ? 0 : exit_code(ErrorKind::NotCertified);
 }
 
 }  // namespace
@@ -459,6 +484,13 @@ int main(int argc, char** argv) {
       ->check(CLI::IsMember({"uniform", "length", "mean-value", "stretch"}));
   mor->add_option("--picture-size", strip_size, "pixels per frame in NAME.frames.png")->check(CLI::Range(64, 4096))
       ->capture_default_str();
+  std::string corr_file;
+  auto* ver = app.add_subcommand("verify-correspondence",
+                                 "re-check a morph's correspondence file against both meshes (exit 0 iff it holds)");
+  ver->add_option("A", file, "first mesh file, as given to morph")->required();
+  ver->add_option("B", file_b, "second mesh file, as given to morph")->required();
+  ver->add_option("FILE", corr_file, "the correspondence file (cutfold-correspondence 1)")->required();
+  ver->add_flag("--json", json, "print JSON");
   std::string exact, uv_picture;
   auto* cert = app.add_subcommand("certify", "exact injectivity verdict on any mesh with uv (exit 0 iff injective)");
   cert->add_option("FILE", file, "OBJ with vt and f v/vt")->required();
@@ -476,6 +508,7 @@ int main(int argc, char** argv) {
     if (*cut) return run_cut(file, out, picture);
     if (*cert) return run_certify(file, exact, uv_picture, json);
     if (*pat) return run_patch(file, out, ta, pa);
+    if (*ver) return run_verify_correspondence(file, file_b, corr_file, json);
     if (*mor) return run_morph(file, file_b, out, ta, frames, normals, strip_size);
     return run_texture(file, out, ta);
   } catch (const cutfold::Error& e) {

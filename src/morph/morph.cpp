@@ -147,6 +147,7 @@ std::vector<std::string> morph_files(const std::string& name) {
   std::vector<std::string> f;
   for (int k = 0; k < 200; ++k) f.push_back(name + ".frame-" + std::to_string(k) + ".obj");
   f.push_back(name + ".frames.png");
+  f.push_back(name + ".correspondence");
   f.push_back(name + ".morph.json");
   return f;
 }
@@ -177,6 +178,18 @@ MorphRun morph(const ConnectedMesh& ma, const ConnectedMesh& mb, const std::stri
   run.frames = morph_frames(run.refinement, surface_normals_at(run.a.disc, fa, wa),
                             surface_normals_at(run.b.disc, fb, wb), o.frames, o.normals);
   const double frames_ms = ms_since(t0);
+  // The correspondence file's data, checked by the independent verifier
+  // before anything is written: a run that cannot prove it writes nothing.
+  t0 = std::chrono::steady_clock::now();
+  const Correspondence corr = make_correspondence(run.a, ma.mesh().number_of_faces(), run.b,
+                                                  mb.mesh().number_of_faces(), run.overlay, run.refinement);
+  run.correspondence = verify_correspondence(ma, mb, corr);
+  if (!run.correspondence.holds)
+    throw NotCertified("morph: the correspondence of " + name + " does not verify: " + run.correspondence.problem);
+  const std::string corr_text = correspondence_text(corr);
+  const double correspondence_ms = ms_since(t0);
+  nlohmann::json claims = nlohmann::json::object();
+  for (const auto& [what, held] : run.correspondence.claims) claims[what] = held;
 
   nlohmann::json j{
       {"a", {{"bijective", run.a.certificate.bijective}, {"faces", run.a.disc.triangles().size()},
@@ -189,10 +202,18 @@ MorphRun morph(const ConnectedMesh& ma, const ConnectedMesh& mb, const std::stri
                    {"candidate_pairs", run.overlay.candidate_pairs},
                    {"max_bits_per_coordinate", run.overlay.max_bits}}},
       {"refinement", {{"triangles", run.refinement.triangles.size()}, {"vertices", rv.size()}}},
+      {"correspondence", {{"file", name + ".correspondence"},
+                          {"holds", run.correspondence.holds},
+                          {"claims", claims},
+                          {"vertices", run.correspondence.vertices},
+                          {"triangles", run.correspondence.triangles},
+                          {"orientations_decided_by_doubles", run.correspondence.filtered_orientations},
+                          {"orientations_decided_by_rationals", run.correspondence.exact_orientations},
+                          {"verify_ms", run.correspondence.ms}}},
       {"frames", o.frames},
       {"normals", o.normals == NormalInterpolation::Frames ? "frames (section 5.2)" : "linear"},
       {"timings_ms", {{"unfold_both", unfold_ms}, {"overlay", run.overlay.ms}, {"refine", refine_ms},
-                      {"frames", frames_ms}}}};
+                      {"frames", frames_ms}, {"correspondence", correspondence_ms}}}};
   run.json = j.dump(2) + "\n";
   for (int k = 0; k < o.frames; ++k)
     write_text_file(out.stage(name + ".frame-" + std::to_string(k) + ".obj"),
@@ -209,12 +230,14 @@ MorphRun morph(const ConnectedMesh& ma, const ConnectedMesh& mb, const std::stri
   RenderOptions ro;
   ro.view_size = o.picture_size;
   write_png(out.stage(name + ".frames.png"), render_side_by_side(views, default_texture(), ro, nullptr, true));
+  write_text_file(out.stage(name + ".correspondence"), corr_text);
   write_text_file(out.stage(name + ".morph.json"), run.json);
   out.commit(name + ".morph.json");
   const std::string dir = out_dir.empty() ? "." : out_dir;
   for (int k = 0; k < o.frames; ++k) run.frame_paths.push_back(dir + "/" + name + ".frame-" + std::to_string(k) + ".obj");
   run.strip_path = dir + "/" + name + ".frames.png";
   run.json_path = dir + "/" + name + ".morph.json";
+  run.correspondence_path = dir + "/" + name + ".correspondence";
   return run;
 }
 

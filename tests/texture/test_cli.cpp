@@ -276,6 +276,19 @@ TEST(Cli, MorphWritesFramesStripAndReport) {
                         "sphere-torus_quad.morph.json"})
     EXPECT_TRUE(fs::exists(dir / f)) << f;
   EXPECT_FALSE(fs::exists(dir / "sphere-torus_quad.frame-3.obj"));
+  // The correspondence verifies against the two meshes, and not against others.
+  const std::string corr = (dir / "sphere-torus_quad.correspondence").string();
+  r = run("verify-correspondence " + data + "/sphere.off " + data + "/torus_quad.off " + corr);
+  EXPECT_EQ(r.code, 0) << r.out;
+  EXPECT_NE(r.out.find("the correspondence holds"), std::string::npos) << r.out;
+  r = run("verify-correspondence " + data + "/torus_quad.off " + data + "/sphere.off " + corr);
+  EXPECT_EQ(r.code, 8) << r.out;
+  EXPECT_NE(r.out.find("FAILS: A's disc refines A's surface"), std::string::npos) << r.out;
+  write(dir / "broken.correspondence", "cutfold-correspondence 1\nmap a 1 2\n");
+  r = run("verify-correspondence " + data + "/sphere.off " + data + "/torus_quad.off " +
+          (dir / "broken.correspondence").string());
+  EXPECT_EQ(r.code, 4) << r.out;
+  EXPECT_NE(r.out.find("line 2"), std::string::npos) << r.out;
   r = run("morph " + data + "/sphere.off --out " + dir.string());
   EXPECT_EQ(r.code, 2) << r.out;
   r = run("morph " + data + "/sphere.off " + data + "/sphere.off --frames 1 --out " + dir.string());

@@ -4,6 +4,7 @@
 
 #include <array>
 #include <cstdint>
+#include <string>
 #include <vector>
 
 namespace cutfold {
@@ -29,13 +30,19 @@ struct DiscData {
   std::size_t mesh_vertices = 0;  // number of points that are mesh vertices
 };
 
+// Whether triangles on vertices 0 .. V-1 form a triangulated closed disc,
+// from the triangles alone: every edge has one or two faces and two faces
+// on an edge run it in opposite directions; the faces are connected; every
+// vertex is used; V - E + F = 1; the edges with one face form exactly one
+// loop. Returns "" and the loop (the disc on its left) in `loop` when they
+// do, else the first problem found. Cost: O(F log F).
+std::string disc_problem(const std::vector<std::array<std::uint32_t, 3>>& triangles, std::size_t vertices,
+                         std::vector<std::uint32_t>* loop = nullptr);
+
 class Disc {
  public:
-  // Checks, from the triangles alone: every edge has one or two faces and
-  // two faces on an edge run it in opposite directions; the faces are
-  // connected; V - E + F = 1; the edges with one face form exactly one loop,
-  // and `boundary` walks it in its direction; every vertex is used, and the
-  // tables have matching sizes. Throws InternalError naming what failed:
+  // Checks disc_problem on the triangles, that `boundary` walks the loop
+  // in its direction, and that the tables have matching sizes. Throws InternalError naming what failed:
   // every disc is made by cutfold's own stages, so a failure is a bug.
   // Cost: O(F log F).
   static Disc make(DiscData data, const char* made_by);

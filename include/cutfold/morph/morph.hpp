@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "cutfold/io/output_set.hpp"
+#include "cutfold/morph/correspondence.hpp"
 #include "cutfold/overlay/overlay.hpp"
 #include "cutfold/pipeline.hpp"
 
@@ -54,7 +55,8 @@ struct MorphRun {
   std::vector<MorphFrame> frames{};
   std::string json{};
   std::vector<std::string> frame_paths{};
-  std::string strip_path{}, json_path{};
+  std::string strip_path{}, json_path{}, correspondence_path{};
+  CorrespondenceVerdict correspondence{};  // verify_correspondence on what NAME.correspondence holds
 };
 
 // The files a morph run for NAME (A-B) owns: frames 0 .. 199 (the most a

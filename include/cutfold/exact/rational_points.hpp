@@ -1,0 +1,59 @@
+// Exact rational points in the plane with a double filter: the point layer
+// of the overlay and of the correspondence check, whose points (crossings
+// of two drawings' edges, barycentric combinations) are rationals that no
+// double holds. Each point keeps its exact coordinates (GMP rationals), a
+// double approximation and a bound on the approximation's error; orient()
+// decides with doubles when the error bound allows and falls back to the
+// rationals otherwise, so every answer is exact (proofs/filtered_orientation.md).
+#pragma once
+
+#include <gmpxx.h>
+
+#include <array>
+#include <cstdint>
+#include <vector>
+
+namespace cutfold {
+
+// The sign of orient2d(a, b, c) = (b - a) x (c - a) when the double
+// approximations, each coordinate within e of the exact one, decide it:
+// +1 or -1; 0 when they do not (the caller then decides exactly). Never
+// wrong when it answers (proofs/filtered_orientation.md). Cost: O(1).
+int filtered_orient(const std::array<double, 2>& a, double ea, const std::array<double, 2>& b, double eb,
+                    const std::array<double, 2>& c, double ec);
+
+// A bound on |x - d| for the double d that GMP's mpq_get_d returns for x
+// (truncation: less than one unit in the last place).
+double rounding_error(double d);
+
+class RationalPoints {
+ public:
+  // A point given exactly; its doubles are the rationals rounded (GMP
+  // truncates), with the error bound rounding_error. Returns its index.
+  std::uint32_t add(const mpq_class& x, const mpq_class& y);
+  // A point that doubles hold exactly (error bound 0).
+  std::uint32_t add_double(double x, double y);
+  // A point given exactly and with doubles known to be within `error` of it.
+  std::uint32_t add(const mpq_class& x, const mpq_class& y, double dx, double dy, double error);
+
+  // Sign of orient2d(p[a], p[b], p[c]): +1 counter-clockwise, -1 clockwise,
+  // 0 collinear. Exact: the double filter, then rationals.
+  int orient(std::uint32_t a, std::uint32_t b, std::uint32_t c) const;
+  // orient2d(p[a], p[b], p[c]) exactly: twice the signed area.
+  mpq_class orient_value(std::uint32_t a, std::uint32_t b, std::uint32_t c) const;
+  const std::array<mpq_class, 2>& exact(std::uint32_t i) const { return q_[i]; }
+  const std::array<double, 2>& approx(std::uint32_t i) const { return d_[i]; }
+  std::size_t size() const { return q_.size(); }
+  void reserve(std::size_t n);
+  // How many orient() calls the doubles decided, and how many needed rationals.
+  std::size_t filtered() const { return filtered_; }
+  std::size_t exact_calls() const { return exact_; }
+
+ private:
+  std::vector<std::array<mpq_class, 2>> q_;
+  std::vector<std::array<double, 2>> d_;
+  std::vector<double> e_;
+  mutable std::size_t filtered_ = 0, exact_ = 0;
+};
+
+}  // namespace cutfold

@@ -1,0 +1,478 @@
+// The correspondence file: writer, reader and the independent check.
+//
+// Glossary (verify_correspondence):
+//   pts        every point of the square the check talks about, exactly
+//              (RationalPoints): A's disc vertices, then B's, then the
+//              refinement's vertices (their uv through A's triangle)
+//   face_of    per mesh, the sorted file-point triple of each face -> the face
+//   pieces     per mesh face, the disc triangles inside it, in the face's
+//              doubled barycentric plane (corners (0,0) (2,0) (0,2),
+//              midpoints (1,0) (1,1) (0,1)): small integers, exact in doubles
+#include "cutfold/morph/correspondence.hpp"
+
+#include <algorithm>
+#include <charconv>
+#include <chrono>
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <unordered_map>
+
+#include "cutfold/cut/disc.hpp"
+#include "cutfold/error.hpp"
+#include "cutfold/exact/rational_points.hpp"
+#include "cutfold/locate/locate.hpp"
+
+namespace cutfold {
+namespace {
+
+constexpr std::size_t kMaxRationalChars = 4096;
+
+CorrespondenceMap map_of(const Disc& disc, const Drawing& drawing, std::size_t mesh_vertices) {
+  const DiscData& d = disc.data();
+  CorrespondenceMap m;
+  m.mesh_vertices = mesh_vertices;
+  m.mesh_faces = 0;
+  m.uv = exact_drawing_points(drawing);
+  m.triangles = d.triangles;
+  m.vertex.reserve(d.surface_vertex.size());
+  for (auto p : d.surface_vertex) {
+    if (p < d.mesh_vertices) {
+      m.vertex.push_back({d.input_vertex[p], -1});
+      continue;
+    }
+    const auto& e = d.midpoint_of[p - d.mesh_vertices];
+    if (e[0] >= d.mesh_vertices || e[1] >= d.mesh_vertices)
+      throw InternalError("make_correspondence: a midpoint splits an edge that is not an input edge");
+    m.vertex.push_back({d.input_vertex[e[0]], d.input_vertex[e[1]]});
+  }
+  return m;
+}
+
+std::string q_text(const mpq_class& x) { return x.get_str(); }
+
+void map_text(std::ostringstream& o, const char* name, const CorrespondenceMap& m) {
+  o << "map " << name << ' ' << m.mesh_vertices << ' ' << m.mesh_faces << ' ' << m.vertex.size() << ' '
+    << m.triangles.size() << '\n';
+  for (std::size_t v = 0; v < m.vertex.size(); ++v) {
+    if (m.vertex[v][1] < 0)
+      o << "p " << m.vertex[v][0];
+    else
+      o << "m " << m.vertex[v][0] << ' ' << m.vertex[v][1];
+    o << ' ' << q_text(m.uv[v][0]) << ' ' << q_text(m.uv[v][1]) << '\n';
+  }
+  for (const auto& t : m.triangles) o << "t " << t[0] << ' ' << t[1] << ' ' << t[2] << '\n';
+}
+
+// ---- reading ----------------------------------------------------------------
+
+class Reader {
+ public:
+  explicit Reader(const std::string& path) : path_(path), in_(path, std::ios::binary) {
+    if (!in_) throw IoError("read_correspondence: cannot open " + quote_input(path), {path});
+  }
+  // The next line's tokens; false at the end of the file.
+  bool next() {
+    if (!std::getline(in_, line_)) return false;
+    ++number_;
+    tokens_.clear();
+    std::size_t i = 0;
+    while (i < line_.size()) {
+      while (i < line_.size() && (line_[i] == ' ' || line_[i] == '\t' || line_[i] == '\r')) ++i;
+      std::size_t j = i;
+      while (j < line_.size() && line_[j] != ' ' && line_[j] != '\t' && line_[j] != '\r') ++j;
+      if (j > i) tokens_.emplace_back(line_.data() + i, j - i);
+      i = j;
+    }
+    return true;
+  }
+  void expect_line(const char* what) {
+    if (!next()) fail(std::string("the file ends where ") + what + " was expected");
+  }
+  std::size_t size() const { return tokens_.size(); }
+  std::string_view token(std::size_t i) const { return tokens_[i]; }
+  void want(std::string_view keyword, std::size_t n) {
+    if (tokens_.empty() || tokens_[0] != keyword || tokens_.size() != n)
+      fail("expected a '" + std::string(keyword) + "' record of " + std::to_string(n - 1) + " fields, found " +
+           quote_input(line_));
+  }
+  std::uint64_t index(std::size_t i, std::uint64_t max = UINT32_MAX) const {
+    std::uint64_t x = 0;
+    const auto t = tokens_[i];
+    const auto r = std::from_chars(t.data(), t.data() + t.size(), x);
+    if (r.ec != std::errc() || r.ptr != t.data() + t.size() || x > max)
+      fail("expected an index up to " + std::to_string(max) + ", found " + quote_input(t));
+    return x;
+  }
+  mpq_class rational(std::size_t i) const {
+    const auto t = tokens_[i];
+    if (t.size() > kMaxRationalChars)
+      fail("a rational of " + std::to_string(t.size()) + " characters (at most " + std::to_string(kMaxRationalChars) +
+           ")");
+    std::size_t slash = std::string_view::npos;
+    for (std::size_t k = 0; k < t.size(); ++k) {
+      const char c = t[k];
+      const bool ok = (c >= '0' && c <= '9') || (c == '-' && k == 0) || (c == '/' && slash == std::string_view::npos);
+      if (!ok) fail("expected a rational n or n/d, found " + quote_input(t));
+      if (c == '/') slash = k;
+    }
+    const std::string s(t);
+    const std::string num = s.substr(0, slash), den = slash == std::string::npos ? "1" : s.substr(slash + 1);
+    if (num.empty() || num == "-" || den.empty()) fail("expected a rational n or n/d, found " + quote_input(t));
+    mpq_class q;
+    mpz_class n(num, 10), d(den, 10);
+    if (d == 0) fail("a rational with denominator 0: " + quote_input(t));
+    q = mpq_class(n, d);
+    q.canonicalize();
+    return q;
+  }
+  [[noreturn]] void fail(const std::string& what) const {
+    throw ParseError("read_correspondence: " + quote_input(path_) + " line " + std::to_string(number_) + ": " + what,
+                     Location{path_, number_, -1, -1});
+  }
+
+ private:
+  std::string path_;
+  std::ifstream in_;
+  std::string line_;
+  std::vector<std::string_view> tokens_;
+  std::int64_t number_ = 0;
+};
+
+CorrespondenceMap read_map(Reader& r, const char* name) {
+  r.expect_line("a map");
+  r.want("map", 6);
+  if (r.token(1) != name) r.fail(std::string("expected map ") + name);
+  CorrespondenceMap m;
+  m.mesh_vertices = r.index(2);
+  m.mesh_faces = r.index(3);
+  const std::uint64_t V = r.index(4), T = r.index(5);
+  for (std::uint64_t v = 0; v < V; ++v) {
+    r.expect_line("a disc vertex");
+    if (r.size() == 4 && r.token(0) == "p") {
+      m.vertex.push_back({static_cast<std::int64_t>(r.index(1)), -1});
+      m.uv.push_back({r.rational(2), r.rational(3)});
+    } else {
+      r.want("m", 5);
+      m.vertex.push_back({static_cast<std::int64_t>(r.index(1)), static_cast<std::int64_t>(r.index(2))});
+      m.uv.push_back({r.rational(3), r.rational(4)});
+    }
+  }
+  for (std::uint64_t t = 0; t < T; ++t) {
+    r.expect_line("a disc triangle");
+    r.want("t", 4);
+    m.triangles.push_back({static_cast<std::uint32_t>(r.index(1)), static_cast<std::uint32_t>(r.index(2)),
+                           static_cast<std::uint32_t>(r.index(3))});
+  }
+  return m;
+}
+
+// ---- checking ---------------------------------------------------------------
+
+using Tri = std::array<std::uint32_t, 3>;
+using I2 = std::array<int, 2>;
+
+int orient_small(const I2& a, const I2& b, const I2& c) {
+  return (b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0]);
+}
+
+// Two positive triangles' interiors are disjoint iff one side of one of
+// them has the other triangle entirely in its closed outer half-plane.
+bool interiors_disjoint(const std::array<I2, 3>& s, const std::array<I2, 3>& t) {
+  auto separates = [](const std::array<I2, 3>& x, const std::array<I2, 3>& y) {
+    for (int k = 0; k < 3; ++k) {
+      bool all_out = true;
+      for (int j = 0; j < 3; ++j)
+        if (orient_small(x[k], x[(k + 1) % 3], y[j]) > 0) all_out = false;
+      if (all_out) return true;
+    }
+    return false;
+  };
+  return separates(s, t) || separates(t, s);
+}
+
+// Claim 1 for one map: "" or the first problem.
+std::string refines_surface(const ConnectedMesh& mesh, const CorrespondenceMap& m) {
+  const SurfaceMesh& sm = mesh.mesh();
+  const auto& input_vertex = mesh.surface().input_vertex();
+  if (m.mesh_vertices != sm.number_of_vertices() || m.mesh_faces != sm.number_of_faces())
+    return "the file was made for a mesh of " + std::to_string(m.mesh_vertices) + " vertices and " +
+           std::to_string(m.mesh_faces) + " faces; this one has " + std::to_string(sm.number_of_vertices()) + " and " +
+           std::to_string(sm.number_of_faces());
+  std::unordered_map<std::int64_t, std::uint32_t> mesh_vertex;  // file point -> mesh vertex
+  for (std::uint32_t v = 0; v < input_vertex.size(); ++v) mesh_vertex.emplace(input_vertex[v], v);
+  std::map<std::array<std::int64_t, 3>, std::uint32_t> face_of;
+  std::vector<std::array<std::int64_t, 3>> corners;  // per face, file points in the face's order
+  for (auto f : sm.faces()) {
+    std::array<std::int64_t, 3> c{};
+    int k = 0;
+    for (auto h : CGAL::halfedges_around_face(sm.halfedge(f), sm)) {
+      if (k < 3) c[k] = input_vertex[sm.target(h).idx()];
+      ++k;
+    }
+    auto key = c;
+    std::sort(key.begin(), key.end());
+    face_of.emplace(key, static_cast<std::uint32_t>(corners.size()));
+    corners.push_back(c);
+  }
+  for (std::size_t v = 0; v < m.vertex.size(); ++v)
+    for (int k = 0; k < 2; ++k)
+      if ((k == 0 || m.vertex[v][1] >= 0) && !mesh_vertex.count(m.vertex[v][k]))
+        return "disc vertex " + std::to_string(v) + " names point " + std::to_string(m.vertex[v][k]) +
+               ", which is not a vertex of the mesh";
+  std::vector<std::vector<std::array<I2, 3>>> pieces(corners.size());
+  for (std::size_t t = 0; t < m.triangles.size(); ++t) {
+    std::vector<std::int64_t> pts;
+    for (auto v : m.triangles[t]) {
+      if (v >= m.vertex.size()) return "disc triangle " + std::to_string(t) + " names a missing disc vertex";
+      pts.push_back(m.vertex[v][0]);
+      if (m.vertex[v][1] >= 0) pts.push_back(m.vertex[v][1]);
+    }
+    std::sort(pts.begin(), pts.end());
+    pts.erase(std::unique(pts.begin(), pts.end()), pts.end());
+    auto it = pts.size() == 3 ? face_of.find({pts[0], pts[1], pts[2]}) : face_of.end();
+    if (it == face_of.end()) return "disc triangle " + std::to_string(t) + " does not lie in one face of the mesh";
+    const auto& c = corners[it->second];
+    auto at = [&](std::int64_t p) {
+      static const I2 corner[3] = {{0, 0}, {2, 0}, {0, 2}};
+      for (int k = 0; k < 3; ++k)
+        if (c[k] == p) return corner[k];
+      return I2{0, 0};
+    };
+    std::array<I2, 3> piece;
+    for (int k = 0; k < 3; ++k) {
+      const auto& ref = m.vertex[m.triangles[t][k]];
+      if (ref[1] < 0) {
+        piece[k] = at(ref[0]);
+      } else {
+        const I2 x = at(ref[0]), y = at(ref[1]);
+        if (ref[0] == ref[1]) return "disc vertex " + std::to_string(m.triangles[t][k]) + " is the midpoint of a point";
+        piece[k] = {(x[0] + y[0]) / 2, (x[1] + y[1]) / 2};
+      }
+    }
+    if (orient_small(piece[0], piece[1], piece[2]) <= 0)
+      return "disc triangle " + std::to_string(t) + " is not positively oriented in mesh face " +
+             std::to_string(it->second);
+    pieces[it->second].push_back(piece);
+  }
+  for (std::size_t f = 0; f < pieces.size(); ++f) {
+    const auto& P = pieces[f];
+    int area = 0;
+    for (const auto& p : P) area += orient_small(p[0], p[1], p[2]);
+    if (P.size() > 4 || area != 4)
+      return "the disc triangles in mesh face " + std::to_string(f) + " do not tile it (" + std::to_string(P.size()) +
+             " triangles, " + std::to_string(area) + "/4 of its area)";
+    for (std::size_t i = 0; i < P.size(); ++i)
+      for (std::size_t j = i + 1; j < P.size(); ++j)
+        if (!interiors_disjoint(P[i], P[j]))
+          return "two disc triangles in mesh face " + std::to_string(f) + " overlap";
+  }
+  return {};
+}
+
+// Claims 2 and 4: triangles on points first .. first + V - 1 of pts form a
+// closed disc drawn as a homeomorphism onto the unit square.
+std::string onto_square(const std::vector<Tri>& tris, std::size_t V, const RationalPoints& pts, std::uint32_t first,
+                        const char* what) {
+  std::vector<std::uint32_t> loop;
+  if (std::string p = disc_problem(tris, V, &loop); !p.empty()) return std::string(what) + " is not a disc: " + p;
+  for (std::size_t t = 0; t < tris.size(); ++t)
+    if (pts.orient(first + tris[t][0], first + tris[t][1], first + tris[t][2]) <= 0)
+      return std::string(what) + " triangle " + std::to_string(t) + " is not positively oriented";
+  mpq_class twice_area = 0;
+  for (std::size_t i = 0; i < loop.size(); ++i) {
+    const auto& p = pts.exact(first + loop[i]);
+    const auto& q = pts.exact(first + loop[(i + 1) % loop.size()]);
+    bool side = false;
+    for (int k = 0; k < 2; ++k)
+      for (int s = 0; s < 2; ++s)
+        if (p[k] == s && q[k] == s) side = true;
+    if (!side)
+      return std::string(what) + " boundary edge " + std::to_string(loop[i]) + "-" +
+             std::to_string(loop[(i + 1) % loop.size()]) + " does not lie on a side of the unit square";
+    twice_area += p[0] * q[1] - p[1] * q[0];
+  }
+  if (twice_area != 2)
+    return std::string(what) + " boundary encloses signed area " + mpq_class(twice_area / 2).get_str() + ", not 1";
+  return {};
+}
+
+}  // namespace
+
+Correspondence make_correspondence(const UnfoldResult& a, std::size_t faces_a, const UnfoldResult& b,
+                                   std::size_t faces_b, const Overlay& overlay, const CommonRefinement& refinement) {
+  Correspondence c;
+  c.a = map_of(a.disc, a.drawing, a.disc.data().mesh_vertices);
+  c.b = map_of(b.disc, b.drawing, b.disc.data().mesh_vertices);
+  c.a.mesh_faces = faces_a;
+  c.b.mesh_faces = faces_b;
+  c.vertices = refinement.vertices;
+  c.triangles = refinement.triangles;
+  c.triangle_faces.reserve(c.triangles.size());
+  for (auto f : refinement.triangle_face) c.triangle_faces.push_back({overlay.faces[f].face_a, overlay.faces[f].face_b});
+  return c;
+}
+
+std::string correspondence_text(const Correspondence& c) {
+  std::ostringstream o;
+  o << "cutfold-correspondence 1\n";
+  map_text(o, "a", c.a);
+  map_text(o, "b", c.b);
+  o << "refinement " << c.vertices.size() << ' ' << c.triangles.size() << '\n';
+  for (const auto& v : c.vertices) {
+    o << "r " << v.face_a;
+    for (const auto& x : v.bary_a) o << ' ' << q_text(x);
+    o << ' ' << v.face_b;
+    for (const auto& y : v.bary_b) o << ' ' << q_text(y);
+    o << '\n';
+  }
+  for (std::size_t t = 0; t < c.triangles.size(); ++t)
+    o << "t " << c.triangles[t][0] << ' ' << c.triangles[t][1] << ' ' << c.triangles[t][2] << ' '
+      << c.triangle_faces[t][0] << ' ' << c.triangle_faces[t][1] << '\n';
+  o << "end\n";
+  return o.str();
+}
+
+Correspondence read_correspondence(const std::string& path) {
+  Reader r(path);
+  r.expect_line("the header");
+  r.want("cutfold-correspondence", 2);
+  if (r.token(1) != "1") r.fail("unknown version " + quote_input(r.token(1)) + " (this reader knows 1)");
+  Correspondence c;
+  c.a = read_map(r, "a");
+  c.b = read_map(r, "b");
+  r.expect_line("the refinement");
+  r.want("refinement", 3);
+  const std::uint64_t V = r.index(1), T = r.index(2);
+  for (std::uint64_t v = 0; v < V; ++v) {
+    r.expect_line("a refinement vertex");
+    r.want("r", 9);
+    RefinementVertex x;
+    x.face_a = static_cast<std::uint32_t>(r.index(1));
+    for (int k = 0; k < 3; ++k) x.bary_a[k] = r.rational(2 + k);
+    x.face_b = static_cast<std::uint32_t>(r.index(5));
+    for (int k = 0; k < 3; ++k) x.bary_b[k] = r.rational(6 + k);
+    c.vertices.push_back(std::move(x));
+  }
+  for (std::uint64_t t = 0; t < T; ++t) {
+    r.expect_line("a refinement triangle");
+    r.want("t", 6);
+    c.triangles.push_back({static_cast<std::uint32_t>(r.index(1)), static_cast<std::uint32_t>(r.index(2)),
+                           static_cast<std::uint32_t>(r.index(3))});
+    c.triangle_faces.push_back({static_cast<std::uint32_t>(r.index(4)), static_cast<std::uint32_t>(r.index(5))});
+  }
+  r.expect_line("end");
+  r.want("end", 1);
+  while (r.next())
+    if (r.size() != 0) r.fail("text after 'end'");
+  return c;
+}
+
+CorrespondenceVerdict verify_correspondence(const ConnectedMesh& a, const ConnectedMesh& b, const Correspondence& c) {
+  const auto t0 = std::chrono::steady_clock::now();
+  CorrespondenceVerdict out;
+  out.vertices = c.vertices.size();
+  out.triangles = c.triangles.size();
+  RationalPoints pts;
+  auto finish = [&]() -> CorrespondenceVerdict {
+    out.exact_orientations = pts.exact_calls();
+    out.filtered_orientations = pts.filtered();
+    out.ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    return out;
+  };
+  auto claim = [&](const std::string& name, const std::string& problem) {
+    out.claims.emplace_back(name, problem.empty());
+    if (!problem.empty() && out.problem.empty()) out.problem = name + ": " + problem;
+    return problem.empty();
+  };
+  if (!claim("A's disc refines A's surface", refines_surface(a, c.a))) return finish();
+  if (!claim("B's disc refines B's surface", refines_surface(b, c.b))) return finish();
+
+  const std::uint32_t nA = static_cast<std::uint32_t>(c.a.uv.size()), nB = static_cast<std::uint32_t>(c.b.uv.size());
+  pts.reserve(nA + nB + c.vertices.size());
+  for (const auto& p : c.a.uv) pts.add(p[0], p[1]);
+  for (const auto& p : c.b.uv) pts.add(p[0], p[1]);
+  if (!claim("A's drawing is a homeomorphism onto the unit square", onto_square(c.a.triangles, nA, pts, 0, "A's map")))
+    return finish();
+  if (!claim("B's drawing is a homeomorphism onto the unit square", onto_square(c.b.triangles, nB, pts, nA, "B's map")))
+    return finish();
+
+  // 3: each vertex's point of the square, through A and through B.
+  std::string problem;
+  const std::uint32_t first = nA + nB;
+  for (std::size_t v = 0; v < c.vertices.size() && problem.empty(); ++v) {
+    const RefinementVertex& x = c.vertices[v];
+    if (x.face_a >= c.a.triangles.size() || x.face_b >= c.b.triangles.size()) {
+      problem = "vertex " + std::to_string(v) + " names a missing triangle";
+      break;
+    }
+    std::array<mpq_class, 2> pa{0, 0}, pb{0, 0};
+    mpq_class sa = 0, sb = 0;
+    for (int k = 0; k < 3; ++k) {
+      if (sgn(x.bary_a[k]) < 0 || sgn(x.bary_b[k]) < 0) problem = "vertex " + std::to_string(v) + " has a negative coordinate";
+      sa += x.bary_a[k];
+      sb += x.bary_b[k];
+      for (int j = 0; j < 2; ++j) {
+        pa[j] += x.bary_a[k] * c.a.uv[c.a.triangles[x.face_a][k]][j];
+        pb[j] += x.bary_b[k] * c.b.uv[c.b.triangles[x.face_b][k]][j];
+      }
+    }
+    if (problem.empty() && (sa != 1 || sb != 1))
+      problem = "the coordinates of vertex " + std::to_string(v) + " do not sum to 1";
+    if (problem.empty() && pa != pb)
+      problem = "vertex " + std::to_string(v) + " is at (" + pa[0].get_str() + ", " + pa[1].get_str() +
+                ") through A's triangle " + std::to_string(x.face_a) + " but at (" + pb[0].get_str() + ", " +
+                pb[1].get_str() + ") through B's triangle " + std::to_string(x.face_b);
+    pts.add(pa[0], pa[1]);
+  }
+  if (!claim("every refinement vertex is one point of the square through A and through B", problem))
+    return finish();
+  if (c.triangle_faces.size() != c.triangles.size()) {
+    claim("the refinement is a homeomorphism onto the unit square", "the triangles and their faces differ in number");
+    return finish();
+  }
+  if (!claim("the refinement is a homeomorphism onto the unit square",
+             onto_square(c.triangles, c.vertices.size(), pts, first, "the refinement")))
+    return finish();
+
+  // 5: containment, one exact orientation per vertex and side.
+  for (std::size_t t = 0; t < c.triangles.size() && problem.empty(); ++t) {
+    const auto [fa, fb] = c.triangle_faces[t];
+    if (fa >= c.a.triangles.size() || fb >= c.b.triangles.size()) {
+      problem = "triangle " + std::to_string(t) + " names a missing triangle of A or B";
+      break;
+    }
+    const Tri& ta = c.a.triangles[fa];
+    const Tri& tb = c.b.triangles[fb];
+    for (auto v : c.triangles[t])
+      for (int k = 0; k < 3 && problem.empty(); ++k) {
+        if (pts.orient(ta[k], ta[(k + 1) % 3], first + v) < 0)
+          problem = "triangle " + std::to_string(t) + " leaves A's triangle " + std::to_string(fa);
+        else if (pts.orient(nA + tb[k], nA + tb[(k + 1) % 3], first + v) < 0)
+          problem = "triangle " + std::to_string(t) + " leaves B's triangle " + std::to_string(fb);
+      }
+  }
+  if (!claim("every refinement triangle lies in its triangle of A and of B", problem)) return finish();
+
+  // 6: areas, twice over, exactly.
+  std::vector<mpq_class> area_a(c.a.triangles.size()), area_b(c.b.triangles.size());
+  mpq_class total = 0;
+  for (std::size_t t = 0; t < c.triangles.size(); ++t) {
+    const mpq_class s = pts.orient_value(first + c.triangles[t][0], first + c.triangles[t][1], first + c.triangles[t][2]);
+    area_a[c.triangle_faces[t][0]] += s;
+    area_b[c.triangle_faces[t][1]] += s;
+    total += s;
+  }
+  for (std::size_t f = 0; f < area_a.size() && problem.empty(); ++f)
+    if (area_a[f] != pts.orient_value(c.a.triangles[f][0], c.a.triangles[f][1], c.a.triangles[f][2]))
+      problem = "the triangles claiming A's triangle " + std::to_string(f) + " do not have its area";
+  for (std::size_t f = 0; f < area_b.size() && problem.empty(); ++f)
+    if (area_b[f] != pts.orient_value(nA + c.b.triangles[f][0], nA + c.b.triangles[f][1], nA + c.b.triangles[f][2]))
+      problem = "the triangles claiming B's triangle " + std::to_string(f) + " do not have its area";
+  if (problem.empty() && total != 2) problem = "the refinement's area is " + mpq_class(total / 2).get_str() + ", not 1";
+  if (!claim("the triangles claiming each triangle of A and of B cover its area exactly", problem)) return finish();
+  out.holds = true;
+  return finish();
+}
+
+}  // namespace cutfold

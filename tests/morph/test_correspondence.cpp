@@ -1,0 +1,233 @@
+// The correspondence file and verify_correspondence: a morph's file read
+// back verifies (a sphere-like object onto a genus-2 one of CGAL's data
+// set), and every tampering fails with the claim it breaks: one
+// barycentric coordinate changed, a refinement triangle dropped, two
+// triangles' faces swapped, two of A's triangles swapped, one uv moved, the
+// meshes given the wrong way round; malformed files are parse errors with
+// their line.
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <memory>
+#include <sstream>
+
+#include "cutfold/error.hpp"
+#include "cutfold/morph/correspondence.hpp"
+#include "cutfold/morph/morph.hpp"
+
+using namespace cutfold;
+namespace fs = std::filesystem;
+
+namespace {
+
+std::vector<std::string> lines_of(const fs::path& p) {
+  std::ifstream in(p);
+  std::vector<std::string> out;
+  for (std::string l; std::getline(in, l);) out.push_back(l);
+  return out;
+}
+
+void write_lines(const fs::path& p, const std::vector<std::string>& lines) {
+  std::ofstream o(p);
+  for (const auto& l : lines) o << l << '\n';
+}
+
+std::vector<std::string> split(const std::string& s) {
+  std::istringstream in(s);
+  std::vector<std::string> t;
+  for (std::string w; in >> w;) t.push_back(w);
+  return t;
+}
+
+std::string join(const std::vector<std::string>& t) {
+  std::string s;
+  for (std::size_t i = 0; i < t.size(); ++i) s += (i ? " " : "") + t[i];
+  return s;
+}
+
+// Index of the first line of `section`'s records (after its header line).
+std::size_t section_start(const std::vector<std::string>& lines, const std::string& header) {
+  for (std::size_t i = 0; i < lines.size(); ++i)
+    if (lines[i].rfind(header, 0) == 0) return i + 1;
+  ADD_FAILURE() << "no " << header;
+  return 0;
+}
+
+struct Fixture {
+  ConnectedMesh a, b;
+  fs::path dir, file;
+  ~Fixture() { fs::remove_all(dir); }
+};
+
+Fixture& morph_once() {
+  static std::unique_ptr<Fixture> f = [] {
+    const std::string data = CUTFOLD_DATA_DIR;
+    auto x = std::make_unique<Fixture>(
+        Fixture{load_connected_mesh(data + "/sphere.off"), load_connected_mesh(data + "/elk.off"), {}, {}});
+    x->dir = fs::temp_directory_path() / ("cutfold-corr-" + std::to_string(::getpid()));
+    MorphOptions o;
+    o.frames = 2;
+    o.picture_size = 64;
+    MorphRun run = morph(x->a, x->b, "sphere-elk", x->dir.string(), o);
+    EXPECT_TRUE(run.correspondence.holds) << run.correspondence.problem;
+    x->file = run.correspondence_path;
+    return x;
+  }();
+  return *f;
+}
+
+CorrespondenceVerdict verify_lines(const std::vector<std::string>& lines, const std::string& name) {
+  Fixture& f = morph_once();
+  const fs::path p = f.dir / (name + ".correspondence");
+  write_lines(p, lines);
+  return verify_correspondence(f.a, f.b, read_correspondence(p.string()));
+}
+
+void expect_fails(const CorrespondenceVerdict& v, const std::string& claim) {
+  EXPECT_FALSE(v.holds);
+  EXPECT_EQ(v.problem.rfind(claim, 0), 0u) << v.problem;
+  ASSERT_FALSE(v.claims.empty());
+  EXPECT_FALSE(v.claims.back().second);
+}
+
+}  // namespace
+
+TEST(Correspondence, AMorphsFileReadsBackAndHolds) {
+  Fixture& f = morph_once();
+  const Correspondence c = read_correspondence(f.file.string());
+  EXPECT_EQ(c.a.mesh_faces, f.a.mesh().number_of_faces());
+  EXPECT_EQ(c.b.mesh_faces, f.b.mesh().number_of_faces());
+  const CorrespondenceVerdict v = verify_correspondence(f.a, f.b, c);
+  EXPECT_TRUE(v.holds) << v.problem;
+  EXPECT_EQ(v.claims.size(), 8u);
+  for (const auto& [what, held] : v.claims) EXPECT_TRUE(held) << what;
+  EXPECT_GT(v.triangles, c.a.triangles.size());  // the refinement refines A
+  EXPECT_GT(v.triangles, c.b.triangles.size());  // and B
+  // The text written is the text the reader's data writes again.
+  std::ifstream in(f.file);
+  const std::string text((std::istreambuf_iterator<char>(in)), {});
+  EXPECT_EQ(correspondence_text(c), text);
+}
+
+TEST(Correspondence, OneBarycentricCoordinateChangedFails) {
+  auto lines = lines_of(morph_once().file);
+  const std::size_t r = section_start(lines, "refinement ");
+  // A vertex strictly inside its triangle of A: move weight between two coordinates.
+  for (std::size_t i = r;; ++i) {
+    ASSERT_EQ(lines[i].rfind("r ", 0), 0u);
+    auto t = split(lines[i]);
+    if (mpq_class(t[2]) > 0 && mpq_class(t[3]) > 0) {
+      mpq_class x0(t[2]), x1(t[3]);
+      x0.canonicalize();
+      x1.canonicalize();
+      const mpq_class d = std::min(x0, x1) / 2;
+      t[2] = mpq_class(x0 - d).get_str();
+      t[3] = mpq_class(x1 + d).get_str();
+      lines[i] = join(t);
+      break;
+    }
+  }
+  expect_fails(verify_lines(lines, "bary"), "every refinement vertex is one point of the square");
+}
+
+TEST(Correspondence, ADroppedTriangleFails) {
+  auto lines = lines_of(morph_once().file);
+  const std::size_t r = section_start(lines, "refinement ");
+  auto head = split(lines[r - 1]);
+  head[2] = std::to_string(std::stoul(head[2]) - 1);
+  lines[r - 1] = join(head);
+  ASSERT_EQ(lines[lines.size() - 1], "end");
+  lines.erase(lines.end() - 2);  // the last refinement triangle
+  expect_fails(verify_lines(lines, "drop"), "the refinement is a homeomorphism onto the unit square");
+}
+
+TEST(Correspondence, TwoTrianglesFacesSwappedFail) {
+  auto lines = lines_of(morph_once().file);
+  // Two refinement triangles with different triangles of A: swap their claims.
+  const std::size_t last = lines.size() - 2;
+  auto t1 = split(lines[last]);
+  for (std::size_t i = last - 1;; --i) {
+    auto t2 = split(lines[i]);
+    ASSERT_EQ(t2[0], "t");
+    if (t2[4] != t1[4]) {
+      std::swap(t1[4], t2[4]);
+      lines[last] = join(t1);
+      lines[i] = join(t2);
+      break;
+    }
+  }
+  expect_fails(verify_lines(lines, "swap"), "every refinement triangle lies in its triangle of A and of B");
+}
+
+TEST(Correspondence, TwoOfAsTrianglesSwappedFail) {
+  auto lines = lines_of(morph_once().file);
+  const std::size_t a = section_start(lines, "map a ");
+  const std::size_t V = std::stoul(split(lines[a - 1])[4]);
+  std::swap(lines[a + V], lines[a + V + 1]);
+  expect_fails(verify_lines(lines, "swap-a"), "every refinement vertex is one point of the square");
+}
+
+TEST(Correspondence, OneUvMovedFails) {
+  auto lines = lines_of(morph_once().file);
+  const std::size_t a = section_start(lines, "map a ");
+  // A disc vertex inside the square: nudge its u.
+  for (std::size_t i = a;; ++i) {
+    auto t = split(lines[i]);
+    ASSERT_TRUE(t[0] == "p" || t[0] == "m");
+    const std::size_t u = t.size() - 2;
+    mpq_class x(t[u]), y(t[u + 1]);
+    x.canonicalize();
+    y.canonicalize();
+    if (x > 0 && x < 1 && y > 0 && y < 1) {
+      t[u] = mpq_class(x + mpq_class(1, 1 << 30)).get_str();
+      lines[i] = join(t);
+      break;
+    }
+  }
+  const CorrespondenceVerdict v = verify_lines(lines, "uv");
+  EXPECT_FALSE(v.holds);
+  EXPECT_FALSE(v.problem.empty());
+}
+
+TEST(Correspondence, TheMeshesTheWrongWayRoundFail) {
+  Fixture& f = morph_once();
+  const CorrespondenceVerdict v = verify_correspondence(f.b, f.a, read_correspondence(f.file.string()));
+  expect_fails(v, "A's disc refines A's surface");
+}
+
+TEST(Correspondence, MalformedFilesAreParseErrorsWithTheirLine) {
+  auto lines = lines_of(morph_once().file);
+  auto expect_parse = [&](std::vector<std::string> l, const std::string& name, std::int64_t line) {
+    const fs::path p = morph_once().dir / (name + ".correspondence");
+    write_lines(p, l);
+    try {
+      read_correspondence(p.string());
+      ADD_FAILURE() << name << ": no error";
+    } catch (const ParseError& e) {
+      EXPECT_EQ(e.where().line, line) << name << ": " << e.what();
+      EXPECT_EQ(e.where().file, p.string());
+    }
+  };
+  auto l = lines;
+  l.pop_back();
+  expect_parse(l, "no-end", static_cast<std::int64_t>(lines.size()) - 1);
+  l = lines;
+  auto t = split(l[2]);
+  t[t.size() - 1] = "1/0";
+  l[2] = join(t);
+  expect_parse(l, "zero-den", 3);
+  l = lines;
+  t = split(l[2]);
+  t[t.size() - 1] = std::string(5000, '7');
+  l[2] = join(t);
+  expect_parse(l, "huge", 3);
+  l = lines;
+  l[0] = "cutfold-correspondence 2";
+  expect_parse(l, "version", 1);
+  l = lines;
+  l[2] = "q 1 2 3";
+  expect_parse(l, "record", 3);
+  EXPECT_THROW(read_correspondence((morph_once().dir / "missing").string()), IoError);
+}
