@@ -103,6 +103,12 @@ target_link_libraries(cutfold
   PRIVATE Eigen3::Eigen PNG::PNG nlohmann_json::nlohmann_json
           ${MPFR_LIBRARY} ${GMPXX_LIBRARY} ${GMP_LIBRARY} ${CHOLMOD_LIBRARY})
 
+# CGAL's exact overlay, the peer the tests and benchmarks check and measure
+# overlay_drawings against (not part of the library).
+add_library(cutfold_peer_overlay STATIC benchmarks/peer_overlay.cpp)
+target_include_directories(cutfold_peer_overlay PUBLIC ${CMAKE_SOURCE_DIR}/benchmarks)
+target_link_libraries(cutfold_peer_overlay PUBLIC cutfold)
+
 add_executable(cutfold_cli src/cli/main.cpp)
 set_target_properties(cutfold_cli PROPERTIES OUTPUT_NAME cutfold)
 target_link_libraries(cutfold_cli PRIVATE cutfold CLI11::CLI11 nlohmann_json::nlohmann_json)

@@ -4,18 +4,21 @@
 // and maps of CGAL's meshes onto each other, judged by exact areas computed
 // here (every overlay face convex and counter-clockwise, the faces' areas
 // summing to the square's and to each triangle's of A and of B, every
-// vertex reproduced by its barycentric coordinates in both).
+// vertex reproduced by its barycentric coordinates in both) and by CGAL's
+// own exact overlay (Arrangement_2): the same faces and vertices.
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <random>
 
 #include "cutfold/error.hpp"
 #include "cutfold/morph/morph.hpp"
 #include "cutfold/overlay/overlay.hpp"
 #include "cutfold/pipeline.hpp"
+#include "peer_overlay.hpp"
 #include "point_distance.hpp"
 
 using namespace cutfold;
@@ -113,6 +116,18 @@ void expect_overlay_invariants(const Disc& a, const Drawing& da, const Disc& b, 
   std::size_t expect = 0;
   for (const auto& f : o.faces) expect += f.corners.size() - 2;
   EXPECT_EQ(r.triangles.size(), expect);
+  // The same overlay as CGAL's Arrangement_2 overlay: the same faces (by
+  // their pair of triangles) and the same vertices, exactly.
+  const peer::CgalOverlay c = peer::cgal_overlay(a, da, b, db);
+  std::vector<std::array<std::uint32_t, 2>> pairs;
+  for (const auto& f : o.faces) pairs.push_back({f.face_a, f.face_b});
+  std::sort(pairs.begin(), pairs.end());
+  EXPECT_EQ(pairs, c.face_pairs);
+  std::vector<Q> points = o.points;
+  std::sort(points.begin(), points.end());
+  EXPECT_EQ(points.size(), c.points.size());
+  EXPECT_TRUE(points == c.points) << "the vertices differ from CGAL's";
+  EXPECT_EQ(o.points.size() + o.faces.size(), c.edges + 1) << "V - E + F = 1 with CGAL's edge count";
 }
 
 const std::vector<std::array<double, 2>> kSquare{{0, 0}, {1, 0}, {1, 1}, {0, 1}};
@@ -140,6 +155,61 @@ TEST(Overlay, HandMadeTriangulationsWithEveryDegenerateCase) {
   expect_overlay_invariants(diag1, d1, fan, d3);
   expect_overlay_invariants(fan, d3, split, d4);
   expect_overlay_invariants(split, d4, diag2, d2);
+}
+
+namespace {
+// A jittered m x m grid triangulation of the square with random diagonals:
+// interior vertices moved by multiples of 1/(8m), side vertices along their
+// side, so two grids of related sizes share vertices, edges on common lines
+// and crossings through vertices. Returns false when a triangle came out
+// non-positive (the caller draws again).
+bool random_grid(std::mt19937_64& rng, int m, std::vector<std::array<double, 2>>& uv,
+                 std::vector<std::array<std::uint32_t, 3>>& tris) {
+  uv.clear();
+  tris.clear();
+  std::uniform_int_distribution<int> step(-1, 1), coin(0, 1);
+  for (int j = 0; j <= m; ++j)
+    for (int i = 0; i <= m; ++i) {
+      double x = static_cast<double>(i) / m, y = static_cast<double>(j) / m;
+      const double h = 1.0 / (8 * m);
+      if (i > 0 && i < m) x += h * step(rng);
+      if (j > 0 && j < m) y += h * step(rng);
+      uv.push_back({x, y});
+    }
+  auto id = [m](int i, int j) { return static_cast<std::uint32_t>(j * (m + 1) + i); };
+  for (int j = 0; j < m; ++j)
+    for (int i = 0; i < m; ++i) {
+      const auto a = id(i, j), b = id(i + 1, j), c = id(i + 1, j + 1), d = id(i, j + 1);
+      if (coin(rng)) {
+        tris.push_back({a, b, c});
+        tris.push_back({a, c, d});
+      } else {
+        tris.push_back({a, b, d});
+        tris.push_back({b, c, d});
+      }
+    }
+  for (const auto& t : tris) {
+    const auto &p = uv[t[0]], &q = uv[t[1]], &r = uv[t[2]];
+    if (!((q[0] - p[0]) * (r[1] - p[1]) - (q[1] - p[1]) * (r[0] - p[0]) > 0)) return false;
+  }
+  return true;
+}
+}  // namespace
+
+TEST(Overlay, RandomGridPairsAgreeWithCgal) {
+  for (std::uint64_t seed = 1; seed <= 24; ++seed) {
+    SCOPED_TRACE("seed " + std::to_string(seed));
+    std::mt19937_64 rng(seed);
+    std::vector<std::array<double, 2>> ua, ub;
+    std::vector<std::array<std::uint32_t, 3>> fa, fb;
+    const int ma = 1 + static_cast<int>(seed % 5), mb = 1 + static_cast<int>((seed * 7) % 6);
+    while (!random_grid(rng, ma, ua, fa)) {}
+    while (!random_grid(rng, mb, ub, fb)) {}
+    auto [a, da] = planar(ua, fa);
+    auto [b, db] = planar(ub, fb);
+    expect_overlay_invariants(a, da, b, db);
+    expect_overlay_invariants(b, db, a, da);
+  }
 }
 
 TEST(Overlay, MapsOfCgalMeshesOntoEachOther) {

@@ -24,19 +24,27 @@ struct OverlayFace {
 struct Overlay {
   std::vector<std::array<mpq_class, 2>> points;  // exact, each once
   std::vector<OverlayFace> faces;
-  std::size_t candidate_pairs = 0;   // triangle pairs whose bounding boxes meet (clipped exactly)
+  std::size_t candidate_pairs = 0;   // triangle pairs clipped
+  std::size_t crossings = 0;         // crossings of an A edge and a B edge at no vertex, each computed once
   std::size_t max_bits = 0;          // the largest numerator or denominator of a corner coordinate, in bits
+  std::size_t filtered_orientations = 0, exact_orientations = 0;  // signs decided by doubles / by rationals
   double ms = 0;
 };
 
 // The overlay of two drawings that the certificate holds as bijections onto
-// the square (their numbers read exactly: doubles, or big floats). Each
-// pair of triangles whose bounding boxes meet (found through a bucket grid
-// of B's triangles) is intersected exactly: B's triangle clipped by the
-// three closed half-planes of A's (Sutherland-Hodgman in GMP rationals);
-// pairs that meet in less than a positive area (a shared edge or vertex)
-// give no face. Since the drawings tile the square, the faces tile it too
-// (proofs/overlay.md). Cost: O(k) exact clips for k candidate pairs.
+// the square (their numbers read exactly: doubles, or big floats): a
+// simultaneous traversal (Finke and Hinrichs 1995). A's triangles are
+// visited across their edges; each carries a seed, a triangle of B meeting
+// it in positive area, and the triangles of B meeting it are reached from
+// the seed across the B edges that pass through its interior. Each pair is
+// intersected exactly: B's triangle clipped by the three closed half-planes
+// of A's (Sutherland-Hodgman) on symbolic points (A vertices, B vertices,
+// and crossings keyed by their two edges, each computed once in GMP
+// rationals), every sign from RationalPoints (a proved double filter, then
+// rationals). Pairs meeting in less than a positive area give no face. The
+// faces tile the square (proofs/overlay.md). Cost: O(nA + nB + k) clips and
+// exact crossings for k overlay faces, plus one linear search for the
+// first seed.
 Overlay overlay_drawings(const Disc& a, const Drawing& da, const Disc& b, const Drawing& db);
 
 struct RefinementVertex {
