@@ -13,3 +13,6 @@ target_link_libraries(bench_peer_maps PRIVATE cutfold Eigen3::Eigen nlohmann_jso
 
 add_executable(bench_locate bench_locate.cpp)
 target_link_libraries(bench_locate PRIVATE cutfold ${MPFR_LIBRARY} ${GMPXX_LIBRARY} ${GMP_LIBRARY})
+
+add_executable(bench_overlay bench_overlay.cpp)
+target_link_libraries(bench_overlay PRIVATE cutfold_peer_overlay ${MPFR_LIBRARY} ${GMPXX_LIBRARY} ${GMP_LIBRARY})

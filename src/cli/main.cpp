@@ -374,8 +374,9 @@ int run_morph(const std::string& file_a, const std::string& file_b, const std::s
   if (o.unfold.progress) std::cerr << "\r\033[K" << std::flush;
   std::cout << "maps: both certified bijective (" << run.a.drawing.arithmetic << ", " << run.b.drawing.arithmetic
             << ")\n"
-            << "overlay: " << run.overlay.faces.size() << " faces, " << run.overlay.points.size() << " points (exact, at most "
-            << run.overlay.max_bits << " bits per coordinate) in " << run.overlay.ms << " ms\n"
+            << "overlay: " << run.overlay.faces.size() << " faces, " << run.overlay.uv.size() << " points, "
+            << run.overlay.crossings << " crossings (exact, at most " << run.overlay.max_weight_bits
+            << " bits per crossing parameter) in " << run.overlay.ms << " ms\n"
             << "common refinement: " << run.refinement.triangles.size() << " triangles, one connectivity for A and B\n"
             << "wrote " << o.frames << " frames (" << run.frame_paths.front() << " .. " << run.frame_paths.back()
             << "), " << run.strip_path << ", " << run.correspondence_path << " (verified: "

@@ -162,7 +162,7 @@ MorphRun morph(const ConnectedMesh& ma, const ConnectedMesh& mb, const std::stri
   const double unfold_ms = ms_since(t0);
   if (!run.a.certificate.bijective || !run.b.certificate.bijective)
     throw NotCertified("morph: a map of " + name + " is not certified; no morph is written");
-  run.overlay = overlay_drawings(run.a.disc, run.a.drawing, run.b.disc, run.b.drawing);
+  run.overlay = overlay_drawings(run.a.disc, run.a.drawing, run.b.disc, run.b.drawing, false);
   t0 = std::chrono::steady_clock::now();
   run.refinement = common_refinement(run.overlay, run.a.disc, run.a.drawing, run.b.disc, run.b.drawing);
   const double refine_ms = ms_since(t0);
@@ -201,9 +201,9 @@ MorphRun morph(const ConnectedMesh& ma, const ConnectedMesh& mb, const std::stri
                    {"orientations_decided_by_doubles", run.overlay.filtered_orientations},
                    {"orientations_decided_by_rationals", run.overlay.exact_orientations},
                    {"faces", run.overlay.faces.size()},
-                   {"points", run.overlay.points.size()},
+                   {"points", run.overlay.uv.size()},
                    {"candidate_pairs", run.overlay.candidate_pairs},
-                   {"max_bits_per_coordinate", run.overlay.max_bits}}},
+                   {"max_bits_per_crossing_parameter", run.overlay.max_weight_bits}}},
       {"refinement", {{"triangles", run.refinement.triangles.size()}, {"vertices", rv.size()}}},
       {"correspondence", {{"file", name + ".correspondence"},
                           {"holds", run.correspondence.holds},
@@ -225,7 +225,7 @@ MorphRun morph(const ConnectedMesh& ma, const ConnectedMesh& mb, const std::stri
   for (const auto& f : run.frames) {
     TexturedMesh m;
     m.positions = f.points;
-    for (const auto& p : run.overlay.points) m.uv.push_back({p[0].get_d(), p[1].get_d()});
+    m.uv = run.overlay.uv;
     m.position_faces = run.refinement.triangles;
     m.uv_faces = run.refinement.triangles;
     views.push_back(std::move(m));

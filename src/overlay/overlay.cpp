@@ -21,7 +21,8 @@
 
 #include <algorithm>
 #include <chrono>
-#include <unordered_map>
+#include <climits>
+#include <cmath>
 
 #include "cutfold/error.hpp"
 #include "cutfold/exact/rational_points.hpp"
@@ -34,36 +35,165 @@ using Point = std::array<mpq_class, 2>;
 using Tri = std::array<std::uint32_t, 3>;
 constexpr std::uint32_t kNone = UINT32_MAX;
 constexpr std::uint32_t kASide = 0x80000000u;  // support flag: an A side (low bits: k)
+constexpr double kRho = 0x1p-53 / (1 - 0x1p-53);  // |fl(x) - x| <= kRho |fl(x)|
+constexpr double kGrow = 1 + 0x1p-40;             // covers the rounding of an error bound's own terms
 
 // Per triangle side k (corners k, k+1): the undirected edge id and the
-// triangle across it (kNone on the boundary).
+// triangle across it (kNone on the boundary). Built by sorting the sides.
 struct Adjacency {
   std::vector<Tri> edge, across;
   std::size_t edges = 0;
   explicit Adjacency(const std::vector<Tri>& tris) : edge(tris.size()), across(tris.size()) {
-    std::unordered_map<std::uint64_t, std::pair<std::uint32_t, int>> open;
-    open.reserve(tris.size() * 2);
+    struct Side {
+      std::uint64_t key;
+      std::uint32_t tri, k;
+    };
+    std::vector<Side> sides;
+    sides.reserve(3 * tris.size());
     for (std::uint32_t t = 0; t < tris.size(); ++t)
-      for (int k = 0; k < 3; ++k) {
+      for (std::uint32_t k = 0; k < 3; ++k) {
         const std::uint32_t a = tris[t][k], b = tris[t][(k + 1) % 3];
-        const std::uint64_t key = std::uint64_t(std::min(a, b)) << 32 | std::max(a, b);
-        auto [it, fresh] = open.emplace(key, std::make_pair(t, k));
-        if (fresh) {
-          edge[t][k] = static_cast<std::uint32_t>(edges++);
-          across[t][k] = kNone;
-        } else {
-          const auto [u, j] = it->second;
-          edge[t][k] = edge[u][j];
-          across[t][k] = u;
-          across[u][j] = t;
-        }
+        sides.push_back({std::uint64_t(std::min(a, b)) << 32 | std::max(a, b), t, k});
       }
+    std::sort(sides.begin(), sides.end(), [](const Side& x, const Side& y) { return x.key < y.key; });
+    for (std::size_t i = 0; i < sides.size();) {
+      std::size_t j = i + 1;
+      while (j < sides.size() && sides[j].key == sides[i].key) ++j;
+      const auto id = static_cast<std::uint32_t>(edges++);
+      for (std::size_t m = i; m < j; ++m) {
+        edge[sides[m].tri][sides[m].k] = id;
+        across[sides[m].tri][sides[m].k] = j - i == 2 ? sides[i + (m == i ? 1 : 0)].tri : kNone;
+      }
+      i = j;
+    }
   }
+};
+
+// Crossing ids by their (A edge, B edge) key: open addressing with linear
+// probing in one table that doubles when half full (no allocation per entry).
+class CrossingTable {
+ public:
+  explicit CrossingTable(std::size_t expected) { rehash(std::max<std::size_t>(64, 2 * expected)); }
+  // The id stored for key, or kNone.
+  std::uint32_t find(std::uint64_t key) const {
+    for (std::size_t i = slot(key);; i = (i + 1) & mask_) {
+      if (keys_[i] == kEmpty) return kNone;
+      if (keys_[i] == key) return ids_[i];
+    }
+  }
+  void insert(std::uint64_t key, std::uint32_t id) {
+    if (2 * (size_ + 1) > keys_.size()) rehash(2 * keys_.size());
+    std::size_t i = slot(key);
+    while (keys_[i] != kEmpty) i = (i + 1) & mask_;
+    keys_[i] = key;
+    ids_[i] = id;
+    ++size_;
+  }
+
+ private:
+  static constexpr std::uint64_t kEmpty = UINT64_MAX;
+  std::size_t slot(std::uint64_t key) const { return (key * 0x9E3779B97F4A7C15ull >> 17) & mask_; }
+  void rehash(std::size_t n) {
+    std::size_t cap = 64;
+    while (cap < n) cap *= 2;
+    std::vector<std::uint64_t> keys(cap, kEmpty);
+    std::vector<std::uint32_t> ids(cap, kNone);
+    keys.swap(keys_);
+    ids.swap(ids_);
+    mask_ = cap - 1;
+    size_ = 0;
+    for (std::size_t i = 0; i < keys.size(); ++i)
+      if (keys[i] != kEmpty) insert(keys[i], ids[i]);
+  }
+  std::vector<std::uint64_t> keys_;
+  std::vector<std::uint32_t> ids_;
+  std::size_t mask_ = 0, size_ = 0;
 };
 
 struct Corner {
   std::uint32_t pt, support;
   std::uint8_t on;
+};
+
+// A convex polygon of a triangle clipped by three half-planes: at most 6
+// corners (each clip of a convex polygon adds at most one).
+struct Poly {
+  std::array<Corner, 8> c;
+  std::size_t n = 0;
+  void push(const Corner& x) {
+    if (n == c.size()) throw InternalError("overlay_drawings: a clipped polygon has too many corners");
+    c[n++] = x;
+  }
+  void erase(std::size_t i) {
+    for (std::size_t j = i; j + 1 < n; ++j) c[j] = c[j + 1];
+    --n;
+  }
+};
+
+// A crossing of A side p q and B side r s (pts indices, in the order the
+// clip met them); wa, wb (along p -> q and r -> s) are made when needed.
+struct CrossingOrigin {
+  std::uint32_t p, q, r, s;
+};
+
+// Exact integer arithmetic on the doubles of four points, brought to one
+// scale 2^e (e the smallest exponent of a unit in the last place among
+// them), in scratch integers reused from crossing to crossing (GMP grows
+// them once; no allocation after that).
+class FixedScratch {
+ public:
+  // Loads the eight coordinates of p, q, r, s.
+  void load(const std::array<const std::array<double, 2>*, 4>& p) {
+    e_ = INT_MAX;
+    for (const auto* q : p)
+      for (double x : *q)
+        if (x != 0) {
+          int ex = 0;
+          std::frexp(x, &ex);
+          e_ = std::min(e_, ex - 53);
+        }
+    if (e_ == INT_MAX) e_ = 0;
+    for (int i = 0; i < 4; ++i)
+      for (int k = 0; k < 2; ++k) {
+        mpz_t& z = v_[2 * i + k];
+        const double x = (*p[i])[k];
+        if (x == 0) {
+          mpz_set_ui(z, 0);
+          continue;
+        }
+        int ex = 0;
+        const double m = std::frexp(x, &ex);  // x = m 2^ex, |m| in [1/2, 1): m 2^53 is an integer
+        mpz_set_d(z, std::ldexp(m, 53));
+        mpz_mul_2exp(z, z, static_cast<mp_bitcnt_t>(ex - 53 - e_));
+      }
+  }
+  // out = orient2d of points i, j, k, scaled by 2^(-2e), exactly.
+  void orient(int i, int j, int k, mpz_t out) {
+    mpz_sub(t_[0], v_[2 * j], v_[2 * i]);
+    mpz_sub(t_[1], v_[2 * k + 1], v_[2 * i + 1]);
+    mpz_sub(t_[2], v_[2 * j + 1], v_[2 * i + 1]);
+    mpz_sub(t_[3], v_[2 * k], v_[2 * i]);
+    mpz_mul(out, t_[0], t_[1]);
+    mpz_submul(out, t_[2], t_[3]);
+  }
+  int e() const { return e_; }
+  mpz_t& coordinate(int i) { return v_[i]; }
+  mpz_t& temp(int i) { return t_[i]; }
+  FixedScratch() {
+    for (auto& z : v_) mpz_init(z);
+    for (auto& z : t_) mpz_init(z);
+  }
+  ~FixedScratch() {
+    for (auto& z : v_) mpz_clear(z);
+    for (auto& z : t_) mpz_clear(z);
+  }
+  FixedScratch(const FixedScratch&) = delete;
+  FixedScratch& operator=(const FixedScratch&) = delete;
+
+ private:
+  std::array<mpz_t, 8> v_;
+  std::array<mpz_t, 10> t_;
+  int e_ = 0;
 };
 
 std::size_t bits(const mpq_class& x) {
@@ -79,10 +209,13 @@ std::uint32_t common_corner(const Tri& t, std::uint32_t j, std::uint32_t k) {
 
 class Traversal {
  public:
-  Traversal(const Disc& a, const Drawing& da, const Disc& b, const Drawing& db)
-      : ta_(a.triangles()), tb_(b.triangles()), adj_a_(ta_), adj_b_(tb_) {
+  Traversal(const Disc& a, const Drawing& da, const Disc& b, const Drawing& db, bool exact_points)
+      : ta_(a.triangles()), tb_(b.triangles()), adj_a_(ta_), adj_b_(tb_), exact_points_(exact_points),
+        xing_(2 * (ta_.size() + tb_.size())) {
     nA_ = static_cast<std::uint32_t>(da.uv.size());
     const std::size_t nB = db.uv.size();
+    nAB_ = static_cast<std::uint32_t>(nA_ + nB);
+    doubles_ = da.exact_uv.empty() && db.exact_uv.empty();
     pts_.reserve(nA_ + nB + 4 * (ta_.size() + tb_.size()));
     for (const Drawing* d : {&da, &db}) {
       if (d->exact_uv.empty()) {
@@ -94,7 +227,7 @@ class Traversal {
                    std::max(rounding_error(d->uv[i][0]), rounding_error(d->uv[i][1])));
       }
     }
-    xing_.reserve(2 * (ta_.size() + tb_.size()));
+    pts_.set_resolver([this](std::uint32_t i) { return resolve_crossing(crossing_origin_[i - nAB_]); });
     overlay_id_.assign(pts_.size(), kNone);
     stamp_.assign(tb_.size(), kNone);
   }
@@ -117,6 +250,7 @@ class Traversal {
       }
     }
     if (queue.size() != ta_.size()) throw InternalError("overlay_drawings: A's triangles are not connected");
+    emit_points();
     out_.crossings = crossings_;
     out_.exact_orientations = pts_.exact_calls();
     out_.filtered_orientations = pts_.filtered();
@@ -128,78 +262,142 @@ class Traversal {
   std::uint32_t B(std::uint32_t b, int j) const { return nA_ + tb_[b][j]; }
 
   // The point where A side k of t meets the line of B side j of b: one of
-  // A's endpoints when the B line passes through it, else the crossing.
+  // A's endpoints when the B line passes through it, else the crossing,
+  // added once, as doubles with an error bound (proofs/filtered_orientation.md,
+  // "Crossings"); its exact parameters and coordinates are made only when a
+  // sign or the output needs them (weigh, resolve).
   std::uint32_t crossing(std::uint32_t t, int k, std::uint32_t b, int j) {
     const std::uint64_t key = std::uint64_t(adj_a_.edge[t][k]) * adj_b_.edges + adj_b_.edge[b][j];
-    auto it = xing_.find(key);
-    if (it != xing_.end()) return it->second;
+    if (const std::uint32_t known = xing_.find(key); known != kNone) return known;
     const std::uint32_t p = A(t, k), q = A(t, (k + 1) % 3), r = B(b, j), s = B(b, (j + 1) % 3);
-    std::uint32_t id;
-    if (pts_.orient(r, s, p) == 0) {
-      id = p;
-    } else if (pts_.orient(r, s, q) == 0) {
-      id = q;
-    } else {
-      const mpq_class op = pts_.orient_value(r, s, p), oq = pts_.orient_value(r, s, q);
-      const mpq_class w = op / (op - oq);
-      const Point& P = pts_.exact(p);
-      const Point& Q = pts_.exact(q);
-      id = pts_.add(P[0] + w * (Q[0] - P[0]), P[1] + w * (Q[1] - P[1]));
+    const auto &P = pts_.approx(p), &Q = pts_.approx(q), &R = pts_.approx(r), &S = pts_.approx(s);
+    const double eP = pts_.error(p), eQ = pts_.error(q);
+    const OrientEstimate op = orient_estimate(R, pts_.error(r), S, pts_.error(s), P, eP);
+    const OrientEstimate oq = orient_estimate(R, pts_.error(r), S, pts_.error(s), Q, eQ);
+    const bool decided = std::fabs(op.det) > op.bound && std::fabs(oq.det) > oq.bound;
+    std::uint32_t id = kNone;
+    if (!decided) {
+      if (pts_.orient(r, s, p) == 0) id = p;
+      else if (pts_.orient(r, s, q) == 0) id = q;
+    }
+    if (id == kNone) {
+      crossing_origin_.push_back({p, q, r, s});
+      double x = 0, y = 0, err = -1;
+      if (decided) {
+        // w = op / (op - oq) in (0, 1); |w~ - w| <= (Bp + Bd) / |d~| plus the division's rounding.
+        const double d = op.det - oq.det;
+        const double bd = kGrow * (op.bound + oq.bound + kRho * std::fabs(d));
+        if (std::fabs(d) > bd) {
+          const double w = op.det / d;
+          const double ew = kGrow * ((op.bound + bd) / std::fabs(d) + kRho * std::fabs(w));
+          const double dx = Q[0] - P[0], dy = Q[1] - P[1];
+          x = P[0] + w * dx;
+          y = P[1] + w * dy;
+          const double ex = std::max(eP, eQ) + ew * std::fabs(dx) + 3 * kRho * (std::fabs(dx) + std::fabs(x));
+          const double ey = std::max(eP, eQ) + ew * std::fabs(dy) + 3 * kRho * (std::fabs(dy) + std::fabs(y));
+          err = kGrow * std::max(ex, ey) + 0x1p-1000;
+        }
+      }
+      if (err >= 0) {
+        id = pts_.add_pending(x, y, err);
+      } else {  // the doubles cannot place it: exactly, now
+        auto xy = resolve_crossing(crossing_origin_.back());
+        id = pts_.add(std::move(xy[0]), std::move(xy[1]));
+      }
       overlay_id_.push_back(kNone);
       ++crossings_;
     }
-    xing_.emplace(key, id);
+    xing_.insert(key, id);
     return id;
+  }
+
+  // The crossing's exact parameters: wa along p -> q, wb along r -> s, from
+  // op, oq (p and q against the line r s) and or, os (r and s against p q):
+  // wa = op / (op - oq), wb = or / (or - os); both denominators are non-zero
+  // (the clip met p and q strictly on opposite sides, hence r and s too).
+  // Integers on one scale for double drawings (one gcd per rational),
+  // GMP rationals otherwise.
+  void weigh(const CrossingOrigin& c, mpq_class& wa, mpq_class& wb) {
+    if (doubles_) {
+      fx_.load({&pts_.approx(c.p), &pts_.approx(c.q), &pts_.approx(c.r), &pts_.approx(c.s)});
+      mpz_t &op = fx_.temp(4), &oq = fx_.temp(5), &or_ = fx_.temp(6), &os = fx_.temp(7);
+      fx_.orient(2, 3, 0, op);
+      fx_.orient(2, 3, 1, oq);
+      fx_.orient(0, 1, 2, or_);
+      fx_.orient(0, 1, 3, os);
+      mpz_sub(oq, op, oq);   // op - oq
+      mpz_sub(os, or_, os);  // or - os
+      mpq_set_num(wa.get_mpq_t(), op);
+      mpq_set_den(wa.get_mpq_t(), oq);
+      mpq_set_num(wb.get_mpq_t(), or_);
+      mpq_set_den(wb.get_mpq_t(), os);
+      wa.canonicalize();
+      wb.canonicalize();
+    } else {
+      const mpq_class op = pts_.orient_value(c.r, c.s, c.p), oq = pts_.orient_value(c.r, c.s, c.q);
+      const mpq_class or_ = pts_.orient_value(c.p, c.q, c.r), os = pts_.orient_value(c.p, c.q, c.s);
+      wa = op / (op - oq);
+      wb = or_ / (or_ - os);
+    }
+  }
+
+  // The crossing's exact coordinates: p + wa (q - p).
+  std::array<mpq_class, 2> resolve_crossing(const CrossingOrigin& c) {
+    mpq_class wa, wb;
+    weigh(c, wa, wb);
+    pts_.exact(c.p), pts_.exact(c.q);  // both made before either is read
+    const Point& P = pts_.exact(c.p);
+    const Point& Q = pts_.exact(c.q);
+    return {mpq_class(P[0] + wa * (Q[0] - P[0])), mpq_class(P[1] + wa * (Q[1] - P[1]))};
   }
 
   // B triangle b clipped to A triangle t; empty when they meet in less
   // than a positive area. Sutherland-Hodgman on symbolic corners.
-  std::vector<Corner> clip(std::uint32_t t, std::uint32_t b) {
-    std::vector<Corner> poly{{B(b, 0), 0, 0}, {B(b, 1), 1, 0}, {B(b, 2), 2, 0}};
-    std::vector<Corner> next;
-    std::vector<int> sign;
+  Poly clip(std::uint32_t t, std::uint32_t b) {
+    Poly poly, next;
+    for (std::uint32_t j = 0; j < 3; ++j) poly.push({B(b, static_cast<int>(j)), j, 0});
+    std::array<int, 8> sign{};
     for (std::uint32_t k = 0; k < 3; ++k) {
       const std::uint32_t p = A(t, k), q = A(t, (k + 1) % 3);
-      const std::size_t n = poly.size();
-      sign.resize(n);
+      const std::size_t n = poly.n;
       bool any_in = false, any_out = false;
       for (std::size_t i = 0; i < n; ++i) {
-        const std::uint32_t x = poly[i].pt;
+        const std::uint32_t x = poly.c[i].pt;
         sign[i] = (x == p || x == q) ? 0 : pts_.orient(p, q, x);
-        if (sign[i] == 0) poly[i].on |= std::uint8_t(1u << k);
+        if (sign[i] == 0) poly.c[i].on |= std::uint8_t(1u << k);
         any_in |= sign[i] > 0;
         any_out |= sign[i] < 0;
       }
       if (!any_in) return {};  // on or outside the line: no area
       if (!any_out) continue;
-      next.clear();
+      next.n = 0;
       for (std::size_t i = 0; i < n; ++i) {
         const std::size_t i1 = (i + 1) % n;
-        const Corner& c = poly[i];
-        if (sign[i] >= 0) next.push_back({c.pt, sign[i1] < 0 && sign[i] == 0 ? (kASide | k) : c.support, c.on});
+        const Corner& c = poly.c[i];
+        if (sign[i] >= 0) next.push({c.pt, sign[i1] < 0 && sign[i] == 0 ? (kASide | k) : c.support, c.on});
         if ((sign[i] > 0 && sign[i1] < 0) || (sign[i] < 0 && sign[i1] > 0)) {
           const std::uint32_t x = (c.support & kASide) ? common_corner(ta_[t], c.support & 3u, k)
                                                        : crossing(t, static_cast<int>(k), b, static_cast<int>(c.support));
-          const std::uint8_t on = std::uint8_t((poly[i].on & poly[i1].on) | (1u << k));
-          next.push_back({x, sign[i] > 0 ? (kASide | k) : c.support, on});
+          const std::uint8_t on = std::uint8_t((poly.c[i].on & poly.c[i1].on) | (1u << k));
+          next.push({x, sign[i] > 0 ? (kASide | k) : c.support, on});
         }
       }
-      poly.swap(next);
+      std::swap(poly, next);
     }
     // A B vertex or a crossing on two A lines is the A vertex they share.
-    for (auto& c : poly)
-      if (c.pt >= nA_ && popcount3(c.on) >= 2) {
+    for (std::size_t i = 0; i < poly.n; ++i)
+      if (Corner& c = poly.c[i]; c.pt >= nA_ && popcount3(c.on) >= 2) {
         const std::uint32_t j = (c.on & 1) ? 0 : 1, k = (c.on & 4) ? 2 : 1;
         c.pt = common_corner(ta_[t], j, k);
       }
     // Repeated points and straight corners go (their sides are one line).
-    for (bool changed = true; changed && poly.size() >= 3;) {
+    for (bool changed = true; changed && poly.n >= 3;) {
       changed = false;
-      const std::size_t n = poly.size();
+      const std::size_t n = poly.n;
       for (std::size_t i = 0; i < n; ++i) {
-        const Corner& prev = poly[(i + n - 1) % n];
-        const Corner& c = poly[i];
-        const Corner& nx = poly[(i + 1) % n];
+        const Corner& prev = poly.c[(i + n - 1) % n];
+        const Corner& c = poly.c[i];
+        const Corner& nx = poly.c[(i + 1) % n];
         bool drop = c.pt == nx.pt;
         if (!drop) {
           const std::uint32_t in = prev.support, out = c.support;
@@ -208,14 +406,14 @@ class Traversal {
           else if (!(in & kASide) && (out & kASide)) drop = (prev.on >> (out & 3u)) & 1u;
         }
         if (drop) {
-          if (c.pt == nx.pt) poly[(i + 1) % n].on |= c.on;
-          poly.erase(poly.begin() + static_cast<std::ptrdiff_t>(i));
+          if (c.pt == nx.pt) poly.c[(i + 1) % n].on |= c.on;
+          poly.erase(i);
           changed = true;
           break;
         }
       }
     }
-    if (poly.size() < 3) poly.clear();
+    if (poly.n < 3) poly.n = 0;
     return poly;
   }
 
@@ -233,30 +431,32 @@ class Traversal {
         for (int j = 0; j < 3; ++j) blo = std::min(blo, pts_.approx(B(b, j))[c]), bhi = std::max(bhi, pts_.approx(B(b, j))[c]);
         meets &= blo <= hi[c] + 1e-9 && bhi >= lo[c] - 1e-9;
       }
-      if (meets && !clip(0, b).empty()) return b;
+      if (meets && clip(0, b).n > 0) return b;
     }
     throw InternalError("overlay_drawings: no triangle of B meets A's triangle 0");
   }
 
   void process(std::uint32_t t, std::uint32_t seed_b, std::array<std::uint32_t, 3>& next_seed) {
-    std::vector<std::uint32_t> todo{seed_b};
+    std::vector<std::uint32_t>& todo = todo_;
+    todo.assign(1, seed_b);
     stamp_[seed_b] = t;
     while (!todo.empty()) {
       const std::uint32_t b = todo.back();
       todo.pop_back();
       ++out_.candidate_pairs;
-      std::vector<Corner> poly = clip(t, b);
-      if (poly.empty()) {
+      const Poly poly = clip(t, b);
+      if (poly.n == 0) {
         if (b == seed_b) throw InternalError("overlay_drawings: a seed misses A triangle " + std::to_string(t));
         continue;
       }
       OverlayFace face;
       face.face_a = t;
       face.face_b = b;
-      const std::size_t n = poly.size();
+      const std::size_t n = poly.n;
+      face.corners.reserve(n);
       for (std::size_t i = 0; i < n; ++i) {
-        const Corner& c = poly[i];
-        const Corner& nx = poly[(i + 1) % n];
+        const Corner& c = poly.c[i];
+        const Corner& nx = poly.c[(i + 1) % n];
         face.corners.push_back(overlay_point(c.pt));
         if (c.support & kASide) {
           const std::uint32_t k = c.support & 3u;
@@ -279,21 +479,56 @@ class Traversal {
 
   std::uint32_t overlay_point(std::uint32_t pt) {
     if (overlay_id_[pt] == kNone) {
-      overlay_id_[pt] = static_cast<std::uint32_t>(out_.points.size());
-      const Point& p = pts_.exact(pt);
-      out_.points.push_back(p);
-      out_.max_bits = std::max({out_.max_bits, bits(p[0]), bits(p[1])});
+      overlay_id_[pt] = static_cast<std::uint32_t>(used_.size());
+      used_.push_back(pt);
     }
     return overlay_id_[pt];
+  }
+
+  // The overlay's points (approximate, and exact when asked) and their
+  // origins, in order of first use.
+  void emit_points() {
+    out_.uv.reserve(used_.size());
+    out_.origin.reserve(used_.size());
+    if (exact_points_) out_.points.reserve(used_.size());
+    for (const std::uint32_t pt : used_) {
+      out_.uv.push_back(pts_.approx(pt));
+      if (exact_points_) {
+        out_.points.push_back(pts_.exact(pt));  // a copy: pts_ may still grow its storage
+        const auto& p = out_.points.back();
+        out_.max_bits = std::max({out_.max_bits, bits(p[0]), bits(p[1])});
+      }
+      OverlayPointOrigin o;
+      if (pt < nA_) {
+        o.kind = OverlayPointOrigin::AVertex;
+        o.a0 = pt;
+      } else if (pt < nAB_) {
+        o.kind = OverlayPointOrigin::BVertex;
+        o.b0 = pt - nA_;
+      } else {
+        const CrossingOrigin& c = crossing_origin_[pt - nAB_];
+        weigh(c, o.wa, o.wb);
+        o.kind = OverlayPointOrigin::Crossing;
+        o.a0 = c.p, o.a1 = c.q, o.b0 = c.r - nA_, o.b1 = c.s - nA_;
+        if (o.a0 > o.a1) std::swap(o.a0, o.a1), o.wa = 1 - o.wa;
+        if (o.b0 > o.b1) std::swap(o.b0, o.b1), o.wb = 1 - o.wb;
+        out_.max_weight_bits = std::max({out_.max_weight_bits, bits(o.wa), bits(o.wb)});
+      }
+      out_.origin.push_back(std::move(o));
+    }
   }
 
   const std::vector<Tri>& ta_;
   const std::vector<Tri>& tb_;
   Adjacency adj_a_, adj_b_;
-  std::uint32_t nA_ = 0;
+  std::uint32_t nA_ = 0, nAB_ = 0;
+  bool doubles_ = true;  // both drawings hold doubles (no big floats)
+  bool exact_points_ = true;
+  FixedScratch fx_;
   RationalPoints pts_;
-  std::unordered_map<std::uint64_t, std::uint32_t> xing_;
-  std::vector<std::uint32_t> overlay_id_, stamp_;
+  std::vector<CrossingOrigin> crossing_origin_;  // per crossing point (pts index - nA - nB)
+  CrossingTable xing_;
+  std::vector<std::uint32_t> overlay_id_, stamp_, used_, todo_;  // used_: pts indices in order of first use
   std::size_t crossings_ = 0;
   Overlay out_;
 };
@@ -304,32 +539,65 @@ mpq_class orient(const Point& a, const Point& b, const Point& c) {
 
 }  // namespace
 
-Overlay overlay_drawings(const Disc& a, const Drawing& da, const Disc& b, const Drawing& db) {
+Overlay overlay_drawings(const Disc& a, const Drawing& da, const Disc& b, const Drawing& db, bool exact_points) {
   const auto t0 = std::chrono::steady_clock::now();
   if (da.uv.size() != a.vertex_count() || db.uv.size() != b.vertex_count() ||
       (!da.exact_uv.empty() && da.exact_uv.size() != da.uv.size()) ||
       (!db.exact_uv.empty() && db.exact_uv.size() != db.uv.size()))
     throw InternalError("overlay_drawings: a drawing does not match its disc");
-  Overlay out = Traversal(a, da, b, db).run();
+  Overlay out = Traversal(a, da, b, db, exact_points).run();
   out.ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   return out;
 }
 
 CommonRefinement common_refinement(const Overlay& o, const Disc& a, const Drawing& da, const Disc& b,
                                    const Drawing& db) {
+  if (o.origin.size() != o.uv.size()) throw InternalError("common_refinement: the overlay has no point origins");
   const std::vector<Point> qa = exact_drawing_points(da), qb = exact_drawing_points(db);
   CommonRefinement r;
-  r.vertices.resize(o.points.size());
-  r.on_a.resize(o.points.size());
-  r.on_b.resize(o.points.size());
-  std::vector<char> done(o.points.size(), 0);
-  // Barycentric coordinates of p in triangle t of (disc, q): o_k over the
-  // total, o_k the orientation of (corner k+1, corner k+2, p).
-  auto bary = [](const std::array<std::uint32_t, 3>& t, const std::vector<Point>& q, const Point& p) {
+  r.vertices.resize(o.uv.size());
+  r.on_a.resize(o.uv.size());
+  r.on_b.resize(o.uv.size());
+  std::vector<char> done(o.uv.size(), 0);
+  // Areal coordinates of p in triangle t of (disc, q): o_k over the total,
+  // o_k the orientation of (corner k+1, corner k+2, p). Exact.
+  auto areal = [](const Tri& t, const std::vector<Point>& q, const Point& p) {
     std::array<mpq_class, 3> w;
     const mpq_class total = orient(q[t[0]], q[t[1]], q[t[2]]);
     for (int k = 0; k < 3; ++k) w[k] = orient(q[t[(k + 1) % 3]], q[t[(k + 2) % 3]], p) / total;
     return w;
+  };
+  auto corner = [](const Tri& t, std::uint32_t v) {
+    for (int k = 0; k < 3; ++k)
+      if (t[k] == v) return k;
+    return -1;
+  };
+  // Coordinates in triangle t from the point's origin on this side: a
+  // corner (v0, no edge), a point of the edge v0 v1 at w, or neither.
+  auto coordinates = [&](const Tri& t, bool vertex, bool edge, std::uint32_t v0, std::uint32_t v1, const mpq_class& w,
+                         const std::vector<Point>& q, const Point& p) {
+    std::array<mpq_class, 3> x{0, 0, 0};
+    const int k0 = corner(t, v0), k1 = edge ? corner(t, v1) : -1;
+    if (vertex && k0 >= 0) {
+      x[k0] = 1;
+      return x;
+    }
+    if (edge && k0 >= 0 && k1 >= 0) {
+      x[k0] = 1 - w;
+      x[k1] = w;
+      return x;
+    }
+    return areal(t, q, p);
+  };
+  auto point_on = [](const Disc& d, const Tri& t, const std::array<mpq_class, 3>& w) {
+    const auto& data = d.data();
+    std::array<double, 3> x{0, 0, 0};
+    for (int k = 0; k < 3; ++k) {
+      const double wk = w[k].get_d();
+      const auto& P = data.points[data.surface_vertex[t[k]]];
+      for (int c = 0; c < 3; ++c) x[c] += wk * P[c];
+    }
+    return x;
   };
   for (std::uint32_t f = 0; f < o.faces.size(); ++f) {
     const OverlayFace& face = o.faces[f];
@@ -337,16 +605,26 @@ CommonRefinement common_refinement(const Overlay& o, const Disc& a, const Drawin
       r.triangles.push_back({face.corners[0], face.corners[k], face.corners[k + 1]});
       r.triangle_face.push_back(f);
     }
+    const Tri& ta = a.triangles()[face.face_a];
+    const Tri& tb = b.triangles()[face.face_b];
     for (auto c : face.corners) {
       if (done[c]) continue;
       done[c] = 1;
+      const OverlayPointOrigin& g = o.origin[c];
+      const bool crossing = g.kind == OverlayPointOrigin::Crossing;
       RefinementVertex& v = r.vertices[c];
       v.face_a = face.face_a;
       v.face_b = face.face_b;
-      v.bary_a = bary(a.triangles()[face.face_a], qa, o.points[c]);
-      v.bary_b = bary(b.triangles()[face.face_b], qb, o.points[c]);
-      r.on_a[c] = surface_point(a, face.face_a, v.bary_a);
-      r.on_b[c] = surface_point(b, face.face_b, v.bary_b);
+      // The point exactly, should areal coordinates be needed.
+      Point p;
+      if (g.kind == OverlayPointOrigin::AVertex) p = qa[g.a0];
+      else if (g.kind == OverlayPointOrigin::BVertex) p = qb[g.b0];
+      else
+        for (int k = 0; k < 2; ++k) p[k] = qa[g.a0][k] + g.wa * (qa[g.a1][k] - qa[g.a0][k]);
+      v.bary_a = coordinates(ta, g.kind == OverlayPointOrigin::AVertex, crossing, g.a0, g.a1, g.wa, qa, p);
+      v.bary_b = coordinates(tb, g.kind == OverlayPointOrigin::BVertex, crossing, g.b0, g.b1, g.wb, qb, p);
+      r.on_a[c] = point_on(a, ta, v.bary_a);
+      r.on_b[c] = point_on(b, tb, v.bary_b);
     }
   }
   return r;

@@ -21,12 +21,25 @@ struct OverlayFace {
   std::vector<std::uint32_t> corners;    // Overlay::points, counter-clockwise, no three collinear
 };
 
+// Where an overlay point comes from: a vertex of A, a vertex of B (where
+// both coincide: A's), or a crossing of an A edge and a B edge at no vertex.
+struct OverlayPointOrigin {
+  enum Kind : std::uint8_t { AVertex, BVertex, Crossing };
+  Kind kind = AVertex;
+  std::uint32_t a0 = 0, a1 = 0;  // AVertex: the disc vertex a0 of A; Crossing: the A edge's ends, a0 < a1
+  std::uint32_t b0 = 0, b1 = 0;  // BVertex: the disc vertex b0 of B; Crossing: the B edge's ends, b0 < b1
+  mpq_class wa, wb;              // Crossing: the point is (1 - wa) a0 + wa a1 = (1 - wb) b0 + wb b1, exactly
+};
+
 struct Overlay {
-  std::vector<std::array<mpq_class, 2>> points;  // exact, each once
+  std::vector<std::array<mpq_class, 2>> points;  // exact, each once (empty unless asked for)
+  std::vector<std::array<double, 2>> uv;          // per point: doubles near it (for pictures)
+  std::vector<OverlayPointOrigin> origin;         // per point: what it is, exactly
   std::vector<OverlayFace> faces;
   std::size_t candidate_pairs = 0;   // triangle pairs clipped
   std::size_t crossings = 0;         // crossings of an A edge and a B edge at no vertex, each computed once
-  std::size_t max_bits = 0;          // the largest numerator or denominator of a corner coordinate, in bits
+  std::size_t max_bits = 0;          // the largest numerator or denominator of a point coordinate, in bits (with points)
+  std::size_t max_weight_bits = 0;   // the same for a crossing's parameters wa, wb
   std::size_t filtered_orientations = 0, exact_orientations = 0;  // signs decided by doubles / by rationals
   double ms = 0;
 };
@@ -44,8 +57,11 @@ struct Overlay {
 // rationals). Pairs meeting in less than a positive area give no face. The
 // faces tile the square (proofs/overlay.md). Cost: O(nA + nB + k) clips and
 // exact crossings for k overlay faces, plus one linear search for the
-// first seed.
-Overlay overlay_drawings(const Disc& a, const Drawing& da, const Disc& b, const Drawing& db);
+// first seed. Crossings are held as doubles with a proved error bound and
+// made exact only when a sign or the output needs them; with
+// `exact_points` false, `points` stays empty (the origins hold every point
+// exactly: a vertex, or an edge and a rational parameter on it).
+Overlay overlay_drawings(const Disc& a, const Drawing& da, const Disc& b, const Drawing& db, bool exact_points = true);
 
 struct RefinementVertex {
   std::uint32_t face_a = 0, face_b = 0;  // a triangle of each drawing that holds the vertex
@@ -54,10 +70,12 @@ struct RefinementVertex {
 
 // The common refinement: every overlay face triangulated by a fan from its
 // first corner (faces are convex, so the fan's triangles are positive),
-// every overlay point a vertex with its coordinates in the A and B
-// triangles of one face it is a corner of, and its points on both
-// surfaces (the barycentric combinations of the triangles' surface points,
-// rounded once).
+// every overlay point a vertex with its exact coordinates in the A and B
+// triangles of one face it is a corner of (from its origin: a corner, a
+// point of an edge at its parameter, or areal coordinates computed in
+// rationals), and its points on both surfaces (the barycentric combinations
+// of the triangles' surface points, evaluated in doubles from the rounded
+// coordinates: about one rounding error of the coordinates' size).
 struct CommonRefinement {
   std::vector<std::array<std::uint32_t, 3>> triangles;  // into Overlay::points
   std::vector<std::uint32_t> triangle_face;             // the overlay face each triangle is from
