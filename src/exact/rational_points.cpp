@@ -95,7 +95,6 @@ void RationalPoints::reserve(std::size_t n) {
 }
 
 mpq_class RationalPoints::orient_value(std::uint32_t a, std::uint32_t b, std::uint32_t c) const {
-  exact(a), exact(b), exact(c);  // made first: making one may move the others' storage
   const auto &p = exact(a), &q = exact(b), &r = exact(c);
   return (q[0] - p[0]) * (r[1] - p[1]) - (q[1] - p[1]) * (r[0] - p[0]);
 }

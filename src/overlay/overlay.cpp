@@ -345,7 +345,6 @@ class Traversal {
   std::array<mpq_class, 2> resolve_crossing(const CrossingOrigin& c) {
     mpq_class wa, wb;
     weigh(c, wa, wb);
-    pts_.exact(c.p), pts_.exact(c.q);  // both made before either is read
     const Point& P = pts_.exact(c.p);
     const Point& Q = pts_.exact(c.q);
     return {mpq_class(P[0] + wa * (Q[0] - P[0])), mpq_class(P[1] + wa * (Q[1] - P[1]))};
@@ -494,7 +493,7 @@ class Traversal {
     for (const std::uint32_t pt : used_) {
       out_.uv.push_back(pts_.approx(pt));
       if (exact_points_) {
-        out_.points.push_back(pts_.exact(pt));  // a copy: pts_ may still grow its storage
+        out_.points.push_back(pts_.exact(pt));
         const auto& p = out_.points.back();
         out_.max_bits = std::max({out_.max_bits, bits(p[0]), bits(p[1])});
       }

@@ -11,6 +11,7 @@
 
 #include <array>
 #include <cstdint>
+#include <deque>
 #include <functional>
 #include <vector>
 
@@ -61,6 +62,8 @@ class RationalPoints {
   int orient(std::uint32_t a, std::uint32_t b, std::uint32_t c) const;
   // orient2d(p[a], p[b], p[c]) exactly: twice the signed area.
   mpq_class orient_value(std::uint32_t a, std::uint32_t b, std::uint32_t c) const;
+  // Point i's exact coordinates (made now if need be); the reference stays
+  // valid for the object's lifetime.
   const std::array<mpq_class, 2>& exact(std::uint32_t i) const;
   const std::array<double, 2>& approx(std::uint32_t i) const { return d_[i]; }
   std::size_t size() const { return d_.size(); }
@@ -76,7 +79,7 @@ class RationalPoints {
   // are store_[slot_[i]] (kNoSlot: not made yet; pending_ says which of
   // those need the resolver and which are their doubles).
   mutable std::vector<std::uint32_t> slot_;
-  mutable std::vector<std::array<mpq_class, 2>> store_;
+  mutable std::deque<std::array<mpq_class, 2>> store_;  // a deque: growing it keeps references valid
   std::vector<std::uint8_t> pending_;
   std::vector<std::array<double, 2>> d_;
   std::vector<double> e_;
