@@ -91,6 +91,7 @@ add_library(cutfold STATIC
   src/io/write_texture.cpp
   src/io/output_set.cpp
   src/io/write_cut.cpp
+  src/io/write_gltf.cpp
   src/io/read_uv_map.cpp
   src/texture/texture.cpp
 )

@@ -1,16 +1,17 @@
 // The exact overlay of two maps: overlay_drawings (the traversal) against
 // CGAL's Arrangement_2 overlay on the exact kernel, in the same run, on the
 // same two certified drawings: time, peak memory, faces, crossings, bits
-// per crossing coordinate, and whether the two overlays are the same
-// (faces by their pair of triangles, vertices exactly). "ours" holds every
+// per crossing parameter and coordinate, and whether the two overlays are the same
+// (faces by their pair of triangles, vertices exactly). Each measured run
+// is this program again (--run MODE A B) in a fresh process. "ours" holds every
 // point exactly by its origin (a vertex, or an edge pair with rational
 // parameters), as CGAL's lazy exact kernel holds its constructions; "with
-// exact points" also makes every point's rational coordinates. Each measured run
-// is a forked child that resets its peak-memory mark first
-// (/proc/self/clear_refs), so "peak MB" is what that run added.
+// exact points" also makes every point's rational coordinates. Each run
+// resets its peak-memory mark
+// (/proc/self/clear_refs) after reading the drawings, so "peak MB" is what
+// that run added.
 //
 //   bench_overlay DATA_DIR [A:B ...]      (default: the pairs below)
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -44,41 +45,82 @@ struct Measure {
   double a = 0, b = 0, c = 0, d = 0;  // what the run reports
 };
 
-// Runs `work` in a forked child; returns its time, added peak memory and numbers.
-template <typename F>
-Measure in_child_once(F work) {
-  int fd[2];
-  if (pipe(fd) != 0) return {};
-  const pid_t pid = fork();
-  if (pid == 0) {
-    close(fd[0]);
-    { std::ofstream("/proc/self/clear_refs") << "5"; }
-    const long rss0 = status_kb("VmRSS:");
-    const auto t0 = Clock::now();
-    Measure m = work();
-    m.ms = ms_since(t0);
-    m.peak_mb = (status_kb("VmHWM:") - rss0) / 1024.0;
-    if (write(fd[1], &m, sizeof m) != sizeof m) _exit(1);
-    _exit(0);
-  }
-  close(fd[1]);
-  Measure m;
-  const bool ok = read(fd[0], &m, sizeof m) == sizeof m;
-  close(fd[0]);
-  int status = 0;
-  waitpid(pid, &status, 0);
-  if (!ok) m.ms = -1;
-  return m;
+// The two drawings, written once per pair so each measured run is a fresh
+// process that only reads them (its memory and page faults are its own).
+void dump(const UnfoldResult& u, const std::string& path) {
+  std::ofstream o(path, std::ios::binary);
+  auto put = [&](const auto& v) {
+    const std::uint64_t n = v.size();
+    o.write(reinterpret_cast<const char*>(&n), 8);
+    o.write(reinterpret_cast<const char*>(v.data()), static_cast<std::streamsize>(n * sizeof(v[0])));
+  };
+  put(u.disc.triangles());
+  put(u.disc.boundary());
+  put(u.drawing.uv);
 }
 
-// The fastest of three runs (this machine's timings vary by tens of
-// percent from run to run), with the first run's memory.
-template <typename F>
-Measure in_child(F work) {
-  Measure best = in_child_once(work);
-  for (int r = 0; r < 2; ++r) {
-    const Measure m = in_child_once(work);
-    if (m.ms >= 0 && m.ms < best.ms) best.ms = m.ms, best.b = m.b, best.c = m.c;
+std::pair<Disc, Drawing> load(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  auto get = [&](auto& v) {
+    std::uint64_t n = 0;
+    in.read(reinterpret_cast<char*>(&n), 8);
+    v.resize(n);
+    in.read(reinterpret_cast<char*>(v.data()), static_cast<std::streamsize>(n * sizeof(v[0])));
+  };
+  DiscData d;
+  Drawing dr;
+  get(d.triangles);
+  get(d.boundary);
+  get(dr.uv);
+  for (std::uint32_t i = 0; i < dr.uv.size(); ++i) {
+    d.points.push_back({dr.uv[i][0], dr.uv[i][1], 0});
+    d.surface_vertex.push_back(i);
+    d.input_vertex.push_back(i);
+  }
+  d.mesh_vertices = dr.uv.size();
+  return {Disc::make(std::move(d), "bench_overlay"), dr};
+}
+
+// One measured run (the child): prints "ms peak_mb a b c".
+int run_one(const std::string& mode, const std::string& fa, const std::string& fb) {
+  auto [a, da] = load(fa);
+  auto [b, db] = load(fb);
+  { std::ofstream("/proc/self/clear_refs") << "5"; }
+  const long rss0 = status_kb("VmRSS:");
+  const auto t0 = Clock::now();
+  double x = 0, y = 0, z = 0;
+  if (mode == "ours" || mode == "points") {
+    const Overlay o = overlay_drawings(a, da, b, db, mode == "points");
+    x = double(o.faces.size()), y = double(o.crossings), z = double(mode == "points" ? o.max_bits : o.max_weight_bits);
+  } else if (mode == "refine") {
+    const Overlay o = overlay_drawings(a, da, b, db, false);
+    const auto t1 = Clock::now();
+    const CommonRefinement r = common_refinement(o, a, da, b, db);
+    x = ms_since(t1), y = double(r.triangles.size());
+  } else {
+    const peer::CgalOverlay c = peer::cgal_overlay(a, da, b, db, false);
+    x = double(c.faces), y = c.build_ms, z = c.overlay_ms;
+  }
+  const double ms = ms_since(t0);
+  std::printf("%.3f %.3f %.3f %.3f %.3f\n", ms, (status_kb("VmHWM:") - rss0) / 1024.0, x, y, z);
+  return 0;
+}
+
+// Runs this program as `--run MODE A B` in a fresh process, three times;
+// the fastest (this machine's timings vary by tens of percent) with the
+// first run's memory.
+Measure measure(const char* self, const std::string& mode, const std::string& fa, const std::string& fb) {
+  Measure best;
+  best.ms = -1;
+  for (int r = 0; r < 3; ++r) {
+    const std::string cmd = std::string(self) + " --run " + mode + " " + fa + " " + fb;
+    FILE* p = popen(cmd.c_str(), "r");
+    Measure m;
+    const bool ok = p && std::fscanf(p, "%lf %lf %lf %lf %lf", &m.ms, &m.peak_mb, &m.a, &m.b, &m.c) == 5;
+    if (p) pclose(p);
+    if (!ok) continue;
+    if (best.ms < 0) best = m;
+    else if (m.ms < best.ms) best.ms = m.ms, best.a = m.a, best.b = m.b, best.c = m.c;
   }
   return best;
 }
@@ -86,6 +128,7 @@ Measure in_child(F work) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  if (argc == 5 && std::string(argv[1]) == "--run") return run_one(argv[2], argv[3], argv[4]);
   if (argc < 2) {
     std::cerr << "usage: bench_overlay DATA_DIR [A:B ...]\n";
     return 2;
@@ -110,24 +153,15 @@ int main(int argc, char** argv) {
     const std::string dir = argv[1];
     const UnfoldResult a = unfold(load_connected_mesh(dir + "/" + fa));
     const UnfoldResult b = unfold(load_connected_mesh(dir + "/" + fb));
-    const Measure ours = in_child([&] {
-      const Overlay o = overlay_drawings(a.disc, a.drawing, b.disc, b.drawing, false);
-      return Measure{0, 0, double(o.faces.size()), double(o.crossings), double(o.max_weight_bits), 0};
-    });
-    const Measure ours_points = in_child([&] {
-      const Overlay o = overlay_drawings(a.disc, a.drawing, b.disc, b.drawing, true);
-      return Measure{0, 0, double(o.max_bits), 0, 0, 0};
-    });
-    const Measure refine = in_child([&] {
-      const Overlay o = overlay_drawings(a.disc, a.drawing, b.disc, b.drawing, false);
-      const auto t0 = Clock::now();
-      const CommonRefinement r = common_refinement(o, a.disc, a.drawing, b.disc, b.drawing);
-      return Measure{0, 0, ms_since(t0), double(r.triangles.size()), 0, 0};
-    });
-    const Measure cgal = in_child([&] {
-      const peer::CgalOverlay c = peer::cgal_overlay(a.disc, a.drawing, b.disc, b.drawing, false);
-      return Measure{0, 0, double(c.faces), c.build_ms, c.overlay_ms, 0};
-    });
+    const std::string tmp = "/tmp/cutfold-bench-overlay-" + std::to_string(::getpid());
+    dump(a, tmp + "-a.bin");
+    dump(b, tmp + "-b.bin");
+    const Measure ours = measure(argv[0], "ours", tmp + "-a.bin", tmp + "-b.bin");
+    const Measure ours_points = measure(argv[0], "points", tmp + "-a.bin", tmp + "-b.bin");
+    Measure refine = measure(argv[0], "refine", tmp + "-a.bin", tmp + "-b.bin");
+    const Measure cgal = measure(argv[0], "cgal", tmp + "-a.bin", tmp + "-b.bin");
+    std::remove((tmp + "-a.bin").c_str());
+    std::remove((tmp + "-b.bin").c_str());
     // The same overlay, compared in this process.
     const Overlay o = overlay_drawings(a.disc, a.drawing, b.disc, b.drawing, true);
     const peer::CgalOverlay c = peer::cgal_overlay(a.disc, a.drawing, b.disc, b.drawing, true);
@@ -140,7 +174,7 @@ int main(int argc, char** argv) {
     std::printf("| %s | %s | %zu | %zu | %.0f | %.0f | %.0f / %.0f | %.0f | %.0f | %.0f / %.0f | %.0f (%.0f + %.0f) | %.0f | "
                 "%.2f | %.2f | %s | %.0f |\n",
                 fa.c_str(), fb.c_str(), a.disc.triangles().size(), b.disc.triangles().size(), ours.a, ours.b, ours.c,
-                ours_points.a, ours.ms, ours.peak_mb, ours_points.ms, ours_points.peak_mb, cgal.ms, cgal.b, cgal.c,
+                ours_points.c, ours.ms, ours.peak_mb, ours_points.ms, ours_points.peak_mb, cgal.ms, cgal.b, cgal.c,
                 cgal.peak_mb, cgal.ms / ours.ms,
                 cgal.peak_mb / std::max(ours.peak_mb, 1.0), same ? "yes" : "NO", refine.a);
     std::fflush(stdout);

@@ -412,9 +412,9 @@ CorrespondenceVerdict verify_correspondence(const ConnectedMesh& a, const Connec
       if (sgn(x.bary_a[k]) < 0 || sgn(x.bary_b[k]) < 0) problem = "vertex " + std::to_string(v) + " has a negative coordinate";
       sa += x.bary_a[k];
       sb += x.bary_b[k];
-      for (int j = 0; j < 2; ++j) {
-        pa[j] += x.bary_a[k] * c.a.uv[c.a.triangles[x.face_a][k]][j];
-        pb[j] += x.bary_b[k] * c.b.uv[c.b.triangles[x.face_b][k]][j];
+      for (int j = 0; j < 2; ++j) {  // zero terms skipped: most vertices are corners or on an edge
+        if (sgn(x.bary_a[k]) != 0) pa[j] += x.bary_a[k] * c.a.uv[c.a.triangles[x.face_a][k]][j];
+        if (sgn(x.bary_b[k]) != 0) pb[j] += x.bary_b[k] * c.b.uv[c.b.triangles[x.face_b][k]][j];
       }
     }
     if (problem.empty() && (sa != 1 || sb != 1))
@@ -435,7 +435,15 @@ CorrespondenceVerdict verify_correspondence(const ConnectedMesh& a, const Connec
              onto_square(c.triangles, c.vertices.size(), pts, first, "the refinement")))
     return finish();
 
-  // 5: containment, one exact orientation per vertex and side.
+  // 5: containment. A vertex is in the closed triangle f when the corners
+  // its coordinates use (the non-zero ones, in its own triangle) are all
+  // corners of f: it is then a convex combination of f's corners. Otherwise
+  // one exact orientation per side of f.
+  auto uses_only_corners_of = [](const Tri& own, const std::array<mpq_class, 3>& w, const Tri& f) {
+    for (int k = 0; k < 3; ++k)
+      if (sgn(w[k]) != 0 && own[k] != f[0] && own[k] != f[1] && own[k] != f[2]) return false;
+    return true;
+  };
   for (std::size_t t = 0; t < c.triangles.size() && problem.empty(); ++t) {
     const auto [fa, fb] = c.triangle_faces[t];
     if (fa >= c.a.triangles.size() || fb >= c.b.triangles.size()) {
@@ -444,13 +452,17 @@ CorrespondenceVerdict verify_correspondence(const ConnectedMesh& a, const Connec
     }
     const Tri& ta = c.a.triangles[fa];
     const Tri& tb = c.b.triangles[fb];
-    for (auto v : c.triangles[t])
+    for (auto v : c.triangles[t]) {
+      const RefinementVertex& x = c.vertices[v];
+      const bool in_a = uses_only_corners_of(c.a.triangles[x.face_a], x.bary_a, ta);
+      const bool in_b = uses_only_corners_of(c.b.triangles[x.face_b], x.bary_b, tb);
       for (int k = 0; k < 3 && problem.empty(); ++k) {
-        if (pts.orient(ta[k], ta[(k + 1) % 3], first + v) < 0)
+        if (!in_a && pts.orient(ta[k], ta[(k + 1) % 3], first + v) < 0)
           problem = "triangle " + std::to_string(t) + " leaves A's triangle " + std::to_string(fa);
-        else if (pts.orient(nA + tb[k], nA + tb[(k + 1) % 3], first + v) < 0)
+        else if (!in_b && pts.orient(nA + tb[k], nA + tb[(k + 1) % 3], first + v) < 0)
           problem = "triangle " + std::to_string(t) + " leaves B's triangle " + std::to_string(fb);
       }
+    }
   }
   if (!claim("every refinement triangle lies in its triangle of A and of B", problem)) return finish();
 

@@ -14,6 +14,7 @@
 #include <sstream>
 
 #include "cutfold/error.hpp"
+#include "cutfold/io/write_gltf.hpp"
 #include "cutfold/io/write_texture.hpp"
 #include "cutfold/render/image.hpp"
 #include "cutfold/render/render.hpp"
@@ -148,6 +149,7 @@ std::vector<std::string> morph_files(const std::string& name) {
   for (int k = 0; k < 200; ++k) f.push_back(name + ".frame-" + std::to_string(k) + ".obj");
   f.push_back(name + ".frames.png");
   f.push_back(name + ".correspondence");
+  f.push_back(name + ".glb");
   f.push_back(name + ".morph.json");
   return f;
 }
@@ -234,6 +236,13 @@ MorphRun morph(const ConnectedMesh& ma, const ConnectedMesh& mb, const std::stri
   ro.view_size = o.picture_size;
   write_png(out.stage(name + ".frames.png"), render_side_by_side(views, default_texture(), ro, nullptr, true));
   write_text_file(out.stage(name + ".correspondence"), corr_text);
+  MorphMesh gl;
+  gl.positions_a = run.refinement.on_a;
+  gl.positions_b = run.refinement.on_b;
+  gl.normals_a = run.frames.front().normals;
+  gl.normals_b = run.frames.back().normals;
+  gl.triangles = run.refinement.triangles;
+  write_text_file(out.stage(name + ".glb"), glb_morph(gl));
   write_text_file(out.stage(name + ".morph.json"), run.json);
   out.commit(name + ".morph.json");
   const std::string dir = out_dir.empty() ? "." : out_dir;
@@ -241,6 +250,7 @@ MorphRun morph(const ConnectedMesh& ma, const ConnectedMesh& mb, const std::stri
   run.strip_path = dir + "/" + name + ".frames.png";
   run.json_path = dir + "/" + name + ".morph.json";
   run.correspondence_path = dir + "/" + name + ".correspondence";
+  run.glb_path = dir + "/" + name + ".glb";
   return run;
 }
 

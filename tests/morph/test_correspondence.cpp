@@ -9,9 +9,13 @@
 #include <unistd.h>
 
 #include <filesystem>
+#include <cmath>
+#include <cstring>
 #include <fstream>
 #include <memory>
 #include <sstream>
+
+#include <nlohmann/json.hpp>
 
 #include "cutfold/error.hpp"
 #include "cutfold/morph/correspondence.hpp"
@@ -58,6 +62,9 @@ std::size_t section_start(const std::vector<std::string>& lines, const std::stri
 struct Fixture {
   ConnectedMesh a, b;
   fs::path dir, file;
+  fs::path glb{};
+  std::vector<std::array<double, 3>> on_a{}, on_b{};
+  std::vector<std::array<std::uint32_t, 3>> triangles{};
   ~Fixture() { fs::remove_all(dir); }
 };
 
@@ -73,6 +80,10 @@ Fixture& morph_once() {
     MorphRun run = morph(x->a, x->b, "sphere-elk", x->dir.string(), o);
     EXPECT_TRUE(run.correspondence.holds) << run.correspondence.problem;
     x->file = run.correspondence_path;
+    x->glb = run.glb_path;
+    x->on_a = run.refinement.on_a;
+    x->on_b = run.refinement.on_b;
+    x->triangles = run.refinement.triangles;
     return x;
   }();
   return *f;
@@ -230,4 +241,107 @@ TEST(Correspondence, MalformedFilesAreParseErrorsWithTheirLine) {
   l[2] = "q 1 2 3";
   expect_parse(l, "record", 3);
   EXPECT_THROW(read_correspondence((morph_once().dir / "missing").string()), IoError);
+}
+
+// The .glb read here with its own parser (header, chunks, JSON) and every
+// structural rule the viewer relies on checked: lengths, alignment,
+// accessor bounds, counts, min/max against the data, the morph target and
+// its animation; and its numbers are modified-A and modified-B in float32.
+TEST(Morph, GlbHoldsModifiedAWithModifiedBAsAMorphTarget) {
+  Fixture& f = morph_once();
+  std::ifstream in(f.glb, std::ios::binary);
+  const std::string g((std::istreambuf_iterator<char>(in)), {});
+  auto u32 = [&](std::size_t at) {
+    std::uint32_t x = 0;
+    std::memcpy(&x, g.data() + at, 4);
+    return x;
+  };
+  ASSERT_GE(g.size(), 28u);
+  EXPECT_EQ(g.substr(0, 4), "glTF");
+  EXPECT_EQ(u32(4), 2u);
+  EXPECT_EQ(u32(8), g.size());
+  const std::uint32_t json_len = u32(12);
+  EXPECT_EQ(g.substr(16, 4), "JSON");
+  EXPECT_EQ(json_len % 4, 0u);
+  ASSERT_LE(20 + json_len + 8, g.size());
+  const nlohmann::json j = nlohmann::json::parse(g.substr(20, json_len));
+  const std::size_t bin_at = 20 + json_len;
+  const std::uint32_t bin_len = u32(bin_at);
+  EXPECT_EQ(g.substr(bin_at + 4, 4), std::string("BIN\0", 4));
+  EXPECT_EQ(bin_at + 8 + bin_len, g.size());
+  const char* bin = g.data() + bin_at + 8;
+  EXPECT_EQ(j["asset"]["version"], "2.0");
+  ASSERT_EQ(j["buffers"].size(), 1u);
+  const std::size_t buffer_len = j["buffers"][0]["byteLength"];
+  EXPECT_LE(buffer_len, bin_len);
+  EXPECT_GE(buffer_len + 3, bin_len);
+  for (const auto& v : j["bufferViews"]) {
+    const std::size_t off = v["byteOffset"], len = v["byteLength"];
+    EXPECT_EQ(off % 4, 0u);
+    EXPECT_LE(off + len, buffer_len);
+  }
+  auto components = [](const std::string& type) { return type == "VEC3" ? 3 : type == "SCALAR" ? 1 : 0; };
+  for (const auto& a : j["accessors"]) {
+    const auto& v = j["bufferViews"][a["bufferView"].get<std::size_t>()];
+    const std::size_t need = a["count"].get<std::size_t>() * 4 * components(a["type"]);
+    EXPECT_GT(components(a["type"]), 0);
+    EXPECT_TRUE(a["componentType"] == 5126 || a["componentType"] == 5125);
+    EXPECT_LE(need, v["byteLength"].get<std::size_t>());
+  }
+  auto floats = [&](std::size_t accessor) {
+    const auto& a = j["accessors"][accessor];
+    const auto& v = j["bufferViews"][a["bufferView"].get<std::size_t>()];
+    std::vector<float> x(a["count"].get<std::size_t>() * components(a["type"]));
+    std::memcpy(x.data(), bin + v["byteOffset"].get<std::size_t>(), 4 * x.size());
+    return x;
+  };
+  const auto& prim = j["meshes"][0]["primitives"][0];
+  const std::size_t n = f.on_a.size();
+  const std::size_t pos = prim["attributes"]["POSITION"], nor = prim["attributes"]["NORMAL"];
+  const std::size_t dpos = prim["targets"][0]["POSITION"], dnor = prim["targets"][0]["NORMAL"];
+  for (auto acc : {pos, nor, dpos, dnor}) EXPECT_EQ(j["accessors"][acc]["count"], n);
+  EXPECT_EQ(j["meshes"][0]["weights"].size(), prim["targets"].size());
+  // min and max of POSITION and of the target's POSITION are the data's.
+  for (auto acc : {pos, dpos}) {
+    const auto x = floats(acc);
+    for (int k = 0; k < 3; ++k) {
+      float lo = x[k], hi = x[k];
+      for (std::size_t v = 0; v < n; ++v) lo = std::min(lo, x[3 * v + k]), hi = std::max(hi, x[3 * v + k]);
+      EXPECT_EQ(j["accessors"][acc]["min"][k].get<float>(), lo);
+      EXPECT_EQ(j["accessors"][acc]["max"][k].get<float>(), hi);
+    }
+  }
+  // Indices: the refinement's triangles.
+  const auto& ia = j["accessors"][prim["indices"].get<std::size_t>()];
+  EXPECT_EQ(ia["componentType"], 5125);
+  ASSERT_EQ(ia["count"], 3 * f.triangles.size());
+  const auto& iv = j["bufferViews"][ia["bufferView"].get<std::size_t>()];
+  for (std::size_t t = 0; t < f.triangles.size(); ++t)
+    for (int k = 0; k < 3; ++k) {
+      std::uint32_t x = 0;
+      std::memcpy(&x, bin + iv["byteOffset"].get<std::size_t>() + 4 * (3 * t + k), 4);
+      ASSERT_EQ(x, f.triangles[t][k]);
+    }
+  // Base = modified-A, base + target = modified-B (float32).
+  const auto P = floats(pos), D = floats(dpos);
+  for (std::size_t v = 0; v < n; ++v)
+    for (int k = 0; k < 3; ++k) {
+      EXPECT_EQ(P[3 * v + k], static_cast<float>(f.on_a[v][k]));
+      EXPECT_NEAR(P[3 * v + k] + D[3 * v + k], static_cast<float>(f.on_b[v][k]), 1e-6 * (1 + std::fabs(f.on_b[v][k])));
+    }
+  // Unit normals at both ends.
+  const auto N = floats(nor), DN = floats(dnor);
+  for (std::size_t v = 0; v < n; v += 7) {
+    double la = 0, lb = 0;
+    for (int k = 0; k < 3; ++k) la += N[3 * v + k] * N[3 * v + k], lb += std::pow(N[3 * v + k] + DN[3 * v + k], 2);
+    EXPECT_NEAR(la, 1.0, 1e-5);
+    EXPECT_NEAR(lb, 1.0, 1e-5);
+  }
+  // The animation runs the one weight from 0 to 1.
+  const auto& anim = j["animations"][0];
+  EXPECT_EQ(anim["channels"][0]["target"]["path"], "weights");
+  const auto times = floats(anim["samplers"][0]["input"]), w = floats(anim["samplers"][0]["output"]);
+  ASSERT_EQ(times.size(), 2u);
+  EXPECT_EQ(w, (std::vector<float>{0.0f, 1.0f}));
+  EXPECT_LT(times[0], times[1]);
 }

@@ -273,7 +273,7 @@ TEST(Cli, MorphWritesFramesStripAndReport) {
                         dir.string());
   EXPECT_EQ(r.code, 0) << r.out;
   for (const char* f : {"sphere-torus_quad.frame-0.obj", "sphere-torus_quad.frame-2.obj", "sphere-torus_quad.frames.png",
-                        "sphere-torus_quad.morph.json"})
+                        "sphere-torus_quad.morph.json", "sphere-torus_quad.glb", "sphere-torus_quad.correspondence"})
     EXPECT_TRUE(fs::exists(dir / f)) << f;
   EXPECT_FALSE(fs::exists(dir / "sphere-torus_quad.frame-3.obj"));
   // The correspondence verifies against the two meshes, and not against others.

@@ -55,7 +55,7 @@ struct MorphRun {
   std::vector<MorphFrame> frames{};
   std::string json{};
   std::vector<std::string> frame_paths{};
-  std::string strip_path{}, json_path{}, correspondence_path{};
+  std::string strip_path{}, json_path{}, correspondence_path{}, glb_path{};
   CorrespondenceVerdict correspondence{};  // verify_correspondence on what NAME.correspondence holds
 };
 

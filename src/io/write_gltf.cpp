@@ -1,0 +1,137 @@
+// glb_morph. Layout of the binary chunk, each part 4-byte aligned:
+//   positions A (float32 x 3 per vertex), normals A, position deltas,
+//   normal deltas, indices (uint32 x 3 per triangle), animation times (2
+//   float32), animation weights (2 float32).
+#include "cutfold/io/write_gltf.hpp"
+
+#include <cstring>
+#include <limits>
+#include <nlohmann/json.hpp>
+
+#include "cutfold/error.hpp"
+
+namespace cutfold {
+namespace {
+
+void put_u32(std::string& s, std::uint32_t x) {
+  char b[4];
+  std::memcpy(b, &x, 4);  // glTF is little-endian, as this machine
+  s.append(b, 4);
+}
+
+void put_f32(std::string& s, float x) {
+  char b[4];
+  std::memcpy(b, &x, 4);
+  s.append(b, 4);
+}
+
+}  // namespace
+
+std::string glb_morph(const MorphMesh& m, double seconds) {
+  const std::size_t n = m.positions_a.size();
+  if (m.normals_a.size() != n || m.positions_b.size() != n || m.normals_b.size() != n || n == 0)
+    throw Unsupported("glb_morph: the two ends have different vertex counts (or none)");
+  for (const auto& t : m.triangles)
+    for (auto v : t)
+      if (v >= n) throw Unsupported("glb_morph: a triangle names vertex " + std::to_string(v) + " of " + std::to_string(n));
+  std::string bin;
+  nlohmann::json views = nlohmann::json::array(), accessors = nlohmann::json::array();
+  // One float32 VEC3 attribute per vertex from f(v); min/max of the float32 values.
+  auto vec3 = [&](auto f, bool bounds) {
+    const std::size_t offset = bin.size();
+    std::array<float, 3> lo{}, hi{};
+    lo.fill(std::numeric_limits<float>::max());
+    hi.fill(std::numeric_limits<float>::lowest());
+    for (std::size_t v = 0; v < n; ++v) {
+      const std::array<double, 3> x = f(v);
+      for (int k = 0; k < 3; ++k) {
+        const float y = static_cast<float>(x[k]);
+        put_f32(bin, y);
+        lo[k] = std::min(lo[k], y);
+        hi[k] = std::max(hi[k], y);
+      }
+    }
+    views.push_back({{"buffer", 0}, {"byteOffset", offset}, {"byteLength", bin.size() - offset}, {"target", 34962}});
+    nlohmann::json a{{"bufferView", views.size() - 1}, {"componentType", 5126}, {"count", n}, {"type", "VEC3"}};
+    if (bounds) a["min"] = lo, a["max"] = hi;
+    accessors.push_back(a);
+    return accessors.size() - 1;
+  };
+  const auto pos = vec3([&](std::size_t v) { return m.positions_a[v]; }, true);
+  const auto nor = vec3([&](std::size_t v) { return m.normals_a[v]; }, false);
+  // Targets hold displacements of the float32 values, so base + target is B's float32 point.
+  const auto dpos = vec3(
+      [&](std::size_t v) {
+        std::array<double, 3> d{};
+        for (int k = 0; k < 3; ++k)
+          d[k] = static_cast<double>(static_cast<float>(m.positions_b[v][k])) - static_cast<float>(m.positions_a[v][k]);
+        return d;
+      },
+      true);
+  const auto dnor = vec3(
+      [&](std::size_t v) {
+        std::array<double, 3> d{};
+        for (int k = 0; k < 3; ++k) d[k] = m.normals_b[v][k] - m.normals_a[v][k];
+        return d;
+      },
+      false);
+  std::size_t offset = bin.size();
+  for (const auto& t : m.triangles)
+    for (auto v : t) put_u32(bin, v);
+  views.push_back({{"buffer", 0}, {"byteOffset", offset}, {"byteLength", bin.size() - offset}, {"target", 34963}});
+  accessors.push_back({{"bufferView", views.size() - 1},
+                       {"componentType", 5125},
+                       {"count", 3 * m.triangles.size()},
+                       {"type", "SCALAR"}});
+  const auto idx = accessors.size() - 1;
+  offset = bin.size();
+  put_f32(bin, 0.0f);
+  put_f32(bin, static_cast<float>(seconds));
+  views.push_back({{"buffer", 0}, {"byteOffset", offset}, {"byteLength", 8}});
+  accessors.push_back({{"bufferView", views.size() - 1}, {"componentType", 5126}, {"count", 2}, {"type", "SCALAR"},
+                       {"min", {0.0}}, {"max", {static_cast<float>(seconds)}}});
+  const auto times = accessors.size() - 1;
+  offset = bin.size();
+  put_f32(bin, 0.0f);
+  put_f32(bin, 1.0f);
+  views.push_back({{"buffer", 0}, {"byteOffset", offset}, {"byteLength", 8}});
+  accessors.push_back({{"bufferView", views.size() - 1}, {"componentType", 5126}, {"count", 2}, {"type", "SCALAR"}});
+  const auto weights = accessors.size() - 1;
+
+  nlohmann::json j{
+      {"asset", {{"version", "2.0"}, {"generator", "cutfold morph"}}},
+      {"scene", 0},
+      {"scenes", {{{"nodes", {0}}}}},
+      {"nodes", {{{"mesh", 0}, {"name", "morph"}}}},
+      {"meshes",
+       {{{"primitives",
+          {{{"attributes", {{"POSITION", pos}, {"NORMAL", nor}}},
+            {"indices", idx},
+            {"mode", 4},
+            {"targets", {{{"POSITION", dpos}, {"NORMAL", dnor}}}}}}},
+         {"weights", {0.0}},
+         {"extras", {{"targetNames", {"B"}}}}}}},
+      {"animations",
+       {{{"name", "A to B"},
+         {"samplers", {{{"input", times}, {"output", weights}, {"interpolation", "LINEAR"}}}},
+         {"channels", {{{"sampler", 0}, {"target", {{"node", 0}, {"path", "weights"}}}}}}}}},
+      {"buffers", {{{"byteLength", bin.size()}}}},
+      {"bufferViews", views},
+      {"accessors", accessors}};
+  std::string json = j.dump();
+  while (json.size() % 4) json += ' ';
+  while (bin.size() % 4) bin += '\0';
+  std::string out;
+  out += "glTF";
+  put_u32(out, 2);
+  put_u32(out, static_cast<std::uint32_t>(12 + 8 + json.size() + 8 + bin.size()));
+  put_u32(out, static_cast<std::uint32_t>(json.size()));
+  out += "JSON";
+  out += json;
+  put_u32(out, static_cast<std::uint32_t>(bin.size()));
+  out.append("BIN\0", 4);
+  out += bin;
+  return out;
+}
+
+}  // namespace cutfold
