@@ -148,6 +148,7 @@ std::vector<std::string> morph_files(const std::string& name) {
   std::vector<std::string> f;
   for (int k = 0; k < 200; ++k) f.push_back(name + ".frame-" + std::to_string(k) + ".obj");
   f.push_back(name + ".frames.png");
+  f.push_back(name + ".normals.png");
   f.push_back(name + ".correspondence");
   f.push_back(name + ".glb");
   f.push_back(name + ".morph.json");
@@ -177,8 +178,8 @@ MorphRun morph(const ConnectedMesh& ma, const ConnectedMesh& mb, const std::stri
     for (int k = 0; k < 3; ++k) wa[v][k] = rv[v].bary_a[k].get_d(), wb[v][k] = rv[v].bary_b[k].get_d();
   }
   t0 = std::chrono::steady_clock::now();
-  run.frames = morph_frames(run.refinement, surface_normals_at(run.a.disc, fa, wa),
-                            surface_normals_at(run.b.disc, fb, wb), o.frames, o.normals);
+  const std::vector<Vec3> na = surface_normals_at(run.a.disc, fa, wa), nb = surface_normals_at(run.b.disc, fb, wb);
+  run.frames = morph_frames(run.refinement, na, nb, o.frames, o.normals);
   const double frames_ms = ms_since(t0);
   // The correspondence file's data, checked by the independent verifier
   // before anything is written: a run that cannot prove it writes nothing.
@@ -235,6 +236,23 @@ MorphRun morph(const ConnectedMesh& ma, const ConnectedMesh& mb, const std::stri
   RenderOptions ro;
   ro.view_size = o.picture_size;
   write_png(out.stage(name + ".frames.png"), render_side_by_side(views, default_texture(), ro, nullptr, true));
+  // The normals picture: five frames shaded by their vertex normals on a
+  // plain material, the section 5.2 interpolation above, the linear one below.
+  Image plain;
+  plain.width = plain.height = 1;
+  plain.rgb = {230, 230, 230};
+  std::vector<Image> rows;
+  for (NormalInterpolation how : {NormalInterpolation::Frames, NormalInterpolation::Linear}) {
+    std::vector<TexturedMesh> shaded;
+    for (const MorphFrame& f : morph_frames(run.refinement, na, nb, 5, how)) {
+      TexturedMesh m = views.front();
+      m.positions = f.points;
+      m.normals = f.normals;
+      shaded.push_back(std::move(m));
+    }
+    rows.push_back(render_side_by_side(shaded, plain, ro, nullptr, true));
+  }
+  write_png(out.stage(name + ".normals.png"), stack_vertically(rows));
   write_text_file(out.stage(name + ".correspondence"), corr_text);
   MorphMesh gl;
   gl.positions_a = run.refinement.on_a;

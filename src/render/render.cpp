@@ -1,5 +1,7 @@
 #include "cutfold/render/render.hpp"
 
+#include "cutfold/error.hpp"
+
 #include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
@@ -87,7 +89,14 @@ void draw_view(Image& out, int x_offset, int S, const TexturedMesh& mesh, const 
     if (behind) continue;
     Eigen::Vector3d n = (P[1] - P[0]).cross(P[2] - P[0]);
     double nn = n.norm();
-    double shade = nn > 0 ? 0.3 + 0.7 * std::abs(n.dot(fwd)) / nn : 0.3;
+    const double flat_shade = nn > 0 ? 0.3 + 0.7 * std::abs(n.dot(fwd)) / nn : 0.3;
+    const bool smooth = !mesh.normals.empty();
+    Eigen::Vector3d N[3] = {Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()};
+    if (smooth)
+      for (int k = 0; k < 3; ++k) {
+        const auto& q = mesh.normals[mesh.position_faces[f][k]];
+        N[k] = Eigen::Vector3d(q[0], q[1], q[2]);
+      }
     const auto& U0 = mesh.uv[mesh.uv_faces[f][0]];
     const auto& U1 = mesh.uv[mesh.uv_faces[f][1]];
     const auto& U2 = mesh.uv[mesh.uv_faces[f][2]];
@@ -112,6 +121,12 @@ void draw_view(Image& out, int x_offset, int S, const TexturedMesh& mesh, const 
         double u = (b0 * U0[0] * iz[0] + b1 * U1[0] * iz[1] + b2 * U2[0] * iz[2]) * z;
         double v = (b0 * U0[1] * iz[0] + b1 * U1[1] * iz[1] + b2 * U2[1] * iz[2]) * z;
         auto col = sample(texture, u, v);
+        double shade = flat_shade;
+        if (smooth) {
+          const Eigen::Vector3d m = (b0 * iz[0] * N[0] + b1 * iz[1] * N[1] + b2 * iz[2] * N[2]) * z;
+          const double mm = m.norm();
+          shade = mm > 0 ? 0.3 + 0.7 * std::abs(m.dot(fwd)) / mm : 0.3;
+        }
         std::uint8_t* o = out.at(x_offset + x, y);
         for (int k = 0; k < 3; ++k) o[k] = static_cast<std::uint8_t>(std::clamp(col[k] * shade, 0.0, 255.0));
       }
@@ -352,6 +367,19 @@ std::string drawing_svg(const std::vector<std::array<double, 2>>& uv,
   }
   s += "</svg>\n";
   return s;
+}
+
+Image stack_vertically(const std::vector<Image>& rows) {
+  Image out;
+  if (rows.empty()) return out;
+  out.width = rows.front().width;
+  out.height = 0;
+  for (const Image& r : rows) {
+    if (r.width != out.width) throw Unsupported("stack_vertically: pictures of different widths");
+    out.height += r.height;
+    out.rgb.insert(out.rgb.end(), r.rgb.begin(), r.rgb.end());
+  }
+  return out;
 }
 
 }  // namespace cutfold

@@ -16,6 +16,10 @@ struct TexturedMesh {
   std::vector<std::array<double, 2>> uv;
   std::vector<std::array<std::uint32_t, 3>> position_faces;
   std::vector<std::array<std::uint32_t, 3>> uv_faces;  // same count and order as position_faces
+  // Empty: flat shading (each face by its own normal). Otherwise one unit
+  // normal per position, interpolated across faces (perspective-correct)
+  // and shaded per pixel.
+  std::vector<std::array<double, 3>> normals{};
 };
 
 struct RenderOptions {
@@ -38,6 +42,10 @@ Image render_front_back(const TexturedMesh& mesh, const Image& texture, const Re
 Image render_side_by_side(const std::vector<TexturedMesh>& meshes, const Image& texture,
                           const RenderOptions& options = {}, const std::array<double, 3>* facing = nullptr,
                           bool fit_all = false);
+
+// Pictures of equal width one above the other (a grid from rows). Throws
+// Unsupported for pictures of different widths.
+Image stack_vertically(const std::vector<Image>& rows);
 
 // The uv layout: every face filled with its colour (RGB per face) and
 // outlined, scaled to fit a size x size picture (uv bounding box, aspect
