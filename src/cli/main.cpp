@@ -3,6 +3,7 @@
 #include <unistd.h>
 
 #include <CLI/CLI.hpp>
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <filesystem>
@@ -385,22 +386,27 @@ int run_morph(const std::string& file_a, const std::string& file_b, const std::s
 }
 
 int run_verify_correspondence(const std::string& file_a, const std::string& file_b, const std::string& file,
-                              bool json) {
+                              bool json, bool areas) {
   std::string name_a, name_b;
   double ms = 0;
   const ConnectedMesh a = load_input(file_a, name_a, ms);
   const ConnectedMesh b = load_input(file_b, name_b, ms);
   const Correspondence c = read_correspondence(file);
-  const CorrespondenceVerdict v = verify_correspondence(a, b, c);
+  const CorrespondenceVerdict v = verify_correspondence(a, b, c, areas);
   if (json) {
     nlohmann::json claims = nlohmann::json::object();
     for (const auto& [what, held] : v.claims) claims[what] = held;
-    std::cout << nlohmann::json{{"holds", v.holds}, {"problem", v.problem}, {"claims", claims},
+    std::cout << nlohmann::json{{"holds", v.holds}, {"problem", v.problem}, {"claims", claims}, {"derived", v.derived},
                                 {"vertices", v.vertices}, {"triangles", v.triangles}, {"ms", v.ms}}
                      .dump(2)
               << "\n";
   } else {
-    for (const auto& [what, held] : v.claims) std::cout << (held ? "holds: " : "FAILS: ") << what << "\n";
+    for (std::size_t i = 0; i < v.claims.size(); ++i) {
+      const bool derived = std::find(v.derived.begin(), v.derived.end(), v.claims[i].first) != v.derived.end();
+      std::cout << (v.claims[i].second ? "holds: " : "FAILS: ") << v.claims[i].first
+                << (derived ? " (follows from the claims above; --areas sums them)" : "") << " (" << v.claim_ms[i]
+                << " ms)\n";
+    }
     std::cout << (v.holds ? "the correspondence holds: " : "the correspondence does not hold: ") << v.vertices
               << " vertices, " << v.triangles << " triangles, checked exactly in " << v.ms << " ms\n";
     if (!v.holds) std::cout << v.problem << "\n";
@@ -492,6 +498,8 @@ int main(int argc, char** argv) {
   ver->add_option("B", file_b, "second mesh file, as given to morph")->required();
   ver->add_option("FILE", corr_file, "the correspondence file (cutfold-correspondence 1)")->required();
   ver->add_flag("--json", json, "print JSON");
+  bool areas = false;
+  ver->add_flag("--areas", areas, "also sum every triangle's area exactly (implied by the other claims)");
   std::string exact, uv_picture;
   auto* cert = app.add_subcommand("certify", "exact injectivity verdict on any mesh with uv (exit 0 iff injective)");
   cert->add_option("FILE", file, "OBJ with vt and f v/vt")->required();
@@ -509,7 +517,7 @@ int main(int argc, char** argv) {
     if (*cut) return run_cut(file, out, picture);
     if (*cert) return run_certify(file, exact, uv_picture, json);
     if (*pat) return run_patch(file, out, ta, pa);
-    if (*ver) return run_verify_correspondence(file, file_b, corr_file, json);
+    if (*ver) return run_verify_correspondence(file, file_b, corr_file, json, areas);
     if (*mor) return run_morph(file, file_b, out, ta, frames, normals, strip_size);
     return run_texture(file, out, ta);
   } catch (const cutfold::Error& e) {

@@ -368,7 +368,8 @@ Correspondence read_correspondence(const std::string& path) {
   return c;
 }
 
-CorrespondenceVerdict verify_correspondence(const ConnectedMesh& a, const ConnectedMesh& b, const Correspondence& c) {
+CorrespondenceVerdict verify_correspondence(const ConnectedMesh& a, const ConnectedMesh& b, const Correspondence& c,
+                                            bool recompute_areas) {
   const auto t0 = std::chrono::steady_clock::now();
   CorrespondenceVerdict out;
   out.vertices = c.vertices.size();
@@ -380,8 +381,12 @@ CorrespondenceVerdict verify_correspondence(const ConnectedMesh& a, const Connec
     out.ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
     return out;
   };
+  auto since = std::chrono::steady_clock::now();
   auto claim = [&](const std::string& name, const std::string& problem) {
     out.claims.emplace_back(name, problem.empty());
+    const auto now = std::chrono::steady_clock::now();
+    out.claim_ms.push_back(std::chrono::duration<double, std::milli>(now - since).count());
+    since = now;
     if (!problem.empty() && out.problem.empty()) out.problem = name + ": " + problem;
     return problem.empty();
   };
@@ -466,7 +471,15 @@ CorrespondenceVerdict verify_correspondence(const ConnectedMesh& a, const Connec
   }
   if (!claim("every refinement triangle lies in its triangle of A and of B", problem)) return finish();
 
-  // 6: areas, twice over, exactly.
+  // 6: areas. Implied by 2, 4 and 5 (proofs/correspondence.md §6); summed
+  // exactly when asked.
+  static const char* kAreas = "the triangles claiming each triangle of A and of B cover its area exactly";
+  if (!recompute_areas) {
+    claim(kAreas, "");
+    out.derived.push_back(kAreas);
+    out.holds = true;
+    return finish();
+  }
   std::vector<mpq_class> area_a(c.a.triangles.size()), area_b(c.b.triangles.size());
   mpq_class total = 0;
   for (std::size_t t = 0; t < c.triangles.size(); ++t) {
@@ -482,7 +495,7 @@ CorrespondenceVerdict verify_correspondence(const ConnectedMesh& a, const Connec
     if (area_b[f] != pts.orient_value(nA + c.b.triangles[f][0], nA + c.b.triangles[f][1], nA + c.b.triangles[f][2]))
       problem = "the triangles claiming B's triangle " + std::to_string(f) + " do not have its area";
   if (problem.empty() && total != 2) problem = "the refinement's area is " + mpq_class(total / 2).get_str() + ", not 1";
-  if (!claim("the triangles claiming each triangle of A and of B cover its area exactly", problem)) return finish();
+  if (!claim(kAreas, problem)) return finish();
   out.holds = true;
   return finish();
 }

@@ -211,6 +211,7 @@ MorphRun morph(const ConnectedMesh& ma, const ConnectedMesh& mb, const std::stri
       {"correspondence", {{"file", name + ".correspondence"},
                           {"holds", run.correspondence.holds},
                           {"claims", claims},
+                          {"derived", run.correspondence.derived},
                           {"vertices", run.correspondence.vertices},
                           {"triangles", run.correspondence.triangles},
                           {"orientations_decided_by_doubles", run.correspondence.filtered_orientations},

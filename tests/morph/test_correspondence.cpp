@@ -114,6 +114,11 @@ TEST(Correspondence, AMorphsFileReadsBackAndHolds) {
   EXPECT_TRUE(v.holds) << v.problem;
   EXPECT_EQ(v.claims.size(), 8u);
   for (const auto& [what, held] : v.claims) EXPECT_TRUE(held) << what;
+  EXPECT_EQ(v.derived.size(), 1u);
+  // The areas, summed exactly, agree with what they follow from.
+  const CorrespondenceVerdict full = verify_correspondence(f.a, f.b, c, true);
+  EXPECT_TRUE(full.holds) << full.problem;
+  EXPECT_TRUE(full.derived.empty());
   EXPECT_GT(v.triangles, c.a.triangles.size());  // the refinement refines A
   EXPECT_GT(v.triangles, c.b.triangles.size());  // and B
   // The text written is the text the reader's data writes again.

@@ -76,6 +76,8 @@ struct CorrespondenceVerdict {
   bool holds = false;
   std::string problem;  // empty when it holds; else the first failure and where
   std::vector<std::pair<std::string, bool>> claims;  // name, held (only those checked)
+  std::vector<double> claim_ms;                      // per claim checked: its time
+  std::vector<std::string> derived;                  // claims that hold as consequences of earlier ones, not summed
   std::size_t vertices = 0, triangles = 0;
   std::size_t exact_orientations = 0, filtered_orientations = 0;
   double ms = 0;
@@ -98,10 +100,13 @@ struct CorrespondenceVerdict {
 //     as in 2;
 //  5. every refinement triangle lies in its triangle of A and of B;
 //  6. the refinement triangles claiming each triangle of A (of B) have areas
-//     summing exactly to its area, and all of them to the square's.
+//     summing exactly to its area, and all of them to the square's: a
+//     consequence of 2, 4 and 5 (reported in `derived`), summed exactly in
+//     rationals as well with `recompute_areas` (about twice the time).
 // Together: the refinement is a triangulation of the square refining both
 // drawings, so it relates A's disc and B's disc bijectively and piecewise
 // linearly. Cost: O(V + T) exact operations on the file's rationals.
-CorrespondenceVerdict verify_correspondence(const ConnectedMesh& a, const ConnectedMesh& b, const Correspondence& c);
+CorrespondenceVerdict verify_correspondence(const ConnectedMesh& a, const ConnectedMesh& b, const Correspondence& c,
+                                            bool recompute_areas = false);
 
 }  // namespace cutfold
