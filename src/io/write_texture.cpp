@@ -57,4 +57,66 @@ void write_text_file(const std::string& path, const std::string& text) {
   if (!ok) throw IoError(path + ": write failed", Location{path});
 }
 
+TextWriter::TextWriter(const std::string& path) : path_(path) {
+  f_ = std::fopen(path.c_str(), "wb");
+  if (!f_) throw IoError(path + ": cannot open for writing", Location{path});
+  buf_.reserve(1 << 21);
+}
+
+TextWriter::~TextWriter() {
+  if (f_) std::fclose(f_);
+}
+
+void TextWriter::spill(bool all) {
+  if (!f_ || (!all && buf_.size() < (1u << 20))) return;
+  if (std::fwrite(buf_.data(), 1, buf_.size(), f_) != buf_.size()) {
+    std::fclose(f_);
+    f_ = nullptr;
+    throw IoError(path_ + ": write failed", Location{path_});
+  }
+  buf_.clear();
+}
+
+TextWriter& TextWriter::text(std::string_view s) {
+  buf_.append(s);
+  spill(false);
+  return *this;
+}
+
+TextWriter& TextWriter::real(double x) {
+  char b[64];
+  auto [p, ec] = std::to_chars(b, b + sizeof b, x);
+  if (ec != std::errc()) throw InternalError("TextWriter: to_chars failed");
+  buf_.append(b, p);
+  spill(false);
+  return *this;
+}
+
+TextWriter& TextWriter::integer(std::uint64_t x) {
+  char b[24];
+  auto [p, ec] = std::to_chars(b, b + sizeof b, x);
+  (void)ec;
+  buf_.append(b, p);
+  return *this;
+}
+
+TextWriter& TextWriter::rational(const mpq_class& x) {
+  const std::size_t n = mpz_sizeinbase(x.get_num_mpz_t(), 10) + mpz_sizeinbase(x.get_den_mpz_t(), 10) + 3;
+  const std::size_t at = buf_.size();
+  buf_.resize(at + n);
+  mpq_get_str(buf_.data() + at, 10, x.get_mpq_t());
+  buf_.resize(at + std::char_traits<char>::length(buf_.data() + at));
+  spill(false);
+  return *this;
+}
+
+void TextWriter::close() {
+  spill(true);
+  if (f_) {
+    const bool ok = std::fclose(f_) == 0;
+    f_ = nullptr;
+    if (!ok) throw IoError(path_ + ": write failed", Location{path_});
+  }
+}
+
 }  // namespace cutfold

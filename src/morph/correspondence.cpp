@@ -21,6 +21,7 @@
 #include "cutfold/cut/disc.hpp"
 #include "cutfold/error.hpp"
 #include "cutfold/exact/rational_points.hpp"
+#include "cutfold/io/write_texture.hpp"
 #include "cutfold/locate/locate.hpp"
 
 namespace cutfold {
@@ -49,19 +50,37 @@ CorrespondenceMap map_of(const Disc& disc, const Drawing& drawing, std::size_t m
   return m;
 }
 
-std::string q_text(const mpq_class& x) { return x.get_str(); }
-
-void map_text(std::ostringstream& o, const char* name, const CorrespondenceMap& m) {
-  o << "map " << name << ' ' << m.mesh_vertices << ' ' << m.mesh_faces << ' ' << m.vertex.size() << ' '
-    << m.triangles.size() << '\n';
+void map_text(TextWriter& o, const char* name, const CorrespondenceMap& m) {
+  o.text("map ").text(name).put(' ').integer(m.mesh_vertices).put(' ').integer(m.mesh_faces).put(' ');
+  o.integer(m.vertex.size()).put(' ').integer(m.triangles.size()).put('\n');
   for (std::size_t v = 0; v < m.vertex.size(); ++v) {
     if (m.vertex[v][1] < 0)
-      o << "p " << m.vertex[v][0];
+      o.text("p ").integer(static_cast<std::uint64_t>(m.vertex[v][0]));
     else
-      o << "m " << m.vertex[v][0] << ' ' << m.vertex[v][1];
-    o << ' ' << q_text(m.uv[v][0]) << ' ' << q_text(m.uv[v][1]) << '\n';
+      o.text("m ").integer(static_cast<std::uint64_t>(m.vertex[v][0])).put(' ').integer(
+          static_cast<std::uint64_t>(m.vertex[v][1]));
+    o.put(' ').rational(m.uv[v][0]).put(' ').rational(m.uv[v][1]).put('\n');
   }
-  for (const auto& t : m.triangles) o << "t " << t[0] << ' ' << t[1] << ' ' << t[2] << '\n';
+  for (const auto& t : m.triangles)
+    o.text("t ").integer(t[0]).put(' ').integer(t[1]).put(' ').integer(t[2]).put('\n');
+}
+
+void records(TextWriter& o, const Correspondence& c) {
+  o.text("cutfold-correspondence 1\n");
+  map_text(o, "a", c.a);
+  map_text(o, "b", c.b);
+  o.text("refinement ").integer(c.vertices.size()).put(' ').integer(c.triangles.size()).put('\n');
+  for (const auto& v : c.vertices) {
+    o.text("r ").integer(v.face_a);
+    for (const auto& x : v.bary_a) o.put(' ').rational(x);
+    o.put(' ').integer(v.face_b);
+    for (const auto& y : v.bary_b) o.put(' ').rational(y);
+    o.put('\n');
+  }
+  for (std::size_t t = 0; t < c.triangles.size(); ++t)
+    o.text("t ").integer(c.triangles[t][0]).put(' ').integer(c.triangles[t][1]).put(' ').integer(c.triangles[t][2])
+        .put(' ').integer(c.triangle_faces[t][0]).put(' ').integer(c.triangle_faces[t][1]).put('\n');
+  o.text("end\n");
 }
 
 // ---- reading ----------------------------------------------------------------
@@ -314,23 +333,15 @@ Correspondence make_correspondence(const UnfoldResult& a, std::size_t faces_a, c
 }
 
 std::string correspondence_text(const Correspondence& c) {
-  std::ostringstream o;
-  o << "cutfold-correspondence 1\n";
-  map_text(o, "a", c.a);
-  map_text(o, "b", c.b);
-  o << "refinement " << c.vertices.size() << ' ' << c.triangles.size() << '\n';
-  for (const auto& v : c.vertices) {
-    o << "r " << v.face_a;
-    for (const auto& x : v.bary_a) o << ' ' << q_text(x);
-    o << ' ' << v.face_b;
-    for (const auto& y : v.bary_b) o << ' ' << q_text(y);
-    o << '\n';
-  }
-  for (std::size_t t = 0; t < c.triangles.size(); ++t)
-    o << "t " << c.triangles[t][0] << ' ' << c.triangles[t][1] << ' ' << c.triangles[t][2] << ' '
-      << c.triangle_faces[t][0] << ' ' << c.triangle_faces[t][1] << '\n';
-  o << "end\n";
+  TextWriter o;
+  records(o, c);
   return o.str();
+}
+
+void write_correspondence(const std::string& path, const Correspondence& c) {
+  TextWriter o(path);
+  records(o, c);
+  o.close();
 }
 
 Correspondence read_correspondence(const std::string& path) {

@@ -11,7 +11,6 @@
 #include <chrono>
 #include <cmath>
 #include <nlohmann/json.hpp>
-#include <sstream>
 
 #include "cutfold/error.hpp"
 #include "cutfold/io/write_gltf.hpp"
@@ -71,15 +70,18 @@ std::vector<Basis> bases(const std::vector<std::array<std::uint32_t, 3>>& tris, 
   return out;
 }
 
-std::string frame_obj(const MorphFrame& f, const std::vector<std::array<std::uint32_t, 3>>& tris, int k, double t) {
-  std::ostringstream o;
-  o << "# cutfold morph frame " << k << " (t = " << format_double(t) << ")\n";
-  for (const auto& p : f.points) o << "v " << format_double(p[0]) << ' ' << format_double(p[1]) << ' ' << format_double(p[2]) << '\n';
-  for (const auto& n : f.normals) o << "vn " << format_double(n[0]) << ' ' << format_double(n[1]) << ' ' << format_double(n[2]) << '\n';
-  for (const auto& tr : tris)
-    o << "f " << tr[0] + 1 << "//" << tr[0] + 1 << ' ' << tr[1] + 1 << "//" << tr[1] + 1 << ' ' << tr[2] + 1 << "//"
-      << tr[2] + 1 << '\n';
-  return o.str();
+void write_frame_obj(const std::string& path, const MorphFrame& f, const std::vector<std::array<std::uint32_t, 3>>& tris,
+                     int k, double t) {
+  TextWriter o(path);
+  o.text("# cutfold morph frame ").integer(static_cast<std::uint64_t>(k)).text(" (t = ").real(t).text(")\n");
+  for (const auto& p : f.points) o.text("v ").real(p[0]).put(' ').real(p[1]).put(' ').real(p[2]).put('\n');
+  for (const auto& n : f.normals) o.text("vn ").real(n[0]).put(' ').real(n[1]).put(' ').real(n[2]).put('\n');
+  for (const auto& tr : tris) {
+    o.text("f");
+    for (auto v : tr) o.put(' ').integer(v + 1u).text("//").integer(v + 1u);
+    o.put('\n');
+  }
+  o.close();
 }
 
 }  // namespace
@@ -184,12 +186,19 @@ MorphRun morph(const ConnectedMesh& ma, const ConnectedMesh& mb, const std::stri
   // The correspondence file's data, checked by the independent verifier
   // before anything is written: a run that cannot prove it writes nothing.
   t0 = std::chrono::steady_clock::now();
-  const Correspondence corr = make_correspondence(run.a, ma.mesh().number_of_faces(), run.b,
-                                                  mb.mesh().number_of_faces(), run.overlay, run.refinement);
+  // The refinement's vertices (exact rationals, the largest table) are lent
+  // to the correspondence rather than copied, and returned.
+  std::vector<RefinementVertex> lent = std::move(run.refinement.vertices);
+  run.refinement.vertices.clear();
+  Correspondence corr = make_correspondence(run.a, ma.mesh().number_of_faces(), run.b, mb.mesh().number_of_faces(),
+                                            run.overlay, run.refinement);
+  corr.vertices = std::move(lent);
   run.correspondence = verify_correspondence(ma, mb, corr);
   if (!run.correspondence.holds)
     throw NotCertified("morph: the correspondence of " + name + " does not verify: " + run.correspondence.problem);
-  const std::string corr_text = correspondence_text(corr);
+  write_correspondence(out.stage(name + ".correspondence"), corr);
+  run.refinement.vertices = std::move(corr.vertices);
+  corr = {};
   const double correspondence_ms = ms_since(t0);
   nlohmann::json claims = nlohmann::json::object();
   for (const auto& [what, held] : run.correspondence.claims) claims[what] = held;
@@ -221,22 +230,19 @@ MorphRun morph(const ConnectedMesh& ma, const ConnectedMesh& mb, const std::stri
       {"normals", o.normals == NormalInterpolation::Frames ? "frames (section 5.2)" : "linear"},
       {"timings_ms", {{"unfold_both", unfold_ms}, {"overlay", run.overlay.ms}, {"refine", refine_ms},
                       {"frames", frames_ms}, {"correspondence", correspondence_ms}}}};
-  run.json = j.dump(2) + "\n";
+  t0 = std::chrono::steady_clock::now();
   for (int k = 0; k < o.frames; ++k)
-    write_text_file(out.stage(name + ".frame-" + std::to_string(k) + ".obj"),
-                    frame_obj(run.frames[k], run.refinement.triangles, k, static_cast<double>(k) / (o.frames - 1)));
-  std::vector<TexturedMesh> views;
-  for (const auto& f : run.frames) {
-    TexturedMesh m;
-    m.positions = f.points;
-    m.uv = run.overlay.uv;
-    m.position_faces = run.refinement.triangles;
-    m.uv_faces = run.refinement.triangles;
-    views.push_back(std::move(m));
-  }
+    write_frame_obj(out.stage(name + ".frame-" + std::to_string(k) + ".obj"), run.frames[k], run.refinement.triangles, k,
+                    static_cast<double>(k) / (o.frames - 1));
+  TexturedMesh shape;
+  shape.uv = run.overlay.uv;
+  shape.position_faces = run.refinement.triangles;
+  shape.uv_faces = run.refinement.triangles;
   RenderOptions ro;
   ro.view_size = o.picture_size;
-  write_png(out.stage(name + ".frames.png"), render_side_by_side(views, default_texture(), ro, nullptr, true));
+  std::vector<FrameView> strip;
+  for (const auto& f : run.frames) strip.push_back({&f.points, nullptr});
+  write_png(out.stage(name + ".frames.png"), render_frames(shape, strip, default_texture(), ro));
   // The normals picture: five frames shaded by their vertex normals on a
   // plain material, the section 5.2 interpolation above, the linear one below.
   Image plain;
@@ -244,17 +250,12 @@ MorphRun morph(const ConnectedMesh& ma, const ConnectedMesh& mb, const std::stri
   plain.rgb = {230, 230, 230};
   std::vector<Image> rows;
   for (NormalInterpolation how : {NormalInterpolation::Frames, NormalInterpolation::Linear}) {
-    std::vector<TexturedMesh> shaded;
-    for (const MorphFrame& f : morph_frames(run.refinement, na, nb, 5, how)) {
-      TexturedMesh m = views.front();
-      m.positions = f.points;
-      m.normals = f.normals;
-      shaded.push_back(std::move(m));
-    }
-    rows.push_back(render_side_by_side(shaded, plain, ro, nullptr, true));
+    const std::vector<MorphFrame> five = morph_frames(run.refinement, na, nb, 5, how);
+    std::vector<FrameView> shaded;
+    for (const MorphFrame& f : five) shaded.push_back({&f.points, &f.normals});
+    rows.push_back(render_frames(shape, shaded, plain, ro));
   }
   write_png(out.stage(name + ".normals.png"), stack_vertically(rows));
-  write_text_file(out.stage(name + ".correspondence"), corr_text);
   MorphMesh gl;
   gl.positions_a = run.refinement.on_a;
   gl.positions_b = run.refinement.on_b;
@@ -262,6 +263,8 @@ MorphRun morph(const ConnectedMesh& ma, const ConnectedMesh& mb, const std::stri
   gl.normals_b = run.frames.back().normals;
   gl.triangles = run.refinement.triangles;
   write_text_file(out.stage(name + ".glb"), glb_morph(gl));
+  j["timings_ms"]["write_frames_pictures_glb"] = ms_since(t0);
+  run.json = j.dump(2) + "\n";
   write_text_file(out.stage(name + ".morph.json"), run.json);
   out.commit(name + ".morph.json");
   const std::string dir = out_dir.empty() ? "." : out_dir;

@@ -60,11 +60,17 @@ Camera fit_camera(const std::vector<std::array<double, 3>>& positions) {
   return cam;
 }
 
-// One S x S view of `mesh` into `out` at column offset `x_offset`: front
+const std::vector<std::array<double, 3>> kNoNormals;
+
+// One S x S view of `mesh` (or of its faces and uv at `positions`, shaded by
+// `normals` when given) into `out` at column offset `x_offset`: front
 // (view 0) looks along -axis from +axis; back (1) from the other side,
 // mirrored horizontally so the picture is not a reflection.
 void draw_view(Image& out, int x_offset, int S, const TexturedMesh& mesh, const Image& texture, const Camera& cam,
-               int view) {
+               int view, const std::vector<std::array<double, 3>>* positions = nullptr,
+               const std::vector<std::array<double, 3>>* normals = nullptr) {
+  const std::vector<std::array<double, 3>>& pos = positions ? *positions : mesh.positions;
+  const std::vector<std::array<double, 3>>& nor = positions ? (normals ? *normals : kNoNormals) : mesh.normals;
   const double dist = 3.2 * cam.radius;
   const double focal = 0.5 * S * dist / (1.08 * cam.radius);
   const Eigen::Vector3d fwd = view == 0 ? Eigen::Vector3d(-cam.axis) : cam.axis;
@@ -77,7 +83,7 @@ void draw_view(Image& out, int x_offset, int S, const TexturedMesh& mesh, const 
     double sx[3], sy[3], iz[3];
     bool behind = false;
     for (int k = 0; k < 3; ++k) {
-      const auto& p = mesh.positions[mesh.position_faces[f][k]];
+      const auto& p = pos[mesh.position_faces[f][k]];
       P[k] = Eigen::Vector3d(p[0], p[1], p[2]);
       Eigen::Vector3d d = P[k] - eye;
       double z = d.dot(fwd);
@@ -90,11 +96,11 @@ void draw_view(Image& out, int x_offset, int S, const TexturedMesh& mesh, const 
     Eigen::Vector3d n = (P[1] - P[0]).cross(P[2] - P[0]);
     double nn = n.norm();
     const double flat_shade = nn > 0 ? 0.3 + 0.7 * std::abs(n.dot(fwd)) / nn : 0.3;
-    const bool smooth = !mesh.normals.empty();
+    const bool smooth = !nor.empty();
     Eigen::Vector3d N[3] = {Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()};
     if (smooth)
       for (int k = 0; k < 3; ++k) {
-        const auto& q = mesh.normals[mesh.position_faces[f][k]];
+        const auto& q = nor[mesh.position_faces[f][k]];
         N[k] = Eigen::Vector3d(q[0], q[1], q[2]);
       }
     const auto& U0 = mesh.uv[mesh.uv_faces[f][0]];
@@ -175,6 +181,21 @@ Image render_side_by_side(const std::vector<TexturedMesh>& meshes, const Image& 
     }
   }
   for (std::size_t m = 0; m < meshes.size(); ++m) draw_view(out, static_cast<int>(m) * S, S, meshes[m], texture, cam, 0);
+  return out;
+}
+
+Image render_frames(const TexturedMesh& shape, const std::vector<FrameView>& frames, const Image& texture,
+                    const RenderOptions& options) {
+  const int S = options.view_size;
+  Image out = blank(S * static_cast<int>(std::max<std::size_t>(1, frames.size())), S);
+  if (frames.empty()) return out;
+  std::vector<std::array<double, 3>> all;
+  for (const auto& f : frames) all.insert(all.end(), f.positions->begin(), f.positions->end());
+  if (all.empty()) return out;
+  const Camera cam = fit_camera(all);
+  all = {};
+  for (std::size_t m = 0; m < frames.size(); ++m)
+    draw_view(out, static_cast<int>(m) * S, S, shape, texture, cam, 0, frames[m].positions, frames[m].normals);
   return out;
 }
 

@@ -62,6 +62,8 @@ Correspondence make_correspondence(const UnfoldResult& a, std::size_t faces_a, c
 
 // The file's text (the format above). Cost: linear in the output.
 std::string correspondence_text(const Correspondence& c);
+// The same text written to path as it is made. Throws IoError.
+void write_correspondence(const std::string& path, const Correspondence& c);
 
 // Reads a correspondence file. Throws IoError (cannot read), ParseError
 // naming the file and line (a malformed record, a count that disagrees with

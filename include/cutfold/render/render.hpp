@@ -43,6 +43,17 @@ Image render_side_by_side(const std::vector<TexturedMesh>& meshes, const Image& 
                           const RenderOptions& options = {}, const std::array<double, 3>* facing = nullptr,
                           bool fit_all = false);
 
+// Frames of one moving mesh side by side: the faces and uv of `shape`, at
+// each frame's positions (shaded by its normals when given, else flat),
+// from one camera fitted to every frame's points. Cost: O(frames x (F +
+// pixels)); the frames are not copied.
+struct FrameView {
+  const std::vector<std::array<double, 3>>* positions = nullptr;
+  const std::vector<std::array<double, 3>>* normals = nullptr;
+};
+Image render_frames(const TexturedMesh& shape, const std::vector<FrameView>& frames, const Image& texture,
+                    const RenderOptions& options = {});
+
 // Pictures of equal width one above the other (a grid from rows). Throws
 // Unsupported for pictures of different widths.
 Image stack_vertically(const std::vector<Image>& rows);
