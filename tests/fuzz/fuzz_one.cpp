@@ -9,6 +9,7 @@
 #include "cutfold/error.hpp"
 #include "cutfold/io/read_uv_map.hpp"
 #include "cutfold/mesh/surface.hpp"
+#include "cutfold/morph/correspondence.hpp"
 #include "cutfold/pipeline.hpp"
 
 namespace fuzz {
@@ -45,6 +46,7 @@ const char* extension(Kind kind) {
     case Kind::Stl: return ".stl";
     case Kind::UvObj: return ".obj";
     case Kind::SideFile: return ".txt";
+    case Kind::Correspondence: return ".correspondence";
   }
   return ".bin";
 }
@@ -89,6 +91,24 @@ std::string run_one(Kind kind, const std::string& bytes) {
         }
         std::filesystem::remove(obj);
         std::filesystem::remove(side);
+        return "";
+      }
+      case Kind::Correspondence: {
+        static const cutfold::ConnectedMesh a = cutfold::ConnectedMesh::from(cutfold::build_surface(
+            cutfold::parse_polygon_soup("tetra.off", "OFF\n4 4 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 2 1\n3 0 1 3\n"
+                                                     "3 1 2 3\n3 0 3 2\n")));
+        static const cutfold::ConnectedMesh b = cutfold::ConnectedMesh::from(cutfold::build_surface(
+            cutfold::parse_polygon_soup("octa.off", "OFF\n6 8 0\n1 0 0\n-1 0 0\n0 1 0\n0 -1 0\n0 0 1\n0 0 -1\n"
+                                                    "3 0 2 4\n3 2 1 4\n3 1 3 4\n3 3 0 4\n3 2 0 5\n3 1 2 5\n"
+                                                    "3 3 1 5\n3 0 3 5\n")));
+        const std::string path = temp_file(".correspondence", bytes);
+        try {
+          cutfold::verify_correspondence(a, b, cutfold::read_correspondence(path), true);
+        } catch (...) {
+          std::filesystem::remove(path);
+          throw;
+        }
+        std::filesystem::remove(path);
         return "";
       }
     }

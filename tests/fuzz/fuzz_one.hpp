@@ -7,14 +7,16 @@
 
 namespace fuzz {
 
-enum class Kind { Off, Obj, Ply, Stl, UvObj, SideFile };
+enum class Kind { Off, Obj, Ply, Stl, UvObj, SideFile, Correspondence };
 
 const char* extension(Kind kind);
 
 // Runs the bytes as a file of this kind: for meshes, the reader, the
 // surface checks and, on small surfaces, the whole default pipeline; for a
 // uv OBJ, read_uv_map and certify_uv_map; for a side file, read_exact_uv
-// on the seed atlas (5 vt) and certify_uv_map. Returns an empty string when
+// on the seed atlas (5 vt) and certify_uv_map; for a correspondence file,
+// read_correspondence and verify_correspondence against a tetrahedron and
+// an octahedron (the seed's meshes), the areas summed too. Returns an empty string when
 // the run ended in a result or in one cutfold::Error of a documented kind
 // whose message is one printable line of at most 400 characters; otherwise
 // what went wrong (an internal error, another exception, a bad message).

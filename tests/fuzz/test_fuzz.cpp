@@ -38,8 +38,9 @@ std::vector<Seed> seeds() {
   std::vector<Seed> out;
   for (const auto& e : std::filesystem::directory_iterator(CUTFOLD_FUZZ_CORPUS)) {
     const std::string n = e.path().filename().string();
-    fuzz::Kind k = n.ends_with(".uv.obj")       ? fuzz::Kind::UvObj
-                   : n.ends_with(".exact-uv.txt") ? fuzz::Kind::SideFile
+    fuzz::Kind k = n.ends_with(".uv.obj")            ? fuzz::Kind::UvObj
+                   : n.ends_with(".exact-uv.txt")      ? fuzz::Kind::SideFile
+                   : n.ends_with(".correspondence")    ? fuzz::Kind::Correspondence
                    : n.ends_with(".off")          ? fuzz::Kind::Off
                    : n.ends_with(".obj")          ? fuzz::Kind::Obj
                    : n.ends_with(".ply")          ? fuzz::Kind::Ply
