@@ -109,6 +109,12 @@ target_link_libraries(cutfold
 add_library(cutfold_peer_overlay STATIC benchmarks/peer_overlay.cpp)
 target_include_directories(cutfold_peer_overlay PUBLIC ${CMAKE_SOURCE_DIR}/benchmarks)
 target_link_libraries(cutfold_peer_overlay PUBLIC cutfold)
+# CGAL 5.5's Arrangement_2 iterators static_cast a base face record to the
+# derived face type, which UBSan's vptr check reports; the peer is CGAL's
+# code, not ours, so that one check is off for it in sanitizer builds.
+if(CMAKE_CXX_FLAGS MATCHES "fsanitize=[^ ]*undefined")
+  set_source_files_properties(benchmarks/peer_overlay.cpp PROPERTIES COMPILE_OPTIONS -fno-sanitize=vptr)
+endif()
 
 add_executable(cutfold_cli src/cli/main.cpp)
 set_target_properties(cutfold_cli PROPERTIES OUTPUT_NAME cutfold)

@@ -72,6 +72,8 @@ struct TextureArgs {
 };
 
 // The map's options as texture, patch and morph take them.
+const std::vector<std::string> kDrawings{"optimized", "tutte", "fpp", "relax", "schnyder", "weighted-schnyder"};
+
 UnfoldOptions unfold_options(const TextureArgs& a) {
   UnfoldOptions u;
   u.boundary = a.boundary == "circle" ? BoundaryShape::Circle : BoundaryShape::Square;
@@ -80,6 +82,8 @@ UnfoldOptions unfold_options(const TextureArgs& a) {
   const std::string weights = !a.weights.empty() ? a.weights : drawing == "tutte" ? "uniform" : "mean-value";
   u.drawing = drawing == "tutte"   ? DrawingMethod::Tutte
               : drawing == "fpp"   ? DrawingMethod::Fpp
+              : drawing == "schnyder" ? DrawingMethod::Schnyder
+              : drawing == "weighted-schnyder" ? DrawingMethod::WeightedSchnyder
               : drawing == "relax" ? DrawingMethod::Relax
                                    : DrawingMethod::Optimized;
   u.weights = weights == "length"       ? TutteWeights::Length
@@ -436,8 +440,10 @@ int main(int argc, char** argv) {
   tex->add_option("--drawing", ta.drawing,
                   "optimized (default: certified low-distortion), tutte (default when --weights is given), or fpp "
                   "(de Fraysseix-Pach-Pollack on the integer lattice: the disc's own boundary inside the square), or relax "
-                  "(section 2.2's springs, stiffness proportional to 3D length, relaxed from the uniform Tutte drawing)")
-      ->check(CLI::IsMember({"optimized", "tutte", "fpp", "relax"}));
+                  "(section 2.2's springs, stiffness proportional to 3D length, relaxed from the uniform Tutte drawing), or schnyder "
+                  "(Schnyder's face-counting drawing on the integer lattice), or weighted-schnyder (the same with faces "
+                  "weighted by 3D area, so drawn area follows surface area)")
+      ->check(CLI::IsMember(kDrawings));
   tex->add_option("--weights", ta.weights,
                   "Tutte weights (tutte: default uniform, the paper's; optimized: the start, default mean-value)")
       ->check(CLI::IsMember({"uniform", "length", "mean-value", "stretch"}));
@@ -470,7 +476,7 @@ int main(int argc, char** argv) {
   pat->add_option("--boundary", ta.boundary, "boundary shape")->check(CLI::IsMember({"square", "circle"}))->capture_default_str();
   pat->add_option("--cut", ta.cut, "short-loops (default) or paper")->check(CLI::IsMember({"short-loops", "paper"}))
       ->capture_default_str();
-  pat->add_option("--drawing", ta.drawing, "as for texture")->check(CLI::IsMember({"optimized", "tutte", "fpp", "relax"}));
+  pat->add_option("--drawing", ta.drawing, "as for texture")->check(CLI::IsMember(kDrawings));
   pat->add_option("--weights", ta.weights, "as for texture")
       ->check(CLI::IsMember({"uniform", "length", "mean-value", "stretch"}));
   pat->add_option("--picture-size", pa.picture, "pixels per view in NAME.patch.png")->check(CLI::Range(64, 4096))
@@ -486,7 +492,7 @@ int main(int argc, char** argv) {
       ->check(CLI::IsMember({"frames", "linear"}))->capture_default_str();
   mor->add_option("--cut", ta.cut, "short-loops (default) or paper")->check(CLI::IsMember({"short-loops", "paper"}))
       ->capture_default_str();
-  mor->add_option("--drawing", ta.drawing, "as for texture")->check(CLI::IsMember({"optimized", "tutte", "fpp", "relax"}));
+  mor->add_option("--drawing", ta.drawing, "as for texture")->check(CLI::IsMember(kDrawings));
   mor->add_option("--weights", ta.weights, "as for texture")
       ->check(CLI::IsMember({"uniform", "length", "mean-value", "stretch"}));
   mor->add_option("--picture-size", strip_size, "pixels per frame in NAME.frames.png")->check(CLI::Range(64, 4096))

@@ -19,6 +19,8 @@ const char* drawing_method_name(DrawingMethod m) {
     case DrawingMethod::Optimized: return "optimized";
     case DrawingMethod::Fpp: return "fpp";
     case DrawingMethod::Relax: return "relax";
+    case DrawingMethod::Schnyder: return "schnyder";
+    case DrawingMethod::WeightedSchnyder: return "weighted-schnyder";
   }
   return "tutte";
 }
@@ -28,7 +30,9 @@ bool uses_placement(DrawingMethod m) {
     case DrawingMethod::Tutte:
     case DrawingMethod::Optimized:
     case DrawingMethod::Relax: return true;
-    case DrawingMethod::Fpp: return false;
+    case DrawingMethod::Fpp:
+    case DrawingMethod::Schnyder:
+    case DrawingMethod::WeightedSchnyder: return false;
   }
   return true;
 }
@@ -46,11 +50,18 @@ DrawResult draw_disc(const Disc& disc, const BoundaryPlacement& placement, const
     r.judge_ms += ms_since(t);
     return v;
   };
-  if (options.method == DrawingMethod::Fpp) {
+  if (options.method == DrawingMethod::Fpp || options.method == DrawingMethod::Schnyder ||
+      options.method == DrawingMethod::WeightedSchnyder) {
     // A lattice drawing: exact by construction, judged like any other.
-    say("drawing: de Fraysseix-Pach-Pollack on the integer lattice");
     auto t = clock::now();
-    r.drawing = fpp_drawing(disc, &r.lattice);
+    if (options.method == DrawingMethod::Fpp) {
+      say("drawing: de Fraysseix-Pach-Pollack on the integer lattice");
+      r.drawing = fpp_drawing(disc, &r.lattice);
+    } else {
+      const bool area = options.method == DrawingMethod::WeightedSchnyder;
+      say(area ? "drawing: Schnyder, faces weighted by area" : "drawing: Schnyder on the integer lattice");
+      r.drawing = schnyder_drawing(disc, area ? SchnyderWeights::Area : SchnyderWeights::Uniform, &r.lattice);
+    }
     r.solve_ms = ms_since(t);
     r.verdict = judged(r.drawing);
     r.ladder = {{r.drawing.arithmetic, r.drawing.bits, 0, r.verdict.bijective, r.verdict.flipped, r.verdict.zero_area,

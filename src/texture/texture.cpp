@@ -150,8 +150,10 @@ nlohmann::json certificate_json(const ConnectedMesh& mesh, const UnfoldResult& r
                                                             {"tolerance", o.unfold.relax.tolerance},
                                                             {"max_sweeps", o.unfold.relax.max_sweeps}}
                                            : nlohmann::json(nullptr)},
-                  {"lattice", o.unfold.drawing == DrawingMethod::Fpp
+                  {"lattice", o.unfold.drawing == DrawingMethod::Fpp || o.unfold.drawing == DrawingMethod::Schnyder ||
+                                      o.unfold.drawing == DrawingMethod::WeightedSchnyder
                                   ? nlohmann::json{{"grid", {r.lattice.grid_width, r.lattice.grid_height}},
+                                                   {"face_weight_total", r.lattice.total_weight},
                                                    {"u_scale_exponent", r.lattice.scale_exponent},
                                                    {"v_scale_exponent", r.lattice.scale_exponent_y},
                                                    {"mirrored", r.lattice.mirrored}}

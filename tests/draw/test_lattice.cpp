@@ -1,5 +1,6 @@
-// de Fraysseix-Pach-Pollack lattice drawings of discs: certified, on the
-// stated grid, and judged by checkers that share no code with cutfold
+// Lattice drawings of discs (de Fraysseix-Pach-Pollack, Schnyder uniform
+// and area-weighted): certified, on the stated grid, and judged by checkers
+// that share no code with cutfold
 // (the disc and simple-boundary check of independent_checker on rationals,
 // and every pair of triangles clipped exactly on small discs).
 #include <gtest/gtest.h>
@@ -11,6 +12,7 @@
 #include "cutfold/boundary/split_chords.hpp"
 #include "cutfold/certify/certify.hpp"
 #include "cutfold/draw/lattice.hpp"
+#include "cutfold/pipeline.hpp"
 #include "cutfold/texture/texture.hpp"
 #include "generated.hpp"
 #include "independent_checker.hpp"
@@ -57,6 +59,75 @@ TEST(Fpp, DiscsOfEveryGenusAreCertifiedOnTheGrid) {
         const checker::Verdict v = checker::check_map(as_obj_map(disc, d));
         EXPECT_TRUE(v.bijective) << v.why;
       }
+}
+
+TEST(Schnyder, DiscsOfEveryGenusAreCertifiedOnTheGrid) {
+  for (SchnyderWeights w : {SchnyderWeights::Uniform, SchnyderWeights::Area})
+    for (int genus = 0; genus <= 6; ++genus)
+      for (int resolution : {1, 2})
+        for (std::uint64_t seed : {1u, 7u}) {
+          SCOPED_TRACE((w == SchnyderWeights::Area ? "area, genus " : "uniform, genus ") + std::to_string(genus) +
+                       " resolution " + std::to_string(resolution) + " seed " + std::to_string(seed));
+          Disc disc = split_chords(opened_plate(genus, resolution, seed)).disc;
+          LatticeStats st;
+          Drawing d = schnyder_drawing(disc, w, &st);
+          EXPECT_EQ(d.arithmetic, "integer lattice");
+          EXPECT_TRUE(certify_drawing(disc, d, nullptr).bijective);
+          const std::size_t n = disc.vertex_count() + 1;  // with the apex
+          if (w == SchnyderWeights::Uniform) {
+            EXPECT_EQ(st.total_weight, 2 * n - 5) << "every inner face weighs 1";
+          }
+          EXPECT_LE(st.grid_width, st.total_weight);
+          EXPECT_LE(st.grid_height, st.total_weight);
+          for (const auto& p : d.uv) {
+            const double x = std::ldexp(p[0], st.scale_exponent), y = std::ldexp(p[1], st.scale_exponent_y);
+            EXPECT_EQ(x, std::floor(x));
+            EXPECT_EQ(y, std::floor(y));
+            EXPECT_GE(p[0], 0.0);
+            EXPECT_GE(p[1], 0.0);
+            EXPECT_LE(p[0], 1.0);
+            EXPECT_LE(p[1], 1.0);
+            // Inside the outer triangle (0, 0), (W, 0), (0, W): x + y <= W, in lattice units.
+            if (!st.mirrored) {
+              EXPECT_LE(x + y, static_cast<double>(st.total_weight));
+            }
+          }
+          const checker::Verdict v = checker::check_map(as_obj_map(disc, d));
+          EXPECT_TRUE(v.bijective) << v.why;
+        }
+}
+
+TEST(Schnyder, SmallDiscsHaveNoOverlappingPairByBruteForce) {
+  for (SchnyderWeights w : {SchnyderWeights::Uniform, SchnyderWeights::Area})
+    for (int genus = 0; genus <= 2; ++genus) {
+      SCOPED_TRACE(genus);
+      Disc disc = split_chords(opened_plate(genus, 1, 5)).disc;
+      Drawing d = schnyder_drawing(disc, w);
+      checker::SmallMap m;
+      for (const auto& p : d.uv) m.uv.push_back({mpq_class(p[0]), mpq_class(p[1])});
+      for (const auto& t : disc.triangles()) {
+        m.uv_faces.push_back({int(t[0]), int(t[1]), int(t[2])});
+        const auto& sv = disc.data().surface_vertex;
+        m.v_faces.push_back({int(sv[t[0]]), int(sv[t[1]]), int(sv[t[2]])});
+      }
+      EXPECT_TRUE(checker::brute_force_injective(m));
+    }
+}
+
+TEST(Schnyder, MapsOfCgalMeshesAreCertifiedThroughThePipeline) {
+  const std::string dir = CUTFOLD_DATA_DIR;
+  for (const char* mesh : {"elk.off", "cow.off", "cheese.off", "mushroom.off"})
+    for (DrawingMethod m : {DrawingMethod::Schnyder, DrawingMethod::WeightedSchnyder}) {
+      SCOPED_TRACE(std::string(mesh) + " " + drawing_method_name(m));
+      UnfoldOptions o;
+      o.drawing = m;
+      const UnfoldResult r = unfold(load_connected_mesh(dir + "/" + mesh), o);
+      EXPECT_TRUE(r.certificate.bijective);
+      EXPECT_TRUE(r.float32_bijective);
+      EXPECT_EQ(r.drawing.arithmetic, "integer lattice");
+      const checker::Verdict v = checker::check_map(as_obj_map(r.disc, r.drawing));
+      EXPECT_TRUE(v.bijective) << v.why;
+    }
 }
 
 TEST(Fpp, SmallDiscsHaveNoOverlappingPairByBruteForce) {

@@ -182,7 +182,7 @@ TEST(Cli, TextureRefusesToOverwriteItsInput) {
 }
 
 TEST(Cli, EveryDrawingCertifiesThroughTheCommand) {
-  for (const char* drawing : {"tutte", "relax", "fpp", "optimized"}) {
+  for (const char* drawing : {"tutte", "relax", "fpp", "schnyder", "weighted-schnyder", "optimized"}) {
     SCOPED_TRACE(drawing);
     fs::path dir = temp(std::string("drawing-") + drawing);
     CommandResult r = run(std::string("texture --drawing ") + drawing + " --out " + dir.string() + " --picture-size 64");

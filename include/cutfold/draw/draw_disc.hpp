@@ -24,6 +24,8 @@ enum class DrawingMethod {
   Optimized,  // a certified Tutte drawing, then optimize_drawing: low distortion, every kept iterate certified
   Fpp,        // de Fraysseix-Pach-Pollack on the integer lattice (fpp_drawing): the disc's own boundary, not the square
   Relax,      // §2.2 item 3: springs of stiffness proportional to 3D length, relaxed from the uniform Tutte drawing
+  Schnyder,   // Schnyder's face-counting drawing on the integer lattice (schnyder_drawing, uniform weights)
+  WeightedSchnyder,  // the same with face weights proportional to 3D area: drawn area follows surface area
 };
 
 const char* drawing_method_name(DrawingMethod m);
@@ -88,7 +90,7 @@ struct DrawResult {
   bool untangle_ran = false;
   bool retried = false;            // Optimized: the retry through the untangler ran (see DrawOptions::retry_energy)
   bool retry_kept = false;         // ... and its map was kept
-  LatticeStats lattice;            // Fpp: the grid
+  LatticeStats lattice;            // Fpp, Schnyder, WeightedSchnyder: the grid
   RelaxStats relaxation;           // Relax: sweeps, checkpoints
   bool relaxed = false;            // the relaxation ran (from a certified double start)
   double solve_ms = 0, judge_ms = 0, optimize_ms = 0;  // judge_ms: outside the optimizer (its own split is in `optimization`)
@@ -103,7 +105,8 @@ struct DrawResult {
 // (proofs/optimized_drawing.md). Relax: the uniform Tutte drawing as the
 // first guess (the paper suggests Chiba's drawing, which cutfold does not
 // have yet), then TutteSolver::relax on the length-weighted springs, every
-// checkpoint judged, the last accepted kept. Fpp: fpp_drawing, judged once
+// checkpoint judged, the last accepted kept. Fpp, Schnyder,
+// WeightedSchnyder: fpp_drawing or schnyder_drawing, judged once
 // (proofs/lattice_drawings.md). The returned drawing is the one the judge
 // saw last, so a caller that keeps the judge's last certificate has the
 // drawing's. Whatever the verdict, the caller must not hand out a drawing
