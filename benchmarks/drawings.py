@@ -4,7 +4,7 @@
   python3 benchmarks/drawings.py [MESH ...]      (default: elk, homer, camel, bunny00)
 
 For each mesh and each `--drawing` (tutte with uniform weights: the paper's;
-relax; fpp; optimized: the default) it runs `cutfold texture` on the default
+relax; fpp; schnyder; weighted-schnyder; optimized: the default) it runs `cutfold texture` on the default
 cut and prints a Markdown table: the certificate's verdict and arithmetic,
 float32, L2 stretch, the share of starved faces, the drawing stage's own
 time (solve + optimize, from the certificate) and the wall time of the run.
@@ -14,10 +14,10 @@ root = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 cli = os.path.join(root, "build", "cutfold")
 data = os.path.join(root, "build", "cgal-data", "data", "meshes") + "/"
 meshes = sys.argv[1:] or ["elk.off", "homer.off", "camel.off", "bunny00.off"]
-print("| mesh | drawing | certified (arithmetic) | float32 | L2 stretch | starved | drawing ms | total s |")
-print("|---|---|---|---|---|---|---|---|")
+print("| mesh | drawing | certified (arithmetic) | float32 | L2 stretch | area distortion | starved | drawing ms | total s |")
+print("|---|---|---|---|---|---|---|---|---|")
 for m in meshes:
-    for d in ["tutte", "relax", "fpp", "optimized"]:
+    for d in ["tutte", "relax", "fpp", "schnyder", "weighted-schnyder", "optimized"]:
         out = os.path.join("/tmp", "cutfold-drawings", d)
         args = [cli, "texture", data + m, "--out", out, "--drawing", d, "--picture-size", "64"]
         if d == "tutte": args += ["--weights", "uniform"]
@@ -32,4 +32,5 @@ for m in meshes:
         q = j["quality"]; tm = j["timings_ms"]
         ms = tm["solve"] + tm.get("optimize", 0)
         l2 = q["l2_stretch"]
-        print(f"| {m} | {d} | {j['bijective']} ({j['arithmetic']}) | {j['float32_bijective']} | {l2 if l2 is None else round(l2,3)} | {100*q['starved_share']:.2f}% | {ms:.0f} | {el:.1f} |")
+        ad = q.get("area_distortion")
+        print(f"| {m} | {d} | {j['bijective']} ({j['arithmetic']}) | {j['float32_bijective']} | {l2 if l2 is None else round(l2,3)} | {ad if ad is None else f'{ad:.3g}'} | {100*q['starved_share']:.2f}% | {ms:.0f} | {el:.1f} |")
