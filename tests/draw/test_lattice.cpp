@@ -32,6 +32,17 @@ checker::ObjMap as_obj_map(const Disc& disc, const Drawing& d) {
   }
   return m;
 }
+// The drawing as the brute-force checker takes it (exact uv, faces by uv and by surface vertex).
+checker::SmallMap small_map(const Disc& disc, const Drawing& d) {
+  checker::SmallMap m;
+  for (const auto& p : d.uv) m.uv.push_back({mpq_class(p[0]), mpq_class(p[1])});
+  for (const auto& t : disc.triangles()) {
+    m.uv_faces.push_back({int(t[0]), int(t[1]), int(t[2])});
+    const auto& sv = disc.data().surface_vertex;
+    m.v_faces.push_back({int(sv[t[0]]), int(sv[t[1]]), int(sv[t[2]])});
+  }
+  return m;
+}
 }  // namespace
 
 TEST(Fpp, DiscsOfEveryGenusAreCertifiedOnTheGrid) {
@@ -103,14 +114,7 @@ TEST(Schnyder, SmallDiscsHaveNoOverlappingPairByBruteForce) {
       SCOPED_TRACE(genus);
       Disc disc = split_chords(opened_plate(genus, 1, 5)).disc;
       Drawing d = schnyder_drawing(disc, w);
-      checker::SmallMap m;
-      for (const auto& p : d.uv) m.uv.push_back({mpq_class(p[0]), mpq_class(p[1])});
-      for (const auto& t : disc.triangles()) {
-        m.uv_faces.push_back({int(t[0]), int(t[1]), int(t[2])});
-        const auto& sv = disc.data().surface_vertex;
-        m.v_faces.push_back({int(sv[t[0]]), int(sv[t[1]]), int(sv[t[2]])});
-      }
-      EXPECT_TRUE(checker::brute_force_injective(m));
+      EXPECT_TRUE(checker::brute_force_injective(small_map(disc, d)));
     }
 }
 
@@ -135,14 +139,7 @@ TEST(Fpp, SmallDiscsHaveNoOverlappingPairByBruteForce) {
     SCOPED_TRACE(genus);
     Disc disc = split_chords(opened_plate(genus, 1, 3)).disc;
     Drawing d = fpp_drawing(disc);
-    checker::SmallMap m;
-    for (const auto& p : d.uv) m.uv.push_back({mpq_class(p[0]), mpq_class(p[1])});
-    for (const auto& t : disc.triangles()) {
-      m.uv_faces.push_back({int(t[0]), int(t[1]), int(t[2])});
-      const auto& sv = disc.data().surface_vertex;
-      m.v_faces.push_back({int(sv[t[0]]), int(sv[t[1]]), int(sv[t[2]])});
-    }
-    EXPECT_TRUE(checker::brute_force_injective(m));
+    EXPECT_TRUE(checker::brute_force_injective(small_map(disc, d)));
   }
 }
 
