@@ -14,36 +14,13 @@
 #include "cutfold/draw/lattice.hpp"
 #include "cutfold/pipeline.hpp"
 #include "cutfold/texture/texture.hpp"
+#include "disc_map.hpp"
 #include "generated.hpp"
 #include "independent_checker.hpp"
 #include "overlap_checker.hpp"
 
 using namespace cutfold;
 
-namespace {
-checker::ObjMap as_obj_map(const Disc& disc, const Drawing& d) {
-  checker::ObjMap m;
-  for (const auto& p : disc.data().points) m.v.push_back(p);
-  for (const auto& p : d.uv) m.vt.push_back({mpq_class(p[0]), mpq_class(p[1])});
-  for (const auto& t : disc.triangles()) {
-    m.ft.push_back({int(t[0]), int(t[1]), int(t[2])});
-    const auto& sv = disc.data().surface_vertex;
-    m.fv.push_back({int(sv[t[0]]), int(sv[t[1]]), int(sv[t[2]])});
-  }
-  return m;
-}
-// The drawing as the brute-force checker takes it (exact uv, faces by uv and by surface vertex).
-checker::SmallMap small_map(const Disc& disc, const Drawing& d) {
-  checker::SmallMap m;
-  for (const auto& p : d.uv) m.uv.push_back({mpq_class(p[0]), mpq_class(p[1])});
-  for (const auto& t : disc.triangles()) {
-    m.uv_faces.push_back({int(t[0]), int(t[1]), int(t[2])});
-    const auto& sv = disc.data().surface_vertex;
-    m.v_faces.push_back({int(sv[t[0]]), int(sv[t[1]]), int(sv[t[2]])});
-  }
-  return m;
-}
-}  // namespace
 
 TEST(Fpp, DiscsOfEveryGenusAreCertifiedOnTheGrid) {
   for (int genus = 0; genus <= 6; ++genus)
@@ -67,7 +44,7 @@ TEST(Fpp, DiscsOfEveryGenusAreCertifiedOnTheGrid) {
           EXPECT_GE(p[0], 0.0);
           EXPECT_LE(p[1], 1.0);
         }
-        const checker::Verdict v = checker::check_map(as_obj_map(disc, d));
+        const checker::Verdict v = checker::check_map(obj_map(disc, d));
         EXPECT_TRUE(v.bijective) << v.why;
       }
 }
@@ -103,7 +80,7 @@ TEST(Schnyder, DiscsOfEveryGenusAreCertifiedOnTheGrid) {
               EXPECT_LE(x + y, static_cast<double>(st.total_weight));
             }
           }
-          const checker::Verdict v = checker::check_map(as_obj_map(disc, d));
+          const checker::Verdict v = checker::check_map(obj_map(disc, d));
           EXPECT_TRUE(v.bijective) << v.why;
         }
 }
@@ -129,7 +106,7 @@ TEST(Schnyder, MapsOfCgalMeshesAreCertifiedThroughThePipeline) {
       EXPECT_TRUE(r.certificate.bijective);
       EXPECT_TRUE(r.float32_bijective);
       EXPECT_EQ(r.drawing.arithmetic, "integer lattice");
-      const checker::Verdict v = checker::check_map(as_obj_map(r.disc, r.drawing));
+      const checker::Verdict v = checker::check_map(obj_map(r.disc, r.drawing));
       EXPECT_TRUE(v.bijective) << v.why;
     }
 }

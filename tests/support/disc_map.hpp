@@ -6,6 +6,7 @@
 #include "cutfold/cut/disc.hpp"
 #include "cutfold/draw/drawing.hpp"
 #include "independent_checker.hpp"
+#include "overlap_checker.hpp"
 
 inline checker::ObjMap obj_map(const cutfold::Disc& disc, const cutfold::Drawing& d) {
   checker::ObjMap map;
@@ -18,4 +19,16 @@ inline checker::ObjMap obj_map(const cutfold::Disc& disc, const cutfold::Drawing
                       static_cast<int>(dd.surface_vertex[t[2]])});
   }
   return map;
+}
+
+// The same drawing as the brute-force overlap checker takes it.
+inline checker::SmallMap small_map(const cutfold::Disc& disc, const cutfold::Drawing& d) {
+  checker::SmallMap m;
+  for (const auto& p : d.uv) m.uv.push_back({mpq_class(p[0]), mpq_class(p[1])});
+  for (const auto& t : disc.triangles()) {
+    m.uv_faces.push_back({static_cast<int>(t[0]), static_cast<int>(t[1]), static_cast<int>(t[2])});
+    const auto& sv = disc.data().surface_vertex;
+    m.v_faces.push_back({static_cast<int>(sv[t[0]]), static_cast<int>(sv[t[1]]), static_cast<int>(sv[t[2]])});
+  }
+  return m;
 }
