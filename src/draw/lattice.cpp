@@ -207,8 +207,8 @@ Drawing schnyder_drawing(const Disc& disc, SchnyderWeights weights, LatticeStats
           throw InternalError("schnyder_drawing: inner vertex " + std::to_string(u) + " has no edge in tree " +
                               std::to_string(i + 1));
   // Face weights: 1, or (area weights) the mean of the disc face's share of
-  // the faces and its share of the surface's area, in units of 2^-20 of the
-  // whole, at least 1; the apex faces weigh 1.
+  // the faces and its share of the surface's area, in units of about 2^-20
+  // of the whole (below 2^17 vertices), at least 1; the apex faces weigh 1.
   std::vector<std::uint64_t> face_weight(s.triangles.size(), 1);
   if (weights == SchnyderWeights::Area) {
     const auto& d = disc.data();
@@ -224,10 +224,16 @@ Drawing schnyder_drawing(const Disc& disc, SchnyderWeights weights, LatticeStats
       area[f] = 0.5 * std::sqrt(cx * cx + cy * cy + cz * cz);
       total += area[f];
     }
+    // The unit leaves room for the rounding (at most 1.5 per face) and the
+    // apex faces (at most n), so that W stays at or below the power of two
+    // T and the drawing is not scaled down by a further factor 2.
     const double faces = static_cast<double>(area.size());
+    std::uint64_t T = std::uint64_t{1} << 20;
+    while (T < 16 * static_cast<std::uint64_t>(n)) T *= 2;
+    const double unit = static_cast<double>(T / 2 - 2 * n);
     for (std::size_t f = 0; f < area.size(); ++f)
       face_weight[f] = static_cast<std::uint64_t>(
-          std::max<long long>(1, std::llround(std::ldexp(1 / faces + (total > 0 ? area[f] / total : 1 / faces), 19))));
+          std::max<long long>(1, std::llround(unit * (1 / faces + (total > 0 ? area[f] / total : 1 / faces)))));
   }
   // Angle labels and W. Sorted (u, neighbour) -> position in rot[u].
   std::vector<std::uint64_t> keys;

@@ -64,6 +64,9 @@ TEST(Schnyder, DiscsOfEveryGenusAreCertifiedOnTheGrid) {
           const std::size_t n = disc.vertex_count() + 1;  // with the apex
           if (w == SchnyderWeights::Uniform) {
             EXPECT_EQ(st.total_weight, 2 * n - 5) << "every inner face weighs 1";
+          } else {
+            EXPECT_LE(st.total_weight, std::uint64_t{1} << 20) << "area weights keep W within 2^20 below 2^16 vertices";
+            EXPECT_GT(st.total_weight, std::uint64_t{1} << 19);
           }
           EXPECT_LE(st.grid_width, st.total_weight);
           EXPECT_LE(st.grid_height, st.total_weight);

@@ -59,7 +59,8 @@ enum class SchnyderWeights {
 // from its boundary paths: proofs/lattice_drawings.md). Any positive face
 // weights give a planar straight-line drawing (Dhandapani; Felsner), so
 // area weights make a face's drawn area follow its area on the surface.
-// Coordinates are integers below W < 2^26 + 2n, exact in doubles after the
+// Coordinates are integers at most W (area weights: W <= max(2^20, 16n)
+// rounded up to a power of two), exact in doubles after the
 // power-of-two scaling of fpp_drawing; the apex is dropped. Arithmetic
 // "integer lattice". Throws Unsupported beyond 2^25 vertices, InternalError
 // when an invariant of the wood fails (a face without the three labels, a
