@@ -15,7 +15,6 @@
 #include <chrono>
 #include <fstream>
 #include <map>
-#include <sstream>
 #include <unordered_map>
 
 #include "cutfold/cut/disc.hpp"

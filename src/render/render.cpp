@@ -70,7 +70,7 @@ void draw_view(Image& out, int x_offset, int S, const TexturedMesh& mesh, const 
                int view, const std::vector<std::array<double, 3>>* positions = nullptr,
                const std::vector<std::array<double, 3>>* normals = nullptr) {
   const std::vector<std::array<double, 3>>& pos = positions ? *positions : mesh.positions;
-  const std::vector<std::array<double, 3>>& nor = positions ? (normals ? *normals : kNoNormals) : mesh.normals;
+  const std::vector<std::array<double, 3>>& nor = normals ? *normals : kNoNormals;
   const double dist = 3.2 * cam.radius;
   const double focal = 0.5 * S * dist / (1.08 * cam.radius);
   const Eigen::Vector3d fwd = view == 0 ? Eigen::Vector3d(-cam.axis) : cam.axis;
@@ -159,14 +159,11 @@ Image render_front_back(const TexturedMesh& mesh, const Image& texture, const Re
 }
 
 Image render_side_by_side(const std::vector<TexturedMesh>& meshes, const Image& texture, const RenderOptions& options,
-                          const std::array<double, 3>* facing, bool fit_all) {
+                          const std::array<double, 3>* facing) {
   const int S = options.view_size;
   Image out = blank(S * static_cast<int>(std::max<std::size_t>(1, meshes.size())), S);
   if (meshes.empty() || meshes[0].positions.empty()) return out;
-  std::vector<std::array<double, 3>> all;
-  if (fit_all)
-    for (const auto& m : meshes) all.insert(all.end(), m.positions.begin(), m.positions.end());
-  Camera cam = fit_camera(fit_all ? all : meshes[0].positions);
+  Camera cam = fit_camera(meshes[0].positions);
   if (facing) {
     // Look at the centre from the side of `facing`: the front view's eye
     // is at centre + axis * distance.

@@ -16,10 +16,6 @@ struct TexturedMesh {
   std::vector<std::array<double, 2>> uv;
   std::vector<std::array<std::uint32_t, 3>> position_faces;
   std::vector<std::array<std::uint32_t, 3>> uv_faces;  // same count and order as position_faces
-  // Empty: flat shading (each face by its own normal). Otherwise one unit
-  // normal per position, interpolated across faces (perspective-correct)
-  // and shaded per pixel.
-  std::vector<std::array<double, 3>> normals{};
 };
 
 struct RenderOptions {
@@ -37,14 +33,13 @@ Image render_front_back(const TexturedMesh& mesh, const Image& texture, const Re
 // to the first mesh (front view, same light): an object beside surfaces
 // that approximate it (the patch picture). With `facing`, the camera looks
 // at the first mesh's centre from the side of that point (a moved control
-// point shows). With `fit_all`, the camera is fitted to every mesh's points
-// together (frames of a morph that moves). Cost: O(sum of F + pixels).
+// point shows). Cost: O(sum of F + pixels).
 Image render_side_by_side(const std::vector<TexturedMesh>& meshes, const Image& texture,
-                          const RenderOptions& options = {}, const std::array<double, 3>* facing = nullptr,
-                          bool fit_all = false);
+                          const RenderOptions& options = {}, const std::array<double, 3>* facing = nullptr);
 
 // Frames of one moving mesh side by side: the faces and uv of `shape`, at
-// each frame's positions (shaded by its normals when given, else flat),
+// each frame's positions (shaded per pixel by its unit vertex normals,
+// interpolated perspective-correctly, when given; else each face flat),
 // from one camera fitted to every frame's points. Cost: O(frames x (F +
 // pixels)); the frames are not copied.
 struct FrameView {
