@@ -129,12 +129,11 @@ ConnectedMesh load_input(const std::string& file, std::string& name, double& loa
 
 // `texture --quality`: every measure of the quality stage, one per line,
 // with what it means (the same numbers as the certificate's "quality").
-void print_quality(const UnfoldResult& r) {
-  const QualityReport& q = r.quality;
+void print_quality(const QualityReport& q, const std::string& what) {
   auto line = [](const char* name, double value, const char* meaning) {
     std::cout << "  " << std::left << std::setw(26) << name << std::setw(14) << value << meaning << "\n";
   };
-  std::cout << "quality report (" << q.faces << " faces, drawing " << r.drawing.method << "):\n";
+  std::cout << "quality report (" << q.faces << " faces, " << what << "):\n";
   line("L2 stretch", q.l2_stretch, "Sander et al. 2001, uv scaled to the surface's area; 1 = isometric");
   line("Linf stretch", q.linf_stretch, "the largest singular value of any face's map to the surface");
   line("area distortion", q.area_distortion, "largest over smallest face area ratio (uv share / surface share)");
@@ -149,6 +148,10 @@ void print_quality(const UnfoldResult& r) {
        ("uv area below one texel of a " + std::to_string(q.texel_size) + "^2 texture").c_str());
   line("below-texel share", q.faces ? static_cast<double>(q.faces_below_texel) / static_cast<double>(q.faces) : 0, "");
   line("degenerate faces", static_cast<double>(q.degenerate_faces), "uv area not positive in the written doubles");
+}
+
+void print_quality(const UnfoldResult& r) {
+  print_quality(r.quality, std::string("drawing ") + r.drawing.method);
   if (r.lattice.grid_width > 0 || r.btt.grid_width > 0)
     std::cout << "  " << std::left << std::setw(26) << "lattice grid"
               << std::max(r.lattice.grid_width, r.btt.grid_width) << " x "
@@ -249,10 +252,12 @@ std::string describe_overlap(const UvMapVerdict& v, const ChartOverlap& o) {
   return s.str();
 }
 
-int run_certify(const std::string& file, const std::string& exact, const std::string& picture, bool json) {
+int run_certify(const std::string& file, const std::string& exact, const std::string& picture, bool json,
+                bool quality) {
   UvMap map = read_uv_map(file);
   if (!exact.empty()) read_exact_uv(exact, map);
   UvMapVerdict v = certify_uv_map(map);
+  const QualityReport q = quality ? measure_quality(map) : QualityReport{};
   if (!picture.empty()) {
     // Charts with overlapping faces light purple, overlapping faces dark
     // purple, touching faces orange, faces at fault red (drawn last, ringed).
@@ -303,6 +308,7 @@ int run_certify(const std::string& file, const std::string& exact, const std::st
                         {"euler_characteristic", c.euler_characteristic}, {"boundary_simple", c.boundary_simple},
                         {"area", c.area}});
     j["charts"] = charts;
+    if (quality) j["quality"] = nlohmann::json::parse(quality_text(q));
     std::cout << j.dump(2) << "\n";
   } else {
     std::size_t discs = 0;
@@ -340,6 +346,7 @@ int run_certify(const std::string& file, const std::string& exact, const std::st
       for (const auto& w : v.touch_witnesses) std::cout << " " << w[0] << "/" << w[1];
       std::cout << "\n";
     }
+    if (quality) print_quality(q, "polygons split by a fan, in doubles");
   }
   return v.injective ? 0 : 10;
 }
@@ -557,6 +564,10 @@ int main(int argc, char** argv) {
   cert->add_option("--exact", exact, "exact side file (cutfold exact-uv 1)");
   cert->add_option("--picture", uv_picture, "write the uv layout with the faces at fault marked to this PNG");
   cert->add_flag("--json", json, "print JSON");
+  bool certify_quality = false;
+  cert->add_flag("--quality", certify_quality,
+                 "also measure the map's distortion (L2 stretch, area and angle distortion, starved faces; in doubles, "
+                 "polygons split by a fan)");
   auto* bat = app.add_subcommand("batch", "run texture, certify or info over every file of a list, N at a time, "
                                           "one JSON line per input in DIR/results.jsonl (resumable, shardable)");
   cli::BatchArgs ba;
@@ -594,7 +605,7 @@ int main(int argc, char** argv) {
     }
     if (*info) return run_info(file, json);
     if (*cut) return run_cut(file, out, picture);
-    if (*cert) return run_certify(file, exact, uv_picture, json);
+    if (*cert) return run_certify(file, exact, uv_picture, json, certify_quality);
     if (*pat) return run_patch(file, out, ta, pa);
     if (*ver) return run_verify_correspondence(file, file_b, corr_file, json, areas);
     if (*mor) return run_morph(file, file_b, out, ta, frames, normals, strip_size);

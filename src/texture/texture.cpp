@@ -240,6 +240,8 @@ std::string certificate_text(const ConnectedMesh& mesh, const UnfoldResult& resu
   return certificate_json(mesh, result, options, 0).dump(2) + "\n";
 }
 
+std::string quality_text(const QualityReport& quality) { return quality_json(quality).dump(2) + "\n"; }
+
 std::vector<std::string> texture_files(const std::string& name) {
   return {name + ".obj",         name + ".mtl",          name + "_texture.png",      name + ".png",
           name + ".drawing.png", name + ".drawing.svg", name + ".exact-uv.txt", name + ".certificate.json"};

@@ -3,6 +3,7 @@
 
 #include <cmath>
 
+#include "cutfold/error.hpp"
 #include "cutfold/quality/quality.hpp"
 
 using namespace cutfold;
@@ -54,4 +55,63 @@ TEST(Quality, StarvedAndDegenerateFaces) {
   QualityReport z = measure_quality(d, {{0, 0}, {1, 0}, {0, 1}, {0, 1}});
   EXPECT_EQ(z.degenerate_faces, 1u);
   EXPECT_TRUE(std::isinf(z.l2_stretch));
+}
+
+namespace {
+// A file-style map: positions, uv and polygons given as corner lists.
+UvMap uv_map(std::vector<std::array<double, 3>> positions, std::vector<std::array<double, 2>> uv,
+             const std::vector<std::vector<std::uint32_t>>& polygons) {
+  UvMap m;
+  m.source = "test.obj";
+  m.positions = std::move(positions);
+  m.uv = std::move(uv);
+  for (const auto& p : polygons) m.add_polygon(p, p, -1);
+  return m;
+}
+}  // namespace
+
+// A right triangle twice as long in 3D along u as in uv: the map's singular
+// values are 2 and 1, times sqrt(A2 / A3) = sqrt(1/2) after scaling, so
+// L2 = sqrt((2 + 1/2) / 2), Linf = sqrt(2), angle distortion 2.
+TEST(Quality, AnyToolsMapByHand) {
+  const UvMap m = uv_map({{0, 0, 0}, {2, 0, 0}, {0, 1, 0}}, {{0, 0}, {1, 0}, {0, 1}}, {{0, 1, 2}});
+  const QualityReport q = measure_quality(m);
+  EXPECT_EQ(q.faces, 1u);
+  EXPECT_NEAR(q.l2_stretch, std::sqrt(1.25), 1e-12);
+  EXPECT_NEAR(q.linf_stretch, std::sqrt(2.0), 1e-12);
+  EXPECT_NEAR(q.angle_distortion_max, 2.0, 1e-12);
+  EXPECT_NEAR(q.surface_area, 1.0, 1e-12);
+  EXPECT_EQ(q.degenerate_faces, 0u);
+}
+
+// A quad is split by a fan into two triangles; mirroring the uv (v -> -v)
+// measures the same, it is not counted as flipped.
+TEST(Quality, AnyToolsMapQuadAndMirror) {
+  const std::vector<std::array<double, 3>> P{{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}};
+  const UvMap m = uv_map(P, {{0, 0}, {0.5, 0}, {0.5, 0.5}, {0, 0.5}}, {{0, 1, 2, 3}});
+  const QualityReport q = measure_quality(m);
+  EXPECT_EQ(q.faces, 2u);
+  EXPECT_NEAR(q.l2_stretch, 1.0, 1e-12);
+  EXPECT_NEAR(q.area_distortion, 1.0, 1e-12);
+  const UvMap mirrored = uv_map(P, {{0, 0}, {0.5, 0}, {0.5, -0.5}, {0, -0.5}}, {{0, 1, 2, 3}});
+  const QualityReport r = measure_quality(mirrored);
+  EXPECT_EQ(r.degenerate_faces, 0u);
+  EXPECT_NEAR(r.l2_stretch, 1.0, 1e-12);
+  // One face folded against the other: degenerate, infinite stretch.
+  const UvMap folded = uv_map(P, {{0, 0}, {1, 0}, {1, 1}, {2, 0}}, {{0, 1, 2}, {0, 2, 3}});
+  const QualityReport f = measure_quality(folded);
+  EXPECT_EQ(f.degenerate_faces, 1u);
+  EXPECT_TRUE(std::isinf(f.l2_stretch));
+}
+
+TEST(Quality, AnyToolsMapIndexOutsideIsBadIndex) {
+  UvMap m = uv_map({{0, 0, 0}, {1, 0, 0}, {0, 1, 0}}, {{0, 0}, {1, 0}, {0, 1}}, {{0, 1, 2}});
+  m.corner_vt[2] = 7;
+  try {
+    measure_quality(m);
+    FAIL() << "no error";
+  } catch (const Error& e) {
+    EXPECT_EQ(e.kind(), ErrorKind::BadIndex);
+    EXPECT_NE(std::string(e.what()).find("test.obj"), std::string::npos);
+  }
 }

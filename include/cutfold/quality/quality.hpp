@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "cutfold/certify/uv_map.hpp"
 #include "cutfold/cut/disc.hpp"
 
 namespace cutfold {
@@ -37,6 +38,15 @@ struct QualityReport {
 // surface points. Faces of zero surface area count in the area sums only.
 // Cost: O(F).
 QualityReport measure_quality(const Disc& disc, const std::vector<std::array<double, 2>>& uv, int texel_size = 4096);
+
+// The same measures for any tool's uv map (a file's v, vt and f, or
+// uv_map_from_arrays): each polygon split by a fan from its first corner,
+// in doubles (quality is a measurement, not a proof). The orientation
+// taken as positive is the sign of the total signed uv area, so a mirrored
+// map is measured, not rejected; faces against it count as degenerate. The
+// texel counts are of a texture covering [0, 1]^2. Throws BadIndex for a
+// corner outside the map. Cost: O(corners).
+QualityReport measure_quality(const UvMap& map, int texel_size = 4096);
 
 // Per disc face: its area ratio (share of the uv area over share of the
 // surface area; 0 when its uv area is not positive, infinity when its

@@ -44,14 +44,18 @@ struct TextureRun {
 // (OutputSet). Throws IoError before any work when a target is the mesh or
 // the image, or is a folder; IoError on write failures, leaving the folder
 // as it was.
+TextureRun texture(const ConnectedMesh& mesh, const std::string& name, const std::string& out_dir,
+                   const TextureOptions& options = {});
+
 // What NAME.certificate.json holds for this map (texture writes it; the
 // Python module returns it as a dict), without writing anything. Cost: O(F).
 std::string certificate_text(const ConnectedMesh& mesh, const UnfoldResult& result, const TextureOptions& options = {});
 
+// A quality report as the certificate's "quality" object (JSON text; an
+// infinite measure is null). Cost: O(1).
+std::string quality_text(const QualityReport& quality);
+
 // The file names a texture run for NAME owns in its folder.
 std::vector<std::string> texture_files(const std::string& name);
-
-TextureRun texture(const ConnectedMesh& mesh, const std::string& name, const std::string& out_dir,
-                   const TextureOptions& options = {});
 
 }  // namespace cutfold
