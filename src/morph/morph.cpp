@@ -157,16 +157,23 @@ std::vector<std::string> morph_files(const std::string& name) {
   return f;
 }
 
-MorphRun morph(const ConnectedMesh& ma, const ConnectedMesh& mb, const std::string& name, const std::string& out_dir,
-               const MorphOptions& o) {
+namespace {
+
+// Refuses what morph() cannot honour (before any work).
+void check_morph_options(const MorphOptions& o) {
   if (o.frames < 2 || o.frames > 200)
     throw Unsupported("morph: " + std::to_string(o.frames) + " frames is outside 2 .. 200");
-  OutputSet out(out_dir, name, morph_files(name), o.output);  // every target checked before any work
-  auto t0 = std::chrono::steady_clock::now();
   if (!uses_placement(o.unfold.drawing))
     throw Unsupported(std::string("morph: --drawing ") + drawing_method_name(o.unfold.drawing) +
                       " draws each disc inside a polygon of its own, not on the unit square, so the two maps do not "
                       "cover one square to overlay; use tutte, optimized, chiba or relax");
+}
+
+}  // namespace
+
+MorphRun make_morph(const ConnectedMesh& ma, const ConnectedMesh& mb, const MorphOptions& o, const std::string& name) {
+  check_morph_options(o);
+  auto t0 = std::chrono::steady_clock::now();
   MorphRun run{unfold(ma, o.unfold), unfold(mb, o.unfold)};
   const double unfold_ms = ms_since(t0);
   if (!run.a.certificate.bijective || !run.b.certificate.bijective)
@@ -184,7 +191,10 @@ MorphRun morph(const ConnectedMesh& ma, const ConnectedMesh& mb, const std::stri
     for (int k = 0; k < 3; ++k) wa[v][k] = rv[v].bary_a[k].get_d(), wb[v][k] = rv[v].bary_b[k].get_d();
   }
   t0 = std::chrono::steady_clock::now();
-  const std::vector<Vec3> na = surface_normals_at(run.a.disc, fa, wa), nb = surface_normals_at(run.b.disc, fb, wb);
+  run.normals_a = surface_normals_at(run.a.disc, fa, wa);
+  run.normals_b = surface_normals_at(run.b.disc, fb, wb);
+  const std::vector<Vec3>& na = run.normals_a;
+  const std::vector<Vec3>& nb = run.normals_b;
   run.frames = morph_frames(run.refinement, na, nb, o.frames, o.normals);
   const double frames_ms = ms_since(t0);
   // The correspondence file's data, checked by the independent verifier
@@ -200,9 +210,9 @@ MorphRun morph(const ConnectedMesh& ma, const ConnectedMesh& mb, const std::stri
   run.correspondence = verify_correspondence(ma, mb, corr);
   if (!run.correspondence.holds)
     throw NotCertified("morph: the correspondence of " + name + " does not verify: " + run.correspondence.problem);
-  write_correspondence(out.stage(name + ".correspondence"), corr);
   run.refinement.vertices = std::move(corr.vertices);
-  corr = {};
+  corr.vertices.clear();
+  run.correspondence_file = std::move(corr);
   const double correspondence_ms = ms_since(t0);
   nlohmann::json claims = nlohmann::json::object();
   for (const auto& [what, held] : run.correspondence.claims) claims[what] = held;
@@ -234,6 +244,27 @@ MorphRun morph(const ConnectedMesh& ma, const ConnectedMesh& mb, const std::stri
       {"normals", o.normals == NormalInterpolation::Frames ? "frames (section 5.2)" : "linear"},
       {"timings_ms", {{"unfold_both", unfold_ms}, {"overlay", run.overlay.ms}, {"refine", refine_ms},
                       {"frames", frames_ms}, {"correspondence", correspondence_ms}}}};
+  run.json = j.dump(2) + "\n";
+  return run;
+}
+
+MorphRun morph(const ConnectedMesh& ma, const ConnectedMesh& mb, const std::string& name, const std::string& out_dir,
+               const MorphOptions& o) {
+  check_morph_options(o);
+  OutputSet out(out_dir, name, morph_files(name), o.output);  // every target checked before any work
+  MorphRun run = make_morph(ma, mb, o, name);
+  nlohmann::json j = nlohmann::json::parse(run.json);
+  const std::vector<Vec3>& na = run.normals_a;
+  const std::vector<Vec3>& nb = run.normals_b;
+  // The correspondence file lends the refinement's exact vertices (the
+  // largest table) rather than copying them.
+  auto t0 = std::chrono::steady_clock::now();
+  run.correspondence_file.vertices = std::move(run.refinement.vertices);
+  run.refinement.vertices.clear();
+  write_correspondence(out.stage(name + ".correspondence"), run.correspondence_file);
+  run.refinement.vertices = std::move(run.correspondence_file.vertices);
+  run.correspondence_file.vertices.clear();
+  j["timings_ms"]["write_correspondence"] = ms_since(t0);
   t0 = std::chrono::steady_clock::now();
   for (int k = 0; k < o.frames; ++k)
     write_frame_obj(out.stage(name + ".frame-" + std::to_string(k) + ".obj"), run.frames[k], run.refinement.triangles, k,

@@ -378,9 +378,8 @@ TexturedMesh textured(const Tessellation& t) {
   return m;
 }
 
-}  // namespace
-
-PatchRun patch(const ConnectedMesh& mesh, const std::string& name, const std::string& out_dir, const PatchOptions& o) {
+// Refuses a grid, move or resolution patch() cannot honour (before any work).
+int checked_resolution(const PatchOptions& o) {
   const int n = o.grid;
   if (n < 4) throw Unsupported("patch: a grid of " + std::to_string(n) + " is below 4 points per side");
   if (n > 4096) throw Unsupported("patch: a grid of " + std::to_string(n) + " is above 4096 points per side");
@@ -390,13 +389,19 @@ PatchRun patch(const ConnectedMesh& mesh, const std::string& name, const std::st
                       " net");
   const int R = o.resolution > 0 ? o.resolution : 3 * (n - 1) + 1;
   if (R < 2 || R > 4096) throw Unsupported("patch: a resolution of " + std::to_string(R) + " is outside 2 .. 4096");
-  OutputSetOptions so = o.output;
-  OutputSet out(out_dir, name, patch_files(name), so);  // checks every target before any work
-  auto t0 = std::chrono::steady_clock::now();
   if (!uses_placement(o.unfold.drawing))
     throw Unsupported(std::string("patch: --drawing ") + drawing_method_name(o.unfold.drawing) +
                       " draws the disc inside a polygon of its own, not on the unit square the control grid covers; "
                       "use tutte, optimized, chiba or relax");
+  return R;
+}
+
+}  // namespace
+
+PatchRun make_patch(const ConnectedMesh& mesh, const PatchOptions& o, const std::string& name) {
+  const int n = o.grid;
+  const int R = checked_resolution(o);
+  auto t0 = std::chrono::steady_clock::now();
   PatchRun run{unfold(mesh, o.unfold)};
   const double unfold_ms = ms_since(t0);
   if (!run.result.certificate.bijective)
@@ -452,6 +457,14 @@ PatchRun patch(const ConnectedMesh& mesh, const std::string& name, const std::st
                       {"tessellate", tessellate_ms}, {"hausdorff", r.hausdorff_ms}, {"cut_gap", r.evaluate_ms}}}};
   run.json = j.dump(2) + "\n";
 
+  return run;
+}
+
+PatchRun patch(const ConnectedMesh& mesh, const std::string& name, const std::string& out_dir, const PatchOptions& o) {
+  const int n = o.grid;
+  checked_resolution(o);
+  OutputSet out(out_dir, name, patch_files(name), o.output);  // checks every target before any work
+  PatchRun run = make_patch(mesh, o, name);
   write_text_file(out.stage(name + ".patch-net.obj"), net_obj(run.net));
   write_text_file(out.stage(name + ".patch.obj"), surface_obj(run.surface, patch_surface_name(o.surface)));
   if (o.move)

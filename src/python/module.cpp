@@ -92,6 +92,55 @@ struct PyMap {
   bool exact_side = false;
 };
 
+
+// A certified map as arrays (the result is emptied of its uv), with its
+// certificate's text as a dict.
+PyMap py_map(UnfoldResult& r, const std::string& cert) {
+  const auto& d = r.disc.data();
+  PyMap out;
+  std::vector<std::array<std::int64_t, 3>> fuv;
+  for (const auto& t : d.triangles) fuv.push_back({t[0], t[1], t[2]});
+  std::vector<std::int64_t> vertex_of_uv, point_of_uv;
+  for (std::uint32_t s : d.surface_vertex) {
+    point_of_uv.push_back(s);
+    vertex_of_uv.push_back(d.input_vertex[s]);
+  }
+  out.exact_side = !r.drawing.exact_uv.empty();
+  out.uv = owned(std::vector<std::array<double, 2>>(r.drawing.uv));
+  out.points = owned(std::vector<std::array<double, 3>>(d.points));
+  out.fuv = owned(std::move(fuv));
+  out.vertex_of_uv = owned(std::move(vertex_of_uv));
+  out.point_of_uv = owned(std::move(point_of_uv));
+  out.certificate = json_loads(cert);
+  return out;
+}
+
+// What patch() returns: the net, the surface over it and the report.
+struct PyPatch {
+  int grid = 0;
+  py::array_t<double> net, net_bary, points, normals;
+  py::array_t<std::int64_t> net_face, faces;
+  py::object report;
+  PyMap map;
+};
+
+// What morph() returns: the common refinement (one connectivity, a point on
+// A and on B per vertex), the frames and the verified correspondence.
+struct PyMorph {
+  py::array_t<double> uv, on_a, on_b, bary_a, bary_b;
+  py::array_t<std::int64_t> triangles, face_a, face_b;
+  py::list frames;
+  py::object report;
+  PyMap a, b;
+  std::shared_ptr<MorphRun> run;  // kept for write_correspondence
+};
+
+std::vector<std::array<std::int64_t, 3>> index_rows(const std::vector<std::array<std::uint32_t, 3>>& t) {
+  std::vector<std::array<std::int64_t, 3>> out(t.size());
+  for (std::size_t i = 0; i < t.size(); ++i) out[i] = {t[i][0], t[i][1], t[i][2]};
+  return out;
+}
+
 }  // namespace
 
 PYBIND11_MODULE(cutfold, m) {
@@ -166,23 +215,7 @@ PYBIND11_MODULE(cutfold, m) {
           to.unfold = o;
           cert = certificate_text(*mesh, *r, to);
         }
-        const auto& d = r->disc.data();
-        PyMap out;
-        std::vector<std::array<std::int64_t, 3>> fuv;
-        for (const auto& t : d.triangles) fuv.push_back({t[0], t[1], t[2]});
-        std::vector<std::int64_t> vertex_of_uv, point_of_uv;
-        for (std::uint32_t s : d.surface_vertex) {
-          point_of_uv.push_back(s);
-          vertex_of_uv.push_back(d.input_vertex[s]);
-        }
-        out.exact_side = !r->drawing.exact_uv.empty();
-        out.uv = owned(std::move(r->drawing.uv));
-        out.points = owned(std::vector<std::array<double, 3>>(d.points));
-        out.fuv = owned(std::move(fuv));
-        out.vertex_of_uv = owned(std::move(vertex_of_uv));
-        out.point_of_uv = owned(std::move(point_of_uv));
-        out.certificate = json_loads(cert);
-        return out;
+        return py_map(*r, cert);
       },
       py::arg("V"), py::arg("F"), py::arg("drawing") = "optimized", py::arg("boundary") = "square",
       py::arg("cut") = "short-loops", py::arg("weights") = "",
@@ -216,4 +249,162 @@ PYBIND11_MODULE(cutfold, m) {
   m.def(
       "quality", [](const PyMap& map) { return map.certificate["quality"]; }, py::arg("map"),
       "The quality report of a map texture() returned (Sander's L2 and Linf stretch, area and angle distortion, ...).");
+  m.def(
+      "quality",
+      [](const py::object& V, const py::object& F, const py::object& UV, const py::object& FUV) {
+        auto v = rows<double, 3>(V, "V", 'f');
+        auto f = rows<std::int64_t, 3>(F, "F", 'i');
+        auto uv = rows<double, 2>(UV, "UV", 'f');
+        auto fuv = rows<std::int64_t, 3>(FUV, "FUV", 'i');
+        QualityReport q;
+        {
+          py::gil_scoped_release nogil;
+          q = measure_quality(uv_map_from_arrays(v, f, uv, fuv, "arrays"));
+        }
+        return json_loads(quality_text(q));
+      },
+      py::arg("V"), py::arg("F"), py::arg("UV"), py::arg("FUV"),
+      "The quality report of any tool's uv map (as `cutfold certify --quality`): the same measures, in doubles.");
+
+  py::class_<PyPatch>(m, "Patch", "A control net placed through the certified map, and the surface over it")
+      .def_readonly("grid", &PyPatch::grid, "N: control points per side")
+      .def_readonly("net", &PyPatch::net, "float64 (N*N, 3): control point (i, j) at row j*N + i, grid point (i, j)/(N-1)")
+      .def_readonly("net_face", &PyPatch::net_face, "int64 (N*N,): the map's face (row of map.fuv) holding each grid point")
+      .def_readonly("net_bary", &PyPatch::net_bary, "float64 (N*N, 3): its barycentric coordinates there (rounded)")
+      .def_readonly("points", &PyPatch::points, "float64 (R*R, 3): the tessellated surface's samples")
+      .def_readonly("normals", &PyPatch::normals, "float64 (R*R, 3): their unit normals")
+      .def_readonly("faces", &PyPatch::faces, "int64 (T, 3): the tessellation's triangles on points")
+      .def_readonly("report", &PyPatch::report, "dict: what NAME.patch.json holds (Hausdorff distances, spread, cut gap)")
+      .def_readonly("map", &PyPatch::map, "the certified map the net was placed through");
+
+  m.def(
+      "patch",
+      [](const py::object& V, const py::object& F, int grid, const std::string& surface, int resolution,
+         const std::string& drawing, const std::string& cut, const std::string& weights) {
+        auto v = rows<double, 3>(V, "V", 'f');
+        auto f = rows<std::int64_t, 3>(F, "F", 'i');
+        PatchOptions o;
+        o.unfold = options(drawing, "square", cut, weights);
+        o.grid = grid;
+        o.resolution = resolution;
+        static const std::map<std::string, PatchSurface> surfaces{
+            {"interpolating", PatchSurface::Interpolating}, {"bspline", PatchSurface::BSpline},
+            {"bezier", PatchSurface::Bezier}};
+        const auto k = surfaces.find(surface);
+        if (k == surfaces.end()) throw py::value_error("surface must be one of interpolating, bspline, bezier");
+        o.surface = k->second;
+        std::unique_ptr<ConnectedMesh> mesh;
+        std::unique_ptr<PatchRun> run;
+        std::string cert;
+        {
+          py::gil_scoped_release nogil;
+          mesh = std::make_unique<ConnectedMesh>(mesh_from_arrays(v, f, "arrays"));
+          run = std::make_unique<PatchRun>(make_patch(*mesh, o, "arrays"));
+          TextureOptions to;
+          to.unfold = o.unfold;
+          cert = certificate_text(*mesh, run->result, to);
+        }
+        PyPatch out;
+        out.grid = grid;
+        std::vector<std::int64_t> face(run->net.face.begin(), run->net.face.end());
+        out.net = owned(std::move(run->net.points));
+        out.net_face = owned(std::move(face));
+        out.net_bary = owned(std::move(run->net.bary));
+        out.points = owned(std::move(run->surface.points));
+        out.normals = owned(std::move(run->surface.normals));
+        out.faces = owned(index_rows(run->surface.faces));
+        out.report = json_loads(run->json);
+        out.map = py_map(run->result, cert);
+        return out;
+      },
+      py::arg("V"), py::arg("F"), py::arg("grid") = 70, py::arg("surface") = "interpolating", py::arg("resolution") = 0,
+      py::arg("drawing") = "optimized", py::arg("cut") = "short-loops", py::arg("weights") = "",
+      "Section 4: an N x N control net through the certified map and the surface over it (as `cutfold patch`, "
+      "writing nothing). resolution 0: 3 (N - 1) + 1 samples per side.");
+
+  py::class_<PyMorph>(m, "Morph", "Two certified maps, their common refinement, frames and the verified correspondence")
+      .def_readonly("uv", &PyMorph::uv, "float64 (P, 2): the overlay's points in the square (doubles near the exact ones)")
+      .def_readonly("on_a", &PyMorph::on_a, "float64 (P, 3): each refinement vertex on A (modified-A)")
+      .def_readonly("on_b", &PyMorph::on_b, "float64 (P, 3): the same vertex on B (modified-B)")
+      .def_readonly("triangles", &PyMorph::triangles, "int64 (T, 3): the refinement's triangles, shared by A and B")
+      .def_readonly("face_a", &PyMorph::face_a, "int64 (P,): the face of A's map (row of a.fuv) holding each vertex")
+      .def_readonly("bary_a", &PyMorph::bary_a, "float64 (P, 3): its barycentric coordinates there (rounded)")
+      .def_readonly("face_b", &PyMorph::face_b, "int64 (P,): the same in B's map")
+      .def_readonly("bary_b", &PyMorph::bary_b, "float64 (P, 3)")
+      .def_readonly("frames", &PyMorph::frames, "list of (points, normals), float64 (P, 3) each: A first, B last")
+      .def_readonly("report", &PyMorph::report, "dict: what NAME.morph.json holds (verdicts, overlay counts, claims)")
+      .def_readonly("a", &PyMorph::a, "A's certified map")
+      .def_readonly("b", &PyMorph::b, "B's certified map")
+      .def(
+          "write_correspondence",
+          [](PyMorph& self, const std::string& path) {
+            py::gil_scoped_release nogil;
+            MorphRun& r = *self.run;
+            r.correspondence_file.vertices = std::move(r.refinement.vertices);
+            try {
+              write_correspondence(path, r.correspondence_file);
+            } catch (...) {
+              r.refinement.vertices = std::move(r.correspondence_file.vertices);
+              throw;
+            }
+            r.refinement.vertices = std::move(r.correspondence_file.vertices);
+          },
+          py::arg("path"),
+          "Writes the verified correspondence (exact rationals) for `cutfold verify-correspondence` to re-check.");
+
+  m.def(
+      "morph",
+      [](const py::object& VA, const py::object& FA, const py::object& VB, const py::object& FB, int frames,
+         const std::string& normals, const std::string& drawing, const std::string& cut, const std::string& weights) {
+        auto va = rows<double, 3>(VA, "VA", 'f');
+        auto fa = rows<std::int64_t, 3>(FA, "FA", 'i');
+        auto vb = rows<double, 3>(VB, "VB", 'f');
+        auto fb = rows<std::int64_t, 3>(FB, "FB", 'i');
+        MorphOptions o;
+        o.unfold = options(drawing, "square", cut, weights);
+        o.frames = frames;
+        if (normals != "frames" && normals != "linear") throw py::value_error("normals must be 'frames' or 'linear'");
+        o.normals = normals == "linear" ? NormalInterpolation::Linear : NormalInterpolation::Frames;
+        std::unique_ptr<ConnectedMesh> a, b;
+        std::shared_ptr<MorphRun> run;
+        std::string cert_a, cert_b;
+        {
+          py::gil_scoped_release nogil;
+          a = std::make_unique<ConnectedMesh>(mesh_from_arrays(va, fa, "A"));
+          b = std::make_unique<ConnectedMesh>(mesh_from_arrays(vb, fb, "B"));
+          run = std::make_shared<MorphRun>(make_morph(*a, *b, o, "A-B"));
+          TextureOptions to;
+          to.unfold = o.unfold;
+          cert_a = certificate_text(*a, run->a, to);
+          cert_b = certificate_text(*b, run->b, to);
+        }
+        PyMorph out;
+        const auto& rv = run->refinement.vertices;
+        std::vector<std::int64_t> face_a(rv.size()), face_b(rv.size());
+        std::vector<std::array<double, 3>> bary_a(rv.size()), bary_b(rv.size());
+        for (std::size_t i = 0; i < rv.size(); ++i) {
+          face_a[i] = rv[i].face_a;
+          face_b[i] = rv[i].face_b;
+          for (int k = 0; k < 3; ++k) bary_a[i][k] = rv[i].bary_a[k].get_d(), bary_b[i][k] = rv[i].bary_b[k].get_d();
+        }
+        out.uv = owned(std::vector<std::array<double, 2>>(run->overlay.uv));
+        out.on_a = owned(std::vector<std::array<double, 3>>(run->refinement.on_a));
+        out.on_b = owned(std::vector<std::array<double, 3>>(run->refinement.on_b));
+        out.triangles = owned(index_rows(run->refinement.triangles));
+        out.face_a = owned(std::move(face_a));
+        out.face_b = owned(std::move(face_b));
+        out.bary_a = owned(std::move(bary_a));
+        out.bary_b = owned(std::move(bary_b));
+        for (MorphFrame& f : run->frames) out.frames.append(py::make_tuple(owned(std::move(f.points)), owned(std::move(f.normals))));
+        run->frames.clear();
+        out.report = json_loads(run->json);
+        out.a = py_map(run->a, cert_a);
+        out.b = py_map(run->b, cert_b);
+        out.run = std::move(run);
+        return out;
+      },
+      py::arg("VA"), py::arg("FA"), py::arg("VB"), py::arg("FB"), py::arg("frames") = 10, py::arg("normals") = "frames",
+      py::arg("drawing") = "optimized", py::arg("cut") = "short-loops", py::arg("weights") = "",
+      "Section 5: both surfaces mapped to the square, the exact overlay, the common refinement and frames A to B, "
+      "the correspondence verified independently (as `cutfold morph`, writing nothing).");
 }

@@ -122,3 +122,98 @@ def test_the_example_script_runs():
                            capture_output=True, text=True, env=dict(os.environ))
     assert r.returncode == 0, r.stderr
     assert "certified bijective: True" in r.stdout
+
+
+def obj_vertices(path):
+    with open(path) as f:
+        return np.array([[float(x) for x in line.split()[1:4]] for line in f if line.startswith("v ")])
+
+
+def test_patch_places_the_net_through_the_map_as_the_command_does():
+    V, F = cutfold.load(mesh("elk.off"))
+    n = 12
+    p = cutfold.patch(V, F, grid=n, surface="bspline")
+    assert p.grid == n and p.net.shape == (n * n, 3) and p.net_face.shape == (n * n,)
+    assert p.map.certificate["bijective"] is True
+    # Checked here with NumPy alone: each grid point is its face's
+    # barycentric combination in uv, and its net point the same combination
+    # of the face's surface points.
+    corners = p.map.fuv[p.net_face]
+    uv = np.einsum("ik,ikj->ij", p.net_bary, p.map.uv[corners])
+    i, j = np.arange(n * n) % n, np.arange(n * n) // n
+    assert np.allclose(uv, np.stack([i / (n - 1), j / (n - 1)], axis=1), atol=1e-12)
+    xyz = np.einsum("ik,ikj->ij", p.net_bary, p.map.points[p.map.point_of_uv[corners]])
+    assert np.allclose(xyz, p.net, atol=1e-9 * np.ptp(V, axis=0).max())
+    assert (p.net_bary >= -1e-15).all()
+    R = 3 * (n - 1) + 1
+    assert p.points.shape == (R * R, 3) and p.normals.shape == (R * R, 3) and p.faces.shape == (2 * (R - 1) ** 2, 3)
+    assert np.allclose(np.linalg.norm(p.normals, axis=1), 1)
+    assert 0 < p.report["hausdorff_over_diagonal"]["two_sided"] < 0.5
+    with tempfile.TemporaryDirectory() as d:
+        subprocess.run([CLI, "patch", mesh("elk.off"), "--out", d, "--grid", str(n), "--surface", "bspline",
+                        "--picture-size", "64"], check=True, capture_output=True)
+        assert np.array_equal(obj_vertices(os.path.join(d, "elk.patch-net.obj")), p.net), "the command's net, bit for bit"
+    with pytest.raises(cutfold.UnsupportedError):
+        cutfold.patch(V, F, grid=2)
+    with pytest.raises(cutfold.UnsupportedError):
+        cutfold.patch(V, F, drawing="fpp")
+    with pytest.raises(ValueError):
+        cutfold.patch(V, F, surface="nurbs")
+
+
+def test_morph_gives_one_connectivity_on_both_surfaces_and_a_correspondence_the_command_verifies():
+    VA, FA = cutfold.load(mesh("elk.off"))
+    VB, FB = cutfold.load(mesh("sphere.off"))
+    m = cutfold.morph(VA, FA, VB, FB, frames=4, normals="linear")
+    P = len(m.uv)
+    assert m.on_a.shape == (P, 3) and m.on_b.shape == (P, 3) and m.triangles.max() < P
+    assert len(m.frames) == 4
+    assert np.array_equal(m.frames[0][0], m.on_a) and np.array_equal(m.frames[-1][0], m.on_b)
+    assert m.report["correspondence"]["holds"] is True
+    for on, face, bary, mp in ((m.on_a, m.face_a, m.bary_a, m.a), (m.on_b, m.face_b, m.bary_b, m.b)):
+        corners = mp.fuv[face]
+        assert np.allclose(np.einsum("ik,ikj->ij", bary, mp.uv[corners]), m.uv, atol=1e-9)
+        xyz = np.einsum("ik,ikj->ij", bary, mp.points[mp.point_of_uv[corners]])
+        assert np.allclose(xyz, on, atol=1e-9)
+    # The refinement's triangles are positive in the square (doubles here;
+    # the exact check is the command's).
+    t = m.uv[m.triangles]
+    area = (t[:, 1, 0] - t[:, 0, 0]) * (t[:, 2, 1] - t[:, 0, 1]) - (t[:, 2, 0] - t[:, 0, 0]) * (t[:, 1, 1] - t[:, 0, 1])
+    assert (area > -1e-15).all() and abs(area.sum() / 2 - 1) < 1e-9
+    with tempfile.TemporaryDirectory() as d:
+        path = os.path.join(d, "elk-sphere.correspondence")
+        m.write_correspondence(path)
+        r = subprocess.run([CLI, "verify-correspondence", mesh("elk.off"), mesh("sphere.off"), path],
+                           capture_output=True, text=True)
+        assert r.returncode == 0, r.stdout + r.stderr
+        with open(path) as f:
+            lines = f.readlines()
+        k = next(i for i, line in enumerate(lines) if line.startswith("r ") and line.split()[2] != line.split()[3])
+        field = lines[k].split()
+        field[2], field[3] = field[3], field[2]  # swap two barycentric coordinates of one vertex
+        lines[k] = " ".join(field) + "\n"
+        with open(path, "w") as f:
+            f.writelines(lines)
+        r = subprocess.run([CLI, "verify-correspondence", mesh("elk.off"), mesh("sphere.off"), path],
+                           capture_output=True, text=True)
+        assert r.returncode != 0
+    with pytest.raises(cutfold.UnsupportedError):
+        cutfold.morph(VA, FA, VB, FB, frames=1)
+    with pytest.raises(ValueError):
+        cutfold.morph(VA, FA, VB, FB, normals="spherical")
+
+
+def test_quality_of_any_tools_map():
+    V, F = cutfold.load(mesh("elk.off"))
+    m = cutfold.texture(V, F)
+    FV = m.point_of_uv[m.fuv]
+    q = cutfold.quality(m.points, FV, m.uv, m.fuv)
+    assert q["l2_stretch"] == m.certificate["quality"]["l2_stretch"]
+    assert q["starved_faces"] == m.certificate["quality"]["starved_faces"]
+    # Stretching u by 3 (still bijective) moves the map away from isometric.
+    stretched = m.uv * np.array([3.0, 1.0])
+    assert cutfold.quality(m.points, FV, stretched, m.fuv)["l2_stretch"] > 1.5 * q["l2_stretch"]
+    with pytest.raises(ValueError):
+        cutfold.quality(m.points, FV, m.uv[:, :1], m.fuv)
+    with pytest.raises(cutfold.BadIndexError):
+        cutfold.quality(m.points, FV, m.uv, m.fuv + len(m.uv))

@@ -57,6 +57,10 @@ struct MorphRun {
   std::vector<std::string> frame_paths{};
   std::string strip_path{}, json_path{}, correspondence_path{}, glb_path{};
   CorrespondenceVerdict correspondence{};  // verify_correspondence on what NAME.correspondence holds
+  // What NAME.correspondence holds, but for its vertices, which are the
+  // refinement's (write it with them put back: Correspondence::vertices).
+  Correspondence correspondence_file{};
+  std::vector<std::array<double, 3>> normals_a{}, normals_b{};  // surface_normals_at per refinement vertex
 };
 
 // The files a morph run for NAME (A-B) owns: frames 0 .. 199 (the most a
@@ -64,7 +68,15 @@ struct MorphRun {
 // the report.
 std::vector<std::string> morph_files(const std::string& name);
 
-// Maps both objects, overlays them, refines, interpolates and writes in
+// Maps both objects, overlays them, refines, interpolates, builds the
+// correspondence and checks it with verify_correspondence, writing nothing:
+// what morph() writes, in memory (`json` is NAME.morph.json's text but for
+// the writing times; `name` only names the pair in messages). Throws as
+// morph() does.
+MorphRun make_morph(const ConnectedMesh& a, const ConnectedMesh& b, const MorphOptions& options = {},
+                    const std::string& name = "A-B");
+
+// make_morph, then writes in
 // out_dir (together or not at all): NAME.frame-K.obj for every frame (v,
 // vn, f v//vn; K from 0), NAME.frames.png (the frames rendered side by
 // side from one camera, the square's checkerboard on every frame so the

@@ -115,7 +115,14 @@ struct PatchRun {  // aggregate: built from unfold()'s result
 // The files a patch run for NAME owns in its folder.
 std::vector<std::string> patch_files(const std::string& name);
 
-// Unfolds `mesh`, builds the net and the surface, and writes in out_dir
+// Unfolds `mesh`, builds the net, the surface (and the moved one) and the
+// report, writing nothing: what patch() writes, in memory (`json` is
+// NAME.patch.json's text; `name` only names the mesh in messages). Throws
+// as patch() does. Cost: unfold + O(N^2 x faces per cell + R^2 N) + the
+// Hausdorff sampling.
+PatchRun make_patch(const ConnectedMesh& mesh, const PatchOptions& options = {}, const std::string& name = "mesh");
+
+// make_patch, then writes in out_dir
 // (all together or nothing, OutputSet): NAME.patch-net.obj (the control
 // points as v, the net as l lines), NAME.patch.obj (the tessellated
 // surface with vn normals), NAME.patch-moved.obj (with a move), NAME.patch.png
