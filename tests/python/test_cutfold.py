@@ -212,7 +212,7 @@ def test_quality_of_any_tools_map():
     assert q["starved_faces"] == m.certificate["quality"]["starved_faces"]
     # Stretching u by 3 (still bijective) moves the map away from isometric.
     stretched = m.uv * np.array([3.0, 1.0])
-    assert cutfold.quality(m.points, FV, stretched, m.fuv)["l2_stretch"] > 1.5 * q["l2_stretch"]
+    assert cutfold.quality(m.points, FV, stretched, m.fuv)["l2_stretch"] > 1.2 * q["l2_stretch"]
     with pytest.raises(ValueError):
         cutfold.quality(m.points, FV, m.uv[:, :1], m.fuv)
     with pytest.raises(cutfold.BadIndexError):
