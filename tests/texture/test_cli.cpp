@@ -166,6 +166,29 @@ TEST(Cli, CertifyExitCodeIsZeroIffInjective) {
   for (const auto& f : {good, bad, pic}) fs::remove(f);
 }
 
+// certify --quality: the isometric square measures 1; the folded map has a
+// degenerate face and infinite (null) stretch.
+TEST(Cli, CertifyQualityMeasuresAnyMap) {
+  fs::path good = temp("goodq.obj"), bad = temp("badq.obj");
+  write(good, "v 0 0 0\nv 2 0 0\nv 0 2 0\nv 2 2 0\nvt 0 0\nvt 1 0\nvt 0 1\nvt 1 1\nf 1/1 2/2 4/4\nf 1/1 4/4 3/3\n");
+  write(bad, "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 1 1 0\nvt 0 0\nvt 1 0\nvt 0 1\nvt 0.5 -1\nf 1/1 2/2 3/3\nf 2/2 4/4 3/3\n");
+  CommandResult g = run("certify --json --quality " + good.string());
+  ASSERT_EQ(g.code, 0) << g.out;
+  const auto jg = nlohmann::json::parse(g.out);
+  EXPECT_NEAR(jg["quality"]["l2_stretch"].get<double>(), 1.0, 1e-12);
+  EXPECT_NEAR(jg["quality"]["area_distortion"].get<double>(), 1.0, 1e-12);
+  EXPECT_EQ(jg["quality"]["degenerate_faces"], 0);
+  CommandResult b = run("certify --json --quality " + bad.string());
+  EXPECT_EQ(b.code, 10) << b.out;
+  const auto jb = nlohmann::json::parse(b.out);
+  EXPECT_EQ(jb["quality"]["degenerate_faces"], 1);
+  EXPECT_TRUE(jb["quality"]["l2_stretch"].is_null());
+  CommandResult t = run("certify --quality " + good.string());
+  EXPECT_NE(t.out.find("L2 stretch"), std::string::npos) << t.out;
+  EXPECT_EQ(run("certify --json " + good.string()).out.find("\"quality\""), std::string::npos);
+  for (const auto& f : {good, bad}) fs::remove(f);
+}
+
 TEST(Cli, TextureRefusesToOverwriteItsInput) {
   // texture DIR/x.obj --out DIR would write DIR/x.obj: refused before any
   // work, the input untouched, nothing written.
