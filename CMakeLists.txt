@@ -89,6 +89,7 @@ add_library(cutfold STATIC
   src/certify/drawing_order.cpp
   src/certify/straight_line.cpp
   src/certify/uv_map.cpp
+  src/certify/uv_map_quality.cpp
   src/render/image.cpp
   src/render/render.cpp
   src/io/write_texture.cpp

@@ -4,9 +4,6 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <string>
-
-#include "cutfold/error.hpp"
 
 namespace cutfold {
 namespace {
@@ -134,37 +131,14 @@ QualityReport measure_quality(const Disc& disc, const std::vector<std::array<dou
   return report(maps, A3, A2, texel_size);
 }
 
-QualityReport measure_quality(const UvMap& map, int texel_size) {
-  const std::size_t P = map.polygon_count();
-  for (std::size_t p = 0; p < P; ++p)
-    for (std::uint32_t c = map.polygon_offsets[p]; c < map.polygon_offsets[p + 1]; ++c)
-      if (map.corner_v[c] >= map.positions.size() || map.corner_vt[c] >= map.uv.size())
-        throw BadIndex(map.source + ": polygon " + std::to_string(p) + " names a position or uv outside the map");
-  // Fan triangles, uv mirrored (v -> -v) when `mirror`.
-  auto fans = [&](bool mirror) {
-    std::vector<FaceMap> out;
-    auto uv = [&](std::uint32_t c) {
-      const auto& t = map.uv[map.corner_vt[c]];
-      return std::array<double, 2>{t[0], mirror ? -t[1] : t[1]};
-    };
-    for (std::size_t p = 0; p < P; ++p) {
-      const std::uint32_t c0 = map.polygon_offsets[p];
-      for (std::uint32_t c = c0 + 1; c + 1 < map.polygon_offsets[p + 1]; ++c)
-        out.push_back(face_map(map.positions[map.corner_v[c0]], map.positions[map.corner_v[c]],
-                               map.positions[map.corner_v[c + 1]], uv(c0), uv(c), uv(c + 1)));
-    }
-    return out;
-  };
-  // The orientation counted as positive: the sign of the total signed uv
-  // area (a mirrored map is measured, not rejected).
-  std::vector<FaceMap> maps = fans(false);
-  double signed_total = 0;
-  for (const FaceMap& f : maps) signed_total += f.area2;
-  if (signed_total < 0) maps = fans(true);
+QualityReport measure_quality(const std::vector<MappedTriangle>& triangles, int texel_size) {
+  std::vector<FaceMap> maps(triangles.size());
   double A3 = 0, A2 = 0;
-  for (const FaceMap& f : maps) {
-    A3 += f.area3;
-    A2 += std::max(0.0, f.area2);
+  for (std::size_t f = 0; f < triangles.size(); ++f) {
+    const MappedTriangle& t = triangles[f];
+    maps[f] = face_map(t.surface[0], t.surface[1], t.surface[2], t.uv[0], t.uv[1], t.uv[2]);
+    A3 += maps[f].area3;
+    A2 += std::max(0.0, maps[f].area2);
   }
   return report(maps, A3, A2, texel_size);
 }

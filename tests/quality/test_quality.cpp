@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "cutfold/error.hpp"
+#include "cutfold/certify/uv_map.hpp"
 #include "cutfold/quality/quality.hpp"
 
 using namespace cutfold;

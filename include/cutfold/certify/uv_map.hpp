@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "cutfold/exact/dyadic.hpp"
+#include "cutfold/quality/quality.hpp"
 
 namespace cutfold {
 
@@ -101,5 +102,14 @@ struct UvMapVerdict {
 // Cost: O(F log F + k) for F triangles and k pairs of overlapping boxes,
 // plus O(c^2) per polygon of c corners.
 UvMapVerdict certify_uv_map(const UvMap& map);
+
+// The quality stage's measures for any tool's uv map (a file's v, vt and f,
+// or uv_map_from_arrays): each polygon split by a fan from its first corner,
+// in doubles (quality is a measurement, not a proof). The orientation
+// taken as positive is the sign of the total signed uv area, so a mirrored
+// map is measured, not rejected; faces against it count as degenerate. The
+// texel counts are of a texture covering [0, 1]^2. Throws BadIndex for a
+// corner outside the map. Cost: O(corners).
+QualityReport measure_quality(const UvMap& map, int texel_size = 4096);
 
 }  // namespace cutfold

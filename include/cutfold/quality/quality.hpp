@@ -6,7 +6,6 @@
 #include <cstdint>
 #include <vector>
 
-#include "cutfold/certify/uv_map.hpp"
 #include "cutfold/cut/disc.hpp"
 
 namespace cutfold {
@@ -39,14 +38,15 @@ struct QualityReport {
 // Cost: O(F).
 QualityReport measure_quality(const Disc& disc, const std::vector<std::array<double, 2>>& uv, int texel_size = 4096);
 
-// The same measures for any tool's uv map (a file's v, vt and f, or
-// uv_map_from_arrays): each polygon split by a fan from its first corner,
-// in doubles (quality is a measurement, not a proof). The orientation
-// taken as positive is the sign of the total signed uv area, so a mirrored
-// map is measured, not rejected; faces against it count as degenerate. The
-// texel counts are of a texture covering [0, 1]^2. Throws BadIndex for a
-// corner outside the map. Cost: O(corners).
-QualityReport measure_quality(const UvMap& map, int texel_size = 4096);
+// The same measures over triangles given one by one: each with its three
+// surface points and three uv points, counter-clockwise in uv when positive
+// (measure_quality of a UvMap, in certify/uv_map.hpp, builds them from any
+// tool's map). Cost: O(triangles).
+struct MappedTriangle {
+  std::array<std::array<double, 3>, 3> surface;
+  std::array<std::array<double, 2>, 3> uv;
+};
+QualityReport measure_quality(const std::vector<MappedTriangle>& triangles, int texel_size = 4096);
 
 // Per disc face: its area ratio (share of the uv area over share of the
 // surface area; 0 when its uv area is not positive, infinity when its
