@@ -34,6 +34,7 @@ find_package(Boost REQUIRED)
 find_package(PNG REQUIRED)
 find_package(CLI11 CONFIG REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
+find_package(Threads REQUIRED)  # morph draws its two maps at once
 find_library(GMP_LIBRARY gmp REQUIRED)
 find_library(GMPXX_LIBRARY gmpxx REQUIRED)
 find_library(MPFR_LIBRARY mpfr REQUIRED)
@@ -109,7 +110,7 @@ target_include_directories(cutfold PUBLIC $<BUILD_INTERFACE:${CMAKE_SOURCE_DIR}/
 target_include_directories(cutfold PRIVATE ${CHOLMOD_INCLUDE_DIR})
 target_link_libraries(cutfold
   PUBLIC CGAL::CGAL
-  PRIVATE Eigen3::Eigen PNG::PNG nlohmann_json::nlohmann_json
+  PRIVATE Eigen3::Eigen PNG::PNG nlohmann_json::nlohmann_json Threads::Threads
           ${MPFR_LIBRARY} ${GMPXX_LIBRARY} ${GMP_LIBRARY} ${CHOLMOD_LIBRARY})
 
 # CGAL's exact overlay, the peer the tests and benchmarks check and measure

@@ -9,6 +9,12 @@
 #include "cutfold/morph/morph.hpp"
 
 #include <chrono>
+#include <future>
+#ifdef __GLIBC__
+#include <malloc.h>
+#endif
+#include <mutex>
+#include <optional>
 #include <cmath>
 #include <nlohmann/json.hpp>
 
@@ -174,7 +180,36 @@ void check_morph_options(const MorphOptions& o) {
 MorphRun make_morph(const ConnectedMesh& ma, const ConnectedMesh& mb, const MorphOptions& o, const std::string& name) {
   check_morph_options(o);
   auto t0 = std::chrono::steady_clock::now();
-  MorphRun run{unfold(ma, o.unfold), unfold(mb, o.unfold)};
+  // The two maps are independent: B is drawn on a second thread while A is
+  // drawn on this one (the library keeps no shared mutable state; GMP, MPFR,
+  // CHOLMOD and CGAL's predicates are reentrant). Progress lines of both go
+  // through one lock, each prefixed with its object.
+  std::mutex progress_lock;
+  auto with_prefix = [&](const char* which) {
+    UnfoldOptions u = o.unfold;
+    if (o.unfold.progress)
+      u.progress = [&progress_lock, &o, which](const std::string& line) {
+        std::lock_guard<std::mutex> hold(progress_lock);
+        o.unfold.progress(std::string(which) + line);
+      };
+    return u;
+  };
+  const UnfoldOptions ua = with_prefix("A: "), ub = with_prefix("B: ");
+  std::future<UnfoldResult> second = std::async(std::launch::async, [&] { return unfold(mb, ub); });
+  std::optional<UnfoldResult> first;
+  try {
+    first.emplace(unfold(ma, ua));
+  } catch (...) {
+    second.wait();  // B's thread uses `mb` and `ub`: it finishes before they go
+    throw;
+  }
+  MorphRun run{std::move(*first), second.get()};
+  first.reset();
+#ifdef __GLIBC__
+  // B's thread had its own malloc arena; what it freed would stay mapped and
+  // add to the run's peak (measured: 70 MB on two 50k-face objects).
+  malloc_trim(0);
+#endif
   const double unfold_ms = ms_since(t0);
   if (!run.a.certificate.bijective || !run.b.certificate.bijective)
     throw NotCertified("morph: a map of " + name + " is not certified; no morph is written");
@@ -190,30 +225,44 @@ MorphRun make_morph(const ConnectedMesh& ma, const ConnectedMesh& mb, const Morp
     fb[v] = rv[v].face_b;
     for (int k = 0; k < 3; ++k) wa[v][k] = rv[v].bary_a[k].get_d(), wb[v][k] = rv[v].bary_b[k].get_d();
   }
+  // The correspondence file's data, checked by the independent verifier
+  // before anything is written (a run that cannot prove it writes nothing),
+  // on a second thread while this one interpolates the frames. The
+  // refinement's vertices (exact rationals, the largest table) are lent to
+  // the correspondence rather than copied, and returned.
+  std::vector<RefinementVertex> lent = std::move(run.refinement.vertices);
+  run.refinement.vertices.clear();
+  struct Checked {
+    Correspondence corr;
+    CorrespondenceVerdict verdict;
+    double ms = 0;
+  };
+  std::future<Checked> checking = std::async(std::launch::async, [&] {
+    const auto c0 = std::chrono::steady_clock::now();
+    Checked c{make_correspondence(run.a, ma.mesh().number_of_faces(), run.b, mb.mesh().number_of_faces(), run.overlay,
+                                  run.refinement),
+              {}};
+    c.corr.vertices = std::move(lent);
+    c.verdict = verify_correspondence(ma, mb, c.corr);
+    c.ms = ms_since(c0);
+    return c;
+  });  // (a future of std::async waits for its thread when destroyed, also on a throw below)
   t0 = std::chrono::steady_clock::now();
   run.normals_a = surface_normals_at(run.a.disc, fa, wa);
   run.normals_b = surface_normals_at(run.b.disc, fb, wb);
-  const std::vector<Vec3>& na = run.normals_a;
-  const std::vector<Vec3>& nb = run.normals_b;
-  run.frames = morph_frames(run.refinement, na, nb, o.frames, o.normals);
+  run.frames = morph_frames(run.refinement, run.normals_a, run.normals_b, o.frames, o.normals);
   const double frames_ms = ms_since(t0);
-  // The correspondence file's data, checked by the independent verifier
-  // before anything is written: a run that cannot prove it writes nothing.
-  t0 = std::chrono::steady_clock::now();
-  // The refinement's vertices (exact rationals, the largest table) are lent
-  // to the correspondence rather than copied, and returned.
-  std::vector<RefinementVertex> lent = std::move(run.refinement.vertices);
-  run.refinement.vertices.clear();
-  Correspondence corr = make_correspondence(run.a, ma.mesh().number_of_faces(), run.b, mb.mesh().number_of_faces(),
-                                            run.overlay, run.refinement);
-  corr.vertices = std::move(lent);
-  run.correspondence = verify_correspondence(ma, mb, corr);
+  Checked checked = checking.get();
+#ifdef __GLIBC__
+  malloc_trim(0);  // what the checking thread freed (its own arena)
+#endif
+  run.correspondence = std::move(checked.verdict);
   if (!run.correspondence.holds)
     throw NotCertified("morph: the correspondence of " + name + " does not verify: " + run.correspondence.problem);
-  run.refinement.vertices = std::move(corr.vertices);
-  corr.vertices.clear();
-  run.correspondence_file = std::move(corr);
-  const double correspondence_ms = ms_since(t0);
+  run.refinement.vertices = std::move(checked.corr.vertices);
+  checked.corr.vertices.clear();
+  run.correspondence_file = std::move(checked.corr);
+  const double correspondence_ms = checked.ms;
   nlohmann::json claims = nlohmann::json::object();
   for (const auto& [what, held] : run.correspondence.claims) claims[what] = held;
 
@@ -256,19 +305,35 @@ MorphRun morph(const ConnectedMesh& ma, const ConnectedMesh& mb, const std::stri
   nlohmann::json j = nlohmann::json::parse(run.json);
   const std::vector<Vec3>& na = run.normals_a;
   const std::vector<Vec3>& nb = run.normals_b;
-  // The correspondence file lends the refinement's exact vertices (the
-  // largest table) rather than copying them.
+  // Every target staged here (the OutputSet is used from this thread only);
+  // the frames' OBJs, the correspondence file and the glb are written on a
+  // second thread while this one renders the pictures.
+  std::vector<std::string> frame_paths;
+  for (int k = 0; k < o.frames; ++k) frame_paths.push_back(out.stage(name + ".frame-" + std::to_string(k) + ".obj"));
+  const std::string correspondence_path = out.stage(name + ".correspondence"), glb_path = out.stage(name + ".glb");
+  const std::string strip_path = out.stage(name + ".frames.png"), normals_path = out.stage(name + ".normals.png");
   auto t0 = std::chrono::steady_clock::now();
-  run.correspondence_file.vertices = std::move(run.refinement.vertices);
-  run.refinement.vertices.clear();
-  write_correspondence(out.stage(name + ".correspondence"), run.correspondence_file);
-  run.refinement.vertices = std::move(run.correspondence_file.vertices);
-  run.correspondence_file.vertices.clear();
-  j["timings_ms"]["write_correspondence"] = ms_since(t0);
-  t0 = std::chrono::steady_clock::now();
-  for (int k = 0; k < o.frames; ++k)
-    write_frame_obj(out.stage(name + ".frame-" + std::to_string(k) + ".obj"), run.frames[k], run.refinement.triangles, k,
-                    static_cast<double>(k) / (o.frames - 1));
+  std::future<double> files = std::async(std::launch::async, [&] {
+    const auto c0 = std::chrono::steady_clock::now();
+    for (int k = 0; k < o.frames; ++k)
+      write_frame_obj(frame_paths[k], run.frames[k], run.refinement.triangles, k, static_cast<double>(k) / (o.frames - 1));
+    // The correspondence file lends the refinement's exact vertices (the
+    // largest table; nothing on the other thread reads them) rather than
+    // copying them.
+    run.correspondence_file.vertices = std::move(run.refinement.vertices);
+    run.refinement.vertices.clear();
+    write_correspondence(correspondence_path, run.correspondence_file);
+    run.refinement.vertices = std::move(run.correspondence_file.vertices);
+    run.correspondence_file.vertices.clear();
+    MorphMesh gl;
+    gl.positions_a = run.refinement.on_a;
+    gl.positions_b = run.refinement.on_b;
+    gl.normals_a = run.frames.front().normals;
+    gl.normals_b = run.frames.back().normals;
+    gl.triangles = run.refinement.triangles;
+    write_text_file(glb_path, glb_morph(gl));
+    return ms_since(c0);
+  });  // (its future waits for the thread when destroyed, also on a throw below)
   TexturedMesh shape;
   shape.uv = run.overlay.uv;
   shape.position_faces = run.refinement.triangles;
@@ -277,7 +342,7 @@ MorphRun morph(const ConnectedMesh& ma, const ConnectedMesh& mb, const std::stri
   ro.view_size = o.picture_size;
   std::vector<FrameView> strip;
   for (const auto& f : run.frames) strip.push_back({&f.points, nullptr});
-  write_png(out.stage(name + ".frames.png"), render_frames(shape, strip, default_texture(), ro));
+  write_png(strip_path, render_frames(shape, strip, default_texture(), ro));
   // The normals picture: five frames shaded by their vertex normals on a
   // plain material, the section 5.2 interpolation above, the linear one below.
   Image plain;
@@ -290,15 +355,11 @@ MorphRun morph(const ConnectedMesh& ma, const ConnectedMesh& mb, const std::stri
     for (const MorphFrame& f : five) shaded.push_back({&f.points, &f.normals});
     rows.push_back(render_frames(shape, shaded, plain, ro));
   }
-  write_png(out.stage(name + ".normals.png"), stack_vertically(rows));
-  MorphMesh gl;
-  gl.positions_a = run.refinement.on_a;
-  gl.positions_b = run.refinement.on_b;
-  gl.normals_a = run.frames.front().normals;
-  gl.normals_b = run.frames.back().normals;
-  gl.triangles = run.refinement.triangles;
-  write_text_file(out.stage(name + ".glb"), glb_morph(gl));
-  j["timings_ms"]["write_frames_pictures_glb"] = ms_since(t0);
+  write_png(normals_path, stack_vertically(rows));
+  const double pictures_ms = ms_since(t0);
+  j["timings_ms"]["write_frames_correspondence_glb"] = files.get();
+  j["timings_ms"]["pictures"] = pictures_ms;
+  j["timings_ms"]["write_all"] = ms_since(t0);
   run.json = j.dump(2) + "\n";
   write_text_file(out.stage(name + ".morph.json"), run.json);
   out.commit(name + ".morph.json");
