@@ -9,6 +9,7 @@
 #include "cutfold/morph/morph.hpp"
 
 #include <chrono>
+#include <functional>
 #include <future>
 #ifdef __GLIBC__
 #include <malloc.h>
@@ -177,7 +178,14 @@ void check_morph_options(const MorphOptions& o) {
 
 }  // namespace
 
-MorphRun make_morph(const ConnectedMesh& ma, const ConnectedMesh& mb, const MorphOptions& o, const std::string& name) {
+namespace {
+
+// make_morph, with `while_checking` called on this thread with the frames
+// made while the correspondence is being checked on the other (morph()
+// renders its pictures there; they are staged, and committed only after
+// the check holds). Returns the time while_checking took.
+MorphRun run_morph(const ConnectedMesh& ma, const ConnectedMesh& mb, const MorphOptions& o, const std::string& name,
+                   const std::function<void(const MorphRun&)>& while_checking, double* while_ms) {
   check_morph_options(o);
   auto t0 = std::chrono::steady_clock::now();
   // The two maps are independent: B is drawn on a second thread while A is
@@ -252,6 +260,11 @@ MorphRun make_morph(const ConnectedMesh& ma, const ConnectedMesh& mb, const Morp
   run.normals_b = surface_normals_at(run.b.disc, fb, wb);
   run.frames = morph_frames(run.refinement, run.normals_a, run.normals_b, o.frames, o.normals);
   const double frames_ms = ms_since(t0);
+  if (while_checking) {
+    t0 = std::chrono::steady_clock::now();
+    while_checking(run);
+    *while_ms = ms_since(t0);
+  }
   Checked checked = checking.get();
 #ifdef __GLIBC__
   malloc_trim(0);  // what the checking thread freed (its own arena)
@@ -297,34 +310,71 @@ MorphRun make_morph(const ConnectedMesh& ma, const ConnectedMesh& mb, const Morp
   return run;
 }
 
+}  // namespace
+
+MorphRun make_morph(const ConnectedMesh& ma, const ConnectedMesh& mb, const MorphOptions& o, const std::string& name) {
+  return run_morph(ma, mb, o, name, nullptr, nullptr);
+}
+
 MorphRun morph(const ConnectedMesh& ma, const ConnectedMesh& mb, const std::string& name, const std::string& out_dir,
                const MorphOptions& o) {
   check_morph_options(o);
   OutputSet out(out_dir, name, morph_files(name), o.output);  // every target checked before any work
-  MorphRun run = make_morph(ma, mb, o, name);
-  nlohmann::json j = nlohmann::json::parse(run.json);
-  const std::vector<Vec3>& na = run.normals_a;
-  const std::vector<Vec3>& nb = run.normals_b;
-  // Every target staged here (the OutputSet is used from this thread only);
-  // the frames' OBJs, the correspondence file and the glb are written on a
-  // second thread while this one renders the pictures.
+  // Every target staged here (the OutputSet is used from this thread only).
   std::vector<std::string> frame_paths;
   for (int k = 0; k < o.frames; ++k) frame_paths.push_back(out.stage(name + ".frame-" + std::to_string(k) + ".obj"));
   const std::string correspondence_path = out.stage(name + ".correspondence"), glb_path = out.stage(name + ".glb");
   const std::string strip_path = out.stage(name + ".frames.png"), normals_path = out.stage(name + ".normals.png");
-  auto t0 = std::chrono::steady_clock::now();
-  std::future<double> files = std::async(std::launch::async, [&] {
-    const auto c0 = std::chrono::steady_clock::now();
-    for (int k = 0; k < o.frames; ++k)
+  // The pictures render while the correspondence is checked (staged: they
+  // are moved into place only once it holds).
+  auto pictures = [&](const MorphRun& r) {
+    TexturedMesh shape;
+    shape.uv = r.overlay.uv;
+    shape.position_faces = r.refinement.triangles;
+    shape.uv_faces = r.refinement.triangles;
+    RenderOptions ro;
+    ro.view_size = o.picture_size;
+    std::vector<FrameView> strip;
+    for (const auto& f : r.frames) strip.push_back({&f.points, nullptr});
+    write_png(strip_path, render_frames(shape, strip, default_texture(), ro));
+    // The normals picture: five frames shaded by their vertex normals on a
+    // plain material, the section 5.2 interpolation above, the linear one below.
+    Image plain;
+    plain.width = plain.height = 1;
+    plain.rgb = {230, 230, 230};
+    std::vector<Image> rows;
+    for (NormalInterpolation how : {NormalInterpolation::Frames, NormalInterpolation::Linear}) {
+      const std::vector<MorphFrame> five = morph_frames(r.refinement, r.normals_a, r.normals_b, 5, how);
+      std::vector<FrameView> shaded;
+      for (const MorphFrame& f : five) shaded.push_back({&f.points, &f.normals});
+      rows.push_back(render_frames(shape, shaded, plain, ro));
+    }
+    write_png(normals_path, stack_vertically(rows));
+  };
+  double pictures_ms = 0;
+  MorphRun run = run_morph(ma, mb, o, name, pictures, &pictures_ms);
+  nlohmann::json j = nlohmann::json::parse(run.json);
+  // The files, on two threads: the first half of the frames and the
+  // correspondence on a second one, the other frames and the glb here.
+  const auto t0 = std::chrono::steady_clock::now();
+  const int half = o.frames / 2;
+  auto frames_obj = [&](int from, int to) {
+    for (int k = from; k < to; ++k)
       write_frame_obj(frame_paths[k], run.frames[k], run.refinement.triangles, k, static_cast<double>(k) / (o.frames - 1));
+  };
+  std::future<void> second = std::async(std::launch::async, [&] {
+    frames_obj(0, half);
     // The correspondence file lends the refinement's exact vertices (the
-    // largest table; nothing on the other thread reads them) rather than
-    // copying them.
+    // largest table; nothing on this thread's partner reads them) rather
+    // than copying them.
     run.correspondence_file.vertices = std::move(run.refinement.vertices);
     run.refinement.vertices.clear();
     write_correspondence(correspondence_path, run.correspondence_file);
     run.refinement.vertices = std::move(run.correspondence_file.vertices);
     run.correspondence_file.vertices.clear();
+  });  // (its future waits for the thread when destroyed, also on a throw below)
+  frames_obj(half, o.frames);
+  {
     MorphMesh gl;
     gl.positions_a = run.refinement.on_a;
     gl.positions_b = run.refinement.on_b;
@@ -332,34 +382,10 @@ MorphRun morph(const ConnectedMesh& ma, const ConnectedMesh& mb, const std::stri
     gl.normals_b = run.frames.back().normals;
     gl.triangles = run.refinement.triangles;
     write_text_file(glb_path, glb_morph(gl));
-    return ms_since(c0);
-  });  // (its future waits for the thread when destroyed, also on a throw below)
-  TexturedMesh shape;
-  shape.uv = run.overlay.uv;
-  shape.position_faces = run.refinement.triangles;
-  shape.uv_faces = run.refinement.triangles;
-  RenderOptions ro;
-  ro.view_size = o.picture_size;
-  std::vector<FrameView> strip;
-  for (const auto& f : run.frames) strip.push_back({&f.points, nullptr});
-  write_png(strip_path, render_frames(shape, strip, default_texture(), ro));
-  // The normals picture: five frames shaded by their vertex normals on a
-  // plain material, the section 5.2 interpolation above, the linear one below.
-  Image plain;
-  plain.width = plain.height = 1;
-  plain.rgb = {230, 230, 230};
-  std::vector<Image> rows;
-  for (NormalInterpolation how : {NormalInterpolation::Frames, NormalInterpolation::Linear}) {
-    const std::vector<MorphFrame> five = morph_frames(run.refinement, na, nb, 5, how);
-    std::vector<FrameView> shaded;
-    for (const MorphFrame& f : five) shaded.push_back({&f.points, &f.normals});
-    rows.push_back(render_frames(shape, shaded, plain, ro));
   }
-  write_png(normals_path, stack_vertically(rows));
-  const double pictures_ms = ms_since(t0);
-  j["timings_ms"]["write_frames_correspondence_glb"] = files.get();
-  j["timings_ms"]["pictures"] = pictures_ms;
-  j["timings_ms"]["write_all"] = ms_since(t0);
+  second.get();
+  j["timings_ms"]["pictures_while_checking"] = pictures_ms;
+  j["timings_ms"]["write_files"] = ms_since(t0);
   run.json = j.dump(2) + "\n";
   write_text_file(out.stage(name + ".morph.json"), run.json);
   out.commit(name + ".morph.json");

@@ -72,11 +72,15 @@ std::vector<std::string> morph_files(const std::string& name);
 // correspondence and checks it with verify_correspondence, writing nothing:
 // what morph() writes, in memory (`json` is NAME.morph.json's text but for
 // the writing times; `name` only names the pair in messages). Throws as
-// morph() does.
+// morph() does. Runs on two threads: B is mapped while A is, and the
+// correspondence is checked while the frames are interpolated (each
+// options.unfold.progress line is prefixed "A: " or "B: " and the calls are
+// serialized).
 MorphRun make_morph(const ConnectedMesh& a, const ConnectedMesh& b, const MorphOptions& options = {},
                     const std::string& name = "A-B");
 
-// make_morph, then writes in
+// make_morph, then writes (the frame OBJs, the correspondence and the glb on
+// a second thread while the pictures render) in
 // out_dir (together or not at all): NAME.frame-K.obj for every frame (v,
 // vn, f v//vn; K from 0), NAME.frames.png (the frames rendered side by
 // side from one camera, the square's checkerboard on every frame so the
