@@ -410,8 +410,9 @@ int run_patch(const std::string& file, const std::string& out, const TextureArgs
 }
 
 int run_morph(const std::string& file_a, const std::string& file_b, const std::string& out, const TextureArgs& ta,
-              int frames, const std::string& normals, int picture) {
+              int frames, const std::string& normals, int picture, bool fit_b) {
   MorphOptions o;
+  o.fit_b = fit_b;
   o.unfold = unfold_options(ta);
   o.frames = frames;
   o.normals = normals == "linear" ? NormalInterpolation::Linear : NormalInterpolation::Frames;
@@ -547,6 +548,10 @@ int main(int argc, char** argv) {
   mor->add_option("--relax-start", ta.relax_start, "as for texture")->check(CLI::IsMember({"chiba", "tutte"}));
   mor->add_option("--weights", ta.weights, "as for texture")
       ->check(CLI::IsMember({"uniform", "length", "mean-value", "stretch"}));
+  bool fit_b = false;
+  mor->add_flag("--fit-b", fit_b,
+                "move and scale B uniformly so its bounding box has A's centre and diagonal (objects modelled at "
+                "different scales then morph in shape, not in size; the report gives the similarity)");
   mor->add_option("--picture-size", strip_size, "pixels per frame in NAME.frames.png")->check(CLI::Range(64, 4096))
       ->capture_default_str();
   std::string corr_file;
@@ -608,7 +613,7 @@ int main(int argc, char** argv) {
     if (*cert) return run_certify(file, exact, uv_picture, json, certify_quality);
     if (*pat) return run_patch(file, out, ta, pa);
     if (*ver) return run_verify_correspondence(file, file_b, corr_file, json, areas);
-    if (*mor) return run_morph(file, file_b, out, ta, frames, normals, strip_size);
+    if (*mor) return run_morph(file, file_b, out, ta, frames, normals, strip_size, fit_b);
     return run_texture(file, out, ta);
   } catch (const cutfold::Error& e) {
     std::cerr << "cutfold: error (" << cutfold::kind_name(e.kind()) << "): " << e.what() << "\n";

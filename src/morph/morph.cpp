@@ -225,6 +225,20 @@ MorphRun run_morph(const ConnectedMesh& ma, const ConnectedMesh& mb, const Morph
   t0 = std::chrono::steady_clock::now();
   run.refinement = common_refinement(run.overlay, run.a.disc, run.a.drawing, run.b.disc, run.b.drawing);
   const double refine_ms = ms_since(t0);
+  if (o.fit_b) {
+    // The refinement holds every vertex of both surfaces, so these are the
+    // surfaces' bounding boxes.
+    auto box = [](const std::vector<Vec3>& p, Vec3& centre) {
+      Vec3 lo = p.front(), hi = p.front();
+      for (const Vec3& q : p)
+        for (int k = 0; k < 3; ++k) lo[k] = std::min(lo[k], q[k]), hi[k] = std::max(hi[k], q[k]);
+      for (int k = 0; k < 3; ++k) centre[k] = (lo[k] + hi[k]) / 2;
+      return std::sqrt(dot(sub(hi, lo), sub(hi, lo)));
+    };
+    const double da = box(run.refinement.on_a, run.fit_to), db = box(run.refinement.on_b, run.fit_from);
+    run.fit_scale = db > 0 ? da / db : 1;
+    for (Vec3& q : run.refinement.on_b) q = add(scaled(sub(q, run.fit_from), run.fit_scale), run.fit_to);
+  }
   const auto& rv = run.refinement.vertices;
   std::vector<std::uint32_t> fa(rv.size()), fb(rv.size());
   std::vector<Vec3> wa(rv.size()), wb(rv.size());
@@ -304,6 +318,8 @@ MorphRun run_morph(const ConnectedMesh& ma, const ConnectedMesh& mb, const Morph
                           {"verify_ms", run.correspondence.ms}}},
       {"frames", o.frames},
       {"normals", o.normals == NormalInterpolation::Frames ? "frames (section 5.2)" : "linear"},
+      {"fit_b", o.fit_b ? nlohmann::json{{"scale", run.fit_scale}, {"from_centre", run.fit_from}, {"to_centre", run.fit_to}}
+                        : nlohmann::json(nullptr)},
       {"timings_ms", {{"unfold_both", unfold_ms}, {"overlay", run.overlay.ms}, {"refine", refine_ms},
                       {"frames", frames_ms}, {"correspondence", correspondence_ms}}}};
   run.json = j.dump(2) + "\n";

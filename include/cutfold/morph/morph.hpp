@@ -22,6 +22,12 @@ struct MorphOptions {
   NormalInterpolation normals = NormalInterpolation::Frames;
   UnfoldOptions unfold;                                   // both maps
   int picture_size = 240;                                 // pixels per frame in the strip
+  // Frames from A to B moved and scaled uniformly (s > 0) so that B's
+  // bounding box has A's centre and diagonal: objects modelled at different
+  // scales then morph in shape rather than shrink. The last frame is then B
+  // up to that similarity (stated in the report); the correspondence, which
+  // is of the maps, is the same either way.
+  bool fit_b = false;
   OutputSetOptions output;
 };
 
@@ -61,6 +67,9 @@ struct MorphRun {
   // refinement's (write it with them put back: Correspondence::vertices).
   Correspondence correspondence_file{};
   std::vector<std::array<double, 3>> normals_a{}, normals_b{};  // surface_normals_at per refinement vertex
+  // With fit_b: refinement.on_b is B's point moved by q = fit_scale (p - c_B) + c_A.
+  double fit_scale = 1;
+  std::array<double, 3> fit_from{}, fit_to{};  // c_B, c_A
 };
 
 // The files a morph run for NAME (A-B) owns: frames 0 .. 199 (the most a
