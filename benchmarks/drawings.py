@@ -8,6 +8,7 @@ free borders), in one run.
 
     python3 benchmarks/drawings.py [--build build] [--meshes a.off,b.off|none] [--timeout 300]
                                    [--generated 2,4,8,16,32,64] [--name drawings] [--from-csv] [--only btt,...]
+                                   [--append] [--skip optimized,...]
 
 The generated run of README.md: --meshes none --generated 2,4,8,16,32,64 --name drawings-generated.
 
@@ -38,6 +39,10 @@ ap.add_argument("--generated", default="", help="also generated genus-2 plates a
                 "about 1k to 1M faces), written by build/benchmarks/generate_plate")
 ap.add_argument("--name", default="drawings", help="base name of the results (CSV, Markdown, plots)")
 ap.add_argument("--only", default="", help="run only these drawings (comma-separated), keeping the other rows of drawings.csv")
+ap.add_argument("--append", action="store_true",
+                help="keep the rows of the CSV for meshes not run now (add a size to an earlier generated run)")
+ap.add_argument("--skip", default="", help="drawings not run (comma-separated; e.g. optimized on a 1M-face plate), "
+                                            "recorded as skipped; the peers still run")
 a = ap.parse_args()
 results = os.path.join(root, "benchmarks", "results")
 os.makedirs(results, exist_ok=True)
@@ -84,6 +89,9 @@ only = [d for d in a.only.split(",") if d]
 if only:
     rows = [{k: parsed(v) for k, v in r.items()} for r in csv.DictReader(open(os.path.join(results, a.name + ".csv")))
             if r["algorithm"] not in only]
+skip = [d for d in a.skip.split(",") if d]
+if a.append and not a.from_csv:
+    rows = [{k: parsed(v) for k, v in r.items()} for r in csv.DictReader(open(os.path.join(results, a.name + ".csv")))]
 if a.from_csv:
     rows = [{k: parsed(v) for k, v in r.items()} for r in csv.DictReader(open(os.path.join(results, a.name + ".csv")))]
 else:
@@ -105,7 +113,12 @@ else:
         stem = os.path.splitext(m)[0]
         source = generated.get(m, os.path.join(data, m))
         with tempfile.TemporaryDirectory() as d:
+            if a.append and not only:
+                rows = [r for r in rows if r["mesh"] != m]  # a mesh run now replaces its earlier rows
             for alg in (only or drawings):
+                if alg in skip:
+                    rows.append({"mesh": m, "algorithm": alg, "exit": "skipped"})
+                    continue
                 out = os.path.join(d, alg)
                 args = [exe, "texture", source, "--out", out, "--drawing", alg, "--picture-size", "64"]
                 if alg == "tutte": args += ["--weights", "uniform"]

@@ -54,6 +54,19 @@ std::vector<std::array<T, K>> rows(const py::handle& obj, const char* name, char
   return out;
 }
 
+// Any tool's uv map as four arrays, checked (with the GIL held) and made
+// into a UvMap (without it).
+struct ArraysMap {
+  std::vector<std::array<double, 3>> v;
+  std::vector<std::array<std::int64_t, 3>> f;
+  std::vector<std::array<double, 2>> uv;
+  std::vector<std::array<std::int64_t, 3>> fuv;
+  ArraysMap(const py::object& V, const py::object& F, const py::object& UV, const py::object& FUV)
+      : v(rows<double, 3>(V, "V", 'f')), f(rows<std::int64_t, 3>(F, "F", 'i')), uv(rows<double, 2>(UV, "UV", 'f')),
+        fuv(rows<std::int64_t, 3>(FUV, "FUV", 'i')) {}
+  UvMap map() const { return uv_map_from_arrays(v, f, uv, fuv, "arrays"); }
+};
+
 py::object json_loads(const std::string& text) { return py::module_::import("json").attr("loads")(text); }
 
 UnfoldOptions options(const std::string& drawing, const std::string& boundary, const std::string& cut,
@@ -224,19 +237,16 @@ PYBIND11_MODULE(cutfold, m) {
   m.def(
       "certify",
       [](const py::object& V, const py::object& F, const py::object& UV, const py::object& FUV) {
-        auto v = rows<double, 3>(V, "V", 'f');
-        auto f = rows<std::int64_t, 3>(F, "F", 'i');
-        auto uv = rows<double, 2>(UV, "UV", 'f');
-        auto fuv = rows<std::int64_t, 3>(FUV, "FUV", 'i');
+        ArraysMap a(V, F, UV, FUV);
         UvMapVerdict verdict;
         {
           py::gil_scoped_release nogil;
-          verdict = certify_uv_map(uv_map_from_arrays(v, f, uv, fuv, "arrays"));
+          verdict = certify_uv_map(a.map());
         }
         py::dict d;
         d["injective"] = verdict.injective;
         d["arithmetic"] = verdict.arithmetic;
-        d["faces"] = f.size();
+        d["faces"] = a.f.size();
         d["flipped"] = verdict.flipped;
         d["zero_area"] = verdict.zero_area;
         d["overlapping_pairs"] = verdict.overlapping_pairs;
@@ -252,14 +262,11 @@ PYBIND11_MODULE(cutfold, m) {
   m.def(
       "quality",
       [](const py::object& V, const py::object& F, const py::object& UV, const py::object& FUV) {
-        auto v = rows<double, 3>(V, "V", 'f');
-        auto f = rows<std::int64_t, 3>(F, "F", 'i');
-        auto uv = rows<double, 2>(UV, "UV", 'f');
-        auto fuv = rows<std::int64_t, 3>(FUV, "FUV", 'i');
+        ArraysMap a(V, F, UV, FUV);
         QualityReport q;
         {
           py::gil_scoped_release nogil;
-          q = measure_quality(uv_map_from_arrays(v, f, uv, fuv, "arrays"));
+          q = measure_quality(a.map());
         }
         return json_loads(quality_text(q));
       },
