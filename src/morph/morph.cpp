@@ -214,8 +214,8 @@ MorphRun run_morph(const ConnectedMesh& ma, const ConnectedMesh& mb, const Morph
   MorphRun run{std::move(*first), second.get()};
   first.reset();
 #ifdef __GLIBC__
-  // B's thread had its own malloc arena; what it freed would stay mapped and
-  // add to the run's peak (measured: 70 MB on two 50k-face objects).
+  // B's thread had its own malloc arena: what it freed is handed back
+  // rather than left mapped beside the arena the rest of the run uses.
   malloc_trim(0);
 #endif
   const double unfold_ms = ms_since(t0);
