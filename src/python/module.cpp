@@ -145,7 +145,7 @@ struct PyMorph {
   py::list frames;
   py::object report;
   PyMap a, b;
-  std::shared_ptr<MorphRun> run;  // kept for write_correspondence
+  std::shared_ptr<const Correspondence> correspondence;  // complete (its vertices too), for write_correspondence
 };
 
 std::vector<std::array<std::int64_t, 3>> index_rows(const std::vector<std::array<std::uint32_t, 3>>& t) {
@@ -344,17 +344,9 @@ PYBIND11_MODULE(cutfold, m) {
       .def_readonly("b", &PyMorph::b, "B's certified map")
       .def(
           "write_correspondence",
-          [](PyMorph& self, const std::string& path) {
+          [](const PyMorph& self, const std::string& path) {
             py::gil_scoped_release nogil;
-            MorphRun& r = *self.run;
-            r.correspondence_file.vertices = std::move(r.refinement.vertices);
-            try {
-              write_correspondence(path, r.correspondence_file);
-            } catch (...) {
-              r.refinement.vertices = std::move(r.correspondence_file.vertices);
-              throw;
-            }
-            r.refinement.vertices = std::move(r.correspondence_file.vertices);
+            write_correspondence(path, *self.correspondence);
           },
           py::arg("path"),
           "Writes the verified correspondence (exact rationals) for `cutfold verify-correspondence` to re-check.");
@@ -409,7 +401,11 @@ PYBIND11_MODULE(cutfold, m) {
         out.report = json_loads(run->json);
         out.a = py_map(run->a, cert_a);
         out.b = py_map(run->b, cert_b);
-        out.run = std::move(run);
+        // Only the correspondence outlives the call (the maps, the overlay
+        // and the refinement's other tables are freed with the run).
+        auto corr = std::make_shared<Correspondence>(std::move(run->correspondence_file));
+        corr->vertices = std::move(run->refinement.vertices);
+        out.correspondence = std::move(corr);
         return out;
       },
       py::arg("VA"), py::arg("FA"), py::arg("VB"), py::arg("FB"), py::arg("frames") = 10, py::arg("normals") = "frames",
