@@ -410,9 +410,10 @@ int run_patch(const std::string& file, const std::string& out, const TextureArgs
 }
 
 int run_morph(const std::string& file_a, const std::string& file_b, const std::string& out, const TextureArgs& ta,
-              int frames, const std::string& normals, int picture, bool fit_b) {
+              int frames, const std::string& normals, int picture, bool fit_b, int threads) {
   MorphOptions o;
   o.fit_b = fit_b;
+  o.threads = threads;
   o.unfold = unfold_options(ta);
   o.frames = frames;
   o.normals = normals == "linear" ? NormalInterpolation::Linear : NormalInterpolation::Frames;
@@ -552,6 +553,10 @@ int main(int argc, char** argv) {
   mor->add_flag("--fit-b", fit_b,
                 "move and scale B uniformly so its bounding box has A's centre and diagonal (objects modelled at "
                 "different scales then morph in shape, not in size; the report gives the similarity)");
+  int morph_threads = 2;
+  mor->add_option("--threads", morph_threads,
+                  "2: both maps at once, the check beside the frames and pictures (faster, more peak memory); 1: in turn")
+      ->check(CLI::Range(1, 2))->capture_default_str();
   mor->add_option("--picture-size", strip_size, "pixels per frame in NAME.frames.png")->check(CLI::Range(64, 4096))
       ->capture_default_str();
   std::string corr_file;
@@ -613,7 +618,7 @@ int main(int argc, char** argv) {
     if (*cert) return run_certify(file, exact, uv_picture, json, certify_quality);
     if (*pat) return run_patch(file, out, ta, pa);
     if (*ver) return run_verify_correspondence(file, file_b, corr_file, json, areas);
-    if (*mor) return run_morph(file, file_b, out, ta, frames, normals, strip_size, fit_b);
+    if (*mor) return run_morph(file, file_b, out, ta, frames, normals, strip_size, fit_b, morph_threads);
     return run_texture(file, out, ta);
   } catch (const cutfold::Error& e) {
     std::cerr << "cutfold: error (" << cutfold::kind_name(e.kind()) << "): " << e.what() << "\n";

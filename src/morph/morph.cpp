@@ -15,7 +15,6 @@
 #include <malloc.h>
 #endif
 #include <mutex>
-#include <optional>
 #include <cmath>
 #include <nlohmann/json.hpp>
 
@@ -170,6 +169,8 @@ namespace {
 void check_morph_options(const MorphOptions& o) {
   if (o.frames < 2 || o.frames > 200)
     throw Unsupported("morph: " + std::to_string(o.frames) + " frames is outside 2 .. 200");
+  if (o.threads < 1 || o.threads > 2)
+    throw Unsupported("morph: " + std::to_string(o.threads) + " threads is outside 1 .. 2");
   if (!uses_placement(o.unfold.drawing))
     throw Unsupported(std::string("morph: --drawing ") + drawing_method_name(o.unfold.drawing) +
                       " draws each disc inside a polygon of its own, not on the unit square, so the two maps do not "
@@ -203,16 +204,13 @@ MorphRun run_morph(const ConnectedMesh& ma, const ConnectedMesh& mb, const Morph
     return u;
   };
   const UnfoldOptions ua = with_prefix("A: "), ub = with_prefix("B: ");
-  std::future<UnfoldResult> second = std::async(std::launch::async, [&] { return unfold(mb, ub); });
-  std::optional<UnfoldResult> first;
-  try {
-    first.emplace(unfold(ma, ua));
-  } catch (...) {
-    second.wait();  // B's thread uses `mb` and `ub`: it finishes before they go
-    throw;
-  }
-  MorphRun run{std::move(*first), second.get()};
-  first.reset();
+  // (A future of std::async waits for its thread when destroyed, so a throw
+  // from A's map leaves only once B's thread, which uses mb and ub, is done.
+  // With one thread the deferred task runs in get(), or never.)
+  const std::launch policy = o.threads > 1 ? std::launch::async : std::launch::deferred;
+  std::future<UnfoldResult> second = std::async(policy, [&] { return unfold(mb, ub); });
+  UnfoldResult first = unfold(ma, ua);
+  MorphRun run{std::move(first), second.get()};
 #ifdef __GLIBC__
   // B's thread had its own malloc arena: what it freed is handed back
   // rather than left mapped beside the arena the rest of the run uses.
@@ -259,7 +257,7 @@ MorphRun run_morph(const ConnectedMesh& ma, const ConnectedMesh& mb, const Morph
     CorrespondenceVerdict verdict;
     double ms = 0;
   };
-  std::future<Checked> checking = std::async(std::launch::async, [&] {
+  std::future<Checked> checking = std::async(policy, [&] {
     const auto c0 = std::chrono::steady_clock::now();
     Checked c{make_correspondence(run.a, ma.mesh().number_of_faces(), run.b, mb.mesh().number_of_faces(), run.overlay,
                                   run.refinement),
@@ -268,7 +266,7 @@ MorphRun run_morph(const ConnectedMesh& ma, const ConnectedMesh& mb, const Morph
     c.verdict = verify_correspondence(ma, mb, c.corr);
     c.ms = ms_since(c0);
     return c;
-  });  // (a future of std::async waits for its thread when destroyed, also on a throw below)
+  });  // (waited for when destroyed, also on a throw below; deferred with one thread: run by get())
   t0 = std::chrono::steady_clock::now();
   run.normals_a = surface_normals_at(run.a.disc, fa, wa);
   run.normals_b = surface_normals_at(run.b.disc, fb, wb);
@@ -378,7 +376,7 @@ MorphRun morph(const ConnectedMesh& ma, const ConnectedMesh& mb, const std::stri
     for (int k = from; k < to; ++k)
       write_frame_obj(frame_paths[k], run.frames[k], run.refinement.triangles, k, static_cast<double>(k) / (o.frames - 1));
   };
-  std::future<void> second = std::async(std::launch::async, [&] {
+  std::future<void> second = std::async(o.threads > 1 ? std::launch::async : std::launch::deferred, [&] {
     frames_obj(0, half);
     // The correspondence file lends the refinement's exact vertices (the
     // largest table; nothing on this thread's partner reads them) rather

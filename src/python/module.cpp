@@ -355,7 +355,7 @@ PYBIND11_MODULE(cutfold, m) {
       "morph",
       [](const py::object& VA, const py::object& FA, const py::object& VB, const py::object& FB, int frames,
          const std::string& normals, const std::string& drawing, const std::string& cut, const std::string& weights,
-         bool fit_b) {
+         bool fit_b, int threads) {
         auto va = rows<double, 3>(VA, "VA", 'f');
         auto fa = rows<std::int64_t, 3>(FA, "FA", 'i');
         auto vb = rows<double, 3>(VB, "VB", 'f');
@@ -364,6 +364,7 @@ PYBIND11_MODULE(cutfold, m) {
         o.unfold = options(drawing, "square", cut, weights);
         o.frames = frames;
         o.fit_b = fit_b;
+        o.threads = threads;
         if (normals != "frames" && normals != "linear") throw py::value_error("normals must be 'frames' or 'linear'");
         o.normals = normals == "linear" ? NormalInterpolation::Linear : NormalInterpolation::Frames;
         std::unique_ptr<ConnectedMesh> a, b;
@@ -410,6 +411,7 @@ PYBIND11_MODULE(cutfold, m) {
       },
       py::arg("VA"), py::arg("FA"), py::arg("VB"), py::arg("FB"), py::arg("frames") = 10, py::arg("normals") = "frames",
       py::arg("drawing") = "optimized", py::arg("cut") = "short-loops", py::arg("weights") = "", py::arg("fit_b") = false,
+      py::arg("threads") = 2,
       "Section 5: both surfaces mapped to the square, the exact overlay, the common refinement and frames A to B, "
       "the correspondence verified independently (as `cutfold morph`, writing nothing).");
 }

@@ -350,3 +350,59 @@ TEST(Morph, GlbHoldsModifiedAWithModifiedBAsAMorphTarget) {
   EXPECT_EQ(w, (std::vector<float>{0.0f, 1.0f}));
   EXPECT_LT(times[0], times[1]);
 }
+
+// make_morph writes nothing and gives the same morph on one thread as on
+// two; with fit_b the last frame is B moved and scaled onto A's bounding
+// box (checked on the frames' own boxes), and the correspondence, which is
+// of the maps, still holds.
+TEST(Morph, InMemoryOnOneOrTwoThreadsAndFittedOntoAsBox) {
+  const std::string dir = CUTFOLD_DATA_DIR;
+  const ConnectedMesh a = load_connected_mesh(dir + "/elk.off");
+  const ConnectedMesh b = load_connected_mesh(dir + "/sphere.off");
+  MorphOptions o;
+  o.frames = 3;
+  o.unfold.drawing = DrawingMethod::Tutte;
+  o.unfold.weights = TutteWeights::MeanValue;
+  const MorphRun plain = make_morph(a, b, o);
+  EXPECT_TRUE(plain.correspondence.holds);
+  EXPECT_TRUE(plain.frame_paths.empty());
+  o.threads = 1;
+  const MorphRun serial = make_morph(a, b, o);
+  EXPECT_TRUE(serial.correspondence.holds);
+  ASSERT_EQ(serial.frames.size(), plain.frames.size());
+  for (std::size_t k = 0; k < plain.frames.size(); ++k) EXPECT_EQ(serial.frames[k].points, plain.frames[k].points) << k;
+  EXPECT_EQ(serial.refinement.triangles, plain.refinement.triangles);
+  o.threads = 3;
+  EXPECT_THROW(make_morph(a, b, o), Unsupported);
+  o.threads = 2;
+  o.fit_b = true;
+  const MorphRun fitted = make_morph(a, b, o);
+  EXPECT_TRUE(fitted.correspondence.holds);
+  using P = std::array<double, 3>;
+  auto box = [](const std::vector<P>& p, P& lo, P& hi) {
+    lo = hi = p.front();
+    for (const auto& q : p)
+      for (int k = 0; k < 3; ++k) lo[k] = std::min(lo[k], q[k]), hi[k] = std::max(hi[k], q[k]);
+  };
+  P la, ha, lb, hb, lp, hp;
+  box(fitted.frames.front().points, la, ha);
+  box(fitted.frames.back().points, lb, hb);
+  box(plain.frames.back().points, lp, hp);
+  double da = 0, db = 0, dp = 0;
+  for (int k = 0; k < 3; ++k) {
+    da += (ha[k] - la[k]) * (ha[k] - la[k]);
+    db += (hb[k] - lb[k]) * (hb[k] - lb[k]);
+    dp += (hp[k] - lp[k]) * (hp[k] - lp[k]);
+  }
+  for (int k = 0; k < 3; ++k) EXPECT_NEAR((la[k] + ha[k]) / 2, (lb[k] + hb[k]) / 2, 1e-9 * std::sqrt(da));
+  EXPECT_NEAR(std::sqrt(db), std::sqrt(da), 1e-9 * std::sqrt(da));
+  EXPECT_NEAR(fitted.fit_scale, std::sqrt(da / dp), 1e-9 * fitted.fit_scale);
+  EXPECT_GT(fitted.fit_scale, 10.0);  // the elk is about 150 times the unit sphere
+  // Frame 0 is A either way; the fitted last frame is the plain one under the similarity.
+  EXPECT_EQ(fitted.frames.front().points, plain.frames.front().points);
+  const auto& q = fitted.frames.back().points;
+  const auto& p = plain.frames.back().points;
+  for (std::size_t v = 0; v < p.size(); v += 7)
+    for (int k = 0; k < 3; ++k)
+      EXPECT_NEAR(q[v][k], (p[v][k] - fitted.fit_from[k]) * fitted.fit_scale + fitted.fit_to[k], 1e-9 * std::sqrt(da));
+}

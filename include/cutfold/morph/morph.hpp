@@ -28,6 +28,10 @@ struct MorphOptions {
   // up to that similarity (stated in the report); the correspondence, which
   // is of the maps, is the same either way.
   bool fit_b = false;
+  // 2: the maps drawn at once, the check beside the frames and pictures, the
+  // files on two threads (faster; both working sets at once, ~15% more
+  // peak memory); 1: all in turn.
+  int threads = 2;
   OutputSetOptions output;
 };
 
@@ -81,8 +85,8 @@ std::vector<std::string> morph_files(const std::string& name);
 // correspondence and checks it with verify_correspondence, writing nothing:
 // what morph() writes, in memory (`json` is NAME.morph.json's text but for
 // the writing times; `name` only names the pair in messages). Throws as
-// morph() does. Runs on two threads: B is mapped while A is, and the
-// correspondence is checked while the frames are interpolated (each
+// morph() does. Runs on two threads (options.threads): B is mapped while A
+// is, and the correspondence is checked while the frames are interpolated (each
 // options.unfold.progress line is prefixed "A: " or "B: " and the calls are
 // serialized).
 MorphRun make_morph(const ConnectedMesh& a, const ConnectedMesh& b, const MorphOptions& options = {},
