@@ -217,3 +217,17 @@ def test_quality_of_any_tools_map():
         cutfold.quality(m.points, FV, m.uv[:, :1], m.fuv)
     with pytest.raises(cutfold.BadIndexError):
         cutfold.quality(m.points, FV, m.uv, m.fuv + len(m.uv))
+
+
+def test_the_transfer_example_runs_and_its_correspondence_verifies():
+    with tempfile.TemporaryDirectory() as d:
+        out = os.path.join(d, "t.obj")
+        r = subprocess.run([sys.executable, os.path.join(ROOT, "examples", "transfer.py"), mesh("sphere.off"),
+                            mesh("elk.off"), out, "--drawing", "tutte"], capture_output=True, text=True, env=dict(os.environ))
+        assert r.returncode == 0, r.stderr
+        assert "correspondence holds" in r.stdout
+        v = [line for line in open(out) if line.startswith("v ")]
+        assert len(v) > 0 and all(len(line.split()) == 7 for line in v)
+        r = subprocess.run([CLI, "verify-correspondence", mesh("sphere.off"), mesh("elk.off"), os.path.join(d, "t.correspondence")],
+                           capture_output=True, text=True)
+        assert r.returncode == 0, r.stdout + r.stderr
