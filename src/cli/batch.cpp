@@ -70,6 +70,18 @@ void parse_error(const std::string& err, nlohmann::json& j) {
   j["message"] = quote_input(err.substr(close + 3, end == std::string::npos ? std::string::npos : end - close - 3), 300);
 }
 
+// The main measures of a "quality" object (the certificate's, or certify
+// --quality's), when there is one.
+void quality_summary(const nlohmann::json& from, nlohmann::json& j) {
+  if (!from.contains("quality") || !from["quality"].is_object()) return;
+  const auto& q = from["quality"];
+  j["quality"] = {{"l2_stretch", q.value("l2_stretch", nlohmann::json())},
+                  {"linf_stretch", q.value("linf_stretch", nlohmann::json())},
+                  {"area_distortion", q.value("area_distortion", nlohmann::json())},
+                  {"starved_share", q.value("starved_share", nlohmann::json())},
+                  {"faces_below_texel", q.value("faces_below_texel", nlohmann::json())}};
+}
+
 // What a finished run says: the certificate's summary (texture), the
 // verdict (certify), the topology (info).
 void summarize(const BatchArgs& a, const Running& r, nlohmann::json& j) {
@@ -84,14 +96,7 @@ void summarize(const BatchArgs& a, const Running& r, nlohmann::json& j) {
                         {"doubles_bijective", c.value("obj_doubles_bijective", false)},
                         {"float32_bijective", c.value("float32_bijective", false)},
                         {"drawing", c.contains("drawing") ? c["drawing"].value("method", "") : ""}};
-    if (c.contains("quality")) {
-      const auto& q = c["quality"];
-      j["quality"] = {{"l2_stretch", q.value("l2_stretch", nlohmann::json())},
-                      {"linf_stretch", q.value("linf_stretch", nlohmann::json())},
-                      {"area_distortion", q.value("area_distortion", nlohmann::json())},
-                      {"starved_share", q.value("starved_share", nlohmann::json())},
-                      {"faces_below_texel", q.value("faces_below_texel", nlohmann::json())}};
-    }
+    quality_summary(c, j);
     j["outputs"] = r.dir.string();
     return;
   }
@@ -103,6 +108,7 @@ void summarize(const BatchArgs& a, const Running& r, nlohmann::json& j) {
                         {"faces", out.value("faces", 0)},
                         {"flipped", out.value("flipped", 0)},
                         {"overlapping_pairs", out.value("overlapping_pairs", 0)}};
+    quality_summary(out, j);  // with --args "--quality"
   } else {
     j["info"] = {{"vertices", out.value("vertices", 0)},     {"faces", out.value("faces", 0)},
                  {"genus", out.value("genus", nlohmann::json())}, {"components", out.value("components", 0)},

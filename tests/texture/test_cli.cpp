@@ -414,3 +414,29 @@ TEST(Cli, BatchTexturesRecordCertificatesAndTimeouts) {
   fs::remove_all(dir);
   fs::remove(list);
 }
+
+// batch --command certify --args "--quality": each line carries the verdict
+// and the map's quality.
+TEST(Cli, BatchCertifyRecordsQuality) {
+  const fs::path good = temp("batchq-good.obj"), bad = temp("batchq-bad.obj"), list = temp("batchq.txt");
+  write(good, "v 0 0 0\nv 2 0 0\nv 0 2 0\nv 2 2 0\nvt 0 0\nvt 1 0\nvt 0 1\nvt 1 1\nf 1/1 2/2 4/4\nf 1/1 4/4 3/3\n");
+  write(bad, "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 1 1 0\nvt 0 0\nvt 1 0\nvt 0 1\nvt 0.5 -1\nf 1/1 2/2 3/3\nf 2/2 4/4 3/3\n");
+  write(list, good.string() + "\n" + bad.string() + "\n");
+  const fs::path dir = temp("batchq");
+  CommandResult r = run("batch " + list.string() + " --out " + dir.string() + " --command certify --args \"--quality\"");
+  std::ifstream in(dir / "results.jsonl");
+  std::map<std::string, nlohmann::json> by_file;
+  for (std::string line; std::getline(in, line);) {
+    const nlohmann::json j = nlohmann::json::parse(line);
+    by_file[fs::path(j.at("file").get<std::string>()).filename().string()] = j;
+  }
+  ASSERT_EQ(by_file.size(), 2u) << r.out;
+  const nlohmann::json& g = by_file[good.filename().string()];
+  EXPECT_TRUE(g.at("certificate").at("injective").get<bool>());
+  EXPECT_NEAR(g.at("quality").at("l2_stretch").get<double>(), 1.0, 1e-12);
+  const nlohmann::json& b = by_file[bad.filename().string()];
+  EXPECT_FALSE(b.at("certificate").at("injective").get<bool>());
+  EXPECT_TRUE(b.at("quality").at("l2_stretch").is_null());
+  fs::remove_all(dir);
+  for (const auto& f : {good, bad, list}) fs::remove(f);
+}
