@@ -435,13 +435,7 @@ int run_morph(const std::string& file_a, const std::string& file_b, const std::s
             << run.correspondence.claims.size() << " claims hold), " << run.json_path << "\n";
   if (!fit_b) {
     // Objects of very different sizes morph mostly in size: say so.
-    auto diagonal = [](const std::vector<std::array<double, 3>>& p) {
-      std::array<double, 3> lo = p.front(), hi = p.front();
-      for (const auto& q : p)
-        for (int k = 0; k < 3; ++k) lo[k] = std::min(lo[k], q[k]), hi[k] = std::max(hi[k], q[k]);
-      return std::hypot(hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2]);
-    };
-    const double da = diagonal(run.refinement.on_a), db = diagonal(run.refinement.on_b);
+    const double da = run.diagonal_a, db = run.diagonal_b;
     const double ratio = std::max(da, db) / std::max(std::min(da, db), 1e-300);
     if (ratio > 10)
       std::cerr << "cutfold: note: the bounding boxes of " << name_a << " and " << name_b << " differ " << std::setprecision(3)

@@ -177,16 +177,21 @@ void check_morph_options(const MorphOptions& o) {
                       "cover one square to overlay; use tutte, optimized, chiba or relax");
 }
 
-}  // namespace
-
-namespace {
+// The centre and diagonal of the bounding box of p (not empty).
+double bounding_box(const std::vector<Vec3>& p, Vec3& centre) {
+  Vec3 lo = p.front(), hi = p.front();
+  for (const Vec3& q : p)
+    for (int k = 0; k < 3; ++k) lo[k] = std::min(lo[k], q[k]), hi[k] = std::max(hi[k], q[k]);
+  for (int k = 0; k < 3; ++k) centre[k] = (lo[k] + hi[k]) / 2;
+  return norm(sub(hi, lo));
+}
 
 // make_morph, with `while_checking` called on this thread with the frames
 // made while the correspondence is being checked on the other (morph()
 // renders its pictures there; they are staged, and committed only after
-// the check holds). Returns the time while_checking took.
+// the check holds).
 MorphRun run_morph(const ConnectedMesh& ma, const ConnectedMesh& mb, const MorphOptions& o, const std::string& name,
-                   const std::function<void(const MorphRun&)>& while_checking, double* while_ms) {
+                   const std::function<void(const MorphRun&)>& while_checking) {
   check_morph_options(o);
   auto t0 = std::chrono::steady_clock::now();
   // The two maps are independent: B is drawn on a second thread while A is
@@ -211,11 +216,6 @@ MorphRun run_morph(const ConnectedMesh& ma, const ConnectedMesh& mb, const Morph
   std::future<UnfoldResult> second = std::async(policy, [&] { return unfold(mb, ub); });
   UnfoldResult first = unfold(ma, ua);
   MorphRun run{std::move(first), second.get()};
-#ifdef __GLIBC__
-  // B's thread had its own malloc arena: what it freed is handed back
-  // rather than left mapped beside the arena the rest of the run uses.
-  malloc_trim(0);
-#endif
   const double unfold_ms = ms_since(t0);
   if (!run.a.certificate.bijective || !run.b.certificate.bijective)
     throw NotCertified("morph: a map of " + name + " is not certified; no morph is written");
@@ -223,18 +223,12 @@ MorphRun run_morph(const ConnectedMesh& ma, const ConnectedMesh& mb, const Morph
   t0 = std::chrono::steady_clock::now();
   run.refinement = common_refinement(run.overlay, run.a.disc, run.a.drawing, run.b.disc, run.b.drawing);
   const double refine_ms = ms_since(t0);
+  // The refinement holds every vertex of both surfaces, so these are the
+  // surfaces' bounding boxes.
+  run.diagonal_a = bounding_box(run.refinement.on_a, run.fit_to);
+  run.diagonal_b = bounding_box(run.refinement.on_b, run.fit_from);
   if (o.fit_b) {
-    // The refinement holds every vertex of both surfaces, so these are the
-    // surfaces' bounding boxes.
-    auto box = [](const std::vector<Vec3>& p, Vec3& centre) {
-      Vec3 lo = p.front(), hi = p.front();
-      for (const Vec3& q : p)
-        for (int k = 0; k < 3; ++k) lo[k] = std::min(lo[k], q[k]), hi[k] = std::max(hi[k], q[k]);
-      for (int k = 0; k < 3; ++k) centre[k] = (lo[k] + hi[k]) / 2;
-      return std::sqrt(dot(sub(hi, lo), sub(hi, lo)));
-    };
-    const double da = box(run.refinement.on_a, run.fit_to), db = box(run.refinement.on_b, run.fit_from);
-    run.fit_scale = db > 0 ? da / db : 1;
+    run.fit_scale = run.diagonal_b > 0 ? run.diagonal_a / run.diagonal_b : 1;
     for (Vec3& q : run.refinement.on_b) q = add(scaled(sub(q, run.fit_from), run.fit_scale), run.fit_to);
   }
   const auto& rv = run.refinement.vertices;
@@ -272,11 +266,7 @@ MorphRun run_morph(const ConnectedMesh& ma, const ConnectedMesh& mb, const Morph
   run.normals_b = surface_normals_at(run.b.disc, fb, wb);
   run.frames = morph_frames(run.refinement, run.normals_a, run.normals_b, o.frames, o.normals);
   const double frames_ms = ms_since(t0);
-  if (while_checking) {
-    t0 = std::chrono::steady_clock::now();
-    while_checking(run);
-    *while_ms = ms_since(t0);
-  }
+  if (while_checking) while_checking(run);
   Checked checked = checking.get();
 #ifdef __GLIBC__
   malloc_trim(0);  // what the checking thread freed (its own arena)
@@ -327,7 +317,7 @@ MorphRun run_morph(const ConnectedMesh& ma, const ConnectedMesh& mb, const Morph
 }  // namespace
 
 MorphRun make_morph(const ConnectedMesh& ma, const ConnectedMesh& mb, const MorphOptions& o, const std::string& name) {
-  return run_morph(ma, mb, o, name, nullptr, nullptr);
+  return run_morph(ma, mb, o, name, nullptr);
 }
 
 MorphRun morph(const ConnectedMesh& ma, const ConnectedMesh& mb, const std::string& name, const std::string& out_dir,
@@ -341,7 +331,9 @@ MorphRun morph(const ConnectedMesh& ma, const ConnectedMesh& mb, const std::stri
   const std::string strip_path = out.stage(name + ".frames.png"), normals_path = out.stage(name + ".normals.png");
   // The pictures render while the correspondence is checked (staged: they
   // are moved into place only once it holds).
+  double pictures_ms = 0;
   auto pictures = [&](const MorphRun& r) {
+    const auto p0 = std::chrono::steady_clock::now();
     TexturedMesh shape;
     shape.uv = r.overlay.uv;
     shape.position_faces = r.refinement.triangles;
@@ -364,9 +356,9 @@ MorphRun morph(const ConnectedMesh& ma, const ConnectedMesh& mb, const std::stri
       rows.push_back(render_frames(shape, shaded, plain, ro));
     }
     write_png(normals_path, stack_vertically(rows));
+    pictures_ms = ms_since(p0);
   };
-  double pictures_ms = 0;
-  MorphRun run = run_morph(ma, mb, o, name, pictures, &pictures_ms);
+  MorphRun run = run_morph(ma, mb, o, name, pictures);
   nlohmann::json j = nlohmann::json::parse(run.json);
   // The files, on two threads: the first half of the frames and the
   // correspondence on a second one, the other frames and the glb here.

@@ -106,9 +106,9 @@ struct PyMap {
 };
 
 
-// A certified map as arrays (the result is emptied of its uv), with its
+// A certified map as arrays (copied out of the result), with its
 // certificate's text as a dict.
-PyMap py_map(UnfoldResult& r, const std::string& cert) {
+PyMap py_map(const UnfoldResult& r, const std::string& cert) {
   const auto& d = r.disc.data();
   PyMap out;
   std::vector<std::array<std::int64_t, 3>> fuv;

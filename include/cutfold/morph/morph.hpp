@@ -71,9 +71,11 @@ struct MorphRun {
   // refinement's (write it with them put back: Correspondence::vertices).
   Correspondence correspondence_file{};
   std::vector<std::array<double, 3>> normals_a{}, normals_b{};  // surface_normals_at per refinement vertex
+  // The bounding boxes of A and B (B's before any fit): diagonals, centres.
+  double diagonal_a = 0, diagonal_b = 0;
+  std::array<double, 3> fit_from{}, fit_to{};  // c_B, c_A
   // With fit_b: refinement.on_b is B's point moved by q = fit_scale (p - c_B) + c_A.
   double fit_scale = 1;
-  std::array<double, 3> fit_from{}, fit_to{};  // c_B, c_A
 };
 
 // The files a morph run for NAME (A-B) owns: frames 0 .. 199 (the most a
