@@ -315,6 +315,8 @@ UnfoldResult unfold(const ConnectedMesh& mesh, const UnfoldOptions& options) {
                            std::to_string(out.quality.starved_faces) + " starved faces); the paper's cut was used";
         return alt;
       }
+    } catch (const InternalError&) {
+      throw;  // a broken invariant surfaces, whichever cut broke it
     } catch (const Error&) {
       // keep the short-loops result: certified, though not optimized
     }
