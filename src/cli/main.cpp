@@ -404,6 +404,7 @@ int run_patch(const std::string& file, const std::string& out, const TextureArgs
             << "spread: neighbour distances " << r.spacing_min << " .. " << r.spacing_median << " .. " << r.spacing_max
             << " of the diagonal; " << 100 * r.far_area_share << "% of the area farther than two spacings; gap along the cut "
             << r.cut_gap << "\n"
+            << "target: " << target_text(r) << "\n"
             << "wrote " << run.net_path << ", " << run.patch_path << (run.moved_path.empty() ? "" : ", " + run.moved_path)
             << ", " << run.picture_path << ", " << run.json_path << "\n";
   return 0;

@@ -9,6 +9,9 @@
 //             same cut edge (same surface vertices, opposite direction)
 #include "cutfold/patch/patch.hpp"
 
+#include <CGAL/AABB_face_graph_triangle_primitive.h>
+#include <CGAL/AABB_traits.h>
+#include <CGAL/AABB_tree.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Orthogonal_k_neighbor_search.h>
 #include <CGAL/Polygon_mesh_processing/distance.h>
@@ -44,6 +47,12 @@ Vec3 lerp(const Vec3& a, const Vec3& b, double t) {
 }
 double dist(const Vec3& a, const Vec3& b) {
   return std::sqrt((a[0] - b[0]) * (a[0] - b[0]) + (a[1] - b[1]) * (a[1] - b[1]) + (a[2] - b[2]) * (a[2] - b[2]));
+}
+
+double triangle_area(const Vec3& a, const Vec3& b, const Vec3& c) {
+  const Vec3 e1{b[0] - a[0], b[1] - a[1], b[2] - a[2]}, e2{c[0] - a[0], c[1] - a[1], c[2] - a[2]};
+  return 0.5 * std::sqrt(std::pow(e1[1] * e2[2] - e1[2] * e2[1], 2) + std::pow(e1[2] * e2[0] - e1[0] * e2[2], 2) +
+                         std::pow(e1[0] * e2[1] - e1[1] * e2[0], 2));
 }
 
 // de Casteljau on the points in place (they are overwritten).
@@ -262,10 +271,73 @@ PatchReport measure_patch(const UnfoldResult& u, const ControlNet& net, PatchSur
   r.patch_to_surface = PMP::approximate_Hausdorff_distance<CGAL::Sequential_tag>(patch, original, np) / diag;
   r.surface_to_patch = PMP::approximate_Hausdorff_distance<CGAL::Sequential_tag>(original, patch, np) / diag;
   r.two_sided = std::max(r.patch_to_surface, r.surface_to_patch);
+  r.target_met = r.two_sided <= r.target;
   r.hausdorff_ms = ms_since(t0);
 
-  // ---- Spread of the control points.
+  // ---- Where each direction is worst, and why.
+  t0 = std::chrono::steady_clock::now();
   const int n = net.n;
+  {
+    using Tree = CGAL::AABB_tree<CGAL::AABB_traits<K, CGAL::AABB_face_graph_triangle_primitive<CgalMesh>>>;
+    // Texture density of each disc face: its share of the drawing's area
+    // over its share of the surface's.
+    const auto& uv = u.drawing.uv;
+    std::vector<double> uv_area(d.triangles.size()), surface_area(d.triangles.size());
+    double uv_total = 0, surface_total = 0;
+    for (std::size_t f = 0; f < d.triangles.size(); ++f) {
+      const auto& t = d.triangles[f];
+      const auto &a = uv[t[0]], &b = uv[t[1]], &c = uv[t[2]];
+      uv_area[f] = 0.5 * std::abs((b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0]));
+      surface_area[f] = triangle_area(sp[t[0]], sp[t[1]], sp[t[2]]);
+      uv_total += uv_area[f];
+      surface_total += surface_area[f];
+    }
+    auto density = [&](double uv_a, double surface_a) {
+      return surface_a > 0 && uv_total > 0 ? (uv_a / uv_total) / (surface_a / surface_total) : 0.0;
+    };
+    auto finish = [&](PatchReport::Worst& w) {
+      const double e = std::min({w.square[0], 1 - w.square[0], w.square[1], 1 - w.square[1]});
+      w.boundary_cells = std::max(e, 0.0) * (n - 1);
+      w.cause = w.boundary_cells <= 1 ? "cut" : w.density < 0.25 ? "compressed" : "detail";
+    };
+    Tree to_patch(faces(patch).first, faces(patch).second, patch);
+    to_patch.accelerate_distance_queries();
+    std::vector<double> uv_around(sp.size(), 0), surface_around(sp.size(), 0);
+    for (std::size_t f = 0; f < d.triangles.size(); ++f)
+      for (auto v : d.triangles[f]) uv_around[v] += uv_area[f], surface_around[v] += surface_area[f];
+    std::size_t worst_v = 0;
+    for (std::size_t v = 0; v < sp.size(); ++v) {
+      const double dv = std::sqrt(to_patch.squared_distance(K::Point_3(sp[v][0], sp[v][1], sp[v][2])));
+      if (dv > r.worst_surface.distance) r.worst_surface.distance = dv, worst_v = v;
+    }
+    r.worst_surface.distance /= diag;
+    r.worst_surface.point = sp[worst_v];
+    r.worst_surface.square = uv[worst_v];
+    r.worst_surface.density = density(uv_around[worst_v], surface_around[worst_v]);
+    finish(r.worst_surface);
+
+    Tree to_surface(faces(original).first, faces(original).second, original);
+    to_surface.accelerate_distance_queries();
+    const int R = tess.resolution;
+    std::size_t worst_p = 0;
+    for (std::size_t q = 0; q < tess.points.size(); ++q) {
+      const Vec3& p = tess.points[q];
+      const double dq = std::sqrt(to_surface.squared_distance(K::Point_3(p[0], p[1], p[2])));
+      if (dq > r.worst_patch.distance) r.worst_patch.distance = dq, worst_p = q;
+    }
+    r.worst_patch.distance /= diag;
+    r.worst_patch.point = tess.points[worst_p];
+    const double s = static_cast<double>(worst_p % R) / (R - 1), t = static_cast<double>(worst_p / R) / (R - 1);
+    r.worst_patch.square = {s, t};
+    // The map under (s, t), sampled at the nearest control point's face.
+    const std::size_t cp = static_cast<std::size_t>(std::lround(t * (n - 1))) * n + std::lround(s * (n - 1));
+    const std::uint32_t f = net.face[cp];
+    r.worst_patch.density = density(uv_area[f], surface_area[f]);
+    finish(r.worst_patch);
+  }
+  r.diagnosis_ms = ms_since(t0);
+
+  // ---- Spread of the control points.
   std::vector<double> gaps;
   for (int j = 0; j < n; ++j)
     for (int i = 0; i < n; ++i) {
@@ -286,10 +358,7 @@ PatchReport measure_patch(const UnfoldResult& u, const ControlNet& net, PatchSur
   double far = 0, total = 0;
   for (const auto& t : d.triangles) {
     const Vec3 &a = sp[t[0]], &b = sp[t[1]], &c = sp[t[2]];
-    const Vec3 e1{b[0] - a[0], b[1] - a[1], b[2] - a[2]}, e2{c[0] - a[0], c[1] - a[1], c[2] - a[2]};
-    const double area = 0.5 * std::sqrt(std::pow(e1[1] * e2[2] - e1[2] * e2[1], 2) +
-                                        std::pow(e1[2] * e2[0] - e1[0] * e2[2], 2) +
-                                        std::pow(e1[0] * e2[1] - e1[1] * e2[0], 2));
+    const double area = triangle_area(a, b, c);
     const K::Point_3 centroid((a[0] + b[0] + c[0]) / 3, (a[1] + b[1] + c[1]) / 3, (a[2] + b[2] + c[2]) / 3);
     Search search(tree, centroid, 1);
     const double nearest = std::sqrt(search.begin()->second);
@@ -325,12 +394,42 @@ PatchReport measure_patch(const UnfoldResult& u, const ControlNet& net, PatchSur
   return r;
 }
 
+std::string target_text(const PatchReport& r) {
+  std::ostringstream s;
+  s << "two-sided Hausdorff " << r.two_sided << " of the diagonal, target " << r.target << ": ";
+  if (r.target_met) {
+    s << "met";
+    return s.str();
+  }
+  s << "not met. ";
+  const bool surface_worse = r.surface_to_patch >= r.patch_to_surface;
+  const PatchReport::Worst& w = surface_worse ? r.worst_surface : r.worst_patch;
+  s << (surface_worse ? "The surface is farthest from the patch" : "The patch is farthest from the surface") << " at ("
+    << w.point[0] << ", " << w.point[1] << ", " << w.point[2] << "), " << w.distance << " of the diagonal, at ("
+    << w.square[0] << ", " << w.square[1] << ") in the square, where the map's texture density is " << w.density
+    << " of the mean: ";
+  if (w.cause == "cut")
+    s << "it is within one grid spacing of the cut, where the two sides of a cut edge are different places of the "
+         "grid and one patch cannot close";
+  else if (w.cause == "compressed")
+    s << "the map squeezes this part of the surface, so control points are far apart on it; a map with less area "
+         "distortion or a larger grid would follow it";
+  else
+    s << "surface detail finer than the grid spacing; a larger grid would follow it";
+  return s.str();
+}
+
 std::vector<std::string> patch_files(const std::string& name) {
   return {name + ".patch-net.obj", name + ".patch.obj", name + ".patch-moved.obj", name + ".patch.png",
           name + ".patch.json"};
 }
 
 namespace {
+
+nlohmann::json worst_json(const PatchReport::Worst& w) {
+  return {{"distance_over_diagonal", w.distance}, {"point", w.point},      {"square", w.square},
+          {"boundary_cells", w.boundary_cells},   {"density", w.density}, {"cause", w.cause}};
+}
 
 std::string net_obj(const ControlNet& net) {
   std::ostringstream o;
@@ -449,12 +548,18 @@ PatchRun make_patch(const ConnectedMesh& mesh, const PatchOptions& o, const std:
       {"spread", {{"neighbour_distance_over_diagonal", {{"min", r.spacing_min}, {"median", r.spacing_median},
                                                          {"max", r.spacing_max}}},
                   {"area_share_farther_than_two_spacings", r.far_area_share}}},
+      {"target", {{"two_sided_over_diagonal", r.target},
+                  {"met", r.target_met},
+                  {"surface_to_patch_worst", worst_json(r.worst_surface)},
+                  {"patch_to_surface_worst", worst_json(r.worst_patch)},
+                  {"why", target_text(r)}}},
       {"cut_gap_over_diagonal", r.cut_gap},
       {"cut_gap_samples", r.gap_samples},
       {"move", o.move ? nlohmann::json{{"i", o.move->i}, {"j", o.move->j}, {"delta", o.move->delta}}
                       : nlohmann::json(nullptr)},
       {"timings_ms", {{"load", o.load_ms}, {"unfold", unfold_ms}, {"locate", run.net.locate_ms},
-                      {"tessellate", tessellate_ms}, {"hausdorff", r.hausdorff_ms}, {"cut_gap", r.evaluate_ms}}}};
+                      {"tessellate", tessellate_ms}, {"hausdorff", r.hausdorff_ms}, {"diagnosis", r.diagnosis_ms},
+                      {"cut_gap", r.evaluate_ms}}}};
   run.json = j.dump(2) + "\n";
 
   return run;

@@ -264,3 +264,67 @@ TEST(Patch, RefusesASmallGridAndAMoveOutsideTheNet) {
   EXPECT_THROW(patch(m, "s", (fs::temp_directory_path() / "cutfold-patch-refuse").string(), o), Unsupported);
   EXPECT_FALSE(fs::exists(fs::temp_directory_path() / "cutfold-patch-refuse" / "s.patch.json"));
 }
+
+// The target's diagnosis, checked by brute force: each direction's worst
+// vertex and its distance to every triangle of the other mesh, the map's
+// density around it from the drawing, and the stated cause rule. A grid of
+// 10 on a real genus-2 mesh misses the 2% target.
+TEST(Patch, TheTargetSaysWhereThePatchMissesAndWhy) {
+  UnfoldResult u = unfold(load_connected_mesh(data("elk.off")));
+  const int n = 10, R = 28;
+  ControlNet net = control_net(u, n);
+  Tessellation t = tessellate(net.points, n, PatchSurface::Interpolating, R);
+  PatchReport r = measure_patch(u, net, PatchSurface::Interpolating, t);
+  EXPECT_EQ(r.target_met, r.two_sided <= 0.02);
+  ASSERT_FALSE(r.target_met) << r.two_sided;
+  EXPECT_NE(target_text(r).find("not met"), std::string::npos) << target_text(r);
+  const auto& d = u.disc.data();
+  const auto& uv = u.drawing.uv;
+  auto surface = [&](std::uint32_t v) { return d.points[d.surface_vertex[v]]; };
+  // Surface -> patch, over the disc's vertices.
+  double worst = 0;
+  std::uint32_t at = 0;
+  for (std::uint32_t v = 0; v < uv.size(); ++v) {
+    double best = 1e300;
+    for (const auto& f : t.faces)
+      best = std::min(best, checker::point_triangle_distance(surface(v), t.points[f[0]], t.points[f[1]], t.points[f[2]]));
+    if (best > worst) worst = best, at = v;
+  }
+  EXPECT_NEAR(r.worst_surface.distance, worst / r.diagonal, 1e-9);
+  EXPECT_LE(r.worst_surface.distance, r.surface_to_patch * (1 + 1e-9) + 1e-12);
+  // Its point, its place in the square and the density of its faces.
+  double uv_total = 0, area_total = 0, uv_around = 0, area_around = 0;
+  for (const auto& f : d.triangles) {
+    const Vec3 a = surface(f[0]), b = surface(f[1]), c = surface(f[2]);
+    const Vec3 e1{b[0] - a[0], b[1] - a[1], b[2] - a[2]}, e2{c[0] - a[0], c[1] - a[1], c[2] - a[2]};
+    const Vec3 x{e1[1] * e2[2] - e1[2] * e2[1], e1[2] * e2[0] - e1[0] * e2[2], e1[0] * e2[1] - e1[1] * e2[0]};
+    const double area = std::sqrt(x[0] * x[0] + x[1] * x[1] + x[2] * x[2]) / 2;
+    const auto &p = uv[f[0]], &q = uv[f[1]], &s = uv[f[2]];
+    const double uv_area = std::abs((q[0] - p[0]) * (s[1] - p[1]) - (q[1] - p[1]) * (s[0] - p[0])) / 2;
+    uv_total += uv_area, area_total += area;
+    if (f[0] == at || f[1] == at || f[2] == at) uv_around += uv_area, area_around += area;
+  }
+  for (int k = 0; k < 3; ++k) EXPECT_EQ(r.worst_surface.point[k], surface(at)[k]);
+  EXPECT_EQ(r.worst_surface.square[0], uv[at][0]);
+  EXPECT_EQ(r.worst_surface.square[1], uv[at][1]);
+  EXPECT_NEAR(r.worst_surface.density, (uv_around / uv_total) / (area_around / area_total),
+              1e-9 * r.worst_surface.density);
+  // Patch -> surface, over the tessellation's points.
+  worst = 0;
+  std::size_t q_at = 0;
+  for (std::size_t q = 0; q < t.points.size(); ++q) {
+    double best = 1e300;
+    for (const auto& f : d.triangles)
+      best = std::min(best, checker::point_triangle_distance(t.points[q], surface(f[0]), surface(f[1]), surface(f[2])));
+    if (best > worst) worst = best, q_at = q;
+  }
+  EXPECT_NEAR(r.worst_patch.distance, worst / r.diagonal, 1e-9);
+  EXPECT_DOUBLE_EQ(r.worst_patch.square[0], static_cast<double>(q_at % R) / (R - 1));
+  EXPECT_DOUBLE_EQ(r.worst_patch.square[1], static_cast<double>(q_at / R) / (R - 1));
+  // The cause rule, in its documented order.
+  for (const PatchReport::Worst* w : {&r.worst_surface, &r.worst_patch}) {
+    const double edge = std::min({w->square[0], 1 - w->square[0], w->square[1], 1 - w->square[1]});
+    EXPECT_NEAR(w->boundary_cells, edge * (n - 1), 1e-12);
+    EXPECT_EQ(w->cause, edge * (n - 1) <= 1 ? "cut" : w->density < 0.25 ? "compressed" : "detail");
+  }
+}

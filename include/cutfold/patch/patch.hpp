@@ -96,10 +96,39 @@ struct PatchReport {
   // cut, never for a real one), sampled at `gap_samples` boundary points.
   double cut_gap = 0;
   std::size_t gap_samples = 0;
+  // Where the patch is farthest from the surface, and why. Each direction's
+  // worst point among vertices (the disc's, the tessellation's), distance
+  // exact to the other mesh's triangles (CGAL's AABB tree): a lower bound
+  // of that direction's Hausdorff distance, found where it is attained.
+  struct Worst {
+    double distance = 0;                  // over the diagonal
+    std::array<double, 3> point{};        // on the mesh it was measured from
+    std::array<double, 2> square{};       // its place in the square: the map's uv (surface), (s, t) (patch)
+    double boundary_cells = 0;            // its distance to the square's boundary in grid spacings 1 / (N - 1)
+    // Texture density around it: the share of the square that its faces
+    // (the disc's faces around the disc vertex; for a patch point, the
+    // disc face under (s, t)) cover over their share of the surface's
+    // area (1 = the average, 0.01 = a hundred times sparser).
+    double density = 0;
+    // "cut": within one grid spacing of the square's boundary (the two
+    // sides of a cut edge are different places of the grid, so the patch
+    // cannot close there); "compressed": the map squeezes the surface
+    // there (density below 1/4: control points at least twice as far apart
+    // as on average); "detail": surface detail finer than the grid.
+    std::string cause;
+  };
+  Worst worst_surface, worst_patch;     // surface -> patch, patch -> surface
+  double target = 0.02;                 // two-sided Hausdorff over the diagonal that a modeller accepts
+  bool target_met = false;              // two_sided <= target
+  double diagnosis_ms = 0;
   double hausdorff_ms = 0, evaluate_ms = 0;
 };
 
 // Measures the tessellation against the unfolded surface.
+// One sentence on the target: met, or where the patch misses by most and
+// the cause (what NAME.patch.json's target.why holds).
+std::string target_text(const PatchReport& report);
+
 PatchReport measure_patch(const UnfoldResult& unfolded, const ControlNet& net, PatchSurface surface,
                           const Tessellation& tess);
 
