@@ -13,25 +13,37 @@ std::string disc_problem(const std::vector<std::array<std::uint32_t, 3>>& T, std
                          std::vector<std::uint32_t>* loop) {
   const std::size_t F = T.size();
   if (F == 0) return "it has no faces";
-  // Directed sides sorted by undirected key.
+  // Directed sides sorted by undirected key: a counting sort on the smaller
+  // end (linear), then each vertex's few sides by the larger end.
   struct Side {
     std::uint64_t key;
     std::uint32_t from, to, tri;
   };
-  std::vector<Side> sides;
-  sides.reserve(3 * F);
   std::vector<char> used(V, 0);
+  std::vector<std::uint32_t> first(V + 1, 0);  // sides with smaller end v: first[v] .. first[v + 1] - 1
   for (std::uint32_t t = 0; t < F; ++t)
     for (int k = 0; k < 3; ++k) {
       std::uint32_t a = T[t][k], b = T[t][(k + 1) % 3];
       if (a >= V || b >= V) return "face " + std::to_string(t) + " uses a missing vertex";
       if (a == b) return "face " + std::to_string(t) + " repeats a vertex";
       used[a] = 1;
-      sides.push_back({std::uint64_t(std::min(a, b)) << 32 | std::max(a, b), a, b, t});
+      ++first[std::min(a, b) + 1];
     }
   for (std::size_t v = 0; v < V; ++v)
     if (!used[v]) return "vertex " + std::to_string(v) + " is in no face";
-  std::sort(sides.begin(), sides.end(), [](const Side& x, const Side& y) { return x.key < y.key; });
+  for (std::size_t v = 0; v < V; ++v) first[v + 1] += first[v];
+  std::vector<Side> sides(3 * F);
+  {
+    std::vector<std::uint32_t> next(first.begin(), first.end() - 1);
+    for (std::uint32_t t = 0; t < F; ++t)
+      for (int k = 0; k < 3; ++k) {
+        const std::uint32_t a = T[t][k], b = T[t][(k + 1) % 3];
+        sides[next[std::min(a, b)]++] = {std::uint64_t(std::min(a, b)) << 32 | std::max(a, b), a, b, t};
+      }
+  }
+  for (std::size_t v = 0; v < V; ++v)
+    std::sort(sides.begin() + first[v], sides.begin() + first[v + 1],
+              [](const Side& x, const Side& y) { return x.key < y.key; });
 
   std::vector<std::uint32_t> parent(F);
   std::iota(parent.begin(), parent.end(), 0u);
