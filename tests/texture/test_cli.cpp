@@ -273,6 +273,18 @@ TEST(Cli, PatchWritesTheNetTheSurfaceThePictureAndTheReport) {
                         "double-torus.patch.png", "double-torus.patch.json"})
     EXPECT_TRUE(fs::exists(dir / f)) << f;
   EXPECT_NE(r.out.find("Hausdorff"), std::string::npos) << r.out;
+  // The target line and the report's target say the same.
+  {
+    std::ifstream in(dir / "double-torus.patch.json");
+    const nlohmann::json j = nlohmann::json::parse(in);
+    const std::string why = j["target"]["why"];
+    EXPECT_NE(r.out.find("target: " + why), std::string::npos) << r.out;
+    EXPECT_EQ(j["target"]["met"].get<bool>(), j["hausdorff_over_diagonal"]["two_sided"].get<double>() <= 0.02);
+    for (const char* side : {"surface_to_patch_worst", "patch_to_surface_worst"}) {
+      const std::string cause = j["target"][side]["cause"];
+      EXPECT_TRUE(cause == "cut" || cause == "compressed" || cause == "detail") << cause;
+    }
+  }
   // A run without a move removes the earlier run's moved surface.
   r = run("patch --grid 12 --surface bezier --picture-size 64 --out " + dir.string());
   EXPECT_EQ(r.code, 0) << r.out;
