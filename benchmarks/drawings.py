@@ -86,15 +86,12 @@ def parsed(v):
 
 rows = []
 only = [d for d in a.only.split(",") if d]
-if only:
-    rows = [{k: parsed(v) for k, v in r.items()} for r in csv.DictReader(open(os.path.join(results, a.name + ".csv")))
-            if r["algorithm"] not in only]
 skip = [d for d in a.skip.split(",") if d]
-if a.append and not a.from_csv:
+if a.from_csv or a.append or only:
+    # The earlier rows; each mesh run below replaces its own rows (with
+    # --only, just the rows of those drawings).
     rows = [{k: parsed(v) for k, v in r.items()} for r in csv.DictReader(open(os.path.join(results, a.name + ".csv")))]
-if a.from_csv:
-    rows = [{k: parsed(v) for k, v in r.items()} for r in csv.DictReader(open(os.path.join(results, a.name + ".csv")))]
-else:
+if not a.from_csv:
     if a.meshes == "none":
         meshes = []
     elif a.meshes:
@@ -113,8 +110,7 @@ else:
         stem = os.path.splitext(m)[0]
         source = generated.get(m, os.path.join(data, m))
         with tempfile.TemporaryDirectory() as d:
-            if a.append and not only:
-                rows = [r for r in rows if r["mesh"] != m]  # a mesh run now replaces its earlier rows
+            rows = [r for r in rows if not (r["mesh"] == m and (not only or r["algorithm"] in only))]
             for alg in (only or drawings):
                 if alg in skip:
                     rows.append({"mesh": m, "algorithm": alg, "exit": "skipped"})
