@@ -25,9 +25,11 @@
 #include <map>
 #include <nlohmann/json.hpp>
 #include <sstream>
+#include <tuple>
 
 #include "cutfold/error.hpp"
 #include "cutfold/io/write_texture.hpp"
+#include "cutfold/quality/quality.hpp"
 #include "cutfold/render/image.hpp"
 #include "cutfold/render/render.hpp"
 
@@ -279,60 +281,53 @@ PatchReport measure_patch(const UnfoldResult& u, const ControlNet& net, PatchSur
   const int n = net.n;
   {
     using Tree = CGAL::AABB_tree<CGAL::AABB_traits<K, CGAL::AABB_face_graph_triangle_primitive<CgalMesh>>>;
-    // Texture density of each disc face: its share of the drawing's area
-    // over its share of the surface's.
     const auto& uv = u.drawing.uv;
-    std::vector<double> uv_area(d.triangles.size()), surface_area(d.triangles.size());
-    double uv_total = 0, surface_total = 0;
-    for (std::size_t f = 0; f < d.triangles.size(); ++f) {
-      const auto& t = d.triangles[f];
-      const auto &a = uv[t[0]], &b = uv[t[1]], &c = uv[t[2]];
-      uv_area[f] = 0.5 * std::abs((b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0]));
-      surface_area[f] = triangle_area(sp[t[0]], sp[t[1]], sp[t[2]]);
-      uv_total += uv_area[f];
-      surface_total += surface_area[f];
-    }
-    auto density = [&](double uv_a, double surface_a) {
-      return surface_a > 0 && uv_total > 0 ? (uv_a / uv_total) / (surface_a / surface_total) : 0.0;
-    };
+    const std::vector<double> ratio = face_area_ratios(u.disc, uv);  // texture density per disc face
     auto finish = [&](PatchReport::Worst& w) {
       const double e = std::min({w.square[0], 1 - w.square[0], w.square[1], 1 - w.square[1]});
       w.boundary_cells = std::max(e, 0.0) * (n - 1);
       w.cause = w.boundary_cells <= 1 ? "cut" : w.density < 0.25 ? "compressed" : "detail";
     };
-    Tree to_patch(faces(patch).first, faces(patch).second, patch);
-    to_patch.accelerate_distance_queries();
-    std::vector<double> uv_around(sp.size(), 0), surface_around(sp.size(), 0);
-    for (std::size_t f = 0; f < d.triangles.size(); ++f)
-      for (auto v : d.triangles[f]) uv_around[v] += uv_area[f], surface_around[v] += surface_area[f];
-    std::size_t worst_v = 0;
-    for (std::size_t v = 0; v < sp.size(); ++v) {
-      const double dv = std::sqrt(to_patch.squared_distance(K::Point_3(sp[v][0], sp[v][1], sp[v][2])));
-      if (dv > r.worst_surface.distance) r.worst_surface.distance = dv, worst_v = v;
+    // The point farthest from `to`'s triangles, and its distance over the diagonal.
+    auto farthest = [&](const std::vector<Vec3>& points, const CgalMesh& to) {
+      Tree tree(faces(to).first, faces(to).second, to);
+      tree.accelerate_distance_queries();
+      std::pair<double, std::size_t> worst{0.0, 0};
+      for (std::size_t i = 0; i < points.size(); ++i) {
+        const Vec3& p = points[i];
+        const double e = std::sqrt(tree.squared_distance(K::Point_3(p[0], p[1], p[2])));
+        if (e > worst.first) worst = {e, i};  // the first of equals (a cut vertex's copies tie)
+      }
+      worst.first /= diag;
+      return worst;
+    };
+
+    // Surface -> patch: the density around a disc vertex is its faces'
+    // ratios weighted by their surface areas.
+    std::size_t v;
+    std::tie(r.worst_surface.distance, v) = farthest(sp, patch);
+    double weighted = 0, weight = 0;
+    for (std::size_t f = 0; f < d.triangles.size(); ++f) {
+      const auto& t = d.triangles[f];
+      if (t[0] != v && t[1] != v && t[2] != v) continue;
+      const double a = triangle_area(sp[t[0]], sp[t[1]], sp[t[2]]);
+      if (a > 0) weighted += ratio[f] * a, weight += a;
     }
-    r.worst_surface.distance /= diag;
-    r.worst_surface.point = sp[worst_v];
-    r.worst_surface.square = uv[worst_v];
-    r.worst_surface.density = density(uv_around[worst_v], surface_around[worst_v]);
+    r.worst_surface.point = sp[v];
+    r.worst_surface.square = uv[v];
+    r.worst_surface.density = weight > 0 ? weighted / weight : 0;
     finish(r.worst_surface);
 
-    Tree to_surface(faces(original).first, faces(original).second, original);
-    to_surface.accelerate_distance_queries();
+    // Patch -> surface: the map under (s, t), sampled at the nearest
+    // control point's face.
     const int R = tess.resolution;
-    std::size_t worst_p = 0;
-    for (std::size_t q = 0; q < tess.points.size(); ++q) {
-      const Vec3& p = tess.points[q];
-      const double dq = std::sqrt(to_surface.squared_distance(K::Point_3(p[0], p[1], p[2])));
-      if (dq > r.worst_patch.distance) r.worst_patch.distance = dq, worst_p = q;
-    }
-    r.worst_patch.distance /= diag;
-    r.worst_patch.point = tess.points[worst_p];
-    const double s = static_cast<double>(worst_p % R) / (R - 1), t = static_cast<double>(worst_p / R) / (R - 1);
+    std::size_t q;
+    std::tie(r.worst_patch.distance, q) = farthest(tess.points, original);
+    r.worst_patch.point = tess.points[q];
+    const double s = static_cast<double>(q % R) / (R - 1), t = static_cast<double>(q / R) / (R - 1);
     r.worst_patch.square = {s, t};
-    // The map under (s, t), sampled at the nearest control point's face.
     const std::size_t cp = static_cast<std::size_t>(std::lround(t * (n - 1))) * n + std::lround(s * (n - 1));
-    const std::uint32_t f = net.face[cp];
-    r.worst_patch.density = density(uv_area[f], surface_area[f]);
+    r.worst_patch.density = ratio[net.face[cp]];
     finish(r.worst_patch);
   }
   r.diagnosis_ms = ms_since(t0);
