@@ -108,8 +108,10 @@ int main(int argc, char** argv) {
       bool ok = false;
       std::string arithmetic;
       int bits = 0;
-      const int reps = faces > 3e5 ? 1 : 3;
-      for (int rep = 0; rep < reps; ++rep) {
+      // The best of three runs, or the one run when it took over 2 s (Tutte
+      // and BTT at 1M faces): the first run also pays for the memory's
+      // first touch, which the later ones find in the allocator.
+      for (int rep = 0; rep < 3 && (rep == 0 || best < 2000); ++rep) {
         double part = 0;
         const auto t = Clock::now();
         const Drawn drawn = algorithms[k].draw(disc, placement, &part);

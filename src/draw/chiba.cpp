@@ -80,22 +80,35 @@ class Arithmetic {
   }
   // The quadratic Bezier arc from a to b with control point v at parameter
   // s / 2^m: ((2^m - s)^2 a + 2 s (2^m - s) v + s^2 b) / 2^(2m), exactly.
-  Point arc(const Point& a, const Point& v, const Point& b, unsigned long s, unsigned m) {
+  // Written into p, which is sized once: on the deep vertices the
+  // coordinates run to thousands of bits, and growing them step by step
+  // (or building them from temporaries) is what the drawing's time went to.
+  void arc(const Point& a, const Point& v, const Point& b, unsigned long s, unsigned m, Point& p) {
     const long e = std::min({a.e, v.e, b.e});
     align(a, e, ax_, ay_);
     align(v, e, bx_, by_);
     align(b, e, cx_, cy_);
     const unsigned long K = 1ul << m;
     const unsigned long wa = (K - s) * (K - s), wv = 2 * s * (K - s), wb = s * s;
-    Point p;
-    p.x = ax_ * wa + bx_ * wv + cx_ * wb;
-    p.y = ay_ * wa + by_ * wv + cy_ * wb;
+    const std::size_t bits = std::max({mpz_sizeinbase(ax_.get_mpz_t(), 2), mpz_sizeinbase(bx_.get_mpz_t(), 2),
+                                       mpz_sizeinbase(cx_.get_mpz_t(), 2), mpz_sizeinbase(ay_.get_mpz_t(), 2),
+                                       mpz_sizeinbase(by_.get_mpz_t(), 2), mpz_sizeinbase(cy_.get_mpz_t(), 2)}) +
+                             2 * m + 2;
+    combine(p.x, ax_, bx_, cx_, wa, wv, wb, bits);
+    combine(p.y, ay_, by_, cy_, wa, wv, wb, bits);
     p.e = e - 2 * static_cast<long>(m);
     normalize(p);
-    return p;
   }
 
  private:
+  // out = a wa + b wb + c wc, out allocated once with room for `bits`.
+  static void combine(mpz_class& out, const mpz_class& a, const mpz_class& b, const mpz_class& c, unsigned long wa,
+                      unsigned long wb, unsigned long wc, std::size_t bits) {
+    mpz_realloc2(out.get_mpz_t(), static_cast<mp_bitcnt_t>(bits));
+    mpz_mul_ui(out.get_mpz_t(), a.get_mpz_t(), wa);
+    mpz_addmul_ui(out.get_mpz_t(), b.get_mpz_t(), wb);
+    mpz_addmul_ui(out.get_mpz_t(), c.get_mpz_t(), wc);
+  }
   static void align(const Point& p, long e, mpz_class& x, mpz_class& y) {
     const auto shift = static_cast<mp_bitcnt_t>(p.e - e);
     mpz_mul_2exp(x.get_mpz_t(), p.x.get_mpz_t(), shift);
@@ -305,7 +318,7 @@ Drawing chiba_drawing(const Disc& disc, const BoundaryPlacement& placement, Chib
     queue.push_back(b);
   }
   const double peel_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-  for (const Placement& p : placements) pos[p.x] = ar.arc(pos[p.a], pos[p.v], pos[p.b], p.s, p.m);
+  for (const Placement& p : placements) ar.arc(pos[p.a], pos[p.v], pos[p.b], p.s, p.m, pos[p.x]);
 
   // The drawing: exact dyadics and their nearest doubles; plain doubles
   // when every coordinate is one.
@@ -322,7 +335,7 @@ Drawing chiba_drawing(const Disc& disc, const BoundaryPlacement& placement, Chib
   for (std::size_t v = 0; v < V; ++v)
     for (int k = 0; k < 2; ++k) {
       Dyadic& q = out.exact_uv[v][k];
-      q.mantissa = k == 0 ? pos[v].x : pos[v].y;
+      q.mantissa.swap(k == 0 ? pos[v].x : pos[v].y);  // pos[v] is not read again
       q.exponent = pos[v].e;
       if (q.mantissa != 0) {
         const mp_bitcnt_t tz = mpz_scan1(q.mantissa.get_mpz_t(), 0);
