@@ -199,7 +199,7 @@ UntangleResult untangle_drawing(const Disc& disc, const BoundaryPlacement& place
       y.swap(trial);
       const double gain = E - En;
       E = En;
-      if (gain <= 1e-9 * std::abs(E)) break;
+      if (gain <= o.tolerance * std::abs(E)) break;
     }
     const std::size_t before = bad;
     std::tie(dmin, bad) = min_det(y);

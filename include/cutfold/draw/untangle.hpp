@@ -14,6 +14,11 @@ namespace cutfold {
 struct UntangleOptions {
   int max_rounds = 20;  // rounds of the regularization schedule (each a projected Newton minimization)
   int max_steps = 80;   // Newton steps per round at most
+  // A round ends at the first Newton step that lowers its energy by less
+  // than this fraction. The steps converge linearly there (on turbine.off
+  // from 1e-3 to 1e-6 took 35 of its 80 steps) and the optimizer that
+  // follows moves the vertices again anyway.
+  double tolerance = 1e-3;
   int patience = 10;    // stop after this many rounds in a row without fewer non-positive triangles
   // Rounds to go on after the first accepted drawing, each result judged
   // and the last accepted one kept, while a round lowers the energy by
@@ -42,12 +47,15 @@ struct UntangleResult {
 // (scaled to the placement's area) and d = det J,
 //     A_t (|J|^2 + d^2 + 1) / (2 chi(d, eps)),  chi(d, eps) = (d + sqrt(eps^2 + d^2)) / 2,
 // finite and smooth for every d, so folded and collapsed triangles have a
-// gradient that unfolds them; eps shrinks from round to round
-// (eps' = sqrt(eps^2 + d_-^2) / 2, d_- the most negative d, 0 when none),
+// gradient that unfolds them; eps shrinks from round to round by the
+// paper's schedule (mu = (1 - sigma) chi(d_min, eps), sigma the round's
+// relative gain, at least 0.1; eps' = 2 sqrt(mu (mu - d_min)) while
+// d_min < mu, else all but 0),
 // so the energy tends to the barrier (|J|^2 + d^2 + 1) / (2 d). Each round
-// is an L-BFGS minimization with a backtracking (Armijo) line search; after
-// each round with every d > 0 in doubles, `accept` judges the drawing on its
-// own doubles; it gives up after `patience` rounds in a row that did not
+// is a projected Newton minimization (each face's Hessian block made
+// positive semidefinite) with a backtracking (Armijo) line search, ended by
+// `tolerance`; after each round with every d > 0 in doubles, `accept`
+// judges the drawing on its own doubles; it gives up after `patience` rounds in a row that did not
 // lower the number of non-positive triangles. Nothing here is trusted: the certificate is what makes the
 // result a bijection (proofs/optimized_drawing.md). Precondition: `start` is
 // a double drawing of `disc` (InternalError otherwise). Cost: O(F) per
