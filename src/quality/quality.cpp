@@ -102,7 +102,12 @@ QualityReport report(const std::vector<FaceMap>& maps, double A3, double A2, int
     q.area_ratio_max = std::max(q.area_ratio_max, ratio);
     if (ratio < 0.01) ++q.starved_faces;
     const double disc_ = std::sqrt((f.a - f.c) * (f.a - f.c) + 4 * f.b * f.b);
-    const double G2 = (f.a + f.c + disc_) / 2 * norm2, g2 = std::max(0.0, (f.a + f.c - disc_) / 2) * norm2;
+    // The smaller eigenvalue from the product of the two, det [a b; b c] =
+    // |dq/ds x dq/dt|^2 = (area3 / area2)^2, not as (a + c - disc) / 2: on a
+    // surface sliver (CSG output has many) that difference cancels to 0 and
+    // made a finite angle distortion infinite.
+    const double G2 = (f.a + f.c + disc_) / 2 * norm2, jac = f.area3 / f.area2 * norm2;
+    const double g2 = G2 > 0 ? jac * jac / G2 : 0.0;
     sum += f.area3 * (G2 + g2) / 2;
     weight += f.area3;
     q.linf_stretch = std::max(q.linf_stretch, std::sqrt(G2));

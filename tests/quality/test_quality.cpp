@@ -46,6 +46,20 @@ TEST(Quality, AnisotropicScaleMatchesTheFormula) {
   EXPECT_NEAR(q.angle_distortion_mean, 4.0, 1e-12);
 }
 
+TEST(Quality, ASurfaceSliverHasItsFiniteAngleDistortion) {
+  // The surface triangle (0,0,0), (1,0,0), (1/2, h, 0) drawn as the
+  // equilateral triangle of side 1: uv -> surface has singular values 1 and
+  // h / (sqrt(3) / 2), so the angle distortion is sqrt(3) / (2 h) however
+  // small h is (CSG output is full of such slivers).
+  const double r3 = std::sqrt(3.0) / 2;
+  for (double h : {1e-3, 1e-9, 1e-14}) {
+    const MappedTriangle t{{{{0, 0, 0}, {1, 0, 0}, {0.5, h, 0}}}, {{{0, 0}, {1, 0}, {0.5, r3}}}};
+    const QualityReport q = measure_quality(std::vector<MappedTriangle>{t});
+    EXPECT_NEAR(q.angle_distortion_mean / (r3 / h), 1.0, 1e-9) << "h = " << h;
+    EXPECT_NEAR(q.angle_distortion_max / (r3 / h), 1.0, 1e-9) << "h = " << h;
+  }
+}
+
 TEST(Quality, StarvedAndDegenerateFaces) {
   Disc d = square_disc();
   // Vertex 2 pulled almost onto the diagonal 0-3... triangle 0,1,2 keeps
