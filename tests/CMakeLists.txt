@@ -12,6 +12,7 @@ function(cutfold_test name)
   target_compile_definitions(${name} PRIVATE
     CUTFOLD_DATA_DIR="${CUTFOLD_DATA_DIR}"
     CUTFOLD_MANIFEST="${CMAKE_CURRENT_SOURCE_DIR}/data/cgal_meshes.txt"
+    CUTFOLD_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
     CUTFOLD_CLI="$<TARGET_FILE:cutfold_cli>")
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 endfunction()

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 
 #include <filesystem>
 
@@ -101,6 +102,35 @@ TEST(DefaultMap, ElongatedCapsuleIsNotSqueezedAndBeatsThePaper) {
   // The paper's two-edge slit pins the sphere to 4 boundary vertices.
   EXPECT_GT(p.quality.l2_stretch, 10 * best.quality.l2_stretch);
   EXPECT_GT(p.quality.starved_faces, p.quality.faces / 10);
+}
+
+TEST(DefaultMap, CsgSolidsCertifyInDoublesAndFloat32WithFiniteDistortion) {
+  // Boolean unions and differences of boxes and cylinders
+  // (tests/data/csg/make_csg.cpp): long flat faces cut into fans of
+  // slivers, some of zero area on the surface. The default map must hold
+  // in its written doubles and in float32, its distortion measured finite
+  // (a sliver has a large but finite angle distortion) and within the
+  // data set's L2 target of 3.
+  const std::pair<const char*, std::size_t> solids[] = {
+      {"bar3holes", 3}, {"cubeframe", 5}, {"gear", 1}, {"hammer", 0}, {"swordlike", 0}};
+  for (const auto& [name, genus] : solids) {
+    SCOPED_TRACE(name);
+    ConnectedMesh m = load_connected_mesh(std::string(CUTFOLD_TEST_DATA) + "/csg/" + name + ".off");
+    ASSERT_EQ(topology_of(m.surface()).genus, genus);
+    fs::path dir = fs::temp_directory_path() / ("cutfold-csg-" + std::to_string(::getpid()));
+    TextureOptions o;
+    o.picture_size = 64;
+    TextureRun run = texture(m, name, dir.string(), o);
+    ASSERT_TRUE(run.result.certificate.bijective);
+    EXPECT_TRUE(run.exact_uv_path.empty());
+    EXPECT_TRUE(run.result.float32_bijective);
+    EXPECT_LT(run.result.quality.l2_stretch, 3.0);
+    EXPECT_TRUE(std::isfinite(run.result.quality.angle_distortion_mean));
+    EXPECT_TRUE(std::isfinite(run.result.quality.angle_distortion_max));
+    EXPECT_EQ(run.result.quality.degenerate_faces, 0u);
+    expect_written_map_bijective(run, m, true);
+    fs::remove_all(dir);
+  }
 }
 
 TEST(Optimizer, EveryKeptIterateIsBijectiveByTheIndependentChecker) {
