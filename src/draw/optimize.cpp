@@ -145,8 +145,8 @@ OptimizeResult optimize_drawing(const Disc& disc, const BoundaryPlacement& place
   detail::FacePattern pattern = detail::face_pattern(disc, coord, n);
   Eigen::SparseMatrix<double>& K = pattern.matrix;
   const std::vector<int>& slot = pattern.slot;
-  Eigen::CholmodSimplicialLLT<Eigen::SparseMatrix<double>, Eigen::Lower> ldlt;
-  ldlt.cholmod().print = 0;  // the library never prints: a failed factorization is reported by info()
+  detail::Cholesky ldlt;
+  detail::choose_factorization(ldlt, n, o.supernodal_unknowns);
   ldlt.analyzePattern(K);
 
   double E = energy(x);

@@ -5,6 +5,7 @@
 // Not a public header: the distortion energies of draw/ are its only users.
 #pragma once
 
+#include <Eigen/CholmodSupport>
 #include <Eigen/SparseCore>
 #include <array>
 #include <cstdint>
@@ -55,6 +56,20 @@ struct FacePattern {
   std::vector<int> slot;
 };
 FacePattern face_pattern(const Disc& disc, const std::vector<std::uint32_t>& coord, std::uint32_t n);
+
+// The sparse Cholesky factorization both optimizers make at every step:
+// CHOLMOD's simplicial one below `supernodal_unknowns` unknowns, its
+// supernodal one (dense blocks through BLAS) from there on. Measured with
+// SLIM on a 300k-face mesh (301k unknowns, 19 factorizations): simplicial
+// 74 s; supernodal 70 s with Debian's reference BLAS, 33 s with OpenBLAS
+// (libopenblas0-serial), 27 s with its two-thread build. On armadillo.off
+// (52k unknowns) supernodal is 1.6x slower even with OpenBLAS (its
+// supernodes are small), hence simplicial below.
+using Cholesky = Eigen::CholmodDecomposition<Eigen::SparseMatrix<double>, Eigen::Lower>;
+inline void choose_factorization(Cholesky& c, std::uint32_t unknowns, std::uint32_t supernodal_unknowns) {
+  c.setMode(unknowns >= supernodal_unknowns ? Eigen::CholmodSupernodalLLt : Eigen::CholmodSimplicialLLt);
+  c.cholmod().print = 0;  // the library never prints: a failed factorization is reported by info()
+}
 
 // A double drawing's coordinates interleaved (u of vertex v at 2v, v at
 // 2v + 1), the optimizers' unknowns, and back.

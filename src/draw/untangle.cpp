@@ -148,8 +148,8 @@ UntangleResult untangle_drawing(const Disc& disc, const BoundaryPlacement& place
     }
     return e;
   };
-  Eigen::CholmodSimplicialLLT<Eigen::SparseMatrix<double>, Eigen::Lower> llt;
-  llt.cholmod().print = 0;  // failures are reported by info()
+  detail::Cholesky llt;
+  detail::choose_factorization(llt, n, o.supernodal_unknowns);
   llt.analyzePattern(pattern.matrix);
   std::vector<std::uint32_t> diagonal(n);  // where each unknown's diagonal entry is in the values
   for (std::uint32_t k = 0; k < n; ++k) diagonal[k] = pattern.matrix.outerIndexPtr()[k];  // lower: first in its column

@@ -133,6 +133,25 @@ TEST(DefaultMap, CsgSolidsCertifyInDoublesAndFloat32WithFiniteDistortion) {
   }
 }
 
+TEST(Optimizer, TheSupernodalFactorizationReachesTheSameMap) {
+  // Large systems are factorized by CHOLMOD's supernodal code; forced on
+  // a small one it must give the simplicial run's map up to rounding (the
+  // same SLIM iterations), certified by the independent checker.
+  Disc disc = split_chords(opened_plate(2, 1, 12345)).disc;
+  BoundaryPlacement place = place_boundary(disc, BoundaryShape::Square);
+  Drawing start = tutte_drawing(disc, place, TutteWeights::Uniform);
+  OptimizeOptions o;
+  o.accept = [&](const Drawing& d) { return certify_drawing(disc, d, &place).bijective; };
+  const OptimizeResult simplicial = optimize_drawing(disc, place, start, o);
+  o.supernodal_unknowns = 0;
+  const OptimizeResult supernodal = optimize_drawing(disc, place, start, o);
+  ASSERT_GT(supernodal.iterations, 0);
+  EXPECT_NEAR(supernodal.iterations, simplicial.iterations, 2);  // a stopping test may tip on the last digits
+  EXPECT_NEAR(supernodal.energy / simplicial.energy, 1.0, 1e-6);
+  auto v = checker::check_map(obj_map(disc, supernodal.drawing));
+  EXPECT_TRUE(v.bijective) << v.why;
+}
+
 TEST(Optimizer, EveryKeptIterateIsBijectiveByTheIndependentChecker) {
   Disc disc = split_chords(opened_plate(2, 1, 12345)).disc;
   BoundaryPlacement place = place_boundary(disc, BoundaryShape::Square);

@@ -3,6 +3,7 @@
 // line search that keeps every triangle positive).
 #pragma once
 
+#include <cstdint>
 #include <functional>
 #include <vector>
 
@@ -32,6 +33,10 @@ struct OptimizeOptions {
   // K = progressive_bound; 0 or 1: plain SLIM against the surface.
   double progressive_bound = 8;
   bool slide_boundary = true;  // square: non-corner boundary vertices move along their own side (a circle stays fixed)
+  // From this many unknowns on, each step's sparse Cholesky factorization
+  // is CHOLMOD's supernodal one (dense blocks through whatever BLAS the
+  // system has), below it the simplicial one; see README, "Decisions".
+  std::uint32_t supernodal_unknowns = 200000;
   // The exact certificate, supplied by the caller: an iterate is kept only
   // when it says yes. Required.
   std::function<bool(const Drawing&)> accept;

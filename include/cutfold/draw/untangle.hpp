@@ -3,6 +3,7 @@
 // every triangle is positive and the caller's exact certificate accepts it.
 #pragma once
 
+#include <cstdint>
 #include <functional>
 
 #include "cutfold/boundary/place_boundary.hpp"
@@ -19,6 +20,7 @@ struct UntangleOptions {
   // from 1e-3 to 1e-6 took 35 of its 80 steps) and the optimizer that
   // follows moves the vertices again anyway.
   double tolerance = 1e-3;
+  std::uint32_t supernodal_unknowns = 200000;  // as OptimizeOptions::supernodal_unknowns
   int patience = 10;    // stop after this many rounds in a row without fewer non-positive triangles
   // Rounds to go on after the first accepted drawing, each result judged
   // and the last accepted one kept, while a round lowers the energy by
