@@ -237,6 +237,7 @@ UnfoldResult unfold(const ConnectedMesh& mesh, const UnfoldOptions& options) {
   DrawResult drawn = draw_disc(split.disc, placement, dopt, judge);  // btt refines split.disc (the judge's `disc`)
   times.solve = drawn.solve_ms;
   times.certify = drawn.judge_ms;
+  times.untangle = drawn.untangle_ms;
   times.optimize = drawn.optimize_ms;
   Drawing drawing = std::move(drawn.drawing);
   TutteStats stats = drawn.stats;

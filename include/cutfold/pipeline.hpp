@@ -84,7 +84,7 @@ struct GraphChecks {
 
 // Wall-clock milliseconds per stage.
 struct StageTimes {
-  double cut = 0, augment = 0, open = 0, split = 0, place = 0, solve = 0, certify = 0, optimize = 0, quality = 0;
+  double cut = 0, augment = 0, open = 0, split = 0, place = 0, solve = 0, certify = 0, untangle = 0, optimize = 0, quality = 0;
 };
 
 // One round of the cut's augmentation.

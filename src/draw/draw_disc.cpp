@@ -172,7 +172,9 @@ DrawResult draw_disc(const Disc& disc, const BoundaryPlacement& placement, const
         std::to_string(from_first ? first_verdict.zero_area : r.verdict.zero_area) + " zero-area)");
     UntangleOptions uo = options.untangling;
     uo.accept = [&](const Drawing& d) { return judge(d).bijective; };
+    const auto t_untangle = clock::now();
     r.untangling = untangle_drawing(disc, placement, from_first ? first : r.drawing, uo);
+    r.untangle_ms = ms_since(t_untangle);
     r.untangle_ran = true;
     if (r.untangling.untangled) {
       if (from_first) r.weights = options.weights;

@@ -208,7 +208,8 @@ nlohmann::json certificate_json(const ConnectedMesh& mesh, const UnfoldResult& r
   j["timings_ms"] = {{"load", o.load_ms},   {"cut", t.cut},         {"open", t.open},
                      {"split", t.split},    {"place", t.place},     {"solve", t.solve},
                      {"certify", t.certify}, {"write", write_ms},
-                     {"augment", t.augment}, {"optimize", t.optimize}, {"quality", t.quality}};
+                     {"augment", t.augment}, {"untangle", t.untangle}, {"optimize", t.optimize},
+                     {"quality", t.quality}};
   return j;
 }
 

@@ -107,6 +107,7 @@ struct DrawResult {
   BttStats btt;                    // Btt: grid, bends, the refinement
   bool relaxed = false;            // the relaxation ran (from a certified double start)
   double solve_ms = 0, judge_ms = 0, optimize_ms = 0;  // judge_ms: outside the optimizer (its own split is in `optimization`)
+  double untangle_ms = 0;  // untangling refused Tutte doubles before the optimizer (a polish after it is in optimize_ms)
 };
 
 // Tutte: the double solve, judged; while the judge refuses, refinement at
