@@ -172,6 +172,11 @@ DrawResult draw_disc(const Disc& disc, const BoundaryPlacement& placement, const
         std::to_string(from_first ? first_verdict.zero_area : r.verdict.zero_area) + " zero-area)");
     UntangleOptions uo = options.untangling;
     uo.accept = [&](const Drawing& d) { return judge(d).bijective; };
+    if (options.progress)
+      uo.progress = [&](int round, int steps, std::size_t bad) {
+        say("drawing: untangling round " + std::to_string(round) + ", " + std::to_string(steps) + " Newton steps, " +
+            std::to_string(bad) + " triangles not yet positive");
+      };
     const auto t_untangle = clock::now();
     r.untangling = untangle_drawing(disc, placement, from_first ? first : r.drawing, uo);
     r.untangle_ms = ms_since(t_untangle);
@@ -230,6 +235,10 @@ DrawResult draw_disc(const Disc& disc, const BoundaryPlacement& placement, const
       UntangleOptions uo = options.untangling;
       uo.polish_rounds = options.retry_polish_rounds;
       uo.accept = [&](const Drawing& d) { return judge(d).bijective; };
+      if (options.progress)
+        uo.progress = [&](int round, int steps, std::size_t) {
+          say("drawing: polishing round " + std::to_string(round) + ", " + std::to_string(steps) + " Newton steps");
+        };
       UntangleResult polished = untangle_drawing(disc, placement, r.drawing, uo);
       r.retried = true;
       if (polished.untangled) {

@@ -203,6 +203,7 @@ UntangleResult untangle_drawing(const Disc& disc, const BoundaryPlacement& place
     }
     const std::size_t before = bad;
     std::tie(dmin, bad) = min_det(y);
+    if (o.progress) o.progress(res.rounds, res.steps, bad);
     // Give up when the folded and collapsed triangles stop decreasing.
     stuck = bad < before ? 0 : stuck + 1;
     if (bad > 0 && stuck >= o.patience) break;

@@ -5,7 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
-
+#include <array>
 #include <cmath>
 
 #include "cutfold/boundary/place_boundary.hpp"
@@ -29,9 +29,23 @@ void expect_untangles(const Disc& disc, const BoundaryPlacement& place, const Dr
   ASSERT_FALSE(certify_drawing(disc, tangled, &place).bijective) << "the start was meant to be tangled";
   UntangleOptions o;
   o.accept = [&](const Drawing& d) { return certify_drawing(disc, d, &place).bijective; };
+  std::vector<std::array<std::size_t, 3>> reported;  // round, steps, triangles not positive
+  o.progress = [&](int round, int steps, std::size_t bad) {
+    reported.push_back({static_cast<std::size_t>(round), static_cast<std::size_t>(steps), bad});
+  };
   UntangleResult r = untangle_drawing(disc, place, tangled, o);
   ASSERT_TRUE(r.untangled) << r.rounds << " rounds, " << r.steps << " steps";
   EXPECT_GT(r.start_nonpositive, 0u);
+  // One report per round, in order, the last one with every triangle positive.
+  ASSERT_EQ(reported.size(), static_cast<std::size_t>(r.rounds));
+  for (std::size_t k = 0; k < reported.size(); ++k) {
+    EXPECT_EQ(reported[k][0], k + 1);
+    if (k > 0) {
+      EXPECT_GE(reported[k][1], reported[k - 1][1]);
+    }
+  }
+  EXPECT_EQ(reported.back()[1], static_cast<std::size_t>(r.steps));
+  EXPECT_EQ(reported.back()[2], 0u);
   auto v = checker::check_map(obj_map(disc, r.drawing));
   EXPECT_TRUE(v.bijective) << v.why;
   for (auto b : disc.boundary()) EXPECT_EQ(r.drawing.uv[b], tangled.uv[b]) << "the boundary must stay";

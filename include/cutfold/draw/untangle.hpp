@@ -31,6 +31,9 @@ struct UntangleOptions {
   // The exact certificate, supplied by the caller: the result counts as
   // untangled only when it says yes. Required.
   std::function<bool(const Drawing&)> accept;
+  // Called after each round (round, Newton steps so far, triangles still
+  // not positive in doubles); may be empty.
+  std::function<void(int, int, std::size_t)> progress;
 };
 
 struct UntangleResult {
