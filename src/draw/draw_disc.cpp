@@ -97,6 +97,19 @@ DrawResult draw_disc(const Disc& disc, const BoundaryPlacement& placement, const
     r.judge_ms += ms_since(t);
     return v;
   };
+  // The untangler's options for one of its two uses ("untangling" refused
+  // doubles, "polishing" a start the optimizer stalled on): the judge
+  // accepts, and each round is reported.
+  auto untangler = [&](const char* what) {
+    UntangleOptions uo = options.untangling;
+    uo.accept = [&](const Drawing& d) { return judge(d).bijective; };
+    if (options.progress)
+      uo.progress = [&say, what](int round, int steps, std::size_t bad) {
+        say(std::string("drawing: ") + what + " round " + std::to_string(round) + ", " + std::to_string(steps) +
+            " Newton steps, " + std::to_string(bad) + " triangles not yet positive");
+      };
+    return uo;
+  };
   if (options.method == DrawingMethod::Fpp || options.method == DrawingMethod::Schnyder ||
       options.method == DrawingMethod::WeightedSchnyder) {
     // A lattice drawing: exact by construction, judged like any other.
@@ -170,13 +183,7 @@ DrawResult draw_disc(const Disc& disc, const BoundaryPlacement& placement, const
     say("drawing: untangling the double Tutte drawing (" +
         std::to_string(from_first ? first_verdict.flipped : r.verdict.flipped) + " flipped, " +
         std::to_string(from_first ? first_verdict.zero_area : r.verdict.zero_area) + " zero-area)");
-    UntangleOptions uo = options.untangling;
-    uo.accept = [&](const Drawing& d) { return judge(d).bijective; };
-    if (options.progress)
-      uo.progress = [&](int round, int steps, std::size_t bad) {
-        say("drawing: untangling round " + std::to_string(round) + ", " + std::to_string(steps) + " Newton steps, " +
-            std::to_string(bad) + " triangles not yet positive");
-      };
+    const UntangleOptions uo = untangler("untangling");
     const auto t_untangle = clock::now();
     r.untangling = untangle_drawing(disc, placement, from_first ? first : r.drawing, uo);
     r.untangle_ms = ms_since(t_untangle);
@@ -232,13 +239,8 @@ DrawResult draw_disc(const Disc& disc, const BoundaryPlacement& placement, const
       // energy lets the tiny faces grow; its polished result starts SLIM again.
       say("drawing: the optimizer stalled at energy " + std::to_string(r.optimization.energy) +
           "; polishing the Tutte drawing with the untangler's energy");
-      UntangleOptions uo = options.untangling;
+      UntangleOptions uo = untangler("polishing");
       uo.polish_rounds = options.retry_polish_rounds;
-      uo.accept = [&](const Drawing& d) { return judge(d).bijective; };
-      if (options.progress)
-        uo.progress = [&](int round, int steps, std::size_t) {
-          say("drawing: polishing round " + std::to_string(round) + ", " + std::to_string(steps) + " Newton steps");
-        };
       UntangleResult polished = untangle_drawing(disc, placement, r.drawing, uo);
       r.retried = true;
       if (polished.untangled) {
