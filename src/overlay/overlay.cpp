@@ -284,17 +284,21 @@ class Traversal {
       crossing_origin_.push_back({p, q, r, s});
       double x = 0, y = 0, err = -1;
       if (decided) {
-        // w = op / (op - oq) in (0, 1); |w~ - w| <= (Bp + Bd) / |d~| plus the division's rounding.
+        // w = op / (op - oq), anywhere on the line (the clip crosses the
+        // line of p q, not always the side itself); |w~ - w| <= Ew with
+        // Ew = (Bp + |w~| Bd) / (|d~| - Bd) plus the division's rounding.
         const double d = op.det - oq.det;
         const double bd = kGrow * (op.bound + oq.bound + kRho * std::fabs(d));
         if (std::fabs(d) > bd) {
-          const double w = op.det / d;
-          const double ew = kGrow * ((op.bound + bd) / std::fabs(d) + kRho * std::fabs(w));
+          const double w = op.det / d, aw = std::fabs(w);
+          const double ew = kGrow * ((op.bound + aw * bd) / (std::fabs(d) - bd) + kRho * aw);
           const double dx = Q[0] - P[0], dy = Q[1] - P[1];
           x = P[0] + w * dx;
           y = P[1] + w * dy;
-          const double ex = std::max(eP, eQ) + ew * std::fabs(dx) + 3 * kRho * (std::fabs(dx) + std::fabs(x));
-          const double ey = std::max(eP, eQ) + ew * std::fabs(dy) + 3 * kRho * (std::fabs(dy) + std::fabs(y));
+          // X = (1 - w) p + w q: the input errors weighted by |1 - w| and |w|.
+          const double e_in = (std::fabs(1 - w) + ew) * eP + (aw + ew) * eQ;
+          const double ex = e_in + ew * std::fabs(dx) + 3 * kRho * (aw * std::fabs(dx) + std::fabs(x));
+          const double ey = e_in + ew * std::fabs(dy) + 3 * kRho * (aw * std::fabs(dy) + std::fabs(y));
           err = kGrow * std::max(ex, ey) + 0x1p-1000;
         }
       }

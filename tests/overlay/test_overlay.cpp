@@ -64,7 +64,21 @@ std::pair<Disc, Drawing> planar(const std::vector<std::array<double, 2>>& uv,
   return {Disc::make(std::move(d), "test"), dr};
 }
 
-// Every invariant the issue names, checked with areas computed here.
+// A drawing's vertex exactly: its double, or its big float when it has one.
+Q exact_vertex(const Drawing& dr, std::size_t v) {
+  if (dr.exact_uv.empty()) return {mpq_class(dr.uv[v][0]), mpq_class(dr.uv[v][1])};
+  Q q;
+  for (int c = 0; c < 2; ++c) {
+    const Dyadic& x = dr.exact_uv[v][c];
+    q[c] = mpq_class(x.mantissa);
+    if (x.exponent >= 0) mpq_mul_2exp(q[c].get_mpq_t(), q[c].get_mpq_t(), static_cast<mp_bitcnt_t>(x.exponent));
+    else mpq_div_2exp(q[c].get_mpq_t(), q[c].get_mpq_t(), static_cast<mp_bitcnt_t>(-x.exponent));
+  }
+  return q;
+}
+
+// Every invariant the issue names, checked with areas computed here; and,
+// for double drawings, the same overlay as CGAL's.
 void expect_overlay_invariants(const Disc& a, const Drawing& da, const Disc& b, const Drawing& db) {
   const Overlay o = overlay_drawings(a, da, b, db);
   const CommonRefinement r = common_refinement(o, a, da, b, db);
@@ -87,7 +101,7 @@ void expect_overlay_invariants(const Disc& a, const Drawing& da, const Disc& b, 
   EXPECT_EQ(total, 2) << "the faces' areas sum to the square's";
   auto tri_area = [](const Disc& d, const Drawing& dr, std::size_t t) {
     std::vector<Q> p;
-    for (auto v : d.triangles()[t]) p.push_back({mpq_class(dr.uv[v][0]), mpq_class(dr.uv[v][1])});
+    for (auto v : d.triangles()[t]) p.push_back(exact_vertex(dr, v));
     return twice_area(p);
   };
   for (std::size_t t = 0; t < by_a.size(); ++t) EXPECT_EQ(by_a[t], tri_area(a, da, t)) << "A triangle " << t;
@@ -103,8 +117,9 @@ void expect_overlay_invariants(const Disc& a, const Drawing& da, const Disc& b, 
       mpq_class x = 0, y = 0, s = 0;
       for (int k = 0; k < 3; ++k) {
         EXPECT_GE(w[k], 0);
-        x += w[k] * mpq_class(dr.uv[t[k]][0]);
-        y += w[k] * mpq_class(dr.uv[t[k]][1]);
+        const Q corner = exact_vertex(dr, t[k]);
+        x += w[k] * corner[0];
+        y += w[k] * corner[1];
         s += w[k];
       }
       EXPECT_EQ(s, 1);
@@ -116,6 +131,7 @@ void expect_overlay_invariants(const Disc& a, const Drawing& da, const Disc& b, 
   std::size_t expect = 0;
   for (const auto& f : o.faces) expect += f.corners.size() - 2;
   EXPECT_EQ(r.triangles.size(), expect);
+  if (!da.exact_uv.empty() || !db.exact_uv.empty()) return;  // CGAL's peer takes doubles only
   // The same overlay as CGAL's Arrangement_2 overlay: the same faces (by
   // their pair of triangles) and the same vertices, exactly.
   const peer::CgalOverlay c = peer::cgal_overlay(a, da, b, db);
@@ -226,6 +242,25 @@ TEST(Overlay, MapsOfCgalMeshesOntoEachOther) {
   // A drawing on itself: exactly its triangles.
   EXPECT_EQ(overlay_drawings(sphere.disc, sphere.drawing, sphere.disc, sphere.drawing).faces.size(),
             sphere.disc.triangles().size());
+}
+
+// Chiba's big-float drawings hold slivers a nanometre wide near the square's
+// sides; clipping a triangle of B to one of them crosses the sliver's side
+// lines far beyond the sides themselves (parameters in the tens of
+// thousands), where an error bound for crossings within the side would be
+// too small.
+TEST(Overlay, ChibaDrawingsWithSliversAndCrossingsFarAlongTheirLines) {
+  const std::string dir = CUTFOLD_DATA_DIR;
+  UnfoldOptions chiba;
+  chiba.drawing = DrawingMethod::Chiba;
+  UnfoldResult elk = unfold(load_connected_mesh(dir + "/elk.off"), chiba);
+  UnfoldResult sphere = unfold(load_connected_mesh(dir + "/sphere.off"), chiba);
+  for (const UnfoldResult* u : {&elk, &sphere}) {
+    ASSERT_TRUE(u->certificate.bijective);
+    ASSERT_FALSE(u->drawing.exact_uv.empty()) << "a big-float drawing";
+  }
+  expect_overlay_invariants(elk.disc, elk.drawing, sphere.disc, sphere.drawing);
+  expect_overlay_invariants(sphere.disc, sphere.drawing, elk.disc, elk.drawing);
 }
 
 namespace {
