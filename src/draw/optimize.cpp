@@ -39,16 +39,32 @@ using detail::mul;
 // Singular value decomposition of a 2x2 matrix, J = U diag(s1, s2) V with
 // U = rot(phi), V = rot(theta) rotations (det J > 0 assumed, so s2 > 0):
 // the closed form from J's split into a conformal part (E, H) and an
-// anticonformal part (F, G).
+// anticonformal part (F, G). With a1 the angle of (F, G) and a2 that of
+// (E, H), phi = (a2 + a1) / 2 and theta = (a2 - a1) / 2; no angle is
+// formed: e^(i phi) is a square root of e^(i a1) e^(i a2), and
+// e^(i theta) = e^(i a2) e^(-i phi), so U V = rot(a2) and U V^-1 = rot(a1), as
+// complex products (either root will do: U and V change sign together).
 void svd2(const Mat2& J, Mat2& U, double& s1, double& s2, Mat2& V) {
   const double E = (J.a + J.d) / 2, F = (J.a - J.d) / 2, G = (J.c + J.b) / 2, H = (J.c - J.b) / 2;
   const double Q = std::sqrt(E * E + H * H), R = std::sqrt(F * F + G * G);
   s1 = Q + R;
   s2 = Q - R;
-  const double a1 = std::atan2(G, F), a2 = std::atan2(H, E);
-  const double theta = (a2 - a1) / 2, phi = (a2 + a1) / 2;
-  U = {std::cos(phi), -std::sin(phi), std::sin(phi), std::cos(phi)};
-  V = {std::cos(theta), -std::sin(theta), std::sin(theta), std::cos(theta)};
+  // Unit complex numbers e^(i a1), e^(i a2) (angle 0 for a zero part, as atan2(0, 0)).
+  const double c1 = R > 0 ? F / R : 1, n1 = R > 0 ? G / R : 0;
+  const double c2 = Q > 0 ? E / Q : 1, n2 = Q > 0 ? H / Q : 0;
+  const double c = c1 * c2 - n1 * n2, n = n1 * c2 + c1 * n2;  // e^(i (a1 + a2))
+  // Its square root, by the half-angle formula on the better-conditioned side.
+  double cp, sp;
+  if (c >= 0) {
+    cp = std::sqrt((1 + c) / 2);
+    sp = n / (2 * cp);
+  } else {
+    sp = std::sqrt((1 - c) / 2);
+    cp = n / (2 * sp);
+  }
+  const double ct = c2 * cp + n2 * sp, st = n2 * cp - c2 * sp;  // e^(i a2) e^(-i phi)
+  U = {cp, -sp, sp, cp};
+  V = {ct, -st, st, ct};
 }
 
 }  // namespace
@@ -141,13 +157,12 @@ OptimizeResult optimize_drawing(const Disc& disc, const BoundaryPlacement& place
     return reached;
   };
 
-  // ---- The matrix pattern, once: each face couples its six coordinates.
-  detail::FacePattern pattern = detail::face_pattern(disc, coord, n);
+  // ---- The matrix pattern, once: each face couples its six coordinates
+  // (the unknowns renumbered in the factorization's order).
+  detail::Cholesky ldlt;
+  detail::FacePattern pattern = detail::ordered_face_pattern(disc, coord, n, ldlt, o.supernodal_unknowns);
   Eigen::SparseMatrix<double>& K = pattern.matrix;
   const std::vector<int>& slot = pattern.slot;
-  detail::Cholesky ldlt;
-  detail::choose_factorization(ldlt, n, o.supernodal_unknowns);
-  ldlt.analyzePattern(K);
 
   double E = energy(x);
   res.start_energy = res.energy = E;

@@ -55,6 +55,7 @@ RestShapes rest_shapes(const Disc& disc, const BoundaryPlacement& placement) {
   return r;
 }
 
+namespace {
 FacePattern face_pattern(const Disc& disc, const std::vector<std::uint32_t>& coord, std::uint32_t n) {
   const auto& tris = disc.data().triangles;
   const std::size_t nF = tris.size();
@@ -65,7 +66,7 @@ FacePattern face_pattern(const Disc& disc, const std::vector<std::uint32_t>& coo
     for (int i = 0; i < 6; ++i)
       for (int j = 0; j < 6; ++j) {
         const std::uint32_t ci = index(t, i), cj = index(t, j);
-        if (ci != kFixed && cj != kFixed && ci >= cj) trip.emplace_back(ci, cj, 0.0);
+        if (ci != kFixed && cj != kFixed && ci <= cj) trip.emplace_back(ci, cj, 0.0);
       }
   FacePattern p;
   p.matrix.resize(n, n);
@@ -78,11 +79,38 @@ FacePattern face_pattern(const Disc& disc, const std::vector<std::uint32_t>& coo
     for (int i = 0; i < 6; ++i)
       for (int j = 0; j < 6; ++j) {
         const std::uint32_t ci = index(t, i), cj = index(t, j);
-        if (ci == kFixed || cj == kFixed || ci < cj) continue;
-        // Column cj, row ci, in the lower triangle.
+        if (ci == kFixed || cj == kFixed || ci > cj) continue;
+        // Column cj, row ci, in the upper triangle.
         const int* at = std::lower_bound(inner + outer[cj], inner + outer[cj + 1], static_cast<int>(ci));
         p.slot[36 * t + 6 * i + j] = static_cast<int>(at - inner);
       }
+  return p;
+}
+}  // namespace
+
+FacePattern ordered_face_pattern(const Disc& disc, std::vector<std::uint32_t>& coord, std::uint32_t n, Cholesky& c,
+                                 std::uint32_t supernodal_unknowns) {
+  c.setMode(n >= supernodal_unknowns ? Eigen::CholmodSupernodalLLt : Eigen::CholmodSimplicialLLt);
+  cholmod_common& common = c.cholmod();
+  common.print = 0;  // the library never prints: a failed factorization is reported by info()
+  {
+    const FacePattern first = face_pattern(disc, coord, n);
+    cholmod_sparse A = Eigen::viewAsCholmod(first.matrix.selfadjointView<Eigen::Upper>());
+    cholmod_factor* L = cholmod_analyze(&A, &common);
+    if (L && L->Perm) {
+      const int* perm = static_cast<const int*>(L->Perm);  // position k holds the old unknown perm[k]
+      std::vector<std::uint32_t> position(n);
+      for (std::uint32_t k = 0; k < n; ++k) position[static_cast<std::uint32_t>(perm[k])] = k;
+      for (auto& x : coord)
+        if (x != kFixed) x = position[x];
+    }
+    if (L) cholmod_free_factor(&L, &common);
+  }
+  common.nmethods = 1;
+  common.method[0].ordering = CHOLMOD_NATURAL;
+  common.postorder = 0;
+  FacePattern p = face_pattern(disc, coord, n);
+  c.analyzePattern(p.matrix);
   return p;
 }
 

@@ -45,18 +45,6 @@ RestShapes rest_shapes(const Disc& disc, const BoundaryPlacement& placement);
 // 2v, v at 2v + 1), or kFixed.
 inline constexpr std::uint32_t kFixed = UINT32_MAX;
 
-// The sparse pattern of a per-face energy's Hessian (or of SLIM's
-// system): each face couples its six coordinates, laid out as u of its
-// corners 0, 1, 2, then v of its corners 0, 1, 2. `matrix` holds the lower
-// triangle (n x n, zero values, compressed); slot[36 t + 6 i + j] is where
-// entry (i, j) of face t's 6x6 block goes in matrix.valuePtr(), -1 when a
-// coordinate is fixed or the entry is above the diagonal. Cost: O(F log F).
-struct FacePattern {
-  Eigen::SparseMatrix<double> matrix;
-  std::vector<int> slot;
-};
-FacePattern face_pattern(const Disc& disc, const std::vector<std::uint32_t>& coord, std::uint32_t n);
-
 // The sparse Cholesky factorization both optimizers make at every step:
 // CHOLMOD's simplicial one below `supernodal_unknowns` unknowns, its
 // supernodal one (dense blocks through BLAS) from there on. Measured with
@@ -65,11 +53,31 @@ FacePattern face_pattern(const Disc& disc, const std::vector<std::uint32_t>& coo
 // (libopenblas0-serial), 27 s with its two-thread build. On armadillo.off
 // (52k unknowns) supernodal is 1.6x slower even with OpenBLAS (its
 // supernodes are small), hence simplicial below.
-using Cholesky = Eigen::CholmodDecomposition<Eigen::SparseMatrix<double>, Eigen::Lower>;
-inline void choose_factorization(Cholesky& c, std::uint32_t unknowns, std::uint32_t supernodal_unknowns) {
-  c.setMode(unknowns >= supernodal_unknowns ? Eigen::CholmodSupernodalLLt : Eigen::CholmodSimplicialLLt);
-  c.cholmod().print = 0;  // the library never prints: a failed factorization is reported by info()
-}
+using Cholesky = Eigen::CholmodDecomposition<Eigen::SparseMatrix<double>, Eigen::Upper>;
+
+// The sparse pattern of a per-face energy's Hessian (or of SLIM's
+// system): each face couples its six coordinates, laid out as u of its
+// corners 0, 1, 2, then v of its corners 0, 1, 2. `matrix` holds the upper
+// triangle (n x n, zero values, compressed; each column's diagonal entry
+// last); slot[36 t + 6 i + j] is where entry (i, j) of face t's 6x6 block
+// goes in matrix.valuePtr(), -1 when a coordinate is fixed or the entry is
+// below the diagonal.
+struct FacePattern {
+  Eigen::SparseMatrix<double> matrix;
+  std::vector<int> slot;
+};
+
+// The face pattern with the unknowns in a fill-reducing order, and the
+// factorization `c` set up (simplicial below supernodal_unknowns,
+// supernodal from there) and analysed for it. CHOLMOD's own analysis (AMD
+// or nested dissection, postordered) picks the order once; coord's
+// unknowns are renumbered in that order (coord is changed in place) and
+// the matrix is assembled already permuted, so that CHOLMOD, told the
+// order is natural, factorizes the assembled matrix as it is, without the
+// permuted transposes it makes of each matrix otherwise (5% of the time
+// of a SLIM run on a 48k-face mesh). Cost: O(F log F) plus the analysis.
+FacePattern ordered_face_pattern(const Disc& disc, std::vector<std::uint32_t>& coord, std::uint32_t n, Cholesky& c,
+                                 std::uint32_t supernodal_unknowns);
 
 // A double drawing's coordinates interleaved (u of vertex v at 2v, v at
 // 2v + 1), the optimizers' unknowns, and back.

@@ -100,7 +100,8 @@ UntangleResult untangle_drawing(const Disc& disc, const BoundaryPlacement& place
   //   f = N h,  df = h dN + N h' C,
   //   d^2 f = h d^2N + h' (dN C^T + C dN^T) + N h'' C C^T + N h' Q,
   //   dN = 2 J + 2 d C,  d^2N = 2 I + 2 C C^T + 2 d Q.
-  detail::FacePattern pattern = detail::face_pattern(disc, coord, n);
+  detail::Cholesky llt;
+  detail::FacePattern pattern = detail::ordered_face_pattern(disc, coord, n, llt, o.supernodal_unknowns);
   Eigen::VectorXd g(n);
   auto evaluate = [&](const std::vector<double>& z, double eps) {
     ++res.evaluations;
@@ -148,11 +149,8 @@ UntangleResult untangle_drawing(const Disc& disc, const BoundaryPlacement& place
     }
     return e;
   };
-  detail::Cholesky llt;
-  detail::choose_factorization(llt, n, o.supernodal_unknowns);
-  llt.analyzePattern(pattern.matrix);
   std::vector<std::uint32_t> diagonal(n);  // where each unknown's diagonal entry is in the values
-  for (std::uint32_t k = 0; k < n; ++k) diagonal[k] = pattern.matrix.outerIndexPtr()[k];  // lower: first in its column
+  for (std::uint32_t k = 0; k < n; ++k) diagonal[k] = pattern.matrix.outerIndexPtr()[k + 1] - 1;  // upper: last in its column
 
   double eps = std::max(1e-3, std::abs(std::min(dmin, 0.0)));
   std::vector<double> trial(y.size());
