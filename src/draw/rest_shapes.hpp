@@ -67,15 +67,16 @@ struct FacePattern {
   std::vector<int> slot;
 };
 
-// The face pattern with the unknowns in a fill-reducing order, and the
-// factorization `c` set up (simplicial below supernodal_unknowns,
-// supernodal from there) and analysed for it. CHOLMOD's own analysis (AMD
-// or nested dissection, postordered) picks the order once; coord's
-// unknowns are renumbered in that order (coord is changed in place) and
-// the matrix is assembled already permuted, so that CHOLMOD, told the
-// order is natural, factorizes the assembled matrix as it is, without the
-// permuted transposes it makes of each matrix otherwise (5% of the time
-// of a SLIM run on a 48k-face mesh). Cost: O(F log F) plus the analysis.
+// The face pattern and the factorization `c`, set up (simplicial below
+// supernodal_unknowns, supernodal from there) and analysed for it.
+// Simplicial: CHOLMOD's own analysis (AMD or nested dissection,
+// postordered) picks a fill-reducing order once; coord's unknowns are
+// renumbered in that order (coord is changed in place) and the matrix is
+// assembled already permuted, so that CHOLMOD, told the order is natural,
+// factorizes the assembled matrix as it is, without the permuted
+// transposes it makes of each matrix otherwise (5% of the time of a SLIM
+// run on a 48k-face mesh). Supernodal: coord stays, CHOLMOD permutes.
+// Cost: O(F log F) plus the analysis.
 FacePattern ordered_face_pattern(const Disc& disc, std::vector<std::uint32_t>& coord, std::uint32_t n, Cholesky& c,
                                  std::uint32_t supernodal_unknowns);
 
