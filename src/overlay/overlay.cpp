@@ -317,8 +317,10 @@ class Traversal {
 
   // The crossing's exact parameters: wa along p -> q, wb along r -> s, from
   // op, oq (p and q against the line r s) and or, os (r and s against p q):
-  // wa = op / (op - oq), wb = or / (or - os); both denominators are non-zero
-  // (the clip met p and q strictly on opposite sides, hence r and s too).
+  // wa = op / (op - oq), wb = or / (or - os). Both denominators are
+  // +-(q - p) x (s - r), non-zero: the clip met two points of the line r s
+  // strictly on opposite sides of the line p q, so the lines are not
+  // parallel (wa itself may lie outside [0, 1] while the clip goes on).
   // Integers on one scale for double drawings (one gcd per rational),
   // GMP rationals otherwise.
   void weigh(const CrossingOrigin& c, mpq_class& wa, mpq_class& wb) {
