@@ -94,16 +94,11 @@ FacePattern ordered_face_pattern(const Disc& disc, std::vector<std::uint32_t>& c
   c.setMode(supernodal ? Eigen::CholmodSupernodalLLt : Eigen::CholmodSimplicialLLt);
   cholmod_common& common = c.cholmod();
   common.print = 0;  // the library never prints: a failed factorization is reported by info()
-  if (supernodal) {
-    // Supernodal: CHOLMOD permutes the upper triangle with one transpose
-    // (its fastest path for a permuted matrix). Renumbering as below would
-    // cost a second analysis for no measured gain: on a 300k-face mesh the
-    // factorizations took 64-71 s either way, within the runs' spread.
-    FacePattern p = face_pattern(disc, coord, n);
-    c.analyzePattern(p.matrix);
-    return p;
-  }
-  {
+  // Supernodal: CHOLMOD permutes the upper triangle with one transpose (its
+  // fastest path for a permuted matrix). Renumbering as below would cost a
+  // second analysis for no measured gain: on a 300k-face mesh the
+  // factorizations took 64-71 s either way, within the runs' spread.
+  if (!supernodal) {
     const FacePattern first = face_pattern(disc, coord, n);
     cholmod_sparse A = Eigen::viewAsCholmod(first.matrix.selfadjointView<Eigen::Upper>());
     cholmod_factor* L = cholmod_analyze(&A, &common);
@@ -115,10 +110,10 @@ FacePattern ordered_face_pattern(const Disc& disc, std::vector<std::uint32_t>& c
         if (x != kFixed) x = position[x];
     }
     if (L) cholmod_free_factor(&L, &common);
+    common.nmethods = 1;
+    common.method[0].ordering = CHOLMOD_NATURAL;
+    common.postorder = 0;
   }
-  common.nmethods = 1;
-  common.method[0].ordering = CHOLMOD_NATURAL;
-  common.postorder = 0;
   FacePattern p = face_pattern(disc, coord, n);
   c.analyzePattern(p.matrix);
   return p;
