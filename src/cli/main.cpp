@@ -1,15 +1,16 @@
 // The cutfold command: parse, call the library, print, map errors to exit
 // codes (README.md lists them).
 #include <unistd.h>
+#ifdef __GLIBC__
+#include <malloc.h>
+#endif
 
 #include <CLI/CLI.hpp>
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <filesystem>
-#include <filesystem>
 #include <iomanip>
-#include <sstream>
 #include <iostream>
 #include <optional>
 #include <sstream>
@@ -484,6 +485,17 @@ int run_verify_correspondence(const std::string& file_a, const std::string& file
 }  // namespace
 
 int main(int argc, char** argv) {
+#ifdef __GLIBC__
+  // Freed blocks up to 32 MB stay in the heap for the next allocation rather
+  // than going back to the system: the stages allocate and free tables of
+  // many megabytes in turn (the cut's augmentation draws a disc per round),
+  // and each page handed back and touched again costs a page fault. The
+  // same peak memory; a morph of two 50k-face objects 0.8x the time
+  // (README, "Decisions"). A process owns its allocator, so the command
+  // sets this, not the library.
+  mallopt(M_MMAP_THRESHOLD, 32 << 20);
+  mallopt(M_TRIM_THRESHOLD, 1 << 30);
+#endif
   CLI::App app{"cutfold: certified bijective maps of closed surfaces onto the unit square"};
   app.require_subcommand(1);
   std::string file, out = "out";

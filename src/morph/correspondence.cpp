@@ -12,6 +12,7 @@
 
 #include <algorithm>
 #include <charconv>
+#include <cmath>
 #include <chrono>
 #include <fstream>
 #include <map>
@@ -288,6 +289,56 @@ std::string refines_surface(const ConnectedMesh& mesh, const CorrespondenceMap& 
   return {};
 }
 
+// Claim 3's arithmetic: the affine combination sum_k w_k p_k of rational
+// points, for the non-zero weights w_k = n_k / d_k, as integer fractions
+// with no gcd taken (a rational's canonical form costs two gcds per
+// product): coordinate j is N[j] / D[j] with D[j] = prod_k d_k b_kj, where
+// p_kj = a_kj / b_kj, and the weights' sum is S / E, E = prod_k d_k.
+// Denominators are non-zero (GMP's rationals), so two such fractions are
+// equal iff their cross products are. The members are reused from one
+// vertex to the next, so nothing is allocated once they have grown.
+struct Combination {
+  mpz_class N[2], D[2], S, E, t, u;
+  void of(const std::array<mpq_class, 3>& w, const std::array<const std::array<mpq_class, 2>*, 3>& p) {
+    S = 0;
+    E = 1;
+    for (int j = 0; j < 2; ++j) N[j] = 0, D[j] = 1;
+    for (int k = 0; k < 3; ++k) {
+      if (sgn(w[k]) == 0) continue;
+      const mpz_srcptr n = w[k].get_num_mpz_t(), d = w[k].get_den_mpz_t();
+      mpz_mul(S.get_mpz_t(), S.get_mpz_t(), d);  // S/E += n/d
+      mpz_addmul(S.get_mpz_t(), n, E.get_mpz_t());
+      mpz_mul(E.get_mpz_t(), E.get_mpz_t(), d);
+      for (int j = 0; j < 2; ++j) {  // N/D += (n a) / (d b)
+        mpz_mul(t.get_mpz_t(), n, (*p[k])[j].get_num_mpz_t());
+        mpz_mul(u.get_mpz_t(), d, (*p[k])[j].get_den_mpz_t());
+        mpz_mul(N[j].get_mpz_t(), N[j].get_mpz_t(), u.get_mpz_t());
+        mpz_addmul(N[j].get_mpz_t(), t.get_mpz_t(), D[j].get_mpz_t());
+        mpz_mul(D[j].get_mpz_t(), D[j].get_mpz_t(), u.get_mpz_t());
+      }
+    }
+  }
+  // Coordinate j in doubles, and a bound on its error
+  // (proofs/filtered_orientation.md, "Affine combinations").
+  double approx(int j, double& error) const {
+    long en = 0, ed = 0;
+    const double fn = mpz_get_d_2exp(&en, N[j].get_mpz_t()), fd = mpz_get_d_2exp(&ed, D[j].get_mpz_t());
+    const double x = std::ldexp(fn / fd, static_cast<int>(en - ed));
+    error = std::max(error, std::ldexp(std::fabs(x), -49) + 0x1p-1073);
+    return x;
+  }
+};
+
+// Whether combinations a and b give the same point, exactly.
+bool same_point(Combination& a, Combination& b) {
+  for (int j = 0; j < 2; ++j) {
+    mpz_mul(a.t.get_mpz_t(), a.N[j].get_mpz_t(), b.D[j].get_mpz_t());
+    mpz_mul(b.t.get_mpz_t(), b.N[j].get_mpz_t(), a.D[j].get_mpz_t());
+    if (a.t != b.t) return false;
+  }
+  return true;
+}
+
 // Claims 2 and 4: triangles on points first .. first + V - 1 of pts form a
 // closed disc drawn as a homeomorphism onto the unit square.
 std::string onto_square(const std::vector<Tri>& tris, std::size_t V, const RationalPoints& pts, std::uint32_t first,
@@ -412,33 +463,49 @@ CorrespondenceVerdict verify_correspondence(const ConnectedMesh& a, const Connec
   if (!claim("B's drawing is a homeomorphism onto the unit square", onto_square(c.b.triangles, nB, pts, nA, "B's map")))
     return finish();
 
-  // 3: each vertex's point of the square, through A and through B.
+  // 3: each vertex's point of the square, through A and through B, in
+  // integers (Combination); the point is added to pts by its doubles and a
+  // bound, its rationals made by the resolver only if a sign needs them.
   std::string problem;
   const std::uint32_t first = nA + nB;
+  auto through = [](const CorrespondenceMap& m, std::uint32_t f, const std::array<mpq_class, 3>& w) {
+    std::array<mpq_class, 2> q{0, 0};
+    for (int k = 0; k < 3; ++k)
+      if (sgn(w[k]) != 0)
+        for (int j = 0; j < 2; ++j) q[j] += w[k] * m.uv[m.triangles[f][k]][j];
+    return q;
+  };
+  pts.set_resolver([&c, &through, first](std::uint32_t i) {
+    const RefinementVertex& x = c.vertices[i - first];
+    return through(c.a, x.face_a, x.bary_a);
+  });
+  Combination ca, cb;
   for (std::size_t v = 0; v < c.vertices.size() && problem.empty(); ++v) {
     const RefinementVertex& x = c.vertices[v];
     if (x.face_a >= c.a.triangles.size() || x.face_b >= c.b.triangles.size()) {
       problem = "vertex " + std::to_string(v) + " names a missing triangle";
       break;
     }
-    std::array<mpq_class, 2> pa{0, 0}, pb{0, 0};
-    mpq_class sa = 0, sb = 0;
-    for (int k = 0; k < 3; ++k) {
+    for (int k = 0; k < 3; ++k)
       if (sgn(x.bary_a[k]) < 0 || sgn(x.bary_b[k]) < 0) problem = "vertex " + std::to_string(v) + " has a negative coordinate";
-      sa += x.bary_a[k];
-      sb += x.bary_b[k];
-      for (int j = 0; j < 2; ++j) {  // zero terms skipped: most vertices are corners or on an edge
-        if (sgn(x.bary_a[k]) != 0) pa[j] += x.bary_a[k] * c.a.uv[c.a.triangles[x.face_a][k]][j];
-        if (sgn(x.bary_b[k]) != 0) pb[j] += x.bary_b[k] * c.b.uv[c.b.triangles[x.face_b][k]][j];
-      }
-    }
-    if (problem.empty() && (sa != 1 || sb != 1))
+    if (!problem.empty()) break;
+    const Tri &ta = c.a.triangles[x.face_a], &tb = c.b.triangles[x.face_b];
+    ca.of(x.bary_a, {&c.a.uv[ta[0]], &c.a.uv[ta[1]], &c.a.uv[ta[2]]});
+    cb.of(x.bary_b, {&c.b.uv[tb[0]], &c.b.uv[tb[1]], &c.b.uv[tb[2]]});
+    if (ca.S != ca.E || cb.S != cb.E) {
       problem = "the coordinates of vertex " + std::to_string(v) + " do not sum to 1";
-    if (problem.empty() && pa != pb)
+      break;
+    }
+    if (!same_point(ca, cb)) {
+      const auto pa = through(c.a, x.face_a, x.bary_a), pb = through(c.b, x.face_b, x.bary_b);
       problem = "vertex " + std::to_string(v) + " is at (" + pa[0].get_str() + ", " + pa[1].get_str() +
                 ") through A's triangle " + std::to_string(x.face_a) + " but at (" + pb[0].get_str() + ", " +
                 pb[1].get_str() + ") through B's triangle " + std::to_string(x.face_b);
-    pts.add(pa[0], pa[1]);
+      break;
+    }
+    double error = 0;
+    const double dx = ca.approx(0, error), dy = ca.approx(1, error);
+    pts.add_pending(dx, dy, error);
   }
   if (!claim("every refinement vertex is one point of the square through A and through B", problem))
     return finish();

@@ -112,44 +112,106 @@ std::vector<std::array<double, 3>> surface_normals_at(const Disc& disc, const st
   return out;
 }
 
-std::vector<MorphFrame> morph_frames(const CommonRefinement& r, const std::vector<std::array<double, 3>>& na,
-                                     const std::vector<std::array<double, 3>>& nb, int frames,
-                                     NormalInterpolation how) {
+namespace {
+
+// What every frame's normals need from the two ends, made once per set of
+// frames: the edge of each vertex's basis, each end's basis, and each end's
+// normal in its own basis (empty for linear interpolation).
+struct NormalEnds {
+  std::vector<std::uint32_t> first;
+  std::vector<Basis> ba, bb;
+  std::vector<Vec3> ca, cb;
+};
+
+// With `policy` async, B's basis is made on a second thread.
+NormalEnds normal_ends(std::launch policy, const CommonRefinement& r, const std::vector<Vec3>& na,
+                       const std::vector<Vec3>& nb) {
+  NormalEnds e;
   const std::size_t nV = r.on_a.size();
-  std::vector<std::uint32_t> first(nV, UINT32_MAX);
+  e.first.assign(nV, UINT32_MAX);
   for (const auto& t : r.triangles)
     for (int k = 0; k < 3; ++k)
-      if (first[t[k]] == UINT32_MAX) first[t[k]] = t[(k + 1) % 3];
-  const std::vector<Basis> ba = bases(r.triangles, first, r.on_a), bb = bases(r.triangles, first, r.on_b);
-  // Coordinates of each end's normal in that end's basis.
-  std::vector<Vec3> ca(nV), cb(nV);
+      if (e.first[t[k]] == UINT32_MAX) e.first[t[k]] = t[(k + 1) % 3];
+  std::future<void> b = std::async(policy, [&] {
+    e.bb = bases(r.triangles, e.first, r.on_b);
+    e.cb.resize(nV);
+    for (std::size_t v = 0; v < nV; ++v)
+      if (e.bb[v].valid) e.cb[v] = {dot(nb[v], e.bb[v].e), dot(nb[v], e.bb[v].b), dot(nb[v], e.bb[v].n)};
+  });
+  e.ba = bases(r.triangles, e.first, r.on_a);
+  e.ca.resize(nV);
+  for (std::size_t v = 0; v < nV; ++v)
+    if (e.ba[v].valid) e.ca[v] = {dot(na[v], e.ba[v].e), dot(na[v], e.ba[v].b), dot(na[v], e.ba[v].n)};
+  b.get();
+  return e;
+}
+
+std::vector<Vec3> frame_points(const CommonRefinement& r, double t) {
+  std::vector<Vec3> p(r.on_a.size());
+  for (std::size_t v = 0; v < p.size(); ++v) p[v] = add(scaled(r.on_a[v], 1 - t), scaled(r.on_b[v], t));
+  return p;
+}
+
+// The normals of the frame at t with positions p; `end` 0 or 1 for the
+// first or last frame (the ends' own normals), -1 between. `ends` is used
+// only for section 5.2's interpolation.
+std::vector<Vec3> frame_normals(const CommonRefinement& r, const NormalEnds& ends, const std::vector<Vec3>& na,
+                                const std::vector<Vec3>& nb, const std::vector<Vec3>& p, double t, int end,
+                                NormalInterpolation how) {
+  if (end == 0) return na;
+  if (end == 1) return nb;
+  const std::size_t nV = p.size();
+  const bool frames = how == NormalInterpolation::Frames;
+  const std::vector<Basis> bt = frames ? bases(r.triangles, ends.first, p) : std::vector<Basis>();
+  std::vector<Vec3> out(nV);
   for (std::size_t v = 0; v < nV; ++v) {
-    if (ba[v].valid) ca[v] = {dot(na[v], ba[v].e), dot(na[v], ba[v].b), dot(na[v], ba[v].n)};
-    if (bb[v].valid) cb[v] = {dot(nb[v], bb[v].e), dot(nb[v], bb[v].b), dot(nb[v], bb[v].n)};
-  }
-  std::vector<MorphFrame> out(frames);
-  for (int k = 0; k < frames; ++k) {
-    const double t = static_cast<double>(k) / (frames - 1);
-    MorphFrame& f = out[k];
-    f.points.resize(nV);
-    for (std::size_t v = 0; v < nV; ++v) f.points[v] = add(scaled(r.on_a[v], 1 - t), scaled(r.on_b[v], t));
-    f.normals.resize(nV);
-    const std::vector<Basis> bt = how == NormalInterpolation::Frames ? bases(r.triangles, first, f.points)
-                                                                      : std::vector<Basis>(nV);
-    for (std::size_t v = 0; v < nV; ++v) {
-      const Vec3 linear = unit(add(scaled(na[v], 1 - t), scaled(nb[v], t)));
-      if (k == 0 || k == frames - 1) {
-        f.normals[v] = k == 0 ? na[v] : nb[v];  // the ends are A's and B's own normals
-      } else if (how == NormalInterpolation::Frames && ba[v].valid && bb[v].valid && bt[v].valid) {
-        const Vec3 c = add(scaled(ca[v], 1 - t), scaled(cb[v], t));
-        const Vec3 n = unit(add(add(scaled(bt[v].e, c[0]), scaled(bt[v].b, c[1])), scaled(bt[v].n, c[2])));
-        f.normals[v] = norm(n) > 0 ? n : linear;
-      } else {
-        f.normals[v] = norm(linear) > 0 ? linear : (bt[v].valid ? bt[v].n : Vec3{0, 0, 1});
-      }
+    const Vec3 linear = unit(add(scaled(na[v], 1 - t), scaled(nb[v], t)));
+    if (frames && ends.ba[v].valid && ends.bb[v].valid && bt[v].valid) {
+      const Vec3 c = add(scaled(ends.ca[v], 1 - t), scaled(ends.cb[v], t));
+      const Vec3 n = unit(add(add(scaled(bt[v].e, c[0]), scaled(bt[v].b, c[1])), scaled(bt[v].n, c[2])));
+      out[v] = norm(n) > 0 ? n : linear;
+    } else {
+      out[v] = norm(linear) > 0 ? linear : (frames && bt[v].valid ? bt[v].n : Vec3{0, 0, 1});
     }
   }
   return out;
+}
+
+// Frames from .. to - 1 of `out` (out.size() frames in all).
+void frames_between(const CommonRefinement& r, const NormalEnds& ends, const std::vector<Vec3>& na,
+                    const std::vector<Vec3>& nb, NormalInterpolation how, int from, int to,
+                    std::vector<MorphFrame>& out) {
+  const int frames = static_cast<int>(out.size());
+  for (int k = from; k < to; ++k) {
+    const double t = static_cast<double>(k) / (frames - 1);
+    out[k].points = frame_points(r, t);
+    out[k].normals = frame_normals(r, ends, na, nb, out[k].points, t, k == 0 ? 0 : k == frames - 1 ? 1 : -1, how);
+  }
+}
+
+// morph_frames from the ends, the second half of the frames on a second
+// thread with `policy` async (the frames are independent once the ends are
+// known).
+std::vector<MorphFrame> frames_on(std::launch policy, const CommonRefinement& r, const NormalEnds& ends,
+                                  const std::vector<Vec3>& na, const std::vector<Vec3>& nb, int frames,
+                                  NormalInterpolation how) {
+  std::vector<MorphFrame> out(frames);
+  const int half = frames / 2;
+  std::future<void> second =
+      std::async(policy, [&] { frames_between(r, ends, na, nb, how, half, frames, out); });
+  frames_between(r, ends, na, nb, how, 0, half, out);
+  second.get();
+  return out;
+}
+
+}  // namespace
+
+std::vector<MorphFrame> morph_frames(const CommonRefinement& r, const std::vector<std::array<double, 3>>& na,
+                                     const std::vector<std::array<double, 3>>& nb, int frames,
+                                     NormalInterpolation how) {
+  const std::launch one = std::launch::deferred;
+  const NormalEnds ends = how == NormalInterpolation::Frames ? normal_ends(one, r, na, nb) : NormalEnds{};
+  return frames_on(one, r, ends, na, nb, frames, how);
 }
 
 std::vector<std::string> morph_files(const std::string& name) {
@@ -187,11 +249,12 @@ double bounding_box(const std::vector<Vec3>& p, Vec3& centre) {
 }
 
 // make_morph, with `while_checking` called on this thread with the frames
-// made while the correspondence is being checked on the other (morph()
+// (and the ends' bases, which section 5.2's normals of any further frames
+// need) while the correspondence is being checked on the other (morph()
 // renders its pictures there; they are staged, and committed only after
 // the check holds).
 MorphRun run_morph(const ConnectedMesh& ma, const ConnectedMesh& mb, const MorphOptions& o, const std::string& name,
-                   const std::function<void(const MorphRun&)>& while_checking) {
+                   const std::function<void(const MorphRun&, const NormalEnds&)>& while_checking) {
   check_morph_options(o);
   auto t0 = std::chrono::steady_clock::now();
   // The two maps are independent: B is drawn on a second thread while A is
@@ -239,9 +302,18 @@ MorphRun run_morph(const ConnectedMesh& ma, const ConnectedMesh& mb, const Morph
     fb[v] = rv[v].face_b;
     for (int k = 0; k < 3; ++k) wa[v][k] = rv[v].bary_a[k].get_d(), wb[v][k] = rv[v].bary_b[k].get_d();
   }
+  // The frames, half of them on a second thread.
+  t0 = std::chrono::steady_clock::now();
+  run.normals_a = surface_normals_at(run.a.disc, fa, wa);
+  run.normals_b = surface_normals_at(run.b.disc, fb, wb);
+  // (Made for section 5.2's normals also when the frames' are linear: the
+  // normals picture shows both.)
+  const NormalEnds ends = normal_ends(policy, run.refinement, run.normals_a, run.normals_b);
+  run.frames = frames_on(policy, run.refinement, ends, run.normals_a, run.normals_b, o.frames, o.normals);
+  const double frames_ms = ms_since(t0);
   // The correspondence file's data, checked by the independent verifier
   // before anything is written (a run that cannot prove it writes nothing),
-  // on a second thread while this one interpolates the frames. The
+  // on a second thread while this one renders the pictures. The
   // refinement's vertices (exact rationals, the largest table) are lent to
   // the correspondence rather than copied, and returned.
   std::vector<RefinementVertex> lent = std::move(run.refinement.vertices);
@@ -261,12 +333,7 @@ MorphRun run_morph(const ConnectedMesh& ma, const ConnectedMesh& mb, const Morph
     c.ms = ms_since(c0);
     return c;
   });  // (waited for when destroyed, also on a throw below; deferred with one thread: run by get())
-  t0 = std::chrono::steady_clock::now();
-  run.normals_a = surface_normals_at(run.a.disc, fa, wa);
-  run.normals_b = surface_normals_at(run.b.disc, fb, wb);
-  run.frames = morph_frames(run.refinement, run.normals_a, run.normals_b, o.frames, o.normals);
-  const double frames_ms = ms_since(t0);
-  if (while_checking) while_checking(run);
+  if (while_checking) while_checking(run, ends);
   Checked checked = checking.get();
 #ifdef __GLIBC__
   malloc_trim(0);  // what the checking thread freed (its own arena)
@@ -332,7 +399,7 @@ MorphRun morph(const ConnectedMesh& ma, const ConnectedMesh& mb, const std::stri
   // The pictures render while the correspondence is checked (staged: they
   // are moved into place only once it holds).
   double pictures_ms = 0;
-  auto pictures = [&](const MorphRun& r) {
+  auto pictures = [&](const MorphRun& r, const NormalEnds& ends) {
     const auto p0 = std::chrono::steady_clock::now();
     TexturedMesh shape;
     shape.uv = r.overlay.uv;
@@ -348,11 +415,21 @@ MorphRun morph(const ConnectedMesh& ma, const ConnectedMesh& mb, const std::stri
     Image plain;
     plain.width = plain.height = 1;
     plain.rgb = {230, 230, 230};
+    // Both rows share the five frames' positions and the ends' bases.
+    std::vector<std::vector<Vec3>> points, normals[2];
+    for (int k = 0; k < 5; ++k) {
+      const double t = k / 4.0;
+      points.push_back(frame_points(r.refinement, t));
+      const int end = k == 0 ? 0 : k == 4 ? 1 : -1;
+      normals[0].push_back(frame_normals(r.refinement, ends, r.normals_a, r.normals_b, points.back(), t, end,
+                                         NormalInterpolation::Frames));
+      normals[1].push_back(frame_normals(r.refinement, ends, r.normals_a, r.normals_b, points.back(), t, end,
+                                         NormalInterpolation::Linear));
+    }
     std::vector<Image> rows;
-    for (NormalInterpolation how : {NormalInterpolation::Frames, NormalInterpolation::Linear}) {
-      const std::vector<MorphFrame> five = morph_frames(r.refinement, r.normals_a, r.normals_b, 5, how);
+    for (const auto& row : normals) {
       std::vector<FrameView> shaded;
-      for (const MorphFrame& f : five) shaded.push_back({&f.points, &f.normals});
+      for (int k = 0; k < 5; ++k) shaded.push_back({&points[k], &row[k]});
       rows.push_back(render_frames(shape, shaded, plain, ro));
     }
     write_png(normals_path, stack_vertically(rows));

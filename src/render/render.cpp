@@ -38,19 +38,24 @@ struct Camera {
   double radius = 1;
 };
 
-Camera fit_camera(const std::vector<std::array<double, 3>>& positions) {
+// The camera fitted to every point of the sets (not copied): their centroid,
+// the axes of their covariance, the largest distance from the centroid.
+Camera fit_camera(const std::vector<const std::vector<std::array<double, 3>>*>& sets) {
   Camera cam;
-  if (positions.empty()) return cam;
+  std::size_t n = 0;
   Eigen::Vector3d c = Eigen::Vector3d::Zero();
-  for (const auto& p : positions) c += Eigen::Vector3d(p[0], p[1], p[2]);
-  c /= static_cast<double>(positions.size());
+  for (const auto* set : sets)
+    for (const auto& p : *set) c += Eigen::Vector3d(p[0], p[1], p[2]), ++n;
+  if (n == 0) return cam;
+  c /= static_cast<double>(n);
   Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
   double radius = 0;
-  for (const auto& p : positions) {
-    Eigen::Vector3d d = Eigen::Vector3d(p[0], p[1], p[2]) - c;
-    cov += d * d.transpose();
-    radius = std::max(radius, d.norm());
-  }
+  for (const auto* set : sets)
+    for (const auto& p : *set) {
+      Eigen::Vector3d d = Eigen::Vector3d(p[0], p[1], p[2]) - c;
+      cov += d * d.transpose();
+      radius = std::max(radius, d.norm());
+    }
   Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(cov);
   cam.centre = c;
   cam.axis = es.eigenvectors().col(0);   // least spread
@@ -59,6 +64,8 @@ Camera fit_camera(const std::vector<std::array<double, 3>>& positions) {
   cam.radius = radius > 0 ? radius : 1;
   return cam;
 }
+
+Camera fit_camera(const std::vector<std::array<double, 3>>& positions) { return fit_camera({&positions}); }
 
 const std::vector<std::array<double, 3>> kNoNormals;
 
@@ -93,6 +100,13 @@ void draw_view(Image& out, int x_offset, int S, const TexturedMesh& mesh, const 
       sy[k] = 0.5 * S - focal * d.dot(up) * iz[k];
     }
     if (behind) continue;
+    // The pixels whose centres (x + 0.5, y + 0.5) lie in the triangle's
+    // bounding box: none for most faces of a dense mesh in a small view.
+    const int x0 = std::max(0, static_cast<int>(std::ceil(std::min({sx[0], sx[1], sx[2]}) - 0.5)));
+    const int x1 = std::min(S - 1, static_cast<int>(std::floor(std::max({sx[0], sx[1], sx[2]}) - 0.5)));
+    const int y0 = std::max(0, static_cast<int>(std::ceil(std::min({sy[0], sy[1], sy[2]}) - 0.5)));
+    const int y1 = std::min(S - 1, static_cast<int>(std::floor(std::max({sy[0], sy[1], sy[2]}) - 0.5)));
+    if (x0 > x1 || y0 > y1) continue;
     Eigen::Vector3d n = (P[1] - P[0]).cross(P[2] - P[0]);
     double nn = n.norm();
     const double flat_shade = nn > 0 ? 0.3 + 0.7 * std::abs(n.dot(fwd)) / nn : 0.3;
@@ -108,10 +122,6 @@ void draw_view(Image& out, int x_offset, int S, const TexturedMesh& mesh, const 
     const auto& U2 = mesh.uv[mesh.uv_faces[f][2]];
     double area = (sx[1] - sx[0]) * (sy[2] - sy[0]) - (sx[2] - sx[0]) * (sy[1] - sy[0]);
     if (area == 0) continue;
-    int x0 = std::max(0, static_cast<int>(std::floor(std::min({sx[0], sx[1], sx[2]}))));
-    int x1 = std::min(S - 1, static_cast<int>(std::ceil(std::max({sx[0], sx[1], sx[2]}))));
-    int y0 = std::max(0, static_cast<int>(std::floor(std::min({sy[0], sy[1], sy[2]}))));
-    int y1 = std::min(S - 1, static_cast<int>(std::ceil(std::max({sy[0], sy[1], sy[2]}))));
     for (int y = y0; y <= y1; ++y)
       for (int x = x0; x <= x1; ++x) {
         double px = x + 0.5, py = y + 0.5;
@@ -186,11 +196,11 @@ Image render_frames(const TexturedMesh& shape, const std::vector<FrameView>& fra
   const int S = options.view_size;
   Image out = blank(S * static_cast<int>(std::max<std::size_t>(1, frames.size())), S);
   if (frames.empty()) return out;
-  std::vector<std::array<double, 3>> all;
-  for (const auto& f : frames) all.insert(all.end(), f.positions->begin(), f.positions->end());
-  if (all.empty()) return out;
-  const Camera cam = fit_camera(all);
-  all = {};
+  std::vector<const std::vector<std::array<double, 3>>*> sets;
+  std::size_t points = 0;
+  for (const auto& f : frames) sets.push_back(f.positions), points += f.positions->size();
+  if (points == 0) return out;
+  const Camera cam = fit_camera(sets);
   for (std::size_t m = 0; m < frames.size(); ++m)
     draw_view(out, static_cast<int>(m) * S, S, shape, texture, cam, 0, frames[m].positions, frames[m].normals);
   return out;

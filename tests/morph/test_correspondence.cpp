@@ -12,6 +12,7 @@
 #include <cmath>
 #include <cstring>
 #include <fstream>
+#include <functional>
 #include <memory>
 #include <sstream>
 
@@ -146,6 +147,52 @@ TEST(Correspondence, OneBarycentricCoordinateChangedFails) {
     }
   }
   expect_fails(verify_lines(lines, "bary"), "every refinement vertex is one point of the square");
+}
+
+namespace {
+// The file's lines with `change` applied to the first two coordinates in A
+// of the first vertex where both are positive.
+std::vector<std::string> with_two_coordinates_changed(
+    const std::function<void(mpq_class&, mpq_class&)>& change) {
+  auto lines = lines_of(morph_once().file);
+  const std::size_t r = section_start(lines, "refinement ");
+  for (std::size_t i = r; i < lines.size() && lines[i].rfind("r ", 0) == 0; ++i) {
+    auto t = split(lines[i]);
+    mpq_class x0(t[2]), x1(t[3]);
+    x0.canonicalize();
+    x1.canonicalize();
+    if (x0 > 0 && x1 > 0) {
+      change(x0, x1);
+      t[2] = x0.get_str();
+      t[3] = x1.get_str();
+      lines[i] = join(t);
+      return lines;
+    }
+  }
+  ADD_FAILURE() << "no vertex with two positive coordinates in A";
+  return lines;
+}
+}  // namespace
+
+TEST(Correspondence, AWeightMovedFarBelowDoublePrecisionFails) {
+  // The point moves by about 2^-200 of an edge: no double sees it, the
+  // integer check does.
+  const mpq_class tiny(mpz_class(1), mpz_class(1) << 200);
+  auto lines = with_two_coordinates_changed([&](mpq_class& x0, mpq_class& x1) {
+    const mpq_class d = std::min(x0, x1) * tiny;
+    x0 -= d;
+    x1 += d;
+  });
+  expect_fails(verify_lines(lines, "bary-tiny"), "every refinement vertex is one point of the square");
+  EXPECT_NE(verify_lines(lines, "bary-tiny").problem.find("through B's triangle"), std::string::npos);
+}
+
+TEST(Correspondence, CoordinatesSummingToOnePlusTwoToTheMinus200Fail) {
+  const mpq_class tiny(mpz_class(1), mpz_class(1) << 200);
+  auto lines = with_two_coordinates_changed([&](mpq_class& x0, mpq_class&) { x0 += tiny; });
+  const CorrespondenceVerdict v = verify_lines(lines, "bary-sum");
+  expect_fails(v, "every refinement vertex is one point of the square");
+  EXPECT_NE(v.problem.find("do not sum to 1"), std::string::npos) << v.problem;
 }
 
 TEST(Correspondence, ADroppedTriangleFails) {
@@ -352,7 +399,7 @@ TEST(Morph, GlbHoldsModifiedAWithModifiedBAsAMorphTarget) {
 }
 
 // make_morph writes nothing and gives the same morph on one thread as on
-// two; with fit_b the last frame is B moved and scaled onto A's bounding
+// two (the frames, positions and normals, also those of morph_frames); with fit_b the last frame is B moved and scaled onto A's bounding
 // box (checked on the frames' own boxes), and the correspondence, which is
 // of the maps, still holds.
 TEST(Morph, InMemoryOnOneOrTwoThreadsAndFittedOntoAsBox) {
@@ -370,7 +417,15 @@ TEST(Morph, InMemoryOnOneOrTwoThreadsAndFittedOntoAsBox) {
   const MorphRun serial = make_morph(a, b, o);
   EXPECT_TRUE(serial.correspondence.holds);
   ASSERT_EQ(serial.frames.size(), plain.frames.size());
-  for (std::size_t k = 0; k < plain.frames.size(); ++k) EXPECT_EQ(serial.frames[k].points, plain.frames[k].points) << k;
+  // The frames, made half on each thread, are morph_frames' on one.
+  const std::vector<MorphFrame> again =
+      morph_frames(plain.refinement, plain.normals_a, plain.normals_b, o.frames, o.normals);
+  for (std::size_t k = 0; k < plain.frames.size(); ++k) {
+    EXPECT_EQ(serial.frames[k].points, plain.frames[k].points) << k;
+    EXPECT_EQ(serial.frames[k].normals, plain.frames[k].normals) << k;
+    EXPECT_EQ(again[k].points, plain.frames[k].points) << k;
+    EXPECT_EQ(again[k].normals, plain.frames[k].normals) << k;
+  }
   EXPECT_EQ(serial.refinement.triangles, plain.refinement.triangles);
   o.threads = 3;
   EXPECT_THROW(make_morph(a, b, o), Unsupported);
