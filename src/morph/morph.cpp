@@ -46,34 +46,38 @@ double ms_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
 }
 
-// The local basis (e, b, n) of every vertex from positions p, or invalid
-// where the average face normal vanishes or the edge is parallel to it.
+// Per vertex of the triangles at positions p, the sum of the triangles'
+// normals around it, each twice its area long (area weights).
+std::vector<Vec3> normal_sums(const std::vector<std::array<std::uint32_t, 3>>& tris, const std::vector<Vec3>& p) {
+  std::vector<Vec3> sum(p.size(), Vec3{0, 0, 0});
+  for (const auto& t : tris) {
+    const Vec3 c = cross(sub(p[t[1]], p[t[0]]), sub(p[t[2]], p[t[0]]));
+    for (auto v : t) sum[v] = add(sum[v], c);
+  }
+  return sum;
+}
+
+// The local basis (e, b, n) of vertex v from its normal sum, or invalid
+// where the average face normal vanishes or the edge to first[v] is
+// parallel to it (only a valid basis's fields are used).
 struct Basis {
   Vec3 e, b, n;
   bool valid = false;
 };
-std::vector<Basis> bases(const std::vector<std::array<std::uint32_t, 3>>& tris, const std::vector<std::uint32_t>& first,
-                         const std::vector<Vec3>& p) {
-  std::vector<Vec3> sum(p.size(), Vec3{0, 0, 0});
-  for (const auto& t : tris) {
-    const Vec3 c = cross(sub(p[t[1]], p[t[0]]), sub(p[t[2]], p[t[0]]));  // twice the area: area weights
-    for (auto v : t) sum[v] = add(sum[v], c);
-  }
-  std::vector<Basis> out(p.size());
-  for (std::size_t v = 0; v < p.size(); ++v) {
-    const double l = norm(sum[v]);
-    if (!(l > 0) || first[v] == UINT32_MAX) continue;
-    Basis& B = out[v];
-    B.n = scaled(sum[v], 1 / l);
-    const Vec3 e = sub(p[first[v]], p[v]);
-    const Vec3 ep = sub(e, scaled(B.n, dot(e, B.n)));
-    const double le = norm(ep);
-    if (!(le > 1e-12 * norm(e))) continue;
-    B.e = scaled(ep, 1 / le);
-    B.b = cross(B.n, B.e);
-    B.valid = true;
-  }
-  return out;
+Basis basis_at(std::size_t v, const std::vector<Vec3>& sum, const std::vector<std::uint32_t>& first,
+               const std::vector<Vec3>& p) {
+  Basis B;
+  const double l = norm(sum[v]);
+  if (!(l > 0) || first[v] == UINT32_MAX) return B;
+  B.n = scaled(sum[v], 1 / l);
+  const Vec3 e = sub(p[first[v]], p[v]);
+  const Vec3 ep = sub(e, scaled(B.n, dot(e, B.n)));
+  const double le = norm(ep);
+  if (!(le > 1e-12 * norm(e))) return B;
+  B.e = scaled(ep, 1 / le);
+  B.b = cross(B.n, B.e);
+  B.valid = true;
+  return B;
 }
 
 void write_frame_obj(const std::string& path, const MorphFrame& f, const std::vector<std::array<std::uint32_t, 3>>& tris,
@@ -115,15 +119,15 @@ std::vector<std::array<double, 3>> surface_normals_at(const Disc& disc, const st
 namespace {
 
 // What every frame's normals need from the two ends, made once per set of
-// frames: the edge of each vertex's basis, each end's basis, and each end's
-// normal in its own basis (empty for linear interpolation).
+// frames: the edge of each vertex's basis, whether both ends' bases are
+// valid there, and each end's normal in its own basis.
 struct NormalEnds {
   std::vector<std::uint32_t> first;
-  std::vector<Basis> ba, bb;
+  std::vector<std::uint8_t> valid;
   std::vector<Vec3> ca, cb;
 };
 
-// With `policy` async, B's basis is made on a second thread.
+// With `policy` async, B's end is made on a second thread.
 NormalEnds normal_ends(std::launch policy, const CommonRefinement& r, const std::vector<Vec3>& na,
                        const std::vector<Vec3>& nb) {
   NormalEnds e;
@@ -132,17 +136,24 @@ NormalEnds normal_ends(std::launch policy, const CommonRefinement& r, const std:
   for (const auto& t : r.triangles)
     for (int k = 0; k < 3; ++k)
       if (e.first[t[k]] == UINT32_MAX) e.first[t[k]] = t[(k + 1) % 3];
-  std::future<void> b = std::async(policy, [&] {
-    e.bb = bases(r.triangles, e.first, r.on_b);
-    e.cb.resize(nV);
-    for (std::size_t v = 0; v < nV; ++v)
-      if (e.bb[v].valid) e.cb[v] = {dot(nb[v], e.bb[v].e), dot(nb[v], e.bb[v].b), dot(nb[v], e.bb[v].n)};
-  });
-  e.ba = bases(r.triangles, e.first, r.on_a);
-  e.ca.resize(nV);
-  for (std::size_t v = 0; v < nV; ++v)
-    if (e.ba[v].valid) e.ca[v] = {dot(na[v], e.ba[v].e), dot(na[v], e.ba[v].b), dot(na[v], e.ba[v].n)};
+  // An end's normal coordinates, and whether its basis is valid, per vertex.
+  auto end = [&](const std::vector<Vec3>& p, const std::vector<Vec3>& n, std::vector<Vec3>& c,
+                 std::vector<std::uint8_t>& valid) {
+    const std::vector<Vec3> sum = normal_sums(r.triangles, p);
+    c.resize(nV);
+    valid.assign(nV, 0);
+    for (std::size_t v = 0; v < nV; ++v) {
+      const Basis B = basis_at(v, sum, e.first, p);
+      if (!B.valid) continue;
+      c[v] = {dot(n[v], B.e), dot(n[v], B.b), dot(n[v], B.n)};
+      valid[v] = 1;
+    }
+  };
+  std::vector<std::uint8_t> valid_b;
+  std::future<void> b = std::async(policy, [&] { end(r.on_b, nb, e.cb, valid_b); });
+  end(r.on_a, na, e.ca, e.valid);
   b.get();
+  for (std::size_t v = 0; v < nV; ++v) e.valid[v] &= valid_b[v];
   return e;
 }
 
@@ -162,16 +173,17 @@ std::vector<Vec3> frame_normals(const CommonRefinement& r, const NormalEnds& end
   if (end == 1) return nb;
   const std::size_t nV = p.size();
   const bool frames = how == NormalInterpolation::Frames;
-  const std::vector<Basis> bt = frames ? bases(r.triangles, ends.first, p) : std::vector<Basis>();
+  const std::vector<Vec3> sum = frames ? normal_sums(r.triangles, p) : std::vector<Vec3>();
   std::vector<Vec3> out(nV);
   for (std::size_t v = 0; v < nV; ++v) {
     const Vec3 linear = unit(add(scaled(na[v], 1 - t), scaled(nb[v], t)));
-    if (frames && ends.ba[v].valid && ends.bb[v].valid && bt[v].valid) {
+    const Basis bt = frames ? basis_at(v, sum, ends.first, p) : Basis{};
+    if (frames && ends.valid[v] && bt.valid) {
       const Vec3 c = add(scaled(ends.ca[v], 1 - t), scaled(ends.cb[v], t));
-      const Vec3 n = unit(add(add(scaled(bt[v].e, c[0]), scaled(bt[v].b, c[1])), scaled(bt[v].n, c[2])));
+      const Vec3 n = unit(add(add(scaled(bt.e, c[0]), scaled(bt.b, c[1])), scaled(bt.n, c[2])));
       out[v] = norm(n) > 0 ? n : linear;
     } else {
-      out[v] = norm(linear) > 0 ? linear : (frames && bt[v].valid ? bt[v].n : Vec3{0, 0, 1});
+      out[v] = norm(linear) > 0 ? linear : (bt.valid ? bt.n : Vec3{0, 0, 1});
     }
   }
   return out;
@@ -415,21 +427,19 @@ MorphRun morph(const ConnectedMesh& ma, const ConnectedMesh& mb, const std::stri
     Image plain;
     plain.width = plain.height = 1;
     plain.rgb = {230, 230, 230};
-    // Both rows share the five frames' positions and the ends' bases.
-    std::vector<std::vector<Vec3>> points, normals[2];
-    for (int k = 0; k < 5; ++k) {
-      const double t = k / 4.0;
-      points.push_back(frame_points(r.refinement, t));
-      const int end = k == 0 ? 0 : k == 4 ? 1 : -1;
-      normals[0].push_back(frame_normals(r.refinement, ends, r.normals_a, r.normals_b, points.back(), t, end,
-                                         NormalInterpolation::Frames));
-      normals[1].push_back(frame_normals(r.refinement, ends, r.normals_a, r.normals_b, points.back(), t, end,
-                                         NormalInterpolation::Linear));
-    }
+    // Both rows share the five frames' positions and the ends' bases; a
+    // row's normals are made, drawn and dropped in turn, the ends' own
+    // normals not copied.
+    std::vector<std::vector<Vec3>> points;
+    for (int k = 0; k < 5; ++k) points.push_back(frame_points(r.refinement, k / 4.0));
     std::vector<Image> rows;
-    for (const auto& row : normals) {
-      std::vector<FrameView> shaded;
-      for (int k = 0; k < 5; ++k) shaded.push_back({&points[k], &row[k]});
+    for (NormalInterpolation how : {NormalInterpolation::Frames, NormalInterpolation::Linear}) {
+      std::vector<std::vector<Vec3>> between;
+      for (int k = 1; k < 4; ++k)
+        between.push_back(frame_normals(r.refinement, ends, r.normals_a, r.normals_b, points[k], k / 4.0, -1, how));
+      std::vector<FrameView> shaded{{&points[0], &r.normals_a}};
+      for (int k = 1; k < 4; ++k) shaded.push_back({&points[k], &between[k - 1]});
+      shaded.push_back({&points[4], &r.normals_b});
       rows.push_back(render_frames(shape, shaded, plain, ro));
     }
     write_png(normals_path, stack_vertically(rows));
