@@ -296,7 +296,7 @@ MorphRun run_morph(const ConnectedMesh& ma, const ConnectedMesh& mb, const Morph
     throw NotCertified("morph: a map of " + name + " is not certified; no morph is written");
   run.overlay = overlay_drawings(run.a.disc, run.a.drawing, run.b.disc, run.b.drawing, false);
   t0 = std::chrono::steady_clock::now();
-  run.refinement = common_refinement(run.overlay, run.a.disc, run.a.drawing, run.b.disc, run.b.drawing);
+  run.refinement = common_refinement(run.overlay, run.a.disc, run.a.drawing, run.b.disc, run.b.drawing, o.threads);
   const double refine_ms = ms_since(t0);
   // The refinement holds every vertex of both surfaces, so these are the
   // surfaces' bounding boxes.

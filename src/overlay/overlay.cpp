@@ -23,6 +23,7 @@
 #include <chrono>
 #include <climits>
 #include <cmath>
+#include <future>
 
 #include "cutfold/error.hpp"
 #include "cutfold/exact/rational_points.hpp"
@@ -556,14 +557,16 @@ Overlay overlay_drawings(const Disc& a, const Drawing& da, const Disc& b, const 
 }
 
 CommonRefinement common_refinement(const Overlay& o, const Disc& a, const Drawing& da, const Disc& b,
-                                   const Drawing& db) {
+                                   const Drawing& db, int threads) {
   if (o.origin.size() != o.uv.size()) throw InternalError("common_refinement: the overlay has no point origins");
   const std::vector<Point> qa = exact_drawing_points(da), qb = exact_drawing_points(db);
   CommonRefinement r;
   r.vertices.resize(o.uv.size());
   r.on_a.resize(o.uv.size());
   r.on_b.resize(o.uv.size());
-  std::vector<char> done(o.uv.size(), 0);
+  // Per point, the first overlay face that has it as a corner: the face
+  // whose triangles of A and B its coordinates are in.
+  std::vector<std::uint32_t> face_of(o.uv.size(), UINT32_MAX);
   // Areal coordinates of p in triangle t of (disc, q): o_k over the total,
   // o_k the orientation of (corner k+1, corner k+2, p). Exact.
   auto areal = [](const Tri& t, const std::vector<Point>& q, const Point& p) {
@@ -580,7 +583,7 @@ CommonRefinement common_refinement(const Overlay& o, const Disc& a, const Drawin
   // Coordinates in triangle t from the point's origin on this side: a
   // corner (v0, no edge), a point of the edge v0 v1 at w, or neither.
   auto coordinates = [&](const Tri& t, bool vertex, bool edge, std::uint32_t v0, std::uint32_t v1, const mpq_class& w,
-                         const std::vector<Point>& q, const Point& p) {
+                         const std::vector<Point>& q, const auto& point) {
     std::array<mpq_class, 3> x{0, 0, 0};
     const int k0 = corner(t, v0), k1 = edge ? corner(t, v1) : -1;
     if (vertex && k0 >= 0) {
@@ -592,7 +595,7 @@ CommonRefinement common_refinement(const Overlay& o, const Disc& a, const Drawin
       x[k1] = w;
       return x;
     }
-    return areal(t, q, p);
+    return areal(t, q, point());
   };
   auto point_on = [](const Disc& d, const Tri& t, const std::array<mpq_class, 3>& w) {
     const auto& data = d.data();
@@ -610,28 +613,41 @@ CommonRefinement common_refinement(const Overlay& o, const Disc& a, const Drawin
       r.triangles.push_back({face.corners[0], face.corners[k], face.corners[k + 1]});
       r.triangle_face.push_back(f);
     }
-    const Tri& ta = a.triangles()[face.face_a];
-    const Tri& tb = b.triangles()[face.face_b];
-    for (auto c : face.corners) {
-      if (done[c]) continue;
-      done[c] = 1;
+    for (auto c : face.corners)
+      if (face_of[c] == UINT32_MAX) face_of[c] = f;
+  }
+  // Points from .. to - 1 (each writes only its own entries).
+  auto points = [&](std::size_t from, std::size_t to) {
+    for (std::size_t c = from; c < to; ++c) {
+      if (face_of[c] == UINT32_MAX) continue;  // a point no face has (none in an overlay of two drawings)
+      const OverlayFace& face = o.faces[face_of[c]];
+      const Tri& ta = a.triangles()[face.face_a];
+      const Tri& tb = b.triangles()[face.face_b];
       const OverlayPointOrigin& g = o.origin[c];
       const bool crossing = g.kind == OverlayPointOrigin::Crossing;
       RefinementVertex& v = r.vertices[c];
       v.face_a = face.face_a;
       v.face_b = face.face_b;
-      // The point exactly, should areal coordinates be needed.
-      Point p;
-      if (g.kind == OverlayPointOrigin::AVertex) p = qa[g.a0];
-      else if (g.kind == OverlayPointOrigin::BVertex) p = qb[g.b0];
-      else
+      // The point exactly, made only should areal coordinates be needed
+      // (a crossing on an edge of both triangles never needs it).
+      auto point = [&]() -> Point {
+        if (g.kind == OverlayPointOrigin::AVertex) return qa[g.a0];
+        if (g.kind == OverlayPointOrigin::BVertex) return qb[g.b0];
+        Point p;
         for (int k = 0; k < 2; ++k) p[k] = qa[g.a0][k] + g.wa * (qa[g.a1][k] - qa[g.a0][k]);
-      v.bary_a = coordinates(ta, g.kind == OverlayPointOrigin::AVertex, crossing, g.a0, g.a1, g.wa, qa, p);
-      v.bary_b = coordinates(tb, g.kind == OverlayPointOrigin::BVertex, crossing, g.b0, g.b1, g.wb, qb, p);
+        return p;
+      };
+      v.bary_a = coordinates(ta, g.kind == OverlayPointOrigin::AVertex, crossing, g.a0, g.a1, g.wa, qa, point);
+      v.bary_b = coordinates(tb, g.kind == OverlayPointOrigin::BVertex, crossing, g.b0, g.b1, g.wb, qb, point);
       r.on_a[c] = point_on(a, ta, v.bary_a);
       r.on_b[c] = point_on(b, tb, v.bary_b);
     }
-  }
+  };
+  const std::size_t n = o.uv.size(), half = n / 2;
+  std::future<void> second = std::async(threads > 1 ? std::launch::async : std::launch::deferred,
+                                        [&] { points(half, n); });
+  points(0, half);
+  second.get();
   return r;
 }
 

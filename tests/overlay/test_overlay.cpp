@@ -127,6 +127,18 @@ void expect_overlay_invariants(const Disc& a, const Drawing& da, const Disc& b, 
       EXPECT_EQ(y, o.points[v][1]);
     }
   }
+  // Made on two threads, the same refinement.
+  const CommonRefinement r2 = common_refinement(o, a, da, b, db, 2);
+  EXPECT_EQ(r2.triangles, r.triangles);
+  EXPECT_EQ(r2.triangle_face, r.triangle_face);
+  EXPECT_EQ(r2.on_a, r.on_a);
+  EXPECT_EQ(r2.on_b, r.on_b);
+  ASSERT_EQ(r2.vertices.size(), r.vertices.size());
+  for (std::size_t v = 0; v < r.vertices.size(); ++v) {
+    EXPECT_EQ(r2.vertices[v].face_a, r.vertices[v].face_a);
+    EXPECT_EQ(r2.vertices[v].face_b, r.vertices[v].face_b);
+    EXPECT_TRUE(r2.vertices[v].bary_a == r.vertices[v].bary_a && r2.vertices[v].bary_b == r.vertices[v].bary_b) << v;
+  }
   // The refinement's triangles cover the faces: as many as corners - 2 per face.
   std::size_t expect = 0;
   for (const auto& f : o.faces) expect += f.corners.size() - 2;

@@ -82,7 +82,10 @@ struct CommonRefinement {
   std::vector<RefinementVertex> vertices;               // per overlay point
   std::vector<std::array<double, 3>> on_a, on_b;        // per overlay point: its point on A and on B
 };
+// With threads = 2 the vertices' coordinates are made half on a second
+// thread (the same result). Cost: O(faces + points), a few rational
+// operations per point.
 CommonRefinement common_refinement(const Overlay& overlay, const Disc& a, const Drawing& da, const Disc& b,
-                                   const Drawing& db);
+                                   const Drawing& db, int threads = 1);
 
 }  // namespace cutfold
