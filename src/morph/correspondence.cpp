@@ -12,8 +12,8 @@
 
 #include <algorithm>
 #include <charconv>
-#include <cmath>
 #include <chrono>
+#include <cmath>
 #include <fstream>
 #include <map>
 #include <unordered_map>

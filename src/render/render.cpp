@@ -102,10 +102,13 @@ void draw_view(Image& out, int x_offset, int S, const TexturedMesh& mesh, const 
     if (behind) continue;
     // The pixels whose centres (x + 0.5, y + 0.5) lie in the triangle's
     // bounding box: none for most faces of a dense mesh in a small view.
-    const int x0 = std::max(0, static_cast<int>(std::ceil(std::min({sx[0], sx[1], sx[2]}) - 0.5)));
-    const int x1 = std::min(S - 1, static_cast<int>(std::floor(std::max({sx[0], sx[1], sx[2]}) - 0.5)));
-    const int y0 = std::max(0, static_cast<int>(std::ceil(std::min({sy[0], sy[1], sy[2]}) - 0.5)));
-    const int y1 = std::min(S - 1, static_cast<int>(std::floor(std::max({sy[0], sy[1], sy[2]}) - 0.5)));
+    // (Clamped to the view before the cast: a point near the eye's plane
+    // projects far outside any int.)
+    const double lo = 0, hi = S - 1.0;
+    const int x0 = static_cast<int>(std::clamp(std::ceil(std::min({sx[0], sx[1], sx[2]}) - 0.5), lo, hi + 1));
+    const int x1 = static_cast<int>(std::clamp(std::floor(std::max({sx[0], sx[1], sx[2]}) - 0.5), lo - 1, hi));
+    const int y0 = static_cast<int>(std::clamp(std::ceil(std::min({sy[0], sy[1], sy[2]}) - 0.5), lo, hi + 1));
+    const int y1 = static_cast<int>(std::clamp(std::floor(std::max({sy[0], sy[1], sy[2]}) - 0.5), lo - 1, hi));
     if (x0 > x1 || y0 > y1) continue;
     Eigen::Vector3d n = (P[1] - P[0]).cross(P[2] - P[0]);
     double nn = n.norm();
