@@ -14,6 +14,7 @@
 #include "cutfold/draw/optimize.hpp"
 
 #include <Eigen/CholmodSupport>
+#include <Eigen/Dense>
 #include <Eigen/SparseCholesky>
 #include <Eigen/SparseCore>
 #include <algorithm>
@@ -157,6 +158,32 @@ OptimizeResult optimize_drawing(const Disc& disc, const BoundaryPlacement& place
     return reached;
   };
 
+  // The first s > 0 at which a triangle of y + s dir has zero area (Smith
+  // and Schaefer 2015: each signed area is a quadratic in s), at most 1 / 0.8.
+  auto flip_free_bound = [&](const std::vector<double>& y, const std::vector<double>& dir) {
+    double tmax = 1.0 / 0.8;
+    for (std::size_t t = 0; t < nF; ++t) {
+      const Mat2 X = X_of(t, y), dX = X_of(t, dir);
+      // det(X + s dX) = qa s^2 + qb s + qc, qc > 0.
+      const double qa = dX.det(), qb = X.a * dX.d + dX.a * X.d - X.b * dX.c - dX.b * X.c, qc = X.det();
+      double root = std::numeric_limits<double>::infinity();
+      if (std::abs(qa) < 1e-300 * std::abs(qb) || qa == 0) {
+        if (qb < 0) root = -qc / qb;
+      } else {
+        const double disc2 = qb * qb - 4 * qa * qc;
+        if (disc2 >= 0) {
+          const double sq = std::sqrt(disc2);
+          // Stable roots: q = -(qb + sign(qb) sq) / 2; roots q / qa and qc / q.
+          const double qq = -0.5 * (qb + (qb >= 0 ? sq : -sq));
+          for (double r : {qq / qa, qq != 0 ? qc / qq : std::numeric_limits<double>::infinity()})
+            if (r > 0) root = std::min(root, r);
+        }
+      }
+      tmax = std::min(tmax, root);
+    }
+    return tmax;
+  };
+
   // ---- The matrix pattern, once: each face couples its six coordinates
   // (the unknowns renumbered in the factorization's order).
   detail::Cholesky ldlt;
@@ -198,6 +225,7 @@ OptimizeResult optimize_drawing(const Disc& disc, const BoundaryPlacement& place
     }
     return false;
   };
+  bool newton = false;  // SLIM handed over to projected Newton
   for (int it = 0; it < o.max_iterations; ++it) {
     // ---- References (the surface itself when every face is within the bound).
     auto t0 = std::chrono::steady_clock::now();
@@ -265,26 +293,7 @@ OptimizeResult optimize_drawing(const Disc& disc, const BoundaryPlacement& place
     std::vector<double> dir(2 * nV, 0.0);
     for (std::size_t c = 0; c < 2 * nV; ++c)
       if (coord[c] != kNone) dir[c] = sol[coord[c]] - x[c];
-    double tmax = 1.0 / 0.8;
-    for (std::size_t t = 0; t < nF; ++t) {
-      const Mat2 X = X_of(t, x), dX = X_of(t, dir);
-      // det(X + s dX) = qa s^2 + qb s + qc, qc > 0.
-      const double qa = dX.det(), qb = X.a * dX.d + dX.a * X.d - X.b * dX.c - dX.b * X.c, qc = X.det();
-      double root = std::numeric_limits<double>::infinity();
-      if (std::abs(qa) < 1e-300 * std::abs(qb) || qa == 0) {
-        if (qb < 0) root = -qc / qb;
-      } else {
-        const double disc2 = qb * qb - 4 * qa * qc;
-        if (disc2 >= 0) {
-          const double sq = std::sqrt(disc2);
-          // Stable roots: q = -(qb + sign(qb) sq) / 2; roots q / qa and qc / q.
-          const double qq = -0.5 * (qb + (qb >= 0 ? sq : -sq));
-          for (double r : {qq / qa, qq != 0 ? qc / qq : std::numeric_limits<double>::infinity()})
-            if (r > 0) root = std::min(root, r);
-        }
-      }
-      tmax = std::min(tmax, root);
-    }
+    const double tmax = flip_free_bound(x, dir);
     double step = 0.8 * tmax;
     bool kept = false;
     double Enew = E;
@@ -325,6 +334,10 @@ OptimizeResult optimize_drawing(const Disc& disc, const BoundaryPlacement& place
     }
     ++res.iterations;
     if (o.progress) o.progress(res.iterations, E);
+    if (o.newton_switch > 0 && E < o.newton_below && gain < o.newton_switch * std::max(excess, 1e-12)) {
+      newton = true;
+      break;
+    }
     if (o.window > 0) {
       surface_lowest.push_back(lowest);
       const std::size_t w = static_cast<std::size_t>(o.window);
@@ -353,11 +366,139 @@ OptimizeResult optimize_drawing(const Disc& disc, const BoundaryPlacement& place
     small = gain < o.tolerance * std::max(excess, 1e-12) ? small + 1 : 0;
     if (small >= o.patience && !next_phase()) break;
   }
+  if (newton) {
+    // ---- Projected Newton on the surface's energy: per face the gradient
+    // and the positive semidefinite Hessian in J (symmetric_dirichlet),
+    // through J = X D to its six coordinates, into the same pattern; a
+    // small multiple of the mean diagonal keeps the sum definite. Each step
+    // is the flip-free bound's (at most the whole Newton step), halved until
+    // the energy drops enough (Armijo) and the certificate accepts it.
+    Eigen::VectorXd g(n);
+    std::vector<std::uint32_t> diagonal(n);  // where each unknown's diagonal entry is in the values
+    for (std::uint32_t k = 0; k < n; ++k) diagonal[k] = K.outerIndexPtr()[k + 1] - 1;  // upper: last in its column
+    int slow = 0;
+    while (res.iterations < o.max_iterations) {
+      auto t0 = std::chrono::steady_clock::now();
+      g.setZero();
+      std::fill(K.valuePtr(), K.valuePtr() + K.nonZeros(), 0.0);
+      for (std::size_t t = 0; t < nF; ++t) {
+        const Mat2 J = mul(X_of(t, x), D[t]);
+        const FaceEnergy fe = symmetric_dirichlet({J.a, J.b, J.c, J.d});
+        const Eigen::Map<const Eigen::Vector4d> df(fe.gradient.data());
+        const Eigen::Map<const Eigen::Matrix<double, 4, 4, Eigen::RowMajor>> H(fe.hessian.data());
+        // J's entries in the face's coordinates (u of corners 0, 1, 2, then v).
+        const Mat2& M = D[t];
+        const double cu[3] = {-(M.a + M.c), M.a, M.c}, cb[3] = {-(M.b + M.d), M.b, M.d};
+        Eigen::Matrix<double, 4, 6> Dm = Eigen::Matrix<double, 4, 6>::Zero();
+        for (int k = 0; k < 3; ++k) {
+          Dm(0, k) = cu[k];
+          Dm(1, k) = cb[k];
+          Dm(2, 3 + k) = cu[k];
+          Dm(3, 3 + k) = cb[k];
+        }
+        const Eigen::Matrix<double, 6, 1> gx = area[t] * Dm.transpose() * df;
+        const Eigen::Matrix<double, 6, 6> Hx = area[t] * Dm.transpose() * H * Dm;
+        const auto& tri = dd.triangles[t];
+        for (int p = 0; p < 6; ++p) {
+          const std::uint32_t cp = coord[2 * tri[p % 3] + p / 3];
+          if (cp == kNone) continue;
+          g[cp] += gx[p];
+          for (int q = 0; q < 6; ++q) {
+            const int sl = slot[36 * t + 6 * p + q];
+            if (sl >= 0) K.valuePtr()[sl] += Hx(p, q);
+          }
+        }
+      }
+      double mean = 0;
+      for (std::uint32_t k = 0; k < n; ++k) mean += K.valuePtr()[diagonal[k]];
+      const double shift = 1e-8 * std::max(mean / n, 1e-300);
+      for (std::uint32_t k = 0; k < n; ++k) K.valuePtr()[diagonal[k]] += shift;
+      res.assemble_ms += ms_since(t0);
+      t0 = std::chrono::steady_clock::now();
+      ldlt.factorize(K);
+      res.factor_ms += ms_since(t0);
+      if (ldlt.info() != Eigen::Success) break;
+      t0 = std::chrono::steady_clock::now();
+      const Eigen::VectorXd sol = ldlt.solve(-g);
+      res.solve_ms += ms_since(t0);
+      if (!sol.allFinite()) break;
+      std::vector<double> dir(2 * nV, 0.0);
+      double slope = 0;  // of the energy per unit area along dir
+      for (std::size_t c = 0; c < 2 * nV; ++c)
+        if (coord[c] != kNone) dir[c] = sol[coord[c]], slope += g[coord[c]] * sol[coord[c]];
+      slope /= target;
+      if (!(slope < 0)) break;
+      double step = std::min(1.0, 0.8 * flip_free_bound(x, dir));
+      bool kept = false;
+      double Enew = E;
+      for (int tries = 0; tries < 40 && step > 1e-14; ++tries, step /= 2) {
+        for (std::size_t c = 0; c < 2 * nV; ++c) y[c] = coord[c] == kNone ? x[c] : x[c] + step * dir[c];
+        Enew = energy(y);
+        if (!(Enew < E && Enew <= E + 1e-4 * step * slope)) continue;
+        Drawing cand = detail::drawing_of(y, start.method);
+        t0 = std::chrono::steady_clock::now();
+        const bool ok = o.accept(cand);
+        res.certify_ms += ms_since(t0);
+        if (!ok) {
+          ++res.rejected;
+          continue;
+        }
+        res.drawing.uv = std::move(cand.uv);
+        kept = true;
+        break;
+      }
+      if (!kept) break;
+      x.swap(y);
+      const double gain = E - Enew, excess = E - 4.0;
+      E = res.energy = Enew;
+      if (E < lowest) {
+        lowest = E;
+        lowest_uv = res.drawing.uv;
+      }
+      ++res.iterations;
+      ++res.newton_iterations;
+      if (o.progress) o.progress(res.iterations, E);
+      slow = gain < o.tolerance * std::max(excess, 1e-12) ? slow + 1 : 0;
+      if (slow >= o.patience) break;
+    }
+  }
   if (lowest < res.energy) {
     res.drawing.uv = std::move(lowest_uv);
     res.energy = lowest;
   }
   return res;
+}
+
+FaceEnergy symmetric_dirichlet(const std::array<double, 4>& j) {
+  // With F = |J|^2, d = det J, C = dd/dJ = (d, -c, -b, a) and Q = d^2 d/dJ^2:
+  //   f = F (1 + d^-2),  df = 2 (1 + d^-2) J - 2 F d^-3 C,
+  //   d^2 f = 2 (1 + d^-2) I - 4 d^-3 (J C^T + C J^T) + 6 F d^-4 C C^T - 2 F d^-3 Q.
+  FaceEnergy out;
+  const Eigen::Vector4d J(j[0], j[1], j[2], j[3]), C(j[3], -j[2], -j[1], j[0]);
+  const double d = j[0] * j[3] - j[1] * j[2], F = J.squaredNorm();
+  const double id = 1 / d, id2 = id * id, id3 = id2 * id;
+  Eigen::Matrix4d Q = Eigen::Matrix4d::Zero();
+  Q(0, 3) = Q(3, 0) = 1;
+  Q(1, 2) = Q(2, 1) = -1;
+  out.energy = F * (1 + id2);
+  const Eigen::Vector4d df = 2 * (1 + id2) * J - 2 * F * id3 * C;
+  Eigen::Matrix4d H = 2 * (1 + id2) * Eigen::Matrix4d::Identity() - 4 * id3 * (J * C.transpose() + C * J.transpose()) +
+                      6 * F * id2 * id2 * C * C.transpose() - 2 * F * id3 * Q;
+  // The twist: J's conformal part (E, H) has angle a2, R = rot(a2), and
+  // vec(R90 R) = (-sin a2, -cos a2, cos a2, -sin a2); s1, s2 = Q +- R from
+  // the conformal and anticonformal parts' lengths (as svd2 above).
+  const double Ec = (j[0] + j[3]) / 2, Hc = (j[2] - j[1]) / 2, Fa = (j[0] - j[3]) / 2, Ga = (j[2] + j[1]) / 2;
+  const double Qc = std::sqrt(Ec * Ec + Hc * Hc), Ra = std::sqrt(Fa * Fa + Ga * Ga);
+  const double s1 = Qc + Ra, s2 = Qc - Ra;
+  const double lambda = 2 - 2 * (1 / (s1 * s1 * s1) + 1 / (s2 * s2 * s2)) / (s1 + s2);
+  if (lambda < 0 && Qc > 0) {
+    const Eigen::Vector4d q = Eigen::Vector4d(-Hc, -Ec, Ec, -Hc) / (Qc * std::sqrt(2.0));
+    H -= lambda * q * q.transpose();
+  }
+  for (int k = 0; k < 4; ++k) out.gradient[k] = df[k];
+  for (int r = 0; r < 4; ++r)
+    for (int c = 0; c < 4; ++c) out.hessian[4 * r + c] = H(r, c);
+  return out;
 }
 
 }  // namespace cutfold

@@ -4,8 +4,10 @@
 // measurably better than the paper's method on an elongated shape.
 #include <gtest/gtest.h>
 
+#include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
+#include <random>
 
 #include <filesystem>
 
@@ -166,6 +168,8 @@ TEST(Optimizer, EveryKeptIterateIsBijectiveByTheIndependentChecker) {
   };
   OptimizeResult r = optimize_drawing(disc, place, start, o);
   ASSERT_GT(r.iterations, 0);
+  EXPECT_GT(r.newton_iterations, 0);  // the projected Newton steps are among them
+  EXPECT_LT(r.newton_iterations, r.iterations);
   EXPECT_EQ(kept.size(), static_cast<std::size_t>(r.iterations) + 1);  // the start, then each kept iterate
   EXPECT_LT(r.energy, r.start_energy);
   for (std::size_t i = 0; i < kept.size(); ++i) {
@@ -204,4 +208,77 @@ TEST(Optimizer, SlidingKeepsTheBoundaryOnItsSides) {
       break;
     }
   EXPECT_FALSE(certify_drawing(disc, off, &place).bijective);
+}
+
+namespace {
+// The symmetric Dirichlet energy computed another way: |J|^2 + |J^-1|^2
+// with the inverse formed explicitly.
+double sd_energy(const std::array<double, 4>& j) {
+  const double d = j[0] * j[3] - j[1] * j[2];
+  const double inv[4] = {j[3] / d, -j[1] / d, -j[2] / d, j[0] / d};
+  double e = 0;
+  for (int k = 0; k < 4; ++k) e += j[k] * j[k] + inv[k] * inv[k];
+  return e;
+}
+}  // namespace
+
+TEST(Optimizer, FaceEnergyGradientAndProjectedHessianAgreeWithFiniteDifferences) {
+  // Against central differences of the energy computed another way, and
+  // the Hessian's eigenvalues clamped at zero by a numerical eigensolver.
+  std::mt19937 rng(20261222);
+  std::uniform_real_distribution<double> angle(0, 2 * M_PI), logs(-1.5, 1.5);
+  int compressed = 0;
+  for (int it = 0; it < 4000; ++it) {
+    // J = rot(p) diag(s1, s2) rot(q), singular values from e^-1.5 to e^1.5.
+    const double p = angle(rng), q = angle(rng), s1 = std::exp(logs(rng)), s2 = std::exp(logs(rng));
+    const Eigen::Matrix2d U = Eigen::Rotation2Dd(p).toRotationMatrix(), V = Eigen::Rotation2Dd(q).toRotationMatrix();
+    const Eigen::Matrix2d Jm = U * Eigen::Vector2d(s1, s2).asDiagonal() * V;
+    const std::array<double, 4> j{Jm(0, 0), Jm(0, 1), Jm(1, 0), Jm(1, 1)};
+    SCOPED_TRACE("J = " + std::to_string(j[0]) + " " + std::to_string(j[1]) + " " + std::to_string(j[2]) + " " +
+                 std::to_string(j[3]));
+    const FaceEnergy fe = symmetric_dirichlet(j);
+    EXPECT_NEAR(fe.energy, sd_energy(j), 1e-12 * sd_energy(j));
+    const double h = 1e-4 * std::min(s1, s2);
+    auto at = [&](int a, double da, int b, double db) {
+      std::array<double, 4> x = j;
+      x[a] += da;
+      x[b] += db;
+      return sd_energy(x);
+    };
+    Eigen::Matrix4d H;
+    double gnorm = 0;
+    for (int a = 0; a < 4; ++a) gnorm = std::max(gnorm, std::abs(fe.gradient[a]));
+    for (int a = 0; a < 4; ++a) {
+      const double g = (at(a, h, a, 0) - at(a, -h, a, 0)) / (2 * h);
+      EXPECT_NEAR(fe.gradient[a], g, 1e-6 * std::max(gnorm, 1.0));
+      for (int b = 0; b < 4; ++b)
+        H(a, b) = (at(a, h, b, h) - at(a, h, b, -h) - at(a, -h, b, h) + at(a, -h, b, -h)) / (4 * h * h);
+    }
+    H = (H + H.transpose()) / 2;
+    Eigen::SelfAdjointEigenSolver<Eigen::Matrix4d> eig(H);
+    compressed += eig.eigenvalues()(0) < 0;
+    const Eigen::Matrix4d P =
+        eig.eigenvectors() * eig.eigenvalues().cwiseMax(0.0).asDiagonal() * eig.eigenvectors().transpose();
+    const Eigen::Map<const Eigen::Matrix<double, 4, 4, Eigen::RowMajor>> L(fe.hessian.data());
+    EXPECT_LT((L - P).norm(), 1e-4 * P.norm());
+    EXPECT_GE(Eigen::SelfAdjointEigenSolver<Eigen::Matrix4d>(L).eigenvalues()(0), -1e-9 * L.norm());
+  }
+  EXPECT_GT(compressed, 100);  // the clamp was exercised
+}
+
+TEST(Optimizer, NewtonTailEndsLowerThanSlimAloneInFewerIterations) {
+  Disc disc = split_chords(opened_plate(2, 1, 12345)).disc;
+  BoundaryPlacement place = place_boundary(disc, BoundaryShape::Square);
+  Drawing start = tutte_drawing(disc, place, TutteWeights::Uniform);
+  OptimizeOptions o;
+  o.accept = [&](const Drawing& d) { return certify_drawing(disc, d, &place).bijective; };
+  const OptimizeResult with_newton = optimize_drawing(disc, place, start, o);
+  o.newton_switch = 0;
+  const OptimizeResult slim = optimize_drawing(disc, place, start, o);
+  EXPECT_EQ(slim.newton_iterations, 0);
+  ASSERT_GT(with_newton.newton_iterations, 0);
+  EXPECT_LT(with_newton.energy, slim.energy);
+  EXPECT_LT(with_newton.iterations, slim.iterations);
+  auto v = checker::check_map(obj_map(disc, with_newton.drawing));
+  EXPECT_TRUE(v.bijective) << v.why;
 }

@@ -3,6 +3,7 @@
 // line search that keeps every triangle positive).
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <functional>
 #include <vector>
@@ -32,6 +33,20 @@ struct OptimizeOptions {
   // that bound (well-conditioned systems from starts with tiny faces).
   // K = progressive_bound; 0 or 1: plain SLIM against the surface.
   double progressive_bound = 8;
+  // Then projected Newton: once a SLIM iteration lowers the energy by less
+  // than newton_switch of its excess over 4 while the energy is below
+  // newton_below, the rest are Newton steps on the surface's energy with
+  // each face's Hessian made positive semidefinite (its one eigenvalue that
+  // can be negative clamped at 0), the same flip-free line search and the
+  // same certificate for every kept iterate; it stops after `patience`
+  // small gains in a row. From SLIM's crawl (steps held to a fraction of
+  // its direction by the flip barrier) Newton takes whole steps: over the
+  // closed meshes of CGAL's data set 0.75x the time, no map worse than 2.1%
+  // in L2 (README, "Decisions"). newton_switch = 0: SLIM alone. Below 1000
+  // because from higher energies Newton can settle in a worse minimum
+  // (mpi.off: L2 5.5 against 1.66 when switched at 1e5).
+  double newton_switch = 0.01;
+  double newton_below = 1000;
   bool slide_boundary = true;  // square: non-corner boundary vertices move along their own side (a circle stays fixed)
   // From this many unknowns on, each step's sparse Cholesky factorization
   // is CHOLMOD's supernodal one (dense blocks through whatever BLAS the
@@ -47,6 +62,7 @@ struct OptimizeOptions {
 struct OptimizeResult {
   Drawing drawing;          // of the iterates `accept` said yes to (the start included), the one of lowest energy
   int iterations = 0;       // iterates kept
+  int newton_iterations = 0;  // of them, the projected Newton steps
   int rejected = 0;         // steps `accept` refused (each was halved and retried)
   double start_energy = 0;  // symmetric Dirichlet, per unit of surface area (4 = isometric)
   double energy = 0;
@@ -84,5 +100,21 @@ struct OptimizeResult {
 // interior vertices) and O(F) work.
 OptimizeResult optimize_drawing(const Disc& disc, const BoundaryPlacement& placement, const Drawing& start,
                                 const OptimizeOptions& options);
+
+// One face's symmetric Dirichlet energy f(J) = |J|^2 (1 + 1 / det(J)^2)
+// at a 2x2 Jacobian J = {a, b, c, d} (row-major, det J > 0), its gradient
+// in (a, b, c, d), and its Hessian made positive semidefinite, as the
+// Newton phase of optimize_drawing uses them. Of the Hessian's four
+// eigenvalues three are positive for det J > 0 and the twist's,
+// 2 - 2 (s1^-3 + s2^-3) / (s1 + s2) on vec(R90 R) / sqrt 2 (s1, s2 the
+// singular values, R the rotation of J's polar decomposition, R90 the
+// quarter turn), is clamped at 0 (Smith, de Goes and Kim 2019;
+// proofs/optimized_drawing.md). Cost: O(1).
+struct FaceEnergy {
+  double energy = 0;
+  std::array<double, 4> gradient{};
+  std::array<double, 16> hessian{};  // row-major 4 x 4, symmetric, positive semidefinite
+};
+FaceEnergy symmetric_dirichlet(const std::array<double, 4>& J);
 
 }  // namespace cutfold
