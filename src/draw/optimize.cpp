@@ -184,6 +184,21 @@ OptimizeResult optimize_drawing(const Disc& disc, const BoundaryPlacement& place
     return tmax;
   };
 
+  // Whether the certificate accepts the drawing y; if it does, y becomes
+  // the result's drawing (the loop invariant's "accepted" iterate).
+  auto keep_if_certified = [&](const std::vector<double>& y) {
+    Drawing cand = detail::drawing_of(y, start.method);
+    const auto t0 = std::chrono::steady_clock::now();
+    const bool ok = o.accept(cand);
+    res.certify_ms += ms_since(t0);
+    if (!ok) {
+      ++res.rejected;
+      return false;
+    }
+    res.drawing.uv = std::move(cand.uv);
+    return true;
+  };
+
   // ---- The matrix pattern, once: each face couples its six coordinates
   // (the unknowns renumbered in the factorization's order).
   detail::Cholesky ldlt;
@@ -306,16 +321,10 @@ OptimizeResult optimize_drawing(const Disc& disc, const BoundaryPlacement& place
         step /= 2;
         continue;
       }
-      Drawing cand = detail::drawing_of(y, start.method);
-      t0 = std::chrono::steady_clock::now();
-      const bool ok = o.accept(cand);
-      res.certify_ms += ms_since(t0);
-      if (!ok) {
-        ++res.rejected;
+      if (!keep_if_certified(y)) {
         step /= 2;
         continue;
       }
-      res.drawing.uv = std::move(cand.uv);
       kept = true;
       break;
     }
@@ -435,15 +444,7 @@ OptimizeResult optimize_drawing(const Disc& disc, const BoundaryPlacement& place
         for (std::size_t c = 0; c < 2 * nV; ++c) y[c] = coord[c] == kNone ? x[c] : x[c] + step * dir[c];
         Enew = energy(y);
         if (!(Enew < E && Enew <= E + 1e-4 * step * slope)) continue;
-        Drawing cand = detail::drawing_of(y, start.method);
-        t0 = std::chrono::steady_clock::now();
-        const bool ok = o.accept(cand);
-        res.certify_ms += ms_since(t0);
-        if (!ok) {
-          ++res.rejected;
-          continue;
-        }
-        res.drawing.uv = std::move(cand.uv);
+        if (!keep_if_certified(y)) continue;
         kept = true;
         break;
       }
