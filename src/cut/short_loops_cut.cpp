@@ -272,7 +272,9 @@ CutGraph short_loops_cut(const ConnectedMesh& mesh) {
         more.genus_zero_slit = slit;
         return more;
       }
-    throw Unsupported(mesh.source() + ": short_loops_cut: the surface is a single triangle; the square needs 4 corners",
+    throw Unsupported(mesh.source() + ": short_loops_cut: the surface is a single triangle, with no edge to slit for "
+                                      "the fourth boundary vertex that every disc needs (one per corner of the square; "
+                                      "the circle placement uses the same cut)",
                       Location{mesh.source()});
   }
   return out;
