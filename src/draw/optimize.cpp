@@ -383,8 +383,7 @@ OptimizeResult optimize_drawing(const Disc& disc, const BoundaryPlacement& place
     // is the flip-free bound's (at most the whole Newton step), halved until
     // the energy drops enough (Armijo) and the certificate accepts it.
     Eigen::VectorXd g(n);
-    std::vector<std::uint32_t> diagonal(n);  // where each unknown's diagonal entry is in the values
-    for (std::uint32_t k = 0; k < n; ++k) diagonal[k] = K.outerIndexPtr()[k + 1] - 1;  // upper: last in its column
+    const std::vector<std::uint32_t> diagonal = detail::diagonal_slots(K);
     int slow = 0;
     while (res.iterations < o.max_iterations) {
       auto t0 = std::chrono::steady_clock::now();
@@ -395,16 +394,7 @@ OptimizeResult optimize_drawing(const Disc& disc, const BoundaryPlacement& place
         const FaceEnergy fe = symmetric_dirichlet({J.a, J.b, J.c, J.d});
         const Eigen::Map<const Eigen::Vector4d> df(fe.gradient.data());
         const Eigen::Map<const Eigen::Matrix<double, 4, 4, Eigen::RowMajor>> H(fe.hessian.data());
-        // J's entries in the face's coordinates (u of corners 0, 1, 2, then v).
-        const Mat2& M = D[t];
-        const double cu[3] = {-(M.a + M.c), M.a, M.c}, cb[3] = {-(M.b + M.d), M.b, M.d};
-        Eigen::Matrix<double, 4, 6> Dm = Eigen::Matrix<double, 4, 6>::Zero();
-        for (int k = 0; k < 3; ++k) {
-          Dm(0, k) = cu[k];
-          Dm(1, k) = cb[k];
-          Dm(2, 3 + k) = cu[k];
-          Dm(3, 3 + k) = cb[k];
-        }
+        const Eigen::Matrix<double, 4, 6> Dm = detail::jacobian_map(D[t]);
         const Eigen::Matrix<double, 6, 1> gx = area[t] * Dm.transpose() * df;
         const Eigen::Matrix<double, 6, 6> Hx = area[t] * Dm.transpose() * H * Dm;
         const auto& tri = dd.triangles[t];

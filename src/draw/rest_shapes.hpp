@@ -27,6 +27,22 @@ inline Mat2 mul(const Mat2& x, const Mat2& y) {
   return {x.a * y.a + x.b * y.c, x.a * y.b + x.b * y.d, x.c * y.a + x.d * y.c, x.c * y.b + x.d * y.d};
 }
 
+// J = X M as a linear map of the face's six coordinates (u of corners 0,
+// 1, 2, then v), J in row-major order (a, b, c, d): the chain rule's 4 x 6
+// matrix through which both Newton-type optimizers take a per-face
+// gradient and Hessian in J to the coordinates.
+inline Eigen::Matrix<double, 4, 6> jacobian_map(const Mat2& M) {
+  const double cu[3] = {-(M.a + M.c), M.a, M.c}, cb[3] = {-(M.b + M.d), M.b, M.d};
+  Eigen::Matrix<double, 4, 6> D = Eigen::Matrix<double, 4, 6>::Zero();
+  for (int k = 0; k < 3; ++k) {
+    D(0, k) = cu[k];
+    D(1, k) = cb[k];
+    D(2, 3 + k) = cu[k];
+    D(3, 3 + k) = cb[k];
+  }
+  return D;
+}
+
 struct RestShapes {
   // Per face: J_t = X_t inverse[t], X_t the uv edge vectors (x2 - x1, x3 - x1)
   // as columns; the flattened surface triangle maps to itself at J = I.
@@ -79,6 +95,14 @@ struct FacePattern {
 // Cost: O(F log F) plus the analysis.
 FacePattern ordered_face_pattern(const Disc& disc, std::vector<std::uint32_t>& coord, std::uint32_t n, Cholesky& c,
                                  std::uint32_t supernodal_unknowns);
+
+// Where each unknown's diagonal entry is in a face pattern's values (the
+// upper triangle: last in its column).
+inline std::vector<std::uint32_t> diagonal_slots(const Eigen::SparseMatrix<double>& upper) {
+  std::vector<std::uint32_t> d(static_cast<std::size_t>(upper.cols()));
+  for (std::size_t k = 0; k < d.size(); ++k) d[k] = static_cast<std::uint32_t>(upper.outerIndexPtr()[k + 1] - 1);
+  return d;
+}
 
 // A double drawing's coordinates interleaved (u of vertex v at 2v, v at
 // 2v + 1), the optimizers' unknowns, and back.

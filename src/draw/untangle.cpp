@@ -74,15 +74,8 @@ UntangleResult untangle_drawing(const Disc& disc, const BoundaryPlacement& place
   res.start_nonpositive = bad;
   if (n == 0) return res;
 
-  // Face t's coordinates in the pattern's order (u of corners 0, 1, 2, then
-  // v) and the coefficients of J in them: J.a = sum_k cu[k] u_k,
-  // J.b = sum_k cb[k] u_k, J.c = sum_k cu[k] v_k, J.d = sum_k cb[k] v_k.
+  // Face t's coordinates in the pattern's order (u of corners 0, 1, 2, then v).
   auto at = [&](std::size_t t, int i) { return 2 * dd.triangles[t][i % 3] + i / 3; };
-  auto coefficients = [&](std::size_t t, double cu[3], double cb[3]) {
-    const Mat2& M = rs.inverse[t];
-    cu[0] = -(M.a + M.c), cu[1] = M.a, cu[2] = M.c;
-    cb[0] = -(M.b + M.d), cb[1] = M.b, cb[2] = M.d;
-  };
   // Energy only (for the line search).
   auto energy = [&](const std::vector<double>& z, double eps) {
     ++res.evaluations;
@@ -126,15 +119,7 @@ UntangleResult untangle_drawing(const Disc& disc, const BoundaryPlacement& place
       const Eigen::Vector4d lam = eig.eigenvalues().cwiseMax(0.0);
       H = eig.eigenvectors() * lam.asDiagonal() * eig.eigenvectors().transpose();
       // Chain rule through J = D x: D is 4 x 6.
-      double cu[3], cb[3];
-      coefficients(t, cu, cb);
-      Eigen::Matrix<double, 4, 6> D = Eigen::Matrix<double, 4, 6>::Zero();
-      for (int k = 0; k < 3; ++k) {
-        D(0, k) = cu[k];
-        D(1, k) = cb[k];
-        D(2, 3 + k) = cu[k];
-        D(3, 3 + k) = cb[k];
-      }
+      const Eigen::Matrix<double, 4, 6> D = detail::jacobian_map(rs.inverse[t]);
       const Eigen::Matrix<double, 6, 1> gx = w * D.transpose() * df;
       const Eigen::Matrix<double, 6, 6> Hx = w * D.transpose() * H * D;
       for (int i = 0; i < 6; ++i) {
@@ -149,8 +134,7 @@ UntangleResult untangle_drawing(const Disc& disc, const BoundaryPlacement& place
     }
     return e;
   };
-  std::vector<std::uint32_t> diagonal(n);  // where each unknown's diagonal entry is in the values
-  for (std::uint32_t k = 0; k < n; ++k) diagonal[k] = pattern.matrix.outerIndexPtr()[k + 1] - 1;  // upper: last in its column
+  const std::vector<std::uint32_t> diagonal = detail::diagonal_slots(pattern.matrix);
 
   double eps = std::max(1e-3, std::abs(std::min(dmin, 0.0)));
   std::vector<double> trial(y.size());
