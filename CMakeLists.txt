@@ -38,8 +38,10 @@ find_package(Threads REQUIRED)  # morph draws its two maps at once
 find_library(GMP_LIBRARY gmp REQUIRED)
 find_library(GMPXX_LIBRARY gmpxx REQUIRED)
 find_library(MPFR_LIBRARY mpfr REQUIRED)
-# SuiteSparse's CHOLMOD (supernodal Cholesky) for the optimizer's systems.
+# SuiteSparse: CHOLMOD (sparse Cholesky) for the optimizer's systems, UMFPACK
+# (sparse LU) for the non-symmetric Tutte systems.
 find_library(CHOLMOD_LIBRARY cholmod REQUIRED)
+find_library(UMFPACK_LIBRARY umfpack REQUIRED)
 find_path(CHOLMOD_INCLUDE_DIR cholmod.h PATH_SUFFIXES suitesparse REQUIRED)
 
 # The CGAL data set (Debian package libcgal-demo) is shipped as a tarball;
@@ -111,7 +113,7 @@ target_include_directories(cutfold PRIVATE ${CHOLMOD_INCLUDE_DIR})
 target_link_libraries(cutfold
   PUBLIC CGAL::CGAL
   PRIVATE Eigen3::Eigen PNG::PNG nlohmann_json::nlohmann_json Threads::Threads
-          ${MPFR_LIBRARY} ${GMPXX_LIBRARY} ${GMP_LIBRARY} ${CHOLMOD_LIBRARY})
+          ${MPFR_LIBRARY} ${GMPXX_LIBRARY} ${GMP_LIBRARY} ${CHOLMOD_LIBRARY} ${UMFPACK_LIBRARY})
 
 # CGAL's exact overlay, the peer the tests and benchmarks check and measure
 # overlay_drawings against (not part of the library).

@@ -4,6 +4,11 @@
 #include <cmath>
 
 namespace cutfold::detail {
+namespace {
+// Above this many flops per factor entry under AMD's order, nested
+// dissection is tried too (ordered_face_pattern).
+constexpr double kNestedDissectionFlopsPerEntry = 100;
+}  // namespace
 
 RestShapes rest_shapes(const Disc& disc, const BoundaryPlacement& placement) {
   const auto& dd = disc.data();
@@ -101,7 +106,23 @@ FacePattern ordered_face_pattern(const Disc& disc, std::vector<std::uint32_t>& c
   if (!supernodal) {
     const FacePattern first = face_pattern(disc, coord, n);
     cholmod_sparse A = Eigen::viewAsCholmod(first.matrix.selfadjointView<Eigen::Upper>());
+    // AMD first (20 ms on 50k unknowns). When its factor costs many flops
+    // per entry, nested dissection (CHOLMOD's NESDIS, 4-6x AMD's analysis
+    // time) is tried as well and the order of fewer flops is kept: over
+    // the data set's large meshes NESDIS saved 12-30% of the
+    // factorizations' flops above 100 flops per entry (bunny00.off
+    // 6.1e8 -> 4.1e8, refined_elephant.off 6.3e8 -> 4.8e8) and lost up to
+    // 19% below it (diplodocus.off, 68), where it is not tried.
+    common.nmethods = 1;
+    common.method[0].ordering = CHOLMOD_AMD;
     cholmod_factor* L = cholmod_analyze(&A, &common);
+    if (L && common.fl > kNestedDissectionFlopsPerEntry * common.lnz) {
+      const double amd_flops = common.fl;
+      common.method[0].ordering = CHOLMOD_NESDIS;
+      cholmod_factor* nd = cholmod_analyze(&A, &common);
+      if (nd && common.fl < amd_flops) std::swap(L, nd);
+      if (nd) cholmod_free_factor(&nd, &common);
+    }
     if (L && L->Perm) {
       const int* perm = static_cast<const int*>(L->Perm);  // position k holds the old unknown perm[k]
       std::vector<std::uint32_t> position(n);

@@ -85,8 +85,9 @@ struct FacePattern {
 
 // The face pattern and the factorization `c`, set up (simplicial below
 // supernodal_unknowns, supernodal from there) and analysed for it.
-// Simplicial: CHOLMOD's own analysis (AMD or nested dissection,
-// postordered) picks a fill-reducing order once; coord's unknowns are
+// Simplicial: CHOLMOD's analysis picks a fill-reducing order once (AMD,
+// or its nested dissection when AMD's factor costs more than 100 flops
+// per entry and nested dissection's fewer; postordered); coord's unknowns are
 // renumbered in that order (coord is changed in place) and the matrix is
 // assembled already permuted, so that CHOLMOD, told the order is natural,
 // factorizes the assembled matrix as it is, without the permuted

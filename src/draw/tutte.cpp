@@ -10,8 +10,8 @@
 
 #include <Eigen/Sparse>
 #include <Eigen/SparseCholesky>
-#include <Eigen/SparseLU>
 #include <Eigen/OrderingMethods>
+#include <Eigen/UmfPackSupport>
 #include <gmpxx.h>
 #include <algorithm>
 #include <cmath>
@@ -66,8 +66,13 @@ struct TutteSolver::Impl {
   std::vector<double> diag;
   Eigen::SparseMatrix<double> L;
   Eigen::MatrixXd rhs;
+  // Non-symmetric systems by SuiteSparse's UMFPACK: the mean value
+  // system's LU took 85 ms on armadillo.off's 26k unknowns and 176 ms on
+  // refined_elephant.off's 44k, against 151 and 305 ms with Eigen's
+  // SparseLU (COLAMD). For the symmetric ones Eigen's and CHOLMOD's
+  // simplicial Cholesky took the same time (27-30 ms, 54-56 ms).
   Eigen::SimplicialLLT<Eigen::SparseMatrix<double>, Eigen::Lower, Eigen::AMDOrdering<int>> llt;
-  Eigen::SparseLU<Eigen::SparseMatrix<double>, Eigen::COLAMDOrdering<int>> lu;
+  Eigen::UmfPackLU<Eigen::SparseMatrix<double>> lu;
   int stretch_iterations = 0;
 
   Eigen::MatrixXd solve(const Eigen::MatrixXd& b) { return symmetric ? Eigen::MatrixXd(llt.solve(b)) : Eigen::MatrixXd(lu.solve(b)); }

@@ -30,8 +30,8 @@ struct TutteStats {
 // Laplacian restricted to interior vertices. All weights are positive (a
 // weight is at least 1e-12 of its row's mean). Uniform and length weights
 // make L symmetric positive definite: Eigen's SimplicialLLT (AMD ordering);
-// mean value and stretch weights are not symmetric: Eigen's SparseLU
-// (COLAMD). One factorization serves both coordinates. Stretch weights run
+// mean value and stretch weights are not symmetric: SuiteSparse's UMFPACK
+// LU. One factorization serves both coordinates. Stretch weights run
 // up to 6 reweighting rounds, each a new factorization.
 // Theorem relied on (Tutte 1963; Floater 2003; proofs/tutte_floater.md):
 // with positive weights, a convex boundary polygon and no interior edge with
