@@ -36,37 +36,7 @@ double ms_since(std::chrono::steady_clock::time_point t0) {
 
 using detail::Mat2;
 using detail::mul;
-
-// Singular value decomposition of a 2x2 matrix, J = U diag(s1, s2) V with
-// U = rot(phi), V = rot(theta) rotations (det J > 0 assumed, so s2 > 0):
-// the closed form from J's split into a conformal part (E, H) and an
-// anticonformal part (F, G). With a1 the angle of (F, G) and a2 that of
-// (E, H), phi = (a2 + a1) / 2 and theta = (a2 - a1) / 2; no angle is
-// formed: e^(i phi) is a square root of e^(i a1) e^(i a2), and
-// e^(i theta) = e^(i a2) e^(-i phi), so U V = rot(a2) and U V^-1 = rot(a1), as
-// complex products (either root will do: U and V change sign together).
-void svd2(const Mat2& J, Mat2& U, double& s1, double& s2, Mat2& V) {
-  const double E = (J.a + J.d) / 2, F = (J.a - J.d) / 2, G = (J.c + J.b) / 2, H = (J.c - J.b) / 2;
-  const double Q = std::sqrt(E * E + H * H), R = std::sqrt(F * F + G * G);
-  s1 = Q + R;
-  s2 = Q - R;
-  // Unit complex numbers e^(i a1), e^(i a2) (angle 0 for a zero part, as atan2(0, 0)).
-  const double c1 = R > 0 ? F / R : 1, n1 = R > 0 ? G / R : 0;
-  const double c2 = Q > 0 ? E / Q : 1, n2 = Q > 0 ? H / Q : 0;
-  const double c = c1 * c2 - n1 * n2, n = n1 * c2 + c1 * n2;  // e^(i (a1 + a2))
-  // Its square root, by the half-angle formula on the better-conditioned side.
-  double cp, sp;
-  if (c >= 0) {
-    cp = std::sqrt((1 + c) / 2);
-    sp = n / (2 * cp);
-  } else {
-    sp = std::sqrt((1 - c) / 2);
-    cp = n / (2 * sp);
-  }
-  const double ct = c2 * cp + n2 * sp, st = n2 * cp - c2 * sp;  // e^(i a2) e^(-i phi)
-  U = {cp, -sp, sp, cp};
-  V = {ct, -st, st, ct};
-}
+using detail::svd2;
 
 }  // namespace
 
@@ -461,34 +431,19 @@ OptimizeResult optimize_drawing(const Disc& disc, const BoundaryPlacement& place
 }
 
 FaceEnergy symmetric_dirichlet(const std::array<double, 4>& j) {
-  // With F = |J|^2, d = det J, C = dd/dJ = (d, -c, -b, a) and Q = d^2 d/dJ^2:
-  //   f = F (1 + d^-2),  df = 2 (1 + d^-2) J - 2 F d^-3 C,
-  //   d^2 f = 2 (1 + d^-2) I - 4 d^-3 (J C^T + C J^T) + 6 F d^-4 C C^T - 2 F d^-3 Q.
-  FaceEnergy out;
-  const Eigen::Vector4d J(j[0], j[1], j[2], j[3]), C(j[3], -j[2], -j[1], j[0]);
-  const double d = j[0] * j[3] - j[1] * j[2], F = J.squaredNorm();
+  // f = a (1 + d^-2) with a = |J|^2, d = det J, C = cof J (= dd/dJ):
+  //   df = 2 (1 + d^-2) J - 2 a d^-3 C;
+  //   f_a = 1 + d^-2, f_d = -2 a d^-3, f_aa = 0, f_ad = -2 d^-3, f_dd = 6 a d^-4.
+  const Mat2 J{j[0], j[1], j[2], j[3]};
+  const double d = J.det(), a = J.frob2();
   const double id = 1 / d, id2 = id * id, id3 = id2 * id;
-  Eigen::Matrix4d Q = Eigen::Matrix4d::Zero();
-  Q(0, 3) = Q(3, 0) = 1;
-  Q(1, 2) = Q(2, 1) = -1;
-  out.energy = F * (1 + id2);
-  const Eigen::Vector4d df = 2 * (1 + id2) * J - 2 * F * id3 * C;
-  Eigen::Matrix4d H = 2 * (1 + id2) * Eigen::Matrix4d::Identity() - 4 * id3 * (J * C.transpose() + C * J.transpose()) +
-                      6 * F * id2 * id2 * C * C.transpose() - 2 * F * id3 * Q;
-  // The twist: J's conformal part (E, H) has angle a2, R = rot(a2), and
-  // vec(R90 R) = (-sin a2, -cos a2, cos a2, -sin a2); s1, s2 = Q +- R from
-  // the conformal and anticonformal parts' lengths (as svd2 above).
-  const double Ec = (j[0] + j[3]) / 2, Hc = (j[2] - j[1]) / 2, Fa = (j[0] - j[3]) / 2, Ga = (j[2] + j[1]) / 2;
-  const double Qc = std::sqrt(Ec * Ec + Hc * Hc), Ra = std::sqrt(Fa * Fa + Ga * Ga);
-  const double s1 = Qc + Ra, s2 = Qc - Ra;
-  const double lambda = 2 - 2 * (1 / (s1 * s1 * s1) + 1 / (s2 * s2 * s2)) / (s1 + s2);
-  if (lambda < 0 && Qc > 0) {
-    const Eigen::Vector4d q = Eigen::Vector4d(-Hc, -Ec, Ec, -Hc) / (Qc * std::sqrt(2.0));
-    H -= lambda * q * q.transpose();
-  }
-  for (int k = 0; k < 4; ++k) out.gradient[k] = df[k];
+  const double C[4] = {J.d, -J.c, -J.b, J.a};
+  FaceEnergy out;
+  out.energy = a * (1 + id2);
+  for (int k = 0; k < 4; ++k) out.gradient[k] = 2 * (1 + id2) * j[k] - 2 * a * id3 * C[k];
+  const Eigen::Matrix4d H = detail::projected_isotropic_hessian(J, {1 + id2, -2 * a * id3, 0, -2 * id3, 6 * a * id2 * id2});
   for (int r = 0; r < 4; ++r)
-    for (int c = 0; c < 4; ++c) out.hessian[4 * r + c] = H(r, c);
+    for (int k = 0; k < 4; ++k) out.hessian[4 * r + k] = H(r, k);
   return out;
 }
 

@@ -140,4 +140,59 @@ FacePattern ordered_face_pattern(const Disc& disc, std::vector<std::uint32_t>& c
   return p;
 }
 
+void svd2(const Mat2& J, Mat2& U, double& s1, double& s2, Mat2& V) {
+  const double E = (J.a + J.d) / 2, F = (J.a - J.d) / 2, G = (J.c + J.b) / 2, H = (J.c - J.b) / 2;
+  const double Q = std::sqrt(E * E + H * H), R = std::sqrt(F * F + G * G);
+  s1 = Q + R;
+  s2 = Q - R;
+  // Unit complex numbers e^(i a1), e^(i a2) (angle 0 for a zero part, as atan2(0, 0)).
+  const double c1 = R > 0 ? F / R : 1, n1 = R > 0 ? G / R : 0;
+  const double c2 = Q > 0 ? E / Q : 1, n2 = Q > 0 ? H / Q : 0;
+  const double c = c1 * c2 - n1 * n2, n = n1 * c2 + c1 * n2;  // e^(i (a1 + a2))
+  // Its square root, by the half-angle formula on the better-conditioned side.
+  double cp, sp;
+  if (c >= 0) {
+    cp = std::sqrt((1 + c) / 2);
+    sp = n / (2 * cp);
+  } else {
+    sp = std::sqrt((1 - c) / 2);
+    cp = n / (2 * sp);
+  }
+  const double ct = c2 * cp + n2 * sp, st = n2 * cp - c2 * sp;  // e^(i a2) e^(-i phi)
+  U = {cp, -sp, sp, cp};
+  V = {ct, -st, st, ct};
+}
+
+Eigen::Matrix4d projected_isotropic_hessian(const Mat2& J, const IsotropicDerivatives& f) {
+  Mat2 U, V;
+  double s1, s2;
+  svd2(J, U, s1, s2, V);
+  // Columns of U and rows of V; the basis matrices U e_i e_j^T V, row-major.
+  const double u1[2] = {U.a, U.c}, u2[2] = {U.b, U.d}, v1[2] = {V.a, V.b}, v2[2] = {V.c, V.d};
+  auto outer = [](const double* u, const double* v) { return Eigen::Vector4d(u[0] * v[0], u[0] * v[1], u[1] * v[0], u[1] * v[1]); };
+  const Eigen::Vector4d D1 = outer(u1, v1), D2 = outer(u2, v2), A12 = outer(u1, v2), A21 = outer(u2, v1);
+  const Eigen::Vector4d twist = (A12 - A21) / std::sqrt(2.0), flip = (A12 + A21) / std::sqrt(2.0);
+  Eigen::Matrix4d H = std::max(2 * f.a + f.d, 0.0) * twist * twist.transpose() +
+                      std::max(2 * f.a - f.d, 0.0) * flip * flip.transpose();
+  // The scaling block on (D1, D2): 2 f_a I + f_d [[0, 1], [1, 0]] + G M G^T,
+  // G's columns the coordinates of 2 J = (2 s1, 2 s2) and of cof J = (s2, s1).
+  const double g[2][2] = {{2 * s1, s2}, {2 * s2, s1}};
+  const double m[2][2] = {{f.aa, f.ad}, {f.ad, f.dd}};
+  double b[2][2];
+  for (int i = 0; i < 2; ++i)
+    for (int j = 0; j < 2; ++j) {
+      double x = 0;
+      for (int k = 0; k < 2; ++k)
+        for (int l = 0; l < 2; ++l) x += g[i][k] * m[k][l] * g[j][l];
+      b[i][j] = x + (i == j ? 2 * f.a : f.d);
+    }
+  // Its eigenvectors (cos t, sin t), (-sin t, cos t), t = atan2(2 b01, b00 - b11) / 2.
+  const double t = std::atan2(2 * b[0][1], b[0][0] - b[1][1]) / 2, c = std::cos(t), s = std::sin(t);
+  const double l1 = b[0][0] * c * c + 2 * b[0][1] * c * s + b[1][1] * s * s;
+  const double l2 = b[0][0] * s * s - 2 * b[0][1] * c * s + b[1][1] * c * c;
+  const Eigen::Vector4d q1 = c * D1 + s * D2, q2 = -s * D1 + c * D2;
+  H += std::max(l1, 0.0) * q1 * q1.transpose() + std::max(l2, 0.0) * q2 * q2.transpose();
+  return H;
+}
+
 }  // namespace cutfold::detail

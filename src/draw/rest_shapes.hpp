@@ -6,6 +6,7 @@
 #pragma once
 
 #include <Eigen/CholmodSupport>
+#include <Eigen/Dense>
 #include <Eigen/SparseCore>
 #include <array>
 #include <cstdint>
@@ -26,6 +27,34 @@ struct Mat2 {
 inline Mat2 mul(const Mat2& x, const Mat2& y) {
   return {x.a * y.a + x.b * y.c, x.a * y.b + x.b * y.d, x.c * y.a + x.d * y.c, x.c * y.b + x.d * y.d};
 }
+
+// Singular value decomposition of a 2x2 matrix, J = U diag(s1, s2) V with
+// U = rot(phi), V = rot(theta) rotations, s1 >= |s2| and s2 of det J's
+// sign (s2 > 0 when det J > 0):
+// the closed form from J's split into a conformal part (E, H) and an
+// anticonformal part (F, G). With a1 the angle of (F, G) and a2 that of
+// (E, H), phi = (a2 + a1) / 2 and theta = (a2 - a1) / 2; no angle is
+// formed: e^(i phi) is a square root of e^(i a1) e^(i a2), and
+// e^(i theta) = e^(i a2) e^(-i phi), so U V = rot(a2) and U V^-1 = rot(a1), as
+// complex products (either root will do: U and V change sign together).
+void svd2(const Mat2& J, Mat2& U, double& s1, double& s2, Mat2& V);
+
+// The partial derivatives of a per-face energy f(a, d) of J's two
+// invariants a = |J|^2 and d = det J (an isotropic energy).
+struct IsotropicDerivatives {
+  double a = 0, d = 0, aa = 0, ad = 0, dd = 0;  // f_a, f_d, f_aa, f_ad, f_dd
+};
+
+// The Hessian of such an f in J (row-major, as jacobian_map), its negative
+// eigenvalues clamped at 0, from its analytic eigensystem (after Smith, de
+// Goes and Kim 2019; proofs/optimized_drawing.md section 7): with
+// J = U diag(s1, s2) V (svd2), the twist U (e1 e2^T - e2 e1^T) V / sqrt 2
+// has eigenvalue 2 f_a + f_d, the flip U (e1 e2^T + e2 e1^T) V / sqrt 2
+// has 2 f_a - f_d, and the scaling block on U e1 e1^T V, U e2 e2^T V is
+// 2 f_a I + f_d [[0, 1], [1, 0]] + G M G^T with G = [[2 s1, s2], [2 s2, s1]]
+// and M = [[f_aa, f_ad], [f_ad, f_dd]]. Every J, folded ones included.
+// Cost: O(1).
+Eigen::Matrix4d projected_isotropic_hessian(const Mat2& J, const IsotropicDerivatives& f);
 
 // J = X M as a linear map of the face's six coordinates (u of corners 0,
 // 1, 2, then v), J in row-major order (a, b, c, d): the chain rule's 4 x 6

@@ -88,11 +88,7 @@ UntangleResult untangle_drawing(const Disc& disc, const BoundaryPlacement& place
     return e;
   };
   // Energy, gradient over the unknowns, and the projected Hessian into
-  // pattern.matrix. With N = |J|^2 + d^2 + 1, h = 1 / (2 chi), C = cof J
-  // (= dd/dJ) and Q = d^2 d/dJ^2 (constant):
-  //   f = N h,  df = h dN + N h' C,
-  //   d^2 f = h d^2N + h' (dN C^T + C dN^T) + N h'' C C^T + N h' Q,
-  //   dN = 2 J + 2 d C,  d^2N = 2 I + 2 C C^T + 2 d Q.
+  // pattern.matrix (untangling_energy per face).
   detail::Cholesky llt;
   detail::FacePattern pattern = detail::ordered_face_pattern(disc, coord, n, llt, o.supernodal_unknowns);
   Eigen::VectorXd g(n);
@@ -101,23 +97,13 @@ UntangleResult untangle_drawing(const Disc& disc, const BoundaryPlacement& place
     g.setZero();
     std::fill(pattern.matrix.valuePtr(), pattern.matrix.valuePtr() + pattern.matrix.nonZeros(), 0.0);
     double e = 0;
-    Eigen::Matrix4d Q = Eigen::Matrix4d::Zero();
-    Q(0, 3) = Q(3, 0) = 1;
-    Q(1, 2) = Q(2, 1) = -1;
     for (std::size_t t = 0; t < nF; ++t) {
       const Mat2 J = mul(detail::uv_edges(dd.triangles[t], z), rs.inverse[t]);
-      const double d = J.det(), c = chi(d, eps), N = J.frob2() + d * d + 1, w = rs.area[t];
-      e += w * N / (2 * c);
-      const double cp = chi_prime(d, eps), cpp = chi_second(d, eps);
-      const double h = 1 / (2 * c), h1 = -cp / (2 * c * c), h2 = -cpp / (2 * c * c) + cp * cp / (c * c * c);
-      const Eigen::Vector4d Jv(J.a, J.b, J.c, J.d), C(J.d, -J.c, -J.b, J.a);
-      const Eigen::Vector4d dN = 2 * Jv + 2 * d * C;
-      const Eigen::Vector4d df = h * dN + N * h1 * C;
-      Eigen::Matrix4d H = h * (2 * Eigen::Matrix4d::Identity() + 2 * C * C.transpose() + 2 * d * Q) +
-                          h1 * (dN * C.transpose() + C * dN.transpose()) + N * h2 * C * C.transpose() + N * h1 * Q;
-      Eigen::SelfAdjointEigenSolver<Eigen::Matrix4d> eig(H);
-      const Eigen::Vector4d lam = eig.eigenvalues().cwiseMax(0.0);
-      H = eig.eigenvectors() * lam.asDiagonal() * eig.eigenvectors().transpose();
+      const double w = rs.area[t];
+      const FaceEnergy fe = untangling_energy({J.a, J.b, J.c, J.d}, eps);
+      e += w * fe.energy;
+      const Eigen::Map<const Eigen::Vector4d> df(fe.gradient.data());
+      const Eigen::Map<const Eigen::Matrix<double, 4, 4, Eigen::RowMajor>> H(fe.hessian.data());
       // Chain rule through J = D x: D is 4 x 6.
       const Eigen::Matrix<double, 4, 6> D = detail::jacobian_map(rs.inverse[t]);
       const Eigen::Matrix<double, 6, 1> gx = w * D.transpose() * df;
@@ -215,6 +201,26 @@ UntangleResult untangle_drawing(const Disc& disc, const BoundaryPlacement& place
   if (!res.untangled) res.drawing = detail::drawing_of(y, start.method);
   res.ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t_start).count();
   return res;
+}
+
+FaceEnergy untangling_energy(const std::array<double, 4>& j, double eps) {
+  // With N = |J|^2 + d^2 + 1, h = 1 / (2 chi(d, eps)) and C = cof J (= dd/dJ):
+  //   f = N h,  df = h dN + N h' C,  dN = 2 J + 2 d C;
+  // as a function of a = |J|^2 and d: f_a = h, f_d = 2 d h + N h',
+  // f_aa = 0, f_ad = h', f_dd = 2 h + 4 d h' + N h''.
+  const Mat2 J{j[0], j[1], j[2], j[3]};
+  const double d = J.det(), c = chi(d, eps), N = J.frob2() + d * d + 1;
+  const double cp = chi_prime(d, eps), cpp = chi_second(d, eps);
+  const double h = 1 / (2 * c), h1 = -cp / (2 * c * c), h2 = -cpp / (2 * c * c) + cp * cp / (c * c * c);
+  const double C[4] = {J.d, -J.c, -J.b, J.a};
+  FaceEnergy out;
+  out.energy = N * h;
+  for (int k = 0; k < 4; ++k) out.gradient[k] = h * (2 * j[k] + 2 * d * C[k]) + N * h1 * C[k];
+  const Eigen::Matrix4d H =
+      detail::projected_isotropic_hessian(J, {h, 2 * d * h + N * h1, 0, h1, 2 * h + 4 * d * h1 + N * h2});
+  for (int r = 0; r < 4; ++r)
+    for (int k = 0; k < 4; ++k) out.hessian[4 * r + k] = H(r, k);
+  return out;
 }
 
 }  // namespace cutfold

@@ -7,11 +7,13 @@
 #include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <random>
 
 #include <filesystem>
 
 #include "cutfold/draw/optimize.hpp"
+#include "cutfold/draw/untangle.hpp"
 #include "cutfold/error.hpp"
 #include "cutfold/texture/texture.hpp"
 #include "cutfold/topology/topology.hpp"
@@ -213,57 +215,102 @@ TEST(Optimizer, SlidingKeepsTheBoundaryOnItsSides) {
 namespace {
 // The symmetric Dirichlet energy computed another way: |J|^2 + |J^-1|^2
 // with the inverse formed explicitly.
-double sd_energy(const std::array<double, 4>& j) {
-  const double d = j[0] * j[3] - j[1] * j[2];
-  const double inv[4] = {j[3] / d, -j[1] / d, -j[2] / d, j[0] / d};
-  double e = 0;
+// Symmetric Dirichlet from J and its inverse, in long double.
+long double sd_energy(const std::array<long double, 4>& j) {
+  const long double d = j[0] * j[3] - j[1] * j[2];
+  const long double inv[4] = {j[3] / d, -j[1] / d, -j[2] / d, j[0] / d};
+  long double e = 0;
   for (int k = 0; k < 4; ++k) e += j[k] * j[k] + inv[k] * inv[k];
   return e;
+}
+
+// One face energy's gradient and projected Hessian at J against central
+// differences of `reference` (the energy computed another way) and the
+// differences' Hessian with its eigenvalues clamped at zero by a numerical
+// eigensolver. Returns whether that Hessian had a negative eigenvalue.
+bool check_face_energy(const FaceEnergy& fe, const std::array<double, 4>& j, double h,
+                       const std::function<long double(const std::array<long double, 4>&)>& reference) {
+  SCOPED_TRACE("J = " + std::to_string(j[0]) + " " + std::to_string(j[1]) + " " + std::to_string(j[2]) + " " +
+               std::to_string(j[3]));
+  const std::array<long double, 4> jl{j[0], j[1], j[2], j[3]};
+  const double f = static_cast<double>(reference(jl));
+  EXPECT_NEAR(fe.energy, f, 1e-12 * std::abs(f));
+  // Differences in long double: the energies reach 1e4 where folded.
+  const long double hl = h;
+  auto at = [&](int a, long double da, int b, long double db) {
+    std::array<long double, 4> x = jl;
+    x[a] += da;
+    x[b] += db;
+    return reference(x);
+  };
+  Eigen::Matrix4d H;
+  double gnorm = 0;
+  for (int a = 0; a < 4; ++a) gnorm = std::max(gnorm, std::abs(fe.gradient[a]));
+  for (int a = 0; a < 4; ++a) {
+    const long double hg = hl / 100;  // the gradient's differences: a hundredth of the Hessian's step
+    const double g = static_cast<double>((at(a, hg, a, 0) - at(a, -hg, a, 0)) / (2 * hg));
+    EXPECT_NEAR(fe.gradient[a], g, 1e-6 * std::max(gnorm, 1.0));
+    for (int b = 0; b < 4; ++b)
+      H(a, b) = static_cast<double>((at(a, hl, b, hl) - at(a, hl, b, -hl) - at(a, -hl, b, hl) + at(a, -hl, b, -hl)) /
+                                    (4 * hl * hl));
+  }
+  H = (H + H.transpose()) / 2;
+  Eigen::SelfAdjointEigenSolver<Eigen::Matrix4d> eig(H);
+  const Eigen::Matrix4d P =
+      eig.eigenvectors() * eig.eigenvalues().cwiseMax(0.0).asDiagonal() * eig.eigenvectors().transpose();
+  const Eigen::Map<const Eigen::Matrix<double, 4, 4, Eigen::RowMajor>> L(fe.hessian.data());
+  // Relative to the whole Hessian: clamping may leave little of it.
+  EXPECT_LT((L - P).norm(), 1e-4 * H.norm());
+  EXPECT_GE(Eigen::SelfAdjointEigenSolver<Eigen::Matrix4d>(L).eigenvalues()(0), -1e-9 * L.norm());
+  return eig.eigenvalues()(0) < 0;
+}
+
+// J = rot(p) diag(s1, s2) rot(q).
+std::array<double, 4> jacobian(double p, double s1, double s2, double q) {
+  const Eigen::Matrix2d U = Eigen::Rotation2Dd(p).toRotationMatrix(), V = Eigen::Rotation2Dd(q).toRotationMatrix();
+  const Eigen::Matrix2d Jm = U * Eigen::Vector2d(s1, s2).asDiagonal() * V;
+  return {Jm(0, 0), Jm(0, 1), Jm(1, 0), Jm(1, 1)};
 }
 }  // namespace
 
 TEST(Optimizer, FaceEnergyGradientAndProjectedHessianAgreeWithFiniteDifferences) {
-  // Against central differences of the energy computed another way, and
-  // the Hessian's eigenvalues clamped at zero by a numerical eigensolver.
   std::mt19937 rng(20261222);
   std::uniform_real_distribution<double> angle(0, 2 * M_PI), logs(-1.5, 1.5);
   int compressed = 0;
   for (int it = 0; it < 4000; ++it) {
-    // J = rot(p) diag(s1, s2) rot(q), singular values from e^-1.5 to e^1.5.
+    // Singular values from e^-1.5 to e^1.5.
     const double p = angle(rng), q = angle(rng), s1 = std::exp(logs(rng)), s2 = std::exp(logs(rng));
-    const Eigen::Matrix2d U = Eigen::Rotation2Dd(p).toRotationMatrix(), V = Eigen::Rotation2Dd(q).toRotationMatrix();
-    const Eigen::Matrix2d Jm = U * Eigen::Vector2d(s1, s2).asDiagonal() * V;
-    const std::array<double, 4> j{Jm(0, 0), Jm(0, 1), Jm(1, 0), Jm(1, 1)};
-    SCOPED_TRACE("J = " + std::to_string(j[0]) + " " + std::to_string(j[1]) + " " + std::to_string(j[2]) + " " +
-                 std::to_string(j[3]));
-    const FaceEnergy fe = symmetric_dirichlet(j);
-    EXPECT_NEAR(fe.energy, sd_energy(j), 1e-12 * sd_energy(j));
-    const double h = 1e-4 * std::min(s1, s2);
-    auto at = [&](int a, double da, int b, double db) {
-      std::array<double, 4> x = j;
-      x[a] += da;
-      x[b] += db;
-      return sd_energy(x);
-    };
-    Eigen::Matrix4d H;
-    double gnorm = 0;
-    for (int a = 0; a < 4; ++a) gnorm = std::max(gnorm, std::abs(fe.gradient[a]));
-    for (int a = 0; a < 4; ++a) {
-      const double g = (at(a, h, a, 0) - at(a, -h, a, 0)) / (2 * h);
-      EXPECT_NEAR(fe.gradient[a], g, 1e-6 * std::max(gnorm, 1.0));
-      for (int b = 0; b < 4; ++b)
-        H(a, b) = (at(a, h, b, h) - at(a, h, b, -h) - at(a, -h, b, h) + at(a, -h, b, -h)) / (4 * h * h);
-    }
-    H = (H + H.transpose()) / 2;
-    Eigen::SelfAdjointEigenSolver<Eigen::Matrix4d> eig(H);
-    compressed += eig.eigenvalues()(0) < 0;
-    const Eigen::Matrix4d P =
-        eig.eigenvectors() * eig.eigenvalues().cwiseMax(0.0).asDiagonal() * eig.eigenvectors().transpose();
-    const Eigen::Map<const Eigen::Matrix<double, 4, 4, Eigen::RowMajor>> L(fe.hessian.data());
-    EXPECT_LT((L - P).norm(), 1e-4 * P.norm());
-    EXPECT_GE(Eigen::SelfAdjointEigenSolver<Eigen::Matrix4d>(L).eigenvalues()(0), -1e-9 * L.norm());
+    const std::array<double, 4> j = jacobian(p, s1, s2, q);
+    compressed += check_face_energy(symmetric_dirichlet(j), j, 1e-4 * std::min(s1, s2), sd_energy);
   }
   EXPECT_GT(compressed, 100);  // the clamp was exercised
+}
+
+TEST(Untangler, FaceEnergyGradientAndProjectedHessianAgreeWithFiniteDifferences) {
+  // Folded (det J < 0), collapsed and positive Jacobians, regularizations
+  // from 0.05 to 1; the energy recomputed with chi's plain formula.
+  std::mt19937 rng(20261223);
+  std::uniform_real_distribution<double> angle(0, 2 * M_PI), logs(-1.0, 1.0), logeps(std::log(0.05), 0.0);
+  std::uniform_int_distribution<int> kind(0, 2);
+  int clamped = 0, folded = 0;
+  for (int it = 0; it < 4000; ++it) {
+    const double p = angle(rng), q = angle(rng), s1 = std::exp(logs(rng)), eps = std::exp(logeps(rng));
+    const int k = kind(rng);
+    const double s2 = k == 0 ? std::exp(logs(rng)) : k == 1 ? -std::exp(logs(rng)) : 1e-3 * (angle(rng) - M_PI);
+    const std::array<double, 4> j = jacobian(p, s1, s2, q);
+    folded += s2 < 0;
+    const long double e = eps;
+    auto reference = [e](const std::array<long double, 4>& x) {
+      const long double d = x[0] * x[3] - x[1] * x[2];
+      const long double chi = (d + std::sqrt(e * e + d * d)) / 2;
+      return (x[0] * x[0] + x[1] * x[1] + x[2] * x[2] + x[3] * x[3] + d * d + 1) / (2 * chi);
+    };
+    // Central differences need a step small against chi's scale.
+    const double scale = std::min({std::abs(s1), std::abs(s2) + eps, eps});
+    clamped += check_face_energy(untangling_energy(j, eps), j, 1e-3 * scale, reference);
+  }
+  EXPECT_GT(folded, 1000);
+  EXPECT_GT(clamped, 100);  // the clamp was exercised
 }
 
 TEST(Optimizer, NewtonTailEndsLowerThanSlimAloneInFewerIterations) {

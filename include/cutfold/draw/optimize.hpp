@@ -104,8 +104,9 @@ OptimizeResult optimize_drawing(const Disc& disc, const BoundaryPlacement& place
 // One face's symmetric Dirichlet energy f(J) = |J|^2 (1 + 1 / det(J)^2)
 // at a 2x2 Jacobian J = {a, b, c, d} (row-major, det J > 0), its gradient
 // in (a, b, c, d), and its Hessian made positive semidefinite, as the
-// Newton phase of optimize_drawing uses them. Of the Hessian's four
-// eigenvalues three are positive for det J > 0 and the twist's,
+// Newton phase of optimize_drawing uses them: its negative eigenvalues
+// clamped at 0 from its analytic eigensystem. Of the four, three are
+// positive for det J > 0 and the twist's,
 // 2 - 2 (s1^-3 + s2^-3) / (s1 + s2) on vec(R90 R) / sqrt 2 (s1, s2 the
 // singular values, R the rotation of J's polar decomposition, R90 the
 // quarter turn), is clamped at 0 (Smith, de Goes and Kim 2019;

@@ -3,12 +3,14 @@
 // every triangle is positive and the caller's exact certificate accepts it.
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <functional>
 
 #include "cutfold/boundary/place_boundary.hpp"
 #include "cutfold/cut/disc.hpp"
 #include "cutfold/draw/drawing.hpp"
+#include "cutfold/draw/optimize.hpp"
 
 namespace cutfold {
 
@@ -68,5 +70,13 @@ struct UntangleResult {
 // certificate per round whose doubles are all positive.
 UntangleResult untangle_drawing(const Disc& disc, const BoundaryPlacement& placement, const Drawing& start,
                                 const UntangleOptions& options);
+
+// One face's regularized energy (|J|^2 + det(J)^2 + 1) / (2 chi(det J, eps))
+// at a 2x2 Jacobian J = {a, b, c, d} (row-major, any sign of det J), its
+// gradient in (a, b, c, d), and its Hessian with every negative eigenvalue
+// clamped at 0, from the energy's analytic eigensystem (twist, flip and a
+// 2x2 scaling block; proofs/optimized_drawing.md section 7), as
+// untangle_drawing uses them. Cost: O(1).
+FaceEnergy untangling_energy(const std::array<double, 4>& J, double eps);
 
 }  // namespace cutfold
