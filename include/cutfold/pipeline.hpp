@@ -27,9 +27,11 @@ namespace cutfold {
 struct UnfoldOptions {
   BoundaryShape boundary = BoundaryShape::Square;  // the paper's unit square
   DrawingMethod drawing = DrawingMethod::Optimized;  // what users want by default; Tutte for the paper's
-  // Tutte's weights; for Optimized, the start (mean value: one solve, and
-  // closer to isometric than uniform, so fewer iterations).
-  TutteWeights weights = TutteWeights::MeanValue;
+  // Tutte's weights; for Optimized, the start: mean value weights
+  // reweighted once by the vertices' L2 stretch (two solves; its symmetric
+  // Dirichlet energy is 10-40 where mean value's alone reaches 1e5-1e12 on
+  // shapes with limbs, so the optimizer needs about half the iterations).
+  TutteWeights weights = TutteWeights::StretchOnce;
   CutOptions cut;                                  // short loops by default; CutMethod::Paper for §2.1
   // Gu, Gortler and Hoppe's augmentation of a ShortLoops cut: while the
   // Tutte drawing's starved faces (else, when they stay, its L2 stretch)

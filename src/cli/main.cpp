@@ -86,7 +86,7 @@ UnfoldOptions unfold_options(const TextureArgs& a) {
   u.boundary = a.boundary == "circle" ? BoundaryShape::Circle : BoundaryShape::Square;
   // --weights alone asks for that Tutte drawing; --drawing optimized starts from it.
   const std::string drawing = !a.drawing.empty() ? a.drawing : a.weights.empty() ? "optimized" : "tutte";
-  const std::string weights = !a.weights.empty() ? a.weights : drawing == "tutte" ? "uniform" : "mean-value";
+  const std::string weights = !a.weights.empty() ? a.weights : drawing == "tutte" ? "uniform" : "stretch-once";
   u.drawing = drawing == "tutte"   ? DrawingMethod::Tutte
               : drawing == "fpp"   ? DrawingMethod::Fpp
               : drawing == "schnyder" ? DrawingMethod::Schnyder
@@ -98,6 +98,7 @@ UnfoldOptions unfold_options(const TextureArgs& a) {
   u.weights = weights == "length"       ? TutteWeights::Length
               : weights == "mean-value" ? TutteWeights::MeanValue
               : weights == "stretch"    ? TutteWeights::Stretch
+              : weights == "stretch-once" ? TutteWeights::StretchOnce
                                         : TutteWeights::Uniform;
   u.cut.method = a.cut == "paper" ? CutMethod::Paper : CutMethod::ShortLoops;
   u.relax_start = a.relax_start == "tutte" ? RelaxStart::Tutte : RelaxStart::Chiba;
@@ -525,8 +526,9 @@ int main(int argc, char** argv) {
   tex->add_option("--relax-start", ta.relax_start, "relax: the first guess, chiba (the paper's) or tutte (uniform)")
       ->check(CLI::IsMember({"chiba", "tutte"}))->capture_default_str();
   tex->add_option("--weights", ta.weights,
-                  "Tutte weights (tutte: default uniform, the paper's; optimized: the start, default mean-value)")
-      ->check(CLI::IsMember({"uniform", "length", "mean-value", "stretch"}));
+                  "Tutte weights (tutte: default uniform, the paper's; optimized: the start, default stretch-once: mean value "
+                  "weights reweighted once by stretch; stretch: up to six rounds)")
+      ->check(CLI::IsMember({"uniform", "length", "mean-value", "stretch", "stretch-once"}));
   tex->add_option("--max-iterations", ta.optimizer_iterations,
                   "optimized: the most certified optimizer iterations (default " +
                       std::to_string(OptimizeOptions{}.max_iterations) + ")")
@@ -559,7 +561,7 @@ int main(int argc, char** argv) {
   pat->add_option("--drawing", ta.drawing, "as for texture")->check(CLI::IsMember(kDrawings));
   pat->add_option("--relax-start", ta.relax_start, "as for texture")->check(CLI::IsMember({"chiba", "tutte"}));
   pat->add_option("--weights", ta.weights, "as for texture")
-      ->check(CLI::IsMember({"uniform", "length", "mean-value", "stretch"}));
+      ->check(CLI::IsMember({"uniform", "length", "mean-value", "stretch", "stretch-once"}));
   pat->add_option("--picture-size", pa.picture, "pixels per view in NAME.patch.png")->check(CLI::Range(64, 4096))
       ->capture_default_str();
   std::string file_b, normals = "frames";
@@ -576,7 +578,7 @@ int main(int argc, char** argv) {
   mor->add_option("--drawing", ta.drawing, "as for texture")->check(CLI::IsMember(kDrawings));
   mor->add_option("--relax-start", ta.relax_start, "as for texture")->check(CLI::IsMember({"chiba", "tutte"}));
   mor->add_option("--weights", ta.weights, "as for texture")
-      ->check(CLI::IsMember({"uniform", "length", "mean-value", "stretch"}));
+      ->check(CLI::IsMember({"uniform", "length", "mean-value", "stretch", "stretch-once"}));
   bool fit_b = false;
   mor->add_flag("--fit-b", fit_b,
                 "move and scale B uniformly so its bounding box has A's centre and diagonal (objects modelled at "

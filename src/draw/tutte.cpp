@@ -29,6 +29,7 @@ const char* weights_name(TutteWeights w) {
     case TutteWeights::Length: return "length";
     case TutteWeights::MeanValue: return "mean-value";
     case TutteWeights::Stretch: return "stretch";
+    case TutteWeights::StretchOnce: return "stretch-once";
   }
   return "uniform";
 }
@@ -222,11 +223,12 @@ TutteSolver::TutteSolver(const Disc& disc, const BoundaryPlacement& placement, T
   if (s.n == 0) return;
   s.assemble_and_factor();
 
-  if (weights == TutteWeights::Stretch) {
+  if (weights == TutteWeights::Stretch || weights == TutteWeights::StretchOnce) {
     // Yoshizawa, Belyaev and Seidel (2004): w_ij <- w_ij / sigma(j), sigma
     // the vertex's L2 stretch in the current drawing. Every iterate keeps
     // positive weights, so each is a Tutte drawing under Floater's theorem;
-    // the best by total stretch is kept (at most 6 rounds).
+    // the best by total stretch is kept (at most 6 rounds, or 1).
+    const int max_rounds = weights == TutteWeights::Stretch ? 6 : 1;
     auto total_stretch = [&](const std::vector<std::array<double, 2>>& uv, std::vector<double>& sigma) {
       sigma = vertex_stretch(disc, uv);
       for (double& x : sigma) x = std::clamp(x, 1e-6, 1e6);
@@ -239,7 +241,7 @@ TutteSolver::TutteSolver(const Disc& disc, const BoundaryPlacement& placement, T
     double best = total_stretch(current.uv, sigma);
     auto best_nbr = s.nbr;
     bool factored_best = true;  // the current factorization is of best_nbr
-    for (int round = 0; round < 6; ++round) {
+    for (int round = 0; round < max_rounds; ++round) {
       for (auto& row : s.nbr) {
         double total = 0;
         for (auto& [v, w] : row) total += w /= sigma[v];

@@ -79,7 +79,8 @@ UnfoldOptions options(const std::string& drawing, const std::string& boundary, c
   static const std::map<std::string, TutteWeights> weightings{{"uniform", TutteWeights::Uniform},
                                                               {"length", TutteWeights::Length},
                                                               {"mean-value", TutteWeights::MeanValue},
-                                                              {"stretch", TutteWeights::Stretch}};
+                                                              {"stretch", TutteWeights::Stretch},
+                                                              {"stretch-once", TutteWeights::StretchOnce}};
   const auto d = drawings.find(drawing);
   if (d == drawings.end()) throw py::value_error("drawing must be one of optimized, tutte, chiba, relax, fpp, schnyder, weighted-schnyder, btt");
   o.drawing = d->second;
@@ -89,7 +90,7 @@ UnfoldOptions options(const std::string& drawing, const std::string& boundary, c
   o.cut.method = cut == "paper" ? CutMethod::Paper : CutMethod::ShortLoops;
   if (!weights.empty()) {
     const auto w = weightings.find(weights);
-    if (w == weightings.end()) throw py::value_error("weights must be one of uniform, length, mean-value, stretch");
+    if (w == weightings.end()) throw py::value_error("weights must be one of uniform, length, mean-value, stretch, stretch-once");
     o.weights = w->second;
   } else if (o.drawing == DrawingMethod::Tutte) {
     o.weights = TutteWeights::Uniform;  // as the command: the paper's weights

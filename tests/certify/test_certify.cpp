@@ -27,7 +27,8 @@ UnfoldResult unfold_plate(int genus, int resolution, std::uint64_t seed) {
 TEST(Certify, TutteDrawingsOfGeneratedSurfacesCertify) {
   for (const auto& c : generated_cases()) {
     SCOPED_TRACE(c.label());
-    for (auto w : {TutteWeights::Uniform, TutteWeights::Length, TutteWeights::MeanValue, TutteWeights::Stretch})
+    for (auto w : {TutteWeights::Uniform, TutteWeights::Length, TutteWeights::MeanValue, TutteWeights::Stretch,
+                   TutteWeights::StretchOnce})
       for (auto b : {BoundaryShape::Square, BoundaryShape::Circle}) {
         PlateOptions o = c.options;
         UnfoldOptions uo;

@@ -101,7 +101,8 @@ TEST(HardInputs, ChordStripIsSplitEverywhere) {
 }
 
 TEST(HardInputs, ExtremeCoordinatesAndWeights) {
-  for (auto w : {TutteWeights::Uniform, TutteWeights::Length, TutteWeights::MeanValue, TutteWeights::Stretch}) {
+  for (auto w : {TutteWeights::Uniform, TutteWeights::Length, TutteWeights::MeanValue, TutteWeights::Stretch,
+                 TutteWeights::StretchOnce}) {
     SCOPED_TRACE(weights_name(w));
     UnfoldOptions o;
     o.weights = w;

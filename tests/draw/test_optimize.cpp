@@ -108,6 +108,30 @@ TEST(DefaultMap, ElongatedCapsuleIsNotSqueezedAndBeatsThePaper) {
   EXPECT_GT(p.quality.starved_faces, p.quality.faces / 10);
 }
 
+TEST(DefaultMap, StretchOnceStartIsNearerIsometricAndNeedsFewerIterations) {
+  // The default start reweights mean value weights once by each vertex's
+  // L2 stretch. On the paper's two-edge slit of a 20:1 capsule (the whole
+  // sphere pinned to four boundary vertices, so mean value's drawing
+  // squeezes the far end by orders of magnitude) it must start far nearer
+  // isometric (the energy is 4 there) and need fewer iterations; its map
+  // is certified and the independent checker agrees.
+  ClosedMesh m = ClosedMesh::from(build_surface(capsule_soup(20.0)));
+  UnfoldOptions o;
+  o.cut.method = CutMethod::Paper;
+  o.weights = TutteWeights::MeanValue;
+  const UnfoldResult mv = unfold(m, o);
+  o.weights = TutteWeights::StretchOnce;
+  const UnfoldResult once = unfold(m, o);
+  ASSERT_TRUE(mv.certificate.bijective);
+  ASSERT_TRUE(once.certificate.bijective);
+  ASSERT_TRUE(mv.optimized && once.optimized);
+  EXPECT_EQ(once.drawing.method.find("optimized/symmetric-dirichlet from tutte/stretch-once"), 0u) << once.drawing.method;
+  EXPECT_LT(once.optimization.start_energy, mv.optimization.start_energy / 1000);
+  EXPECT_LT(once.optimization.iterations, mv.optimization.iterations);
+  auto v = checker::check_map(obj_map(once.disc, once.drawing));
+  EXPECT_TRUE(v.bijective) << v.why;
+}
+
 TEST(DefaultMap, CsgSolidsCertifyInDoublesAndFloat32WithFiniteDistortion) {
   // Boolean unions and differences of boxes and cylinders
   // (tests/data/csg/make_csg.cpp): long flat faces cut into fans of

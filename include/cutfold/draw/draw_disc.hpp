@@ -65,7 +65,7 @@ struct DrawOptions {
   DrawingMethod method = DrawingMethod::Optimized;
   // Tutte's weights; for Optimized the start (if it does not certify in
   // doubles, uniform weights are tried, then the ladder climbs on those).
-  TutteWeights weights = TutteWeights::MeanValue;
+  TutteWeights weights = TutteWeights::StretchOnce;
   int max_bits = 8192;     // the ladder's last refinement rung (bits of MPFR precision)
   bool exact_rung = true;  // after the refinement rungs: the exact rational solution (Dixon lifting)
   OptimizeOptions optimize;  // Optimized: its `accept` is set by draw_disc (the judge)

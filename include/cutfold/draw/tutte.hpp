@@ -14,7 +14,8 @@ enum class TutteWeights {
   Uniform,  // every edge weight 1: each interior vertex at the centroid of its neighbours (Tutte)
   Length,   // spring strength proportional to the 3D edge length (the paper's relaxation remark)
   MeanValue,  // Floater's mean value weights (2003): positive, not symmetric; LU
-  Stretch,    // mean value weights reweighted to reduce L2 stretch (Yoshizawa, Belyaev, Seidel 2004)
+  Stretch,    // mean value weights reweighted to reduce L2 stretch (Yoshizawa, Belyaev, Seidel 2004), up to 6 rounds
+  StretchOnce,  // the same, one round: the optimizer's default start (README, "Decisions")
 };
 
 const char* weights_name(TutteWeights w);
