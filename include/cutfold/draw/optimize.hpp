@@ -44,8 +44,11 @@ struct OptimizeOptions {
   // closed meshes of CGAL's data set 0.75x the time, no map worse than 2.1%
   // in L2 (README, "Decisions"). newton_switch = 0: SLIM alone. Below 1000
   // because from higher energies Newton can settle in a worse minimum
-  // (mpi.off: L2 5.5 against 1.66 when switched at 1e5).
-  double newton_switch = 0.01;
+  // (mpi.off: L2 5.5 against 1.66 when switched at 1e5). 0.2 rather than
+  // 0.01 since the stretch-once starts: SLIM's iterations from such starts
+  // gain 1-5% each, and switching at 20% took 0.73x the iterations over
+  // the closed meshes with L2 within 0.1%.
+  double newton_switch = 0.2;
   double newton_below = 1000;
   bool slide_boundary = true;  // square: non-corner boundary vertices move along their own side (a circle stays fixed)
   // From this many unknowns on, each step's sparse Cholesky factorization
