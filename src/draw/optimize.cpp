@@ -441,7 +441,8 @@ FaceEnergy symmetric_dirichlet(const std::array<double, 4>& j) {
   FaceEnergy out;
   out.energy = a * (1 + id2);
   for (int k = 0; k < 4; ++k) out.gradient[k] = 2 * (1 + id2) * j[k] - 2 * a * id3 * C[k];
-  const Eigen::Matrix4d H = detail::projected_isotropic_hessian(J, {1 + id2, -2 * a * id3, 0, -2 * id3, 6 * a * id2 * id2});
+  const Eigen::Matrix4d H =
+      detail::projected_isotropic_hessian(J, {1 + id2, -2 * a * id3, 0, -2 * id3, 6 * a * id2 * id2});
   for (int r = 0; r < 4; ++r)
     for (int k = 0; k < 4; ++k) out.hessian[4 * r + k] = H(r, k);
   return out;

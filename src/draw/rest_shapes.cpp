@@ -169,7 +169,9 @@ Eigen::Matrix4d projected_isotropic_hessian(const Mat2& J, const IsotropicDeriva
   svd2(J, U, s1, s2, V);
   // Columns of U and rows of V; the basis matrices U e_i e_j^T V, row-major.
   const double u1[2] = {U.a, U.c}, u2[2] = {U.b, U.d}, v1[2] = {V.a, V.b}, v2[2] = {V.c, V.d};
-  auto outer = [](const double* u, const double* v) { return Eigen::Vector4d(u[0] * v[0], u[0] * v[1], u[1] * v[0], u[1] * v[1]); };
+  auto outer = [](const double* u, const double* v) {
+    return Eigen::Vector4d(u[0] * v[0], u[0] * v[1], u[1] * v[0], u[1] * v[1]);
+  };
   const Eigen::Vector4d D1 = outer(u1, v1), D2 = outer(u2, v2), A12 = outer(u1, v2), A21 = outer(u2, v1);
   const Eigen::Vector4d twist = (A12 - A21) / std::sqrt(2.0), flip = (A12 + A21) / std::sqrt(2.0);
   Eigen::Matrix4d H = std::max(2 * f.a + f.d, 0.0) * twist * twist.transpose() +

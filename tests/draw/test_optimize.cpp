@@ -125,7 +125,8 @@ TEST(DefaultMap, StretchOnceStartIsNearerIsometricAndNeedsFewerIterations) {
   ASSERT_TRUE(mv.certificate.bijective);
   ASSERT_TRUE(once.certificate.bijective);
   ASSERT_TRUE(mv.optimized && once.optimized);
-  EXPECT_EQ(once.drawing.method.find("optimized/symmetric-dirichlet from tutte/stretch-once"), 0u) << once.drawing.method;
+  EXPECT_EQ(once.drawing.method.find("optimized/symmetric-dirichlet from tutte/stretch-once"), 0u)
+      << once.drawing.method;
   EXPECT_LT(once.optimization.start_energy, mv.optimization.start_energy / 1000);
   EXPECT_LT(once.optimization.iterations, mv.optimization.iterations);
   auto v = checker::check_map(obj_map(once.disc, once.drawing));
