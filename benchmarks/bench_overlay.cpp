@@ -16,6 +16,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <exception>
 #include <cstdio>
 #include <fstream>
 #include <iostream>
@@ -127,7 +128,7 @@ Measure measure(const char* self, const std::string& mode, const std::string& fa
 
 }  // namespace
 
-int main(int argc, char** argv) {
+int run(int argc, char** argv) {
   if (argc == 5 && std::string(argv[1]) == "--run") return run_one(argv[2], argv[3], argv[4]);
   if (argc < 2) {
     std::cerr << "usage: bench_overlay DATA_DIR [A:B ...]\n";
@@ -180,4 +181,13 @@ int main(int argc, char** argv) {
     std::fflush(stdout);
   }
   return 0;
+}
+
+int main(int argc, char** argv) {
+  try {
+    return run(argc, argv);
+  } catch (const std::exception& e) {  // a missing or bad mesh file (cutfold::Error): said, not a crash
+    std::cerr << "bench_overlay: " << e.what() << "\n";
+    return 1;
+  }
 }
