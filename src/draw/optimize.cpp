@@ -362,21 +362,7 @@ OptimizeResult optimize_drawing(const Disc& disc, const BoundaryPlacement& place
       for (std::size_t t = 0; t < nF; ++t) {
         const Mat2 J = mul(X_of(t, x), D[t]);
         const FaceEnergy fe = symmetric_dirichlet({J.a, J.b, J.c, J.d});
-        const Eigen::Map<const Eigen::Vector4d> df(fe.gradient.data());
-        const Eigen::Map<const Eigen::Matrix<double, 4, 4, Eigen::RowMajor>> H(fe.hessian.data());
-        const Eigen::Matrix<double, 4, 6> Dm = detail::jacobian_map(D[t]);
-        const Eigen::Matrix<double, 6, 1> gx = area[t] * Dm.transpose() * df;
-        const Eigen::Matrix<double, 6, 6> Hx = area[t] * Dm.transpose() * H * Dm;
-        const auto& tri = dd.triangles[t];
-        for (int p = 0; p < 6; ++p) {
-          const std::uint32_t cp = coord[2 * tri[p % 3] + p / 3];
-          if (cp == kNone) continue;
-          g[cp] += gx[p];
-          for (int q = 0; q < 6; ++q) {
-            const int sl = slot[36 * t + 6 * p + q];
-            if (sl >= 0) K.valuePtr()[sl] += Hx(p, q);
-          }
-        }
+        detail::add_face_terms(pattern, coord, t, dd.triangles[t], D[t], area[t], fe, g);
       }
       double mean = 0;
       for (std::uint32_t k = 0; k < n; ++k) mean += K.valuePtr()[diagonal[k]];

@@ -16,6 +16,7 @@
 #include "cutfold/boundary/place_boundary.hpp"
 #include "cutfold/cut/disc.hpp"
 #include "cutfold/draw/drawing.hpp"
+#include "cutfold/draw/optimize.hpp"
 
 namespace cutfold::detail {
 
@@ -132,6 +133,31 @@ inline std::vector<std::uint32_t> diagonal_slots(const Eigen::SparseMatrix<doubl
   std::vector<std::uint32_t> d(static_cast<std::size_t>(upper.cols()));
   for (std::size_t k = 0; k < d.size(); ++k) d[k] = static_cast<std::uint32_t>(upper.outerIndexPtr()[k + 1] - 1);
   return d;
+}
+
+// Adds w times one face's gradient and Hessian in J (fe, as
+// symmetric_dirichlet or untangling_energy give them), taken through
+// J = X M (jacobian_map) to its six coordinates, into g over the unknowns
+// and into the pattern's values; fixed coordinates are skipped. Both
+// Newton-type optimizers assemble their systems with it.
+inline void add_face_terms(FacePattern& p, const std::vector<std::uint32_t>& coord, std::size_t t,
+                           const std::array<std::uint32_t, 3>& tri, const Mat2& M, double w, const FaceEnergy& fe,
+                           Eigen::VectorXd& g) {
+  const Eigen::Map<const Eigen::Vector4d> df(fe.gradient.data());
+  const Eigen::Map<const Eigen::Matrix<double, 4, 4, Eigen::RowMajor>> H(fe.hessian.data());
+  const Eigen::Matrix<double, 4, 6> D = jacobian_map(M);
+  const Eigen::Matrix<double, 6, 1> gx = w * D.transpose() * df;
+  const Eigen::Matrix<double, 6, 6> Hx = w * D.transpose() * H * D;
+  double* values = p.matrix.valuePtr();
+  for (int i = 0; i < 6; ++i) {
+    const std::uint32_t ci = coord[2 * tri[i % 3] + i / 3];
+    if (ci == kFixed) continue;
+    g[ci] += gx[i];
+    for (int j = 0; j < 6; ++j) {
+      const int sl = p.slot[36 * t + 6 * i + j];
+      if (sl >= 0) values[sl] += Hx(i, j);
+    }
+  }
 }
 
 // A double drawing's coordinates interleaved (u of vertex v at 2v, v at

@@ -74,8 +74,6 @@ UntangleResult untangle_drawing(const Disc& disc, const BoundaryPlacement& place
   res.start_nonpositive = bad;
   if (n == 0) return res;
 
-  // Face t's coordinates in the pattern's order (u of corners 0, 1, 2, then v).
-  auto at = [&](std::size_t t, int i) { return 2 * dd.triangles[t][i % 3] + i / 3; };
   // Energy only (for the line search).
   auto energy = [&](const std::vector<double>& z, double eps) {
     ++res.evaluations;
@@ -99,24 +97,9 @@ UntangleResult untangle_drawing(const Disc& disc, const BoundaryPlacement& place
     double e = 0;
     for (std::size_t t = 0; t < nF; ++t) {
       const Mat2 J = mul(detail::uv_edges(dd.triangles[t], z), rs.inverse[t]);
-      const double w = rs.area[t];
       const FaceEnergy fe = untangling_energy({J.a, J.b, J.c, J.d}, eps);
-      e += w * fe.energy;
-      const Eigen::Map<const Eigen::Vector4d> df(fe.gradient.data());
-      const Eigen::Map<const Eigen::Matrix<double, 4, 4, Eigen::RowMajor>> H(fe.hessian.data());
-      // Chain rule through J = D x: D is 4 x 6.
-      const Eigen::Matrix<double, 4, 6> D = detail::jacobian_map(rs.inverse[t]);
-      const Eigen::Matrix<double, 6, 1> gx = w * D.transpose() * df;
-      const Eigen::Matrix<double, 6, 6> Hx = w * D.transpose() * H * D;
-      for (int i = 0; i < 6; ++i) {
-        const std::uint32_t ci = coord[at(t, i)];
-        if (ci == detail::kFixed) continue;
-        g[ci] += gx[i];
-        for (int j = 0; j < 6; ++j) {
-          const int sl = pattern.slot[36 * t + 6 * i + j];
-          if (sl >= 0) pattern.matrix.valuePtr()[sl] += Hx(i, j);
-        }
-      }
+      e += rs.area[t] * fe.energy;
+      detail::add_face_terms(pattern, coord, t, dd.triangles[t], rs.inverse[t], rs.area[t], fe, g);
     }
     return e;
   };
