@@ -406,7 +406,7 @@ OptimizeResult optimize_drawing(const Disc& disc, const BoundaryPlacement& place
       ++res.newton_iterations;
       if (o.progress) o.progress(res.iterations, E);
       slow = gain < o.tolerance * std::max(excess, 1e-12) ? slow + 1 : 0;
-      if (slow >= o.patience) break;
+      if (slow >= o.newton_patience) break;
     }
   }
   if (lowest < res.energy) {

@@ -38,8 +38,8 @@ struct OptimizeOptions {
   // newton_below, the rest are Newton steps on the surface's energy with
   // each face's Hessian made positive semidefinite (its one eigenvalue that
   // can be negative clamped at 0), the same flip-free line search and the
-  // same certificate for every kept iterate; it stops after `patience`
-  // small gains in a row. From SLIM's crawl (steps held to a fraction of
+  // same certificate for every kept iterate; it stops after
+  // `newton_patience` small gains in a row. From SLIM's crawl (steps held to a fraction of
   // its direction by the flip barrier) Newton takes whole steps: over the
   // closed meshes of CGAL's data set 0.75x the time, no map worse than 2.1%
   // in L2 (README, "Decisions"). newton_switch = 0: SLIM alone. Below 1000
@@ -50,6 +50,13 @@ struct OptimizeOptions {
   // the closed meshes with L2 within 0.1%.
   double newton_switch = 0.2;
   double newton_below = 1000;
+  // Newton stops at its first gain below `tolerance` of the excess: its
+  // gains shrink step after step, so waiting for `patience` of them (as
+  // SLIM must, its steps cut short by the flip barrier) bought 0.1% of
+  // energy for two more factorizations. Over the closed meshes of CGAL's
+  // data set 1 instead of 3 took 0.79x the iterations, no map more than
+  // 0.4% worse in L2.
+  int newton_patience = 1;
   bool slide_boundary = true;  // square: non-corner boundary vertices move along their own side (a circle stays fixed)
   // From this many unknowns on, each step's sparse Cholesky factorization
   // is CHOLMOD's supernodal one (dense blocks through whatever BLAS the
