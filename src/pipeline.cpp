@@ -52,10 +52,11 @@ struct CutScore {
 // stretch off the cut, add the shortest path from it to the cut, draw again;
 // keep the new cut while it lowers the score by the margin.
 CutGraph augment_cut(const ConnectedMesh& mesh, CutGraph cut, const UnfoldOptions& o, std::vector<AugmentRound>& rounds) {
-  std::vector<double> dist;  // of the cut last scored: each mesh vertex's distance to it
+  PathsToCut paths;          // from each mesh vertex to the cut last scored
+  TutteOrder order;          // the first disc's elimination order, carried to the others
   auto score_of = [&](const CutGraph& c, std::vector<double>* worst) {
     PlacedDisc pd = place_cut(mesh, c, o.boundary, nullptr);
-    Drawing d = tutte_drawing(pd.disc, pd.placement, o.augment_weights);
+    Drawing d = tutte_drawing(pd.disc, pd.placement, o.augment_weights, nullptr, &order);
     QualityReport q = measure_quality(pd.disc, d.uv);
     if (worst) {
       // Per mesh vertex off the cut: the largest stretch of its disc copies.
@@ -69,7 +70,8 @@ CutGraph augment_cut(const ConnectedMesh& mesh, CutGraph cut, const UnfoldOption
       // Candidates are the surface's extremities as seen from the cut: the
       // local maxima of the distance to it (a slit's tip, where Tutte's
       // drawing is also squeezed, is never one).
-      dist = distance_to_cut(mesh, c);
+      paths = paths_to_cut(mesh, c);
+      const std::vector<double>& dist = paths.distance;
       const SurfaceMesh& m = mesh.mesh();
       for (auto v : m.vertices()) {
         bool peak = dist[v.idx()] > 0;
@@ -88,12 +90,12 @@ CutGraph augment_cut(const ConnectedMesh& mesh, CutGraph cut, const UnfoldOption
     // ones included, where doubles lost a face) tie, and the farthest from
     // the cut among them goes first.
     constexpr double kHopeless = 1e3;
-    auto key = [&](std::uint32_t v) { return std::pair{std::min(worst[v], kHopeless), dist[v]}; };
+    auto key = [&](std::uint32_t v) { return std::pair{std::min(worst[v], kHopeless), paths.distance[v]}; };
     std::uint32_t from = 0;
     for (std::uint32_t v = 1; v < worst.size(); ++v)
       if (key(v) > key(from)) from = v;
     if (worst.empty() || !(worst[from] > 0)) break;
-    cut = extend_cut(mesh, cut, from);
+    cut = extend_cut(mesh, cut, from, &paths);
     last = score_of(cut, &worst);
     AugmentRound r{static_cast<std::uint32_t>(mesh.surface().input_vertex()[from]), cut.final_cut.edges,
                    cut.final_cut.length, last.l2, last.degenerate, last.better_than(best, o.augment_margin),

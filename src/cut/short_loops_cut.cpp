@@ -1,4 +1,4 @@
-// short_loops_cut, extend_cut, cut_from_edges.
+// short_loops_cut, paths_to_cut, extend_cut, cut_from_edges.
 //
 // Glossary:
 //   dist, parent  Dijkstra over mesh vertices with 3D edge lengths; parent
@@ -280,34 +280,49 @@ CutGraph short_loops_cut(const ConnectedMesh& mesh) {
   return out;
 }
 
-std::vector<double> distance_to_cut(const ConnectedMesh& mesh, const CutGraph& cut) {
-  const SurfaceMesh& m = mesh.mesh();
-  std::vector<std::uint32_t> sources;
+namespace {
+std::vector<char> vertices_on(const SurfaceMesh& m, const CutGraph& cut) {
   std::vector<char> on(m.number_of_vertices(), 0);
   for (E e : m.edges())
     if (cut.in_cut[e.idx()])
       for (int k = 0; k < 2; ++k) on[m.vertex(e, k).idx()] = 1;
+  return on;
+}
+}  // namespace
+
+PathsToCut paths_to_cut(const ConnectedMesh& mesh, const CutGraph& cut) {
+  const SurfaceMesh& m = mesh.mesh();
+  const std::vector<char> on = vertices_on(m, cut);
+  std::vector<std::uint32_t> sources;
   for (std::uint32_t v = 0; v < on.size(); ++v)
     if (on[v]) sources.push_back(v);
-  return dijkstra(m, sources).dist;
+  ShortestPaths sp = dijkstra(m, sources);
+  return PathsToCut{std::move(sp.dist), std::move(sp.parent)};
 }
 
-CutGraph extend_cut(const ConnectedMesh& mesh, const CutGraph& cut, std::uint32_t from) {
+CutGraph extend_cut(const ConnectedMesh& mesh, const CutGraph& cut, std::uint32_t from, const PathsToCut* paths) {
   const SurfaceMesh& m = mesh.mesh();
-  std::vector<char> on_cut(m.number_of_vertices(), 0);
-  std::vector<std::uint32_t> sources;
-  for (E e : m.edges())
-    if (cut.in_cut[e.idx()])
-      for (int k = 0; k < 2; ++k) {
-        auto v = m.vertex(e, k).idx();
-        if (!on_cut[v]) sources.push_back(static_cast<std::uint32_t>(v));
-        on_cut[v] = 1;
-      }
+  const std::vector<char> on_cut = vertices_on(m, cut);
   if (from >= on_cut.size() || on_cut[from])
     throw InternalError("extend_cut: vertex " + std::to_string(from) + " is not off the cut");
-  ShortestPaths sp = dijkstra(m, sources, from);
+  std::vector<std::uint32_t> toward;
+  if (paths) {
+    if (paths->toward.size() != on_cut.size()) throw InternalError("extend_cut: the paths are of another mesh");
+  } else {
+    std::vector<std::uint32_t> sources;
+    for (std::uint32_t v = 0; v < on_cut.size(); ++v)
+      if (on_cut[v]) sources.push_back(v);
+    toward = dijkstra(m, sources, from).parent;
+  }
+  const std::vector<std::uint32_t>& step = paths ? paths->toward : toward;
   std::vector<char> in_cut = cut.in_cut;
-  mark_path(m, sp, from, in_cut);
+  for (std::uint32_t v = from, edges = 0; !on_cut[v]; ++edges) {
+    if (step[v] == kNone || edges >= on_cut.size())
+      throw InternalError("extend_cut: the path from vertex " + std::to_string(from) + " does not reach the cut");
+    H h(step[v]);
+    in_cut[m.edge(h).idx()] = 1;
+    v = static_cast<std::uint32_t>(m.source(h).idx());
+  }
   CutGraph out = cut_from_edges(mesh, std::move(in_cut), cut.method);
   out.genus_zero_slit = cut.genus_zero_slit;
   out.tree_cotree = cut.tree_cotree;

@@ -61,33 +61,80 @@ RestShapes rest_shapes(const Disc& disc, const BoundaryPlacement& placement) {
 }
 
 namespace {
-FacePattern face_pattern(const Disc& disc, const std::vector<std::uint32_t>& coord, std::uint32_t n) {
+// Each disc vertex's neighbours, sorted, in one array: nbr[start[v]] ..
+// nbr[start[v + 1] - 1]. From the triangles' corners (each corner names
+// its two others), without a global sort.
+struct Adjacency {
+  std::vector<std::uint32_t> start, nbr;
+};
+
+Adjacency vertex_adjacency(const Disc& disc) {
   const auto& tris = disc.data().triangles;
-  const std::size_t nF = tris.size();
-  auto index = [&](std::size_t t, int i) { return coord[2 * tris[t][i % 3] + i / 3]; };
-  std::vector<Eigen::Triplet<double>> trip;
-  trip.reserve(21 * nF);
-  for (std::size_t t = 0; t < nF; ++t)
-    for (int i = 0; i < 6; ++i)
-      for (int j = 0; j < 6; ++j) {
-        const std::uint32_t ci = index(t, i), cj = index(t, j);
-        if (ci != kFixed && cj != kFixed && ci <= cj) trip.emplace_back(ci, cj, 0.0);
-      }
+  const std::size_t nV = disc.vertex_count();
+  Adjacency g;
+  std::vector<std::uint32_t> slots(nV + 1, 0);
+  for (const auto& t : tris)
+    for (int k = 0; k < 3; ++k) slots[t[k] + 1] += 2;
+  for (std::size_t v = 0; v < nV; ++v) slots[v + 1] += slots[v];
+  std::vector<std::uint32_t> all(slots[nV]), fill(slots.begin(), slots.end() - 1);
+  for (const auto& t : tris)
+    for (int k = 0; k < 3; ++k) {
+      all[fill[t[k]]++] = t[(k + 1) % 3];
+      all[fill[t[k]]++] = t[(k + 2) % 3];
+    }
+  g.start.assign(nV + 1, 0);
+  g.nbr.reserve(all.size() / 2 + nV);
+  for (std::size_t v = 0; v < nV; ++v) {
+    auto first = all.begin() + slots[v], last = all.begin() + slots[v + 1];
+    std::sort(first, last);
+    g.nbr.insert(g.nbr.end(), first, std::unique(first, last));
+    g.start[v + 1] = static_cast<std::uint32_t>(g.nbr.size());
+  }
+  return g;
+}
+
+// The pattern of every pair of coordinates that share a face: the
+// coordinates of a vertex and of its neighbours. Built column by column
+// (each column's rows sorted, the diagonal last) and then the slots.
+FacePattern face_pattern(const Disc& disc, const Adjacency& g, const std::vector<std::uint32_t>& coord,
+                         std::uint32_t n) {
+  const auto& tris = disc.data().triangles;
+  const std::size_t nF = tris.size(), nV = disc.vertex_count();
+  std::vector<std::uint32_t> owner(n);  // unknown -> its coordinate slot 2 v + c
+  for (std::size_t k = 0; k < 2 * nV; ++k)
+    if (coord[k] != kFixed) owner[coord[k]] = static_cast<std::uint32_t>(k);
+  std::vector<int> outer(n + 1, 0), inner;
+  inner.reserve(static_cast<std::size_t>(n) * 8);
+  std::vector<int> rows;
+  for (std::uint32_t j = 0; j < n; ++j) {
+    const std::uint32_t v = owner[j] / 2;
+    rows.clear();
+    auto add = [&](std::uint32_t w) {
+      for (int c = 0; c < 2; ++c)
+        if (const std::uint32_t r = coord[2 * w + c]; r != kFixed && r <= j) rows.push_back(static_cast<int>(r));
+    };
+    add(v);
+    for (std::uint32_t k = g.start[v]; k < g.start[v + 1]; ++k) add(g.nbr[k]);
+    std::sort(rows.begin(), rows.end());
+    inner.insert(inner.end(), rows.begin(), rows.end());
+    outer[j + 1] = static_cast<int>(inner.size());
+  }
   FacePattern p;
   p.matrix.resize(n, n);
-  p.matrix.setFromTriplets(trip.begin(), trip.end());
-  p.matrix.makeCompressed();
+  p.matrix.resizeNonZeros(static_cast<Eigen::Index>(inner.size()));
+  std::copy(outer.begin(), outer.end(), p.matrix.outerIndexPtr());
+  std::copy(inner.begin(), inner.end(), p.matrix.innerIndexPtr());
+  std::fill(p.matrix.valuePtr(), p.matrix.valuePtr() + inner.size(), 0.0);
   p.slot.assign(36 * nF, -1);
-  const auto* outer = p.matrix.outerIndexPtr();
-  const auto* inner = p.matrix.innerIndexPtr();
+  auto index = [&](std::size_t t, int i) { return coord[2 * tris[t][i % 3] + i / 3]; };
   for (std::size_t t = 0; t < nF; ++t)
     for (int i = 0; i < 6; ++i)
       for (int j = 0; j < 6; ++j) {
         const std::uint32_t ci = index(t, i), cj = index(t, j);
         if (ci == kFixed || cj == kFixed || ci > cj) continue;
         // Column cj, row ci, in the upper triangle.
-        const int* at = std::lower_bound(inner + outer[cj], inner + outer[cj + 1], static_cast<int>(ci));
-        p.slot[36 * t + 6 * i + j] = static_cast<int>(at - inner);
+        const int* at = std::lower_bound(inner.data() + outer[cj], inner.data() + outer[cj + 1], static_cast<int>(ci));
+        p.slot[36 * t + 6 * i + j] = static_cast<int>(at - inner.data());
       }
   return p;
 }
@@ -99,24 +146,54 @@ FacePattern ordered_face_pattern(const Disc& disc, std::vector<std::uint32_t>& c
   c.setMode(supernodal ? Eigen::CholmodSupernodalLLt : Eigen::CholmodSimplicialLLt);
   cholmod_common& common = c.cholmod();
   common.print = 0;  // the library never prints: a failed factorization is reported by info()
+  const Adjacency g = vertex_adjacency(disc);
   // Supernodal: CHOLMOD permutes the upper triangle with one transpose (its
   // fastest path for a permuted matrix). Renumbering as below would cost a
   // second analysis for no measured gain: on a 300k-face mesh the
   // factorizations took 64-71 s either way, within the runs' spread.
   if (!supernodal) {
-    const FacePattern first = face_pattern(disc, coord, n);
-    cholmod_sparse A = Eigen::viewAsCholmod(first.matrix.selfadjointView<Eigen::Upper>());
-    // AMD first (20 ms on 50k unknowns). When its factor costs many flops
-    // per entry, nested dissection (CHOLMOD's NESDIS, 4-6x AMD's analysis
-    // time) is tried as well and the order of fewer flops is kept: over
-    // the data set's large meshes NESDIS saved 12-30% of the
-    // factorizations' flops above 100 flops per entry (bunny00.off
-    // 6.1e8 -> 4.1e8, refined_elephant.off 6.3e8 -> 4.8e8) and lost up to
-    // 19% below it (diplodocus.off, 68), where it is not tried.
+    // The order is chosen on the graph of the vertices with a free
+    // coordinate (a vertex's two coordinates are indistinguishable to a
+    // fill-reducing order, which AMD would find at four times the cost),
+    // then each vertex's coordinates are numbered together in it.
+    const std::size_t nV = disc.vertex_count();
+    std::vector<std::uint32_t> node(nV, kFixed), vertex_of;
+    for (std::uint32_t v = 0; v < nV; ++v)
+      if (coord[2 * v] != kFixed || coord[2 * v + 1] != kFixed) {
+        node[v] = static_cast<std::uint32_t>(vertex_of.size());
+        vertex_of.push_back(v);
+      }
+    const auto m = static_cast<Eigen::Index>(vertex_of.size());
+    Eigen::SparseMatrix<double> graph(m, m);
+    {
+      std::vector<int> outer(static_cast<std::size_t>(m) + 1, 0), inner;
+      for (Eigen::Index a = 0; a < m; ++a) {
+        const std::uint32_t v = vertex_of[static_cast<std::size_t>(a)];
+        for (std::uint32_t k = g.start[v]; k < g.start[v + 1]; ++k)
+          if (const std::uint32_t b = node[g.nbr[k]]; b != kFixed && b < a) inner.push_back(static_cast<int>(b));
+        inner.push_back(static_cast<int>(a));  // rows sorted: nbr is sorted and node is increasing in v
+        outer[static_cast<std::size_t>(a) + 1] = static_cast<int>(inner.size());
+      }
+      graph.resizeNonZeros(static_cast<Eigen::Index>(inner.size()));
+      std::copy(outer.begin(), outer.end(), graph.outerIndexPtr());
+      std::copy(inner.begin(), inner.end(), graph.innerIndexPtr());
+      std::fill(graph.valuePtr(), graph.valuePtr() + inner.size(), 1.0);
+    }
+    const Eigen::SparseMatrix<double>& upper = graph;
+    cholmod_sparse A = Eigen::viewAsCholmod(upper.selfadjointView<Eigen::Upper>());
+    // AMD first. When its factor costs many flops per entry, nested
+    // dissection (CHOLMOD's NESDIS, 4-6x AMD's analysis time) is tried as
+    // well and the order of fewer flops is kept: over the data set's large
+    // meshes NESDIS saved 12-30% of the factorizations' flops where AMD's
+    // factor of the coordinates cost more than 100 flops per entry
+    // (bunny00.off 6.1e8 -> 4.1e8, refined_elephant.off 6.3e8 -> 4.8e8)
+    // and lost up to 19% below it (diplodocus.off, 68), where it is not
+    // tried. The vertex graph's factor has a quarter of the coordinates'
+    // entries and an eighth of their flops, hence half the threshold here.
     common.nmethods = 1;
     common.method[0].ordering = CHOLMOD_AMD;
     cholmod_factor* L = cholmod_analyze(&A, &common);
-    if (L && common.fl > kNestedDissectionFlopsPerEntry * common.lnz) {
+    if (L && common.fl > kNestedDissectionFlopsPerEntry / 2 * common.lnz) {
       const double amd_flops = common.fl;
       common.method[0].ordering = CHOLMOD_NESDIS;
       cholmod_factor* nd = cholmod_analyze(&A, &common);
@@ -124,18 +201,20 @@ FacePattern ordered_face_pattern(const Disc& disc, std::vector<std::uint32_t>& c
       if (nd) cholmod_free_factor(&nd, &common);
     }
     if (L && L->Perm) {
-      const int* perm = static_cast<const int*>(L->Perm);  // position k holds the old unknown perm[k]
-      std::vector<std::uint32_t> position(n);
-      for (std::uint32_t k = 0; k < n; ++k) position[static_cast<std::uint32_t>(perm[k])] = k;
-      for (auto& x : coord)
-        if (x != kFixed) x = position[x];
+      const int* perm = static_cast<const int*>(L->Perm);  // position k holds the old node perm[k]
+      std::uint32_t next = 0;
+      for (Eigen::Index k = 0; k < m; ++k) {
+        const std::uint32_t v = vertex_of[static_cast<std::size_t>(perm[k])];
+        for (int cc = 0; cc < 2; ++cc)
+          if (coord[2 * v + cc] != kFixed) coord[2 * v + cc] = next++;
+      }
     }
     if (L) cholmod_free_factor(&L, &common);
     common.nmethods = 1;
     common.method[0].ordering = CHOLMOD_NATURAL;
     common.postorder = 0;
   }
-  FacePattern p = face_pattern(disc, coord, n);
+  FacePattern p = face_pattern(disc, g, coord, n);
   c.analyzePattern(p.matrix);
   return p;
 }

@@ -115,15 +115,16 @@ struct FacePattern {
 
 // The face pattern and the factorization `c`, set up (simplicial below
 // supernodal_unknowns, supernodal from there) and analysed for it.
-// Simplicial: CHOLMOD's analysis picks a fill-reducing order once (AMD,
-// or its nested dissection when AMD's factor costs more than 100 flops
-// per entry and nested dissection's fewer; postordered); coord's unknowns are
-// renumbered in that order (coord is changed in place) and the matrix is
+// Simplicial: CHOLMOD's analysis picks a fill-reducing order of the disc's
+// vertices once (AMD, or its nested dissection when AMD's factor costs
+// more than 100 flops per coordinate entry and nested dissection's fewer;
+// postordered); coord's unknowns are renumbered in that order, each
+// vertex's free coordinates together (coord is changed in place), and the matrix is
 // assembled already permuted, so that CHOLMOD, told the order is natural,
 // factorizes the assembled matrix as it is, without the permuted
 // transposes it makes of each matrix otherwise (5% of the time of a SLIM
 // run on a 48k-face mesh). Supernodal: coord stays, CHOLMOD permutes.
-// Cost: O(F log F) plus the analysis.
+// Cost: O(F) plus the analysis.
 FacePattern ordered_face_pattern(const Disc& disc, std::vector<std::uint32_t>& coord, std::uint32_t n, Cholesky& c,
                                  std::uint32_t supernodal_unknowns);
 

@@ -73,10 +73,17 @@ struct TutteSolver::Impl {
   // SparseLU (COLAMD). For the symmetric ones Eigen's and CHOLMOD's
   // simplicial Cholesky took the same time (27-30 ms, 54-56 ms).
   Eigen::SimplicialLLT<Eigen::SparseMatrix<double>, Eigen::Lower, Eigen::AMDOrdering<int>> llt;
+  // With a carried order (TutteOrder) the unknowns are already numbered
+  // in it, and Cholesky takes them as they are.
+  bool carried = false;
+  Eigen::SimplicialLLT<Eigen::SparseMatrix<double>, Eigen::Lower, Eigen::NaturalOrdering<int>> llt_carried;
   Eigen::UmfPackLU<Eigen::SparseMatrix<double>> lu;
   int stretch_iterations = 0;
 
-  Eigen::MatrixXd solve(const Eigen::MatrixXd& b) { return symmetric ? Eigen::MatrixXd(llt.solve(b)) : Eigen::MatrixXd(lu.solve(b)); }
+  Eigen::MatrixXd solve(const Eigen::MatrixXd& b) {
+    if (!symmetric) return lu.solve(b);
+    return carried ? Eigen::MatrixXd(llt_carried.solve(b)) : Eigen::MatrixXd(llt.solve(b));
+  }
 
   // L x = rhs from nbr: row i is sum_j w_ij (x_i - x_j) = 0, boundary x_j moved right.
   void assemble_and_factor() {
@@ -98,7 +105,10 @@ struct TutteSolver::Impl {
     L.resize(n, n);
     L.setFromTriplets(trip.begin(), trip.end());
     bool ok;
-    if (symmetric) {
+    if (symmetric && carried) {
+      llt_carried.compute(L);
+      ok = llt_carried.info() == Eigen::Success;
+    } else if (symmetric) {
       llt.compute(L);
       ok = llt.info() == Eigen::Success;
     } else {
@@ -139,7 +149,8 @@ double tan_half_angle(const std::array<double, 3>& p, const std::array<double, 3
 
 }  // namespace
 
-TutteSolver::TutteSolver(const Disc& disc, const BoundaryPlacement& placement, TutteWeights weights)
+TutteSolver::TutteSolver(const Disc& disc, const BoundaryPlacement& placement, TutteWeights weights,
+                         TutteOrder* order)
     : impl_(std::make_unique<Impl>()) {
   Impl& s = *impl_;
   const auto& d = disc.data();
@@ -153,30 +164,50 @@ TutteSolver::TutteSolver(const Disc& disc, const BoundaryPlacement& placement, T
     fixed[d.boundary[i]] = 1;
   }
   for (std::uint32_t v = 0; v < s.V; ++v)
-    if (!fixed[v]) {
-      s.unknown[v] = s.n++;
-      s.interior.push_back(v);
-    }
+    if (!fixed[v]) s.interior.push_back(v);
+  const bool symmetric_weights = weights == TutteWeights::Uniform || weights == TutteWeights::Length;
+  s.carried = order && symmetric_weights && !order->rank.empty();
+  if (s.carried) {
+    // Vertices without a rank (chord midpoints: two interior neighbours
+    // at most, so eliminating them first adds one fill entry each) go
+    // first, the others in the carried order.
+    auto key = [&](std::uint32_t v) -> std::uint64_t {
+      const std::uint32_t p = d.surface_vertex[v];
+      return p < d.mesh_vertices && p < order->rank.size() && order->rank[p] != kNone ? order->rank[p] + 1ull : 0;
+    };
+    std::stable_sort(s.interior.begin(), s.interior.end(),
+                     [&](std::uint32_t a, std::uint32_t b) { return key(a) < key(b); });
+  }
+  for (std::uint32_t v : s.interior) s.unknown[v] = s.n++;
   s.nbr.resize(s.n);
   auto point = [&](std::uint32_t v) -> const std::array<double, 3>& { return d.points[d.surface_vertex[v]]; };
 
-  if (weights == TutteWeights::Uniform || weights == TutteWeights::Length) {
+  if (weights == TutteWeights::Uniform) {
+    // An interior vertex's link is one closed cycle, so each neighbour
+    // follows it in exactly one of its triangles: the rows come from the
+    // corners without sorting the edges (the augmentation draws a disc per
+    // round). Each row is put in increasing neighbour order, the order the
+    // edge list gave, so the sums and the drawing are the same.
+    for (const auto& t : d.triangles)
+      for (int k = 0; k < 3; ++k)
+        if (s.unknown[t[k]] != kNone) s.nbr[s.unknown[t[k]]].emplace_back(t[(k + 1) % 3], 1.0);
+    for (auto& row : s.nbr) std::sort(row.begin(), row.end());
+    s.symmetric = true;
+  } else if (weights == TutteWeights::Length) {
     std::vector<std::pair<std::uint32_t, std::uint32_t>> edges;
     edges.reserve(3 * d.triangles.size());
     for (const auto& t : d.triangles)
       for (int k = 0; k < 3; ++k) edges.emplace_back(std::min(t[k], t[(k + 1) % 3]), std::max(t[k], t[(k + 1) % 3]));
     std::sort(edges.begin(), edges.end());
     edges.erase(std::unique(edges.begin(), edges.end()), edges.end());
+    // Spring strength proportional to 3D length, scaled to mean 1 (the
+    // drawing does not change under scaling; the refinement's stopping
+    // rule is relative to weights of about 1).
     std::vector<double> w(edges.size(), 1.0);
-    if (weights == TutteWeights::Length) {
-      // Spring strength proportional to 3D length, scaled to mean 1 (the
-      // drawing does not change under scaling; the refinement's stopping
-      // rule is relative to weights of about 1).
-      double mean = 0;
-      for (std::size_t e = 0; e < edges.size(); ++e) mean += w[e] = dist3(point(edges[e].first), point(edges[e].second));
-      mean /= static_cast<double>(std::max<std::size_t>(1, edges.size()));
-      for (double& x : w) x = mean > 0 ? std::max(x / mean, 1e-12) : 1.0;
-    }
+    double mean = 0;
+    for (std::size_t e = 0; e < edges.size(); ++e) mean += w[e] = dist3(point(edges[e].first), point(edges[e].second));
+    mean /= static_cast<double>(std::max<std::size_t>(1, edges.size()));
+    for (double& x : w) x = mean > 0 ? std::max(x / mean, 1e-12) : 1.0;
     for (std::size_t e = 0; e < edges.size(); ++e) {
       auto [a, b] = edges[e];
       if (s.unknown[a] != kNone) s.nbr[s.unknown[a]].emplace_back(b, w[e]);
@@ -222,6 +253,14 @@ TutteSolver::TutteSolver(const Disc& disc, const BoundaryPlacement& placement, T
   }
   if (s.n == 0) return;
   s.assemble_and_factor();
+  if (order && symmetric_weights && !s.carried) {
+    // The order AMD chose, for the next disc cut from the same surface.
+    const auto& position = s.llt.permutationP().indices();  // unknown i is eliminated position[i]-th
+    order->rank.assign(d.mesh_vertices, kNone);
+    for (std::uint32_t i = 0; i < s.n; ++i)
+      if (const std::uint32_t p = d.surface_vertex[s.interior[i]]; p < d.mesh_vertices)
+        order->rank[p] = static_cast<std::uint32_t>(position[i]);
+  }
 
   if (weights == TutteWeights::Stretch || weights == TutteWeights::StretchOnce) {
     // Yoshizawa, Belyaev and Seidel (2004): w_ij <- w_ij / sigma(j), sigma
@@ -499,8 +538,8 @@ Drawing TutteSolver::relax(const Drawing& start, const RelaxOptions& o, RelaxSta
 }
 
 Drawing tutte_drawing(const Disc& disc, const BoundaryPlacement& placement, TutteWeights weights,
-                      TutteStats* stats) {
-  TutteSolver s(disc, placement, weights);
+                      TutteStats* stats, TutteOrder* order) {
+  TutteSolver s(disc, placement, weights, order);
   return s.solve_double(stats);
 }
 

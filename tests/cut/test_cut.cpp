@@ -3,11 +3,14 @@
 // boundary from its triangles alone).
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <limits>
 #include <map>
 #include <set>
 
 #include "cutfold/cut/find_cut.hpp"
 #include "cutfold/cut/open_along_cut.hpp"
+#include "cutfold/error.hpp"
 #include "cutfold/topology/topology.hpp"
 #include "generated.hpp"
 
@@ -184,4 +187,69 @@ TEST(FindCut, ShortLoopsKeepsTheShorterSystemOfLoops) {
   SCOPED_TRACE("elephant.off");
   EXPECT_TRUE(check(load_connected_mesh(std::string(CUTFOLD_DATA_DIR) + "/elephant.off")));
   RecordProperty("generated surfaces keeping the face growing", kept_growing);
+}
+
+// paths_to_cut against the definition of shortest paths (Bellman's
+// equations, edge by edge), and extend_cut along them against extend_cut's
+// own search: the same path, a disc again, and a refusal of paths that do
+// not lead to the cut.
+TEST(FindCut, PathsToTheCutAreShortestAndExtendTheCut) {
+  for (const auto& c : generated_cases()) {
+    if (c.options.resolution != 1) continue;
+    SCOPED_TRACE(c.label());
+    ClosedMesh m = ClosedMesh::from(build_surface(generate_plate_surface(c.options)));
+    const auto& sm = m.mesh();
+    const CutGraph cut = find_cut(m);
+    const PathsToCut paths = paths_to_cut(m, cut);
+    std::vector<char> on(sm.number_of_vertices(), 0);
+    for (auto e : sm.edges())
+      if (cut.in_cut[e.idx()]) on[sm.vertex(e, 0).idx()] = on[sm.vertex(e, 1).idx()] = 1;
+    auto len = [&](SurfaceMesh::Halfedge_index h) {
+      return std::sqrt(CGAL::squared_distance(sm.point(sm.source(h)), sm.point(sm.target(h))));
+    };
+    std::uint32_t far = 0;
+    for (auto v : sm.vertices()) {
+      const double d = paths.distance[v.idx()];
+      double best = on[v.idx()] ? 0.0 : std::numeric_limits<double>::infinity();
+      for (auto h : CGAL::halfedges_around_target(v, sm)) best = std::min(best, paths.distance[sm.source(h).idx()] + len(h));
+      EXPECT_NEAR(d, best, 1e-12 * (1 + best)) << "vertex " << v.idx();
+      if (on[v.idx()]) {
+        EXPECT_EQ(d, 0.0);
+        EXPECT_EQ(paths.toward[v.idx()], UINT32_MAX);
+      } else {
+        const SurfaceMesh::Halfedge_index h(paths.toward[v.idx()]);
+        ASSERT_EQ(sm.target(h), v);
+        EXPECT_NEAR(d, paths.distance[sm.source(h).idx()] + len(h), 1e-12 * (1 + d));
+        if (d > paths.distance[far]) far = static_cast<std::uint32_t>(v.idx());
+      }
+    }
+    ASSERT_FALSE(on[far]);
+    const CutGraph searched = extend_cut(m, cut, far), followed = extend_cut(m, cut, far, &paths);
+    EXPECT_EQ(followed.in_cut, searched.in_cut);
+    EXPECT_EQ(followed.augmented_paths, cut.augmented_paths + 1);
+    double added = 0;
+    for (auto e : sm.edges())
+      if (followed.in_cut[e.idx()] && !cut.in_cut[e.idx()]) added += len(sm.halfedge(e));
+    EXPECT_NEAR(added, paths.distance[far], 1e-9 * paths.distance[far]);
+    auto [chi, loops] = disc_invariants(open_along_cut(m, followed).triangles());
+    EXPECT_EQ(chi, 1);
+    EXPECT_EQ(loops, 1);
+    // The longer cut's paths from some vertices end on its new path, which
+    // the first cut does not have: following them must fail.
+    const PathsToCut longer = paths_to_cut(m, followed);
+    int refused = 0;
+    for (auto w : sm.vertices()) {
+      auto x = static_cast<std::uint32_t>(w.idx());
+      if (on[x] || longer.toward[x] == UINT32_MAX) continue;
+      bool crosses_first_cut = false;
+      while (longer.toward[x] != UINT32_MAX) {
+        x = static_cast<std::uint32_t>(sm.source(SurfaceMesh::Halfedge_index(longer.toward[x])).idx());
+        crosses_first_cut = crosses_first_cut || on[x];
+      }
+      if (crosses_first_cut) continue;
+      EXPECT_THROW(extend_cut(m, cut, static_cast<std::uint32_t>(w.idx()), &longer), InternalError);
+      if (++refused == 3) break;
+    }
+    EXPECT_GT(refused, 0);
+  }
 }

@@ -92,16 +92,25 @@ CutGraph find_cut(const ConnectedMesh& mesh, const CutOptions& options = {});
 // one more edge so the square has its corners. Cost: O(E log E).
 CutGraph short_loops_cut(const ConnectedMesh& mesh);
 
+// Shortest edge paths (3D lengths, one multi-source Dijkstra) from every
+// mesh vertex to a cut's vertices. Cost: O(E log V).
+struct PathsToCut {
+  std::vector<double> distance;       // per mesh vertex: the path's 3D length (0 on the cut)
+  std::vector<std::uint32_t> toward;  // per mesh vertex off the cut: the halfedge into it from its next vertex toward the cut; UINT32_MAX on the cut
+};
+PathsToCut paths_to_cut(const ConnectedMesh& mesh, const CutGraph& cut);
+
 // Adds to `cut` the shortest edge path (3D lengths, Dijkstra) from vertex
 // `from` to the cut's vertices, and recomputes the walk. A simple path from
 // an interior point to the boundary of a disc slits it into a disc
-// (proofs/cut_is_a_disc.md). Throws InternalError if `from` is on the cut.
-// Cost: O(E log V).
-CutGraph extend_cut(const ConnectedMesh& mesh, const CutGraph& cut, std::uint32_t from);
-
-// Per mesh vertex: the 3D length of the shortest edge path to the cut's
-// vertices (0 on the cut). Cost: O(E log V).
-std::vector<double> distance_to_cut(const ConnectedMesh& mesh, const CutGraph& cut);
+// (proofs/cut_is_a_disc.md). `paths`, when given, are paths_to_cut of this
+// cut, and the path is read from them instead of a new search (the same
+// path: the search would settle the same vertices in the same order); it
+// is followed only up to its first vertex on the cut. Throws InternalError
+// if `from` is on the cut, or if `paths` do not lead to it.
+// Cost: O(E log V), O(path) with `paths`.
+CutGraph extend_cut(const ConnectedMesh& mesh, const CutGraph& cut, std::uint32_t from,
+                    const PathsToCut* paths = nullptr);
 
 // Recomputes walk and lengths from `in_cut` (surface boundary edges added):
 // the walk turns round each vertex from one cut edge to the next. Throws

@@ -3,6 +3,7 @@
 
 #include <functional>
 #include <memory>
+#include <vector>
 
 #include "cutfold/boundary/place_boundary.hpp"
 #include "cutfold/cut/disc.hpp"
@@ -41,8 +42,22 @@ struct TutteStats {
 // certify_drawing, never assumed. Throws InternalError if the factorization
 // fails (impossible for a connected disc with positive weights).
 // Cost: one sparse Cholesky factorization of an n x n matrix, n interior vertices.
+//
+// `order` carries a fill-reducing elimination order from one disc to the
+// next cut from the same surface (the augmentation draws a disc per round,
+// each cut containing the last): empty, it is filled with the order AMD
+// chose here, by surface vertex; filled, the interior vertices are
+// eliminated in it instead of a new AMD ordering (about 40% of the
+// symmetric factorization's time). Eliminating a subset of the vertices in
+// the order restricted to them creates no fill that the full order did not,
+// so the order stays good while the cut grows. Symmetric weights only (the
+// others ignore it); the drawing differs from a fresh order's only by
+// rounding.
+struct TutteOrder {
+  std::vector<std::uint32_t> rank;  // per mesh vertex: its position in the order, UINT32_MAX if it had none
+};
 Drawing tutte_drawing(const Disc& disc, const BoundaryPlacement& placement, TutteWeights weights,
-                      TutteStats* stats = nullptr);
+                      TutteStats* stats = nullptr, TutteOrder* order = nullptr);
 
 struct RefineStats {
   int bits = 0;             // MPFR precision of the iterate
@@ -76,7 +91,8 @@ struct RelaxStats {
 
 class TutteSolver {
  public:
-  TutteSolver(const Disc& disc, const BoundaryPlacement& placement, TutteWeights weights);
+  TutteSolver(const Disc& disc, const BoundaryPlacement& placement, TutteWeights weights,
+              TutteOrder* order = nullptr);
   ~TutteSolver();
   TutteSolver(const TutteSolver&) = delete;
   TutteSolver& operator=(const TutteSolver&) = delete;
