@@ -210,8 +210,9 @@ OptimizeResult optimize_drawing(const Disc& disc, const BoundaryPlacement& place
     }
     return false;
   };
-  bool newton = false;  // SLIM handed over to projected Newton
-  for (int it = 0; it < o.max_iterations; ++it) {
+  // SLIM hands over to projected Newton (or Newton starts: newton_from_start).
+  bool newton = o.newton_from_start && o.newton_switch > 0 && E < o.newton_below;
+  for (int it = 0; it < o.max_iterations && !newton; ++it) {
     // ---- References (the surface itself when every face is within the bound).
     auto t0 = std::chrono::steady_clock::now();
     const bool on_surface = progressive ? set_references(x) : true;

@@ -186,26 +186,36 @@ TEST(Optimizer, EveryKeptIterateIsBijectiveByTheIndependentChecker) {
   BoundaryPlacement place = place_boundary(disc, BoundaryShape::Square);
   Drawing start = tutte_drawing(disc, place, TutteWeights::Uniform);
   ASSERT_TRUE(certify_drawing(disc, start, &place).bijective);
-  std::vector<Drawing> kept;
-  OptimizeOptions o;
-  o.accept = [&](const Drawing& d) {
-    bool ok = certify_drawing(disc, d, &place).bijective;
-    if (ok) kept.push_back(d);
-    return ok;
-  };
-  OptimizeResult r = optimize_drawing(disc, place, start, o);
-  ASSERT_GT(r.iterations, 0);
-  EXPECT_GT(r.newton_iterations, 0);  // the projected Newton steps are among them
-  EXPECT_LT(r.newton_iterations, r.iterations);
-  EXPECT_EQ(kept.size(), static_cast<std::size_t>(r.iterations) + 1);  // the start, then each kept iterate
-  EXPECT_LT(r.energy, r.start_energy);
-  for (std::size_t i = 0; i < kept.size(); ++i) {
-    SCOPED_TRACE("iterate " + std::to_string(i));
-    auto v = checker::check_map(obj_map(disc, kept[i]));
-    EXPECT_TRUE(v.bijective) << v.why;
+  // SLIM then Newton, and (the default for a start below newton_below) Newton alone.
+  for (bool newton_from_start : {false, true}) {
+    SCOPED_TRACE(newton_from_start ? "Newton from the start" : "SLIM, then Newton");
+    std::vector<Drawing> kept;
+    OptimizeOptions o;
+    o.newton_from_start = newton_from_start;
+    o.accept = [&](const Drawing& d) {
+      bool ok = certify_drawing(disc, d, &place).bijective;
+      if (ok) kept.push_back(d);
+      return ok;
+    };
+    OptimizeResult r = optimize_drawing(disc, place, start, o);
+    ASSERT_GT(r.iterations, 0);
+    EXPECT_GT(r.newton_iterations, 0);  // the projected Newton steps are among them
+    ASSERT_LT(r.start_energy, o.newton_below);
+    if (newton_from_start) {
+      EXPECT_EQ(r.newton_iterations, r.iterations);
+    } else {
+      EXPECT_LT(r.newton_iterations, r.iterations);
+    }
+    EXPECT_EQ(kept.size(), static_cast<std::size_t>(r.iterations) + 1);  // the start, then each kept iterate
+    EXPECT_LT(r.energy, r.start_energy);
+    for (std::size_t i = 0; i < kept.size(); ++i) {
+      SCOPED_TRACE("iterate " + std::to_string(i));
+      auto v = checker::check_map(obj_map(disc, kept[i]));
+      EXPECT_TRUE(v.bijective) << v.why;
+    }
+    // The result is the kept iterate of lowest energy.
+    EXPECT_TRUE(std::any_of(kept.begin(), kept.end(), [&](const Drawing& d) { return d.uv == r.drawing.uv; }));
   }
-  // The result is the kept iterate of lowest energy.
-  EXPECT_TRUE(std::any_of(kept.begin(), kept.end(), [&](const Drawing& d) { return d.uv == r.drawing.uv; }));
 }
 
 TEST(Optimizer, SlidingKeepsTheBoundaryOnItsSides) {

@@ -50,6 +50,13 @@ struct OptimizeOptions {
   // the closed meshes with L2 within 0.1%.
   double newton_switch = 0.2;
   double newton_below = 1000;
+  // A start already below newton_below goes to Newton at once: from the
+  // stretch-once starts (energies 5-40) SLIM's first iterations only
+  // postponed Newton's, and starting with Newton took 0.92x the iterations
+  // over the closed meshes of CGAL's data set (0.87x over the open ones),
+  // no map more than 0.2% worse in L2. SLIM still brings a start from
+  // above newton_below (tiny faces, progressive references) down to it.
+  bool newton_from_start = true;
   // Newton stops at its first gain below `tolerance` of the excess: its
   // gains shrink step after step, so waiting for `patience` of them (as
   // SLIM must, its steps cut short by the flip barrier) bought 0.1% of
