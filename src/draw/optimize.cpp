@@ -356,6 +356,7 @@ OptimizeResult optimize_drawing(const Disc& disc, const BoundaryPlacement& place
     Eigen::VectorXd g(n);
     const std::vector<std::uint32_t> diagonal = detail::diagonal_slots(K);
     int slow = 0;
+    double previous_gain = 0;  // the last kept Newton step's
     while (res.iterations < o.max_iterations) {
       auto t0 = std::chrono::steady_clock::now();
       g.setZero();
@@ -408,6 +409,13 @@ OptimizeResult optimize_drawing(const Disc& disc, const BoundaryPlacement& place
       if (o.progress) o.progress(res.iterations, E);
       slow = gain < o.tolerance * std::max(excess, 1e-12) ? slow + 1 : 0;
       if (slow >= o.newton_patience) break;
+      // The gains still to come, a geometric series at the last ratio,
+      // already below the tolerance: stop (OptimizeOptions::newton_patience).
+      if (previous_gain > 0 && gain < previous_gain) {
+        const double ratio = gain / previous_gain;
+        if (gain * ratio / (1 - ratio) < o.tolerance * std::max(E - 4.0, 1e-12)) break;
+      }
+      previous_gain = gain;
     }
   }
   if (lowest < res.energy) {

@@ -364,3 +364,31 @@ TEST(Optimizer, NewtonTailEndsLowerThanSlimAloneInFewerIterations) {
   auto v = checker::check_map(obj_map(disc, with_newton.drawing));
   EXPECT_TRUE(v.bijective) << v.why;
 }
+
+// Newton's stop (its first small gain, or the gains still to come summed
+// as a geometric series below the tolerance) leaves little on the table:
+// run on with a tolerance of 1e-9, the energy falls by less than two
+// tolerances of the excess (0.2 to 0.8 measured; a rule 30x looser fails).
+TEST(Optimizer, NewtonStopsOnlyWhenLittleIsLeftToGain) {
+  int runs = 0;
+  for (int genus : {0, 1, 3}) {
+    SCOPED_TRACE("genus " + std::to_string(genus));
+    Disc disc = split_chords(opened_plate(genus, 2, 11)).disc;
+    BoundaryPlacement place = place_boundary(disc, BoundaryShape::Square);
+    Drawing start = tutte_drawing(disc, place, TutteWeights::StretchOnce);
+    OptimizeOptions o;
+    o.accept = [&](const Drawing& d) { return certify_drawing(disc, d, &place).bijective; };
+    const OptimizeResult stopped = optimize_drawing(disc, place, start, o);
+    ASSERT_GT(stopped.newton_iterations, 0);
+    const double tolerance = o.tolerance;
+    o.tolerance = 1e-9;
+    o.max_iterations = 200;
+    const OptimizeResult on = optimize_drawing(disc, place, start, o);
+    EXPECT_GE(on.iterations, stopped.iterations);
+    EXPECT_LE(on.energy, stopped.energy * (1 + 1e-12));
+    EXPECT_LT(stopped.energy - on.energy, 2 * tolerance * (stopped.energy - 4)) << stopped.iterations << " against "
+                                                                                << on.iterations << " iterations";
+    ++runs;
+  }
+  EXPECT_EQ(runs, 3);
+}
