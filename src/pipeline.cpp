@@ -1,6 +1,7 @@
 #include "cutfold/pipeline.hpp"
 
 #include <chrono>
+#include <future>
 #include <cstdio>
 #include <cmath>
 #include <sstream>
@@ -55,6 +56,11 @@ CutGraph augment_cut(const ConnectedMesh& mesh, CutGraph cut, const UnfoldOption
   PathsToCut paths;          // from each mesh vertex to the cut last scored
   TutteOrder order;          // the first disc's elimination order, carried to the others
   auto score_of = [&](const CutGraph& c, std::vector<double>* worst) {
+    // The paths to the cut (a Dijkstra over the mesh) do not depend on the
+    // drawing: on a second thread while the disc is opened and drawn.
+    std::future<PathsToCut> searched;
+    if (worst) searched = std::async(o.threads > 1 ? std::launch::async : std::launch::deferred,
+                                     [&] { return paths_to_cut(mesh, c); });
     PlacedDisc pd = place_cut(mesh, c, o.boundary, nullptr);
     Drawing d = tutte_drawing(pd.disc, pd.placement, o.augment_weights, nullptr, &order);
     QualityReport q = measure_quality(pd.disc, d.uv);
@@ -70,7 +76,7 @@ CutGraph augment_cut(const ConnectedMesh& mesh, CutGraph cut, const UnfoldOption
       // Candidates are the surface's extremities as seen from the cut: the
       // local maxima of the distance to it (a slit's tip, where Tutte's
       // drawing is also squeezed, is never one).
-      paths = paths_to_cut(mesh, c);
+      paths = searched.get();
       const std::vector<double>& dist = paths.distance;
       const SurfaceMesh& m = mesh.mesh();
       for (auto v : m.vertices()) {

@@ -276,6 +276,7 @@ MorphRun run_morph(const ConnectedMesh& ma, const ConnectedMesh& mb, const Morph
   std::mutex progress_lock;
   auto with_prefix = [&](const char* which) {
     UnfoldOptions u = o.unfold;
+    if (o.threads > 1) u.threads = 1;  // the two maps are already the two threads
     if (o.unfold.progress)
       u.progress = [&progress_lock, &o, which](const std::string& line) {
         std::lock_guard<std::mutex> hold(progress_lock);

@@ -50,3 +50,29 @@ TEST(Chain, DoubleTorusDefault) {
   EXPECT_TRUE(r.certificate.bijective);
   EXPECT_EQ(r.certificate.arithmetic, "double");
 }
+
+// The augmentation's second thread only searches paths early: one thread
+// or two, the same rounds, cut and map.
+TEST(Chain, OneThreadOrTwoGiveTheSameMap) {
+  for (int genus : {0, 2}) {
+    SCOPED_TRACE("genus " + std::to_string(genus));
+    PlateOptions p;
+    p.genus = genus;
+    p.resolution = 2;
+    const ClosedMesh m = ClosedMesh::from(build_surface(generate_plate_surface(p)));
+    UnfoldOptions one;
+    one.threads = 1;
+    UnfoldOptions two;
+    two.threads = 2;
+    const UnfoldResult a = unfold(m, one), b = unfold(m, two);
+    EXPECT_GT(a.augmentation.size(), 0u);
+    ASSERT_EQ(a.augmentation.size(), b.augmentation.size());
+    for (std::size_t k = 0; k < a.augmentation.size(); ++k) {
+      EXPECT_EQ(a.augmentation[k].from_vertex, b.augmentation[k].from_vertex);
+      EXPECT_EQ(a.augmentation[k].kept, b.augmentation[k].kept);
+    }
+    EXPECT_EQ(a.cut.in_cut, b.cut.in_cut);
+    EXPECT_EQ(a.drawing.uv, b.drawing.uv);
+    EXPECT_TRUE(a.certificate.bijective);
+  }
+}
