@@ -125,6 +125,11 @@ pid_t launch(const BatchArgs& a, const Running& r) {
     argv.push_back("--json");
   }
   argv.insert(argv.end(), a.args.begin(), a.args.end());
+  // Parallel runs already fill the cores: one thread each, unless asked.
+  if (a.command == "texture" && a.jobs > 1 && std::find(a.args.begin(), a.args.end(), "--threads") == a.args.end()) {
+    argv.push_back("--threads");
+    argv.push_back("1");
+  }
   const std::string out = (r.dir / "stdout.txt").string(), err = (r.dir / "stderr.txt").string();
   const pid_t pid = fork();
   if (pid < 0) throw IoError("batch: cannot start a process: " + std::string(std::strerror(errno)));

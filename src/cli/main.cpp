@@ -74,6 +74,7 @@ struct TextureArgs {
   int picture = 600;
   int optimizer_iterations = -1;  // -1: the library's default
   int augment = -1;               // -1: the library's default
+  int threads = UnfoldOptions{}.threads;
   std::string relax_start = "chiba";
   bool quality = false;  // texture: print the full quality report
 };
@@ -107,6 +108,7 @@ UnfoldOptions unfold_options(const TextureArgs& a) {
     u.max_augment = a.augment;
     u.augment = a.augment > 0;
   }
+  u.threads = a.threads;
   if (isatty(STDERR_FILENO))
     u.progress = [](const std::string& line) { std::cerr << "\r\033[K" << line << std::flush; };
   return u;
@@ -537,6 +539,10 @@ int main(int argc, char** argv) {
                   "short-loops: the most paths added from the vertex of worst stretch to the cut (0: the loops alone; "
                   "default " + std::to_string(UnfoldOptions{}.max_augment) + ")")
       ->check(CLI::Range(0, 1000));
+  tex->add_option("--threads", ta.threads,
+                  "2: each augmentation round searches the paths to its cut on a second thread (the same map as 1)")
+      ->check(CLI::Range(1, 2))
+      ->capture_default_str();
   tex->add_option("--picture-size", ta.picture, "pixels per view in NAME.png")->check(CLI::Range(64, 4096))->capture_default_str();
   auto* cut = app.add_subcommand("cut", "the cut of §2.1: OBJ polylines, the opened disc, a picture, lengths");
   cut->add_option("FILE", file, "closed mesh file; omitted: the built-in two-holed torus");

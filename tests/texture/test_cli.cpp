@@ -47,6 +47,26 @@ TEST(Cli, DefaultTextureRunsAndWritesEverything) {
   fs::remove_all(dir);
 }
 
+TEST(Cli, TextureWithOneThreadWritesTheSameMap) {
+  const fs::path one = temp("threads-1"), two = temp("threads-2");
+  ASSERT_EQ(run("texture " + std::string(CUTFOLD_DATA_DIR) + "/elephant.off --threads 1 --picture-size 64 --out " +
+                one.string()).code,
+            0);
+  ASSERT_EQ(run("texture " + std::string(CUTFOLD_DATA_DIR) + "/elephant.off --picture-size 64 --out " + two.string())
+                .code,
+            0);
+  auto text = [](const fs::path& f) {
+    std::ifstream in(f);
+    return std::string((std::istreambuf_iterator<char>(in)), {});
+  };
+  const std::string a = text(one / "elephant.obj");
+  EXPECT_GT(a.size(), 1000u);
+  EXPECT_EQ(a, text(two / "elephant.obj"));
+  EXPECT_NE(run("texture --threads 3 --out " + temp("threads-3").string()).code, 0);
+  fs::remove_all(one);
+  fs::remove_all(two);
+}
+
 TEST(Cli, InfoJson) {
   fs::path f = temp("t.off");
   write(f, "OFF\n4 4 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 2 1\n3 0 1 3\n3 1 2 3\n3 0 3 2\n");
