@@ -91,14 +91,17 @@ struct OptimizeResult {
 
 // Minimizes the symmetric Dirichlet energy sum_t A_t (|J_t|^2 + |J_t^-1|^2)
 // (J_t the 2x2 Jacobian from the surface triangle, scaled to the placement's
-// area, to its uv triangle; infinite at zero uv area) by SLIM (Rabinovich,
-// Poranne, Panozzo and Sorkine-Hornung 2017): each iteration fixes, per
-// face, the weights and rotation from the SVD of J_t, solves one sparse
-// symmetric positive definite system for all free coordinates (pattern
-// analysed once, Eigen's SimplicialLDLT), and moves towards its solution
-// by the largest step that keeps every triangle positive along the whole
-// segment (Smith and Schaefer 2015: each signed area is a quadratic in the
-// step; 0.8 of its smallest positive root), halved until the energy drops.
+// area, to its uv triangle; infinite at zero uv area) by projected Newton
+// steps (each face's Hessian made positive semidefinite, symmetric_dirichlet),
+// preceded, for a start above newton_below, by SLIM (Rabinovich, Poranne,
+// Panozzo and Sorkine-Hornung 2017) until it crawls (newton_switch): a SLIM
+// iteration fixes, per face, the weights and rotation from the SVD of J_t.
+// Each iteration solves one sparse symmetric positive definite system for
+// all free coordinates (pattern and order analysed once, CHOLMOD) and moves
+// along its direction by the largest step that keeps every triangle
+// positive along the whole segment (Smith and Schaefer 2015: each signed
+// area is a quadratic in the step; 0.8 of its smallest positive root, at
+// most the whole step), halved until the energy drops.
 // From starts with tiny faces (a Tutte drawing squeezes protrusions
 // geometrically) the plain SLIM system has weights up to 1e30 and fails or
 // crawls, so iterations first work against progressive references (Liu et
