@@ -38,8 +38,8 @@ struct ShortestPaths {
   std::vector<std::uint32_t> parent;  // halfedge into v from its parent
 };
 
-// Multi-source Dijkstra; stops early once `stop` (if not kNone) is settled.
-ShortestPaths dijkstra(const SurfaceMesh& m, const std::vector<std::uint32_t>& sources, std::uint32_t stop = kNone) {
+// Multi-source Dijkstra.
+ShortestPaths dijkstra(const SurfaceMesh& m, const std::vector<std::uint32_t>& sources) {
   ShortestPaths sp;
   sp.dist.assign(m.number_of_vertices(), std::numeric_limits<double>::infinity());
   sp.parent.assign(m.number_of_vertices(), kNone);
@@ -53,7 +53,6 @@ ShortestPaths dijkstra(const SurfaceMesh& m, const std::vector<std::uint32_t>& s
     auto [d, v] = q.top();
     q.pop();
     if (d > sp.dist[v]) continue;
-    if (v == stop) break;
     for (H h : CGAL::halfedges_around_source(V(v), m)) {
       // halfedges_around_source gives halfedges out of v (v = source(h)).
       std::uint32_t w = static_cast<std::uint32_t>(m.target(h).idx());
@@ -305,16 +304,13 @@ CutGraph extend_cut(const ConnectedMesh& mesh, const CutGraph& cut, std::uint32_
   const std::vector<char> on_cut = vertices_on(m, cut);
   if (from >= on_cut.size() || on_cut[from])
     throw InternalError("extend_cut: vertex " + std::to_string(from) + " is not off the cut");
-  std::vector<std::uint32_t> toward;
-  if (paths) {
-    if (paths->toward.size() != on_cut.size()) throw InternalError("extend_cut: the paths are of another mesh");
-  } else {
-    std::vector<std::uint32_t> sources;
-    for (std::uint32_t v = 0; v < on_cut.size(); ++v)
-      if (on_cut[v]) sources.push_back(v);
-    toward = dijkstra(m, sources, from).parent;
+  PathsToCut searched;
+  if (!paths) {
+    searched = paths_to_cut(mesh, cut);
+    paths = &searched;
   }
-  const std::vector<std::uint32_t>& step = paths ? paths->toward : toward;
+  if (paths->toward.size() != on_cut.size()) throw InternalError("extend_cut: the paths are of another mesh");
+  const std::vector<std::uint32_t>& step = paths->toward;
   std::vector<char> in_cut = cut.in_cut;
   for (std::uint32_t v = from, edges = 0; !on_cut[v]; ++edges) {
     if (step[v] == kNone || edges >= on_cut.size())

@@ -93,6 +93,17 @@ Adjacency vertex_adjacency(const Disc& disc) {
   return g;
 }
 
+// An n x n compressed column matrix of the given pattern, every value v.
+Eigen::SparseMatrix<double> pattern_matrix(Eigen::Index n, const std::vector<int>& outer, const std::vector<int>& inner,
+                                           double v) {
+  Eigen::SparseMatrix<double> A(n, n);
+  A.resizeNonZeros(static_cast<Eigen::Index>(inner.size()));
+  std::copy(outer.begin(), outer.end(), A.outerIndexPtr());
+  std::copy(inner.begin(), inner.end(), A.innerIndexPtr());
+  std::fill(A.valuePtr(), A.valuePtr() + inner.size(), v);
+  return A;
+}
+
 // The pattern of every pair of coordinates that share a face: the
 // coordinates of a vertex and of its neighbours. Built column by column
 // (each column's rows sorted, the diagonal last) and then the slots.
@@ -120,11 +131,7 @@ FacePattern face_pattern(const Disc& disc, const Adjacency& g, const std::vector
     outer[j + 1] = static_cast<int>(inner.size());
   }
   FacePattern p;
-  p.matrix.resize(n, n);
-  p.matrix.resizeNonZeros(static_cast<Eigen::Index>(inner.size()));
-  std::copy(outer.begin(), outer.end(), p.matrix.outerIndexPtr());
-  std::copy(inner.begin(), inner.end(), p.matrix.innerIndexPtr());
-  std::fill(p.matrix.valuePtr(), p.matrix.valuePtr() + inner.size(), 0.0);
+  p.matrix = pattern_matrix(n, outer, inner, 0.0);
   p.slot.assign(36 * nF, -1);
   auto index = [&](std::size_t t, int i) { return coord[2 * tris[t][i % 3] + i / 3]; };
   for (std::size_t t = 0; t < nF; ++t)
@@ -164,22 +171,15 @@ FacePattern ordered_face_pattern(const Disc& disc, std::vector<std::uint32_t>& c
         vertex_of.push_back(v);
       }
     const auto m = static_cast<Eigen::Index>(vertex_of.size());
-    Eigen::SparseMatrix<double> graph(m, m);
-    {
-      std::vector<int> outer(static_cast<std::size_t>(m) + 1, 0), inner;
-      for (Eigen::Index a = 0; a < m; ++a) {
-        const std::uint32_t v = vertex_of[static_cast<std::size_t>(a)];
-        for (std::uint32_t k = g.start[v]; k < g.start[v + 1]; ++k)
-          if (const std::uint32_t b = node[g.nbr[k]]; b != kFixed && b < a) inner.push_back(static_cast<int>(b));
-        inner.push_back(static_cast<int>(a));  // rows sorted: nbr is sorted and node is increasing in v
-        outer[static_cast<std::size_t>(a) + 1] = static_cast<int>(inner.size());
-      }
-      graph.resizeNonZeros(static_cast<Eigen::Index>(inner.size()));
-      std::copy(outer.begin(), outer.end(), graph.outerIndexPtr());
-      std::copy(inner.begin(), inner.end(), graph.innerIndexPtr());
-      std::fill(graph.valuePtr(), graph.valuePtr() + inner.size(), 1.0);
+    std::vector<int> outer(static_cast<std::size_t>(m) + 1, 0), inner;
+    for (Eigen::Index a = 0; a < m; ++a) {
+      const std::uint32_t v = vertex_of[static_cast<std::size_t>(a)];
+      for (std::uint32_t k = g.start[v]; k < g.start[v + 1]; ++k)
+        if (const std::uint32_t b = node[g.nbr[k]]; b != kFixed && b < a) inner.push_back(static_cast<int>(b));
+      inner.push_back(static_cast<int>(a));  // rows sorted: nbr is sorted and node is increasing in v
+      outer[static_cast<std::size_t>(a) + 1] = static_cast<int>(inner.size());
     }
-    const Eigen::SparseMatrix<double>& upper = graph;
+    const Eigen::SparseMatrix<double> upper = pattern_matrix(m, outer, inner, 1.0);
     cholmod_sparse A = Eigen::viewAsCholmod(upper.selfadjointView<Eigen::Upper>());
     // AMD first. When its factor costs many flops per entry, nested
     // dissection (CHOLMOD's NESDIS, 4-6x AMD's analysis time) is tried as

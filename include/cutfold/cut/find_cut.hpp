@@ -103,12 +103,11 @@ PathsToCut paths_to_cut(const ConnectedMesh& mesh, const CutGraph& cut);
 // Adds to `cut` the shortest edge path (3D lengths, Dijkstra) from vertex
 // `from` to the cut's vertices, and recomputes the walk. A simple path from
 // an interior point to the boundary of a disc slits it into a disc
-// (proofs/cut_is_a_disc.md). `paths`, when given, are paths_to_cut of this
-// cut, and the path is read from them instead of a new search (the same
-// path: the search would settle the same vertices in the same order); it
-// is followed only up to its first vertex on the cut. Throws InternalError
-// if `from` is on the cut, or if `paths` do not lead to it.
-// Cost: O(E log V), O(path) with `paths`.
+// (proofs/cut_is_a_disc.md). The path is read from `paths`, paths_to_cut
+// of this cut, when given (the augmentation already has them), else from
+// a new search; it is followed only up to its first vertex on the cut.
+// Throws InternalError if `from` is on the cut, or if `paths` do not lead
+// to it. Cost: O(E log V), O(path) with `paths`.
 CutGraph extend_cut(const ConnectedMesh& mesh, const CutGraph& cut, std::uint32_t from,
                     const PathsToCut* paths = nullptr);
 
