@@ -241,6 +241,7 @@ UnfoldResult unfold(const ConnectedMesh& mesh, const UnfoldOptions& options) {
   dopt.relax = options.relax;
   dopt.relax_start = options.relax_start;
   dopt.progress = options.progress;
+  dopt.threads = options.threads;
   t = clock::now();
   DrawResult drawn = draw_disc(split.disc, placement, dopt, judge);  // btt refines split.disc (the judge's `disc`)
   times.solve = drawn.solve_ms;

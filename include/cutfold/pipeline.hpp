@@ -45,7 +45,10 @@ struct UnfoldOptions {
   // factorization; protrusions shrink geometrically in it, which is what
   // the augmentation looks for).
   TutteWeights augment_weights = TutteWeights::Uniform;
-  int threads = 2;  // 2: each augmentation round searches the paths to its cut on a second thread (the same cut as 1)
+  // 2: each augmentation round searches the paths to its cut on a second
+  // thread, and the optimizer's system is prepared on one while its start
+  // is drawn (DrawOptions::threads); 1: one thread. The same map.
+  int threads = 2;
   OptimizeOptions optimize;      // Optimized: its `accept` is set by unfold (the exact certificate)
   bool untangle = true;          // Optimized: untangle refused Tutte doubles before climbing the ladder
   // Optimized on a closed surface: when the short-loops cut's drawing could

@@ -540,7 +540,7 @@ int main(int argc, char** argv) {
                   "default " + std::to_string(UnfoldOptions{}.max_augment) + ")")
       ->check(CLI::Range(0, 1000));
   tex->add_option("--threads", ta.threads,
-                  "2: each augmentation round searches the paths to its cut on a second thread (the same map as 1)")
+                  "2: a second thread searches each augmentation round's paths to its cut and prepares the optimizer's system while its start is drawn (the same map as 1)")
       ->check(CLI::Range(1, 2))
       ->capture_default_str();
   tex->add_option("--picture-size", ta.picture, "pixels per view in NAME.png")->check(CLI::Range(64, 4096))->capture_default_str();

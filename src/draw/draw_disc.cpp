@@ -1,6 +1,7 @@
 #include "cutfold/draw/draw_disc.hpp"
 
 #include <chrono>
+#include <future>
 #include <memory>
 #include <sstream>
 
@@ -144,6 +145,12 @@ DrawResult draw_disc(const Disc& disc, const BoundaryPlacement& placement, const
   }
 
   r.weights = options.method == DrawingMethod::Relax ? TutteWeights::Uniform : options.weights;
+  // The optimizer's system depends on the disc and the placement, not on
+  // the start: with two threads it is prepared while the start is drawn.
+  std::future<OptimizerSystem> system;
+  if (options.method == DrawingMethod::Optimized)
+    system = std::async(options.threads > 1 ? std::launch::async : std::launch::deferred,
+                        [&] { return prepare_optimizer(disc, placement, options.optimize); });
   say("drawing: Tutte (" + std::string(weights_name(r.weights)) + " weights)");
   auto t = clock::now();
   std::unique_ptr<TutteSolver> solver;
@@ -230,7 +237,7 @@ DrawResult draw_disc(const Disc& disc, const BoundaryPlacement& placement, const
         s << "drawing: optimizer iteration " << it << ", energy " << e << " (4 = isometric), certified";
         options.progress(s.str());
       };
-    r.optimization = optimize_drawing(disc, placement, r.drawing, oo);
+    r.optimization = optimize_drawing(disc, placement, r.drawing, oo, system.get());
     r.optimized = true;
     std::string from = std::string(r.untangling.untangled ? "untangled " : "") + "tutte/" + weights_name(r.weights);
     if (options.untangle && !r.untangle_ran && r.optimization.energy > options.retry_energy &&

@@ -21,6 +21,7 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <memory>
 
 #include "cutfold/error.hpp"
 #include "rest_shapes.hpp"
@@ -40,19 +41,33 @@ using detail::svd2;
 
 }  // namespace
 
-OptimizeResult optimize_drawing(const Disc& disc, const BoundaryPlacement& placement, const Drawing& start,
-                                const OptimizeOptions& o) {
+struct OptimizerSystem::Impl {
+  const Disc* disc = nullptr;
+  const BoundaryPlacement* placement = nullptr;
+  std::vector<std::uint32_t> coord;  // see the glossary; in the factorization's order once `pattern` is made
+  std::uint32_t n = 0;               // unknowns
+  detail::RestShapes rest;
+  detail::Cholesky cholesky;         // analysed for pattern.matrix (when n > 0 and rest.valid)
+  detail::FacePattern pattern;
+};
+
+OptimizerSystem::OptimizerSystem() = default;
+OptimizerSystem::OptimizerSystem(OptimizerSystem&&) noexcept = default;
+OptimizerSystem& OptimizerSystem::operator=(OptimizerSystem&&) noexcept = default;
+OptimizerSystem::~OptimizerSystem() = default;
+
+OptimizerSystem prepare_optimizer(const Disc& disc, const BoundaryPlacement& placement, const OptimizeOptions& o) {
+  OptimizerSystem system;
+  system.impl_ = std::make_unique<OptimizerSystem::Impl>();
+  OptimizerSystem::Impl& s = *system.impl_;
+  s.disc = &disc;
+  s.placement = &placement;
   const auto& dd = disc.data();
-  const std::size_t nV = disc.vertex_count(), nF = dd.triangles.size();
-  if (!o.accept) throw InternalError("optimize_drawing: no certificate to accept iterates");
-  if (start.uv.size() != nV || !start.exact_uv.empty())
-    throw InternalError("optimize_drawing: the start must be a double drawing of the disc");
-  OptimizeResult res;
-  res.drawing = start;
-  if (!o.accept(start)) throw InternalError("optimize_drawing: the start drawing is not certified");
+  const std::size_t nV = disc.vertex_count();
 
   // ---- Free coordinates.
-  std::vector<std::uint32_t> coord(2 * nV, 0);
+  std::vector<std::uint32_t>& coord = s.coord;
+  coord.assign(2 * nV, 0);
   const auto& B = dd.boundary;
   const std::size_t nb = B.size();
   for (std::size_t i = 0; i < nb; ++i) coord[2 * B[i]] = coord[2 * B[i] + 1] = kNone;
@@ -62,14 +77,43 @@ OptimizeResult optimize_drawing(const Disc& disc, const BoundaryPlacement& place
     for (std::size_t i = 0; i < nb; ++i)
       if (side[i] >= 0) coord[2 * B[i] + (side[i] % 2 == 0 ? 0 : 1)] = 0;
   }
-  std::uint32_t n = 0;
   for (auto& c : coord)
-    if (c != kNone) c = n++;
-  std::vector<double> x = detail::interleaved(start);
-  if (n == 0) return res;
+    if (c != kNone) c = s.n++;
+  if (s.n == 0) return system;
 
   // ---- Rest shapes, scaled so the surface's area is the placement's.
-  const detail::RestShapes rs = detail::rest_shapes(disc, placement);
+  s.rest = detail::rest_shapes(disc, placement);
+  if (!s.rest.valid) return system;
+
+  // ---- The matrix pattern, once: each face couples its six coordinates
+  // (the unknowns renumbered in the factorization's order).
+  s.pattern = detail::ordered_face_pattern(disc, coord, s.n, s.cholesky, o.supernodal_unknowns);
+  return system;
+}
+
+OptimizeResult optimize_drawing(const Disc& disc, const BoundaryPlacement& placement, const Drawing& start,
+                                const OptimizeOptions& o) {
+  return optimize_drawing(disc, placement, start, o, prepare_optimizer(disc, placement, o));
+}
+
+OptimizeResult optimize_drawing(const Disc& disc, const BoundaryPlacement& placement, const Drawing& start,
+                                const OptimizeOptions& o, OptimizerSystem system) {
+  const auto& dd = disc.data();
+  const std::size_t nV = disc.vertex_count(), nF = dd.triangles.size();
+  if (!system.impl_ || system.impl_->disc != &disc || system.impl_->placement != &placement)
+    throw InternalError("optimize_drawing: the system was prepared for another disc or placement");
+  if (!o.accept) throw InternalError("optimize_drawing: no certificate to accept iterates");
+  if (start.uv.size() != nV || !start.exact_uv.empty())
+    throw InternalError("optimize_drawing: the start must be a double drawing of the disc");
+  OptimizeResult res;
+  res.drawing = start;
+  if (!o.accept(start)) throw InternalError("optimize_drawing: the start drawing is not certified");
+  OptimizerSystem::Impl& sys = *system.impl_;
+  const std::vector<std::uint32_t>& coord = sys.coord;
+  const std::uint32_t n = sys.n;
+  std::vector<double> x = detail::interleaved(start);
+  if (n == 0) return res;
+  const detail::RestShapes& rs = sys.rest;
   if (!rs.valid) return res;
   const std::vector<Mat2>& D = rs.inverse;
   const std::vector<double>& area = rs.area;
@@ -169,10 +213,8 @@ OptimizeResult optimize_drawing(const Disc& disc, const BoundaryPlacement& place
     return true;
   };
 
-  // ---- The matrix pattern, once: each face couples its six coordinates
-  // (the unknowns renumbered in the factorization's order).
-  detail::Cholesky ldlt;
-  detail::FacePattern pattern = detail::ordered_face_pattern(disc, coord, n, ldlt, o.supernodal_unknowns);
+  detail::Cholesky& ldlt = sys.cholesky;
+  detail::FacePattern& pattern = sys.pattern;
   Eigen::SparseMatrix<double>& K = pattern.matrix;
   const std::vector<int>& slot = pattern.slot;
 

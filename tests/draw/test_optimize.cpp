@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <cmath>
 #include <functional>
+#include <future>
 #include <random>
 
 #include <filesystem>
@@ -179,6 +180,32 @@ TEST(Optimizer, TheSupernodalFactorizationReachesTheSameMap) {
   EXPECT_NEAR(supernodal.energy / simplicial.energy, 1.0, 1e-6);
   auto v = checker::check_map(obj_map(disc, supernodal.drawing));
   EXPECT_TRUE(v.bijective) << v.why;
+}
+
+TEST(Optimizer, APreparedSystemGivesTheSameIteratesAndBelongsToItsDisc) {
+  // prepare_optimizer made on another thread (as draw_disc makes it while
+  // the start is drawn) must give the iterates of the one-call overload bit
+  // for bit, and a system of another disc or placement is refused.
+  Disc disc = split_chords(opened_plate(2, 1, 12345)).disc;
+  BoundaryPlacement place = place_boundary(disc, BoundaryShape::Square);
+  Drawing start = tutte_drawing(disc, place, TutteWeights::Uniform);
+  OptimizeOptions o;
+  o.accept = [&](const Drawing& d) { return certify_drawing(disc, d, &place).bijective; };
+  const OptimizeResult whole = optimize_drawing(disc, place, start, o);
+  ASSERT_GT(whole.iterations, 0);
+  std::future<OptimizerSystem> system =
+      std::async(std::launch::async, [&] { return prepare_optimizer(disc, place, o); });
+  const OptimizeResult prepared = optimize_drawing(disc, place, start, o, system.get());
+  EXPECT_EQ(prepared.iterations, whole.iterations);
+  EXPECT_EQ(prepared.energy, whole.energy);
+  EXPECT_EQ(prepared.drawing.uv, whole.drawing.uv);
+
+  Disc other = split_chords(opened_plate(1, 1, 7)).disc;
+  BoundaryPlacement other_place = place_boundary(other, BoundaryShape::Square);
+  EXPECT_THROW(optimize_drawing(disc, place, start, o, prepare_optimizer(other, other_place, o)), InternalError);
+  BoundaryPlacement copy = place;
+  EXPECT_THROW(optimize_drawing(disc, place, start, o, prepare_optimizer(disc, copy, o)), InternalError);
+  EXPECT_THROW(optimize_drawing(disc, place, start, o, OptimizerSystem{}), InternalError);
 }
 
 TEST(Optimizer, EveryKeptIterateIsBijectiveByTheIndependentChecker) {

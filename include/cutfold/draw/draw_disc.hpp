@@ -87,6 +87,9 @@ struct DrawOptions {
   RelaxOptions relax;        // Relax: its `accept` is set by draw_disc (the judge)
   RelaxStart relax_start = RelaxStart::Chiba;
   std::function<void(const std::string&)> progress;  // one line per step; may be empty
+  // 2: Optimized prepares the optimizer's system (prepare_optimizer) on a
+  // second thread while the start is drawn; 1: one thread. The same map.
+  int threads = 2;
 };
 
 struct DrawResult {

@@ -6,6 +6,7 @@
 #include <array>
 #include <cstdint>
 #include <functional>
+#include <memory>
 #include <vector>
 
 #include "cutfold/boundary/place_boundary.hpp"
@@ -123,6 +124,40 @@ struct OptimizeResult {
 // interior vertices) and O(F) work.
 OptimizeResult optimize_drawing(const Disc& disc, const BoundaryPlacement& placement, const Drawing& start,
                                 const OptimizeOptions& options);
+
+// What optimize_drawing sets up before its first iteration and what
+// depends on the disc and the placement alone, not on the start: the free
+// coordinates, the rest shapes, the pattern of its systems, the
+// fill-reducing order and CHOLMOD's symbolic analysis (a quarter of a
+// second on a 90k-face disc). Prepared apart, it can be made while the
+// start is drawn (draw_disc does so on a second thread). It refers to the
+// disc and the placement it was prepared for, which must outlive it.
+class OptimizerSystem {
+ public:
+  OptimizerSystem();
+  OptimizerSystem(OptimizerSystem&&) noexcept;
+  OptimizerSystem& operator=(OptimizerSystem&&) noexcept;
+  ~OptimizerSystem();
+  struct Impl;
+
+ private:
+  std::unique_ptr<Impl> impl_;
+  friend OptimizerSystem prepare_optimizer(const Disc&, const BoundaryPlacement&, const OptimizeOptions&);
+  friend OptimizeResult optimize_drawing(const Disc&, const BoundaryPlacement&, const Drawing&,
+                                         const OptimizeOptions&, OptimizerSystem);
+};
+
+// Reads options.slide_boundary and options.supernodal_unknowns only.
+// Cost: O(F) plus the order's analysis. Thread-safe for a const disc.
+OptimizerSystem prepare_optimizer(const Disc& disc, const BoundaryPlacement& placement,
+                                  const OptimizeOptions& options);
+
+// optimize_drawing on a system prepare_optimizer made for this disc and
+// placement, with the same slide_boundary and supernodal_unknowns (the
+// other overload prepares it first). The same iterates, bit for bit.
+// Throws InternalError when the system is of another disc or placement.
+OptimizeResult optimize_drawing(const Disc& disc, const BoundaryPlacement& placement, const Drawing& start,
+                                const OptimizeOptions& options, OptimizerSystem system);
 
 // One face's symmetric Dirichlet energy f(J) = |J|^2 (1 + 1 / det(J)^2)
 // at a 2x2 Jacobian J = {a, b, c, d} (row-major, det J > 0), its gradient
