@@ -81,6 +81,7 @@ add_library(cutfold STATIC
   src/draw/draw_disc.cpp
   src/draw/float32.cpp
   src/draw/rest_shapes.cpp
+  src/draw/cholesky.cpp
   src/draw/untangle.cpp
   src/locate/locate.cpp
   src/overlay/overlay.cpp

@@ -103,6 +103,7 @@ DrawResult draw_disc(const Disc& disc, const BoundaryPlacement& placement, const
   // accepts, and each round is reported.
   auto untangler = [&](const char* what) {
     UntangleOptions uo = options.untangling;
+    uo.threads = options.threads;
     uo.accept = [&](const Drawing& d) { return judge(d).bijective; };
     if (options.progress)
       uo.progress = [&say, what](int round, int steps, std::size_t bad) {
@@ -147,10 +148,12 @@ DrawResult draw_disc(const Disc& disc, const BoundaryPlacement& placement, const
   r.weights = options.method == DrawingMethod::Relax ? TutteWeights::Uniform : options.weights;
   // The optimizer's system depends on the disc and the placement, not on
   // the start: with two threads it is prepared while the start is drawn.
+  OptimizeOptions oo = options.optimize;
+  oo.threads = options.threads;
   std::future<OptimizerSystem> system;
   if (options.method == DrawingMethod::Optimized)
     system = std::async(options.threads > 1 ? std::launch::async : std::launch::deferred,
-                        [&] { return prepare_optimizer(disc, placement, options.optimize); });
+                        [&] { return prepare_optimizer(disc, placement, oo); });
   say("drawing: Tutte (" + std::string(weights_name(r.weights)) + " weights)");
   auto t = clock::now();
   std::unique_ptr<TutteSolver> solver;
@@ -229,7 +232,6 @@ DrawResult draw_disc(const Disc& disc, const BoundaryPlacement& placement, const
   if (options.method == DrawingMethod::Relax && r.verdict.bijective) relax_drawing(disc, placement, options, judge, r);
   if (options.method == DrawingMethod::Optimized && r.verdict.bijective && r.drawing.exact_uv.empty()) {
     t = clock::now();
-    OptimizeOptions oo = options.optimize;
     oo.accept = [&](const Drawing& d) { return judge(d).bijective; };  // timed by the optimizer
     if (options.progress)
       oo.progress = [&](int it, double e) {

@@ -87,6 +87,7 @@ OptimizerSystem prepare_optimizer(const Disc& disc, const BoundaryPlacement& pla
 
   // ---- The matrix pattern, once: each face couples its six coordinates
   // (the unknowns renumbered in the factorization's order).
+  s.cholesky.set_threads(o.threads);
   s.pattern = detail::ordered_face_pattern(disc, coord, s.n, s.cholesky, o.supernodal_unknowns);
   return system;
 }

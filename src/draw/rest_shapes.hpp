@@ -17,6 +17,7 @@
 #include "cutfold/cut/disc.hpp"
 #include "cutfold/draw/drawing.hpp"
 #include "cutfold/draw/optimize.hpp"
+#include "cholesky.hpp"
 
 namespace cutfold::detail {
 
@@ -91,15 +92,6 @@ RestShapes rest_shapes(const Disc& disc, const BoundaryPlacement& placement);
 // 2v, v at 2v + 1), or kFixed.
 inline constexpr std::uint32_t kFixed = UINT32_MAX;
 
-// The sparse Cholesky factorization both optimizers make at every step:
-// CHOLMOD's simplicial one below `supernodal_unknowns` unknowns, its
-// supernodal one (dense blocks through BLAS) from there on. Measured with
-// SLIM on a 300k-face mesh (301k unknowns, 19 factorizations): simplicial
-// 74 s; supernodal 70 s with Debian's reference BLAS, 33 s with OpenBLAS
-// (libopenblas0-serial), 27 s with its two-thread build. On armadillo.off
-// (52k unknowns) supernodal is 1.6x slower even with OpenBLAS (its
-// supernodes are small), hence simplicial below.
-using Cholesky = Eigen::CholmodDecomposition<Eigen::SparseMatrix<double>, Eigen::Upper>;
 
 // The sparse pattern of a per-face energy's Hessian (or of SLIM's
 // system): each face couples its six coordinates, laid out as u of its

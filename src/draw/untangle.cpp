@@ -88,6 +88,7 @@ UntangleResult untangle_drawing(const Disc& disc, const BoundaryPlacement& place
   // Energy, gradient over the unknowns, and the projected Hessian into
   // pattern.matrix (untangling_energy per face).
   detail::Cholesky llt;
+  llt.set_threads(o.threads);
   detail::FacePattern pattern = detail::ordered_face_pattern(disc, coord, n, llt, o.supernodal_unknowns);
   Eigen::VectorXd g(n);
   auto evaluate = [&](const std::vector<double>& z, double eps) {

@@ -73,6 +73,10 @@ struct OptimizeOptions {
   // is CHOLMOD's supernodal one (dense blocks through whatever BLAS the
   // system has), below it the simplicial one; see README, "Decisions".
   std::uint32_t supernodal_unknowns = 200000;
+  // 2: each simplicial factorization after the first computes two disjoint
+  // subtrees of the elimination tree on two threads, then the rows above
+  // them (the same factor bit for bit; README, "Decisions"); 1: one thread.
+  int threads = 2;
   // The exact certificate, supplied by the caller: an iterate is kept only
   // when it says yes. Required.
   std::function<bool(const Drawing&)> accept;
@@ -147,13 +151,13 @@ class OptimizerSystem {
                                          const OptimizeOptions&, OptimizerSystem);
 };
 
-// Reads options.slide_boundary and options.supernodal_unknowns only.
+// Reads options.slide_boundary, options.supernodal_unknowns and options.threads only.
 // Cost: O(F) plus the order's analysis. Thread-safe for a const disc.
 OptimizerSystem prepare_optimizer(const Disc& disc, const BoundaryPlacement& placement,
                                   const OptimizeOptions& options);
 
 // optimize_drawing on a system prepare_optimizer made for this disc and
-// placement, with the same slide_boundary and supernodal_unknowns (the
+// placement, with the same slide_boundary, supernodal_unknowns and threads (the
 // other overload prepares it first). The same iterates, bit for bit.
 // Throws InternalError when the system is of another disc or placement.
 OptimizeResult optimize_drawing(const Disc& disc, const BoundaryPlacement& placement, const Drawing& start,

@@ -23,6 +23,7 @@ struct UntangleOptions {
   // follows moves the vertices again anyway.
   double tolerance = 1e-3;
   std::uint32_t supernodal_unknowns = 200000;  // as OptimizeOptions::supernodal_unknowns
+  int threads = 2;  // as OptimizeOptions::threads
   int patience = 10;    // stop after this many rounds in a row without fewer non-positive triangles
   // Rounds to go on after the first accepted drawing, each result judged
   // and the last accepted one kept, while a round lowers the energy by

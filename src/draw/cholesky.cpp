@@ -1,0 +1,174 @@
+// Cholesky: CHOLMOD's factorization, its refactorizations on two threads.
+//
+// Glossary (make_schedule, on the first numeric factor L, n rows):
+//   parent[i]  the elimination tree: the row of column i's first entry
+//              below the diagonal (CHOLMOD's own reading of it), or -1.
+//   cost[k]    the work of row k: for each entry L(k, i), the entries of
+//              column i above row k (what the up-looking row solve reads).
+//   sub[r]     the cost of r's subtree; first[r], size[r] its lowest row
+//              and its number of rows (contiguous iff r - first + 1 = size).
+//   frontier   roots of subtrees not yet opened, a max-heap by sub; every
+//              row is in a frontier subtree or among the opened rows
+//              (`top`), which are ancestors of the frontier.
+// Invariant of the split: each thread's subtrees are disjoint and closed
+// under descendants, and every top row comes after all of its descendants.
+#include "cholesky.hpp"
+
+#include <algorithm>
+#include <future>
+#include <queue>
+#include <utility>
+
+namespace cutfold::detail {
+
+Cholesky::Cholesky() = default;
+
+Cholesky::~Cholesky() {
+  if (second_) cholmod_finish(second_.get());
+}
+
+Cholesky::Split Cholesky::split() const { return schedule_ ? schedule_->shares : Split{}; }
+
+void Cholesky::make_schedule() {
+  schedule_ = std::make_unique<Schedule>();
+  const cholmod_factor* L = this->m_cholmodFactor;
+  if (!L || L->is_super || L->xtype == CHOLMOD_PATTERN || L->itype != CHOLMOD_INT || L->n < 2) return;
+  const auto n = static_cast<std::size_t>(L->n);
+  const int* Lp = static_cast<const int*>(L->p);
+  const int* Li = static_cast<const int*>(L->i);
+  const int* Lnz = static_cast<const int*>(L->nz);
+  std::vector<long> parent(n, -1);
+  std::vector<double> cost(n, 1.0);
+  for (std::size_t i = 0; i < n; ++i) {
+    if (Lnz[i] > 1) parent[i] = Li[Lp[i] + 1];
+    for (int j = 1; j < Lnz[i]; ++j) cost[static_cast<std::size_t>(Li[Lp[i] + j])] += j;
+  }
+  std::vector<double> sub(cost);
+  std::vector<std::size_t> first(n), size(n, 1);
+  for (std::size_t i = 0; i < n; ++i) first[i] = i;
+  // Children lists (head/next), and the subtrees bottom-up: a parent's row
+  // is always after its children's.
+  std::vector<long> head(n, -1), next(n, -1);
+  for (std::size_t i = n; i-- > 0;) {
+    if (parent[i] < 0) continue;
+    const auto p = static_cast<std::size_t>(parent[i]);
+    if (p <= i) return;  // not an elimination tree: no split
+    next[i] = head[p];
+    head[p] = static_cast<long>(i);
+  }
+  for (std::size_t i = 0; i < n; ++i)
+    if (parent[i] >= 0) {
+      const auto p = static_cast<std::size_t>(parent[i]);
+      sub[p] += sub[i];
+      size[p] += size[i];
+      first[p] = std::min(first[p], first[i]);
+    }
+  double total = 0;
+  for (double c : cost) total += c;
+
+  // Open the most expensive subtree, root first, while the estimated time
+  // (the top rows, then the larger of the two threads' shares, at best
+  // half the frontier each) can still fall.
+  using Entry = std::pair<double, std::size_t>;
+  std::priority_queue<Entry> frontier;
+  double frontier_cost = total, top_cost = 0;
+  for (std::size_t i = 0; i < n; ++i)
+    if (parent[i] < 0) frontier.push({sub[i], i});
+  std::vector<std::size_t> opened;
+  double best = total;
+  std::size_t best_opened = 0;
+  while (!frontier.empty() && top_cost < best) {
+    const double estimate = top_cost + std::max(frontier.top().first, frontier_cost / 2);
+    if (estimate < best) {
+      best = estimate;
+      best_opened = opened.size();
+    }
+    const std::size_t r = frontier.top().second;
+    frontier.pop();
+    opened.push_back(r);
+    top_cost += cost[r];
+    frontier_cost -= cost[r];
+    for (long c = head[r]; c >= 0; c = next[static_cast<std::size_t>(c)])
+      frontier.push({sub[static_cast<std::size_t>(c)], static_cast<std::size_t>(c)});
+  }
+  // Worth a second thread only when it saves a sixth of the work.
+  if (best > total * 5 / 6) return;
+
+  // Replay the openings up to the best, then share the frontier out,
+  // largest first, to the lighter thread.
+  std::vector<char> is_top(n, 0);
+  for (std::size_t k = 0; k < best_opened; ++k) is_top[opened[k]] = 1;
+  std::vector<Entry> roots;
+  for (std::size_t i = 0; i < n; ++i)
+    if (!is_top[i] && (parent[i] < 0 || is_top[static_cast<std::size_t>(parent[i])])) roots.push_back({sub[i], i});
+  std::sort(roots.begin(), roots.end(), [](const Entry& a, const Entry& b) { return a.first > b.first; });
+  Schedule s;
+  double share[2] = {0, 0};
+  for (const auto& [c, r] : roots) {
+    if (r + 1 - first[r] != size[r]) return;  // not postordered: its rows are not one range
+    const int t = share[0] <= share[1] ? 0 : 1;
+    share[t] += c;
+    (t == 0 ? s.first : s.second).push_back(Rows{first[r], r + 1});
+  }
+  auto merged = [](std::vector<Rows> rows) {
+    std::sort(rows.begin(), rows.end(), [](const Rows& a, const Rows& b) { return a.begin < b.begin; });
+    std::vector<Rows> out;
+    for (const Rows& r : rows)
+      if (!out.empty() && out.back().end == r.begin)
+        out.back().end = r.end;
+      else
+        out.push_back(r);
+    return out;
+  };
+  s.first = merged(std::move(s.first));
+  s.second = merged(std::move(s.second));
+  std::vector<Rows> top;
+  for (std::size_t k = 0; k < best_opened; ++k) top.push_back(Rows{opened[k], opened[k] + 1});
+  s.top = merged(std::move(top));
+  s.used = true;
+  s.shares = Split{true, share[0] / total, share[1] / total, (total - share[0] - share[1]) / total};
+  *schedule_ = std::move(s);
+}
+
+void Cholesky::factorize(const Eigen::SparseMatrix<double>& upper) {
+  cholmod_factor* L = this->m_cholmodFactor;
+  const bool refactor = L && !L->is_super && L->xtype != CHOLMOD_PATTERN;
+  if (threads_ < 2 || !refactor) {
+    Base::factorize(upper);
+    return;
+  }
+  if (!schedule_) make_schedule();
+  if (!schedule_->used) {
+    Base::factorize(upper);
+    return;
+  }
+  if (!second_) {
+    second_ = std::make_unique<cholmod_common>();
+    cholmod_start(second_.get());
+    second_->print = 0;  // the library never prints: a failure is reported by info()
+  }
+  cholmod_sparse A = Eigen::viewAsCholmod(upper.selfadjointView<Eigen::Upper>());
+  // As cholmod_rowfac's own restart of a whole refactorization: every
+  // column holds its diagonal only, and no row has failed yet.
+  L->minor = L->n;
+  int* Lnz = static_cast<int*>(L->nz);
+  std::fill(Lnz, Lnz + L->n, 1);
+  double* beta = this->m_shiftOffset;
+  auto rows = [&](const std::vector<Rows>& ranges, cholmod_factor* factor, cholmod_common* common) {
+    for (const Rows& r : ranges) cholmod_rowfac(&A, nullptr, beta, r.begin, r.end, factor, common);
+  };
+  // The second thread works through a copy of L's header: the same arrays
+  // (written at other columns; a packed factor of this pattern never grows
+  // a column, so they never move), its own `minor`, which a row that finds
+  // the matrix not positive definite sets and every later row reads.
+  cholmod_factor L2 = *L;
+  std::future<void> other = std::async(std::launch::async, [&] { rows(schedule_->second, &L2, second_.get()); });
+  rows(schedule_->first, L, &this->cholmod());
+  other.get();
+  L->minor = std::min(L->minor, L2.minor);
+  rows(schedule_->top, L, &this->cholmod());
+  this->m_info = L->minor == L->n ? Eigen::Success : Eigen::NumericalIssue;
+  this->m_factorizationIsOk = true;
+}
+
+}  // namespace cutfold::detail
