@@ -67,18 +67,37 @@ void Cholesky::make_schedule() {
   for (double c : cost) total += c;
 
   // Open the most expensive subtree, root first, while the estimated time
-  // (the top rows, then the larger of the two threads' shares, at best
-  // half the frontier each) can still fall.
+  // (the top rows, then the larger of the two threads' shares) can still
+  // fall. A share is estimated by dealing the frontier's largest subtrees
+  // out, largest first, to the lighter thread, and the rest as if it could
+  // be cut anywhere.
   using Entry = std::pair<double, std::size_t>;
   std::priority_queue<Entry> frontier;
   double frontier_cost = total, top_cost = 0;
   for (std::size_t i = 0; i < n; ++i)
     if (parent[i] < 0) frontier.push({sub[i], i});
+  auto estimated_share = [&] {
+    constexpr std::size_t kDealt = 32;
+    std::vector<Entry> largest;
+    std::priority_queue<Entry> rest = frontier;
+    for (std::size_t k = 0; k < kDealt && !rest.empty(); ++k) {
+      largest.push_back(rest.top());
+      rest.pop();
+    }
+    double bin[2] = {0, 0}, dealt = 0;
+    for (const auto& e : largest) {
+      bin[bin[0] <= bin[1] ? 0 : 1] += e.first;
+      dealt += e.first;
+    }
+    const double remainder = std::max(frontier_cost - dealt, 0.0);
+    const double hi = std::max(bin[0], bin[1]), lo = std::min(bin[0], bin[1]);
+    return remainder <= hi - lo ? hi : (hi + lo + remainder) / 2;
+  };
   std::vector<std::size_t> opened;
   double best = total;
   std::size_t best_opened = 0;
   while (!frontier.empty() && top_cost < best) {
-    const double estimate = top_cost + std::max(frontier.top().first, frontier_cost / 2);
+    const double estimate = top_cost + estimated_share();
     if (estimate < best) {
       best = estimate;
       best_opened = opened.size();

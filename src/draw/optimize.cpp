@@ -465,6 +465,11 @@ OptimizeResult optimize_drawing(const Disc& disc, const BoundaryPlacement& place
     res.drawing.uv = std::move(lowest_uv);
     res.energy = lowest;
   }
+  if (const detail::Cholesky::Split sp = ldlt.split(); sp.used) {
+    res.factor_share_first = sp.first;
+    res.factor_share_second = sp.second;
+    res.factor_share_after = sp.top;
+  }
   return res;
 }
 

@@ -137,6 +137,12 @@ nlohmann::json certificate_json(const ConnectedMesh& mesh, const UnfoldResult& r
                                                              {"ms", {{"assemble", r.optimization.assemble_ms}, {"factor", r.optimization.factor_ms},
                                                                      {"solve", r.optimization.solve_ms},
                                                                      {"line_search_and_certify", r.optimization.certify_ms}}},
+                                                             {"factorization_on_two_threads",
+                                                              r.optimization.factor_share_first > 0
+                                                                  ? nlohmann::json{{"first_thread_share", r.optimization.factor_share_first},
+                                                                                   {"second_thread_share", r.optimization.factor_share_second},
+                                                                                   {"after_both_share", r.optimization.factor_share_after}}
+                                                                  : nlohmann::json(nullptr)},
                                                              {"max_iterations", o.unfold.optimize.max_iterations},
                                                              {"tolerance", o.unfold.optimize.tolerance},
                                                              {"slide_boundary", o.unfold.optimize.slide_boundary}}

@@ -92,6 +92,10 @@ struct OptimizeResult {
   double start_energy = 0;  // symmetric Dirichlet, per unit of surface area (4 = isometric)
   double energy = 0;
   double assemble_ms = 0, factor_ms = 0, solve_ms = 0, certify_ms = 0;  // where the time went
+  // With two threads (OptimizeOptions::threads): a factorization's work,
+  // estimated from its rows, in each thread's subtrees and in the rows
+  // after them (shares of 1; all 0 when it ran on one thread).
+  double factor_share_first = 0, factor_share_second = 0, factor_share_after = 0;
 };
 
 // Minimizes the symmetric Dirichlet energy sum_t A_t (|J_t|^2 + |J_t^-1|^2)
