@@ -70,7 +70,7 @@ for fam, f in entries:
                 row.update({"faces": j["faces_checked"], "bijective": j["bijective"],
                             "doubles_bijective": j["obj_doubles_bijective"],
                             "float32_bijective": j.get("float32_bijective"),
-                            "l2": q.get("l2_stretch"), "linf": q.get("linf_stretch"),
+                            "l2": q.get("l2_stretch"), "linf": q.get("linf_stretch"), "l2_floor": q.get("l2_floor"),
                             "starved_share": q.get("starved_share"),
                             "below_texel": q.get("faces_below_texel"),
                             "seam_edges": j["cut"]["edges"], "seam_over_sqrt_area": j["cut"].get("length_over_sqrt_area")})
@@ -88,7 +88,7 @@ for fam, f in entries:
             print(row, file=sys.stderr)
 
 keys = ["family", "mesh", "method", "exit", "seconds", "faces", "bijective", "doubles_bijective", "float32_bijective",
-        "l2", "linf", "starved_share", "below_texel", "seam_edges", "seam_over_sqrt_area"] + \
+        "l2", "linf", "l2_floor", "starved_share", "below_texel", "seam_edges", "seam_over_sqrt_area"] + \
        [p + "_" + k for p in ("mvc", "arap") for k in peer_keys]
 os.makedirs(os.path.join(root, "benchmarks", "results"), exist_ok=True)
 with open(os.path.join(root, "benchmarks", "results", "quality.csv") if not a.from_csv else os.devnull, "w", newline="") as out:
@@ -100,6 +100,9 @@ with open(os.path.join(root, "benchmarks", "results", "quality.csv") if not a.fr
 def l2txt(x):
     return "inf" if x is None else ("%.3g" % x)
 
+def floortxt(x):
+    return "-" if x in (None, "") else ("%.3g" % float(x))
+
 def fin(x):
     return float("inf") if x is None else x
 
@@ -107,7 +110,7 @@ by = {}
 for r in rows:
     by.setdefault(r["mesh"], {})[r["method"]] = r
 gains = []
-print("| mesh | faces | paper L2 | stretch L2 | default L2 | default starved | default doubles / float32 "
+print("| mesh | faces | paper L2 | stretch L2 | default L2 (its cut's floor) | default starved | default doubles / float32 "
       "| seam / sqrt(area): loops -> default | L2 gained per unit of added seam "
       "| MVC L2 (bijective) | ARAP L2, unsigned (flipped faces) | time default / paper |")
 print("|---|---|---|---|---|---|---|---|---|---|---|---|")
@@ -121,9 +124,9 @@ for m, d in by.items():
         gain = l2txt(g) if g != float("inf") else "inf"
     else:
         gain = "-"
-    print("| %s | %s | %s | %s | %s | %.3g%% | %s / %s | %.3g -> %.3g | %s | %s (%s) | %s (%s) | %s |" % (
+    print("| %s | %s | %s | %s | %s (%s) | %.3g%% | %s / %s | %.3g -> %.3g | %s | %s (%s) | %s (%s) | %s |" % (
         m, de.get("faces", "-"), l2txt(pa.get("l2")) if pa else "-", l2txt(st.get("l2")) if st else "-",
-        l2txt(de.get("l2")), 100 * (de.get("starved_share") or 0), de.get("doubles_bijective"),
+        l2txt(de.get("l2")), floortxt(de.get("l2_floor")), 100 * (de.get("starved_share") or 0), de.get("doubles_bijective"),
         de.get("float32_bijective"), lo.get("seam_over_sqrt_area") or 0, de.get("seam_over_sqrt_area") or 0, gain,
         l2txt(de.get("mvc_l2")), de.get("mvc_bijective"), l2txt(de.get("arap_l2_unsigned")), de.get("arap_flipped"),
         ratio))
@@ -152,8 +155,9 @@ ratios = [d["default"]["seconds"] / d["paper"]["seconds"] for d in closed
           if d.get("paper", {}).get("seconds") and d["default"].get("exit") == 0]
 print("closed meshes meeting every target (doubles and float32 bijective, L2 <= 3, starved < 0.1%%): %d of %d; misses: %s"
       % (sum(1 for d in closed if meets(d["default"])), len(closed),
-         ", ".join("%s (L2 %s, starved %.2g%%)" % (d["default"]["mesh"], l2txt(d["default"].get("l2")),
-                                                   100 * (d["default"].get("starved_share") or 0))
+         ", ".join("%s (L2 %s, its cut's floor %s, starved %.2g%%)" % (
+                       d["default"]["mesh"], l2txt(d["default"].get("l2")), floortxt(d["default"].get("l2_floor")),
+                       100 * (d["default"].get("starved_share") or 0))
                    for d in closed if not meets(d["default"]))))
 if ratios:
     print("time default / paper over closed meshes: median %.2f, max %.2f, at most 5x on %d of %d"

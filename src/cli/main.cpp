@@ -152,6 +152,8 @@ void print_quality(const QualityReport& q, const std::string& what) {
        ("uv area below one texel of a " + std::to_string(q.texel_size) + "^2 texture").c_str());
   line("below-texel share", q.faces ? static_cast<double>(q.faces_below_texel) / static_cast<double>(q.faces) : 0, "");
   line("degenerate faces", static_cast<double>(q.degenerate_faces), "uv area not positive in the written doubles");
+  if (q.l2_floor > 0)
+    line("L2 floor of the cut", q.l2_floor, "no drawing of this disc onto the same boundary shape has a lower L2 stretch");
 }
 
 void print_quality(const UnfoldResult& r) {

@@ -3,7 +3,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <limits>
+#include <unordered_map>
 
 namespace cutfold {
 namespace {
@@ -130,10 +132,66 @@ QualityReport report(const std::vector<FaceMap>& maps, double A3, double A2, int
 
 }  // namespace
 
+double l2_floor(const Disc& disc, const std::vector<std::array<double, 2>>& uv) {
+  // proofs/l2_floor.md: a boundary edge e of 3D length l_e drawn x_e long
+  // gives its face f a largest singular value of at least l_e / x_e, so
+  // L2^2 >= (A2 / (2 A3^2)) sum_e c_e / x_e^2 with c_e = a_f l_e^2 / k_f
+  // (k_f: f's boundary edges, a_f its surface area), and over all x_e of
+  // sum P (the drawn boundary's length) that sum is at least
+  // (sum_e c_e^(1/3))^3 / P^2.
+  const auto& d = disc.data();
+  const auto& B = d.boundary;
+  const std::size_t nb = B.size();
+  if (nb < 3) return 1.0;
+  auto key = [](std::uint32_t a, std::uint32_t b) {
+    return (static_cast<std::uint64_t>(std::min(a, b)) << 32) | std::max(a, b);
+  };
+  std::unordered_map<std::uint64_t, std::uint32_t> edge_face;  // boundary edge -> its face (kNoFace until found)
+  constexpr std::uint32_t kNoFace = UINT32_MAX;
+  edge_face.reserve(2 * nb);
+  for (std::size_t i = 0; i < nb; ++i) edge_face.emplace(key(B[i], B[(i + 1) % nb]), kNoFace);
+  std::vector<int> boundary_edges(d.triangles.size(), 0);
+  for (std::size_t f = 0; f < d.triangles.size(); ++f)
+    for (int k = 0; k < 3; ++k)
+      if (auto it = edge_face.find(key(d.triangles[f][k], d.triangles[f][(k + 1) % 3])); it != edge_face.end()) {
+        it->second = static_cast<std::uint32_t>(f);
+        ++boundary_edges[f];
+      }
+  auto point = [&](std::uint32_t v) { return d.points[d.surface_vertex[v]]; };
+  auto area3 = [&](std::size_t f) {
+    const auto& t = d.triangles[f];
+    const auto p = point(t[0]), q = point(t[1]), r = point(t[2]);
+    const double e1[3] = {q[0] - p[0], q[1] - p[1], q[2] - p[2]}, e2[3] = {r[0] - p[0], r[1] - p[1], r[2] - p[2]};
+    const double cx = e1[1] * e2[2] - e1[2] * e2[1], cy = e1[2] * e2[0] - e1[0] * e2[2], cz = e1[0] * e2[1] - e1[1] * e2[0];
+    return 0.5 * std::sqrt(cx * cx + cy * cy + cz * cz);
+  };
+  double A3 = 0, A2 = 0;
+  for (std::size_t f = 0; f < d.triangles.size(); ++f) {
+    A3 += area3(f);
+    const auto& t = d.triangles[f];
+    const auto &p = uv[t[0]], &q = uv[t[1]], &r = uv[t[2]];
+    A2 += std::max(0.0, ((q[0] - p[0]) * (r[1] - p[1]) - (r[0] - p[0]) * (q[1] - p[1])) / 2);
+  }
+  double sum = 0, perimeter = 0;
+  for (std::size_t i = 0; i < nb; ++i) {
+    const std::uint32_t a = B[i], b = B[(i + 1) % nb];
+    perimeter += std::hypot(uv[b][0] - uv[a][0], uv[b][1] - uv[a][1]);
+    const std::uint32_t f = edge_face.at(key(a, b));
+    if (f == kNoFace) continue;
+    const auto p = point(a), q = point(b);
+    const double l2 = (q[0] - p[0]) * (q[0] - p[0]) + (q[1] - p[1]) * (q[1] - p[1]) + (q[2] - p[2]) * (q[2] - p[2]);
+    sum += std::cbrt(area3(f) * l2 / boundary_edges[f]);
+  }
+  if (!(A3 > 0) || !(A2 > 0) || !(perimeter > 0)) return 1.0;
+  return std::max(1.0, std::sqrt(A2 / (2 * A3 * A3) * sum * sum * sum / (perimeter * perimeter)));
+}
+
 QualityReport measure_quality(const Disc& disc, const std::vector<std::array<double, 2>>& uv, int texel_size) {
   double A3 = 0, A2 = 0;
   const auto maps = face_maps(disc, uv, A3, A2);
-  return report(maps, A3, A2, texel_size);
+  QualityReport q = report(maps, A3, A2, texel_size);
+  q.l2_floor = l2_floor(disc, uv);
+  return q;
 }
 
 QualityReport measure_quality(const std::vector<MappedTriangle>& triangles, int texel_size) {

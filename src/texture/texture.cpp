@@ -38,9 +38,11 @@ nlohmann::json quality_json(const QualityReport& q) {
           {"faces_below_texel", q.faces_below_texel},
           {"texel_size", q.texel_size},
           {"degenerate_faces", q.degenerate_faces},
+          {"l2_floor", q.l2_floor > 0 ? nlohmann::json(q.l2_floor) : nlohmann::json(nullptr)},
           {"definitions", "Sander et al. 2001 stretch with uv scaled to the surface area (1 = isometric); area ratio = "
                           "a face's share of the uv area over its share of the surface area; starved: ratio < 1/100; "
-                          "angle distortion: ratio of singular values"}};
+                          "angle distortion: ratio of singular values; l2_floor: the lowest L2 stretch any drawing of this disc onto "
+                          "the same boundary shape can have (its boundary edges share the perimeter; proofs/l2_floor.md)"}};
 }
 
 nlohmann::json certificate_json(const ConnectedMesh& mesh, const UnfoldResult& r, const TextureOptions& o,

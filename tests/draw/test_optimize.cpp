@@ -419,3 +419,68 @@ TEST(Optimizer, NewtonStopsOnlyWhenLittleIsLeftToGain) {
   }
   EXPECT_EQ(runs, 3);
 }
+
+namespace {
+// A flat strip of n x m unit cells, each cut along a diagonal: a disc of
+// boundary 2 (n + m) around area n m, whose floor is far above 1 when n
+// is far above m.
+Disc strip(int n, int m) {
+  DiscData d;
+  auto id = [&](int i, int j) { return static_cast<std::uint32_t>(j * (n + 1) + i); };
+  for (int j = 0; j <= m; ++j)
+    for (int i = 0; i <= n; ++i) d.points.push_back({double(i), double(j), 0});
+  for (int j = 0; j < m; ++j)
+    for (int i = 0; i < n; ++i) {
+      d.triangles.push_back({id(i, j), id(i + 1, j), id(i + 1, j + 1)});
+      d.triangles.push_back({id(i, j), id(i + 1, j + 1), id(i, j + 1)});
+    }
+  for (int i = 0; i < n; ++i) d.boundary.push_back(id(i, 0));
+  for (int j = 0; j < m; ++j) d.boundary.push_back(id(n, j));
+  for (int i = n; i > 0; --i) d.boundary.push_back(id(i, m));
+  for (int j = m; j > 0; --j) d.boundary.push_back(id(0, j));
+  for (std::uint32_t v = 0; v < d.points.size(); ++v) {
+    d.surface_vertex.push_back(v);
+    d.input_vertex.push_back(v);
+  }
+  d.mesh_vertices = static_cast<std::uint32_t>(d.points.size());
+  return split_chords(Disc::make(d, "strip")).disc;
+}
+}  // namespace
+
+TEST(Optimizer, NoCertifiedDrawingGoesBelowItsSeamFloor) {
+  // l2_floor bounds every drawing of a disc onto the square from below:
+  // checked on Tutte's drawings (uniform and mean value weights) and on
+  // each certified optimizer iterate, for long strips (floors 2.5, 3.6) and
+  // the discs of generated surfaces of genus 1 to 3 (floor 1).
+  std::vector<std::pair<std::string, Disc>> discs;
+  discs.emplace_back("strip 200 x 2", strip(200, 2));
+  discs.emplace_back("strip 400 x 2", strip(400, 2));
+  for (int genus = 1; genus <= 3; ++genus)
+    discs.emplace_back("plate of genus " + std::to_string(genus), split_chords(opened_plate(genus, 2, 100 + genus)).disc);
+  for (const auto& [name, disc] : discs) {
+    SCOPED_TRACE(name);
+    BoundaryPlacement place = place_boundary(disc, BoundaryShape::Square);
+    const Drawing start = tutte_drawing(disc, place, TutteWeights::MeanValue);
+    ASSERT_TRUE(certify_drawing(disc, start, &place).bijective);
+    const double floor = measure_quality(disc, start.uv).l2_floor;
+    ASSERT_GE(floor, 1.0);
+    if (name.rfind("strip", 0) == 0) {
+      EXPECT_GT(floor, 2.0);
+    }
+    EXPECT_GE(measure_quality(disc, tutte_drawing(disc, place, TutteWeights::Uniform).uv).l2_stretch, floor);
+    int iterates = 0;
+    OptimizeOptions o;
+    o.accept = [&](const Drawing& d) {
+      if (!certify_drawing(disc, d, &place).bijective) return false;
+      const QualityReport q = measure_quality(disc, d.uv);
+      EXPECT_NEAR(q.l2_floor, floor, 1e-9 * floor) << "the floor is the disc's, not the drawing's";
+      EXPECT_GE(q.l2_stretch, floor);
+      ++iterates;
+      return true;
+    };
+    const OptimizeResult r = optimize_drawing(disc, place, start, o);
+    EXPECT_GT(iterates, 1);
+    const double reached = measure_quality(disc, r.drawing.uv).l2_stretch;
+    EXPECT_GE(reached, floor);
+  }
+}

@@ -130,3 +130,68 @@ TEST(Quality, AnyToolsMapIndexOutsideIsBadIndex) {
     EXPECT_NE(std::string(e.what()).find("test.obj"), std::string::npos);
   }
 }
+
+namespace {
+// A flat strip of n x m square cells of side h (z = 0), each cut along a
+// diagonal, its boundary counter-clockwise: a disc whose boundary is
+// 2 (n + m) h long around an area of n m h^2.
+Disc strip_disc(int n, int m, double h) {
+  DiscData d;
+  auto id = [&](int i, int j) { return static_cast<std::uint32_t>(j * (n + 1) + i); };
+  for (int j = 0; j <= m; ++j)
+    for (int i = 0; i <= n; ++i) d.points.push_back({i * h, j * h, 0});
+  for (int j = 0; j < m; ++j)
+    for (int i = 0; i < n; ++i) {
+      d.triangles.push_back({id(i, j), id(i + 1, j), id(i + 1, j + 1)});
+      d.triangles.push_back({id(i, j), id(i + 1, j + 1), id(i, j + 1)});
+    }
+  for (int i = 0; i < n; ++i) d.boundary.push_back(id(i, 0));
+  for (int j = 0; j < m; ++j) d.boundary.push_back(id(n, j));
+  for (int i = n; i > 0; --i) d.boundary.push_back(id(i, m));
+  for (int j = m; j > 0; --j) d.boundary.push_back(id(0, j));
+  for (std::uint32_t v = 0; v < d.points.size(); ++v) {
+    d.surface_vertex.push_back(v);
+    d.input_vertex.push_back(v);
+  }
+  d.mesh_vertices = static_cast<std::uint32_t>(d.points.size());
+  return Disc::make(d, "strip");
+}
+
+// The strip drawn by scaling each axis onto the unit square.
+std::vector<std::array<double, 2>> stretched_onto_square(const Disc& disc, double width, double height) {
+  std::vector<std::array<double, 2>> uv;
+  for (std::uint32_t v = 0; v < disc.vertex_count(); ++v) {
+    const auto& p = disc.data().points[disc.data().surface_vertex[v]];
+    uv.push_back({p[0] / width, p[1] / height});
+  }
+  return uv;
+}
+}  // namespace
+
+TEST(Quality, TheSeamFloorOfAStripIsItsBoundarySharedOutOverTheSquare) {
+  // n x 2 cells: every boundary edge has length h and its face area h^2/2
+  // (two faces at the far corners have two boundary edges), the square's
+  // perimeter^2 / area is 16, so the floor is close to
+  // sqrt((2 (n + m))^3 / (64 n^2 m^2)); drawn by scaling the axes, the
+  // strip's L2 stretch is sqrt((n/m + m/n) / 2).
+  const int n = 200, m = 2;
+  const Disc d = strip_disc(n, m, 0.01);
+  const auto uv = stretched_onto_square(d, n * 0.01, m * 0.01);
+  const QualityReport q = measure_quality(d, uv);
+  const double expected = std::sqrt(std::pow(2.0 * (n + m), 3) / (64.0 * n * n * m * m));
+  EXPECT_NEAR(q.l2_floor / expected, 1.0, 0.01);
+  EXPECT_GT(q.l2_floor, 2.5);
+  EXPECT_NEAR(q.l2_stretch, std::sqrt((double(n) / m + double(m) / n) / 2), 1e-9);
+  EXPECT_LE(q.l2_floor, q.l2_stretch);
+  // The same disc, its surface scaled by 7 and its drawing by 1/2: the same floor.
+  DiscData big = d.data();
+  for (auto& p : big.points)
+    for (double& c : p) c *= 7;
+  auto half = uv;
+  for (auto& p : half)
+    for (double& c : p) c /= 2;
+  EXPECT_NEAR(measure_quality(Disc::make(big, "strip x7"), half).l2_floor / q.l2_floor, 1.0, 1e-12);
+  // A square of cells: a short boundary, no floor above the trivial 1.
+  const Disc square = strip_disc(20, 20, 0.05);
+  EXPECT_EQ(measure_quality(square, stretched_onto_square(square, 1, 1)).l2_floor, 1.0);
+}

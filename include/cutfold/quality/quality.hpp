@@ -31,12 +31,26 @@ struct QualityReport {
   std::size_t degenerate_faces = 0;    // uv area <= 0 in doubles (infinite stretch)
   std::size_t faces = 0;
   double surface_area = 0;             // 3D area of the disc's faces
+  // The seam's floor (l2_floor below): no drawing of this disc whose
+  // boundary is as long against its area as this one's (every drawing
+  // onto the square) has a lower L2 stretch. 0: not measured (a map
+  // given triangle by triangle has no disc).
+  double l2_floor = 0;
 };
 
 // Measures `uv` (one position per disc vertex, doubles) over the disc's
 // surface points. Faces of zero surface area count in the area sums only.
 // Cost: O(F).
 QualityReport measure_quality(const Disc& disc, const std::vector<std::array<double, 2>>& uv, int texel_size = 4096);
+
+// A lower bound on the L2 stretch of every drawing of `disc` whose
+// boundary polygon has the same length relative to its area as uv's (for
+// the square, every drawing onto it: 16 = perimeter^2 / area): the disc's
+// boundary edges share that perimeter, and each compresses its face at
+// least by its 3D length over its share (proofs/l2_floor.md). At least 1.
+// A long seam on a small square (a surface of high genus) makes it high:
+// what no drawing of that cut can undo. Cost: O(F).
+double l2_floor(const Disc& disc, const std::vector<std::array<double, 2>>& uv);
 
 // The same measures over triangles given one by one: each with its three
 // surface points and three uv points, counter-clockwise in uv when positive
