@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "cutfold/error.hpp"
+#include "cutfold/quality/quality.hpp"
 
 namespace cutfold {
 namespace {
@@ -263,6 +264,31 @@ DrawResult draw_disc(const Disc& disc, const BoundaryPlacement& placement, const
       polished.drawing = Drawing{};
       r.untangling = std::move(polished);
       r.untangle_ran = true;
+    }
+    // Starved faces left in the map kept (the quality report's count):
+    // starvation rounds, whose result is kept when it has fewer starved
+    // faces for at most 10% more L2 stretch (OptimizeOptions::starved_rounds).
+    if (oo.starved_rounds > 0) {
+      const QualityReport q = measure_quality(disc, r.optimization.drawing.uv);
+      if (q.starved_faces > 0 && q.degenerate_faces == 0) {
+        say("drawing: " + std::to_string(q.starved_faces) + " starved faces; starvation rounds");
+        OptimizeResult fed = feed_starved_faces(disc, placement, r.optimization.drawing, oo);
+        const QualityReport qf = measure_quality(disc, fed.drawing.uv);
+        OptimizeResult& kept = r.optimization;
+        kept.iterations += fed.iterations;
+        kept.newton_iterations += fed.newton_iterations;
+        kept.rejected += fed.rejected;
+        kept.assemble_ms += fed.assemble_ms;
+        kept.factor_ms += fed.factor_ms;
+        kept.solve_ms += fed.solve_ms;
+        kept.certify_ms += fed.certify_ms;
+        kept.starved_rounds = fed.starved_rounds;
+        if (qf.starved_faces < q.starved_faces && qf.l2_stretch <= 1.1 * q.l2_stretch) {
+          kept.drawing = std::move(fed.drawing);
+          kept.energy = fed.energy;
+          kept.starved_faces_fed = q.starved_faces - qf.starved_faces;
+        }
+      }
     }
     r.drawing = std::move(r.optimization.drawing);
     r.optimization.drawing = Drawing{};

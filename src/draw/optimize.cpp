@@ -92,16 +92,38 @@ OptimizerSystem prepare_optimizer(const Disc& disc, const BoundaryPlacement& pla
   return system;
 }
 
+namespace {
+// What a call runs: the whole optimization (then no starvation rounds), or
+// the starvation rounds alone from a drawing already optimized.
+enum class Run { Optimize, FeedStarved };
+
+OptimizeResult run_optimizer(const Disc& disc, const BoundaryPlacement& placement, const Drawing& start,
+                             const OptimizeOptions& o, OptimizerSystem::Impl* system, Run what);
+}  // namespace
+
 OptimizeResult optimize_drawing(const Disc& disc, const BoundaryPlacement& placement, const Drawing& start,
                                 const OptimizeOptions& o) {
-  return optimize_drawing(disc, placement, start, o, prepare_optimizer(disc, placement, o));
+  OptimizerSystem system = prepare_optimizer(disc, placement, o);
+  return run_optimizer(disc, placement, start, o, system.impl_.get(), Run::Optimize);
 }
 
 OptimizeResult optimize_drawing(const Disc& disc, const BoundaryPlacement& placement, const Drawing& start,
                                 const OptimizeOptions& o, OptimizerSystem system) {
+  return run_optimizer(disc, placement, start, o, system.impl_.get(), Run::Optimize);
+}
+
+OptimizeResult feed_starved_faces(const Disc& disc, const BoundaryPlacement& placement, const Drawing& optimized,
+                                  const OptimizeOptions& o) {
+  OptimizerSystem system = prepare_optimizer(disc, placement, o);
+  return run_optimizer(disc, placement, optimized, o, system.impl_.get(), Run::FeedStarved);
+}
+
+namespace {
+OptimizeResult run_optimizer(const Disc& disc, const BoundaryPlacement& placement, const Drawing& start,
+                             const OptimizeOptions& o, OptimizerSystem::Impl* system, Run what) {
   const auto& dd = disc.data();
   const std::size_t nV = disc.vertex_count(), nF = dd.triangles.size();
-  if (!system.impl_ || system.impl_->disc != &disc || system.impl_->placement != &placement)
+  if (!system || system->disc != &disc || system->placement != &placement)
     throw InternalError("optimize_drawing: the system was prepared for another disc or placement");
   if (!o.accept) throw InternalError("optimize_drawing: no certificate to accept iterates");
   if (start.uv.size() != nV || !start.exact_uv.empty())
@@ -109,7 +131,7 @@ OptimizeResult optimize_drawing(const Disc& disc, const BoundaryPlacement& place
   OptimizeResult res;
   res.drawing = start;
   if (!o.accept(start)) throw InternalError("optimize_drawing: the start drawing is not certified");
-  OptimizerSystem::Impl& sys = *system.impl_;
+  OptimizerSystem::Impl& sys = *system;
   const std::vector<std::uint32_t>& coord = sys.coord;
   const std::uint32_t n = sys.n;
   std::vector<double> x = detail::interleaved(start);
@@ -117,8 +139,12 @@ OptimizeResult optimize_drawing(const Disc& disc, const BoundaryPlacement& place
   const detail::RestShapes& rs = sys.rest;
   if (!rs.valid) return res;
   const std::vector<Mat2>& D = rs.inverse;
-  const std::vector<double>& area = rs.area;
+  // Each face's weight in the energy: its rest area, times the boost of the
+  // starvation rounds (below) once they run; `isometric` is the energy of
+  // an isometry, 4 per unit of weighted area.
+  std::vector<double> area = rs.area;
   const double target = rs.target;
+  double isometric = 4.0;
 
   auto X_of = [&](std::size_t t, const std::vector<double>& y) { return detail::uv_edges(dd.triangles[t], y); };
   // Symmetric Dirichlet per unit area against the rest shapes (M, w).
@@ -255,7 +281,8 @@ OptimizeResult optimize_drawing(const Disc& disc, const BoundaryPlacement& place
   };
   // SLIM hands over to projected Newton (or Newton starts: newton_from_start).
   bool newton = o.newton_from_start && o.newton_switch > 0 && E < o.newton_below;
-  for (int it = 0; it < o.max_iterations && !newton; ++it) {
+  const bool optimize = what == Run::Optimize;
+  for (int it = 0; optimize && it < o.max_iterations && !newton; ++it) {
     // ---- References (the surface itself when every face is within the bound).
     auto t0 = std::chrono::steady_clock::now();
     const bool on_surface = progressive ? set_references(x) : true;
@@ -348,7 +375,7 @@ OptimizeResult optimize_drawing(const Disc& disc, const BoundaryPlacement& place
     }
     x.swap(y);
     if (!on_surface) Enew = energy(x);
-    const double gain = E - Enew, excess = E - 4.0;
+    const double gain = E - Enew, excess = E - isometric;
     E = Enew;
     res.energy = E;
     if (E < lowest) {  // every kept iterate is certified: the lowest one is returned
@@ -366,7 +393,7 @@ OptimizeResult optimize_drawing(const Disc& disc, const BoundaryPlacement& place
       const std::size_t w = static_cast<std::size_t>(o.window);
       if (surface_lowest.size() > w) {
         const double then = surface_lowest[surface_lowest.size() - 1 - w];
-        if (then - lowest < o.window_gain * std::max(then - 4.0, 1e-12)) break;
+        if (then - lowest < o.window_gain * std::max(then - isometric, 1e-12)) break;
       }
     }
     // A step cut short by the flip barrier gains little and the next may
@@ -378,7 +405,7 @@ OptimizeResult optimize_drawing(const Disc& disc, const BoundaryPlacement& place
     if (progressive && !on_surface) {
       // The surface's energy is not monotone while references move: the
       // phase ends when its best value has not improved for 4 x patience.
-      if (best - E > o.tolerance * std::max(best - 4.0, 1e-12)) {
+      if (best - E > o.tolerance * std::max(best - isometric, 1e-12)) {
         best = E;
         stale = 0;
       } else if (++stale >= 4 * o.patience) {
@@ -389,15 +416,15 @@ OptimizeResult optimize_drawing(const Disc& disc, const BoundaryPlacement& place
     small = gain < o.tolerance * std::max(excess, 1e-12) ? small + 1 : 0;
     if (small >= o.patience && !next_phase()) break;
   }
-  if (newton) {
-    // ---- Projected Newton on the surface's energy: per face the gradient
-    // and the positive semidefinite Hessian in J (symmetric_dirichlet),
-    // through J = X D to its six coordinates, into the same pattern; a
-    // small multiple of the mean diagonal keeps the sum definite. Each step
-    // is the flip-free bound's (at most the whole Newton step), halved until
-    // the energy drops enough (Armijo) and the certificate accepts it.
+  // ---- Projected Newton on the surface's energy: per face the gradient
+  // and the positive semidefinite Hessian in J (symmetric_dirichlet),
+  // through J = X D to its six coordinates, into the same pattern; a
+  // small multiple of the mean diagonal keeps the sum definite. Each step
+  // is the flip-free bound's (at most the whole Newton step), halved until
+  // the energy drops enough (Armijo) and the certificate accepts it.
+  const std::vector<std::uint32_t> diagonal = detail::diagonal_slots(K);
+  auto newton_steps = [&] {
     Eigen::VectorXd g(n);
-    const std::vector<std::uint32_t> diagonal = detail::diagonal_slots(K);
     int slow = 0;
     double previous_gain = 0;  // the last kept Newton step's
     while (res.iterations < o.max_iterations) {
@@ -441,7 +468,7 @@ OptimizeResult optimize_drawing(const Disc& disc, const BoundaryPlacement& place
       }
       if (!kept) break;
       x.swap(y);
-      const double gain = E - Enew, excess = E - 4.0;
+      const double gain = E - Enew, excess = E - isometric;
       E = res.energy = Enew;
       if (E < lowest) {
         lowest = E;
@@ -456,9 +483,71 @@ OptimizeResult optimize_drawing(const Disc& disc, const BoundaryPlacement& place
       // already below the tolerance: stop (OptimizeOptions::newton_patience).
       if (previous_gain > 0 && gain < previous_gain) {
         const double ratio = gain / previous_gain;
-        if (gain * ratio / (1 - ratio) < o.tolerance * std::max(E - 4.0, 1e-12)) break;
+        if (gain * ratio / (1 - ratio) < o.tolerance * std::max(E - isometric, 1e-12)) break;
       }
       previous_gain = gain;
+    }
+  };
+  if (optimize && newton) newton_steps();
+
+  // ---- Starvation rounds (OptimizeOptions::starved_rounds): the result's
+  // starved faces (uv share below 1/100 of their surface share; the rest
+  // shapes' total is the placement's area, so the ratio is uv area over
+  // rest area) and every face below twice that get their weight in the
+  // energy multiplied by starved_boost, and Newton goes on from the result.
+  // A round is kept only when it leaves fewer starved faces.
+  auto starved_faces = [&](const std::vector<double>& y, std::vector<char>* low) {
+    std::size_t count = 0;
+    for (std::size_t t = 0; t < nF; ++t) {
+      const double ratio = X_of(t, y).det() / 2 / rs.area[t];
+      if (ratio < 0.01) ++count;
+      if (low) (*low)[t] = ratio < 0.02;
+    }
+    return count;
+  };
+  if (what == Run::FeedStarved && o.starved_rounds > 0) {
+    if (lowest < res.energy) {
+      res.drawing.uv = lowest_uv;
+      res.energy = lowest;
+    }
+    x = detail::interleaved(res.drawing);
+    std::vector<char> low(nF, 0);
+    std::size_t starved = starved_faces(x, &low);
+    for (int round = 0; round < o.starved_rounds && starved > 0 && res.iterations < o.max_iterations; ++round) {
+      const std::vector<std::array<double, 2>> before = res.drawing.uv;
+      const std::vector<double> area_before = area;
+      double weighted = 0, plain = 0;
+      for (std::size_t t = 0; t < nF; ++t) {
+        if (low[t]) area[t] *= o.starved_boost;
+        weighted += area[t];
+        plain += rs.area[t];
+      }
+      isometric = 4.0 * weighted / plain;
+      E = lowest = res.energy = energy(x);
+      lowest_uv = res.drawing.uv;
+      newton_steps();
+      if (lowest < res.energy) {
+        res.drawing.uv = lowest_uv;
+        res.energy = lowest;
+      }
+      std::vector<double> y_new = detail::interleaved(res.drawing);
+      std::vector<char> low_new(nF, 0);
+      const std::size_t now = starved_faces(y_new, &low_new);
+      ++res.starved_rounds;
+      if (now >= starved) {  // no better: the drawing and the weights before it
+        res.drawing.uv = before;
+        area = area_before;
+        break;
+      }
+      starved = now;
+      x.swap(y_new);
+      low.swap(low_new);
+    }
+    // The energy reported is the surface's, whatever the weights were.
+    if (res.starved_rounds > 0) {
+      area = rs.area;
+      res.energy = energy(detail::interleaved(res.drawing));
+      lowest = res.energy;
     }
   }
   if (lowest < res.energy) {
@@ -472,6 +561,8 @@ OptimizeResult optimize_drawing(const Disc& disc, const BoundaryPlacement& place
   }
   return res;
 }
+
+}  // namespace
 
 FaceEnergy symmetric_dirichlet(const std::array<double, 4>& j) {
   // f = a (1 + d^-2) with a = |J|^2, d = det J, C = cof J (= dd/dJ):

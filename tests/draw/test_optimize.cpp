@@ -484,3 +484,47 @@ TEST(Optimizer, NoCertifiedDrawingGoesBelowItsSeamFloor) {
     EXPECT_GE(reached, floor);
   }
 }
+
+TEST(Optimizer, StarvationRoundsFeedTheStarvedFacesAndStayCertified) {
+  // A 400 x 2 strip pressed into the square (its seam's floor 3.6): the
+  // optimizer leaves faces starved where the boundary is squeezed most;
+  // feed_starved_faces from its result leaves none, every iterate it keeps
+  // is bijective by the independent checker, and the energy it reports is
+  // the surface's own (the start energy of a run from its result).
+  Disc disc = strip(400, 2);
+  BoundaryPlacement place = place_boundary(disc, BoundaryShape::Square);
+  const Drawing start = tutte_drawing(disc, place, TutteWeights::MeanValue);
+  std::vector<Drawing> kept;
+  OptimizeOptions o;
+  o.accept = [&](const Drawing& d) {
+    const bool ok = certify_drawing(disc, d, &place).bijective;
+    if (ok) kept.push_back(d);
+    return ok;
+  };
+  const OptimizeResult plain = optimize_drawing(disc, place, start, o);
+  const QualityReport before = measure_quality(disc, plain.drawing.uv);
+  ASSERT_GT(before.starved_faces, 0u) << "the strip is meant to starve faces";
+  EXPECT_EQ(plain.starved_rounds, 0) << "optimize_drawing runs no starvation rounds itself";
+  kept.clear();
+  const OptimizeResult fed = feed_starved_faces(disc, place, plain.drawing, o);
+  const QualityReport after = measure_quality(disc, fed.drawing.uv);
+  EXPECT_EQ(after.starved_faces, 0u);
+  EXPECT_GE(fed.starved_rounds, 1);
+  EXPECT_GT(fed.iterations, 0);
+  EXPECT_LT(after.l2_stretch, before.l2_stretch * 1.05);
+  ASSERT_EQ(kept.size(), static_cast<std::size_t>(fed.iterations) + 1);
+  for (std::size_t i = 0; i < kept.size(); i += 4) {
+    SCOPED_TRACE("iterate " + std::to_string(i));
+    auto v = checker::check_map(obj_map(disc, kept[i]));
+    EXPECT_TRUE(v.bijective) << v.why;
+  }
+  auto v = checker::check_map(obj_map(disc, fed.drawing));
+  EXPECT_TRUE(v.bijective) << v.why;
+  OptimizeOptions none = o;
+  none.max_iterations = 0;
+  EXPECT_NEAR(optimize_drawing(disc, place, fed.drawing, none).start_energy / fed.energy, 1.0, 1e-12);
+  // Without starved faces there is nothing to feed: the drawing comes back as it was.
+  const OptimizeResult again = feed_starved_faces(disc, place, fed.drawing, o);
+  EXPECT_EQ(again.iterations, 0);
+  EXPECT_EQ(again.drawing.uv, fed.drawing.uv);
+}

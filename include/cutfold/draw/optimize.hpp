@@ -69,6 +69,12 @@ struct OptimizeOptions {
   // closed meshes (0.87x over the open ones), no map more than 0.3% worse.
   int newton_patience = 1;
   bool slide_boundary = true;  // square: non-corner boundary vertices move along their own side (a circle stays fixed)
+  // feed_starved_faces: at most this many rounds, each multiplying the
+  // weight of the starved faces and of every face below 2/100 by
+  // starved_boost (a boost of 4 took cheese.off's 179 starved faces to 4
+  // in one round, L2 7.84 -> 7.89; 10 left 1 at L2 8.05).
+  int starved_rounds = 3;
+  double starved_boost = 4;
   // From this many unknowns on, each step's sparse Cholesky factorization
   // is CHOLMOD's supernodal one (dense blocks through whatever BLAS the
   // system has), below it the simplicial one; see README, "Decisions".
@@ -88,6 +94,8 @@ struct OptimizeResult {
   Drawing drawing;          // of the iterates `accept` said yes to (the start included), the one of lowest energy
   int iterations = 0;       // iterates kept
   int newton_iterations = 0;  // of them, the projected Newton steps
+  int starved_rounds = 0;     // feed_starved_faces: rounds run (the last one undone when it did not help)
+  std::size_t starved_faces_fed = 0;  // draw_disc: starved faces the rounds it kept took out of starvation
   int rejected = 0;         // steps `accept` refused (each was halved and retried)
   double start_energy = 0;  // symmetric Dirichlet, per unit of surface area (4 = isometric)
   double energy = 0;
@@ -153,6 +161,10 @@ class OptimizerSystem {
   friend OptimizerSystem prepare_optimizer(const Disc&, const BoundaryPlacement&, const OptimizeOptions&);
   friend OptimizeResult optimize_drawing(const Disc&, const BoundaryPlacement&, const Drawing&,
                                          const OptimizeOptions&, OptimizerSystem);
+  friend OptimizeResult optimize_drawing(const Disc&, const BoundaryPlacement&, const Drawing&,
+                                         const OptimizeOptions&);
+  friend OptimizeResult feed_starved_faces(const Disc&, const BoundaryPlacement&, const Drawing&,
+                                           const OptimizeOptions&);
 };
 
 // Reads options.slide_boundary, options.supernodal_unknowns and options.threads only.
@@ -166,6 +178,22 @@ OptimizerSystem prepare_optimizer(const Disc& disc, const BoundaryPlacement& pla
 // Throws InternalError when the system is of another disc or placement.
 OptimizeResult optimize_drawing(const Disc& disc, const BoundaryPlacement& placement, const Drawing& start,
                                 const OptimizeOptions& options, OptimizerSystem system);
+
+// Starvation rounds from a certified, optimized drawing: while it has
+// starved faces (uv share below 1/100 of their surface share, what the
+// quality report counts), those and every face below 2/100 get their
+// weight in the symmetric Dirichlet energy multiplied by
+// options.starved_boost, and projected Newton goes on from the drawing
+// (the same flip-free line search, every kept iterate accepted by
+// options.accept on its own doubles); a round is kept only when it leaves
+// fewer starved faces, and at most options.starved_rounds run. The
+// weights only steer: the result is one of the certified iterates (the
+// start when no round helped), and its energy is the surface's own.
+// draw_disc runs it on the optimized map it keeps, when that map has
+// starved faces (proofs/optimized_drawing.md, section 8). Same
+// preconditions and errors as optimize_drawing.
+OptimizeResult feed_starved_faces(const Disc& disc, const BoundaryPlacement& placement, const Drawing& optimized,
+                                  const OptimizeOptions& options);
 
 // One face's symmetric Dirichlet energy f(J) = |J|^2 (1 + 1 / det(J)^2)
 // at a 2x2 Jacobian J = {a, b, c, d} (row-major, det J > 0), its gradient
