@@ -421,30 +421,10 @@ TEST(Optimizer, NewtonStopsOnlyWhenLittleIsLeftToGain) {
 }
 
 namespace {
-// A flat strip of n x m unit cells, each cut along a diagonal: a disc of
-// boundary 2 (n + m) around area n m, whose floor is far above 1 when n
-// is far above m.
-Disc strip(int n, int m) {
-  DiscData d;
-  auto id = [&](int i, int j) { return static_cast<std::uint32_t>(j * (n + 1) + i); };
-  for (int j = 0; j <= m; ++j)
-    for (int i = 0; i <= n; ++i) d.points.push_back({double(i), double(j), 0});
-  for (int j = 0; j < m; ++j)
-    for (int i = 0; i < n; ++i) {
-      d.triangles.push_back({id(i, j), id(i + 1, j), id(i + 1, j + 1)});
-      d.triangles.push_back({id(i, j), id(i + 1, j + 1), id(i, j + 1)});
-    }
-  for (int i = 0; i < n; ++i) d.boundary.push_back(id(i, 0));
-  for (int j = 0; j < m; ++j) d.boundary.push_back(id(n, j));
-  for (int i = n; i > 0; --i) d.boundary.push_back(id(i, m));
-  for (int j = m; j > 0; --j) d.boundary.push_back(id(0, j));
-  for (std::uint32_t v = 0; v < d.points.size(); ++v) {
-    d.surface_vertex.push_back(v);
-    d.input_vertex.push_back(v);
-  }
-  d.mesh_vertices = static_cast<std::uint32_t>(d.points.size());
-  return split_chords(Disc::make(d, "strip")).disc;
-}
+// A flat strip of n x m unit cells, chord-split: a disc of boundary
+// 2 (n + m) around area n m, whose floor is far above 1 when n is far
+// above m.
+Disc strip(int n, int m) { return split_chords(strip_disc(n, m, 1.0)).disc; }
 }  // namespace
 
 TEST(Optimizer, NoCertifiedDrawingGoesBelowItsSeamFloor) {

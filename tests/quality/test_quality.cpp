@@ -6,6 +6,7 @@
 #include "cutfold/error.hpp"
 #include "cutfold/certify/uv_map.hpp"
 #include "cutfold/quality/quality.hpp"
+#include "shapes.hpp"
 
 using namespace cutfold;
 
@@ -132,31 +133,6 @@ TEST(Quality, AnyToolsMapIndexOutsideIsBadIndex) {
 }
 
 namespace {
-// A flat strip of n x m square cells of side h (z = 0), each cut along a
-// diagonal, its boundary counter-clockwise: a disc whose boundary is
-// 2 (n + m) h long around an area of n m h^2.
-Disc strip_disc(int n, int m, double h) {
-  DiscData d;
-  auto id = [&](int i, int j) { return static_cast<std::uint32_t>(j * (n + 1) + i); };
-  for (int j = 0; j <= m; ++j)
-    for (int i = 0; i <= n; ++i) d.points.push_back({i * h, j * h, 0});
-  for (int j = 0; j < m; ++j)
-    for (int i = 0; i < n; ++i) {
-      d.triangles.push_back({id(i, j), id(i + 1, j), id(i + 1, j + 1)});
-      d.triangles.push_back({id(i, j), id(i + 1, j + 1), id(i, j + 1)});
-    }
-  for (int i = 0; i < n; ++i) d.boundary.push_back(id(i, 0));
-  for (int j = 0; j < m; ++j) d.boundary.push_back(id(n, j));
-  for (int i = n; i > 0; --i) d.boundary.push_back(id(i, m));
-  for (int j = m; j > 0; --j) d.boundary.push_back(id(0, j));
-  for (std::uint32_t v = 0; v < d.points.size(); ++v) {
-    d.surface_vertex.push_back(v);
-    d.input_vertex.push_back(v);
-  }
-  d.mesh_vertices = static_cast<std::uint32_t>(d.points.size());
-  return Disc::make(d, "strip");
-}
-
 // The strip drawn by scaling each axis onto the unit square.
 std::vector<std::array<double, 2>> stretched_onto_square(const Disc& disc, double width, double height) {
   std::vector<std::array<double, 2>> uv;

@@ -1,11 +1,13 @@
-// Generated shapes for the map-quality tests: an elongated capsule, and
-// plates opened by removing faces (surfaces with boundary).
+// Generated shapes for the map-quality tests: an elongated capsule,
+// plates opened by removing faces (surfaces with boundary), and a flat
+// strip given as a disc.
 #pragma once
 
 #include <cmath>
 #include <random>
 #include <set>
 
+#include "cutfold/cut/disc.hpp"
 #include "cutfold/mesh/generate.hpp"
 #include "cutfold/mesh/soup.hpp"
 
@@ -85,4 +87,29 @@ inline cutfold::PolygonSoup opened_plate_soup(int genus, int resolution, int hol
     out.polygon_line.push_back(-1);
   }
   return out;
+}
+
+// A flat strip of n x m square cells of side h (z = 0), each cut along a
+// diagonal, its boundary counter-clockwise: a disc (not chord-split) whose
+// boundary is 2 (n + m) h long around an area of n m h^2.
+inline cutfold::Disc strip_disc(int n, int m, double h) {
+  cutfold::DiscData d;
+  auto id = [&](int i, int j) { return static_cast<std::uint32_t>(j * (n + 1) + i); };
+  for (int j = 0; j <= m; ++j)
+    for (int i = 0; i <= n; ++i) d.points.push_back({i * h, j * h, 0});
+  for (int j = 0; j < m; ++j)
+    for (int i = 0; i < n; ++i) {
+      d.triangles.push_back({id(i, j), id(i + 1, j), id(i + 1, j + 1)});
+      d.triangles.push_back({id(i, j), id(i + 1, j + 1), id(i, j + 1)});
+    }
+  for (int i = 0; i < n; ++i) d.boundary.push_back(id(i, 0));
+  for (int j = 0; j < m; ++j) d.boundary.push_back(id(n, j));
+  for (int i = n; i > 0; --i) d.boundary.push_back(id(i, m));
+  for (int j = m; j > 0; --j) d.boundary.push_back(id(0, j));
+  for (std::uint32_t v = 0; v < d.points.size(); ++v) {
+    d.surface_vertex.push_back(v);
+    d.input_vertex.push_back(v);
+  }
+  d.mesh_vertices = static_cast<std::uint32_t>(d.points.size());
+  return cutfold::Disc::make(d, "strip");
 }
