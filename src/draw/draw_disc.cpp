@@ -154,7 +154,7 @@ DrawResult draw_disc(const Disc& disc, const BoundaryPlacement& placement, const
   std::future<OptimizerSystem> system;
   if (options.method == DrawingMethod::Optimized)
     system = std::async(options.threads > 1 ? std::launch::async : std::launch::deferred,
-                        [&] { return prepare_optimizer(disc, placement, oo); });
+                        [&disc, &placement, settings = oo] { return prepare_optimizer(disc, placement, settings); });
   say("drawing: Tutte (" + std::string(weights_name(r.weights)) + " weights)");
   auto t = clock::now();
   std::unique_ptr<TutteSolver> solver;
@@ -272,7 +272,12 @@ DrawResult draw_disc(const Disc& disc, const BoundaryPlacement& placement, const
       const QualityReport q = measure_quality(disc, r.optimization.drawing.uv);
       if (q.starved_faces > 0 && q.degenerate_faces == 0) {
         say("drawing: " + std::to_string(q.starved_faces) + " starved faces; starvation rounds");
-        OptimizeResult fed = feed_starved_faces(disc, placement, r.optimization.drawing, oo);
+        OptimizeOptions feed = oo;
+        if (options.progress)
+          feed.progress = [&](int it, double) {
+            options.progress("drawing: starvation rounds, iteration " + std::to_string(it) + ", certified");
+          };
+        OptimizeResult fed = feed_starved_faces(disc, placement, r.optimization.drawing, feed);
         const QualityReport qf = measure_quality(disc, fed.drawing.uv);
         OptimizeResult& kept = r.optimization;
         kept.iterations += fed.iterations;
