@@ -280,8 +280,6 @@ DrawResult draw_disc(const Disc& disc, const BoundaryPlacement& placement, const
         OptimizeResult fed = feed_starved_faces(disc, placement, r.optimization.drawing, feed);
         const QualityReport qf = measure_quality(disc, fed.drawing.uv);
         OptimizeResult& kept = r.optimization;
-        kept.iterations += fed.iterations;
-        kept.newton_iterations += fed.newton_iterations;
         kept.rejected += fed.rejected;
         kept.assemble_ms += fed.assemble_ms;
         kept.factor_ms += fed.factor_ms;
@@ -291,6 +289,8 @@ DrawResult draw_disc(const Disc& disc, const BoundaryPlacement& placement, const
         if (qf.starved_faces < q.starved_faces && qf.l2_stretch <= 1.1 * q.l2_stretch) {
           kept.drawing = std::move(fed.drawing);
           kept.energy = fed.energy;
+          kept.iterations += fed.iterations;
+          kept.newton_iterations += fed.newton_iterations;
           kept.starved_faces_fed = q.starved_faces - qf.starved_faces;
         }
       }
