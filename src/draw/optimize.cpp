@@ -506,16 +506,11 @@ OptimizeResult run_optimizer(const Disc& disc, const BoundaryPlacement& placemen
     return count;
   };
   if (what == Run::FeedStarved && o.starved_rounds > 0) {
-    if (lowest < res.energy) {
-      res.drawing.uv = lowest_uv;
-      res.energy = lowest;
-    }
-    x = detail::interleaved(res.drawing);
+    // x, E and res are still the start's: nothing ran before.
     std::vector<char> low(nF, 0);
     std::size_t starved = starved_faces(x, &low);
     for (int round = 0; round < o.starved_rounds && starved > 0 && res.iterations < o.max_iterations; ++round) {
       const std::vector<std::array<double, 2>> before = res.drawing.uv;
-      const std::vector<double> area_before = area;
       double weighted = 0, plain = 0;
       for (std::size_t t = 0; t < nF; ++t) {
         if (low[t]) area[t] *= o.starved_boost;
@@ -534,9 +529,8 @@ OptimizeResult run_optimizer(const Disc& disc, const BoundaryPlacement& placemen
       std::vector<char> low_new(nF, 0);
       const std::size_t now = starved_faces(y_new, &low_new);
       ++res.starved_rounds;
-      if (now >= starved) {  // no better: the drawing and the weights before it
+      if (now >= starved) {  // no better: the drawing before it (the weights are reset below)
         res.drawing.uv = before;
-        area = area_before;
         break;
       }
       starved = now;

@@ -132,7 +132,11 @@ QualityReport report(const std::vector<FaceMap>& maps, double A3, double A2, int
 
 }  // namespace
 
-double l2_floor(const Disc& disc, const std::vector<std::array<double, 2>>& uv) {
+namespace {
+// l2_floor on the per-face maps measure_quality has made (their surface
+// areas, A3 and the positive uv area A2).
+double seam_floor(const Disc& disc, const std::vector<std::array<double, 2>>& uv, const std::vector<FaceMap>& maps,
+                  double A3, double A2) {
   // proofs/l2_floor.md: a boundary edge e of 3D length l_e drawn x_e long
   // gives its face f a largest singular value of at least l_e / x_e, so
   // L2^2 >= (A2 / (2 A3^2)) sum_e c_e / x_e^2 with c_e = a_f l_e^2 / k_f
@@ -158,20 +162,6 @@ double l2_floor(const Disc& disc, const std::vector<std::array<double, 2>>& uv) 
         ++boundary_edges[f];
       }
   auto point = [&](std::uint32_t v) { return d.points[d.surface_vertex[v]]; };
-  auto area3 = [&](std::size_t f) {
-    const auto& t = d.triangles[f];
-    const auto p = point(t[0]), q = point(t[1]), r = point(t[2]);
-    const double e1[3] = {q[0] - p[0], q[1] - p[1], q[2] - p[2]}, e2[3] = {r[0] - p[0], r[1] - p[1], r[2] - p[2]};
-    const double cx = e1[1] * e2[2] - e1[2] * e2[1], cy = e1[2] * e2[0] - e1[0] * e2[2], cz = e1[0] * e2[1] - e1[1] * e2[0];
-    return 0.5 * std::sqrt(cx * cx + cy * cy + cz * cz);
-  };
-  double A3 = 0, A2 = 0;
-  for (std::size_t f = 0; f < d.triangles.size(); ++f) {
-    A3 += area3(f);
-    const auto& t = d.triangles[f];
-    const auto &p = uv[t[0]], &q = uv[t[1]], &r = uv[t[2]];
-    A2 += std::max(0.0, ((q[0] - p[0]) * (r[1] - p[1]) - (r[0] - p[0]) * (q[1] - p[1])) / 2);
-  }
   double sum = 0, perimeter = 0;
   for (std::size_t i = 0; i < nb; ++i) {
     const std::uint32_t a = B[i], b = B[(i + 1) % nb];
@@ -180,17 +170,24 @@ double l2_floor(const Disc& disc, const std::vector<std::array<double, 2>>& uv) 
     if (f == kNoFace) continue;
     const auto p = point(a), q = point(b);
     const double l2 = (q[0] - p[0]) * (q[0] - p[0]) + (q[1] - p[1]) * (q[1] - p[1]) + (q[2] - p[2]) * (q[2] - p[2]);
-    sum += std::cbrt(area3(f) * l2 / boundary_edges[f]);
+    sum += std::cbrt(maps[f].area3 * l2 / boundary_edges[f]);
   }
   if (!(A3 > 0) || !(A2 > 0) || !(perimeter > 0)) return 1.0;
   return std::max(1.0, std::sqrt(A2 / (2 * A3 * A3) * sum * sum * sum / (perimeter * perimeter)));
+}
+}  // namespace
+
+double l2_floor(const Disc& disc, const std::vector<std::array<double, 2>>& uv) {
+  double A3 = 0, A2 = 0;
+  const auto maps = face_maps(disc, uv, A3, A2);
+  return seam_floor(disc, uv, maps, A3, A2);
 }
 
 QualityReport measure_quality(const Disc& disc, const std::vector<std::array<double, 2>>& uv, int texel_size) {
   double A3 = 0, A2 = 0;
   const auto maps = face_maps(disc, uv, A3, A2);
   QualityReport q = report(maps, A3, A2, texel_size);
-  q.l2_floor = l2_floor(disc, uv);
+  q.l2_floor = seam_floor(disc, uv, maps, A3, A2);
   return q;
 }
 
