@@ -64,6 +64,7 @@ add_library(cutfold STATIC
   src/topology/topology.cpp
   src/cut/find_cut.cpp
   src/cut/short_loops_cut.cpp
+  src/cut/landmark_cut.cpp
   src/cut/open_along_cut.cpp
   src/cut/disc.cpp
   src/graph/skeleton.cpp
@@ -73,6 +74,7 @@ add_library(cutfold STATIC
   src/graph/triconnectivity.cpp
   src/boundary/split_chords.cpp
   src/boundary/place_boundary.cpp
+  src/boundary/chain_placement.cpp
   src/draw/tutte.cpp
   src/draw/optimize.cpp
   src/draw/lattice.cpp
@@ -87,6 +89,7 @@ add_library(cutfold STATIC
   src/overlay/overlay.cpp
   src/patch/patch.cpp
   src/morph/morph.cpp
+  src/morph/landmarks.cpp
   src/morph/correspondence.cpp
   src/quality/quality.cpp
   src/certify/certify.cpp

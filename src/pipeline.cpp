@@ -22,7 +22,8 @@ struct PlacedDisc {
   BoundaryPlacement placement;
 };
 
-PlacedDisc place_cut(const ConnectedMesh& mesh, const CutGraph& cut, BoundaryShape shape, StageTimes* times) {
+PlacedDisc place_cut(const ConnectedMesh& mesh, const CutGraph& cut, BoundaryShape shape, StageTimes* times,
+                     const DiscPlacer* placer = nullptr) {
   auto t = std::chrono::steady_clock::now();
   Disc opened = open_along_cut(mesh, cut);
   if (times) times->open += ms_since(t);
@@ -30,7 +31,7 @@ PlacedDisc place_cut(const ConnectedMesh& mesh, const CutGraph& cut, BoundarySha
   ChordSplitResult split = split_chords(opened);
   if (times) times->split += ms_since(t);
   t = std::chrono::steady_clock::now();
-  BoundaryPlacement placement = place_boundary(split.disc, shape);
+  BoundaryPlacement placement = placer ? (*placer)(split.disc) : place_boundary(split.disc, shape);
   if (times) times->place += ms_since(t);
   return PlacedDisc{std::move(split.disc), split.chords_split, std::move(placement)};
 }
@@ -166,24 +167,14 @@ void require_representable_scale(const ConnectedMesh& mesh) {
 }
 }  // namespace
 
-UnfoldResult unfold(const ConnectedMesh& mesh, const UnfoldOptions& options) {
+namespace {
+// Everything after the cut: open, split chords, place (by `placer` when
+// given), check the skeleton, draw, certify, round to float32, measure.
+UnfoldResult draw_on_cut(const ConnectedMesh& mesh, CutGraph cut, std::vector<AugmentRound> rounds, StageTimes times,
+                         const UnfoldOptions& options, const DiscPlacer* placer) {
   using clock = std::chrono::steady_clock;
-  auto say = [&](const std::string& s) {
-    if (options.progress) options.progress(s);
-  };
-  require_representable_scale(mesh);
-  StageTimes times;
   auto t = clock::now();
-  say("cut: " + std::string(cut_method_name(options.cut.method)));
-  CutGraph cut = find_cut(mesh, options.cut);
-  times.cut = ms_since(t);
-  std::vector<AugmentRound> rounds;
-  if (options.cut.method == CutMethod::ShortLoops && options.augment) {
-    t = clock::now();
-    cut = augment_cut(mesh, std::move(cut), options, rounds);
-    times.augment = ms_since(t);
-  }
-  PlacedDisc pd = place_cut(mesh, cut, options.boundary, &times);
+  PlacedDisc pd = place_cut(mesh, cut, options.boundary, &times, placer);
   ChordSplitResult split{std::move(pd.disc), pd.chords_split};
   BoundaryPlacement placement = std::move(pd.placement);
   // §2.2's facts as checks: planar embedding, 3-connected.
@@ -308,6 +299,28 @@ UnfoldResult unfold(const ConnectedMesh& mesh, const UnfoldOptions& options) {
   out.untangle_ran = drawn.untangle_ran;
   out.retried = drawn.retried;
   out.retry_kept = drawn.retry_kept;
+  return out;
+}
+}  // namespace
+
+UnfoldResult unfold(const ConnectedMesh& mesh, const UnfoldOptions& options) {
+  using clock = std::chrono::steady_clock;
+  auto say = [&](const std::string& s) {
+    if (options.progress) options.progress(s);
+  };
+  require_representable_scale(mesh);
+  StageTimes times;
+  auto t = clock::now();
+  say("cut: " + std::string(cut_method_name(options.cut.method)));
+  CutGraph cut = find_cut(mesh, options.cut);
+  times.cut = ms_since(t);
+  std::vector<AugmentRound> rounds;
+  if (options.cut.method == CutMethod::ShortLoops && options.augment) {
+    t = clock::now();
+    cut = augment_cut(mesh, std::move(cut), options, rounds);
+    times.augment = ms_since(t);
+  }
+  UnfoldResult out = draw_on_cut(mesh, std::move(cut), std::move(rounds), times, options, nullptr);
   // The short-loops cut can leave regions whose every Tutte drawing is
   // beyond doubles and beyond the untangler (a system of loops far from
   // much of the surface); the paper's cut of a closed surface, whose
@@ -332,6 +345,14 @@ UnfoldResult unfold(const ConnectedMesh& mesh, const UnfoldOptions& options) {
     }
   }
   return out;
+}
+
+UnfoldResult unfold_along_cut(const ConnectedMesh& mesh, CutGraph cut, const DiscPlacer& placer,
+                              const UnfoldOptions& options) {
+  require_representable_scale(mesh);
+  UnfoldOptions fixed = options;
+  fixed.optimize.slide_boundary = false;  // the placement is the point: it must stay
+  return draw_on_cut(mesh, std::move(cut), {}, {}, fixed, &placer);
 }
 
 }  // namespace cutfold

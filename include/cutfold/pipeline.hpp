@@ -153,4 +153,16 @@ struct UnfoldResult {
 // less than 2^-200: its lengths and areas would overflow or underflow.
 UnfoldResult unfold(const ConnectedMesh& mesh, const UnfoldOptions& options = {});
 
+// Where a disc's boundary goes, given the disc after chord splitting.
+using DiscPlacer = std::function<BoundaryPlacement(const Disc&)>;
+
+// unfold on a cut made elsewhere (no augmentation, no fallback to the
+// paper's cut) with the boundary placed by `placer`, which must return a
+// square placement; the optimizer keeps every boundary vertex where the
+// placement puts it (OptimizeOptions::slide_boundary is turned off), so the
+// drawing's boundary is the placement exactly. Throws as unfold does, and
+// whatever `placer` throws.
+UnfoldResult unfold_along_cut(const ConnectedMesh& mesh, CutGraph cut, const DiscPlacer& placer,
+                              const UnfoldOptions& options = {});
+
 }  // namespace cutfold

@@ -422,11 +422,25 @@ int run_patch(const std::string& file, const std::string& out, const TextureArgs
   return 0;
 }
 
+struct MorphArgs {
+  int frames = 10, picture = 240, threads = 2;
+  std::string normals = "frames", landmarks, align = "auto", seams = "consistent";
+  bool fit_b = false;  // --fit-b: --align box
+};
+
 int run_morph(const std::string& file_a, const std::string& file_b, const std::string& out, const TextureArgs& ta,
-              int frames, const std::string& normals, int picture, bool fit_b, int threads) {
+              const MorphArgs& ma) {
   MorphOptions o;
-  o.fit_b = fit_b;
-  o.threads = threads;
+  const bool fit_b = ma.fit_b || ma.align == "box";
+  o.align = fit_b ? Alignment::Box
+            : ma.align == "landmarks" ? Alignment::Landmarks
+            : ma.align == "none"      ? Alignment::None
+                                      : Alignment::Auto;
+  o.seams = ma.seams == "independent" ? SeamMode::Independent : SeamMode::Consistent;
+  if (!ma.landmarks.empty()) o.landmarks = read_landmarks(ma.landmarks);
+  const int frames = ma.frames, picture = ma.picture;
+  const std::string& normals = ma.normals;
+  o.threads = ma.threads;
   o.unfold = unfold_options(ta);
   o.frames = frames;
   o.normals = normals == "linear" ? NormalInterpolation::Linear : NormalInterpolation::Frames;
@@ -446,7 +460,20 @@ int run_morph(const std::string& file_a, const std::string& file_b, const std::s
             << "wrote " << o.frames << " frames (" << run.frame_paths.front() << " .. " << run.frame_paths.back()
             << "), " << run.strip_path << ", " << run.correspondence_path << " (verified: "
             << run.correspondence.claims.size() << " claims hold), " << run.json_path << "\n";
-  if (!fit_b) {
+  if (run.seamless)
+    std::cout << "seams: seamless (consistent cuts through " << run.landmarks.size()
+              << (run.automatic_landmarks ? " automatic" : "") << " landmarks; every frame closed, "
+              << run.open_edges << " open edges)\n";
+  else
+    std::cout << "seams: seamed (" << (o.seams == SeamMode::Independent ? std::string("--seams independent") : run.seamed_because)
+              << "; " << run.open_edges << " open edges per frame)\n";
+  std::cout << "landmarks: " << run.landmarks.size() << " pairs, error " << run.landmark_error
+            << " of B's diagonal; alignment: " << alignment_name(run.aligned_by);
+  if (run.aligned_by == Alignment::Landmarks)
+    std::cout << " (landmark rms " << run.alignment.rms_before << " -> " << run.alignment.rms_after << ")";
+  std::cout << "\ncomposed map A -> B: L2 stretch " << run.composed_l2 << ", symmetric Dirichlet "
+            << run.composed_dirichlet << "\n";
+  if (!fit_b && run.aligned_by == Alignment::None) {
     // Objects of very different sizes morph mostly in size: say so.
     const double da = run.diagonal_a, db = run.diagonal_b;
     const double ratio = std::max(da, db) / std::max(std::min(da, db), 1e-300);
@@ -572,14 +599,26 @@ int main(int argc, char** argv) {
       ->check(CLI::IsMember({"uniform", "length", "mean-value", "stretch", "stretch-once"}));
   pat->add_option("--picture-size", pa.picture, "pixels per view in NAME.patch.png")->check(CLI::Range(64, 4096))
       ->capture_default_str();
-  std::string file_b, normals = "frames";
-  int frames = 10, strip_size = 240;
+  std::string file_b;
+  MorphArgs ma;
   auto* mor = app.add_subcommand("morph", "section 5: the exact overlay of two maps, the common refinement, frames");
   mor->add_option("A", file, "first connected mesh file")->required();
   mor->add_option("B", file_b, "second connected mesh file")->required();
   mor->add_option("--out", out, "output folder (created)")->capture_default_str();
-  mor->add_option("--frames", frames, "frames, A first and B last")->check(CLI::Range(2, 200))->capture_default_str();
-  mor->add_option("--normals", normals, "frames (section 5.2: in local bases) or linear")
+  mor->add_option("--frames", ma.frames, "frames, A first and B last")->check(CLI::Range(2, 200))->capture_default_str();
+  mor->add_option("--landmarks", ma.landmarks,
+                  "PAIRS.txt: one 'IA IB' per line (0-based vertex indices of A's and B's files; # comments): the "
+                  "correspondence sends each onto its partner (at least 3; none: an automatic set)");
+  mor->add_option("--seams", ma.seams,
+                  "consistent: cuts through the landmarks glued alike on both, a seamless map and closed frames "
+                  "(closed genus-0 surfaces; others fall back, and the report says why); independent: section 5's "
+                  "own cuts")
+      ->check(CLI::IsMember({"consistent", "independent"}))->capture_default_str();
+  mor->add_option("--align", ma.align,
+                  "what moves B before interpolating: landmarks (the best similarity onto A's landmarks, Umeyama), box "
+                  "(bounding box onto A's), none; auto: landmarks when there are any")
+      ->check(CLI::IsMember({"auto", "landmarks", "box", "none"}))->capture_default_str();
+  mor->add_option("--normals", ma.normals, "frames (section 5.2: in local bases) or linear")
       ->check(CLI::IsMember({"frames", "linear"}))->capture_default_str();
   mor->add_option("--cut", ta.cut, "short-loops (default) or paper")->check(CLI::IsMember({"short-loops", "paper"}))
       ->capture_default_str();
@@ -587,15 +626,11 @@ int main(int argc, char** argv) {
   mor->add_option("--relax-start", ta.relax_start, "as for texture")->check(CLI::IsMember({"chiba", "tutte"}));
   mor->add_option("--weights", ta.weights, "as for texture")
       ->check(CLI::IsMember({"uniform", "length", "mean-value", "stretch", "stretch-once"}));
-  bool fit_b = false;
-  mor->add_flag("--fit-b", fit_b,
-                "move and scale B uniformly so its bounding box has A's centre and diagonal (objects modelled at "
-                "different scales then morph in shape, not in size; the report gives the similarity)");
-  int morph_threads = 2;
-  mor->add_option("--threads", morph_threads,
+  mor->add_flag("--fit-b", ma.fit_b, "the same as --align box");
+  mor->add_option("--threads", ma.threads,
                   "2: both maps at once, the check beside the frames and pictures (faster, more peak memory); 1: in turn")
       ->check(CLI::Range(1, 2))->capture_default_str();
-  mor->add_option("--picture-size", strip_size, "pixels per frame in NAME.frames.png")->check(CLI::Range(64, 4096))
+  mor->add_option("--picture-size", ma.picture, "pixels per frame in NAME.frames.png")->check(CLI::Range(64, 4096))
       ->capture_default_str();
   std::string corr_file;
   auto* ver = app.add_subcommand("verify-correspondence",
@@ -656,7 +691,7 @@ int main(int argc, char** argv) {
     if (*cert) return run_certify(file, exact, uv_picture, json, certify_quality);
     if (*pat) return run_patch(file, out, ta, pa);
     if (*ver) return run_verify_correspondence(file, file_b, corr_file, json, areas);
-    if (*mor) return run_morph(file, file_b, out, ta, frames, normals, strip_size, fit_b, morph_threads);
+    if (*mor) return run_morph(file, file_b, out, ta, ma);
     return run_texture(file, out, ta);
   } catch (const cutfold::Error& e) {
     std::cerr << "cutfold: error (" << cutfold::kind_name(e.kind()) << "): " << e.what() << "\n";

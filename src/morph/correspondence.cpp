@@ -16,6 +16,7 @@
 #include <cmath>
 #include <fstream>
 #include <map>
+#include <set>
 #include <unordered_map>
 
 #include "cutfold/cut/disc.hpp"
@@ -66,7 +67,8 @@ void map_text(TextWriter& o, const char* name, const CorrespondenceMap& m) {
 }
 
 void records(TextWriter& o, const Correspondence& c) {
-  o.text("cutfold-correspondence 1\n");
+  const bool v2 = c.seamless || !c.landmarks.empty();
+  o.text(v2 ? "cutfold-correspondence 2\n" : "cutfold-correspondence 1\n");
   map_text(o, "a", c.a);
   map_text(o, "b", c.b);
   o.text("refinement ").integer(c.vertices.size()).put(' ').integer(c.triangles.size()).put('\n');
@@ -80,6 +82,12 @@ void records(TextWriter& o, const Correspondence& c) {
   for (std::size_t t = 0; t < c.triangles.size(); ++t)
     o.text("t ").integer(c.triangles[t][0]).put(' ').integer(c.triangles[t][1]).put(' ').integer(c.triangles[t][2])
         .put(' ').integer(c.triangle_faces[t][0]).put(' ').integer(c.triangle_faces[t][1]).put('\n');
+  if (c.seamless) o.text("seams diagonal\n");
+  if (v2) {
+    o.text("landmarks ").integer(c.landmarks.size()).put('\n');
+    for (const auto& l : c.landmarks)
+      o.text("l ").integer(static_cast<std::uint64_t>(l[0])).put(' ').integer(static_cast<std::uint64_t>(l[1])).put('\n');
+  }
   o.text("end\n");
 }
 
@@ -342,8 +350,9 @@ bool same_point(Combination& a, Combination& b) {
 // Claims 2 and 4: triangles on points first .. first + V - 1 of pts form a
 // closed disc drawn as a homeomorphism onto the unit square.
 std::string onto_square(const std::vector<Tri>& tris, std::size_t V, const RationalPoints& pts, std::uint32_t first,
-                        const char* what) {
-  std::vector<std::uint32_t> loop;
+                        const char* what, std::vector<std::uint32_t>* loop_out = nullptr) {
+  std::vector<std::uint32_t> local;
+  std::vector<std::uint32_t>& loop = loop_out ? *loop_out : local;
   if (std::string p = disc_problem(tris, V, &loop); !p.empty()) return std::string(what) + " is not a disc: " + p;
   for (std::size_t t = 0; t < tris.size(); ++t)
     if (pts.orient(first + tris[t][0], first + tris[t][1], first + tris[t][2]) <= 0)
@@ -363,6 +372,140 @@ std::string onto_square(const std::vector<Tri>& tris, std::size_t V, const Ratio
   }
   if (twice_area != 2)
     return std::string(what) + " boundary encloses signed area " + mpq_class(twice_area / 2).get_str() + ", not 1";
+  return {};
+}
+
+using Q2 = std::array<mpq_class, 2>;
+struct Q2Less {
+  bool operator()(const Q2& x, const Q2& y) const { return x[0] != y[0] ? x[0] < y[0] : x[1] < y[1]; }
+};
+bool on_square_boundary(const Q2& p) { return p[0] == 0 || p[0] == 1 || p[1] == 0 || p[1] == 1; }
+
+// Claim 7 for one map.
+std::string glued_by_reflection(const CorrespondenceMap& m, const std::vector<std::uint32_t>& loop, const char* what) {
+  const std::size_t V = m.vertex.size();
+  std::vector<char> on_loop(V, 0);
+  for (auto v : loop) on_loop[v] = 1;
+  std::map<std::array<std::int64_t, 2>, std::vector<std::uint32_t>> copies;
+  for (std::uint32_t v = 0; v < V; ++v) {
+    auto key = m.vertex[v];
+    if (key[1] >= 0 && key[1] < key[0]) std::swap(key[0], key[1]);
+    copies[key].push_back(v);
+  }
+  std::vector<std::uint32_t> twin(V);
+  for (const auto& [point, vs] : copies) {
+    const std::string where = std::string(what) + " point " + std::to_string(point[0]) +
+                              (point[1] >= 0 ? "/" + std::to_string(point[1]) : "");
+    if (vs.size() > 2) return where + " has " + std::to_string(vs.size()) + " disc copies";
+    if (vs.size() == 1) {
+      const auto v = vs[0];
+      twin[v] = v;
+      if (on_loop[v] && !(m.uv[v][0] == m.uv[v][1] && (m.uv[v][0] == 0 || m.uv[v][0] == 1)))
+        return where + " has one copy on the boundary, at (" + m.uv[v][0].get_str() + ", " + m.uv[v][1].get_str() +
+               "), not at (0, 0) or (1, 1)";
+      continue;
+    }
+    const auto x = vs[0], y = vs[1];
+    if (!on_loop[x] || !on_loop[y]) return where + " has two copies, not both on the boundary";
+    if (m.uv[x][0] != m.uv[y][1] || m.uv[x][1] != m.uv[y][0])
+      return where + " has copies at (" + m.uv[x][0].get_str() + ", " + m.uv[x][1].get_str() + ") and (" +
+             m.uv[y][0].get_str() + ", " + m.uv[y][1].get_str() + "), which are not each other's reflection";
+    twin[x] = y, twin[y] = x;
+  }
+  std::set<std::pair<std::uint32_t, std::uint32_t>> edges;
+  for (std::size_t i = 0; i < loop.size(); ++i) edges.emplace(loop[i], loop[(i + 1) % loop.size()]);
+  for (const auto& [p, q] : edges)
+    if (!edges.count({twin[q], twin[p]}))
+      return std::string(what) + " boundary edge " + std::to_string(p) + "-" + std::to_string(q) +
+             " has no twin edge " + std::to_string(twin[q]) + "-" + std::to_string(twin[p]);
+  return {};
+}
+
+// The exact 3D point of a map's disc vertex (an input point, or the
+// midpoint of two) and of a barycentric combination of a disc triangle's.
+struct ExactSurface {
+  std::unordered_map<std::int64_t, std::array<mpq_class, 3>> point;  // file point -> coordinates
+  explicit ExactSurface(const ConnectedMesh& mesh) {
+    const SurfaceMesh& sm = mesh.mesh();
+    const auto& iv = mesh.surface().input_vertex();
+    for (auto v : sm.vertices()) {
+      const auto& p = sm.point(v);
+      point[iv[v.idx()]] = {mpq_class(p.x()), mpq_class(p.y()), mpq_class(p.z())};
+    }
+  }
+  std::array<mpq_class, 3> of(const CorrespondenceMap& m, std::uint32_t f, const std::array<mpq_class, 3>& w) const {
+    std::array<mpq_class, 3> q{0, 0, 0};
+    for (int k = 0; k < 3; ++k) {
+      if (sgn(w[k]) == 0) continue;
+      const auto& ref = m.vertex[m.triangles[f][k]];
+      for (int j = 0; j < 3; ++j) {
+        mpq_class x = point.at(ref[0])[j];
+        if (ref[1] >= 0) x = (x + point.at(ref[1])[j]) / 2;
+        q[j] += w[k] * x;
+      }
+    }
+    return q;
+  }
+};
+
+// Claim 8. A refinement vertex lies on the square's boundary only where at
+// most two coordinates in A's triangle are non-zero, on boundary corners of
+// it (three non-zero: strictly inside a positive triangle, so inside the
+// square); only those are located exactly.
+std::string twins_on_seams(const ConnectedMesh& ma, const ConnectedMesh& mb, const Correspondence& c,
+                           const std::vector<std::uint32_t>& loop_a) {
+  std::vector<char> on_loop(c.a.vertex.size(), 0);
+  for (auto v : loop_a) on_loop[v] = 1;
+  std::map<Q2, std::uint32_t, Q2Less> at;
+  std::vector<std::pair<std::uint32_t, Q2>> boundary;
+  for (std::uint32_t v = 0; v < c.vertices.size(); ++v) {
+    const RefinementVertex& x = c.vertices[v];
+    const Tri& t = c.a.triangles[x.face_a];
+    int nonzero = 0;
+    bool corners_on_loop = true;
+    for (int k = 0; k < 3; ++k)
+      if (sgn(x.bary_a[k]) != 0) ++nonzero, corners_on_loop = corners_on_loop && on_loop[t[k]];
+    if (nonzero == 3 || !corners_on_loop) continue;
+    Q2 p{0, 0};
+    for (int k = 0; k < 3; ++k)
+      if (sgn(x.bary_a[k]) != 0)
+        for (int j = 0; j < 2; ++j) p[j] += x.bary_a[k] * c.a.uv[t[k]][j];
+    if (!on_square_boundary(p)) continue;
+    if (!at.emplace(p, v).second) return "vertices " + std::to_string(at[p]) + " and " + std::to_string(v) + " coincide";
+    boundary.emplace_back(v, p);
+  }
+  const ExactSurface sa(ma), sb(mb);
+  for (const auto& [v, p] : boundary) {
+    const auto it = at.find(Q2{p[1], p[0]});
+    if (it == at.end())
+      return "vertex " + std::to_string(v) + " at (" + p[0].get_str() + ", " + p[1].get_str() +
+             ") has no twin at the reflected point";
+    const RefinementVertex &x = c.vertices[v], &y = c.vertices[it->second];
+    if (sa.of(c.a, x.face_a, x.bary_a) != sa.of(c.a, y.face_a, y.bary_a))
+      return "vertex " + std::to_string(v) + " and its twin " + std::to_string(it->second) + " are different points of A";
+    if (sb.of(c.b, x.face_b, x.bary_b) != sb.of(c.b, y.face_b, y.bary_b))
+      return "vertex " + std::to_string(v) + " and its twin " + std::to_string(it->second) + " are different points of B";
+  }
+  return {};
+}
+
+// Claim 9.
+std::string landmarks_coincide(const Correspondence& c) {
+  auto drawn_at = [](const CorrespondenceMap& m, std::int64_t point) {
+    std::set<Q2, Q2Less> s;
+    for (std::size_t v = 0; v < m.vertex.size(); ++v)
+      if (m.vertex[v][0] == point && m.vertex[v][1] < 0) s.insert(m.uv[v]);
+    return s;
+  };
+  for (std::size_t k = 0; k < c.landmarks.size(); ++k) {
+    const auto pa = drawn_at(c.a, c.landmarks[k][0]), pb = drawn_at(c.b, c.landmarks[k][1]);
+    if (pa.empty() || pb.empty())
+      return "landmark " + std::to_string(k) + " names a point that is not a vertex of " + (pa.empty() ? "A" : "B") +
+             "'s disc";
+    if (pa != pb)
+      return "landmark " + std::to_string(k) + " (A's point " + std::to_string(c.landmarks[k][0]) + ", B's point " +
+             std::to_string(c.landmarks[k][1]) + ") is drawn at different points of the square";
+  }
   return {};
 }
 
@@ -398,7 +541,9 @@ Correspondence read_correspondence(const std::string& path) {
   Reader r(path);
   r.expect_line("the header");
   r.want("cutfold-correspondence", 2);
-  if (r.token(1) != "1") r.fail("unknown version " + quote_input(r.token(1)) + " (this reader knows 1)");
+  if (r.token(1) != "1" && r.token(1) != "2")
+    r.fail("unknown version " + quote_input(r.token(1)) + " (this reader knows 1 and 2)");
+  const bool v2 = r.token(1) == "2";
   Correspondence c;
   c.a = read_map(r, "a");
   c.b = read_map(r, "b");
@@ -421,6 +566,21 @@ Correspondence read_correspondence(const std::string& path) {
     c.triangles.push_back({static_cast<std::uint32_t>(r.index(1)), static_cast<std::uint32_t>(r.index(2)),
                            static_cast<std::uint32_t>(r.index(3))});
     c.triangle_faces.push_back({static_cast<std::uint32_t>(r.index(4)), static_cast<std::uint32_t>(r.index(5))});
+  }
+  if (v2) {
+    r.expect_line("the seams or the landmarks");
+    if (r.size() == 2 && r.token(0) == "seams") {
+      if (r.token(1) != "diagonal") r.fail("unknown seams " + quote_input(r.token(1)) + " (this reader knows diagonal)");
+      c.seamless = true;
+      r.expect_line("the landmarks");
+    }
+    r.want("landmarks", 2);
+    const std::uint64_t n = r.index(1);
+    for (std::uint64_t k = 0; k < n; ++k) {
+      r.expect_line("a landmark pair");
+      r.want("l", 3);
+      c.landmarks.push_back({static_cast<std::int64_t>(r.index(1)), static_cast<std::int64_t>(r.index(2))});
+    }
   }
   r.expect_line("end");
   r.want("end", 1);
@@ -458,9 +618,12 @@ CorrespondenceVerdict verify_correspondence(const ConnectedMesh& a, const Connec
   pts.reserve(nA + nB + c.vertices.size());
   for (const auto& p : c.a.uv) pts.add(p[0], p[1]);
   for (const auto& p : c.b.uv) pts.add(p[0], p[1]);
-  if (!claim("A's drawing is a homeomorphism onto the unit square", onto_square(c.a.triangles, nA, pts, 0, "A's map")))
+  std::vector<std::uint32_t> loop_a, loop_b;
+  if (!claim("A's drawing is a homeomorphism onto the unit square",
+             onto_square(c.a.triangles, nA, pts, 0, "A's map", &loop_a)))
     return finish();
-  if (!claim("B's drawing is a homeomorphism onto the unit square", onto_square(c.b.triangles, nB, pts, nA, "B's map")))
+  if (!claim("B's drawing is a homeomorphism onto the unit square",
+             onto_square(c.b.triangles, nB, pts, nA, "B's map", &loop_b)))
     return finish();
 
   // 3: each vertex's point of the square, through A and through B, in
@@ -551,11 +714,31 @@ CorrespondenceVerdict verify_correspondence(const ConnectedMesh& a, const Connec
   // 6: areas. Implied by 2, 4 and 5 (proofs/correspondence.md §6); summed
   // exactly when asked.
   static const char* kAreas = "the triangles claiming each triangle of A and of B cover its area exactly";
+  // 7 to 9, for a seamless file: the seams and the landmarks.
+  auto seamless_claims = [&](const ConnectedMesh& ma, const ConnectedMesh& mb, const Correspondence& cc,
+                             const std::vector<std::uint32_t>& la, const std::vector<std::uint32_t>& lb) {
+    if (!cc.seamless) {
+      if (!cc.landmarks.empty())
+        claim("landmarks are claimed only by a seamless correspondence", "the file lists landmarks but no seams record");
+      else
+        out.holds = true;
+      return finish();
+    }
+    if (!claim("A's boundary is glued by the square's diagonal reflection", glued_by_reflection(cc.a, la, "A's map")))
+      return finish();
+    if (!claim("B's boundary is glued by the square's diagonal reflection", glued_by_reflection(cc.b, lb, "B's map")))
+      return finish();
+    if (!claim("every refinement vertex on a seam has one twin, the same point of A and of B",
+               twins_on_seams(ma, mb, cc, la)))
+      return finish();
+    if (!claim("every landmark is drawn where its partner is", landmarks_coincide(cc))) return finish();
+    out.holds = true;
+    return finish();
+  };
   if (!recompute_areas) {
     claim(kAreas, "");
     out.derived.push_back(kAreas);
-    out.holds = true;
-    return finish();
+    return seamless_claims(a, b, c, loop_a, loop_b);
   }
   std::vector<mpq_class> area_a(c.a.triangles.size()), area_b(c.b.triangles.size());
   mpq_class total = 0;
@@ -573,8 +756,7 @@ CorrespondenceVerdict verify_correspondence(const ConnectedMesh& a, const Connec
       problem = "the triangles claiming B's triangle " + std::to_string(f) + " do not have its area";
   if (problem.empty() && total != 2) problem = "the refinement's area is " + mpq_class(total / 2).get_str() + ", not 1";
   if (!claim(kAreas, problem)) return finish();
-  out.holds = true;
-  return finish();
+  return seamless_claims(a, b, c, loop_a, loop_b);
 }
 
 }  // namespace cutfold

@@ -18,6 +18,8 @@
 #include <cmath>
 #include <nlohmann/json.hpp>
 
+#include "cutfold/boundary/chain_placement.hpp"
+#include "cutfold/cut/landmark_cut.hpp"
 #include "cutfold/error.hpp"
 #include "cutfold/io/write_gltf.hpp"
 #include "cutfold/io/write_texture.hpp"
@@ -80,15 +82,27 @@ Basis basis_at(std::size_t v, const std::vector<Vec3>& sum, const std::vector<st
   return B;
 }
 
+// A frame's OBJ: v and vn per vertex of the frames' mesh; with `uv` (a
+// seamless morph) also vt per refinement vertex, the square's point of the
+// correspondence, and f v/vt/vn with the refinement's triangles
+// `uv_tris` (the closed surface's seams are seams of the uv only).
 void write_frame_obj(const std::string& path, const MorphFrame& f, const std::vector<std::array<std::uint32_t, 3>>& tris,
-                     int k, double t) {
+                     int k, double t, const std::vector<std::array<double, 2>>* uv = nullptr,
+                     const std::vector<std::array<std::uint32_t, 3>>* uv_tris = nullptr) {
   TextWriter o(path);
   o.text("# cutfold morph frame ").integer(static_cast<std::uint64_t>(k)).text(" (t = ").real(t).text(")\n");
   for (const auto& p : f.points) o.text("v ").real(p[0]).put(' ').real(p[1]).put(' ').real(p[2]).put('\n');
   for (const auto& n : f.normals) o.text("vn ").real(n[0]).put(' ').real(n[1]).put(' ').real(n[2]).put('\n');
-  for (const auto& tr : tris) {
+  if (uv)
+    for (const auto& q : *uv) o.text("vt ").real(q[0]).put(' ').real(q[1]).put('\n');
+  for (std::size_t i = 0; i < tris.size(); ++i) {
     o.text("f");
-    for (auto v : tr) o.put(' ').integer(v + 1u).text("//").integer(v + 1u);
+    for (int c = 0; c < 3; ++c) {
+      const auto v = tris[i][c] + 1u;
+      o.put(' ').integer(v).put('/');
+      if (uv) o.integer((*uv_tris)[i][c] + 1u);
+      o.put('/').integer(v);
+    }
     o.put('\n');
   }
   o.close();
@@ -226,6 +240,16 @@ std::vector<MorphFrame> morph_frames(const CommonRefinement& r, const std::vecto
   return frames_on(one, r, ends, na, nb, frames, how);
 }
 
+const char* alignment_name(Alignment a) {
+  switch (a) {
+    case Alignment::Auto: return "auto";
+    case Alignment::Landmarks: return "landmarks";
+    case Alignment::Box: return "box";
+    case Alignment::None: return "none";
+  }
+  return "none";
+}
+
 std::vector<std::string> morph_files(const std::string& name) {
   std::vector<std::string> f;
   for (int k = 0; k < 200; ++k) f.push_back(name + ".frame-" + std::to_string(k) + ".obj");
@@ -241,6 +265,8 @@ namespace {
 
 // Refuses what morph() cannot honour (before any work).
 void check_morph_options(const MorphOptions& o) {
+  if (o.seams != SeamMode::Independent && o.seams != SeamMode::Consistent)
+    throw Unsupported("morph: unknown seam mode");
   if (o.frames < 2 || o.frames > 200)
     throw Unsupported("morph: " + std::to_string(o.frames) + " frames is outside 2 .. 200");
   if (o.threads < 1 || o.threads > 2)
@@ -260,6 +286,246 @@ double bounding_box(const std::vector<Vec3>& p, Vec3& centre) {
   return norm(sub(hi, lo));
 }
 
+nlohmann::json landmarks_json(const MorphRun& run, const ConnectedMesh& ma, const ConnectedMesh& mb) {
+  nlohmann::json pairs = nlohmann::json::array();
+  for (const auto& l : run.landmarks)
+    pairs.push_back({ma.surface().input_vertex()[l[0]], mb.surface().input_vertex()[l[1]]});
+  return {{"pairs", pairs},
+          {"chosen", run.automatic_landmarks ? "automatic (extremities along the principal axes)" : "given"},
+          {"order", run.seamless ? "chain order" : "as given"},
+          {"error_over_diagonal_of_b", run.landmark_error}};
+}
+
+// What a morph glues and aligns by, decided before any map is drawn: the
+// landmarks as mesh vertices (chain order when consistent), and with
+// consistent seams both chains and their shared ticks.
+struct MorphPlan {
+  std::vector<std::array<std::uint32_t, 2>> landmarks;
+  bool automatic = false;
+  bool consistent = false;
+  std::string seamed_because;
+  LandmarkChainCut chain_a, chain_b;
+  ChainTicks ticks;
+  Alignment align = Alignment::None;
+};
+
+std::int64_t genus_of(const ConnectedMesh& m) {
+  const SurfaceMesh& s = m.mesh();
+  const auto chi = static_cast<std::int64_t>(s.number_of_vertices()) - static_cast<std::int64_t>(s.number_of_edges()) +
+                   static_cast<std::int64_t>(s.number_of_faces());
+  return (2 - chi) / 2;
+}
+
+MorphPlan plan_morph(const ConnectedMesh& ma, const ConnectedMesh& mb, const MorphOptions& o) {
+  MorphPlan plan;
+  const LandmarkFile& lf = o.landmarks;
+  plan.landmarks = landmark_vertices(lf.pairs, ma, mb, lf.path.empty() ? nullptr : &lf);
+  const std::string named = lf.path.empty() ? std::string("the landmarks") : quote_input(lf.path);
+  const Location where{lf.path.empty() ? std::string("landmarks") : lf.path};
+  const bool genus0 = ma.closed() && mb.closed() && genus_of(ma) == 0 && genus_of(mb) == 0;
+  if (o.seams == SeamMode::Consistent) {
+    if (!genus0) {
+      plan.seamed_because = std::string("consistent cuts are made for closed genus-0 surfaces; ") +
+                            (ma.closed() && mb.closed()
+                                 ? "the genera are " + std::to_string(genus_of(ma)) + " and " + std::to_string(genus_of(mb))
+                                 : std::string("a surface has boundary")) +
+                            ", so each surface is cut on its own and the map is continuous away from the seams only";
+    } else if (!plan.landmarks.empty() && plan.landmarks.size() < 3) {
+      throw ParseError("morph: " + named + " holds " + std::to_string(plan.landmarks.size()) +
+                           " landmark pairs: a seamless genus-0 correspondence needs at least 3 (the square's corners "
+                           "sit on them), or none for the automatic set",
+                       where);
+    } else {
+      plan.consistent = true;
+    }
+  }
+  const bool explicit_landmarks = o.align == Alignment::Landmarks;
+  if (plan.consistent && plan.landmarks.empty()) {
+    plan.landmarks = automatic_landmarks(ma, mb);
+    plan.automatic = true;
+    if (plan.landmarks.size() < 3) {
+      plan.consistent = false;
+      plan.seamed_because = "the automatic landmarks gave fewer than 3 distinct pairs";
+    }
+  }
+  if (explicit_landmarks && plan.landmarks.size() < 3)
+    throw ParseError("morph: --align landmarks needs at least 3 landmark pairs; " + named + " holds " +
+                         std::to_string(plan.landmarks.size()),
+                     where);
+  plan.align = o.align != Alignment::Auto ? o.align : plan.landmarks.size() >= 3 ? Alignment::Landmarks : Alignment::None;
+  if (!plan.consistent) return plan;
+  // The chain: its order, both cuts, the ticks they share.
+  const std::vector<std::size_t> order = chain_order(ma, mb, plan.landmarks);
+  std::vector<std::array<std::uint32_t, 2>> chained;
+  for (auto i : order) chained.push_back(plan.landmarks[i]);
+  plan.landmarks = std::move(chained);
+  std::vector<std::uint32_t> na, nb;
+  for (const auto& p : plan.landmarks) na.push_back(p[0]), nb.push_back(p[1]);
+  try {
+    plan.chain_a = landmark_chain_cut(ma, na);
+    plan.chain_b = landmark_chain_cut(mb, nb);
+    plan.ticks = chain_ticks(plan.chain_a.segment_length, plan.chain_a.segment_edges, plan.chain_b.segment_length,
+                             plan.chain_b.segment_edges);
+  } catch (const Unsupported& e) {
+    plan.consistent = false;
+    plan.seamed_because = e.what();
+  }
+  return plan;
+}
+
+// Per overlay point on the square's boundary (a boundary vertex of A's or
+// B's disc: no crossing lies there, proofs/seamless_correspondence.md) its
+// twin at the reflected point; `closed` the refinement with each twin pair
+// made one vertex (the lower index's positions), vertices renumbered in
+// order of first use. Throws InternalError when a twin is missing.
+void weld_seams(MorphRun& run) {
+  const Overlay& ov = run.overlay;
+  const CommonRefinement& r = run.refinement;
+  std::vector<char> bnd_a(run.a.disc.vertex_count(), 0), bnd_b(run.b.disc.vertex_count(), 0);
+  for (auto v : run.a.disc.boundary()) bnd_a[v] = 1;
+  for (auto v : run.b.disc.boundary()) bnd_b[v] = 1;
+  std::map<std::array<double, 2>, std::uint32_t> at;
+  for (std::uint32_t p = 0; p < ov.origin.size(); ++p) {
+    const auto& o = ov.origin[p];
+    if (o.kind == OverlayPointOrigin::AVertex && bnd_a[o.a0]) at.emplace(run.a.drawing.uv[o.a0], p);
+    if (o.kind == OverlayPointOrigin::BVertex && bnd_b[o.b0]) at.emplace(run.b.drawing.uv[o.b0], p);
+  }
+  std::vector<std::uint32_t> rep(ov.origin.size());
+  for (std::uint32_t p = 0; p < rep.size(); ++p) rep[p] = p;
+  for (const auto& [uv, p] : at) {
+    const auto twin = at.find({uv[1], uv[0]});
+    if (twin == at.end())
+      throw InternalError("morph: the refinement's boundary point (" + std::to_string(uv[0]) + ", " +
+                          std::to_string(uv[1]) + ") has no twin at the reflected point");
+    rep[p] = std::min(p, twin->second);
+  }
+  run.closed_vertex.assign(rep.size(), UINT32_MAX);
+  run.closed = CommonRefinement{};
+  std::uint32_t next = 0;
+  for (const auto& t : r.triangles) {
+    std::array<std::uint32_t, 3> c{};
+    for (int k = 0; k < 3; ++k) {
+      const std::uint32_t q = rep[t[k]];
+      if (run.closed_vertex[q] == UINT32_MAX) {
+        run.closed_vertex[q] = next++;
+        run.closed.on_a.push_back(r.on_a[q]);
+        run.closed.on_b.push_back(r.on_b[q]);
+      }
+      c[k] = run.closed_vertex[q];
+    }
+    run.closed.triangles.push_back(c);
+  }
+  for (std::uint32_t p = 0; p < rep.size(); ++p) run.closed_vertex[p] = run.closed_vertex[rep[p]];
+  run.closed.triangle_face = r.triangle_face;
+}
+
+// Edges of triangles with one triangle on them.
+std::size_t open_edges_of(const std::vector<std::array<std::uint32_t, 3>>& tris) {
+  std::map<std::pair<std::uint32_t, std::uint32_t>, int> count;
+  for (const auto& t : tris)
+    for (int k = 0; k < 3; ++k) ++count[std::minmax(t[k], t[(k + 1) % 3])];
+  std::size_t open = 0;
+  for (const auto& [e, n] : count) open += n == 1;
+  return open;
+}
+
+// The composed map's L2 stretch and symmetric Dirichlet energy over A's
+// area, B scaled to A's area. On a refinement triangle both maps are
+// affine, so the map A -> B is J_B J_A^-1 with J the Jacobian (square ->
+// surface) of the disc triangle holding it; its squared singular values
+// are the eigenvalues of G_A^-1 G_B, G = J^T J. Weights: the triangle's
+// area on A (its area in the square times sqrt(det G_A)).
+void composed_distortion(MorphRun& run) {
+  auto metric = [](const Disc& disc, const Drawing& d, std::uint32_t f) {
+    const auto& D = disc.data();
+    const auto& t = D.triangles[f];
+    const auto &p0 = D.points[D.surface_vertex[t[0]]], &p1 = D.points[D.surface_vertex[t[1]]],
+               &p2 = D.points[D.surface_vertex[t[2]]];
+    const auto &u0 = d.uv[t[0]], &u1 = d.uv[t[1]], &u2 = d.uv[t[2]];
+    const double a = u1[0] - u0[0], b = u2[0] - u0[0], c = u1[1] - u0[1], e = u2[1] - u0[1];
+    const double det = a * e - b * c;
+    std::array<double, 3> G{0, 0, 0};  // G = J^T J, J = [p1 - p0, p2 - p0] M^-1
+    if (det == 0) return std::array<double, 4>{0, 0, 0, 0};
+    const Vec3 x1 = sub(p1, p0), x2 = sub(p2, p0);
+    // M^-1 = [e -b; -c a] / det
+    const Vec3 Ju = add(scaled(x1, e / det), scaled(x2, -c / det)), Jv = add(scaled(x1, -b / det), scaled(x2, a / det));
+    G = {dot(Ju, Ju), dot(Ju, Jv), dot(Jv, Jv)};
+    return std::array<double, 4>{G[0], G[1], G[2], std::fabs(det) / 2};
+  };
+  const auto& ov = run.overlay;
+  double area_a = 0, area_b = 0;
+  for (std::uint32_t f = 0; f < run.a.disc.triangles().size(); ++f) {
+    const auto g = metric(run.a.disc, run.a.drawing, f);
+    area_a += g[3] * std::sqrt(std::max(0.0, g[0] * g[2] - g[1] * g[1]));
+  }
+  for (std::uint32_t f = 0; f < run.b.disc.triangles().size(); ++f) {
+    const auto g = metric(run.b.disc, run.b.drawing, f);
+    area_b += g[3] * std::sqrt(std::max(0.0, g[0] * g[2] - g[1] * g[1]));
+  }
+  const double to_a = area_b > 0 ? area_a / area_b : 1;
+  double w_sum = 0, l2 = 0, sd = 0;
+  for (std::size_t t = 0; t < run.refinement.triangles.size(); ++t) {
+    const auto& face = ov.faces[run.refinement.triangle_face[t]];
+    const auto ga = metric(run.a.disc, run.a.drawing, face.face_a), gb = metric(run.b.disc, run.b.drawing, face.face_b);
+    const double det_a = ga[0] * ga[2] - ga[1] * ga[1];
+    if (!(det_a > 0)) continue;
+    const auto& tri = run.refinement.triangles[t];
+    const auto &q0 = ov.uv[tri[0]], &q1 = ov.uv[tri[1]], &q2 = ov.uv[tri[2]];
+    const double square_area = std::fabs((q1[0] - q0[0]) * (q2[1] - q0[1]) - (q2[0] - q0[0]) * (q1[1] - q0[1])) / 2;
+    const double w = square_area * std::sqrt(det_a);
+    // G_A^-1 G_B: trace and determinant give the two eigenvalues' sum and product.
+    const double i0 = ga[2] / det_a, i1 = -ga[1] / det_a, i2 = ga[0] / det_a;
+    const double m00 = i0 * gb[0] + i1 * gb[1], m01 = i0 * gb[1] + i1 * gb[2];
+    const double m10 = i1 * gb[0] + i2 * gb[1], m11 = i1 * gb[1] + i2 * gb[2];
+    const double tr = (m00 + m11) * to_a, dt = (m00 * m11 - m01 * m10) * to_a * to_a;
+    w_sum += w;
+    l2 += w * tr / 2;
+    sd += w * (dt > 0 ? tr + tr / dt : INFINITY);
+  }
+  run.composed_l2 = w_sum > 0 ? std::sqrt(l2 / w_sum) : 0;
+  run.composed_dirichlet = w_sum > 0 ? sd / w_sum : 0;
+}
+
+// The landmarks' error: the largest distance, over B's diagonal, from B's
+// landmark to the point of B the correspondence gives A's landmark (at
+// every disc copy of it). Before any alignment moves B.
+double landmark_error(const MorphRun& run) {
+  if (run.landmarks.empty()) return 0;
+  const auto& da = run.a.disc.data();
+  std::map<std::uint32_t, std::size_t> pair_of;  // A's mesh vertex -> landmark
+  for (std::size_t k = 0; k < run.landmarks.size(); ++k) pair_of[run.landmarks[k][0]] = k;
+  double worst = 0;
+  for (std::uint32_t p = 0; p < run.overlay.origin.size(); ++p) {
+    const auto& o = run.overlay.origin[p];
+    if (o.kind != OverlayPointOrigin::AVertex) continue;
+    const auto it = pair_of.find(da.surface_vertex[o.a0]);
+    if (it == pair_of.end()) continue;
+    const auto& target = run.b.disc.data().points[run.landmarks[it->second][1]];
+    worst = std::max(worst, norm(sub(run.refinement.on_b[p], target)));
+  }
+  return run.diagonal_b > 0 ? worst / run.diagonal_b : worst;
+}
+
+// Moves B (refinement.on_b) by the plan's alignment; records it.
+void align_b(MorphRun& run, Alignment how) {
+  run.aligned_by = how;
+  Similarity s;
+  if (how == Alignment::Box) {
+    s.scale = run.diagonal_b > 0 ? run.diagonal_a / run.diagonal_b : 1;
+    for (int k = 0; k < 3; ++k) s.translation[k] = run.box_a[k] - s.scale * run.box_b[k];
+  } else if (how == Alignment::Landmarks) {
+    std::vector<Vec3> from, to;
+    for (const auto& l : run.landmarks) {
+      to.push_back(run.a.disc.data().points[l[0]]);
+      from.push_back(run.b.disc.data().points[l[1]]);
+    }
+    s = fit_similarity(from, to);
+  }
+  run.alignment = s;
+  if (how == Alignment::None) return;
+  for (Vec3& q : run.refinement.on_b) q = s.apply(q);
+}
+
 // make_morph, with `while_checking` called on this thread with the frames
 // (and the ends' bases, which section 5.2's normals of any further frames
 // need) while the correspondence is being checked on the other (morph()
@@ -268,6 +534,7 @@ double bounding_box(const std::vector<Vec3>& p, Vec3& centre) {
 MorphRun run_morph(const ConnectedMesh& ma, const ConnectedMesh& mb, const MorphOptions& o, const std::string& name,
                    const std::function<void(const MorphRun&, const NormalEnds&)>& while_checking) {
   check_morph_options(o);
+  MorphPlan plan = plan_morph(ma, mb, o);
   auto t0 = std::chrono::steady_clock::now();
   // The two maps are independent: B is drawn on a second thread while A is
   // drawn on this one (the library keeps no shared mutable state; GMP, MPFR,
@@ -285,13 +552,24 @@ MorphRun run_morph(const ConnectedMesh& ma, const ConnectedMesh& mb, const Morph
     return u;
   };
   const UnfoldOptions ua = with_prefix("A: "), ub = with_prefix("B: ");
+  auto map_one = [&plan](const ConnectedMesh& m, const UnfoldOptions& u, const LandmarkChainCut& chain) {
+    if (!plan.consistent) return unfold(m, u);
+    const DiscPlacer placer = [&chain, &plan](const Disc& disc) {
+      return place_along_chain(disc, chain.path, chain.node_at, plan.ticks);
+    };
+    return unfold_along_cut(m, chain.cut, placer, u);
+  };
   // (A future of std::async waits for its thread when destroyed, so a throw
   // from A's map leaves only once B's thread, which uses mb and ub, is done.
   // With one thread the deferred task runs in get(), or never.)
   const std::launch policy = o.threads > 1 ? std::launch::async : std::launch::deferred;
-  std::future<UnfoldResult> second = std::async(policy, [&] { return unfold(mb, ub); });
-  UnfoldResult first = unfold(ma, ua);
+  std::future<UnfoldResult> second = std::async(policy, [&] { return map_one(mb, ub, plan.chain_b); });
+  UnfoldResult first = map_one(ma, ua, plan.chain_a);
   MorphRun run{std::move(first), second.get()};
+  run.seamless = plan.consistent;
+  run.seamed_because = plan.seamed_because;
+  run.landmarks = plan.landmarks;
+  run.automatic_landmarks = plan.automatic;
   const double unfold_ms = ms_since(t0);
   if (!run.a.certificate.bijective || !run.b.certificate.bijective)
     throw NotCertified("morph: a map of " + name + " is not certified; no morph is written");
@@ -301,12 +579,22 @@ MorphRun run_morph(const ConnectedMesh& ma, const ConnectedMesh& mb, const Morph
   const double refine_ms = ms_since(t0);
   // The refinement holds every vertex of both surfaces, so these are the
   // surfaces' bounding boxes.
-  run.diagonal_a = bounding_box(run.refinement.on_a, run.fit_to);
-  run.diagonal_b = bounding_box(run.refinement.on_b, run.fit_from);
-  if (o.fit_b) {
-    run.fit_scale = run.diagonal_b > 0 ? run.diagonal_a / run.diagonal_b : 1;
-    for (Vec3& q : run.refinement.on_b) q = add(scaled(sub(q, run.fit_from), run.fit_scale), run.fit_to);
+  run.diagonal_a = bounding_box(run.refinement.on_a, run.box_a);
+  run.diagonal_b = bounding_box(run.refinement.on_b, run.box_b);
+  run.landmark_error = landmark_error(run);
+  composed_distortion(run);
+  align_b(run, plan.align);
+  if (run.seamless) {
+    weld_seams(run);
+  } else {
+    run.closed.triangles = run.refinement.triangles;
+    run.closed.triangle_face = run.refinement.triangle_face;
+    run.closed.on_a = run.refinement.on_a;
+    run.closed.on_b = run.refinement.on_b;
+    run.closed_vertex.resize(run.refinement.on_a.size());
+    for (std::uint32_t v = 0; v < run.closed_vertex.size(); ++v) run.closed_vertex[v] = v;
   }
+  run.open_edges = open_edges_of(run.closed.triangles);
   const auto& rv = run.refinement.vertices;
   std::vector<std::uint32_t> fa(rv.size()), fb(rv.size());
   std::vector<Vec3> wa(rv.size()), wb(rv.size());
@@ -317,12 +605,19 @@ MorphRun run_morph(const ConnectedMesh& ma, const ConnectedMesh& mb, const Morph
   }
   // The frames, half of them on a second thread.
   t0 = std::chrono::steady_clock::now();
-  run.normals_a = surface_normals_at(run.a.disc, fa, wa);
-  run.normals_b = surface_normals_at(run.b.disc, fb, wb);
+  {
+    // Per vertex of `closed` (twins are one surface point, so either's
+    // normal is the same).
+    const std::vector<Vec3> na = surface_normals_at(run.a.disc, fa, wa), nb = surface_normals_at(run.b.disc, fb, wb);
+    run.normals_a.assign(run.closed.on_a.size(), Vec3{0, 0, 0});
+    run.normals_b.assign(run.closed.on_a.size(), Vec3{0, 0, 0});
+    for (std::size_t v = 0; v < na.size(); ++v)
+      if (run.closed_vertex[v] != UINT32_MAX) run.normals_a[run.closed_vertex[v]] = na[v], run.normals_b[run.closed_vertex[v]] = nb[v];
+  }
   // (Made for section 5.2's normals also when the frames' are linear: the
   // normals picture shows both.)
-  const NormalEnds ends = normal_ends(policy, run.refinement, run.normals_a, run.normals_b);
-  run.frames = frames_on(policy, run.refinement, ends, run.normals_a, run.normals_b, o.frames, o.normals);
+  const NormalEnds ends = normal_ends(policy, run.closed, run.normals_a, run.normals_b);
+  run.frames = frames_on(policy, run.closed, ends, run.normals_a, run.normals_b, o.frames, o.normals);
   const double frames_ms = ms_since(t0);
   // The correspondence file's data, checked by the independent verifier
   // before anything is written (a run that cannot prove it writes nothing),
@@ -342,6 +637,12 @@ MorphRun run_morph(const ConnectedMesh& ma, const ConnectedMesh& mb, const Morph
                                   run.refinement),
               {}};
     c.corr.vertices = std::move(lent);
+    if (run.seamless) {
+      c.corr.seamless = true;
+      for (const auto& l : run.landmarks)
+        c.corr.landmarks.push_back({static_cast<std::int64_t>(ma.surface().input_vertex()[l[0]]),
+                                    static_cast<std::int64_t>(mb.surface().input_vertex()[l[1]])});
+    }
     c.verdict = verify_correspondence(ma, mb, c.corr);
     c.ms = ms_since(c0);
     return c;
@@ -386,8 +687,24 @@ MorphRun run_morph(const ConnectedMesh& ma, const ConnectedMesh& mb, const Morph
                           {"verify_ms", run.correspondence.ms}}},
       {"frames", o.frames},
       {"normals", o.normals == NormalInterpolation::Frames ? "frames (section 5.2)" : "linear"},
-      {"fit_b", o.fit_b ? nlohmann::json{{"scale", run.fit_scale}, {"from_centre", run.fit_from}, {"to_centre", run.fit_to}}
-                        : nlohmann::json(nullptr)},
+      {"seams", {{"mode", o.seams == SeamMode::Consistent ? "consistent" : "independent"},
+                 {"seamless", run.seamless},
+                 {"seamed_because", run.seamless ? nlohmann::json(nullptr) : nlohmann::json(run.seamed_because)},
+                 {"cut", run.seamless ? "one chain of shortest paths through the landmarks, the same on A and B; "
+                                        "boundary identification (u, v) ~ (v, u) on both"
+                                      : "each surface's own cut (section 5)"},
+                 {"open_edges_per_frame", run.open_edges},
+                 {"frame_vertices", run.closed.on_a.size()}}},
+      {"landmarks", landmarks_json(run, ma, mb)},
+      {"alignment", {{"by", alignment_name(run.aligned_by)},
+                     {"scale", run.alignment.scale},
+                     {"rotation", run.alignment.rotation},
+                     {"translation", run.alignment.translation},
+                     {"landmark_rms_before", run.aligned_by == Alignment::Landmarks ? nlohmann::json(run.alignment.rms_before) : nlohmann::json(nullptr)},
+                     {"landmark_rms_after", run.aligned_by == Alignment::Landmarks ? nlohmann::json(run.alignment.rms_after) : nlohmann::json(nullptr)}}},
+      {"composed_map", {{"l2_stretch", run.composed_l2},
+                        {"symmetric_dirichlet", std::isfinite(run.composed_dirichlet) ? nlohmann::json(run.composed_dirichlet) : nlohmann::json("infinite")},
+                        {"measured_on", "the common refinement, B scaled to A's area, weighted by A's area"}}},
       {"timings_ms", {{"unfold_both", unfold_ms}, {"overlay", run.overlay.ms}, {"refine", refine_ms},
                       {"frames", frames_ms}, {"correspondence", correspondence_ms}}}};
   run.json = j.dump(2) + "\n";
@@ -416,7 +733,7 @@ MorphRun morph(const ConnectedMesh& ma, const ConnectedMesh& mb, const std::stri
     const auto p0 = std::chrono::steady_clock::now();
     TexturedMesh shape;
     shape.uv = r.overlay.uv;
-    shape.position_faces = r.refinement.triangles;
+    shape.position_faces = r.closed.triangles;
     shape.uv_faces = r.refinement.triangles;
     RenderOptions ro;
     ro.view_size = o.picture_size;
@@ -432,12 +749,12 @@ MorphRun morph(const ConnectedMesh& ma, const ConnectedMesh& mb, const std::stri
     // row's normals are made, drawn and dropped in turn, the ends' own
     // normals not copied.
     std::vector<std::vector<Vec3>> points;
-    for (int k = 0; k < 5; ++k) points.push_back(frame_points(r.refinement, k / 4.0));
+    for (int k = 0; k < 5; ++k) points.push_back(frame_points(r.closed, k / 4.0));
     std::vector<Image> rows;
     for (NormalInterpolation how : {NormalInterpolation::Frames, NormalInterpolation::Linear}) {
       std::vector<std::vector<Vec3>> between;
       for (int k = 1; k < 4; ++k)
-        between.push_back(frame_normals(r.refinement, ends, r.normals_a, r.normals_b, points[k], k / 4.0, -1, how));
+        between.push_back(frame_normals(r.closed, ends, r.normals_a, r.normals_b, points[k], k / 4.0, -1, how));
       std::vector<FrameView> shaded{{&points[0], &r.normals_a}};
       for (int k = 1; k < 4; ++k) shaded.push_back({&points[k], &between[k - 1]});
       shaded.push_back({&points[4], &r.normals_b});
@@ -454,7 +771,8 @@ MorphRun morph(const ConnectedMesh& ma, const ConnectedMesh& mb, const std::stri
   const int half = o.frames / 2;
   auto frames_obj = [&](int from, int to) {
     for (int k = from; k < to; ++k)
-      write_frame_obj(frame_paths[k], run.frames[k], run.refinement.triangles, k, static_cast<double>(k) / (o.frames - 1));
+      write_frame_obj(frame_paths[k], run.frames[k], run.closed.triangles, k, static_cast<double>(k) / (o.frames - 1),
+                      run.seamless ? &run.overlay.uv : nullptr, &run.refinement.triangles);
   };
   std::future<void> second = std::async(o.threads > 1 ? std::launch::async : std::launch::deferred, [&] {
     frames_obj(0, half);
@@ -470,11 +788,11 @@ MorphRun morph(const ConnectedMesh& ma, const ConnectedMesh& mb, const std::stri
   frames_obj(half, o.frames);
   {
     MorphMesh gl;
-    gl.positions_a = run.refinement.on_a;
-    gl.positions_b = run.refinement.on_b;
+    gl.positions_a = run.closed.on_a;
+    gl.positions_b = run.closed.on_b;
     gl.normals_a = run.frames.front().normals;
     gl.normals_b = run.frames.back().normals;
-    gl.triangles = run.refinement.triangles;
+    gl.triangles = run.closed.triangles;
     write_text_file(glb_path, glb_morph(gl));
   }
   second.get();

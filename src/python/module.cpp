@@ -142,7 +142,7 @@ struct PyPatch {
 // A and on B per vertex), the frames and the verified correspondence.
 struct PyMorph {
   py::array_t<double> uv, on_a, on_b, bary_a, bary_b;
-  py::array_t<std::int64_t> triangles, face_a, face_b;
+  py::array_t<std::int64_t> triangles, face_a, face_b, frame_triangles;
   py::list frames;
   py::object report;
   PyMap a, b;
@@ -335,11 +335,15 @@ PYBIND11_MODULE(cutfold, m) {
       .def_readonly("on_a", &PyMorph::on_a, "float64 (P, 3): each refinement vertex on A (modified-A)")
       .def_readonly("on_b", &PyMorph::on_b, "float64 (P, 3): the same vertex on B (modified-B)")
       .def_readonly("triangles", &PyMorph::triangles, "int64 (T, 3): the refinement's triangles, shared by A and B")
+      .def_readonly("frame_triangles", &PyMorph::frame_triangles,
+                    "int64 (T, 3): the frames' triangles, on the frames' vertices (a seamless morph welds each seam "
+                    "vertex with its twin, so the frames are closed; otherwise the same as triangles)")
       .def_readonly("face_a", &PyMorph::face_a, "int64 (P,): the face of A's map (row of a.fuv) holding each vertex")
       .def_readonly("bary_a", &PyMorph::bary_a, "float64 (P, 3): its barycentric coordinates there (rounded)")
       .def_readonly("face_b", &PyMorph::face_b, "int64 (P,): the same in B's map")
       .def_readonly("bary_b", &PyMorph::bary_b, "float64 (P, 3)")
-      .def_readonly("frames", &PyMorph::frames, "list of (points, normals), float64 (P, 3) each: A first, B last")
+      .def_readonly("frames", &PyMorph::frames,
+                    "list of (points, normals), float64 (N, 3) each, on frame_triangles' vertices: A first, B last")
       .def_readonly("report", &PyMorph::report, "dict: what NAME.morph.json holds (verdicts, overlay counts, claims)")
       .def_readonly("a", &PyMorph::a, "A's certified map")
       .def_readonly("b", &PyMorph::b, "B's certified map")
@@ -356,7 +360,7 @@ PYBIND11_MODULE(cutfold, m) {
       "morph",
       [](const py::object& VA, const py::object& FA, const py::object& VB, const py::object& FB, int frames,
          const std::string& normals, const std::string& drawing, const std::string& cut, const std::string& weights,
-         bool fit_b, int threads) {
+         bool fit_b, int threads, const py::object& landmarks, const std::string& seams, const std::string& align) {
         auto va = rows<double, 3>(VA, "VA", 'f');
         auto fa = rows<std::int64_t, 3>(FA, "FA", 'i');
         auto vb = rows<double, 3>(VB, "VB", 'f');
@@ -364,7 +368,17 @@ PYBIND11_MODULE(cutfold, m) {
         MorphOptions o;
         o.unfold = options(drawing, "square", cut, weights);
         o.frames = frames;
-        o.fit_b = fit_b;
+        if (seams != "consistent" && seams != "independent")
+          throw py::value_error("seams must be 'consistent' or 'independent'");
+        o.seams = seams == "independent" ? SeamMode::Independent : SeamMode::Consistent;
+        if (align != "auto" && align != "landmarks" && align != "box" && align != "none")
+          throw py::value_error("align must be 'auto', 'landmarks', 'box' or 'none'");
+        o.align = fit_b || align == "box" ? Alignment::Box
+                  : align == "landmarks"  ? Alignment::Landmarks
+                  : align == "none"       ? Alignment::None
+                                          : Alignment::Auto;
+        if (!landmarks.is_none())
+          for (const auto& p : rows<std::int64_t, 2>(landmarks, "landmarks", 'i')) o.landmarks.pairs.push_back({p[0], p[1]});
         o.threads = threads;
         if (normals != "frames" && normals != "linear") throw py::value_error("normals must be 'frames' or 'linear'");
         o.normals = normals == "linear" ? NormalInterpolation::Linear : NormalInterpolation::Frames;
@@ -394,6 +408,7 @@ PYBIND11_MODULE(cutfold, m) {
         out.on_a = owned(std::vector<std::array<double, 3>>(run->refinement.on_a));
         out.on_b = owned(std::vector<std::array<double, 3>>(run->refinement.on_b));
         out.triangles = owned(index_rows(run->refinement.triangles));
+        out.frame_triangles = owned(index_rows(run->closed.triangles));
         out.face_a = owned(std::move(face_a));
         out.face_b = owned(std::move(face_b));
         out.bary_a = owned(std::move(bary_a));
@@ -412,7 +427,8 @@ PYBIND11_MODULE(cutfold, m) {
       },
       py::arg("VA"), py::arg("FA"), py::arg("VB"), py::arg("FB"), py::arg("frames") = 10, py::arg("normals") = "frames",
       py::arg("drawing") = "optimized", py::arg("cut") = "short-loops", py::arg("weights") = "", py::arg("fit_b") = false,
-      py::arg("threads") = 2,
+      py::arg("threads") = 2, py::arg("landmarks") = py::none(), py::arg("seams") = "consistent",
+      py::arg("align") = "auto",
       "Section 5: both surfaces mapped to the square, the exact overlay, the common refinement and frames A to B, "
       "the correspondence verified independently (as `cutfold morph`, writing nothing).");
 }

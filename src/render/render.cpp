@@ -61,6 +61,12 @@ Camera fit_camera(const std::vector<const std::vector<std::array<double, 3>>*>& 
   cam.axis = es.eigenvectors().col(0);   // least spread
   cam.right = es.eigenvectors().col(2);  // most spread: horizontal
   cam.up = cam.axis.cross(cam.right).normalized();
+  // The eigenvectors' signs are arbitrary: turn the view half round its
+  // axis when that makes the world axis nearest `up` point up (models are
+  // mostly made y-up or z-up, so they are not drawn upside down).
+  Eigen::Index k = 0;
+  cam.up.cwiseAbs().maxCoeff(&k);
+  if (cam.up[k] < 0) cam.up = -cam.up, cam.right = -cam.right;
   cam.radius = radius > 0 ? radius : 1;
   return cam;
 }

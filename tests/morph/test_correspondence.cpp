@@ -399,7 +399,7 @@ TEST(Morph, GlbHoldsModifiedAWithModifiedBAsAMorphTarget) {
 }
 
 // make_morph writes nothing and gives the same morph on one thread as on
-// two (the frames, positions and normals, also those of morph_frames); with fit_b the last frame is B moved and scaled onto A's bounding
+// two (the frames, positions and normals, also those of morph_frames); with Alignment::Box the last frame is B moved and scaled onto A's bounding
 // box (checked on the frames' own boxes), and the correspondence, which is
 // of the maps, still holds.
 TEST(Morph, InMemoryOnOneOrTwoThreadsAndFittedOntoAsBox) {
@@ -410,6 +410,7 @@ TEST(Morph, InMemoryOnOneOrTwoThreadsAndFittedOntoAsBox) {
   o.frames = 3;
   o.unfold.drawing = DrawingMethod::Tutte;
   o.unfold.weights = TutteWeights::MeanValue;
+  o.align = Alignment::None;
   const MorphRun plain = make_morph(a, b, o);
   EXPECT_TRUE(plain.correspondence.holds);
   EXPECT_TRUE(plain.frame_paths.empty());
@@ -419,7 +420,7 @@ TEST(Morph, InMemoryOnOneOrTwoThreadsAndFittedOntoAsBox) {
   ASSERT_EQ(serial.frames.size(), plain.frames.size());
   // The frames, made half on each thread, are morph_frames' on one.
   const std::vector<MorphFrame> again =
-      morph_frames(plain.refinement, plain.normals_a, plain.normals_b, o.frames, o.normals);
+      morph_frames(plain.closed, plain.normals_a, plain.normals_b, o.frames, o.normals);
   for (std::size_t k = 0; k < plain.frames.size(); ++k) {
     EXPECT_EQ(serial.frames[k].points, plain.frames[k].points) << k;
     EXPECT_EQ(serial.frames[k].normals, plain.frames[k].normals) << k;
@@ -430,7 +431,7 @@ TEST(Morph, InMemoryOnOneOrTwoThreadsAndFittedOntoAsBox) {
   o.threads = 3;
   EXPECT_THROW(make_morph(a, b, o), Unsupported);
   o.threads = 2;
-  o.fit_b = true;
+  o.align = Alignment::Box;
   const MorphRun fitted = make_morph(a, b, o);
   EXPECT_TRUE(fitted.correspondence.holds);
   using P = std::array<double, 3>;
@@ -451,13 +452,13 @@ TEST(Morph, InMemoryOnOneOrTwoThreadsAndFittedOntoAsBox) {
   }
   for (int k = 0; k < 3; ++k) EXPECT_NEAR((la[k] + ha[k]) / 2, (lb[k] + hb[k]) / 2, 1e-9 * std::sqrt(da));
   EXPECT_NEAR(std::sqrt(db), std::sqrt(da), 1e-9 * std::sqrt(da));
-  EXPECT_NEAR(fitted.fit_scale, std::sqrt(da / dp), 1e-9 * fitted.fit_scale);
-  EXPECT_GT(fitted.fit_scale, 10.0);  // the elk is about 150 times the unit sphere
+  EXPECT_NEAR(fitted.alignment.scale, std::sqrt(da / dp), 1e-9 * fitted.alignment.scale);
+  EXPECT_GT(fitted.alignment.scale, 10.0);  // the elk is about 150 times the unit sphere
   // Frame 0 is A either way; the fitted last frame is the plain one under the similarity.
   EXPECT_EQ(fitted.frames.front().points, plain.frames.front().points);
   const auto& q = fitted.frames.back().points;
   const auto& p = plain.frames.back().points;
   for (std::size_t v = 0; v < p.size(); v += 7)
     for (int k = 0; k < 3; ++k)
-      EXPECT_NEAR(q[v][k], (p[v][k] - fitted.fit_from[k]) * fitted.fit_scale + fitted.fit_to[k], 1e-9 * std::sqrt(da));
+      EXPECT_NEAR(q[v][k], (p[v][k] - fitted.box_b[k]) * fitted.alignment.scale + fitted.box_a[k], 1e-9 * std::sqrt(da));
 }

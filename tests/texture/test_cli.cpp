@@ -335,9 +335,9 @@ TEST(Cli, MorphWritesFramesStripAndReport) {
     EXPECT_TRUE(fs::exists(dir / f)) << f;
   EXPECT_FALSE(fs::exists(dir / "sphere-torus_quad.frame-3.obj"));
   EXPECT_EQ(r.out.find("--fit-b scales"), std::string::npos) << "objects of one size get no note";
-  // The elk's box is about 220 times the cow's: the command says so and names --fit-b.
+  // The elk's box is about 220 times the cow's: unaligned, the command says so and names --fit-b.
   r = run("morph " + data + "/elk.off " + data + "/cow.off --frames 2 --picture-size 64 --drawing tutte --weights "
-          "mean-value --out " + dir.string());
+          "mean-value --align none --out " + dir.string());
   EXPECT_EQ(r.code, 0) << r.out;
   EXPECT_NE(r.out.find("so the frames mostly shrink; --fit-b scales cow onto elk's box"), std::string::npos) << r.out;
   // The correspondence verifies against the two meshes, and not against others.

@@ -17,7 +17,13 @@
 //                                 a vertex: its barycentric coordinates x in disc triangle fa
 //                                 of A's map and y in disc triangle fb of B's
 //   t <i> <j> <k> <fa> <fb>       a refinement triangle and the triangles of A and B it lies in
+//   seams diagonal                (version 2, a seamless correspondence) both maps glue their
+//                                 disc's boundary by the reflection (u, v) ~ (v, u) of the square
+//   landmarks <n>                 (version 2) the pairs of input points sent onto each other ...
+//   l <ia> <ib>                   ... one per line
 //   end
+//
+// Version 1 files (a seamed correspondence, §5) have neither record.
 //
 // Mesh counts are of the surface cutfold builds from the file (polygons
 // split by a fan, unreferenced points dropped), as `cutfold info` reports.
@@ -50,6 +56,9 @@ struct Correspondence {
   std::vector<RefinementVertex> vertices;
   std::vector<std::array<std::uint32_t, 3>> triangles;
   std::vector<std::array<std::uint32_t, 2>> triangle_faces;  // per refinement triangle: {fa, fb}
+  // Seamless: both maps' copies of a seam point sit at (u, v) and (v, u).
+  bool seamless = false;
+  std::vector<std::array<std::int64_t, 2>> landmarks;  // input points of A and of B (seamless only)
 };
 
 // The correspondence of two maps and their common refinement: both maps
@@ -107,7 +116,20 @@ struct CorrespondenceVerdict {
 //     rationals as well with `recompute_areas` (about twice the time).
 // Together: the refinement is a triangulation of the square refining both
 // drawings, so it relates A's disc and B's disc bijectively and piecewise
-// linearly. Cost: O(V + T) exact operations on the file's rationals.
+// linearly. A seamless file adds (proofs/seamless_correspondence.md):
+//  7. for A and for B: the copies of every point of the surface are one
+//     disc vertex off the boundary loop, one loop vertex at (0, 0) or
+//     (1, 1), or two loop vertices at (u, v) and (v, u); and every loop edge
+//     a -> b has its twin, the loop edge from b's copy to a's: the disc's
+//     boundary is glued by the square's diagonal reflection, on both;
+//  8. every refinement vertex on the square's boundary has exactly one twin
+//     at the reflected point (itself on the diagonal), and the two are the
+//     same point of A and the same point of B (exact rational 3D points);
+//  9. every landmark pair's copies are drawn at the same points of the
+//     square in A's map and in B's.
+// Then the correspondence is a homeomorphism of the closed surfaces A and
+// B sending every landmark to its partner. Cost: O(V + T) exact operations
+// on the file's rationals.
 CorrespondenceVerdict verify_correspondence(const ConnectedMesh& a, const ConnectedMesh& b, const Correspondence& c,
                                             bool recompute_areas = false);
 

@@ -10,6 +10,7 @@
 
 #include "cutfold/io/output_set.hpp"
 #include "cutfold/morph/correspondence.hpp"
+#include "cutfold/morph/landmarks.hpp"
 #include "cutfold/overlay/overlay.hpp"
 #include "cutfold/pipeline.hpp"
 
@@ -17,17 +18,37 @@ namespace cutfold {
 
 enum class NormalInterpolation { Frames, Linear };
 
+// How the two discs' boundaries are glued. Consistent: both surfaces cut
+// along chains through the same landmarks and placed so that their
+// boundary identifications agree, so the correspondence is a homeomorphism
+// of the closed surfaces and every frame a closed surface
+// (proofs/seamless_correspondence.md); closed genus-0 surfaces only: other
+// pairs are mapped as Independent and the report says why. Independent:
+// §5 as the paper has it, each surface cut on its own (continuous and
+// bijective away from the seams).
+enum class SeamMode { Consistent, Independent };
+
+// What moves B before interpolating. Auto: Landmarks when the morph has
+// landmarks (given, or the automatic set of a consistent morph), else None.
+// Landmarks: the similarity that best fits B's landmarks onto A's
+// (Umeyama). Box: B's bounding box onto A's centre and diagonal. None: B
+// as it is. The correspondence, which is of the maps, is the same either
+// way; the last frame is B up to the similarity (in the report).
+enum class Alignment { Auto, Landmarks, Box, None };
+const char* alignment_name(Alignment a);
+
 struct MorphOptions {
   int frames = 10;                                        // at least 2: frame 0 is A, the last is B
   NormalInterpolation normals = NormalInterpolation::Frames;
   UnfoldOptions unfold;                                   // both maps
   int picture_size = 240;                                 // pixels per frame in the strip
-  // Frames from A to B moved and scaled uniformly (s > 0) so that B's
-  // bounding box has A's centre and diagonal: objects modelled at different
-  // scales then morph in shape rather than shrink. The last frame is then B
-  // up to that similarity (stated in the report); the correspondence, which
-  // is of the maps, is the same either way.
-  bool fit_b = false;
+  SeamMode seams = SeamMode::Consistent;                  // seamless where the surfaces allow it
+  // Pairs of vertices (as the files number them) the correspondence sends
+  // onto each other: with consistent seams, none (the automatic set:
+  // automatic_landmarks) or at least 3; with independent seams they only
+  // align. `path` and `lines` name the file in errors when read from one.
+  LandmarkFile landmarks;
+  Alignment align = Alignment::Auto;
   // 2: the maps drawn at once, the check beside the frames and pictures, the
   // files on two threads (faster; both working sets at once, ~15% more
   // peak memory); 1: all in turn.
@@ -71,11 +92,32 @@ struct MorphRun {
   // refinement's (write it with them put back: Correspondence::vertices).
   Correspondence correspondence_file{};
   std::vector<std::array<double, 3>> normals_a{}, normals_b{};  // surface_normals_at per refinement vertex
-  // The bounding boxes of A and B (B's before any fit): diagonals, centres.
+  // The bounding boxes of A and B (B's before any alignment): diagonals, centres.
   double diagonal_a = 0, diagonal_b = 0;
-  std::array<double, 3> fit_from{}, fit_to{};  // c_B, c_A
-  // With fit_b: refinement.on_b is B's point moved by q = fit_scale (p - c_B) + c_A.
-  double fit_scale = 1;
+  std::array<double, 3> box_b{}, box_a{};  // c_B, c_A
+  // What moved B: refinement.on_b (and `closed`'s, and the frames) is B's
+  // point p moved to alignment.apply(p).
+  Alignment aligned_by = Alignment::None;
+  Similarity alignment{};
+  // Seams: whether the correspondence is seamless, and why not when it is not.
+  bool seamless = false;
+  std::string seamed_because{};
+  // The landmarks as mesh vertices of A and B, in chain order (consistent)
+  // or as given; `automatic` when cutfold chose them.
+  std::vector<std::array<std::uint32_t, 2>> landmarks{};
+  bool automatic_landmarks = false;
+  // The refinement as the frames use it: with seamless seams its twin
+  // vertices on the square's boundary welded into one (a closed surface);
+  // else the refinement itself. `closed_vertex` maps each refinement vertex
+  // to its vertex here; triangles keep the refinement's order.
+  CommonRefinement closed{};
+  std::vector<std::uint32_t> closed_vertex{};
+  std::size_t open_edges = 0;  // edges of `closed` with one triangle (0 when seamless)
+  // The composed map A -> B on the refinement, B scaled to A's area:
+  // Sander's L2 stretch and the symmetric Dirichlet energy (4 for an
+  // isometry), both over A's area; the landmarks' largest distance on B
+  // from their partners' images, over B's diagonal.
+  double composed_l2 = 0, composed_dirichlet = 0, landmark_error = 0;
 };
 
 // The files a morph run for NAME (A-B) owns: frames 0 .. 199 (the most a
