@@ -287,7 +287,7 @@ TEST(Correspondence, MalformedFilesAreParseErrorsWithTheirLine) {
   l[2] = join(t);
   expect_parse(l, "huge", 3);
   l = lines;
-  l[0] = "cutfold-correspondence 2";
+  l[0] = "cutfold-correspondence 3";
   expect_parse(l, "version", 1);
   l = lines;
   l[2] = "q 1 2 3";
