@@ -90,6 +90,7 @@ add_library(cutfold STATIC
   src/patch/patch.cpp
   src/morph/morph.cpp
   src/morph/landmarks.cpp
+  src/morph/consistent_cuts.cpp
   src/morph/correspondence.cpp
   src/quality/quality.cpp
   src/certify/certify.cpp

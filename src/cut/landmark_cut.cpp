@@ -114,6 +114,25 @@ LandmarkChainCut landmark_chain_cut(const ConnectedMesh& mesh, const std::vector
   return out;
 }
 
+std::vector<char> reachable_from_chain_end(const ConnectedMesh& mesh, const LandmarkChainCut& chain, bool from_back) {
+  const SurfaceMesh& m = mesh.mesh();
+  std::vector<char> on_chain(m.number_of_vertices(), 0), reached(m.number_of_vertices(), 0);
+  for (auto v : chain.path) on_chain[v] = 1;
+  if (chain.path.empty()) return reached;
+  std::vector<std::uint32_t> stack{from_back ? chain.path.back() : chain.path.front()};
+  while (!stack.empty()) {
+    const std::uint32_t v = stack.back();
+    stack.pop_back();
+    for (H h : CGAL::halfedges_around_source(V(v), m)) {
+      const auto w = static_cast<std::uint32_t>(m.target(h).idx());
+      if (on_chain[w] || reached[w]) continue;
+      reached[w] = 1;
+      stack.push_back(w);
+    }
+  }
+  return reached;
+}
+
 std::vector<std::size_t> chain_order(const ConnectedMesh& a, const ConnectedMesh& b,
                                      const std::vector<std::array<std::uint32_t, 2>>& pairs) {
   const std::size_t n = pairs.size();

@@ -20,6 +20,7 @@
 
 #include "cutfold/boundary/chain_placement.hpp"
 #include "cutfold/cut/landmark_cut.hpp"
+#include "cutfold/morph/consistent_cuts.hpp"
 #include "cutfold/error.hpp"
 #include "cutfold/io/write_gltf.hpp"
 #include "cutfold/io/write_texture.hpp"
@@ -290,8 +291,17 @@ nlohmann::json landmarks_json(const MorphRun& run, const ConnectedMesh& ma, cons
   nlohmann::json pairs = nlohmann::json::array();
   for (const auto& l : run.landmarks)
     pairs.push_back({ma.surface().input_vertex()[l[0]], mb.surface().input_vertex()[l[1]]});
+  nlohmann::json rounds = nlohmann::json::array();
+  for (const auto& r : run.augmentation)
+    rounds.push_back({{"pair", {ma.surface().input_vertex()[r.pair[0]], mb.surface().input_vertex()[r.pair[1]]}},
+                      {"found_on", r.from_a ? "A" : "B"}, {"starved_faces", r.starved}, {"l2_stretch", r.l2},
+                      {"kept", r.kept}});
+  std::size_t added = 0;
+  for (char x : run.added_landmarks) added += x != 0;
   return {{"pairs", pairs},
-          {"chosen", run.automatic_landmarks ? "automatic (extremities along the principal axes)" : "given"},
+          {"chosen", run.automatic_landmarks ? "automatic (geodesic extremities matched in the principal frames)" : "given"},
+          {"added_by_augmentation", added},
+          {"augmentation", rounds},
           {"order", run.seamless ? "chain order" : "as given"},
           {"error_over_diagonal_of_b", run.landmark_error}};
 }
@@ -307,6 +317,8 @@ struct MorphPlan {
   LandmarkChainCut chain_a, chain_b;
   ChainTicks ticks;
   Alignment align = Alignment::None;
+  std::vector<char> added;               // per landmark: added by the consistent augmentation
+  std::vector<ConsistentRound> rounds;   // the augmentation's rounds
 };
 
 std::int64_t genus_of(const ConnectedMesh& m) {
@@ -354,18 +366,15 @@ MorphPlan plan_morph(const ConnectedMesh& ma, const ConnectedMesh& mb, const Mor
                      where);
   plan.align = o.align != Alignment::Auto ? o.align : plan.landmarks.size() >= 3 ? Alignment::Landmarks : Alignment::None;
   if (!plan.consistent) return plan;
-  // The chain: its order, both cuts, the ticks they share.
-  const std::vector<std::size_t> order = chain_order(ma, mb, plan.landmarks);
-  std::vector<std::array<std::uint32_t, 2>> chained;
-  for (auto i : order) chained.push_back(plan.landmarks[i]);
-  plan.landmarks = std::move(chained);
-  std::vector<std::uint32_t> na, nb;
-  for (const auto& p : plan.landmarks) na.push_back(p[0]), nb.push_back(p[1]);
+  // The chain: its order, both cuts (augmented alike), the ticks they share.
   try {
-    plan.chain_a = landmark_chain_cut(ma, na);
-    plan.chain_b = landmark_chain_cut(mb, nb);
-    plan.ticks = chain_ticks(plan.chain_a.segment_length, plan.chain_a.segment_edges, plan.chain_b.segment_length,
-                             plan.chain_b.segment_edges);
+    ConsistentCuts cc = consistent_cuts(ma, mb, plan.landmarks, o.consistent);
+    plan.landmarks = std::move(cc.landmarks);
+    plan.added = std::move(cc.added);
+    plan.rounds = std::move(cc.rounds);
+    plan.chain_a = std::move(cc.a);
+    plan.chain_b = std::move(cc.b);
+    plan.ticks = std::move(cc.ticks);
   } catch (const Unsupported& e) {
     plan.consistent = false;
     plan.seamed_because = e.what();
@@ -570,6 +579,8 @@ MorphRun run_morph(const ConnectedMesh& ma, const ConnectedMesh& mb, const Morph
   run.seamed_because = plan.seamed_because;
   run.landmarks = plan.landmarks;
   run.automatic_landmarks = plan.automatic;
+  run.added_landmarks = plan.added;
+  run.augmentation = plan.rounds;
   const double unfold_ms = ms_since(t0);
   if (!run.a.certificate.bijective || !run.b.certificate.bijective)
     throw NotCertified("morph: a map of " + name + " is not certified; no morph is written");

@@ -37,6 +37,11 @@ struct LandmarkChainCut {
 // nodes.
 LandmarkChainCut landmark_chain_cut(const ConnectedMesh& mesh, const std::vector<std::uint32_t>& nodes);
 
+// Per mesh vertex: 1 if an edge path from the chain's first vertex (or,
+// with `from_back`, its last) reaches it through vertices off the chain,
+// so that the chain can be extended to it. Cost: O(V + E).
+std::vector<char> reachable_from_chain_end(const ConnectedMesh& mesh, const LandmarkChainCut& chain, bool from_back);
+
 // The order in which to chain landmarks given as pairs of mesh vertices of
 // two surfaces: a short open path through them (nearest neighbour from each
 // start, then 2-opt), the distance between two landmarks being the mean of

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "cutfold/io/output_set.hpp"
+#include "cutfold/morph/consistent_cuts.hpp"
 #include "cutfold/morph/correspondence.hpp"
 #include "cutfold/morph/landmarks.hpp"
 #include "cutfold/overlay/overlay.hpp"
@@ -49,6 +50,10 @@ struct MorphOptions {
   // align. `path` and `lines` name the file in errors when read from one.
   LandmarkFile landmarks;
   Alignment align = Alignment::Auto;
+  // Consistent seams: pairs the augmentation may add where both cuts leave
+  // an extremity uncut (each found on one surface, its partner through the
+  // other's drawing); max_added 0 keeps exactly the given landmarks.
+  ConsistentCutOptions consistent;
   // 2: the maps drawn at once, the check beside the frames and pictures, the
   // files on two threads (faster; both working sets at once, ~15% more
   // peak memory); 1: all in turn.
@@ -106,6 +111,8 @@ struct MorphRun {
   // or as given; `automatic` when cutfold chose them.
   std::vector<std::array<std::uint32_t, 2>> landmarks{};
   bool automatic_landmarks = false;
+  std::vector<char> added_landmarks{};           // per landmark: 1 if the consistent augmentation added it
+  std::vector<ConsistentRound> augmentation{};   // its rounds
   // The refinement as the frames use it: with seamless seams its twin
   // vertices on the square's boundary welded into one (a closed surface);
   // else the refinement itself. `closed_vertex` maps each refinement vertex
