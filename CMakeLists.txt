@@ -74,7 +74,7 @@ add_library(cutfold STATIC
   src/graph/triconnectivity.cpp
   src/boundary/split_chords.cpp
   src/boundary/place_boundary.cpp
-  src/boundary/chain_placement.cpp
+  src/boundary/tree_placement.cpp
   src/draw/tutte.cpp
   src/draw/optimize.cpp
   src/draw/lattice.cpp

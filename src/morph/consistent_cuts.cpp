@@ -1,12 +1,12 @@
-// consistent_cuts: chain, cut, place and augment two surfaces alike.
+// consistent_cuts: grow, place and augment two surfaces' trees alike.
 //
 // Glossary:
-//   Scored     one surface's chain drawn with uniform Tutte weights: its
+//   Scored     one surface's tree drawn with uniform Tutte weights: its
 //              disc, drawing, per mesh vertex the largest stretch of its
 //              copies, the distance to the cut, the quality
 //   best       the landmarks, cuts and score kept so far
-// Invariant: `best` holds chains traced on both surfaces through the same
-// landmarks in the same order, with ticks shared by both.
+// Invariant: `best` holds trees grown alike on both surfaces through the
+// same landmarks, with the walk they share.
 #include "cutfold/morph/consistent_cuts.hpp"
 
 #include <algorithm>
@@ -17,6 +17,7 @@
 #include "cutfold/cut/open_along_cut.hpp"
 #include "cutfold/draw/tutte.hpp"
 #include "cutfold/error.hpp"
+#include "cutfold/morph/landmarks.hpp"
 #include "cutfold/quality/quality.hpp"
 
 namespace cutfold {
@@ -30,10 +31,10 @@ struct Scored {
   QualityReport quality;
 };
 
-Scored score(const ConnectedMesh& mesh, const LandmarkChainCut& chain, const ChainTicks& ticks) {
-  Disc opened = open_along_cut(mesh, chain.cut);
+Scored score(const ConnectedMesh& mesh, const LandmarkTree& tree, const TreeWalk& walk) {
+  Disc opened = open_along_cut(mesh, tree.cut);
   ChordSplitResult split = split_chords(opened);
-  const BoundaryPlacement p = place_along_chain(split.disc, chain.path, chain.node_at, ticks);
+  const BoundaryPlacement p = place_along_tree(split.disc, tree, walk);
   Drawing d = tutte_drawing(split.disc, p, TutteWeights::Uniform);
   Scored s{std::move(split.disc), std::move(d.uv), {}, {}, {}};
   s.quality = measure_quality(s.disc, s.uv);
@@ -45,7 +46,7 @@ Scored score(const ConnectedMesh& mesh, const LandmarkChainCut& chain, const Cha
     const auto p0 = dd.surface_vertex[v];
     if (p0 < dd.mesh_vertices) s.worst[p0] = std::max(s.worst[p0], vs[v]);
   }
-  s.distance = paths_to_cut(mesh, chain.cut).distance;
+  s.distance = paths_to_cut(mesh, tree.cut).distance;
   for (auto v : m.vertices()) {
     bool peak = s.distance[v.idx()] > 0;
     for (auto h : CGAL::halfedges_around_target(v, m)) peak = peak && s.distance[m.source(h).idx()] <= s.distance[v.idx()];
@@ -81,25 +82,14 @@ std::uint32_t nearest_mesh_vertex(const Scored& to, const std::array<double, 2>&
   return arg;
 }
 
-// The mean of two landmark pairs' distances on A and on B.
-double gap(const ConnectedMesh& a, const ConnectedMesh& b, const std::array<std::uint32_t, 2>& x,
-           const std::array<std::uint32_t, 2>& y) {
-  auto d = [](const SurfaceMesh& m, std::uint32_t p, std::uint32_t q) {
-    return std::sqrt(CGAL::squared_distance(m.point(SurfaceMesh::Vertex_index(p)), m.point(SurfaceMesh::Vertex_index(q))));
-  };
-  return (d(a.mesh(), x[0], y[0]) + d(b.mesh(), x[1], y[1])) / 2;
-}
-
-struct Chains {
-  LandmarkChainCut a, b;
-  ChainTicks ticks;
+struct Cuts {
+  LandmarkTrees trees;
+  TreeWalk walk;
 };
-Chains chains_through(const ConnectedMesh& a, const ConnectedMesh& b,
+Cuts trees_through(const ConnectedMesh& a, const ConnectedMesh& b,
                       const std::vector<std::array<std::uint32_t, 2>>& landmarks) {
-  std::vector<std::uint32_t> na, nb;
-  for (const auto& p : landmarks) na.push_back(p[0]), nb.push_back(p[1]);
-  Chains c{landmark_chain_cut(a, na), landmark_chain_cut(b, nb), {}};
-  c.ticks = chain_ticks(c.a.segment_length, c.a.segment_edges, c.b.segment_length, c.b.segment_edges);
+  Cuts c{consistent_landmark_trees(a, b, landmarks), {}};
+  c.walk = tree_walk(a, c.trees.a, b, c.trees.b);
   return c;
 }
 
@@ -114,27 +104,43 @@ bool better(std::size_t starved, double l2, std::size_t best_starved, double bes
 ConsistentCuts consistent_cuts(const ConnectedMesh& a, const ConnectedMesh& b,
                                std::vector<std::array<std::uint32_t, 2>> landmarks,
                                const ConsistentCutOptions& options) {
-  {
-    const std::vector<std::size_t> order = chain_order(a, b, landmarks);
-    std::vector<std::array<std::uint32_t, 2>> chained;
-    for (auto i : order) chained.push_back(landmarks[i]);
-    landmarks = std::move(chained);
-  }
   ConsistentCuts out;
-  Chains chains = chains_through(a, b, landmarks);
-  out.landmarks = landmarks;
   out.added.assign(landmarks.size(), 0);
+  // Landmarks too close to give the square's corners a vertex each (two
+  // adjacent ones, say) get pairs of the automatic set added, one at a time,
+  // until the trees can be placed.
+  Cuts chains;
+  {
+    std::vector<std::array<std::uint32_t, 2>> spare = automatic_landmarks(a, b);
+    for (std::size_t next = 0;; ++next) {
+      try {
+        chains = trees_through(a, b, landmarks);
+        break;
+      } catch (const Unsupported&) {
+        while (next < spare.size() && options.max_added > 0) {
+          bool repeats = false;
+          for (const auto& l : landmarks) repeats = repeats || l[0] == spare[next][0] || l[1] == spare[next][1];
+          if (!repeats) break;
+          ++next;
+        }
+        if (next >= spare.size() || options.max_added <= 0 || landmarks.size() < 2) throw;
+        landmarks.push_back(spare[next]);
+        out.added.push_back(1);
+      }
+    }
+  }
+  out.landmarks = landmarks;
   if (options.max_added <= 0) {
-    out.a = std::move(chains.a), out.b = std::move(chains.b), out.ticks = std::move(chains.ticks);
+    out.trees = std::move(chains.trees), out.walk = std::move(chains.walk);
     return out;
   }
-  Scored sa = score(a, chains.a, chains.ticks), sb = score(b, chains.b, chains.ticks);
+  Scored sa = score(a, chains.trees.a, chains.walk), sb = score(b, chains.trees.b, chains.walk);
   auto starved_of = [](const Scored& x, const Scored& y) { return x.quality.starved_faces + y.quality.starved_faces; };
   auto l2_of = [](const Scored& x, const Scored& y) { return std::max(x.quality.l2_stretch, y.quality.l2_stretch); };
   out.starved = starved_of(sa, sb);
   out.l2 = l2_of(sa, sb);
-  Chains current = std::move(chains);
-  Chains best = current;
+  Cuts current = std::move(chains);
+  Cuts best = current;
   std::vector<char> added = out.added;
   int since_best = 0;
   for (int round = 0; round < options.max_added && since_best < std::max(1, options.patience); ++round) {
@@ -171,39 +177,28 @@ ConsistentCuts consistent_cuts(const ConnectedMesh& a, const ConnectedMesh& b,
       ++since_best;
       continue;
     }
-    // Inserted where it lengthens the chain least (a detour into the
-    // extremity and back between two consecutive landmarks, or an end).
-    const std::size_t n = landmarks.size();
-    std::size_t where = 0;
-    double least = gap(a, b, pair, landmarks.front());
-    if (gap(a, b, pair, landmarks.back()) < least) least = gap(a, b, pair, landmarks.back()), where = n;
-    for (std::size_t k = 0; k + 1 < n; ++k) {
-      const double extra =
-          gap(a, b, landmarks[k], pair) + gap(a, b, pair, landmarks[k + 1]) - gap(a, b, landmarks[k], landmarks[k + 1]);
-      if (extra < least) least = extra, where = k + 1;
-    }
     std::vector<std::array<std::uint32_t, 2>> tried = landmarks;
     std::vector<char> tried_added = added;
-    tried.insert(tried.begin() + static_cast<std::ptrdiff_t>(where), pair);
-    tried_added.insert(tried_added.begin() + static_cast<std::ptrdiff_t>(where), 1);
+    tried.push_back(pair);
+    tried_added.push_back(1);
     ConsistentRound r;
     r.pair = pair;
     r.from_a = from_a;
-    Chains next;
+    Cuts next;
     try {
-      next = chains_through(a, b, tried);
+      next = trees_through(a, b, tried);
     } catch (const Unsupported&) {
-      // The chain cannot reach it: not a candidate again, a round without a gain.
+      // The trees cannot reach it: not a candidate again, a round without a gain.
       r.traced = false;
       (from_a ? sa : sb).worst[tip] = -1;
       out.rounds.push_back(r);
       ++since_best;
       continue;
     }
-    Scored na = score(a, next.a, next.ticks), nb = score(b, next.b, next.ticks);
+    Scored na = score(a, next.trees.a, next.walk), nb = score(b, next.trees.b, next.walk);
     r.starved = starved_of(na, nb);
     r.l2 = l2_of(na, nb);
-    // Later rounds search from the new chain either way (its candidates
+    // Later rounds search from the new trees either way (its candidates
     // differ), as the texture augmentation does.
     landmarks = tried;
     added = tried_added;
@@ -225,9 +220,8 @@ ConsistentCuts consistent_cuts(const ConnectedMesh& a, const ConnectedMesh& b,
     }
     out.rounds.push_back(r);
   }
-  out.a = std::move(best.a);
-  out.b = std::move(best.b);
-  out.ticks = std::move(best.ticks);
+  out.trees = std::move(best.trees);
+  out.walk = std::move(best.walk);
   return out;
 }
 

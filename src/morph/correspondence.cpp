@@ -82,7 +82,10 @@ void records(TextWriter& o, const Correspondence& c) {
   for (std::size_t t = 0; t < c.triangles.size(); ++t)
     o.text("t ").integer(c.triangles[t][0]).put(' ').integer(c.triangles[t][1]).put(' ').integer(c.triangles[t][2])
         .put(' ').integer(c.triangle_faces[t][0]).put(' ').integer(c.triangle_faces[t][1]).put('\n');
-  if (c.seamless) o.text("seams diagonal\n");
+  if (c.seamless) {
+    o.text("seams ").integer(c.seams.size()).put('\n');
+    for (const auto& x : c.seams) o.text("s ").rational(x[0]).put(' ').rational(x[1]).put(' ').rational(x[2]).put('\n');
+  }
   if (v2) {
     o.text("landmarks ").integer(c.landmarks.size()).put('\n');
     for (const auto& l : c.landmarks)
@@ -381,43 +384,122 @@ struct Q2Less {
 };
 bool on_square_boundary(const Q2& p) { return p[0] == 0 || p[0] == 1 || p[1] == 0 || p[1] == 1; }
 
+// The perimeter parameter of a point on the square's boundary: 0 at
+// (0, 0), counter-clockwise, 1 per side, in [0, 4).
+mpq_class perimeter(const Q2& p) {
+  if (p[1] == 0) return p[0];
+  if (p[0] == 1) return 1 + p[1];
+  if (p[1] == 1) return 3 - p[0];
+  return p[1] == 0 ? mpq_class(0) : mpq_class(4 - p[1]);
+}
+
+// The seam map's images of perimeter point t (one per interval holding it,
+// its two ends included; t = 0 is also 4).
+std::vector<mpq_class> glued_to(const std::vector<std::array<mpq_class, 3>>& seams, const mpq_class& t) {
+  std::vector<mpq_class> out;
+  for (const auto& s : seams)
+    for (int side = 0; side < 2; ++side) {
+      const mpq_class& from = s[side];
+      const mpq_class& to = s[1 - side];
+      for (const mpq_class& u : {t, t == 0 ? mpq_class(4) : t}) {
+        const mpq_class x = u - from;
+        if (sgn(x) < 0 || x > s[2]) continue;
+        mpq_class g = to + s[2] - x;
+        if (g >= 4) g -= 4;
+        out.push_back(g);
+        break;
+      }
+    }
+  return out;
+}
+
+// Claim 7, first part: the intervals tile [0, 4].
+std::string seams_tile(const std::vector<std::array<mpq_class, 3>>& seams) {
+  std::vector<std::pair<mpq_class, mpq_class>> iv;
+  for (const auto& s : seams) {
+    if (sgn(s[2]) <= 0) return "a seam interval has no length";
+    iv.emplace_back(s[0], s[0] + s[2]);
+    iv.emplace_back(s[1], s[1] + s[2]);
+  }
+  std::sort(iv.begin(), iv.end(), [](const auto& x, const auto& y) { return x.first < y.first; });
+  mpq_class at = 0;
+  for (const auto& [lo, hi] : iv) {
+    if (lo != at) return "the seam intervals do not tile the perimeter at " + at.get_str();
+    at = hi;
+  }
+  if (at != 4) return "the seam intervals end at " + at.get_str() + ", not 4";
+  return {};
+}
+
 // Claim 7 for one map.
-std::string glued_by_reflection(const CorrespondenceMap& m, const std::vector<std::uint32_t>& loop, const char* what) {
+std::string glued_by_seams(const CorrespondenceMap& m, const std::vector<std::uint32_t>& loop,
+                           const std::vector<std::array<mpq_class, 3>>& seams, const char* what) {
   const std::size_t V = m.vertex.size();
   std::vector<char> on_loop(V, 0);
   for (auto v : loop) on_loop[v] = 1;
+  std::map<mpq_class, std::uint32_t> at;  // perimeter -> loop vertex
+  std::vector<mpq_class> P(V);
+  for (auto v : loop) {
+    P[v] = perimeter(m.uv[v]);
+    if (!at.emplace(P[v], v).second) return std::string(what) + " has two boundary vertices at one point";
+  }
   std::map<std::array<std::int64_t, 2>, std::vector<std::uint32_t>> copies;
   for (std::uint32_t v = 0; v < V; ++v) {
     auto key = m.vertex[v];
     if (key[1] >= 0 && key[1] < key[0]) std::swap(key[0], key[1]);
     copies[key].push_back(v);
   }
-  std::vector<std::uint32_t> twin(V);
   for (const auto& [point, vs] : copies) {
     const std::string where = std::string(what) + " point " + std::to_string(point[0]) +
                               (point[1] >= 0 ? "/" + std::to_string(point[1]) : "");
-    if (vs.size() > 2) return where + " has " + std::to_string(vs.size()) + " disc copies";
-    if (vs.size() == 1) {
-      const auto v = vs[0];
-      twin[v] = v;
-      if (on_loop[v] && !(m.uv[v][0] == m.uv[v][1] && (m.uv[v][0] == 0 || m.uv[v][0] == 1)))
-        return where + " has one copy on the boundary, at (" + m.uv[v][0].get_str() + ", " + m.uv[v][1].get_str() +
-               "), not at (0, 0) or (1, 1)";
+    if (!on_loop[vs[0]]) {
+      if (vs.size() > 1) return where + " has " + std::to_string(vs.size()) + " disc copies, not all on the boundary";
       continue;
     }
-    const auto x = vs[0], y = vs[1];
-    if (!on_loop[x] || !on_loop[y]) return where + " has two copies, not both on the boundary";
-    if (m.uv[x][0] != m.uv[y][1] || m.uv[x][1] != m.uv[y][0])
-      return where + " has copies at (" + m.uv[x][0].get_str() + ", " + m.uv[x][1].get_str() + ") and (" +
-             m.uv[y][0].get_str() + ", " + m.uv[y][1].get_str() + "), which are not each other's reflection";
-    twin[x] = y, twin[y] = x;
+    // The orbit of the first copy under the seam map must be the copies.
+    std::set<std::uint32_t> orbit{vs[0]};
+    std::vector<std::uint32_t> todo{vs[0]};
+    while (!todo.empty()) {
+      const std::uint32_t v = todo.back();
+      todo.pop_back();
+      for (const mpq_class& g : glued_to(seams, P[v])) {
+        const auto it = at.find(g);
+        if (it == at.end()) return where + " is glued to perimeter " + g.get_str() + ", where the boundary has no vertex";
+        const auto& wk = m.vertex[it->second];
+        auto key = wk;
+        if (key[1] >= 0 && key[1] < key[0]) std::swap(key[0], key[1]);
+        if (key != point)
+          return where + " at perimeter " + P[v].get_str() + " is glued to a copy of another point, at " + g.get_str();
+        if (orbit.insert(it->second).second) todo.push_back(it->second);
+      }
+    }
+    if (orbit.size() != vs.size()) return where + " has copies the seam map does not join";
   }
+  // Every loop edge within one interval, its image a loop edge.
+  const std::size_t n = loop.size();
   std::set<std::pair<std::uint32_t, std::uint32_t>> edges;
-  for (std::size_t i = 0; i < loop.size(); ++i) edges.emplace(loop[i], loop[(i + 1) % loop.size()]);
-  for (const auto& [p, q] : edges)
-    if (!edges.count({twin[q], twin[p]}))
-      return std::string(what) + " boundary edge " + std::to_string(p) + "-" + std::to_string(q) +
-             " has no twin edge " + std::to_string(twin[q]) + "-" + std::to_string(twin[p]);
+  for (std::size_t i = 0; i < n; ++i) edges.emplace(loop[i], loop[(i + 1) % n]);
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::uint32_t x = loop[i], y = loop[(i + 1) % n];
+    const mpq_class px = P[x], py = P[y] == 0 ? mpq_class(4) : P[y];
+    bool found = false;
+    for (const auto& s : seams)
+      for (int side = 0; side < 2 && !found; ++side) {
+        const mpq_class &from = s[side], &to = s[1 - side];
+        if (px < from || py > from + s[2]) continue;
+        mpq_class gx = to + s[2] - (px - from), gy = to + s[2] - (py - from);
+        if (gx >= 4) gx -= 4;
+        if (gy >= 4) gy -= 4;
+        const auto ix = at.find(gx), iy = at.find(gy);
+        if (ix == at.end() || iy == at.end() || !edges.count({iy->second, ix->second}))
+          return std::string(what) + " boundary edge " + std::to_string(x) + "-" + std::to_string(y) +
+                 " has no twin edge where the seam map sends it";
+        found = true;
+      }
+    if (!found)
+      return std::string(what) + " boundary edge " + std::to_string(x) + "-" + std::to_string(y) +
+             " lies in no single seam interval";
+  }
   return {};
 }
 
@@ -475,17 +557,20 @@ std::string twins_on_seams(const ConnectedMesh& ma, const ConnectedMesh& mb, con
     boundary.emplace_back(v, p);
   }
   const ExactSurface sa(ma), sb(mb);
-  for (const auto& [v, p] : boundary) {
-    const auto it = at.find(Q2{p[1], p[0]});
-    if (it == at.end())
-      return "vertex " + std::to_string(v) + " at (" + p[0].get_str() + ", " + p[1].get_str() +
-             ") has no twin at the reflected point";
-    const RefinementVertex &x = c.vertices[v], &y = c.vertices[it->second];
-    if (sa.of(c.a, x.face_a, x.bary_a) != sa.of(c.a, y.face_a, y.bary_a))
-      return "vertex " + std::to_string(v) + " and its twin " + std::to_string(it->second) + " are different points of A";
-    if (sb.of(c.b, x.face_b, x.bary_b) != sb.of(c.b, y.face_b, y.bary_b))
-      return "vertex " + std::to_string(v) + " and its twin " + std::to_string(it->second) + " are different points of B";
-  }
+  std::map<mpq_class, std::uint32_t> by_perimeter;
+  for (const auto& [v, p] : boundary) by_perimeter.emplace(perimeter(p), v);
+  for (const auto& [v, p] : boundary)
+    for (const mpq_class& g : glued_to(c.seams, perimeter(p))) {
+      const auto it = by_perimeter.find(g);
+      if (it == by_perimeter.end())
+        return "vertex " + std::to_string(v) + " at (" + p[0].get_str() + ", " + p[1].get_str() +
+               ") is glued to perimeter " + g.get_str() + ", where the refinement has no vertex";
+      const RefinementVertex &x = c.vertices[v], &y = c.vertices[it->second];
+      if (sa.of(c.a, x.face_a, x.bary_a) != sa.of(c.a, y.face_a, y.bary_a))
+        return "vertex " + std::to_string(v) + " and its twin " + std::to_string(it->second) + " are different points of A";
+      if (sb.of(c.b, x.face_b, x.bary_b) != sb.of(c.b, y.face_b, y.bary_b))
+        return "vertex " + std::to_string(v) + " and its twin " + std::to_string(it->second) + " are different points of B";
+    }
   return {};
 }
 
@@ -570,8 +655,13 @@ Correspondence read_correspondence(const std::string& path) {
   if (v2) {
     r.expect_line("the seams or the landmarks");
     if (r.size() == 2 && r.token(0) == "seams") {
-      if (r.token(1) != "diagonal") r.fail("unknown seams " + quote_input(r.token(1)) + " (this reader knows diagonal)");
       c.seamless = true;
+      const std::uint64_t n = r.index(1);
+      for (std::uint64_t k = 0; k < n; ++k) {
+        r.expect_line("a seam interval pair");
+        r.want("s", 4);
+        c.seams.push_back({r.rational(1), r.rational(2), r.rational(3)});
+      }
       r.expect_line("the landmarks");
     }
     r.want("landmarks", 2);
@@ -724,9 +814,10 @@ CorrespondenceVerdict verify_correspondence(const ConnectedMesh& a, const Connec
         out.holds = true;
       return finish();
     }
-    if (!claim("A's boundary is glued by the square's diagonal reflection", glued_by_reflection(cc.a, la, "A's map")))
+    if (!claim("the seam intervals tile the square's boundary", seams_tile(cc.seams))) return finish();
+    if (!claim("A's boundary is glued by the seam map", glued_by_seams(cc.a, la, cc.seams, "A's map")))
       return finish();
-    if (!claim("B's boundary is glued by the square's diagonal reflection", glued_by_reflection(cc.b, lb, "B's map")))
+    if (!claim("B's boundary is glued by the seam map", glued_by_seams(cc.b, lb, cc.seams, "B's map")))
       return finish();
     if (!claim("every refinement vertex on a seam has one twin, the same point of A and of B",
                twins_on_seams(ma, mb, cc, la)))

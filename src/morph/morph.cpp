@@ -9,6 +9,7 @@
 #include "cutfold/morph/morph.hpp"
 
 #include <chrono>
+#include <numeric>
 #include <functional>
 #include <future>
 #ifdef __GLIBC__
@@ -18,7 +19,7 @@
 #include <cmath>
 #include <nlohmann/json.hpp>
 
-#include "cutfold/boundary/chain_placement.hpp"
+#include "cutfold/boundary/tree_placement.hpp"
 #include "cutfold/cut/landmark_cut.hpp"
 #include "cutfold/morph/consistent_cuts.hpp"
 #include "cutfold/error.hpp"
@@ -307,15 +308,15 @@ nlohmann::json landmarks_json(const MorphRun& run, const ConnectedMesh& ma, cons
 }
 
 // What a morph glues and aligns by, decided before any map is drawn: the
-// landmarks as mesh vertices (chain order when consistent), and with
-// consistent seams both chains and their shared ticks.
+// landmarks as mesh vertices (given, then those the consistent augmentation
+// added), and with consistent seams both trees and the walk they share.
 struct MorphPlan {
   std::vector<std::array<std::uint32_t, 2>> landmarks;
   bool automatic = false;
   bool consistent = false;
   std::string seamed_because;
-  LandmarkChainCut chain_a, chain_b;
-  ChainTicks ticks;
+  LandmarkTrees trees;
+  TreeWalk walk;
   Alignment align = Alignment::None;
   std::vector<char> added;               // per landmark: added by the consistent augmentation
   std::vector<ConsistentRound> rounds;   // the augmentation's rounds
@@ -342,10 +343,9 @@ MorphPlan plan_morph(const ConnectedMesh& ma, const ConnectedMesh& mb, const Mor
                                  ? "the genera are " + std::to_string(genus_of(ma)) + " and " + std::to_string(genus_of(mb))
                                  : std::string("a surface has boundary")) +
                             ", so each surface is cut on its own and the map is continuous away from the seams only";
-    } else if (!plan.landmarks.empty() && plan.landmarks.size() < 3) {
-      throw ParseError("morph: " + named + " holds " + std::to_string(plan.landmarks.size()) +
-                           " landmark pairs: a seamless genus-0 correspondence needs at least 3 (the square's corners "
-                           "sit on them), or none for the automatic set",
+    } else if (plan.landmarks.size() == 1) {
+      throw ParseError("morph: " + named + " holds 1 landmark pair: a seamless genus-0 correspondence needs at least "
+                           "2 (a tree of paths between them is the cut), or none for the automatic set",
                        where);
     } else {
       plan.consistent = true;
@@ -355,59 +355,95 @@ MorphPlan plan_morph(const ConnectedMesh& ma, const ConnectedMesh& mb, const Mor
   if (plan.consistent && plan.landmarks.empty()) {
     plan.landmarks = automatic_landmarks(ma, mb);
     plan.automatic = true;
-    if (plan.landmarks.size() < 3) {
+    if (plan.landmarks.size() < 2) {
       plan.consistent = false;
-      plan.seamed_because = "the automatic landmarks gave fewer than 3 distinct pairs";
+      plan.seamed_because = "the automatic landmarks gave fewer than 2 distinct pairs";
     }
   }
   if (explicit_landmarks && plan.landmarks.size() < 3)
     throw ParseError("morph: --align landmarks needs at least 3 landmark pairs; " + named + " holds " +
                          std::to_string(plan.landmarks.size()),
                      where);
-  plan.align = o.align != Alignment::Auto ? o.align : plan.landmarks.size() >= 3 ? Alignment::Landmarks : Alignment::None;
+  auto decide_alignment = [&] {
+    plan.align = o.align != Alignment::Auto ? o.align : plan.landmarks.size() >= 3 ? Alignment::Landmarks : Alignment::None;
+  };
+  decide_alignment();
   if (!plan.consistent) return plan;
-  // The chain: its order, both cuts (augmented alike), the ticks they share.
+  // Both trees (augmented alike) and the walk they share.
   try {
     ConsistentCuts cc = consistent_cuts(ma, mb, plan.landmarks, o.consistent);
     plan.landmarks = std::move(cc.landmarks);
     plan.added = std::move(cc.added);
     plan.rounds = std::move(cc.rounds);
-    plan.chain_a = std::move(cc.a);
-    plan.chain_b = std::move(cc.b);
-    plan.ticks = std::move(cc.ticks);
+    plan.trees = std::move(cc.trees);
+    plan.walk = std::move(cc.walk);
   } catch (const Unsupported& e) {
     plan.consistent = false;
     plan.seamed_because = e.what();
   }
+  decide_alignment();  // with the pairs the augmentation added
   return plan;
 }
 
+// The seam map on ticks: the points glued to tick t (one inside an
+// interval, one per interval at an interval's end; none outside).
+std::vector<std::int64_t> glued_to(const std::vector<SeamInterval>& seams, std::int64_t t) {
+  std::vector<std::int64_t> out;
+  const std::int64_t P = 4 * kSideTicks;
+  for (const SeamInterval& s : seams) {
+    for (int side = 0; side < 2; ++side) {
+      const std::int64_t from = side == 0 ? s.forward : s.backward, to = side == 0 ? s.backward : s.forward;
+      std::int64_t x = t - from;
+      if (x < 0 && t == 0) x = P - from;  // tick 0 is also the perimeter's end
+      if (x < 0 || x > s.length) continue;
+      out.push_back((to + s.length - x) % P);
+    }
+  }
+  return out;
+}
+
 // Per overlay point on the square's boundary (a boundary vertex of A's or
-// B's disc: no crossing lies there, proofs/seamless_correspondence.md) its
-// twin at the reflected point; `closed` the refinement with each twin pair
-// made one vertex (the lower index's positions), vertices renumbered in
-// order of first use. Throws InternalError when a twin is missing.
+// B's disc: no crossing lies there, proofs/seamless_correspondence.md §4)
+// the points glued to it by the seam map; `closed` the refinement with
+// every glued class made one vertex (the lowest index's positions),
+// vertices renumbered in order of first use. Throws InternalError when a
+// glued point is missing or a triangle would lose a corner.
 void weld_seams(MorphRun& run) {
   const Overlay& ov = run.overlay;
   const CommonRefinement& r = run.refinement;
   std::vector<char> bnd_a(run.a.disc.vertex_count(), 0), bnd_b(run.b.disc.vertex_count(), 0);
   for (auto v : run.a.disc.boundary()) bnd_a[v] = 1;
   for (auto v : run.b.disc.boundary()) bnd_b[v] = 1;
-  std::map<std::array<double, 2>, std::uint32_t> at;
+  // A boundary point's tick: its uv are exact multiples of 2^-24.
+  auto tick_of = [](const std::array<double, 2>& uv) {
+    const double S = static_cast<double>(kSideTicks);
+    if (uv[1] == 0) return static_cast<std::int64_t>(uv[0] * S);
+    if (uv[0] == 1) return kSideTicks + static_cast<std::int64_t>(uv[1] * S);
+    if (uv[1] == 1) return 3 * kSideTicks - static_cast<std::int64_t>(uv[0] * S);
+    return (4 * kSideTicks - static_cast<std::int64_t>(uv[1] * S)) % (4 * kSideTicks);
+  };
+  std::map<std::int64_t, std::uint32_t> at;
   for (std::uint32_t p = 0; p < ov.origin.size(); ++p) {
     const auto& o = ov.origin[p];
-    if (o.kind == OverlayPointOrigin::AVertex && bnd_a[o.a0]) at.emplace(run.a.drawing.uv[o.a0], p);
-    if (o.kind == OverlayPointOrigin::BVertex && bnd_b[o.b0]) at.emplace(run.b.drawing.uv[o.b0], p);
+    if (o.kind == OverlayPointOrigin::AVertex && bnd_a[o.a0]) at.emplace(tick_of(run.a.drawing.uv[o.a0]), p);
+    if (o.kind == OverlayPointOrigin::BVertex && bnd_b[o.b0]) at.emplace(tick_of(run.b.drawing.uv[o.b0]), p);
   }
   std::vector<std::uint32_t> rep(ov.origin.size());
-  for (std::uint32_t p = 0; p < rep.size(); ++p) rep[p] = p;
-  for (const auto& [uv, p] : at) {
-    const auto twin = at.find({uv[1], uv[0]});
-    if (twin == at.end())
-      throw InternalError("morph: the refinement's boundary point (" + std::to_string(uv[0]) + ", " +
-                          std::to_string(uv[1]) + ") has no twin at the reflected point");
-    rep[p] = std::min(p, twin->second);
-  }
+  std::iota(rep.begin(), rep.end(), 0u);
+  std::function<std::uint32_t(std::uint32_t)> find = [&](std::uint32_t x) {
+    while (rep[x] != x) x = rep[x] = rep[rep[x]];
+    return x;
+  };
+  for (const auto& [t, p] : at)
+    for (std::int64_t g : glued_to(run.seams, t)) {
+      const auto twin = at.find(g);
+      if (twin == at.end())
+        throw InternalError("morph: the refinement's boundary point at tick " + std::to_string(t) +
+                            " has no point where the seams glue it");
+      const std::uint32_t x = find(p), y = find(twin->second);
+      if (x != y) rep[std::max(x, y)] = std::min(x, y);
+    }
+  for (std::uint32_t p = 0; p < rep.size(); ++p) rep[p] = find(p);
   run.closed_vertex.assign(rep.size(), UINT32_MAX);
   run.closed = CommonRefinement{};
   std::uint32_t next = 0;
@@ -422,6 +458,8 @@ void weld_seams(MorphRun& run) {
       }
       c[k] = run.closed_vertex[q];
     }
+    if (c[0] == c[1] || c[1] == c[2] || c[0] == c[2])
+      throw InternalError("morph: welding the seams collapses a refinement triangle");
     run.closed.triangles.push_back(c);
   }
   for (std::uint32_t p = 0; p < rep.size(); ++p) run.closed_vertex[p] = run.closed_vertex[rep[p]];
@@ -561,23 +599,22 @@ MorphRun run_morph(const ConnectedMesh& ma, const ConnectedMesh& mb, const Morph
     return u;
   };
   const UnfoldOptions ua = with_prefix("A: "), ub = with_prefix("B: ");
-  auto map_one = [&plan](const ConnectedMesh& m, const UnfoldOptions& u, const LandmarkChainCut& chain) {
+  auto map_one = [&plan](const ConnectedMesh& m, const UnfoldOptions& u, const LandmarkTree& tree) {
     if (!plan.consistent) return unfold(m, u);
-    const DiscPlacer placer = [&chain, &plan](const Disc& disc) {
-      return place_along_chain(disc, chain.path, chain.node_at, plan.ticks);
-    };
-    return unfold_along_cut(m, chain.cut, placer, u);
+    const DiscPlacer placer = [&tree, &plan](const Disc& disc) { return place_along_tree(disc, tree, plan.walk); };
+    return unfold_along_cut(m, tree.cut, placer, u);
   };
   // (A future of std::async waits for its thread when destroyed, so a throw
   // from A's map leaves only once B's thread, which uses mb and ub, is done.
   // With one thread the deferred task runs in get(), or never.)
   const std::launch policy = o.threads > 1 ? std::launch::async : std::launch::deferred;
-  std::future<UnfoldResult> second = std::async(policy, [&] { return map_one(mb, ub, plan.chain_b); });
-  UnfoldResult first = map_one(ma, ua, plan.chain_a);
+  std::future<UnfoldResult> second = std::async(policy, [&] { return map_one(mb, ub, plan.trees.b); });
+  UnfoldResult first = map_one(ma, ua, plan.trees.a);
   MorphRun run{std::move(first), second.get()};
   run.seamless = plan.consistent;
   run.seamed_because = plan.seamed_because;
   run.landmarks = plan.landmarks;
+  run.seams = plan.walk.seams;
   run.automatic_landmarks = plan.automatic;
   run.added_landmarks = plan.added;
   run.augmentation = plan.rounds;
@@ -650,6 +687,12 @@ MorphRun run_morph(const ConnectedMesh& ma, const ConnectedMesh& mb, const Morph
     c.corr.vertices = std::move(lent);
     if (run.seamless) {
       c.corr.seamless = true;
+      auto ticks = [](std::int64_t t) {
+        mpq_class q(static_cast<long>(t), static_cast<unsigned long>(kSideTicks));
+        q.canonicalize();
+        return q;
+      };
+      for (const SeamInterval& si : run.seams) c.corr.seams.push_back({ticks(si.forward), ticks(si.backward), ticks(si.length)});
       for (const auto& l : run.landmarks)
         c.corr.landmarks.push_back({static_cast<std::int64_t>(ma.surface().input_vertex()[l[0]]),
                                     static_cast<std::int64_t>(mb.surface().input_vertex()[l[1]])});
@@ -701,9 +744,10 @@ MorphRun run_morph(const ConnectedMesh& ma, const ConnectedMesh& mb, const Morph
       {"seams", {{"mode", o.seams == SeamMode::Consistent ? "consistent" : "independent"},
                  {"seamless", run.seamless},
                  {"seamed_because", run.seamless ? nlohmann::json(nullptr) : nlohmann::json(run.seamed_because)},
-                 {"cut", run.seamless ? "one chain of shortest paths through the landmarks, the same on A and B; "
-                                        "boundary identification (u, v) ~ (v, u) on both"
+                 {"cut", run.seamless ? "a tree of shortest paths through the landmarks, grown alike on A and B; "
+                                        "both boundaries glued by the same seam map"
                                       : "each surface's own cut (section 5)"},
+                 {"tree_edges", run.seams.size()},
                  {"open_edges_per_frame", run.open_edges},
                  {"frame_vertices", run.closed.on_a.size()}}},
       {"landmarks", landmarks_json(run, ma, mb)},

@@ -49,56 +49,69 @@ std::vector<std::int64_t> random_points(const ConnectedMesh& m, std::size_t n, s
   return out;
 }
 
-// The disc's boundary as surface points, from the given point's one copy.
-std::vector<std::uint32_t> walk_from(const Disc& d, std::uint32_t start) {
-  const auto& B = d.boundary();
-  const auto& sv = d.data().surface_vertex;
-  std::size_t i0 = B.size();
-  for (std::size_t i = 0; i < B.size(); ++i)
-    if (sv[B[i]] == start) i0 = i;
-  std::vector<std::uint32_t> w;
-  for (std::size_t j = 0; j < B.size() && i0 < B.size(); ++j) w.push_back(sv[B[(i0 + j) % B.size()]]);
-  return w;
+// A boundary point's perimeter parameter in ticks (2^24 to a side, 0 at
+// (0, 0), counter-clockwise); the uv of a seamless map's boundary are exact
+// multiples of 2^-24.
+std::int64_t tick(const std::array<double, 2>& uv) {
+  const double S = 16777216.0;
+  if (uv[1] == 0) return static_cast<std::int64_t>(uv[0] * S);
+  if (uv[0] == 1) return static_cast<std::int64_t>((1 + uv[1]) * S);
+  if (uv[1] == 1) return static_cast<std::int64_t>((3 - uv[0]) * S);
+  return static_cast<std::int64_t>((4 - uv[1]) * S) % (4 * 16777216);
 }
 
-// Checks a seamless run's discs: each boundary walks a simple chain there
-// and back through the landmarks in one order on both surfaces, the copies
-// of every seam point are at (u, v) and (v, u), and the landmarks are drawn
-// at the same points on A and B.
+// Per seam point (surface vertex on the boundary) of one map: its copies' ticks.
+std::map<std::uint32_t, std::vector<std::int64_t>> copies_of(const UnfoldResult& u) {
+  std::map<std::uint32_t, std::vector<std::int64_t>> c;
+  for (auto v : u.disc.boundary()) {
+    const auto& uv = u.drawing.uv[v];
+    EXPECT_TRUE(uv[0] == 0 || uv[0] == 1 || uv[1] == 0 || uv[1] == 1);
+    EXPECT_EQ(std::ldexp(uv[0], 24), std::floor(std::ldexp(uv[0], 24))) << "a boundary coordinate off the 2^-24 grid";
+    EXPECT_EQ(std::ldexp(uv[1], 24), std::floor(std::ldexp(uv[1], 24))) << "a boundary coordinate off the 2^-24 grid";
+    c[u.disc.data().surface_vertex[v]].push_back(tick(uv));
+  }
+  return c;
+}
+
+// Checks a seamless run's discs, from their boundaries alone: the seam
+// intervals tile the perimeter; on A and on B the copies of every seam
+// point are glued to each other by the run's seam map and to nothing else;
+// the points with other than two copies (the trees' nodes) sit at the same
+// ticks on A and on B, so both walks visit the same nodes in the same
+// order; every landmark is drawn at the same points on A and on B.
 void expect_consistent(const MorphRun& run) {
-  ASSERT_GE(run.landmarks.size(), 3u);
-  std::vector<std::vector<std::uint32_t>> node_order(2);
-  for (int s = 0; s < 2; ++s) {
-    const UnfoldResult& u = s == 0 ? run.a : run.b;
-    const Disc& d = u.disc;
-    std::map<std::uint32_t, std::size_t> node;
-    for (std::size_t k = 0; k < run.landmarks.size(); ++k) node[run.landmarks[k][s]] = k;
-    const auto w = walk_from(d, run.landmarks.front()[s]);
-    ASSERT_EQ(w.size() % 2, 0u);
-    const std::size_t N = w.size() / 2 + 1;  // chain vertices
-    std::set<std::uint32_t> seen;
-    for (std::size_t j = 0; j < N; ++j) EXPECT_TRUE(seen.insert(w[j]).second) << "the chain repeats a vertex at " << j;
-    for (std::size_t j = N; j < w.size(); ++j) EXPECT_EQ(w[j], w[2 * (N - 1) - j]) << "the way back differs at " << j;
-    for (std::size_t j = 0; j < N; ++j)
-      if (node.count(w[j])) node_order[s].push_back(static_cast<std::uint32_t>(node[w[j]]));
-    EXPECT_EQ(node_order[s].size(), run.landmarks.size());
-    EXPECT_EQ(w[N - 1], run.landmarks.back()[s]);
-    // Copies at reflected points.
-    std::map<std::uint32_t, std::vector<std::array<double, 2>>> copies;
-    for (auto v : d.boundary()) copies[d.data().surface_vertex[v]].push_back(u.drawing.uv[v]);
-    for (const auto& [p, uv] : copies) {
-      ASSERT_LE(uv.size(), 2u);
-      if (uv.size() == 1) {
-        EXPECT_EQ(uv[0][0], uv[0][1]) << "a single copy off the diagonal";
-      } else {
-        EXPECT_EQ(uv[0][0], uv[1][1]);
-        EXPECT_EQ(uv[0][1], uv[1][0]);
-      }
+  const std::int64_t P = 4 * 16777216;
+  std::vector<std::pair<std::int64_t, std::int64_t>> iv;
+  for (const auto& s : run.seams) iv.push_back({s.forward, s.forward + s.length}), iv.push_back({s.backward, s.backward + s.length});
+  std::sort(iv.begin(), iv.end());
+  std::int64_t at = 0;
+  for (const auto& [lo, hi] : iv) {
+    EXPECT_EQ(lo, at);
+    at = hi;
+  }
+  EXPECT_EQ(at, P);
+  auto glued = [&](std::int64_t t) {
+    std::set<std::int64_t> g;
+    for (const auto& s : run.seams)
+      for (auto [from, to] : {std::pair{s.forward, s.backward}, std::pair{s.backward, s.forward}})
+        for (std::int64_t u : {t, t == 0 ? P : t})
+          if (u >= from && u <= from + s.length) g.insert((to + s.length - (u - from)) % P);
+    return g;
+  };
+  std::vector<std::set<std::int64_t>> nodes(2);
+  for (int side = 0; side < 2; ++side) {
+    const UnfoldResult& u = side == 0 ? run.a : run.b;
+    for (const auto& [point, ticks] : copies_of(u)) {
+      const std::set<std::int64_t> mine(ticks.begin(), ticks.end());
+      EXPECT_EQ(mine.size(), ticks.size());
+      std::set<std::int64_t> images;
+      for (auto t : ticks)
+        for (auto g : glued(t)) images.insert(g);
+      EXPECT_EQ(images, mine) << "surface point " << point << " on " << (side == 0 ? "A" : "B");
+      if (ticks.size() != 2) nodes[side].insert(mine.begin(), mine.end());
     }
   }
-  EXPECT_EQ(node_order[0], node_order[1]);
-  for (std::size_t k = 0; k < node_order[0].size(); ++k) EXPECT_EQ(node_order[0][k], k) << "landmarks in chain order";
-  // Landmarks at equal points.
+  EXPECT_EQ(nodes[0], nodes[1]) << "the trees' nodes are not at the same places of the square";
   for (const auto& l : run.landmarks) {
     std::set<std::array<double, 2>> pa, pb;
     for (auto v : run.a.disc.boundary())
@@ -164,7 +177,7 @@ void read_obj(const fs::path& p, std::vector<std::array<double, 3>>& V, std::vec
 
 }  // namespace
 
-// Property test: random sphere-like pairs with random landmark sets (3 to
+// Property test: random sphere-like pairs with random landmark sets (2 to
 // 8), both drawings; the cuts have the same combinatorics, the
 // identifications are equal, the correspondence (with its seam claims)
 // holds, landmarks are exact and every frame is closed.
@@ -174,7 +187,7 @@ TEST(SeamlessMorph, GeneratedSpheresWithRandomLandmarks) {
     SCOPED_TRACE("pair " + std::to_string(k) + " seed " + std::to_string(seed));
     std::mt19937_64 rng(seed);
     const ConnectedMesh a = sphere_like(k), b = sphere_like(k + 3);
-    const std::size_t n = 3 + static_cast<std::size_t>(k) % 6;
+    const std::size_t n = 2 + static_cast<std::size_t>(k) % 7;
     const auto pa = random_points(a, n, rng), pb = random_points(b, n, rng);
     MorphOptions o;
     o.frames = 3;
@@ -185,9 +198,9 @@ TEST(SeamlessMorph, GeneratedSpheresWithRandomLandmarks) {
     }
     for (std::size_t i = 0; i < n; ++i) o.landmarks.pairs.push_back({pa[i], pb[i]});
     const MorphRun run = make_morph(a, b, o);
-    ASSERT_TRUE(run.seamless) << run.seamed_because;
+    ASSERT_TRUE(run.seamless) << run.seamed_because << " landmarks " << pa[0] << "," << pb[0] << " " << pa[1] << "," << pb[1];
     EXPECT_TRUE(run.correspondence.holds) << run.correspondence.problem;
-    EXPECT_EQ(run.correspondence.claims.size(), 12u);
+    EXPECT_EQ(run.correspondence.claims.size(), 13u);
     EXPECT_TRUE(run.correspondence_file.seamless);
     EXPECT_EQ(run.landmark_error, 0.0);
     expect_consistent(run);
@@ -199,8 +212,8 @@ TEST(SeamlessMorph, GeneratedSpheresWithRandomLandmarks) {
       EXPECT_EQ(c.degenerate, 0u);
       EXPECT_EQ(c.euler, 2);
     }
-    // The last frame is B moved by the landmark similarity; the first is A.
-    EXPECT_EQ(run.aligned_by, Alignment::Landmarks);
+    // B is moved by the landmark similarity when there are 3 pairs or more.
+    EXPECT_EQ(run.aligned_by, run.landmarks.size() >= 3 ? Alignment::Landmarks : Alignment::None);
   }
 }
 
@@ -278,6 +291,7 @@ TEST(SeamlessMorph, CowToBullWithLandmarksWritesClosedFrames) {
   o.picture_size = 64;
   o.landmarks = read_landmarks(std::string(CUTFOLD_SOURCE_DIR) + "/benchmarks/landmarks/cow-bull.txt");
   ASSERT_EQ(o.landmarks.pairs.size(), 6u);
+  o.consistent.max_added = 0;  // exactly the file's six
   const fs::path dir = fs::temp_directory_path() / "cutfold-seamless-cow-bull";
   fs::remove_all(dir);
   const MorphRun run = morph(a, b, "cow-bull", dir.string(), o);
@@ -307,6 +321,7 @@ TEST(SeamlessMorph, CowToBullWithLandmarksWritesClosedFrames) {
   const Correspondence back = read_correspondence((dir / "cow-bull.correspondence").string());
   EXPECT_TRUE(back.seamless);
   EXPECT_EQ(back.landmarks.size(), 6u);
+  EXPECT_EQ(back.seams.size(), run.seams.size());
   EXPECT_TRUE(verify_correspondence(a, b, back).holds);
   fs::remove_all(dir);
 }
@@ -332,6 +347,9 @@ TEST(SeamlessMorph, TamperedSeamsAndLandmarksAreRefused) {
     std::uint32_t seam = UINT32_MAX;
     for (auto v : run.a.disc.boundary())
       if (count[t.a.vertex[v][0]] == 2 && t.a.uv[v][1] == 0 && t.a.uv[v][0] != 0 && t.a.uv[v][0] != 1) seam = v;
+    if (seam == UINT32_MAX)
+      for (auto v : run.a.disc.boundary())
+        if (count[t.a.vertex[v][0]] == 2 && t.a.uv[v][0] == 1 && t.a.uv[v][1] != 0 && t.a.uv[v][1] != 1) seam = v;
     ASSERT_NE(seam, UINT32_MAX);
     const mpq_class u = t.a.uv[seam][0];
     t.a.uv[seam][0] = u + mpq_class(1, u.get_den() * 10);
@@ -347,10 +365,11 @@ TEST(SeamlessMorph, TamperedSeamsAndLandmarksAreRefused) {
     Correspondence t = other.correspondence_file;
     t.vertices = other.refinement.vertices;
     t.seamless = true;
+    t.seams = c.seams;  // the seamless run's seam map, which the seamed discs do not follow
     const CorrespondenceVerdict v = verify_correspondence(a, b, t);
     EXPECT_FALSE(v.holds);
-    EXPECT_EQ(v.claims.size(), 9u);  // the eight of every file, then the first seam claim
-    EXPECT_NE(v.problem.find("glued by the square's diagonal reflection"), std::string::npos) << v.problem;
+    EXPECT_EQ(v.claims.size(), 10u);  // the eight of every file, the seams' tiling, then A's gluing
+    EXPECT_NE(v.problem.find("glued by the seam map"), std::string::npos) << v.problem;
   }
   // A landmark's B point replaced by another vertex of B.
   {
@@ -461,15 +480,15 @@ TEST(SeamlessMorph, BadLandmarkFilesAreParseErrorsWithTheirLine) {
   expect_line("-1 2\n", 1, "non-negative");
   // Too few pairs for a seamless genus-0 map: names the file.
   {
-    std::ofstream(dir / "two.txt") << "0 1\n1 2\n";
+    std::ofstream(dir / "one.txt") << "# one pair\n0 1\n";
     MorphOptions o;
-    o.landmarks = read_landmarks((dir / "two.txt").string());
+    o.landmarks = read_landmarks((dir / "one.txt").string());
     try {
       make_morph(a, b, o);
       ADD_FAILURE() << "no error";
     } catch (const ParseError& e) {
-      EXPECT_NE(std::string(e.what()).find("at least 3"), std::string::npos) << e.what();
-      EXPECT_EQ(e.where().file, (dir / "two.txt").string());
+      EXPECT_NE(std::string(e.what()).find("at least 2"), std::string::npos) << e.what();
+      EXPECT_EQ(e.where().file, (dir / "one.txt").string());
     }
   }
   EXPECT_THROW(read_landmarks((dir / "missing.txt").string()), IoError);

@@ -1,11 +1,12 @@
-// landmark_chain_cut: a cut of a closed genus-0 surface through given
-// vertices (landmarks), one simple edge path visiting them in a given order.
-// Cut two surfaces with the same ordered landmarks and their cuts have the
-// same combinatorics (a chain: every node but the two ends has degree 2, so
-// there is no cyclic order around a node to get wrong, and a simple arc
-// never encloses a region of the sphere): the consistent cuts of Praun,
-// Sweldens and Schröder (2001) and Kraevoy and Sheffer (2004) in the form
-// that needs no crossing bookkeeping (proofs/seamless_correspondence.md).
+// consistent_landmark_trees: cuts of two closed genus-0 surfaces along
+// trees of edge paths through corresponding landmarks, with the same
+// combinatorics: the same nodes, the same edges between them, and the same
+// cyclic order of edges around every node (the consistent cuts of Praun,
+// Sweldens and Schröder 2001 and Kraevoy and Sheffer 2004). The landmarks
+// join one at a time, each by a shortest path to the tree grown so far on
+// A; on B the partner path must reach the corresponding tree edge (or
+// node) from the same side (or in the same wedge between the same edges),
+// so both trees grow alike (proofs/seamless_correspondence.md §1).
 #pragma once
 
 #include <array>
@@ -17,38 +18,38 @@
 
 namespace cutfold {
 
-struct LandmarkChainCut {
-  CutGraph cut;                         // the chain's edges
-  std::vector<std::uint32_t> path;      // mesh vertices of the chain, first landmark to last, each once
-  std::vector<std::size_t> node_at;     // per landmark (in the order given): its position in `path`
-  std::vector<double> segment_length;   // per segment k (landmark k to k + 1): 3D length
-  std::vector<std::size_t> segment_edges;  // ... and its number of edges
+// One edge of a landmark tree: a simple edge path between two nodes.
+struct TreeEdge {
+  std::uint32_t from = 0, to = 0;    // node ids
+  std::vector<std::uint32_t> path;   // mesh vertices, node `from` first, node `to` last
+  double length = 0;                 // 3D length
 };
 
-// The chain through `nodes` (mesh vertex indices, at least 3, distinct):
-// segment k is the shortest edge path (3D lengths, Dijkstra) from node k to
-// node k + 1 through vertices that are neither on an earlier segment nor
-// another node, so the chain is simple. Throws Unsupported when the surface
-// is not closed or not of genus 0 (the chain would not open it into a
-// disc), when fewer than 3 or repeated nodes are given, or when a segment
-// finds no such path (the vertices of the earlier segments and the other
-// nodes wall node k + 1 off from node k; the message names both), and
-// InternalError if the opened cut is not one walk. Cost: O(n E log V) for n
-// nodes.
-LandmarkChainCut landmark_chain_cut(const ConnectedMesh& mesh, const std::vector<std::uint32_t>& nodes);
+struct LandmarkTree {
+  // Node id -> mesh vertex: the landmarks first (in the order given), then
+  // the branch points where a path met the middle of an edge.
+  std::vector<std::uint32_t> node;
+  std::vector<TreeEdge> edges;       // edge ids are the same on both trees of a pair
+  CutGraph cut;                      // the tree's edges as a cut
+};
 
-// Per mesh vertex: 1 if an edge path from the chain's first vertex (or,
-// with `from_back`, its last) reaches it through vertices off the chain,
-// so that the chain can be extended to it. Cost: O(V + E).
-std::vector<char> reachable_from_chain_end(const ConnectedMesh& mesh, const LandmarkChainCut& chain, bool from_back);
+struct LandmarkTrees {
+  LandmarkTree a, b;
+  std::vector<std::size_t> order;    // the landmarks in the order they joined (indices into the pairs given)
+};
 
-// The order in which to chain landmarks given as pairs of mesh vertices of
-// two surfaces: a short open path through them (nearest neighbour from each
-// start, then 2-opt), the distance between two landmarks being the mean of
-// their Euclidean distances on A and on B, each over its surface's
-// bounding-box diagonal. Deterministic. Returns indices into `pairs`.
-// Cost: O(n^3) for n landmarks.
-std::vector<std::size_t> chain_order(const ConnectedMesh& a, const ConnectedMesh& b,
-                                     const std::vector<std::array<std::uint32_t, 2>>& pairs);
+// Grows both trees. Landmark order[0] starts them; then, repeatedly, the
+// landmark nearest the tree (mean of its Euclidean distances on A and on B
+// over each bounding-box diagonal) joins: on A by the shortest edge path
+// (3D lengths) to any tree vertex through vertices off the tree and off the
+// other landmarks; where it arrives in the middle of an edge, that vertex
+// becomes a branch node splitting the edge. On B the same landmark joins
+// the corresponding edge (from the same side) or node (in the wedge
+// between the same two edges) by the shortest such path. Throws Unsupported
+// when a surface is not closed of genus 0, for fewer than 2 or repeated
+// landmarks, or when a path finds no way (the message names the landmark
+// and the surface). Cost: O(n E log V) for n landmarks.
+LandmarkTrees consistent_landmark_trees(const ConnectedMesh& a, const ConnectedMesh& b,
+                                        const std::vector<std::array<std::uint32_t, 2>>& pairs);
 
 }  // namespace cutfold

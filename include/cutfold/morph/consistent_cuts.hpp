@@ -1,6 +1,6 @@
-// Consistent cuts of two closed genus-0 surfaces through the same ordered
-// landmarks (cut/landmark_cut.hpp), their shared boundary ticks
-// (boundary/chain_placement.hpp), and their consistent augmentation: Gu,
+// Consistent cuts of two closed genus-0 surfaces: trees through the same
+// landmarks (cut/landmark_cut.hpp), their shared boundary walk
+// (boundary/tree_placement.hpp), and their consistent augmentation: Gu,
 // Gortler and Hoppe's (2002) augmentation, where a path added to one cut
 // needs its partner on the other, done by adding a landmark pair.
 #pragma once
@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-#include "cutfold/boundary/chain_placement.hpp"
+#include "cutfold/boundary/tree_placement.hpp"
 #include "cutfold/cut/landmark_cut.hpp"
 #include "cutfold/mesh/surface.hpp"
 
@@ -35,27 +35,28 @@ struct ConsistentRound {
 };
 
 struct ConsistentCuts {
-  std::vector<std::array<std::uint32_t, 2>> landmarks;  // chain order, added pairs included
+  std::vector<std::array<std::uint32_t, 2>> landmarks;  // the given pairs, then the added ones (tree node ids)
   std::vector<char> added;                              // per landmark: 1 if the augmentation added it
-  LandmarkChainCut a, b;
-  ChainTicks ticks;
+  LandmarkTrees trees;
+  TreeWalk walk;
   std::size_t starved = 0;  // the kept cuts' uniform Tutte drawings: starved faces of both
   double l2 = 0;            // ... and the larger L2 stretch
   std::vector<ConsistentRound> rounds;
 };
 
-// Chains the landmarks (chain_order), cuts both surfaces along the chain,
-// then augments: each round draws both discs with uniform Tutte weights on
-// the shared placement, takes the worse of the two surfaces' extremities
-// (local maxima of the distance to the cut, by the largest vertex
-// stretch), finds its partner on the other surface (the vertex nearest its
-// point of the square in the other drawing, then uphill in the distance to
-// that surface's cut to a local maximum), and appends the pair to the end
-// of the chain it is nearer; the pair is kept while the score falls by the
-// margin. Throws what landmark_chain_cut and chain_ticks throw for the
-// given landmarks; an added pair whose chain cannot be traced ends the
-// augmentation. Cost: per round two chain cuts, two openings, two uniform
-// Tutte solves.
+// Grows both trees through the landmarks (consistent_landmark_trees) and
+// places them (tree_walk), then augments: each round draws both discs with
+// uniform Tutte weights on the shared placement, takes the surface with the
+// larger share of starved faces and its worst extremity (a local maximum
+// of the distance to the cut, by the largest vertex stretch), finds its
+// partner on the other surface (the vertex nearest its point of the square
+// in the other drawing, then uphill in the distance to that surface's cut
+// to a local maximum) and adds the pair as a landmark; the pair is kept
+// while the score (starved faces of both, then the larger L2) falls by the
+// margin. Throws what consistent_landmark_trees and tree_walk throw for
+// the given landmarks; an added pair whose trees cannot be grown or placed
+// is dropped. Cost: per round two trees, two openings, two uniform Tutte
+// solves.
 ConsistentCuts consistent_cuts(const ConnectedMesh& a, const ConnectedMesh& b,
                                std::vector<std::array<std::uint32_t, 2>> landmarks,
                                const ConsistentCutOptions& options = {});

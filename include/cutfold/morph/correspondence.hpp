@@ -17,8 +17,10 @@
 //                                 a vertex: its barycentric coordinates x in disc triangle fa
 //                                 of A's map and y in disc triangle fb of B's
 //   t <i> <j> <k> <fa> <fb>       a refinement triangle and the triangles of A and B it lies in
-//   seams diagonal                (version 2, a seamless correspondence) both maps glue their
-//                                 disc's boundary by the reflection (u, v) ~ (v, u) of the square
+//   seams <n>                     (version 2, a seamless correspondence) the seam map both maps
+//                                 glue their disc's boundary by, as n pairs of intervals ...
+//   s <f> <b> <len>               ... of the perimeter parameter (0 at (0, 0), 1 per side,
+//                                 counter-clockwise): f + x is glued to b + len - x, 0 <= x <= len
 //   landmarks <n>                 (version 2) the pairs of input points sent onto each other ...
 //   l <ia> <ib>                   ... one per line
 //   end
@@ -56,8 +58,10 @@ struct Correspondence {
   std::vector<RefinementVertex> vertices;
   std::vector<std::array<std::uint32_t, 3>> triangles;
   std::vector<std::array<std::uint32_t, 2>> triangle_faces;  // per refinement triangle: {fa, fb}
-  // Seamless: both maps' copies of a seam point sit at (u, v) and (v, u).
+  // Seamless: both maps glue their disc's boundary by these intervals
+  // (forward start, backward start, length; perimeter parameter).
   bool seamless = false;
+  std::vector<std::array<mpq_class, 3>> seams;
   std::vector<std::array<std::int64_t, 2>> landmarks;  // input points of A and of B (seamless only)
 };
 
@@ -117,14 +121,15 @@ struct CorrespondenceVerdict {
 // Together: the refinement is a triangulation of the square refining both
 // drawings, so it relates A's disc and B's disc bijectively and piecewise
 // linearly. A seamless file adds (proofs/seamless_correspondence.md):
-//  7. for A and for B: the copies of every point of the surface are one
-//     disc vertex off the boundary loop, one loop vertex at (0, 0) or
-//     (1, 1), or two loop vertices at (u, v) and (v, u); and every loop edge
-//     a -> b has its twin, the loop edge from b's copy to a's: the disc's
-//     boundary is glued by the square's diagonal reflection, on both;
-//  8. every refinement vertex on the square's boundary has exactly one twin
-//     at the reflected point (itself on the diagonal), and the two are the
-//     same point of A and the same point of B (exact rational 3D points);
+//  7. the seam intervals tile the perimeter [0, 4]; for A and for B: a
+//     surface point's copies off the boundary loop are alone, and the copies
+//     on it are exactly one orbit of the seam map (every image of a copy is
+//     a copy, and the images join them all); every loop edge lies in one
+//     interval and its image is a loop edge run the other way: the disc's
+//     boundary is glued by the file's seam map, on both;
+//  8. every refinement vertex on the square's boundary has a refinement
+//     vertex at each of its images, and they are the same point of A and the
+//     same point of B (exact rational 3D points);
 //  9. every landmark pair's copies are drawn at the same points of the
 //     square in A's map and in B's.
 // Then the correspondence is a homeomorphism of the closed surfaces A and
