@@ -15,6 +15,7 @@
 #ifdef __GLIBC__
 #include <malloc.h>
 #endif
+#include <limits>
 #include <mutex>
 #include <cmath>
 #include <nlohmann/json.hpp>
@@ -608,9 +609,36 @@ MorphRun run_morph(const ConnectedMesh& ma, const ConnectedMesh& mb, const Morph
   // from A's map leaves only once B's thread, which uses mb and ub, is done.
   // With one thread the deferred task runs in get(), or never.)
   const std::launch policy = o.threads > 1 ? std::launch::async : std::launch::deferred;
-  std::future<UnfoldResult> second = std::async(policy, [&] { return map_one(mb, ub, plan.trees.b); });
-  UnfoldResult first = map_one(ma, ua, plan.trees.a);
-  MorphRun run{std::move(first), second.get()};
+  auto map_both = [&] {
+    std::future<UnfoldResult> second = std::async(policy, [&] { return map_one(mb, ub, plan.trees.b); });
+    UnfoldResult first = map_one(ma, ua, plan.trees.a);
+    return std::pair<UnfoldResult, UnfoldResult>{std::move(first), second.get()};
+  };
+  auto [first, second] = map_both();
+  // The rescue: where the given landmarks' trees leave a map with starved
+  // faces (an extremity left uncut squeezes in every drawing), the
+  // consistent augmentation adds pairs and both are drawn again; the maps
+  // with fewer starved faces are kept.
+  auto starved = [](const UnfoldResult& u) {
+    return u.certificate.bijective ? u.quality.starved_faces : std::numeric_limits<std::size_t>::max() / 4;
+  };
+  if (plan.consistent && o.consistent.max_added == 0 && o.consistent.rescue > 0 &&
+      starved(first) + starved(second) > 0) {
+    MorphOptions more = o;
+    more.consistent.max_added = o.consistent.rescue;
+    MorphPlan again = plan_morph(ma, mb, more);
+    if (again.consistent && again.landmarks.size() > plan.landmarks.size()) {
+      std::swap(plan, again);
+      auto [a2, b2] = map_both();
+      if (starved(a2) + starved(b2) < starved(first) + starved(second)) {
+        first = std::move(a2);
+        second = std::move(b2);
+      } else {
+        std::swap(plan, again);
+      }
+    }
+  }
+  MorphRun run{std::move(first), std::move(second)};
   run.seamless = plan.consistent;
   run.seamed_because = plan.seamed_because;
   run.landmarks = plan.landmarks;

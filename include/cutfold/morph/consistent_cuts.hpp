@@ -17,9 +17,14 @@
 namespace cutfold {
 
 struct ConsistentCutOptions {
-  // Landmark pairs added at most (each a round of two uniform Tutte
-  // drawings); 0: the given landmarks only.
-  int max_added = 16;
+  // Landmark pairs the augmentation adds at most (each a round of two
+  // uniform Tutte drawings); 0: the given landmarks only (measured: added
+  // pairs raise the composed map's L2 stretch where the given landmarks'
+  // maps are good, e.g. cow -> bull 1.68 -> 2.87).
+  int max_added = 0;
+  // morph: when the maps on the given landmarks' trees have starved faces,
+  // augment with up to this many pairs, draw again, keep the better maps.
+  int rescue = 16;
   double margin = 0.03;  // a pair is kept when it lowers the score (starved faces, else L2) by this fraction
   int patience = 3;      // stop after this many pairs in a row without a gain
 };
