@@ -430,5 +430,9 @@ PYBIND11_MODULE(cutfold, m) {
       py::arg("threads") = 2, py::arg("landmarks") = py::none(), py::arg("seams") = "consistent",
       py::arg("align") = "auto",
       "Section 5: both surfaces mapped to the square, the exact overlay, the common refinement and frames A to B, "
-      "the correspondence verified independently (as `cutfold morph`, writing nothing).");
+      "the correspondence verified independently (as `cutfold morph`, writing nothing). landmarks: int64 (n, 2), "
+      "pairs of vertex indices of VA and VB the correspondence sends onto each other (none: an automatic set); "
+      "seams: 'consistent' (closed genus-0 surfaces: cuts through the landmarks glued alike, a seamless map, closed "
+      "frames on frame_triangles) or 'independent' (section 5's seamed map); align: 'auto', 'landmarks', 'box' or "
+      "'none' (what moves B before interpolating). Raises ParseError for bad landmarks, ValueError for bad options.");
 }

@@ -231,3 +231,28 @@ def test_the_transfer_example_runs_and_its_correspondence_verifies():
         r = subprocess.run([CLI, "verify-correspondence", mesh("sphere.off"), mesh("elk.off"), os.path.join(d, "t.correspondence")],
                            capture_output=True, text=True)
         assert r.returncode == 0, r.stdout + r.stderr
+
+
+def test_seamless_morph_with_landmarks_gives_closed_frames_and_exact_landmarks():
+    VA, FA = cutfold.load(mesh("sphere.off"))
+    VB, FB = cutfold.load(mesh("ellipsoid.off"))
+    # Four pairs: the extremities along x and y of each.
+    pairs = np.array([[int(np.argmax(VA[:, 0])), int(np.argmax(VB[:, 0]))],
+                      [int(np.argmin(VA[:, 0])), int(np.argmin(VB[:, 0]))],
+                      [int(np.argmax(VA[:, 1])), int(np.argmax(VB[:, 1]))],
+                      [int(np.argmin(VA[:, 1])), int(np.argmin(VB[:, 1]))]], dtype=np.int64)
+    m = cutfold.morph(VA, FA, VB, FB, frames=3, drawing="tutte", landmarks=pairs)
+    seams = m.report["seams"]
+    assert seams["seamless"] is True and seams["open_edges_per_frame"] == 0
+    assert m.report["landmarks"]["error_over_diagonal_of_b"] == 0
+    assert [list(p) for p in m.report["landmarks"]["pairs"][:4]] == pairs.tolist()
+    # Every frame is closed: each edge of frame_triangles has two triangles.
+    T = m.frame_triangles
+    e = np.sort(np.concatenate([T[:, [0, 1]], T[:, [1, 2]], T[:, [2, 0]]]), axis=1)
+    _, count = np.unique(e, axis=0, return_counts=True)
+    assert (count == 2).all()
+    assert len(m.frames[0][0]) == T.max() + 1 < len(m.uv)
+    with pytest.raises(cutfold.ParseError):
+        cutfold.morph(VA, FA, VB, FB, landmarks=np.array([[0, 1], [0, 2]], dtype=np.int64))
+    with pytest.raises(ValueError):
+        cutfold.morph(VA, FA, VB, FB, seams="glued")

@@ -324,6 +324,48 @@ TEST(Cli, PatchWritesTheNetTheSurfaceThePictureAndTheReport) {
   fs::remove_all(bad);
 }
 
+// A seamless morph from a landmark file: the console says so, the file
+// verifies, a bad landmark file is a parse error (exit 4) naming its line
+// with nothing written, and --seams independent keeps the seamed morph.
+TEST(Cli, MorphWithLandmarksIsSeamlessAndBadLandmarksWriteNothing) {
+  const fs::path dir = temp("morph-landmarks");
+  const std::string data = CUTFOLD_DATA_DIR;
+  const std::string pairs = (dir / "pairs.txt").string();
+  fs::create_directories(dir);
+  std::ofstream(pairs) << "# sphere -> ellipsoid\n0 0\n10 10  # second\n\n100 100\n";
+  const fs::path out = dir / "out";
+  CommandResult r = run("morph " + data + "/sphere.off " + data + "/ellipsoid.off --frames 2 --picture-size 64 "
+                        "--drawing tutte --landmarks " + pairs + " --out " + out.string());
+  ASSERT_EQ(r.code, 0) << r.out;
+  EXPECT_NE(r.out.find("seams: seamless"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("0 open edges"), std::string::npos) << r.out;
+  r = run("verify-correspondence " + data + "/sphere.off " + data + "/ellipsoid.off " +
+          (out / "sphere-ellipsoid.correspondence").string());
+  EXPECT_EQ(r.code, 0) << r.out;
+  EXPECT_NE(r.out.find("holds: every landmark is drawn where its partner is"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("holds: A's boundary is glued by the seam map"), std::string::npos) << r.out;
+  // Bad landmark files: exit 4, the line named, nothing written.
+  const fs::path none = dir / "none";
+  for (const auto& [text, line] : std::vector<std::pair<std::string, std::string>>{
+           {"0 0\n1 1\n5 99999\n", "line 3"}, {"0 0\nzero one\n", "line 2"}, {"0 0\n0 1\n", "line 2"}}) {
+    std::ofstream(pairs) << text;
+    r = run("morph " + data + "/sphere.off " + data + "/ellipsoid.off --frames 2 --landmarks " + pairs + " --out " +
+            none.string());
+    EXPECT_EQ(r.code, 4) << r.out;
+    EXPECT_NE(r.out.find("cutfold: error (parse)"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find(line), std::string::npos) << r.out;
+    EXPECT_FALSE(fs::exists(none / "sphere-ellipsoid.morph.json"));
+  }
+  r = run("morph " + data + "/sphere.off " + data + "/ellipsoid.off --frames 2 --landmarks " + (dir / "missing").string() +
+          " --out " + none.string());
+  EXPECT_EQ(r.code, 3) << r.out;
+  r = run("morph " + data + "/sphere.off " + data + "/ellipsoid.off --frames 2 --picture-size 64 --seams independent "
+          "--out " + out.string());
+  EXPECT_EQ(r.code, 0) << r.out;
+  EXPECT_NE(r.out.find("seams: seamed (--seams independent"), std::string::npos) << r.out;
+  fs::remove_all(dir);
+}
+
 TEST(Cli, MorphWritesFramesStripAndReport) {
   fs::path dir = temp("morph");
   const std::string data = CUTFOLD_DATA_DIR;
