@@ -24,6 +24,13 @@ if ((${#missing[@]})); then
 fi
 
 mkdir -p "$build"
+# Optional: the Khronos glTF validator (npm), which a morph test runs on the
+# written .glb; the test skips, saying so, when Node or the package is missing.
+if command -v npm >/dev/null 2>&1 && [[ ! -d "$build/node/node_modules/gltf-validator" ]]; then
+  mkdir -p "$build/node"
+  (cd "$build/node" && timeout 300 npm install --no-audit --no-fund --silent gltf-validator@2.0.0-dev.3.10 >/dev/null 2>&1) \
+    || echo "setup: the glTF validator (npm gltf-validator) could not be installed; its test will skip" >&2
+fi
 if [[ ! -d "$build/cgal-data/data/meshes" ]]; then
   tarball=/usr/share/doc/libcgal-demo/data.tar.gz
   mkdir -p "$build/cgal-data"

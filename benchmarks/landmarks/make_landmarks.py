@@ -7,6 +7,8 @@ pose, given below as (forward axis, forward sign, up axis, up sign):
   head  the vertex farthest forward          tail  the vertex farthest back
   feet  per quarter (front or back, left or right of the centroid), the
         vertex farthest down: front-left, front-right, back-left, back-right
+  (eight landmarks: also the vertex farthest up, and the farthest up of the
+  back half)
 
 For upright figures (homer, man) "forward" is up: head = top, tail = the
 lowest vertex between the feet is not used; the four "feet" are then the
@@ -65,7 +67,9 @@ def animal(path, fa, fs, ua, us):
         for sl in (1, -1):
             q = [i for i in idx if sl * d(i, L) > 0 and sf * d(i, F) > 0]
             feet.append(min(q, key=lambda i: d(i, U)))
-    return [head, tail] + feet
+    top = max(idx, key=lambda i: d(i, U))
+    back_top = max((i for i in idx if d(i, F) < 0), key=lambda i: d(i, U))
+    return [head, tail] + feet + [top, back_top]
 
 
 def figure(path, ua, us, la):
@@ -92,11 +96,20 @@ PAIRS = {
     "cow-camel": ("cow.off", ("animal", 0, 1, 1, 1), "camel.off", ("animal", 2, 1, 1, 1)),
     "bull-camel": ("bull.off", ("animal", 0, -1, 1, 1), "camel.off", ("animal", 2, 1, 1, 1)),
     "homer-man": ("homer.off", ("figure", 1, 1, 0), "man.off", ("figure", 2, 1, 0)),
+    "triceratops-diplodocus": ("triceratops.off", ("animal", 0, 1, 1, 1), "diplodocus.off", ("animal", 0, 1, 1, 1)),
+    "cow-triceratops": ("cow.off", ("animal", 0, 1, 1, 1), "triceratops.off", ("animal", 0, 1, 1, 1)),
+    "camel-diplodocus": ("camel.off", ("animal", 2, 1, 1, 1), "diplodocus.off", ("animal", 0, 1, 1, 1)),
+    # The 50k-face pair of the timing target, eight landmarks.
+    "armadillo-diplodocus": ("armadillo.off", ("animal8", 2, -1, 1, 1), "diplodocus.off", ("animal8", 0, 1, 1, 1)),
 }
 
 
 def pick(path, rule):
-    return animal(path, *rule[1:]) if rule[0] == "animal" else figure(path, *rule[1:])
+    if rule[0] == "animal8":
+        return animal(path, *rule[1:])
+    if rule[0] == "animal":
+        return animal(path, *rule[1:])[:6]
+    return figure(path, *rule[1:])
 
 
 def main():
@@ -105,7 +118,8 @@ def main():
         la, lb = pick(data / a, ra), pick(data / b, rb)
         with open(HERE / (name + ".txt"), "w") as f:
             f.write("# %s -> %s: written by make_landmarks.py (its docstring gives the rule)\n" % (a, b))
-            names = ["head", "tail", "front-left foot", "front-right foot", "back-left foot", "back-right foot"]
+            names = ["head", "tail", "front-left foot", "front-right foot", "back-left foot", "back-right foot", "top",
+                     "top of the back half"]
             if ra[0] == "figure":
                 names = ["head", "top-left", "top-right", "bottom-left", "bottom-right"]
             for n, x, y in zip(names, la, lb):

@@ -1,7 +1,8 @@
 // glb_morph. Layout of the binary chunk, each part 4-byte aligned:
 //   positions A (float32 x 3 per vertex), normals A, position deltas,
-//   normal deltas, indices (uint32 x 3 per triangle), animation times (2
-//   float32), animation weights (2 float32).
+//   normal deltas, with uv: texture coordinates (float32 x 2), then indices
+//   (uint32 x 3 per triangle), animation times (2 float32), animation
+//   weights (2 float32), with uv: the texture's PNG bytes.
 #include "cutfold/io/write_gltf.hpp"
 
 #include <cstring>
@@ -75,6 +76,17 @@ std::string glb_morph(const MorphMesh& m, double seconds) {
         return d;
       },
       false);
+  const bool textured = !m.uv.empty();
+  if (textured && (m.uv.size() != n || m.texture_png.empty()))
+    throw Unsupported("glb_morph: uv needs one point per vertex and a texture");
+  std::size_t texcoord = 0, image_view = 0;
+  if (textured) {
+    const std::size_t at = bin.size();
+    for (const auto& q : m.uv) put_f32(bin, static_cast<float>(q[0])), put_f32(bin, static_cast<float>(1.0 - q[1]));
+    views.push_back({{"buffer", 0}, {"byteOffset", at}, {"byteLength", bin.size() - at}, {"target", 34962}});
+    accessors.push_back({{"bufferView", views.size() - 1}, {"componentType", 5126}, {"count", n}, {"type", "VEC2"}});
+    texcoord = accessors.size() - 1;
+  }
   std::size_t offset = bin.size();
   for (const auto& t : m.triangles)
     for (auto v : t) put_u32(bin, v);
@@ -97,6 +109,20 @@ std::string glb_morph(const MorphMesh& m, double seconds) {
   views.push_back({{"buffer", 0}, {"byteOffset", offset}, {"byteLength", 8}});
   accessors.push_back({{"bufferView", views.size() - 1}, {"componentType", 5126}, {"count", 2}, {"type", "SCALAR"}});
   const auto weights = accessors.size() - 1;
+  if (textured) {
+    while (bin.size() % 4) bin += '\0';
+    offset = bin.size();
+    bin += m.texture_png;
+    views.push_back({{"buffer", 0}, {"byteOffset", offset}, {"byteLength", m.texture_png.size()}});
+    image_view = views.size() - 1;
+  }
+  nlohmann::json attributes{{"POSITION", pos}, {"NORMAL", nor}};
+  if (textured) attributes["TEXCOORD_0"] = texcoord;
+  nlohmann::json primitive{{"attributes", attributes},
+                           {"indices", idx},
+                           {"mode", 4},
+                           {"targets", {{{"POSITION", dpos}, {"NORMAL", dnor}}}}};
+  if (textured) primitive["material"] = 0;
 
   nlohmann::json j{
       {"asset", {{"version", "2.0"}, {"generator", "cutfold morph"}}},
@@ -104,11 +130,7 @@ std::string glb_morph(const MorphMesh& m, double seconds) {
       {"scenes", {{{"nodes", {0}}}}},
       {"nodes", {{{"mesh", 0}, {"name", "morph"}}}},
       {"meshes",
-       {{{"primitives",
-          {{{"attributes", {{"POSITION", pos}, {"NORMAL", nor}}},
-            {"indices", idx},
-            {"mode", 4},
-            {"targets", {{{"POSITION", dpos}, {"NORMAL", dnor}}}}}}},
+       {{{"primitives", {primitive}},
          {"weights", {0.0}},
          {"extras", {{"targetNames", {"B"}}}}}}},
       {"animations",
@@ -118,6 +140,15 @@ std::string glb_morph(const MorphMesh& m, double seconds) {
       {"buffers", {{{"byteLength", bin.size()}}}},
       {"bufferViews", views},
       {"accessors", accessors}};
+  if (textured) {
+    j["materials"] = {{{"name", "the square's checkerboard"},
+                       {"pbrMetallicRoughness", {{"baseColorTexture", {{"index", 0}}}, {"metallicFactor", 0.0},
+                                                 {"roughnessFactor", 1.0}}},
+                       {"doubleSided", true}}};
+    j["textures"] = {{{"source", 0}, {"sampler", 0}}};
+    j["samplers"] = {{{"magFilter", 9729}, {"minFilter", 9987}, {"wrapS", 33071}, {"wrapT", 33071}}};
+    j["images"] = {{{"bufferView", image_view}, {"mimeType", "image/png"}}};
+  }
   std::string json = j.dump();
   while (json.size() % 4) json += ' ';
   while (bin.size() % 4) bin += '\0';

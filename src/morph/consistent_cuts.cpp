@@ -117,13 +117,13 @@ ConsistentCuts consistent_cuts(const ConnectedMesh& a, const ConnectedMesh& b,
         chains = trees_through(a, b, landmarks);
         break;
       } catch (const Unsupported&) {
-        while (next < spare.size() && options.max_added > 0) {
+        while (next < spare.size()) {
           bool repeats = false;
           for (const auto& l : landmarks) repeats = repeats || l[0] == spare[next][0] || l[1] == spare[next][1];
           if (!repeats) break;
           ++next;
         }
-        if (next >= spare.size() || options.max_added <= 0 || landmarks.size() < 2) throw;
+        if (next >= spare.size() || landmarks.size() < 2) throw;
         landmarks.push_back(spare[next]);
         out.added.push_back(1);
       }

@@ -870,12 +870,26 @@ MorphRun morph(const ConnectedMesh& ma, const ConnectedMesh& mb, const std::stri
   });  // (its future waits for the thread when destroyed, also on a throw below)
   frames_obj(half, o.frames);
   {
+    // The refinement's vertices, each with its point of the square (the
+    // two sides of a seam are two glTF vertices with equal positions and
+    // normals, as glTF splits vertices where the uv does), the checkerboard
+    // as material.
     MorphMesh gl;
-    gl.positions_a = run.closed.on_a;
-    gl.positions_b = run.closed.on_b;
-    gl.normals_a = run.frames.front().normals;
-    gl.normals_b = run.frames.back().normals;
-    gl.triangles = run.closed.triangles;
+    const std::size_t nv = run.closed_vertex.size();
+    gl.positions_a.resize(nv);
+    gl.positions_b.resize(nv);
+    gl.normals_a.resize(nv);
+    gl.normals_b.resize(nv);
+    for (std::size_t v = 0; v < nv; ++v) {
+      const std::uint32_t c = run.closed_vertex[v] == UINT32_MAX ? 0 : run.closed_vertex[v];
+      gl.positions_a[v] = run.closed.on_a[c];
+      gl.positions_b[v] = run.closed.on_b[c];
+      gl.normals_a[v] = run.frames.front().normals[c];
+      gl.normals_b[v] = run.frames.back().normals[c];
+    }
+    gl.triangles = run.refinement.triangles;
+    gl.uv = run.overlay.uv;
+    gl.texture_png = png_bytes(default_texture(512));
     write_text_file(glb_path, glb_morph(gl));
   }
   second.get();

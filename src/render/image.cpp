@@ -46,6 +46,22 @@ void write_png(const std::string& path, const Image& image) {
     throw IoError(path + ": cannot write PNG (" + img.message + ")", Location{path});
 }
 
+std::string png_bytes(const Image& image) {
+  png_image img{};
+  img.version = PNG_IMAGE_VERSION;
+  img.width = static_cast<png_uint_32>(image.width);
+  img.height = static_cast<png_uint_32>(image.height);
+  img.format = PNG_FORMAT_RGB;
+  png_alloc_size_t size = 0;
+  if (!png_image_write_to_memory(&img, nullptr, &size, 0, image.rgb.data(), 0, nullptr))
+    throw IoError(std::string("png_bytes: cannot encode PNG (") + img.message + ")");
+  std::string out(size, '\0');
+  if (!png_image_write_to_memory(&img, out.data(), &size, 0, image.rgb.data(), 0, nullptr))
+    throw IoError(std::string("png_bytes: cannot encode PNG (") + img.message + ")");
+  out.resize(size);
+  return out;
+}
+
 Image default_texture(int size) {
   Image t;
   t.width = t.height = size;

@@ -332,7 +332,7 @@ TEST(Morph, GlbHoldsModifiedAWithModifiedBAsAMorphTarget) {
     EXPECT_EQ(off % 4, 0u);
     EXPECT_LE(off + len, buffer_len);
   }
-  auto components = [](const std::string& type) { return type == "VEC3" ? 3 : type == "SCALAR" ? 1 : 0; };
+  auto components = [](const std::string& type) { return type == "VEC3" ? 3 : type == "VEC2" ? 2 : type == "SCALAR" ? 1 : 0; };
   for (const auto& a : j["accessors"]) {
     const auto& v = j["bufferViews"][a["bufferView"].get<std::size_t>()];
     const std::size_t need = a["count"].get<std::size_t>() * 4 * components(a["type"]);

@@ -8,7 +8,11 @@
 // equal points).
 #include <gtest/gtest.h>
 
+#include <sys/wait.h>
+
 #include <cmath>
+#include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -501,5 +505,46 @@ TEST(SeamlessMorph, BadLandmarkFilesAreParseErrorsWithTheirLine) {
   } catch (const ParseError& e) {
     EXPECT_NE(std::string(e.what()).find("landmarks pair 2"), std::string::npos) << e.what();
   }
+  fs::remove_all(dir);
+}
+
+// The written .glb: modified-A with modified-B as a morph target, the
+// square's uv and the checkerboard as material; the Khronos validator
+// reports no error (skipped when Node or its gltf-validator package is
+// missing: scripts/setup.sh installs it where npm is available). The
+// vertices with equal positions weld into a closed surface.
+TEST(SeamlessMorph, GlbCarriesUvAndPassesTheKhronosValidator) {
+  const std::string data = CUTFOLD_DATA_DIR;
+  const ConnectedMesh a = load_connected_mesh(data + "/sphere.off"), b = load_connected_mesh(data + "/ellipsoid.off");
+  MorphOptions o;
+  o.frames = 2;
+  o.picture_size = 64;
+  o.unfold.drawing = DrawingMethod::Tutte;
+  const fs::path dir = fs::temp_directory_path() / "cutfold-seamless-glb";
+  fs::remove_all(dir);
+  const MorphRun run = morph(a, b, "s-e", dir.string(), o);
+  ASSERT_TRUE(run.seamless);
+  std::ifstream in(dir / "s-e.glb", std::ios::binary);
+  const std::string glb((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  ASSERT_GT(glb.size(), 20u);
+  std::uint32_t json_length = 0;
+  std::memcpy(&json_length, glb.data() + 12, 4);
+  const std::string json = glb.substr(20, json_length);
+  EXPECT_NE(json.find("\"TEXCOORD_0\""), std::string::npos);
+  EXPECT_NE(json.find("\"image/png\""), std::string::npos);
+  EXPECT_NE(json.find("\"materials\""), std::string::npos);
+  const std::string modules = CUTFOLD_NODE_MODULES;
+  if (std::system("command -v node >/dev/null 2>&1") != 0 || !fs::exists(fs::path(modules) / "gltf-validator"))
+    GTEST_SKIP() << "Node or the npm package gltf-validator is missing (scripts/setup.sh installs it where npm is available)";
+  const std::string cmd = "NODE_PATH=" + modules + " node " + std::string(CUTFOLD_SOURCE_DIR) +
+                          "/tests/support/validate_glb.js " + (dir / "s-e.glb").string() + " 2>&1";
+  FILE* p = popen(cmd.c_str(), "r");
+  ASSERT_NE(p, nullptr);
+  std::string out;
+  char buf[512];
+  while (std::fgets(buf, sizeof buf, p)) out += buf;
+  const int status = pclose(p);
+  EXPECT_EQ(WEXITSTATUS(status), 0) << out;
+  EXPECT_NE(out.find("\"errors\":0"), std::string::npos) << out;
   fs::remove_all(dir);
 }

@@ -15,6 +15,11 @@ struct MorphMesh {
   std::vector<std::array<double, 3>> positions_a, normals_a;  // the base (t = 0)
   std::vector<std::array<double, 3>> positions_b, normals_b;  // the target (t = 1), same vertices
   std::vector<std::array<std::uint32_t, 3>> triangles;        // shared by both
+  // Optional: per vertex its point of the square (OBJ convention, v up),
+  // written as TEXCOORD_0 (v flipped, glTF's convention) with a material
+  // whose base colour is `texture_png`, embedded.
+  std::vector<std::array<double, 2>> uv;
+  std::string texture_png;
 };
 
 // The .glb bytes: one scene, one node, one mesh of one triangle primitive

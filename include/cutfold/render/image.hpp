@@ -17,6 +17,8 @@ struct Image {
 // Throws IoError (cannot open, or libpng reports an error, with the path).
 Image read_png(const std::string& path);
 void write_png(const std::string& path, const Image& image);
+// The PNG file's bytes, in memory (for a glTF's embedded image). Throws IoError if libpng fails.
+std::string png_bytes(const Image& image);
 
 // A texture that shows distortion plainly: a 16 x 16 checkerboard whose
 // light squares run through a colour gradient (red to blue along u, with
