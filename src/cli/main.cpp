@@ -473,6 +473,9 @@ int run_morph(const std::string& file_a, const std::string& file_b, const std::s
     std::cout << " (landmark rms " << run.alignment.rms_before << " -> " << run.alignment.rms_after << ")";
   std::cout << "\ncomposed map A -> B: L2 stretch " << run.composed_l2 << ", symmetric Dirichlet "
             << run.composed_dirichlet << "\n";
+  if (run.middle_self_intersections >= 0)
+    std::cout << "middle frame: " << (run.self_intersections_capped ? "at least " : "") << run.middle_self_intersections
+              << " self-intersecting face pairs (information: the objects' poses, not the correspondence)\n";
   if (!fit_b && run.aligned_by == Alignment::None) {
     // Objects of very different sizes morph mostly in size: say so.
     const double da = run.diagonal_a, db = run.diagonal_b;

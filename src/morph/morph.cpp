@@ -23,6 +23,7 @@
 #include "cutfold/boundary/tree_placement.hpp"
 #include "cutfold/cut/landmark_cut.hpp"
 #include "cutfold/morph/consistent_cuts.hpp"
+#include "cutfold/morph/frame_intersections.hpp"
 #include "cutfold/error.hpp"
 #include "cutfold/io/write_gltf.hpp"
 #include "cutfold/io/write_texture.hpp"
@@ -695,6 +696,16 @@ MorphRun run_morph(const ConnectedMesh& ma, const ConnectedMesh& mb, const Morph
   const NormalEnds ends = normal_ends(policy, run.closed, run.normals_a, run.normals_b);
   run.frames = frames_on(policy, run.closed, ends, run.normals_a, run.normals_b, o.frames, o.normals);
   const double frames_ms = ms_since(t0);
+  // The middle frame's self-intersections, as information (a closed
+  // frame only: CGAL's test needs a manifold mesh).
+  if (run.open_edges == 0 && o.self_intersections_up_to > 0 &&
+      run.closed.triangles.size() <= o.self_intersections_up_to) {
+    const FrameIntersections fi =
+        frame_self_intersections(frame_points(run.closed, 0.5), run.closed.triangles, 1000000);
+    run.middle_self_intersections = static_cast<std::int64_t>(fi.pairs);
+    run.self_intersections_capped = fi.capped;
+    run.self_intersections_ms = fi.ms;
+  }
   // The correspondence file's data, checked by the independent verifier
   // before anything is written (a run that cannot prove it writes nothing),
   // on a second thread while this one renders the pictures. The
@@ -777,6 +788,9 @@ MorphRun run_morph(const ConnectedMesh& ma, const ConnectedMesh& mb, const Morph
                                       : "each surface's own cut (section 5)"},
                  {"tree_edges", run.seams.size()},
                  {"open_edges_per_frame", run.open_edges},
+                 {"middle_frame_self_intersecting_face_pairs",
+                  run.middle_self_intersections < 0 ? nlohmann::json(nullptr) : nlohmann::json(run.middle_self_intersections)},
+                 {"self_intersections_at_least", run.self_intersections_capped},
                  {"frame_vertices", run.closed.on_a.size()}}},
       {"landmarks", landmarks_json(run, ma, mb)},
       {"alignment", {{"by", alignment_name(run.aligned_by)},
@@ -789,7 +803,8 @@ MorphRun run_morph(const ConnectedMesh& ma, const ConnectedMesh& mb, const Morph
                         {"symmetric_dirichlet", std::isfinite(run.composed_dirichlet) ? nlohmann::json(run.composed_dirichlet) : nlohmann::json("infinite")},
                         {"measured_on", "the common refinement, B scaled to A's area, weighted by A's area"}}},
       {"timings_ms", {{"unfold_both", unfold_ms}, {"overlay", run.overlay.ms}, {"refine", refine_ms},
-                      {"frames", frames_ms}, {"correspondence", correspondence_ms}}}};
+                      {"frames", frames_ms}, {"correspondence", correspondence_ms},
+                      {"middle_frame_self_intersections", run.self_intersections_ms}}}};
   run.json = j.dump(2) + "\n";
   return run;
 }

@@ -54,6 +54,10 @@ struct MorphOptions {
   // an extremity uncut (each found on one surface, its partner through the
   // other's drawing); max_added 0 keeps exactly the given landmarks.
   ConsistentCutOptions consistent;
+  // The middle frame's self-intersecting face pairs are counted (CGAL) for
+  // the report when its closed mesh has at most this many triangles (0:
+  // never); information only.
+  std::size_t self_intersections_up_to = 400000;
   // 2: the maps drawn at once, the check beside the frames and pictures, the
   // files on two threads (faster; both working sets at once, ~15% more
   // peak memory); 1: all in turn.
@@ -126,6 +130,11 @@ struct MorphRun {
   // isometry), both over A's area; the landmarks' largest distance on B
   // from their partners' images, over B's diagonal.
   double composed_l2 = 0, composed_dirichlet = 0, landmark_error = 0;
+  // The middle frame's self-intersecting face pairs (-1: not counted:
+  // seamed, or above MorphOptions::self_intersections_up_to triangles).
+  std::int64_t middle_self_intersections = -1;
+  bool self_intersections_capped = false;
+  double self_intersections_ms = 0;
 };
 
 // The files a morph run for NAME (A-B) owns: frames 0 .. 199 (the most a
