@@ -302,8 +302,9 @@ nlohmann::json landmarks_json(const MorphRun& run, const ConnectedMesh& ma, cons
   std::size_t added = 0;
   for (char x : run.added_landmarks) added += x != 0;
   return {{"pairs", pairs},
-          {"chosen", run.automatic_landmarks ? "automatic (geodesic extremities matched in the principal frames)" : "given"},
+          {"chosen", run.automatic_landmarks ? "automatic (extremities along the principal axes, B's axes signed to match A's)" : "given"},
           {"added_by_augmentation", added},
+          {"rescue", run.rescue},
           {"augmentation", rounds},
           {"order", run.seamless ? "chain order" : "as given"},
           {"error_over_diagonal_of_b", run.landmark_error}};
@@ -623,23 +624,31 @@ MorphRun run_morph(const ConnectedMesh& ma, const ConnectedMesh& mb, const Morph
   auto starved = [](const UnfoldResult& u) {
     return u.certificate.bijective ? u.quality.starved_faces : std::numeric_limits<std::size_t>::max() / 4;
   };
+  std::string rescue = plan.consistent ? "not needed" : "not run (seamed)";
   if (plan.consistent && o.consistent.max_added == 0 && o.consistent.rescue > 0 &&
       starved(first) + starved(second) > 0) {
+    rescue = "tried: no pair could be added";
     MorphOptions more = o;
     more.consistent.max_added = o.consistent.rescue;
     MorphPlan again = plan_morph(ma, mb, more);
     if (again.consistent && again.landmarks.size() > plan.landmarks.size()) {
       std::swap(plan, again);
       auto [a2, b2] = map_both();
+      rescue = "tried: " + std::to_string(starved(first) + starved(second)) + " starved faces before, " +
+               std::to_string(starved(a2) + starved(b2)) + " after adding " +
+               std::to_string(plan.landmarks.size() - again.landmarks.size()) + " pairs";
       if (starved(a2) + starved(b2) < starved(first) + starved(second)) {
         first = std::move(a2);
         second = std::move(b2);
+        rescue += ", kept";
       } else {
         std::swap(plan, again);
+        rescue += ", not kept";
       }
     }
   }
   MorphRun run{std::move(first), std::move(second)};
+  run.rescue = rescue;
   run.seamless = plan.consistent;
   run.seamed_because = plan.seamed_because;
   run.landmarks = plan.landmarks;

@@ -366,6 +366,23 @@ TEST(Cli, MorphWithLandmarksIsSeamlessAndBadLandmarksWriteNothing) {
   fs::remove_all(dir);
 }
 
+// docs/morph.md's example, as written there (with the output folder made
+// temporary): cow to bull with benchmarks/landmarks/cow-bull.txt, then
+// verify-correspondence on the file it writes.
+TEST(Cli, MorphDocsExampleRunsAsDocumented) {
+  const fs::path dir = temp("morph-docs");
+  const std::string data = CUTFOLD_DATA_DIR;
+  CommandResult r = run("morph " + data + "/cow.off " + data + "/bull.off --landmarks " + std::string(CUTFOLD_SOURCE_DIR) +
+                        "/benchmarks/landmarks/cow-bull.txt --picture-size 64 --out " + dir.string());
+  ASSERT_EQ(r.code, 0) << r.out;
+  EXPECT_NE(r.out.find("seams: seamless (consistent cuts through 6 landmarks; every frame closed, 0 open edges)"),
+            std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("landmarks: 6 pairs, error 0 of B's diagonal; alignment: landmarks"), std::string::npos) << r.out;
+  r = run("verify-correspondence " + data + "/cow.off " + data + "/bull.off " + (dir / "cow-bull.correspondence").string());
+  EXPECT_EQ(r.code, 0) << r.out;
+  fs::remove_all(dir);
+}
+
 TEST(Cli, MorphWritesFramesStripAndReport) {
   fs::path dir = temp("morph");
   const std::string data = CUTFOLD_DATA_DIR;

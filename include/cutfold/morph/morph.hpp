@@ -117,6 +117,7 @@ struct MorphRun {
   bool automatic_landmarks = false;
   std::vector<char> added_landmarks{};           // per landmark: 1 if the consistent augmentation added it
   std::vector<ConsistentRound> augmentation{};   // its rounds
+  std::string rescue{};                          // whether the rescue augmentation ran, and what it did
   std::vector<SeamInterval> seams{};             // seamless: per tree edge, its two walks along the square's boundary
   // The refinement as the frames use it: with seamless seams its twin
   // vertices on the square's boundary welded into one (a closed surface);
