@@ -576,13 +576,15 @@ void align_b(MorphRun& run, Alignment how) {
   for (Vec3& q : run.refinement.on_b) q = s.apply(q);
 }
 
-// make_morph, with `while_checking` called on this thread with the frames
-// (and the ends' bases, which section 5.2's normals of any further frames
-// need) while the correspondence is being checked on the other (morph()
-// renders its pictures there; they are staged, and committed only after
-// the check holds).
+// make_morph, with `while_checking` called on this thread with the run
+// (and the ends' bases, which section 5.2's normals of any frame need)
+// while the correspondence is being checked on the other (morph() renders
+// its pictures and writes its frames there, one frame at a time, when
+// `keep_frames` is off; they are staged, and committed only after the
+// check holds).
 MorphRun run_morph(const ConnectedMesh& ma, const ConnectedMesh& mb, const MorphOptions& o, const std::string& name,
-                   const std::function<void(const MorphRun&, const NormalEnds&)>& while_checking) {
+                   const std::function<void(const MorphRun&, const NormalEnds&)>& while_checking,
+                   bool keep_frames = true) {
   check_morph_options(o);
   MorphPlan plan = plan_morph(ma, mb, o);
   auto t0 = std::chrono::steady_clock::now();
@@ -703,7 +705,7 @@ MorphRun run_morph(const ConnectedMesh& ma, const ConnectedMesh& mb, const Morph
   // (Made for section 5.2's normals also when the frames' are linear: the
   // normals picture shows both.)
   const NormalEnds ends = normal_ends(policy, run.closed, run.normals_a, run.normals_b);
-  run.frames = frames_on(policy, run.closed, ends, run.normals_a, run.normals_b, o.frames, o.normals);
+  if (keep_frames) run.frames = frames_on(policy, run.closed, ends, run.normals_a, run.normals_b, o.frames, o.normals);
   const double frames_ms = ms_since(t0);
   // The middle frame's self-intersections, as information (a closed
   // frame only: CGAL's test needs a manifold mesh).
@@ -833,10 +835,12 @@ MorphRun morph(const ConnectedMesh& ma, const ConnectedMesh& mb, const std::stri
   for (int k = 0; k < o.frames; ++k) frame_paths.push_back(out.stage(name + ".frame-" + std::to_string(k) + ".obj"));
   const std::string correspondence_path = out.stage(name + ".correspondence"), glb_path = out.stage(name + ".glb");
   const std::string strip_path = out.stage(name + ".frames.png"), normals_path = out.stage(name + ".normals.png");
-  // The pictures render while the correspondence is checked (staged: they
-  // are moved into place only once it holds).
-  double pictures_ms = 0;
-  auto pictures = [&](const MorphRun& r, const NormalEnds& ends) {
+  // The pictures render and the frames are written while the
+  // correspondence is checked (staged: they are moved into place only once
+  // it holds). Each frame is made, written and dropped in turn rather than
+  // all kept (on a 50k-face pair the frames alone held 290 MB).
+  double pictures_ms = 0, frames_ms = 0;
+  auto pictures_and_frames = [&](const MorphRun& r, const NormalEnds& ends) {
     const auto p0 = std::chrono::steady_clock::now();
     TexturedMesh shape;
     shape.uv = r.overlay.uv;
@@ -844,79 +848,85 @@ MorphRun morph(const ConnectedMesh& ma, const ConnectedMesh& mb, const std::stri
     shape.uv_faces = r.refinement.triangles;
     RenderOptions ro;
     ro.view_size = o.picture_size;
-    std::vector<FrameView> strip;
-    for (const auto& f : r.frames) strip.push_back({&f.points, nullptr});
-    write_png(strip_path, render_frames(shape, strip, default_texture(), ro));
+    {
+      std::vector<std::vector<Vec3>> at(static_cast<std::size_t>(o.frames));
+      std::vector<FrameView> strip;
+      for (int k = 0; k < o.frames; ++k) {
+        at[static_cast<std::size_t>(k)] = frame_points(r.closed, static_cast<double>(k) / (o.frames - 1));
+        strip.push_back({&at[static_cast<std::size_t>(k)], nullptr});
+      }
+      write_png(strip_path, render_frames(shape, strip, default_texture(), ro));
+    }
     // The normals picture: five frames shaded by their vertex normals on a
     // plain material, the section 5.2 interpolation above, the linear one below.
     Image plain;
     plain.width = plain.height = 1;
     plain.rgb = {230, 230, 230};
-    // Both rows share the five frames' positions and the ends' bases; a
-    // row's normals are made, drawn and dropped in turn, the ends' own
-    // normals not copied.
-    std::vector<std::vector<Vec3>> points;
-    for (int k = 0; k < 5; ++k) points.push_back(frame_points(r.closed, k / 4.0));
-    std::vector<Image> rows;
-    for (NormalInterpolation how : {NormalInterpolation::Frames, NormalInterpolation::Linear}) {
-      std::vector<std::vector<Vec3>> between;
-      for (int k = 1; k < 4; ++k)
-        between.push_back(frame_normals(r.closed, ends, r.normals_a, r.normals_b, points[k], k / 4.0, -1, how));
-      std::vector<FrameView> shaded{{&points[0], &r.normals_a}};
-      for (int k = 1; k < 4; ++k) shaded.push_back({&points[k], &between[k - 1]});
-      shaded.push_back({&points[4], &r.normals_b});
-      rows.push_back(render_frames(shape, shaded, plain, ro));
+    {
+      // Both rows share the five frames' positions and the ends' bases; a
+      // row's normals are made, drawn and dropped in turn, the ends' own
+      // normals not copied.
+      std::vector<std::vector<Vec3>> points;
+      for (int k = 0; k < 5; ++k) points.push_back(frame_points(r.closed, k / 4.0));
+      std::vector<Image> rows;
+      for (NormalInterpolation how : {NormalInterpolation::Frames, NormalInterpolation::Linear}) {
+        std::vector<std::vector<Vec3>> between;
+        for (int k = 1; k < 4; ++k)
+          between.push_back(frame_normals(r.closed, ends, r.normals_a, r.normals_b, points[k], k / 4.0, -1, how));
+        std::vector<FrameView> shaded{{&points[0], &r.normals_a}};
+        for (int k = 1; k < 4; ++k) shaded.push_back({&points[k], &between[k - 1]});
+        shaded.push_back({&points[4], &r.normals_b});
+        rows.push_back(render_frames(shape, shaded, plain, ro));
+      }
+      write_png(normals_path, stack_vertically(rows));
     }
-    write_png(normals_path, stack_vertically(rows));
     pictures_ms = ms_since(p0);
-  };
-  MorphRun run = run_morph(ma, mb, o, name, pictures);
-  nlohmann::json j = nlohmann::json::parse(run.json);
-  // The files, on two threads: the first half of the frames and the
-  // correspondence on a second one, the other frames and the glb here.
-  const auto t0 = std::chrono::steady_clock::now();
-  const int half = o.frames / 2;
-  auto frames_obj = [&](int from, int to) {
-    for (int k = from; k < to; ++k)
-      write_frame_obj(frame_paths[k], run.frames[k], run.closed.triangles, k, static_cast<double>(k) / (o.frames - 1),
-                      run.seamless ? &run.overlay.uv : nullptr, &run.refinement.triangles);
-  };
-  std::future<void> second = std::async(o.threads > 1 ? std::launch::async : std::launch::deferred, [&] {
-    frames_obj(0, half);
-    // The correspondence file lends the refinement's exact vertices (the
-    // largest table; nothing on this thread's partner reads them) rather
-    // than copying them.
-    run.correspondence_file.vertices = std::move(run.refinement.vertices);
-    run.refinement.vertices.clear();
-    write_correspondence(correspondence_path, run.correspondence_file);
-    run.refinement.vertices = std::move(run.correspondence_file.vertices);
-    run.correspondence_file.vertices.clear();
-  });  // (its future waits for the thread when destroyed, also on a throw below)
-  frames_obj(half, o.frames);
-  {
-    // The refinement's vertices, each with its point of the square (the
-    // two sides of a seam are two glTF vertices with equal positions and
-    // normals, as glTF splits vertices where the uv does), the checkerboard
-    // as material.
-    MorphMesh gl;
-    const std::size_t nv = run.closed_vertex.size();
-    gl.positions_a.resize(nv);
-    gl.positions_b.resize(nv);
-    gl.normals_a.resize(nv);
-    gl.normals_b.resize(nv);
-    for (std::size_t v = 0; v < nv; ++v) {
-      const std::uint32_t c = run.closed_vertex[v] == UINT32_MAX ? 0 : run.closed_vertex[v];
-      gl.positions_a[v] = run.closed.on_a[c];
-      gl.positions_b[v] = run.closed.on_b[c];
-      gl.normals_a[v] = run.frames.front().normals[c];
-      gl.normals_b[v] = run.frames.back().normals[c];
+    const auto f0 = std::chrono::steady_clock::now();
+    for (int k = 0; k < o.frames; ++k) {
+      const double t = static_cast<double>(k) / (o.frames - 1);
+      MorphFrame f;
+      f.points = frame_points(r.closed, t);
+      f.normals = frame_normals(r.closed, ends, r.normals_a, r.normals_b, f.points, t,
+                                k == 0 ? 0 : k == o.frames - 1 ? 1 : -1, o.normals);
+      write_frame_obj(frame_paths[static_cast<std::size_t>(k)], f, r.closed.triangles, k, t,
+                      r.seamless ? &r.overlay.uv : nullptr, &r.refinement.triangles);
     }
-    gl.triangles = run.refinement.triangles;
-    gl.uv = run.overlay.uv;
-    gl.texture_png = png_bytes(default_texture(512));
-    write_text_file(glb_path, glb_morph(gl));
-  }
-  second.get();
+    {
+      // The refinement's vertices, each with its point of the square (the
+      // two sides of a seam are two glTF vertices with equal positions and
+      // normals, as glTF splits vertices where the uv does), the
+      // checkerboard as material.
+      MorphMesh gl;
+      const std::size_t nv = r.closed_vertex.size();
+      gl.positions_a.resize(nv);
+      gl.positions_b.resize(nv);
+      gl.normals_a.resize(nv);
+      gl.normals_b.resize(nv);
+      for (std::size_t v = 0; v < nv; ++v) {
+        const std::uint32_t c = r.closed_vertex[v];
+        gl.positions_a[v] = r.closed.on_a[c];
+        gl.positions_b[v] = r.closed.on_b[c];
+        gl.normals_a[v] = r.normals_a[c];
+        gl.normals_b[v] = r.normals_b[c];
+      }
+      gl.triangles = r.refinement.triangles;
+      gl.uv = r.overlay.uv;
+      gl.texture_png = png_bytes(default_texture(512));
+      write_text_file(glb_path, glb_morph(gl));
+    }
+    frames_ms = ms_since(f0);
+  };
+  MorphRun run = run_morph(ma, mb, o, name, pictures_and_frames, false);
+  nlohmann::json j = nlohmann::json::parse(run.json);
+  // The correspondence file lends the refinement's exact vertices (the
+  // largest table) rather than copying them.
+  const auto t0 = std::chrono::steady_clock::now();
+  run.correspondence_file.vertices = std::move(run.refinement.vertices);
+  run.refinement.vertices.clear();
+  write_correspondence(correspondence_path, run.correspondence_file);
+  run.refinement.vertices = std::move(run.correspondence_file.vertices);
+  run.correspondence_file.vertices.clear();
+  j["timings_ms"]["frames_and_glb_while_checking"] = frames_ms;
   j["timings_ms"]["pictures_while_checking"] = pictures_ms;
   j["timings_ms"]["write_files"] = ms_since(t0);
   run.json = j.dump(2) + "\n";

@@ -154,9 +154,10 @@ std::vector<std::string> morph_files(const std::string& name);
 MorphRun make_morph(const ConnectedMesh& a, const ConnectedMesh& b, const MorphOptions& options = {},
                     const std::string& name = "A-B");
 
-// make_morph, then writes (the frame OBJs, the correspondence and the glb on
-// a second thread while the pictures render) in
-// out_dir (together or not at all): NAME.frame-K.obj for every frame (v,
+// make_morph, then writes in out_dir (together or not at all; the
+// pictures, the frame OBJs and the glb while the correspondence is checked
+// on the second thread, each frame made, written and dropped in turn, so
+// the returned run's `frames` is empty): NAME.frame-K.obj for every frame (v,
 // vn, f v//vn; K from 0), NAME.frames.png (the frames rendered side by
 // side from one camera, the square's checkerboard on every frame so the
 // correspondence shows) and NAME.morph.json (both maps' verdicts, the
