@@ -90,6 +90,12 @@ Cuts trees_through(const ConnectedMesh& a, const ConnectedMesh& b,
                       const std::vector<std::array<std::uint32_t, 2>>& landmarks) {
   Cuts c{consistent_landmark_trees(a, b, landmarks), {}};
   c.walk = tree_walk(a, c.trees.a, b, c.trees.b);
+  // Both discs opened and placed once here, so that a tree the drawing
+  // stage could not place is known before any map is drawn.
+  for (int s = 0; s < 2; ++s) {
+    const LandmarkTree& t = s == 0 ? c.trees.a : c.trees.b;
+    place_along_tree(split_chords(open_along_cut(s == 0 ? a : b, t.cut)).disc, t, c.walk);
+  }
   return c;
 }
 

@@ -383,6 +383,11 @@ MorphPlan plan_morph(const ConnectedMesh& ma, const ConnectedMesh& mb, const Mor
   } catch (const Unsupported& e) {
     plan.consistent = false;
     plan.seamed_because = e.what();
+  } catch (const InternalError& e) {
+    // A broken invariant of the consistent cuts is reported, and the morph
+    // falls back to the seamed one rather than failing.
+    plan.consistent = false;
+    plan.seamed_because = std::string("the consistent cuts failed a check (") + e.what() + "); please report it";
   }
   decide_alignment();  // with the pairs the augmentation added
   return plan;
