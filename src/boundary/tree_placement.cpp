@@ -219,6 +219,40 @@ TreeWalk tree_walk(const ConnectedMesh& a, const LandmarkTree& ta, const Connect
       TreeWalk tried = walk_from(a, ta, b, tb, leaf, w, minimum);
       if (tried.feasible) return tried;
     }
+  // Small trees (a cube's, say) whose edges are single mesh edges: lengths
+  // of 1 to 4 units per edge, the units summing to a power of two quarters,
+  // such that the corners fall on nodes (no pin needed).
+  if (E <= 7)
+    for (std::uint32_t leaf : leaves(ta)) {
+      std::size_t ia = 0;
+      const std::vector<Traversal> walk = traversals(walk_vertices(a, ta), ta, leaf, ia);
+      std::vector<std::int64_t> lambda(E, 1);
+      for (;;) {
+        const std::int64_t total = 2 * std::accumulate(lambda.begin(), lambda.end(), std::int64_t{0});  // walk, in units
+        const std::int64_t quarter = total / 4;
+        if (total % 4 == 0 && (quarter & (quarter - 1)) == 0 && kSideTicks % quarter == 0) {
+          std::int64_t at = 0;
+          int hits = 0;
+          for (const auto& t : walk) {
+            at += lambda[t.edge];
+            if (at == quarter || at == 2 * quarter || at == 3 * quarter) ++hits;
+          }
+          bool long_enough = true;
+          for (std::size_t e = 0; e < E; ++e)
+            long_enough = long_enough && lambda[e] * (kSideTicks / quarter) >= minimum[e];
+          if (hits == 3 && long_enough) {
+            std::vector<double> w(E);
+            for (std::size_t e = 0; e < E; ++e) w[e] = static_cast<double>(lambda[e]) / static_cast<double>(total / 2);
+            TreeWalk tried = walk_from(a, ta, b, tb, leaf, w, minimum);
+            if (tried.feasible && tried.pins.empty()) return tried;
+          }
+        }
+        std::size_t k = 0;
+        while (k < E && lambda[k] == 4) lambda[k++] = 1;
+        if (k == E) break;
+        ++lambda[k];
+      }
+    }
   throw Unsupported("tree_walk: every way round the trees puts a corner of the square on a tree edge with no vertex to "
                     "put there");
 }

@@ -374,7 +374,19 @@ MorphPlan plan_morph(const ConnectedMesh& ma, const ConnectedMesh& mb, const Mor
   if (!plan.consistent) return plan;
   // Both trees (augmented alike) and the walk they share.
   try {
-    ConsistentCuts cc = consistent_cuts(ma, mb, plan.landmarks, o.consistent);
+    // An automatic set the trees cannot be grown through loses its last
+    // pairs until they can (at least two); a given set is kept as it is.
+    auto grown = [&] {
+      for (;;) {
+        try {
+          return consistent_cuts(ma, mb, plan.landmarks, o.consistent);
+        } catch (const Unsupported&) {
+          if (!plan.automatic || plan.landmarks.size() <= 2) throw;
+          plan.landmarks.pop_back();
+        }
+      }
+    };
+    ConsistentCuts cc = grown();
     plan.landmarks = std::move(cc.landmarks);
     plan.added = std::move(cc.added);
     plan.rounds = std::move(cc.rounds);
