@@ -293,11 +293,29 @@ BoundaryPlacement place_along_tree(const Disc& disc, const LandmarkTree& tree, c
       if (pin.edge == e) pins.push_back(pin.offset);
     std::sort(pins.begin(), pins.end());
     pins.erase(std::unique(pins.begin(), pins.end()), pins.end());
+    // Each pin's vertex lies between the leftmost and the rightmost
+    // feasible choices (each leaving a tick per edge to its neighbouring
+    // pins and to the ends); the one nearest its offset is taken there.
+    const std::size_t m = pins.size();
+    std::vector<std::size_t> left(m), right(m);
+    for (std::size_t i = 0; i < m; ++i) {
+      const std::size_t lo = i == 0 ? 1 : left[i - 1] + 1;
+      std::size_t j = lo;
+      while (j < n && static_cast<std::int64_t>(n - j) > len - pins[i]) ++j;
+      if (i > 0) j = std::max(j, left[i - 1] + 1);
+      left[i] = j;
+    }
+    for (std::size_t i = m; i-- > 0;) {
+      std::size_t j = i + 1 == m ? n - 1 : right[i + 1] - 1;
+      while (j > 0 && static_cast<std::int64_t>(j) > pins[i] - (i == 0 ? 0 : 0)) --j;
+      right[i] = j;
+    }
     std::size_t last_j = 0;
     std::int64_t last_offset = 0;
-    for (const std::int64_t o : pins) {
+    for (std::size_t i = 0; i < m; ++i) {
+      const std::int64_t o = pins[i];
       std::size_t best = 0;
-      for (std::size_t j = last_j + 1; j < n; ++j) {
+      for (std::size_t j = std::max(last_j + 1, left[i]); j <= right[i] && j < n; ++j) {
         const bool fits = static_cast<std::int64_t>(j - last_j) <= o - last_offset &&
                           static_cast<std::int64_t>(n - j) <= len - o;
         if (fits && (best == 0 || std::llabs(off[j] - o) < std::llabs(off[best] - o))) best = j;
