@@ -548,3 +548,45 @@ TEST(SeamlessMorph, GlbCarriesUvAndPassesTheKhronosValidator) {
   EXPECT_NE(out.find("\"errors\":0"), std::string::npos) << out;
   fs::remove_all(dir);
 }
+
+// Every closed genus-0 mesh of CGAL's data set (the manifest's family) of
+// at most 6000 faces, morphed onto sphere.off with the automatic landmarks
+// (Tutte drawings, for time): seamless, 0 open edges, landmarks exact, the
+// correspondence with its seam claims verified. Seamed meshes (none today)
+// would be listed by name.
+TEST(SeamlessMorph, EverySmallGenusZeroMeshOfTheDataSetOntoTheSphere) {
+  const std::string data = CUTFOLD_DATA_DIR;
+  const ConnectedMesh sphere = load_connected_mesh(data + "/sphere.off");
+  std::ifstream manifest(CUTFOLD_MANIFEST);
+  std::string line;
+  int tried = 0;
+  std::vector<std::string> seamed;
+  while (std::getline(manifest, line)) {
+    std::istringstream s(line);
+    std::string family, file, genus;
+    s >> family >> file >> genus;
+    if (family != "closed" || genus != "0") continue;
+    const ConnectedMesh a = load_connected_mesh(data + "/" + file);
+    if (a.mesh().number_of_faces() > 6000) continue;
+    SCOPED_TRACE(file);
+    MorphOptions o;
+    o.frames = 2;
+    o.threads = 1;
+    o.unfold.drawing = DrawingMethod::Tutte;
+    o.unfold.weights = TutteWeights::MeanValue;
+    const MorphRun run = make_morph(a, sphere, o);
+    ++tried;
+    if (!run.seamless) {
+      seamed.push_back(file + ": " + run.seamed_because);
+      continue;
+    }
+    EXPECT_TRUE(run.correspondence.holds) << run.correspondence.problem;
+    EXPECT_EQ(run.open_edges, 0u);
+    EXPECT_EQ(run.landmark_error, 0.0);
+    expect_consistent(run);
+  }
+  EXPECT_GE(tried, 30);
+  std::string list;
+  for (const auto& x : seamed) list += "\n  " + x;
+  EXPECT_TRUE(seamed.empty()) << "seamed:" << list;
+}
