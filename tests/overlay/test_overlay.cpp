@@ -11,6 +11,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 #include <map>
 #include <random>
 
@@ -296,7 +297,12 @@ TEST(Morph, FramesRunFromAOntoBWithOneConnectivity) {
   MorphOptions o;
   o.frames = 4;
   o.picture_size = 64;
-  MorphRun run = morph(a, b, "s-t", out.string(), o);
+  const MorphRun written = morph(a, b, "s-t", out.string(), o);
+  EXPECT_TRUE(written.frames.empty()) << "morph() writes each frame and drops it";
+  // The frames in memory (make_morph keeps them; the same run otherwise).
+  MorphRun run = make_morph(a, b, o, "s-t");
+  run.frame_paths = written.frame_paths;
+  run.strip_path = written.strip_path;
   ASSERT_EQ(run.frames.size(), 4u);
   ASSERT_EQ(run.frame_paths.size(), 4u);
   for (const auto& p : run.frame_paths) EXPECT_TRUE(std::filesystem::exists(p)) << p;
@@ -319,9 +325,25 @@ TEST(Morph, FramesRunFromAOntoBWithOneConnectivity) {
   const std::string f0 = faces_of(run.frame_paths.front());
   EXPECT_FALSE(f0.empty());
   for (const auto& p : run.frame_paths) EXPECT_EQ(faces_of(p), f0) << p;
+  // The written frames are the ones in memory: the first OBJ's v lines.
+  {
+    std::ifstream in(run.frame_paths.front());
+    std::string line;
+    std::size_t v = 0;
+    while (std::getline(in, line))
+      if (line.rfind("v ", 0) == 0) {
+        std::istringstream w(line.substr(2));
+        std::array<double, 3> x{};
+        w >> x[0] >> x[1] >> x[2];
+        ASSERT_LT(v, run.frames.front().points.size());
+        EXPECT_EQ(x, run.frames.front().points[v]) << v;
+        ++v;
+      }
+    EXPECT_EQ(v, run.frames.front().points.size());
+  }
   // Linear normals differ from the frames' only in between.
   o.normals = NormalInterpolation::Linear;
-  MorphRun lin = morph(a, b, "s-t", out.string(), o);
+  MorphRun lin = make_morph(a, b, o, "s-t");
   EXPECT_EQ(lin.frames.front().normals, run.frames.front().normals);
   EXPECT_EQ(lin.frames.back().normals, run.frames.back().normals);
   EXPECT_NE(lin.frames[1].normals, run.frames[1].normals);
