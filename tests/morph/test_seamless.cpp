@@ -404,6 +404,18 @@ TEST(SeamlessMorph, TamperedSeamsAndLandmarksAreRefused) {
   std::ofstream(dir / "changed.correspondence") << changed;
   const Correspondence back = read_correspondence((dir / "changed.correspondence").string());
   EXPECT_FALSE(verify_correspondence(a, b, back).holds);
+  // One digit of a seam interval's record changed: refused.
+  {
+    std::string seam = text;
+    const auto s_at = seam.find("\ns ");
+    ASSERT_NE(s_at, std::string::npos);
+    const auto d = seam.find_first_of("123456789", s_at + 3);
+    seam[d] = seam[d] == '9' ? '8' : static_cast<char>(seam[d] + 1);
+    std::ofstream(dir / "seam.correspondence") << seam;
+    const CorrespondenceVerdict v = verify_correspondence(a, b, read_correspondence((dir / "seam.correspondence").string()));
+    EXPECT_FALSE(v.holds);
+    EXPECT_NE(v.problem.find("seam"), std::string::npos) << v.problem;
+  }
   std::string v1 = text;
   v1[text.find('2')] = '1';
   std::ofstream(dir / "v1.correspondence") << v1;
