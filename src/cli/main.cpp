@@ -18,6 +18,7 @@
 
 #include "batch.hpp"
 #include "cutfold/certify/uv_map.hpp"
+#include "cutfold/io/output_set.hpp"
 #include "cutfold/io/read_uv_map.hpp"
 #include "cutfold/error.hpp"
 #include "cutfold/render/render.hpp"
@@ -266,6 +267,18 @@ std::string describe_overlap(const UvMapVerdict& v, const ChartOverlap& o) {
 
 int run_certify(const std::string& file, const std::string& exact, const std::string& picture, bool json,
                 bool quality) {
+  // The picture goes through an output set like every other output: never
+  // onto an input (the OBJ, the side file), staged, moved into place whole.
+  std::unique_ptr<OutputSet> picture_out;
+  if (!picture.empty()) {
+    const std::filesystem::path p(picture);
+    OutputSetOptions po;
+    po.inputs = {file};
+    if (!exact.empty()) po.inputs.push_back(exact);
+    const std::string dir = p.has_parent_path() ? p.parent_path().string() : std::string(".");
+    picture_out = std::make_unique<OutputSet>(dir, p.filename().string(),
+                                              std::vector<std::string>{p.filename().string()}, po);
+  }
   UvMap map = read_uv_map(file);
   if (!exact.empty()) read_exact_uv(exact, map);
   UvMapVerdict v = certify_uv_map(map);
@@ -286,7 +299,9 @@ int run_certify(const std::string& file, const std::string& exact, const std::st
       if (f & UvMapVerdict::kFaceBad) colour[t] = {220, 30, 30};
       if (f) marked.push_back(static_cast<std::uint32_t>(t));
     }
-    write_png(picture, render_uv_layout(map.uv, v.triangle_uv, colour, marked));
+    const std::string name = std::filesystem::path(picture).filename().string();
+    write_png(picture_out->stage(name), render_uv_layout(map.uv, v.triangle_uv, colour, marked));
+    picture_out->commit(name);
   }
   if (json) {
     nlohmann::json j;

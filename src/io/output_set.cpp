@@ -29,7 +29,7 @@ OutputSet::OutputSet(std::string dir, std::string name, std::vector<std::string>
     for (const auto& in : options_.inputs) {
       std::error_code e2;
       if (!in.empty() && fs::exists(in, e2) && fs::exists(p, e2) && fs::equivalent(p, in, e2) && !e2)
-        throw IoError(p + ": is the input file " + in + "; choose another --out folder (nothing was written)",
+        throw IoError(p + ": is the input file " + in + "; choose another output folder or name (nothing was written)",
                       Location{p});
     }
   }

@@ -183,7 +183,28 @@ TEST(Cli, CertifyExitCodeIsZeroIffInjective) {
   CommandResult j = run("certify --json " + bad.string());
   EXPECT_NE(j.out.find("\"injective\": false"), std::string::npos);
   EXPECT_EQ(run("certify /nonexistent.obj").code, 3);
-  for (const auto& f : {good, bad, pic}) fs::remove(f);
+  // --picture onto the input itself (or through a link to it) is refused
+  // before any work, and the input is left as it was.
+  std::ifstream before_in(bad);
+  const std::string before((std::istreambuf_iterator<char>(before_in)), std::istreambuf_iterator<char>());
+  const fs::path link = temp("bad-link.obj");
+  fs::remove(link);
+  fs::create_symlink(bad, link);
+  for (const fs::path& target : {bad, link}) {
+    CommandResult self = run("certify " + bad.string() + " --picture " + target.string());
+    EXPECT_EQ(self.code, 3) << self.out;
+    EXPECT_NE(self.out.find("is the input file"), std::string::npos) << self.out;
+    std::ifstream after_in(bad);
+    const std::string after((std::istreambuf_iterator<char>(after_in)), std::istreambuf_iterator<char>());
+    EXPECT_EQ(after, before) << "the input OBJ was overwritten";
+  }
+  // A picture next to the input, by a relative name, lands whole.
+  const int rel = std::system(("cd " + bad.parent_path().string() + " && " + std::string(CUTFOLD_CLI) + " certify " +
+                               bad.filename().string() + " --picture rel-picture.png >/dev/null 2>&1").c_str());
+  EXPECT_EQ(WEXITSTATUS(rel), 10);
+  EXPECT_TRUE(fs::exists(bad.parent_path() / "rel-picture.png"));
+  fs::remove(bad.parent_path() / "rel-picture.png");
+  for (const auto& f : {good, bad, pic, link}) fs::remove(f);
 }
 
 // certify --quality: the isometric square measures 1; the folded map has a
