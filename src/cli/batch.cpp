@@ -194,6 +194,21 @@ int run_batch(const BatchArgs& a) {
   std::vector<Input> pending;
   for (const Input& in : inputs)
     if (!done.count({in.index, in.file})) pending.push_back(in);
+  // A torn last line (a run killed while appending) is cut off before new
+  // lines are appended, so it cannot swallow the first of them; its input,
+  // not done, runs again.
+  if (fs::exists(results, ec)) {
+    std::ifstream prev(results, std::ios::binary);
+    const std::string text((std::istreambuf_iterator<char>(prev)), std::istreambuf_iterator<char>());
+    if (!text.empty() && text.back() != '\n') {
+      const auto nl = text.rfind('\n');
+      fs::resize_file(results, nl == std::string::npos ? 0 : nl + 1, ec);
+      if (ec) throw IoError("batch: cannot cut the torn last line of " + quote_input(results.string()) + ": " +
+                                ec.message(), {results.string()});
+      std::cerr << "cutfold: note: the last line of " << results.string() << " was torn (a run was stopped while "
+                << "writing it); it was cut off and its input runs again\n";
+    }
+  }
   std::ofstream sink(results, std::ios::app);
   if (!sink) throw IoError("batch: cannot append to " + quote_input(results.string()), {results.string()});
   const bool tty = isatty(STDERR_FILENO);

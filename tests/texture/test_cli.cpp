@@ -490,6 +490,30 @@ TEST(Cli, BatchOverTheDataSetResumesAndShards) {
   EXPECT_EQ(r.code, 0) << r.out;
   EXPECT_NE(r.out.find(", 0 run now"), std::string::npos) << r.out;
   EXPECT_EQ(batch_lines(dir).size(), inputs);
+  // A torn last line (a killed run) is cut off at the next resume, and its
+  // input runs again: every line parses, one per input.
+  {
+    const fs::path results = dir / "results.jsonl";
+    std::ifstream in(results);
+    std::vector<std::string> all;
+    for (std::string l; std::getline(in, l);) all.push_back(l);
+    in.close();
+    std::ofstream out(results, std::ios::trunc);
+    for (std::size_t k = 0; k + 1 < all.size(); ++k) out << all[k] << "\n";
+    out << all.back().substr(0, all.back().size() / 2);  // half of the last line, no newline
+    out.close();
+    r = run("batch " + list.string() + " --out " + dir.string() + " --jobs 2 --command info");
+    EXPECT_EQ(r.code, 0) << r.out;
+    EXPECT_NE(r.out.find("was torn"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find(", 1 run now"), std::string::npos) << r.out;
+    std::ifstream again(results);
+    std::size_t parsed = 0;
+    for (std::string l; std::getline(again, l);) {
+      EXPECT_FALSE(nlohmann::json::parse(l, nullptr, false).is_discarded()) << l;
+      ++parsed;
+    }
+    EXPECT_EQ(parsed, inputs);
+  }
   // Two shards cover the list exactly once.
   std::multiset<std::size_t> covered;
   for (int k = 1; k <= 2; ++k) {
