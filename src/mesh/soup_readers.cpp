@@ -353,6 +353,13 @@ void read_off(PolygonSoup& soup, const std::string& text) {
     for (std::int64_t j = 0; j < k; ++j) idx.push_back(lt.integer(tk[1 + j], "vertex index"));
     add_polygon(soup, idx, lt.line());  // values after the k indices: a face colour
   }
+  // More data after the declared faces is ignored, as other readers do
+  // (CGAL's own prim.off has a face beyond its header's count), but never
+  // without a word: a header that undercounts drops faces (a closed
+  // surface read as open).
+  if (lt.next_line(tk))
+    soup.notices.push_back("line " + std::to_string(lt.line()) + " and after: data after the " + std::to_string(nf) +
+                           " faces the header declares, ignored (if they are faces, the header undercounts them)");
 }
 
 // ---------------------------------------------------------------- OBJ

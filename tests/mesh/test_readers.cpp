@@ -263,3 +263,19 @@ TEST(Readers, PlyPropertyNamesAreQuotedInMessages) {
                                     "property float y\nproperty float z\nend_header\nzz 0 0\n");
   for (unsigned char c : std::string(e.what())) EXPECT_TRUE(c >= 0x20 && c < 0x7f) << e.what();
 }
+
+// A closed tetrahedron whose header counts 2 of its 4 faces: the extra
+// faces are ignored as other readers do (CGAL's prim.off relies on it), but
+// the soup says so, naming the line.
+TEST(Readers, OffFacesBeyondTheHeaderCountAreNamed) {
+  const std::string tet = "OFF\n4 2 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 2 1\n3 0 1 3\n3 1 2 3\n3 0 3 2\n";
+  const auto s = parse_polygon_soup("tet.off", tet);
+  EXPECT_EQ(s.polygon_count(), 2u);
+  ASSERT_EQ(s.notices.size(), 1u);
+  EXPECT_NE(s.notices[0].find("line 9 and after"), std::string::npos) << s.notices[0];
+  EXPECT_NE(s.notices[0].find("after the 2 faces the header declares"), std::string::npos) << s.notices[0];
+  // Declared exactly: no notice.
+  const auto exact = parse_polygon_soup("tet.off", "OFF\n4 4 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 2 1\n3 0 1 3\n3 1 2 3\n3 0 3 2\n\n# end\n");
+  EXPECT_EQ(exact.polygon_count(), 4u);
+  EXPECT_TRUE(exact.notices.empty());
+}
