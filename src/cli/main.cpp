@@ -181,9 +181,12 @@ int run_texture(const std::string& file, const std::string& out, const TextureAr
   std::cout << "certified bijective (" << c.arithmetic << ", " << run.result.drawing.bits << " bits): " << c.positive
             << " of " << c.faces_checked << " faces positively oriented (exact), boundary simple and counter-clockwise\n";
   if (!run.exact_uv_path.empty())
-    std::cout << "doubles could not hold it: the OBJ has the nearest doubles ("
-              << (run.result.double_certificate.bijective ? "which also certify" : "which do not certify")
-              << "), the exact coordinates are in " << run.exact_uv_path << "\n";
+    std::cout << (run.result.double_certificate.bijective
+                      ? "the map was certified in big floats; its nearest doubles, in the OBJ, certify as well; the "
+                        "exact coordinates are also in "
+                      : "doubles cannot hold the map: the OBJ has its nearest doubles, which do not certify; the "
+                        "certified exact coordinates are in ")
+              << run.exact_uv_path << "\n";
   std::cout << "float32: " << (run.result.float32_bijective ? "certified bijective" : "NOT bijective")
             << (run.result.float32_written ? " (the written uv are float32 values)" : "") << "\n";
   std::cout << "quality: L2 stretch " << q.l2_stretch << ", Linf " << q.linf_stretch << ", area distortion "

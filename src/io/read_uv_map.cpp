@@ -43,7 +43,7 @@ std::int64_t index(const std::string& file, std::int64_t line, std::string_view 
 }  // namespace
 
 UvMap read_uv_map(const std::string& path) {
-  if (std::filesystem::is_directory(path)) throw IoError(path + ": is a folder, not a file", Location{path});
+  require_regular_file(path);
   std::ifstream in(path, std::ios::binary);
   if (!in) throw IoError(path + ": cannot open for reading", Location{path});
   std::ostringstream ss;
@@ -118,7 +118,7 @@ UvMap read_uv_map(const std::string& path) {
 }
 
 void read_exact_uv(const std::string& path, UvMap& map) {
-  if (std::filesystem::is_directory(path)) throw IoError(path + ": is a folder, not a file", Location{path});
+  require_regular_file(path);
   std::ifstream in(path, std::ios::binary);
   if (!in) throw IoError(path + ": cannot open for reading", Location{path});
   std::string l;

@@ -784,8 +784,18 @@ PolygonSoup parse_polygon_soup(const std::string& name, const std::string& bytes
   return soup;
 }
 
+void require_regular_file(const std::string& path) {
+  std::error_code ec;
+  const auto st = std::filesystem::status(path, ec);
+  if (ec || !std::filesystem::exists(st)) return;
+  if (std::filesystem::is_directory(st)) throw IoError(path + ": is a folder, not a file", Location{path});
+  // A device or a pipe (a link to /dev/zero, say) has no end to read to.
+  if (!std::filesystem::is_regular_file(st))
+    throw IoError(path + ": is not a regular file (a device, pipe or socket); cutfold reads files only", Location{path});
+}
+
 PolygonSoup read_polygon_soup(const std::string& path) {
-  if (std::filesystem::is_directory(path)) throw IoError(path + ": is a folder, not a file", Location{path});
+  require_regular_file(path);
   std::ifstream in(path, std::ios::binary);
   if (!in) throw IoError(path + ": cannot open for reading", Location{path, -1, -1, -1});
   std::ostringstream ss;

@@ -98,7 +98,7 @@ void records(TextWriter& o, const Correspondence& c) {
 
 class Reader {
  public:
-  explicit Reader(const std::string& path) : path_(path), in_(path, std::ios::binary) {
+  explicit Reader(const std::string& path) : path_((require_regular_file(path), path)), in_(path, std::ios::binary) {
     if (!in_) throw IoError("read_correspondence: cannot open " + quote_input(path), {path});
   }
   // The next line's tokens; false at the end of the file.

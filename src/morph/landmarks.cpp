@@ -30,6 +30,7 @@ std::vector<std::uint32_t> vertex_of_point(const ConnectedMesh& m) {
 }  // namespace
 
 LandmarkFile read_landmarks(const std::string& path) {
+  require_regular_file(path);
   std::ifstream in(path, std::ios::binary);
   if (!in) throw IoError("read_landmarks: cannot open " + quote_input(path), {path});
   LandmarkFile f;

@@ -279,3 +279,19 @@ TEST(Readers, OffFacesBeyondTheHeaderCountAreNamed) {
   EXPECT_EQ(exact.polygon_count(), 4u);
   EXPECT_TRUE(exact.notices.empty());
 }
+
+// A link to a device is refused before anything is read (a link to
+// /dev/zero once read 2 GB before running out of memory).
+TEST(Readers, DevicesAndPipesAreRefusedBeforeReading) {
+  const auto link = std::filesystem::temp_directory_path() / "cutfold-zero.off";
+  std::filesystem::remove(link);
+  std::filesystem::create_symlink("/dev/zero", link);
+  try {
+    read_polygon_soup(link.string());
+    ADD_FAILURE() << "no error";
+  } catch (const IoError& e) {
+    EXPECT_NE(std::string(e.what()).find("not a regular file"), std::string::npos) << e.what();
+  }
+  std::filesystem::remove(link);
+  EXPECT_THROW(read_polygon_soup("/dev/null"), IoError);
+}

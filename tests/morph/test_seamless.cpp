@@ -508,6 +508,8 @@ TEST(SeamlessMorph, BadLandmarkFilesAreParseErrorsWithTheirLine) {
     }
   }
   EXPECT_THROW(read_landmarks((dir / "missing.txt").string()), IoError);
+  EXPECT_THROW(read_landmarks("/dev/zero"), IoError) << "a device has no end to read to";
+  EXPECT_THROW(read_correspondence("/dev/zero"), IoError);
   // Pairs given in code name their position.
   MorphOptions o;
   o.landmarks.pairs = {{0, 1}, {1, 2}, {2, 99}};

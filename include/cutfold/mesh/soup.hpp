@@ -67,6 +67,11 @@ class ObjLines {
 // Unsupported (unknown extension; binary OFF with per-vertex colours). Cost: linear in file size.
 PolygonSoup read_polygon_soup(const std::string& path);
 
+// Throws IoError unless path names a regular file (after links) or nothing
+// (then opening it reports the error): a folder, device, pipe or socket has
+// no content to read, or none that ends. Every reader of a file calls it.
+void require_regular_file(const std::string& path);
+
 // The same, from bytes already in memory; `name` is used in messages and to
 // pick the format by extension.
 PolygonSoup parse_polygon_soup(const std::string& name, const std::string& bytes);
