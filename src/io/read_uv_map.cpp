@@ -37,6 +37,9 @@ double number(const std::string& file, std::int64_t line, std::string_view t) {
 std::int64_t index(const std::string& file, std::int64_t line, std::string_view t, std::size_t count) {
   std::int64_t v = 0;
   if (!parse_integer(t, v) || v == 0) fail(file, line, "expected an index, found " + quote_input(t));
+  if (v < 0 && static_cast<std::int64_t>(count) + v < 0)
+    fail(file, line, "the index " + std::to_string(v) + " counts back past the first element: only " +
+                         std::to_string(count) + " are read by this line");
   return v > 0 ? v - 1 : static_cast<std::int64_t>(count) + v;
 }
 

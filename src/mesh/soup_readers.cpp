@@ -207,12 +207,15 @@ void check_count(const std::string& name, std::int64_t line, const char* what, s
                    std::to_string(remaining) + " bytes follow");
 }
 
-void add_polygon(PolygonSoup& soup, const std::vector<std::int64_t>& idx, std::int64_t line) {
+// `base`: how the file numbers its vertices (0 for OFF and PLY, 1 for
+// OBJ), for the message; indices in idx are 0-based.
+void add_polygon(PolygonSoup& soup, const std::vector<std::int64_t>& idx, std::int64_t line, int base = 0) {
   for (std::int64_t i : idx) {
     if (i < 0 || static_cast<std::uint64_t>(i) >= soup.points.size() || i > UINT32_MAX)
       throw BadIndex(soup.source + ":" + std::to_string(line) + ": face " +
-                         std::to_string(soup.polygon_count()) + " refers to vertex " + std::to_string(i) +
-                         " but there are " + std::to_string(soup.points.size()) + " vertices",
+                         std::to_string(soup.polygon_count()) + " refers to vertex " + std::to_string(i + base) +
+                         (base == 1 ? " (numbered from 1)" : "") + " but there are " +
+                         std::to_string(soup.points.size()) + " vertices",
                      Location{soup.source, line, static_cast<std::int64_t>(soup.polygon_count()), i});
     soup.indices.push_back(static_cast<std::uint32_t>(i));
   }
@@ -407,6 +410,10 @@ void read_obj(PolygonSoup& soup, const std::string& text) {
         if (!parse_integer(t.substr(0, t.find('/')), v) || v == 0)
           parse_fail(soup.source, line, "expected a vertex index, found " + quote_input(t));
         // 1-based; negative counts back from the last vertex read so far.
+        if (v < 0 && static_cast<std::int64_t>(soup.points.size()) + v < 0)
+          parse_fail(soup.source, line,
+                     "the vertex index " + std::to_string(v) + " counts back past the first vertex: only " +
+                         std::to_string(soup.points.size()) + " vertices are read by this line");
         idx.push_back(v > 0 ? v - 1 : static_cast<std::int64_t>(soup.points.size()) + v);
       }
       faces.push_back(idx);
@@ -414,7 +421,7 @@ void read_obj(PolygonSoup& soup, const std::string& text) {
     }
     // vt, vn, l, p, g, o, s, usemtl, mtllib, ...: not needed for the surface.
   }
-  for (std::size_t f = 0; f < faces.size(); ++f) add_polygon(soup, faces[f], lines[f]);
+  for (std::size_t f = 0; f < faces.size(); ++f) add_polygon(soup, faces[f], lines[f], 1);
 }
 
 // ---------------------------------------------------------------- PLY

@@ -295,3 +295,23 @@ TEST(Readers, DevicesAndPipesAreRefusedBeforeReading) {
   std::filesystem::remove(link);
   EXPECT_THROW(read_polygon_soup("/dev/null"), IoError);
 }
+
+// OBJ indices are named as the file numbers them (from 1), and a negative
+// index that counts back past the first vertex is an error naming it.
+TEST(Readers, ObjIndicesAreNamedAsTheFileNumbersThem) {
+  const std::string v3 = "v 0 0 0\nv 1 0 0\nv 0 1 0\n";
+  const BadIndex e = expect_throw<BadIndex>("a.obj", v3 + "f 1 2 4\n");
+  EXPECT_NE(std::string(e.what()).find("refers to vertex 4 (numbered from 1) but there are 3 vertices"), std::string::npos)
+      << e.what();
+  EXPECT_EQ(e.where().line, 4);
+  const ParseError n = expect_throw<ParseError>("a.obj", v3 + "f 1 2 -4\n");
+  EXPECT_NE(std::string(n.what()).find("-4 counts back past the first vertex: only 3"), std::string::npos) << n.what();
+  EXPECT_EQ(n.where().line, 4);
+  // Negative indices within range resolve to what they count back to.
+  const auto s = parse_polygon_soup("a.obj", v3 + "f -3 -2 -1\n");
+  ASSERT_EQ(s.polygon_count(), 1u);
+  EXPECT_EQ(s.indices, (std::vector<std::uint32_t>{0, 1, 2}));
+  // OFF numbers from 0, as its message says.
+  const BadIndex o = expect_throw<BadIndex>("a.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 3\n");
+  EXPECT_NE(std::string(o.what()).find("refers to vertex 3 but there are 3 vertices"), std::string::npos) << o.what();
+}
