@@ -190,6 +190,28 @@ TreeWalk walk_from(const ConnectedMesh& a, const LandmarkTree& ta, const Connect
 
 }  // namespace
 
+std::int64_t uv_tick(const std::array<double, 2>& uv) {
+  const double S = static_cast<double>(kSideTicks);
+  if (uv[1] == 0) return static_cast<std::int64_t>(uv[0] * S);
+  if (uv[0] == 1) return kSideTicks + static_cast<std::int64_t>(uv[1] * S);
+  if (uv[1] == 1) return 3 * kSideTicks - static_cast<std::int64_t>(uv[0] * S);
+  return (4 * kSideTicks - static_cast<std::int64_t>(uv[1] * S)) % (4 * kSideTicks);
+}
+
+std::vector<std::int64_t> glued_ticks(const std::vector<SeamInterval>& seams, std::int64_t t) {
+  std::vector<std::int64_t> out;
+  const std::int64_t P = 4 * kSideTicks;
+  for (const SeamInterval& s : seams)
+    for (int side = 0; side < 2; ++side) {
+      const std::int64_t from = side == 0 ? s.forward : s.backward, to = side == 0 ? s.backward : s.forward;
+      std::int64_t x = t - from;
+      if (x < 0 && t == 0) x = P - from;
+      if (x < 0 || x > s.length) continue;
+      out.push_back((to + s.length - x) % P);
+    }
+  return out;
+}
+
 TreeWalk tree_walk(const ConnectedMesh& a, const LandmarkTree& ta, const ConnectedMesh& b, const LandmarkTree& tb) {
   if (ta.edges.size() != tb.edges.size() || ta.node.size() != tb.node.size())
     throw InternalError("tree_walk: the trees differ in size");

@@ -29,6 +29,7 @@
 #include "cutfold/io/write_texture.hpp"
 #include "cutfold/render/image.hpp"
 #include "cutfold/render/render.hpp"
+#include "cutfold/topology/topology.hpp"
 
 namespace cutfold {
 namespace {
@@ -325,12 +326,7 @@ struct MorphPlan {
   std::vector<ConsistentRound> rounds;   // the augmentation's rounds
 };
 
-std::int64_t genus_of(const ConnectedMesh& m) {
-  const SurfaceMesh& s = m.mesh();
-  const auto chi = static_cast<std::int64_t>(s.number_of_vertices()) - static_cast<std::int64_t>(s.number_of_edges()) +
-                   static_cast<std::int64_t>(s.number_of_faces());
-  return (2 - chi) / 2;
-}
+std::int64_t genus_of(const ConnectedMesh& m) { return topology_of(m.surface()).genus; }
 
 MorphPlan plan_morph(const ConnectedMesh& ma, const ConnectedMesh& mb, const MorphOptions& o) {
   MorphPlan plan;
@@ -338,12 +334,13 @@ MorphPlan plan_morph(const ConnectedMesh& ma, const ConnectedMesh& mb, const Mor
   plan.landmarks = landmark_vertices(lf.pairs, ma, mb, lf.path.empty() ? nullptr : &lf);
   const std::string named = lf.path.empty() ? std::string("the landmarks") : quote_input(lf.path);
   const Location where{lf.path.empty() ? std::string("landmarks") : lf.path};
-  const bool genus0 = ma.closed() && mb.closed() && genus_of(ma) == 0 && genus_of(mb) == 0;
+  const std::int64_t genus_a = genus_of(ma), genus_b = genus_of(mb);
+  const bool genus0 = ma.closed() && mb.closed() && genus_a == 0 && genus_b == 0;
   if (o.seams == SeamMode::Consistent) {
     if (!genus0) {
       plan.seamed_because = std::string("consistent cuts are made for closed genus-0 surfaces; ") +
                             (ma.closed() && mb.closed()
-                                 ? "the genera are " + std::to_string(genus_of(ma)) + " and " + std::to_string(genus_of(mb))
+                                 ? "the genera are " + std::to_string(genus_a) + " and " + std::to_string(genus_b)
                                  : std::string("a surface has boundary")) +
                             ", so each surface is cut on its own and the map is continuous away from the seams only";
     } else if (plan.landmarks.size() == 1) {
@@ -405,23 +402,6 @@ MorphPlan plan_morph(const ConnectedMesh& ma, const ConnectedMesh& mb, const Mor
   return plan;
 }
 
-// The seam map on ticks: the points glued to tick t (one inside an
-// interval, one per interval at an interval's end; none outside).
-std::vector<std::int64_t> glued_to(const std::vector<SeamInterval>& seams, std::int64_t t) {
-  std::vector<std::int64_t> out;
-  const std::int64_t P = 4 * kSideTicks;
-  for (const SeamInterval& s : seams) {
-    for (int side = 0; side < 2; ++side) {
-      const std::int64_t from = side == 0 ? s.forward : s.backward, to = side == 0 ? s.backward : s.forward;
-      std::int64_t x = t - from;
-      if (x < 0 && t == 0) x = P - from;  // tick 0 is also the perimeter's end
-      if (x < 0 || x > s.length) continue;
-      out.push_back((to + s.length - x) % P);
-    }
-  }
-  return out;
-}
-
 // Per overlay point on the square's boundary (a boundary vertex of A's or
 // B's disc: no crossing lies there, proofs/seamless_correspondence.md §4)
 // the points glued to it by the seam map; `closed` the refinement with
@@ -434,19 +414,11 @@ void weld_seams(MorphRun& run) {
   std::vector<char> bnd_a(run.a.disc.vertex_count(), 0), bnd_b(run.b.disc.vertex_count(), 0);
   for (auto v : run.a.disc.boundary()) bnd_a[v] = 1;
   for (auto v : run.b.disc.boundary()) bnd_b[v] = 1;
-  // A boundary point's tick: its uv are exact multiples of 2^-24.
-  auto tick_of = [](const std::array<double, 2>& uv) {
-    const double S = static_cast<double>(kSideTicks);
-    if (uv[1] == 0) return static_cast<std::int64_t>(uv[0] * S);
-    if (uv[0] == 1) return kSideTicks + static_cast<std::int64_t>(uv[1] * S);
-    if (uv[1] == 1) return 3 * kSideTicks - static_cast<std::int64_t>(uv[0] * S);
-    return (4 * kSideTicks - static_cast<std::int64_t>(uv[1] * S)) % (4 * kSideTicks);
-  };
   std::map<std::int64_t, std::uint32_t> at;
   for (std::uint32_t p = 0; p < ov.origin.size(); ++p) {
     const auto& o = ov.origin[p];
-    if (o.kind == OverlayPointOrigin::AVertex && bnd_a[o.a0]) at.emplace(tick_of(run.a.drawing.uv[o.a0]), p);
-    if (o.kind == OverlayPointOrigin::BVertex && bnd_b[o.b0]) at.emplace(tick_of(run.b.drawing.uv[o.b0]), p);
+    if (o.kind == OverlayPointOrigin::AVertex && bnd_a[o.a0]) at.emplace(uv_tick(run.a.drawing.uv[o.a0]), p);
+    if (o.kind == OverlayPointOrigin::BVertex && bnd_b[o.b0]) at.emplace(uv_tick(run.b.drawing.uv[o.b0]), p);
   }
   std::vector<std::uint32_t> rep(ov.origin.size());
   std::iota(rep.begin(), rep.end(), 0u);
@@ -455,7 +427,7 @@ void weld_seams(MorphRun& run) {
     return x;
   };
   for (const auto& [t, p] : at)
-    for (std::int64_t g : glued_to(run.seams, t)) {
+    for (std::int64_t g : glued_ticks(run.seams, t)) {
       const auto twin = at.find(g);
       if (twin == at.end())
         throw InternalError("morph: the refinement's boundary point at tick " + std::to_string(t) +
@@ -503,37 +475,37 @@ std::size_t open_edges_of(const std::vector<std::array<std::uint32_t, 3>>& tris)
 // are the eigenvalues of G_A^-1 G_B, G = J^T J. Weights: the triangle's
 // area on A (its area in the square times sqrt(det G_A)).
 void composed_distortion(MorphRun& run) {
-  auto metric = [](const Disc& disc, const Drawing& d, std::uint32_t f) {
+  // Per disc triangle, once: G (3 entries) and its area in the square; the
+  // surface's area summed on the way.
+  auto metrics = [](const Disc& disc, const Drawing& d, double& area) {
     const auto& D = disc.data();
-    const auto& t = D.triangles[f];
-    const auto &p0 = D.points[D.surface_vertex[t[0]]], &p1 = D.points[D.surface_vertex[t[1]]],
-               &p2 = D.points[D.surface_vertex[t[2]]];
-    const auto &u0 = d.uv[t[0]], &u1 = d.uv[t[1]], &u2 = d.uv[t[2]];
-    const double a = u1[0] - u0[0], b = u2[0] - u0[0], c = u1[1] - u0[1], e = u2[1] - u0[1];
-    const double det = a * e - b * c;
-    std::array<double, 3> G{0, 0, 0};  // G = J^T J, J = [p1 - p0, p2 - p0] M^-1
-    if (det == 0) return std::array<double, 4>{0, 0, 0, 0};
-    const Vec3 x1 = sub(p1, p0), x2 = sub(p2, p0);
-    // M^-1 = [e -b; -c a] / det
-    const Vec3 Ju = add(scaled(x1, e / det), scaled(x2, -c / det)), Jv = add(scaled(x1, -b / det), scaled(x2, a / det));
-    G = {dot(Ju, Ju), dot(Ju, Jv), dot(Jv, Jv)};
-    return std::array<double, 4>{G[0], G[1], G[2], std::fabs(det) / 2};
+    std::vector<std::array<double, 4>> out(D.triangles.size(), std::array<double, 4>{0, 0, 0, 0});
+    area = 0;
+    for (std::size_t f = 0; f < D.triangles.size(); ++f) {
+      const auto& t = D.triangles[f];
+      const auto &p0 = D.points[D.surface_vertex[t[0]]], &p1 = D.points[D.surface_vertex[t[1]]],
+                 &p2 = D.points[D.surface_vertex[t[2]]];
+      const auto &u0 = d.uv[t[0]], &u1 = d.uv[t[1]], &u2 = d.uv[t[2]];
+      const double a = u1[0] - u0[0], b = u2[0] - u0[0], c = u1[1] - u0[1], e = u2[1] - u0[1];
+      const double det = a * e - b * c;
+      if (det == 0) continue;
+      // J = [p1 - p0, p2 - p0] M^-1, M^-1 = [e -b; -c a] / det; G = J^T J.
+      const Vec3 x1 = sub(p1, p0), x2 = sub(p2, p0);
+      const Vec3 Ju = add(scaled(x1, e / det), scaled(x2, -c / det)), Jv = add(scaled(x1, -b / det), scaled(x2, a / det));
+      out[f] = {dot(Ju, Ju), dot(Ju, Jv), dot(Jv, Jv), std::fabs(det) / 2};
+      area += out[f][3] * std::sqrt(std::max(0.0, out[f][0] * out[f][2] - out[f][1] * out[f][1]));
+    }
+    return out;
   };
   const auto& ov = run.overlay;
   double area_a = 0, area_b = 0;
-  for (std::uint32_t f = 0; f < run.a.disc.triangles().size(); ++f) {
-    const auto g = metric(run.a.disc, run.a.drawing, f);
-    area_a += g[3] * std::sqrt(std::max(0.0, g[0] * g[2] - g[1] * g[1]));
-  }
-  for (std::uint32_t f = 0; f < run.b.disc.triangles().size(); ++f) {
-    const auto g = metric(run.b.disc, run.b.drawing, f);
-    area_b += g[3] * std::sqrt(std::max(0.0, g[0] * g[2] - g[1] * g[1]));
-  }
+  const std::vector<std::array<double, 4>> GA = metrics(run.a.disc, run.a.drawing, area_a);
+  const std::vector<std::array<double, 4>> GB = metrics(run.b.disc, run.b.drawing, area_b);
   const double to_a = area_b > 0 ? area_a / area_b : 1;
   double w_sum = 0, l2 = 0, sd = 0;
   for (std::size_t t = 0; t < run.refinement.triangles.size(); ++t) {
     const auto& face = ov.faces[run.refinement.triangle_face[t]];
-    const auto ga = metric(run.a.disc, run.a.drawing, face.face_a), gb = metric(run.b.disc, run.b.drawing, face.face_b);
+    const auto &ga = GA[face.face_a], &gb = GB[face.face_b];
     const double det_a = ga[0] * ga[2] - ga[1] * ga[1];
     if (!(det_a > 0)) continue;
     const auto& tri = run.refinement.triangles[t];

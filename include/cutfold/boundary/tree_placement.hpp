@@ -25,6 +25,11 @@ constexpr std::int64_t kSideTicks = std::int64_t{1} << 24;
 // The uv of a tick (0 <= tick <= 4 * kSideTicks, 4 * kSideTicks being (0, 0) again).
 std::array<double, 2> tick_uv(std::int64_t tick);
 
+// The tick of a point on the square's boundary whose coordinates are whole
+// ticks (as every placed boundary vertex's are): tick_uv's inverse, in
+// [0, 4 * kSideTicks).
+std::int64_t uv_tick(const std::array<double, 2>& uv);
+
 // A tree edge's two walks along the boundary: from `forward` the walk runs
 // along it from its `from` node to its `to` node, from `backward` the other
 // way, each `length` ticks. The point `forward + x` is glued to
@@ -32,6 +37,11 @@ std::array<double, 2> tick_uv(std::int64_t tick);
 struct SeamInterval {
   std::int64_t forward = 0, backward = 0, length = 0;
 };
+
+// The ticks the seam map glues tick t to: one per interval holding t (an
+// interval's ends included; tick 0 is also the perimeter's end). Cost:
+// O(seams).
+std::vector<std::int64_t> glued_ticks(const std::vector<SeamInterval>& seams, std::int64_t t);
 
 // The walk shared by both discs: the leaf it starts from (at (0, 0)), per
 // tree edge its ticks and intervals, and the quarter points of the
