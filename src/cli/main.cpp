@@ -629,7 +629,7 @@ int main(int argc, char** argv) {
   mor->add_option("--frames", ma.frames, "frames, A first and B last")->check(CLI::Range(2, 200))->capture_default_str();
   mor->add_option("--landmarks", ma.landmarks,
                   "PAIRS.txt: one 'IA IB' per line (0-based vertex indices of A's and B's files; # comments): the "
-                  "correspondence sends each onto its partner (at least 3; none: an automatic set)");
+                  "correspondence sends each onto its partner (at least 2; none: an automatic set)");
   mor->add_option("--seams", ma.seams,
                   "consistent: cuts through the landmarks glued alike on both, a seamless map and closed frames "
                   "(closed genus-0 surfaces; others fall back, and the report says why); independent: section 5's "

@@ -121,6 +121,14 @@ struct Frame {
   Eigen::Vector3d centre;
   Eigen::Matrix3d axes;  // columns e1, e2, e3, a proper rotation
   double radius = 1;
+  Eigen::Vector3d variance = Eigen::Vector3d::Zero();  // along e1, e2, e3 (decreasing)
+  // Whether axis k is determined: its variance differs from the others' by
+  // more than a tenth (on a body of revolution the two cross axes are not).
+  bool determined(int k) const {
+    for (int j = 0; j < 3; ++j)
+      if (j != k && std::fabs(variance[k] - variance[j]) <= 0.1 * std::max(variance[k], variance[j])) return false;
+    return true;
+  }
 };
 
 Frame principal_frame(const SurfaceMesh& m) {
@@ -155,7 +163,7 @@ Frame principal_frame(const SurfaceMesh& m) {
   Frame f;
   f.centre = c;
   // Eigen sorts eigenvalues increasingly: reverse for decreasing variance.
-  for (int k = 0; k < 3; ++k) f.axes.col(k) = es.eigenvectors().col(2 - k);
+  for (int k = 0; k < 3; ++k) f.axes.col(k) = es.eigenvectors().col(2 - k), f.variance[k] = es.eigenvalues()[2 - k];
   if (f.axes.determinant() < 0) f.axes.col(2) = -f.axes.col(2);
   f.radius = std::sqrt(std::max(C.trace(), 1e-300));
   return f;
@@ -208,8 +216,15 @@ std::vector<std::array<std::uint32_t, 2>> automatic_landmarks(const ConnectedMes
     }
     return arg;
   };
-  std::vector<std::array<std::uint32_t, 2>> out;
+  // Only the axes determined on both surfaces (the cross axes of a body of
+  // revolution point anywhere, and their extremities would pair arbitrary
+  // points of its sides); all three if that leaves fewer than one.
+  std::vector<int> axes_used;
   for (int k = 0; k < 3; ++k)
+    if (fa.determined(k) && fb.determined(k)) axes_used.push_back(k);
+  if (axes_used.empty()) axes_used = {0, 1, 2};
+  std::vector<std::array<std::uint32_t, 2>> out;
+  for (int k : axes_used)
     for (double s : {1.0, -1.0}) {
       const std::uint32_t va = farthest(a.mesh(), s * fa.axes.col(k)), vb = farthest(b.mesh(), s * fb.axes.col(k));
       bool repeats = false;

@@ -360,12 +360,12 @@ MorphPlan plan_morph(const ConnectedMesh& ma, const ConnectedMesh& mb, const Mor
       plan.seamed_because = "the automatic landmarks gave fewer than 2 distinct pairs";
     }
   }
-  if (explicit_landmarks && plan.landmarks.size() < 3)
-    throw ParseError("morph: --align landmarks needs at least 3 landmark pairs; " + named + " holds " +
+  if (explicit_landmarks && plan.landmarks.size() < 2)
+    throw ParseError("morph: --align landmarks needs at least 2 landmark pairs; " + named + " holds " +
                          std::to_string(plan.landmarks.size()),
                      where);
   auto decide_alignment = [&] {
-    plan.align = o.align != Alignment::Auto ? o.align : plan.landmarks.size() >= 3 ? Alignment::Landmarks : Alignment::None;
+    plan.align = o.align != Alignment::Auto ? o.align : plan.landmarks.size() >= 2 ? Alignment::Landmarks : Alignment::None;
   };
   decide_alignment();
   if (!plan.consistent) return plan;
@@ -558,6 +558,10 @@ void align_b(MorphRun& run, Alignment how) {
       to.push_back(run.a.disc.data().points[l[0]]);
       from.push_back(run.b.disc.data().points[l[1]]);
     }
+    // Two pairs leave the fit free to turn about their line and to slide:
+    // the bounding boxes' centres are a third pair (for a body of
+    // revolution and its two ends, all a similarity can fix).
+    if (from.size() == 2) to.push_back(run.box_a), from.push_back(run.box_b);
     s = fit_similarity(from, to);
   }
   run.alignment = s;

@@ -216,8 +216,8 @@ TEST(SeamlessMorph, GeneratedSpheresWithRandomLandmarks) {
       EXPECT_EQ(c.degenerate, 0u);
       EXPECT_EQ(c.euler, 2);
     }
-    // B is moved by the landmark similarity when there are 3 pairs or more.
-    EXPECT_EQ(run.aligned_by, run.landmarks.size() >= 3 ? Alignment::Landmarks : Alignment::None);
+    // B is moved by the landmark similarity (two pairs and the boxes' centres, or more pairs).
+    EXPECT_EQ(run.aligned_by, Alignment::Landmarks);
   }
 }
 

@@ -44,10 +44,12 @@ std::vector<std::array<std::uint32_t, 2>> landmark_vertices(const std::vector<La
 // of the four proper sign choices of its axes that brings its vertices
 // nearest A's (mean nearest-neighbour distance over at most 512 vertices
 // of each, coordinates over each surface's root mean square radius); then
-// for each of the six directions +-e1, +-e2, +-e3 the vertex of A and the
-// vertex of B farthest along it. A pair repeating a vertex of an earlier
-// one is dropped, so 3 to 6 pairs. Deterministic. Cost: O(V) plus 4 * 512^2
-// distances.
+// for each direction +-e_k of an axis determined on both surfaces (its
+// variance more than a tenth from each other axis's: the cross axes of a
+// body of revolution are not), or of all three when none is, the vertex of
+// A and the vertex of B farthest along it. A pair repeating a vertex of an
+// earlier one is dropped, so 1 to 6 pairs. Deterministic. Cost: O(V) plus
+// 4 * 512^2 distances.
 std::vector<std::array<std::uint32_t, 2>> automatic_landmarks(const ConnectedMesh& a, const ConnectedMesh& b);
 
 // The similarity q = scale * R p + t (R a rotation) minimizing the summed

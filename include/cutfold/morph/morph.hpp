@@ -30,9 +30,11 @@ enum class NormalInterpolation { Frames, Linear };
 enum class SeamMode { Consistent, Independent };
 
 // What moves B before interpolating. Auto: Landmarks when the morph has
-// landmarks (given, or the automatic set of a consistent morph), else None.
+// 2 landmark pairs or more (given, or the automatic set of a consistent
+// morph), else None.
 // Landmarks: the similarity that best fits B's landmarks onto A's
-// (Umeyama). Box: B's bounding box onto A's centre and diagonal. None: B
+// (Umeyama; with 2 pairs the bounding boxes' centres are a third). Box:
+// B's bounding box onto A's centre and diagonal. None: B
 // as it is. The correspondence, which is of the maps, is the same either
 // way; the last frame is B up to the similarity (in the report).
 enum class Alignment { Auto, Landmarks, Box, None };
@@ -46,7 +48,7 @@ struct MorphOptions {
   SeamMode seams = SeamMode::Consistent;                  // seamless where the surfaces allow it
   // Pairs of vertices (as the files number them) the correspondence sends
   // onto each other: with consistent seams, none (the automatic set:
-  // automatic_landmarks) or at least 3; with independent seams they only
+  // automatic_landmarks) or at least 2; with independent seams they only
   // align. `path` and `lines` name the file in errors when read from one.
   LandmarkFile landmarks;
   Alignment align = Alignment::Auto;
