@@ -91,6 +91,7 @@ add_library(cutfold STATIC
   src/morph/morph.cpp
   src/morph/landmarks.cpp
   src/morph/consistent_cuts.cpp
+  src/morph/composed_map.cpp
   src/morph/frame_intersections.cpp
   src/morph/correspondence.cpp
   src/quality/quality.cpp

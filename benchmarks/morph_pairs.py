@@ -5,7 +5,9 @@ For every pair with a landmark file in benchmarks/landmarks/ (written by
 make_landmarks.py: head, tail, feet, or head, hands and feet), `cutfold
 morph` runs in the same run with
 
-  - seamless, the file's landmarks (the default: consistent cuts);
+  - seamless, the file's landmarks (the default: consistent cuts, then B's
+    drawing optimized against A's metric);
+  - the same with --composed-iterations 0 (the maps before that optimization);
   - seamless, the file's first 4 landmarks;
   - seamless, no landmarks (the automatic set);
   - seamed (--seams independent) with the file's landmarks (they then only
@@ -50,6 +52,7 @@ with tempfile.TemporaryDirectory() as tmp:
         with open(four, "w") as f:
             f.writelines(lines[:4])
         for mode, extra in (("seamless, file", ["--landmarks", pairs_file]),
+                            ("seamless, file, not optimized", ["--landmarks", pairs_file, "--composed-iterations", "0"]),
                             ("seamless, 4", ["--landmarks", four]),
                             ("seamless, automatic", []),
                             ("seamed", ["--landmarks", pairs_file, "--seams", "independent"])):
@@ -116,13 +119,24 @@ md.append("Medians over the pairs:")
 md.append("")
 md.append("| mode | L2 | landmark error | open edges | seconds | peak MB |")
 md.append("|---|---|---|---|---|---|")
-for mode in ("seamless, file", "seamless, 4", "seamless, automatic", "seamed"):
+for mode in ("seamless, file", "seamless, file, not optimized", "seamless, 4", "seamless, automatic", "seamed"):
     md.append(f"| {mode} | {fmt(med(mode, 'l2'))} | {fmt(med(mode, 'landmark_error'), 2)} | {fmt(med(mode, 'open_edges'))} | "
               f"{fmt(med(mode, 'seconds'))} | {fmt(med(mode, 'peak_mb'))} |")
 ok = sum(1 for r in rows if r["mode"].startswith("seamless") and r["exit"] == 0 and r.get("seamless") and
          r.get("open_edges") == 0 and r.get("landmark_error") == 0 and r.get("holds"))
 total = sum(1 for r in rows if r["mode"].startswith("seamless"))
 md.append("")
+by = {(r["pair"], r["mode"]): r for r in rows if r["exit"] == 0}
+ratios = [(by[(p, "seamless, file")]["l2"] / by[(p, "seamless, file, not optimized")]["l2"],
+           by[(p, "seamless, file")]["seconds"] / by[(p, "seamless, file, not optimized")]["seconds"], p)
+          for p in pairs if (p, "seamless, file") in by and (p, "seamless, file, not optimized") in by]
+if ratios:
+    md.append("B's drawing optimized against A's metric, against the same maps before it (the file's landmarks): "
+              f"composed L2 ratio median {fmt(statistics.median(r[0] for r in ratios))} "
+              f"(from {fmt(min(r[0] for r in ratios))} to {fmt(max(r[0] for r in ratios))}), lower on "
+              f"{sum(1 for r in ratios if r[0] < 1)} of {len(ratios)} pairs; time ratio median "
+              f"{fmt(statistics.median(r[1] for r in ratios))}.")
+    md.append("")
 md.append(f"Seamless runs with 0 open edges, exact landmarks and a verified correspondence: {ok} of {total}.")
 md.append("")
 with open(os.path.join(root, "docs", "morph_benchmark.md"), "w") as f:

@@ -168,6 +168,58 @@ void require_representable_scale(const ConnectedMesh& mesh) {
 }  // namespace
 
 namespace {
+// What is measured on a certified drawing (`cert` its certificate): the
+// certificate of its nearest doubles (a big-float drawing), the float32
+// rounding (repaired and written into `drawing`, with `cert` replaced,
+// when `write32` and it certifies), the exact angular order against the
+// rotation system, the quality report.
+struct DrawingMeasures {
+  Certificate double_cert, float32;
+  bool float32_written = false;
+  QualityReport quality;
+};
+DrawingMeasures measure_drawing(const Disc& disc, const BoundaryPlacement* placement, const Skeleton& skeleton,
+                                bool rotation_ok, bool write32, Drawing& drawing, Certificate& cert,
+                                StageTimes& times, GraphChecks& graph) {
+  using clock = std::chrono::steady_clock;
+  DrawingMeasures m;
+  m.double_cert = cert;
+  if (!drawing.exact_uv.empty()) {
+    Drawing nearest;
+    nearest.uv = drawing.uv;
+    m.double_cert = certify_drawing(disc, nearest, placement);
+  }
+  // float32: what GPUs and glTF hold.
+  auto t = clock::now();
+  // Repaired (interior vertices nudged by a few float32 ulps) only when the
+  // result will be written; otherwise the verdict is on the nearest
+  // float32 values, what a GPU would load from the written doubles.
+  Float32Rounding rounded = round_to_float32(disc, drawing.uv, write32 ? 4 : 0);
+  const bool already = rounded.unchanged;
+  Drawing f32;
+  f32.uv = std::move(rounded.uv);
+  f32.method = drawing.method;
+  f32.arithmetic = drawing.exact_uv.empty() ? drawing.arithmetic : "double";
+  f32.bits = drawing.exact_uv.empty() ? drawing.bits : 53;
+  m.float32 = certify_drawing(disc, f32, placement);
+  if (m.float32.bijective && drawing.exact_uv.empty() && (already || write32)) {
+    drawing.uv = std::move(f32.uv);
+    cert = m.double_cert = m.float32;
+    m.float32_written = true;
+  }
+  times.certify += ms_since(t);
+  t = clock::now();
+  EmbeddingCheck order = drawing_realizes_rotation(skeleton, drawing);
+  graph.drawing_order_ms = ms_since(t);
+  graph.embedding_verified = rotation_ok && order.ok;
+  graph.embedding_method = "exact angular order of neighbours at every vertex equals the rotation system";
+  if (!order.ok && graph.problem.empty()) graph.problem = order.problem;
+  t = clock::now();
+  m.quality = measure_quality(disc, drawing.uv);
+  times.quality = ms_since(t);
+  return m;
+}
+
 // Everything after the cut: open, split chords, place (by `placer` when
 // given), check the skeleton, draw, certify, round to float32, measure.
 UnfoldResult draw_on_cut(const ConnectedMesh& mesh, CutGraph cut, std::vector<AugmentRound> rounds, StageTimes times,
@@ -244,42 +296,13 @@ UnfoldResult draw_on_cut(const ConnectedMesh& mesh, CutGraph cut, std::vector<Au
   std::vector<LadderRung> ladder = std::move(drawn.ladder);
   OptimizeResult opt = std::move(drawn.optimization);
   const bool optimized = drawn.optimized;
-  Certificate double_cert = cert;
-  if (!drawing.exact_uv.empty()) {
-    Drawing nearest;
-    nearest.uv = drawing.uv;
-    double_cert = certify_drawing(split.disc, nearest, on_placement ? &placement : nullptr);
-  }
-  // float32: what GPUs and glTF hold.
-  t = clock::now();
-  // Repaired (interior vertices nudged by a few float32 ulps) only when the
-  // result will be written; otherwise the verdict is on the nearest
-  // float32 values, what a GPU would load from the written doubles.
   const bool write32 = options.float32 && optimized && drawing.exact_uv.empty();
-  Float32Rounding rounded = round_to_float32(split.disc, drawing.uv, write32 ? 4 : 0);
-  const bool already = rounded.unchanged;
-  Drawing f32;
-  f32.uv = std::move(rounded.uv);
-  f32.method = drawing.method;
-  f32.arithmetic = drawing.exact_uv.empty() ? drawing.arithmetic : "double";
-  f32.bits = drawing.exact_uv.empty() ? drawing.bits : 53;
-  Certificate c32 = certify_drawing(split.disc, f32, on_placement ? &placement : nullptr);
-  bool float32_written = false;
-  if (c32.bijective && drawing.exact_uv.empty() && (already || write32)) {
-    drawing.uv = std::move(f32.uv);
-    cert = double_cert = c32;
-    float32_written = true;
-  }
-  times.certify += ms_since(t);
-  t = clock::now();
-  EmbeddingCheck order = drawing_realizes_rotation(skeleton, drawing);
-  graph.drawing_order_ms = ms_since(t);
-  graph.embedding_verified = rot.ok && order.ok;
-  graph.embedding_method = "exact angular order of neighbours at every vertex equals the rotation system";
-  if (!order.ok && graph.problem.empty()) graph.problem = order.problem;
-  t = clock::now();
-  QualityReport quality = measure_quality(split.disc, drawing.uv);
-  times.quality = ms_since(t);
+  DrawingMeasures measured = measure_drawing(split.disc, on_placement ? &placement : nullptr, skeleton, rot.ok,
+                                             write32, drawing, cert, times, graph);
+  Certificate double_cert = std::move(measured.double_cert);
+  const Certificate& c32 = measured.float32;
+  const bool float32_written = measured.float32_written;
+  QualityReport quality = std::move(measured.quality);
   UnfoldResult out{std::move(cut), std::move(split.disc), split.chords_split, std::move(placement),
                    std::move(drawing), stats, std::move(cert), std::move(double_cert), std::move(ladder),
                    std::move(graph), times, {}, {}, false, {}, false, {}, {}, {}, false, false, {}, {}, false, {}, false, false};
@@ -302,6 +325,22 @@ UnfoldResult draw_on_cut(const ConnectedMesh& mesh, CutGraph cut, std::vector<Au
   return out;
 }
 }  // namespace
+
+void replace_drawing(UnfoldResult& r, Drawing drawing, const UnfoldOptions& options) {
+  const BoundaryPlacement* placement = uses_placement(options.drawing) ? &r.placement : nullptr;
+  Certificate cert = certify_drawing(r.disc, drawing, placement);
+  if (!cert.bijective) throw InternalError("replace_drawing: the new drawing is not certified");
+  const Skeleton skeleton = skeleton_of(r.disc);
+  const EmbeddingCheck rot = verify_rotation_system(skeleton);
+  const bool write32 = options.float32 && drawing.exact_uv.empty();
+  DrawingMeasures m = measure_drawing(r.disc, placement, skeleton, rot.ok, write32, drawing, cert, r.times, r.graph);
+  r.drawing = std::move(drawing);
+  r.certificate = std::move(cert);
+  r.double_certificate = std::move(m.double_cert);
+  r.float32_bijective = m.float32.bijective;
+  r.float32_written = m.float32_written;
+  r.quality = std::move(m.quality);
+}
 
 UnfoldResult unfold(const ConnectedMesh& mesh, const UnfoldOptions& options) {
   using clock = std::chrono::steady_clock;

@@ -165,4 +165,14 @@ using DiscPlacer = std::function<BoundaryPlacement(const Disc&)>;
 UnfoldResult unfold_along_cut(const ConnectedMesh& mesh, CutGraph cut, const DiscPlacer& placer,
                               const UnfoldOptions& options = {});
 
+// Replaces r's drawing by `drawing`, a drawing of r.disc, and measures it
+// again as unfold does: the exact certificate on its own numbers, the
+// float32 rounding (written when options.float32 and it certifies), the
+// exact angular order against the rotation system, the quality report.
+// r's cut, disc, placement and the stats of how the first drawing was
+// made stay. Throws InternalError when the certificate refuses `drawing`
+// (r is then unchanged): callers hand in certified drawings only, such as
+// an optimizer's kept iterates. Cost: O(F log F) and the certificate's.
+void replace_drawing(UnfoldResult& r, Drawing drawing, const UnfoldOptions& options);
+
 }  // namespace cutfold

@@ -441,7 +441,7 @@ int run_patch(const std::string& file, const std::string& out, const TextureArgs
 }
 
 struct MorphArgs {
-  int frames = 10, picture = 240, threads = 2;
+  int frames = 10, picture = 240, threads = 2, composed_iterations = ComposedOptions{}.iterations;
   std::string normals = "frames", landmarks, align = "auto", seams = "consistent";
   bool fit_b = false;  // --fit-b: --align box
 };
@@ -459,6 +459,7 @@ int run_morph(const std::string& file_a, const std::string& file_b, const std::s
   const int frames = ma.frames, picture = ma.picture;
   const std::string& normals = ma.normals;
   o.threads = ma.threads;
+  o.composed.iterations = ma.composed_iterations;
   o.unfold = unfold_options(ta);
   o.frames = frames;
   o.normals = normals == "linear" ? NormalInterpolation::Linear : NormalInterpolation::Frames;
@@ -490,7 +491,16 @@ int run_morph(const std::string& file_a, const std::string& file_b, const std::s
   if (run.aligned_by == Alignment::Landmarks)
     std::cout << " (landmark rms " << run.alignment.rms_before << " -> " << run.alignment.rms_after << ")";
   std::cout << "\ncomposed map A -> B: L2 stretch " << run.composed_l2 << ", symmetric Dirichlet "
-            << run.composed_dirichlet << "\n";
+            << run.composed_dirichlet;
+  if (const ComposedOptimization& c = run.composed_optimization; c.ran)
+  {
+    if (c.kept)
+      std::cout << " (B's drawing optimized against A's metric: " << c.iterations
+                << " certified Newton steps, sampled energy " << c.start_energy << " -> " << c.energy << ")";
+    else
+      std::cout << " (B's drawing kept as drawn: optimizing against A's metric did not lower it)";
+  }
+  std::cout << "\n";
   if (run.middle_self_intersections >= 0)
     std::cout << "middle frame: " << (run.self_intersections_capped ? "at least " : "") << run.middle_self_intersections
               << " self-intersecting face pairs (information: the objects' poses, not the correspondence)\n";
@@ -639,6 +649,10 @@ int main(int argc, char** argv) {
                   "what moves B before interpolating: landmarks (the best similarity onto A's landmarks, Umeyama), box "
                   "(bounding box onto A's), none; auto: landmarks when there are any")
       ->check(CLI::IsMember({"auto", "landmarks", "box", "none"}))->capture_default_str();
+  mor->add_option("--composed-iterations", ma.composed_iterations,
+                  "seamless morphs: Newton steps at most of B's drawing against A's metric, lowering the composed "
+                  "map's distortion (every kept iterate certified); 0: off")
+      ->check(CLI::Range(0, 1000))->capture_default_str();
   mor->add_option("--normals", ma.normals, "frames (section 5.2: in local bases) or linear")
       ->check(CLI::IsMember({"frames", "linear"}))->capture_default_str();
   mor->add_option("--cut", ta.cut, "short-loops (default) or paper")->check(CLI::IsMember({"short-loops", "paper"}))

@@ -97,8 +97,40 @@ namespace {
 // the starvation rounds alone from a drawing already optimized.
 enum class Run { Optimize, FeedStarved };
 
+// metric_of: optimize_against_metric's metric (nullptr: the surface's own energy).
 OptimizeResult run_optimizer(const Disc& disc, const BoundaryPlacement& placement, const Drawing& start,
-                             const OptimizeOptions& o, OptimizerSystem::Impl* system, Run what);
+                             const OptimizeOptions& o, OptimizerSystem::Impl* system, Run what,
+                             const MetricOfDrawing* metric_of = nullptr);
+
+// The symmetric square root of a 2x2 symmetric positive definite matrix
+// {g11, g12, g22}: (G + sqrt(det G) I) / sqrt(tr G + 2 sqrt(det G)).
+Mat2 symmetric_sqrt(const std::array<double, 3>& g) {
+  const double s = std::sqrt(std::max(0.0, g[0] * g[2] - g[1] * g[1]));
+  const double t = std::sqrt(std::max(1e-300, g[0] + g[2] + 2 * s));
+  return Mat2{(g[0] + s) / t, g[1] / t, g[1] / t, (g[2] + s) / t};
+}
+
+// A face's energy terms in J' = L J taken back to J: gradient K^T g,
+// Hessian K^T H K, K the 4x4 matrix of J -> L J on row-major entries
+// (still positive semidefinite).
+FaceEnergy pulled_back(const FaceEnergy& fe, const Mat2& L) {
+  Eigen::Matrix4d K = Eigen::Matrix4d::Zero();
+  const double l[2][2] = {{L.a, L.b}, {L.c, L.d}};
+  for (int i = 0; i < 2; ++i)
+    for (int k = 0; k < 2; ++k)
+      for (int j = 0; j < 2; ++j) K(2 * i + j, 2 * k + j) = l[i][k];
+  const Eigen::Map<const Eigen::Vector4d> g(fe.gradient.data());
+  const Eigen::Map<const Eigen::Matrix<double, 4, 4, Eigen::RowMajor>> H(fe.hessian.data());
+  FaceEnergy out;
+  out.energy = fe.energy;
+  const Eigen::Vector4d gj = K.transpose() * g;
+  const Eigen::Matrix4d Hj = K.transpose() * H * K;
+  for (int r = 0; r < 4; ++r) {
+    out.gradient[r] = gj[r];
+    for (int c = 0; c < 4; ++c) out.hessian[4 * r + c] = 0.5 * (Hj(r, c) + Hj(c, r));
+  }
+  return out;
+}
 }  // namespace
 
 OptimizeResult optimize_drawing(const Disc& disc, const BoundaryPlacement& placement, const Drawing& start,
@@ -118,9 +150,17 @@ OptimizeResult feed_starved_faces(const Disc& disc, const BoundaryPlacement& pla
   return run_optimizer(disc, placement, optimized, o, system.impl_.get(), Run::FeedStarved);
 }
 
+OptimizeResult optimize_against_metric(const Disc& disc, const BoundaryPlacement& placement, const Drawing& start,
+                                       const MetricOfDrawing& metric, const OptimizeOptions& o) {
+  if (!metric) throw InternalError("optimize_against_metric: no metric");
+  OptimizerSystem system = prepare_optimizer(disc, placement, o);
+  return run_optimizer(disc, placement, start, o, system.impl_.get(), Run::Optimize, &metric);
+}
+
 namespace {
 OptimizeResult run_optimizer(const Disc& disc, const BoundaryPlacement& placement, const Drawing& start,
-                             const OptimizeOptions& o, OptimizerSystem::Impl* system, Run what) {
+                             const OptimizeOptions& o, OptimizerSystem::Impl* system, Run what,
+                             const MetricOfDrawing* metric_of) {
   const auto& dd = disc.data();
   const std::size_t nV = disc.vertex_count(), nF = dd.triangles.size();
   if (!system || system->disc != &disc || system->placement != &placement)
@@ -147,11 +187,22 @@ OptimizeResult run_optimizer(const Disc& disc, const BoundaryPlacement& placemen
   double isometric = 4.0;
 
   auto X_of = [&](std::size_t t, const std::vector<double>& y) { return detail::uv_edges(dd.triangles[t], y); };
+  // Against another metric: its factors L_t at the iterate x (the Newton
+  // systems') and at the point the energy was last measured on.
+  std::vector<Mat2> left_x, left_y;
+  const std::vector<Mat2>* left = nullptr;  // the factors the energy uses, when against a metric
+  auto factors_at = [&](const std::vector<double>& y, std::vector<Mat2>& out) {
+    const std::vector<std::array<double, 3>> m = (*metric_of)(detail::drawing_of(y, start.method));
+    if (m.size() != nF) throw InternalError("optimize_against_metric: one metric per face of the disc is needed");
+    out.resize(nF);
+    for (std::size_t t = 0; t < nF; ++t) out[t] = symmetric_sqrt(m[t]);
+  };
   // Symmetric Dirichlet per unit area against the rest shapes (M, w).
   auto energy_against = [&](const std::vector<double>& y, const std::vector<Mat2>& M, const std::vector<double>& w) {
     double e = 0;
     for (std::size_t t = 0; t < nF; ++t) {
       Mat2 J = mul(X_of(t, y), M[t]);
+      if (left) J = mul((*left)[t], J);
       const double det = J.det();
       if (!(det > 0)) return std::numeric_limits<double>::infinity();
       const double f = J.frob2();
@@ -159,7 +210,14 @@ OptimizeResult run_optimizer(const Disc& disc, const BoundaryPlacement& placemen
     }
     return e / target;
   };
-  auto energy = [&](const std::vector<double>& y) { return energy_against(y, D, area); };
+  // Against a metric, measured with the metric of the drawing measured.
+  auto energy = [&](const std::vector<double>& y) {
+    if (metric_of) {
+      factors_at(y, left_y);
+      left = &left_y;
+    }
+    return energy_against(y, D, area);
+  };
   // Progressive rest shapes (after Liu, Ye, Wang, Ma, Fu, Liu and Tong,
   // "Progressive parameterizations", 2018): face t's reference is the
   // surface triangle deformed by H = U diag(s1^a, s2^a) V, J = U diag(s1, s2) V
@@ -246,6 +304,7 @@ OptimizeResult run_optimizer(const Disc& disc, const BoundaryPlacement& placemen
   const std::vector<int>& slot = pattern.slot;
 
   double E = energy(x);
+  left_x = left_y;
   res.start_energy = res.energy = E;
   Eigen::VectorXd rhs(n);
   std::vector<double> y(2 * nV);
@@ -280,7 +339,8 @@ OptimizeResult run_optimizer(const Disc& disc, const BoundaryPlacement& placemen
     return false;
   };
   // SLIM hands over to projected Newton (or Newton starts: newton_from_start).
-  bool newton = o.newton_from_start && o.newton_switch > 0 && E < o.newton_below;
+  // Against another metric (optimize_against_metric), Newton alone.
+  bool newton = metric_of || (o.newton_from_start && o.newton_switch > 0 && E < o.newton_below);
   const bool optimize = what == Run::Optimize;
   for (int it = 0; optimize && it < o.max_iterations && !newton; ++it) {
     // ---- References (the surface itself when every face is within the bound).
@@ -433,7 +493,13 @@ OptimizeResult run_optimizer(const Disc& disc, const BoundaryPlacement& placemen
       std::fill(K.valuePtr(), K.valuePtr() + K.nonZeros(), 0.0);
       for (std::size_t t = 0; t < nF; ++t) {
         const Mat2 J = mul(X_of(t, x), D[t]);
-        const FaceEnergy fe = symmetric_dirichlet({J.a, J.b, J.c, J.d});
+        FaceEnergy fe;
+        if (metric_of) {
+          const Mat2 LJ = mul(left_x[t], J);
+          fe = pulled_back(symmetric_dirichlet({LJ.a, LJ.b, LJ.c, LJ.d}), left_x[t]);
+        } else {
+          fe = symmetric_dirichlet({J.a, J.b, J.c, J.d});
+        }
         detail::add_face_terms(pattern, coord, t, dd.triangles[t], D[t], area[t], fe, g);
       }
       double mean = 0;
@@ -468,6 +534,7 @@ OptimizeResult run_optimizer(const Disc& disc, const BoundaryPlacement& placemen
       }
       if (!kept) break;
       x.swap(y);
+      if (metric_of) left_x.swap(left_y);  // the accepted trial was the last one measured
       const double gain = E - Enew, excess = E - isometric;
       E = res.energy = Enew;
       if (E < lowest) {

@@ -311,6 +311,18 @@ nlohmann::json landmarks_json(const MorphRun& run, const ConnectedMesh& ma, cons
           {"error_over_diagonal_of_b", run.landmark_error}};
 }
 
+nlohmann::json composed_optimization_json(const ComposedOptimization& c) {
+  if (!c.ran) return {{"ran", false}};
+  return {{"ran", true},
+          {"of", "B's drawing against A's metric pulled back to the square, boundaries fixed, every kept iterate certified"},
+          {"newton_iterations_kept", c.iterations},
+          {"samples_per_face", c.samples_per_face},
+          {"sampled_energy_before", c.start_energy},
+          {"sampled_energy_after", c.energy},
+          {"kept", c.kept},
+          {"ms", c.ms}};
+}
+
 // What a morph glues and aligns by, decided before any map is drawn: the
 // landmarks as mesh vertices (given, then those the consistent augmentation
 // added), and with consistent seams both trees and the walk they share.
@@ -642,7 +654,20 @@ MorphRun run_morph(const ConnectedMesh& ma, const ConnectedMesh& mb, const Morph
       }
     }
   }
+  // The composed map's distortion: B's drawing against A's metric, the
+  // boundaries (and so the seams) fixed.
+  ComposedOptimization composed;
+  // (Only over the optimized drawing: a drawing method asked for by name,
+  // Tutte's say, is what the user gets.)
+  if (plan.consistent && o.unfold.drawing == DrawingMethod::Optimized && first.certificate.bijective &&
+      second.certificate.bijective) {
+    UnfoldOptions u = o.unfold;
+    u.threads = o.threads;
+    if (o.unfold.progress) o.unfold.progress("composed map: B's drawing against A's metric");
+    composed = lower_composed_distortion(first, second, o.composed, u);
+  }
   MorphRun run{std::move(first), std::move(second)};
+  run.composed_optimization = composed;
   run.rescue = rescue;
   run.seamless = plan.consistent;
   run.seamed_because = plan.seamed_because;
@@ -805,7 +830,8 @@ MorphRun run_morph(const ConnectedMesh& ma, const ConnectedMesh& mb, const Morph
                      {"landmark_rms_after", run.aligned_by == Alignment::Landmarks ? nlohmann::json(run.alignment.rms_after) : nlohmann::json(nullptr)}}},
       {"composed_map", {{"l2_stretch", run.composed_l2},
                         {"symmetric_dirichlet", std::isfinite(run.composed_dirichlet) ? nlohmann::json(run.composed_dirichlet) : nlohmann::json("infinite")},
-                        {"measured_on", "the common refinement, B scaled to A's area, weighted by A's area"}}},
+                        {"measured_on", "the common refinement, B scaled to A's area, weighted by A's area"},
+                        {"optimization", composed_optimization_json(run.composed_optimization)}}},
       {"timings_ms", {{"unfold_both", unfold_ms}, {"overlay", run.overlay.ms}, {"refine", refine_ms},
                       {"frames", frames_ms}, {"correspondence", correspondence_ms},
                       {"middle_frame_self_intersections", run.self_intersections_ms}}}};

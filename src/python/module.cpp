@@ -360,7 +360,8 @@ PYBIND11_MODULE(cutfold, m) {
       "morph",
       [](const py::object& VA, const py::object& FA, const py::object& VB, const py::object& FB, int frames,
          const std::string& normals, const std::string& drawing, const std::string& cut, const std::string& weights,
-         bool fit_b, int threads, const py::object& landmarks, const std::string& seams, const std::string& align) {
+         bool fit_b, int threads, const py::object& landmarks, const std::string& seams, const std::string& align,
+         int composed_iterations) {
         auto va = rows<double, 3>(VA, "VA", 'f');
         auto fa = rows<std::int64_t, 3>(FA, "FA", 'i');
         auto vb = rows<double, 3>(VB, "VB", 'f');
@@ -380,6 +381,8 @@ PYBIND11_MODULE(cutfold, m) {
         if (!landmarks.is_none())
           for (const auto& p : rows<std::int64_t, 2>(landmarks, "landmarks", 'i')) o.landmarks.pairs.push_back({p[0], p[1]});
         o.threads = threads;
+        if (composed_iterations < 0) throw py::value_error("composed_iterations must be 0 or more");
+        o.composed.iterations = composed_iterations;
         if (normals != "frames" && normals != "linear") throw py::value_error("normals must be 'frames' or 'linear'");
         o.normals = normals == "linear" ? NormalInterpolation::Linear : NormalInterpolation::Frames;
         std::unique_ptr<ConnectedMesh> a, b;
@@ -428,11 +431,14 @@ PYBIND11_MODULE(cutfold, m) {
       py::arg("VA"), py::arg("FA"), py::arg("VB"), py::arg("FB"), py::arg("frames") = 10, py::arg("normals") = "frames",
       py::arg("drawing") = "optimized", py::arg("cut") = "short-loops", py::arg("weights") = "", py::arg("fit_b") = false,
       py::arg("threads") = 2, py::arg("landmarks") = py::none(), py::arg("seams") = "consistent",
-      py::arg("align") = "auto",
+      py::arg("align") = "auto", py::arg("composed_iterations") = ComposedOptions{}.iterations,
       "Section 5: both surfaces mapped to the square, the exact overlay, the common refinement and frames A to B, "
       "the correspondence verified independently (as `cutfold morph`, writing nothing). landmarks: int64 (n, 2), "
       "pairs of vertex indices of VA and VB the correspondence sends onto each other (none: an automatic set); "
       "seams: 'consistent' (closed genus-0 surfaces: cuts through the landmarks glued alike, a seamless map, closed "
       "frames on frame_triangles) or 'independent' (section 5's seamed map); align: 'auto', 'landmarks', 'box' or "
-      "'none' (what moves B before interpolating). Raises ParseError for bad landmarks, ValueError for bad options.");
+      "'none' (what moves B before interpolating); composed_iterations: seamless morphs, Newton steps at most of B's "
+      "drawing against A's metric (lowers the composed map's distortion, every kept iterate certified; 0: off; "
+      "report['composed_map']['optimization'] says what ran). Raises ParseError for bad landmarks, ValueError for "
+      "bad options.");
 }

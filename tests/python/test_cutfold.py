@@ -233,6 +233,26 @@ def test_the_transfer_example_runs_and_its_correspondence_verifies():
         assert r.returncode == 0, r.stdout + r.stderr
 
 
+def test_composed_iterations_lower_the_composed_stretch_and_zero_turns_them_off():
+    VA, FA = cutfold.load(mesh("sphere.off"))
+    VB, FB = cutfold.load(mesh("ellipsoid.off"))
+    pairs = np.array([[int(np.argmax(VA[:, 0])), int(np.argmax(VB[:, 0]))],
+                      [int(np.argmin(VA[:, 0])), int(np.argmin(VB[:, 0]))],
+                      [int(np.argmax(VA[:, 2])), int(np.argmax(VB[:, 2]))]], dtype=np.int64)
+    off = cutfold.morph(VA, FA, VB, FB, frames=2, landmarks=pairs, composed_iterations=0)
+    on = cutfold.morph(VA, FA, VB, FB, frames=2, landmarks=pairs)
+    assert off.report["composed_map"]["optimization"] == {"ran": False}
+    opt = on.report["composed_map"]["optimization"]
+    assert opt["ran"] is True
+    assert opt["sampled_energy_after"] <= opt["sampled_energy_before"]
+    assert on.report["composed_map"]["l2_stretch"] <= off.report["composed_map"]["l2_stretch"] * 1.0001
+    assert on.report["seams"]["open_edges_per_frame"] == 0
+    assert on.report["landmarks"]["error_over_diagonal_of_b"] == 0
+    assert on.report["correspondence"]["holds"] is True
+    with pytest.raises(ValueError):
+        cutfold.morph(VA, FA, VB, FB, composed_iterations=-1)
+
+
 def test_seamless_morph_with_landmarks_gives_closed_frames_and_exact_landmarks():
     VA, FA = cutfold.load(mesh("sphere.off"))
     VB, FB = cutfold.load(mesh("ellipsoid.off"))

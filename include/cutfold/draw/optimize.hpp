@@ -165,6 +165,9 @@ class OptimizerSystem {
                                          const OptimizeOptions&);
   friend OptimizeResult feed_starved_faces(const Disc&, const BoundaryPlacement&, const Drawing&,
                                            const OptimizeOptions&);
+  friend OptimizeResult optimize_against_metric(const Disc&, const BoundaryPlacement&, const Drawing&,
+                                                const std::function<std::vector<std::array<double, 3>>(const Drawing&)>&,
+                                                const OptimizeOptions&);
 };
 
 // Reads options.slide_boundary, options.supernodal_unknowns and options.threads only.
@@ -194,6 +197,32 @@ OptimizeResult optimize_drawing(const Disc& disc, const BoundaryPlacement& place
 // preconditions and errors as optimize_drawing.
 OptimizeResult feed_starved_faces(const Disc& disc, const BoundaryPlacement& placement, const Drawing& optimized,
                                   const OptimizeOptions& options);
+
+// Projected Newton, as optimize_drawing's last phase, on an energy whose
+// target is not the surface but another metric on the square, given per
+// face as a function of the drawing: sum_t A_t (|L_t J_t|^2 + |(L_t J_t)^-1|^2),
+// with J_t the face's Jacobian from its surface triangle (scaled to the
+// placement's area) to its uv triangle and L_t the square root of
+// metric(d)[t] = {g11, g12, g22} (symmetric positive definite; only
+// G = L^T L enters the energy), d the drawing the energy is measured on.
+// With metric(d)[t] another surface's metric pulled back to the square
+// where d puts face t, L_t J_t is the Jacobian of the map from this
+// surface to that one through the square, so this lowers the symmetric
+// Dirichlet energy of that composed map (morph: B's drawing measured
+// against A's; docs/morph.md). Each Newton system holds the iterate's
+// metric fixed; the line search measures every trial with its own, so
+// each kept step lowers the energy as a function of the drawing alone.
+// The same flip-free line search, every kept iterate accepted by
+// options.accept, the lowest-energy one returned; no SLIM or progressive
+// phase, no starvation rounds. options.max_iterations bounds the Newton
+// steps (0: none, and start_energy is the start's). The boundary moves as
+// options.slide_boundary says. Throws InternalError when metric returns
+// other than one entry per face, on a start `accept` refuses, or on a
+// non-double start. Cost per iteration as optimize_drawing's, plus a call
+// of metric per trial.
+using MetricOfDrawing = std::function<std::vector<std::array<double, 3>>(const Drawing&)>;
+OptimizeResult optimize_against_metric(const Disc& disc, const BoundaryPlacement& placement, const Drawing& start,
+                                       const MetricOfDrawing& metric, const OptimizeOptions& options);
 
 // One face's symmetric Dirichlet energy f(J) = |J|^2 (1 + 1 / det(J)^2)
 // at a 2x2 Jacobian J = {a, b, c, d} (row-major, det J > 0), its gradient

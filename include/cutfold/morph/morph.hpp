@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "cutfold/io/output_set.hpp"
+#include "cutfold/morph/composed_map.hpp"
 #include "cutfold/morph/consistent_cuts.hpp"
 #include "cutfold/morph/correspondence.hpp"
 #include "cutfold/morph/landmarks.hpp"
@@ -56,6 +57,9 @@ struct MorphOptions {
   // an extremity uncut (each found on one surface, its partner through the
   // other's drawing); max_added 0 keeps exactly the given landmarks.
   ConsistentCutOptions consistent;
+  // Seamless morphs: B's drawing optimized against A's metric, lowering the
+  // composed map's distortion (morph/composed_map.hpp); rounds 0: off.
+  ComposedOptions composed;
   // The middle frame's self-intersecting face pairs are counted (CGAL) for
   // the report when its closed mesh has at most this many triangles (0:
   // never); information only.
@@ -92,6 +96,7 @@ std::vector<MorphFrame> morph_frames(const CommonRefinement& r, const std::vecto
 
 struct MorphRun {
   UnfoldResult a, b;
+  ComposedOptimization composed_optimization{};  // B's drawing against A's metric (seamless morphs)
   Overlay overlay{};
   CommonRefinement refinement{};
   std::vector<MorphFrame> frames{};

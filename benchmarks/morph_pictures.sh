@@ -1,0 +1,17 @@
+#!/bin/bash
+# Regenerates the morph pictures docs link to: docs/images/cow-bull.frames.png
+# (cow.off -> bull.off, seamless, the landmarks of benchmarks/landmarks/cow-bull.txt,
+# ten frames, the defaults otherwise).
+#
+#     bash benchmarks/morph_pictures.sh [BUILD_DIR]
+set -euo pipefail
+root=$(cd "$(dirname "$0")/.." && pwd)
+build=${1:-$root/build}
+data=$build/cgal-data/data/meshes
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+"$build/cutfold" morph "$data/cow.off" "$data/bull.off" --landmarks "$root/benchmarks/landmarks/cow-bull.txt" \
+  --out "$tmp/cow-bull" > /dev/null
+mkdir -p "$root/docs/images"
+cp "$tmp/cow-bull/cow-bull.frames.png" "$root/docs/images/cow-bull.frames.png"
+echo "wrote docs/images/cow-bull.frames.png"
