@@ -2,7 +2,8 @@
 // seamless morph: with both boundaries fixed by the consistent cut, B's
 // drawing is optimized against A's metric pulled back to the square
 // (draw/optimize.hpp, optimize_against_metric), every kept iterate
-// certified as B's bijective drawing.
+// certified as B's bijective drawing (proofs/optimized_drawing.md section 9;
+// the seams stay: proofs/seamless_correspondence.md, "After placement").
 #pragma once
 
 #include <array>
