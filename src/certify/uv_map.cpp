@@ -38,6 +38,13 @@ void UvMap::add_polygon(const std::vector<std::uint32_t>& v, const std::vector<s
 namespace {
 
 using Box = CGAL::Box_intersection_d::Box_with_info_d<double, 2, std::size_t>;
+// A boundary segment's box with its chart as a third, degenerate
+// dimension: segments of different charts never pair up (across charts
+// they are judged as face pairs), so k stacked one-triangle charts cost
+// O(k log k), not k^2 box pairs.
+using ChartBox = CGAL::Box_intersection_d::Box_with_info_d<double, 3, std::size_t>;
+// Thrown from a box callback to end a search whose answer is known.
+struct SearchDone {};
 using Tri = std::array<std::uint32_t, 3>;
 constexpr std::size_t kMaxPolygonCorners = 2000;
 
@@ -173,7 +180,7 @@ double overlap_area(std::array<std::array<double, 2>, 3> a, std::array<std::arra
 }
 
 UvMapVerdict run(const UvMap& m, const ExactPoints& nums, const std::vector<std::array<double, 2>>& box_uv,
-                 bool widen) {
+                 bool widen, std::size_t pair_cap) {
   Geometry geo{nums};
   UvMapVerdict r;
   const std::size_t P = m.polygon_count();
@@ -232,23 +239,43 @@ UvMapVerdict run(const UvMap& m, const ExactPoints& nums, const std::vector<std:
     while (parent[x] != x) x = parent[x] = parent[parent[x]];
     return x;
   };
-  std::map<std::pair<std::uint32_t, std::uint32_t>, std::vector<std::uint32_t>> edge_faces;
+  // Every uv edge's uses (its triangles, in triangle order), as runs of
+  // one sorted table: 12 bytes a use where a map of vectors took about 30
+  // times that (3M edges of one-triangle charts: 0.3 GB).
+  struct EdgeUse {
+    std::uint32_t a, b, f;
+  };
+  std::vector<EdgeUse> uses;
+  uses.reserve(3 * F);
   for (std::uint32_t f = 0; f < F; ++f)
     for (int k = 0; k < 3; ++k) {
-      auto a = TU[f][k], b = TU[f][(k + 1) % 3];
-      edge_faces[{std::min(a, b), std::max(a, b)}].push_back(f);
+      const auto a = TU[f][k], b = TU[f][(k + 1) % 3];
+      uses.push_back({std::min(a, b), std::max(a, b), f});
     }
-  for (const auto& [e, fs] : edge_faces)
-    for (std::size_t i = 1; i < fs.size(); ++i) parent[find(fs[i])] = find(fs[0]);
-  std::map<std::uint32_t, std::uint32_t> chart_id;
-  std::vector<std::uint32_t> chart_of_tri(F);
+  std::stable_sort(uses.begin(), uses.end(),
+                   [](const EdgeUse& x, const EdgeUse& y) { return x.a != y.a ? x.a < y.a : x.b < y.b; });
+  // fn(edge, first use, uses) for every edge, in (a, b) order.
+  auto for_each_edge = [&](auto fn) {
+    for (std::size_t i = 0, j; i < uses.size(); i = j) {
+      for (j = i + 1; j < uses.size() && uses[j].a == uses[i].a && uses[j].b == uses[i].b; ++j) {
+      }
+      fn(std::pair<std::uint32_t, std::uint32_t>{uses[i].a, uses[i].b}, &uses[i], j - i);
+    }
+  };
+  for_each_edge([&](auto, const EdgeUse* u, std::size_t n) {
+    for (std::size_t i = 1; i < n; ++i) parent[find(u[i].f)] = find(u[0].f);
+  });
+  // Charts numbered in the order of their first triangle.
+  std::vector<std::uint32_t> chart_of_root(F, UINT32_MAX), chart_of_tri(F);
+  std::uint32_t charts = 0;
   for (std::uint32_t f = 0; f < F; ++f) {
-    auto [it, inserted] = chart_id.try_emplace(find(f), static_cast<std::uint32_t>(chart_id.size()));
-    chart_of_tri[f] = it->second;
+    std::uint32_t& id = chart_of_root[find(f)];
+    if (id == UINT32_MAX) id = charts++;
+    chart_of_tri[f] = id;
   }
   r.chart_of_face.assign(P, 0);
   for (std::uint32_t f = 0; f < F; ++f) r.chart_of_face[r.triangle_polygon[f]] = chart_of_tri[f];
-  r.charts.resize(chart_id.size());
+  r.charts.resize(charts);
   std::vector<long> positive(r.charts.size(), 0), negative(r.charts.size(), 0);
   std::vector<std::vector<std::uint32_t>> chart_vts(r.charts.size());
   for (std::size_t p = 0; p < P; ++p) ++r.charts[r.chart_of_face[p]].faces;
@@ -264,12 +291,12 @@ UvMapVerdict run(const UvMap& m, const ExactPoints& nums, const std::vector<std:
   std::vector<long> edges_of(r.charts.size(), 0);
   std::vector<std::vector<std::pair<std::uint32_t, std::uint32_t>>> boundary_of(r.charts.size());
   std::vector<char> nonmanifold(r.charts.size(), 0);
-  for (const auto& [e, fs] : edge_faces) {
-    auto c = chart_of_tri[fs[0]];
+  for_each_edge([&](const std::pair<std::uint32_t, std::uint32_t>& e, const EdgeUse* u, std::size_t n) {
+    auto c = chart_of_tri[u[0].f];
     ++edges_of[c];
-    if (fs.size() > 2) nonmanifold[c] = 1;
-    if (fs.size() == 1) boundary_of[c].push_back(e);
-  }
+    if (n > 2) nonmanifold[c] = 1;
+    if (n == 1) boundary_of[c].push_back(e);
+  });
   for (std::size_t c = 0; c < r.charts.size(); ++c) {
     auto& ch = r.charts[c];
     auto& vts = chart_vts[c];
@@ -384,6 +411,9 @@ UvMapVerdict run(const UvMap& m, const ExactPoints& nums, const std::vector<std:
     if (sign[f] < 0) std::swap(t[1], t[2]);
     return t;
   };
+  // Output-sensitive: the search ends once pair_cap polygon pairs are at
+  // fault (the verdict needs one; the counts are then lower bounds).
+  try {
   CGAL::box_self_intersection_d(
       boxes.begin(), boxes.end(),
       [&](const Box& bx, const Box& by) {
@@ -392,7 +422,12 @@ UvMapVerdict run(const UvMap& m, const ExactPoints& nums, const std::vector<std:
         if (pf == pg) return;  // triangles of one polygon: split along interior diagonals, or the polygon is bad
         if (!meet(f, g, same_v)) return;
         const bool overlap = geo.interiors_overlap(TU[f], sign[f], TU[g], sign[g]);
-        PairState& st = pairs[(std::uint64_t{std::min(pf, pg)} << 32) | std::max(pf, pg)];
+        const std::uint64_t key = (std::uint64_t{std::min(pf, pg)} << 32) | std::max(pf, pg);
+        if (pairs.size() >= pair_cap && !pairs.count(key)) {
+          r.pairs_capped = true;
+          throw SearchDone{};
+        }
+        PairState& st = pairs[key];
         if (overlap) {
           st.overlap = true;
           std::uint32_t ca = r.chart_of_face[pf], cb = r.chart_of_face[pg];
@@ -405,6 +440,8 @@ UvMapVerdict run(const UvMap& m, const ExactPoints& nums, const std::vector<std:
         }
       },
       std::ptrdiff_t(1), CGAL::Box_intersection_d::CLOSED);
+  } catch (const SearchDone&) {
+  }
   std::vector<std::pair<std::uint64_t, PairState>> sorted(pairs.begin(), pairs.end());
   std::sort(sorted.begin(), sorted.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
   std::set<std::pair<std::uint32_t, std::uint32_t>> touching_charts;
@@ -439,13 +476,19 @@ UvMapVerdict run(const UvMap& m, const ExactPoints& nums, const std::vector<std:
     std::vector<std::array<std::uint32_t, 3>> segs;  // a, b, chart
     for (std::size_t c = 0; c < r.charts.size(); ++c)
       for (auto [a, b] : boundary_of[c]) segs.push_back({a, b, static_cast<std::uint32_t>(c)});
-    std::vector<Box> sb;
-    for (std::size_t i = 0; i < segs.size(); ++i) sb.push_back(make_box({segs[i][0], segs[i][1], segs[i][1]}, i));
+    std::vector<ChartBox> sb;
+    sb.reserve(segs.size());
+    for (std::size_t i = 0; i < segs.size(); ++i) {
+      const Box b = make_box({segs[i][0], segs[i][1], segs[i][1]}, i);
+      const double c = static_cast<double>(segs[i][2]);
+      double lo[3] = {b.min_coord(0), b.min_coord(1), c}, hi[3] = {b.max_coord(0), b.max_coord(1), c};
+      sb.push_back(ChartBox(lo, hi, i));
+    }
     CGAL::box_self_intersection_d(
         sb.begin(), sb.end(),
-        [&](const Box& x, const Box& y) {
+        [&](const ChartBox& x, const ChartBox& y) {
           const auto &s = segs[x.info()], &t = segs[y.info()];
-          if (s[2] != t[2]) return;  // across charts: counted as overlaps above
+          if (s[2] != t[2] || !r.charts[s[2]].boundary_simple) return;  // another chart's, or already decided
           auto a = s[0], b = s[1], c = t[0], d = t[1];
           bool bad;
           if (a == c || a == d || b == c || b == d) {
@@ -465,7 +508,8 @@ UvMapVerdict run(const UvMap& m, const ExactPoints& nums, const std::vector<std:
 
 }  // namespace
 
-UvMapVerdict certify_uv_map(const UvMap& m) {
+UvMapVerdict certify_uv_map(const UvMap& m, std::size_t pair_cap) {
+  if (pair_cap == 0) throw InternalError("certify_uv_map: the pair cap must be at least 1");
   for (std::size_t i = 0; i < m.uv.size(); ++i)
     if (!std::isfinite(m.uv[i][0]) || !std::isfinite(m.uv[i][1])) {
       const std::int64_t line = i < m.uv_line.size() ? m.uv_line[i] : -1;
@@ -479,11 +523,11 @@ UvMapVerdict certify_uv_map(const UvMap& m) {
     std::vector<std::array<double, 2>> approx(m.exact_uv.size());
     for (std::size_t i = 0; i < approx.size(); ++i)
       approx[i] = {dyadic_approx(m.exact_uv[i][0]), dyadic_approx(m.exact_uv[i][1])};
-    UvMapVerdict v = run(m, ExactPoints(m.exact_uv), approx, true);
+    UvMapVerdict v = run(m, ExactPoints(m.exact_uv), approx, true, pair_cap);
     v.arithmetic = "dyadic (exact side file)";
     return v;
   }
-  UvMapVerdict v = run(m, ExactPoints(m.uv), m.uv, false);
+  UvMapVerdict v = run(m, ExactPoints(m.uv), m.uv, false, pair_cap);
   v.arithmetic = "double";
   return v;
 }

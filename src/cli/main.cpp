@@ -251,7 +251,8 @@ std::string describe_overlap(const UvMapVerdict& v, const ChartOverlap& o) {
   std::ostringstream s;
   s.precision(3);
   if (o.a == o.b) {
-    s << chart(o.a, A) << " folds over itself: " << o.face_pairs << " face pairs overlap";
+    s << chart(o.a, A) << " folds over itself: " << (v.pairs_capped ? "at least " : "") << o.face_pairs
+      << " face pairs overlap";
     return s.str();
   }
   const double share_a = A.area > 0 ? o.area / A.area : 0, share_b = B.area > 0 ? o.area / B.area : 0;
@@ -318,6 +319,7 @@ int run_certify(const std::string& file, const std::string& exact, const std::st
     j["flipped"] = v.flipped;
     j["overlapping_pairs"] = v.overlapping_pairs;
     j["touching_pairs"] = v.touching_pairs;
+    j["pairs_capped"] = v.pairs_capped;  // the pair counts are lower bounds
     j["touching_same_point_pairs"] = v.touching_same_point_pairs;
     j["overlapping_chart_pairs"] = v.overlapping_chart_pairs;
     j["touching_chart_pairs"] = v.touching_chart_pairs;
@@ -349,12 +351,16 @@ int run_certify(const std::string& file, const std::string& exact, const std::st
               << v.charts.size() << " (" << discs << " discs)\n"
               << "  zero-area triangles " << v.zero_area << ", flipped " << v.flipped;
     if (v.not_simple_polygons) std::cout << ", polygons not simple in uv " << v.not_simple_polygons;
-    std::cout << "\n  face pairs whose interiors overlap " << v.overlapping_pairs << " (" << v.overlapping_chart_pairs
-              << " pairs of charts), that only touch " << v.touching_pairs;
+    const char* at_least = v.pairs_capped ? "at least " : "";
+    std::cout << "\n  face pairs whose interiors overlap " << at_least << v.overlapping_pairs << " (" << at_least
+              << v.overlapping_chart_pairs << " pairs of charts), that only touch " << at_least << v.touching_pairs;
     if (v.touching_pairs)
       std::cout << " (" << v.touching_same_point_pairs
                 << " only where corners of one 3D position but distinct v meet: unwelded duplicates)";
     std::cout << "\n";
+    if (v.pairs_capped)
+      std::cout << "  (the pair search stopped after " << UvMapVerdict::kPairCap
+                << " face pairs at fault: the counts are lower bounds, the verdict is not)\n";
     if (v.shared_uv_conflicts) std::cout << "  vt used by more than one v: " << v.shared_uv_conflicts << "\n";
     const std::size_t shown = std::min<std::size_t>(v.chart_overlaps.size(), 10);
     for (std::size_t i = 0; i < shown; ++i) std::cout << "  " << describe_overlap(v, v.chart_overlaps[i]) << "\n";

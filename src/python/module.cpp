@@ -251,6 +251,7 @@ PYBIND11_MODULE(cutfold, m) {
         d["flipped"] = verdict.flipped;
         d["zero_area"] = verdict.zero_area;
         d["overlapping_pairs"] = verdict.overlapping_pairs;
+        d["pairs_capped"] = verdict.pairs_capped;
         d["charts"] = verdict.charts.size();
         return d;
       },

@@ -264,6 +264,51 @@ TEST(CertifyUvMap, StackedChartsAreSummarizedAsChartPairs) {
   EXPECT_NEAR(v.charts[0].area, 0.5625, 1e-12);
 }
 
+// The pair search ends at its cap: k triangles stacked on one uv triangle
+// overlap in k (k - 1) / 2 pairs; with a cap below that the verdict is the
+// same, the counts stop at the cap and say so. Many one-triangle charts
+// stacked keep each chart's boundary simple (segments pair within a chart).
+TEST(CertifyUvMap, ThePairSearchStopsAtItsCapWithTheSameVerdict) {
+  const int k = 60;
+  std::string obj = "vt 0 0\nvt 1 0\nvt 0 1\n";
+  for (int f = 0; f < k; ++f) {
+    obj += "v 0 0 " + std::to_string(f) + "\nv 1 0 " + std::to_string(f) + "\nv 0 1 " + std::to_string(f) + "\n";
+    obj += "f " + std::to_string(3 * f + 1) + "/1 " + std::to_string(3 * f + 2) + "/2 " + std::to_string(3 * f + 3) + "/3\n";
+  }
+  const UvMap stacked = map_of(obj);
+  const UvMapVerdict all = certify_uv_map(stacked);
+  EXPECT_FALSE(all.injective);
+  EXPECT_FALSE(all.pairs_capped);
+  EXPECT_EQ(all.overlapping_pairs, static_cast<std::size_t>(k * (k - 1) / 2));
+  const UvMapVerdict capped = certify_uv_map(stacked, 100);
+  EXPECT_FALSE(capped.injective);
+  EXPECT_TRUE(capped.pairs_capped);
+  EXPECT_EQ(capped.overlapping_pairs + capped.touching_pairs, 100u);
+  EXPECT_GE(capped.overlap_witnesses.size(), 1u);
+  EXPECT_THROW(certify_uv_map(stacked, 0), InternalError);
+  // One-triangle charts, each its own vt, all on one uv triangle.
+  std::string sep;
+  for (int f = 0; f < k; ++f) {
+    sep += "v 0 0 " + std::to_string(f) + "\nv 1 0 " + std::to_string(f) + "\nv 0 1 " + std::to_string(f) + "\n";
+    sep += "vt 0 0\nvt 1 0\nvt 0 1\n";
+    const std::string a = std::to_string(3 * f + 1), b = std::to_string(3 * f + 2), c = std::to_string(3 * f + 3);
+    sep += "f " + a + "/" + a + " " + b + "/" + b + " " + c + "/" + c + "\n";
+  }
+  const UvMapVerdict charts = certify_uv_map(map_of(sep), 10);
+  EXPECT_FALSE(charts.injective);
+  EXPECT_TRUE(charts.pairs_capped);
+  ASSERT_EQ(charts.charts.size(), static_cast<std::size_t>(k));
+  for (const auto& c : charts.charts) EXPECT_TRUE(c.boundary_simple && c.is_disc);
+  // A valid map never reaches the cap: a map of many faces, cap 1.
+  Builder g;
+  std::mt19937_64 rng(5);
+  g.chart(12, 0, 0, 1.0 / 16, rng, false);
+  const UvMapVerdict fine = certify_uv_map(g.map, 1);
+  EXPECT_TRUE(fine.injective);
+  EXPECT_FALSE(fine.pairs_capped);
+  EXPECT_TRUE(checker::brute_force_injective(g.small));
+}
+
 TEST(CertifyUvMap, SharedUvConflictsCountVtNotCorners) {
   // 3 vt shared by many v: 3 conflicts, whatever the number of corners.
   std::string obj = "vt 0 0\nvt 1 0\nvt 0 1\n";

@@ -72,6 +72,12 @@ struct UvMapVerdict {
   std::size_t touching_chart_pairs = 0;      // pairs of distinct charts that touch but do not overlap
   std::size_t shared_uv_conflicts = 0;       // vt used by more than one v (counted once per vt)
   std::vector<ChartOverlap> chart_overlaps;  // every chart pair with overlapping faces, largest area first
+  // The pair search stopped at the cap (certify_uv_map's pair_cap): the
+  // pair counts above and below, the chart pairs and the per-face fault
+  // bits are then lower bounds ("at least"); the verdict is not, since one
+  // pair at fault decides it.
+  bool pairs_capped = false;
+  static constexpr std::size_t kPairCap = 100000;
   std::vector<std::array<std::uint32_t, 2>> overlap_witnesses;  // the first 32 overlapping polygon pairs
   std::vector<std::array<std::uint32_t, 2>> touch_witnesses;    // the first 32 touching polygon pairs
   std::vector<std::uint32_t> bad_faces;      // the first 64 polygons with a zero-area or flipped triangle, or not simple
@@ -99,9 +105,15 @@ struct UvMapVerdict {
 // file's dyadics when present (proofs/uv_injectivity.md).
 // Throws NonFinite (naming the file, line and vt) for a non-finite vt, and
 // Unsupported for a polygon of more than 2000 corners.
-// Cost: O(F log F + k) for F triangles and k pairs of overlapping boxes,
-// plus O(c^2) per polygon of c corners.
-UvMapVerdict certify_uv_map(const UvMap& map);
+// The pair search is output-sensitive: once pair_cap polygon pairs are
+// found at fault it stops (pairs_capped; the verdict is already "not
+// injective"), so a map whose every triangle overlaps every other costs
+// what its first pair_cap faults cost, not the square of its size.
+// Boundary segments are paired within their own chart only. Throws
+// InternalError for pair_cap 0.
+// Cost: O(F log F + k) for F triangles and k pairs of overlapping boxes
+// examined before the cap, plus O(c^2) per polygon of c corners.
+UvMapVerdict certify_uv_map(const UvMap& map, std::size_t pair_cap = UvMapVerdict::kPairCap);
 
 // The quality stage's measures for any tool's uv map (a file's v, vt and f,
 // or uv_map_from_arrays): each polygon split by a fan from its first corner,
