@@ -87,6 +87,7 @@ add_library(cutfold STATIC
   src/draw/untangle.cpp
   src/locate/locate.cpp
   src/overlay/overlay.cpp
+  src/overlay/estimate.cpp
   src/patch/patch.cpp
   src/morph/morph.cpp
   src/morph/landmarks.cpp

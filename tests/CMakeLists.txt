@@ -66,7 +66,7 @@ cutfold_test(test_patch patch/test_patch.cpp)
 target_link_libraries(test_patch PRIVATE nlohmann_json::nlohmann_json)
 cutfold_test(test_overlay overlay/test_overlay.cpp exact/test_rational_points.cpp)
 target_link_libraries(test_overlay PRIVATE cutfold_peer_overlay)
-cutfold_test(test_correspondence morph/test_correspondence.cpp morph/test_seamless.cpp morph/test_composed_map.cpp)
+cutfold_test(test_correspondence morph/test_correspondence.cpp morph/test_seamless.cpp morph/test_composed_map.cpp morph/test_morph_bounds.cpp)
 target_compile_definitions(test_correspondence PRIVATE CUTFOLD_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
                            CUTFOLD_NODE_MODULES="${CMAKE_BINARY_DIR}/node/node_modules")
 target_link_libraries(test_correspondence PRIVATE nlohmann_json::nlohmann_json)

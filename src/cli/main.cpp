@@ -448,6 +448,8 @@ int run_patch(const std::string& file, const std::string& out, const TextureArgs
 
 struct MorphArgs {
   int frames = 10, picture = 240, threads = 2, composed_iterations = ComposedOptions{}.iterations;
+  std::size_t max_overlay_bits = MorphOptions{}.max_overlay_bits;
+  double max_refinement_growth = MorphOptions{}.max_refinement_growth;
   std::string normals = "frames", landmarks, align = "auto", seams = "consistent";
   bool fit_b = false;  // --fit-b: --align box
 };
@@ -466,6 +468,8 @@ int run_morph(const std::string& file_a, const std::string& file_b, const std::s
   const std::string& normals = ma.normals;
   o.threads = ma.threads;
   o.composed.iterations = ma.composed_iterations;
+  o.max_overlay_bits = ma.max_overlay_bits;
+  o.max_refinement_growth = ma.max_refinement_growth;
   o.unfold = unfold_options(ta);
   o.frames = frames;
   o.normals = normals == "linear" ? NormalInterpolation::Linear : NormalInterpolation::Frames;
@@ -659,6 +663,13 @@ int main(int argc, char** argv) {
                   "seamless morphs: Newton steps at most of B's drawing against A's metric, lowering the composed "
                   "map's distortion (every kept iterate certified); 0: off")
       ->check(CLI::Range(0, 1000))->capture_default_str();
+  mor->add_option("--max-refinement-growth", ma.max_refinement_growth,
+                  "refuse (before the overlay; error unsupported, exit 7) a common refinement estimated above this many times the two "
+                  "maps' faces plus 100000 triangles: every frame has its size; 0: no bound")
+      ->check(CLI::Range(0.0, 1e9))->capture_default_str();
+  mor->add_option("--max-overlay-bits", ma.max_overlay_bits,
+                  "refuse (before the overlay) a map that holds only in big floats of more bits; 0: no bound")
+      ->capture_default_str();
   mor->add_option("--normals", ma.normals, "frames (section 5.2: in local bases) or linear")
       ->check(CLI::IsMember({"frames", "linear"}))->capture_default_str();
   mor->add_option("--cut", ta.cut, "short-loops (default) or paper")->check(CLI::IsMember({"short-loops", "paper"}))

@@ -17,6 +17,7 @@
 #endif
 #include <limits>
 #include <mutex>
+#include <sstream>
 #include <cmath>
 #include <nlohmann/json.hpp>
 
@@ -280,6 +281,63 @@ void check_morph_options(const MorphOptions& o) {
     throw Unsupported(std::string("morph: --drawing ") + drawing_method_name(o.unfold.drawing) +
                       " draws each disc inside a polygon of its own, not on the unit square, so the two maps do not "
                       "cover one square to overlay; use tutte, optimized, chiba or relax");
+}
+
+void say(const MorphOptions& o, const std::string& line) {
+  if (o.unfold.progress) o.unfold.progress(line);
+}
+
+// The largest valence of a disc's surface vertices and which (as the input
+// file numbers its vertices), for the message below.
+std::size_t largest_valence(const Disc& disc, std::size_t& vertex) {
+  const auto& D = disc.data();
+  std::vector<std::size_t> faces(D.points.size(), 0);
+  for (const auto& t : D.triangles)
+    for (auto v : t) ++faces[D.surface_vertex[v]];
+  if (faces.empty()) return 0;
+  const std::size_t p = static_cast<std::size_t>(std::max_element(faces.begin(), faces.end()) - faces.begin());
+  vertex = p < D.input_vertex.size() ? D.input_vertex[p] : p;  // as the file numbers it
+  return faces[p];
+}
+
+// MorphOptions::max_overlay_bits and max_refinement_growth, before the
+// overlay: both bound work and output that nothing else would.
+void check_overlay_bounds(const MorphRun& run, const MorphOptions& o, const std::string& name) {
+  for (const UnfoldResult* u : {&run.a, &run.b}) {
+    const char* which = u == &run.a ? "A" : "B";
+    if (o.max_overlay_bits > 0 && !u->drawing.exact_uv.empty() &&
+        static_cast<std::size_t>(u->drawing.bits) > o.max_overlay_bits)
+      throw Unsupported("morph " + name + ": " + which + "'s map (" + u->drawing.method + ") holds only in " +
+                        std::to_string(u->drawing.bits) + "-bit coordinates, beyond the overlay's limit of " +
+                        std::to_string(o.max_overlay_bits) +
+                        " bits (--max-overlay-bits): the exact overlay's cost grows with the coordinates' length; "
+                        "the default drawing (optimized) holds in doubles");
+  }
+  if (!(o.max_refinement_growth > 0)) return;
+  const std::size_t faces = run.a.disc.triangles().size() + run.b.disc.triangles().size();
+  const std::size_t vertices = run.a.disc.vertex_count() + run.b.disc.vertex_count();
+  const double limit = o.max_refinement_growth * static_cast<double>(faces) + 100000;
+  // A refinement of V points has about 2 V triangles (a triangulated disc):
+  // the limit in crossings is what leaves 2 (vA + vB + k) below it.
+  const double room = limit / 2 - static_cast<double>(vertices);
+  if (room < 0) return;
+  const std::size_t stop = static_cast<std::size_t>(room);
+  say(o, "overlay: estimating the crossings");
+  const std::size_t k = estimate_crossings(run.a.disc, run.a.drawing, run.b.disc, run.b.drawing, stop);
+  if (k <= stop) return;
+  std::size_t va = 0, vb = 0;
+  const std::size_t vala = largest_valence(run.a.disc, va), valb = largest_valence(run.b.disc, vb);
+  const bool a_worse = vala >= valb;
+  std::ostringstream m;
+  m.precision(3);
+  m << "morph " << name << ": the two maps' edges cross more than " << stop << " times (counted in doubles), so "
+    << "the common refinement, and every frame, would have more than " << limit / 1e6 << "M triangles: over "
+    << o.max_refinement_growth << " times the maps' " << faces
+    << " faces plus 100000 (--max-refinement-growth; 0: no bound). Long thin triangles of one map crossing many of "
+       "the other's do this: "
+    << (a_worse ? "A" : "B") << "'s vertex " << (a_worse ? va : vb) << " is in " << (a_worse ? vala : valb)
+    << " faces";
+  throw Unsupported(m.str());
 }
 
 // The centre and diagonal of the bounding box of p (not empty).
@@ -679,7 +737,10 @@ MorphRun run_morph(const ConnectedMesh& ma, const ConnectedMesh& mb, const Morph
   const double unfold_ms = ms_since(t0);
   if (!run.a.certificate.bijective || !run.b.certificate.bijective)
     throw NotCertified("morph: a map of " + name + " is not certified; no morph is written");
+  check_overlay_bounds(run, o, name);
+  say(o, "overlay: the exact overlay of the two maps");
   run.overlay = overlay_drawings(run.a.disc, run.a.drawing, run.b.disc, run.b.drawing, false);
+  say(o, "common refinement: " + std::to_string(run.overlay.faces.size()) + " overlay faces");
   t0 = std::chrono::steady_clock::now();
   run.refinement = common_refinement(run.overlay, run.a.disc, run.a.drawing, run.b.disc, run.b.drawing, o.threads);
   const double refine_ms = ms_since(t0);
@@ -710,6 +771,7 @@ MorphRun run_morph(const ConnectedMesh& ma, const ConnectedMesh& mb, const Morph
     for (int k = 0; k < 3; ++k) wa[v][k] = rv[v].bary_a[k].get_d(), wb[v][k] = rv[v].bary_b[k].get_d();
   }
   // The frames, half of them on a second thread.
+  say(o, "frames: " + std::to_string(o.frames) + " of " + std::to_string(run.closed.triangles.size()) + " triangles");
   t0 = std::chrono::steady_clock::now();
   {
     // Per vertex of `closed` (twins are one surface point, so either's

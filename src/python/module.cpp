@@ -362,7 +362,7 @@ PYBIND11_MODULE(cutfold, m) {
       [](const py::object& VA, const py::object& FA, const py::object& VB, const py::object& FB, int frames,
          const std::string& normals, const std::string& drawing, const std::string& cut, const std::string& weights,
          bool fit_b, int threads, const py::object& landmarks, const std::string& seams, const std::string& align,
-         int composed_iterations) {
+         int composed_iterations, double max_refinement_growth) {
         auto va = rows<double, 3>(VA, "VA", 'f');
         auto fa = rows<std::int64_t, 3>(FA, "FA", 'i');
         auto vb = rows<double, 3>(VB, "VB", 'f');
@@ -384,6 +384,8 @@ PYBIND11_MODULE(cutfold, m) {
         o.threads = threads;
         if (composed_iterations < 0) throw py::value_error("composed_iterations must be 0 or more");
         o.composed.iterations = composed_iterations;
+        if (!(max_refinement_growth >= 0)) throw py::value_error("max_refinement_growth must be 0 or more");
+        o.max_refinement_growth = max_refinement_growth;
         if (normals != "frames" && normals != "linear") throw py::value_error("normals must be 'frames' or 'linear'");
         o.normals = normals == "linear" ? NormalInterpolation::Linear : NormalInterpolation::Frames;
         std::unique_ptr<ConnectedMesh> a, b;
@@ -433,6 +435,7 @@ PYBIND11_MODULE(cutfold, m) {
       py::arg("drawing") = "optimized", py::arg("cut") = "short-loops", py::arg("weights") = "", py::arg("fit_b") = false,
       py::arg("threads") = 2, py::arg("landmarks") = py::none(), py::arg("seams") = "consistent",
       py::arg("align") = "auto", py::arg("composed_iterations") = ComposedOptions{}.iterations,
+      py::arg("max_refinement_growth") = MorphOptions{}.max_refinement_growth,
       "Section 5: both surfaces mapped to the square, the exact overlay, the common refinement and frames A to B, "
       "the correspondence verified independently (as `cutfold morph`, writing nothing). landmarks: int64 (n, 2), "
       "pairs of vertex indices of VA and VB the correspondence sends onto each other (none: an automatic set); "
@@ -440,6 +443,7 @@ PYBIND11_MODULE(cutfold, m) {
       "frames on frame_triangles) or 'independent' (section 5's seamed map); align: 'auto', 'landmarks', 'box' or "
       "'none' (what moves B before interpolating); composed_iterations: seamless morphs, Newton steps at most of B's "
       "drawing against A's metric (lowers the composed map's distortion, every kept iterate certified; 0: off; "
-      "report['composed_map']['optimization'] says what ran). Raises ParseError for bad landmarks, ValueError for "
+      "report['composed_map']['optimization'] says what ran); max_refinement_growth: refuse (Unsupported) a common "
+      "refinement estimated above this many times the maps' faces plus 100000 triangles (0: no bound). Raises ParseError for bad landmarks, ValueError for "
       "bad options.");
 }

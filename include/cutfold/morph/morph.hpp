@@ -57,6 +57,15 @@ struct MorphOptions {
   // an extremity uncut (each found on one surface, its partner through the
   // other's drawing); max_added 0 keeps exactly the given landmarks.
   ConsistentCutOptions consistent;
+  // Bounds checked before the overlay (Unsupported, naming the estimate):
+  // a map drawn in big floats beyond max_overlay_bits (the exact overlay's
+  // cost grows with the coordinates' length: a uniform Tutte drawing of a
+  // vertex of valence 5000 needs 8192 bits), and a common refinement
+  // estimated (from the crossings of the two drawings' edges, counted in
+  // doubles) above max_refinement_growth times the two maps' faces plus
+  // 100000 triangles (every frame has the refinement's size). 0: no bound.
+  std::size_t max_overlay_bits = 1024;
+  double max_refinement_growth = 20;
   // Seamless morphs: B's drawing optimized against A's metric, lowering the
   // composed map's distortion (morph/composed_map.hpp); rounds 0: off.
   ComposedOptions composed;

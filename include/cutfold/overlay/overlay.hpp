@@ -63,6 +63,17 @@ struct Overlay {
 // exactly: a vertex, or an edge and a rational parameter on it).
 Overlay overlay_drawings(const Disc& a, const Drawing& da, const Disc& b, const Drawing& db, bool exact_points = true);
 
+// An estimate of overlay_drawings' crossings made before it, in doubles:
+// the pairs of an edge of A's drawing and an edge of B's whose doubles
+// (for a big-float drawing, its nearest doubles) cross properly, each
+// sign an orientation in doubles (no exactness: ties and near-ties may
+// go either way). Candidate pairs come from CGAL's box intersection of the
+// edges' bounding boxes. The count stops at stop_after + 1 (the caller
+// only asks whether it is above a limit). Cost: O(nA log nA + nB log nB +
+// b) for b pairs of meeting boxes examined, at most nA nB.
+std::size_t estimate_crossings(const Disc& a, const Drawing& da, const Disc& b, const Drawing& db,
+                               std::size_t stop_after);
+
 struct RefinementVertex {
   std::uint32_t face_a = 0, face_b = 0;  // a triangle of each drawing that holds the vertex
   std::array<mpq_class, 3> bary_a, bary_b;  // its exact barycentric coordinates there (non-negative, sum 1)
