@@ -6,6 +6,7 @@
 
 #include <fcntl.h>
 #include <signal.h>
+#include <sys/prctl.h>
 #include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -20,6 +21,7 @@
 #include <fstream>
 #include <iostream>
 #include <map>
+#include <numeric>
 #include <nlohmann/json.hpp>
 #include <set>
 #include <sstream>
@@ -131,9 +133,14 @@ pid_t launch(const BatchArgs& a, const Running& r) {
     argv.push_back("1");
   }
   const std::string out = (r.dir / "stdout.txt").string(), err = (r.dir / "stderr.txt").string();
+  const pid_t parent = getpid();
   const pid_t pid = fork();
   if (pid < 0) throw IoError("batch: cannot start a process: " + std::string(std::strerror(errno)));
   if (pid == 0) {
+    // A run dies with the batch, however the batch ends (kill -9 included):
+    // the kernel sends it SIGKILL when its parent goes; if the parent went
+    // before this line, it is gone already.
+    if (prctl(PR_SET_PDEATHSIG, SIGKILL) != 0 || getppid() != parent) _exit(127);
     const int o = open(out.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
     const int e = open(err.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
     const int in = open("/dev/null", O_RDONLY);
@@ -150,15 +157,89 @@ pid_t launch(const BatchArgs& a, const Running& r) {
   return pid;
 }
 
+// Runs `self command input args --parse-only` and returns its exit code
+// and its error line (empty when it parsed).
+std::pair<int, std::string> parse_only(const BatchArgs& a) {
+  std::vector<std::string> argv{a.self, a.command, "input"};
+  if (a.command == "texture") argv.insert(argv.end(), {"--out", "out"});
+  argv.insert(argv.end(), a.args.begin(), a.args.end());
+  argv.push_back("--parse-only");
+  int fd[2];
+  if (pipe(fd) != 0) throw IoError("batch: cannot make a pipe: " + std::string(std::strerror(errno)));
+  const pid_t pid = fork();
+  if (pid < 0) throw IoError("batch: cannot start a process: " + std::string(std::strerror(errno)));
+  if (pid == 0) {
+    const int in = open("/dev/null", O_RDWR);
+    if (in < 0) _exit(127);
+    dup2(in, 0);
+    dup2(in, 1);
+    dup2(fd[1], 2);
+    close(fd[0]);
+    std::vector<char*> cargv;
+    for (auto& w : argv) cargv.push_back(w.data());
+    cargv.push_back(nullptr);
+    execv(a.self.c_str(), cargv.data());
+    _exit(127);
+  }
+  close(fd[1]);
+  std::string err;
+  char buf[4096];
+  for (ssize_t got; (got = read(fd[0], buf, sizeof buf)) != 0;) {
+    if (got < 0) {
+      if (errno == EINTR) continue;
+      break;
+    }
+    if (err.size() < (1u << 16)) err.append(buf, static_cast<std::size_t>(got));
+  }
+  close(fd[0]);
+  int status = 0;
+  while (waitpid(pid, &status, 0) < 0 && errno == EINTR) {
+  }
+  const int code = WIFEXITED(status) ? WEXITSTATUS(status) : 128;
+  const auto at = err.find("cutfold: error (");
+  std::string line = at == std::string::npos ? err : err.substr(at);
+  if (const auto nl = line.find('\n'); nl != std::string::npos) line.resize(nl);
+  if (const auto close = line.find("): "); line.rfind("cutfold: error (", 0) == 0 && close != std::string::npos)
+    line = line.substr(close + 3);
+  return {code, line};
+}
+
+// The --args as a results.jsonl line records them.
+nlohmann::json args_json(const BatchArgs& a) { return nlohmann::json(a.args); }
+
 }  // namespace
 
+bool parse_shard(const std::string& text, int& k, int& n) {
+  const auto slash = text.find('/');
+  if (slash == std::string::npos) return false;
+  auto whole = [](const std::string& w, int& out) {
+    if (w.empty() || w.size() > 9 || !std::all_of(w.begin(), w.end(), [](char c) { return c >= '0' && c <= '9'; }))
+      return false;
+    out = std::stoi(w);
+    return true;
+  };
+  int kk = 0, nn = 0;
+  if (!whole(text.substr(0, slash), kk) || !whole(text.substr(slash + 1), nn) || kk < 1 || kk > nn) return false;
+  k = kk;
+  n = nn;
+  return true;
+}
+
 int run_batch(const BatchArgs& a) {
-  if (a.jobs < 1 || a.jobs > 256) throw Unsupported("batch: --jobs " + std::to_string(a.jobs) + " is outside 1 .. 256");
+  if (a.jobs < 1 || a.jobs > 256) throw UsageError("batch: --jobs " + std::to_string(a.jobs) + " is outside 1 .. 256");
   if (a.shards < 1 || a.shard < 1 || a.shard > a.shards)
-    throw Unsupported("batch: --shard " + std::to_string(a.shard) + "/" + std::to_string(a.shards) +
-                      " is not K/N with 1 <= K <= N");
+    throw UsageError("batch: --shard " + std::to_string(a.shard) + "/" + std::to_string(a.shards) +
+                     " is not K/N with 1 <= K <= N");
   if (a.command != "texture" && a.command != "certify" && a.command != "info")
-    throw Unsupported("batch: --command " + quote_input(a.command) + " is not texture, certify or info");
+    throw UsageError("batch: --command " + quote_input(a.command) + " is not texture, certify or info");
+  // The runs' options, checked once before any run (each would refuse them).
+  if (const auto [code, line] = parse_only(a); code != 0)
+    throw UsageError("batch: --args " + quote_input(std::accumulate(a.args.begin(), a.args.end(), std::string(),
+                                                                   [](std::string s, const std::string& w) {
+                                                                     return s.empty() ? w : s + " " + w;
+                                                                   }),
+                                                   200) +
+                     " are refused by " + a.command + ": " + (line.empty() ? "exit " + std::to_string(code) : line));
   std::error_code ec;
   if (fs::is_directory(a.list, ec)) throw IoError("batch: " + quote_input(a.list) + " is a directory, not a list", {a.list});
   std::ifstream list(a.list);
@@ -181,14 +262,27 @@ int run_batch(const BatchArgs& a) {
   if (ec) throw IoError("batch: cannot create " + quote_input(a.out) + ": " + ec.message(), {a.out});
   const fs::path results = fs::path(a.out) / "results.jsonl";
   // Resume: inputs with a line already are done (a torn last line is not).
+  // A resume is of the same runs: a line of another command or other --args
+  // (no "args": a line of a batch run without them) refuses the resume.
   std::set<std::pair<std::size_t, std::string>> done;
   {
     std::ifstream prev(results);
+    std::size_t number = 0;
+    const nlohmann::json mine = args_json(a);
     while (std::getline(prev, line)) {
+      ++number;
       const nlohmann::json j = nlohmann::json::parse(line, nullptr, false);
-      if (j.is_object() && j.contains("index") && j.contains("file") && j["index"].is_number_unsigned() &&
-          j["file"].is_string())
-        done.insert({j["index"].get<std::size_t>(), j["file"].get<std::string>()});
+      if (!(j.is_object() && j.contains("index") && j.contains("file") && j["index"].is_number_unsigned() &&
+            j["file"].is_string()))
+        continue;
+      const std::string command = j.value("command", std::string());
+      const nlohmann::json args = j.contains("args") ? j["args"] : nlohmann::json::array();
+      if (command != a.command || args != mine)
+        throw UsageError("batch: " + quote_input(results.string()) + ":" + std::to_string(number) + " is a run of " +
+                         quote_input(command + (args.empty() ? "" : " " + args.dump()), 120) +
+                         ", not of this batch's " + quote_input(a.command + (mine.empty() ? "" : " " + mine.dump()), 120) +
+                         ": resume with the same --command and --args, or use another --out");
+      done.insert({j["index"].get<std::size_t>(), j["file"].get<std::string>()});
     }
   }
   std::vector<Input> pending;
@@ -250,7 +344,7 @@ int run_batch(const BatchArgs& a) {
     running.erase(it);
     const double seconds = std::chrono::duration<double>(Clock::now() - r.start).count();
     nlohmann::json j{{"index", r.input.index}, {"file", r.input.file}, {"command", a.command},
-                     {"seconds", seconds}, {"peak_mb", static_cast<double>(ru.ru_maxrss) / 1024.0}};
+                     {"args", args_json(a)}, {"seconds", seconds}, {"peak_mb", static_cast<double>(ru.ru_maxrss) / 1024.0}};
     if (WIFEXITED(status)) {
       const int code = WEXITSTATUS(status);
       j["exit_code"] = code;

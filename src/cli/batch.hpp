@@ -2,6 +2,7 @@
 // JSON line per input in DIR/results.jsonl, resumable, shardable.
 #pragma once
 
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -18,8 +19,22 @@ struct BatchArgs {
   std::string self;                 // this executable
 };
 
+// An option the command line gave that cannot be used: main prints it as
+// "cutfold: error (usage): ..." and exits 2 (docs/exit-codes.md).
+struct UsageError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+// "K/N" with whole numbers 1 <= K <= N (no sign, nothing else): true and
+// K, N set; false otherwise.
+bool parse_shard(const std::string& text, int& k, int& n);
+
 // Runs the batch; returns the command's exit code (0 when every input ran,
-// whatever its outcome; 2 for a list or folder it cannot use).
+// whatever its outcome). Before any input runs: throws UsageError for
+// --jobs or --shard out of range, an unknown --command, --args the command
+// refuses (checked by running it with --parse-only), or an --out folder
+// whose results.jsonl holds runs of another command or other --args
+// (a resume must be of the same runs); IoError for a list it cannot read.
 int run_batch(const BatchArgs& a);
 
 }  // namespace cutfold::cli

@@ -569,7 +569,7 @@ int main(int argc, char** argv) {
   mallopt(M_MMAP_THRESHOLD, 32 << 20);
   mallopt(M_TRIM_THRESHOLD, 1 << 30);
 #endif
-  CLI::App app{"cutfold: certified bijective maps of closed surfaces onto the unit square"};
+  CLI::App app{"cutfold: certified bijective maps of surfaces (closed or with boundary) onto the unit square"};
   app.require_subcommand(1);
   std::string file, out = "out";
   TextureArgs ta;
@@ -717,27 +717,38 @@ int main(int argc, char** argv) {
   bat->add_option("--args", batch_args, "options passed to each run, as one string (e.g. \"--drawing tutte\")");
   bat->add_option("--timeout", ba.timeout, "seconds per input (0: none); a run past it is killed and recorded as timeout")
       ->check(CLI::Range(0.0, 1e7))->capture_default_str();
+  bool parse_only = false;  // hidden: parse the options, do nothing (batch's check of --args)
+  for (CLI::App* sub : {tex, cert, info})
+    sub->add_flag("--parse-only", parse_only, "parse the options and exit")->group("");
   try {
     app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
+    return app.exit(e);
   } catch (const CLI::ParseError& e) {
-    int code = app.exit(e);
-    return code == 0 ? 0 : 2;
+    // One line, as every error (docs/exit-codes.md): a usage error, code 2.
+    std::string what = e.what();
+    for (char& c : what)
+      if (c == '\n' || c == '\r') c = ' ';
+    std::cerr << "cutfold: error (usage): " << cutfold::quote_input(what, 300) << "; see cutfold --help\n";
+    return 2;
   }
   try {
     if (*bat) {
-      const auto slash = shard.find('/');
-      try {
-        if (slash == std::string::npos) throw std::invalid_argument("no slash");
-        ba.shard = std::stoi(shard.substr(0, slash));
-        ba.shards = std::stoi(shard.substr(slash + 1));
-      } catch (const std::logic_error&) {
-        throw cutfold::Unsupported("batch: --shard " + cutfold::quote_input(shard) + " is not K/N");
+      if (!cli::parse_shard(shard, ba.shard, ba.shards)) {
+        std::cerr << "cutfold: error (usage): batch: --shard " << cutfold::quote_input(shard)
+                  << " is not K/N with whole numbers 1 <= K <= N; see cutfold batch --help\n";
+        return 2;
       }
       std::istringstream words(batch_args);
       for (std::string w; words >> w;) ba.args.push_back(w);
       ba.self = std::filesystem::read_symlink("/proc/self/exe").string();
       return cli::run_batch(ba);
     }
+    if (parse_only) return 0;  // batch checks its --args with it
     if (*info) return run_info(file, json);
     if (*cut) return run_cut(file, out, picture);
     if (*cert) return run_certify(file, exact, uv_picture, json, certify_quality);
@@ -745,6 +756,9 @@ int main(int argc, char** argv) {
     if (*ver) return run_verify_correspondence(file, file_b, corr_file, json, areas);
     if (*mor) return run_morph(file, file_b, out, ta, ma);
     return run_texture(file, out, ta);
+  } catch (const cli::UsageError& e) {
+    std::cerr << "cutfold: error (usage): " << e.what() << "\n";
+    return 2;
   } catch (const cutfold::Error& e) {
     std::cerr << "cutfold: error (" << cutfold::kind_name(e.kind()) << "): " << e.what() << "\n";
     return cutfold::exit_code(e.kind());

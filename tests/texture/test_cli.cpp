@@ -1,8 +1,14 @@
 // The command: exit codes, messages, and no half-written output.
 #include <gtest/gtest.h>
+#include <fcntl.h>
+#include <signal.h>
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <algorithm>
+#include <cerrno>
+#include <chrono>
+#include <thread>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -528,7 +534,7 @@ TEST(Cli, BatchOverTheDataSetResumesAndShards) {
   }
   EXPECT_EQ(covered.size(), inputs);
   EXPECT_EQ(std::set<std::size_t>(covered.begin(), covered.end()).size(), inputs);
-  EXPECT_EQ(run("batch " + list.string() + " --out " + dir.string() + " --shard 3/2").code, 7) << "a bad shard is refused (unsupported)";
+  EXPECT_EQ(run("batch " + list.string() + " --out " + dir.string() + " --shard 3/2").code, 2) << "a bad shard is a usage error";
   fs::remove_all(dir);
   fs::remove(list);
 }
@@ -581,4 +587,103 @@ TEST(Cli, BatchCertifyRecordsQuality) {
   EXPECT_TRUE(b.at("quality").at("l2_stretch").is_null());
   fs::remove_all(dir);
   for (const auto& f : {good, bad, list}) fs::remove(f);
+}
+
+// Bad --args, a resume with another command or other --args, and a
+// malformed --shard are one-line usage errors (exit 2) before any run.
+TEST(Cli, BatchRefusesBadArgsOtherRunsAndMalformedShardsUpFront) {
+  const fs::path list = temp("batch-usage.txt");
+  write(list, std::string(CUTFOLD_DATA_DIR) + "/cube.off\n");
+  const fs::path dir = temp("batch-usage");
+  fs::remove_all(dir);
+  CommandResult r = run("batch " + list.string() + " --out " + dir.string() + " --args \"--drawing nope\"");
+  EXPECT_EQ(r.code, 2) << r.out;
+  EXPECT_EQ(std::count(r.out.begin(), r.out.end(), '\n'), 1) << r.out;
+  EXPECT_EQ(r.out.rfind("cutfold: error (usage): batch: --args '--drawing nope' are refused by texture", 0), 0u) << r.out;
+  EXPECT_FALSE(fs::exists(dir)) << "no run started";
+  for (const char* shard : {"1/3x", "2/2/2", "0/1", "3/2", "-1/2", "1/"}) {
+    r = run("batch " + list.string() + " --out " + dir.string() + " --shard " + shard);
+    EXPECT_EQ(r.code, 2) << shard << ": " << r.out;
+    EXPECT_NE(r.out.find("cutfold: error (usage): batch: --shard"), std::string::npos) << r.out;
+  }
+  ASSERT_EQ(run("batch " + list.string() + " --out " + dir.string() + " --command info").code, 0);
+  r = run("batch " + list.string() + " --out " + dir.string() + " --command certify");
+  EXPECT_EQ(r.code, 2) << r.out;
+  EXPECT_NE(r.out.find("is a run of 'info', not of this batch's 'certify'"), std::string::npos) << r.out;
+  r = run("batch " + list.string() + " --out " + dir.string() + " --command info --args \"--json\"");
+  EXPECT_EQ(r.code, 2) << r.out;
+  r = run("batch " + list.string() + " --out " + dir.string() + " --command info");
+  EXPECT_EQ(r.code, 0) << r.out;
+  EXPECT_NE(r.out.find("1 already done, 0 run now"), std::string::npos) << r.out;
+  // Any option error of any command: one line, usage, 2.
+  r = run("texture --bogus");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_EQ(r.out, "cutfold: error (usage): 'The following argument was not expected: --bogus'; see cutfold --help\n");
+  fs::remove_all(dir);
+  fs::remove(list);
+}
+
+// kill -9 of batch takes its running children with it, and a resume runs
+// their inputs again.
+TEST(Cli, BatchChildrenDieWithTheBatch) {
+  const fs::path list = temp("batch-kill.txt");
+  write(list, std::string(CUTFOLD_DATA_DIR) + "/bunny00.off\n");
+  const fs::path dir = temp("batch-kill");
+  fs::remove_all(dir);
+  const pid_t batch = fork();
+  ASSERT_GE(batch, 0);
+  if (batch == 0) {
+    const int null = open("/dev/null", O_WRONLY);
+    dup2(null, 1);
+    dup2(null, 2);
+    const std::string l = list.string(), d = dir.string();
+    execl(CUTFOLD_CLI, CUTFOLD_CLI, "batch", l.c_str(), "--out", d.c_str(), "--args", "--picture-size 64",
+          static_cast<char*>(nullptr));
+    _exit(127);
+  }
+  // Its child: a process whose parent is the batch.
+  auto children = [&] {
+    std::vector<pid_t> out;
+    for (const auto& e : fs::directory_iterator("/proc")) {
+      const std::string name = e.path().filename().string();
+      if (name.empty() || !std::all_of(name.begin(), name.end(), ::isdigit)) continue;
+      std::ifstream st(e.path() / "stat");
+      std::string stat((std::istreambuf_iterator<char>(st)), {});
+      const auto close = stat.rfind(')');
+      if (close == std::string::npos) continue;
+      std::istringstream rest(stat.substr(close + 2));
+      char state;
+      pid_t ppid;
+      rest >> state >> ppid;
+      if (ppid == batch) out.push_back(std::stoi(name));
+    }
+    return out;
+  };
+  std::vector<pid_t> kids;
+  for (int i = 0; i < 200 && kids.empty(); ++i) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    kids = children();
+  }
+  ASSERT_EQ(kids.size(), 1u) << "the batch started its run";
+  kill(batch, SIGKILL);
+  int status = 0;
+  waitpid(batch, &status, 0);
+  bool gone = false;
+  for (int i = 0; i < 250 && !gone; ++i) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    // Gone, or a zombie waiting for a reaper (its parent is dead).
+    std::ifstream st("/proc/" + std::to_string(kids[0]) + "/stat");
+    std::string stat((std::istreambuf_iterator<char>(st)), {});
+    const auto close = stat.rfind(')');
+    gone = !st || close == std::string::npos || stat.compare(close + 2, 1, "Z") == 0;
+  }
+  EXPECT_TRUE(gone) << "run " << kids[0] << " outlived the batch";
+  EXPECT_TRUE(batch_lines(dir).empty()) << "nothing was recorded for it";
+  const CommandResult r = run("batch " + list.string() + " --out " + dir.string() + " --args \"--picture-size 64\"");
+  EXPECT_EQ(r.code, 0) << r.out;
+  const auto lines = batch_lines(dir);
+  ASSERT_EQ(lines.size(), 1u);
+  EXPECT_EQ(lines[0].status, "ok");
+  fs::remove_all(dir);
+  fs::remove(list);
 }
