@@ -21,7 +21,8 @@ cutfold_test(test_mesh mesh/test_readers.cpp mesh/test_build_surface.cpp topolog
 cutfold_test(test_pipeline cut/test_cut.cpp boundary/test_boundary.cpp certify/test_certify.cpp
              texture/test_chain.cpp)
 cutfold_test(test_graph graph/test_graph.cpp)
-cutfold_test(test_api api/test_arrays.cpp)
+cutfold_test(test_api api/test_arrays.cpp api/test_errors.cpp)
+target_compile_definitions(test_api PRIVATE CUTFOLD_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 cutfold_test(test_uv_map certify/test_uv_map.cpp io/test_output_set.cpp)
 target_compile_options(test_graph PRIVATE -Wno-maybe-uninitialized)
 cutfold_test(test_dataset texture/test_dataset.cpp)

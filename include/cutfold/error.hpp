@@ -80,7 +80,8 @@ std::string quote_input(std::string_view text, std::size_t max = 80);
 // JSON reports and in the command's messages.
 const char* kind_name(ErrorKind kind);
 
-// The command's exit code for each kind (documented in README.md).
+// The command's exit code for each kind (docs/exit-codes.md, checked
+// against this function by tests/api/test_errors.cpp).
 int exit_code(ErrorKind kind);
 
 }  // namespace cutfold
