@@ -115,6 +115,14 @@ UnfoldOptions unfold_options(const TextureArgs& a) {
   return u;
 }
 
+// The outputs' notices (an earlier run's interrupted commit completed, or
+// its staging folder removed) as "cutfold: note:" lines.
+OutputSetOptions output_options() {
+  OutputSetOptions o;
+  o.notice = [](const std::string& line) { std::cerr << "cutfold: note: " << line << "\n"; };
+  return o;
+}
+
 // The mesh named on the command line, or the built-in two-holed torus; its
 // NAME (the file's stem); the load time in ms.
 ConnectedMesh load_input(const std::string& file, std::string& name, double& load_ms) {
@@ -167,6 +175,7 @@ void print_quality(const UnfoldResult& r) {
 
 int run_texture(const std::string& file, const std::string& out, const TextureArgs& a) {
   TextureOptions o;
+  o.output = output_options();
   const std::string& image = a.image;
   const int picture = a.picture;
   o.unfold = unfold_options(a);
@@ -276,7 +285,7 @@ int run_certify(const std::string& file, const std::string& exact, const std::st
   std::unique_ptr<OutputSet> picture_out;
   if (!picture.empty()) {
     const std::filesystem::path p(picture);
-    OutputSetOptions po;
+    OutputSetOptions po = output_options();
     po.inputs = {file};
     if (!exact.empty()) po.inputs.push_back(exact);
     const std::string dir = p.has_parent_path() ? p.parent_path().string() : std::string(".");
@@ -418,6 +427,7 @@ PatchMove parse_move(const std::string& text) {
 
 int run_patch(const std::string& file, const std::string& out, const TextureArgs& ta, const PatchArgs& pa) {
   PatchOptions o;
+  o.output = output_options();
   o.unfold = unfold_options(ta);
   o.grid = pa.grid;
   o.resolution = pa.resolution;
@@ -457,6 +467,7 @@ struct MorphArgs {
 int run_morph(const std::string& file_a, const std::string& file_b, const std::string& out, const TextureArgs& ta,
               const MorphArgs& ma) {
   MorphOptions o;
+  o.output = output_options();
   const bool fit_b = ma.fit_b || ma.align == "box";
   o.align = fit_b ? Alignment::Box
             : ma.align == "landmarks" ? Alignment::Landmarks

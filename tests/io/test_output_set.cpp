@@ -3,6 +3,7 @@
 // go, and inputs and folders in the way are refused before anything is
 // written. Judged by listing and reading the folder, not by OutputSet.
 #include <gtest/gtest.h>
+#include <sys/wait.h>
 #include <unistd.h>
 
 #include <filesystem>
@@ -104,6 +105,81 @@ TEST(OutputSet, AFailureAtAnyRenameLeavesTheFolderAsItWas) {
   ASSERT_EQ(steps.size(), 5u);
   EXPECT_EQ(steps.front(), "move aside m.certificate.json");
   EXPECT_EQ(steps.back(), "move in m.certificate.json");
+  fs::remove_all(dir);
+}
+
+// A process stopped (no unwinding, no destructor) before each of the six
+// renames (three old files aside, three new in), or after the last: the next OutputSet of the name completes the
+// commit, says so, and leaves the new set alone in the folder, no hidden
+// folder; stopped before its commit began, the old set stays as it was.
+TEST(OutputSet, AnInterruptedCommitIsCompletedByTheNextRun) {
+  for (int stop_at = -1; stop_at <= 6; ++stop_at) {
+    SCOPED_TRACE("stopped before rename " + std::to_string(stop_at) + " (-1: before commit)");
+    fs::path dir = fresh("stop" + std::to_string(stop_at + 1));
+    put(dir / "m.obj", "old obj");
+    put(dir / "m.exact-uv.txt", "old side file");
+    put(dir / "m.certificate.json", "old certificate");
+    const auto old = listing(dir);
+    const pid_t child = fork();
+    ASSERT_GE(child, 0);
+    if (child == 0) {
+      int step = 0;
+      OutputSetOptions o;
+      o.before_rename = [&](const std::string&) {
+        if (step++ == stop_at) _exit(0);
+      };
+      OutputSet out(dir.string(), "m", kOwned, o);
+      put(out.stage("m.obj"), "new obj");
+      put(out.stage("m.png"), "new png");
+      put(out.stage("m.certificate.json"), "new certificate");
+      if (stop_at == -1) _exit(0);
+      out.commit("m.certificate.json");
+      _exit(stop_at == 6 ? 0 : 3);
+    }
+    int status = 0;
+    waitpid(child, &status, 0);
+    ASSERT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0);
+    if (stop_at >= 0 && stop_at < 6) {
+      bool hidden = false;
+      for (const auto& [name, content] : listing(dir)) hidden |= name.rfind(".cutfold-m.", 0) == 0;
+      EXPECT_TRUE(hidden) << "the stopped commit left its staging folder";
+    }
+    std::vector<std::string> notes;
+    OutputSetOptions o;
+    o.notice = [&](const std::string& s) { notes.push_back(s); };
+    { OutputSet next(dir.string(), "m", kOwned, o); }
+    const auto now = listing(dir);
+    if (stop_at == -1) {
+      EXPECT_EQ(now, old) << "a commit that never began changes nothing";
+      ASSERT_EQ(notes.size(), 1u);
+      EXPECT_NE(notes[0].find("stopped before its files were moved into place"), std::string::npos) << notes[0];
+    } else {
+      const std::map<std::string, std::string> fresh_set = {
+          {"m.obj", "new obj"}, {"m.png", "new png"}, {"m.certificate.json", "new certificate"}};
+      EXPECT_EQ(now, fresh_set);
+      EXPECT_EQ(notes.size(), stop_at < 6 ? 1u : 0u);
+      if (!notes.empty()) EXPECT_NE(notes[0].find("completed the commit"), std::string::npos) << notes[0];
+    }
+    fs::remove_all(dir);
+  }
+}
+
+// A name that extends another's (m and m.x) is not taken for it.
+TEST(OutputSet, RecoveryTouchesOnlyItsOwnName) {
+  fs::path dir = fresh("names");
+  fs::create_directory(dir / ".cutfold-m.x.abcdef");
+  put(dir / ".cutfold-m.x.abcdef" / "m.x.obj", "another name's");
+  { OutputSet next(dir.string(), "m", kOwned); }
+  EXPECT_TRUE(fs::exists(dir / ".cutfold-m.x.abcdef" / "m.x.obj"));
+  fs::remove_all(dir);
+}
+
+// An --out that cannot be written fails in the constructor, before any work.
+TEST(OutputSet, AnUnwritableFolderFailsBeforeAnyWork) {
+  fs::path dir = fresh("unwritable");
+  put(dir / "file", "a file where a folder would be");
+  EXPECT_THROW(OutputSet((dir / "file" / "out").string(), "m", kOwned), IoError);
+  EXPECT_THROW(OutputSet("/proc/cutfold-no-such-folder", "m", kOwned), IoError);
   fs::remove_all(dir);
 }
 

@@ -15,15 +15,23 @@ struct OutputSetOptions {
   // Called with a description before every rename commit() makes; a test
   // throws from it to fail the commit at that step. Empty: nothing.
   std::function<void(const std::string& step)> before_rename{};
+  // Told what the constructor did about an earlier run's staging folder
+  // (completed its commit, or removed it); empty: nothing is said.
+  std::function<void(const std::string& line)> notice{};
 };
 
 // A run's outputs: every file name the run may write for its NAME (`owned`)
 // is replaced or removed together, so the folder never holds files of two
 // runs side by side, and never half a run.
 //
-// The constructor checks every target before anything is written and throws
-// IoError when a target is an input file, or exists and is not a regular
-// file or a link (a directory, say). stage() gives the path, inside a fresh
+// The constructor first deals with an earlier run of NAME that stopped in
+// `dir` (its hidden staging folder is there): a commit that had begun (its
+// manifest written) is completed, anything else is removed, and
+// options.notice is told (proofs/output_commit.md). It then checks every
+// target before anything is written and throws IoError when a target is an
+// input file, or exists and is not a regular file or a link (a directory,
+// say); then it makes its staging folder, so a folder it cannot write to
+// fails there, before any work. stage() gives the path, inside a fresh
 // hidden folder in `dir`, to write a file to. commit() then, in this order:
 // moves every existing owned file aside (the certificate first: an old
 // certificate never sits beside a new map), moves the staged files into
@@ -31,9 +39,11 @@ struct OutputSetOptions {
 // aside. If any rename fails, the ones done are undone in reverse, the
 // folder is as before, and IoError is thrown. Without commit() (an
 // exception), the destructor removes the staged files, and `dir` itself if
-// this object created it. An interrupted process leaves at worst the hidden
-// folder `.cutfold-NAME.*` and a new map whose certificate is not yet in
-// place; never an old certificate beside a new map.
+// this object created it. Before it renames anything commit() writes a
+// manifest of the new set; a process stopped during the renames leaves at
+// worst the hidden folder `.cutfold-NAME.*` and a new map whose
+// certificate is not yet in place (never an old certificate beside a new
+// map), and the next OutputSet of NAME in `dir` completes that commit.
 // Cost: O(number of files) renames, no copying.
 class OutputSet {
  public:
@@ -54,6 +64,7 @@ class OutputSet {
 
  private:
   void ensure_staging();
+  void recover();
   std::string dir_, name_;
   std::vector<std::string> owned_;
   OutputSetOptions options_;
