@@ -26,8 +26,11 @@ target_compile_definitions(test_api PRIVATE CUTFOLD_SOURCE_DIR="${CMAKE_SOURCE_D
 cutfold_test(test_uv_map certify/test_uv_map.cpp io/test_output_set.cpp)
 target_compile_options(test_graph PRIVATE -Wno-maybe-uninitialized)
 cutfold_test(test_dataset texture/test_dataset.cpp)
-cutfold_test(test_cli texture/test_cli.cpp)
+cutfold_test(test_cli texture/test_cli.cpp io/test_foreign_readers.cpp)
 add_dependencies(test_cli cutfold_cli)
+# A reader that is not cutfold's, for what cutfold writes (scripts/setup.sh installs it).
+find_package(tinyobjloader REQUIRED)
+target_link_libraries(test_cli PRIVATE tinyobjloader::tinyobjloader_double)
 target_link_libraries(test_cli PRIVATE nlohmann_json::nlohmann_json)
 target_compile_definitions(test_cli PRIVATE CUTFOLD_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 cutfold_test(test_hard_inputs draw/test_hard_inputs.cpp ${CMAKE_SOURCE_DIR}/benchmarks/hard/hard_inputs.cpp)

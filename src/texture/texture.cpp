@@ -262,8 +262,18 @@ std::string certificate_text(const ConnectedMesh& mesh, const UnfoldResult& resu
 
 std::string quality_text(const QualityReport& quality) { return quality_json(quality).dump(2) + "\n"; }
 
+std::string material_file_stem(const std::string& name) {
+  std::string m = name;
+  for (char& c : m) {
+    const auto u = static_cast<unsigned char>(c);
+    if (u <= 0x20 || u == 0x7f || c == '#') c = '_';
+  }
+  return m;
+}
+
 std::vector<std::string> texture_files(const std::string& name) {
-  return {name + ".obj",         name + ".mtl",          name + "_texture.png",      name + ".png",
+  const std::string m = material_file_stem(name);
+  return {name + ".obj",         m + ".mtl",             m + "_texture.png",         name + ".png",
           name + ".drawing.png", name + ".drawing.svg", name + ".exact-uv.txt", name + ".certificate.json"};
 }
 
@@ -299,10 +309,11 @@ TextureRun texture(const ConnectedMesh& mesh, const std::string& name, const std
                        Location{mesh.source()});
   }
   TexturedMesh tm = textured_mesh(res.disc, res.drawing);
-  const std::string tex_name = name + "_texture.png";
+  const std::string material = material_file_stem(name);
+  const std::string tex_name = material + "_texture.png";
   {
     std::ostringstream s;
-    write_obj(s, tm, name + ".mtl", "cutfold",
+    write_obj(s, tm, material + ".mtl", "cutfold",
               "cutfold texture map of " + mesh.source() + "\nuv certified bijective onto the " +
                   shape_name(res.placement.shape) + " (see " + cert_name + ")");
     std::string text = s.str();
@@ -319,8 +330,8 @@ TextureRun texture(const ConnectedMesh& mesh, const std::string& name, const std
     run.exact_uv_path = out.final_path(name + ".exact-uv.txt");
     write_text_file(out.stage(name + ".exact-uv.txt"), text);
   }
-  run.mtl_path = out.final_path(name + ".mtl");
-  write_text_file(out.stage(name + ".mtl"),
+  run.mtl_path = out.final_path(material + ".mtl");
+  write_text_file(out.stage(material + ".mtl"),
              "newmtl cutfold\nKa 1 1 1\nKd 1 1 1\nKs 0 0 0\nillum 1\nmap_Kd " + tex_name + "\n");
   run.texture_path = out.final_path(tex_name);
   write_png(out.stage(tex_name), tex);

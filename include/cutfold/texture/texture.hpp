@@ -29,7 +29,7 @@ struct TextureRun {
 
 // Unfolds `mesh` and writes, in out_dir: NAME.obj (v, vt, f v/vt; every
 // number the shortest decimal that reads back as the certified double),
-// NAME.mtl, NAME_texture.png, NAME.certificate.json, NAME.png (front and
+// M.mtl, M_texture.png (M = material_file_stem(NAME)), NAME.certificate.json, NAME.png (front and
 // back views) and NAME.drawing.png and .svg (the planar drawing in the
 // square, faces coloured by area ratio on a log scale, boundary and corners). When the certified drawing is big-float (the precision
 // ladder climbed), the OBJ gets the nearest doubles, the certificate says
@@ -57,5 +57,13 @@ std::string quality_text(const QualityReport& quality);
 
 // The file names a texture run for NAME owns in its folder.
 std::vector<std::string> texture_files(const std::string& name);
+
+// NAME as the material files' names (NAME.mtl, NAME_texture.png, which
+// the OBJ's mtllib and the MTL's map_Kd name): every byte that is ASCII
+// whitespace, a control character or '#' replaced by '_', since OBJ and
+// MTL readers split those lines at whitespace and end them at '#'
+// (tinyobjloader, for one, then looks for one file per word). Unchanged
+// for a NAME without them.
+std::string material_file_stem(const std::string& name);
 
 }  // namespace cutfold
