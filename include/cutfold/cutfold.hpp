@@ -37,8 +37,9 @@ ConnectedMesh mesh_from_arrays(const std::vector<std::array<double, 3>>& V,
 
 // Any tool's uv map from arrays, for certify_uv_map: V positions, F
 // triangles on V, UV texture coordinates, FUV the same triangles on UV
-// (F.size() == FUV.size()). Throws NonFinite, BadIndex (naming the face), or
-// Unsupported when F and FUV differ in length. Cost: O(F).
+// (F.size() == FUV.size()). Throws NonFinite, BadIndex (naming the face),
+// EmptyMesh when there are no faces (as read_uv_map for a file without f
+// lines), or Unsupported when F and FUV differ in length. Cost: O(F).
 UvMap uv_map_from_arrays(const std::vector<std::array<double, 3>>& V, const std::vector<std::array<std::int64_t, 3>>& F,
                          const std::vector<std::array<double, 2>>& UV,
                          const std::vector<std::array<std::int64_t, 3>>& FUV, const std::string& name = "arrays");

@@ -63,6 +63,8 @@ UvMap uv_map_from_arrays(const std::vector<std::array<double, 3>>& V, const std:
   if (F.size() != FUV.size())
     throw Unsupported(name + ": " + std::to_string(F.size()) + " faces on the vertices but " +
                       std::to_string(FUV.size()) + " on the uv coordinates");
+  // As an OBJ without f lines: no map to judge (the command's verdict too).
+  if (F.empty()) throw EmptyMesh(name + ": the map has no faces", Location{name});
   check_points(name, V);
   for (std::size_t v = 0; v < UV.size(); ++v)
     if (!std::isfinite(UV[v][0]) || !std::isfinite(UV[v][1])) {

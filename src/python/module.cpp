@@ -67,6 +67,17 @@ struct ArraysMap {
   UvMap map() const { return uv_map_from_arrays(v, f, uv, fuv, "arrays"); }
 };
 
+// A path as Python code gives one: str, bytes or any os.PathLike
+// (pathlib.Path), in the file system's encoding (os.fsencode). A NUL byte
+// would silently cut the path short in the C library: ValueError.
+std::string path_arg(const py::object& p, const char* what) {
+  const py::bytes b = py::module_::import("os").attr("fsencode")(p);
+  std::string s = b;
+  if (s.find('\0') != std::string::npos) throw py::value_error(std::string(what) + " contains a NUL byte");
+  if (s.empty()) throw py::value_error(std::string(what) + " is empty");
+  return s;
+}
+
 py::object json_loads(const std::string& text) { return py::module_::import("json").attr("loads")(text); }
 
 UnfoldOptions options(const std::string& drawing, const std::string& boundary, const std::string& cut,
@@ -171,8 +182,12 @@ PYBIND11_MODULE(cutfold, m) {
       {ErrorKind::Empty, "EmptyError"}, {ErrorKind::Unsupported, "UnsupportedError"},
       {ErrorKind::NotCertified, "NotCertifiedError"}, {ErrorKind::Internal, "InternalError"}};
   for (const auto& [k, n] : names) {
-    py::object cls = py::reinterpret_steal<py::object>(PyErr_NewException(
-        (std::string("cutfold.") + n).c_str(), base.ptr(), nullptr));
+    // IoError is an OSError too, so `except OSError` catches it.
+    py::object bases = k == ErrorKind::Io ? py::object(py::make_tuple(base, py::handle(PyExc_OSError)))
+                                          : py::object(base);
+    py::object cls = py::reinterpret_steal<py::object>(
+        PyErr_NewException((std::string("cutfold.") + n).c_str(), bases.ptr(), nullptr));
+    if (!cls) throw py::error_already_set();
     cls.attr("kind") = kind_name(k);
     m.attr(n) = cls;
     kinds[k] = cls;
@@ -187,7 +202,8 @@ PYBIND11_MODULE(cutfold, m) {
 
   m.def(
       "load",
-      [](const std::string& path) {
+      [](const py::object& path_object) {
+        const std::string path = path_arg(path_object, "path");
         MeshArrays a;
         {
           py::gil_scoped_release nogil;
@@ -350,7 +366,8 @@ PYBIND11_MODULE(cutfold, m) {
       .def_readonly("b", &PyMorph::b, "B's certified map")
       .def(
           "write_correspondence",
-          [](const PyMorph& self, const std::string& path) {
+          [](const PyMorph& self, const py::object& path_object) {
+            const std::string path = path_arg(path_object, "path");
             py::gil_scoped_release nogil;
             write_correspondence(path, *self.correspondence);
           },

@@ -276,3 +276,31 @@ def test_seamless_morph_with_landmarks_gives_closed_frames_and_exact_landmarks()
         cutfold.morph(VA, FA, VB, FB, landmarks=np.array([[0, 1], [0, 2]], dtype=np.int64))
     with pytest.raises(ValueError):
         cutfold.morph(VA, FA, VB, FB, seams="glued")
+
+
+def test_paths_are_pathlike_nul_is_refused_and_io_errors_are_os_errors(tmp_path):
+    import pathlib
+    V, F = cutfold.load(pathlib.Path(mesh("cube.off")))
+    assert V.shape == (8, 3)
+    V2, _ = cutfold.load(mesh("cube.off").encode())
+    assert (V2 == V).all()
+    with pytest.raises(ValueError):
+        cutfold.load("x\0y.off")
+    assert issubclass(cutfold.IoError, OSError) and issubclass(cutfold.IoError, cutfold.Error)
+    with pytest.raises(OSError):
+        cutfold.load(tmp_path / "no-such-file.off")
+    VA, FA = cutfold.load(mesh("sphere.off"))
+    m = cutfold.morph(VA, FA, V, F, frames=2)
+    target = tmp_path / "a.correspondence"
+    m.write_correspondence(target)
+    assert target.exists()
+    with pytest.raises(ValueError):
+        m.write_correspondence(str(tmp_path / "x\0y"))
+    assert not (tmp_path / "x").exists()
+
+
+def test_certify_of_no_faces_is_the_commands_verdict():
+    # The command says `empty` (exit 5) for an OBJ without f lines; so does Python.
+    with pytest.raises(cutfold.EmptyError):
+        cutfold.certify(np.zeros((3, 3)), np.zeros((0, 3), dtype=np.int64), np.zeros((3, 2)),
+                        np.zeros((0, 3), dtype=np.int64))
