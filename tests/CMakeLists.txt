@@ -45,8 +45,9 @@ find_package(Python3 COMPONENTS Interpreter REQUIRED)
 add_test(NAME Layers.IncludesPointDownThePipeline
          COMMAND ${Python3_EXECUTABLE} ${CMAKE_SOURCE_DIR}/scripts/check_layers.py ${CMAKE_SOURCE_DIR})
 
-add_library(cutfold_fuzz_one STATIC fuzz/fuzz_one.cpp)
-target_link_libraries(cutfold_fuzz_one PUBLIC cutfold)
+add_library(cutfold_fuzz_one STATIC fuzz/fuzz_one.cpp ${CMAKE_SOURCE_DIR}/src/cli/batch.cpp)
+target_include_directories(cutfold_fuzz_one PRIVATE ${CMAKE_SOURCE_DIR}/src/cli)
+target_link_libraries(cutfold_fuzz_one PUBLIC cutfold nlohmann_json::nlohmann_json)
 cutfold_test(test_fuzz fuzz/test_fuzz.cpp)
 target_link_libraries(test_fuzz PRIVATE cutfold_fuzz_one)
 target_compile_definitions(test_fuzz PRIVATE CUTFOLD_FUZZ_CORPUS="${CMAKE_CURRENT_SOURCE_DIR}/fuzz/corpus")

@@ -28,6 +28,7 @@
 #include <thread>
 
 #include "cutfold/error.hpp"
+#include "cutfold/mesh/soup.hpp"
 
 namespace cutfold::cli {
 namespace {
@@ -209,6 +210,54 @@ nlohmann::json args_json(const BatchArgs& a) { return nlohmann::json(a.args); }
 
 }  // namespace
 
+std::vector<std::pair<std::size_t, std::string>> list_inputs(const std::string& text, int shard, int shards) {
+  std::vector<std::pair<std::size_t, std::string>> inputs;
+  std::istringstream list(text);
+  std::string line;
+  std::size_t n = 0;
+  while (std::getline(list, line)) {
+    while (!line.empty() && (line.back() == '\r' || line.back() == ' ' || line.back() == '\t')) line.pop_back();
+    std::size_t b = 0;
+    while (b < line.size() && (line[b] == ' ' || line[b] == '\t')) ++b;
+    line = line.substr(b);
+    if (line.empty() || line[0] == '#') continue;
+    ++n;
+    if (n >= static_cast<std::size_t>(shard) &&
+        (n - static_cast<std::size_t>(shard)) % static_cast<std::size_t>(shards) == 0)
+      inputs.push_back({n, line});
+  }
+  return inputs;
+}
+
+std::set<std::pair<std::size_t, std::string>> done_inputs(const std::string& text, const std::string& results,
+                                                          const std::string& command,
+                                                          const std::vector<std::string>& args) {
+  // A resume is of the same runs: a line of another command or other --args
+  // (no "args": a line of a batch run without them) refuses the resume.
+  std::set<std::pair<std::size_t, std::string>> done;
+  std::istringstream prev(text);
+  std::string line;
+  std::size_t number = 0;
+  const nlohmann::json mine(args);
+  while (std::getline(prev, line)) {
+    ++number;
+    const nlohmann::json j = nlohmann::json::parse(line, nullptr, false);
+    if (!(j.is_object() && j.contains("index") && j.contains("file") && j["index"].is_number_unsigned() &&
+          j["file"].is_string()))
+      continue;
+    const nlohmann::json c = j.contains("command") ? j["command"] : nlohmann::json("");
+    const std::string theirs = c.is_string() ? c.get<std::string>() : c.dump();
+    const nlohmann::json their_args = j.contains("args") ? j["args"] : nlohmann::json::array();
+    if (theirs != command || their_args != mine)
+      throw UsageError("batch: " + quote_input(results) + ":" + std::to_string(number) + " is a run of " +
+                       quote_input(theirs + (their_args.empty() ? "" : " " + their_args.dump()), 120) +
+                       ", not of this batch's " + quote_input(command + (mine.empty() ? "" : " " + mine.dump()), 120) +
+                       ": resume with the same --command and --args, or use another --out");
+    done.insert({j["index"].get<std::size_t>(), j["file"].get<std::string>()});
+  }
+  return done;
+}
+
 bool parse_shard(const std::string& text, int& k, int& n) {
   const auto slash = text.find('/');
   if (slash == std::string::npos) return false;
@@ -242,48 +291,22 @@ int run_batch(const BatchArgs& a) {
                      " are refused by " + a.command + ": " + (line.empty() ? "exit " + std::to_string(code) : line));
   std::error_code ec;
   if (fs::is_directory(a.list, ec)) throw IoError("batch: " + quote_input(a.list) + " is a directory, not a list", {a.list});
-  std::ifstream list(a.list);
-  if (!list) throw IoError("batch: cannot read the list " + quote_input(a.list), {a.list});
+  require_regular_file(a.list);  // a device or a pipe never ends
+  std::ifstream list_file(a.list, std::ios::binary);
+  if (!list_file) throw IoError("batch: cannot read the list " + quote_input(a.list), {a.list});
+  const std::string list_text((std::istreambuf_iterator<char>(list_file)), std::istreambuf_iterator<char>());
   std::vector<Input> inputs;
+  for (auto& [index, file] : list_inputs(list_text, a.shard, a.shards)) inputs.push_back({index, std::move(file)});
   std::string line;
-  std::size_t n = 0;
-  while (std::getline(list, line)) {
-    while (!line.empty() && (line.back() == '\r' || line.back() == ' ' || line.back() == '\t')) line.pop_back();
-    std::size_t b = 0;
-    while (b < line.size() && (line[b] == ' ' || line[b] == '\t')) ++b;
-    line = line.substr(b);
-    if (line.empty() || line[0] == '#') continue;
-    ++n;
-    if ((n - static_cast<std::size_t>(a.shard)) % static_cast<std::size_t>(a.shards) == 0 &&
-        n >= static_cast<std::size_t>(a.shard))
-      inputs.push_back({n, line});
-  }
   fs::create_directories(fs::path(a.out) / "runs", ec);
   if (ec) throw IoError("batch: cannot create " + quote_input(a.out) + ": " + ec.message(), {a.out});
   const fs::path results = fs::path(a.out) / "results.jsonl";
   // Resume: inputs with a line already are done (a torn last line is not).
-  // A resume is of the same runs: a line of another command or other --args
-  // (no "args": a line of a batch run without them) refuses the resume.
   std::set<std::pair<std::size_t, std::string>> done;
   {
-    std::ifstream prev(results);
-    std::size_t number = 0;
-    const nlohmann::json mine = args_json(a);
-    while (std::getline(prev, line)) {
-      ++number;
-      const nlohmann::json j = nlohmann::json::parse(line, nullptr, false);
-      if (!(j.is_object() && j.contains("index") && j.contains("file") && j["index"].is_number_unsigned() &&
-            j["file"].is_string()))
-        continue;
-      const std::string command = j.value("command", std::string());
-      const nlohmann::json args = j.contains("args") ? j["args"] : nlohmann::json::array();
-      if (command != a.command || args != mine)
-        throw UsageError("batch: " + quote_input(results.string()) + ":" + std::to_string(number) + " is a run of " +
-                         quote_input(command + (args.empty() ? "" : " " + args.dump()), 120) +
-                         ", not of this batch's " + quote_input(a.command + (mine.empty() ? "" : " " + mine.dump()), 120) +
-                         ": resume with the same --command and --args, or use another --out");
-      done.insert({j["index"].get<std::size_t>(), j["file"].get<std::string>()});
-    }
+    std::ifstream prev(results, std::ios::binary);
+    const std::string text((std::istreambuf_iterator<char>(prev)), std::istreambuf_iterator<char>());
+    done = done_inputs(text, results.string(), a.command, a.args);
   }
   std::vector<Input> pending;
   for (const Input& in : inputs)

@@ -2,7 +2,10 @@
 // JSON line per input in DIR/results.jsonl, resumable, shardable.
 #pragma once
 
+#include <cstddef>
+#include <set>
 #include <stdexcept>
+#include <utility>
 #include <string>
 #include <vector>
 
@@ -24,6 +27,18 @@ struct BatchArgs {
 struct UsageError : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
+
+// The inputs of shard K of N in a list's text: (1-based index among the
+// list's inputs, path), lines trimmed, blank ones and those starting with
+// # skipped.
+std::vector<std::pair<std::size_t, std::string>> list_inputs(const std::string& text, int shard, int shards);
+
+// The inputs results.jsonl's text (named `results` in messages) records as
+// done, as (index, file); a torn or foreign line is skipped. Throws
+// UsageError at the first recorded run of another command or other args.
+std::set<std::pair<std::size_t, std::string>> done_inputs(const std::string& text, const std::string& results,
+                                                          const std::string& command,
+                                                          const std::vector<std::string>& args);
 
 // "K/N" with whole numbers 1 <= K <= N (no sign, nothing else): true and
 // K, N set; false otherwise.

@@ -10,6 +10,8 @@
 #include "cutfold/io/read_uv_map.hpp"
 #include "cutfold/mesh/surface.hpp"
 #include "cutfold/morph/correspondence.hpp"
+#include "cutfold/morph/landmarks.hpp"
+#include "batch.hpp"  // the command's list and resume readers (src/cli, built into this target)
 #include "cutfold/pipeline.hpp"
 
 namespace fuzz {
@@ -36,6 +38,20 @@ std::string judge(const cutfold::Error& e) {
   return "";
 }
 
+const cutfold::ConnectedMesh& tetra() {
+  static const cutfold::ConnectedMesh a = cutfold::ConnectedMesh::from(cutfold::build_surface(
+      cutfold::parse_polygon_soup("tetra.off", "OFF\n4 4 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 2 1\n3 0 1 3\n"
+                                               "3 1 2 3\n3 0 3 2\n")));
+  return a;
+}
+const cutfold::ConnectedMesh& octa() {
+  static const cutfold::ConnectedMesh b = cutfold::ConnectedMesh::from(cutfold::build_surface(
+      cutfold::parse_polygon_soup("octa.off", "OFF\n6 8 0\n1 0 0\n-1 0 0\n0 1 0\n0 -1 0\n0 0 1\n0 0 -1\n"
+                                              "3 0 2 4\n3 2 1 4\n3 1 3 4\n3 3 0 4\n3 2 0 5\n3 1 2 5\n"
+                                              "3 3 1 5\n3 0 3 5\n")));
+  return b;
+}
+
 }  // namespace
 
 const char* extension(Kind kind) {
@@ -47,6 +63,9 @@ const char* extension(Kind kind) {
     case Kind::UvObj: return ".obj";
     case Kind::SideFile: return ".txt";
     case Kind::Correspondence: return ".correspondence";
+    case Kind::Landmarks: return ".landmarks.txt";
+    case Kind::BatchList: return ".list";
+    case Kind::BatchResults: return ".jsonl";
   }
   return ".bin";
 }
@@ -93,14 +112,47 @@ std::string run_one(Kind kind, const std::string& bytes) {
         std::filesystem::remove(side);
         return "";
       }
+      case Kind::Landmarks: {
+        const std::string path = temp_file(".txt", bytes);
+        try {
+          const cutfold::LandmarkFile f = cutfold::read_landmarks(path);
+          cutfold::landmark_vertices(f.pairs, tetra(), octa(), &f);
+        } catch (...) {
+          std::filesystem::remove(path);
+          throw;
+        }
+        std::filesystem::remove(path);
+        return "";
+      }
+      case Kind::BatchList: {
+        // Every input in exactly one of 3 shards, and in list order.
+        const auto all = cutfold::cli::list_inputs(bytes, 1, 1);
+        std::size_t total = 0;
+        for (int k = 1; k <= 3; ++k) {
+          const auto part = cutfold::cli::list_inputs(bytes, k, 3);
+          total += part.size();
+          for (const auto& [index, file] : part)
+            if (index < 1 || index > all.size() || all[index - 1].second != file || (index - k) % 3 != 0)
+              return "shard " + std::to_string(k) + "/3 holds input " + std::to_string(index) + " wrongly";
+        }
+        for (std::size_t i = 0; i < all.size(); ++i)
+          if (all[i].first != i + 1) return "the list's inputs are not numbered 1, 2, ...";
+        return total == all.size() ? "" : "the shards do not partition the list";
+      }
+      case Kind::BatchResults: {
+        try {
+          cutfold::cli::done_inputs(bytes, "results.jsonl", "texture", {"--drawing", "tutte"});
+        } catch (const cutfold::cli::UsageError& e) {
+          const std::string m = e.what();
+          if (m.size() > 600) return "usage message of " + std::to_string(m.size()) + " characters";
+          for (unsigned char c : m)
+            if (c < 0x20 || c == 0x7f) return "usage message with a control byte: " + cutfold::quote_input(m, 200);
+        }
+        return "";
+      }
       case Kind::Correspondence: {
-        static const cutfold::ConnectedMesh a = cutfold::ConnectedMesh::from(cutfold::build_surface(
-            cutfold::parse_polygon_soup("tetra.off", "OFF\n4 4 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 2 1\n3 0 1 3\n"
-                                                     "3 1 2 3\n3 0 3 2\n")));
-        static const cutfold::ConnectedMesh b = cutfold::ConnectedMesh::from(cutfold::build_surface(
-            cutfold::parse_polygon_soup("octa.off", "OFF\n6 8 0\n1 0 0\n-1 0 0\n0 1 0\n0 -1 0\n0 0 1\n0 0 -1\n"
-                                                    "3 0 2 4\n3 2 1 4\n3 1 3 4\n3 3 0 4\n3 2 0 5\n3 1 2 5\n"
-                                                    "3 3 1 5\n3 0 3 5\n")));
+        const cutfold::ConnectedMesh& a = tetra();
+        const cutfold::ConnectedMesh& b = octa();
         const std::string path = temp_file(".correspondence", bytes);
         try {
           cutfold::verify_correspondence(a, b, cutfold::read_correspondence(path), true);

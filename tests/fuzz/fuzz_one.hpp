@@ -7,7 +7,7 @@
 
 namespace fuzz {
 
-enum class Kind { Off, Obj, Ply, Stl, UvObj, SideFile, Correspondence };
+enum class Kind { Off, Obj, Ply, Stl, UvObj, SideFile, Correspondence, Landmarks, BatchList, BatchResults };
 
 const char* extension(Kind kind);
 
@@ -16,7 +16,11 @@ const char* extension(Kind kind);
 // uv OBJ, read_uv_map and certify_uv_map; for a side file, read_exact_uv
 // on the seed atlas (5 vt) and certify_uv_map; for a correspondence file,
 // read_correspondence and verify_correspondence against a tetrahedron and
-// an octahedron (the seed's meshes), the areas summed too. Returns an empty string when
+// an octahedron (the seed's meshes), the areas summed too; for a landmark
+// file, read_landmarks and landmark_vertices against the same two meshes;
+// for a batch list, its inputs in every shard of 3 (each input in exactly
+// one shard, in order); for a batch results.jsonl, the resume's reading
+// (done_inputs) for a texture run. Returns an empty string when
 // the run ended in a result or in one cutfold::Error of a documented kind
 // whose message is one printable line of at most 400 characters; otherwise
 // what went wrong (an internal error, another exception, a bad message).

@@ -41,6 +41,9 @@ std::vector<Seed> seeds() {
     fuzz::Kind k = n.ends_with(".uv.obj")            ? fuzz::Kind::UvObj
                    : n.ends_with(".exact-uv.txt")      ? fuzz::Kind::SideFile
                    : n.ends_with(".correspondence")    ? fuzz::Kind::Correspondence
+                   : n.ends_with(".landmarks.txt")     ? fuzz::Kind::Landmarks
+                   : n.ends_with(".list")              ? fuzz::Kind::BatchList
+                   : n.ends_with(".jsonl")             ? fuzz::Kind::BatchResults
                    : n.ends_with(".off")          ? fuzz::Kind::Off
                    : n.ends_with(".obj")          ? fuzz::Kind::Obj
                    : n.ends_with(".ply")          ? fuzz::Kind::Ply
