@@ -10,7 +10,7 @@ free borders), in one run.
                                    [--generated 2,4,8,16,32,64] [--name drawings] [--from-csv] [--only btt,...]
                                    [--append] [--skip optimized,...]
 
-The generated run of README.md: --meshes none --generated 2,4,8,16,32,64 --name drawings-generated.
+The generated run of docs/benchmarks.md: --meshes none --generated 2,4,8,16,32,64 --name drawings-generated.
 
 Per mesh and algorithm: wall time and peak memory of the process, the
 drawing stage's own time (the certificate's solve + optimize), the
@@ -21,7 +21,7 @@ flipped and zero-area faces counted exactly, the same quality measure.
 Generated meshes from 1k to 1M faces are timed by bench_scaling
 (benchmarks/results/scaling.csv), which this script plots with the data set.
 
-Writes benchmarks/results/drawings.csv, drawings.md (the tables README.md
+Writes benchmarks/results/drawings.csv, drawings.md (the tables docs/benchmarks.md
 shows) and two SVG plots: drawings-time.svg (time against faces, log-log,
 one series per algorithm) and drawings-distortion.svg (L2 stretch and area
 distortion per algorithm over the data set).

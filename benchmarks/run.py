@@ -1,6 +1,6 @@
 #!/usr/bin/env python3
 """Builds and runs the pipeline benchmark, measures the peak memory of whole
-`cutfold texture` runs, and prints the README table (ratios against CGAL's
+`cutfold texture` runs, and prints the docs/benchmarks.md table (ratios against CGAL's
 Barycentric_mapping_parameterizer_3 measured in the same run).
 
     python3 benchmarks/run.py [--build build] [--min-time 1.0]

@@ -55,7 +55,7 @@ target_compile_definitions(test_fuzz PRIVATE CUTFOLD_FUZZ_CORPUS="${CMAKE_CURREN
 # libFuzzer targets: cmake -DCUTFOLD_FUZZ=ON with clang (scripts/sanitize.sh).
 option(CUTFOLD_FUZZ "build libFuzzer targets (clang)" OFF)
 if(CUTFOLD_FUZZ)
-  set(kinds off obj ply stl uv side corr)
+  set(kinds off obj ply stl uv side corr landmarks list results)
   set(index 0)
   foreach(kind IN LISTS kinds)
     add_executable(fuzz_${kind} fuzz/fuzz_target.cpp)

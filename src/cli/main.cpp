@@ -1,5 +1,5 @@
 // The cutfold command: parse, call the library, print, map errors to exit
-// codes (README.md lists them).
+// codes (docs/exit-codes.md lists them).
 #include <unistd.h>
 #ifdef __GLIBC__
 #include <malloc.h>
@@ -578,7 +578,7 @@ int main(int argc, char** argv) {
   // many megabytes in turn (the cut's augmentation draws a disc per round),
   // and each page handed back and touched again costs a page fault. The
   // same peak memory; a morph of two 50k-face objects 0.8x the time
-  // (README, "Decisions"). A process owns its allocator, so the command
+  // (docs/decisions.md). A process owns its allocator, so the command
   // sets this, not the library.
   mallopt(M_MMAP_THRESHOLD, 32 << 20);
   mallopt(M_TRIM_THRESHOLD, 1 << 30);

@@ -304,3 +304,26 @@ def test_certify_of_no_faces_is_the_commands_verdict():
     with pytest.raises(cutfold.EmptyError):
         cutfold.certify(np.zeros((3, 3)), np.zeros((0, 3), dtype=np.int64), np.zeros((3, 2)),
                         np.zeros((0, 3), dtype=np.int64))
+
+
+def python_blocks(path):
+    import re
+    with open(path) as f:
+        return re.findall(r"```python\n(.*?)```", f.read(), re.S)
+
+
+def test_the_documented_python_runs_as_pasted():
+    # README.md's quick start from the project folder; docs/library.md's
+    # listing from CGAL's meshes folder, as each says.
+    root = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+    for doc, cwd in ((os.path.join(root, "README.md"), root),
+                     (os.path.join(root, "docs", "library.md"), os.environ["CUTFOLD_DATA_DIR"])):
+        blocks = python_blocks(doc)
+        assert blocks, doc
+        for code in blocks:
+            code = code.replace('sys.path.insert(0, "build/python")',
+                                'sys.path.insert(0, %r)' % os.path.dirname(cutfold.__file__))
+            code = code.replace("build/cgal-data/data/meshes", os.environ["CUTFOLD_DATA_DIR"])
+            r = subprocess.run([sys.executable, "-c", code], cwd=cwd, capture_output=True, text=True,
+                               env=dict(os.environ, PYTHONPATH=os.path.dirname(cutfold.__file__)))
+            assert r.returncode == 0, doc + ":\n" + r.stderr[-2000:]

@@ -687,3 +687,42 @@ TEST(Cli, BatchChildrenDieWithTheBatch) {
   fs::remove_all(dir);
   fs::remove(list);
 }
+
+// docs/cli.md, the command-line reference, names every option each
+// subcommand's --help lists (docs/morph.md too for morph's), so the
+// reference cannot fall behind the command.
+TEST(Cli, TheReferenceNamesEveryOptionOfTheHelp) {
+  auto read_doc = [](const std::string& name) {
+    std::ifstream in(std::string(CUTFOLD_SOURCE_DIR) + "/docs/" + name);
+    return std::string((std::istreambuf_iterator<char>(in)), {});
+  };
+  const std::string reference = read_doc("cli.md") + read_doc("morph.md");
+  ASSERT_GT(reference.size(), 10000u);
+  auto named = [&](const std::string& option) {
+    for (std::size_t at = reference.find(option); at != std::string::npos; at = reference.find(option, at + 1)) {
+      const std::size_t end = at + option.size();
+      const bool whole = end >= reference.size() ||
+                         !(std::isalnum(static_cast<unsigned char>(reference[end])) || reference[end] == '-');
+      if (whole) return true;
+    }
+    return false;
+  };
+  std::size_t checked = 0;
+  for (const char* sub : {"texture", "cut", "certify", "morph", "verify-correspondence", "batch", "patch", "info"}) {
+    const CommandResult r = run(std::string(sub) + " --help");
+    ASSERT_EQ(r.code, 0) << sub;
+    std::set<std::string> options;
+    for (std::size_t at = r.out.find("--"); at != std::string::npos; at = r.out.find("--", at + 2)) {
+      std::size_t end = at + 2;
+      while (end < r.out.size() && (std::isalnum(static_cast<unsigned char>(r.out[end])) || r.out[end] == '-')) ++end;
+      if (end > at + 2 && std::isalpha(static_cast<unsigned char>(r.out[at + 2]))) options.insert(r.out.substr(at, end - at));
+    }
+    options.erase("--help");
+    EXPECT_FALSE(options.empty()) << sub;
+    for (const auto& o : options) {
+      EXPECT_TRUE(named(o)) << "cutfold " << sub << " " << o << " is not in docs/cli.md";
+      ++checked;
+    }
+  }
+  EXPECT_GT(checked, 40u);
+}

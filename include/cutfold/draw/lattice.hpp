@@ -45,7 +45,7 @@ enum class SchnyderWeights {
   Area,     // a disc face weighs the mean of its share of the faces and of the surface's area, in units of 2^-20
             // (at least 1), apex faces 1. Pure area shares starve the faces of small regions (measured: more
             // starved faces than uniform weights on 6 of 6 meshes); the mean lowers L2 stretch and area
-            // distortion below uniform weights' on 8 of 8 (README, drawings benchmark)
+            // distortion below uniform weights' on 8 of 8 (docs/benchmarks.md, the drawings)
 };
 
 // Schnyder's drawing (Schnyder 1990; weighted: Dhandapani 2010, Felsner's

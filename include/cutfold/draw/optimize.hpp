@@ -43,7 +43,7 @@ struct OptimizeOptions {
   // `newton_patience` small gains in a row. From SLIM's crawl (steps held to a fraction of
   // its direction by the flip barrier) Newton takes whole steps: over the
   // closed meshes of CGAL's data set 0.75x the time, no map worse than 2.1%
-  // in L2 (README, "Decisions"). newton_switch = 0: SLIM alone. Below 1000
+  // in L2 (docs/decisions.md). newton_switch = 0: SLIM alone. Below 1000
   // because from higher energies Newton can settle in a worse minimum
   // (mpi.off: L2 5.5 against 1.66 when switched at 1e5). 0.2 rather than
   // 0.01 since the stretch-once starts: SLIM's iterations from such starts
@@ -77,11 +77,11 @@ struct OptimizeOptions {
   double starved_boost = 4;
   // From this many unknowns on, each step's sparse Cholesky factorization
   // is CHOLMOD's supernodal one (dense blocks through whatever BLAS the
-  // system has), below it the simplicial one; see README, "Decisions".
+  // system has), below it the simplicial one; see docs/decisions.md.
   std::uint32_t supernodal_unknowns = 200000;
   // 2: each simplicial factorization after the first computes two disjoint
   // subtrees of the elimination tree on two threads, then the rows above
-  // them (the same factor bit for bit; README, "Decisions"); 1: one thread.
+  // them (the same factor bit for bit; docs/decisions.md); 1: one thread.
   int threads = 2;
   // The exact certificate, supplied by the caller: an iterate is kept only
   // when it says yes. Required.

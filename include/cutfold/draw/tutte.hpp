@@ -16,7 +16,7 @@ enum class TutteWeights {
   Length,   // spring strength proportional to the 3D edge length (the paper's relaxation remark)
   MeanValue,  // Floater's mean value weights (2003): positive, not symmetric; LU
   Stretch,    // mean value weights reweighted to reduce L2 stretch (Yoshizawa, Belyaev, Seidel 2004), up to 6 rounds
-  StretchOnce,  // the same, one round: the optimizer's default start (README, "Decisions")
+  StretchOnce,  // the same, one round: the optimizer's default start (docs/decisions.md)
 };
 
 const char* weights_name(TutteWeights w);

@@ -18,7 +18,7 @@ struct PlanarityResult {
 };
 
 // boost::boyer_myrvold_planarity_test on the graph (n vertices, the edges).
-// Measured far from linear on mesh-like graphs (see README), so the pipeline
+// Measured far from linear on mesh-like graphs (see docs/benchmarks.md), so the pipeline
 // runs it as a cross-check only below a size limit or on request; its own
 // planarity check is verify_rotation_system. Cost: O(n) in theory.
 PlanarityResult boyer_myrvold(std::size_t n, const std::vector<std::array<std::uint32_t, 2>>& edges,

@@ -24,7 +24,7 @@ UvMap read_uv_map(const std::string& path);
 inline constexpr std::size_t kMaxSideFileMantissaDigits = 400'000'000;  // about 1.3e9 bits
 inline constexpr std::int64_t kMaxSideFileExponent = std::int64_t{1} << 31;
 
-// The side file written by `cutfold texture` (README: "cutfold exact-uv 1",
+// The side file written by `cutfold texture` (docs/cli.md: "cutfold exact-uv 1",
 // then "vertices N", then N lines of U_MANTISSA U_EXPONENT V_MANTISSA
 // V_EXPONENT). Sets map.exact_uv (unchanged on error). Throws IoError, and
 // ParseError (with line) when the file is malformed, its count differs from

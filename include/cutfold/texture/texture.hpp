@@ -34,7 +34,7 @@ struct TextureRun {
 // square, faces coloured by area ratio on a log scale, boundary and corners). When the certified drawing is big-float (the precision
 // ladder climbed), the OBJ gets the nearest doubles, the certificate says
 // whether those certify too, and NAME.exact-uv.txt holds the exact
-// coordinates (format in README.md). The written vt text is parsed back and compared bit for bit
+// coordinates (format in docs/cli.md). The written vt text is parsed back and compared bit for bit
 // with the certified doubles before anything is moved into place.
 // If the certificate is not bijective, only NAME.certificate.json is
 // written, and NotCertified is thrown: no uncertified map leaves.
