@@ -18,6 +18,7 @@
 
 #include "batch.hpp"
 #include "cutfold/certify/uv_map.hpp"
+#include "cutfold/cutfold.hpp"
 #include "cutfold/io/output_set.hpp"
 #include "cutfold/io/read_uv_map.hpp"
 #include "cutfold/error.hpp"
@@ -584,7 +585,8 @@ int main(int argc, char** argv) {
   mallopt(M_TRIM_THRESHOLD, 1 << 30);
 #endif
   CLI::App app{"cutfold: certified bijective maps of surfaces (closed or with boundary) onto the unit square"};
-  app.require_subcommand(1);
+  app.require_subcommand(0, 1);  // none: the help, listing the subcommands
+  app.set_version_flag("--version", std::string("cutfold ") + cutfold::version());
   std::string file, out = "out";
   TextureArgs ta;
   bool json = false;
@@ -761,6 +763,10 @@ int main(int argc, char** argv) {
       for (std::string w; words >> w;) ba.args.push_back(w);
       ba.self = std::filesystem::read_symlink("/proc/self/exe").string();
       return cli::run_batch(ba);
+    }
+    if (app.get_subcommands().empty()) {  // a bare `cutfold`: what it can do
+      std::cout << app.help();
+      return 0;
     }
     if (parse_only) return 0;  // batch checks its --args with it
     if (*info) return run_info(file, json);

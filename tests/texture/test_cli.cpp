@@ -726,3 +726,15 @@ TEST(Cli, TheReferenceNamesEveryOptionOfTheHelp) {
   }
   EXPECT_GT(checked, 40u);
 }
+
+// A bare `cutfold` lists the subcommands; --version names the version.
+TEST(Cli, BareCommandListsTheSubcommandsAndVersionNamesItself) {
+  CommandResult r = run("");
+  EXPECT_EQ(r.code, 0);
+  for (const char* sub : {"texture", "certify", "morph", "patch", "batch", "verify-correspondence", "cut", "info"})
+    EXPECT_NE(r.out.find(std::string("  ") + sub + " "), std::string::npos) << sub << " in\n" << r.out;
+  EXPECT_NE(r.out.find("surfaces (closed or with boundary)"), std::string::npos);
+  r = run("--version");
+  EXPECT_EQ(r.code, 0);
+  EXPECT_EQ(r.out.rfind("cutfold 0.", 0), 0u) << r.out;
+}
