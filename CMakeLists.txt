@@ -74,6 +74,7 @@ add_library(cutfold STATIC
   src/graph/triconnectivity.cpp
   src/boundary/split_chords.cpp
   src/boundary/place_boundary.cpp
+  src/boundary/corners.cpp
   src/boundary/tree_placement.cpp
   src/draw/tutte.cpp
   src/draw/optimize.cpp

@@ -1,6 +1,9 @@
 #include "cutfold/pipeline.hpp"
 
+#include "cutfold/boundary/corners.hpp"
+
 #include <chrono>
+#include <map>
 #include <future>
 #include <cstdio>
 #include <cmath>
@@ -15,25 +18,55 @@ double ms_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
 }
 
-// A cut opened, chords split, boundary placed: a disc ready to draw.
+// A cut opened, chords split (or corners chosen so that none needs it),
+// boundary placed: a disc ready to draw.
 struct PlacedDisc {
   Disc disc;
   std::size_t chords_split = 0;
   BoundaryPlacement placement;
+  std::size_t chords = 0;  // the opened disc's chords
+  std::string chords_note;  // why they were split, when they were
 };
 
-PlacedDisc place_cut(const ConnectedMesh& mesh, const CutGraph& cut, BoundaryShape shape, StageTimes* times,
+// Whether a drawing method's disc may keep chords whose ends the corners
+// put on different sides: the Tutte-type drawings (Floater 2003), not the
+// combinatorial ones, which need a chord-free disc.
+bool keeps_chords(DrawingMethod m) { return m == DrawingMethod::Tutte || m == DrawingMethod::Optimized; }
+
+PlacedDisc place_cut(const ConnectedMesh& mesh, const CutGraph& cut, const UnfoldOptions& o, StageTimes* times,
                      const DiscPlacer* placer = nullptr) {
   auto t = std::chrono::steady_clock::now();
   Disc opened = open_along_cut(mesh, cut);
   if (times) times->open += ms_since(t);
   t = std::chrono::steady_clock::now();
+  // Corners instead of splits (proofs/chord_free_disc.md): when four
+  // corners put the ends of every chord on different sides, the disc keeps
+  // its chords and the map sits on the input mesh.
+  std::vector<std::array<std::size_t, 2>> chords = boundary_chords(opened);
+  std::string note;
+  if (!chords.empty() && !placer && o.boundary == BoundaryShape::Square && o.corners_for_chords &&
+      keeps_chords(o.drawing)) {
+    if (const auto corners = corners_avoiding_chords(opened, chords)) {
+      if (times) times->split += ms_since(t);
+      t = std::chrono::steady_clock::now();
+      BoundaryPlacement placement = place_boundary(opened, o.boundary, &*corners);
+      if (times) times->place += ms_since(t);
+      return PlacedDisc{std::move(opened), 0, std::move(placement), chords.size(), ""};
+    }
+    note = "no four corners put the two ends of each of the " + std::to_string(chords.size()) +
+           " chords on different sides of the square (more than four ears, or chords that cross the quarters)";
+  } else if (!chords.empty()) {
+    note = placer                                      ? "the boundary is placed by the caller (consistent cuts)"
+           : o.boundary != BoundaryShape::Square       ? "the circle has no corners to choose"
+           : !o.corners_for_chords                      ? "asked for (the paper's Figure 7)"
+                                                        : "the drawing method needs a disc without chords";
+  }
   ChordSplitResult split = split_chords(opened);
   if (times) times->split += ms_since(t);
   t = std::chrono::steady_clock::now();
-  BoundaryPlacement placement = placer ? (*placer)(split.disc) : place_boundary(split.disc, shape);
+  BoundaryPlacement placement = placer ? (*placer)(split.disc) : place_boundary(split.disc, o.boundary);
   if (times) times->place += ms_since(t);
-  return PlacedDisc{std::move(split.disc), split.chords_split, std::move(placement)};
+  return PlacedDisc{std::move(split.disc), split.chords_split, std::move(placement), chords.size(), note};
 }
 
 // The augmentation's measure of a cut: its Tutte drawing's starved faces
@@ -62,7 +95,7 @@ CutGraph augment_cut(const ConnectedMesh& mesh, CutGraph cut, const UnfoldOption
     std::future<PathsToCut> searched;
     if (worst) searched = std::async(o.threads > 1 ? std::launch::async : std::launch::deferred,
                                      [&] { return paths_to_cut(mesh, c); });
-    PlacedDisc pd = place_cut(mesh, c, o.boundary, nullptr);
+    PlacedDisc pd = place_cut(mesh, c, o, nullptr);
     Drawing d = tutte_drawing(pd.disc, pd.placement, o.augment_weights, nullptr, &order);
     QualityReport q = measure_quality(pd.disc, d.uv);
     if (worst) {
@@ -226,8 +259,10 @@ UnfoldResult draw_on_cut(const ConnectedMesh& mesh, CutGraph cut, std::vector<Au
                          const UnfoldOptions& options, const DiscPlacer* placer) {
   using clock = std::chrono::steady_clock;
   auto t = clock::now();
-  PlacedDisc pd = place_cut(mesh, cut, options.boundary, &times, placer);
+  PlacedDisc pd = place_cut(mesh, cut, options, &times, placer);
   ChordSplitResult split{std::move(pd.disc), pd.chords_split};
+  const std::size_t pd_chords = pd.chords;
+  const std::string pd_note = pd.chords_split > 0 ? pd.chords_note : "";
   BoundaryPlacement placement = std::move(pd.placement);
   // §2.2's facts as checks: planar embedding, 3-connected.
   GraphChecks graph;
@@ -320,11 +355,50 @@ UnfoldResult draw_on_cut(const ConnectedMesh& mesh, CutGraph cut, std::vector<Au
   out.quality = quality;
   out.untangling = std::move(drawn.untangling);
   out.untangle_ran = drawn.untangle_ran;
+  out.chords = pd_chords;
+  out.chords_note = pd_note;
   out.retried = drawn.retried;
   out.retry_kept = drawn.retry_kept;
   return out;
 }
 }  // namespace
+
+std::vector<std::uint32_t> input_faces(const ConnectedMesh& mesh, const UnfoldResult& r) {
+  const SurfaceMesh& m = mesh.mesh();
+  const auto& d = r.disc.data();
+  std::map<std::array<std::uint32_t, 3>, std::uint32_t> face_of;  // sorted mesh vertices -> mesh face
+  for (auto f : m.faces()) {
+    std::array<std::uint32_t, 3> t{};
+    int k = 0;
+    for (auto v : CGAL::vertices_around_face(m.halfedge(f), m)) t[k++] = static_cast<std::uint32_t>(v.idx());
+    std::sort(t.begin(), t.end());
+    face_of[t] = static_cast<std::uint32_t>(f.idx());
+  }
+  const auto& input = mesh.surface().input_face();
+  std::vector<std::uint32_t> out;
+  out.reserve(d.triangles.size());
+  for (std::size_t t = 0; t < d.triangles.size(); ++t) {
+    std::vector<std::uint32_t> ends;
+    for (auto v : d.triangles[t]) {
+      const std::uint32_t p = d.surface_vertex[v];
+      if (p < d.mesh_vertices) {
+        ends.push_back(p);
+      } else {
+        const auto& e = d.midpoint_of.at(p - d.mesh_vertices);
+        ends.insert(ends.end(), {e[0], e[1]});
+      }
+    }
+    std::sort(ends.begin(), ends.end());
+    ends.erase(std::unique(ends.begin(), ends.end()), ends.end());
+    if (ends.size() != 3)
+      throw InternalError("input_faces: disc face " + std::to_string(t) + " spans " + std::to_string(ends.size()) +
+                          " mesh vertices");
+    const auto it = face_of.find({ends[0], ends[1], ends[2]});
+    if (it == face_of.end()) throw InternalError("input_faces: disc face " + std::to_string(t) + " is in no mesh face");
+    out.push_back(it->second < input.size() ? input[it->second] : it->second);
+  }
+  return out;
+}
 
 void replace_drawing(UnfoldResult& r, Drawing drawing, const UnfoldOptions& options) {
   const BoundaryPlacement* placement = uses_placement(options.drawing) ? &r.placement : nullptr;

@@ -61,6 +61,12 @@ struct UnfoldOptions {
   double retry_energy = DrawOptions{}.retry_energy;
   RelaxOptions relax;            // Relax: the stopping rule; its `accept` is set by unfold
   RelaxStart relax_start = RelaxStart::Chiba;  // Relax: the first guess (the paper's: Chiba's drawing)
+  // Square, Tutte-type drawings: four corners chosen so that no chord has
+  // both ends on one side (the corners at the quarter points turned round,
+  // else moved), so that chords need no splitting and the map sits on the
+  // input mesh; only where no such corners exist are chords split.
+  // false: every chord split (the paper's Figure 7).
+  bool corners_for_chords = true;
   bool float32 = true;           // write uv rounded to float32 when that rounding certifies (then doubles and float32 are one certified map)
   // Called with a one-line description at each stage and iteration; may be empty.
   std::function<void(const std::string&)> progress;
@@ -107,7 +113,7 @@ struct AugmentRound {
 struct UnfoldResult {
   CutGraph cut;
   Disc disc;                  // after chord splitting
-  std::size_t chords_split = 0;
+  std::size_t chords_split = 0;  // chords split (their midpoints are new surface points)
   BoundaryPlacement placement;
   Drawing drawing;
   TutteStats solve;
@@ -137,6 +143,8 @@ struct UnfoldResult {
   std::string cut_fallback;       // non-empty: why the paper's cut replaced the short-loops cut
   bool retried = false;           // Optimized: the optimizer stalled above DrawOptions::retry_energy and the untangler polished the start
   bool retry_kept = false;        // ... and the map optimized from the polished start was kept (lower energy)
+  std::size_t chords = 0;         // the opened disc's chords (interior edges with both ends on the boundary)
+  std::string chords_note;        // when chords were split: why corners could not leave them alone
 };
 
 // find_cut (-> augmentation: extend_cut while Tutte's L2 stretch improves)
@@ -164,6 +172,14 @@ using DiscPlacer = std::function<BoundaryPlacement(const Disc&)>;
 // whatever `placer` throws.
 UnfoldResult unfold_along_cut(const ConnectedMesh& mesh, CutGraph cut, const DiscPlacer& placer,
                               const UnfoldOptions& options = {});
+
+// Per face of r.disc (the written OBJ's faces, in order): the polygon of
+// the input file it lies in (Surface::input_face), found from its corners'
+// mesh vertices, a split chord's midpoint standing for its edge's two ends.
+// Without split chords, disc face k is the surface's face k. Throws
+// InternalError when a face lies in no face of `mesh` (r is of another
+// mesh). Cost: O(F log F).
+std::vector<std::uint32_t> input_faces(const ConnectedMesh& mesh, const UnfoldResult& r);
 
 // Replaces r's drawing by `drawing`, a drawing of r.disc, and measures it
 // again as unfold does: the exact certificate on its own numbers, the

@@ -17,7 +17,7 @@ const char* shape_name(BoundaryShape s) {
   return "square";
 }
 
-BoundaryPlacement place_boundary(const Disc& disc, BoundaryShape shape) {
+BoundaryPlacement place_boundary(const Disc& disc, BoundaryShape shape, const std::array<std::size_t, 4>* corners) {
   const auto& d = disc.data();
   const auto& B = d.boundary;
   const std::size_t n = B.size();
@@ -63,25 +63,36 @@ BoundaryPlacement place_boundary(const Disc& disc, BoundaryShape shape) {
     return out;
   }
 
-  // Corners: nearest the quarter points, strictly increasing, room left for
-  // the corners still to come.
+  // Corners: the given ones, or nearest the quarter points, strictly
+  // increasing, room left for the corners still to come.
   std::array<std::size_t, 5> c{0, 0, 0, 0, n};
-  for (std::size_t k = 1; k < 4; ++k) {
-    double target = L * k / 4.0;
-    auto it = std::lower_bound(s.begin(), s.begin() + n, target);
-    std::size_t j = static_cast<std::size_t>(it - s.begin());
-    if (j > 0 && (j == n || target - s[j - 1] <= s[j] - target)) --j;
-    j = std::clamp(j, c[k - 1] + 1, n - (4 - k));
-    c[k] = j;
+  if (corners) {
+    for (std::size_t k = 0; k < 4; ++k) {
+      c[k] = (*corners)[k];
+      if (c[k] >= n || (k > 0 && c[k] <= c[k - 1]))
+        throw InternalError("place_boundary: the given corners are not increasing positions of the boundary");
+    }
+    c[4] = c[0] + n;
+  } else {
+    for (std::size_t k = 1; k < 4; ++k) {
+      double target = L * k / 4.0;
+      auto it = std::lower_bound(s.begin(), s.begin() + n, target);
+      std::size_t j = static_cast<std::size_t>(it - s.begin());
+      if (j > 0 && (j == n || target - s[j - 1] <= s[j] - target)) --j;
+      j = std::clamp(j, c[k - 1] + 1, n - (4 - k));
+      c[k] = j;
+    }
   }
   for (std::size_t k = 0; k < 4; ++k) out.corners[k] = c[k];
+  // Arc length of position q, counted on past n for the side that wraps.
+  auto arc = [&](std::size_t q) { return q < n ? s[q] : s[q - n] + L; };
   static const double corner_uv[5][2] = {{0, 0}, {1, 0}, {1, 1}, {0, 1}, {0, 0}};
   for (std::size_t k = 0; k < 4; ++k) {
-    const double s0 = s[c[k]], s1 = s[c[k + 1]];
-    for (std::size_t i = c[k]; i < c[k + 1]; ++i) {
-      const double t = (s[i] - s0) / (s1 - s0);
-      out.uv[i] = {corner_uv[k][0] + t * (corner_uv[k + 1][0] - corner_uv[k][0]),
-                   corner_uv[k][1] + t * (corner_uv[k + 1][1] - corner_uv[k][1])};
+    const double s0 = arc(c[k]), s1 = arc(c[k + 1]);
+    for (std::size_t q = c[k]; q < c[k + 1]; ++q) {
+      const double t = (arc(q) - s0) / (s1 - s0);
+      out.uv[q % n] = {corner_uv[k][0] + t * (corner_uv[k + 1][0] - corner_uv[k][0]),
+                       corner_uv[k][1] + t * (corner_uv[k + 1][1] - corner_uv[k][1])};
     }
     out.uv[c[k]] = {corner_uv[k][0], corner_uv[k][1]};
   }

@@ -78,6 +78,7 @@ struct TextureArgs {
   int augment = -1;               // -1: the library's default
   int threads = UnfoldOptions{}.threads;
   std::string relax_start = "chiba";
+  std::string chords = "corners";  // corners: chosen to leave chords alone where they can; split: the paper's Figure 7
   bool quality = false;  // texture: print the full quality report
 };
 
@@ -105,6 +106,7 @@ UnfoldOptions unfold_options(const TextureArgs& a) {
                                         : TutteWeights::Uniform;
   u.cut.method = a.cut == "paper" ? CutMethod::Paper : CutMethod::ShortLoops;
   u.relax_start = a.relax_start == "tutte" ? RelaxStart::Tutte : RelaxStart::Chiba;
+  u.corners_for_chords = a.chords != "split";
   if (a.optimizer_iterations >= 0) u.optimize.max_iterations = a.optimizer_iterations;
   if (a.augment >= 0) {
     u.max_augment = a.augment;
@@ -197,6 +199,9 @@ int run_texture(const std::string& file, const std::string& out, const TextureAr
                       : "doubles cannot hold the map: the OBJ has its nearest doubles, which do not certify; the "
                         "certified exact coordinates are in ")
               << run.exact_uv_path << "\n";
+  if (!run.faces_path.empty())
+    std::cout << "chords were split, so the OBJ refines the input; each face's input polygon is in " << run.faces_path
+              << "\n";
   std::cout << "float32: " << (run.result.float32_bijective ? "certified bijective" : "NOT bijective")
             << (run.result.float32_written ? " (the written uv are float32 values)" : "") << "\n";
   std::cout << "quality: L2 stretch " << q.l2_stretch << ", Linf " << q.linf_stretch << ", area distortion "
@@ -215,7 +220,12 @@ int run_texture(const std::string& file, const std::string& out, const TextureAr
             << "): " << run.result.cut.final_cut.edges
             << " seam edges, length " << run.result.cut.final_cut.length / sqrt_area
             << " sqrt(area), " << run.result.cut.augmented_paths << " paths added; chords split: "
-            << run.result.chords_split << "\n"
+            << run.result.chords_split
+            << (run.result.chords_split > 0 ? " (" + run.result.chords_note + "; the map is on the input refined there)"
+                : run.result.chords > 0     ? " (" + std::to_string(run.result.chords) +
+                                              " chords left alone by the corners: the map is on the input mesh)"
+                                            : std::string())
+            << "\n"
             << "drawing: " << run.result.drawing.method;
   if (run.result.optimized)
     std::cout << ", " << run.result.optimization.iterations << " certified iterations, energy "
@@ -599,6 +609,11 @@ int main(int argc, char** argv) {
   tex->add_option("--out", out, "output folder (created)")->capture_default_str();
   tex->add_option("--image", ta.image, "PNG texture; default: a checkerboard with a colour gradient");
   tex->add_option("--boundary", ta.boundary, "boundary shape")->check(CLI::IsMember({"square", "circle"}))->capture_default_str();
+  tex->add_option("--chords", ta.chords,
+                  "corners: the square's corners chosen so that no chord (an interior edge joining two boundary "
+                  "points) lies along a side, so none is split and the map sits on the input mesh, where such "
+                  "corners exist; split: every chord split at its midpoint (the paper's Figure 7)")
+      ->check(CLI::IsMember({"corners", "split"}))->capture_default_str();
   tex->add_option("--cut", ta.cut, "short-loops (augmented, default) or paper (section 2.1)")
       ->check(CLI::IsMember({"short-loops", "paper"}))->capture_default_str();
   tex->add_option("--drawing", ta.drawing,

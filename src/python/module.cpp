@@ -112,7 +112,8 @@ UnfoldOptions options(const std::string& drawing, const std::string& boundary, c
 // What texture() returns: the map as arrays and its certificate.
 struct PyMap {
   py::array_t<double> uv, points;
-  py::array_t<std::int64_t> fuv, vertex_of_uv, point_of_uv;
+  py::array_t<std::int64_t> fuv, vertex_of_uv, point_of_uv, input_face;
+  bool on_input_mesh = false;
   py::object certificate;
   bool exact_side = false;
 };
@@ -120,9 +121,13 @@ struct PyMap {
 
 // A certified map as arrays (copied out of the result), with its
 // certificate's text as a dict.
-PyMap py_map(const UnfoldResult& r, const std::string& cert) {
+PyMap py_map(const ConnectedMesh& mesh, const UnfoldResult& r, const std::string& cert) {
   const auto& d = r.disc.data();
   PyMap out;
+  std::vector<std::int64_t> input_face;
+  for (std::uint32_t f : input_faces(mesh, r)) input_face.push_back(f);
+  out.input_face = owned(std::move(input_face));
+  out.on_input_mesh = d.points.size() == d.mesh_vertices;
   std::vector<std::array<std::int64_t, 3>> fuv;
   for (const auto& t : d.triangles) fuv.push_back({t[0], t[1], t[2]});
   std::vector<std::int64_t> vertex_of_uv, point_of_uv;
@@ -217,7 +222,13 @@ PYBIND11_MODULE(cutfold, m) {
 
   py::class_<PyMap>(m, "Map", "A certified map: uv per disc vertex, fuv per face, and the certificate")
       .def_readonly("uv", &PyMap::uv, "float64 (N, 2): the written doubles, one row per disc vertex")
-      .def_readonly("fuv", &PyMap::fuv, "int64 (M, 3): each face's rows of uv, counter-clockwise")
+      .def_readonly("fuv", &PyMap::fuv,
+                    "int64 (M, 3): each face's rows of uv, counter-clockwise; when on_input_mesh, row k is the input "
+                    "F's face k, corner for corner (vertex_of_uv[fuv] == F), so certify(V, F, uv, fuv) judges it")
+      .def_readonly("input_face", &PyMap::input_face,
+                    "int64 (M,): the row of the input F each face lies in (a split chord's faces share their face's)")
+      .def_readonly("on_input_mesh", &PyMap::on_input_mesh,
+                    "bool: no chord was split, so the map is on the input mesh itself (uv per corner of F)")
       .def_readonly("vertex_of_uv", &PyMap::vertex_of_uv,
                     "int64 (N,): the row of the input V each uv row sits on, -1 for points cutfold added")
       .def_readonly("points", &PyMap::points, "float64 (P, 3): the surface points (V's used rows, then added ones)")
@@ -245,7 +256,7 @@ PYBIND11_MODULE(cutfold, m) {
           to.unfold = o;
           cert = certificate_text(*mesh, *r, to);
         }
-        return py_map(*r, cert);
+        return py_map(*mesh, *r, cert);
       },
       py::arg("V"), py::arg("F"), py::arg("drawing") = "optimized", py::arg("boundary") = "square",
       py::arg("cut") = "short-loops", py::arg("weights") = "",
@@ -339,7 +350,7 @@ PYBIND11_MODULE(cutfold, m) {
         out.normals = owned(std::move(run->surface.normals));
         out.faces = owned(index_rows(run->surface.faces));
         out.report = json_loads(run->json);
-        out.map = py_map(run->result, cert);
+        out.map = py_map(*mesh, run->result, cert);
         return out;
       },
       py::arg("V"), py::arg("F"), py::arg("grid") = 70, py::arg("surface") = "interpolating", py::arg("resolution") = 0,
@@ -439,8 +450,8 @@ PYBIND11_MODULE(cutfold, m) {
         for (MorphFrame& f : run->frames) out.frames.append(py::make_tuple(owned(std::move(f.points)), owned(std::move(f.normals))));
         run->frames.clear();
         out.report = json_loads(run->json);
-        out.a = py_map(run->a, cert_a);
-        out.b = py_map(run->b, cert_b);
+        out.a = py_map(*a, run->a, cert_a);
+        out.b = py_map(*b, run->b, cert_b);
         // Only the correspondence outlives the call (the maps, the overlay
         // and the refinement's other tables are freed with the run).
         auto corr = std::make_shared<Correspondence>(std::move(run->correspondence_file));

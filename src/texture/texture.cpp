@@ -113,6 +113,12 @@ nlohmann::json certificate_json(const ConnectedMesh& mesh, const UnfoldResult& r
                                              {"tree_cotree_over_sqrt_area", r.cut.tree_cotree.length / sqrt_area},
                                              {"face_growing_over_sqrt_area", r.cut.face_growing.length / sqrt_area}}}};
   j["chords_split"] = r.chords_split;
+  // Whether the map sits on the input mesh itself: no chord split (no new
+  // surface point), the disc's faces the input's triangles.
+  j["chords"] = {{"found", r.chords},
+                 {"split", r.chords_split},
+                 {"why_split", r.chords_split > 0 ? nlohmann::json(r.chords_note) : nlohmann::json(nullptr)},
+                 {"on_input_mesh", r.disc.data().points.size() == r.disc.data().mesh_vertices}};
   const GraphChecks& g = r.graph;
   j["planar"] = g.planar;
   j["planar_method"] = g.planar_method;
@@ -274,7 +280,7 @@ std::string material_file_stem(const std::string& name) {
 std::vector<std::string> texture_files(const std::string& name) {
   const std::string m = material_file_stem(name);
   return {name + ".obj",         m + ".mtl",             m + "_texture.png",         name + ".png",
-          name + ".drawing.png", name + ".drawing.svg", name + ".exact-uv.txt", name + ".certificate.json"};
+          name + ".drawing.png", name + ".drawing.svg", name + ".exact-uv.txt", name + ".faces.txt", name + ".certificate.json"};
 }
 
 TextureRun texture(const ConnectedMesh& mesh, const std::string& name, const std::string& out_dir,
@@ -329,6 +335,16 @@ TextureRun texture(const ConnectedMesh& mesh, const std::string& name, const std
     for (const auto& uv : res.drawing.exact_uv) text += dyadic_text(uv[0]) + " " + dyadic_text(uv[1]) + "\n";
     run.exact_uv_path = out.final_path(name + ".exact-uv.txt");
     write_text_file(out.stage(name + ".exact-uv.txt"), text);
+  }
+  // Chords split: the OBJ's faces refine the input's; which input polygon
+  // each lies in (the map per input face).
+  if (res.chords_split > 0) {
+    std::string text = "cutfold faces 1\n# one line per f of " + name + ".obj, in order: the 0-based polygon of " +
+                       mesh.source() + " it lies in (chords were split: " + res.chords_note + ")\nfaces " +
+                       std::to_string(res.disc.data().triangles.size()) + "\n";
+    for (std::uint32_t f : input_faces(mesh, res)) text += std::to_string(f) + "\n";
+    run.faces_path = out.final_path(name + ".faces.txt");
+    write_text_file(out.stage(name + ".faces.txt"), text);
   }
   run.mtl_path = out.final_path(material + ".mtl");
   write_text_file(out.stage(material + ".mtl"),

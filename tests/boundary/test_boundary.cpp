@@ -7,6 +7,7 @@
 #include <numbers>
 #include <set>
 
+#include "cutfold/boundary/corners.hpp"
 #include "cutfold/boundary/place_boundary.hpp"
 #include "cutfold/boundary/split_chords.hpp"
 #include "cutfold/cut/open_along_cut.hpp"
@@ -129,4 +130,70 @@ TEST(PlaceBoundary, CircleStaysStrictlyConvexWithShortEdges) {
     old[i] = {0.5 + 0.5 * std::cos(a), 0.5 + 0.5 * std::sin(a)};
   }
   EXPECT_FALSE(strictly_convex_circle_placement(old)) << "the test input no longer shows the old fault";
+}
+
+// Corners for chords, judged from the placement alone: every chord (counted
+// from the definition above) joins two points that share no side of the
+// square, so Tutte's drawing keeps it (Floater 2003); otherwise nullopt.
+namespace {
+bool on_one_side(const std::array<double, 2>& p, const std::array<double, 2>& q) {
+  return (p[0] == 0 && q[0] == 0) || (p[0] == 1 && q[0] == 1) || (p[1] == 0 && q[1] == 0) || (p[1] == 1 && q[1] == 1);
+}
+}  // namespace
+
+TEST(CornersForChords, EveryChordsEndsAreOnDifferentSidesOrNoCornersAreGiven) {
+  std::size_t with_chords = 0, placed = 0;
+  for (const auto& c : generated_cases()) {
+    SCOPED_TRACE(c.label());
+    const Disc d = opened_plate(c.options.genus, c.options.resolution, c.options.seed);
+    const auto chords = boundary_chords(d);
+    EXPECT_EQ(chords.size(), count_chords(d));
+    if (chords.empty()) continue;
+    ++with_chords;
+    const auto corners = corners_avoiding_chords(d, chords);
+    if (!corners) continue;
+    ++placed;
+    const BoundaryPlacement p = place_boundary(d, BoundaryShape::Square, &*corners);
+    std::map<std::uint32_t, std::array<double, 2>> uv;
+    for (std::size_t i = 0; i < d.boundary().size(); ++i) uv[d.boundary()[i]] = p.uv[i];
+    // The corners are the square's, in counter-clockwise order.
+    const std::array<std::array<double, 2>, 4> square{{{0, 0}, {1, 0}, {1, 1}, {0, 1}}};
+    for (int k = 0; k < 4; ++k) EXPECT_EQ(p.uv[p.corners[k]], square[k]);
+    for (const auto& [i, j] : chords)
+      EXPECT_FALSE(on_one_side(uv[d.boundary()[i]], uv[d.boundary()[j]]))
+          << "chord " << i << "-" << j << " lies along a side";
+    // Every boundary point on the square's boundary.
+    for (const auto& q : p.uv) EXPECT_TRUE(q[0] == 0 || q[0] == 1 || q[1] == 0 || q[1] == 1);
+  }
+  EXPECT_GT(with_chords, 0u) << "the generated discs have chords";
+  EXPECT_GT(placed, 0u) << "and corners are found for some";
+}
+
+TEST(CornersForChords, FiveEarsNeedFiveCornersSoNoneAreGiven) {
+  // A fan disc: hub 0 and a ring 1..10, with five ears (1, 2, 3), (3, 4, 5),
+  // ... hung outside: each ear's apex must be a corner.
+  DiscData d;
+  const double pi = std::numbers::pi;
+  d.points.push_back({0, 0, 0});
+  for (int k = 0; k < 10; ++k) {
+    const double r = k % 2 == 0 ? 1.0 : 1.3;  // apexes (even k) stick out
+    d.points.push_back({r * std::cos(2 * pi * k / 10), r * std::sin(2 * pi * k / 10), 0});
+  }
+  // Simpler: ring vertices 1..10; hub triangles (0, 2e+1, 2e+3) and ears (2e+1, 2e+2, 2e+3).
+  for (int e = 0; e < 5; ++e) {
+    const std::uint32_t a = static_cast<std::uint32_t>(2 * e + 1), m = a + 1,
+                        b = static_cast<std::uint32_t>((2 * e + 2) % 10 + 1);
+    d.triangles.push_back({0, a, b});
+    d.triangles.push_back({a, m, b});
+  }
+  for (std::uint32_t v = 1; v <= 10; ++v) d.boundary.push_back(v);
+  for (std::uint32_t v = 0; v < d.points.size(); ++v) {
+    d.surface_vertex.push_back(v);
+    d.input_vertex.push_back(v);
+  }
+  d.mesh_vertices = static_cast<std::uint32_t>(d.points.size());
+  const Disc disc = Disc::make(d, "five ears");
+  const auto chords = boundary_chords(disc);
+  ASSERT_EQ(chords.size(), 5u);
+  EXPECT_FALSE(corners_avoiding_chords(disc, chords).has_value());
 }

@@ -136,6 +136,10 @@ TEST(HardInputs, CoincidentVerticesFallBackToUniformWeights) {
   UnfoldOptions mv;
   mv.drawing = DrawingMethod::Tutte;
   mv.weights = TutteWeights::MeanValue;
+  // With every chord split (the paper's Figure 7) the midpoints are interior
+  // vertices whose mean value rows are singular; with the corners chosen
+  // instead, this disc has no interior vertex and no system to solve.
+  mv.corners_for_chords = false;
   EXPECT_THROW(unfold(mesh(), mv), Unsupported);
 }
 

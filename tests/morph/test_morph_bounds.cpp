@@ -70,6 +70,7 @@ TEST(MorphBounds, AMapBeyondTheOverlaysBitsIsRefusedUpFront) {
   o.unfold.drawing = DrawingMethod::Tutte;
   o.unfold.weights = TutteWeights::Uniform;
   o.seams = SeamMode::Independent;  // the paper's morph: each surface its own cut
+  o.unfold.corners_for_chords = false;  // and its chords split (Figure 7), as the 512 bits were measured
   o.max_overlay_bits = 256;
   const fs::path dir = fs::temp_directory_path() / "cutfold-morph-bits";
   fs::remove_all(dir);

@@ -327,3 +327,33 @@ def test_the_documented_python_runs_as_pasted():
             r = subprocess.run([sys.executable, "-c", code], cwd=cwd, capture_output=True, text=True,
                                env=dict(os.environ, PYTHONPATH=os.path.dirname(cutfold.__file__)))
             assert r.returncode == 0, doc + ":\n" + r.stderr[-2000:]
+
+
+def test_the_map_sits_on_the_input_mesh_or_names_each_faces_polygon(tmp_path):
+    # cow: its chords are left alone by the corners, so the map's faces are
+    # the input's, corner for corner, and certify judges (V, F, uv, fuv).
+    V, F = cutfold.load(mesh("cow.off"))
+    m = cutfold.texture(V, F)
+    assert m.on_input_mesh and m.certificate["chords"]["split"] == 0 and m.certificate["chords"]["found"] > 0
+    assert (m.vertex_of_uv[m.fuv] == F).all()
+    assert (m.input_face == np.arange(len(F))).all()
+    assert cutfold.certify(V, F, m.uv, m.fuv)["injective"]
+    # elk: no four corners do it; the chords are split, and NAME.faces.txt
+    # names each OBJ face's input polygon, which holds its input vertices.
+    r = subprocess.run([CLI, "texture", mesh("elk.off"), "--out", str(tmp_path), "--picture-size", "64"],
+                       capture_output=True, text=True)
+    assert r.returncode == 0, r.stderr
+    assert "each face's input polygon is in" in r.stdout
+    lines = (tmp_path / "elk.faces.txt").read_text().splitlines()
+    assert lines[0] == "cutfold faces 1"
+    body = [l for l in lines[1:] if not l.startswith("#")]
+    assert body[0].startswith("faces ")
+    polygon = [int(x) for x in body[1:]]
+    faces = [[int(c.split("/")[0]) - 1 for c in l.split()[1:]] for l in (tmp_path / "elk.obj").read_text().splitlines()
+             if l.startswith("f ")]
+    Ve, Fe = cutfold.load(mesh("elk.off"))
+    assert len(faces) == len(polygon) == int(body[0].split()[1]) > len(Fe)
+    for f, p in zip(faces, polygon):
+        for v in f:
+            if v < len(Ve):  # an input vertex (midpoints come after them)
+                assert v in Fe[p], (f, p)

@@ -85,8 +85,16 @@ TEST_P(DataSet, BehavesAsListed) {
   const GraphChecks& g = run.result.graph;
   EXPECT_TRUE(g.planar) << g.problem;
   EXPECT_TRUE(g.embedding_verified) << g.problem;
-  EXPECT_TRUE(g.triconnected) << g.problem;
+  // A disc with chords is not 3-connected (each chord's ends are a
+  // separation pair); kept chords rely on the corners instead (Floater
+  // 2003: no chord along a side), and the map is then on the input mesh.
+  const bool kept_chords = run.result.chords > 0 && run.result.chords_split == 0;
+  if (!kept_chords) EXPECT_TRUE(g.triconnected) << g.problem;
   auto map = checker::read_obj_map(run.obj_path, run.exact_uv_path);
+  if (run.result.chords_split == 0) {
+    EXPECT_EQ(map.v.size(), m.mesh().number_of_vertices()) << "the map is on the input mesh: no vertex added";
+    EXPECT_EQ(map.fv.size(), m.mesh().number_of_faces()) << "and no face";
+  }
   auto v = checker::check_map(map);
   EXPECT_TRUE(v.bijective) << v.why;
   EXPECT_EQ(v.surface_closed, e.family == "closed");

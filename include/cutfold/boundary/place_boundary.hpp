@@ -34,7 +34,13 @@ struct BoundaryPlacement {
 // vertices (cutfold's cuts always give at least 4: proofs/chord_free_disc.md),
 // or a circle for more than pi * 1e6 vertices.
 // Cost: O(boundary).
-BoundaryPlacement place_boundary(const Disc& disc, BoundaryShape shape);
+// `corners` (square only): the corners' positions in Disc::boundary(),
+// increasing, instead of the quarter points (the one at the smallest
+// position goes to (0, 0); the side from the last corner to the first wraps
+// past boundary()[0]); InternalError when they are not increasing
+// positions. The other vertices are spread by arc length as always.
+BoundaryPlacement place_boundary(const Disc& disc, BoundaryShape shape,
+                                 const std::array<std::size_t, 4>* corners = nullptr);
 
 const char* shape_name(BoundaryShape s);
 

@@ -25,6 +25,7 @@ struct TextureRun {
   std::string obj_path{}, mtl_path{}, texture_path{}, certificate_path{}, picture_path{};
   std::string drawing_picture_path{};  // NAME.drawing.png (and NAME.drawing.svg beside it)
   std::string exact_uv_path{};  // empty unless the map needed big floats
+  std::string faces_path{};     // NAME.faces.txt: empty unless chords were split (the input polygon of each face)
 };
 
 // Unfolds `mesh` and writes, in out_dir: NAME.obj (v, vt, f v/vt; every
@@ -34,7 +35,9 @@ struct TextureRun {
 // square, faces coloured by area ratio on a log scale, boundary and corners). When the certified drawing is big-float (the precision
 // ladder climbed), the OBJ gets the nearest doubles, the certificate says
 // whether those certify too, and NAME.exact-uv.txt holds the exact
-// coordinates (format in docs/cli.md). The written vt text is parsed back and compared bit for bit
+// coordinates (format in docs/cli.md). When chords were split (no corners
+// could leave them alone), NAME.faces.txt gives each OBJ face's input
+// polygon (input_faces). The written vt text is parsed back and compared bit for bit
 // with the certified doubles before anything is moved into place.
 // If the certificate is not bijective, only NAME.certificate.json is
 // written, and NotCertified is thrown: no uncertified map leaves.

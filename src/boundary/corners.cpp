@@ -1,0 +1,148 @@
+// corners_avoiding_chords: the square's corners chosen so that no chord
+// lies along a side.
+#include "cutfold/boundary/corners.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <map>
+#include <numeric>
+
+namespace cutfold {
+
+std::vector<std::array<std::size_t, 2>> boundary_chords(const Disc& disc) {
+  const auto& d = disc.data();
+  std::vector<std::size_t> pos(disc.vertex_count(), SIZE_MAX);
+  for (std::size_t i = 0; i < d.boundary.size(); ++i) pos[d.boundary[i]] = i;
+  std::map<std::array<std::uint32_t, 2>, int> uses;  // edges with both ends on the boundary
+  for (const auto& t : d.triangles)
+    for (int k = 0; k < 3; ++k) {
+      const std::uint32_t a = t[k], b = t[(k + 1) % 3];
+      if (pos[a] == SIZE_MAX || pos[b] == SIZE_MAX) continue;
+      ++uses[{std::min(a, b), std::max(a, b)}];
+    }
+  std::vector<std::array<std::size_t, 2>> out;
+  for (const auto& [e, n] : uses)
+    if (n == 2) out.push_back({std::min(pos[e[0]], pos[e[1]]), std::max(pos[e[0]], pos[e[1]])});
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+namespace {
+
+// Whether corner positions c (increasing) put a corner strictly inside both
+// arcs of chord (i, j): inside (i, j), and outside [i, j].
+bool separated(const std::array<std::size_t, 4>& c, const std::array<std::size_t, 2>& ch) {
+  bool inside = false, outside = false;
+  for (std::size_t x : c) {
+    if (x > ch[0] && x < ch[1]) inside = true;
+    if (x < ch[0] || x > ch[1]) outside = true;
+  }
+  return inside && outside;
+}
+
+std::size_t violated(const std::array<std::size_t, 4>& c, const std::vector<std::array<std::size_t, 2>>& chords) {
+  std::size_t n = 0;
+  for (const auto& ch : chords) n += !separated(c, ch);
+  return n;
+}
+
+bool distinct_sorted(std::array<std::size_t, 4> c, std::array<std::size_t, 4>& out) {
+  std::sort(c.begin(), c.end());
+  for (int k = 1; k < 4; ++k)
+    if (c[k] == c[k - 1]) return false;
+  out = c;
+  return true;
+}
+
+}  // namespace
+
+std::optional<std::array<std::size_t, 4>> corners_avoiding_chords(const Disc& disc,
+                                                                  const std::vector<std::array<std::size_t, 2>>& chords) {
+  const auto& d = disc.data();
+  const auto& B = d.boundary;
+  const std::size_t n = B.size();
+  if (n < 4) return std::nullopt;
+  // Arc length from B[0], as place_boundary measures it.
+  std::vector<double> len(n);
+  double total = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    const auto& p = d.points[d.surface_vertex[B[i]]];
+    const auto& q = d.points[d.surface_vertex[B[(i + 1) % n]]];
+    len[i] = std::sqrt((p[0] - q[0]) * (p[0] - q[0]) + (p[1] - q[1]) * (p[1] - q[1]) + (p[2] - q[2]) * (p[2] - q[2]));
+    total += len[i];
+  }
+  const double floor_len = total > 0 ? 1e-9 * total / static_cast<double>(n) : 1.0;
+  std::vector<double> s(n + 1, 0.0);
+  for (std::size_t i = 0; i < n; ++i) s[i + 1] = s[i] + std::max(len[i], floor_len);
+  const double L = s[n];
+  // The vertex nearest arc length t (mod L).
+  auto nearest = [&](double t) {
+    t = std::fmod(t, L);
+    if (t < 0) t += L;
+    const auto it = std::lower_bound(s.begin(), s.begin() + static_cast<std::ptrdiff_t>(n), t);
+    std::size_t j = static_cast<std::size_t>(it - s.begin());
+    if (j == n) return (t - s[n - 1] <= L - t) ? n - 1 : std::size_t{0};
+    if (j > 0 && t - s[j - 1] <= s[j] - t) --j;
+    return j;
+  };
+  // Turns of the equal-sided corners: one per boundary vertex (the turn
+  // that puts the first corner there), ordered by how far they turn.
+  std::vector<std::size_t> starts(n);
+  std::iota(starts.begin(), starts.end(), std::size_t{0});
+  const std::size_t budget = 100000000;
+  if (static_cast<double>(n) * static_cast<double>(std::max<std::size_t>(chords.size(), 1)) > budget) {
+    starts.clear();
+    for (std::size_t i = 0; i < n; i += std::max<std::size_t>(1, n / 4096)) starts.push_back(i);
+  }
+  auto turn = [&](std::size_t v) { return std::min(s[v], L - s[v]); };
+  std::stable_sort(starts.begin(), starts.end(), [&](std::size_t a, std::size_t b) {
+    return std::fmod(turn(a), L / 4) < std::fmod(turn(b), L / 4);
+  });
+  std::array<std::size_t, 4> best{};
+  std::size_t best_bad = SIZE_MAX;
+  for (std::size_t v : starts) {
+    std::array<std::size_t, 4> c;
+    if (!distinct_sorted({v, nearest(s[v] + L / 4), nearest(s[v] + L / 2), nearest(s[v] + 3 * L / 4)}, c)) continue;
+    const std::size_t bad = violated(c, chords);
+    if (bad == 0) return c;
+    if (bad < best_bad) best_bad = bad, best = c;
+  }
+  if (best_bad == SIZE_MAX) return std::nullopt;
+  // Repair: a chord with an arc that holds no corner gets the corner
+  // nearest that arc moved to the arc's vertex nearest it, when that leaves
+  // fewer chords on a side.
+  std::array<std::size_t, 4> c = best;
+  std::size_t bad = best_bad;
+  for (int round = 0; round < 64 && bad > 0; ++round) {
+    bool moved = false;
+    for (const auto& ch : chords) {
+      if (separated(c, ch)) continue;
+      // The empty arc: (i, j) or (j, i + n), as positions i + 1 .. j - 1 or j + 1 .. i + n - 1 (mod n).
+      bool inside = false;
+      for (std::size_t x : c) inside |= x > ch[0] && x < ch[1];
+      const std::size_t lo = inside ? ch[1] + 1 : ch[0] + 1, hi = inside ? ch[0] + n - 1 : ch[1] - 1;
+      if (lo > hi) continue;  // an arc without vertices: not a chord of a disc
+      std::array<std::size_t, 4> trial_best{};
+      std::size_t trial_bad = bad;
+      for (int k = 0; k < 4; ++k)
+        for (std::size_t target : {lo % n, hi % n}) {
+          std::array<std::size_t, 4> t = c, sorted;
+          t[k] = target;
+          if (!distinct_sorted(t, sorted)) continue;
+          const std::size_t b = violated(sorted, chords);
+          if (b < trial_bad) trial_bad = b, trial_best = sorted;
+        }
+      if (trial_bad < bad) {
+        c = trial_best;
+        bad = trial_bad;
+        moved = true;
+      }
+    }
+    if (!moved) break;
+  }
+  if (bad == 0) return c;
+  return std::nullopt;
+}
+
+}  // namespace cutfold
