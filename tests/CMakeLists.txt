@@ -32,7 +32,8 @@ add_dependencies(test_cli cutfold_cli)
 find_package(tinyobjloader REQUIRED)
 target_link_libraries(test_cli PRIVATE tinyobjloader::tinyobjloader_double)
 target_link_libraries(test_cli PRIVATE nlohmann_json::nlohmann_json)
-target_compile_definitions(test_cli PRIVATE CUTFOLD_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+target_compile_definitions(test_cli PRIVATE CUTFOLD_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
+                           CUTFOLD_NODE_MODULES="${CMAKE_BINARY_DIR}/node/node_modules")
 cutfold_test(test_hard_inputs draw/test_hard_inputs.cpp ${CMAKE_SOURCE_DIR}/benchmarks/hard/hard_inputs.cpp)
 target_include_directories(test_hard_inputs PRIVATE ${CMAKE_SOURCE_DIR}/benchmarks/hard)
 cutfold_test(test_usable_maps draw/test_optimize.cpp draw/test_cholesky.cpp draw/test_untangle.cpp quality/test_quality.cpp draw/test_lattice.cpp draw/test_relax.cpp draw/test_chiba.cpp draw/test_btt.cpp

@@ -232,7 +232,8 @@ int run_texture(const std::string& file, const std::string& out, const TextureAr
               << run.result.optimization.start_energy << " -> " << run.result.optimization.energy;
   std::cout << "\n"
             << "wrote " << run.obj_path << ", " << run.mtl_path << ", " << run.texture_path << ", "
-            << run.picture_path << ", " << run.drawing_picture_path << " (and .svg), " << run.certificate_path << "\n";
+            << run.picture_path << ", " << run.drawing_picture_path << " (and .svg), "
+            << (run.glb_path.empty() ? "" : run.glb_path + ", ") << run.certificate_path << "\n";
   if (material_file_stem(name) != name)
     std::cout << "note: the material files are named " << quote_input(material_file_stem(name))
               << " (spaces, control characters and # replaced by _): OBJ readers split mtllib and map_Kd at spaces\n";

@@ -5,6 +5,7 @@
 //   weights (2 float32), with uv: the texture's PNG bytes.
 #include "cutfold/io/write_gltf.hpp"
 
+#include <algorithm>
 #include <cstring>
 #include <limits>
 #include <nlohmann/json.hpp>
@@ -26,7 +27,84 @@ void put_f32(std::string& s, float x) {
   s.append(b, 4);
 }
 
+// The .glb container: header, the JSON chunk padded with spaces, the
+// binary chunk padded with zeros.
+std::string glb_container(std::string json, std::string bin) {
+  while (json.size() % 4) json += ' ';
+  while (bin.size() % 4) bin += '\0';
+  std::string out;
+  out += "glTF";
+  put_u32(out, 2);
+  put_u32(out, static_cast<std::uint32_t>(12 + 8 + json.size() + 8 + bin.size()));
+  put_u32(out, static_cast<std::uint32_t>(json.size()));
+  out += "JSON";
+  out += json;
+  put_u32(out, static_cast<std::uint32_t>(bin.size()));
+  out.append("BIN\0", 4);
+  out += bin;
+  return out;
+}
+
 }  // namespace
+
+std::string glb_textured(const TexturedGlb& m) {
+  const std::size_t n = m.positions.size();
+  if (m.uv.size() != n || n == 0 || m.texture_png.empty())
+    throw Unsupported("glb_textured: one uv per position (and some), and a texture, are needed");
+  for (const auto& t : m.triangles)
+    for (auto v : t)
+      if (v >= n) throw Unsupported("glb_textured: a triangle names vertex " + std::to_string(v) + " of " + std::to_string(n));
+  std::string bin;
+  nlohmann::json views = nlohmann::json::array(), accessors = nlohmann::json::array();
+  std::array<float, 3> lo{}, hi{};
+  lo.fill(std::numeric_limits<float>::max());
+  hi.fill(std::numeric_limits<float>::lowest());
+  for (const auto& p : m.positions)
+    for (int k = 0; k < 3; ++k) {
+      const float y = static_cast<float>(p[k]);
+      put_f32(bin, y);
+      lo[k] = std::min(lo[k], y);
+      hi[k] = std::max(hi[k], y);
+    }
+  views.push_back({{"buffer", 0}, {"byteOffset", 0}, {"byteLength", bin.size()}, {"target", 34962}});
+  accessors.push_back({{"bufferView", 0}, {"componentType", 5126}, {"count", n}, {"type", "VEC3"}, {"min", lo}, {"max", hi}});
+  std::size_t at = bin.size();
+  for (const auto& q : m.uv)
+    for (int k = 0; k < 2; ++k) {
+      const float y = static_cast<float>(q[k]);
+      if (static_cast<double>(y) != q[k]) throw Unsupported("glb_textured: a uv coordinate is not a float32 value");
+      put_f32(bin, y);
+    }
+  views.push_back({{"buffer", 0}, {"byteOffset", at}, {"byteLength", bin.size() - at}, {"target", 34962}});
+  accessors.push_back({{"bufferView", 1}, {"componentType", 5126}, {"count", n}, {"type", "VEC2"}});
+  at = bin.size();
+  for (const auto& t : m.triangles)
+    for (auto v : t) put_u32(bin, v);
+  views.push_back({{"buffer", 0}, {"byteOffset", at}, {"byteLength", bin.size() - at}, {"target", 34963}});
+  accessors.push_back({{"bufferView", 2}, {"componentType", 5125}, {"count", 3 * m.triangles.size()}, {"type", "SCALAR"}});
+  at = bin.size();
+  bin += m.texture_png;
+  views.push_back({{"buffer", 0}, {"byteOffset", at}, {"byteLength", m.texture_png.size()}});
+  while (bin.size() % 4) bin += '\0';
+  nlohmann::json j{
+      {"asset", {{"version", "2.0"}, {"generator", m.generator}}},
+      {"scene", 0},
+      {"scenes", {{{"nodes", {0}}}}},
+      {"nodes", {{{"mesh", 0}, {"name", "map"}}}},
+      {"meshes", {{{"primitives", {{{"attributes", {{"POSITION", 0}, {"TEXCOORD_0", 1}}}, {"indices", 2}, {"mode", 4},
+                                    {"material", 0}}}}}}},
+      {"materials", {{{"name", "texture"},
+                      {"pbrMetallicRoughness", {{"baseColorTexture", {{"index", 0}}}, {"metallicFactor", 0.0},
+                                                {"roughnessFactor", 1.0}}},
+                      {"doubleSided", true}}}},
+      {"textures", {{{"source", 0}, {"sampler", 0}}}},
+      {"samplers", {{{"magFilter", 9729}, {"minFilter", 9987}, {"wrapS", 33071}, {"wrapT", 33071}}}},
+      {"images", {{{"bufferView", 3}, {"mimeType", "image/png"}}}},
+      {"buffers", {{{"byteLength", bin.size()}}}},
+      {"bufferViews", views},
+      {"accessors", accessors}};
+  return glb_container(j.dump(), std::move(bin));
+}
 
 std::string glb_morph(const MorphMesh& m, double seconds) {
   const std::size_t n = m.positions_a.size();
@@ -149,20 +227,7 @@ std::string glb_morph(const MorphMesh& m, double seconds) {
     j["samplers"] = {{{"magFilter", 9729}, {"minFilter", 9987}, {"wrapS", 33071}, {"wrapT", 33071}}};
     j["images"] = {{{"bufferView", image_view}, {"mimeType", "image/png"}}};
   }
-  std::string json = j.dump();
-  while (json.size() % 4) json += ' ';
-  while (bin.size() % 4) bin += '\0';
-  std::string out;
-  out += "glTF";
-  put_u32(out, 2);
-  put_u32(out, static_cast<std::uint32_t>(12 + 8 + json.size() + 8 + bin.size()));
-  put_u32(out, static_cast<std::uint32_t>(json.size()));
-  out += "JSON";
-  out += json;
-  put_u32(out, static_cast<std::uint32_t>(bin.size()));
-  out.append("BIN\0", 4);
-  out += bin;
-  return out;
+  return glb_container(j.dump(), std::move(bin));
 }
 
 }  // namespace cutfold

@@ -11,6 +11,7 @@
 #include "cutfold/error.hpp"
 #include "cutfold/exact/dyadic.hpp"
 #include "cutfold/io/output_set.hpp"
+#include "cutfold/io/write_gltf.hpp"
 #include "cutfold/io/write_texture.hpp"
 #include "cutfold/io/cut_json.hpp"
 #include "cutfold/render/image.hpp"
@@ -280,7 +281,7 @@ std::string material_file_stem(const std::string& name) {
 std::vector<std::string> texture_files(const std::string& name) {
   const std::string m = material_file_stem(name);
   return {name + ".obj",         m + ".mtl",             m + "_texture.png",         name + ".png",
-          name + ".drawing.png", name + ".drawing.svg", name + ".exact-uv.txt", name + ".faces.txt", name + ".certificate.json"};
+          name + ".drawing.png", name + ".drawing.svg", name + ".exact-uv.txt", name + ".faces.txt", name + ".glb", name + ".certificate.json"};
 }
 
 TextureRun texture(const ConnectedMesh& mesh, const std::string& name, const std::string& out_dir,
@@ -351,6 +352,27 @@ TextureRun texture(const ConnectedMesh& mesh, const std::string& name, const std
              "newmtl cutfold\nKa 1 1 1\nKd 1 1 1\nKs 0 0 0\nillum 1\nmap_Kd " + tex_name + "\n");
   run.texture_path = out.final_path(tex_name);
   write_png(out.stage(tex_name), tex);
+  // glTF, when the written uv are float32 values that certify: they go into
+  // TEXCOORD_0 unchanged (the texture embedded upside down instead of v
+  // flipped), so the GLB's numbers are the certified ones.
+  if (res.float32_written && res.float32_bijective && res.drawing.exact_uv.empty()) {
+    TexturedGlb g;
+    const auto& dd = res.disc.data();
+    for (auto sv : dd.surface_vertex) g.positions.push_back(dd.points[sv]);
+    g.uv = res.drawing.uv;
+    g.triangles = dd.triangles;
+    Image flipped = tex;
+    const std::size_t row = 3 * static_cast<std::size_t>(tex.width);
+    for (int y = 0; y < tex.height; ++y)
+      std::copy_n(tex.rgb.begin() + static_cast<std::ptrdiff_t>(row * static_cast<std::size_t>(tex.height - 1 - y)), row,
+                  flipped.rgb.begin() + static_cast<std::ptrdiff_t>(row * static_cast<std::size_t>(y)));
+    g.texture_png = png_bytes(flipped);
+    const std::string bytes = glb_textured(g);
+    run.glb_path = out.final_path(name + ".glb");
+    std::ofstream glb(out.stage(name + ".glb"), std::ios::binary);
+    glb.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+    if (!glb) throw IoError(run.glb_path + ": cannot write", Location{run.glb_path});
+  }
   RenderOptions ro;
   ro.view_size = o.picture_size;
   run.picture_path = out.final_path(name + ".png");

@@ -9,6 +9,9 @@
 #include <tiny_obj_loader.h>
 
 #include <cfloat>
+#include <cstdio>
+#include <cstring>
+#include <nlohmann/json.hpp>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -62,5 +65,65 @@ TEST(ForeignReaders, TinyObjLoaderOpensTheMaterialOfANameWithSpaces) {
   std::size_t faces = 0;
   for (const auto& shape : reader.GetShapes()) faces += shape.mesh.num_face_vertices.size();
   EXPECT_EQ(faces, ours.polygon_count());
+  fs::remove_all(dir);
+}
+
+// texture's NAME.glb, read back here from its bytes (its own small reader:
+// the header, the JSON chunk, the accessors' float32 data): TEXCOORD_0 is
+// the OBJ's vt exactly (the certified float32 values, no flip), POSITION
+// the OBJ's v rounded to float32; and the Khronos validator reports no
+// error and no warning.
+TEST(ForeignReaders, TheTextureGlbHoldsTheCertifiedFloat32UvAndValidates) {
+  const fs::path dir = fs::temp_directory_path() / "cutfold-glb-texture";
+  fs::remove_all(dir);
+  ASSERT_EQ(run("texture " + std::string(CUTFOLD_DATA_DIR) + "/cow.off --picture-size 64 --out " + dir.string()), 0);
+  std::ifstream in(dir / "cow.glb", std::ios::binary);
+  ASSERT_TRUE(in);
+  const std::string glb((std::istreambuf_iterator<char>(in)), {});
+  ASSERT_GE(glb.size(), 28u);
+  ASSERT_EQ(glb.substr(0, 4), "glTF");
+  std::uint32_t json_length = 0, bin_length = 0;
+  std::memcpy(&json_length, glb.data() + 12, 4);
+  ASSERT_EQ(glb.substr(16, 4), "JSON");
+  const nlohmann::json j = nlohmann::json::parse(glb.substr(20, json_length));
+  std::memcpy(&bin_length, glb.data() + 20 + json_length, 4);
+  ASSERT_EQ(glb.substr(24 + json_length, 4), std::string("BIN\0", 4));
+  const char* bin = glb.data() + 28 + json_length;
+  auto floats = [&](int accessor, int width) {
+    const auto& a = j["accessors"][accessor];
+    const auto& v = j["bufferViews"][a["bufferView"].get<int>()];
+    const std::size_t count = a["count"], offset = v["byteOffset"];
+    std::vector<float> out(count * static_cast<std::size_t>(width));
+    EXPECT_LE(offset + 4 * out.size(), bin_length);
+    std::memcpy(out.data(), bin + offset, 4 * out.size());
+    return out;
+  };
+  const auto& attributes = j["meshes"][0]["primitives"][0]["attributes"];
+  const std::vector<float> uv = floats(attributes["TEXCOORD_0"], 2), pos = floats(attributes["POSITION"], 3);
+  EXPECT_TRUE(j["materials"][0]["pbrMetallicRoughness"].contains("baseColorTexture"));
+  const cutfold::UvMap obj = cutfold::read_uv_map((dir / "cow.obj").string());
+  ASSERT_EQ(uv.size(), 2 * obj.uv.size()) << "one glTF vertex per vt";
+  for (std::size_t i = 0; i < obj.uv.size(); ++i) {
+    ASSERT_EQ(static_cast<double>(uv[2 * i]), obj.uv[i][0]) << "vt " << i + 1;
+    ASSERT_EQ(static_cast<double>(uv[2 * i + 1]), obj.uv[i][1]) << "vt " << i + 1;
+  }
+  // Each glTF vertex is the OBJ position of a corner using that vt.
+  std::vector<int> v_of_vt(obj.uv.size(), -1);
+  for (std::size_t c = 0; c < obj.corner_vt.size(); ++c) v_of_vt[obj.corner_vt[c]] = static_cast<int>(obj.corner_v[c]);
+  for (std::size_t i = 0; i < obj.uv.size(); ++i)
+    for (int k = 0; k < 3; ++k)
+      ASSERT_EQ(pos[3 * i + k], static_cast<float>(obj.positions[static_cast<std::size_t>(v_of_vt[i])][k]));
+  const std::string modules = CUTFOLD_NODE_MODULES;
+  if (std::system("command -v node >/dev/null 2>&1") != 0 || !fs::exists(fs::path(modules) / "gltf-validator"))
+    GTEST_SKIP() << "Node or the npm package gltf-validator is missing (scripts/setup.sh installs it where npm is available)";
+  const std::string cmd = "NODE_PATH=" + modules + " node " + std::string(CUTFOLD_SOURCE_DIR) +
+                          "/tests/support/validate_glb.js " + (dir / "cow.glb").string() + " 2>&1";
+  FILE* p = popen(cmd.c_str(), "r");
+  ASSERT_NE(p, nullptr);
+  std::string out;
+  char buf[512];
+  while (std::fgets(buf, sizeof buf, p)) out += buf;
+  pclose(p);
+  EXPECT_NE(out.find("\"errors\":0,\"warnings\":0"), std::string::npos) << out;
   fs::remove_all(dir);
 }

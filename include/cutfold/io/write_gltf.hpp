@@ -34,4 +34,24 @@ struct MorphMesh {
 // missing vertex. Cost: linear in the mesh.
 std::string glb_morph(const MorphMesh& mesh, double seconds = 2.0);
 
+// A texture map as glTF: per vertex its position (rounded to float32) and
+// its uv, written as float32 TEXCOORD_0 exactly as given, with no flip:
+// callers give float32 values (a certified map's float32 uv are then the
+// very numbers in the file), and the texture is embedded upside down
+// instead (glTF's image origin is its top left, the OBJ's uv origin the
+// image's bottom left), so a viewer shows what the OBJ shows. `texture_png`
+// must be that flipped image's PNG (texture_for_gltf). One scene, node,
+// mesh and primitive; POSITION with min and max; uint32 indices; a
+// double-sided material with the embedded base colour texture. Throws
+// Unsupported when the sizes disagree, a triangle names a missing vertex,
+// or a uv is not a float32 value. Cost: linear in the mesh.
+struct TexturedGlb {
+  std::vector<std::array<double, 3>> positions;
+  std::vector<std::array<double, 2>> uv;  // float32 values, OBJ convention (v up)
+  std::vector<std::array<std::uint32_t, 3>> triangles;
+  std::string texture_png;               // flipped vertically: row 0 is v = 0
+  std::string generator = "cutfold texture";
+};
+std::string glb_textured(const TexturedGlb& mesh);
+
 }  // namespace cutfold

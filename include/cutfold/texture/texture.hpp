@@ -25,6 +25,7 @@ struct TextureRun {
   std::string obj_path{}, mtl_path{}, texture_path{}, certificate_path{}, picture_path{};
   std::string drawing_picture_path{};  // NAME.drawing.png (and NAME.drawing.svg beside it)
   std::string exact_uv_path{};  // empty unless the map needed big floats
+  std::string glb_path{};       // NAME.glb: the map as glTF (empty when the float32 uv did not certify)
   std::string faces_path{};     // NAME.faces.txt: empty unless chords were split (the input polygon of each face)
 };
 
