@@ -302,7 +302,24 @@ std::size_t largest_valence(const Disc& disc, std::size_t& vertex) {
 
 // MorphOptions::max_overlay_bits and max_refinement_growth, before the
 // overlay: both bound work and output that nothing else would.
-void check_overlay_bounds(const MorphRun& run, const MorphOptions& o, const std::string& name) {
+// The crossings above which max_refinement_growth refuses a morph of these
+// maps; SIZE_MAX when nothing bounds them.
+std::size_t crossing_bound(const UnfoldResult& a, const UnfoldResult& b, const MorphOptions& o) {
+  if (!(o.max_refinement_growth > 0)) return SIZE_MAX;
+  const std::size_t faces = a.disc.triangles().size() + b.disc.triangles().size();
+  const std::size_t vertices = a.disc.vertex_count() + b.disc.vertex_count();
+  const double limit = o.max_refinement_growth * static_cast<double>(faces) + 100000;
+  // A refinement of V points has about 2 V triangles (a triangulated disc):
+  // the bound in crossings is what leaves 2 (vA + vB + k) below the limit.
+  const double room = limit / 2 - static_cast<double>(vertices);
+  return room < 0 ? SIZE_MAX : static_cast<std::size_t>(room);
+}
+
+// MorphOptions::max_overlay_bits, and max_refinement_growth given the
+// crossings' estimate k (estimate_crossings, stopped past `bound`), before
+// the overlay: both bound work and output that nothing else would.
+void check_overlay_bounds(const MorphRun& run, const MorphOptions& o, const std::string& name, std::size_t k,
+                          std::size_t bound) {
   for (const UnfoldResult* u : {&run.a, &run.b}) {
     const char* which = u == &run.a ? "A" : "B";
     if (o.max_overlay_bits > 0 && !u->drawing.exact_uv.empty() &&
@@ -313,24 +330,15 @@ void check_overlay_bounds(const MorphRun& run, const MorphOptions& o, const std:
                         " bits (--max-overlay-bits): the exact overlay's cost grows with the coordinates' length; "
                         "the default drawing (optimized) holds in doubles");
   }
-  if (!(o.max_refinement_growth > 0)) return;
+  if (bound == SIZE_MAX || k <= bound) return;
   const std::size_t faces = run.a.disc.triangles().size() + run.b.disc.triangles().size();
-  const std::size_t vertices = run.a.disc.vertex_count() + run.b.disc.vertex_count();
   const double limit = o.max_refinement_growth * static_cast<double>(faces) + 100000;
-  // A refinement of V points has about 2 V triangles (a triangulated disc):
-  // the limit in crossings is what leaves 2 (vA + vB + k) below it.
-  const double room = limit / 2 - static_cast<double>(vertices);
-  if (room < 0) return;
-  const std::size_t stop = static_cast<std::size_t>(room);
-  say(o, "overlay: estimating the crossings");
-  const std::size_t k = estimate_crossings(run.a.disc, run.a.drawing, run.b.disc, run.b.drawing, stop);
-  if (k <= stop) return;
   std::size_t va = 0, vb = 0;
   const std::size_t vala = largest_valence(run.a.disc, va), valb = largest_valence(run.b.disc, vb);
   const bool a_worse = vala >= valb;
   std::ostringstream m;
   m.precision(3);
-  m << "morph " << name << ": the two maps' edges cross more than " << stop << " times (counted in doubles), so "
+  m << "morph " << name << ": the two maps' edges cross more than " << bound << " times (counted in doubles), so "
     << "the common refinement, and every frame, would have more than " << limit / 1e6 << "M triangles: over "
     << o.max_refinement_growth << " times the maps' " << faces
     << " faces plus 100000 (--max-refinement-growth; 0: no bound). Long thin triangles of one map crossing many of "
@@ -712,6 +720,18 @@ MorphRun run_morph(const ConnectedMesh& ma, const ConnectedMesh& mb, const Morph
       }
     }
   }
+  // The crossings' estimate (MorphOptions::max_refinement_growth), before
+  // B's drawing is optimized below (which moves B's interior only: an
+  // estimate in doubles either way), so that a morph refused spends nothing
+  // on it. On this thread: on a second one, beside the optimization, it
+  // saved 0.2 s of 10 on a 50k-face pair but raised the peak by 60 MB (the
+  // second thread's allocator arena).
+  const std::size_t bound = crossing_bound(first, second, o);
+  std::size_t crossings_estimate = 0;
+  if (bound != SIZE_MAX && first.certificate.bijective && second.certificate.bijective) {
+    say(o, "overlay: estimating the crossings");
+    crossings_estimate = estimate_crossings(first.disc, first.drawing, second.disc, second.drawing, bound);
+  }
   // The composed map's distortion: B's drawing against A's metric, the
   // boundaries (and so the seams) fixed.
   ComposedOptimization composed;
@@ -737,7 +757,7 @@ MorphRun run_morph(const ConnectedMesh& ma, const ConnectedMesh& mb, const Morph
   const double unfold_ms = ms_since(t0);
   if (!run.a.certificate.bijective || !run.b.certificate.bijective)
     throw NotCertified("morph: a map of " + name + " is not certified; no morph is written");
-  check_overlay_bounds(run, o, name);
+  check_overlay_bounds(run, o, name, crossings_estimate, bound);
   say(o, "overlay: the exact overlay of the two maps");
   run.overlay = overlay_drawings(run.a.disc, run.a.drawing, run.b.disc, run.b.drawing, false);
   say(o, "common refinement: " + std::to_string(run.overlay.faces.size()) + " overlay faces");
