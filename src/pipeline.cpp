@@ -340,7 +340,7 @@ UnfoldResult draw_on_cut(const ConnectedMesh& mesh, CutGraph cut, std::vector<Au
   QualityReport quality = std::move(measured.quality);
   UnfoldResult out{std::move(cut), std::move(split.disc), split.chords_split, std::move(placement),
                    std::move(drawing), stats, std::move(cert), std::move(double_cert), std::move(ladder),
-                   std::move(graph), times, {}, {}, false, {}, false, {}, {}, {}, false, false, {}, {}, false, {}, false, false};
+                   std::move(graph), times, {}, {}, false, {}, false, {}, {}, {}, false, false, {}, {}, false, {}, false, false, 0, {}};
   out.augmentation = std::move(rounds);
   out.optimization = std::move(opt);
   out.optimization.drawing = Drawing{};

@@ -158,7 +158,9 @@ TEST(OutputSet, AnInterruptedCommitIsCompletedByTheNextRun) {
           {"m.obj", "new obj"}, {"m.png", "new png"}, {"m.certificate.json", "new certificate"}};
       EXPECT_EQ(now, fresh_set);
       EXPECT_EQ(notes.size(), stop_at < 6 ? 1u : 0u);
-      if (!notes.empty()) EXPECT_NE(notes[0].find("completed the commit"), std::string::npos) << notes[0];
+      if (!notes.empty()) {
+        EXPECT_NE(notes[0].find("completed the commit"), std::string::npos) << notes[0];
+      }
     }
     fs::remove_all(dir);
   }

@@ -95,6 +95,9 @@ TEST(ComposedMap, AgainstAWarpedMetricTheDrawingApproachesTheInverseWarp) {
     after = std::max(after, std::hypot(r.drawing.uv[v][0] - target[0], r.drawing.uv[v][1] - target[1]));
   }
   EXPECT_GT(before, 0.05);
+  // psi_inverse inverts psi (the reference the test measures against).
+  const auto back = psi(psi_inverse(0.3, 0.6)[0], 0.6);
+  EXPECT_NEAR(back[0], 0.3, 1e-14);
   EXPECT_LT(after, 0.02 * before) << "before " << before << " after " << after;
   // The boundary stayed; the result passes the independent checker.
   for (std::size_t i = 0; i < disc.boundary().size(); ++i) EXPECT_EQ(r.drawing.uv[disc.boundary()[i]], placement.uv[i]);

@@ -89,7 +89,9 @@ TEST_P(DataSet, BehavesAsListed) {
   // separation pair); kept chords rely on the corners instead (Floater
   // 2003: no chord along a side), and the map is then on the input mesh.
   const bool kept_chords = run.result.chords > 0 && run.result.chords_split == 0;
-  if (!kept_chords) EXPECT_TRUE(g.triconnected) << g.problem;
+  if (!kept_chords) {
+    EXPECT_TRUE(g.triconnected) << g.problem;
+  }
   auto map = checker::read_obj_map(run.obj_path, run.exact_uv_path);
   if (run.result.chords_split == 0) {
     EXPECT_EQ(map.v.size(), m.mesh().number_of_vertices()) << "the map is on the input mesh: no vertex added";
