@@ -2,6 +2,8 @@
 // lies along a side.
 #include "cutfold/boundary/corners.hpp"
 
+#include "cutfold/boundary/place_boundary.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -59,22 +61,10 @@ bool distinct_sorted(std::array<std::size_t, 4> c, std::array<std::size_t, 4>& o
 
 std::optional<std::array<std::size_t, 4>> corners_avoiding_chords(const Disc& disc,
                                                                   const std::vector<std::array<std::size_t, 2>>& chords) {
-  const auto& d = disc.data();
-  const auto& B = d.boundary;
-  const std::size_t n = B.size();
+  const std::size_t n = disc.boundary().size();
   if (n < 4) return std::nullopt;
-  // Arc length from B[0], as place_boundary measures it.
-  std::vector<double> len(n);
-  double total = 0;
-  for (std::size_t i = 0; i < n; ++i) {
-    const auto& p = d.points[d.surface_vertex[B[i]]];
-    const auto& q = d.points[d.surface_vertex[B[(i + 1) % n]]];
-    len[i] = std::sqrt((p[0] - q[0]) * (p[0] - q[0]) + (p[1] - q[1]) * (p[1] - q[1]) + (p[2] - q[2]) * (p[2] - q[2]));
-    total += len[i];
-  }
-  const double floor_len = total > 0 ? 1e-9 * total / static_cast<double>(n) : 1.0;
-  std::vector<double> s(n + 1, 0.0);
-  for (std::size_t i = 0; i < n; ++i) s[i + 1] = s[i] + std::max(len[i], floor_len);
+  // Arc length from boundary()[0], as place_boundary measures it.
+  const std::vector<double> s = boundary_arc_length(disc).s;
   const double L = s[n];
   // The vertex nearest arc length t (mod L).
   auto nearest = [&](double t) {

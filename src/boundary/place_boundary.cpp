@@ -17,6 +17,24 @@ const char* shape_name(BoundaryShape s) {
   return "square";
 }
 
+BoundaryArcLength boundary_arc_length(const Disc& disc) {
+  const auto& d = disc.data();
+  const auto& B = d.boundary;
+  const std::size_t n = B.size();
+  BoundaryArcLength a;
+  a.edge.resize(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const auto& p = d.points[d.surface_vertex[B[i]]];
+    const auto& q = d.points[d.surface_vertex[B[(i + 1) % n]]];
+    a.edge[i] = std::sqrt((p[0] - q[0]) * (p[0] - q[0]) + (p[1] - q[1]) * (p[1] - q[1]) + (p[2] - q[2]) * (p[2] - q[2]));
+    a.total += a.edge[i];
+  }
+  a.floor = a.total > 0 ? 1e-9 * a.total / static_cast<double>(n) : 1.0;
+  a.s.assign(n + 1, 0.0);
+  for (std::size_t i = 0; i < n; ++i) a.s[i + 1] = a.s[i] + std::max(a.edge[i], a.floor);
+  return a;
+}
+
 BoundaryPlacement place_boundary(const Disc& disc, BoundaryShape shape, const std::array<std::size_t, 4>* corners) {
   const auto& d = disc.data();
   const auto& B = d.boundary;
@@ -27,17 +45,10 @@ BoundaryPlacement place_boundary(const Disc& disc, BoundaryShape shape, const st
     throw Unsupported("place_boundary: a square needs a boundary of at least 4 vertices, found " + std::to_string(n));
 
   // Arc length: s[i] is the length from B[0] to B[i]; s[n] the whole loop.
-  std::vector<double> len(n);
-  double total = 0;
-  for (std::size_t i = 0; i < n; ++i) {
-    const auto& p = d.points[d.surface_vertex[B[i]]];
-    const auto& q = d.points[d.surface_vertex[B[(i + 1) % n]]];
-    len[i] = std::sqrt((p[0] - q[0]) * (p[0] - q[0]) + (p[1] - q[1]) * (p[1] - q[1]) + (p[2] - q[2]) * (p[2] - q[2]));
-    total += len[i];
-  }
-  const double floor_len = total > 0 ? 1e-9 * total / n : 1.0;
-  std::vector<double> s(n + 1, 0.0);
-  for (std::size_t i = 0; i < n; ++i) s[i + 1] = s[i] + std::max(len[i], floor_len);
+  const BoundaryArcLength arc_length = boundary_arc_length(disc);
+  const std::vector<double>& len = arc_length.edge;
+  const std::vector<double>& s = arc_length.s;
+  const double total = arc_length.total, floor_len = arc_length.floor;
   const double L = s[n];
   out.uv.resize(n);
 

@@ -119,6 +119,15 @@ void summarize(const BatchArgs& a, const Running& r, nlohmann::json& j) {
   }
 }
 
+// In a forked child: becomes `self argv[1..]`, or exits 127 (not started).
+[[noreturn]] void exec_self(const std::string& self, std::vector<std::string>& argv) {
+  std::vector<char*> cargv;
+  for (auto& w : argv) cargv.push_back(w.data());
+  cargv.push_back(nullptr);
+  execv(self.c_str(), cargv.data());
+  _exit(127);
+}
+
 pid_t launch(const BatchArgs& a, const Running& r) {
   std::vector<std::string> argv{a.self, a.command, r.input.file};
   if (a.command == "texture") {
@@ -149,11 +158,7 @@ pid_t launch(const BatchArgs& a, const Running& r) {
     dup2(in, 0);
     dup2(o, 1);
     dup2(e, 2);
-    std::vector<char*> cargv;
-    for (auto& s : argv) cargv.push_back(s.data());
-    cargv.push_back(nullptr);
-    execv(a.self.c_str(), cargv.data());
-    _exit(127);
+    exec_self(a.self, argv);
   }
   return pid;
 }
@@ -176,11 +181,7 @@ std::pair<int, std::string> parse_only(const BatchArgs& a) {
     dup2(in, 1);
     dup2(fd[1], 2);
     close(fd[0]);
-    std::vector<char*> cargv;
-    for (auto& w : argv) cargv.push_back(w.data());
-    cargv.push_back(nullptr);
-    execv(a.self.c_str(), cargv.data());
-    _exit(127);
+    exec_self(a.self, argv);
   }
   close(fd[1]);
   std::string err;

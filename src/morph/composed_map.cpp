@@ -26,39 +26,8 @@ double ms_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
 }
 
-// G_A per face of A's drawing (unscaled), and the surface's and the
-// drawing's areas.
-std::vector<std::array<double, 3>> face_metrics(const Disc& disc, const Drawing& d, double& surface_area,
-                                                double& square_area) {
-  const auto& D = disc.data();
-  std::vector<std::array<double, 3>> out(D.triangles.size(), std::array<double, 3>{1, 0, 1});
-  surface_area = square_area = 0;
-  for (std::size_t f = 0; f < D.triangles.size(); ++f) {
-    const auto& t = D.triangles[f];
-    const auto &p0 = D.points[D.surface_vertex[t[0]]], &p1 = D.points[D.surface_vertex[t[1]]],
-               &p2 = D.points[D.surface_vertex[t[2]]];
-    const auto &u0 = d.uv[t[0]], &u1 = d.uv[t[1]], &u2 = d.uv[t[2]];
-    const double a = u1[0] - u0[0], b = u2[0] - u0[0], c = u1[1] - u0[1], e = u2[1] - u0[1];
-    const double det = a * e - b * c;
-    if (!(det > 0)) continue;  // a certified drawing has none
-    // J = [p1 - p0, p2 - p0] M^-1 with M = [[a, b], [c, e]], M^-1 = [[e, -b], [-c, a]] / det.
-    std::array<double, 3> Ju{}, Jv{};
-    for (int k = 0; k < 3; ++k) {
-      const double x1 = p1[k] - p0[k], x2 = p2[k] - p0[k];
-      Ju[k] = (x1 * e - x2 * c) / det;
-      Jv[k] = (-x1 * b + x2 * a) / det;
-    }
-    const double g11 = Ju[0] * Ju[0] + Ju[1] * Ju[1] + Ju[2] * Ju[2];
-    const double g12 = Ju[0] * Jv[0] + Ju[1] * Jv[1] + Ju[2] * Jv[2];
-    const double g22 = Jv[0] * Jv[0] + Jv[1] * Jv[1] + Jv[2] * Jv[2];
-    out[f] = {g11, g12, g22};
-    square_area += det / 2;
-    surface_area += det / 2 * std::sqrt(std::max(0.0, g11 * g22 - g12 * g12));
-  }
-  return out;
-}
 
-// A's metric as a field on the square (see pulled_back_metric).
+// A's metric as a field on the square (lower_composed_distortion says how).
 class MetricField {
  public:
   MetricField(const Disc& a, const Drawing& da);
@@ -74,10 +43,10 @@ class MetricField {
 };
 
 MetricField::MetricField(const Disc& a, const Drawing& da) : a_(a), da_(da), grid_(a, da.uv, 1e-9) {
-  double surface_area = 0, square_area = 0;
-  const std::vector<std::array<double, 3>> GA = face_metrics(a, da, surface_area, square_area);
+  const DrawingMetrics metrics = drawing_metrics(a, da);
+  const auto& GA = metrics.face;
   // A scaled so its area is the square's: G times square / surface.
-  const double scale = surface_area > 0 ? square_area / surface_area : 1;
+  const double scale = metrics.surface_area > 0 ? metrics.square_area / metrics.surface_area : 1;
   // Per vertex of A's drawing, the mean of G over its faces weighted by
   // their areas in the square: a field continuous over the square (linear
   // on each face), so that the metric a face of B samples changes little
@@ -88,8 +57,7 @@ MetricField::MetricField(const Disc& a, const Drawing& da) : a_(a), da_(da), gri
   std::vector<double> weight(a.vertex_count(), 0.0);
   for (std::size_t f = 0; f < TA.size(); ++f) {
     const auto& t = TA[f];
-    const auto &p0 = da.uv[t[0]], &p1 = da.uv[t[1]], &p2 = da.uv[t[2]];
-    const double w = std::fabs((p1[0] - p0[0]) * (p2[1] - p0[1]) - (p2[0] - p0[0]) * (p1[1] - p0[1]));
+    const double w = 2 * GA[f][3];  // the face's |det| in the square
     for (const std::uint32_t v : t) {
       for (int k = 0; k < 3; ++k) vertex_[v][k] += w * GA[f][k];
       weight[v] += w;
@@ -158,9 +126,37 @@ std::vector<std::array<double, 3>> MetricField::over_faces(const Disc& b, const 
 
 }  // namespace
 
-std::vector<std::array<double, 3>> pulled_back_metric(const Disc& a, const Drawing& da, const Disc& b,
-                                                      const Drawing& db, int samples_side) {
-  return MetricField(a, da).over_faces(b, db, samples_side);
+DrawingMetrics drawing_metrics(const Disc& disc, const Drawing& d) {
+  const auto& D = disc.data();
+  DrawingMetrics m;
+  m.face.assign(D.triangles.size(), std::array<double, 4>{0, 0, 0, 0});
+  auto sub = [](const std::array<double, 3>& x, const std::array<double, 3>& y) {
+    return std::array<double, 3>{x[0] - y[0], x[1] - y[1], x[2] - y[2]};
+  };
+  auto dot = [](const std::array<double, 3>& x, const std::array<double, 3>& y) {
+    return x[0] * y[0] + x[1] * y[1] + x[2] * y[2];
+  };
+  for (std::size_t f = 0; f < D.triangles.size(); ++f) {
+    const auto& t = D.triangles[f];
+    const auto &p0 = D.points[D.surface_vertex[t[0]]], &p1 = D.points[D.surface_vertex[t[1]]],
+               &p2 = D.points[D.surface_vertex[t[2]]];
+    const auto &u0 = d.uv[t[0]], &u1 = d.uv[t[1]], &u2 = d.uv[t[2]];
+    const double a = u1[0] - u0[0], b = u2[0] - u0[0], c = u1[1] - u0[1], e = u2[1] - u0[1];
+    const double det = a * e - b * c;
+    if (det == 0) continue;
+    // J = [p1 - p0, p2 - p0] M^-1, M^-1 = [e -b; -c a] / det; G = J^T J.
+    const auto x1 = sub(p1, p0), x2 = sub(p2, p0);
+    std::array<double, 3> Ju{}, Jv{};
+    for (int k = 0; k < 3; ++k) {
+      Ju[k] = x1[k] * (e / det) + x2[k] * (-c / det);
+      Jv[k] = x1[k] * (-b / det) + x2[k] * (a / det);
+    }
+    auto& g = m.face[f];
+    g = {dot(Ju, Ju), dot(Ju, Jv), dot(Jv, Jv), std::fabs(det) / 2};
+    m.square_area += g[3];
+    m.surface_area += g[3] * std::sqrt(std::max(0.0, g[0] * g[2] - g[1] * g[1]));
+  }
+  return m;
 }
 
 ComposedOptimization lower_composed_distortion(const UnfoldResult& a, UnfoldResult& b, const ComposedOptions& o,

@@ -553,32 +553,13 @@ std::size_t open_edges_of(const std::vector<std::array<std::uint32_t, 3>>& tris)
 // are the eigenvalues of G_A^-1 G_B, G = J^T J. Weights: the triangle's
 // area on A (its area in the square times sqrt(det G_A)).
 void composed_distortion(MorphRun& run) {
-  // Per disc triangle, once: G (3 entries) and its area in the square; the
-  // surface's area summed on the way.
-  auto metrics = [](const Disc& disc, const Drawing& d, double& area) {
-    const auto& D = disc.data();
-    std::vector<std::array<double, 4>> out(D.triangles.size(), std::array<double, 4>{0, 0, 0, 0});
-    area = 0;
-    for (std::size_t f = 0; f < D.triangles.size(); ++f) {
-      const auto& t = D.triangles[f];
-      const auto &p0 = D.points[D.surface_vertex[t[0]]], &p1 = D.points[D.surface_vertex[t[1]]],
-                 &p2 = D.points[D.surface_vertex[t[2]]];
-      const auto &u0 = d.uv[t[0]], &u1 = d.uv[t[1]], &u2 = d.uv[t[2]];
-      const double a = u1[0] - u0[0], b = u2[0] - u0[0], c = u1[1] - u0[1], e = u2[1] - u0[1];
-      const double det = a * e - b * c;
-      if (det == 0) continue;
-      // J = [p1 - p0, p2 - p0] M^-1, M^-1 = [e -b; -c a] / det; G = J^T J.
-      const Vec3 x1 = sub(p1, p0), x2 = sub(p2, p0);
-      const Vec3 Ju = add(scaled(x1, e / det), scaled(x2, -c / det)), Jv = add(scaled(x1, -b / det), scaled(x2, a / det));
-      out[f] = {dot(Ju, Ju), dot(Ju, Jv), dot(Jv, Jv), std::fabs(det) / 2};
-      area += out[f][3] * std::sqrt(std::max(0.0, out[f][0] * out[f][2] - out[f][1] * out[f][1]));
-    }
-    return out;
-  };
+  // Per disc triangle, once: G (3 entries) and its area in the square
+  // (drawing_metrics); the surfaces' areas.
   const auto& ov = run.overlay;
-  double area_a = 0, area_b = 0;
-  const std::vector<std::array<double, 4>> GA = metrics(run.a.disc, run.a.drawing, area_a);
-  const std::vector<std::array<double, 4>> GB = metrics(run.b.disc, run.b.drawing, area_b);
+  const DrawingMetrics ma = drawing_metrics(run.a.disc, run.a.drawing), mb = drawing_metrics(run.b.disc, run.b.drawing);
+  const std::vector<std::array<double, 4>>& GA = ma.face;
+  const std::vector<std::array<double, 4>>& GB = mb.face;
+  const double area_a = ma.surface_area, area_b = mb.surface_area;
   const double to_a = area_b > 0 ? area_a / area_b : 1;
   double w_sum = 0, l2 = 0, sd = 0;
   for (std::size_t t = 0; t < run.refinement.triangles.size(); ++t) {
@@ -741,7 +722,7 @@ MorphRun run_morph(const ConnectedMesh& ma, const ConnectedMesh& mb, const Morph
       second.certificate.bijective) {
     UnfoldOptions u = o.unfold;
     u.threads = o.threads;
-    if (o.unfold.progress) o.unfold.progress("composed map: B's drawing against A's metric");
+    say(o, "composed map: B's drawing against A's metric");
     composed = lower_composed_distortion(first, second, o.composed, u);
   }
   MorphRun run{std::move(first), std::move(second)};

@@ -19,6 +19,7 @@
 #include <sstream>
 
 #include "cutfold/io/read_uv_map.hpp"
+#include "validate_glb.hpp"
 
 namespace fs = std::filesystem;
 
@@ -113,17 +114,10 @@ TEST(ForeignReaders, TheTextureGlbHoldsTheCertifiedFloat32UvAndValidates) {
   for (std::size_t i = 0; i < obj.uv.size(); ++i)
     for (int k = 0; k < 3; ++k)
       ASSERT_EQ(pos[3 * i + k], static_cast<float>(obj.positions[static_cast<std::size_t>(v_of_vt[i])][k]));
-  const std::string modules = CUTFOLD_NODE_MODULES;
-  if (std::system("command -v node >/dev/null 2>&1") != 0 || !fs::exists(fs::path(modules) / "gltf-validator"))
+  const auto report = gltf_validator_report((dir / "cow.glb").string(), CUTFOLD_NODE_MODULES, CUTFOLD_SOURCE_DIR);
+  if (!report)
     GTEST_SKIP() << "Node or the npm package gltf-validator is missing (scripts/setup.sh installs it where npm is available)";
-  const std::string cmd = "NODE_PATH=" + modules + " node " + std::string(CUTFOLD_SOURCE_DIR) +
-                          "/tests/support/validate_glb.js " + (dir / "cow.glb").string() + " 2>&1";
-  FILE* p = popen(cmd.c_str(), "r");
-  ASSERT_NE(p, nullptr);
-  std::string out;
-  char buf[512];
-  while (std::fgets(buf, sizeof buf, p)) out += buf;
-  pclose(p);
+  const std::string& out = report->out;
   EXPECT_NE(out.find("\"errors\":0,\"warnings\":0"), std::string::npos) << out;
   fs::remove_all(dir);
 }

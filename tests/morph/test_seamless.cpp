@@ -24,6 +24,7 @@
 #include "cutfold/mesh/generate.hpp"
 #include "cutfold/morph/morph.hpp"
 #include "shapes.hpp"
+#include "validate_glb.hpp"
 
 using namespace cutfold;
 namespace fs = std::filesystem;
@@ -547,18 +548,11 @@ TEST(SeamlessMorph, GlbCarriesUvAndPassesTheKhronosValidator) {
   EXPECT_NE(json.find("\"TEXCOORD_0\""), std::string::npos);
   EXPECT_NE(json.find("\"image/png\""), std::string::npos);
   EXPECT_NE(json.find("\"materials\""), std::string::npos);
-  const std::string modules = CUTFOLD_NODE_MODULES;
-  if (std::system("command -v node >/dev/null 2>&1") != 0 || !fs::exists(fs::path(modules) / "gltf-validator"))
+  const auto report = gltf_validator_report((dir / "s-e.glb").string(), CUTFOLD_NODE_MODULES, CUTFOLD_SOURCE_DIR);
+  if (!report)
     GTEST_SKIP() << "Node or the npm package gltf-validator is missing (scripts/setup.sh installs it where npm is available)";
-  const std::string cmd = "NODE_PATH=" + modules + " node " + std::string(CUTFOLD_SOURCE_DIR) +
-                          "/tests/support/validate_glb.js " + (dir / "s-e.glb").string() + " 2>&1";
-  FILE* p = popen(cmd.c_str(), "r");
-  ASSERT_NE(p, nullptr);
-  std::string out;
-  char buf[512];
-  while (std::fgets(buf, sizeof buf, p)) out += buf;
-  const int status = pclose(p);
-  EXPECT_EQ(WEXITSTATUS(status), 0) << out;
+  const std::string& out = report->out;
+  EXPECT_EQ(report->status, 0) << out;
   EXPECT_NE(out.find("\"errors\":0"), std::string::npos) << out;
   fs::remove_all(dir);
 }

@@ -39,6 +39,18 @@ struct BoundaryPlacement {
 // position goes to (0, 0); the side from the last corner to the first wraps
 // past boundary()[0]); InternalError when they are not increasing
 // positions. The other vertices are spread by arc length as always.
+// The boundary loop's arc length as the placements measure it: edge[i] the
+// 3D length of boundary()[i] -> boundary()[i + 1] (total their sum); s[i]
+// the length from boundary()[0] to boundary()[i] with every edge counted at
+// least floor = 1e-9 of the mean edge (1 when the loop has no length), so
+// coincident points get strictly increasing positions; s[n] the loop.
+// Cost: O(boundary).
+struct BoundaryArcLength {
+  std::vector<double> edge, s;
+  double total = 0, floor = 0;
+};
+BoundaryArcLength boundary_arc_length(const Disc& disc);
+
 BoundaryPlacement place_boundary(const Disc& disc, BoundaryShape shape,
                                  const std::array<std::size_t, 4>* corners = nullptr);
 

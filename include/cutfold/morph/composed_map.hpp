@@ -35,24 +35,29 @@ struct ComposedOptimization {
   double ms = 0;
 };
 
-// A's metric pulled back to the square, averaged over B's faces. A's
-// metric on its drawing's face f is G = J^T J, J the Jacobian of the affine
-// map from f's uv triangle to its surface triangle, A scaled so that its
-// area is the square's; the field used is continuous: per vertex of A's
-// drawing the mean of G over its faces (weighted by their areas in the
-// square), linear on each face. For every face t of B's drawing: the mean
-// of the field over samples_side^2 points of t (the centroids of its
-// regular subdivision), each found on a bucket grid of A's drawing in
-// doubles (the metric only steers the optimizer; a point no face holds
-// takes the nearest face of its cell). {g11, g12, g22} per face of B.
-// Cost: O(F_a + F_b samples_side^2 k), k the faces per bucket.
-std::vector<std::array<double, 3>> pulled_back_metric(const Disc& a, const Drawing& da, const Disc& b,
-                                                      const Drawing& db, int samples_side);
+// What a surface induces on the square through its drawing, per face: the
+// metric G = J^T J as {g11, g12, g22} (J the Jacobian of the affine map
+// from the face's uv triangle to its surface triangle) and the face's area
+// in the square ({0, 0, 0, 0} for a face of zero uv area); and the
+// surface's and the square's areas, summed over the faces. Shared by the
+// composed map's measure (morph) and its optimizer. Cost: O(F).
+struct DrawingMetrics {
+  std::vector<std::array<double, 4>> face;
+  double surface_area = 0, square_area = 0;
+};
+DrawingMetrics drawing_metrics(const Disc& disc, const Drawing& drawing);
 
 // Projected Newton on B's symmetric Dirichlet energy against A's metric
-// (optimize_against_metric with pulled_back_metric at each drawing;
-// samples_side about sqrt(F_a / F_b), 1 to 6): the energy of the map from
-// B to A through the square, weighted by B's area. Every boundary vertex
+// pulled back to the square (optimize_against_metric): the energy of the
+// map from B to A through the square, weighted by B's area. A's metric on
+// its drawing's face f is G = J^T J (drawing_metrics), A scaled so that its
+// area is the square's; the field used is continuous: per vertex of A's
+// drawing the mean of G over its faces (weighted by their areas in the
+// square), linear on each face. Each face of B's drawing takes the mean of
+// the field over s^2 points of it (the centroids of its regular
+// subdivision; s about sqrt(F_a / F_b), 1 to 6), each found on a bucket grid
+// of A's drawing in doubles (the metric only steers the optimizer; a point
+// no face holds takes the nearest face of its cell). Every boundary vertex
 // stays (the seams stay where the consistent placement put them); every
 // kept iterate is certified (certify_drawing on B's disc and placement).
 // When it lowered the energy, replace_drawing(b, ...) puts the result in
