@@ -58,6 +58,7 @@ add_library(cutfold STATIC
   src/exact/exact_points.cpp
   src/exact/dixon.cpp
   src/exact/rational_points.cpp
+  src/core/uv_map.cpp
   src/mesh/soup_readers.cpp
   src/mesh/build_surface.cpp
   src/mesh/generate.cpp
@@ -72,6 +73,7 @@ add_library(cutfold STATIC
   src/graph/embedding.cpp
   src/graph/boost_skeleton.cpp
   src/graph/triconnectivity.cpp
+  src/graph/drawing_order.cpp
   src/boundary/split_chords.cpp
   src/boundary/place_boundary.cpp
   src/boundary/corners.cpp
@@ -97,11 +99,10 @@ add_library(cutfold STATIC
   src/morph/frame_intersections.cpp
   src/morph/correspondence.cpp
   src/quality/quality.cpp
+  src/quality/uv_map_quality.cpp
   src/certify/certify.cpp
-  src/certify/drawing_order.cpp
   src/certify/straight_line.cpp
   src/certify/uv_map.cpp
-  src/certify/uv_map_quality.cpp
   src/render/image.cpp
   src/render/render.cpp
   src/io/write_texture.cpp

@@ -11,7 +11,7 @@
 #include <vector>
 
 #include "cutfold/cut/disc.hpp"
-#include "cutfold/draw/drawing.hpp"
+#include "cutfold/core/drawing.hpp"
 
 namespace peer {
 

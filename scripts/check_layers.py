@@ -10,7 +10,7 @@ import pathlib
 import re
 import sys
 
-LAYERS = ["error", "exact", "mesh", "topology", "cut", "graph", "boundary", "quality",
+LAYERS = ["error", "exact", "core", "mesh", "topology", "cut", "graph", "boundary", "quality",
           "draw", "certify", "locate", "overlay", "render", "io", "pipeline", "texture", "patch", "morph", "cutfold", "api", "python", "cli"]
 RANK = {name: i for i, name in enumerate(LAYERS)}
 

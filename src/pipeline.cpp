@@ -375,18 +375,34 @@ std::vector<std::uint32_t> input_faces(const ConnectedMesh& mesh, const UnfoldRe
     face_of[t] = static_cast<std::uint32_t>(f.idx());
   }
   const auto& input = mesh.surface().input_face();
+  // Per added point: the mesh vertices of the smallest mesh simplex it lies
+  // in. A chord's midpoint lies between two mesh vertices; a BTT bend lies
+  // between two earlier points (on an edge, or across a face), whose own
+  // supports it joins. Points are added after the points they lie between.
+  std::vector<std::vector<std::uint32_t>> support(d.points.size() - d.mesh_vertices);
+  for (std::size_t k = 0; k < support.size(); ++k) {
+    std::vector<std::uint32_t>& s = support[k];
+    for (const std::uint32_t q : d.midpoint_of.at(k)) {
+      if (q < d.mesh_vertices) {
+        s.push_back(q);
+      } else if (q - d.mesh_vertices < k) {
+        s.insert(s.end(), support[q - d.mesh_vertices].begin(), support[q - d.mesh_vertices].end());
+      } else {
+        throw InternalError("input_faces: point " + std::to_string(d.mesh_vertices + k) +
+                            " lies between points added after it");
+      }
+    }
+    std::sort(s.begin(), s.end());
+    s.erase(std::unique(s.begin(), s.end()), s.end());
+  }
   std::vector<std::uint32_t> out;
   out.reserve(d.triangles.size());
   for (std::size_t t = 0; t < d.triangles.size(); ++t) {
     std::vector<std::uint32_t> ends;
     for (auto v : d.triangles[t]) {
       const std::uint32_t p = d.surface_vertex[v];
-      if (p < d.mesh_vertices) {
-        ends.push_back(p);
-      } else {
-        const auto& e = d.midpoint_of.at(p - d.mesh_vertices);
-        ends.insert(ends.end(), {e[0], e[1]});
-      }
+      if (p < d.mesh_vertices) ends.push_back(p);
+      else ends.insert(ends.end(), support[p - d.mesh_vertices].begin(), support[p - d.mesh_vertices].end());
     }
     std::sort(ends.begin(), ends.end());
     ends.erase(std::unique(ends.begin(), ends.end()), ends.end());

@@ -10,7 +10,7 @@
 #include "cutfold/draw/draw_disc.hpp"
 #include "cutfold/draw/optimize.hpp"
 #include "cutfold/draw/tutte.hpp"
-#include "cutfold/certify/drawing_order.hpp"
+#include "cutfold/graph/drawing_order.hpp"
 #include "cutfold/graph/embedding.hpp"
 #include "cutfold/graph/planarity.hpp"
 #include "cutfold/graph/skeleton.hpp"
@@ -175,8 +175,9 @@ UnfoldResult unfold_along_cut(const ConnectedMesh& mesh, CutGraph cut, const Dis
 
 // Per face of r.disc (the written OBJ's faces, in order): the polygon of
 // the input file it lies in (Surface::input_face), found from its corners'
-// mesh vertices, a split chord's midpoint standing for its edge's two ends.
-// Without split chords, disc face k is the surface's face k. Throws
+// mesh vertices, a point that chord splitting or a BTT bend added standing
+// for the mesh vertices it lies between.
+// Without added points, disc face k is the surface's face k. Throws
 // InternalError when a face lies in no face of `mesh` (r is of another
 // mesh). Cost: O(F log F).
 std::vector<std::uint32_t> input_faces(const ConnectedMesh& mesh, const UnfoldResult& r);

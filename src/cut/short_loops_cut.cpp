@@ -19,6 +19,7 @@
 #include <queue>
 
 #include "cutfold/cut/find_cut.hpp"
+#include "cutfold/core/union_find.hpp"
 #include "cutfold/error.hpp"
 
 namespace cutfold {
@@ -66,22 +67,6 @@ ShortestPaths dijkstra(const SurfaceMesh& m, const std::vector<std::uint32_t>& s
   }
   return sp;
 }
-
-struct UnionFind {
-  std::vector<std::uint32_t> p;
-  explicit UnionFind(std::size_t n) : p(n) { std::iota(p.begin(), p.end(), 0u); }
-  std::uint32_t find(std::uint32_t x) {
-    while (p[x] != x) x = p[x] = p[p[x]];
-    return x;
-  }
-  bool join(std::uint32_t a, std::uint32_t b) {
-    a = find(a);
-    b = find(b);
-    if (a == b) return false;
-    p[a] = b;
-    return true;
-  }
-};
 
 // Removes every seam with an end of cut-degree 1, repeatedly.
 void prune_dangling(const SurfaceMesh& m, std::vector<char>& in_cut) {
@@ -233,7 +218,7 @@ CutGraph short_loops_cut(const ConnectedMesh& mesh) {
   std::vector<char> in_cut(m.number_of_edges(), 1);
   for (const auto& [w, ei] : order) {
     E e(ei);
-    if (dual.join(static_cast<std::uint32_t>(m.face(m.halfedge(e, 0)).idx()),
+    if (dual.unite(static_cast<std::uint32_t>(m.face(m.halfedge(e, 0)).idx()),
                   static_cast<std::uint32_t>(m.face(m.halfedge(e, 1)).idx())))
       in_cut[ei] = 0;
   }

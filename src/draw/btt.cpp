@@ -13,6 +13,7 @@
 #include <gmpxx.h>
 
 #include "closed_sphere.hpp"
+#include "cutfold/core/union_find.hpp"
 #include "cutfold/error.hpp"
 
 namespace cutfold {
@@ -354,12 +355,8 @@ BttDrawing btt_drawing(const Disc& disc) {
     if (!triangulate(q, nullptr, pieces))
       throw InternalError("btt_drawing: the polygon of face " + std::to_string(f) + " has no positive triangulation");
     const std::size_t T = pieces.size();
-    std::vector<std::size_t> group(T);
-    for (std::size_t i = 0; i < T; ++i) group[i] = i;
-    auto find = [&](std::size_t i) {
-      while (group[i] != i) i = group[i] = group[group[i]];
-      return i;
-    };
+    UnionFind group(T);
+    auto find = [&](std::size_t i) { return group.find(static_cast<std::uint32_t>(i)); };
     auto is_polygon_edge = [&](int i, int j) { return (i + 1) % static_cast<int>(m) == j || (j + 1) % static_cast<int>(m) == i; };
     for (std::size_t i = 0; i < T; ++i)
       for (int e = 0; e < 3; ++e) {
@@ -367,7 +364,7 @@ BttDrawing btt_drawing(const Disc& disc) {
         if (is_polygon_edge(a0, a1) || (sides[a0] & sides[a1]) == 0) continue;
         for (std::size_t j = 0; j < T; ++j)  // the triangle across the diagonal
           for (int g = 0; g < 3; ++g)
-            if (j != i && pieces[j][g] == a1 && pieces[j][(g + 1) % 3] == a0) group[find(i)] = find(j);
+            if (j != i && pieces[j][g] == a1 && pieces[j][(g + 1) % 3] == a0) group.unite(static_cast<std::uint32_t>(i), static_cast<std::uint32_t>(j));
       }
     std::vector<std::vector<std::size_t>> regions(T);
     for (std::size_t i = 0; i < T; ++i) regions[find(i)].push_back(i);

@@ -15,7 +15,7 @@
 
 #include "cutfold/boundary/place_boundary.hpp"
 #include "cutfold/cut/disc.hpp"
-#include "cutfold/draw/drawing.hpp"
+#include "cutfold/core/drawing.hpp"
 #include "cutfold/draw/optimize.hpp"
 #include "cholesky.hpp"
 

@@ -16,6 +16,7 @@
 #include <numeric>
 #include <queue>
 
+#include "cutfold/core/union_find.hpp"
 #include "cutfold/error.hpp"
 #include "cutfold/mesh/surface.hpp"
 
@@ -29,16 +30,6 @@ std::string where(const std::string& source, std::int64_t line) {
   return source + ":" + std::to_string(line);
 }
 std::string where(const PolygonSoup& soup, std::int64_t line) { return where(soup.source, line); }
-
-struct UnionFind {
-  std::vector<std::uint32_t> parent;
-  explicit UnionFind(std::size_t n) : parent(n) { std::iota(parent.begin(), parent.end(), 0u); }
-  std::uint32_t find(std::uint32_t x) {
-    while (parent[x] != x) x = parent[x] = parent[parent[x]];
-    return x;
-  }
-  void unite(std::uint32_t a, std::uint32_t b) { parent[find(a)] = find(b); }
-};
 
 struct Side {
   std::uint64_t key;  // min * 2^32 + max of the two endpoints

@@ -7,7 +7,7 @@
 #include <random>
 #include <set>
 
-#include "cutfold/certify/drawing_order.hpp"
+#include "cutfold/graph/drawing_order.hpp"
 #include "cutfold/certify/straight_line.hpp"
 #include "cutfold/error.hpp"
 #include "cutfold/pipeline.hpp"

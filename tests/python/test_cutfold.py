@@ -357,3 +357,31 @@ def test_the_map_sits_on_the_input_mesh_or_names_each_faces_polygon(tmp_path):
         for v in f:
             if v < len(Ve):  # an input vertex (midpoints come after them)
                 assert v in Fe[p], (f, p)
+
+
+def test_a_refined_disc_names_each_faces_input_polygon(tmp_path):
+    # BTT's drawing refines the disc (every bend a vertex, on an edge or
+    # across a face), so its faces are pieces of the input's; NAME.faces.txt
+    # names each piece's input polygon, and every corner of the piece lies
+    # in that triangle (barycentric coordinates, independent of the library).
+    r = subprocess.run([CLI, "texture", mesh("mushroom.off"), "--drawing", "btt", "--out", str(tmp_path),
+                        "--picture-size", "64"], capture_output=True, text=True)
+    assert r.returncode == 0, r.stderr
+    body = [l for l in (tmp_path / "mushroom.faces.txt").read_text().splitlines()[1:] if not l.startswith("#")]
+    polygon = np.array([int(x) for x in body[1:]])
+    obj = (tmp_path / "mushroom.obj").read_text().splitlines()
+    P = np.array([[float(x) for x in l.split()[1:4]] for l in obj if l.startswith("v ")])
+    faces = np.array([[int(c.split("/")[0]) - 1 for c in l.split()[1:]] for l in obj if l.startswith("f ")])
+    V, F = cutfold.load(mesh("mushroom.off"))
+    assert len(faces) == len(polygon) > len(F)
+    worst = 0.0
+    for f, p in zip(faces, polygon):
+        a, b, c = V[F[p]]
+        n = np.cross(b - a, c - a)
+        for q in P[f]:
+            # signed areas of the three sub-triangles over the whole: all >= 0 and summing to 1 inside
+            w = [np.dot(np.cross(c - b, q - b), n), np.dot(np.cross(a - c, q - c), n), np.dot(np.cross(b - a, q - a), n)]
+            w = np.array(w) / np.dot(n, n)
+            off_plane = abs(np.dot(q - a, n)) / np.linalg.norm(n)
+            worst = max(worst, -w.min(), abs(w.sum() - 1), off_plane / np.linalg.norm(b - a))
+    assert worst < 1e-9, worst

@@ -5,7 +5,7 @@
 #pragma once
 
 #include "cutfold/cut/disc.hpp"
-#include "cutfold/draw/drawing.hpp"
+#include "cutfold/core/drawing.hpp"
 #include "independent_checker.hpp"
 #include "overlap_checker.hpp"
 

@@ -1,4 +1,5 @@
-// certify_drawing: the exact bijectivity certificate (DESIGN: the one promise).
+// certify_drawing: the exact bijectivity certificate (the one promise: no
+// uncertified map leaves; docs/how-it-works.md).
 #pragma once
 
 #include <cstdint>
@@ -7,7 +8,7 @@
 
 #include "cutfold/boundary/place_boundary.hpp"
 #include "cutfold/cut/disc.hpp"
-#include "cutfold/draw/drawing.hpp"
+#include "cutfold/core/drawing.hpp"
 
 namespace cutfold {
 

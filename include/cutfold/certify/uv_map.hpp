@@ -6,29 +6,11 @@
 #include <string>
 #include <vector>
 
+#include "cutfold/core/uv_map.hpp"
 #include "cutfold/exact/dyadic.hpp"
 #include "cutfold/quality/quality.hpp"
 
 namespace cutfold {
-
-// A surface with texture coordinates, as a file holds it: positions (v),
-// texture coordinates (vt) and polygons (f lines) whose corners name one v
-// and one vt each. Polygons are kept as written; certify_uv_map decides how
-// to split them.
-struct UvMap {
-  std::string source;
-  std::vector<std::array<double, 3>> positions;        // v
-  std::vector<std::array<double, 2>> uv;               // vt, as doubles (the nearest double to the text)
-  std::vector<std::int64_t> uv_line;                   // 1-based line of each vt (-1: none)
-  std::vector<std::array<Dyadic, 2>> exact_uv;         // empty, or the side file's exact coordinates
-  std::vector<std::uint32_t> polygon_offsets{0};       // polygon p has corners [offsets[p], offsets[p+1])
-  std::vector<std::uint32_t> corner_v, corner_vt;      // 0-based v and vt index of each corner
-  std::vector<std::int64_t> polygon_line;              // 1-based line of each polygon's f line (-1: none)
-
-  std::size_t polygon_count() const { return polygon_offsets.size() - 1; }
-  std::size_t polygon_size(std::size_t p) const { return polygon_offsets[p + 1] - polygon_offsets[p]; }
-  void add_polygon(const std::vector<std::uint32_t>& v, const std::vector<std::uint32_t>& vt, std::int64_t line);
-};
 
 struct ChartReport {
   std::size_t faces = 0;         // polygons
@@ -115,13 +97,5 @@ struct UvMapVerdict {
 // examined before the cap, plus O(c^2) per polygon of c corners.
 UvMapVerdict certify_uv_map(const UvMap& map, std::size_t pair_cap = UvMapVerdict::kPairCap);
 
-// The quality stage's measures for any tool's uv map (a file's v, vt and f,
-// or uv_map_from_arrays): each polygon split by a fan from its first corner,
-// in doubles (quality is a measurement, not a proof). The orientation
-// taken as positive is the sign of the total signed uv area, so a mirrored
-// map is measured, not rejected; faces against it count as degenerate. The
-// texel counts are of a texture covering [0, 1]^2. Throws BadIndex for a
-// corner outside the map. Cost: O(corners).
-QualityReport measure_quality(const UvMap& map, int texel_size = 4096);
 
 }  // namespace cutfold

@@ -6,7 +6,7 @@
 #include <cstddef>
 
 #include "cutfold/cut/disc.hpp"
-#include "cutfold/draw/drawing.hpp"
+#include "cutfold/core/drawing.hpp"
 
 namespace cutfold {
 

@@ -7,7 +7,7 @@
 
 #include "cutfold/boundary/place_boundary.hpp"
 #include "cutfold/cut/disc.hpp"
-#include "cutfold/draw/drawing.hpp"
+#include "cutfold/core/drawing.hpp"
 
 namespace cutfold {
 

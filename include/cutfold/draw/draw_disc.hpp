@@ -13,7 +13,7 @@
 #include "cutfold/cut/disc.hpp"
 #include "cutfold/draw/btt.hpp"
 #include "cutfold/draw/chiba.hpp"
-#include "cutfold/draw/drawing.hpp"
+#include "cutfold/core/drawing.hpp"
 #include "cutfold/draw/lattice.hpp"
 #include "cutfold/draw/optimize.hpp"
 #include "cutfold/draw/tutte.hpp"
@@ -119,10 +119,10 @@ struct DrawResult {
 // in doubles, untangle_drawing on the doubles (the judge deciding), and only
 // if that fails the ladder; then, if the result is a judged double drawing,
 // optimize_drawing with the judge accepting each iterate
-// (proofs/optimized_drawing.md). Relax: the uniform Tutte drawing as the
-// first guess (the paper suggests Chiba's drawing, which cutfold does not
-// have yet), then TutteSolver::relax on the length-weighted springs, every
-// checkpoint judged, the last accepted kept. Fpp, Schnyder,
+// (proofs/optimized_drawing.md). Relax: the first guess by relax_start
+// (Chiba's drawing, the paper's suggestion and the default, or the uniform
+// Tutte drawing), then TutteSolver::relax on the length-weighted springs,
+// every checkpoint judged, the last accepted kept. Fpp, Schnyder,
 // WeightedSchnyder: fpp_drawing or schnyder_drawing, judged once
 // (proofs/lattice_drawings.md). The returned drawing is the one the judge
 // saw last, so a caller that keeps the judge's last certificate has the

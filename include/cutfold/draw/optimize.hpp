@@ -11,7 +11,7 @@
 
 #include "cutfold/boundary/place_boundary.hpp"
 #include "cutfold/cut/disc.hpp"
-#include "cutfold/draw/drawing.hpp"
+#include "cutfold/core/drawing.hpp"
 
 namespace cutfold {
 
@@ -22,11 +22,9 @@ struct OptimizeOptions {
   // And stop when, over the last `window` iterations (any phase), the
   // lowest surface energy fell by less than window_gain of its excess
   // over the isometric minimum: the slow tail of repeated progressive
-  // cycles (on man.off, iterations 100 to 170 took the energy from 9.96
-  // to 9.89 and L2 from 1.672 to 1.670). The window is long enough to
-  // span the rests of the surface energy while progressive references
-  // move (diplodocus.off stays near 22 from iteration 31 to 40, then falls
-  // to 10.8 at 41). window = 0: no such rule.
+  // cycles. The window spans the rests of the surface energy while
+  // progressive references move (docs/decisions.md, "Optimizer stopping
+  // rules"). window = 0: no such rule.
   int window = 20;
   double window_gain = 0.02;
   // Progressive references: while some face's singular values leave
@@ -40,15 +38,8 @@ struct OptimizeOptions {
   // each face's Hessian made positive semidefinite (its one eigenvalue that
   // can be negative clamped at 0), the same flip-free line search and the
   // same certificate for every kept iterate; it stops after
-  // `newton_patience` small gains in a row. From SLIM's crawl (steps held to a fraction of
-  // its direction by the flip barrier) Newton takes whole steps: over the
-  // closed meshes of CGAL's data set 0.75x the time, no map worse than 2.1%
-  // in L2 (docs/decisions.md). newton_switch = 0: SLIM alone. Below 1000
-  // because from higher energies Newton can settle in a worse minimum
-  // (mpi.off: L2 5.5 against 1.66 when switched at 1e5). 0.2 rather than
-  // 0.01 since the stretch-once starts: SLIM's iterations from such starts
-  // gain 1-5% each, and switching at 20% took 0.73x the iterations over
-  // the closed meshes with L2 within 0.1%.
+  // `newton_patience` small gains in a row. newton_switch = 0: SLIM alone.
+  // Why these values: docs/decisions.md, "Optimizer stopping rules".
   double newton_switch = 0.2;
   double newton_below = 1000;
   // A start already below newton_below goes to Newton at once: from the

@@ -1,6 +1,6 @@
 // Embedding verification: the mesh's rotation system is a planar embedding
 // with the boundary as outer face (that a drawing realizes it:
-// certify/drawing_order.hpp).
+// graph/drawing_order.hpp).
 #pragma once
 
 #include <string>

@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "cutfold/certify/uv_map.hpp"
+#include "cutfold/core/uv_map.hpp"
 
 namespace cutfold {
 

@@ -9,7 +9,7 @@
 #include <string_view>
 
 #include "cutfold/cut/disc.hpp"
-#include "cutfold/draw/drawing.hpp"
+#include "cutfold/core/drawing.hpp"
 #include "cutfold/render/render.hpp"
 
 namespace cutfold {

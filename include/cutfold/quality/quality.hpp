@@ -1,4 +1,4 @@
-// measure_quality: how far a drawing is from isometric (DESIGN: certified is
+// measure_quality: how far a drawing is from isometric (certified is
 // necessary, not sufficient).
 #pragma once
 
@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "cutfold/core/uv_map.hpp"
 #include "cutfold/cut/disc.hpp"
 
 namespace cutfold {
@@ -54,8 +55,7 @@ double l2_floor(const Disc& disc, const std::vector<std::array<double, 2>>& uv);
 
 // The same measures over triangles given one by one: each with its three
 // surface points and three uv points, counter-clockwise in uv when positive
-// (measure_quality of a UvMap, in certify/uv_map.hpp, builds them from any
-// tool's map). Cost: O(triangles).
+// (measure_quality of a UvMap, below, builds them from any tool's map). Cost: O(triangles).
 struct MappedTriangle {
   std::array<std::array<double, 3>, 3> surface;
   std::array<std::array<double, 2>, 3> uv;
@@ -72,5 +72,14 @@ std::vector<double> face_area_ratios(const Disc& disc, const std::vector<std::ar
 // uv area counted as stretch 1e30. What a cut is extended towards (Gu,
 // Gortler and Hoppe 2002). Cost: O(F).
 std::vector<double> vertex_stretch(const Disc& disc, const std::vector<std::array<double, 2>>& uv);
+
+// The quality stage's measures for any tool's uv map (a file's v, vt and f,
+// or uv_map_from_arrays): each polygon split by a fan from its first corner,
+// in doubles (quality is a measurement, not a proof). The orientation
+// taken as positive is the sign of the total signed uv area, so a mirrored
+// map is measured, not rejected; faces against it count as degenerate. The
+// texel counts are of a texture covering [0, 1]^2. Throws BadIndex for a
+// corner outside the map. Cost: O(corners).
+QualityReport measure_quality(const UvMap& map, int texel_size = 4096);
 
 }  // namespace cutfold

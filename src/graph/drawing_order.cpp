@@ -1,4 +1,4 @@
-#include "cutfold/certify/drawing_order.hpp"
+#include "cutfold/graph/drawing_order.hpp"
 
 #include "cutfold/exact/exact_points.hpp"
 

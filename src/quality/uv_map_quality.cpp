@@ -1,7 +1,7 @@
 // measure_quality of any tool's uv map: its polygons as mapped triangles.
 #include <string>
 
-#include "cutfold/certify/uv_map.hpp"
+#include "cutfold/quality/quality.hpp"
 #include "cutfold/error.hpp"
 
 namespace cutfold {

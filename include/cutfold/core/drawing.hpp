@@ -1,4 +1,5 @@
-// Drawing: a position in the plane for every disc vertex.
+// Drawing: a position in the plane for every disc vertex. A shared type:
+// the drawing stage makes it; certify, locate, overlay and io read it.
 #pragma once
 
 #include <array>

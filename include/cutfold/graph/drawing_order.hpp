@@ -1,7 +1,7 @@
 // The drawing-order check: a drawing realizes the skeleton's rotation system.
 #pragma once
 
-#include "cutfold/draw/drawing.hpp"
+#include "cutfold/core/drawing.hpp"
 #include "cutfold/graph/embedding.hpp"
 #include "cutfold/graph/skeleton.hpp"
 
