@@ -78,6 +78,7 @@ add_library(cutfold STATIC
   src/boundary/place_boundary.cpp
   src/boundary/corners.cpp
   src/boundary/tree_placement.cpp
+  src/boundary/place_disc.cpp
   src/draw/tutte.cpp
   src/draw/optimize.cpp
   src/draw/lattice.cpp
@@ -88,6 +89,7 @@ add_library(cutfold STATIC
   src/draw/rest_shapes.cpp
   src/draw/cholesky.cpp
   src/draw/untangle.cpp
+  src/augment/augment_cut.cpp
   src/locate/locate.cpp
   src/overlay/overlay.cpp
   src/overlay/estimate.cpp

@@ -20,8 +20,8 @@ int main(int argc, char** argv) {
   const int repeats = argc > 3 ? std::atoi(argv[3]) : 5;
   const cutfold::MeshArrays a = cutfold::mesh_arrays(cutfold::build_surface(cutfold::read_polygon_soup(argv[1])));
   cutfold::UnfoldOptions o;
-  o.drawing = drawing == "tutte" ? cutfold::DrawingMethod::Tutte : cutfold::DrawingMethod::Optimized;
-  if (drawing == "tutte") o.weights = cutfold::TutteWeights::Uniform;
+  o.draw.method = drawing == "tutte" ? cutfold::DrawingMethod::Tutte : cutfold::DrawingMethod::Optimized;
+  if (drawing == "tutte") o.draw.weights = cutfold::TutteWeights::Uniform;
   double best = 1e300;
   for (int i = 0; i < repeats; ++i) {
     const auto t = std::chrono::steady_clock::now();

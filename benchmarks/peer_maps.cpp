@@ -100,7 +100,11 @@ nlohmann::json judge(const UvMap& original, const Disc& disc, const PeerMesh& sm
   }
   m.uv = uv;
   m.exact_uv.clear();
-  nlohmann::json j{{"status", SMP::get_error_message(err)}, {"ms", ms}};
+  nlohmann::json j{{"status", SMP::get_error_message(err)}, {"ms", ms}, {"ok", err == SMP::OK}};
+  // A peer that reports a failure has no map to judge: what its uv map
+  // holds then (ARAP's, when its flip repair cannot solve its system, is
+  // the unrepaired iterate) is not the peer's result. The failure is.
+  if (err != SMP::OK) return j;
   bool finite = true;
   for (const auto& p : uv) finite = finite && std::isfinite(p[0]) && std::isfinite(p[1]);
   if (!finite) {

@@ -36,7 +36,7 @@ methods = {"paper": ["--cut", "paper", "--weights", "uniform"],
            "default": [],
            "loops": ["--augment", "0"]}
 peer_exe = os.path.join(a.build, "benchmarks", "bench_peer_maps")
-peer_keys = ["bijective", "flipped", "zero_area", "l2", "l2_unsigned", "starved_share", "ms", "status"]
+peer_keys = ["ok", "bijective", "flipped", "zero_area", "l2", "l2_unsigned", "starved_share", "ms", "status"]
 rows = []
 def parsed(v):
     if v in ("", None): return None
@@ -106,13 +106,25 @@ def floortxt(x):
 def fin(x):
     return float("inf") if x is None else x
 
+def peer_ok(r, peer):
+    # A peer's run that it reported failed (or that did not finish) is a
+    # failure, shown as one, never as the map it left behind.
+    return r.get(peer + "_ok") in (True, "True")
+
+def peertxt(r, peer, key, extra):
+    if r.get(peer + "_status") is None:
+        return "-"
+    if not peer_ok(r, peer):
+        return "failed: " + str(r.get(peer + "_status"))
+    return "%s (%s)" % (l2txt(r.get(key)), r.get(extra))
+
 by = {}
 for r in rows:
     by.setdefault(r["mesh"], {})[r["method"]] = r
 gains = []
 print("| mesh | faces | paper L2 | stretch L2 | default L2 (its cut's floor) | default starved | default doubles / float32 "
       "| seam / sqrt(area): loops -> default | L2 gained per unit of added seam "
-      "| MVC L2 (bijective) | ARAP L2, unsigned (flipped faces) | time default / paper |")
+      "| MVC L2 (bijective) | ARAP L2, unsigned (flipped faces), or its failure | time default / paper |")
 print("|---|---|---|---|---|---|---|---|---|---|---|---|")
 for m, d in by.items():
     de, pa, st, lo = d.get("default", {}), d.get("paper", {}), d.get("stretch", {}), d.get("loops", {})
@@ -124,11 +136,11 @@ for m, d in by.items():
         gain = l2txt(g) if g != float("inf") else "inf"
     else:
         gain = "-"
-    print("| %s | %s | %s | %s | %s (%s) | %.3g%% | %s / %s | %.3g -> %.3g | %s | %s (%s) | %s (%s) | %s |" % (
+    print("| %s | %s | %s | %s | %s (%s) | %.3g%% | %s / %s | %.3g -> %.3g | %s | %s | %s | %s |" % (
         m, de.get("faces", "-"), l2txt(pa.get("l2")) if pa else "-", l2txt(st.get("l2")) if st else "-",
         l2txt(de.get("l2")), floortxt(de.get("l2_floor")), 100 * (de.get("starved_share") or 0), de.get("doubles_bijective"),
         de.get("float32_bijective"), lo.get("seam_over_sqrt_area") or 0, de.get("seam_over_sqrt_area") or 0, gain,
-        l2txt(de.get("mvc_l2")), de.get("mvc_bijective"), l2txt(de.get("arap_l2_unsigned")), de.get("arap_flipped"),
+        peertxt(de, "mvc", "mvc_l2", "mvc_bijective"), peertxt(de, "arap", "arap_l2_unsigned", "arap_flipped"),
         ratio))
 for name in methods:
     l2 = [fin(r.get("l2")) for r in rows if r["method"] == name and r.get("exit") == 0]
@@ -139,11 +151,13 @@ for name in methods:
             sum(1 for r in rows if r["method"] == name and r.get("float32_bijective"))))
 for peer, key in (("mvc", "mvc_l2"), ("arap", "arap_l2_unsigned")):
     ran = [r for r in rows if r["method"] == "default" and r.get(peer + "_status") is not None]
+    ok = [r for r in ran if peer_ok(r, peer)]
     if ran:
-        print("%s on the default's disc: %d runs, %d bijective (exact), median L2 %.3g (%s), median flipped %g" % (
-            peer, len(ran), sum(1 for r in ran if r.get(peer + "_bijective")),
-            statistics.median([fin(r.get(key)) for r in ran]), key,
-            statistics.median([r.get(peer + "_flipped") or 0 for r in ran])))
+        print("%s on the default's disc: %d runs, %d failed (the peer's own status), %d bijective (exact)%s" % (
+            peer, len(ran), len(ran) - len(ok), sum(1 for r in ok if r.get(peer + "_bijective")),
+            (", median L2 %.3g (%s), median flipped %g over the runs that succeeded" % (
+                statistics.median([fin(r.get(key)) for r in ok]), key,
+                statistics.median([r.get(peer + "_flipped") or 0 for r in ok]))) if ok else ""))
 if gains:
     print("L2 gained per unit of added seam (seam over sqrt(area)): median %.3g over %d meshes where augmentation added seam"
           % (statistics.median(gains), len(gains)))

@@ -11,7 +11,7 @@ import re
 import sys
 
 LAYERS = ["error", "exact", "core", "mesh", "topology", "cut", "graph", "boundary", "quality",
-          "draw", "certify", "locate", "overlay", "render", "io", "pipeline", "texture", "patch", "morph", "cutfold", "api", "python", "cli"]
+          "draw", "augment", "certify", "locate", "overlay", "render", "io", "pipeline", "texture", "patch", "morph", "cutfold", "api", "python", "cli"]
 RANK = {name: i for i, name in enumerate(LAYERS)}
 
 

@@ -1,7 +1,5 @@
 #include "cutfold/pipeline.hpp"
 
-#include "cutfold/boundary/corners.hpp"
-
 #include <chrono>
 #include <map>
 #include <future>
@@ -11,6 +9,11 @@
 
 #include "cutfold/draw/float32.hpp"
 #include "cutfold/error.hpp"
+#include "cutfold/graph/drawing_order.hpp"
+#include "cutfold/graph/embedding.hpp"
+#include "cutfold/graph/planarity.hpp"
+#include "cutfold/graph/skeleton.hpp"
+#include "cutfold/graph/triconnectivity.hpp"
 
 namespace cutfold {
 namespace {
@@ -18,150 +21,6 @@ double ms_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
 }
 
-// A cut opened, chords split (or corners chosen so that none needs it),
-// boundary placed: a disc ready to draw.
-struct PlacedDisc {
-  Disc disc;
-  std::size_t chords_split = 0;
-  BoundaryPlacement placement;
-  std::size_t chords = 0;  // the opened disc's chords
-  std::string chords_note;  // why they were split, when they were
-};
-
-// Whether a drawing method's disc may keep chords whose ends the corners
-// put on different sides: the Tutte-type drawings (Floater 2003), not the
-// combinatorial ones, which need a chord-free disc.
-bool keeps_chords(DrawingMethod m) { return m == DrawingMethod::Tutte || m == DrawingMethod::Optimized; }
-
-PlacedDisc place_cut(const ConnectedMesh& mesh, const CutGraph& cut, const UnfoldOptions& o, StageTimes* times,
-                     const DiscPlacer* placer = nullptr) {
-  auto t = std::chrono::steady_clock::now();
-  Disc opened = open_along_cut(mesh, cut);
-  if (times) times->open += ms_since(t);
-  t = std::chrono::steady_clock::now();
-  // Corners instead of splits (proofs/chord_free_disc.md): when four
-  // corners put the ends of every chord on different sides, the disc keeps
-  // its chords and the map sits on the input mesh.
-  std::vector<std::array<std::size_t, 2>> chords = boundary_chords(opened);
-  std::string note;
-  if (!chords.empty() && !placer && o.boundary == BoundaryShape::Square && o.corners_for_chords &&
-      keeps_chords(o.drawing)) {
-    if (const auto corners = corners_avoiding_chords(opened, chords)) {
-      if (times) times->split += ms_since(t);
-      t = std::chrono::steady_clock::now();
-      BoundaryPlacement placement = place_boundary(opened, o.boundary, &*corners);
-      if (times) times->place += ms_since(t);
-      return PlacedDisc{std::move(opened), 0, std::move(placement), chords.size(), ""};
-    }
-    note = "no four corners put the two ends of each of the " + std::to_string(chords.size()) +
-           " chords on different sides of the square (more than four ears, or chords that cross the quarters)";
-  } else if (!chords.empty()) {
-    note = placer                                      ? "the boundary is placed by the caller (consistent cuts)"
-           : o.boundary != BoundaryShape::Square       ? "the circle has no corners to choose"
-           : !o.corners_for_chords                      ? "asked for (the paper's Figure 7)"
-                                                        : "the drawing method needs a disc without chords";
-  }
-  ChordSplitResult split = split_chords(opened);
-  if (times) times->split += ms_since(t);
-  t = std::chrono::steady_clock::now();
-  BoundaryPlacement placement = placer ? (*placer)(split.disc) : place_boundary(split.disc, o.boundary);
-  if (times) times->place += ms_since(t);
-  return PlacedDisc{std::move(split.disc), split.chords_split, std::move(placement), chords.size(), note};
-}
-
-// The augmentation's measure of a cut: its Tutte drawing's starved faces
-// (texture density 100x below average, the faces without positive area
-// among them), then its L2 stretch, which is infinite as soon as one face
-// is degenerate in doubles (smaller is better).
-struct CutScore {
-  std::size_t starved = 0, degenerate = 0;
-  double l2 = 0;
-  bool better_than(const CutScore& o, double margin) const {
-    if (static_cast<double>(starved) < static_cast<double>(o.starved) * (1 - margin)) return true;
-    if (starved > o.starved) return false;
-    return l2 < o.l2 * (1 - margin);
-  }
-};
-
-// Gu, Gortler and Hoppe (2002), section 3.2: draw, find the vertex of worst
-// stretch off the cut, add the shortest path from it to the cut, draw again;
-// keep the new cut while it lowers the score by the margin.
-CutGraph augment_cut(const ConnectedMesh& mesh, CutGraph cut, const UnfoldOptions& o, std::vector<AugmentRound>& rounds) {
-  PathsToCut paths;          // from each mesh vertex to the cut last scored
-  TutteOrder order;          // the first disc's elimination order, carried to the others
-  auto score_of = [&](const CutGraph& c, std::vector<double>* worst) {
-    // The paths to the cut (a Dijkstra over the mesh) do not depend on the
-    // drawing: on a second thread while the disc is opened and drawn.
-    std::future<PathsToCut> searched;
-    if (worst) searched = std::async(o.threads > 1 ? std::launch::async : std::launch::deferred,
-                                     [&] { return paths_to_cut(mesh, c); });
-    PlacedDisc pd = place_cut(mesh, c, o, nullptr);
-    Drawing d = tutte_drawing(pd.disc, pd.placement, o.augment_weights, nullptr, &order);
-    QualityReport q = measure_quality(pd.disc, d.uv);
-    if (worst) {
-      // Per mesh vertex off the cut: the largest stretch of its disc copies.
-      const auto& dd = pd.disc.data();
-      std::vector<double> vs = vertex_stretch(pd.disc, d.uv);
-      worst->assign(mesh.mesh().number_of_vertices(), 0.0);
-      for (std::size_t v = 0; v < vs.size(); ++v) {
-        const auto p = dd.surface_vertex[v];
-        if (p < dd.mesh_vertices) (*worst)[p] = std::max((*worst)[p], vs[v]);
-      }
-      // Candidates are the surface's extremities as seen from the cut: the
-      // local maxima of the distance to it (a slit's tip, where Tutte's
-      // drawing is also squeezed, is never one).
-      paths = searched.get();
-      const std::vector<double>& dist = paths.distance;
-      const SurfaceMesh& m = mesh.mesh();
-      for (auto v : m.vertices()) {
-        bool peak = dist[v.idx()] > 0;
-        for (auto h : CGAL::halfedges_around_target(v, m)) peak = peak && dist[m.source(h).idx()] <= dist[v.idx()];
-        if (!peak) (*worst)[v.idx()] = -1;
-      }
-    }
-    return CutScore{q.starved_faces, q.degenerate_faces, q.l2_stretch};
-  };
-  std::vector<double> worst;
-  CutScore best = score_of(cut, &worst), last = best;
-  CutGraph best_cut = cut;
-  int since_best = 0;
-  for (int round = 0; round < o.max_augment && since_best < std::max(1, o.augment_patience); ++round) {
-    // The candidate of worst stretch; stretches beyond kHopeless (infinite
-    // ones included, where doubles lost a face) tie, and the farthest from
-    // the cut among them goes first.
-    constexpr double kHopeless = 1e3;
-    auto key = [&](std::uint32_t v) { return std::pair{std::min(worst[v], kHopeless), paths.distance[v]}; };
-    std::uint32_t from = 0;
-    for (std::uint32_t v = 1; v < worst.size(); ++v)
-      if (key(v) > key(from)) from = v;
-    if (worst.empty() || !(worst[from] > 0)) break;
-    cut = extend_cut(mesh, cut, from, &paths);
-    last = score_of(cut, &worst);
-    AugmentRound r{static_cast<std::uint32_t>(mesh.surface().input_vertex()[from]), cut.final_cut.edges,
-                   cut.final_cut.length, last.l2, last.degenerate, last.better_than(best, o.augment_margin),
-                   last.starved};
-    if (r.kept) {
-      // Paths tried since the best cut, and this one, are kept with it.
-      for (std::size_t k = rounds.size() - static_cast<std::size_t>(since_best); k < rounds.size(); ++k)
-        rounds[k].kept = true;
-      best = last;
-      best_cut = cut;
-      since_best = 0;
-    } else {
-      ++since_best;
-    }
-    rounds.push_back(r);
-    if (o.progress) {
-      std::ostringstream s;
-      s << "cut: path " << round + 1 << " from vertex " << r.from_vertex << ", Tutte: " << last.starved
-        << " starved faces, L2 " << last.l2
-        << (r.kept ? " (gain)" : " (no gain)");
-      o.progress(s.str());
-    }
-  }
-  cut = std::move(best_cut);
-  return cut;
-}
 }  // namespace
 
 
@@ -253,23 +112,24 @@ DrawingMeasures measure_drawing(const Disc& disc, const BoundaryPlacement* place
   return m;
 }
 
-// Everything after the cut: open, split chords, place (by `placer` when
-// given), check the skeleton, draw, certify, round to float32, measure.
-UnfoldResult draw_on_cut(const ConnectedMesh& mesh, CutGraph cut, std::vector<AugmentRound> rounds, StageTimes times,
-                         const UnfoldOptions& options, const DiscPlacer* placer) {
-  using clock = std::chrono::steady_clock;
-  auto t = clock::now();
-  PlacedDisc pd = place_cut(mesh, cut, options, &times, placer);
-  ChordSplitResult split{std::move(pd.disc), pd.chords_split};
-  const std::size_t pd_chords = pd.chords;
-  const std::string pd_note = pd.chords_split > 0 ? pd.chords_note : "";
-  BoundaryPlacement placement = std::move(pd.placement);
-  // §2.2's facts as checks: planar embedding, 3-connected.
+// §2.2's facts as checks on the disc's skeleton: the rotation system is a
+// planar embedding (Boyer-Myrvold and Boost's face traversal agreeing, on
+// skeletons small enough), and the disc is 3-connected.
+struct SkeletonChecks {
+  Skeleton skeleton;
+  bool rotation_ok = false;
   GraphChecks graph;
-  t = clock::now();
-  Skeleton skeleton = skeleton_of(split.disc);
+};
+SkeletonChecks check_skeleton(const Disc& disc, const UnfoldOptions& options) {
+  using clock = std::chrono::steady_clock;
+  SkeletonChecks out;
+  GraphChecks& graph = out.graph;
+  auto t = clock::now();
+  out.skeleton = skeleton_of(disc);
+  const Skeleton& skeleton = out.skeleton;
   EmbeddingCheck rot = verify_rotation_system(skeleton);
   graph.rotation_ms = ms_since(t);
+  out.rotation_ok = rot.ok;
   graph.planar = rot.ok;
   graph.planar_method = "rotation system traced, Euler's formula, faces = triangles + boundary";
   if (!rot.ok) graph.problem = rot.problem;
@@ -289,7 +149,7 @@ UnfoldResult draw_on_cut(const ConnectedMesh& mesh, CutGraph cut, std::vector<Au
       graph.problem = "Boyer-Myrvold found a Kuratowski subgraph of " + std::to_string(bm.kuratowski.size()) + " edges";
   }
   t = clock::now();
-  TriconnectivityResult tri = triconnected_disc(split.disc);
+  TriconnectivityResult tri = triconnected_disc(disc);
   graph.triconnected_ms = ms_since(t);
   graph.triconnected = tri.triconnected;
   graph.triconnected_method = tri.method;
@@ -297,69 +157,68 @@ UnfoldResult draw_on_cut(const ConnectedMesh& mesh, CutGraph cut, std::vector<Au
     graph.problem = tri.separation.size() == 2 ? "separation pair " + std::to_string(tri.separation[0]) + ", " +
                                                      std::to_string(tri.separation[1])
                                                : "fewer than 4 vertices";
+  return out;
+}
+
+// Everything after the cut: open, split chords, place (by `placer` when
+// given), check the skeleton, draw, certify, round to float32, measure.
+UnfoldResult draw_on_cut(const ConnectedMesh& mesh, CutGraph cut, std::vector<AugmentRound> rounds, StageTimes times,
+                         const UnfoldOptions& options, const DiscPlacer* placer, const Progress& progress) {
+  const DrawingMethodInfo& method = drawing_method_info(options.draw.method);
+  PlacedDisc pd = place_disc(mesh, cut, options.boundary, options.corners_for_chords, method.keeps_chords, placer);
+  times.open += pd.open_ms;
+  times.split += pd.split_ms;
+  times.place += pd.place_ms;
+  SkeletonChecks checks = check_skeleton(pd.disc, options);
 
   // The drawing stage, judged by the exact certificate; the judge keeps the
   // certificate of the drawing it saw last, which draw_disc returns.
-  const bool on_placement = uses_placement(options.drawing);
   Certificate cert;
-  const Disc& disc = split.disc;
+  const Disc& disc = pd.disc;
+  const BoundaryPlacement* on_placement = method.uses_placement ? &pd.placement : nullptr;
   DrawingJudge judge = [&](const Drawing& d) {
-    cert = certify_drawing(disc, d, on_placement ? &placement : nullptr);
+    cert = certify_drawing(disc, d, on_placement);
     return DrawVerdict{cert.bijective, cert.flipped, cert.zero_area};
   };
-  DrawOptions dopt;
-  dopt.method = options.drawing;
-  dopt.weights = options.weights;
-  dopt.max_bits = options.max_bits;
-  dopt.exact_rung = options.exact_rung;
-  dopt.optimize = options.optimize;
-  dopt.untangle = options.untangle;
-  dopt.untangling = options.untangling;
-  dopt.retry_energy = options.retry_energy;
-  dopt.relax = options.relax;
-  dopt.relax_start = options.relax_start;
-  dopt.progress = options.progress;
-  dopt.threads = options.threads;
-  t = clock::now();
-  DrawResult drawn = draw_disc(split.disc, placement, dopt, judge);  // btt refines split.disc (the judge's `disc`)
+  DrawResult drawn = draw_disc(pd.disc, pd.placement, options.draw, judge, progress);  // btt refines pd.disc (the judge's `disc`)
   times.solve = drawn.solve_ms;
   times.certify = drawn.judge_ms;
   times.untangle = drawn.untangle_ms;
   times.optimize = drawn.optimize_ms;
-  Drawing drawing = std::move(drawn.drawing);
-  TutteStats stats = drawn.stats;
-  std::vector<LadderRung> ladder = std::move(drawn.ladder);
-  OptimizeResult opt = std::move(drawn.optimization);
-  const bool optimized = drawn.optimized;
-  const bool write32 = options.float32 && optimized && drawing.exact_uv.empty();
-  DrawingMeasures measured = measure_drawing(split.disc, on_placement ? &placement : nullptr, skeleton, rot.ok,
-                                             write32, drawing, cert, times, graph);
-  Certificate double_cert = std::move(measured.double_cert);
-  const Certificate& c32 = measured.float32;
-  const bool float32_written = measured.float32_written;
-  QualityReport quality = std::move(measured.quality);
-  UnfoldResult out{std::move(cut), std::move(split.disc), split.chords_split, std::move(placement),
-                   std::move(drawing), stats, std::move(cert), std::move(double_cert), std::move(ladder),
-                   std::move(graph), times, {}, {}, false, {}, false, {}, {}, {}, false, false, {}, {}, false, {}, false, false, 0, {}};
-  out.augmentation = std::move(rounds);
-  out.optimization = std::move(opt);
-  out.optimization.drawing = Drawing{};
-  out.optimized = optimized;
-  out.relaxation = drawn.relaxation;
-  out.relaxed = drawn.relaxed;
-  out.lattice = drawn.lattice;
-  out.chiba = drawn.chiba;
-  out.btt = drawn.btt;
-  out.float32_bijective = c32.bijective;
-  out.float32_written = float32_written;
-  out.quality = quality;
-  out.untangling = std::move(drawn.untangling);
-  out.untangle_ran = drawn.untangle_ran;
-  out.chords = pd_chords;
-  out.chords_note = pd_note;
-  out.retried = drawn.retried;
-  out.retry_kept = drawn.retry_kept;
-  return out;
+  const bool write32 = options.float32 && drawn.optimized && drawn.drawing.exact_uv.empty();
+  DrawingMeasures measured = measure_drawing(pd.disc, on_placement, checks.skeleton, checks.rotation_ok, write32,
+                                             drawn.drawing, cert, times, checks.graph);
+  drawn.optimization.drawing = Drawing{};  // moved to `drawing`
+  std::string chords_note = pd.chords_split > 0 ? pd.chords_note : "";
+  return UnfoldResult{std::move(cut),
+                      std::move(pd.disc),
+                      pd.chords_split,
+                      std::move(pd.placement),
+                      std::move(drawn.drawing),
+                      drawn.stats,
+                      std::move(cert),
+                      std::move(measured.double_cert),
+                      std::move(drawn.ladder),
+                      std::move(checks.graph),
+                      times,
+                      std::move(rounds),
+                      std::move(drawn.optimization),
+                      drawn.optimized,
+                      drawn.relaxation,
+                      drawn.relaxed,
+                      drawn.lattice,
+                      drawn.chiba,
+                      drawn.btt,
+                      measured.float32.bijective,
+                      measured.float32_written,
+                      std::move(measured.quality),
+                      std::move(drawn.untangling),
+                      drawn.untangle_ran,
+                      /*cut_fallback=*/"",
+                      drawn.retried,
+                      drawn.retry_kept,
+                      pd.chords,
+                      std::move(chords_note)};
 }
 }  // namespace
 
@@ -417,7 +276,7 @@ std::vector<std::uint32_t> input_faces(const ConnectedMesh& mesh, const UnfoldRe
 }
 
 void replace_drawing(UnfoldResult& r, Drawing drawing, const UnfoldOptions& options) {
-  const BoundaryPlacement* placement = uses_placement(options.drawing) ? &r.placement : nullptr;
+  const BoundaryPlacement* placement = uses_placement(options.draw.method) ? &r.placement : nullptr;
   Certificate cert = certify_drawing(r.disc, drawing, placement);
   if (!cert.bijective) throw InternalError("replace_drawing: the new drawing is not certified");
   const Skeleton skeleton = skeleton_of(r.disc);
@@ -432,10 +291,10 @@ void replace_drawing(UnfoldResult& r, Drawing drawing, const UnfoldOptions& opti
   r.quality = std::move(m.quality);
 }
 
-UnfoldResult unfold(const ConnectedMesh& mesh, const UnfoldOptions& options) {
+UnfoldResult unfold(const ConnectedMesh& mesh, const UnfoldOptions& options, const Progress& progress) {
   using clock = std::chrono::steady_clock;
   auto say = [&](const std::string& s) {
-    if (options.progress) options.progress(s);
+    if (progress) progress(s);
   };
   require_representable_scale(mesh);
   StageTimes times;
@@ -444,24 +303,26 @@ UnfoldResult unfold(const ConnectedMesh& mesh, const UnfoldOptions& options) {
   CutGraph cut = find_cut(mesh, options.cut);
   times.cut = ms_since(t);
   std::vector<AugmentRound> rounds;
-  if (options.cut.method == CutMethod::ShortLoops && options.augment) {
+  if (options.cut.method == CutMethod::ShortLoops && options.augment.enabled) {
     t = clock::now();
-    cut = augment_cut(mesh, std::move(cut), options, rounds);
+    const AugmentPlacement placement{options.boundary, options.corners_for_chords,
+                                     drawing_method_info(options.draw.method).keeps_chords};
+    cut = augment_cut(mesh, std::move(cut), placement, options.augment, options.draw.threads, rounds, progress);
     times.augment = ms_since(t);
   }
-  UnfoldResult out = draw_on_cut(mesh, std::move(cut), std::move(rounds), times, options, nullptr);
+  UnfoldResult out = draw_on_cut(mesh, std::move(cut), std::move(rounds), times, options, nullptr, progress);
   // The short-loops cut can leave regions whose every Tutte drawing is
   // beyond doubles and beyond the untangler (a system of loops far from
   // much of the surface); the paper's cut of a closed surface, whose
   // drawing then often holds in doubles, is tried before giving up the
   // optimization. The certificate names the cut that was used.
-  if (options.drawing == DrawingMethod::Optimized && options.cut.method == CutMethod::ShortLoops &&
+  if (options.draw.method == DrawingMethod::Optimized && options.cut.method == CutMethod::ShortLoops &&
       options.cut_fallback && !out.optimized && mesh.closed()) {
     say("cut: the short-loops cut's drawing does not hold in doubles; trying the paper's cut");
     UnfoldOptions paper = options;
     paper.cut.method = CutMethod::Paper;
     try {
-      UnfoldResult alt = unfold(mesh, paper);
+      UnfoldResult alt = unfold(mesh, paper, progress);
       if (alt.optimized && alt.certificate.bijective && alt.quality.starved_faces < out.quality.starved_faces) {
         alt.cut_fallback = "the short-loops cut's drawing did not certify in doubles (" +
                            std::to_string(out.quality.starved_faces) + " starved faces); the paper's cut was used";
@@ -477,11 +338,11 @@ UnfoldResult unfold(const ConnectedMesh& mesh, const UnfoldOptions& options) {
 }
 
 UnfoldResult unfold_along_cut(const ConnectedMesh& mesh, CutGraph cut, const DiscPlacer& placer,
-                              const UnfoldOptions& options) {
+                              const UnfoldOptions& options, const Progress& progress) {
   require_representable_scale(mesh);
   UnfoldOptions fixed = options;
-  fixed.optimize.slide_boundary = false;  // the placement is the point: it must stay
-  return draw_on_cut(mesh, std::move(cut), {}, {}, fixed, &placer);
+  fixed.draw.optimize.slide_boundary = false;  // the placement is the point: it must stay
+  return draw_on_cut(mesh, std::move(cut), {}, {}, fixed, &placer, progress);
 }
 
 }  // namespace cutfold

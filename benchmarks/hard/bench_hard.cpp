@@ -78,7 +78,7 @@ void closed_row(const std::string& name, const PolygonSoup& soup, TutteWeights w
     auto t = std::chrono::steady_clock::now();
     ClosedMesh m = ClosedMesh::from(build_surface(soup));
     UnfoldOptions o;
-    o.weights = w;
+    o.draw.weights = w;
     UnfoldResult r = unfold(m, o);
     double ms = ms_since(t);
     std::cout << "| " << name << " | " << weights_name(w) << " | " << m.mesh().number_of_vertices() << " | "
@@ -132,8 +132,8 @@ int main() {
       UnfoldOptions o;
       if (paper) {
         o.cut.method = CutMethod::Paper;
-        o.drawing = DrawingMethod::Tutte;
-        o.weights = TutteWeights::Uniform;
+        o.draw.method = DrawingMethod::Tutte;
+        o.draw.weights = TutteWeights::Uniform;
       }
       auto t = std::chrono::steady_clock::now();
       std::cout << "| rings=" << rings << " | " << (paper ? "paper (slit, uniform Tutte)" : "default") << " | ";

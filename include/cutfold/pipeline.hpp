@@ -1,20 +1,14 @@
 // The pipeline, as a table of contents: each stage called once, in order
-// (DESIGN.md). Applications start from unfold().
+// (docs/how-it-works.md). Applications start from unfold().
 #pragma once
 
+#include "cutfold/augment/augment_cut.hpp"
 #include "cutfold/boundary/place_boundary.hpp"
-#include "cutfold/boundary/split_chords.hpp"
+#include "cutfold/boundary/place_disc.hpp"
 #include "cutfold/certify/certify.hpp"
+#include "cutfold/core/progress.hpp"
 #include "cutfold/cut/find_cut.hpp"
-#include "cutfold/cut/open_along_cut.hpp"
 #include "cutfold/draw/draw_disc.hpp"
-#include "cutfold/draw/optimize.hpp"
-#include "cutfold/draw/tutte.hpp"
-#include "cutfold/graph/drawing_order.hpp"
-#include "cutfold/graph/embedding.hpp"
-#include "cutfold/graph/planarity.hpp"
-#include "cutfold/graph/skeleton.hpp"
-#include "cutfold/graph/triconnectivity.hpp"
 #include "cutfold/mesh/surface.hpp"
 #include "cutfold/quality/quality.hpp"
 
@@ -22,45 +16,23 @@
 
 namespace cutfold {
 
-
-
 struct UnfoldOptions {
   BoundaryShape boundary = BoundaryShape::Square;  // the paper's unit square
-  DrawingMethod drawing = DrawingMethod::Optimized;  // what users want by default; Tutte for the paper's
-  // Tutte's weights; for Optimized, the start: mean value weights
-  // reweighted once by the vertices' L2 stretch (two solves; its symmetric
-  // Dirichlet energy is 10-40 where mean value's alone reaches 1e5-1e12 on
-  // shapes with limbs, so the optimizer needs about half the iterations).
-  TutteWeights weights = TutteWeights::StretchOnce;
   CutOptions cut;                                  // short loops by default; CutMethod::Paper for §2.1
-  // Gu, Gortler and Hoppe's augmentation of a ShortLoops cut: while the
-  // Tutte drawing's starved faces (else, when they stay, its L2 stretch)
-  // drop by more than augment_margin, add the shortest path from the
-  // vertex of worst stretch to the cut.
-  bool augment = true;
-  int max_augment = 32;          // paths tried at most
-  double augment_margin = 0.03;  // a path counts as a gain when it lowers the starved faces (or L2) by at least this fraction
-  int augment_patience = 3;      // stop after this many paths in a row without a gain (at least 1); the best cut is kept
-  // The drawing that scores each cut: uniform (one sparse Cholesky
-  // factorization; protrusions shrink geometrically in it, which is what
-  // the augmentation looks for).
-  TutteWeights augment_weights = TutteWeights::Uniform;
-  // 2: each augmentation round searches the paths to its cut on a second
-  // thread, and the optimizer's system is prepared on one while its start
-  // is drawn (DrawOptions::threads); 1: one thread. The same map.
-  int threads = 2;
-  OptimizeOptions optimize;      // Optimized: its `accept` is set by unfold (the exact certificate)
-  bool untangle = true;          // Optimized: untangle refused Tutte doubles before climbing the ladder
+  AugmentOptions augment;                          // of a short-loops cut
+  // The drawing stage, as draw_disc takes it: the method (Optimized by
+  // default, what users want; Tutte with uniform weights for the paper's),
+  // Tutte's weights (for Optimized the start: mean value weights
+  // reweighted once by the vertices' L2 stretch, whose symmetric Dirichlet
+  // energy is 10-40 where mean value's alone reaches 1e5-1e12 on shapes
+  // with limbs), the precision ladder, the optimizer, untangler and
+  // relaxation settings. draw.threads = 2 also searches each augmentation
+  // round's paths on a second thread; 1: one thread. The same map.
+  DrawOptions draw;
   // Optimized on a closed surface: when the short-loops cut's drawing could
   // not be optimized (no certified double start), map again with the
   // paper's cut and keep that map if it is optimized and has fewer starved faces.
   bool cut_fallback = true;
-  UntangleOptions untangling;    // ... its settings (`accept` is set by unfold)
-  // Optimized: the optimizer's energy above which the Tutte start is
-  // polished and optimized again (DrawOptions::retry_energy; infinity: never).
-  double retry_energy = DrawOptions{}.retry_energy;
-  RelaxOptions relax;            // Relax: the stopping rule; its `accept` is set by unfold
-  RelaxStart relax_start = RelaxStart::Chiba;  // Relax: the first guess (the paper's: Chiba's drawing)
   // Square, Tutte-type drawings: four corners chosen so that no chord has
   // both ends on one side (the corners at the quarter points turned round,
   // else moved), so that chords need no splitting and the map sits on the
@@ -68,10 +40,6 @@ struct UnfoldOptions {
   // false: every chord split (the paper's Figure 7).
   bool corners_for_chords = true;
   bool float32 = true;           // write uv rounded to float32 when that rounding certifies (then doubles and float32 are one certified map)
-  // Called with a one-line description at each stage and iteration; may be empty.
-  std::function<void(const std::string&)> progress;
-  int max_bits = 8192;  // the precision ladder's last refinement rung (bits of MPFR precision)
-  bool exact_rung = true;  // after the refinement rungs: the exact rational solution (Dixon lifting)
   // Boyer-Myrvold runs as a cross-check on skeletons of at most this many
   // vertices (it is far from linear on mesh graphs), or always when asked.
   std::size_t boyer_myrvold_limit = 20000;
@@ -97,17 +65,6 @@ struct GraphChecks {
 // Wall-clock milliseconds per stage.
 struct StageTimes {
   double cut = 0, augment = 0, open = 0, split = 0, place = 0, solve = 0, certify = 0, untangle = 0, optimize = 0, quality = 0;
-};
-
-// One round of the cut's augmentation.
-struct AugmentRound {
-  std::uint32_t from_vertex = 0;  // mesh vertex the path starts at
-  std::size_t seam_edges = 0;     // the cut's seams after adding it
-  double seam_length = 0;
-  double l2_stretch = 0;          // of the Tutte drawing on the new cut
-  std::size_t degenerate_faces = 0;
-  bool kept = false;
-  std::size_t starved_faces = 0;  // of that drawing: the score's first criterion
 };
 
 struct UnfoldResult {
@@ -150,19 +107,18 @@ struct UnfoldResult {
 // find_cut (-> augmentation: extend_cut while Tutte's L2 stretch improves)
 // -> open_along_cut -> split_chords -> place_boundary -> Tutte solve ->
 // certify_drawing, and while the certificate fails, the precision ladder:
-// refine to 128, 256, ... max_bits bits and certify each
+// refine to 128, 256, ... draw.max_bits bits and certify each
 // (proofs/precision_ladder.md). Optimized: from the certified double Tutte
-// drawing (the uniform one if `weights` does not certify), optimize_drawing
+// drawing (the uniform one if draw.weights does not certify), optimize_drawing
 // with the exact certificate accepting each iterate; then the float32
 // rounding, kept when it certifies. Returns whatever the last certificate says;
 // callers must not hand out a map whose certificate is not bijective
 // (the texture command refuses to write one). Throws Unsupported (naming the
 // vertex) when a coordinate exceeds 2^200 in magnitude or the surface spans
 // less than 2^-200: its lengths and areas would overflow or underflow.
-UnfoldResult unfold(const ConnectedMesh& mesh, const UnfoldOptions& options = {});
-
-// Where a disc's boundary goes, given the disc after chord splitting.
-using DiscPlacer = std::function<BoundaryPlacement(const Disc&)>;
+// `progress` hears one line per stage, augmentation round and kept
+// iterate.
+UnfoldResult unfold(const ConnectedMesh& mesh, const UnfoldOptions& options = {}, const Progress& progress = {});
 
 // unfold on a cut made elsewhere (no augmentation, no fallback to the
 // paper's cut) with the boundary placed by `placer`, which must return a
@@ -171,7 +127,7 @@ using DiscPlacer = std::function<BoundaryPlacement(const Disc&)>;
 // drawing's boundary is the placement exactly. Throws as unfold does, and
 // whatever `placer` throws.
 UnfoldResult unfold_along_cut(const ConnectedMesh& mesh, CutGraph cut, const DiscPlacer& placer,
-                              const UnfoldOptions& options = {});
+                              const UnfoldOptions& options = {}, const Progress& progress = {});
 
 // Per face of r.disc (the written OBJ's faces, in order): the polygon of
 // the input file it lies in (Surface::input_face), found from its corners'

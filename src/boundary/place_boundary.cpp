@@ -9,6 +9,11 @@
 
 namespace cutfold {
 
+const NameTable<BoundaryShape>& boundary_shape_names() {
+  static const NameTable<BoundaryShape> table{{BoundaryShape::Square, "square"}, {BoundaryShape::Circle, "circle"}};
+  return table;
+}
+
 const char* shape_name(BoundaryShape s) {
   switch (s) {
     case BoundaryShape::Square: return "square";

@@ -76,46 +76,51 @@ struct TextureArgs {
   int picture = 600;
   int optimizer_iterations = -1;  // -1: the library's default
   int augment = -1;               // -1: the library's default
-  int threads = UnfoldOptions{}.threads;
+  int threads = DrawOptions{}.threads;
   std::string relax_start = "chiba";
   std::string chords = "corners";  // corners: chosen to leave chords alone where they can; split: the paper's Figure 7
   bool quality = false;  // texture: print the full quality report
 };
 
-// The map's options as texture, patch and morph take them.
-const std::vector<std::string> kDrawings{"optimized", "tutte", "chiba", "relax", "fpp", "schnyder", "weighted-schnyder", "btt"};
+// The map's options as texture, patch and morph take them; the choices
+// are the library's name tables.
+std::vector<std::string> drawing_names() {
+  std::vector<std::string> out;
+  for (const auto& m : drawing_methods()) out.emplace_back(m.name);
+  return out;
+}
 
 UnfoldOptions unfold_options(const TextureArgs& a) {
   UnfoldOptions u;
-  u.boundary = a.boundary == "circle" ? BoundaryShape::Circle : BoundaryShape::Square;
+  // (CLI11 checked every value against the tables below, so each parse holds.)
+  u.boundary = parse_name(boundary_shape_names(), a.boundary).value_or(BoundaryShape::Square);
   // --weights alone asks for that Tutte drawing; --drawing optimized starts from it.
   const std::string drawing = !a.drawing.empty() ? a.drawing : a.weights.empty() ? "optimized" : "tutte";
   const std::string weights = !a.weights.empty() ? a.weights : drawing == "tutte" ? "uniform" : "stretch-once";
-  u.drawing = drawing == "tutte"   ? DrawingMethod::Tutte
-              : drawing == "fpp"   ? DrawingMethod::Fpp
-              : drawing == "schnyder" ? DrawingMethod::Schnyder
-              : drawing == "weighted-schnyder" ? DrawingMethod::WeightedSchnyder
-              : drawing == "relax" ? DrawingMethod::Relax
-              : drawing == "chiba" ? DrawingMethod::Chiba
-              : drawing == "btt" ? DrawingMethod::Btt
-                                   : DrawingMethod::Optimized;
-  u.weights = weights == "length"       ? TutteWeights::Length
-              : weights == "mean-value" ? TutteWeights::MeanValue
-              : weights == "stretch"    ? TutteWeights::Stretch
-              : weights == "stretch-once" ? TutteWeights::StretchOnce
-                                        : TutteWeights::Uniform;
-  u.cut.method = a.cut == "paper" ? CutMethod::Paper : CutMethod::ShortLoops;
-  u.relax_start = a.relax_start == "tutte" ? RelaxStart::Tutte : RelaxStart::Chiba;
+  u.draw.method = parse_drawing_method(drawing).value_or(DrawingMethod::Optimized);
+  u.draw.weights = parse_name(tutte_weights_names(), weights).value_or(TutteWeights::Uniform);
+  u.cut.method = parse_name(cut_method_names(), a.cut).value_or(CutMethod::ShortLoops);
+  u.draw.relax_start = parse_name(relax_start_names(), a.relax_start).value_or(RelaxStart::Chiba);
   u.corners_for_chords = a.chords != "split";
-  if (a.optimizer_iterations >= 0) u.optimize.max_iterations = a.optimizer_iterations;
+  if (a.optimizer_iterations >= 0) u.draw.optimize.max_iterations = a.optimizer_iterations;
   if (a.augment >= 0) {
-    u.max_augment = a.augment;
-    u.augment = a.augment > 0;
+    u.augment.max_paths = a.augment;
+    u.augment.enabled = a.augment > 0;
   }
-  u.threads = a.threads;
-  if (isatty(STDERR_FILENO))
-    u.progress = [](const std::string& line) { std::cerr << "\r\033[K" << line << std::flush; };
+  u.draw.threads = a.threads;
   return u;
+}
+
+// Progress lines on a terminal, each over the last; none when stderr is
+// not one.
+Progress terminal_progress() {
+  if (!isatty(STDERR_FILENO)) return {};
+  return [](const std::string& line) { std::cerr << "\r\033[K" << line << std::flush; };
+}
+
+// Clears the last progress line, if any was written.
+void end_progress(const Progress& progress) {
+  if (progress) std::cerr << "\r\033[K" << std::flush;
 }
 
 // The outputs' notices (an earlier run's interrupted commit completed, or
@@ -185,9 +190,10 @@ int run_texture(const std::string& file, const std::string& out, const TextureAr
   o.image_path = image;
   o.picture_size = picture;
   std::string name;
-  const ConnectedMesh mesh = load_input(file, name, o.load_ms);
-  TextureRun run = texture(mesh, name, out, o);
-  if (o.unfold.progress) std::cerr << "\r\033[K" << std::flush;
+  RunContext context{terminal_progress()};
+  const ConnectedMesh mesh = load_input(file, name, context.load_ms);
+  TextureRun run = texture(mesh, name, out, o, context);
+  end_progress(context.progress);
   const auto& c = run.result.certificate;
   const auto& q = run.result.quality;
   std::cout << "certified bijective (" << c.arithmetic << ", " << run.result.drawing.bits << " bits): " << c.positive
@@ -452,9 +458,10 @@ int run_patch(const std::string& file, const std::string& out, const TextureArgs
   o.picture_size = pa.picture;
   if (!pa.move.empty()) o.move = parse_move(pa.move);
   std::string name;
-  const ConnectedMesh mesh = load_input(file, name, o.load_ms);
-  PatchRun run = patch(mesh, name, out, o);
-  if (o.unfold.progress) std::cerr << "\r\033[K" << std::flush;
+  RunContext context{terminal_progress()};
+  const ConnectedMesh mesh = load_input(file, name, context.load_ms);
+  PatchRun run = patch(mesh, name, out, o, context);
+  end_progress(context.progress);
   const PatchReport& r = run.report;
   std::cout << "map: certified bijective (" << run.result.drawing.arithmetic << "), " << run.result.drawing.method
             << ", L2 stretch " << run.result.quality.l2_stretch << "\n"
@@ -504,8 +511,9 @@ int run_morph(const std::string& file_a, const std::string& file_b, const std::s
   double ms = 0;
   const ConnectedMesh a = load_input(file_a, name_a, ms);
   const ConnectedMesh b = load_input(file_b, name_b, ms);
-  MorphRun run = morph(a, b, name_a + "-" + name_b, out, o);
-  if (o.unfold.progress) std::cerr << "\r\033[K" << std::flush;
+  const Progress progress = terminal_progress();
+  MorphRun run = morph(a, b, name_a + "-" + name_b, out, o, progress);
+  end_progress(progress);
   std::cout << "maps: both certified bijective (" << run.a.drawing.arithmetic << ", " << run.b.drawing.arithmetic
             << ")\n"
             << "overlay: " << run.overlay.faces.size() << " faces, " << run.overlay.uv.size() << " points, "
@@ -609,14 +617,14 @@ int main(int argc, char** argv) {
   tex->add_option("FILE", file, "connected mesh file (closed or with boundary); omitted: the built-in two-holed torus");
   tex->add_option("--out", out, "output folder (created)")->capture_default_str();
   tex->add_option("--image", ta.image, "PNG texture; default: a checkerboard with a colour gradient");
-  tex->add_option("--boundary", ta.boundary, "boundary shape")->check(CLI::IsMember({"square", "circle"}))->capture_default_str();
+  tex->add_option("--boundary", ta.boundary, "boundary shape")->check(CLI::IsMember(names_of(boundary_shape_names())))->capture_default_str();
   tex->add_option("--chords", ta.chords,
                   "corners: the square's corners chosen so that no chord (an interior edge joining two boundary "
                   "points) lies along a side, so none is split and the map sits on the input mesh, where such "
                   "corners exist; split: every chord split at its midpoint (the paper's Figure 7)")
       ->check(CLI::IsMember({"corners", "split"}))->capture_default_str();
   tex->add_option("--cut", ta.cut, "short-loops (augmented, default) or paper (section 2.1)")
-      ->check(CLI::IsMember({"short-loops", "paper"}))->capture_default_str();
+      ->check(CLI::IsMember(names_of(cut_method_names())))->capture_default_str();
   tex->add_option("--drawing", ta.drawing,
                   "optimized (default: certified low-distortion), tutte (default when --weights is given), chiba (section 2.2's "
                   "convex drawing of Chiba, Yamanouchi and Nishizeki, exact), relax (section 2.2's springs, stiffness "
@@ -625,21 +633,21 @@ int main(int argc, char** argv) {
                   "(Schnyder's face-counting drawing on the integer lattice), or weighted-schnyder (the same with faces "
                   "weighted by 3D area, so drawn area follows surface area), or btt (Battista-Tamassia-Tollis: a visibility "
                   "representation's polyline drawing on the lattice, its bends made vertices of the refined disc)")
-      ->check(CLI::IsMember(kDrawings));
+      ->check(CLI::IsMember(drawing_names()));
   tex->add_flag("--quality", ta.quality, "print the full quality report (also in the certificate's \"quality\")");
   tex->add_option("--relax-start", ta.relax_start, "relax: the first guess, chiba (the paper's) or tutte (uniform)")
-      ->check(CLI::IsMember({"chiba", "tutte"}))->capture_default_str();
+      ->check(CLI::IsMember(names_of(relax_start_names())))->capture_default_str();
   tex->add_option("--weights", ta.weights,
                   "Tutte weights (tutte: default uniform, the paper's; optimized: the start, default stretch-once: mean value "
                   "weights reweighted once by stretch; stretch: up to six rounds)")
-      ->check(CLI::IsMember({"uniform", "length", "mean-value", "stretch", "stretch-once"}));
+      ->check(CLI::IsMember(names_of(tutte_weights_names())));
   tex->add_option("--max-iterations", ta.optimizer_iterations,
                   "optimized: the most certified optimizer iterations (default " +
                       std::to_string(OptimizeOptions{}.max_iterations) + ")")
       ->check(CLI::Range(0, 100000));
   tex->add_option("--augment", ta.augment,
                   "short-loops: the most paths added from the vertex of worst stretch to the cut (0: the loops alone; "
-                  "default " + std::to_string(UnfoldOptions{}.max_augment) + ")")
+                  "default " + std::to_string(AugmentOptions{}.max_paths) + ")")
       ->check(CLI::Range(0, 1000));
   tex->add_option("--threads", ta.threads,
                   "2: a second thread searches each augmentation round's paths to its cut and prepares the optimizer's system while its start is drawn (the same map as 1)")
@@ -663,13 +671,13 @@ int main(int argc, char** argv) {
   pat->add_option("--resolution", pa.resolution, "tessellation samples per side (default 3 (N-1) + 1)")
       ->check(CLI::Range(2, 4096));
   pat->add_option("--move", pa.move, "I,J,DX,DY,DZ: also write the patch with control point (I, J) displaced");
-  pat->add_option("--boundary", ta.boundary, "boundary shape")->check(CLI::IsMember({"square", "circle"}))->capture_default_str();
-  pat->add_option("--cut", ta.cut, "short-loops (default) or paper")->check(CLI::IsMember({"short-loops", "paper"}))
+  pat->add_option("--boundary", ta.boundary, "boundary shape")->check(CLI::IsMember(names_of(boundary_shape_names())))->capture_default_str();
+  pat->add_option("--cut", ta.cut, "short-loops (default) or paper")->check(CLI::IsMember(names_of(cut_method_names())))
       ->capture_default_str();
-  pat->add_option("--drawing", ta.drawing, "as for texture")->check(CLI::IsMember(kDrawings));
-  pat->add_option("--relax-start", ta.relax_start, "as for texture")->check(CLI::IsMember({"chiba", "tutte"}));
+  pat->add_option("--drawing", ta.drawing, "as for texture")->check(CLI::IsMember(drawing_names()));
+  pat->add_option("--relax-start", ta.relax_start, "as for texture")->check(CLI::IsMember(names_of(relax_start_names())));
   pat->add_option("--weights", ta.weights, "as for texture")
-      ->check(CLI::IsMember({"uniform", "length", "mean-value", "stretch", "stretch-once"}));
+      ->check(CLI::IsMember(names_of(tutte_weights_names())));
   pat->add_option("--picture-size", pa.picture, "pixels per view in NAME.patch.png")->check(CLI::Range(64, 4096))
       ->capture_default_str();
   std::string file_b;
@@ -704,12 +712,12 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   mor->add_option("--normals", ma.normals, "frames (section 5.2: in local bases) or linear")
       ->check(CLI::IsMember({"frames", "linear"}))->capture_default_str();
-  mor->add_option("--cut", ta.cut, "short-loops (default) or paper")->check(CLI::IsMember({"short-loops", "paper"}))
+  mor->add_option("--cut", ta.cut, "short-loops (default) or paper")->check(CLI::IsMember(names_of(cut_method_names())))
       ->capture_default_str();
-  mor->add_option("--drawing", ta.drawing, "as for texture")->check(CLI::IsMember(kDrawings));
-  mor->add_option("--relax-start", ta.relax_start, "as for texture")->check(CLI::IsMember({"chiba", "tutte"}));
+  mor->add_option("--drawing", ta.drawing, "as for texture")->check(CLI::IsMember(drawing_names()));
+  mor->add_option("--relax-start", ta.relax_start, "as for texture")->check(CLI::IsMember(names_of(relax_start_names())));
   mor->add_option("--weights", ta.weights, "as for texture")
-      ->check(CLI::IsMember({"uniform", "length", "mean-value", "stretch", "stretch-once"}));
+      ->check(CLI::IsMember(names_of(tutte_weights_names())));
   mor->add_flag("--fit-b", ma.fit_b, "the same as --align box");
   mor->add_option("--threads", ma.threads,
                   "2: both maps at once, the check beside the frames and pictures (faster, more peak memory); 1: in turn")

@@ -71,13 +71,12 @@ CutLength measure(const SurfaceMesh& m, const Walk& w) {
 
 }  // namespace
 
-const char* cut_method_name(CutMethod m) {
-  switch (m) {
-    case CutMethod::Paper: return "paper";
-    case CutMethod::ShortLoops: return "short-loops";
-  }
-  return "paper";
+const NameTable<CutMethod>& cut_method_names() {
+  static const NameTable<CutMethod> table{{CutMethod::ShortLoops, "short-loops"}, {CutMethod::Paper, "paper"}};
+  return table;
 }
+
+const char* cut_method_name(CutMethod m) { return name_in(cut_method_names(), m); }
 
 namespace {
 // Section 2.1 on a closed surface (find_cut with CutMethod::Paper).

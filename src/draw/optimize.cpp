@@ -22,6 +22,7 @@
 #include <cmath>
 #include <limits>
 #include <memory>
+#include <sstream>
 
 #include "cutfold/error.hpp"
 #include "rest_shapes.hpp"
@@ -97,9 +98,18 @@ namespace {
 // the starvation rounds alone from a drawing already optimized.
 enum class Run { Optimize, FeedStarved };
 
+// One progress line per kept iterate.
+void say_iteration(const Progress& progress, int iteration, double energy) {
+  if (!progress) return;
+  std::ostringstream s;
+  s << "iteration " << iteration << ", energy " << energy << " (4 = isometric), certified";
+  progress(s.str());
+}
+
 // metric_of: optimize_against_metric's metric (nullptr: the surface's own energy).
 OptimizeResult run_optimizer(const Disc& disc, const BoundaryPlacement& placement, const Drawing& start,
                              const OptimizeOptions& o, OptimizerSystem::Impl* system, Run what,
+                             const AcceptDrawing& accept, const Progress& progress,
                              const MetricOfDrawing* metric_of = nullptr);
 
 // The symmetric square root of a 2x2 symmetric positive definite matrix
@@ -134,43 +144,46 @@ FaceEnergy pulled_back(const FaceEnergy& fe, const Mat2& L) {
 }  // namespace
 
 OptimizeResult optimize_drawing(const Disc& disc, const BoundaryPlacement& placement, const Drawing& start,
-                                const OptimizeOptions& o) {
+                                const OptimizeOptions& o, const AcceptDrawing& accept, const Progress& progress) {
   OptimizerSystem system = prepare_optimizer(disc, placement, o);
-  return run_optimizer(disc, placement, start, o, system.impl_.get(), Run::Optimize);
+  return run_optimizer(disc, placement, start, o, system.impl_.get(), Run::Optimize, accept, progress);
 }
 
 OptimizeResult optimize_drawing(const Disc& disc, const BoundaryPlacement& placement, const Drawing& start,
-                                const OptimizeOptions& o, OptimizerSystem system) {
-  return run_optimizer(disc, placement, start, o, system.impl_.get(), Run::Optimize);
+                                const OptimizeOptions& o, OptimizerSystem system, const AcceptDrawing& accept,
+                                const Progress& progress) {
+  return run_optimizer(disc, placement, start, o, system.impl_.get(), Run::Optimize, accept, progress);
 }
 
 OptimizeResult feed_starved_faces(const Disc& disc, const BoundaryPlacement& placement, const Drawing& optimized,
-                                  const OptimizeOptions& o) {
+                                  const OptimizeOptions& o, const AcceptDrawing& accept, const Progress& progress) {
   OptimizerSystem system = prepare_optimizer(disc, placement, o);
-  return run_optimizer(disc, placement, optimized, o, system.impl_.get(), Run::FeedStarved);
+  return run_optimizer(disc, placement, optimized, o, system.impl_.get(), Run::FeedStarved, accept, progress);
 }
 
 OptimizeResult optimize_against_metric(const Disc& disc, const BoundaryPlacement& placement, const Drawing& start,
-                                       const MetricOfDrawing& metric, const OptimizeOptions& o) {
+                                       const MetricOfDrawing& metric, const OptimizeOptions& o,
+                                       const AcceptDrawing& accept, const Progress& progress) {
   if (!metric) throw InternalError("optimize_against_metric: no metric");
   OptimizerSystem system = prepare_optimizer(disc, placement, o);
-  return run_optimizer(disc, placement, start, o, system.impl_.get(), Run::Optimize, &metric);
+  return run_optimizer(disc, placement, start, o, system.impl_.get(), Run::Optimize, accept, progress, &metric);
 }
 
 namespace {
 OptimizeResult run_optimizer(const Disc& disc, const BoundaryPlacement& placement, const Drawing& start,
                              const OptimizeOptions& o, OptimizerSystem::Impl* system, Run what,
+                             const AcceptDrawing& accept, const Progress& progress,
                              const MetricOfDrawing* metric_of) {
   const auto& dd = disc.data();
   const std::size_t nV = disc.vertex_count(), nF = dd.triangles.size();
   if (!system || system->disc != &disc || system->placement != &placement)
     throw InternalError("optimize_drawing: the system was prepared for another disc or placement");
-  if (!o.accept) throw InternalError("optimize_drawing: no certificate to accept iterates");
+  if (!accept) throw InternalError("optimize_drawing: no certificate to accept iterates");
   if (start.uv.size() != nV || !start.exact_uv.empty())
     throw InternalError("optimize_drawing: the start must be a double drawing of the disc");
   OptimizeResult res;
   res.drawing = start;
-  if (!o.accept(start)) throw InternalError("optimize_drawing: the start drawing is not certified");
+  if (!accept(start)) throw InternalError("optimize_drawing: the start drawing is not certified");
   OptimizerSystem::Impl& sys = *system;
   const std::vector<std::uint32_t>& coord = sys.coord;
   const std::uint32_t n = sys.n;
@@ -288,7 +301,7 @@ OptimizeResult run_optimizer(const Disc& disc, const BoundaryPlacement& placemen
   auto keep_if_certified = [&](const std::vector<double>& y) {
     Drawing cand = detail::drawing_of(y, start.method);
     const auto t0 = std::chrono::steady_clock::now();
-    const bool ok = o.accept(cand);
+    const bool ok = accept(cand);
     res.certify_ms += ms_since(t0);
     if (!ok) {
       ++res.rejected;
@@ -443,7 +456,7 @@ OptimizeResult run_optimizer(const Disc& disc, const BoundaryPlacement& placemen
       lowest_uv = res.drawing.uv;
     }
     ++res.iterations;
-    if (o.progress) o.progress(res.iterations, E);
+    say_iteration(progress, res.iterations, E);
     if (o.newton_switch > 0 && E < o.newton_below && gain < o.newton_switch * std::max(excess, 1e-12)) {
       newton = true;
       break;
@@ -543,7 +556,7 @@ OptimizeResult run_optimizer(const Disc& disc, const BoundaryPlacement& placemen
       }
       ++res.iterations;
       ++res.newton_iterations;
-      if (o.progress) o.progress(res.iterations, E);
+      say_iteration(progress, res.iterations, E);
       slow = gain < o.tolerance * std::max(excess, 1e-12) ? slow + 1 : 0;
       if (slow >= o.newton_patience) break;
       // The gains still to come, a geometric series at the last ratio,

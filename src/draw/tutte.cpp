@@ -23,16 +23,16 @@
 
 namespace cutfold {
 
-const char* weights_name(TutteWeights w) {
-  switch (w) {
-    case TutteWeights::Uniform: return "uniform";
-    case TutteWeights::Length: return "length";
-    case TutteWeights::MeanValue: return "mean-value";
-    case TutteWeights::Stretch: return "stretch";
-    case TutteWeights::StretchOnce: return "stretch-once";
-  }
-  return "uniform";
+const NameTable<TutteWeights>& tutte_weights_names() {
+  static const NameTable<TutteWeights> table{{TutteWeights::Uniform, "uniform"},
+                                             {TutteWeights::Length, "length"},
+                                             {TutteWeights::MeanValue, "mean-value"},
+                                             {TutteWeights::Stretch, "stretch"},
+                                             {TutteWeights::StretchOnce, "stretch-once"}};
+  return table;
 }
+
+const char* weights_name(TutteWeights w) { return name_in(tutte_weights_names(), w); }
 
 namespace {
 constexpr std::uint32_t kNone = UINT32_MAX;
@@ -503,9 +503,9 @@ Drawing TutteSolver::exact_drawing(std::size_t* lifting_steps) {
   return out;
 }
 
-Drawing TutteSolver::relax(const Drawing& start, const RelaxOptions& o, RelaxStats* stats) {
+Drawing TutteSolver::relax(const Drawing& start, const RelaxOptions& o, const AcceptDrawing& accept, RelaxStats* stats) {
   Impl& s = *impl_;
-  if (!o.accept) throw InternalError("TutteSolver::relax: no certificate to accept iterates");
+  if (!accept) throw InternalError("TutteSolver::relax: no certificate to accept iterates");
   if (start.uv.size() != s.V) throw InternalError("TutteSolver::relax: the start has the wrong size");
   RelaxStats st;
   std::vector<std::array<double, 2>> x = start.uv;
@@ -534,7 +534,7 @@ Drawing TutteSolver::relax(const Drawing& start, const RelaxOptions& o, RelaxSta
     if (sweep % o.check_every == 0 || st.converged || sweep == o.max_sweeps) {
       current.uv = x;
       ++st.checkpoints;
-      if (o.accept(current)) best = current;
+      if (accept(current)) best = current;
       else ++st.rejected;
     }
     if (st.converged) break;

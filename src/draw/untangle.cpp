@@ -42,11 +42,11 @@ double chi_second(double d, double eps) {
 }  // namespace
 
 UntangleResult untangle_drawing(const Disc& disc, const BoundaryPlacement& placement, const Drawing& start,
-                                const UntangleOptions& o) {
+                                const UntangleOptions& o, const AcceptDrawing& accept, const Progress& progress) {
   const auto t_start = std::chrono::steady_clock::now();
   const auto& dd = disc.data();
   const std::size_t nV = disc.vertex_count(), nF = dd.triangles.size();
-  if (!o.accept) throw InternalError("untangle_drawing: no certificate to accept the result");
+  if (!accept) throw InternalError("untangle_drawing: no certificate to accept the result");
   if (start.uv.size() != nV || !start.exact_uv.empty())
     throw InternalError("untangle_drawing: the start must be a double drawing of the disc");
   UntangleResult res;
@@ -155,13 +155,15 @@ UntangleResult untangle_drawing(const Disc& disc, const BoundaryPlacement& place
     }
     const std::size_t before = bad;
     std::tie(dmin, bad) = min_det(y);
-    if (o.progress) o.progress(res.rounds, res.steps, bad);
+    if (progress)
+      progress("round " + std::to_string(res.rounds) + ", " + std::to_string(res.steps) + " Newton steps, " +
+               std::to_string(bad) + " triangles not yet positive");
     // Give up when the folded and collapsed triangles stop decreasing.
     stuck = bad < before ? 0 : stuck + 1;
     if (bad > 0 && stuck >= o.patience) break;
     if (bad == 0) {
       Drawing cand = detail::drawing_of(y, start.method);
-      if (o.accept(cand)) {
+      if (accept(cand)) {
         const bool polishing = res.untangled;
         res.drawing = std::move(cand);
         res.untangled = true;

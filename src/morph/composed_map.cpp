@@ -172,13 +172,13 @@ ComposedOptimization lower_composed_distortion(const UnfoldResult& a, UnfoldResu
   const int side = std::clamp(static_cast<int>(std::ceil(std::sqrt(ratio))), 1, 6);
   res.samples_per_face = side * side;
   const MetricField field(a.disc, a.drawing);
-  OptimizeOptions oo = unfold_options.optimize;
+  OptimizeOptions oo = unfold_options.draw.optimize;
   oo.slide_boundary = false;  // the seams stay on their intervals of the square's boundary
-  oo.threads = unfold_options.threads;
+  oo.threads = unfold_options.draw.threads;
   oo.max_iterations = o.iterations;
-  oo.accept = [&b](const Drawing& d) { return certify_drawing(b.disc, d, &b.placement).bijective; };
+  const AcceptDrawing accept = [&b](const Drawing& d) { return certify_drawing(b.disc, d, &b.placement).bijective; };
   OptimizeResult opt = optimize_against_metric(
-      b.disc, b.placement, b.drawing, [&](const Drawing& d) { return field.over_faces(b.disc, d, side); }, oo);
+      b.disc, b.placement, b.drawing, [&](const Drawing& d) { return field.over_faces(b.disc, d, side); }, oo, accept);
   res.iterations = opt.iterations;
   res.start_energy = opt.start_energy;
   res.energy = std::min(opt.start_energy, opt.energy);

@@ -277,14 +277,14 @@ void check_morph_options(const MorphOptions& o) {
     throw Unsupported("morph: " + std::to_string(o.frames) + " frames is outside 2 .. 200");
   if (o.threads < 1 || o.threads > 2)
     throw Unsupported("morph: " + std::to_string(o.threads) + " threads is outside 1 .. 2");
-  if (!uses_placement(o.unfold.drawing))
-    throw Unsupported(std::string("morph: --drawing ") + drawing_method_name(o.unfold.drawing) +
+  if (!uses_placement(o.unfold.draw.method))
+    throw Unsupported(std::string("morph: --drawing ") + drawing_method_name(o.unfold.draw.method) +
                       " draws each disc inside a polygon of its own, not on the unit square, so the two maps do not "
                       "cover one square to overlay; use tutte, optimized, chiba or relax");
 }
 
-void say(const MorphOptions& o, const std::string& line) {
-  if (o.unfold.progress) o.unfold.progress(line);
+void say(const Progress& progress, const std::string& line) {
+  if (progress) progress(line);
 }
 
 // The largest valence of a disc's surface vertices and which (as the input
@@ -635,6 +635,7 @@ void align_b(MorphRun& run, Alignment how) {
 // `keep_frames` is off; they are staged, and committed only after the
 // check holds).
 MorphRun run_morph(const ConnectedMesh& ma, const ConnectedMesh& mb, const MorphOptions& o, const std::string& name,
+                   const Progress& progress,
                    const std::function<void(const MorphRun&, const NormalEnds&)>& while_checking,
                    bool keep_frames = true) {
   check_morph_options(o);
@@ -645,29 +646,28 @@ MorphRun run_morph(const ConnectedMesh& ma, const ConnectedMesh& mb, const Morph
   // CHOLMOD and CGAL's predicates are reentrant). Progress lines of both go
   // through one lock, each prefixed with its object.
   std::mutex progress_lock;
-  auto with_prefix = [&](const char* which) {
-    UnfoldOptions u = o.unfold;
-    if (o.threads > 1) u.threads = 1;  // the two maps are already the two threads
-    if (o.unfold.progress)
-      u.progress = [&progress_lock, &o, which](const std::string& line) {
-        std::lock_guard<std::mutex> hold(progress_lock);
-        o.unfold.progress(std::string(which) + line);
-      };
-    return u;
+  UnfoldOptions u = o.unfold;
+  if (o.threads > 1) u.draw.threads = 1;  // the two maps are already the two threads
+  auto with_prefix = [&](const char* which) -> Progress {
+    if (!progress) return {};
+    return [&progress_lock, &progress, which](const std::string& line) {
+      std::lock_guard<std::mutex> hold(progress_lock);
+      progress(std::string(which) + line);
+    };
   };
-  const UnfoldOptions ua = with_prefix("A: "), ub = with_prefix("B: ");
-  auto map_one = [&plan](const ConnectedMesh& m, const UnfoldOptions& u, const LandmarkTree& tree) {
-    if (!plan.consistent) return unfold(m, u);
+  const Progress pa = with_prefix("A: "), pb = with_prefix("B: ");
+  auto map_one = [&plan, &u](const ConnectedMesh& m, const Progress& p, const LandmarkTree& tree) {
+    if (!plan.consistent) return unfold(m, u, p);
     const DiscPlacer placer = [&tree, &plan](const Disc& disc) { return place_along_tree(disc, tree, plan.walk); };
-    return unfold_along_cut(m, tree.cut, placer, u);
+    return unfold_along_cut(m, tree.cut, placer, u, p);
   };
   // (A future of std::async waits for its thread when destroyed, so a throw
   // from A's map leaves only once B's thread, which uses mb and ub, is done.
   // With one thread the deferred task runs in get(), or never.)
   const std::launch policy = o.threads > 1 ? std::launch::async : std::launch::deferred;
   auto map_both = [&] {
-    std::future<UnfoldResult> second = std::async(policy, [&] { return map_one(mb, ub, plan.trees.b); });
-    UnfoldResult first = map_one(ma, ua, plan.trees.a);
+    std::future<UnfoldResult> second = std::async(policy, [&] { return map_one(mb, pb, plan.trees.b); });
+    UnfoldResult first = map_one(ma, pa, plan.trees.a);
     return std::pair<UnfoldResult, UnfoldResult>{std::move(first), second.get()};
   };
   auto [first, second] = map_both();
@@ -710,7 +710,7 @@ MorphRun run_morph(const ConnectedMesh& ma, const ConnectedMesh& mb, const Morph
   const std::size_t bound = crossing_bound(first, second, o);
   std::size_t crossings_estimate = 0;
   if (bound != SIZE_MAX && first.certificate.bijective && second.certificate.bijective) {
-    say(o, "overlay: estimating the crossings");
+    say(progress, "overlay: estimating the crossings");
     crossings_estimate = estimate_crossings(first.disc, first.drawing, second.disc, second.drawing, bound);
   }
   // The composed map's distortion: B's drawing against A's metric, the
@@ -718,12 +718,12 @@ MorphRun run_morph(const ConnectedMesh& ma, const ConnectedMesh& mb, const Morph
   ComposedOptimization composed;
   // (Only over the optimized drawing: a drawing method asked for by name,
   // Tutte's say, is what the user gets.)
-  if (plan.consistent && o.unfold.drawing == DrawingMethod::Optimized && first.certificate.bijective &&
+  if (plan.consistent && o.unfold.draw.method == DrawingMethod::Optimized && first.certificate.bijective &&
       second.certificate.bijective) {
-    UnfoldOptions u = o.unfold;
-    u.threads = o.threads;
-    say(o, "composed map: B's drawing against A's metric");
-    composed = lower_composed_distortion(first, second, o.composed, u);
+    UnfoldOptions both = o.unfold;
+    both.draw.threads = o.threads;
+    say(progress, "composed map: B's drawing against A's metric");
+    composed = lower_composed_distortion(first, second, o.composed, both);
   }
   MorphRun run{std::move(first), std::move(second)};
   run.composed_optimization = composed;
@@ -739,9 +739,9 @@ MorphRun run_morph(const ConnectedMesh& ma, const ConnectedMesh& mb, const Morph
   if (!run.a.certificate.bijective || !run.b.certificate.bijective)
     throw NotCertified("morph: a map of " + name + " is not certified; no morph is written");
   check_overlay_bounds(run, o, name, crossings_estimate, bound);
-  say(o, "overlay: the exact overlay of the two maps");
+  say(progress, "overlay: the exact overlay of the two maps");
   run.overlay = overlay_drawings(run.a.disc, run.a.drawing, run.b.disc, run.b.drawing, false);
-  say(o, "common refinement: " + std::to_string(run.overlay.faces.size()) + " overlay faces");
+  say(progress, "common refinement: " + std::to_string(run.overlay.faces.size()) + " overlay faces");
   t0 = std::chrono::steady_clock::now();
   run.refinement = common_refinement(run.overlay, run.a.disc, run.a.drawing, run.b.disc, run.b.drawing, o.threads);
   const double refine_ms = ms_since(t0);
@@ -772,7 +772,7 @@ MorphRun run_morph(const ConnectedMesh& ma, const ConnectedMesh& mb, const Morph
     for (int k = 0; k < 3; ++k) wa[v][k] = rv[v].bary_a[k].get_d(), wb[v][k] = rv[v].bary_b[k].get_d();
   }
   // The frames, half of them on a second thread.
-  say(o, "frames: " + std::to_string(o.frames) + " of " + std::to_string(run.closed.triangles.size()) + " triangles");
+  say(progress, "frames: " + std::to_string(o.frames) + " of " + std::to_string(run.closed.triangles.size()) + " triangles");
   t0 = std::chrono::steady_clock::now();
   {
     // Per vertex of `closed` (twins are one surface point, so either's
@@ -904,12 +904,13 @@ MorphRun run_morph(const ConnectedMesh& ma, const ConnectedMesh& mb, const Morph
 
 }  // namespace
 
-MorphRun make_morph(const ConnectedMesh& ma, const ConnectedMesh& mb, const MorphOptions& o, const std::string& name) {
-  return run_morph(ma, mb, o, name, nullptr);
+MorphRun make_morph(const ConnectedMesh& ma, const ConnectedMesh& mb, const MorphOptions& o, const std::string& name,
+                    const Progress& progress) {
+  return run_morph(ma, mb, o, name, progress, nullptr);
 }
 
 MorphRun morph(const ConnectedMesh& ma, const ConnectedMesh& mb, const std::string& name, const std::string& out_dir,
-               const MorphOptions& o) {
+               const MorphOptions& o, const Progress& progress) {
   check_morph_options(o);
   OutputSet out(out_dir, name, morph_files(name), o.output);  // every target checked before any work
   // Every target staged here (the OutputSet is used from this thread only).
@@ -998,7 +999,7 @@ MorphRun morph(const ConnectedMesh& ma, const ConnectedMesh& mb, const std::stri
     }
     frames_ms = ms_since(f0);
   };
-  MorphRun run = run_morph(ma, mb, o, name, pictures_and_frames, false);
+  MorphRun run = run_morph(ma, mb, o, name, progress, pictures_and_frames, false);
   nlohmann::json j = nlohmann::json::parse(run.json);
   // The correspondence file lends the refinement's exact vertices (the
   // largest table) rather than copying them.

@@ -483,8 +483,8 @@ int checked_resolution(const PatchOptions& o) {
                       " net");
   const int R = o.resolution > 0 ? o.resolution : 3 * (n - 1) + 1;
   if (R < 2 || R > 4096) throw Unsupported("patch: a resolution of " + std::to_string(R) + " is outside 2 .. 4096");
-  if (!uses_placement(o.unfold.drawing))
-    throw Unsupported(std::string("patch: --drawing ") + drawing_method_name(o.unfold.drawing) +
+  if (!uses_placement(o.unfold.draw.method))
+    throw Unsupported(std::string("patch: --drawing ") + drawing_method_name(o.unfold.draw.method) +
                       " draws the disc inside a polygon of its own, not on the unit square the control grid covers; "
                       "use tutte, optimized, chiba or relax");
   return R;
@@ -492,11 +492,12 @@ int checked_resolution(const PatchOptions& o) {
 
 }  // namespace
 
-PatchRun make_patch(const ConnectedMesh& mesh, const PatchOptions& o, const std::string& name) {
+PatchRun make_patch(const ConnectedMesh& mesh, const PatchOptions& o, const std::string& name,
+                    const RunContext& context) {
   const int n = o.grid;
   const int R = checked_resolution(o);
   auto t0 = std::chrono::steady_clock::now();
-  PatchRun run{unfold(mesh, o.unfold)};
+  PatchRun run{unfold(mesh, o.unfold, context.progress)};
   const double unfold_ms = ms_since(t0);
   if (!run.result.certificate.bijective)
     throw NotCertified("patch: the map of " + name + " is not certified; no patch is written");
@@ -552,7 +553,7 @@ PatchRun make_patch(const ConnectedMesh& mesh, const PatchOptions& o, const std:
       {"cut_gap_samples", r.gap_samples},
       {"move", o.move ? nlohmann::json{{"i", o.move->i}, {"j", o.move->j}, {"delta", o.move->delta}}
                       : nlohmann::json(nullptr)},
-      {"timings_ms", {{"load", o.load_ms}, {"unfold", unfold_ms}, {"locate", run.net.locate_ms},
+      {"timings_ms", {{"load", context.load_ms}, {"unfold", unfold_ms}, {"locate", run.net.locate_ms},
                       {"tessellate", tessellate_ms}, {"hausdorff", r.hausdorff_ms}, {"diagnosis", r.diagnosis_ms},
                       {"cut_gap", r.evaluate_ms}}}};
   run.json = j.dump(2) + "\n";
@@ -560,11 +561,12 @@ PatchRun make_patch(const ConnectedMesh& mesh, const PatchOptions& o, const std:
   return run;
 }
 
-PatchRun patch(const ConnectedMesh& mesh, const std::string& name, const std::string& out_dir, const PatchOptions& o) {
+PatchRun patch(const ConnectedMesh& mesh, const std::string& name, const std::string& out_dir, const PatchOptions& o,
+               const RunContext& context) {
   const int n = o.grid;
   checked_resolution(o);
   OutputSet out(out_dir, name, patch_files(name), o.output);  // checks every target before any work
-  PatchRun run = make_patch(mesh, o, name);
+  PatchRun run = make_patch(mesh, o, name, context);
   write_text_file(out.stage(name + ".patch-net.obj"), net_obj(run.net));
   write_text_file(out.stage(name + ".patch.obj"), surface_obj(run.surface, patch_surface_name(o.surface)));
   if (o.move)

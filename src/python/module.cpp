@@ -80,31 +80,36 @@ std::string path_arg(const py::object& p, const char* what) {
 
 py::object json_loads(const std::string& text) { return py::module_::import("json").attr("loads")(text); }
 
+// "a, b or c": a name table's names, for messages.
+std::string choices(const std::vector<std::string>& names) {
+  std::string out;
+  for (std::size_t k = 0; k < names.size(); ++k)
+    out += (k == 0 ? "" : k + 1 == names.size() ? " or " : ", ") + ("'" + names[k] + "'");
+  return out;
+}
+
 UnfoldOptions options(const std::string& drawing, const std::string& boundary, const std::string& cut,
                       const std::string& weights) {
   UnfoldOptions o;
-  static const std::map<std::string, DrawingMethod> drawings{
-      {"optimized", DrawingMethod::Optimized}, {"tutte", DrawingMethod::Tutte}, {"chiba", DrawingMethod::Chiba},
-      {"relax", DrawingMethod::Relax}, {"fpp", DrawingMethod::Fpp}, {"schnyder", DrawingMethod::Schnyder},
-      {"weighted-schnyder", DrawingMethod::WeightedSchnyder}, {"btt", DrawingMethod::Btt}};
-  static const std::map<std::string, TutteWeights> weightings{{"uniform", TutteWeights::Uniform},
-                                                              {"length", TutteWeights::Length},
-                                                              {"mean-value", TutteWeights::MeanValue},
-                                                              {"stretch", TutteWeights::Stretch},
-                                                              {"stretch-once", TutteWeights::StretchOnce}};
-  const auto d = drawings.find(drawing);
-  if (d == drawings.end()) throw py::value_error("drawing must be one of optimized, tutte, chiba, relax, fpp, schnyder, weighted-schnyder, btt");
-  o.drawing = d->second;
-  if (boundary != "square" && boundary != "circle") throw py::value_error("boundary must be 'square' or 'circle'");
-  o.boundary = boundary == "circle" ? BoundaryShape::Circle : BoundaryShape::Square;
-  if (cut != "short-loops" && cut != "paper") throw py::value_error("cut must be 'short-loops' or 'paper'");
-  o.cut.method = cut == "paper" ? CutMethod::Paper : CutMethod::ShortLoops;
+  const auto d = parse_drawing_method(drawing);
+  if (!d) {
+    std::vector<std::string> names;
+    for (const auto& m : drawing_methods()) names.emplace_back(m.name);
+    throw py::value_error("drawing must be one of " + choices(names));
+  }
+  o.draw.method = *d;
+  const auto b = parse_name(boundary_shape_names(), boundary);
+  if (!b) throw py::value_error("boundary must be " + choices(names_of(boundary_shape_names())));
+  o.boundary = *b;
+  const auto c = parse_name(cut_method_names(), cut);
+  if (!c) throw py::value_error("cut must be " + choices(names_of(cut_method_names())));
+  o.cut.method = *c;
   if (!weights.empty()) {
-    const auto w = weightings.find(weights);
-    if (w == weightings.end()) throw py::value_error("weights must be one of uniform, length, mean-value, stretch, stretch-once");
-    o.weights = w->second;
-  } else if (o.drawing == DrawingMethod::Tutte) {
-    o.weights = TutteWeights::Uniform;  // as the command: the paper's weights
+    const auto w = parse_name(tutte_weights_names(), weights);
+    if (!w) throw py::value_error("weights must be one of " + choices(names_of(tutte_weights_names())));
+    o.draw.weights = *w;
+  } else if (o.draw.method == DrawingMethod::Tutte) {
+    o.draw.weights = TutteWeights::Uniform;  // as the command: the paper's weights
   }
   return o;
 }

@@ -46,8 +46,10 @@ nlohmann::json quality_json(const QualityReport& q) {
                           "the same boundary shape can have (its boundary edges share the perimeter; proofs/l2_floor.md)"}};
 }
 
+// exact_uv_name: the side file's name ("" when none is written); load_ms,
+// write_ms: the caller's and the writer's times.
 nlohmann::json certificate_json(const ConnectedMesh& mesh, const UnfoldResult& r, const TextureOptions& o,
-                                double write_ms) {
+                                const std::string& exact_uv_name, double load_ms, double write_ms) {
   const Certificate& c = r.certificate;
   const Topology topo = topology_of(mesh.surface());
   const auto& rep = mesh.surface().report();
@@ -64,7 +66,7 @@ nlohmann::json certificate_json(const ConnectedMesh& mesh, const UnfoldResult& r
   const bool big = !r.drawing.exact_uv.empty();
   j["obj_doubles_bijective"] = r.double_certificate.bijective;
   j["obj_doubles"] = {{"flipped", r.double_certificate.flipped}, {"zero_area", r.double_certificate.zero_area}};
-  j["exact_uv_file"] = big ? nlohmann::json(o.exact_uv_name) : nlohmann::json(nullptr);
+  j["exact_uv_file"] = big ? nlohmann::json(exact_uv_name) : nlohmann::json(nullptr);
   j["predicate"] = c.predicate;
   j["faces_checked"] = c.faces_checked;
   j["positive"] = c.positive;
@@ -133,19 +135,19 @@ nlohmann::json certificate_json(const ConnectedMesh& mesh, const UnfoldResult& r
                    {"drawing_order", g.drawing_order_ms}};
   j["cut_fallback"] = r.cut_fallback.empty() ? nlohmann::json(nullptr) : nlohmann::json(r.cut_fallback);
   j["drawing"] = {{"method", r.drawing.method},
-                  {"kind", drawing_method_name(o.unfold.drawing)},
-                  {"weights", weights_name(o.unfold.weights)},
+                  {"kind", drawing_method_name(o.unfold.draw.method)},
+                  {"weights", weights_name(o.unfold.draw.weights)},
                   {"optimizer", r.optimized ? nlohmann::json{{"energy", "symmetric Dirichlet per unit area (4 = isometric)"},
                                                              {"start_energy", json_number(r.optimization.start_energy)},
                                                              {"energy_reached", json_number(r.optimization.energy)},
                                                              {"iterations", r.optimization.iterations},
                                                              {"newton_iterations", r.optimization.newton_iterations},
-                                                             {"newton_switch", o.unfold.optimize.newton_switch},
-                                                             {"newton_below", o.unfold.optimize.newton_below},
+                                                             {"newton_switch", o.unfold.draw.optimize.newton_switch},
+                                                             {"newton_below", o.unfold.draw.optimize.newton_below},
                                                              {"rejected_by_certificate", r.optimization.rejected},
                                                              {"starved_rounds", r.optimization.starved_rounds},
                                                              {"starved_faces_fed", r.optimization.starved_faces_fed},
-                                                             {"starved_boost", o.unfold.optimize.starved_boost},
+                                                             {"starved_boost", o.unfold.draw.optimize.starved_boost},
                                                              {"ms", {{"assemble", r.optimization.assemble_ms}, {"factor", r.optimization.factor_ms},
                                                                      {"solve", r.optimization.solve_ms},
                                                                      {"line_search_and_certify", r.optimization.certify_ms}}},
@@ -155,9 +157,9 @@ nlohmann::json certificate_json(const ConnectedMesh& mesh, const UnfoldResult& r
                                                                                    {"second_thread_share", r.optimization.factor_share_second},
                                                                                    {"after_both_share", r.optimization.factor_share_after}}
                                                                   : nlohmann::json(nullptr)},
-                                                             {"max_iterations", o.unfold.optimize.max_iterations},
-                                                             {"tolerance", o.unfold.optimize.tolerance},
-                                                             {"slide_boundary", o.unfold.optimize.slide_boundary}}
+                                                             {"max_iterations", o.unfold.draw.optimize.max_iterations},
+                                                             {"tolerance", o.unfold.draw.optimize.tolerance},
+                                                             {"slide_boundary", o.unfold.draw.optimize.slide_boundary}}
                                             : nlohmann::json(nullptr)},
                   {"untangling", r.untangle_ran ? nlohmann::json{{"energy", "regularized barrier (Garanzha et al. 2021)"},
                                                                 {"start_nonpositive_faces", r.untangling.start_nonpositive},
@@ -172,24 +174,24 @@ nlohmann::json certificate_json(const ConnectedMesh& mesh, const UnfoldResult& r
                                                                 {"ms", r.untangling.ms}}
                                                 : nlohmann::json(nullptr)},
                   {"relaxation", r.relaxed ? nlohmann::json{{"springs", "zero rest length, stiffness proportional to 3D length (mean 1)"},
-                                                            {"first_guess", o.unfold.relax_start == RelaxStart::Chiba ? "chiba" : "tutte/uniform"},
+                                                            {"first_guess", o.unfold.draw.relax_start == RelaxStart::Chiba ? "chiba" : "tutte/uniform"},
                                                             {"sweeps", r.relaxation.sweeps},
                                                             {"checkpoints", r.relaxation.checkpoints},
                                                             {"rejected_by_certificate", r.relaxation.rejected},
                                                             {"last_move", r.relaxation.last_move},
                                                             {"converged", r.relaxation.converged},
-                                                            {"tolerance", o.unfold.relax.tolerance},
-                                                            {"max_sweeps", o.unfold.relax.max_sweeps}}
+                                                            {"tolerance", o.unfold.draw.relax.tolerance},
+                                                            {"max_sweeps", o.unfold.draw.relax.max_sweeps}}
                                            : nlohmann::json(nullptr)},
-                  {"lattice", o.unfold.drawing == DrawingMethod::Fpp || o.unfold.drawing == DrawingMethod::Schnyder ||
-                                      o.unfold.drawing == DrawingMethod::WeightedSchnyder
+                  {"lattice", o.unfold.draw.method == DrawingMethod::Fpp || o.unfold.draw.method == DrawingMethod::Schnyder ||
+                                      o.unfold.draw.method == DrawingMethod::WeightedSchnyder
                                   ? nlohmann::json{{"grid", {r.lattice.grid_width, r.lattice.grid_height}},
                                                    {"face_weight_total", r.lattice.total_weight},
                                                    {"u_scale_exponent", r.lattice.scale_exponent},
                                                    {"v_scale_exponent", r.lattice.scale_exponent_y},
                                                    {"mirrored", r.lattice.mirrored}}
                                   : nlohmann::json(nullptr)},
-                  {"btt", o.unfold.drawing == DrawingMethod::Btt
+                  {"btt", o.unfold.draw.method == DrawingMethod::Btt
                               ? nlohmann::json{{"grid", {r.btt.grid_width, r.btt.grid_height}},
                                                {"bends", r.btt.bends},
                                                {"surface_points_added", r.btt.subdivision_points},
@@ -201,8 +203,8 @@ nlohmann::json certificate_json(const ConnectedMesh& mesh, const UnfoldResult& r
                                                {"mirrored", r.btt.mirrored},
                                                {"ms", r.btt.ms}}
                               : nlohmann::json(nullptr)},
-                  {"chiba", o.unfold.drawing == DrawingMethod::Chiba ||
-                                    (o.unfold.drawing == DrawingMethod::Relax && o.unfold.relax_start == RelaxStart::Chiba)
+                  {"chiba", o.unfold.draw.method == DrawingMethod::Chiba ||
+                                    (o.unfold.draw.method == DrawingMethod::Relax && o.unfold.draw.relax_start == RelaxStart::Chiba)
                                 ? nlohmann::json{{"placement", "quadratic Bezier arc, control point the removed corner"},
                                                  {"corners_removed", r.chiba.removed},
                                                  {"depth", r.chiba.depth},
@@ -231,7 +233,7 @@ nlohmann::json certificate_json(const ConnectedMesh& mesh, const UnfoldResult& r
                  {"faces", r.disc.triangles().size()},
                  {"digits", "shortest round-trip decimal (std::to_chars); re-read and compared bit for bit"}};
   const auto& t = r.times;
-  j["timings_ms"] = {{"load", o.load_ms},   {"cut", t.cut},         {"open", t.open},
+  j["timings_ms"] = {{"load", load_ms},     {"cut", t.cut},         {"open", t.open},
                      {"split", t.split},    {"place", t.place},     {"solve", t.solve},
                      {"certify", t.certify}, {"write", write_ms},
                      {"augment", t.augment}, {"untangle", t.untangle}, {"optimize", t.optimize},
@@ -264,7 +266,7 @@ void check_round_trip(const std::string& obj_text, const Drawing& drawing, const
 }  // namespace
 
 std::string certificate_text(const ConnectedMesh& mesh, const UnfoldResult& result, const TextureOptions& options) {
-  return certificate_json(mesh, result, options, 0).dump(2) + "\n";
+  return certificate_json(mesh, result, options, "", 0, 0).dump(2) + "\n";
 }
 
 std::string quality_text(const QualityReport& quality) { return quality_json(quality).dump(2) + "\n"; }
@@ -285,7 +287,7 @@ std::vector<std::string> texture_files(const std::string& name) {
 }
 
 TextureRun texture(const ConnectedMesh& mesh, const std::string& name, const std::string& out_dir,
-                   const TextureOptions& o) {
+                   const TextureOptions& o, const RunContext& context) {
   // Every target is checked before any work: a run that would overwrite its
   // input, or a folder in the way of a file, fails at once.
   OutputSetOptions so = o.output;
@@ -295,17 +297,16 @@ TextureRun texture(const ConnectedMesh& mesh, const std::string& name, const std
   const std::string cert_name = name + ".certificate.json";
   // Read the image first: a bad --image fails before any work or output.
   Image tex = o.image_path.empty() ? default_texture() : read_png(o.image_path);
-  UnfoldResult r = unfold(mesh, o.unfold);
+  UnfoldResult r = unfold(mesh, o.unfold, context.progress);
   auto t0 = std::chrono::steady_clock::now();
   TextureRun run{std::move(r)};
-  TextureOptions opts = o;
-  opts.exact_uv_name = name + ".exact-uv.txt";
+  const std::string exact_uv_name = name + ".exact-uv.txt";
   const UnfoldResult& res = run.result;
   run.certificate_path = out.final_path(cert_name);
   if (!res.certificate.bijective) {
     // The certificate alone, and every earlier file of NAME removed: the
     // folder never holds a map beside a certificate that disowns it.
-    run.certificate_json = certificate_json(mesh, res, opts, 0).dump(2) + "\n";
+    run.certificate_json = certificate_json(mesh, res, o, exact_uv_name, context.load_ms, 0).dump(2) + "\n";
     write_text_file(out.stage(cert_name), run.certificate_json);
     out.commit(cert_name);
     const auto& c = res.certificate;
@@ -392,7 +393,7 @@ TextureRun texture(const ConnectedMesh& mesh, const std::string& name, const std
                                 res.drawing.method));
   }
   run.write_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-  run.certificate_json = certificate_json(mesh, res, opts, run.write_ms).dump(2) + "\n";
+  run.certificate_json = certificate_json(mesh, res, o, exact_uv_name, context.load_ms, run.write_ms).dump(2) + "\n";
   write_text_file(out.stage(cert_name), run.certificate_json);
   out.commit(cert_name);
   return run;

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <limits>
 
+#include "disc_map.hpp"
 #include "cutfold/cutfold.hpp"
 
 using namespace cutfold;
@@ -29,6 +30,8 @@ E thrown(Fn&& fn) {
 TEST(Arrays, AnOctahedronMapsAndCertifies) {
   const UnfoldResult r = unfold(mesh_from_arrays(kV, kF, "octahedron"));
   EXPECT_TRUE(r.certificate.bijective);
+  const checker::Verdict v = checker::check_map(obj_map(r.disc, r.drawing));  // independent of the library
+  EXPECT_TRUE(v.bijective) << v.why;
   EXPECT_EQ(r.disc.data().input_vertex.size(), r.disc.data().points.size());
   EXPECT_STREQ(version(), "0.2.0");
 }

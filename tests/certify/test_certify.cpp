@@ -32,7 +32,7 @@ TEST(Certify, TutteDrawingsOfGeneratedSurfacesCertify) {
       for (auto b : {BoundaryShape::Square, BoundaryShape::Circle}) {
         PlateOptions o = c.options;
         UnfoldOptions uo;
-        uo.weights = w;
+        uo.draw.weights = w;
         uo.boundary = b;
         UnfoldResult r = unfold(ClosedMesh::from(build_surface(generate_plate_surface(o))), uo);
         EXPECT_TRUE(r.certificate.bijective) << weights_name(w) << " " << shape_name(b);

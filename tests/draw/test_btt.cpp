@@ -56,7 +56,7 @@ TEST(Btt, MeshesOfCgalsDataSetAreCertifiedThroughThePipeline) {
   for (const char* mesh : {"elk.off", "fandisk.off", "cube.off"}) {
     SCOPED_TRACE(mesh);
     UnfoldOptions o;
-    o.drawing = DrawingMethod::Btt;
+    o.draw.method = DrawingMethod::Btt;
     const UnfoldResult r = unfold(load_connected_mesh(dir + "/" + mesh), o);
     EXPECT_TRUE(r.certificate.bijective);
     EXPECT_EQ(r.certificate.arithmetic, "integer lattice");

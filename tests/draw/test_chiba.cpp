@@ -84,7 +84,7 @@ TEST(Chiba, MeshesOfCgalsDataSetAreCertifiedThroughThePipeline) {
   for (const char* mesh : {"elk.off", "fandisk.off", "mushroom.off"}) {
     SCOPED_TRACE(mesh);
     UnfoldOptions o;
-    o.drawing = DrawingMethod::Chiba;
+    o.draw.method = DrawingMethod::Chiba;
     const UnfoldResult r = unfold(load_connected_mesh(dir + "/" + mesh), o);
     EXPECT_TRUE(r.certificate.bijective);
     EXPECT_EQ(r.certificate.arithmetic, r.drawing.arithmetic);
@@ -143,9 +143,11 @@ TEST(Chiba, RelaxationStartsFromChibasDrawing) {
   PlateOptions po;
   po.genus = 2;
   UnfoldOptions o;
-  o.drawing = DrawingMethod::Relax;
+  o.draw.method = DrawingMethod::Relax;
   UnfoldResult r = unfold(ClosedMesh::from(build_surface(generate_plate_surface(po))), o);
   EXPECT_TRUE(r.certificate.bijective);
+  const checker::Verdict v = checker::check_map(obj_map(r.disc, r.drawing));  // not the pipeline's own word
+  EXPECT_TRUE(v.bijective) << v.why;
   EXPECT_TRUE(r.relaxed);
   EXPECT_GT(r.chiba.removed, 0u) << "Chiba's drawing was the first guess";
   EXPECT_TRUE(r.drawing.method == "relax/length from chiba" || r.drawing.method == "relax/length refused, kept chiba")

@@ -55,7 +55,7 @@ TEST_P(Conformance, GeneratedDiscsOfEveryGenus) {
         p.resolution = resolution;
         p.seed = seed;
         UnfoldOptions o;
-        o.drawing = m;
+        o.draw.method = m;
         expect_conforms(unfold(ClosedMesh::from(build_surface(generate_plate_surface(p))), o), m, true);
       }
 }
@@ -66,7 +66,7 @@ TEST_P(Conformance, MeshesOfCgalsDataSet) {
   for (const char* mesh : {"sphere.off", "elk.off", "mushroom.off", "cube.off"}) {
     SCOPED_TRACE(mesh);
     UnfoldOptions o;
-    o.drawing = m;
+    o.draw.method = m;
     expect_conforms(unfold(load_connected_mesh(dir + "/" + mesh), o), m, std::string(mesh) != "mushroom.off");
   }
 }

@@ -8,9 +8,11 @@
 #include <filesystem>
 #include <fstream>
 
+#include "cutfold/boundary/split_chords.hpp"
 #include "cutfold/error.hpp"
 #include "cutfold/exact/dixon.hpp"
 #include "cutfold/texture/texture.hpp"
+#include "disc_map.hpp"
 #include "hard_inputs.hpp"
 #include "independent_checker.hpp"
 
@@ -22,8 +24,8 @@ namespace {
 UnfoldOptions paper_method() {
   UnfoldOptions o;
   o.cut.method = CutMethod::Paper;
-  o.drawing = DrawingMethod::Tutte;
-  o.weights = TutteWeights::Uniform;
+  o.draw.method = DrawingMethod::Tutte;
+  o.draw.weights = TutteWeights::Uniform;
   return o;
 }
 }  // namespace
@@ -92,12 +94,25 @@ TEST(HardInputs, NestedLayersNeedBigFloatsAndCertify) {
   }
 }
 
+namespace {
+// The independent checker's verdict on a map unfold returned, beside the
+// pipeline's own certificate.
+void expect_checked(const UnfoldResult& r) {
+  EXPECT_TRUE(r.certificate.bijective);
+  const checker::Verdict v = checker::check_map(obj_map(r.disc, r.drawing));
+  EXPECT_TRUE(v.bijective) << v.why;
+}
+}  // namespace
+
 TEST(HardInputs, ChordStripIsSplitEverywhere) {
   Disc d = hard::chord_strip_disc(50);
   ChordSplitResult s = split_chords(d);
   EXPECT_EQ(s.chords_split, 99u);
   BoundaryPlacement p = place_boundary(s.disc, BoundaryShape::Square);
-  EXPECT_TRUE(certify_drawing(s.disc, tutte_drawing(s.disc, p, TutteWeights::Uniform)).bijective);
+  const Drawing drawn = tutte_drawing(s.disc, p, TutteWeights::Uniform);
+  EXPECT_TRUE(certify_drawing(s.disc, drawn).bijective);
+  const checker::Verdict v = checker::check_map(obj_map(s.disc, drawn));
+  EXPECT_TRUE(v.bijective) << v.why;
 }
 
 TEST(HardInputs, ExtremeCoordinatesAndWeights) {
@@ -105,12 +120,12 @@ TEST(HardInputs, ExtremeCoordinatesAndWeights) {
                  TutteWeights::StretchOnce}) {
     SCOPED_TRACE(weights_name(w));
     UnfoldOptions o;
-    o.weights = w;
+    o.draw.weights = w;
     for (const auto& soup : {hard::transformed_plate(1, 1, 1, 1e9, "offset"),
                              hard::transformed_plate(1e-12, 1e-12, 1e-12, 0, "scaled"),
                              hard::transformed_plate(1, 1, 1e-6, 0, "slivers")}) {
       SCOPED_TRACE(soup.source);
-      EXPECT_TRUE(unfold(ClosedMesh::from(build_surface(soup)), o).certificate.bijective);
+      expect_checked(unfold(ClosedMesh::from(build_surface(soup)), o));
     }
   }
 }
@@ -121,8 +136,8 @@ TEST(HardInputs, ScalesBeyondDoublesAreRefusedNotCrashed) {
   EXPECT_THROW(unfold(ClosedMesh::from(build_surface(hard::transformed_plate(1e300, 1, 1, 0, "huge")))), Unsupported);
   EXPECT_THROW(unfold(ClosedMesh::from(build_surface(hard::transformed_plate(1e-300, 1e-300, 1e-300, 0, "tiny")))),
                Unsupported);
-  EXPECT_TRUE(unfold(ClosedMesh::from(build_surface(hard::transformed_plate(1e-50, 1e-50, 1e-50, 0, "small")))).certificate.bijective);
-  EXPECT_TRUE(unfold(ClosedMesh::from(build_surface(hard::transformed_plate(1e50, 1e50, 1e50, 0, "big")))).certificate.bijective);
+  expect_checked(unfold(ClosedMesh::from(build_surface(hard::transformed_plate(1e-50, 1e-50, 1e-50, 0, "small")))));
+  expect_checked(unfold(ClosedMesh::from(build_surface(hard::transformed_plate(1e50, 1e50, 1e50, 0, "big")))));
 }
 
 // Found by the fuzzer: a tetrahedron with two vertices at one point made the
@@ -132,10 +147,10 @@ TEST(HardInputs, ScalesBeyondDoublesAreRefusedNotCrashed) {
 TEST(HardInputs, CoincidentVerticesFallBackToUniformWeights) {
   const std::string off = "OFF\n4 4 0\n0 1 0\n0 1 0\n0 1 0\n0 0 1\n3 0 2 1\n3 0 1 3\n3 1 2 3\n3 0 3 2\n";
   auto mesh = [&] { return ClosedMesh::from(build_surface(parse_polygon_soup("dup.off", off))); };
-  EXPECT_TRUE(unfold(mesh()).certificate.bijective);
+  expect_checked(unfold(mesh()));
   UnfoldOptions mv;
-  mv.drawing = DrawingMethod::Tutte;
-  mv.weights = TutteWeights::MeanValue;
+  mv.draw.method = DrawingMethod::Tutte;
+  mv.draw.weights = TutteWeights::MeanValue;
   // With every chord split (the paper's Figure 7) the midpoints are interior
   // vertices whose mean value rows are singular; with the corners chosen
   // instead, this disc has no interior vertex and no system to solve.
@@ -144,8 +159,7 @@ TEST(HardInputs, CoincidentVerticesFallBackToUniformWeights) {
 }
 
 TEST(HardInputs, HighValenceVertex) {
-  UnfoldResult r = unfold(ClosedMesh::from(build_surface(hard::bipyramid(400))));
-  EXPECT_TRUE(r.certificate.bijective);
+  expect_checked(unfold(ClosedMesh::from(build_surface(hard::bipyramid(400)))));
 }
 
 TEST(HardInputs, EachRunReplacesEveryFileOfItsName) {
@@ -178,8 +192,8 @@ TEST(HardInputs, EachRunReplacesEveryFileOfItsName) {
   no_staging_left();
 
   o.unfold = paper_method();
-  o.unfold.max_bits = 64;  // no refinement rung
-  o.unfold.exact_rung = false;
+  o.unfold.draw.max_bits = 64;  // no refinement rung
+  o.unfold.draw.exact_rung = false;
   EXPECT_THROW(texture(m, "nested", dir.string(), o), NotCertified);
   EXPECT_NE(read("nested.certificate.json").find("\"bijective\": false"), std::string::npos);
   for (const char* f : {"nested.obj", "nested.mtl", "nested.png", "nested_texture.png", "nested.exact-uv.txt"})
@@ -195,8 +209,8 @@ TEST(HardInputs, ExactRungCertifiesWhereRefinementIsSkipped) {
     fs::path dir = fs::temp_directory_path() / ("cutfold-exact-" + std::to_string(::getpid()));
     TextureOptions o;
     o.unfold = paper_method();
-    o.unfold.max_bits = 64;  // no refinement rung: doubles, then the exact rung
-    o.unfold.weights = w;
+    o.unfold.draw.max_bits = 64;  // no refinement rung: doubles, then the exact rung
+    o.unfold.draw.weights = w;
     o.picture_size = 64;
     TextureRun run = texture(m, "nested", dir.string(), o);
     ASSERT_TRUE(run.result.certificate.bijective);

@@ -109,7 +109,7 @@ TEST(Schnyder, MapsOfCgalMeshesAreCertifiedThroughThePipeline) {
     for (DrawingMethod m : {DrawingMethod::Schnyder, DrawingMethod::WeightedSchnyder}) {
       SCOPED_TRACE(std::string(mesh) + " " + drawing_method_name(m));
       UnfoldOptions o;
-      o.drawing = m;
+      o.draw.method = m;
       const UnfoldResult r = unfold(load_connected_mesh(dir + "/" + mesh), o);
       EXPECT_TRUE(r.certificate.bijective);
       EXPECT_TRUE(r.float32_bijective);
@@ -132,7 +132,7 @@ TEST(Fpp, TextureWritesACertifiedLatticeMapAndItsPicture) {
   namespace fs = std::filesystem;
   fs::path dir = fs::temp_directory_path() / ("cutfold-fpp-" + std::to_string(::getpid()));
   TextureOptions o;
-  o.unfold.drawing = DrawingMethod::Fpp;
+  o.unfold.draw.method = DrawingMethod::Fpp;
   o.picture_size = 64;
   PlateOptions p;
   p.genus = 3;

@@ -100,8 +100,8 @@ TEST(DefaultMap, ElongatedCapsuleIsNotSqueezedAndBeatsThePaper) {
   EXPECT_EQ(best.quality.starved_faces, 0u);
   UnfoldOptions paper;
   paper.cut.method = CutMethod::Paper;
-  paper.drawing = DrawingMethod::Tutte;
-  paper.weights = TutteWeights::Uniform;
+  paper.draw.method = DrawingMethod::Tutte;
+  paper.draw.weights = TutteWeights::Uniform;
   UnfoldResult p = unfold(m, paper);
   ASSERT_TRUE(p.certificate.bijective);
   // The paper's two-edge slit pins the sphere to 4 boundary vertices.
@@ -119,9 +119,9 @@ TEST(DefaultMap, StretchOnceStartIsNearerIsometricAndNeedsFewerIterations) {
   ClosedMesh m = ClosedMesh::from(build_surface(capsule_soup(20.0)));
   UnfoldOptions o;
   o.cut.method = CutMethod::Paper;
-  o.weights = TutteWeights::MeanValue;
+  o.draw.weights = TutteWeights::MeanValue;
   const UnfoldResult mv = unfold(m, o);
-  o.weights = TutteWeights::StretchOnce;
+  o.draw.weights = TutteWeights::StretchOnce;
   const UnfoldResult once = unfold(m, o);
   ASSERT_TRUE(mv.certificate.bijective);
   ASSERT_TRUE(once.certificate.bijective);
@@ -171,10 +171,10 @@ TEST(Optimizer, TheSupernodalFactorizationReachesTheSameMap) {
   BoundaryPlacement place = place_boundary(disc, BoundaryShape::Square);
   Drawing start = tutte_drawing(disc, place, TutteWeights::Uniform);
   OptimizeOptions o;
-  o.accept = [&](const Drawing& d) { return certify_drawing(disc, d, &place).bijective; };
-  const OptimizeResult simplicial = optimize_drawing(disc, place, start, o);
+  const AcceptDrawing accept = [&](const Drawing& d) { return certify_drawing(disc, d, &place).bijective; };
+  const OptimizeResult simplicial = optimize_drawing(disc, place, start, o, accept);
   o.supernodal_unknowns = 0;
-  const OptimizeResult supernodal = optimize_drawing(disc, place, start, o);
+  const OptimizeResult supernodal = optimize_drawing(disc, place, start, o, accept);
   ASSERT_GT(supernodal.iterations, 0);
   EXPECT_NEAR(supernodal.iterations, simplicial.iterations, 2);  // a stopping test may tip on the last digits
   EXPECT_NEAR(supernodal.energy / simplicial.energy, 1.0, 1e-6);
@@ -190,22 +190,22 @@ TEST(Optimizer, APreparedSystemGivesTheSameIteratesAndBelongsToItsDisc) {
   BoundaryPlacement place = place_boundary(disc, BoundaryShape::Square);
   Drawing start = tutte_drawing(disc, place, TutteWeights::Uniform);
   OptimizeOptions o;
-  o.accept = [&](const Drawing& d) { return certify_drawing(disc, d, &place).bijective; };
-  const OptimizeResult whole = optimize_drawing(disc, place, start, o);
+  const AcceptDrawing accept = [&](const Drawing& d) { return certify_drawing(disc, d, &place).bijective; };
+  const OptimizeResult whole = optimize_drawing(disc, place, start, o, accept);
   ASSERT_GT(whole.iterations, 0);
   std::future<OptimizerSystem> system =
       std::async(std::launch::async, [&] { return prepare_optimizer(disc, place, o); });
-  const OptimizeResult prepared = optimize_drawing(disc, place, start, o, system.get());
+  const OptimizeResult prepared = optimize_drawing(disc, place, start, o, system.get(), accept);
   EXPECT_EQ(prepared.iterations, whole.iterations);
   EXPECT_EQ(prepared.energy, whole.energy);
   EXPECT_EQ(prepared.drawing.uv, whole.drawing.uv);
 
   Disc other = split_chords(opened_plate(1, 1, 7)).disc;
   BoundaryPlacement other_place = place_boundary(other, BoundaryShape::Square);
-  EXPECT_THROW(optimize_drawing(disc, place, start, o, prepare_optimizer(other, other_place, o)), InternalError);
+  EXPECT_THROW(optimize_drawing(disc, place, start, o, prepare_optimizer(other, other_place, o), accept), InternalError);
   BoundaryPlacement copy = place;
-  EXPECT_THROW(optimize_drawing(disc, place, start, o, prepare_optimizer(disc, copy, o)), InternalError);
-  EXPECT_THROW(optimize_drawing(disc, place, start, o, OptimizerSystem{}), InternalError);
+  EXPECT_THROW(optimize_drawing(disc, place, start, o, prepare_optimizer(disc, copy, o), accept), InternalError);
+  EXPECT_THROW(optimize_drawing(disc, place, start, o, OptimizerSystem{}, accept), InternalError);
 }
 
 TEST(Optimizer, EveryKeptIterateIsBijectiveByTheIndependentChecker) {
@@ -219,12 +219,12 @@ TEST(Optimizer, EveryKeptIterateIsBijectiveByTheIndependentChecker) {
     std::vector<Drawing> kept;
     OptimizeOptions o;
     o.newton_from_start = newton_from_start;
-    o.accept = [&](const Drawing& d) {
+    const AcceptDrawing accept = [&](const Drawing& d) {
       bool ok = certify_drawing(disc, d, &place).bijective;
       if (ok) kept.push_back(d);
       return ok;
     };
-    OptimizeResult r = optimize_drawing(disc, place, start, o);
+    OptimizeResult r = optimize_drawing(disc, place, start, o, accept);
     ASSERT_GT(r.iterations, 0);
     EXPECT_GT(r.newton_iterations, 0);  // the projected Newton steps are among them
     ASSERT_LT(r.start_energy, o.newton_below);
@@ -250,8 +250,8 @@ TEST(Optimizer, SlidingKeepsTheBoundaryOnItsSides) {
   BoundaryPlacement place = place_boundary(disc, BoundaryShape::Square);
   Drawing start = tutte_drawing(disc, place, TutteWeights::MeanValue);
   OptimizeOptions o;
-  o.accept = [&](const Drawing& d) { return certify_drawing(disc, d, &place).bijective; };
-  OptimizeResult r = optimize_drawing(disc, place, start, o);
+  const AcceptDrawing accept = [&](const Drawing& d) { return certify_drawing(disc, d, &place).bijective; };
+  OptimizeResult r = optimize_drawing(disc, place, start, o, accept);
   const auto& B = disc.boundary();
   std::size_t moved = 0;
   for (std::size_t i = 0; i < B.size(); ++i) {
@@ -380,10 +380,10 @@ TEST(Optimizer, NewtonTailEndsLowerThanSlimAloneInFewerIterations) {
   BoundaryPlacement place = place_boundary(disc, BoundaryShape::Square);
   Drawing start = tutte_drawing(disc, place, TutteWeights::Uniform);
   OptimizeOptions o;
-  o.accept = [&](const Drawing& d) { return certify_drawing(disc, d, &place).bijective; };
-  const OptimizeResult with_newton = optimize_drawing(disc, place, start, o);
+  const AcceptDrawing accept = [&](const Drawing& d) { return certify_drawing(disc, d, &place).bijective; };
+  const OptimizeResult with_newton = optimize_drawing(disc, place, start, o, accept);
   o.newton_switch = 0;
-  const OptimizeResult slim = optimize_drawing(disc, place, start, o);
+  const OptimizeResult slim = optimize_drawing(disc, place, start, o, accept);
   EXPECT_EQ(slim.newton_iterations, 0);
   ASSERT_GT(with_newton.newton_iterations, 0);
   EXPECT_LT(with_newton.energy, slim.energy);
@@ -404,13 +404,13 @@ TEST(Optimizer, NewtonStopsOnlyWhenLittleIsLeftToGain) {
     BoundaryPlacement place = place_boundary(disc, BoundaryShape::Square);
     Drawing start = tutte_drawing(disc, place, TutteWeights::StretchOnce);
     OptimizeOptions o;
-    o.accept = [&](const Drawing& d) { return certify_drawing(disc, d, &place).bijective; };
-    const OptimizeResult stopped = optimize_drawing(disc, place, start, o);
+    const AcceptDrawing accept = [&](const Drawing& d) { return certify_drawing(disc, d, &place).bijective; };
+    const OptimizeResult stopped = optimize_drawing(disc, place, start, o, accept);
     ASSERT_GT(stopped.newton_iterations, 0);
     const double tolerance = o.tolerance;
     o.tolerance = 1e-9;
     o.max_iterations = 200;
-    const OptimizeResult on = optimize_drawing(disc, place, start, o);
+    const OptimizeResult on = optimize_drawing(disc, place, start, o, accept);
     EXPECT_GE(on.iterations, stopped.iterations);
     EXPECT_LE(on.energy, stopped.energy * (1 + 1e-12));
     EXPECT_LT(stopped.energy - on.energy, 2 * tolerance * (stopped.energy - 4)) << stopped.iterations << " against "
@@ -450,7 +450,7 @@ TEST(Optimizer, NoCertifiedDrawingGoesBelowItsSeamFloor) {
     EXPECT_GE(measure_quality(disc, tutte_drawing(disc, place, TutteWeights::Uniform).uv).l2_stretch, floor);
     int iterates = 0;
     OptimizeOptions o;
-    o.accept = [&](const Drawing& d) {
+    const AcceptDrawing accept = [&](const Drawing& d) {
       if (!certify_drawing(disc, d, &place).bijective) return false;
       const QualityReport q = measure_quality(disc, d.uv);
       EXPECT_NEAR(q.l2_floor, floor, 1e-9 * floor) << "the floor is the disc's, not the drawing's";
@@ -458,7 +458,7 @@ TEST(Optimizer, NoCertifiedDrawingGoesBelowItsSeamFloor) {
       ++iterates;
       return true;
     };
-    const OptimizeResult r = optimize_drawing(disc, place, start, o);
+    const OptimizeResult r = optimize_drawing(disc, place, start, o, accept);
     EXPECT_GT(iterates, 1);
     const double reached = measure_quality(disc, r.drawing.uv).l2_stretch;
     EXPECT_GE(reached, floor);
@@ -476,17 +476,17 @@ TEST(Optimizer, StarvationRoundsFeedTheStarvedFacesAndStayCertified) {
   const Drawing start = tutte_drawing(disc, place, TutteWeights::MeanValue);
   std::vector<Drawing> kept;
   OptimizeOptions o;
-  o.accept = [&](const Drawing& d) {
+  const AcceptDrawing accept = [&](const Drawing& d) {
     const bool ok = certify_drawing(disc, d, &place).bijective;
     if (ok) kept.push_back(d);
     return ok;
   };
-  const OptimizeResult plain = optimize_drawing(disc, place, start, o);
+  const OptimizeResult plain = optimize_drawing(disc, place, start, o, accept);
   const QualityReport before = measure_quality(disc, plain.drawing.uv);
   ASSERT_GT(before.starved_faces, 0u) << "the strip is meant to starve faces";
   EXPECT_EQ(plain.starved_rounds, 0) << "optimize_drawing runs no starvation rounds itself";
   kept.clear();
-  const OptimizeResult fed = feed_starved_faces(disc, place, plain.drawing, o);
+  const OptimizeResult fed = feed_starved_faces(disc, place, plain.drawing, o, accept);
   const QualityReport after = measure_quality(disc, fed.drawing.uv);
   EXPECT_EQ(after.starved_faces, 0u);
   EXPECT_GE(fed.starved_rounds, 1);
@@ -502,9 +502,9 @@ TEST(Optimizer, StarvationRoundsFeedTheStarvedFacesAndStayCertified) {
   EXPECT_TRUE(v.bijective) << v.why;
   OptimizeOptions none = o;
   none.max_iterations = 0;
-  EXPECT_NEAR(optimize_drawing(disc, place, fed.drawing, none).start_energy / fed.energy, 1.0, 1e-12);
+  EXPECT_NEAR(optimize_drawing(disc, place, fed.drawing, none, accept).start_energy / fed.energy, 1.0, 1e-12);
   // Without starved faces there is nothing to feed: the drawing comes back as it was.
-  const OptimizeResult again = feed_starved_faces(disc, place, fed.drawing, o);
+  const OptimizeResult again = feed_starved_faces(disc, place, fed.drawing, o, accept);
   EXPECT_EQ(again.iterations, 0);
   EXPECT_EQ(again.drawing.uv, fed.drawing.uv);
 }

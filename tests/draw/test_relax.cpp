@@ -22,9 +22,9 @@ TEST(Relax, EqualSpringsConvergeToTuttesDrawing) {
   o.max_sweeps = 200000;
   o.check_every = 1000;
   o.tolerance = 1e-14;
-  o.accept = [&](const Drawing& d) { return certify_drawing(disc, d, &p).bijective; };
+  const AcceptDrawing accept = [&](const Drawing& d) { return certify_drawing(disc, d, &p).bijective; };
   RelaxStats st;
-  const Drawing relaxed = uniform.relax(start, o, &st);
+  const Drawing relaxed = uniform.relax(start, o, accept, &st);
   EXPECT_TRUE(st.converged) << st.sweeps << " sweeps, last move " << st.last_move;
   double worst = 0;
   for (std::size_t v = 0; v < tutte.uv.size(); ++v)
@@ -42,9 +42,9 @@ TEST(Relax, ARefusedIterateIsNeverReturned) {
   o.check_every = 50;
   o.tolerance = -1;  // never converged: every 50th sweep is a checkpoint
   int offered = 0;
-  o.accept = [&](const Drawing&) { return ++offered, false; };
+  const AcceptDrawing accept = [&](const Drawing&) { return ++offered, false; };
   RelaxStats st;
-  const Drawing out = springs.relax(start, o, &st);
+  const Drawing out = springs.relax(start, o, accept, &st);
   EXPECT_EQ(out.uv, start.uv) << "with every checkpoint refused, the start comes back";
   EXPECT_EQ(st.rejected, st.checkpoints);
   EXPECT_EQ(offered, st.checkpoints);
@@ -57,7 +57,7 @@ TEST(Relax, RelaxedDrawingsOfGeneratedSurfacesCertify) {
     PlateOptions po;
     po.genus = genus;
     UnfoldOptions o;
-    o.drawing = DrawingMethod::Relax;
+    o.draw.method = DrawingMethod::Relax;
     UnfoldResult r = unfold(ClosedMesh::from(build_surface(generate_plate_surface(po))), o);
     EXPECT_TRUE(r.certificate.bijective);
     EXPECT_TRUE(r.certificate.placement_checked);

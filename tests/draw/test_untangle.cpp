@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdio>
 
 #include "cutfold/boundary/place_boundary.hpp"
 #include "cutfold/boundary/split_chords.hpp"
@@ -28,12 +29,14 @@ namespace {
 void expect_untangles(const Disc& disc, const BoundaryPlacement& place, const Drawing& tangled) {
   ASSERT_FALSE(certify_drawing(disc, tangled, &place).bijective) << "the start was meant to be tangled";
   UntangleOptions o;
-  o.accept = [&](const Drawing& d) { return certify_drawing(disc, d, &place).bijective; };
+  const AcceptDrawing accept = [&](const Drawing& d) { return certify_drawing(disc, d, &place).bijective; };
   std::vector<std::array<std::size_t, 3>> reported;  // round, steps, triangles not positive
-  o.progress = [&](int round, int steps, std::size_t bad) {
-    reported.push_back({static_cast<std::size_t>(round), static_cast<std::size_t>(steps), bad});
+  const Progress progress = [&](const std::string& line) {
+    std::size_t round = 0, steps = 0, bad = 0;
+    ASSERT_EQ(std::sscanf(line.c_str(), "round %zu, %zu Newton steps, %zu triangles", &round, &steps, &bad), 3) << line;
+    reported.push_back({round, steps, bad});
   };
-  UntangleResult r = untangle_drawing(disc, place, tangled, o);
+  UntangleResult r = untangle_drawing(disc, place, tangled, o, accept, progress);
   ASSERT_TRUE(r.untangled) << r.rounds << " rounds, " << r.steps << " steps";
   EXPECT_GT(r.start_nonpositive, 0u);
   // One report per round, in order, the last one with every triangle positive.
@@ -55,8 +58,8 @@ void expect_untangles(const Disc& disc, const BoundaryPlacement& place, const Dr
 UnfoldResult capsule_paper_tutte(TutteWeights weights) {
   UnfoldOptions uo;
   uo.cut.method = CutMethod::Paper;
-  uo.drawing = DrawingMethod::Tutte;
-  uo.weights = weights;
+  uo.draw.method = DrawingMethod::Tutte;
+  uo.draw.weights = weights;
   return unfold(ClosedMesh::from(build_surface(capsule_soup(20.0))), uo);
 }
 }  // namespace
@@ -92,7 +95,7 @@ TEST(Untangle, RefusesWithoutAJudge) {
   Disc disc = split_chords(opened_plate(0, 1, 5)).disc;
   BoundaryPlacement place = place_boundary(disc, BoundaryShape::Square);
   Drawing d = tutte_drawing(disc, place, TutteWeights::Uniform);
-  EXPECT_THROW(untangle_drawing(disc, place, d, UntangleOptions{}), InternalError);
+  EXPECT_THROW(untangle_drawing(disc, place, d, UntangleOptions{}, AcceptDrawing{}), InternalError);
 }
 
 TEST(Optimizer, ProgressiveReferencesRecoverFromFacesOf1e10TheirShare) {
@@ -106,12 +109,12 @@ TEST(Optimizer, ProgressiveReferencesRecoverFromFacesOf1e10TheirShare) {
   ASSERT_EQ(u.drawing.arithmetic, "double");
   std::vector<Drawing> kept;
   OptimizeOptions o;
-  o.accept = [&](const Drawing& d) {
+  const AcceptDrawing accept = [&](const Drawing& d) {
     const bool ok = certify_drawing(u.disc, d, &u.placement).bijective;
     if (ok) kept.push_back(d);
     return ok;
   };
-  OptimizeResult r = optimize_drawing(u.disc, u.placement, u.drawing, o);
+  OptimizeResult r = optimize_drawing(u.disc, u.placement, u.drawing, o, accept);
   EXPECT_GT(r.start_energy, 1e10);
   EXPECT_LT(r.energy, 100.0) << "from " << r.start_energy << " in " << r.iterations << " iterations";
   QualityReport q = measure_quality(u.disc, r.drawing.uv);
@@ -139,12 +142,12 @@ TEST(Untangle, PolishRoundsLowerTheStretchOfACertifiedDegenerateStart) {
   std::vector<Drawing> accepted;
   UntangleOptions o;
   o.polish_rounds = 5;
-  o.accept = [&](const Drawing& d) {
+  const AcceptDrawing accept = [&](const Drawing& d) {
     const bool ok = certify_drawing(u.disc, d, &u.placement).bijective;
     if (ok) accepted.push_back(d);
     return ok;
   };
-  UntangleResult r = untangle_drawing(u.disc, u.placement, u.drawing, o);
+  UntangleResult r = untangle_drawing(u.disc, u.placement, u.drawing, o, accept);
   ASSERT_TRUE(r.untangled);
   EXPECT_EQ(r.start_nonpositive, 0u);
   ASSERT_FALSE(accepted.empty());

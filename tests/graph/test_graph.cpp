@@ -7,7 +7,12 @@
 #include <random>
 #include <set>
 
+#include "cutfold/boundary/split_chords.hpp"
 #include "cutfold/graph/drawing_order.hpp"
+#include "cutfold/graph/embedding.hpp"
+#include "cutfold/graph/planarity.hpp"
+#include "cutfold/graph/skeleton.hpp"
+#include "cutfold/graph/triconnectivity.hpp"
 #include "cutfold/certify/straight_line.hpp"
 #include "cutfold/error.hpp"
 #include "cutfold/pipeline.hpp"

@@ -73,7 +73,7 @@ TEST(ComposedMap, AgainstAWarpedMetricTheDrawingApproachesTheInverseWarp) {
   o.slide_boundary = false;
   o.max_iterations = 50;
   int accepted = 0;
-  o.accept = [&](const Drawing& d) {
+  const AcceptDrawing accept = [&](const Drawing& d) {
     const bool ok = certify_drawing(disc, d, &placement).bijective;
     accepted += ok;
     return ok;
@@ -83,7 +83,7 @@ TEST(ComposedMap, AgainstAWarpedMetricTheDrawingApproachesTheInverseWarp) {
     ++calls;
     return metric_at_centroids(disc, d);
   };
-  const OptimizeResult r = optimize_against_metric(disc, placement, start, metric, o);
+  const OptimizeResult r = optimize_against_metric(disc, placement, start, metric, o, accept);
   ASSERT_GT(r.iterations, 0);
   EXPECT_LT(r.energy, r.start_energy);
   EXPECT_LT(r.energy, 4.005);  // near an isometry
@@ -105,7 +105,7 @@ TEST(ComposedMap, AgainstAWarpedMetricTheDrawingApproachesTheInverseWarp) {
   EXPECT_TRUE(v.bijective) << v.why;
   // With max_iterations 0 it only measures: the start, unchanged.
   o.max_iterations = 0;
-  const OptimizeResult measured = optimize_against_metric(disc, placement, start, metric, o);
+  const OptimizeResult measured = optimize_against_metric(disc, placement, start, metric, o, accept);
   EXPECT_EQ(measured.iterations, 0);
   EXPECT_EQ(measured.start_energy, r.start_energy);
   EXPECT_EQ(measured.drawing.uv, start.uv);

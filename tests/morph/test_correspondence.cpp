@@ -408,8 +408,8 @@ TEST(Morph, InMemoryOnOneOrTwoThreadsAndFittedOntoAsBox) {
   const ConnectedMesh b = load_connected_mesh(dir + "/sphere.off");
   MorphOptions o;
   o.frames = 3;
-  o.unfold.drawing = DrawingMethod::Tutte;
-  o.unfold.weights = TutteWeights::MeanValue;
+  o.unfold.draw.method = DrawingMethod::Tutte;
+  o.unfold.draw.weights = TutteWeights::MeanValue;
   o.align = Alignment::None;
   const MorphRun plain = make_morph(a, b, o);
   EXPECT_TRUE(plain.correspondence.holds);

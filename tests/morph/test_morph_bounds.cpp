@@ -67,8 +67,8 @@ TEST(MorphBounds, AMapBeyondTheOverlaysBitsIsRefusedUpFront) {
   const ConnectedMesh a = bipyramid(600), b = ConnectedMesh::from(build_surface(capsule_soup(3.0, 16)));
   MorphOptions o;
   o.frames = 2;
-  o.unfold.drawing = DrawingMethod::Tutte;
-  o.unfold.weights = TutteWeights::Uniform;
+  o.unfold.draw.method = DrawingMethod::Tutte;
+  o.unfold.draw.weights = TutteWeights::Uniform;
   o.seams = SeamMode::Independent;  // the paper's morph: each surface its own cut
   o.unfold.corners_for_chords = false;  // and its chords split (Figure 7), as the 512 bits were measured
   o.max_overlay_bits = 256;

@@ -198,8 +198,8 @@ TEST(SeamlessMorph, GeneratedSpheresWithRandomLandmarks) {
     o.frames = 3;
     o.threads = 1 + k % 2;
     if (k % 2 == 0) {
-      o.unfold.drawing = DrawingMethod::Tutte;
-      o.unfold.weights = TutteWeights::MeanValue;
+      o.unfold.draw.method = DrawingMethod::Tutte;
+      o.unfold.draw.weights = TutteWeights::MeanValue;
     }
     for (std::size_t i = 0; i < n; ++i) o.landmarks.pairs.push_back({pa[i], pb[i]});
     const MorphRun run = make_morph(a, b, o);
@@ -337,7 +337,7 @@ TEST(SeamlessMorph, TamperedSeamsAndLandmarksAreRefused) {
   const ConnectedMesh a = sphere_like(0), b = sphere_like(1);
   MorphOptions o;
   o.frames = 2;
-  o.unfold.drawing = DrawingMethod::Tutte;
+  o.unfold.draw.method = DrawingMethod::Tutte;
   const MorphRun run = make_morph(a, b, o);
   ASSERT_TRUE(run.seamless);
   Correspondence c = run.correspondence_file;
@@ -431,7 +431,7 @@ TEST(SeamlessMorph, IndependentSeamsKeepTheSeamedMorph) {
   MorphOptions o;
   o.frames = 2;
   o.seams = SeamMode::Independent;
-  o.unfold.drawing = DrawingMethod::Tutte;
+  o.unfold.draw.method = DrawingMethod::Tutte;
   const MorphRun run = make_morph(a, b, o);
   EXPECT_FALSE(run.seamless);
   EXPECT_TRUE(run.landmarks.empty());
@@ -451,7 +451,7 @@ TEST(SeamlessMorph, IndependentSeamsKeepTheSeamedMorph) {
   const ConnectedMesh t = mesh_of(generate_plate_surface(torus));
   MorphOptions c;
   c.frames = 2;
-  c.unfold.drawing = DrawingMethod::Tutte;
+  c.unfold.draw.method = DrawingMethod::Tutte;
   const MorphRun mixed = make_morph(a, t, c);
   EXPECT_FALSE(mixed.seamless);
   EXPECT_NE(mixed.seamed_because.find("genus-0"), std::string::npos) << mixed.seamed_because;
@@ -534,7 +534,7 @@ TEST(SeamlessMorph, GlbCarriesUvAndPassesTheKhronosValidator) {
   MorphOptions o;
   o.frames = 2;
   o.picture_size = 64;
-  o.unfold.drawing = DrawingMethod::Tutte;
+  o.unfold.draw.method = DrawingMethod::Tutte;
   const fs::path dir = fs::temp_directory_path() / "cutfold-seamless-glb";
   fs::remove_all(dir);
   const MorphRun run = morph(a, b, "s-e", dir.string(), o);
@@ -580,8 +580,8 @@ TEST(SeamlessMorph, EverySmallGenusZeroMeshOfTheDataSetOntoTheSphere) {
     MorphOptions o;
     o.frames = 2;
     o.threads = 1;
-    o.unfold.drawing = DrawingMethod::Tutte;
-    o.unfold.weights = TutteWeights::MeanValue;
+    o.unfold.draw.method = DrawingMethod::Tutte;
+    o.unfold.draw.weights = TutteWeights::MeanValue;
     const MorphRun run = make_morph(a, sphere, o);
     ++tried;
     if (!run.seamless) {

@@ -247,7 +247,7 @@ TEST(Overlay, MapsOfCgalMeshesOntoEachOther) {
   UnfoldResult torus = unfold(load_connected_mesh(dir + "/torus_quad.off"));
   UnfoldOptions paper;
   paper.cut.method = CutMethod::Paper;
-  paper.drawing = DrawingMethod::Tutte;
+  paper.draw.method = DrawingMethod::Tutte;
   UnfoldResult genus2 = unfold(load_connected_mesh(dir + "/elk.off"), paper);
   for (const UnfoldResult* u : {&sphere, &torus, &genus2}) ASSERT_TRUE(u->certificate.bijective);
   expect_overlay_invariants(sphere.disc, sphere.drawing, torus.disc, torus.drawing);
@@ -265,7 +265,7 @@ TEST(Overlay, MapsOfCgalMeshesOntoEachOther) {
 TEST(Overlay, ChibaDrawingsWithSliversAndCrossingsFarAlongTheirLines) {
   const std::string dir = CUTFOLD_DATA_DIR;
   UnfoldOptions chiba;
-  chiba.drawing = DrawingMethod::Chiba;
+  chiba.draw.method = DrawingMethod::Chiba;
   UnfoldResult elk = unfold(load_connected_mesh(dir + "/elk.off"), chiba);
   UnfoldResult sphere = unfold(load_connected_mesh(dir + "/sphere.off"), chiba);
   for (const UnfoldResult* u : {&elk, &sphere}) {
@@ -353,7 +353,7 @@ TEST(Morph, FramesRunFromAOntoBWithOneConnectivity) {
   // before any map is made or anything written.
   o.frames = 4;
   for (DrawingMethod m : {DrawingMethod::Fpp, DrawingMethod::Schnyder, DrawingMethod::WeightedSchnyder, DrawingMethod::Btt}) {
-    o.unfold.drawing = m;
+    o.unfold.draw.method = m;
     EXPECT_THROW(morph(a, b, "lattice", out.string(), o), Unsupported) << drawing_method_name(m);
     EXPECT_FALSE(std::filesystem::exists(out / "lattice.morph.json"));
   }

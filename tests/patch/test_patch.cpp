@@ -115,8 +115,8 @@ TEST(Locate, WorksOnTheBigFloatsOfALadderDrawing) {
   // locator reads the big floats, not their nearest doubles.
   UnfoldOptions paper;
   paper.cut.method = CutMethod::Paper;
-  paper.drawing = DrawingMethod::Tutte;
-  paper.weights = TutteWeights::Uniform;
+  paper.draw.method = DrawingMethod::Tutte;
+  paper.draw.weights = TutteWeights::Uniform;
   UnfoldResult u = unfold(load_connected_mesh(data("dino.off")), paper);
   ASSERT_TRUE(u.certificate.bijective);
   ASSERT_EQ(u.drawing.arithmetic, "bigfloat");
@@ -152,7 +152,7 @@ TEST(Patch, DrawingsOffTheSquareAreRefused) {
   PatchOptions o;
   o.grid = 8;
   for (DrawingMethod d : {DrawingMethod::Fpp, DrawingMethod::Schnyder, DrawingMethod::WeightedSchnyder, DrawingMethod::Btt}) {
-    o.unfold.drawing = d;
+    o.unfold.draw.method = d;
     EXPECT_THROW(patch(m, "cube", dir.string(), o), Unsupported) << drawing_method_name(d);
   }
   EXPECT_FALSE(fs::exists(dir / "cube.patch.json"));

@@ -4,6 +4,7 @@
 
 #include <filesystem>
 
+#include "disc_map.hpp"
 #include "cutfold/texture/texture.hpp"
 #include "cutfold/topology/topology.hpp"
 #include "generated.hpp"
@@ -49,6 +50,8 @@ TEST(Chain, DoubleTorusDefault) {
   UnfoldResult r = unfold(m);
   EXPECT_TRUE(r.certificate.bijective);
   EXPECT_EQ(r.certificate.arithmetic, "double");
+  const checker::Verdict v = checker::check_map(obj_map(r.disc, r.drawing));  // independent of the library
+  EXPECT_TRUE(v.bijective) << v.why;
 }
 
 // The augmentation's second thread only searches paths early: one thread
@@ -61,9 +64,9 @@ TEST(Chain, OneThreadOrTwoGiveTheSameMap) {
     p.resolution = 2;
     const ClosedMesh m = ClosedMesh::from(build_surface(generate_plate_surface(p)));
     UnfoldOptions one;
-    one.threads = 1;
+    one.draw.threads = 1;
     UnfoldOptions two;
-    two.threads = 2;
+    two.draw.threads = 2;
     const UnfoldResult a = unfold(m, one), b = unfold(m, two);
     EXPECT_GT(a.augmentation.size(), 0u);
     ASSERT_EQ(a.augmentation.size(), b.augmentation.size());

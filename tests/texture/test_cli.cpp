@@ -18,6 +18,8 @@
 #include <sstream>
 #include <vector>
 
+#include "independent_checker.hpp"
+
 namespace fs = std::filesystem;
 
 namespace {
@@ -38,6 +40,14 @@ fs::path temp(const std::string& name) {
   return fs::temp_directory_path() / ("cutfold-cli-" + std::to_string(::getpid()) + "-" + name);
 }
 void write(const fs::path& p, const std::string& text) { std::ofstream(p) << text; }
+// The independent checker's verdict on a written map (with its exact side
+// file when there is one), not the command's own word.
+void expect_checked(const fs::path& obj) {
+  const fs::path side = fs::path(obj).replace_extension(".exact-uv.txt");
+  const checker::Verdict v =
+      checker::check_map(checker::read_obj_map(obj.string(), fs::exists(side) ? side.string() : ""));
+  EXPECT_TRUE(v.bijective) << obj << ": " << v.why;
+}
 }  // namespace
 
 TEST(Cli, DefaultTextureRunsAndWritesEverything) {
@@ -50,6 +60,7 @@ TEST(Cli, DefaultTextureRunsAndWritesEverything) {
   std::ifstream j(dir / "double-torus.certificate.json");
   std::string text((std::istreambuf_iterator<char>(j)), {});
   EXPECT_NE(text.find("\"bijective\": true"), std::string::npos);
+  expect_checked(dir / "double-torus.obj");
   fs::remove_all(dir);
 }
 
@@ -255,7 +266,7 @@ TEST(Cli, TextureRefusesToOverwriteItsInput) {
 }
 
 TEST(Cli, EveryDrawingCertifiesThroughTheCommand) {
-  for (const char* drawing : {"tutte", "relax", "fpp", "schnyder", "weighted-schnyder", "optimized"}) {
+  for (const char* drawing : {"tutte", "chiba", "relax", "fpp", "schnyder", "weighted-schnyder", "btt", "optimized"}) {
     SCOPED_TRACE(drawing);
     fs::path dir = temp(std::string("drawing-") + drawing);
     CommandResult r = run(std::string("texture --drawing ") + drawing + " --out " + dir.string() + " --picture-size 64");
@@ -266,6 +277,7 @@ TEST(Cli, EveryDrawingCertifiesThroughTheCommand) {
     std::ifstream j(dir / "double-torus.certificate.json");
     std::string text((std::istreambuf_iterator<char>(j)), {});
     EXPECT_NE(text.find(std::string("\"kind\": \"") + drawing + "\""), std::string::npos) << "the certificate names the drawing";
+    expect_checked(dir / "double-torus.obj");
     fs::remove_all(dir);
   }
 }
@@ -558,6 +570,7 @@ TEST(Cli, BatchTexturesRecordCertificatesAndTimeouts) {
   EXPECT_TRUE(cube.at("certificate").at("bijective").get<bool>());
   EXPECT_EQ(cube.at("certificate").at("drawing"), "tutte/uniform");
   EXPECT_TRUE(fs::exists(fs::path(cube.at("outputs").get<std::string>()) / "cube.obj"));
+  expect_checked(fs::path(cube.at("outputs").get<std::string>()) / "cube.obj");
   EXPECT_EQ(by_file["bunny00.off"].at("status"), "timeout") << "bunny00 takes longer than half a second";
   fs::remove_all(dir);
   fs::remove(list);

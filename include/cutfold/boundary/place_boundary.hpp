@@ -5,11 +5,13 @@
 #include <string>
 #include <vector>
 
+#include "cutfold/core/names.hpp"
 #include "cutfold/cut/disc.hpp"
 
 namespace cutfold {
 
 enum class BoundaryShape { Square, Circle };
+const NameTable<BoundaryShape>& boundary_shape_names();  // "square", "circle"
 
 struct BoundaryPlacement {
   BoundaryShape shape = BoundaryShape::Square;

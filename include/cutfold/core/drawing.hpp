@@ -3,6 +3,7 @@
 #pragma once
 
 #include <array>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -21,5 +22,10 @@ struct Drawing {
   int bits = 53;                      // mantissa bits of the coordinates
   std::string method;                 // e.g. "tutte/uniform"
 };
+
+// The caller's exact certificate, as the optimizer, the untangler and the
+// relaxation consult it: true when the drawing is certified bijective. A
+// required parameter of each; they keep only drawings it accepts.
+using AcceptDrawing = std::function<bool(const Drawing&)>;
 
 }  // namespace cutfold

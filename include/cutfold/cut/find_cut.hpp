@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "cutfold/core/names.hpp"
 #include "cutfold/mesh/surface.hpp"
 
 namespace cutfold {
@@ -23,6 +24,7 @@ enum class CutMethod {
 };
 
 const char* cut_method_name(CutMethod m);
+const NameTable<CutMethod>& cut_method_names();  // "short-loops", "paper"
 
 struct CutGraph {
   // The boundary of the open disc S (all faces, and all edges not in the

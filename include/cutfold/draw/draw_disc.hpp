@@ -6,10 +6,14 @@
 #pragma once
 
 #include <functional>
+#include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "cutfold/boundary/place_boundary.hpp"
+#include "cutfold/core/names.hpp"
+#include "cutfold/core/progress.hpp"
 #include "cutfold/cut/disc.hpp"
 #include "cutfold/draw/btt.hpp"
 #include "cutfold/draw/chiba.hpp"
@@ -37,6 +41,24 @@ enum class RelaxStart {
   Chiba,  // the paper's suggestion: Chiba's drawing (its nearest doubles; Chiba's exact drawing if no iterate certifies)
   Tutte,  // the uniform Tutte drawing (with the precision ladder): closer to the springs' equilibrium
 };
+const NameTable<RelaxStart>& relax_start_names();  // "chiba", "tutte"
+
+// The drawing methods' registry: one entry per method, read by the
+// pipeline (which disc and placement a method needs), the CLI (its
+// --drawing choices and their help), the Python module (its `drawing=`
+// values) and the certificate (the method's name). A new method is an
+// entry here, its branch in draw_disc and its own files.
+struct DrawingMethodInfo {
+  DrawingMethod method;
+  const char* name;       // as the CLI, Python and the certificate spell it
+  const char* summary;    // one line, for help texts
+  bool uses_placement;    // drawn onto the boundary placement (else the method has a boundary of its own)
+  bool keeps_chords;      // may draw a disc with chords (Tutte-type drawings; Floater 2003); else chords are split
+  bool refines_disc;      // replaces the disc by a refinement (draw_disc's Disc& overload)
+};
+const std::vector<DrawingMethodInfo>& drawing_methods();  // in the CLI's order, the default first
+const DrawingMethodInfo& drawing_method_info(DrawingMethod m);
+std::optional<DrawingMethod> parse_drawing_method(std::string_view name);
 
 const char* drawing_method_name(DrawingMethod m);
 
@@ -68,9 +90,9 @@ struct DrawOptions {
   TutteWeights weights = TutteWeights::StretchOnce;
   int max_bits = 8192;     // the ladder's last refinement rung (bits of MPFR precision)
   bool exact_rung = true;  // after the refinement rungs: the exact rational solution (Dixon lifting)
-  OptimizeOptions optimize;  // Optimized: its `accept` is set by draw_disc (the judge)
+  OptimizeOptions optimize;  // Optimized: the optimizer's settings (the judge accepts its iterates)
   // Optimized: when no Tutte solve certifies in doubles, untangle_drawing
-  // on the doubles before the ladder (its `accept` is set by draw_disc).
+  // on the doubles before the ladder (the judge accepting).
   bool untangle = true;
   UntangleOptions untangling;
   // Optimized: when the optimizer ends above this symmetric Dirichlet
@@ -84,9 +106,8 @@ struct DrawOptions {
   double retry_energy = 50;
   double retry_start_energy = 1e6;
   int retry_polish_rounds = 10;
-  RelaxOptions relax;        // Relax: its `accept` is set by draw_disc (the judge)
+  RelaxOptions relax;        // Relax: the stopping rule (the judge accepts its checkpoints)
   RelaxStart relax_start = RelaxStart::Chiba;
-  std::function<void(const std::string&)> progress;  // one line per step; may be empty
   // 2: Optimized prepares the optimizer's system (prepare_optimizer) on a
   // second thread while the start is drawn; 1: one thread. The same map.
   int threads = 2;
@@ -129,15 +150,16 @@ struct DrawResult {
 // drawing's. Whatever the verdict, the caller must not hand out a drawing
 // the judge refused. Cost: the method's, plus one judge call per rung or
 // iterate.
+// `progress` hears one line per step ("drawing: ...").
 // Throws InternalError for Btt, which refines the disc: use the overload below.
 DrawResult draw_disc(const Disc& disc, const BoundaryPlacement& placement, const DrawOptions& options,
-                     const DrawingJudge& judge);
+                     const DrawingJudge& judge, const Progress& progress = {});
 
 // The same, and for Btt: btt_drawing, `disc` replaced by its refinement
 // (every bend a vertex) before the judge is called, so a judge that
 // refers to `disc` judges the drawing on the disc it belongs to; judged
 // once (proofs/btt_drawing.md).
 DrawResult draw_disc(Disc& disc, const BoundaryPlacement& placement, const DrawOptions& options,
-                     const DrawingJudge& judge);
+                     const DrawingJudge& judge, const Progress& progress = {});
 
 }  // namespace cutfold

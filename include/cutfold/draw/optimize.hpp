@@ -12,6 +12,7 @@
 #include "cutfold/boundary/place_boundary.hpp"
 #include "cutfold/cut/disc.hpp"
 #include "cutfold/core/drawing.hpp"
+#include "cutfold/core/progress.hpp"
 
 namespace cutfold {
 
@@ -74,11 +75,6 @@ struct OptimizeOptions {
   // subtrees of the elimination tree on two threads, then the rows above
   // them (the same factor bit for bit; docs/decisions.md); 1: one thread.
   int threads = 2;
-  // The exact certificate, supplied by the caller: an iterate is kept only
-  // when it says yes. Required.
-  std::function<bool(const Drawing&)> accept;
-  // Called after each kept iterate (iteration, energy); may be empty.
-  std::function<void(int, double)> progress;
 };
 
 struct OptimizeResult {
@@ -122,15 +118,17 @@ struct OptimizeResult {
 // another. Boundary: the placement's corners stay; with slide_boundary on a square
 // every other boundary vertex keeps its side's fixed coordinate exactly and
 // moves along the side (proofs/optimized_drawing.md: positive faces keep the
-// order). Every kept iterate has been accepted by options.accept on its own
+// order). Every kept iterate has been accepted by `accept` on its own
 // doubles, so the result is certified whatever the energy did.
-// Precondition: `start` is a double drawing of `disc` that options.accept
+// Precondition: `start` is a double drawing of `disc` that `accept`
 // accepts; throws InternalError otherwise. Faces of (almost) zero surface
 // area get an equilateral rest shape of 1e-6 of the mean face area.
-// Cost per iteration: one sparse Cholesky factorization of 2n x 2n (n
+// `progress` hears "iteration N, energy E, certified" after each kept
+// iterate. Cost per iteration: one sparse Cholesky factorization of 2n x 2n (n
 // interior vertices) and O(F) work.
 OptimizeResult optimize_drawing(const Disc& disc, const BoundaryPlacement& placement, const Drawing& start,
-                                const OptimizeOptions& options);
+                                const OptimizeOptions& options, const AcceptDrawing& accept,
+                                const Progress& progress = {});
 
 // What optimize_drawing sets up before its first iteration and what
 // depends on the disc and the placement alone, not on the start: the free
@@ -151,14 +149,15 @@ class OptimizerSystem {
   std::unique_ptr<Impl> impl_;
   friend OptimizerSystem prepare_optimizer(const Disc&, const BoundaryPlacement&, const OptimizeOptions&);
   friend OptimizeResult optimize_drawing(const Disc&, const BoundaryPlacement&, const Drawing&,
-                                         const OptimizeOptions&, OptimizerSystem);
+                                         const OptimizeOptions&, OptimizerSystem, const AcceptDrawing&,
+                                         const Progress&);
   friend OptimizeResult optimize_drawing(const Disc&, const BoundaryPlacement&, const Drawing&,
-                                         const OptimizeOptions&);
+                                         const OptimizeOptions&, const AcceptDrawing&, const Progress&);
   friend OptimizeResult feed_starved_faces(const Disc&, const BoundaryPlacement&, const Drawing&,
-                                           const OptimizeOptions&);
+                                           const OptimizeOptions&, const AcceptDrawing&, const Progress&);
   friend OptimizeResult optimize_against_metric(const Disc&, const BoundaryPlacement&, const Drawing&,
                                                 const std::function<std::vector<std::array<double, 3>>(const Drawing&)>&,
-                                                const OptimizeOptions&);
+                                                const OptimizeOptions&, const AcceptDrawing&, const Progress&);
 };
 
 // Reads options.slide_boundary, options.supernodal_unknowns and options.threads only.
@@ -171,7 +170,8 @@ OptimizerSystem prepare_optimizer(const Disc& disc, const BoundaryPlacement& pla
 // other overload prepares it first). The same iterates, bit for bit.
 // Throws InternalError when the system is of another disc or placement.
 OptimizeResult optimize_drawing(const Disc& disc, const BoundaryPlacement& placement, const Drawing& start,
-                                const OptimizeOptions& options, OptimizerSystem system);
+                                const OptimizeOptions& options, OptimizerSystem system,
+                                const AcceptDrawing& accept, const Progress& progress = {});
 
 // Starvation rounds from a certified, optimized drawing: while it has
 // starved faces (uv share below 1/100 of their surface share, what the
@@ -179,7 +179,7 @@ OptimizeResult optimize_drawing(const Disc& disc, const BoundaryPlacement& place
 // weight in the symmetric Dirichlet energy multiplied by
 // options.starved_boost, and projected Newton goes on from the drawing
 // (the same flip-free line search, every kept iterate accepted by
-// options.accept on its own doubles); a round is kept only when it leaves
+// `accept` on its own doubles); a round is kept only when it leaves
 // fewer starved faces, and at most options.starved_rounds run. The
 // weights only steer: the result is one of the certified iterates (the
 // start when no round helped), and its energy is the surface's own.
@@ -187,7 +187,8 @@ OptimizeResult optimize_drawing(const Disc& disc, const BoundaryPlacement& place
 // starved faces (proofs/optimized_drawing.md, section 8). Same
 // preconditions and errors as optimize_drawing.
 OptimizeResult feed_starved_faces(const Disc& disc, const BoundaryPlacement& placement, const Drawing& optimized,
-                                  const OptimizeOptions& options);
+                                  const OptimizeOptions& options, const AcceptDrawing& accept,
+                                  const Progress& progress = {});
 
 // Projected Newton, as optimize_drawing's last phase, on an energy whose
 // target is not the surface but another metric on the square, given per
@@ -204,7 +205,7 @@ OptimizeResult feed_starved_faces(const Disc& disc, const BoundaryPlacement& pla
 // metric fixed; the line search measures every trial with its own, so
 // each kept step lowers the energy as a function of the drawing alone.
 // The same flip-free line search, every kept iterate accepted by
-// options.accept, the lowest-energy one returned; no SLIM or progressive
+// `accept`, the lowest-energy one returned; no SLIM or progressive
 // phase, no starvation rounds. options.max_iterations bounds the Newton
 // steps (0: none, and start_energy is the start's). The boundary moves as
 // options.slide_boundary says. Throws InternalError when metric returns
@@ -213,7 +214,8 @@ OptimizeResult feed_starved_faces(const Disc& disc, const BoundaryPlacement& pla
 // of metric per trial.
 using MetricOfDrawing = std::function<std::vector<std::array<double, 3>>(const Drawing&)>;
 OptimizeResult optimize_against_metric(const Disc& disc, const BoundaryPlacement& placement, const Drawing& start,
-                                       const MetricOfDrawing& metric, const OptimizeOptions& options);
+                                       const MetricOfDrawing& metric, const OptimizeOptions& options,
+                                       const AcceptDrawing& accept, const Progress& progress = {});
 
 // One face's symmetric Dirichlet energy f(J) = |J|^2 (1 + 1 / det(J)^2)
 // at a 2x2 Jacobian J = {a, b, c, d} (row-major, det J > 0), its gradient

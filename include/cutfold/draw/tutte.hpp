@@ -8,6 +8,7 @@
 #include "cutfold/boundary/place_boundary.hpp"
 #include "cutfold/cut/disc.hpp"
 #include "cutfold/core/drawing.hpp"
+#include "cutfold/core/names.hpp"
 
 namespace cutfold {
 
@@ -20,6 +21,7 @@ enum class TutteWeights {
 };
 
 const char* weights_name(TutteWeights w);
+const NameTable<TutteWeights>& tutte_weights_names();  // "uniform", "length", "mean-value", "stretch", "stretch-once"
 
 struct TutteStats {
   std::size_t interior_vertices = 0;
@@ -79,7 +81,6 @@ struct RelaxOptions {
   int max_sweeps = 5000;     // Gauss-Seidel sweeps at most
   int check_every = 250;     // sweeps between certified checkpoints
   double tolerance = 1e-12;  // the stop: largest move in one sweep
-  std::function<bool(const Drawing&)> accept;  // required: the certificate
 };
 
 struct RelaxStats {
@@ -124,7 +125,8 @@ class TutteSolver {
   // fixed point is this system's solution, a Tutte drawing (Floater's
   // theorem); Gauss-Seidel converges to it because the matrix is an
   // irreducibly diagonally dominant M-matrix. Cost per sweep: O(nonzeros).
-  Drawing relax(const Drawing& start, const RelaxOptions& options, RelaxStats* stats = nullptr);
+  Drawing relax(const Drawing& start, const RelaxOptions& options, const AcceptDrawing& accept,
+                RelaxStats* stats = nullptr);
 
  private:
   struct Impl;

@@ -10,6 +10,7 @@
 #include "cutfold/boundary/place_boundary.hpp"
 #include "cutfold/cut/disc.hpp"
 #include "cutfold/core/drawing.hpp"
+#include "cutfold/core/progress.hpp"
 #include "cutfold/draw/optimize.hpp"
 
 namespace cutfold {
@@ -31,12 +32,6 @@ struct UntangleOptions {
   // minimizer a start for the optimizer when Tutte's drawing is too
   // degenerate for it (0: stop at the first accepted drawing).
   int polish_rounds = 0;
-  // The exact certificate, supplied by the caller: the result counts as
-  // untangled only when it says yes. Required.
-  std::function<bool(const Drawing&)> accept;
-  // Called after each round (round, Newton steps so far, triangles still
-  // not positive in doubles); may be empty.
-  std::function<void(int, int, std::size_t)> progress;
 };
 
 struct UntangleResult {
@@ -68,9 +63,11 @@ struct UntangleResult {
 // result a bijection (proofs/optimized_drawing.md). Precondition: `start` is
 // a double drawing of `disc` (InternalError otherwise). Cost: O(F) per
 // evaluation, at most max_rounds * max_steps * (a few) evaluations, one
-// certificate per round whose doubles are all positive.
+// certificate per round whose doubles are all positive. `progress` hears
+// "round R, S Newton steps, B triangles not yet positive" after each round.
 UntangleResult untangle_drawing(const Disc& disc, const BoundaryPlacement& placement, const Drawing& start,
-                                const UntangleOptions& options);
+                                const UntangleOptions& options, const AcceptDrawing& accept,
+                                const Progress& progress = {});
 
 // One face's regularized energy (|J|^2 + det(J)^2 + 1) / (2 chi(det J, eps))
 // at a 2x2 Jacobian J = {a, b, c, d} (row-major, any sign of det J), its

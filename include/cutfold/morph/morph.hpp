@@ -165,10 +165,10 @@ std::vector<std::string> morph_files(const std::string& name);
 // the writing times; `name` only names the pair in messages). Throws as
 // morph() does. Runs on two threads (options.threads): B is mapped while A
 // is, and the correspondence is checked while the frames are interpolated (each
-// options.unfold.progress line is prefixed "A: " or "B: " and the calls are
+// `progress` line of the two maps is prefixed "A: " or "B: " and the calls are
 // serialized).
 MorphRun make_morph(const ConnectedMesh& a, const ConnectedMesh& b, const MorphOptions& options = {},
-                    const std::string& name = "A-B");
+                    const std::string& name = "A-B", const Progress& progress = {});
 
 // make_morph, then writes in out_dir (together or not at all; the
 // pictures, the frame OBJs and the glb while the correspondence is checked
@@ -180,6 +180,6 @@ MorphRun make_morph(const ConnectedMesh& a, const ConnectedMesh& b, const MorphO
 // overlay's counts, bits and times). Throws NotCertified when a map is not
 // certified, Unsupported for fewer than 2 or more than 200 frames.
 MorphRun morph(const ConnectedMesh& a, const ConnectedMesh& b, const std::string& name, const std::string& out_dir,
-               const MorphOptions& options = {});
+               const MorphOptions& options = {}, const Progress& progress = {});
 
 }  // namespace cutfold

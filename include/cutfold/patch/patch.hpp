@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "cutfold/core/progress.hpp"
 #include "cutfold/io/output_set.hpp"
 #include "cutfold/locate/locate.hpp"
 #include "cutfold/pipeline.hpp"
@@ -38,7 +39,6 @@ struct PatchOptions {
   std::optional<PatchMove> move;                // also write the patch with this control point displaced
   UnfoldOptions unfold;                         // the map (drawing, cut, boundary)
   int picture_size = 500;                       // pixels per view in NAME.patch.png
-  double load_ms = 0;                           // reported in NAME.patch.json, measured by the caller
   OutputSetOptions output;
 };
 
@@ -149,7 +149,9 @@ std::vector<std::string> patch_files(const std::string& name);
 // NAME.patch.json's text; `name` only names the mesh in messages). Throws
 // as patch() does. Cost: unfold + O(N^2 x faces per cell + R^2 N) + the
 // Hausdorff sampling.
-PatchRun make_patch(const ConnectedMesh& mesh, const PatchOptions& options = {}, const std::string& name = "mesh");
+// `context`: the progress lines, and the load time NAME.patch.json reports.
+PatchRun make_patch(const ConnectedMesh& mesh, const PatchOptions& options = {}, const std::string& name = "mesh",
+                    const RunContext& context = {});
 
 // make_patch, then writes in out_dir
 // (all together or nothing, OutputSet): NAME.patch-net.obj (the control
@@ -160,6 +162,6 @@ PatchRun make_patch(const ConnectedMesh& mesh, const PatchOptions& options = {},
 // NotCertified when the map is not certified (nothing written), Unsupported
 // for a grid below 4 or a move outside the net.
 PatchRun patch(const ConnectedMesh& mesh, const std::string& name, const std::string& out_dir,
-               const PatchOptions& options = {});
+               const PatchOptions& options = {}, const RunContext& context = {});
 
 }  // namespace cutfold

@@ -4,6 +4,7 @@
 
 #include <string>
 
+#include "cutfold/core/progress.hpp"
 #include "cutfold/io/output_set.hpp"
 #include "cutfold/pipeline.hpp"
 
@@ -13,8 +14,6 @@ struct TextureOptions {
   UnfoldOptions unfold;     // boundary shape, weights, cut steps
   std::string image_path;   // PNG to map; empty: default_texture()
   int picture_size = 600;   // pixels per view in NAME.png
-  double load_ms = 0;       // reported in the certificate's timings, measured by the caller
-  std::string exact_uv_name;  // set by texture(): the side file's name
   OutputSetOptions output;    // extra inputs to protect, and the test hook; the mesh and image are always protected
 };
 
@@ -48,8 +47,9 @@ struct TextureRun {
 // (OutputSet). Throws IoError before any work when a target is the mesh or
 // the image, or is a folder; IoError on write failures, leaving the folder
 // as it was.
+// `context`: the progress lines, and the load time the certificate reports.
 TextureRun texture(const ConnectedMesh& mesh, const std::string& name, const std::string& out_dir,
-                   const TextureOptions& options = {});
+                   const TextureOptions& options = {}, const RunContext& context = {});
 
 // What NAME.certificate.json holds for this map (texture writes it; the
 // Python module returns it as a dict), without writing anything. Cost: O(F).

@@ -1,0 +1,139 @@
+#include "cutfold/augment/augment_cut.hpp"
+
+#include <algorithm>
+#include <future>
+#include <sstream>
+
+#include "cutfold/boundary/place_disc.hpp"
+#include "cutfold/quality/quality.hpp"
+
+namespace cutfold {
+namespace {
+
+// The augmentation's measure of a cut: its Tutte drawing's starved faces
+// (texture density 100x below average, the faces without positive area
+// among them), then its L2 stretch, which is infinite as soon as one face
+// is degenerate in doubles (smaller is better).
+struct CutScore {
+  std::size_t starved = 0, degenerate = 0;
+  double l2 = 0;
+  bool better_than(const CutScore& o, double margin) const {
+    if (static_cast<double>(starved) < static_cast<double>(o.starved) * (1 - margin)) return true;
+    if (starved > o.starved) return false;
+    return l2 < o.l2 * (1 - margin);
+  }
+};
+
+// Scores cuts one after another, carrying what the next needs: the paths
+// from each mesh vertex to the cut last scored, and the first disc's
+// elimination order.
+class CutScorer {
+ public:
+  CutScorer(const ConnectedMesh& mesh, const AugmentPlacement& placement, const AugmentOptions& options, int threads)
+      : mesh_(mesh), placement_(placement), options_(options), threads_(threads) {}
+
+  // The score of `cut`; with `worst`, per mesh vertex the largest stretch
+  // of its disc copies where it is an extremity as seen from the cut, -1
+  // elsewhere (and the paths to the cut are searched for the next round).
+  CutScore score(const CutGraph& cut, std::vector<double>* worst) {
+    // The paths to the cut (a Dijkstra over the mesh) do not depend on the
+    // drawing: on a second thread while the disc is opened and drawn.
+    std::future<PathsToCut> searched;
+    if (worst)
+      searched = std::async(threads_ > 1 ? std::launch::async : std::launch::deferred,
+                            [&] { return paths_to_cut(mesh_, cut); });
+    PlacedDisc pd = place_disc(mesh_, cut, placement_.shape, placement_.corners_for_chords,
+                               placement_.drawing_keeps_chords);
+    Drawing d = tutte_drawing(pd.disc, pd.placement, options_.weights, nullptr, &order_);
+    QualityReport q = measure_quality(pd.disc, d.uv);
+    if (worst) {
+      worst_stretch(pd.disc, d, *worst);
+      paths_ = searched.get();
+      keep_extremities(*worst);
+    }
+    return CutScore{q.starved_faces, q.degenerate_faces, q.l2_stretch};
+  }
+  PathsToCut& paths() { return paths_; }
+
+ private:
+  // Per mesh vertex off the cut: the largest stretch of its disc copies.
+  void worst_stretch(const Disc& disc, const Drawing& d, std::vector<double>& worst) const {
+    const auto& dd = disc.data();
+    std::vector<double> vs = vertex_stretch(disc, d.uv);
+    worst.assign(mesh_.mesh().number_of_vertices(), 0.0);
+    for (std::size_t v = 0; v < vs.size(); ++v) {
+      const auto p = dd.surface_vertex[v];
+      if (p < dd.mesh_vertices) worst[p] = std::max(worst[p], vs[v]);
+    }
+  }
+  // Candidates are the surface's extremities as seen from the cut: the
+  // local maxima of the distance to it (a slit's tip, where Tutte's
+  // drawing is also squeezed, is never one).
+  void keep_extremities(std::vector<double>& worst) const {
+    const std::vector<double>& dist = paths_.distance;
+    const SurfaceMesh& m = mesh_.mesh();
+    for (auto v : m.vertices()) {
+      bool peak = dist[v.idx()] > 0;
+      for (auto h : CGAL::halfedges_around_target(v, m)) peak = peak && dist[m.source(h).idx()] <= dist[v.idx()];
+      if (!peak) worst[v.idx()] = -1;
+    }
+  }
+
+  const ConnectedMesh& mesh_;
+  AugmentPlacement placement_;
+  const AugmentOptions& options_;
+  int threads_;
+  PathsToCut paths_;  // from each mesh vertex to the cut last scored
+  TutteOrder order_;  // the first disc's elimination order, carried to the others
+};
+
+// The candidate of worst stretch; stretches beyond kHopeless (infinite
+// ones included, where doubles lost a face) tie, and the farthest from the
+// cut among them goes first.
+std::uint32_t worst_candidate(const std::vector<double>& worst, const PathsToCut& paths) {
+  constexpr double kHopeless = 1e3;
+  auto key = [&](std::uint32_t v) { return std::pair{std::min(worst[v], kHopeless), paths.distance[v]}; };
+  std::uint32_t from = 0;
+  for (std::uint32_t v = 1; v < worst.size(); ++v)
+    if (key(v) > key(from)) from = v;
+  return from;
+}
+}  // namespace
+
+CutGraph augment_cut(const ConnectedMesh& mesh, CutGraph cut, const AugmentPlacement& placement,
+                     const AugmentOptions& o, int threads, std::vector<AugmentRound>& rounds,
+                     const Progress& progress) {
+  CutScorer scorer(mesh, placement, o, threads);
+  std::vector<double> worst;
+  CutScore best = scorer.score(cut, &worst), last = best;
+  CutGraph best_cut = cut;
+  int since_best = 0;
+  for (int round = 0; round < o.max_paths && since_best < std::max(1, o.patience); ++round) {
+    const std::uint32_t from = worst_candidate(worst, scorer.paths());
+    if (worst.empty() || !(worst[from] > 0)) break;
+    cut = extend_cut(mesh, cut, from, &scorer.paths());
+    last = scorer.score(cut, &worst);
+    AugmentRound r{static_cast<std::uint32_t>(mesh.surface().input_vertex()[from]), cut.final_cut.edges,
+                   cut.final_cut.length, last.l2, last.degenerate, last.better_than(best, o.margin), last.starved};
+    if (r.kept) {
+      // Paths tried since the best cut, and this one, are kept with it.
+      for (std::size_t k = rounds.size() - static_cast<std::size_t>(since_best); k < rounds.size(); ++k)
+        rounds[k].kept = true;
+      best = last;
+      best_cut = cut;
+      since_best = 0;
+    } else {
+      ++since_best;
+    }
+    rounds.push_back(r);
+    if (progress) {
+      std::ostringstream s;
+      s << "cut: path " << round + 1 << " from vertex " << r.from_vertex << ", Tutte: " << last.starved
+        << " starved faces, L2 " << last.l2 << (r.kept ? " (gain)" : " (no gain)");
+      progress(s.str());
+    }
+  }
+  return best_cut;
+}
+
+}  // namespace cutfold
