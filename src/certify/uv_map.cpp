@@ -22,6 +22,7 @@
 #include <set>
 #include <unordered_map>
 
+#include "cutfold/core/union_find.hpp"
 #include "cutfold/error.hpp"
 #include "cutfold/exact/exact_points.hpp"
 
@@ -171,14 +172,97 @@ double overlap_area(std::array<std::array<double, 2>, 3> a, std::array<std::arra
   return std::max(0.0, area / 2);
 }
 
-UvMapVerdict run(const UvMap& m, const ExactPoints& nums, const std::vector<std::array<double, 2>>& box_uv,
-                 bool widen, std::size_t pair_cap) {
-  Geometry geo{nums};
-  UvMapVerdict r;
-  const std::size_t P = m.polygon_count();
+// One certify_uv_map call, as its phases: the polygons split into
+// triangles, the shared-uv conflicts, the charts over uv edges and their
+// topology, the faces at fault, the pairs of polygons whose closed images
+// meet, each chart's boundary simplicity. Each phase reads what the ones
+// before it left in the members.
+class UvMapCertifier {
+ public:
+  UvMapCertifier(const UvMap& m, const ExactPoints& nums, const std::vector<std::array<double, 2>>& box_uv, bool widen,
+                 std::size_t pair_cap)
+      : m_(m), nums_(nums), geo_{nums}, box_uv_(box_uv), widen_(widen), pair_cap_(pair_cap) {}
 
-  // Triangles.
-  std::vector<char> polygon_bad(P, 0);
+  UvMapVerdict run() {
+    triangulate();
+    count_shared_uv_conflicts();
+    index_edges();
+    find_charts();
+    measure_charts();
+    mark_faulty_faces();
+    find_pairs_at_fault();
+    check_chart_boundaries();
+    r_.injective = r_.zero_area == 0 && r_.not_simple_polygons == 0 && r_.overlapping_pairs == 0 &&
+                   r_.touching_pairs == 0 && r_.shared_uv_conflicts == 0;
+    return std::move(r_);
+  }
+
+ private:
+  // A use of a uv edge by a triangle; the table of all uses, sorted by
+  // edge, holds every edge's uses as one run.
+  struct EdgeUse {
+    std::uint32_t a, b, f;
+  };
+  struct PairState {
+    bool overlap = false, only_same_point = true;
+  };
+
+  void triangulate();
+  void count_shared_uv_conflicts();
+  void index_edges();
+  void find_charts();
+  void measure_charts();
+  void mark_faulty_faces();
+  void find_pairs_at_fault();
+  void record_pairs(const std::unordered_map<std::uint64_t, PairState>& pairs,
+                    std::map<std::pair<std::uint32_t, std::uint32_t>, ChartOverlap>& chart_pairs);
+  void check_chart_boundaries();
+
+  // fn(edge, first use, uses) for every edge, in (a, b) order.
+  template <class Fn>
+  void for_each_edge(Fn fn) const {
+    for (std::size_t i = 0, j; i < uses_.size(); i = j) {
+      for (j = i + 1; j < uses_.size() && uses_[j].a == uses_[i].a && uses_[j].b == uses_[i].b; ++j) {
+      }
+      fn(std::pair<std::uint32_t, std::uint32_t>{uses_[i].a, uses_[i].b}, &uses_[i], j - i);
+    }
+  }
+  Box make_box(const Tri& t, std::size_t info) const;
+  // Closed images of triangles f and g meet beyond the hull of their shared
+  // corners; `same` decides which corners count as shared.
+  template <class Same>
+  bool meet(std::uint32_t f, std::uint32_t g, Same same) const;
+  std::array<std::array<double, 2>, 3> ccw(std::uint32_t f) const {
+    const auto& TU = r_.triangle_uv;
+    std::array<std::array<double, 2>, 3> t{box_uv_[TU[f][0]], box_uv_[TU[f][1]], box_uv_[TU[f][2]]};
+    if (sign_[f] < 0) std::swap(t[1], t[2]);
+    return t;
+  }
+
+  const UvMap& m_;
+  const ExactPoints& nums_;
+  Geometry geo_;
+  const std::vector<std::array<double, 2>>& box_uv_;
+  const bool widen_;
+  const std::size_t pair_cap_;
+  UvMapVerdict r_;
+  std::vector<char> polygon_bad_;          // per polygon
+  std::vector<int> sign_;                  // per triangle: its orientation
+  std::vector<EdgeUse> uses_;              // sorted by edge
+  std::vector<std::uint32_t> chart_of_tri_;
+  std::vector<long> positive_, negative_;  // per chart: its triangles of each orientation
+  std::vector<std::vector<std::pair<std::uint32_t, std::uint32_t>>> boundary_of_;  // per chart: its boundary edges
+};
+
+// The polygons as triangles: simple uv polygons by ear clipping on the
+// exact uv, others by a fan (and marked bad); each triangle's orientation.
+void UvMapCertifier::triangulate() {
+  UvMapVerdict& r = r_;
+  const UvMap& m = m_;
+  const Geometry& geo = geo_;
+  const std::size_t P = m.polygon_count();
+  std::vector<char>& polygon_bad = polygon_bad_;
+  polygon_bad.assign(P, 0);
   std::vector<std::uint32_t> cvt, cv;
   std::vector<std::array<std::size_t, 3>> ears;
   for (std::size_t p = 0; p < P; ++p) {
@@ -208,86 +292,90 @@ UvMapVerdict run(const UvMap& m, const ExactPoints& nums, const std::vector<std:
     }
   }
   const auto& TU = r.triangle_uv;
-  const auto& TV = r.triangle_v;
-  const std::size_t F = TU.size();
-  std::vector<int> sign(F);
-  for (std::size_t f = 0; f < F; ++f) sign[f] = nums.orient(TU[f][0], TU[f][1], TU[f][2]);
+  sign_.resize(TU.size());
+  for (std::size_t f = 0; f < TU.size(); ++f) sign_[f] = nums_.orient(TU[f][0], TU[f][1], TU[f][2]);
+}
 
-  // vt used with two different v, counted once per vt.
-  {
-    std::vector<std::uint32_t> v_of(m.uv.size(), UINT32_MAX);
-    std::vector<char> conflict(m.uv.size(), 0);
-    for (std::size_t f = 0; f < F; ++f)
-      for (int k = 0; k < 3; ++k) {
-        auto t = TU[f][k], v = TV[f][k];
-        if (v_of[t] == UINT32_MAX) v_of[t] = v;
-        else if (v_of[t] != v && !conflict[t]) conflict[t] = 1, ++r.shared_uv_conflicts;
-      }
-  }
-  // Charts over uv edges.
-  std::vector<std::uint32_t> parent(F);
-  std::iota(parent.begin(), parent.end(), 0u);
-  auto find = [&](std::uint32_t x) {
-    while (parent[x] != x) x = parent[x] = parent[parent[x]];
-    return x;
-  };
-  // Every uv edge's uses (its triangles, in triangle order), as runs of
-  // one sorted table: 12 bytes a use where a map of vectors took about 30
-  // times that (3M edges of one-triangle charts: 0.3 GB).
-  struct EdgeUse {
-    std::uint32_t a, b, f;
-  };
-  std::vector<EdgeUse> uses;
-  uses.reserve(3 * F);
+// vt used with two different v, counted once per vt.
+void UvMapCertifier::count_shared_uv_conflicts() {
+  const auto& TU = r_.triangle_uv;
+  const auto& TV = r_.triangle_v;
+  std::vector<std::uint32_t> v_of(m_.uv.size(), UINT32_MAX);
+  std::vector<char> conflict(m_.uv.size(), 0);
+  for (std::size_t f = 0; f < TU.size(); ++f)
+    for (int k = 0; k < 3; ++k) {
+      auto t = TU[f][k], v = TV[f][k];
+      if (v_of[t] == UINT32_MAX) v_of[t] = v;
+      else if (v_of[t] != v && !conflict[t]) conflict[t] = 1, ++r_.shared_uv_conflicts;
+    }
+}
+
+// Every uv edge's uses (its triangles, in triangle order), as runs of one
+// sorted table: 12 bytes a use where a map of vectors took about 30 times
+// that (3M edges of one-triangle charts: 0.3 GB).
+void UvMapCertifier::index_edges() {
+  const auto& TU = r_.triangle_uv;
+  const std::size_t F = TU.size();
+  uses_.reserve(3 * F);
   for (std::uint32_t f = 0; f < F; ++f)
     for (int k = 0; k < 3; ++k) {
       const auto a = TU[f][k], b = TU[f][(k + 1) % 3];
-      uses.push_back({std::min(a, b), std::max(a, b), f});
+      uses_.push_back({std::min(a, b), std::max(a, b), f});
     }
-  std::stable_sort(uses.begin(), uses.end(),
+  std::stable_sort(uses_.begin(), uses_.end(),
                    [](const EdgeUse& x, const EdgeUse& y) { return x.a != y.a ? x.a < y.a : x.b < y.b; });
-  // fn(edge, first use, uses) for every edge, in (a, b) order.
-  auto for_each_edge = [&](auto fn) {
-    for (std::size_t i = 0, j; i < uses.size(); i = j) {
-      for (j = i + 1; j < uses.size() && uses[j].a == uses[i].a && uses[j].b == uses[i].b; ++j) {
-      }
-      fn(std::pair<std::uint32_t, std::uint32_t>{uses[i].a, uses[i].b}, &uses[i], j - i);
-    }
-  };
+}
+
+// Charts: triangles joined across uv edges, numbered in the order of their
+// first triangle; per chart its faces, orientations, area and uv vertices.
+void UvMapCertifier::find_charts() {
+  UvMapVerdict& r = r_;
+  const auto& TU = r.triangle_uv;
+  const std::size_t F = TU.size(), P = m_.polygon_count();
+  UnionFind joined(F);
   for_each_edge([&](auto, const EdgeUse* u, std::size_t n) {
-    for (std::size_t i = 1; i < n; ++i) parent[find(u[i].f)] = find(u[0].f);
+    for (std::size_t i = 1; i < n; ++i) joined.unite(u[i].f, u[0].f);
   });
-  // Charts numbered in the order of their first triangle.
-  std::vector<std::uint32_t> chart_of_root(F, UINT32_MAX), chart_of_tri(F);
+  std::vector<std::uint32_t> chart_of_root(F, UINT32_MAX);
+  chart_of_tri_.resize(F);
   std::uint32_t charts = 0;
   for (std::uint32_t f = 0; f < F; ++f) {
-    std::uint32_t& id = chart_of_root[find(f)];
+    std::uint32_t& id = chart_of_root[joined.find(f)];
     if (id == UINT32_MAX) id = charts++;
-    chart_of_tri[f] = id;
+    chart_of_tri_[f] = id;
   }
   r.chart_of_face.assign(P, 0);
-  for (std::uint32_t f = 0; f < F; ++f) r.chart_of_face[r.triangle_polygon[f]] = chart_of_tri[f];
+  for (std::uint32_t f = 0; f < F; ++f) r.chart_of_face[r.triangle_polygon[f]] = chart_of_tri_[f];
   r.charts.resize(charts);
-  std::vector<long> positive(r.charts.size(), 0), negative(r.charts.size(), 0);
+}
+
+// Per chart: orientation, flipped and zero-area triangles, uv area, Euler
+// characteristic, boundary loops, whether it is a disc.
+void UvMapCertifier::measure_charts() {
+  UvMapVerdict& r = r_;
+  const auto& TU = r.triangle_uv;
+  const std::size_t F = TU.size(), P = m_.polygon_count();
+  positive_.assign(r.charts.size(), 0);
+  negative_.assign(r.charts.size(), 0);
   std::vector<std::vector<std::uint32_t>> chart_vts(r.charts.size());
   for (std::size_t p = 0; p < P; ++p) ++r.charts[r.chart_of_face[p]].faces;
   for (std::uint32_t f = 0; f < F; ++f) {
-    auto c = chart_of_tri[f];
-    if (sign[f] > 0) ++positive[c];
-    else if (sign[f] < 0) ++negative[c];
+    auto c = chart_of_tri_[f];
+    if (sign_[f] > 0) ++positive_[c];
+    else if (sign_[f] < 0) ++negative_[c];
     else ++r.charts[c].zero_area;
-    const auto &a = box_uv[TU[f][0]], &b = box_uv[TU[f][1]], &d = box_uv[TU[f][2]];
+    const auto &a = box_uv_[TU[f][0]], &b = box_uv_[TU[f][1]], &d = box_uv_[TU[f][2]];
     r.charts[c].area += std::fabs((b[0] - a[0]) * (d[1] - a[1]) - (d[0] - a[0]) * (b[1] - a[1])) / 2;
     for (auto t : TU[f]) chart_vts[c].push_back(t);
   }
   std::vector<long> edges_of(r.charts.size(), 0);
-  std::vector<std::vector<std::pair<std::uint32_t, std::uint32_t>>> boundary_of(r.charts.size());
+  boundary_of_.assign(r.charts.size(), {});
   std::vector<char> nonmanifold(r.charts.size(), 0);
   for_each_edge([&](const std::pair<std::uint32_t, std::uint32_t>& e, const EdgeUse* u, std::size_t n) {
-    auto c = chart_of_tri[u[0].f];
+    auto c = chart_of_tri_[u[0].f];
     ++edges_of[c];
     if (n > 2) nonmanifold[c] = 1;
-    if (n == 1) boundary_of[c].push_back(e);
+    if (n == 1) boundary_of_[c].push_back(e);
   });
   for (std::size_t c = 0; c < r.charts.size(); ++c) {
     auto& ch = r.charts[c];
@@ -295,12 +383,13 @@ UvMapVerdict run(const UvMap& m, const ExactPoints& nums, const std::vector<std:
     std::sort(vts.begin(), vts.end());
     vts.erase(std::unique(vts.begin(), vts.end()), vts.end());
     ch.uv_vertices = vts.size();
-    ch.counter_clockwise = positive[c] >= negative[c];
-    ch.flipped = static_cast<std::size_t>(ch.counter_clockwise ? negative[c] : positive[c]);
+    ch.counter_clockwise = positive_[c] >= negative_[c];
+    ch.flipped = static_cast<std::size_t>(ch.counter_clockwise ? negative_[c] : positive_[c]);
     // Diagonals add as many edges as triangles: the polygons' V - E + F.
-    long triangles = positive[c] + negative[c] + static_cast<long>(ch.zero_area);
+    long triangles = positive_[c] + negative_[c] + static_cast<long>(ch.zero_area);
     ch.euler_characteristic = static_cast<long>(vts.size()) - edges_of[c] + triangles;
-    // Boundary loops: components of the boundary edges' graph.
+    // Boundary loops: components of the boundary edges' graph (its vertices
+    // are sparse among the vt: a map, not a dense forest).
     std::map<std::uint32_t, std::uint32_t> up;
     auto f2 = [&](std::uint32_t x) {
       up.try_emplace(x, x);
@@ -308,7 +397,7 @@ UvMapVerdict run(const UvMap& m, const ExactPoints& nums, const std::vector<std:
       return x;
     };
     std::map<std::uint32_t, int> degree;
-    for (auto [a, b] : boundary_of[c]) {
+    for (auto [a, b] : boundary_of_[c]) {
       up[f2(a)] = f2(b);
       ++degree[a];
       ++degree[b];
@@ -321,119 +410,138 @@ UvMapVerdict run(const UvMap& m, const ExactPoints& nums, const std::vector<std:
     }
     ch.boundary_loops = roots.size();
     ch.is_disc = !nonmanifold[c] && simple_loops && ch.boundary_loops == 1 && ch.euler_characteristic == 1;
-    ch.boundary_simple = true;  // refined below
+    ch.boundary_simple = true;  // refined by check_chart_boundaries
     r.zero_area += ch.zero_area;
     r.flipped += ch.flipped;
   }
+}
+
+// Faces at fault on their own: not simple, or with a triangle of zero area
+// or against its chart's orientation.
+void UvMapCertifier::mark_faulty_faces() {
+  UvMapVerdict& r = r_;
+  const std::size_t F = r.triangle_uv.size(), P = m_.polygon_count();
   for (std::uint32_t f = 0; f < F; ++f) {
-    const auto& ch = r.charts[chart_of_tri[f]];
-    if (sign[f] == 0 || (sign[f] > 0) != ch.counter_clockwise) polygon_bad[r.triangle_polygon[f]] = 1;
+    const auto& ch = r.charts[chart_of_tri_[f]];
+    if (sign_[f] == 0 || (sign_[f] > 0) != ch.counter_clockwise) polygon_bad_[r.triangle_polygon[f]] = 1;
   }
   r.face_faults.assign(P, 0);
   for (std::uint32_t p = 0; p < P; ++p)
-    if (polygon_bad[p]) {
+    if (polygon_bad_[p]) {
       r.face_faults[p] |= UvMapVerdict::kFaceBad;
       if (r.bad_faces.size() < 64) r.bad_faces.push_back(p);
     }
+}
 
-  // Pairs of triangles of different polygons.
-  auto make_box = [&](const Tri& t, std::size_t info) {
-    double lo[2] = {INFINITY, INFINITY}, hi[2] = {-INFINITY, -INFINITY};
-    for (auto v : t)
-      for (int k = 0; k < 2; ++k) {
-        double x = box_uv[v][k];
-        double a = x, b = x;
-        for (int w = 0; widen && w < 2; ++w) {
-          a = std::nextafter(a, -INFINITY);
-          b = std::nextafter(b, INFINITY);
-        }
-        lo[k] = std::min(lo[k], a);
-        hi[k] = std::max(hi[k], b);
+// A triangle's uv box, widened by two ulps when the box coordinates only
+// approximate the exact ones.
+Box UvMapCertifier::make_box(const Tri& t, std::size_t info) const {
+  double lo[2] = {INFINITY, INFINITY}, hi[2] = {-INFINITY, -INFINITY};
+  for (auto v : t)
+    for (int k = 0; k < 2; ++k) {
+      double x = box_uv_[v][k];
+      double a = x, b = x;
+      for (int w = 0; widen_ && w < 2; ++w) {
+        a = std::nextafter(a, -INFINITY);
+        b = std::nextafter(b, INFINITY);
       }
-    return Box(lo, hi, info);
-  };
+      lo[k] = std::min(lo[k], a);
+      hi[k] = std::max(hi[k], b);
+    }
+  return Box(lo, hi, info);
+}
+
+template <class Same>
+bool UvMapCertifier::meet(std::uint32_t f, std::uint32_t g, Same same) const {
+  const auto& TU = r_.triangle_uv;
+  const auto& TV = r_.triangle_v;
+  const Geometry& geo = geo_;
+  const auto &T = TU[f], &U = TU[g];
+  std::array<int, 3> shared{-1, -1, -1};  // shared[i] = corner of U equal to corner i of T, or -1
+  std::array<char, 3> u_shared{0, 0, 0};
+  int count = 0;
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j)
+      if (shared[i] < 0 && !u_shared[j] && same(TV[f][i], TV[g][j]) && (T[i] == U[j] || geo.equal(T[i], U[j]))) {
+        shared[i] = j;
+        u_shared[j] = 1;
+        ++count;
+      }
+  if (count == 3) return true;  // one triangle drawn twice
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) {
+      int i2 = (i + 1) % 3, j2 = (j + 1) % 3;
+      bool s_ii = shared[i] == j || shared[i] == j2, s_i2 = shared[i2] == j || shared[i2] == j2;
+      if (s_ii && s_i2) continue;  // the shared edge itself
+      if (s_ii || s_i2) {
+        // one common end: they may meet only there
+        int ti = s_ii ? i : i2, to = s_ii ? i2 : i;
+        int uj = shared[ti], uo = uj == j ? j2 : j;
+        if (geo.overlap_from(T[ti], T[to], U[uo])) return true;
+        continue;
+      }
+      if (geo.segments_meet(T[i], T[i2], U[j], U[j2])) return true;
+    }
+  for (int i = 0; i < 3; ++i)
+    if (shared[i] < 0 && geo.in_closed_triangle(U, T[i])) return true;
+  for (int j = 0; j < 3; ++j)
+    if (!u_shared[j] && geo.in_closed_triangle(T, U[j])) return true;
+  return false;
+}
+
+// Pairs of triangles of different polygons whose closed images meet beyond
+// their shared corners: overlapping (interiors meet) or touching.
+// Output-sensitive: the search ends once pair_cap polygon pairs are at
+// fault (the verdict needs one; the counts are then lower bounds).
+void UvMapCertifier::find_pairs_at_fault() {
+  UvMapVerdict& r = r_;
+  const auto& TU = r.triangle_uv;
+  const std::size_t F = TU.size();
   std::vector<Box> boxes;
   boxes.reserve(F);
   for (std::size_t f = 0; f < F; ++f)
-    if (sign[f] != 0) boxes.push_back(make_box(TU[f], f));
-  // Closed images of triangles f and g meet beyond the hull of their shared
-  // corners; `same` decides which corners count as shared.
-  auto meet = [&](std::uint32_t f, std::uint32_t g, auto same) {
-    const auto &T = TU[f], &U = TU[g];
-    std::array<int, 3> shared{-1, -1, -1};  // shared[i] = corner of U equal to corner i of T, or -1
-    std::array<char, 3> u_shared{0, 0, 0};
-    int count = 0;
-    for (int i = 0; i < 3; ++i)
-      for (int j = 0; j < 3; ++j)
-        if (shared[i] < 0 && !u_shared[j] && same(TV[f][i], TV[g][j]) && (T[i] == U[j] || geo.equal(T[i], U[j]))) {
-          shared[i] = j;
-          u_shared[j] = 1;
-          ++count;
-        }
-    if (count == 3) return true;  // one triangle drawn twice
-    for (int i = 0; i < 3; ++i)
-      for (int j = 0; j < 3; ++j) {
-        int i2 = (i + 1) % 3, j2 = (j + 1) % 3;
-        bool s_ii = shared[i] == j || shared[i] == j2, s_i2 = shared[i2] == j || shared[i2] == j2;
-        if (s_ii && s_i2) continue;  // the shared edge itself
-        if (s_ii || s_i2) {
-          // one common end: they may meet only there
-          int ti = s_ii ? i : i2, to = s_ii ? i2 : i;
-          int uj = shared[ti], uo = uj == j ? j2 : j;
-          if (geo.overlap_from(T[ti], T[to], U[uo])) return true;
-          continue;
-        }
-        if (geo.segments_meet(T[i], T[i2], U[j], U[j2])) return true;
-      }
-    for (int i = 0; i < 3; ++i)
-      if (shared[i] < 0 && geo.in_closed_triangle(U, T[i])) return true;
-    for (int j = 0; j < 3; ++j)
-      if (!u_shared[j] && geo.in_closed_triangle(T, U[j])) return true;
-    return false;
-  };
+    if (sign_[f] != 0) boxes.push_back(make_box(TU[f], f));
   auto same_v = [](std::uint32_t a, std::uint32_t b) { return a == b; };
-  auto same_point = [&](std::uint32_t a, std::uint32_t b) { return a == b || m.positions[a] == m.positions[b]; };
-  struct PairState {
-    bool overlap = false, only_same_point = true;
-  };
+  auto same_point = [&](std::uint32_t a, std::uint32_t b) { return a == b || m_.positions[a] == m_.positions[b]; };
   std::unordered_map<std::uint64_t, PairState> pairs;
   std::map<std::pair<std::uint32_t, std::uint32_t>, ChartOverlap> chart_pairs;
-  auto ccw = [&](std::uint32_t f) {
-    std::array<std::array<double, 2>, 3> t{box_uv[TU[f][0]], box_uv[TU[f][1]], box_uv[TU[f][2]]};
-    if (sign[f] < 0) std::swap(t[1], t[2]);
-    return t;
-  };
-  // Output-sensitive: the search ends once pair_cap polygon pairs are at
-  // fault (the verdict needs one; the counts are then lower bounds).
   try {
-  CGAL::box_self_intersection_d(
-      boxes.begin(), boxes.end(),
-      [&](const Box& bx, const Box& by) {
-        auto f = static_cast<std::uint32_t>(bx.info()), g = static_cast<std::uint32_t>(by.info());
-        const std::uint32_t pf = r.triangle_polygon[f], pg = r.triangle_polygon[g];
-        if (pf == pg) return;  // triangles of one polygon: split along interior diagonals, or the polygon is bad
-        if (!meet(f, g, same_v)) return;
-        const bool overlap = geo.interiors_overlap(TU[f], sign[f], TU[g], sign[g]);
-        const std::uint64_t key = (std::uint64_t{std::min(pf, pg)} << 32) | std::max(pf, pg);
-        if (pairs.size() >= pair_cap && !pairs.count(key)) {
-          r.pairs_capped = true;
-          throw SearchDone{};
-        }
-        PairState& st = pairs[key];
-        if (overlap) {
-          st.overlap = true;
-          std::uint32_t ca = r.chart_of_face[pf], cb = r.chart_of_face[pg];
-          if (ca > cb) std::swap(ca, cb);
-          ChartOverlap& co = chart_pairs[{ca, cb}];
-          co.a = ca, co.b = cb;
-          co.area += overlap_area(ccw(f), ccw(g));
-        } else if (st.only_same_point && meet(f, g, same_point)) {
-          st.only_same_point = false;
-        }
-      },
-      std::ptrdiff_t(1), CGAL::Box_intersection_d::CLOSED);
+    CGAL::box_self_intersection_d(
+        boxes.begin(), boxes.end(),
+        [&](const Box& bx, const Box& by) {
+          auto f = static_cast<std::uint32_t>(bx.info()), g = static_cast<std::uint32_t>(by.info());
+          const std::uint32_t pf = r.triangle_polygon[f], pg = r.triangle_polygon[g];
+          if (pf == pg) return;  // triangles of one polygon: split along interior diagonals, or the polygon is bad
+          if (!meet(f, g, same_v)) return;
+          const bool overlap = geo_.interiors_overlap(TU[f], sign_[f], TU[g], sign_[g]);
+          const std::uint64_t key = (std::uint64_t{std::min(pf, pg)} << 32) | std::max(pf, pg);
+          if (pairs.size() >= pair_cap_ && !pairs.count(key)) {
+            r.pairs_capped = true;
+            throw SearchDone{};
+          }
+          PairState& st = pairs[key];
+          if (overlap) {
+            st.overlap = true;
+            std::uint32_t ca = r.chart_of_face[pf], cb = r.chart_of_face[pg];
+            if (ca > cb) std::swap(ca, cb);
+            ChartOverlap& co = chart_pairs[{ca, cb}];
+            co.a = ca, co.b = cb;
+            co.area += overlap_area(ccw(f), ccw(g));
+          } else if (st.only_same_point && meet(f, g, same_point)) {
+            st.only_same_point = false;
+          }
+        },
+        std::ptrdiff_t(1), CGAL::Box_intersection_d::CLOSED);
   } catch (const SearchDone&) {
   }
+  record_pairs(pairs, chart_pairs);
+}
+
+// The pairs found, in key order: the faces' fault bits, the counts, the
+// witnesses, and the charts that overlap or touch.
+void UvMapCertifier::record_pairs(const std::unordered_map<std::uint64_t, PairState>& pairs,
+                                  std::map<std::pair<std::uint32_t, std::uint32_t>, ChartOverlap>& chart_pairs) {
+  UvMapVerdict& r = r_;
   std::vector<std::pair<std::uint64_t, PairState>> sorted(pairs.begin(), pairs.end());
   std::sort(sorted.begin(), sorted.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
   std::set<std::pair<std::uint32_t, std::uint32_t>> touching_charts;
@@ -462,40 +570,39 @@ UvMapVerdict run(const UvMap& m, const ExactPoints& nums, const std::vector<std:
   for (const auto& key : touching_charts) r.touching_chart_pairs += !chart_pairs.count(key);
   std::stable_sort(r.chart_overlaps.begin(), r.chart_overlaps.end(),
                    [](const ChartOverlap& x, const ChartOverlap& y) { return x.area > y.area; });
+}
 
-  // Boundary simplicity per chart: boundary edges meeting other than at ends.
-  {
-    std::vector<std::array<std::uint32_t, 3>> segs;  // a, b, chart
-    for (std::size_t c = 0; c < r.charts.size(); ++c)
-      for (auto [a, b] : boundary_of[c]) segs.push_back({a, b, static_cast<std::uint32_t>(c)});
-    std::vector<ChartBox> sb;
-    sb.reserve(segs.size());
-    for (std::size_t i = 0; i < segs.size(); ++i) {
-      const Box b = make_box({segs[i][0], segs[i][1], segs[i][1]}, i);
-      const double c = static_cast<double>(segs[i][2]);
-      double lo[3] = {b.min_coord(0), b.min_coord(1), c}, hi[3] = {b.max_coord(0), b.max_coord(1), c};
-      sb.push_back(ChartBox(lo, hi, i));
-    }
-    CGAL::box_self_intersection_d(
-        sb.begin(), sb.end(),
-        [&](const ChartBox& x, const ChartBox& y) {
-          const auto &s = segs[x.info()], &t = segs[y.info()];
-          if (s[2] != t[2] || !r.charts[s[2]].boundary_simple) return;  // another chart's, or already decided
-          auto a = s[0], b = s[1], c = t[0], d = t[1];
-          bool bad;
-          if (a == c || a == d || b == c || b == d) {
-            std::uint32_t p = (a == c || a == d) ? a : b, o1 = p == a ? b : a, o2 = (c == p) ? d : c;
-            bad = o1 == o2 || geo.overlap_from(p, o1, o2);
-          } else {
-            bad = geo.segments_meet(a, b, c, d);
-          }
-          if (bad) r.charts[s[2]].boundary_simple = false;
-        },
-        std::ptrdiff_t(1), CGAL::Box_intersection_d::CLOSED);
+// Boundary simplicity per chart: boundary edges meeting other than at ends.
+void UvMapCertifier::check_chart_boundaries() {
+  UvMapVerdict& r = r_;
+  const Geometry& geo = geo_;
+  std::vector<std::array<std::uint32_t, 3>> segs;  // a, b, chart
+  for (std::size_t c = 0; c < r.charts.size(); ++c)
+    for (auto [a, b] : boundary_of_[c]) segs.push_back({a, b, static_cast<std::uint32_t>(c)});
+  std::vector<ChartBox> sb;
+  sb.reserve(segs.size());
+  for (std::size_t i = 0; i < segs.size(); ++i) {
+    const Box b = make_box({segs[i][0], segs[i][1], segs[i][1]}, i);
+    const double c = static_cast<double>(segs[i][2]);
+    double lo[3] = {b.min_coord(0), b.min_coord(1), c}, hi[3] = {b.max_coord(0), b.max_coord(1), c};
+    sb.push_back(ChartBox(lo, hi, i));
   }
-  r.injective = r.zero_area == 0 && r.not_simple_polygons == 0 && r.overlapping_pairs == 0 &&
-                r.touching_pairs == 0 && r.shared_uv_conflicts == 0;
-  return r;
+  CGAL::box_self_intersection_d(
+      sb.begin(), sb.end(),
+      [&](const ChartBox& x, const ChartBox& y) {
+        const auto &s = segs[x.info()], &t = segs[y.info()];
+        if (s[2] != t[2] || !r.charts[s[2]].boundary_simple) return;  // another chart's, or already decided
+        auto a = s[0], b = s[1], c = t[0], d = t[1];
+        bool bad;
+        if (a == c || a == d || b == c || b == d) {
+          std::uint32_t p = (a == c || a == d) ? a : b, o1 = p == a ? b : a, o2 = (c == p) ? d : c;
+          bad = o1 == o2 || geo.overlap_from(p, o1, o2);
+        } else {
+          bad = geo.segments_meet(a, b, c, d);
+        }
+        if (bad) r.charts[s[2]].boundary_simple = false;
+      },
+      std::ptrdiff_t(1), CGAL::Box_intersection_d::CLOSED);
 }
 
 }  // namespace
@@ -515,11 +622,11 @@ UvMapVerdict certify_uv_map(const UvMap& m, std::size_t pair_cap) {
     std::vector<std::array<double, 2>> approx(m.exact_uv.size());
     for (std::size_t i = 0; i < approx.size(); ++i)
       approx[i] = {dyadic_approx(m.exact_uv[i][0]), dyadic_approx(m.exact_uv[i][1])};
-    UvMapVerdict v = run(m, ExactPoints(m.exact_uv), approx, true, pair_cap);
+    UvMapVerdict v = UvMapCertifier(m, ExactPoints(m.exact_uv), approx, true, pair_cap).run();
     v.arithmetic = "dyadic (exact side file)";
     return v;
   }
-  UvMapVerdict v = run(m, ExactPoints(m.uv), m.uv, false, pair_cap);
+  UvMapVerdict v = UvMapCertifier(m, ExactPoints(m.uv), m.uv, false, pair_cap).run();
   v.arithmetic = "double";
   return v;
 }

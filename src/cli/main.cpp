@@ -589,6 +589,214 @@ int run_verify_correspondence(const std::string& file_a, const std::string& file
   return v.holds ? 0 : exit_code(ErrorKind::NotCertified);
 }
 
+// Everything the command line sets, and the subcommand it names.
+struct CommandLine {
+  std::string file, file_b, out = "out", corr_file, exact, uv_picture;
+  TextureArgs ta;
+  PatchArgs pa;
+  MorphArgs ma;
+  cli::BatchArgs ba;
+  std::string shard = "1/1", batch_args;
+  bool json = false, areas = false, certify_quality = false;
+  bool parse_only = false;  // hidden: parse the options, do nothing (batch's check of --args)
+  int picture = 600;
+  CLI::App *info = nullptr, *tex = nullptr, *cut = nullptr, *pat = nullptr, *mor = nullptr, *ver = nullptr,
+           *cert = nullptr, *bat = nullptr;
+};
+
+void add_info(CLI::App& app, CommandLine& c) {
+  c.info = app.add_subcommand("info", "V, E, F, Euler characteristic, genus, components, boundary loops");
+  c.info->add_option("FILE", c.file, "mesh file (.off .obj .ply .stl)")->required();
+  c.info->add_flag("--json", c.json, "print JSON");
+}
+
+void add_texture(CLI::App& app, CommandLine& c) {
+  c.tex = app.add_subcommand("texture", "certified texture map: OBJ + MTL + image + certificate + picture");
+  c.tex->add_option("FILE", c.file, "connected mesh file (closed or with boundary); omitted: the built-in two-holed torus");
+  c.tex->add_option("--out", c.out, "output folder (created)")->capture_default_str();
+  c.tex->add_option("--image", c.ta.image, "PNG texture; default: a checkerboard with a colour gradient");
+  c.tex->add_option("--boundary", c.ta.boundary, "boundary shape")->check(CLI::IsMember(names_of(boundary_shape_names())))->capture_default_str();
+  c.tex->add_option("--chords", c.ta.chords,
+                  "corners: the square's corners chosen so that no chord (an interior edge joining two boundary "
+                  "points) lies along a side, so none is split and the map sits on the input mesh, where such "
+                  "corners exist; split: every chord split at its midpoint (the paper's Figure 7)")
+      ->check(CLI::IsMember({"corners", "split"}))->capture_default_str();
+  c.tex->add_option("--cut", c.ta.cut, "short-loops (augmented, default) or paper (section 2.1)")
+      ->check(CLI::IsMember(names_of(cut_method_names())))->capture_default_str();
+  c.tex->add_option("--drawing", c.ta.drawing,
+                  "optimized (default: certified low-distortion), tutte (default when --weights is given), chiba (section 2.2's "
+                  "convex drawing of Chiba, Yamanouchi and Nishizeki, exact), relax (section 2.2's springs, stiffness "
+                  "proportional to 3D length, relaxed from --relax-start), or fpp "
+                  "(de Fraysseix-Pach-Pollack on the integer lattice: the disc's own boundary inside the square), or schnyder "
+                  "(Schnyder's face-counting drawing on the integer lattice), or weighted-schnyder (the same with faces "
+                  "weighted by 3D area, so drawn area follows surface area), or btt (Battista-Tamassia-Tollis: a visibility "
+                  "representation's polyline drawing on the lattice, its bends made vertices of the refined disc)")
+      ->check(CLI::IsMember(drawing_names()));
+  c.tex->add_flag("--quality", c.ta.quality, "print the full quality report (also in the certificate's \"quality\")");
+  c.tex->add_option("--relax-start", c.ta.relax_start, "relax: the first guess, chiba (the paper's) or tutte (uniform)")
+      ->check(CLI::IsMember(names_of(relax_start_names())))->capture_default_str();
+  c.tex->add_option("--weights", c.ta.weights,
+                  "Tutte weights (tutte: default uniform, the paper's; optimized: the start, default stretch-once: mean value "
+                  "weights reweighted once by stretch; stretch: up to six rounds)")
+      ->check(CLI::IsMember(names_of(tutte_weights_names())));
+  c.tex->add_option("--max-iterations", c.ta.optimizer_iterations,
+                  "optimized: the most certified optimizer iterations (default " +
+                      std::to_string(OptimizeOptions{}.max_iterations) + ")")
+      ->check(CLI::Range(0, 100000));
+  c.tex->add_option("--augment", c.ta.augment,
+                  "short-loops: the most paths added from the vertex of worst stretch to the cut (0: the loops alone; "
+                  "default " + std::to_string(AugmentOptions{}.max_paths) + ")")
+      ->check(CLI::Range(0, 1000));
+  c.tex->add_option("--threads", c.ta.threads,
+                  "2: a second thread searches each augmentation round's paths to its cut and prepares the optimizer's system while its start is drawn (the same map as 1)")
+      ->check(CLI::Range(1, 2))
+      ->capture_default_str();
+  c.tex->add_option("--picture-size", c.ta.picture, "pixels per view in NAME.png")->check(CLI::Range(64, 4096))->capture_default_str();
+}
+
+void add_cut(CLI::App& app, CommandLine& c) {
+  c.cut = app.add_subcommand("cut", "the cut of §2.1: OBJ polylines, the opened disc, a picture, lengths");
+  c.cut->add_option("FILE", c.file, "closed mesh file; omitted: the built-in two-holed torus");
+  c.cut->add_option("--out", c.out, "output folder (created)")->capture_default_str();
+  c.cut->add_option("--picture-size", c.picture, "pixels per view in NAME.cut.png")->check(CLI::Range(64, 4096))->capture_default_str();
+}
+
+void add_patch(CLI::App& app, CommandLine& c) {
+  c.pat = app.add_subcommand("patch", "section 4: an N x N control net through the certified map, a patch surface, "
+                                          "its distance to the object, a picture");
+  c.pat->add_option("FILE", c.file, "connected mesh file; omitted: the built-in two-holed torus");
+  c.pat->add_option("--out", c.out, "output folder (created)")->capture_default_str();
+  c.pat->add_option("--grid", c.pa.grid, "control points per side")->check(CLI::Range(4, 4096))->capture_default_str();
+  c.pat->add_option("--surface", c.pa.surface,
+                  "interpolating (bicubic B-spline through every net point), bspline (bicubic, the net as its control "
+                  "points) or bezier (one patch of degree N-1)")
+      ->check(CLI::IsMember({"interpolating", "bspline", "bezier"}))->capture_default_str();
+  c.pat->add_option("--resolution", c.pa.resolution, "tessellation samples per side (default 3 (N-1) + 1)")
+      ->check(CLI::Range(2, 4096));
+  c.pat->add_option("--move", c.pa.move, "I,J,DX,DY,DZ: also write the patch with control point (I, J) displaced");
+  c.pat->add_option("--boundary", c.ta.boundary, "boundary shape")->check(CLI::IsMember(names_of(boundary_shape_names())))->capture_default_str();
+  c.pat->add_option("--cut", c.ta.cut, "short-loops (default) or paper")->check(CLI::IsMember(names_of(cut_method_names())))
+      ->capture_default_str();
+  c.pat->add_option("--drawing", c.ta.drawing, "as for texture")->check(CLI::IsMember(drawing_names()));
+  c.pat->add_option("--relax-start", c.ta.relax_start, "as for texture")->check(CLI::IsMember(names_of(relax_start_names())));
+  c.pat->add_option("--weights", c.ta.weights, "as for texture")
+      ->check(CLI::IsMember(names_of(tutte_weights_names())));
+  c.pat->add_option("--picture-size", c.pa.picture, "pixels per view in NAME.patch.png")->check(CLI::Range(64, 4096))
+      ->capture_default_str();
+}
+
+void add_morph(CLI::App& app, CommandLine& c) {
+  c.mor = app.add_subcommand("morph", "section 5: the exact overlay of two maps, the common refinement, frames");
+  c.mor->add_option("A", c.file, "first connected mesh file")->required();
+  c.mor->add_option("B", c.file_b, "second connected mesh file")->required();
+  c.mor->add_option("--out", c.out, "output folder (created)")->capture_default_str();
+  c.mor->add_option("--frames", c.ma.frames, "frames, A first and B last")->check(CLI::Range(2, 200))->capture_default_str();
+  c.mor->add_option("--landmarks", c.ma.landmarks,
+                  "PAIRS.txt: one 'IA IB' per line (0-based vertex indices of A's and B's files; # comments): the "
+                  "correspondence sends each onto its partner (at least 2; none: an automatic set)");
+  c.mor->add_option("--seams", c.ma.seams,
+                  "consistent: cuts through the landmarks glued alike on both, a seamless map and closed frames "
+                  "(closed genus-0 surfaces; others fall back, and the report says why); independent: section 5's "
+                  "own cuts")
+      ->check(CLI::IsMember({"consistent", "independent"}))->capture_default_str();
+  c.mor->add_option("--align", c.ma.align,
+                  "what moves B before interpolating: landmarks (the best similarity onto A's landmarks, Umeyama), box "
+                  "(bounding box onto A's), none; auto: landmarks when there are any")
+      ->check(CLI::IsMember({"auto", "landmarks", "box", "none"}))->capture_default_str();
+  c.mor->add_option("--composed-iterations", c.ma.composed_iterations,
+                  "seamless morphs: Newton steps at most of B's drawing against A's metric, lowering the composed "
+                  "map's distortion (every kept iterate certified); 0: off")
+      ->check(CLI::Range(0, 1000))->capture_default_str();
+  c.mor->add_option("--max-refinement-growth", c.ma.max_refinement_growth,
+                  "refuse (before the overlay; error unsupported, exit 7) a common refinement estimated above this many times the two "
+                  "maps' faces plus 100000 triangles: every frame has its size; 0: no bound")
+      ->check(CLI::Range(0.0, 1e9))->capture_default_str();
+  c.mor->add_option("--max-overlay-bits", c.ma.max_overlay_bits,
+                  "refuse (before the overlay) a map that holds only in big floats of more bits; 0: no bound")
+      ->capture_default_str();
+  c.mor->add_option("--normals", c.ma.normals, "frames (section 5.2: in local bases) or linear")
+      ->check(CLI::IsMember({"frames", "linear"}))->capture_default_str();
+  c.mor->add_option("--cut", c.ta.cut, "short-loops (default) or paper")->check(CLI::IsMember(names_of(cut_method_names())))
+      ->capture_default_str();
+  c.mor->add_option("--drawing", c.ta.drawing, "as for texture")->check(CLI::IsMember(drawing_names()));
+  c.mor->add_option("--relax-start", c.ta.relax_start, "as for texture")->check(CLI::IsMember(names_of(relax_start_names())));
+  c.mor->add_option("--weights", c.ta.weights, "as for texture")
+      ->check(CLI::IsMember(names_of(tutte_weights_names())));
+  c.mor->add_flag("--fit-b", c.ma.fit_b, "the same as --align box");
+  c.mor->add_option("--threads", c.ma.threads,
+                  "2: both maps at once, the check beside the frames and pictures (faster, more peak memory); 1: in turn")
+      ->check(CLI::Range(1, 2))->capture_default_str();
+  c.mor->add_option("--picture-size", c.ma.picture, "pixels per frame in NAME.frames.png")->check(CLI::Range(64, 4096))
+      ->capture_default_str();
+}
+
+void add_verify_correspondence(CLI::App& app, CommandLine& c) {
+  c.ver = app.add_subcommand("verify-correspondence",
+                                 "re-check a morph's correspondence file against both meshes (exit 0 iff it holds)");
+  c.ver->add_option("A", c.file, "first mesh file, as given to morph")->required();
+  c.ver->add_option("B", c.file_b, "second mesh file, as given to morph")->required();
+  c.ver->add_option("FILE", c.corr_file, "the correspondence file (cutfold-correspondence 1)")->required();
+  c.ver->add_flag("--json", c.json, "print JSON");
+  c.ver->add_flag("--areas", c.areas, "also sum every triangle's area exactly (implied by the other claims)");
+}
+
+void add_certify(CLI::App& app, CommandLine& c) {
+  c.cert = app.add_subcommand("certify", "exact injectivity verdict on any mesh with uv (exit 0 iff injective)");
+  c.cert->add_option("FILE", c.file, "OBJ with vt and f v/vt")->required();
+  c.cert->add_option("--exact", c.exact, "exact side file (cutfold exact-uv 1)");
+  c.cert->add_option("--picture", c.uv_picture, "write the uv layout with the faces at fault marked to this PNG");
+  c.cert->add_flag("--json", c.json, "print JSON");
+  c.cert->add_flag("--quality", c.certify_quality,
+                 "also measure the map's distortion (L2 stretch, area and angle distortion, starved faces; in doubles, "
+                 "polygons split by a fan)");
+}
+
+void add_batch(CLI::App& app, CommandLine& c) {
+  c.bat = app.add_subcommand("batch", "run texture, certify or info over every file of a list, N at a time, "
+                                          "one JSON line per input in DIR/results.jsonl (resumable, shardable)");
+  cli::BatchArgs ba;
+  std::string shard = "1/1", batch_args;
+  c.bat->add_option("LIST", c.ba.list, "a text file, one input path a line (# comments and blank lines skipped)")->required();
+  c.bat->add_option("--out", c.ba.out, "output folder: results.jsonl and runs/INDEX-NAME/ per input")->required();
+  c.bat->add_option("--jobs", c.ba.jobs, "inputs run at a time")->check(CLI::Range(1, 256))->capture_default_str();
+  c.bat->add_option("--shard", c.shard, "K/N: inputs K, K+N, K+2N, ... of the list (1 <= K <= N), for job arrays")
+      ->capture_default_str();
+  c.bat->add_option("--command", c.ba.command, "what runs on each input")
+      ->check(CLI::IsMember({"texture", "certify", "info"}))->capture_default_str();
+  c.bat->add_option("--args", c.batch_args, "options passed to each run, as one string (e.g. \"--drawing tutte\")");
+  c.bat->add_option("--timeout", c.ba.timeout, "seconds per input (0: none); a run past it is killed and recorded as timeout")
+      ->check(CLI::Range(0.0, 1e7))->capture_default_str();
+  for (CLI::App* sub : {c.tex, c.cert, c.info})
+    sub->add_flag("--parse-only", c.parse_only, "parse the options and exit")->group("");
+}
+
+// The subcommand named, run; a batch's shard and arguments checked first.
+int dispatch(const CLI::App& app, CommandLine& c) {
+  if (*c.bat) {
+    if (!cli::parse_shard(c.shard, c.ba.shard, c.ba.shards)) {
+      std::cerr << "cutfold: error (usage): batch: --shard " << cutfold::quote_input(c.shard)
+                << " is not K/N with whole numbers 1 <= K <= N; see cutfold batch --help\n";
+      return 2;
+    }
+    std::istringstream words(c.batch_args);
+    for (std::string w; words >> w;) c.ba.args.push_back(w);
+    c.ba.self = std::filesystem::read_symlink("/proc/self/exe").string();
+    return cli::run_batch(c.ba);
+  }
+  if (app.get_subcommands().empty()) {  // a bare `cutfold`: what it can do
+    std::cout << app.help();
+    return 0;
+  }
+  if (c.parse_only) return 0;  // batch checks its --args with it
+  if (*c.info) return run_info(c.file, c.json);
+  if (*c.cut) return run_cut(c.file, c.out, c.picture);
+  if (*c.cert) return run_certify(c.file, c.exact, c.uv_picture, c.json, c.certify_quality);
+  if (*c.pat) return run_patch(c.file, c.out, c.ta, c.pa);
+  if (*c.ver) return run_verify_correspondence(c.file, c.file_b, c.corr_file, c.json, c.areas);
+  if (*c.mor) return run_morph(c.file, c.file_b, c.out, c.ta, c.ma);
+  return run_texture(c.file, c.out, c.ta);
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -606,160 +814,15 @@ int main(int argc, char** argv) {
   CLI::App app{"cutfold: certified bijective maps of surfaces (closed or with boundary) onto the unit square"};
   app.require_subcommand(0, 1);  // none: the help, listing the subcommands
   app.set_version_flag("--version", std::string("cutfold ") + cutfold::version());
-  std::string file, out = "out";
-  TextureArgs ta;
-  bool json = false;
-  int picture = 600;
-  auto* info = app.add_subcommand("info", "V, E, F, Euler characteristic, genus, components, boundary loops");
-  info->add_option("FILE", file, "mesh file (.off .obj .ply .stl)")->required();
-  info->add_flag("--json", json, "print JSON");
-  auto* tex = app.add_subcommand("texture", "certified texture map: OBJ + MTL + image + certificate + picture");
-  tex->add_option("FILE", file, "connected mesh file (closed or with boundary); omitted: the built-in two-holed torus");
-  tex->add_option("--out", out, "output folder (created)")->capture_default_str();
-  tex->add_option("--image", ta.image, "PNG texture; default: a checkerboard with a colour gradient");
-  tex->add_option("--boundary", ta.boundary, "boundary shape")->check(CLI::IsMember(names_of(boundary_shape_names())))->capture_default_str();
-  tex->add_option("--chords", ta.chords,
-                  "corners: the square's corners chosen so that no chord (an interior edge joining two boundary "
-                  "points) lies along a side, so none is split and the map sits on the input mesh, where such "
-                  "corners exist; split: every chord split at its midpoint (the paper's Figure 7)")
-      ->check(CLI::IsMember({"corners", "split"}))->capture_default_str();
-  tex->add_option("--cut", ta.cut, "short-loops (augmented, default) or paper (section 2.1)")
-      ->check(CLI::IsMember(names_of(cut_method_names())))->capture_default_str();
-  tex->add_option("--drawing", ta.drawing,
-                  "optimized (default: certified low-distortion), tutte (default when --weights is given), chiba (section 2.2's "
-                  "convex drawing of Chiba, Yamanouchi and Nishizeki, exact), relax (section 2.2's springs, stiffness "
-                  "proportional to 3D length, relaxed from --relax-start), or fpp "
-                  "(de Fraysseix-Pach-Pollack on the integer lattice: the disc's own boundary inside the square), or schnyder "
-                  "(Schnyder's face-counting drawing on the integer lattice), or weighted-schnyder (the same with faces "
-                  "weighted by 3D area, so drawn area follows surface area), or btt (Battista-Tamassia-Tollis: a visibility "
-                  "representation's polyline drawing on the lattice, its bends made vertices of the refined disc)")
-      ->check(CLI::IsMember(drawing_names()));
-  tex->add_flag("--quality", ta.quality, "print the full quality report (also in the certificate's \"quality\")");
-  tex->add_option("--relax-start", ta.relax_start, "relax: the first guess, chiba (the paper's) or tutte (uniform)")
-      ->check(CLI::IsMember(names_of(relax_start_names())))->capture_default_str();
-  tex->add_option("--weights", ta.weights,
-                  "Tutte weights (tutte: default uniform, the paper's; optimized: the start, default stretch-once: mean value "
-                  "weights reweighted once by stretch; stretch: up to six rounds)")
-      ->check(CLI::IsMember(names_of(tutte_weights_names())));
-  tex->add_option("--max-iterations", ta.optimizer_iterations,
-                  "optimized: the most certified optimizer iterations (default " +
-                      std::to_string(OptimizeOptions{}.max_iterations) + ")")
-      ->check(CLI::Range(0, 100000));
-  tex->add_option("--augment", ta.augment,
-                  "short-loops: the most paths added from the vertex of worst stretch to the cut (0: the loops alone; "
-                  "default " + std::to_string(AugmentOptions{}.max_paths) + ")")
-      ->check(CLI::Range(0, 1000));
-  tex->add_option("--threads", ta.threads,
-                  "2: a second thread searches each augmentation round's paths to its cut and prepares the optimizer's system while its start is drawn (the same map as 1)")
-      ->check(CLI::Range(1, 2))
-      ->capture_default_str();
-  tex->add_option("--picture-size", ta.picture, "pixels per view in NAME.png")->check(CLI::Range(64, 4096))->capture_default_str();
-  auto* cut = app.add_subcommand("cut", "the cut of §2.1: OBJ polylines, the opened disc, a picture, lengths");
-  cut->add_option("FILE", file, "closed mesh file; omitted: the built-in two-holed torus");
-  cut->add_option("--out", out, "output folder (created)")->capture_default_str();
-  cut->add_option("--picture-size", picture, "pixels per view in NAME.cut.png")->check(CLI::Range(64, 4096))->capture_default_str();
-  PatchArgs pa;
-  auto* pat = app.add_subcommand("patch", "section 4: an N x N control net through the certified map, a patch surface, "
-                                          "its distance to the object, a picture");
-  pat->add_option("FILE", file, "connected mesh file; omitted: the built-in two-holed torus");
-  pat->add_option("--out", out, "output folder (created)")->capture_default_str();
-  pat->add_option("--grid", pa.grid, "control points per side")->check(CLI::Range(4, 4096))->capture_default_str();
-  pat->add_option("--surface", pa.surface,
-                  "interpolating (bicubic B-spline through every net point), bspline (bicubic, the net as its control "
-                  "points) or bezier (one patch of degree N-1)")
-      ->check(CLI::IsMember({"interpolating", "bspline", "bezier"}))->capture_default_str();
-  pat->add_option("--resolution", pa.resolution, "tessellation samples per side (default 3 (N-1) + 1)")
-      ->check(CLI::Range(2, 4096));
-  pat->add_option("--move", pa.move, "I,J,DX,DY,DZ: also write the patch with control point (I, J) displaced");
-  pat->add_option("--boundary", ta.boundary, "boundary shape")->check(CLI::IsMember(names_of(boundary_shape_names())))->capture_default_str();
-  pat->add_option("--cut", ta.cut, "short-loops (default) or paper")->check(CLI::IsMember(names_of(cut_method_names())))
-      ->capture_default_str();
-  pat->add_option("--drawing", ta.drawing, "as for texture")->check(CLI::IsMember(drawing_names()));
-  pat->add_option("--relax-start", ta.relax_start, "as for texture")->check(CLI::IsMember(names_of(relax_start_names())));
-  pat->add_option("--weights", ta.weights, "as for texture")
-      ->check(CLI::IsMember(names_of(tutte_weights_names())));
-  pat->add_option("--picture-size", pa.picture, "pixels per view in NAME.patch.png")->check(CLI::Range(64, 4096))
-      ->capture_default_str();
-  std::string file_b;
-  MorphArgs ma;
-  auto* mor = app.add_subcommand("morph", "section 5: the exact overlay of two maps, the common refinement, frames");
-  mor->add_option("A", file, "first connected mesh file")->required();
-  mor->add_option("B", file_b, "second connected mesh file")->required();
-  mor->add_option("--out", out, "output folder (created)")->capture_default_str();
-  mor->add_option("--frames", ma.frames, "frames, A first and B last")->check(CLI::Range(2, 200))->capture_default_str();
-  mor->add_option("--landmarks", ma.landmarks,
-                  "PAIRS.txt: one 'IA IB' per line (0-based vertex indices of A's and B's files; # comments): the "
-                  "correspondence sends each onto its partner (at least 2; none: an automatic set)");
-  mor->add_option("--seams", ma.seams,
-                  "consistent: cuts through the landmarks glued alike on both, a seamless map and closed frames "
-                  "(closed genus-0 surfaces; others fall back, and the report says why); independent: section 5's "
-                  "own cuts")
-      ->check(CLI::IsMember({"consistent", "independent"}))->capture_default_str();
-  mor->add_option("--align", ma.align,
-                  "what moves B before interpolating: landmarks (the best similarity onto A's landmarks, Umeyama), box "
-                  "(bounding box onto A's), none; auto: landmarks when there are any")
-      ->check(CLI::IsMember({"auto", "landmarks", "box", "none"}))->capture_default_str();
-  mor->add_option("--composed-iterations", ma.composed_iterations,
-                  "seamless morphs: Newton steps at most of B's drawing against A's metric, lowering the composed "
-                  "map's distortion (every kept iterate certified); 0: off")
-      ->check(CLI::Range(0, 1000))->capture_default_str();
-  mor->add_option("--max-refinement-growth", ma.max_refinement_growth,
-                  "refuse (before the overlay; error unsupported, exit 7) a common refinement estimated above this many times the two "
-                  "maps' faces plus 100000 triangles: every frame has its size; 0: no bound")
-      ->check(CLI::Range(0.0, 1e9))->capture_default_str();
-  mor->add_option("--max-overlay-bits", ma.max_overlay_bits,
-                  "refuse (before the overlay) a map that holds only in big floats of more bits; 0: no bound")
-      ->capture_default_str();
-  mor->add_option("--normals", ma.normals, "frames (section 5.2: in local bases) or linear")
-      ->check(CLI::IsMember({"frames", "linear"}))->capture_default_str();
-  mor->add_option("--cut", ta.cut, "short-loops (default) or paper")->check(CLI::IsMember(names_of(cut_method_names())))
-      ->capture_default_str();
-  mor->add_option("--drawing", ta.drawing, "as for texture")->check(CLI::IsMember(drawing_names()));
-  mor->add_option("--relax-start", ta.relax_start, "as for texture")->check(CLI::IsMember(names_of(relax_start_names())));
-  mor->add_option("--weights", ta.weights, "as for texture")
-      ->check(CLI::IsMember(names_of(tutte_weights_names())));
-  mor->add_flag("--fit-b", ma.fit_b, "the same as --align box");
-  mor->add_option("--threads", ma.threads,
-                  "2: both maps at once, the check beside the frames and pictures (faster, more peak memory); 1: in turn")
-      ->check(CLI::Range(1, 2))->capture_default_str();
-  mor->add_option("--picture-size", ma.picture, "pixels per frame in NAME.frames.png")->check(CLI::Range(64, 4096))
-      ->capture_default_str();
-  std::string corr_file;
-  auto* ver = app.add_subcommand("verify-correspondence",
-                                 "re-check a morph's correspondence file against both meshes (exit 0 iff it holds)");
-  ver->add_option("A", file, "first mesh file, as given to morph")->required();
-  ver->add_option("B", file_b, "second mesh file, as given to morph")->required();
-  ver->add_option("FILE", corr_file, "the correspondence file (cutfold-correspondence 1)")->required();
-  ver->add_flag("--json", json, "print JSON");
-  bool areas = false;
-  ver->add_flag("--areas", areas, "also sum every triangle's area exactly (implied by the other claims)");
-  std::string exact, uv_picture;
-  auto* cert = app.add_subcommand("certify", "exact injectivity verdict on any mesh with uv (exit 0 iff injective)");
-  cert->add_option("FILE", file, "OBJ with vt and f v/vt")->required();
-  cert->add_option("--exact", exact, "exact side file (cutfold exact-uv 1)");
-  cert->add_option("--picture", uv_picture, "write the uv layout with the faces at fault marked to this PNG");
-  cert->add_flag("--json", json, "print JSON");
-  bool certify_quality = false;
-  cert->add_flag("--quality", certify_quality,
-                 "also measure the map's distortion (L2 stretch, area and angle distortion, starved faces; in doubles, "
-                 "polygons split by a fan)");
-  auto* bat = app.add_subcommand("batch", "run texture, certify or info over every file of a list, N at a time, "
-                                          "one JSON line per input in DIR/results.jsonl (resumable, shardable)");
-  cli::BatchArgs ba;
-  std::string shard = "1/1", batch_args;
-  bat->add_option("LIST", ba.list, "a text file, one input path a line (# comments and blank lines skipped)")->required();
-  bat->add_option("--out", ba.out, "output folder: results.jsonl and runs/INDEX-NAME/ per input")->required();
-  bat->add_option("--jobs", ba.jobs, "inputs run at a time")->check(CLI::Range(1, 256))->capture_default_str();
-  bat->add_option("--shard", shard, "K/N: inputs K, K+N, K+2N, ... of the list (1 <= K <= N), for job arrays")
-      ->capture_default_str();
-  bat->add_option("--command", ba.command, "what runs on each input")
-      ->check(CLI::IsMember({"texture", "certify", "info"}))->capture_default_str();
-  bat->add_option("--args", batch_args, "options passed to each run, as one string (e.g. \"--drawing tutte\")");
-  bat->add_option("--timeout", ba.timeout, "seconds per input (0: none); a run past it is killed and recorded as timeout")
-      ->check(CLI::Range(0.0, 1e7))->capture_default_str();
-  bool parse_only = false;  // hidden: parse the options, do nothing (batch's check of --args)
-  for (CLI::App* sub : {tex, cert, info})
-    sub->add_flag("--parse-only", parse_only, "parse the options and exit")->group("");
+  CommandLine c;
+  add_info(app, c);
+  add_texture(app, c);
+  add_cut(app, c);
+  add_patch(app, c);
+  add_morph(app, c);
+  add_verify_correspondence(app, c);
+  add_certify(app, c);
+  add_batch(app, c);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -771,35 +834,13 @@ int main(int argc, char** argv) {
   } catch (const CLI::ParseError& e) {
     // One line, as every error (docs/exit-codes.md): a usage error, code 2.
     std::string what = e.what();
-    for (char& c : what)
-      if (c == '\n' || c == '\r') c = ' ';
+    for (char& ch : what)
+      if (ch == '\n' || ch == '\r') ch = ' ';
     std::cerr << "cutfold: error (usage): " << cutfold::quote_input(what, 300) << "; see cutfold --help\n";
     return 2;
   }
   try {
-    if (*bat) {
-      if (!cli::parse_shard(shard, ba.shard, ba.shards)) {
-        std::cerr << "cutfold: error (usage): batch: --shard " << cutfold::quote_input(shard)
-                  << " is not K/N with whole numbers 1 <= K <= N; see cutfold batch --help\n";
-        return 2;
-      }
-      std::istringstream words(batch_args);
-      for (std::string w; words >> w;) ba.args.push_back(w);
-      ba.self = std::filesystem::read_symlink("/proc/self/exe").string();
-      return cli::run_batch(ba);
-    }
-    if (app.get_subcommands().empty()) {  // a bare `cutfold`: what it can do
-      std::cout << app.help();
-      return 0;
-    }
-    if (parse_only) return 0;  // batch checks its --args with it
-    if (*info) return run_info(file, json);
-    if (*cut) return run_cut(file, out, picture);
-    if (*cert) return run_certify(file, exact, uv_picture, json, certify_quality);
-    if (*pat) return run_patch(file, out, ta, pa);
-    if (*ver) return run_verify_correspondence(file, file_b, corr_file, json, areas);
-    if (*mor) return run_morph(file, file_b, out, ta, ma);
-    return run_texture(file, out, ta);
+    return dispatch(app, c);
   } catch (const cli::UsageError& e) {
     std::cerr << "cutfold: error (usage): " << e.what() << "\n";
     return 2;

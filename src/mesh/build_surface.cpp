@@ -37,16 +37,19 @@ struct Side {
   std::uint8_t corner;  // side from corner to corner+1
 };
 
-}  // namespace
+// The triangles of a soup, each with the polygon it came from, as the
+// phases below check and orient them.
+struct Triangles {
+  const PolygonSoup& soup;
+  std::vector<std::array<std::uint32_t, 3>> tris;
+  std::vector<std::uint32_t> origin;  // per triangle: its polygon
+  Location where_face(std::uint32_t t) const {
+    return Location{soup.source, soup.polygon_line[origin[t]], static_cast<std::int64_t>(origin[t]), -1};
+  }
+};
 
-Surface build_surface(const PolygonSoup& soup) {
-  Surface s;
-  s.source_ = soup.source;
-  BuildReport& rep = s.report_;
-  rep.input_points = soup.points.size();
-  rep.input_polygons = soup.polygon_count();
-  rep.welded_points = soup.welded_points;
-
+// Throws NonFinite naming the first vertex with a non-finite coordinate.
+void require_finite(const PolygonSoup& soup) {
   for (std::size_t v = 0; v < soup.points.size(); ++v)
     for (double c : soup.points[v])
       if (!std::isfinite(c)) {
@@ -55,9 +58,14 @@ Surface build_surface(const PolygonSoup& soup) {
                         Location{soup.source, line, -1, static_cast<std::int64_t>(v)});
       }
 
-  // Fan triangulation, rejecting degenerate polygons.
-  std::vector<std::array<std::uint32_t, 3>> tris;
-  std::vector<std::uint32_t> origin;
+}
+
+// Fan triangulation, rejecting degenerate polygons (DegenerateFace) and
+// an empty soup (EmptyMesh).
+Triangles triangulate(const PolygonSoup& soup, BuildReport& rep) {
+  Triangles out{soup, {}, {}};
+  std::vector<std::array<std::uint32_t, 3>>& tris = out.tris;
+  std::vector<std::uint32_t>& origin = out.origin;
   std::vector<std::uint32_t> corners;
   for (std::size_t f = 0; f < soup.polygon_count(); ++f) {
     const std::int64_t line = soup.polygon_line[f];
@@ -94,33 +102,53 @@ Surface build_surface(const PolygonSoup& soup) {
   }
   if (tris.empty())
     throw EmptyMesh(soup.source + ": the file has no faces", Location{soup.source, -1, -1, -1});
+  return out;
+}
+
+// Two faces on the same three vertices: NotManifold.
+void refuse_duplicate_faces(const Triangles& tr) {
+  const PolygonSoup& soup = tr.soup;
+  const auto& tris = tr.tris;
+  const auto& origin = tr.origin;
   const std::size_t T = tris.size();
-  auto face_loc = [&](std::uint32_t t) {
-    return Location{soup.source, soup.polygon_line[origin[t]], static_cast<std::int64_t>(origin[t]), -1};
-  };
-
-  // Two faces on the same three vertices.
-  {
-    std::vector<std::pair<std::array<std::uint32_t, 3>, std::uint32_t>> keys(T);
-    for (std::uint32_t t = 0; t < T; ++t) {
-      auto k = tris[t];
-      std::sort(k.begin(), k.end());
-      keys[t] = {k, t};
-    }
-    std::sort(keys.begin(), keys.end());
-    for (std::size_t i = 1; i < T; ++i)
-      if (keys[i].first == keys[i - 1].first) {
-        std::uint32_t a = std::min(keys[i].second, keys[i - 1].second), b = std::max(keys[i].second, keys[i - 1].second);
-        const auto& k = keys[i].first;
-        throw NotManifold(where(soup, soup.polygon_line[origin[b]]) + ": faces " + std::to_string(origin[a]) +
-                              " and " + std::to_string(origin[b]) + " both span vertices " + std::to_string(k[0]) +
-                              ", " + std::to_string(k[1]) + ", " + std::to_string(k[2]),
-                          face_loc(b));
-      }
+  auto face_loc = [&](std::uint32_t t) { return tr.where_face(t); };
+  std::vector<std::pair<std::array<std::uint32_t, 3>, std::uint32_t>> keys(T);
+  for (std::uint32_t t = 0; t < T; ++t) {
+    auto k = tris[t];
+    std::sort(k.begin(), k.end());
+    keys[t] = {k, t};
   }
+  std::sort(keys.begin(), keys.end());
+  for (std::size_t i = 1; i < T; ++i)
+    if (keys[i].first == keys[i - 1].first) {
+      std::uint32_t a = std::min(keys[i].second, keys[i - 1].second), b = std::max(keys[i].second, keys[i - 1].second);
+      const auto& k = keys[i].first;
+      throw NotManifold(where(soup, soup.polygon_line[origin[b]]) + ": faces " + std::to_string(origin[a]) +
+                            " and " + std::to_string(origin[b]) + " both span vertices " + std::to_string(k[0]) +
+                            ", " + std::to_string(k[1]) + ", " + std::to_string(k[2]),
+                        face_loc(b));
+    }
+}
 
-  // Edges: sort the triangle sides by their undirected key.
-  std::vector<Side> sides(3 * T);
+// The triangles' sides, sorted by their undirected key, and each side's
+// mate across its edge (kNone on the boundary). NotManifold for an edge of
+// more than two faces.
+struct Sides {
+  std::vector<Side> sorted;
+  std::vector<std::uint32_t> mate;  // side 3t + c -> its mate
+  std::size_t boundary = 0;
+};
+Sides match_sides(const Triangles& tr) {
+  const PolygonSoup& soup = tr.soup;
+  const auto& tris = tr.tris;
+  const auto& origin = tr.origin;
+  const std::size_t T = tris.size();
+  auto face_loc = [&](std::uint32_t t) { return tr.where_face(t); };
+  Sides out;
+  std::vector<Side>& sides = out.sorted;
+  std::vector<std::uint32_t>& mate = out.mate;
+  std::size_t& boundary_sides = out.boundary;
+  sides.resize(3 * T);
   for (std::uint32_t t = 0; t < T; ++t)
     for (std::uint8_t c = 0; c < 3; ++c) {
       std::uint64_t a = tris[t][c], b = tris[t][(c + 1) % 3];
@@ -129,8 +157,7 @@ Surface build_surface(const PolygonSoup& soup) {
   std::sort(sides.begin(), sides.end(), [](const Side& x, const Side& y) {
     return x.key != y.key ? x.key < y.key : x.tri < y.tri;
   });
-  std::vector<std::uint32_t> mate(3 * T, kNone);
-  std::size_t boundary_sides = 0;
+  mate.assign(3 * T, kNone);
   for (std::size_t i = 0; i < sides.size();) {
     std::size_t j = i;
     while (j < sides.size() && sides[j].key == sides[i].key) ++j;
@@ -152,8 +179,19 @@ Surface build_surface(const PolygonSoup& soup) {
     i = j;
   }
 
-  // Orientation: breadth-first over each component; a side and its mate must
-  // run in opposite directions once flips are applied.
+  return out;
+}
+
+// Orientation: breadth-first over each component; a side and its mate
+// must run in opposite directions once flips are applied (NonOrientable
+// otherwise). Each component keeps the orientation of most of its faces.
+// Returns the number of components.
+std::size_t orient(Triangles& tr, const std::vector<std::uint32_t>& mate, BuildReport& rep) {
+  const PolygonSoup& soup = tr.soup;
+  auto& tris = tr.tris;
+  const auto& origin = tr.origin;
+  const std::size_t T = tris.size();
+  auto face_loc = [&](std::uint32_t t) { return tr.where_face(t); };
   auto directed = [&](std::uint32_t side, bool flipped) {
     std::uint32_t t = side / 3, c = side % 3;
     std::uint32_t a = tris[t][c], b = tris[t][(c + 1) % 3];
@@ -205,39 +243,68 @@ Surface build_surface(const PolygonSoup& soup) {
   for (std::uint32_t t = 0; t < T; ++t)
     if (flip[t]) std::swap(tris[t][1], tris[t][2]);
 
-  // Vertex manifoldness: the corners at a vertex, joined across shared
-  // edges, must form one fan. Corner (t, c) is index 3t + c.
-  {
-    UnionFind uf(3 * T);
-    auto corner_of = [&](std::uint32_t t, std::uint32_t v) -> std::uint32_t {
-      for (std::uint32_t c = 0; c < 3; ++c)
-        if (tris[t][c] == v) return 3 * t + c;
-      return kNone;
-    };
-    for (std::size_t i = 0; i + 1 < sides.size(); ++i) {
-      if (sides[i].key != sides[i + 1].key) continue;
-      std::uint32_t a = static_cast<std::uint32_t>(sides[i].key >> 32), b = static_cast<std::uint32_t>(sides[i].key);
-      std::uint32_t t1 = sides[i].tri, t2 = sides[i + 1].tri;
-      uf.unite(corner_of(t1, a), corner_of(t2, a));
-      uf.unite(corner_of(t1, b), corner_of(t2, b));
-    }
-    std::vector<std::uint32_t> fan_of(soup.points.size(), kNone);
-    for (std::uint32_t t = 0; t < T; ++t)
-      for (std::uint32_t c = 0; c < 3; ++c) {
-        std::uint32_t v = tris[t][c];
-        std::uint32_t r = uf.find(3 * t + c);
-        if (fan_of[v] == kNone) {
-          fan_of[v] = r;
-        } else if (fan_of[v] != r) {
-          std::int64_t line = v < soup.point_line.size() ? soup.point_line[v] : -1;
-          throw NotManifold(where(soup, line) + ": vertex " + std::to_string(v) +
-                                " is pinched: its faces form more than one fan (one through face " +
-                                std::to_string(origin[t]) + ")",
-                            Location{soup.source, line, static_cast<std::int64_t>(origin[t]),
-                                     static_cast<std::int64_t>(v)});
-        }
-      }
+  return ncomp;
+}
+
+// Vertex manifoldness: the corners at a vertex, joined across shared
+// edges, must form one fan (NotManifold: the vertex is pinched). Corner
+// (t, c) is index 3t + c.
+void refuse_pinched_vertices(const Triangles& tr, const std::vector<Side>& sides) {
+  const PolygonSoup& soup = tr.soup;
+  const auto& tris = tr.tris;
+  const auto& origin = tr.origin;
+  const std::size_t T = tris.size();
+  UnionFind uf(3 * T);
+  auto corner_of = [&](std::uint32_t t, std::uint32_t v) -> std::uint32_t {
+    for (std::uint32_t c = 0; c < 3; ++c)
+      if (tris[t][c] == v) return 3 * t + c;
+    return kNone;
+  };
+  for (std::size_t i = 0; i + 1 < sides.size(); ++i) {
+    if (sides[i].key != sides[i + 1].key) continue;
+    std::uint32_t a = static_cast<std::uint32_t>(sides[i].key >> 32), b = static_cast<std::uint32_t>(sides[i].key);
+    std::uint32_t t1 = sides[i].tri, t2 = sides[i + 1].tri;
+    uf.unite(corner_of(t1, a), corner_of(t2, a));
+    uf.unite(corner_of(t1, b), corner_of(t2, b));
   }
+  std::vector<std::uint32_t> fan_of(soup.points.size(), kNone);
+  for (std::uint32_t t = 0; t < T; ++t)
+    for (std::uint32_t c = 0; c < 3; ++c) {
+      std::uint32_t v = tris[t][c];
+      std::uint32_t r = uf.find(3 * t + c);
+      if (fan_of[v] == kNone) {
+        fan_of[v] = r;
+      } else if (fan_of[v] != r) {
+        std::int64_t line = v < soup.point_line.size() ? soup.point_line[v] : -1;
+        throw NotManifold(where(soup, line) + ": vertex " + std::to_string(v) +
+                              " is pinched: its faces form more than one fan (one through face " +
+                              std::to_string(origin[t]) + ")",
+                          Location{soup.source, line, static_cast<std::int64_t>(origin[t]),
+                                   static_cast<std::int64_t>(v)});
+      }
+    }
+}
+
+}  // namespace
+
+Surface build_surface(const PolygonSoup& soup) {
+  Surface s;
+  s.source_ = soup.source;
+  BuildReport& rep = s.report_;
+  rep.input_points = soup.points.size();
+  rep.input_polygons = soup.polygon_count();
+  rep.welded_points = soup.welded_points;
+  require_finite(soup);
+  Triangles tr = triangulate(soup, rep);
+  refuse_duplicate_faces(tr);
+  const Sides sides = match_sides(tr);
+  const std::size_t ncomp = orient(tr, sides.mate, rep);
+  refuse_pinched_vertices(tr, sides.sorted);
+  const auto& tris = tr.tris;
+  const auto& origin = tr.origin;
+  const std::size_t T = tris.size();
+  const std::size_t boundary_sides = sides.boundary;
+  auto face_loc = [&](std::uint32_t t) { return tr.where_face(t); };
 
   // Build the CGAL mesh on the referenced points, in file order.
   std::vector<std::uint32_t> new_index(soup.points.size(), kNone);

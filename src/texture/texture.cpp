@@ -46,14 +46,10 @@ nlohmann::json quality_json(const QualityReport& q) {
                           "the same boundary shape can have (its boundary edges share the perimeter; proofs/l2_floor.md)"}};
 }
 
-// exact_uv_name: the side file's name ("" when none is written); load_ms,
-// write_ms: the caller's and the writer's times.
-nlohmann::json certificate_json(const ConnectedMesh& mesh, const UnfoldResult& r, const TextureOptions& o,
-                                const std::string& exact_uv_name, double load_ms, double write_ms) {
+// The verdict and how it was reached: the exact certificate, the precision
+// ladder, the OBJ's doubles, the boundary.
+void add_verdict(nlohmann::json& j, const UnfoldResult& r, const std::string& exact_uv_name) {
   const Certificate& c = r.certificate;
-  const Topology topo = topology_of(mesh.surface());
-  const auto& rep = mesh.surface().report();
-  nlohmann::json j;
   j["bijective"] = c.bijective;
   j["arithmetic"] = c.arithmetic;
   j["bits"] = r.drawing.bits;
@@ -81,7 +77,11 @@ nlohmann::json certificate_json(const ConnectedMesh& mesh, const UnfoldResult& r
   if (r.placement.shape == BoundaryShape::Square)
     j["boundary"]["corners"] = {r.placement.corners[0], r.placement.corners[1], r.placement.corners[2],
                                 r.placement.corners[3]};
-  const double sqrt_area = std::sqrt(std::max(r.quality.surface_area, 1e-300));
+}
+
+// The quality report, the float32 verdict and the lattice grid.
+void add_quality(nlohmann::json& j, const UnfoldResult& r) {
+  const Certificate& c = r.certificate;
   j["float32_bijective"] = r.float32_bijective;
   j["float32_written"] = r.float32_written;
   j["boundary_on_placement"] = c.boundary_on_placement;
@@ -91,6 +91,10 @@ nlohmann::json certificate_json(const ConnectedMesh& mesh, const UnfoldResult& r
   j["quality"]["lattice_grid"] = r.lattice.grid_width > 0 ? nlohmann::json{r.lattice.grid_width, r.lattice.grid_height}
                                  : r.btt.grid_width > 0   ? nlohmann::json{r.btt.grid_width, r.btt.grid_height}
                                                           : nlohmann::json(nullptr);
+}
+
+// The seam and the cut: its method, lengths, the augmentation's rounds.
+void add_cut(nlohmann::json& j, const UnfoldResult& r, double sqrt_area) {
   j["seam"] = {{"edges", r.cut.final_cut.edges}, {"length_over_sqrt_area", r.cut.final_cut.length / sqrt_area}};
   nlohmann::json aug = nlohmann::json::array();
   for (const auto& a : r.augmentation)
@@ -115,6 +119,10 @@ nlohmann::json certificate_json(const ConnectedMesh& mesh, const UnfoldResult& r
                             : nlohmann::json{{"kept", r.cut.loops_from_face_growing ? "face growing (section 2.1)" : "tree-cotree"},
                                              {"tree_cotree_over_sqrt_area", r.cut.tree_cotree.length / sqrt_area},
                                              {"face_growing_over_sqrt_area", r.cut.face_growing.length / sqrt_area}}}};
+}
+
+// The chords, and whether the map sits on the input mesh.
+void add_chords(nlohmann::json& j, const UnfoldResult& r) {
   j["chords_split"] = r.chords_split;
   // Whether the map sits on the input mesh itself: no chord split (no new
   // surface point), the disc's faces the input's triangles.
@@ -122,6 +130,10 @@ nlohmann::json certificate_json(const ConnectedMesh& mesh, const UnfoldResult& r
                  {"split", r.chords_split},
                  {"why_split", r.chords_split > 0 ? nlohmann::json(r.chords_note) : nlohmann::json(nullptr)},
                  {"on_input_mesh", r.disc.data().points.size() == r.disc.data().mesh_vertices}};
+}
+
+// §2.2's facts as checked on the skeleton.
+void add_graph_checks(nlohmann::json& j, const UnfoldResult& r) {
   const GraphChecks& g = r.graph;
   j["planar"] = g.planar;
   j["planar_method"] = g.planar_method;
@@ -134,89 +146,124 @@ nlohmann::json certificate_json(const ConnectedMesh& mesh, const UnfoldResult& r
                    {"boyer_myrvold", g.boyer_myrvold_run ? nlohmann::json(g.boyer_myrvold_ms) : nlohmann::json(nullptr)},
                    {"drawing_order", g.drawing_order_ms}};
   j["cut_fallback"] = r.cut_fallback.empty() ? nlohmann::json(nullptr) : nlohmann::json(r.cut_fallback);
+}
+
+// Each drawing stage's own section: null when it did not run.
+nlohmann::json optimizer_json(const UnfoldResult& r, const OptimizeOptions& oo) {
+  if (!r.optimized) return nullptr;
+  const OptimizeResult& op = r.optimization;
+  return {{"energy", "symmetric Dirichlet per unit area (4 = isometric)"},
+          {"start_energy", json_number(op.start_energy)},
+          {"energy_reached", json_number(op.energy)},
+          {"iterations", op.iterations},
+          {"newton_iterations", op.newton_iterations},
+          {"newton_switch", oo.newton_switch},
+          {"newton_below", oo.newton_below},
+          {"rejected_by_certificate", op.rejected},
+          {"starved_rounds", op.starved_rounds},
+          {"starved_faces_fed", op.starved_faces_fed},
+          {"starved_boost", oo.starved_boost},
+          {"ms",
+           {{"assemble", op.assemble_ms},
+            {"factor", op.factor_ms},
+            {"solve", op.solve_ms},
+            {"line_search_and_certify", op.certify_ms}}},
+          {"factorization_on_two_threads", op.factor_share_first > 0
+                                               ? nlohmann::json{{"first_thread_share", op.factor_share_first},
+                                                                {"second_thread_share", op.factor_share_second},
+                                                                {"after_both_share", op.factor_share_after}}
+                                               : nlohmann::json(nullptr)},
+          {"max_iterations", oo.max_iterations},
+          {"tolerance", oo.tolerance},
+          {"slide_boundary", oo.slide_boundary}};
+}
+
+nlohmann::json untangling_json(const UnfoldResult& r) {
+  if (!r.untangle_ran) return nullptr;
+  const UntangleResult& u = r.untangling;
+  return {{"energy", "regularized barrier (Garanzha et al. 2021)"},
+          {"start_nonpositive_faces", u.start_nonpositive},
+          {"purpose", r.retried ? "polish: the optimizer stalled on the Tutte start"
+                                : "untangle: no Tutte solve certified in doubles"},
+          {"untangled", u.untangled},
+          {"polished_rounds", u.polished},
+          {"polished_map_kept", r.retry_kept},
+          {"rounds", u.rounds},
+          {"steps", u.steps},
+          {"evaluations", u.evaluations},
+          {"ms", u.ms}};
+}
+
+nlohmann::json relaxation_json(const UnfoldResult& r, const DrawOptions& d) {
+  if (!r.relaxed) return nullptr;
+  return {{"springs", "zero rest length, stiffness proportional to 3D length (mean 1)"},
+          {"first_guess", d.relax_start == RelaxStart::Chiba ? "chiba" : "tutte/uniform"},
+          {"sweeps", r.relaxation.sweeps},
+          {"checkpoints", r.relaxation.checkpoints},
+          {"rejected_by_certificate", r.relaxation.rejected},
+          {"last_move", r.relaxation.last_move},
+          {"converged", r.relaxation.converged},
+          {"tolerance", d.relax.tolerance},
+          {"max_sweeps", d.relax.max_sweeps}};
+}
+
+nlohmann::json lattice_json(const UnfoldResult& r, DrawingMethod m) {
+  if (m != DrawingMethod::Fpp && m != DrawingMethod::Schnyder && m != DrawingMethod::WeightedSchnyder) return nullptr;
+  return {{"grid", {r.lattice.grid_width, r.lattice.grid_height}},
+          {"face_weight_total", r.lattice.total_weight},
+          {"u_scale_exponent", r.lattice.scale_exponent},
+          {"v_scale_exponent", r.lattice.scale_exponent_y},
+          {"mirrored", r.lattice.mirrored}};
+}
+
+nlohmann::json btt_json(const UnfoldResult& r, DrawingMethod m) {
+  if (m != DrawingMethod::Btt) return nullptr;
+  return {{"grid", {r.btt.grid_width, r.btt.grid_height}},
+          {"bends", r.btt.bends},
+          {"surface_points_added", r.btt.subdivision_points},
+          {"disc_vertices_added", r.btt.vertices_added},
+          {"triangles_added", r.btt.triangles_added},
+          {"steiner_points", r.btt.steiner_points},
+          {"u_scale_exponent", r.btt.scale_exponent},
+          {"v_scale_exponent", r.btt.scale_exponent_y},
+          {"mirrored", r.btt.mirrored},
+          {"ms", r.btt.ms}};
+}
+
+nlohmann::json chiba_json(const UnfoldResult& r, const DrawOptions& d) {
+  if (d.method != DrawingMethod::Chiba && !(d.method == DrawingMethod::Relax && d.relax_start == RelaxStart::Chiba))
+    return nullptr;
+  return {{"placement", "quadratic Bezier arc, control point the removed corner"},
+          {"corners_removed", r.chiba.removed},
+          {"depth", r.chiba.depth},
+          {"max_mantissa_bits", r.chiba.max_bits},
+          {"min_exponent", r.chiba.min_exponent},
+          {"exact_doubles", r.chiba.exact_doubles},
+          {"peel_ms", r.chiba.peel_ms},
+          {"ms", r.chiba.ms}};
+}
+
+// The drawing: its method and the section of each stage that made it.
+void add_drawing(nlohmann::json& j, const UnfoldResult& r, const DrawOptions& d) {
   j["drawing"] = {{"method", r.drawing.method},
-                  {"kind", drawing_method_name(o.unfold.draw.method)},
-                  {"weights", weights_name(o.unfold.draw.weights)},
-                  {"optimizer", r.optimized ? nlohmann::json{{"energy", "symmetric Dirichlet per unit area (4 = isometric)"},
-                                                             {"start_energy", json_number(r.optimization.start_energy)},
-                                                             {"energy_reached", json_number(r.optimization.energy)},
-                                                             {"iterations", r.optimization.iterations},
-                                                             {"newton_iterations", r.optimization.newton_iterations},
-                                                             {"newton_switch", o.unfold.draw.optimize.newton_switch},
-                                                             {"newton_below", o.unfold.draw.optimize.newton_below},
-                                                             {"rejected_by_certificate", r.optimization.rejected},
-                                                             {"starved_rounds", r.optimization.starved_rounds},
-                                                             {"starved_faces_fed", r.optimization.starved_faces_fed},
-                                                             {"starved_boost", o.unfold.draw.optimize.starved_boost},
-                                                             {"ms", {{"assemble", r.optimization.assemble_ms}, {"factor", r.optimization.factor_ms},
-                                                                     {"solve", r.optimization.solve_ms},
-                                                                     {"line_search_and_certify", r.optimization.certify_ms}}},
-                                                             {"factorization_on_two_threads",
-                                                              r.optimization.factor_share_first > 0
-                                                                  ? nlohmann::json{{"first_thread_share", r.optimization.factor_share_first},
-                                                                                   {"second_thread_share", r.optimization.factor_share_second},
-                                                                                   {"after_both_share", r.optimization.factor_share_after}}
-                                                                  : nlohmann::json(nullptr)},
-                                                             {"max_iterations", o.unfold.draw.optimize.max_iterations},
-                                                             {"tolerance", o.unfold.draw.optimize.tolerance},
-                                                             {"slide_boundary", o.unfold.draw.optimize.slide_boundary}}
-                                            : nlohmann::json(nullptr)},
-                  {"untangling", r.untangle_ran ? nlohmann::json{{"energy", "regularized barrier (Garanzha et al. 2021)"},
-                                                                {"start_nonpositive_faces", r.untangling.start_nonpositive},
-                                                                {"purpose", r.retried ? "polish: the optimizer stalled on the Tutte start"
-                                                                                      : "untangle: no Tutte solve certified in doubles"},
-                                                                {"untangled", r.untangling.untangled},
-                                                                {"polished_rounds", r.untangling.polished},
-                                                                {"polished_map_kept", r.retry_kept},
-                                                                {"rounds", r.untangling.rounds},
-                                                                {"steps", r.untangling.steps},
-                                                                {"evaluations", r.untangling.evaluations},
-                                                                {"ms", r.untangling.ms}}
-                                                : nlohmann::json(nullptr)},
-                  {"relaxation", r.relaxed ? nlohmann::json{{"springs", "zero rest length, stiffness proportional to 3D length (mean 1)"},
-                                                            {"first_guess", o.unfold.draw.relax_start == RelaxStart::Chiba ? "chiba" : "tutte/uniform"},
-                                                            {"sweeps", r.relaxation.sweeps},
-                                                            {"checkpoints", r.relaxation.checkpoints},
-                                                            {"rejected_by_certificate", r.relaxation.rejected},
-                                                            {"last_move", r.relaxation.last_move},
-                                                            {"converged", r.relaxation.converged},
-                                                            {"tolerance", o.unfold.draw.relax.tolerance},
-                                                            {"max_sweeps", o.unfold.draw.relax.max_sweeps}}
-                                           : nlohmann::json(nullptr)},
-                  {"lattice", o.unfold.draw.method == DrawingMethod::Fpp || o.unfold.draw.method == DrawingMethod::Schnyder ||
-                                      o.unfold.draw.method == DrawingMethod::WeightedSchnyder
-                                  ? nlohmann::json{{"grid", {r.lattice.grid_width, r.lattice.grid_height}},
-                                                   {"face_weight_total", r.lattice.total_weight},
-                                                   {"u_scale_exponent", r.lattice.scale_exponent},
-                                                   {"v_scale_exponent", r.lattice.scale_exponent_y},
-                                                   {"mirrored", r.lattice.mirrored}}
-                                  : nlohmann::json(nullptr)},
-                  {"btt", o.unfold.draw.method == DrawingMethod::Btt
-                              ? nlohmann::json{{"grid", {r.btt.grid_width, r.btt.grid_height}},
-                                               {"bends", r.btt.bends},
-                                               {"surface_points_added", r.btt.subdivision_points},
-                                               {"disc_vertices_added", r.btt.vertices_added},
-                                               {"triangles_added", r.btt.triangles_added},
-                                               {"steiner_points", r.btt.steiner_points},
-                                               {"u_scale_exponent", r.btt.scale_exponent},
-                                               {"v_scale_exponent", r.btt.scale_exponent_y},
-                                               {"mirrored", r.btt.mirrored},
-                                               {"ms", r.btt.ms}}
-                              : nlohmann::json(nullptr)},
-                  {"chiba", o.unfold.draw.method == DrawingMethod::Chiba ||
-                                    (o.unfold.draw.method == DrawingMethod::Relax && o.unfold.draw.relax_start == RelaxStart::Chiba)
-                                ? nlohmann::json{{"placement", "quadratic Bezier arc, control point the removed corner"},
-                                                 {"corners_removed", r.chiba.removed},
-                                                 {"depth", r.chiba.depth},
-                                                 {"max_mantissa_bits", r.chiba.max_bits},
-                                                 {"min_exponent", r.chiba.min_exponent},
-                                                 {"exact_doubles", r.chiba.exact_doubles},
-                                                 {"peel_ms", r.chiba.peel_ms},
-                                                 {"ms", r.chiba.ms}}
-                                : nlohmann::json(nullptr)},
+                  {"kind", drawing_method_name(d.method)},
+                  {"weights", weights_name(d.weights)},
+                  {"optimizer", optimizer_json(r, d.optimize)},
+                  {"untangling", untangling_json(r)},
+                  {"relaxation", relaxation_json(r, d)},
+                  {"lattice", lattice_json(r, d.method)},
+                  {"btt", btt_json(r, d.method)},
+                  {"chiba", chiba_json(r, d)},
                   {"interior_vertices", r.solve.interior_vertices},
                   {"nonzeros", r.solve.nonzeros},
                   {"max_relative_residual", r.solve.max_residual}};
+}
+
+// The input as read, the output as written, the stages' times.
+void add_input_output_times(nlohmann::json& j, const ConnectedMesh& mesh, const UnfoldResult& r, double load_ms,
+                            double write_ms) {
+  const Topology topo = topology_of(mesh.surface());
+  const auto& rep = mesh.surface().report();
   j["input"] = {{"file", mesh.source()},
                 {"vertices", topo.vertices},
                 {"edges", topo.edges},
@@ -238,6 +285,21 @@ nlohmann::json certificate_json(const ConnectedMesh& mesh, const UnfoldResult& r
                      {"certify", t.certify}, {"write", write_ms},
                      {"augment", t.augment}, {"untangle", t.untangle}, {"optimize", t.optimize},
                      {"quality", t.quality}};
+}
+
+// exact_uv_name: the side file's name ("" when none is written); load_ms,
+// write_ms: the caller's and the writer's times.
+nlohmann::json certificate_json(const ConnectedMesh& mesh, const UnfoldResult& r, const TextureOptions& o,
+                                const std::string& exact_uv_name, double load_ms, double write_ms) {
+  nlohmann::json j;
+  add_verdict(j, r, exact_uv_name);
+  const double sqrt_area = std::sqrt(std::max(r.quality.surface_area, 1e-300));
+  add_quality(j, r);
+  add_cut(j, r, sqrt_area);
+  add_chords(j, r);
+  add_graph_checks(j, r);
+  add_drawing(j, r, o.unfold.draw);
+  add_input_output_times(j, mesh, r, load_ms, write_ms);
   return j;
 }
 
