@@ -49,77 +49,22 @@ find_path(CHOLMOD_INCLUDE_DIR cholmod.h PATH_SUFFIXES suitesparse REQUIRED)
 set(CUTFOLD_DATA_DIR "${CMAKE_BINARY_DIR}/cgal-data/data/meshes" CACHE PATH
     "Folder holding CGAL's meshes (data/meshes of libcgal-demo)")
 
-# The library: every stage in one static library, compiled once and linked
-# by the command, the tests and the benchmarks.
-add_library(cutfold STATIC
-  src/error.cpp
-  src/pipeline.cpp
-  src/exact/dyadic.cpp
-  src/exact/exact_points.cpp
-  src/exact/dixon.cpp
-  src/exact/rational_points.cpp
-  src/core/uv_map.cpp
-  src/mesh/soup_readers.cpp
-  src/mesh/build_surface.cpp
-  src/mesh/generate.cpp
-  src/topology/topology.cpp
-  src/cut/find_cut.cpp
-  src/cut/short_loops_cut.cpp
-  src/cut/landmark_cut.cpp
-  src/cut/open_along_cut.cpp
-  src/cut/disc.cpp
-  src/graph/skeleton.cpp
-  src/graph/planarity.cpp
-  src/graph/embedding.cpp
-  src/graph/boost_skeleton.cpp
-  src/graph/triconnectivity.cpp
-  src/graph/drawing_order.cpp
-  src/boundary/split_chords.cpp
-  src/boundary/place_boundary.cpp
-  src/boundary/corners.cpp
-  src/boundary/tree_placement.cpp
-  src/boundary/place_disc.cpp
-  src/draw/tutte.cpp
-  src/draw/optimize.cpp
-  src/draw/lattice.cpp
-  src/draw/chiba.cpp
-  src/draw/btt.cpp
-  src/draw/draw_disc.cpp
-  src/draw/float32.cpp
-  src/draw/rest_shapes.cpp
-  src/draw/cholesky.cpp
-  src/draw/untangle.cpp
-  src/augment/augment_cut.cpp
-  src/locate/locate.cpp
-  src/overlay/overlay.cpp
-  src/overlay/estimate.cpp
-  src/patch/patch.cpp
-  src/morph/morph.cpp
-  src/morph/landmarks.cpp
-  src/morph/consistent_cuts.cpp
-  src/morph/composed_map.cpp
-  src/morph/frame_intersections.cpp
-  src/morph/correspondence.cpp
-  src/quality/quality.cpp
-  src/quality/uv_map_quality.cpp
-  src/certify/certify.cpp
-  src/certify/straight_line.cpp
-  src/certify/uv_map.cpp
-  src/render/image.cpp
-  src/render/render.cpp
-  src/io/write_texture.cpp
-  src/io/output_set.cpp
-  src/io/write_cut.cpp
-  src/io/write_gltf.cpp
-  src/io/read_uv_map.cpp
-  src/texture/texture.cpp
-  src/api/arrays.cpp
-)
+# The library: one object library per stage (cmake/layers.txt names the
+# stages and what each may use), compiled once; `cutfold`, the static
+# library the command, the tests, the benchmarks and the installed package
+# link, is all of them. cmake/layers.cmake also links a probe per stage
+# against only the stages it may use, so that a call pointing up the
+# pipeline fails the build.
 # Boost's chrobak_payne_drawing.hpp trips GCC 12's -Wmaybe-uninitialized.
 set_source_files_properties(src/draw/lattice.cpp PROPERTIES COMPILE_OPTIONS -Wno-maybe-uninitialized)
+set_source_files_properties(src/api/arrays.cpp PROPERTIES COMPILE_DEFINITIONS CUTFOLD_VERSION="${PROJECT_VERSION}")
+set(CUTFOLD_THIRD_PARTY
+    CGAL::CGAL Eigen3::Eigen PNG::PNG nlohmann_json::nlohmann_json Threads::Threads
+    ${MPFR_LIBRARY} ${GMPXX_LIBRARY} ${GMP_LIBRARY} ${CHOLMOD_LIBRARY} ${UMFPACK_LIBRARY})
+include(cmake/layers.cmake)
+add_library(cutfold STATIC ${CUTFOLD_LAYER_OBJECTS})
 # Position independent, so that the Python module (a shared object) links it.
 set_target_properties(cutfold PROPERTIES POSITION_INDEPENDENT_CODE ON)
-set_source_files_properties(src/api/arrays.cpp PROPERTIES COMPILE_DEFINITIONS CUTFOLD_VERSION="${PROJECT_VERSION}")
 target_include_directories(cutfold PUBLIC $<BUILD_INTERFACE:${CMAKE_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)
 target_include_directories(cutfold PRIVATE ${CHOLMOD_INCLUDE_DIR})
 target_link_libraries(cutfold
@@ -163,7 +108,28 @@ include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
 install(TARGETS cutfold EXPORT cutfoldTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(TARGETS cutfold_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
-install(DIRECTORY include/cutfold DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+# Only the public headers: cutfold/cutfold.hpp and what it includes,
+# followed include by include (detail/ headers and the stages' internal
+# ones, which no public header includes, stay in the source tree).
+set(_public_headers "")
+set(_to_visit cutfold/cutfold.hpp)
+while(_to_visit)
+  list(POP_FRONT _to_visit _header)
+  if(_header IN_LIST _public_headers)
+    continue()
+  endif()
+  list(APPEND _public_headers ${_header})
+  file(STRINGS ${CMAKE_SOURCE_DIR}/include/${_header} _includes REGEX "^[ \t]*#[ \t]*include[ \t]+\"cutfold/")
+  foreach(_line IN LISTS _includes)
+    string(REGEX REPLACE "^[^\"]*\"([^\"]+)\".*$" "\\1" _included "${_line}")
+    list(APPEND _to_visit ${_included})
+  endforeach()
+endwhile()
+list(SORT _public_headers)
+foreach(_header IN LISTS _public_headers)
+  get_filename_component(_dir ${_header} DIRECTORY)
+  install(FILES include/${_header} DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/${_dir})
+endforeach()
 install(EXPORT cutfoldTargets NAMESPACE cutfold:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/cutfold)
 configure_package_config_file(cmake/cutfoldConfig.cmake.in ${CMAKE_BINARY_DIR}/cutfoldConfig.cmake
                               INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/cutfold)

@@ -17,12 +17,14 @@
 
 #include "cutfold/certify/uv_map.hpp"
 #include "cutfold/error.hpp"
+#include "cutfold/io/read_uv_map.hpp"
 #include "cutfold/mesh/surface.hpp"
 #include "cutfold/morph/morph.hpp"
 #include "cutfold/patch/patch.hpp"
 #include "cutfold/pipeline.hpp"
 #include "cutfold/quality/quality.hpp"
 #include "cutfold/texture/texture.hpp"
+#include "cutfold/topology/topology.hpp"
 
 namespace cutfold {
 

@@ -12,7 +12,7 @@
 //              (`top`), which are ancestors of the frontier.
 // Invariant of the split: each thread's subtrees are disjoint and closed
 // under descendants, and every top row comes after all of its descendants.
-#include "cholesky.hpp"
+#include "cutfold/draw/detail/cholesky.hpp"
 
 #include <algorithm>
 #include <future>

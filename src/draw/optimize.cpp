@@ -25,7 +25,7 @@
 #include <sstream>
 
 #include "cutfold/error.hpp"
-#include "rest_shapes.hpp"
+#include "cutfold/draw/detail/rest_shapes.hpp"
 
 namespace cutfold {
 namespace {

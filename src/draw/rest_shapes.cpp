@@ -1,4 +1,4 @@
-#include "rest_shapes.hpp"
+#include "cutfold/draw/detail/rest_shapes.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -20,7 +20,7 @@
 #include <limits>
 
 #include "cutfold/error.hpp"
-#include "rest_shapes.hpp"
+#include "cutfold/draw/detail/rest_shapes.hpp"
 
 namespace cutfold {
 namespace {

@@ -8,7 +8,7 @@
 #include <cmath>
 #include <random>
 
-#include "../../src/draw/rest_shapes.hpp"
+#include "cutfold/draw/detail/rest_shapes.hpp"
 #include "cutfold/boundary/split_chords.hpp"
 #include "cutfold/cut/find_cut.hpp"
 #include "cutfold/cut/open_along_cut.hpp"

@@ -10,7 +10,7 @@
 #include <set>
 #include <utility>
 
-#include "../../src/draw/rest_shapes.hpp"
+#include "cutfold/draw/detail/rest_shapes.hpp"
 #include "cutfold/boundary/place_boundary.hpp"
 #include "cutfold/boundary/split_chords.hpp"
 #include "cutfold/cut/find_cut.hpp"

@@ -17,6 +17,25 @@ foreach(f lib/cmake/cutfold/cutfoldConfig.cmake lib/cmake/cutfold/cutfoldConfigV
     message(FATAL_ERROR "the install has no ${f}")
   endif()
 endforeach()
+# Only the public headers are installed: cutfold.hpp's includes, not the
+# stages' internal ones.
+foreach(f include/cutfold/draw/detail/rest_shapes.hpp include/cutfold/draw/detail/cholesky.hpp
+          include/cutfold/exact/dixon.hpp include/cutfold/graph/boost_skeleton.hpp include/cutfold/mesh/generate.hpp
+          include/cutfold/core/union_find.hpp)
+  if(EXISTS "${OUT}/prefix/${f}")
+    message(FATAL_ERROR "the install has the internal header ${f}")
+  endif()
+endforeach()
+file(GLOB_RECURSE installed RELATIVE "${OUT}/prefix/include" "${OUT}/prefix/include/*.hpp")
+foreach(h IN LISTS installed)
+  file(STRINGS "${OUT}/prefix/include/${h}" includes REGEX "^[ \t]*#[ \t]*include[ \t]+\"cutfold/")
+  foreach(line IN LISTS includes)
+    string(REGEX REPLACE "^[^\"]*\"([^\"]+)\".*$" "\\1" included "${line}")
+    if(NOT EXISTS "${OUT}/prefix/include/${included}")
+      message(FATAL_ERROR "the installed ${h} includes ${included}, which is not installed")
+    endif()
+  endforeach()
+endforeach()
 run(${CMAKE_COMMAND} -S "${SRC}/examples/consumer" -B "${OUT}/build" "-DCMAKE_PREFIX_PATH=${OUT}/prefix"
     "-DCMAKE_CXX_FLAGS=${FLAGS}" "-DCMAKE_EXE_LINKER_FLAGS=${FLAGS}")
 run(${CMAKE_COMMAND} --build "${OUT}/build" -j2)

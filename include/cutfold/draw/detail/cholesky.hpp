@@ -2,7 +2,8 @@
 // (optimize.cpp, untangle.cpp): CHOLMOD's, through Eigen, and with two
 // threads its refactorizations split over the elimination tree.
 //
-// Not a public header: draw/'s optimizers are its only users.
+// Not a public header (detail/ is not installed): draw/'s optimizers are
+// its users, and the tests of the factorization.
 #pragma once
 
 #include <Eigen/CholmodSupport>

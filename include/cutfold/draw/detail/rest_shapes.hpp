@@ -2,7 +2,8 @@
 // each surface triangle flattened isometrically, scaled so the surface's
 // area is the placement's, as the inverse of its 2x2 edge matrix.
 //
-// Not a public header: the distortion energies of draw/ are its only users.
+// Not a public header (detail/ is not installed): the distortion energies
+// of draw/ are its users, and the tests of the factorization.
 #pragma once
 
 #include <Eigen/CholmodSupport>
@@ -17,7 +18,7 @@
 #include "cutfold/cut/disc.hpp"
 #include "cutfold/core/drawing.hpp"
 #include "cutfold/draw/optimize.hpp"
-#include "cholesky.hpp"
+#include "cutfold/draw/detail/cholesky.hpp"
 
 namespace cutfold::detail {
 
