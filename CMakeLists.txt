@@ -72,16 +72,17 @@ target_link_libraries(cutfold
   PRIVATE Eigen3::Eigen PNG::PNG nlohmann_json::nlohmann_json Threads::Threads
           ${MPFR_LIBRARY} ${GMPXX_LIBRARY} ${GMP_LIBRARY} ${CHOLMOD_LIBRARY} ${UMFPACK_LIBRARY})
 
-# CGAL's exact overlay, the peer the tests and benchmarks check and measure
-# overlay_drawings against (not part of the library).
-add_library(cutfold_peer_overlay STATIC benchmarks/peer_overlay.cpp)
-target_include_directories(cutfold_peer_overlay PUBLIC ${CMAKE_SOURCE_DIR}/benchmarks)
+# CGAL's exact overlay, the peer the tests check and the benchmarks measure
+# overlay_drawings against (peers/: neither the library, nor the tests, nor
+# the benchmarks, but used by both of the last two).
+add_library(cutfold_peer_overlay STATIC peers/peer_overlay.cpp)
+target_include_directories(cutfold_peer_overlay PUBLIC ${CMAKE_SOURCE_DIR}/peers)
 target_link_libraries(cutfold_peer_overlay PUBLIC cutfold)
 # CGAL 5.5's Arrangement_2 iterators static_cast a base face record to the
 # derived face type, which UBSan's vptr check reports; the peer is CGAL's
 # code, not ours, so that one check is off for it in sanitizer builds.
 if(CMAKE_CXX_FLAGS MATCHES "fsanitize=[^ ]*undefined")
-  set_source_files_properties(benchmarks/peer_overlay.cpp PROPERTIES COMPILE_OPTIONS -fno-sanitize=vptr)
+  set_source_files_properties(peers/peer_overlay.cpp PROPERTIES COMPILE_OPTIONS -fno-sanitize=vptr)
 endif()
 
 add_executable(cutfold_cli src/cli/main.cpp src/cli/batch.cpp)

@@ -6,7 +6,7 @@ CMakeLists.txt links a probe per stage from it as well). A file of one stage
 may include the headers of its own stage and of the stages it may use,
 directly or transitively, never others. No file anywhere (library, tests,
 benchmarks, examples) includes another folder's private header with a
-relative "../" path into src/; tests, benchmarks and examples include the
+relative "../" path into src/; tests, benchmarks, examples and peers include the
 library's headers as "cutfold/..." only. Run by the test suite
 (Layers.IncludesPointDownThePipeline); exit status 1 lists the offences.
 """
@@ -91,7 +91,7 @@ def main() -> int:
                 bad.append(f"{where}: includes {target}, whose stage is not in cmake/layers.txt")
             elif other != me and other not in allowed[me]:
                 bad.append(f"{where}: {me} includes {target}, from {other}, which cmake/layers.txt does not let it use")
-    outside = [p for d in ("tests", "benchmarks", "examples") for p in (root / d).rglob("*.[ch]pp")]
+    outside = [p for d in ("tests", "benchmarks", "examples", "peers") for p in (root / d).rglob("*.[ch]pp")]
     for f in outside:
         for n, line in enumerate(f.read_text().splitlines(), 1):
             m = INCLUDE.match(line)

@@ -119,19 +119,65 @@ class Arithmetic {
 
 std::string vtx(std::uint32_t v) { return "disc vertex " + std::to_string(v); }
 
-}  // namespace
+constexpr std::uint32_t kNone = 0xffffffffu;
 
-Drawing chiba_drawing(const Disc& disc, const BoundaryPlacement& placement, ChibaStats* stats) {
-  const auto t0 = std::chrono::steady_clock::now();
-  const std::size_t V = disc.vertex_count();
-  const auto& tris = disc.triangles();
-  const auto& boundary = disc.boundary();
-  const std::size_t L = boundary.size();
-  if (placement.uv.size() != L) throw InternalError("chiba_drawing: the placement does not match the boundary");
-  if (L < 3) throw Unsupported("chiba_drawing: a boundary of fewer than three vertices has no convex placement");
+// One chiba_drawing call: the disc's rotation (per vertex its sorted
+// neighbours and, per directed edge a -> b, the next neighbour of a
+// counter-clockwise), the cycle being peeled (state, prev, next, each
+// vertex's neighbours on it), and the exact points.
+class ChibaRun {
+ public:
+  ChibaRun(const Disc& disc, const BoundaryPlacement& placement)
+      : V_(disc.vertex_count()), tris_(disc.triangles()), boundary_(disc.boundary()), L_(boundary_.size()),
+        placement_(placement) {}
 
-  // Neighbours (CSR, sorted) and, per directed edge a -> b, the next
-  // neighbour of a counter-clockwise: the third vertex of the face a b c.
+  Drawing run(ChibaStats* stats);
+
+ private:
+  // The next neighbour of a counter-clockwise after b.
+  std::uint32_t next_ccw(std::uint32_t a, std::uint32_t b) const {
+    const auto first = nbr_.begin() + nstart_[a], last = nbr_.begin() + nstart_[a + 1];
+    const auto it = std::lower_bound(first, last, b);
+    if (it == last || *it != b || ccw_[it - nbr_.begin()] == kNone)
+      throw InternalError("chiba_drawing: " + vtx(a) + " has no face after its neighbour " + std::to_string(b));
+    return ccw_[it - nbr_.begin()];
+  }
+  void join(std::uint32_t v) {
+    state_[v] = kOnCycle;
+    for (std::uint32_t i = nstart_[v]; i < nstart_[v + 1]; ++i) ++on_cycle_nbrs_[nbr_[i]];
+  }
+  void build_rotation();
+  void place_boundary_cycle();
+  std::vector<int> convex_corners();
+  void refuse_side_chords(const std::vector<int>& corner) const;
+  // A vertex placed by the peeling: on the arc from a to b about the
+  // removed corner v, at parameter s / 2^m.
+  struct ArcPlacement {
+    std::uint32_t x, a, v, b;
+    std::uint32_t s;
+    unsigned m;
+  };
+  std::vector<ArcPlacement> peel(const std::vector<int>& corner, std::size_t& removed, std::size_t& max_depth);
+  Drawing exact_drawing(ChibaStats& st);
+
+  enum : unsigned char { kUnplaced, kOnCycle, kRemoved };
+  const std::size_t V_;
+  const std::vector<std::array<std::uint32_t, 3>>& tris_;
+  const std::vector<std::uint32_t>& boundary_;
+  const std::size_t L_;
+  const BoundaryPlacement& placement_;
+  std::vector<std::uint32_t> nstart_, nbr_, ccw_;
+  std::vector<unsigned char> state_;
+  std::vector<std::uint32_t> prev_, next_, on_cycle_nbrs_, depth_;
+  std::vector<Point> pos_;
+  Arithmetic ar_;
+};
+
+// Neighbours (CSR, sorted) and, per directed edge a -> b, the next
+// neighbour of a counter-clockwise: the third vertex of the face a b c.
+void ChibaRun::build_rotation() {
+  const std::size_t V = V_;
+  const auto& tris = tris_;
   std::vector<std::uint32_t> start(V + 1, 0);
   for (const auto& t : tris)
     for (int k = 0; k < 3; ++k) {
@@ -140,7 +186,6 @@ Drawing chiba_drawing(const Disc& disc, const BoundaryPlacement& placement, Chib
     }
   for (std::size_t v = 0; v < V; ++v) start[v + 1] += start[v];
   std::vector<std::uint64_t> half(start[V]);  // neighbour << 32 | ccw (or kNone), per vertex
-  constexpr std::uint32_t kNone = 0xffffffffu;
   {
     std::vector<std::uint32_t> fill(start.begin(), start.end() - 1);
     for (const auto& t : tris)
@@ -151,7 +196,10 @@ Drawing chiba_drawing(const Disc& disc, const BoundaryPlacement& placement, Chib
       }
   }
   // Merge the two records of each undirected edge per vertex.
-  std::vector<std::uint32_t> nstart(V + 1, 0), nbr, ccw;
+  std::vector<std::uint32_t>& nstart = nstart_;
+  std::vector<std::uint32_t>& nbr = nbr_;
+  std::vector<std::uint32_t>& ccw = ccw_;
+  nstart.assign(V + 1, 0);
   nbr.reserve(start[V] / 2 + V);
   ccw.reserve(start[V] / 2 + V);
   for (std::size_t v = 0; v < V; ++v) {
@@ -169,34 +217,34 @@ Drawing chiba_drawing(const Disc& disc, const BoundaryPlacement& placement, Chib
     nstart[v + 1] = static_cast<std::uint32_t>(nbr.size());
   }
   std::vector<std::uint64_t>().swap(half);
-  auto next_ccw = [&](std::uint32_t a, std::uint32_t b) {
-    const auto first = nbr.begin() + nstart[a], last = nbr.begin() + nstart[a + 1];
-    const auto it = std::lower_bound(first, last, b);
-    if (it == last || *it != b || ccw[it - nbr.begin()] == kNone)
-      throw InternalError("chiba_drawing: " + vtx(a) + " has no face after its neighbour " + std::to_string(b));
-    return ccw[it - nbr.begin()];
-  };
+}
 
-  enum : unsigned char { kUnplaced, kOnCycle, kRemoved };
-  std::vector<unsigned char> state(V, kUnplaced);
-  std::vector<std::uint32_t> prev(V, kNone), next(V, kNone), on_cycle_nbrs(V, 0), depth(V, 0);
-  std::vector<Point> pos(V);
-  Arithmetic ar;
-  auto join = [&](std::uint32_t v) {
-    state[v] = kOnCycle;
-    for (std::uint32_t i = nstart[v]; i < nstart[v + 1]; ++i) ++on_cycle_nbrs[nbr[i]];
-  };
-  for (std::size_t i = 0; i < L; ++i) {
-    const std::uint32_t v = boundary[i];
-    pos[v] = point_of(placement.uv[i]);
-    prev[v] = boundary[(i + L - 1) % L];
-    next[v] = boundary[(i + 1) % L];
+// The boundary cycle on the placement's points.
+void ChibaRun::place_boundary_cycle() {
+  state_.assign(V_, kUnplaced);
+  prev_.assign(V_, kNone);
+  next_.assign(V_, kNone);
+  on_cycle_nbrs_.assign(V_, 0);
+  depth_.assign(V_, 0);
+  pos_.resize(V_);
+  for (std::size_t i = 0; i < L_; ++i) {
+    const std::uint32_t v = boundary_[i];
+    pos_[v] = point_of(placement_.uv[i]);
+    prev_[v] = boundary_[(i + L_ - 1) % L_];
+    next_[v] = boundary_[(i + 1) % L_];
   }
-  for (std::uint32_t v : boundary) join(v);
+  for (std::uint32_t v : boundary_) join(v);
+}
 
-  // The placement must be a convex polygon winding once counter-clockwise:
-  // no right turn, no turn back, the edge direction passing the positive
-  // x axis direction exactly once.
+// The placement must be a convex polygon winding once counter-clockwise:
+// no right turn, no turn back, the edge direction passing the positive x
+// axis direction exactly once. Per boundary position: whether it is a
+// corner (a strict left turn).
+std::vector<int> ChibaRun::convex_corners() {
+  const auto& boundary = boundary_;
+  const std::size_t L = L_;
+  const auto& pos = pos_;
+  Arithmetic& ar = ar_;
   std::vector<int> corner(L);
   std::size_t wraps = 0, corners = 0;
   auto upper = [](const Point& a, const Point& b) {  // direction a -> b in [0, pi)
@@ -219,9 +267,20 @@ Drawing chiba_drawing(const Disc& disc, const BoundaryPlacement& placement, Chib
   if (wraps != 1 || corners < 3)
     throw Unsupported("chiba_drawing: the boundary placement is not a convex polygon winding once (" +
                       std::to_string(wraps) + " turns, " + std::to_string(corners) + " corners)");
-  // A chord between two vertices of one side of the polygon admits no
-  // convex drawing (Thomassen's condition); name it.
-  {
+  return corner;
+}
+
+// A chord between two vertices of one side of the polygon admits no
+// convex drawing (Thomassen's condition); Unsupported names it.
+void ChibaRun::refuse_side_chords(const std::vector<int>& corner) const {
+  const auto& boundary = boundary_;
+  const std::size_t L = L_, V = V_;
+  const auto& nstart = nstart_;
+  const auto& nbr = nbr_;
+  const auto& state = state_;
+  const auto& prev = prev_;
+  const auto& next = next_;
+  const auto& on_cycle_nbrs = on_cycle_nbrs_;
     std::size_t first_corner = 0;
     while (!corner[first_corner]) ++first_corner;
     std::vector<std::uint32_t> side(V, kNone), corner_sides(V, kNone);  // a corner is on the side it starts and the one before
@@ -247,7 +306,7 @@ Drawing chiba_drawing(const Disc& disc, const BoundaryPlacement& placement, Chib
             throw Unsupported("chiba_drawing: the boundary placement admits no convex drawing: the chord " + vtx(v) +
                               " - " + vtx(w) + " joins two vertices of one side of the polygon (Thomassen's condition)");
         }
-  }
+}
 
   // Peel: take a corner of the cycle without a chord; its inner neighbours
   // join the cycle between its cycle neighbours a and b. Which vertices are
@@ -256,16 +315,23 @@ Drawing chiba_drawing(const Disc& disc, const BoundaryPlacement& placement, Chib
   // removal (their angles shrink strictly and stay positive); a corner stays
   // one. So the peeling needs no coordinates, and the arc placements are
   // computed afterwards, in the order they were made.
-  struct Placement {
-    std::uint32_t x, a, v, b;
-    std::uint32_t s;  // the arc parameter s / 2^m
-    unsigned m;
-  };
-  std::vector<Placement> placements;
+std::vector<ChibaRun::ArcPlacement> ChibaRun::peel(const std::vector<int>& corner, std::size_t& removed,
+                                                   std::size_t& max_depth) {
+  const auto& boundary = boundary_;
+  const std::size_t L = L_, V = V_;
+  const auto& nstart = nstart_;
+  const auto& nbr = nbr_;
+  auto& state = state_;
+  auto& prev = prev_;
+  auto& next = next_;
+  auto& on_cycle_nbrs = on_cycle_nbrs_;
+  auto& depth = depth_;
+  std::vector<ArcPlacement> placements;
   placements.reserve(V - L);
   std::vector<unsigned char> is_corner(V, 0);
   for (std::size_t i = 0; i < L; ++i) is_corner[boundary[i]] = static_cast<unsigned char>(corner[i]);
-  std::size_t placed = L, removed = 0, max_depth = 0;
+  std::size_t placed = L;
+  removed = max_depth = 0;
   std::deque<std::uint32_t> queue(boundary.begin(), boundary.end());
   std::vector<std::uint32_t> fan;
   while (placed < V) {
@@ -317,18 +383,18 @@ Drawing chiba_drawing(const Disc& disc, const BoundaryPlacement& placement, Chib
     queue.push_back(a);
     queue.push_back(b);
   }
-  const double peel_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-  for (const Placement& p : placements) ar.arc(pos[p.a], pos[p.v], pos[p.b], p.s, p.m, pos[p.x]);
+  return placements;
+}
 
-  // The drawing: exact dyadics and their nearest doubles; plain doubles
-  // when every coordinate is one.
+// The drawing: exact dyadics and their nearest doubles; plain doubles when
+// every coordinate is one.
+Drawing ChibaRun::exact_drawing(ChibaStats& st) {
+  const std::size_t V = V_;
+  auto& pos = pos_;
   Drawing out;
   out.method = "chiba";
   out.uv.resize(V);
   out.exact_uv.resize(V);
-  ChibaStats st;
-  st.removed = removed;
-  st.depth = max_depth;
   mpfr_t r;
   mpfr_init2(r, 53);
   bool doubles = true;
@@ -360,10 +426,32 @@ Drawing chiba_drawing(const Disc& disc, const BoundaryPlacement& placement, Chib
     out.arithmetic = "bigfloat";
     out.bits = static_cast<int>(std::max<std::size_t>(53, st.max_bits));
   }
+  return out;
+}
+
+Drawing ChibaRun::run(ChibaStats* stats) {
+  const auto t0 = std::chrono::steady_clock::now();
+  if (placement_.uv.size() != L_) throw InternalError("chiba_drawing: the placement does not match the boundary");
+  if (L_ < 3) throw Unsupported("chiba_drawing: a boundary of fewer than three vertices has no convex placement");
+  build_rotation();
+  place_boundary_cycle();
+  const std::vector<int> corner = convex_corners();
+  refuse_side_chords(corner);
+  ChibaStats st;
+  const std::vector<ArcPlacement> placements = peel(corner, st.removed, st.depth);
+  const double peel_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  for (const ArcPlacement& p : placements) ar_.arc(pos_[p.a], pos_[p.v], pos_[p.b], p.s, p.m, pos_[p.x]);
+  Drawing out = exact_drawing(st);
   st.ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   st.peel_ms = peel_ms;
   if (stats) *stats = st;
   return out;
+}
+
+}  // namespace
+
+Drawing chiba_drawing(const Disc& disc, const BoundaryPlacement& placement, ChibaStats* stats) {
+  return ChibaRun(disc, placement).run(stats);
 }
 
 }  // namespace cutfold
