@@ -80,24 +80,115 @@ bool triangulate(const std::vector<P>& q, const std::vector<B>* face, std::vecto
   return true;
 }
 
-}  // namespace
+// One btt_drawing call: the closed sphere, its st-numbering and its dual,
+// the polylines, the refined disc being built, and the lattice points.
+// Each step is a method; they run in the order run() calls them.
+struct BttRun {
+  static constexpr std::uint32_t kNone = UINT32_MAX;
+  const Disc& disc;
+  const ClosedSphere c;
+  const Skeleton& s;
+  const std::size_t V, E;
+  const std::vector<std::array<std::uint32_t, 3>>& tris;
+  const std::size_t F;
+  const std::uint32_t S_FACE, T_FACE;  // the outer face, left and right of the left path
+  std::vector<std::uint32_t> psi;      // st-numbers
+  std::vector<std::uint64_t> keys;     // sorted undirected edge keys
+  std::vector<std::uint32_t> ids;      // ... -> skeleton edge
+  std::vector<std::uint32_t> fwd, bwd;  // per edge: the face with edges[e][0] -> edges[e][1] counter-clockwise, and the other
+  std::vector<std::uint32_t> left, right;  // per upward edge: its faces (S_FACE, T_FACE outside)
+  std::vector<std::uint32_t> phi;      // per dual vertex (a face): the longest dual path from S
+  std::vector<std::int64_t> col;       // per vertex: its column
+  std::vector<std::vector<P>> line;    // per edge: its polyline from the lower end to the upper, ends included
+  BttStats st;
+  DiscData out;                        // the refined disc
+  std::vector<std::vector<std::uint32_t>> inner;  // the new disc vertices of edge e, from its lower end
+  // Per new disc vertex (index - V): the surface point its edge's
+  // parameter is measured from, and the parameter (1/2 or 3/4).
+  std::vector<std::pair<std::uint32_t, double>> from_lower;
+  std::uint32_t next_vertex = 0;
+  std::vector<P> pos;                  // per refined disc vertex: its lattice point
+  std::vector<std::uint32_t> poly;     // face_polygon's polygon
+  std::vector<unsigned> sides;         // per polygon vertex: the sides of the face it is on (bit k: corner k to k + 1)
 
-BttDrawing btt_drawing(const Disc& disc) {
-  const auto t0 = std::chrono::steady_clock::now();
-  const ClosedSphere c = close_with_apex(disc, "btt_drawing");
-  const Skeleton& s = c.s;
-  const std::size_t V = s.vertices, E = s.edges.size();
-  const auto& tris = disc.triangles();
-  const std::size_t F = tris.size();
-  // st-numbers: the canonical ordering without the apex (proofs/btt_drawing.md).
-  std::vector<std::uint32_t> psi(V);
-  for (std::size_t k = 1; k <= V; ++k) psi[c.order[k] - 1] = static_cast<std::uint32_t>(k - 1);
-  const auto S_FACE = static_cast<std::uint32_t>(F), T_FACE = static_cast<std::uint32_t>(F + 1);
-  constexpr std::uint32_t kNone = UINT32_MAX;
+  BttRun(const Disc& d, ClosedSphere closed)
+      : disc(d), c(std::move(closed)), s(c.s), V(s.vertices), E(s.edges.size()), tris(d.triangles()), F(tris.size()),
+        S_FACE(static_cast<std::uint32_t>(F)), T_FACE(static_cast<std::uint32_t>(F + 1)) {}
 
-  // Each edge's faces: fwd = the face with edges[e][0] -> edges[e][1] counter-clockwise.
-  std::vector<std::uint64_t> keys(E);
-  std::vector<std::uint32_t> ids(E);
+  BttDrawing run(std::chrono::steady_clock::time_point t0) {
+    // st-numbers: the canonical ordering without the apex (proofs/btt_drawing.md).
+    psi.resize(V);
+    for (std::size_t k = 1; k <= V; ++k) psi[c.order[k] - 1] = static_cast<std::uint32_t>(k - 1);
+    index_edges();
+    split_faces();
+    longest_dual_paths();
+    place_vertices();
+    draw_polylines();
+    subdivide_edges();
+    place_new_vertices();
+    unmirror();
+    // Room for the Steiner points: a kernel point rounded to a lattice
+    // refined 2^16 times.
+    for (P& p : pos) p.x *= 65536, p.y *= 65536;
+    out.triangles.clear();
+    for (std::uint32_t f = 0; f < F; ++f) triangulate_face(f);
+    walk_boundary();
+    return doubles(t0);
+  }
+
+  std::uint32_t edge_id(std::uint32_t a, std::uint32_t b) const {
+    const std::uint64_t key = std::uint64_t{std::min(a, b)} << 32 | std::max(a, b);
+    const auto it = std::lower_bound(keys.begin(), keys.end(), key);
+    if (it == keys.end() || *it != key) throw InternalError("btt_drawing: a face edge is not in the skeleton");
+    return ids[static_cast<std::size_t>(it - keys.begin())];
+  }
+  // The face after neighbour w counter-clockwise about v: the one with v -> w.
+  std::uint32_t face_after(std::uint32_t v, std::uint32_t e) const { return s.edges[e][0] == v ? fwd[e] : bwd[e]; }
+  // Upward edge e: its lower end by st-number.
+  std::uint32_t low(std::uint32_t e) const {
+    return psi[s.edges[e][0]] < psi[s.edges[e][1]] ? s.edges[e][0] : s.edges[e][1];
+  }
+  P point_of(std::uint32_t v) const { return P{12 * col[v], 24 * static_cast<std::int64_t>(psi[v])}; }
+  // The new disc vertices of the edge from a to b, in order from a.
+  void walk(std::uint32_t a, std::uint32_t b, std::vector<std::uint32_t>& to) const {
+    const std::uint32_t e = edge_id(a, b);
+    const auto& in = inner[e];
+    if (low(e) == a) to.insert(to.end(), in.begin(), in.end());
+    else to.insert(to.end(), in.rbegin(), in.rend());
+  }
+  // Face f as the polygon of its corners and its edges' new vertices.
+  void face_polygon(std::uint32_t f) {
+    poly.clear();
+    sides.clear();
+    for (int k = 0; k < 3; ++k) {
+      poly.push_back(tris[f][k]);
+      sides.push_back(1u << k | 1u << ((k + 2) % 3));
+      walk(tris[f][k], tris[f][(k + 1) % 3], poly);
+      sides.resize(poly.size(), 1u << k);
+    }
+  }
+
+  void index_edges();
+  void split_faces();
+  void longest_dual_paths();
+  void place_vertices();
+  void draw_polylines();
+  void subdivide_edges();
+  void place_new_vertices();
+  void unmirror();
+  void triangulate_face(std::uint32_t f);
+  void fan_region(std::uint32_t f, const std::vector<std::size_t>& region, const std::vector<std::array<int, 3>>& pieces,
+                  const std::vector<P>& q, const std::vector<B>& fb, std::size_t m);
+  bool plane_point(const std::vector<int>& cycle, const std::vector<P>& q, P& zq) const;
+  void walk_boundary();
+  BttDrawing doubles(std::chrono::steady_clock::time_point t0);
+};
+
+// Each edge's faces: fwd = the face with edges[e][0] -> edges[e][1]
+// counter-clockwise, bwd the other (kNone on the disc's boundary).
+void BttRun::index_edges() {
+  keys.resize(E);
+  ids.resize(E);
   {
     std::vector<std::pair<std::uint64_t, std::uint32_t>> kp(E);
     for (std::uint32_t e = 0; e < E; ++e) {
@@ -107,35 +198,33 @@ BttDrawing btt_drawing(const Disc& disc) {
     std::sort(kp.begin(), kp.end());
     for (std::size_t i = 0; i < E; ++i) keys[i] = kp[i].first, ids[i] = kp[i].second;
   }
-  auto edge_id = [&](std::uint32_t a, std::uint32_t b) {
-    const std::uint64_t key = std::uint64_t{std::min(a, b)} << 32 | std::max(a, b);
-    const auto it = std::lower_bound(keys.begin(), keys.end(), key);
-    if (it == keys.end() || *it != key) throw InternalError("btt_drawing: a face edge is not in the skeleton");
-    return ids[static_cast<std::size_t>(it - keys.begin())];
-  };
-  std::vector<std::uint32_t> fwd(E, kNone), bwd(E, kNone);
+  fwd.assign(E, kNone);
+  bwd.assign(E, kNone);
   for (std::uint32_t f = 0; f < F; ++f)
     for (int k = 0; k < 3; ++k) {
       const std::uint32_t a = tris[f][k], b = tris[f][(k + 1) % 3];
       const std::uint32_t e = edge_id(a, b);
       (s.edges[e][0] == a ? fwd : bwd)[e] = f;
     }
-  // The face after neighbour w counter-clockwise about v: the one with v -> w.
-  auto face_after = [&](std::uint32_t v, std::uint32_t e) {
-    return s.edges[e][0] == v ? fwd[e] : bwd[e];
-  };
-  // Upward edge e (lower st-number first): its left and right faces, the
-  // outer face split into S (on the left of the left path) and T.
-  auto low = [&](std::uint32_t e) { return psi[s.edges[e][0]] < psi[s.edges[e][1]] ? s.edges[e][0] : s.edges[e][1]; };
-  std::vector<std::uint32_t> left(E), right(E);
+}
+
+// Upward edge e (lower st-number first): its left and right faces, the
+// outer face split into S (on the left of the left path) and T.
+void BttRun::split_faces() {
+  left.resize(E);
+  right.resize(E);
   for (std::uint32_t e = 0; e < E; ++e) {
     const std::uint32_t u = low(e), v = s.other(e, u);
     const std::uint32_t l = face_after(u, e), r = face_after(v, e);
     left[e] = l == kNone ? S_FACE : l;
     right[e] = r == kNone ? T_FACE : r;
   }
-  // The dual st-graph, left(e) -> right(e); phi = longest path from S.
-  std::vector<std::uint32_t> indeg(F + 2, 0), dstart(F + 3, 0), dadj(E), phi(F + 2, 0);
+}
+
+// The dual st-graph, left(e) -> right(e); phi = longest path from S.
+void BttRun::longest_dual_paths() {
+  std::vector<std::uint32_t> indeg(F + 2, 0), dstart(F + 3, 0), dadj(E);
+  phi.assign(F + 2, 0);
   for (std::uint32_t e = 0; e < E; ++e) ++dstart[left[e] + 1], ++indeg[right[e]];
   for (std::size_t f = 0; f < F + 2; ++f) dstart[f + 1] += dstart[f];
   {
@@ -158,10 +247,13 @@ BttDrawing btt_drawing(const Disc& disc) {
   }
   if (queue.size() != F + 2) throw InternalError("btt_drawing: the dual of the st-orientation has a cycle");
 
-  // Vertex points: on the vertex's segment [phi(left(v)), phi(right(v)) - 1],
-  // at the column of its middle outgoing edge (incoming for t), so that
-  // edge leaves straight up; the segment's ends are checked.
-  std::vector<std::int64_t> col(V);
+}
+
+// Vertex points: on the vertex's segment [phi(left(v)), phi(right(v)) - 1],
+// at the column of its middle outgoing edge (incoming for t), so that
+// edge leaves straight up; the segment's ends are checked.
+void BttRun::place_vertices() {
+  col.assign(V, 0);
   std::vector<std::uint32_t> outs;
   for (std::uint32_t v = 0; v < V; ++v) {
     const auto& rot = s.rotation[v];
@@ -196,11 +288,12 @@ BttDrawing btt_drawing(const Disc& disc) {
       throw InternalError("btt_drawing: disc vertex " + std::to_string(v) + " lies outside its segment");
   }
 
-  // Polylines (x: 12 per column; y: 24 per st-number, bends half a row off;
-  // multiples of 12 so that two halvings and a centroid stay integers).
-  BttStats st;
-  std::vector<std::vector<P>> line(E);  // from the lower end to the upper, ends included
-  auto point_of = [&](std::uint32_t v) { return P{12 * col[v], 24 * static_cast<std::int64_t>(psi[v])}; };
+}
+
+// Polylines (x: 12 per column; y: 24 per st-number, bends half a row off;
+// multiples of 12 so that two halvings and a centroid stay integers).
+void BttRun::draw_polylines() {
+  line.assign(E, {});
   for (std::uint32_t e = 0; e < E; ++e) {
     const std::uint32_t u = low(e), v = s.other(e, u);
     const std::int64_t x = 12 * static_cast<std::int64_t>(phi[left[e]]);
@@ -214,9 +307,12 @@ BttDrawing btt_drawing(const Disc& disc) {
     l.push_back(point_of(v));
     st.bends += l.size() - 2;
   }
-  // Every surface edge gets as many points as the most bent of its disc
-  // copies (two across the cut); a copy with fewer bends gets midpoints of
-  // its longest segments (exact: coordinates are multiples of 12, at most two splits).
+}
+
+// Every surface edge gets as many points as the most bent of its disc
+// copies (two across the cut); a copy with fewer bends gets midpoints of
+// its longest segments (exact: coordinates are multiples of 12, at most two splits).
+void BttRun::subdivide_edges() {
   const auto& dd = disc.data();
   auto surface_key = [&](std::uint32_t e) {
     const std::uint32_t a = dd.surface_vertex[s.edges[e][0]], b = dd.surface_vertex[s.edges[e][1]];
@@ -225,12 +321,9 @@ BttDrawing btt_drawing(const Disc& disc) {
   std::vector<std::pair<std::uint64_t, std::uint32_t>> by_surface(E);
   for (std::uint32_t e = 0; e < E; ++e) by_surface[e] = {surface_key(e), e};
   std::sort(by_surface.begin(), by_surface.end());
-  DiscData out = dd;
-  std::vector<std::vector<std::uint32_t>> inner(E);  // the new disc vertices of edge e, from its lower end
-  // Per new disc vertex (index - V): the surface point its edge's
-  // parameter is measured from, and the parameter (1/2 or 3/4).
-  std::vector<std::pair<std::uint32_t, double>> from_lower;
-  std::uint32_t next_vertex = static_cast<std::uint32_t>(V);
+  out = dd;
+  inner.assign(E, {});
+  next_vertex = static_cast<std::uint32_t>(V);
   for (std::size_t i = 0; i < E;) {
     std::size_t j = i;
     std::size_t k = 0;
@@ -273,32 +366,21 @@ BttDrawing btt_drawing(const Disc& disc) {
     }
     i = j;
   }
-  std::vector<P> pos(next_vertex);
+}
+
+// Every vertex's lattice point: the disc's at their columns, the new ones
+// at their polylines' bends.
+void BttRun::place_new_vertices() {
+  pos.assign(next_vertex, P{});
   for (std::uint32_t v = 0; v < V; ++v) pos[v] = point_of(v);
   for (std::uint32_t e = 0; e < E; ++e)
     for (std::size_t z = 0; z < inner[e].size(); ++z) pos[inner[e][z]] = line[e][z + 1];
-  // The new disc vertices of the edge from a to b, in order from a.
-  auto walk = [&](std::uint32_t a, std::uint32_t b, std::vector<std::uint32_t>& poly) {
-    const std::uint32_t e = edge_id(a, b);
-    const auto& in = inner[e];
-    if (low(e) == a) poly.insert(poly.end(), in.begin(), in.end());
-    else poly.insert(poly.end(), in.rbegin(), in.rend());
-  };
-  // The visibility drawing may come out mirrored (every face clockwise):
-  // then reflect x, decided on the first face's polygon (all faces of a
-  // planar drawing turn the same way; the certificate checks every one).
-  std::vector<std::uint32_t> poly;
-  std::vector<unsigned> sides;  // per polygon vertex: the sides of the face it is on (bit k: corner k to k + 1)
-  auto face_polygon = [&](std::uint32_t f) {
-    poly.clear();
-    sides.clear();
-    for (int k = 0; k < 3; ++k) {
-      poly.push_back(tris[f][k]);
-      sides.push_back(1u << k | 1u << ((k + 2) % 3));
-      walk(tris[f][k], tris[f][(k + 1) % 3], poly);
-      sides.resize(poly.size(), 1u << k);
-    }
-  };
+}
+
+// The visibility drawing may come out mirrored (every face clockwise):
+// then reflect x, decided on the first face's polygon (all faces of a
+// planar drawing turn the same way; the certificate checks every one).
+void BttRun::unmirror() {
   if (F > 0) {
     face_polygon(0);
     Wide area = 0;
@@ -311,180 +393,204 @@ BttDrawing btt_drawing(const Disc& disc) {
       for (P& p : pos) p.x = -p.x;
     }
   }
-  // Room for the Steiner points: a kernel point rounded to a lattice
-  // refined 2^16 times.
-  for (P& p : pos) p.x *= 65536, p.y *= 65536;
-  out.triangles.clear();
+}
+
+// Face f's polygon triangulated positively in the plane and on the
+// surface; where no such triangulation of its vertices exists, its regions
+// fanned from Steiner vertices (fan_region).
+void BttRun::triangulate_face(std::uint32_t f) {
   std::vector<P> q;
   std::vector<B> fb;
   std::vector<std::array<int, 3>> pieces;
-  for (std::uint32_t f = 0; f < F; ++f) {
-    face_polygon(f);
-    const std::size_t m = poly.size();
-    q.clear();
-    fb.clear();
-    const std::array<B, 3> corner{B{0, 0}, B{1, 0}, B{0, 1}};
-    for (std::size_t i = 0; i < m; ++i) {
-      q.push_back(pos[poly[i]]);
-      const std::uint32_t v = poly[i];
-      if (v < V) {
-        fb.push_back(corner[tris[f][0] == v ? 0 : tris[f][1] == v ? 1 : 2]);
-        continue;
-      }
-      // On side k from corner k to k + 1, at its parameter from corner k.
-      const int k = sides[i] == 1u ? 0 : sides[i] == 2u ? 1 : 2;
-      const auto [sa, t] = from_lower[v - V];
-      const double u = out.surface_vertex[tris[f][k]] == sa ? t : 1 - t;
-      const B &c0 = corner[k], &c1 = corner[(k + 1) % 3];
-      fb.push_back({c0.x + u * (c1.x - c0.x), c0.y + u * (c1.y - c0.y)});
-    }
-    pieces.clear();
-    if (triangulate(q, &fb, pieces)) {
-      for (const auto& t : pieces) out.triangles.push_back({poly[t[0]], poly[t[1]], poly[t[2]]});
+  face_polygon(f);
+  const std::size_t m = poly.size();
+  const std::array<B, 3> corner{B{0, 0}, B{1, 0}, B{0, 1}};
+  for (std::size_t i = 0; i < m; ++i) {
+    q.push_back(pos[poly[i]]);
+    const std::uint32_t v = poly[i];
+    if (v < V) {
+      fb.push_back(corner[tris[f][0] == v ? 0 : tris[f][1] == v ? 1 : 2]);
       continue;
     }
-    // Every positive triangulation in the plane has a triangle along one
-    // side of the face (no area on the surface). Take one, remove its
-    // diagonals along a side (each borders such a triangle), and fan each
-    // region they opened from one Steiner vertex: on the surface the
-    // midpoint of two of the region's points that sees every region edge
-    // (the region is convex there), in the plane the centroid of the region's
-    // exact kernel rounded to the lattice refined 2^16 times
-    // (proofs/btt_drawing.md).
-    pieces.clear();
-    if (!triangulate(q, nullptr, pieces))
-      throw InternalError("btt_drawing: the polygon of face " + std::to_string(f) + " has no positive triangulation");
-    const std::size_t T = pieces.size();
-    UnionFind group(T);
-    auto find = [&](std::size_t i) { return group.find(static_cast<std::uint32_t>(i)); };
-    auto is_polygon_edge = [&](int i, int j) { return (i + 1) % static_cast<int>(m) == j || (j + 1) % static_cast<int>(m) == i; };
-    for (std::size_t i = 0; i < T; ++i)
-      for (int e = 0; e < 3; ++e) {
-        const int a0 = pieces[i][e], a1 = pieces[i][(e + 1) % 3];
-        if (is_polygon_edge(a0, a1) || (sides[a0] & sides[a1]) == 0) continue;
-        for (std::size_t j = 0; j < T; ++j)  // the triangle across the diagonal
-          for (int g = 0; g < 3; ++g)
-            if (j != i && pieces[j][g] == a1 && pieces[j][(g + 1) % 3] == a0) group.unite(static_cast<std::uint32_t>(i), static_cast<std::uint32_t>(j));
+    // On side k from corner k to k + 1, at its parameter from corner k.
+    const int k = sides[i] == 1u ? 0 : sides[i] == 2u ? 1 : 2;
+    const auto [sa, t] = from_lower[v - V];
+    const double u = out.surface_vertex[tris[f][k]] == sa ? t : 1 - t;
+    const B &c0 = corner[k], &c1 = corner[(k + 1) % 3];
+    fb.push_back({c0.x + u * (c1.x - c0.x), c0.y + u * (c1.y - c0.y)});
+  }
+  pieces.clear();
+  if (triangulate(q, &fb, pieces)) {
+    for (const auto& t : pieces) out.triangles.push_back({poly[t[0]], poly[t[1]], poly[t[2]]});
+    return;
+  }
+  // Every positive triangulation in the plane has a triangle along one
+  // side of the face (no area on the surface). Take one, remove its
+  // diagonals along a side (each borders such a triangle), and fan each
+  // region they opened from one Steiner vertex: on the surface the
+  // midpoint of two of the region's points that sees every region edge
+  // (the region is convex there), in the plane the centroid of the region's
+  // exact kernel rounded to the lattice refined 2^16 times
+  // (proofs/btt_drawing.md).
+  pieces.clear();
+  if (!triangulate(q, nullptr, pieces))
+    throw InternalError("btt_drawing: the polygon of face " + std::to_string(f) + " has no positive triangulation");
+  const std::size_t T = pieces.size();
+  UnionFind group(T);
+  auto find = [&](std::size_t i) { return group.find(static_cast<std::uint32_t>(i)); };
+  auto is_polygon_edge = [&](int i, int j) { return (i + 1) % static_cast<int>(m) == j || (j + 1) % static_cast<int>(m) == i; };
+  for (std::size_t i = 0; i < T; ++i)
+    for (int e = 0; e < 3; ++e) {
+      const int a0 = pieces[i][e], a1 = pieces[i][(e + 1) % 3];
+      if (is_polygon_edge(a0, a1) || (sides[a0] & sides[a1]) == 0) continue;
+      for (std::size_t j = 0; j < T; ++j)  // the triangle across the diagonal
+        for (int g = 0; g < 3; ++g)
+          if (j != i && pieces[j][g] == a1 && pieces[j][(g + 1) % 3] == a0) group.unite(static_cast<std::uint32_t>(i), static_cast<std::uint32_t>(j));
+    }
+  std::vector<std::vector<std::size_t>> regions(T);
+  for (std::size_t i = 0; i < T; ++i) regions[find(i)].push_back(i);
+  for (const auto& region : regions)
+    if (!region.empty()) fan_region(f, region, pieces, q, fb, m);
+}
+
+// One region of face f's plane triangulation (its triangles joined across
+// diagonals along a side): kept when a single triangle, else fanned from a
+// Steiner vertex, on the surface the midpoint of two region vertices that
+// sees the whole region, in the plane a lattice point that does
+// (plane_point).
+void BttRun::fan_region(std::uint32_t f, const std::vector<std::size_t>& region,
+                        const std::vector<std::array<int, 3>>& pieces, const std::vector<P>& q, const std::vector<B>& fb,
+                        std::size_t m) {
+  if (region.size() == 1) {
+    const auto& t = pieces[region[0]];
+    if (orient(fb[t[0]], fb[t[1]], fb[t[2]]) <= 0)
+      throw InternalError("btt_drawing: face " + std::to_string(f) + " has a flat triangle without a diagonal");
+    out.triangles.push_back({poly[t[0]], poly[t[1]], poly[t[2]]});
+    return;
+  }
+  // The region's boundary cycle: its triangles' edges used once, chained.
+  std::vector<int> next(m, -1);
+  std::vector<std::array<int, 2>> edges;
+  for (std::size_t i : region)
+    for (int e = 0; e < 3; ++e) {
+      const int a0 = pieces[i][e], a1 = pieces[i][(e + 1) % 3];
+      bool inner_edge = false;
+      for (std::size_t j : region)
+        for (int g = 0; g < 3; ++g)
+          if (j != i && pieces[j][g] == a1 && pieces[j][(g + 1) % 3] == a0) inner_edge = true;
+      if (!inner_edge) edges.push_back({a0, a1});
+    }
+  for (const auto& e : edges) next[e[0]] = e[1];
+  std::vector<int> cycle{edges[0][0]};
+  while (next[cycle.back()] >= 0 && next[cycle.back()] != cycle[0] && cycle.size() <= edges.size())
+    cycle.push_back(next[cycle.back()]);
+  if (cycle.size() != edges.size())
+    throw InternalError("btt_drawing: a region of face " + std::to_string(f) + " is not bounded by one cycle");
+  const std::size_t n = cycle.size();
+  auto sees = [&](auto&& at, const auto& z) {
+    for (std::size_t i = 0; i < n; ++i)
+      if (orient(at(cycle[i]), at(cycle[(i + 1) % n]), z) <= 0) return false;
+    return true;
+  };
+  // On the surface: the midpoint of two region vertices.
+  int sa = -1, sb = -1;
+  for (std::size_t i = 0; i < n && sa < 0; ++i)
+    for (std::size_t j = i + 1; j < n && sa < 0; ++j) {
+      const B z{(fb[cycle[i]].x + fb[cycle[j]].x) / 2, (fb[cycle[i]].y + fb[cycle[j]].y) / 2};
+      if (sees([&](int v) { return fb[v]; }, z)) sa = cycle[i], sb = cycle[j];
+    }
+  P zq;
+  const bool found = plane_point(cycle, q, zq);
+  if (sa < 0 || !found)
+    throw Unsupported("btt_drawing: face " + std::to_string(f) + " of the disc has a region of " + std::to_string(n) +
+                      " vertices with no point seeing all of it " + (sa < 0 ? "on the surface" : "in the plane") +
+                      ": no triangulation valid in both found");
+  const std::uint32_t pa = out.surface_vertex[poly[sa]], pb = out.surface_vertex[poly[sb]];
+  const auto &A = out.points[pa], &Bp = out.points[pb];
+  out.points.push_back({(A[0] + Bp[0]) / 2, (A[1] + Bp[1]) / 2, (A[2] + Bp[2]) / 2});
+  out.input_vertex.push_back(-1);
+  out.midpoint_of.push_back({pa, pb});
+  out.surface_vertex.push_back(static_cast<std::uint32_t>(out.points.size() - 1));
+  const std::uint32_t x = next_vertex++;
+  pos.push_back(zq);
+  for (std::size_t i = 0; i < n; ++i) out.triangles.push_back({poly[cycle[i]], poly[cycle[(i + 1) % n]], x});
+  ++st.steiner_points;
+}
+
+// A lattice point strictly inside every edge's half-plane of the region
+// bounded by `cycle` (indices into q). False when none is found.
+bool BttRun::plane_point(const std::vector<int>& cycle, const std::vector<P>& q, P& zq) const {
+  const std::size_t n = cycle.size();
+  auto sees = [&](auto&& at, const auto& z) {
+    for (std::size_t i = 0; i < n; ++i)
+      if (orient(at(cycle[i]), at(cycle[(i + 1) % n]), z) <= 0) return false;
+    return true;
+  };
+  // In the plane: the region's kernel, exactly (the box clipped by
+  // every edge's half-plane, in rationals), its vertex centroid rounded
+  // to the lattice, kept if it sees every region edge strictly.
+  bool found = false;
+  // Cheap integer candidates first: centroids of three region vertices,
+  // then points v + (w - v) / 2^j (exact: coordinates are multiples of 3 * 2^16).
+  for (std::size_t i = 0; i < n && !found; ++i)
+    for (std::size_t k = i + 1; k < n && !found; ++k)
+      for (std::size_t l = k + 1; l < n && !found; ++l) {
+        const P &a0 = q[cycle[i]], &a1 = q[cycle[k]], &a2 = q[cycle[l]];
+        zq = P{(a0.x + a1.x + a2.x) / 3, (a0.y + a1.y + a2.y) / 3};
+        found = sees([&](int x) { return q[x]; }, zq);
       }
-    std::vector<std::vector<std::size_t>> regions(T);
-    for (std::size_t i = 0; i < T; ++i) regions[find(i)].push_back(i);
-    for (const auto& region : regions) {
-      if (region.empty()) continue;
-      if (region.size() == 1) {
-        const auto& t = pieces[region[0]];
-        if (orient(fb[t[0]], fb[t[1]], fb[t[2]]) <= 0)
-          throw InternalError("btt_drawing: face " + std::to_string(f) + " has a flat triangle without a diagonal");
-        out.triangles.push_back({poly[t[0]], poly[t[1]], poly[t[2]]});
-        continue;
+  for (int j = 1; j <= 16 && !found; ++j)
+    for (std::size_t i = 0; i < n && !found; ++i)
+      for (std::size_t k = 0; k < n && !found; ++k) {
+        if (k == i) continue;
+        const P &v = q[cycle[i]], &w = q[cycle[k]];
+        zq = P{v.x + (w.x - v.x) / (std::int64_t{1} << j), v.y + (w.y - v.y) / (std::int64_t{1} << j)};
+        found = sees([&](int x) { return q[x]; }, zq);
       }
-      // The region's boundary cycle: its triangles' edges used once, chained.
-      std::vector<int> next(m, -1);
-      std::vector<std::array<int, 2>> edges;
-      for (std::size_t i : region)
-        for (int e = 0; e < 3; ++e) {
-          const int a0 = pieces[i][e], a1 = pieces[i][(e + 1) % 3];
-          bool inner_edge = false;
-          for (std::size_t j : region)
-            for (int g = 0; g < 3; ++g)
-              if (j != i && pieces[j][g] == a1 && pieces[j][(g + 1) % 3] == a0) inner_edge = true;
-          if (!inner_edge) edges.push_back({a0, a1});
+  if (!found) {
+    using Q2 = std::array<mpq_class, 2>;
+    std::int64_t x0 = q[cycle[0]].x, x1 = x0, y0 = q[cycle[0]].y, y1 = y0;
+    for (int c : cycle) x0 = std::min(x0, q[c].x), x1 = std::max(x1, q[c].x), y0 = std::min(y0, q[c].y), y1 = std::max(y1, q[c].y);
+    std::vector<Q2> ker{{mpq_class(x0), mpq_class(y0)}, {mpq_class(x1), mpq_class(y0)},
+                        {mpq_class(x1), mpq_class(y1)}, {mpq_class(x0), mpq_class(y1)}};
+    for (std::size_t i = 0; i < n && !ker.empty(); ++i) {
+      const P &a0 = q[cycle[i]], &a1 = q[cycle[(i + 1) % n]];
+      const mpq_class dx(a1.x - a0.x), dy(a1.y - a0.y);
+      auto side = [&](const Q2& z) -> mpq_class { return dx * (z[1] - a0.y) - dy * (z[0] - a0.x); };  // > 0: left
+      std::vector<Q2> next_ker;
+      for (std::size_t k = 0; k < ker.size(); ++k) {
+        const Q2 &u = ker[k], &w = ker[(k + 1) % ker.size()];
+        const mpq_class su = side(u), sw = side(w);
+        if (su > 0) next_ker.push_back(u);
+        if ((su > 0) != (sw > 0) && su != sw) {
+          const mpq_class t = su / (su - sw);
+          next_ker.push_back({u[0] + t * (w[0] - u[0]), u[1] + t * (w[1] - u[1])});
         }
-      for (const auto& e : edges) next[e[0]] = e[1];
-      std::vector<int> cycle{edges[0][0]};
-      while (next[cycle.back()] >= 0 && next[cycle.back()] != cycle[0] && cycle.size() <= edges.size())
-        cycle.push_back(next[cycle.back()]);
-      if (cycle.size() != edges.size())
-        throw InternalError("btt_drawing: a region of face " + std::to_string(f) + " is not bounded by one cycle");
-      const std::size_t n = cycle.size();
-      auto sees = [&](auto&& at, const auto& z) {
-        for (std::size_t i = 0; i < n; ++i)
-          if (orient(at(cycle[i]), at(cycle[(i + 1) % n]), z) <= 0) return false;
-        return true;
+      }
+      ker = std::move(next_ker);
+    }
+    if (!ker.empty()) {
+      mpq_class cx = 0, cy = 0;
+      for (const Q2& z : ker) cx += z[0], cy += z[1];
+      cx /= static_cast<long>(ker.size());
+      cy /= static_cast<long>(ker.size());
+      auto nearest = [](const mpq_class& v) {
+        mpz_class r;
+        mpz_fdiv_q(r.get_mpz_t(), mpq_class(v + mpq_class(1, 2)).get_num_mpz_t(),
+                   mpq_class(v + mpq_class(1, 2)).get_den_mpz_t());
+        return static_cast<std::int64_t>(r.get_si());
       };
-      // On the surface: the midpoint of two region vertices.
-      int sa = -1, sb = -1;
-      for (std::size_t i = 0; i < n && sa < 0; ++i)
-        for (std::size_t j = i + 1; j < n && sa < 0; ++j) {
-          const B z{(fb[cycle[i]].x + fb[cycle[j]].x) / 2, (fb[cycle[i]].y + fb[cycle[j]].y) / 2};
-          if (sees([&](int v) { return fb[v]; }, z)) sa = cycle[i], sb = cycle[j];
-        }
-      // In the plane: the region's kernel, exactly (the box clipped by
-      // every edge's half-plane, in rationals), its vertex centroid rounded
-      // to the lattice, kept if it sees every region edge strictly.
-      bool found = false;
-      P zq;
-      // Cheap integer candidates first: centroids of three region vertices,
-      // then points v + (w - v) / 2^j (exact: coordinates are multiples of 3 * 2^16).
-      for (std::size_t i = 0; i < n && !found; ++i)
-        for (std::size_t k = i + 1; k < n && !found; ++k)
-          for (std::size_t l = k + 1; l < n && !found; ++l) {
-            const P &a0 = q[cycle[i]], &a1 = q[cycle[k]], &a2 = q[cycle[l]];
-            zq = P{(a0.x + a1.x + a2.x) / 3, (a0.y + a1.y + a2.y) / 3};
-            found = sees([&](int x) { return q[x]; }, zq);
-          }
-      for (int j = 1; j <= 16 && !found; ++j)
-        for (std::size_t i = 0; i < n && !found; ++i)
-          for (std::size_t k = 0; k < n && !found; ++k) {
-            if (k == i) continue;
-            const P &v = q[cycle[i]], &w = q[cycle[k]];
-            zq = P{v.x + (w.x - v.x) / (std::int64_t{1} << j), v.y + (w.y - v.y) / (std::int64_t{1} << j)};
-            found = sees([&](int x) { return q[x]; }, zq);
-          }
-      if (!found) {
-        using Q2 = std::array<mpq_class, 2>;
-        std::int64_t x0 = q[cycle[0]].x, x1 = x0, y0 = q[cycle[0]].y, y1 = y0;
-        for (int c : cycle) x0 = std::min(x0, q[c].x), x1 = std::max(x1, q[c].x), y0 = std::min(y0, q[c].y), y1 = std::max(y1, q[c].y);
-        std::vector<Q2> ker{{mpq_class(x0), mpq_class(y0)}, {mpq_class(x1), mpq_class(y0)},
-                            {mpq_class(x1), mpq_class(y1)}, {mpq_class(x0), mpq_class(y1)}};
-        for (std::size_t i = 0; i < n && !ker.empty(); ++i) {
-          const P &a0 = q[cycle[i]], &a1 = q[cycle[(i + 1) % n]];
-          const mpq_class dx(a1.x - a0.x), dy(a1.y - a0.y);
-          auto side = [&](const Q2& z) -> mpq_class { return dx * (z[1] - a0.y) - dy * (z[0] - a0.x); };  // > 0: left
-          std::vector<Q2> next_ker;
-          for (std::size_t k = 0; k < ker.size(); ++k) {
-            const Q2 &u = ker[k], &w = ker[(k + 1) % ker.size()];
-            const mpq_class su = side(u), sw = side(w);
-            if (su > 0) next_ker.push_back(u);
-            if ((su > 0) != (sw > 0) && su != sw) {
-              const mpq_class t = su / (su - sw);
-              next_ker.push_back({u[0] + t * (w[0] - u[0]), u[1] + t * (w[1] - u[1])});
-            }
-          }
-          ker = std::move(next_ker);
-        }
-        if (!ker.empty()) {
-          mpq_class cx = 0, cy = 0;
-          for (const Q2& z : ker) cx += z[0], cy += z[1];
-          cx /= static_cast<long>(ker.size());
-          cy /= static_cast<long>(ker.size());
-          auto nearest = [](const mpq_class& v) {
-            mpz_class r;
-            mpz_fdiv_q(r.get_mpz_t(), mpq_class(v + mpq_class(1, 2)).get_num_mpz_t(),
-                       mpq_class(v + mpq_class(1, 2)).get_den_mpz_t());
-            return static_cast<std::int64_t>(r.get_si());
-          };
-          zq = P{nearest(cx), nearest(cy)};
-          found = sees([&](int x) { return q[x]; }, zq);
-        }
-      }
-      if (sa < 0 || !found)
-        throw Unsupported("btt_drawing: face " + std::to_string(f) + " of the disc has a region of " + std::to_string(n) +
-                          " vertices with no point seeing all of it " + (sa < 0 ? "on the surface" : "in the plane") +
-                          ": no triangulation valid in both found");
-      const std::uint32_t pa = out.surface_vertex[poly[sa]], pb = out.surface_vertex[poly[sb]];
-      const auto &A = out.points[pa], &Bp = out.points[pb];
-      out.points.push_back({(A[0] + Bp[0]) / 2, (A[1] + Bp[1]) / 2, (A[2] + Bp[2]) / 2});
-      out.input_vertex.push_back(-1);
-      out.midpoint_of.push_back({pa, pb});
-      out.surface_vertex.push_back(static_cast<std::uint32_t>(out.points.size() - 1));
-      const std::uint32_t x = next_vertex++;
-      pos.push_back(zq);
-      for (std::size_t i = 0; i < n; ++i) out.triangles.push_back({poly[cycle[i]], poly[cycle[(i + 1) % n]], x});
-      ++st.steiner_points;
+      zq = P{nearest(cx), nearest(cy)};
+      found = sees([&](int x) { return q[x]; }, zq);
     }
   }
+  return found;
+}
+
+// The refined disc's boundary: the old boundary with its edges' new vertices.
+void BttRun::walk_boundary() {
   out.boundary.clear();
-  const auto& b = dd.boundary;
+  const auto& b = disc.data().boundary;
   for (std::size_t i = 0; i < b.size(); ++i) {
     out.boundary.push_back(b[i]);
     walk(b[i], b[(i + 1) % b.size()], out.boundary);
@@ -492,7 +598,10 @@ BttDrawing btt_drawing(const Disc& disc) {
   st.vertices_added = next_vertex - V;
   st.triangles_added = out.triangles.size() - F;
 
-  // Doubles: x shifted to start at 0, then per-axis powers of two.
+}
+
+// Doubles: x shifted to start at 0, then per-axis powers of two.
+BttDrawing BttRun::doubles(std::chrono::steady_clock::time_point t0) {
   std::int64_t w = 1, h = 1, minx = 0;
   for (const P& p : pos) minx = std::min(minx, p.x);
   for (P& p : pos) p.x -= minx;
@@ -516,6 +625,13 @@ BttDrawing btt_drawing(const Disc& disc) {
                std::ldexp(static_cast<double>(pos[v].y), -r.stats.scale_exponent_y)};
   r.stats.ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   return r;
+}
+
+}  // namespace
+
+BttDrawing btt_drawing(const Disc& disc) {
+  const auto t0 = std::chrono::steady_clock::now();
+  return BttRun(disc, close_with_apex(disc, "btt_drawing")).run(t0);
 }
 
 }  // namespace cutfold
