@@ -176,11 +176,8 @@ std::vector<std::array<std::int64_t, 3>> index_rows(const std::vector<std::array
   return out;
 }
 
-}  // namespace
-
-PYBIND11_MODULE(cutfold, m) {
-  m.doc() = "cutfold: certified bijective maps of triangulated surfaces onto the unit square";
-  m.attr("__version__") = version();
+// The error classes: one base, cutfold.Error, and a subclass per ErrorKind, which C++ errors are translated to.
+void register_errors(py::module_& m) {
   // One base class, the kinds as subclasses (cutfold::ErrorKind).
   static py::exception<Error> base(m, "Error");
   static std::map<ErrorKind, py::object> kinds;
@@ -209,7 +206,10 @@ PYBIND11_MODULE(cutfold, m) {
       PyErr_SetString(kinds.at(e.kind()).ptr(), e.what());
     }
   });
+}
 
+// Reading a mesh file into arrays.
+void def_load(py::module_& m) {
   m.def(
       "load",
       [](const py::object& path_object) {
@@ -224,7 +224,10 @@ PYBIND11_MODULE(cutfold, m) {
       py::arg("path"),
       "Reads OFF, OBJ, PLY or STL: (V, F), float64 (n, 3) positions and int64 (m, 3) triangles, validated "
       "(cutfold.Error subclasses name the problem and where).");
+}
 
+// The certified map (Map) and texture().
+void def_texture(py::module_& m) {
   py::class_<PyMap>(m, "Map", "A certified map: uv per disc vertex, fuv per face, and the certificate")
       .def_readonly("uv", &PyMap::uv, "float64 (N, 2): the written doubles, one row per disc vertex")
       .def_readonly("fuv", &PyMap::fuv,
@@ -266,7 +269,10 @@ PYBIND11_MODULE(cutfold, m) {
       py::arg("V"), py::arg("F"), py::arg("drawing") = "optimized", py::arg("boundary") = "square",
       py::arg("cut") = "short-loops", py::arg("weights") = "",
       "Maps the surface (V, F) onto the unit square, certified (as `cutfold texture`, writing nothing).");
+}
 
+// The exact verdict on any tool's map.
+void def_certify(py::module_& m) {
   m.def(
       "certify",
       [](const py::object& V, const py::object& F, const py::object& UV, const py::object& FUV) {
@@ -289,7 +295,10 @@ PYBIND11_MODULE(cutfold, m) {
       },
       py::arg("V"), py::arg("F"), py::arg("UV"), py::arg("FUV"),
       "The exact injectivity verdict on any tool's uv map (as `cutfold certify`).");
+}
 
+// The quality report, of a Map or of any tool's map.
+void def_quality(py::module_& m) {
   m.def(
       "quality", [](const PyMap& map) { return map.certificate["quality"]; }, py::arg("map"),
       "The quality report of a map texture() returned (Sander's L2 and Linf stretch, area and angle distortion, ...).");
@@ -306,7 +315,10 @@ PYBIND11_MODULE(cutfold, m) {
       },
       py::arg("V"), py::arg("F"), py::arg("UV"), py::arg("FUV"),
       "The quality report of any tool's uv map (as `cutfold certify --quality`): the same measures, in doubles.");
+}
 
+// Section 4: Patch and patch().
+void def_patch(py::module_& m) {
   py::class_<PyPatch>(m, "Patch", "A control net placed through the certified map, and the surface over it")
       .def_readonly("grid", &PyPatch::grid, "N: control points per side")
       .def_readonly("net", &PyPatch::net, "float64 (N*N, 3): control point (i, j) at row j*N + i, grid point (i, j)/(N-1)")
@@ -362,7 +374,75 @@ PYBIND11_MODULE(cutfold, m) {
       py::arg("drawing") = "optimized", py::arg("cut") = "short-loops", py::arg("weights") = "",
       "Section 4: an N x N control net through the certified map and the surface over it (as `cutfold patch`, "
       "writing nothing). resolution 0: 3 (N - 1) + 1 samples per side.");
+}
 
+// morph()'s keyword arguments as MorphOptions; ValueError for a bad one.
+MorphOptions morph_options(int frames, const std::string& normals, const std::string& drawing, const std::string& cut,
+                           const std::string& weights, bool fit_b, int threads, const py::object& landmarks,
+                           const std::string& seams, const std::string& align, int composed_iterations,
+                           double max_refinement_growth) {
+  MorphOptions o;
+  o.unfold = options(drawing, "square", cut, weights);
+  o.frames = frames;
+  if (seams != "consistent" && seams != "independent")
+    throw py::value_error("seams must be 'consistent' or 'independent'");
+  o.seams = seams == "independent" ? SeamMode::Independent : SeamMode::Consistent;
+  if (align != "auto" && align != "landmarks" && align != "box" && align != "none")
+    throw py::value_error("align must be 'auto', 'landmarks', 'box' or 'none'");
+  o.align = fit_b || align == "box" ? Alignment::Box
+            : align == "landmarks"  ? Alignment::Landmarks
+            : align == "none"       ? Alignment::None
+                                    : Alignment::Auto;
+  if (!landmarks.is_none())
+    for (const auto& p : rows<std::int64_t, 2>(landmarks, "landmarks", 'i')) o.landmarks.pairs.push_back({p[0], p[1]});
+  o.threads = threads;
+  if (composed_iterations < 0) throw py::value_error("composed_iterations must be 0 or more");
+  o.composed.iterations = composed_iterations;
+  if (!(max_refinement_growth >= 0)) throw py::value_error("max_refinement_growth must be 0 or more");
+  o.max_refinement_growth = max_refinement_growth;
+  if (normals != "frames" && normals != "linear") throw py::value_error("normals must be 'frames' or 'linear'");
+  o.normals = normals == "linear" ? NormalInterpolation::Linear : NormalInterpolation::Frames;
+  return o;
+}
+
+// A morph run as Python arrays: the refinement, the frames, both maps, the
+// report; only the correspondence outlives the run (the maps, the overlay
+// and the refinement's other tables are freed with it).
+PyMorph py_morph(const ConnectedMesh& a, const ConnectedMesh& b, MorphRun& run, const std::string& cert_a,
+                 const std::string& cert_b) {
+  PyMorph out;
+  const auto& rv = run.refinement.vertices;
+  std::vector<std::int64_t> face_a(rv.size()), face_b(rv.size());
+  std::vector<std::array<double, 3>> bary_a(rv.size()), bary_b(rv.size());
+  for (std::size_t i = 0; i < rv.size(); ++i) {
+    face_a[i] = rv[i].face_a;
+    face_b[i] = rv[i].face_b;
+    for (int k = 0; k < 3; ++k) bary_a[i][k] = rv[i].bary_a[k].get_d(), bary_b[i][k] = rv[i].bary_b[k].get_d();
+  }
+  out.uv = owned(std::vector<std::array<double, 2>>(run.overlay.uv));
+  out.on_a = owned(std::vector<std::array<double, 3>>(run.refinement.on_a));
+  out.on_b = owned(std::vector<std::array<double, 3>>(run.refinement.on_b));
+  out.triangles = owned(index_rows(run.refinement.triangles));
+  out.frame_triangles = owned(index_rows(run.closed.triangles));
+  out.face_a = owned(std::move(face_a));
+  out.face_b = owned(std::move(face_b));
+  out.bary_a = owned(std::move(bary_a));
+  out.bary_b = owned(std::move(bary_b));
+  for (MorphFrame& f : run.frames) out.frames.append(py::make_tuple(owned(std::move(f.points)), owned(std::move(f.normals))));
+  run.frames.clear();
+  out.report = json_loads(run.json);
+  out.a = py_map(a, run.a, cert_a);
+  out.b = py_map(b, run.b, cert_b);
+  // Only the correspondence outlives the call (the maps, the overlay
+  // and the refinement's other tables are freed with the run).
+  auto corr = std::make_shared<Correspondence>(std::move(run.correspondence_file));
+  corr->vertices = std::move(run.refinement.vertices);
+  out.correspondence = std::move(corr);
+  return out;
+}
+
+// Section 5: Morph and morph().
+void def_morph(py::module_& m) {
   py::class_<PyMorph>(m, "Morph", "Two certified maps, their common refinement, frames and the verified correspondence")
       .def_readonly("uv", &PyMorph::uv, "float64 (P, 2): the overlay's points in the square (doubles near the exact ones)")
       .def_readonly("on_a", &PyMorph::on_a, "float64 (P, 3): each refinement vertex on A (modified-A)")
@@ -400,27 +480,8 @@ PYBIND11_MODULE(cutfold, m) {
         auto fa = rows<std::int64_t, 3>(FA, "FA", 'i');
         auto vb = rows<double, 3>(VB, "VB", 'f');
         auto fb = rows<std::int64_t, 3>(FB, "FB", 'i');
-        MorphOptions o;
-        o.unfold = options(drawing, "square", cut, weights);
-        o.frames = frames;
-        if (seams != "consistent" && seams != "independent")
-          throw py::value_error("seams must be 'consistent' or 'independent'");
-        o.seams = seams == "independent" ? SeamMode::Independent : SeamMode::Consistent;
-        if (align != "auto" && align != "landmarks" && align != "box" && align != "none")
-          throw py::value_error("align must be 'auto', 'landmarks', 'box' or 'none'");
-        o.align = fit_b || align == "box" ? Alignment::Box
-                  : align == "landmarks"  ? Alignment::Landmarks
-                  : align == "none"       ? Alignment::None
-                                          : Alignment::Auto;
-        if (!landmarks.is_none())
-          for (const auto& p : rows<std::int64_t, 2>(landmarks, "landmarks", 'i')) o.landmarks.pairs.push_back({p[0], p[1]});
-        o.threads = threads;
-        if (composed_iterations < 0) throw py::value_error("composed_iterations must be 0 or more");
-        o.composed.iterations = composed_iterations;
-        if (!(max_refinement_growth >= 0)) throw py::value_error("max_refinement_growth must be 0 or more");
-        o.max_refinement_growth = max_refinement_growth;
-        if (normals != "frames" && normals != "linear") throw py::value_error("normals must be 'frames' or 'linear'");
-        o.normals = normals == "linear" ? NormalInterpolation::Linear : NormalInterpolation::Frames;
+        const MorphOptions o = morph_options(frames, normals, drawing, cut, weights, fit_b, threads, landmarks, seams,
+                                             align, composed_iterations, max_refinement_growth);
         std::unique_ptr<ConnectedMesh> a, b;
         std::shared_ptr<MorphRun> run;
         std::string cert_a, cert_b;
@@ -434,35 +495,7 @@ PYBIND11_MODULE(cutfold, m) {
           cert_a = certificate_text(*a, run->a, to);
           cert_b = certificate_text(*b, run->b, to);
         }
-        PyMorph out;
-        const auto& rv = run->refinement.vertices;
-        std::vector<std::int64_t> face_a(rv.size()), face_b(rv.size());
-        std::vector<std::array<double, 3>> bary_a(rv.size()), bary_b(rv.size());
-        for (std::size_t i = 0; i < rv.size(); ++i) {
-          face_a[i] = rv[i].face_a;
-          face_b[i] = rv[i].face_b;
-          for (int k = 0; k < 3; ++k) bary_a[i][k] = rv[i].bary_a[k].get_d(), bary_b[i][k] = rv[i].bary_b[k].get_d();
-        }
-        out.uv = owned(std::vector<std::array<double, 2>>(run->overlay.uv));
-        out.on_a = owned(std::vector<std::array<double, 3>>(run->refinement.on_a));
-        out.on_b = owned(std::vector<std::array<double, 3>>(run->refinement.on_b));
-        out.triangles = owned(index_rows(run->refinement.triangles));
-        out.frame_triangles = owned(index_rows(run->closed.triangles));
-        out.face_a = owned(std::move(face_a));
-        out.face_b = owned(std::move(face_b));
-        out.bary_a = owned(std::move(bary_a));
-        out.bary_b = owned(std::move(bary_b));
-        for (MorphFrame& f : run->frames) out.frames.append(py::make_tuple(owned(std::move(f.points)), owned(std::move(f.normals))));
-        run->frames.clear();
-        out.report = json_loads(run->json);
-        out.a = py_map(*a, run->a, cert_a);
-        out.b = py_map(*b, run->b, cert_b);
-        // Only the correspondence outlives the call (the maps, the overlay
-        // and the refinement's other tables are freed with the run).
-        auto corr = std::make_shared<Correspondence>(std::move(run->correspondence_file));
-        corr->vertices = std::move(run->refinement.vertices);
-        out.correspondence = std::move(corr);
-        return out;
+        return py_morph(*a, *b, *run, cert_a, cert_b);
       },
       py::arg("VA"), py::arg("FA"), py::arg("VB"), py::arg("FB"), py::arg("frames") = 10, py::arg("normals") = "frames",
       py::arg("drawing") = "optimized", py::arg("cut") = "short-loops", py::arg("weights") = "", py::arg("fit_b") = false,
@@ -479,4 +512,18 @@ PYBIND11_MODULE(cutfold, m) {
       "report['composed_map']['optimization'] says what ran); max_refinement_growth: refuse (Unsupported) a common "
       "refinement estimated above this many times the maps' faces plus 100000 triangles (0: no bound). Raises ParseError for bad landmarks, ValueError for "
       "bad options.");
+}
+
+}  // namespace
+
+PYBIND11_MODULE(cutfold, m) {
+  m.doc() = "cutfold: certified bijective maps of triangulated surfaces onto the unit square";
+  m.attr("__version__") = version();
+  register_errors(m);
+  def_load(m);
+  def_texture(m);
+  def_certify(m);
+  def_quality(m);
+  def_patch(m);
+  def_morph(m);
 }
