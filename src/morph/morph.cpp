@@ -628,106 +628,118 @@ void align_b(MorphRun& run, Alignment how) {
   for (Vec3& q : run.refinement.on_b) q = s.apply(q);
 }
 
-// make_morph, with `while_checking` called on this thread with the run
-// (and the ends' bases, which section 5.2's normals of any frame need)
-// while the correspondence is being checked on the other (morph() renders
-// its pictures and writes its frames there, one frame at a time, when
-// `keep_frames` is off; they are staged, and committed only after the
-// check holds).
-MorphRun run_morph(const ConnectedMesh& ma, const ConnectedMesh& mb, const MorphOptions& o, const std::string& name,
-                   const Progress& progress,
-                   const std::function<void(const MorphRun&, const NormalEnds&)>& while_checking,
-                   bool keep_frames = true) {
-  check_morph_options(o);
-  MorphPlan plan = plan_morph(ma, mb, o);
-  auto t0 = std::chrono::steady_clock::now();
-  // The two maps are independent: B is drawn on a second thread while A is
-  // drawn on this one (the library keeps no shared mutable state; GMP, MPFR,
-  // CHOLMOD and CGAL's predicates are reentrant). Progress lines of both go
-  // through one lock, each prefixed with its object.
-  std::mutex progress_lock;
-  UnfoldOptions u = o.unfold;
-  if (o.threads > 1) u.draw.threads = 1;  // the two maps are already the two threads
-  auto with_prefix = [&](const char* which) -> Progress {
-    if (!progress) return {};
-    return [&progress_lock, &progress, which](const std::string& line) {
-      std::lock_guard<std::mutex> hold(progress_lock);
-      progress(std::string(which) + line);
+// The stages' times, for the report.
+struct MorphTimes {
+  double unfold = 0, refine = 0, frames = 0, correspondence = 0;
+};
+
+// Both maps, B on a second thread while A is drawn (the library keeps no
+// shared mutable state; GMP, MPFR, CHOLMOD and CGAL's predicates are
+// reentrant), along the plan's consistent cuts when it has them. Progress
+// lines of both go through one lock, each prefixed with its object.
+class TwoMaps {
+ public:
+  TwoMaps(const ConnectedMesh& ma, const ConnectedMesh& mb, const MorphOptions& o, const Progress& progress)
+      : ma_(ma), mb_(mb), u_(o.unfold), progress_(progress),
+        policy_(o.threads > 1 ? std::launch::async : std::launch::deferred) {
+    if (o.threads > 1) u_.draw.threads = 1;  // the two maps are already the two threads
+  }
+  std::pair<UnfoldResult, UnfoldResult> map(const MorphPlan& plan) {
+    const Progress pa = with_prefix("A: "), pb = with_prefix("B: ");
+    // (A future of std::async waits for its thread when destroyed, so a
+    // throw from A's map leaves only once B's thread, which uses mb, is
+    // done. With one thread the deferred task runs in get(), or never.)
+    std::future<UnfoldResult> second = std::async(policy_, [&] { return map_one(plan, mb_, pb, plan.trees.b); });
+    UnfoldResult first = map_one(plan, ma_, pa, plan.trees.a);
+    return {std::move(first), second.get()};
+  }
+
+ private:
+  Progress with_prefix(const char* which) {
+    if (!progress_) return {};
+    return [this, which](const std::string& line) {
+      std::lock_guard<std::mutex> hold(lock_);
+      progress_(std::string(which) + line);
     };
-  };
-  const Progress pa = with_prefix("A: "), pb = with_prefix("B: ");
-  auto map_one = [&plan, &u](const ConnectedMesh& m, const Progress& p, const LandmarkTree& tree) {
-    if (!plan.consistent) return unfold(m, u, p);
+  }
+  UnfoldResult map_one(const MorphPlan& plan, const ConnectedMesh& m, const Progress& p, const LandmarkTree& tree) const {
+    if (!plan.consistent) return unfold(m, u_, p);
     const DiscPlacer placer = [&tree, &plan](const Disc& disc) { return place_along_tree(disc, tree, plan.walk); };
-    return unfold_along_cut(m, tree.cut, placer, u, p);
-  };
-  // (A future of std::async waits for its thread when destroyed, so a throw
-  // from A's map leaves only once B's thread, which uses mb and ub, is done.
-  // With one thread the deferred task runs in get(), or never.)
-  const std::launch policy = o.threads > 1 ? std::launch::async : std::launch::deferred;
-  auto map_both = [&] {
-    std::future<UnfoldResult> second = std::async(policy, [&] { return map_one(mb, pb, plan.trees.b); });
-    UnfoldResult first = map_one(ma, pa, plan.trees.a);
-    return std::pair<UnfoldResult, UnfoldResult>{std::move(first), second.get()};
-  };
-  auto [first, second] = map_both();
-  // The rescue: where the given landmarks' trees leave a map with starved
-  // faces (an extremity left uncut squeezes in every drawing), the
-  // consistent augmentation adds pairs and both are drawn again; the maps
-  // with fewer starved faces are kept.
-  auto starved = [](const UnfoldResult& u) {
-    return u.certificate.bijective ? u.quality.starved_faces : std::numeric_limits<std::size_t>::max() / 4;
-  };
+    return unfold_along_cut(m, tree.cut, placer, u_, p);
+  }
+  const ConnectedMesh &ma_, &mb_;
+  UnfoldOptions u_;
+  const Progress& progress_;
+  std::mutex lock_;
+  const std::launch policy_;
+};
+
+// Starved faces of a map, for the rescue's comparison (a map not certified
+// counts as hopeless).
+std::size_t starved_of(const UnfoldResult& u) {
+  return u.certificate.bijective ? u.quality.starved_faces : std::numeric_limits<std::size_t>::max() / 4;
+}
+
+// The rescue: where the given landmarks' trees leave a map with starved
+// faces (an extremity left uncut squeezes in every drawing), the
+// consistent augmentation adds pairs and both are drawn again; the maps
+// with fewer starved faces are kept (and their plan). Returns what it did.
+std::string rescue_starved_maps(const ConnectedMesh& ma, const ConnectedMesh& mb, const MorphOptions& o, MorphPlan& plan,
+                                TwoMaps& maps, UnfoldResult& first, UnfoldResult& second) {
   std::string rescue = plan.consistent ? "not needed" : "not run (seamed)";
-  if (plan.consistent && o.consistent.max_added == 0 && o.consistent.rescue > 0 &&
-      starved(first) + starved(second) > 0) {
-    rescue = "tried: no pair could be added";
-    MorphOptions more = o;
-    more.consistent.max_added = o.consistent.rescue;
-    MorphPlan again = plan_morph(ma, mb, more);
-    if (again.consistent && again.landmarks.size() > plan.landmarks.size()) {
-      std::swap(plan, again);
-      auto [a2, b2] = map_both();
-      rescue = "tried: " + std::to_string(starved(first) + starved(second)) + " starved faces before, " +
-               std::to_string(starved(a2) + starved(b2)) + " after adding " +
-               std::to_string(plan.landmarks.size() - again.landmarks.size()) + " pairs";
-      if (starved(a2) + starved(b2) < starved(first) + starved(second)) {
-        first = std::move(a2);
-        second = std::move(b2);
-        rescue += ", kept";
-      } else {
-        std::swap(plan, again);
-        rescue += ", not kept";
-      }
-    }
+  if (!(plan.consistent && o.consistent.max_added == 0 && o.consistent.rescue > 0 &&
+        starved_of(first) + starved_of(second) > 0))
+    return rescue;
+  rescue = "tried: no pair could be added";
+  MorphOptions more = o;
+  more.consistent.max_added = o.consistent.rescue;
+  MorphPlan again = plan_morph(ma, mb, more);
+  if (!(again.consistent && again.landmarks.size() > plan.landmarks.size())) return rescue;
+  std::swap(plan, again);
+  auto [a2, b2] = maps.map(plan);
+  rescue = "tried: " + std::to_string(starved_of(first) + starved_of(second)) + " starved faces before, " +
+           std::to_string(starved_of(a2) + starved_of(b2)) + " after adding " +
+           std::to_string(plan.landmarks.size() - again.landmarks.size()) + " pairs";
+  if (starved_of(a2) + starved_of(b2) < starved_of(first) + starved_of(second)) {
+    first = std::move(a2);
+    second = std::move(b2);
+    rescue += ", kept";
+  } else {
+    std::swap(plan, again);
+    rescue += ", not kept";
   }
-  // The crossings' estimate (MorphOptions::max_refinement_growth), before
-  // B's drawing is optimized below (which moves B's interior only: an
-  // estimate in doubles either way), so that a morph refused spends nothing
-  // on it. On this thread: on a second one, beside the optimization, it
-  // saved 0.2 s of 10 on a 50k-face pair but raised the peak by 60 MB (the
-  // second thread's allocator arena).
-  const std::size_t bound = crossing_bound(first, second, o);
-  std::size_t crossings_estimate = 0;
-  if (bound != SIZE_MAX && first.certificate.bijective && second.certificate.bijective) {
-    say(progress, "overlay: estimating the crossings");
-    crossings_estimate = estimate_crossings(first.disc, first.drawing, second.disc, second.drawing, bound);
-  }
-  // The composed map's distortion: B's drawing against A's metric, the
-  // boundaries (and so the seams) fixed.
-  ComposedOptimization composed;
-  // (Only over the optimized drawing: a drawing method asked for by name,
-  // Tutte's say, is what the user gets.)
-  if (plan.consistent && o.unfold.draw.method == DrawingMethod::Optimized && first.certificate.bijective &&
-      second.certificate.bijective) {
-    UnfoldOptions both = o.unfold;
-    both.draw.threads = o.threads;
-    say(progress, "composed map: B's drawing against A's metric");
-    composed = lower_composed_distortion(first, second, o.composed, both);
-  }
-  MorphRun run{std::move(first), std::move(second)};
-  run.composed_optimization = composed;
-  run.rescue = rescue;
+  return rescue;
+}
+
+// The crossings of the two maps' edges, estimated in doubles for
+// MorphOptions::max_refinement_growth (0 when there is no bound). On this
+// thread: on a second one, beside the composed optimization, it saved
+// 0.2 s of 10 on a 50k-face pair but raised the peak by 60 MB (the second
+// thread's allocator arena).
+std::size_t estimated_crossings(const UnfoldResult& first, const UnfoldResult& second, std::size_t bound,
+                                const Progress& progress) {
+  if (bound == SIZE_MAX || !first.certificate.bijective || !second.certificate.bijective) return 0;
+  say(progress, "overlay: estimating the crossings");
+  return estimate_crossings(first.disc, first.drawing, second.disc, second.drawing, bound);
+}
+
+// The composed map's distortion lowered: B's drawing against A's metric,
+// the boundaries (and so the seams) fixed. Only over the optimized drawing
+// of a seamless morph: a drawing method asked for by name, Tutte's say, is
+// what the user gets.
+ComposedOptimization compose(const MorphPlan& plan, const MorphOptions& o, const UnfoldResult& first,
+                             UnfoldResult& second, const Progress& progress) {
+  if (!(plan.consistent && o.unfold.draw.method == DrawingMethod::Optimized && first.certificate.bijective &&
+        second.certificate.bijective))
+    return {};
+  UnfoldOptions both = o.unfold;
+  both.draw.threads = o.threads;
+  say(progress, "composed map: B's drawing against A's metric");
+  return lower_composed_distortion(first, second, o.composed, both);
+}
+
+// What the plan decided, recorded in the run.
+void take_plan(MorphRun& run, const MorphPlan& plan) {
   run.seamless = plan.consistent;
   run.seamed_because = plan.seamed_because;
   run.landmarks = plan.landmarks;
@@ -735,23 +747,11 @@ MorphRun run_morph(const ConnectedMesh& ma, const ConnectedMesh& mb, const Morph
   run.automatic_landmarks = plan.automatic;
   run.added_landmarks = plan.added;
   run.augmentation = plan.rounds;
-  const double unfold_ms = ms_since(t0);
-  if (!run.a.certificate.bijective || !run.b.certificate.bijective)
-    throw NotCertified("morph: a map of " + name + " is not certified; no morph is written");
-  check_overlay_bounds(run, o, name, crossings_estimate, bound);
-  say(progress, "overlay: the exact overlay of the two maps");
-  run.overlay = overlay_drawings(run.a.disc, run.a.drawing, run.b.disc, run.b.drawing, false);
-  say(progress, "common refinement: " + std::to_string(run.overlay.faces.size()) + " overlay faces");
-  t0 = std::chrono::steady_clock::now();
-  run.refinement = common_refinement(run.overlay, run.a.disc, run.a.drawing, run.b.disc, run.b.drawing, o.threads);
-  const double refine_ms = ms_since(t0);
-  // The refinement holds every vertex of both surfaces, so these are the
-  // surfaces' bounding boxes.
-  run.diagonal_a = bounding_box(run.refinement.on_a, run.box_a);
-  run.diagonal_b = bounding_box(run.refinement.on_b, run.box_b);
-  run.landmark_error = landmark_error(run);
-  composed_distortion(run);
-  align_b(run, plan.align);
+}
+
+// The frames' triangulation: the refinement with each seam vertex welded
+// to its twin when the morph is seamless, else the refinement itself.
+void close_frames(MorphRun& run) {
   if (run.seamless) {
     weld_seams(run);
   } else {
@@ -762,7 +762,11 @@ MorphRun run_morph(const ConnectedMesh& ma, const ConnectedMesh& mb, const Morph
     run.closed_vertex.resize(run.refinement.on_a.size());
     for (std::uint32_t v = 0; v < run.closed_vertex.size(); ++v) run.closed_vertex[v] = v;
   }
-  run.open_edges = open_edges_of(run.closed.triangles);
+}
+
+// Per vertex of `closed` (twins are one surface point, so either's normal
+// is the same): the surface normals on A and B.
+void frame_normals(MorphRun& run) {
   const auto& rv = run.refinement.vertices;
   std::vector<std::uint32_t> fa(rv.size()), fb(rv.size());
   std::vector<Vec3> wa(rv.size()), wb(rv.size());
@@ -771,25 +775,16 @@ MorphRun run_morph(const ConnectedMesh& ma, const ConnectedMesh& mb, const Morph
     fb[v] = rv[v].face_b;
     for (int k = 0; k < 3; ++k) wa[v][k] = rv[v].bary_a[k].get_d(), wb[v][k] = rv[v].bary_b[k].get_d();
   }
-  // The frames, half of them on a second thread.
-  say(progress, "frames: " + std::to_string(o.frames) + " of " + std::to_string(run.closed.triangles.size()) + " triangles");
-  t0 = std::chrono::steady_clock::now();
-  {
-    // Per vertex of `closed` (twins are one surface point, so either's
-    // normal is the same).
-    const std::vector<Vec3> na = surface_normals_at(run.a.disc, fa, wa), nb = surface_normals_at(run.b.disc, fb, wb);
-    run.normals_a.assign(run.closed.on_a.size(), Vec3{0, 0, 0});
-    run.normals_b.assign(run.closed.on_a.size(), Vec3{0, 0, 0});
-    for (std::size_t v = 0; v < na.size(); ++v)
-      if (run.closed_vertex[v] != UINT32_MAX) run.normals_a[run.closed_vertex[v]] = na[v], run.normals_b[run.closed_vertex[v]] = nb[v];
-  }
-  // (Made for section 5.2's normals also when the frames' are linear: the
-  // normals picture shows both.)
-  const NormalEnds ends = normal_ends(policy, run.closed, run.normals_a, run.normals_b);
-  if (keep_frames) run.frames = frames_on(policy, run.closed, ends, run.normals_a, run.normals_b, o.frames, o.normals);
-  const double frames_ms = ms_since(t0);
-  // The middle frame's self-intersections, as information (a closed
-  // frame only: CGAL's test needs a manifold mesh).
+  const std::vector<Vec3> na = surface_normals_at(run.a.disc, fa, wa), nb = surface_normals_at(run.b.disc, fb, wb);
+  run.normals_a.assign(run.closed.on_a.size(), Vec3{0, 0, 0});
+  run.normals_b.assign(run.closed.on_a.size(), Vec3{0, 0, 0});
+  for (std::size_t v = 0; v < na.size(); ++v)
+    if (run.closed_vertex[v] != UINT32_MAX) run.normals_a[run.closed_vertex[v]] = na[v], run.normals_b[run.closed_vertex[v]] = nb[v];
+}
+
+// The middle frame's self-intersections, as information (a closed frame
+// only: CGAL's test needs a manifold mesh).
+void middle_frame_self_intersections(MorphRun& run, const MorphOptions& o) {
   if (run.open_edges == 0 && o.self_intersections_up_to > 0 &&
       run.closed.triangles.size() <= o.self_intersections_up_to) {
     const FrameIntersections fi =
@@ -798,21 +793,30 @@ MorphRun run_morph(const ConnectedMesh& ma, const ConnectedMesh& mb, const Morph
     run.self_intersections_capped = fi.capped;
     run.self_intersections_ms = fi.ms;
   }
-  // The correspondence file's data, checked by the independent verifier
-  // before anything is written (a run that cannot prove it writes nothing),
-  // on a second thread while this one renders the pictures. The
-  // refinement's vertices (exact rationals, the largest table) are lent to
-  // the correspondence rather than copied, and returned.
+}
+
+// The correspondence as checked by the independent verifier.
+struct CheckedCorrespondence {
+  Correspondence corr;
+  CorrespondenceVerdict verdict;
+  double ms = 0;
+};
+
+// The correspondence file's data, checked by the independent verifier
+// before anything is written (a run that cannot prove it writes nothing),
+// on a second thread while this one calls `while_checking` (morph()
+// renders its pictures there). The refinement's vertices (exact
+// rationals, the largest table) are lent to the correspondence rather than
+// copied, and returned. NotCertified when it does not hold. Returns the
+// check's time.
+double check_correspondence(MorphRun& run, const ConnectedMesh& ma, const ConnectedMesh& mb, const std::string& name,
+                          std::launch policy, const std::function<void(const MorphRun&, const NormalEnds&)>& while_checking,
+                          const NormalEnds& ends) {
   std::vector<RefinementVertex> lent = std::move(run.refinement.vertices);
   run.refinement.vertices.clear();
-  struct Checked {
-    Correspondence corr;
-    CorrespondenceVerdict verdict;
-    double ms = 0;
-  };
-  std::future<Checked> checking = std::async(policy, [&] {
+  std::future<CheckedCorrespondence> checking = std::async(policy, [&] {
     const auto c0 = std::chrono::steady_clock::now();
-    Checked c{make_correspondence(run.a, ma.mesh().number_of_faces(), run.b, mb.mesh().number_of_faces(), run.overlay,
+    CheckedCorrespondence c{make_correspondence(run.a, ma.mesh().number_of_faces(), run.b, mb.mesh().number_of_faces(), run.overlay,
                                   run.refinement),
               {}};
     c.corr.vertices = std::move(lent);
@@ -833,7 +837,7 @@ MorphRun run_morph(const ConnectedMesh& ma, const ConnectedMesh& mb, const Morph
     return c;
   });  // (waited for when destroyed, also on a throw below; deferred with one thread: run by get())
   if (while_checking) while_checking(run, ends);
-  Checked checked = checking.get();
+  CheckedCorrespondence checked = checking.get();
 #ifdef __GLIBC__
   malloc_trim(0);  // what the checking thread freed (its own arena)
 #endif
@@ -843,7 +847,12 @@ MorphRun run_morph(const ConnectedMesh& ma, const ConnectedMesh& mb, const Morph
   run.refinement.vertices = std::move(checked.corr.vertices);
   checked.corr.vertices.clear();
   run.correspondence_file = std::move(checked.corr);
-  const double correspondence_ms = checked.ms;
+  return checked.ms;
+}
+
+// NAME.morph.json's text for a finished run.
+std::string morph_json(const MorphRun& run, const ConnectedMesh& ma, const ConnectedMesh& mb, const MorphOptions& o,
+                       const std::string& name, const MorphTimes& times) {
   nlohmann::json claims = nlohmann::json::object();
   for (const auto& [what, held] : run.correspondence.claims) claims[what] = held;
 
@@ -860,7 +869,7 @@ MorphRun run_morph(const ConnectedMesh& ma, const ConnectedMesh& mb, const Morph
                    {"points", run.overlay.uv.size()},
                    {"candidate_pairs", run.overlay.candidate_pairs},
                    {"max_bits_per_crossing_parameter", run.overlay.max_weight_bits}}},
-      {"refinement", {{"triangles", run.refinement.triangles.size()}, {"vertices", rv.size()}}},
+      {"refinement", {{"triangles", run.refinement.triangles.size()}, {"vertices", run.refinement.vertices.size()}}},
       {"correspondence", {{"file", name + ".correspondence"},
                           {"holds", run.correspondence.holds},
                           {"claims", claims},
@@ -895,10 +904,71 @@ MorphRun run_morph(const ConnectedMesh& ma, const ConnectedMesh& mb, const Morph
                         {"symmetric_dirichlet", std::isfinite(run.composed_dirichlet) ? nlohmann::json(run.composed_dirichlet) : nlohmann::json("infinite")},
                         {"measured_on", "the common refinement, B scaled to A's area, weighted by A's area"},
                         {"optimization", composed_optimization_json(run.composed_optimization)}}},
-      {"timings_ms", {{"unfold_both", unfold_ms}, {"overlay", run.overlay.ms}, {"refine", refine_ms},
-                      {"frames", frames_ms}, {"correspondence", correspondence_ms},
+      {"timings_ms", {{"unfold_both", times.unfold}, {"overlay", run.overlay.ms}, {"refine", times.refine},
+                      {"frames", times.frames}, {"correspondence", times.correspondence},
                       {"middle_frame_self_intersections", run.self_intersections_ms}}}};
-  run.json = j.dump(2) + "\n";
+  return j.dump(2) + "\n";
+}
+
+// make_morph, with `while_checking` called on this thread with the run
+// (and the ends' bases, which section 5.2's normals of any frame need)
+// while the correspondence is being checked on the other (morph() renders
+// its pictures and writes its frames there, one frame at a time, when
+// `keep_frames` is off; they are staged, and committed only after the
+// check holds).
+MorphRun run_morph(const ConnectedMesh& ma, const ConnectedMesh& mb, const MorphOptions& o, const std::string& name,
+                   const Progress& progress,
+                   const std::function<void(const MorphRun&, const NormalEnds&)>& while_checking,
+                   bool keep_frames = true) {
+  check_morph_options(o);
+  MorphPlan plan = plan_morph(ma, mb, o);
+  auto t0 = std::chrono::steady_clock::now();
+  const std::launch policy = o.threads > 1 ? std::launch::async : std::launch::deferred;
+  TwoMaps maps(ma, mb, o, progress);
+  auto [first, second] = maps.map(plan);
+  const std::string rescue = rescue_starved_maps(ma, mb, o, plan, maps, first, second);
+  // The crossings' estimate before B's drawing is optimized (which moves
+  // B's interior only: an estimate in doubles either way), so that a morph
+  // refused spends nothing on it.
+  const std::size_t bound = crossing_bound(first, second, o);
+  const std::size_t crossings_estimate = estimated_crossings(first, second, bound, progress);
+  const ComposedOptimization composed = compose(plan, o, first, second, progress);
+  MorphRun run{std::move(first), std::move(second)};
+  run.composed_optimization = composed;
+  run.rescue = rescue;
+  take_plan(run, plan);
+  MorphTimes times;
+  times.unfold = ms_since(t0);
+  if (!run.a.certificate.bijective || !run.b.certificate.bijective)
+    throw NotCertified("morph: a map of " + name + " is not certified; no morph is written");
+  check_overlay_bounds(run, o, name, crossings_estimate, bound);
+  say(progress, "overlay: the exact overlay of the two maps");
+  run.overlay = overlay_drawings(run.a.disc, run.a.drawing, run.b.disc, run.b.drawing, false);
+  say(progress, "common refinement: " + std::to_string(run.overlay.faces.size()) + " overlay faces");
+  t0 = std::chrono::steady_clock::now();
+  run.refinement = common_refinement(run.overlay, run.a.disc, run.a.drawing, run.b.disc, run.b.drawing, o.threads);
+  times.refine = ms_since(t0);
+  // The refinement holds every vertex of both surfaces, so these are the
+  // surfaces' bounding boxes.
+  run.diagonal_a = bounding_box(run.refinement.on_a, run.box_a);
+  run.diagonal_b = bounding_box(run.refinement.on_b, run.box_b);
+  run.landmark_error = landmark_error(run);
+  composed_distortion(run);
+  align_b(run, plan.align);
+  close_frames(run);
+  run.open_edges = open_edges_of(run.closed.triangles);
+  // The frames, half of them on a second thread.
+  say(progress, "frames: " + std::to_string(o.frames) + " of " + std::to_string(run.closed.triangles.size()) + " triangles");
+  t0 = std::chrono::steady_clock::now();
+  frame_normals(run);
+  // (Made for section 5.2's normals also when the frames' are linear: the
+  // normals picture shows both.)
+  const NormalEnds ends = normal_ends(policy, run.closed, run.normals_a, run.normals_b);
+  if (keep_frames) run.frames = frames_on(policy, run.closed, ends, run.normals_a, run.normals_b, o.frames, o.normals);
+  times.frames = ms_since(t0);
+  middle_frame_self_intersections(run, o);
+  times.correspondence = check_correspondence(run, ma, mb, name, policy, while_checking, ends);
+  run.json = morph_json(run, ma, mb, o, name, times);
   return run;
 }
 
