@@ -79,14 +79,8 @@ const NameTable<CutMethod>& cut_method_names() {
 const char* cut_method_name(CutMethod m) { return name_in(cut_method_names(), m); }
 
 namespace {
-// Section 2.1 on a closed surface (find_cut with CutMethod::Paper).
-CutGraph paper_cut(const ConnectedMesh& mesh, const CutOptions& options) {
-  const SurfaceMesh& m = mesh.mesh();
-  CutGraph out;
-  out.method = CutMethod::Paper;
-  Walk w(m);
-
-  // ---- Growing (Figure 3).
+// Growing (Figure 3). The walk is the boundary of the grown region S.
+void grow(const SurfaceMesh& m, Walk& w) {
   std::vector<char> in_S(m.number_of_faces(), 0);
   std::deque<std::uint32_t> work;
   {
@@ -124,122 +118,135 @@ CutGraph paper_cut(const ConnectedMesh& mesh, const CutOptions& options) {
   for (auto f : m.faces())
     if (!in_S[f.idx()])
       throw InternalError("find_cut: face " + std::to_string(f.idx()) + " was not reached by growing");
-  out.after_growing = measure(m, w);
+}
 
-  // ---- Pruning (Figure 4a): h followed by its own opposite is a dangling
-  // edge; removing both occurrences glues its two sides back.
-  if (options.prune) {
-    std::uint32_t h = w.any;
-    for (std::size_t i = 0; i < w.size; ++i, h = w.nxt[h]) work.push_back(h);
-    while (!work.empty() && w.size > 0) {
-      std::uint32_t a = work.back();
-      work.pop_back();
-      if (!w.on(a)) continue;
-      std::uint32_t b = w.nxt[a];
-      if (b != idx(m.opposite(hal(a)))) continue;
-      ++out.pruned_edges;
-      if (w.nxt[b] == a) {  // the walk was exactly this edge, both ways
-        w.unlink(a);
-        w.unlink(b);
-        w.size = 0;
-        break;
-      }
-      std::uint32_t p = w.prv[a], n = w.nxt[b];
+// Pruning (Figure 4a): h followed by its own opposite is a dangling
+// edge; removing both occurrences glues its two sides back.
+void prune(const SurfaceMesh& m, Walk& w, CutGraph& out) {
+  std::deque<std::uint32_t> work;
+  std::uint32_t h = w.any;
+  for (std::size_t i = 0; i < w.size; ++i, h = w.nxt[h]) work.push_back(h);
+  while (!work.empty() && w.size > 0) {
+    std::uint32_t a = work.back();
+    work.pop_back();
+    if (!w.on(a)) continue;
+    std::uint32_t b = w.nxt[a];
+    if (b != idx(m.opposite(hal(a)))) continue;
+    ++out.pruned_edges;
+    if (w.nxt[b] == a) {  // the walk was exactly this edge, both ways
       w.unlink(a);
       w.unlink(b);
-      w.link(p, n);
-      w.any = p;
-      w.size -= 2;
-      work.push_back(p);
+      w.size = 0;
+      break;
     }
-    work.clear();
+    std::uint32_t p = w.prv[a], n = w.nxt[b];
+    w.unlink(a);
+    w.unlink(b);
+    w.link(p, n);
+    w.any = p;
+    w.size -= 2;
+    work.push_back(p);
   }
+}
+
+// Switching (Figure 4b): a = u->v, b = v->w consecutive on the walk
+// and sides of one triangle T (next(a) == b), v of cut-degree 2, and the
+// third side c = w->u of T not cut. Then the walk also holds
+// opp(b), opp(a) consecutively on the other side; replace a, b by opp(c)
+// and opp(b), opp(a) by c. T moves to the other side of the cut.
+void switch_faces(const SurfaceMesh& m, Walk& w, CutGraph& out) {
+  std::deque<std::uint32_t> work;
+  std::vector<std::uint32_t> deg(m.number_of_vertices(), 0);
+  std::vector<char> on_edge(m.number_of_edges(), 0);
+  std::uint32_t h = w.any;
+  for (std::size_t i = 0; i < w.size; ++i, h = w.nxt[h]) {
+    ++deg[m.target(hal(h)).idx()];
+    on_edge[m.edge(hal(h)).idx()] = 1;
+    work.push_back(h);
+  }
+  while (!work.empty()) {
+    std::uint32_t a = work.back();
+    work.pop_back();
+    if (!w.on(a)) continue;
+    std::uint32_t b = w.nxt[a];
+    if (idx(m.next(hal(a))) != b) continue;
+    auto v = m.target(hal(a));
+    if (deg[v.idx()] != 2) continue;
+    std::uint32_t c = idx(m.next(hal(b)));
+    if (on_edge[m.edge(hal(c)).idx()]) continue;
+    std::uint32_t oa = idx(m.opposite(hal(a))), ob = idx(m.opposite(hal(b))), oc = idx(m.opposite(hal(c)));
+    if (w.nxt[ob] != oa)
+      throw InternalError("find_cut: vertex " + std::to_string(v.idx()) +
+                          " has cut-degree 2 but its two cut edges are not consecutive on the other side");
+    // Side 1: p, a, b, n  ->  p, oc, n.   Side 2: q, ob, oa, r  ->  q, c, r.
+    std::uint32_t p = w.prv[a], n = w.nxt[b], q = w.prv[ob], r = w.nxt[oa];
+    // A neighbour that is itself one of the four means u or w has
+    // cut-degree 1 (only without pruning): the switch would not shorten.
+    bool overlapping = false;
+    for (auto x : {p, n, q, r}) overlapping |= x == a || x == b || x == oa || x == ob;
+    if (overlapping) continue;
+    for (auto x : {a, b, oa, ob}) w.unlink(x);
+    w.link(p, oc);
+    w.link(oc, n);
+    w.link(q, c);
+    w.link(c, r);
+    w.any = c;
+    w.size -= 2;
+    deg[v.idx()] = 0;
+    on_edge[m.edge(hal(a)).idx()] = 0;
+    on_edge[m.edge(hal(b)).idx()] = 0;
+    on_edge[m.edge(hal(c)).idx()] = 1;
+    ++out.switched_faces;
+    for (auto x : {p, oc, q, c}) work.push_back(x);
+  }
+}
+
+// Genus 0: the boundary is empty; slit two edges u-v-w.
+void slit_genus_zero(const SurfaceMesh& m, Walk& w, CutGraph& out) {
+  const std::int64_t chi = static_cast<std::int64_t>(m.number_of_vertices()) -
+                           static_cast<std::int64_t>(m.number_of_edges()) +
+                           static_cast<std::int64_t>(m.number_of_faces());
+  if (chi != 2)
+    throw InternalError("find_cut: the cut became empty on a surface with Euler characteristic " +
+                        std::to_string(chi));
+  // The vertex of highest degree, and two neighbours half-way round it,
+  // which are not adjacent when the degree is at least 4.
+  SurfaceMesh::Vertex_index best = *m.vertices().begin();
+  std::size_t best_deg = 0;
+  for (auto v : m.vertices()) {
+    std::size_t d = m.degree(v);
+    if (d > best_deg) {
+      best_deg = d;
+      best = v;
+    }
+  }
+  std::vector<H> in;  // halfedges into `best`, in rotation order
+  for (auto g : CGAL::halfedges_around_target(m.halfedge(best), m)) in.push_back(g);
+  H uv = in[0], wv = in[in.size() / 2];
+  H vw = m.opposite(wv), vu = m.opposite(uv);
+  w.link(idx(uv), idx(vw));
+  w.link(idx(vw), idx(wv));
+  w.link(idx(wv), idx(vu));
+  w.link(idx(vu), idx(uv));
+  w.size = 4;
+  w.any = idx(uv);
+  out.genus_zero_slit = true;
+}
+
+// Section 2.1 on a closed surface (find_cut with CutMethod::Paper): grow,
+// prune, switch, and on a sphere slit; the walk read out as the cut.
+CutGraph paper_cut(const ConnectedMesh& mesh, const CutOptions& options) {
+  const SurfaceMesh& m = mesh.mesh();
+  CutGraph out;
+  out.method = CutMethod::Paper;
+  Walk w(m);
+  grow(m, w);
+  out.after_growing = measure(m, w);
+  if (options.prune) prune(m, w, out);
   out.after_pruning = measure(m, w);
-
-  // ---- Switching (Figure 4b): a = u->v, b = v->w consecutive on the walk
-  // and sides of one triangle T (next(a) == b), v of cut-degree 2, and the
-  // third side c = w->u of T not cut. Then the walk also holds
-  // opp(b), opp(a) consecutively on the other side; replace a, b by opp(c)
-  // and opp(b), opp(a) by c. T moves to the other side of the cut.
-  if (options.switch_faces && w.size > 0) {
-    std::vector<std::uint32_t> deg(m.number_of_vertices(), 0);
-    std::vector<char> on_edge(m.number_of_edges(), 0);
-    std::uint32_t h = w.any;
-    for (std::size_t i = 0; i < w.size; ++i, h = w.nxt[h]) {
-      ++deg[m.target(hal(h)).idx()];
-      on_edge[m.edge(hal(h)).idx()] = 1;
-      work.push_back(h);
-    }
-    while (!work.empty()) {
-      std::uint32_t a = work.back();
-      work.pop_back();
-      if (!w.on(a)) continue;
-      std::uint32_t b = w.nxt[a];
-      if (idx(m.next(hal(a))) != b) continue;
-      auto v = m.target(hal(a));
-      if (deg[v.idx()] != 2) continue;
-      std::uint32_t c = idx(m.next(hal(b)));
-      if (on_edge[m.edge(hal(c)).idx()]) continue;
-      std::uint32_t oa = idx(m.opposite(hal(a))), ob = idx(m.opposite(hal(b))), oc = idx(m.opposite(hal(c)));
-      if (w.nxt[ob] != oa)
-        throw InternalError("find_cut: vertex " + std::to_string(v.idx()) +
-                            " has cut-degree 2 but its two cut edges are not consecutive on the other side");
-      // Side 1: p, a, b, n  ->  p, oc, n.   Side 2: q, ob, oa, r  ->  q, c, r.
-      std::uint32_t p = w.prv[a], n = w.nxt[b], q = w.prv[ob], r = w.nxt[oa];
-      // A neighbour that is itself one of the four means u or w has
-      // cut-degree 1 (only without pruning): the switch would not shorten.
-      bool overlapping = false;
-      for (auto x : {p, n, q, r}) overlapping |= x == a || x == b || x == oa || x == ob;
-      if (overlapping) continue;
-      for (auto x : {a, b, oa, ob}) w.unlink(x);
-      w.link(p, oc);
-      w.link(oc, n);
-      w.link(q, c);
-      w.link(c, r);
-      w.any = c;
-      w.size -= 2;
-      deg[v.idx()] = 0;
-      on_edge[m.edge(hal(a)).idx()] = 0;
-      on_edge[m.edge(hal(b)).idx()] = 0;
-      on_edge[m.edge(hal(c)).idx()] = 1;
-      ++out.switched_faces;
-      for (auto x : {p, oc, q, c}) work.push_back(x);
-    }
-  }
+  if (options.switch_faces && w.size > 0) switch_faces(m, w, out);
   out.after_switching = measure(m, w);
-
-  // ---- Genus 0: the boundary is empty; slit two edges u-v-w.
-  if (w.size == 0) {
-    const std::int64_t chi = static_cast<std::int64_t>(m.number_of_vertices()) -
-                             static_cast<std::int64_t>(m.number_of_edges()) +
-                             static_cast<std::int64_t>(m.number_of_faces());
-    if (chi != 2)
-      throw InternalError("find_cut: the cut became empty on a surface with Euler characteristic " +
-                          std::to_string(chi));
-    // The vertex of highest degree, and two neighbours half-way round it,
-    // which are not adjacent when the degree is at least 4.
-    SurfaceMesh::Vertex_index best = *m.vertices().begin();
-    std::size_t best_deg = 0;
-    for (auto v : m.vertices()) {
-      std::size_t d = m.degree(v);
-      if (d > best_deg) {
-        best_deg = d;
-        best = v;
-      }
-    }
-    std::vector<H> in;  // halfedges into `best`, in rotation order
-    for (auto g : CGAL::halfedges_around_target(m.halfedge(best), m)) in.push_back(g);
-    H uv = in[0], wv = in[in.size() / 2];
-    H vw = m.opposite(wv), vu = m.opposite(uv);
-    w.link(idx(uv), idx(vw));
-    w.link(idx(vw), idx(wv));
-    w.link(idx(wv), idx(vu));
-    w.link(idx(vu), idx(uv));
-    w.size = 4;
-    w.any = idx(uv);
-    out.genus_zero_slit = true;
-  }
-
+  if (w.size == 0) slit_genus_zero(m, w, out);
   out.in_cut.assign(m.number_of_edges(), 0);
   out.walk.reserve(w.size);
   std::uint32_t h = w.any;

@@ -679,6 +679,116 @@ Correspondence read_correspondence(const std::string& path) {
   return c;
 }
 
+namespace {
+
+// Claim 3: each vertex's point of the square, through A and through B, in
+// integers (Combination); the point is added to pts by its doubles and a
+// bound, its rationals made by the resolver only if a sign needs them.
+// Returns the first problem, or "".
+std::string place_vertices(const Correspondence& c, RationalPoints& pts, std::uint32_t first) {
+  std::string problem;
+  auto through = [](const CorrespondenceMap& m, std::uint32_t f, const std::array<mpq_class, 3>& w) {
+    std::array<mpq_class, 2> q{0, 0};
+    for (int k = 0; k < 3; ++k)
+      if (sgn(w[k]) != 0)
+        for (int j = 0; j < 2; ++j) q[j] += w[k] * m.uv[m.triangles[f][k]][j];
+    return q;
+  };
+  pts.set_resolver([&c, through, first](std::uint32_t i) {  // outlives this call: `through` by value
+    const RefinementVertex& x = c.vertices[i - first];
+    return through(c.a, x.face_a, x.bary_a);
+  });
+  Combination ca, cb;
+  for (std::size_t v = 0; v < c.vertices.size() && problem.empty(); ++v) {
+    const RefinementVertex& x = c.vertices[v];
+    if (x.face_a >= c.a.triangles.size() || x.face_b >= c.b.triangles.size()) {
+      problem = "vertex " + std::to_string(v) + " names a missing triangle";
+      break;
+    }
+    for (int k = 0; k < 3; ++k)
+      if (sgn(x.bary_a[k]) < 0 || sgn(x.bary_b[k]) < 0) problem = "vertex " + std::to_string(v) + " has a negative coordinate";
+    if (!problem.empty()) break;
+    const Tri &ta = c.a.triangles[x.face_a], &tb = c.b.triangles[x.face_b];
+    ca.of(x.bary_a, {&c.a.uv[ta[0]], &c.a.uv[ta[1]], &c.a.uv[ta[2]]});
+    cb.of(x.bary_b, {&c.b.uv[tb[0]], &c.b.uv[tb[1]], &c.b.uv[tb[2]]});
+    if (ca.S != ca.E || cb.S != cb.E) {
+      problem = "the coordinates of vertex " + std::to_string(v) + " do not sum to 1";
+      break;
+    }
+    if (!same_point(ca, cb)) {
+      const auto pa = through(c.a, x.face_a, x.bary_a), pb = through(c.b, x.face_b, x.bary_b);
+      problem = "vertex " + std::to_string(v) + " is at (" + pa[0].get_str() + ", " + pa[1].get_str() +
+                ") through A's triangle " + std::to_string(x.face_a) + " but at (" + pb[0].get_str() + ", " +
+                pb[1].get_str() + ") through B's triangle " + std::to_string(x.face_b);
+      break;
+    }
+    double error = 0;
+    const double dx = ca.approx(0, error), dy = ca.approx(1, error);
+    pts.add_pending(dx, dy, error);
+  }
+  return problem;
+}
+
+// Claim 5: containment. A vertex is in the closed triangle f when the corners
+// its coordinates use (the non-zero ones, in its own triangle) are all
+// corners of f: it is then a convex combination of f's corners. Otherwise
+// one exact orientation per side of f.
+// Returns the first problem, or "".
+std::string triangles_in_faces(const Correspondence& c, RationalPoints& pts, std::uint32_t nA, std::uint32_t first) {
+  std::string problem;
+  auto uses_only_corners_of = [](const Tri& own, const std::array<mpq_class, 3>& w, const Tri& f) {
+    for (int k = 0; k < 3; ++k)
+      if (sgn(w[k]) != 0 && own[k] != f[0] && own[k] != f[1] && own[k] != f[2]) return false;
+    return true;
+  };
+  for (std::size_t t = 0; t < c.triangles.size() && problem.empty(); ++t) {
+    const auto [fa, fb] = c.triangle_faces[t];
+    if (fa >= c.a.triangles.size() || fb >= c.b.triangles.size()) {
+      problem = "triangle " + std::to_string(t) + " names a missing triangle of A or B";
+      break;
+    }
+    const Tri& ta = c.a.triangles[fa];
+    const Tri& tb = c.b.triangles[fb];
+    for (auto v : c.triangles[t]) {
+      const RefinementVertex& x = c.vertices[v];
+      const bool in_a = uses_only_corners_of(c.a.triangles[x.face_a], x.bary_a, ta);
+      const bool in_b = uses_only_corners_of(c.b.triangles[x.face_b], x.bary_b, tb);
+      for (int k = 0; k < 3 && problem.empty(); ++k) {
+        if (!in_a && pts.orient(ta[k], ta[(k + 1) % 3], first + v) < 0)
+          problem = "triangle " + std::to_string(t) + " leaves A's triangle " + std::to_string(fa);
+        else if (!in_b && pts.orient(nA + tb[k], nA + tb[(k + 1) % 3], first + v) < 0)
+          problem = "triangle " + std::to_string(t) + " leaves B's triangle " + std::to_string(fb);
+      }
+    }
+  }
+  return problem;
+}
+
+// Claim 6 summed exactly: the refinement triangles claiming each triangle
+// of A and of B have its area, and the whole the square's. Returns the
+// first problem, or "".
+std::string areas_cover(const Correspondence& c, RationalPoints& pts, std::uint32_t nA, std::uint32_t first) {
+  std::string problem;
+  std::vector<mpq_class> area_a(c.a.triangles.size()), area_b(c.b.triangles.size());
+  mpq_class total = 0;
+  for (std::size_t t = 0; t < c.triangles.size(); ++t) {
+    const mpq_class s = pts.orient_value(first + c.triangles[t][0], first + c.triangles[t][1], first + c.triangles[t][2]);
+    area_a[c.triangle_faces[t][0]] += s;
+    area_b[c.triangle_faces[t][1]] += s;
+    total += s;
+  }
+  for (std::size_t f = 0; f < area_a.size() && problem.empty(); ++f)
+    if (area_a[f] != pts.orient_value(c.a.triangles[f][0], c.a.triangles[f][1], c.a.triangles[f][2]))
+      problem = "the triangles claiming A's triangle " + std::to_string(f) + " do not have its area";
+  for (std::size_t f = 0; f < area_b.size() && problem.empty(); ++f)
+    if (area_b[f] != pts.orient_value(nA + c.b.triangles[f][0], nA + c.b.triangles[f][1], nA + c.b.triangles[f][2]))
+      problem = "the triangles claiming B's triangle " + std::to_string(f) + " do not have its area";
+  if (problem.empty() && total != 2) problem = "the refinement's area is " + mpq_class(total / 2).get_str() + ", not 1";
+  return problem;
+}
+
+}  // namespace
+
 CorrespondenceVerdict verify_correspondence(const ConnectedMesh& a, const ConnectedMesh& b, const Correspondence& c,
                                             bool recompute_areas) {
   const auto t0 = std::chrono::steady_clock::now();
@@ -716,50 +826,8 @@ CorrespondenceVerdict verify_correspondence(const ConnectedMesh& a, const Connec
              onto_square(c.b.triangles, nB, pts, nA, "B's map", &loop_b)))
     return finish();
 
-  // 3: each vertex's point of the square, through A and through B, in
-  // integers (Combination); the point is added to pts by its doubles and a
-  // bound, its rationals made by the resolver only if a sign needs them.
-  std::string problem;
   const std::uint32_t first = nA + nB;
-  auto through = [](const CorrespondenceMap& m, std::uint32_t f, const std::array<mpq_class, 3>& w) {
-    std::array<mpq_class, 2> q{0, 0};
-    for (int k = 0; k < 3; ++k)
-      if (sgn(w[k]) != 0)
-        for (int j = 0; j < 2; ++j) q[j] += w[k] * m.uv[m.triangles[f][k]][j];
-    return q;
-  };
-  pts.set_resolver([&c, &through, first](std::uint32_t i) {
-    const RefinementVertex& x = c.vertices[i - first];
-    return through(c.a, x.face_a, x.bary_a);
-  });
-  Combination ca, cb;
-  for (std::size_t v = 0; v < c.vertices.size() && problem.empty(); ++v) {
-    const RefinementVertex& x = c.vertices[v];
-    if (x.face_a >= c.a.triangles.size() || x.face_b >= c.b.triangles.size()) {
-      problem = "vertex " + std::to_string(v) + " names a missing triangle";
-      break;
-    }
-    for (int k = 0; k < 3; ++k)
-      if (sgn(x.bary_a[k]) < 0 || sgn(x.bary_b[k]) < 0) problem = "vertex " + std::to_string(v) + " has a negative coordinate";
-    if (!problem.empty()) break;
-    const Tri &ta = c.a.triangles[x.face_a], &tb = c.b.triangles[x.face_b];
-    ca.of(x.bary_a, {&c.a.uv[ta[0]], &c.a.uv[ta[1]], &c.a.uv[ta[2]]});
-    cb.of(x.bary_b, {&c.b.uv[tb[0]], &c.b.uv[tb[1]], &c.b.uv[tb[2]]});
-    if (ca.S != ca.E || cb.S != cb.E) {
-      problem = "the coordinates of vertex " + std::to_string(v) + " do not sum to 1";
-      break;
-    }
-    if (!same_point(ca, cb)) {
-      const auto pa = through(c.a, x.face_a, x.bary_a), pb = through(c.b, x.face_b, x.bary_b);
-      problem = "vertex " + std::to_string(v) + " is at (" + pa[0].get_str() + ", " + pa[1].get_str() +
-                ") through A's triangle " + std::to_string(x.face_a) + " but at (" + pb[0].get_str() + ", " +
-                pb[1].get_str() + ") through B's triangle " + std::to_string(x.face_b);
-      break;
-    }
-    double error = 0;
-    const double dx = ca.approx(0, error), dy = ca.approx(1, error);
-    pts.add_pending(dx, dy, error);
-  }
+  std::string problem = place_vertices(c, pts, first);
   if (!claim("every refinement vertex is one point of the square through A and through B", problem))
     return finish();
   if (c.triangle_faces.size() != c.triangles.size()) {
@@ -770,35 +838,7 @@ CorrespondenceVerdict verify_correspondence(const ConnectedMesh& a, const Connec
              onto_square(c.triangles, c.vertices.size(), pts, first, "the refinement")))
     return finish();
 
-  // 5: containment. A vertex is in the closed triangle f when the corners
-  // its coordinates use (the non-zero ones, in its own triangle) are all
-  // corners of f: it is then a convex combination of f's corners. Otherwise
-  // one exact orientation per side of f.
-  auto uses_only_corners_of = [](const Tri& own, const std::array<mpq_class, 3>& w, const Tri& f) {
-    for (int k = 0; k < 3; ++k)
-      if (sgn(w[k]) != 0 && own[k] != f[0] && own[k] != f[1] && own[k] != f[2]) return false;
-    return true;
-  };
-  for (std::size_t t = 0; t < c.triangles.size() && problem.empty(); ++t) {
-    const auto [fa, fb] = c.triangle_faces[t];
-    if (fa >= c.a.triangles.size() || fb >= c.b.triangles.size()) {
-      problem = "triangle " + std::to_string(t) + " names a missing triangle of A or B";
-      break;
-    }
-    const Tri& ta = c.a.triangles[fa];
-    const Tri& tb = c.b.triangles[fb];
-    for (auto v : c.triangles[t]) {
-      const RefinementVertex& x = c.vertices[v];
-      const bool in_a = uses_only_corners_of(c.a.triangles[x.face_a], x.bary_a, ta);
-      const bool in_b = uses_only_corners_of(c.b.triangles[x.face_b], x.bary_b, tb);
-      for (int k = 0; k < 3 && problem.empty(); ++k) {
-        if (!in_a && pts.orient(ta[k], ta[(k + 1) % 3], first + v) < 0)
-          problem = "triangle " + std::to_string(t) + " leaves A's triangle " + std::to_string(fa);
-        else if (!in_b && pts.orient(nA + tb[k], nA + tb[(k + 1) % 3], first + v) < 0)
-          problem = "triangle " + std::to_string(t) + " leaves B's triangle " + std::to_string(fb);
-      }
-    }
-  }
+  problem = triangles_in_faces(c, pts, nA, first);
   if (!claim("every refinement triangle lies in its triangle of A and of B", problem)) return finish();
 
   // 6: areas. Implied by 2, 4 and 5 (proofs/correspondence.md §6); summed
@@ -831,21 +871,7 @@ CorrespondenceVerdict verify_correspondence(const ConnectedMesh& a, const Connec
     out.derived.push_back(kAreas);
     return seamless_claims(a, b, c, loop_a, loop_b);
   }
-  std::vector<mpq_class> area_a(c.a.triangles.size()), area_b(c.b.triangles.size());
-  mpq_class total = 0;
-  for (std::size_t t = 0; t < c.triangles.size(); ++t) {
-    const mpq_class s = pts.orient_value(first + c.triangles[t][0], first + c.triangles[t][1], first + c.triangles[t][2]);
-    area_a[c.triangle_faces[t][0]] += s;
-    area_b[c.triangle_faces[t][1]] += s;
-    total += s;
-  }
-  for (std::size_t f = 0; f < area_a.size() && problem.empty(); ++f)
-    if (area_a[f] != pts.orient_value(c.a.triangles[f][0], c.a.triangles[f][1], c.a.triangles[f][2]))
-      problem = "the triangles claiming A's triangle " + std::to_string(f) + " do not have its area";
-  for (std::size_t f = 0; f < area_b.size() && problem.empty(); ++f)
-    if (area_b[f] != pts.orient_value(nA + c.b.triangles[f][0], nA + c.b.triangles[f][1], nA + c.b.triangles[f][2]))
-      problem = "the triangles claiming B's triangle " + std::to_string(f) + " do not have its area";
-  if (problem.empty() && total != 2) problem = "the refinement's area is " + mpq_class(total / 2).get_str() + ", not 1";
+  problem = areas_cover(c, pts, nA, first);
   if (!claim(kAreas, problem)) return finish();
   return seamless_claims(a, b, c, loop_a, loop_b);
 }
