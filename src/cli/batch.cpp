@@ -275,7 +275,9 @@ bool parse_shard(const std::string& text, int& k, int& n) {
   return true;
 }
 
-int run_batch(const BatchArgs& a) {
+// Refuses, before any run, options no run could honour: --jobs, --shard,
+// --command, and --args (checked by running the command once with them).
+void check_batch_args(const BatchArgs& a) {
   if (a.jobs < 1 || a.jobs > 256) throw UsageError("batch: --jobs " + std::to_string(a.jobs) + " is outside 1 .. 256");
   if (a.shards < 1 || a.shard < 1 || a.shard > a.shards)
     throw UsageError("batch: --shard " + std::to_string(a.shard) + "/" + std::to_string(a.shards) +
@@ -290,6 +292,10 @@ int run_batch(const BatchArgs& a) {
                                                                    }),
                                                    200) +
                      " are refused by " + a.command + ": " + (line.empty() ? "exit " + std::to_string(code) : line));
+}
+
+// The list's inputs of this shard, with their line numbers.
+std::vector<Input> read_list(const BatchArgs& a) {
   std::error_code ec;
   if (fs::is_directory(a.list, ec)) throw IoError("batch: " + quote_input(a.list) + " is a directory, not a list", {a.list});
   require_regular_file(a.list);  // a device or a pipe never ends
@@ -298,11 +304,14 @@ int run_batch(const BatchArgs& a) {
   const std::string list_text((std::istreambuf_iterator<char>(list_file)), std::istreambuf_iterator<char>());
   std::vector<Input> inputs;
   for (auto& [index, file] : list_inputs(list_text, a.shard, a.shards)) inputs.push_back({index, std::move(file)});
-  std::string line;
-  fs::create_directories(fs::path(a.out) / "runs", ec);
-  if (ec) throw IoError("batch: cannot create " + quote_input(a.out) + ": " + ec.message(), {a.out});
-  const fs::path results = fs::path(a.out) / "results.jsonl";
-  // Resume: inputs with a line already are done (a torn last line is not).
+  return inputs;
+}
+
+// The inputs not done yet: those without a line in `results` (a torn last
+// line, from a run killed while appending, is cut off first, so it cannot
+// swallow the first new line; its input runs again).
+std::vector<Input> pending_inputs(const BatchArgs& a, const std::vector<Input>& inputs, const fs::path& results) {
+  std::error_code ec;
   std::set<std::pair<std::size_t, std::string>> done;
   {
     std::ifstream prev(results, std::ios::binary);
@@ -312,9 +321,6 @@ int run_batch(const BatchArgs& a) {
   std::vector<Input> pending;
   for (const Input& in : inputs)
     if (!done.count({in.index, in.file})) pending.push_back(in);
-  // A torn last line (a run killed while appending) is cut off before new
-  // lines are appended, so it cannot swallow the first of them; its input,
-  // not done, runs again.
   if (fs::exists(results, ec)) {
     std::ifstream prev(results, std::ios::binary);
     const std::string text((std::istreambuf_iterator<char>(prev)), std::istreambuf_iterator<char>());
@@ -327,6 +333,66 @@ int run_batch(const BatchArgs& a) {
                 << "writing it); it was cut off and its input runs again\n";
     }
   }
+  return pending;
+}
+
+// The results line of a finished run: exit code or signal, status, time,
+// peak memory, the error parsed from its stderr, the summary of its outputs.
+nlohmann::json result_line(const BatchArgs& a, const Running& r, int status, const rusage& ru) {
+  const double seconds = std::chrono::duration<double>(Clock::now() - r.start).count();
+  nlohmann::json j{{"index", r.input.index}, {"file", r.input.file}, {"command", a.command},
+                   {"args", args_json(a)}, {"seconds", seconds}, {"peak_mb", static_cast<double>(ru.ru_maxrss) / 1024.0}};
+  if (WIFEXITED(status)) {
+    const int code = WEXITSTATUS(status);
+    j["exit_code"] = code;
+    j["status"] = code == 0 ? "ok" : code == 127 ? "not-started" : "error";
+    if (code != 0) parse_error(read_text(r.dir / "stderr.txt"), j);
+  } else {
+    const int sig = WIFSIGNALED(status) ? WTERMSIG(status) : 0;
+    const bool timed_out = a.timeout > 0 && sig == SIGKILL && seconds >= a.timeout;
+    j["status"] = timed_out ? "timeout" : "crashed";
+    j["signal"] = sig;
+  }
+  summarize(a, r, j);
+  return j;
+}
+
+// The summary, over every line of results.jsonl.
+void print_summary(const BatchArgs& a, const fs::path& results, std::size_t inputs, std::size_t pending,
+                   std::size_t finished) {
+  std::string line;
+  std::map<std::string, std::size_t> by_status, by_kind;
+  std::vector<std::pair<double, std::string>> slowest;
+  std::size_t lines = 0;
+  {
+    std::ifstream all(results);
+    while (std::getline(all, line)) {
+      const nlohmann::json j = nlohmann::json::parse(line, nullptr, false);
+      if (!j.is_object()) continue;
+      ++lines;
+      ++by_status[j.value("status", "?")];
+      if (j.contains("error_kind")) ++by_kind[j.value("error_kind", "?")];
+      slowest.push_back({j.value("seconds", 0.0), j.value("file", "")});
+    }
+  }
+  std::sort(slowest.rbegin(), slowest.rend());
+  std::cout << "batch: " << inputs << " inputs in this shard (" << a.shard << "/" << a.shards << "), "
+            << inputs - pending << " already done, " << finished << " run now; " << results.string()
+            << " holds " << lines << " lines\n";
+  for (const auto& [s, c] : by_status) std::cout << "  status " << s << ": " << c << "\n";
+  for (const auto& [k, c] : by_kind) std::cout << "  error " << k << ": " << c << "\n";
+  for (std::size_t i = 0; i < std::min<std::size_t>(5, slowest.size()); ++i)
+    std::cout << "  slow: " << slowest[i].second << " " << slowest[i].first << " s\n";
+}
+
+int run_batch(const BatchArgs& a) {
+  check_batch_args(a);
+  const std::vector<Input> inputs = read_list(a);
+  std::error_code ec;
+  fs::create_directories(fs::path(a.out) / "runs", ec);
+  if (ec) throw IoError("batch: cannot create " + quote_input(a.out) + ": " + ec.message(), {a.out});
+  const fs::path results = fs::path(a.out) / "results.jsonl";
+  const std::vector<Input> pending = pending_inputs(a, inputs, results);
   std::ofstream sink(results, std::ios::app);
   if (!sink) throw IoError("batch: cannot append to " + quote_input(results.string()), {results.string()});
   const bool tty = isatty(STDERR_FILENO);
@@ -366,50 +432,14 @@ int run_batch(const BatchArgs& a) {
     if (it == running.end()) continue;
     const Running r = std::move(it->second);
     running.erase(it);
-    const double seconds = std::chrono::duration<double>(Clock::now() - r.start).count();
-    nlohmann::json j{{"index", r.input.index}, {"file", r.input.file}, {"command", a.command},
-                     {"args", args_json(a)}, {"seconds", seconds}, {"peak_mb", static_cast<double>(ru.ru_maxrss) / 1024.0}};
-    if (WIFEXITED(status)) {
-      const int code = WEXITSTATUS(status);
-      j["exit_code"] = code;
-      j["status"] = code == 0 ? "ok" : code == 127 ? "not-started" : "error";
-      if (code != 0) parse_error(read_text(r.dir / "stderr.txt"), j);
-    } else {
-      const int sig = WIFSIGNALED(status) ? WTERMSIG(status) : 0;
-      const bool timed_out = a.timeout > 0 && sig == SIGKILL && seconds >= a.timeout;
-      j["status"] = timed_out ? "timeout" : "crashed";
-      j["signal"] = sig;
-    }
+    const nlohmann::json j = result_line(a, r, status, ru);
     if (j["status"] != "ok") ++failures;
-    summarize(a, r, j);
     sink << j.dump() << "\n" << std::flush;
     ++finished;
     progress();
   }
   if (tty) std::cerr << "\r\033[K";
-  // The summary, over every line of results.jsonl.
-  std::map<std::string, std::size_t> by_status, by_kind;
-  std::vector<std::pair<double, std::string>> slowest;
-  std::size_t lines = 0;
-  {
-    std::ifstream all(results);
-    while (std::getline(all, line)) {
-      const nlohmann::json j = nlohmann::json::parse(line, nullptr, false);
-      if (!j.is_object()) continue;
-      ++lines;
-      ++by_status[j.value("status", "?")];
-      if (j.contains("error_kind")) ++by_kind[j.value("error_kind", "?")];
-      slowest.push_back({j.value("seconds", 0.0), j.value("file", "")});
-    }
-  }
-  std::sort(slowest.rbegin(), slowest.rend());
-  std::cout << "batch: " << inputs.size() << " inputs in this shard (" << a.shard << "/" << a.shards << "), "
-            << inputs.size() - pending.size() << " already done, " << finished << " run now; " << results.string()
-            << " holds " << lines << " lines\n";
-  for (const auto& [s, c] : by_status) std::cout << "  status " << s << ": " << c << "\n";
-  for (const auto& [k, c] : by_kind) std::cout << "  error " << k << ": " << c << "\n";
-  for (std::size_t i = 0; i < std::min<std::size_t>(5, slowest.size()); ++i)
-    std::cout << "  slow: " << slowest[i].second << " " << slowest[i].first << " s\n";
+  print_summary(a, results, inputs.size(), pending.size(), finished);
   return 0;
 }
 

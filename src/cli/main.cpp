@@ -299,6 +299,105 @@ std::string describe_overlap(const UvMapVerdict& v, const ChartOverlap& o) {
   return s.str();
 }
 
+// certify --picture's colours: charts with overlapping faces light purple,
+// overlapping faces dark purple, touching faces orange, faces at fault red
+// (drawn last, ringed: `marked`).
+std::vector<std::array<std::uint8_t, 3>> fault_colours(const UvMapVerdict& v, std::vector<std::uint32_t>& marked) {
+  std::vector<char> overlapping_chart(v.charts.size(), 0);
+  for (const auto& o : v.chart_overlaps) overlapping_chart[o.a] = overlapping_chart[o.b] = 1;
+  std::vector<std::array<std::uint8_t, 3>> colour(v.triangle_uv.size(), {170, 200, 230});
+  for (std::size_t t = 0; t < v.triangle_uv.size(); ++t) {
+    const std::uint32_t p = v.triangle_polygon[t];
+    const std::uint8_t f = v.face_faults[p];
+    if (overlapping_chart[v.chart_of_face[p]]) colour[t] = {215, 175, 225};
+    if (f & UvMapVerdict::kFaceTouches) colour[t] = {240, 150, 30};
+    if (f & UvMapVerdict::kFaceOverlaps) colour[t] = {140, 40, 160};
+    if (f & UvMapVerdict::kFaceBad) colour[t] = {220, 30, 30};
+    if (f) marked.push_back(static_cast<std::uint32_t>(t));
+  }
+  return colour;
+}
+
+// certify --json's object.
+nlohmann::json certify_json(const std::string& file, const UvMap& map, const UvMapVerdict& v) {
+  nlohmann::json j;
+  j["file"] = file;
+  j["injective"] = v.injective;
+  j["arithmetic"] = v.arithmetic;
+  j["faces"] = map.polygon_count();
+  j["triangles"] = v.triangle_uv.size();
+  j["not_simple_polygons"] = v.not_simple_polygons;
+  j["zero_area"] = v.zero_area;
+  j["flipped"] = v.flipped;
+  j["overlapping_pairs"] = v.overlapping_pairs;
+  j["touching_pairs"] = v.touching_pairs;
+  j["pairs_capped"] = v.pairs_capped;  // the pair counts are lower bounds
+  j["touching_same_point_pairs"] = v.touching_same_point_pairs;
+  j["overlapping_chart_pairs"] = v.overlapping_chart_pairs;
+  j["touching_chart_pairs"] = v.touching_chart_pairs;
+  j["shared_uv_conflicts"] = v.shared_uv_conflicts;
+  j["bad_faces"] = v.bad_faces;
+  j["overlap_witnesses"] = v.overlap_witnesses;
+  j["touch_witnesses"] = v.touch_witnesses;
+  nlohmann::json overlaps = nlohmann::json::array();
+  for (const auto& o : v.chart_overlaps)
+    overlaps.push_back({{"chart_a", o.a}, {"chart_b", o.b}, {"face_pairs", o.face_pairs}, {"area", o.area},
+                        {"summary", describe_overlap(v, o)}});
+  j["chart_overlaps"] = overlaps;
+  nlohmann::json charts = nlohmann::json::array();
+  for (const auto& c : v.charts)
+    charts.push_back({{"faces", c.faces}, {"uv_vertices", c.uv_vertices}, {"flipped", c.flipped},
+                      {"zero_area", c.zero_area}, {"counter_clockwise", c.counter_clockwise},
+                      {"is_disc", c.is_disc}, {"boundary_loops", c.boundary_loops},
+                      {"euler_characteristic", c.euler_characteristic}, {"boundary_simple", c.boundary_simple},
+                      {"area", c.area}});
+  j["charts"] = charts;
+  return j;
+}
+
+// certify's report in words.
+void print_certify(const std::string& file, const UvMap& map, const UvMapVerdict& v) {
+  std::size_t discs = 0;
+  for (const auto& c : v.charts) discs += c.is_disc;
+  std::cout << file << ": " << (v.injective ? "injective" : "NOT injective") << " (exact, " << v.arithmetic
+            << ")\n"
+            << "  faces " << map.polygon_count() << " (" << v.triangle_uv.size() << " triangles), charts "
+            << v.charts.size() << " (" << discs << " discs)\n"
+            << "  zero-area triangles " << v.zero_area << ", flipped " << v.flipped;
+  if (v.not_simple_polygons) std::cout << ", polygons not simple in uv " << v.not_simple_polygons;
+  const char* at_least = v.pairs_capped ? "at least " : "";
+  std::cout << "\n  face pairs whose interiors overlap " << at_least << v.overlapping_pairs << " (" << at_least
+            << v.overlapping_chart_pairs << " pairs of charts), that only touch " << at_least << v.touching_pairs;
+  if (v.touching_pairs)
+    std::cout << " (" << v.touching_same_point_pairs
+              << " only where corners of one 3D position but distinct v meet: unwelded duplicates)";
+  std::cout << "\n";
+  if (v.pairs_capped)
+    std::cout << "  (the pair search stopped after " << UvMapVerdict::kPairCap
+              << " face pairs at fault: the counts are lower bounds, the verdict is not)\n";
+  if (v.shared_uv_conflicts) std::cout << "  vt used by more than one v: " << v.shared_uv_conflicts << "\n";
+  const std::size_t shown = std::min<std::size_t>(v.chart_overlaps.size(), 10);
+  for (std::size_t i = 0; i < shown; ++i) std::cout << "  " << describe_overlap(v, v.chart_overlaps[i]) << "\n";
+  if (v.chart_overlaps.size() > shown)
+    std::cout << "  ... and " << v.chart_overlaps.size() - shown << " more chart pairs (see --json)\n";
+  auto line_of = [&](std::uint32_t p) { return map.polygon_line[p]; };
+  if (!v.bad_faces.empty()) {
+    std::cout << "  bad faces (0-based, first " << v.bad_faces.size() << "):";
+    for (auto f : v.bad_faces) std::cout << " " << f << " (line " << line_of(f) << ")";
+    std::cout << "\n";
+  }
+  if (!v.overlap_witnesses.empty()) {
+    std::cout << "  overlapping face pairs (first " << v.overlap_witnesses.size() << "):";
+    for (const auto& w : v.overlap_witnesses) std::cout << " " << w[0] << "/" << w[1];
+    std::cout << "\n";
+  }
+  if (!v.touch_witnesses.empty()) {
+    std::cout << "  touching face pairs (first " << v.touch_witnesses.size() << "):";
+    for (const auto& w : v.touch_witnesses) std::cout << " " << w[0] << "/" << w[1];
+    std::cout << "\n";
+  }
+}
+
 int run_certify(const std::string& file, const std::string& exact, const std::string& picture, bool json,
                 bool quality) {
   // The picture goes through an output set like every other output: never
@@ -318,100 +417,18 @@ int run_certify(const std::string& file, const std::string& exact, const std::st
   UvMapVerdict v = certify_uv_map(map);
   const QualityReport q = quality ? measure_quality(map) : QualityReport{};
   if (!picture.empty()) {
-    // Charts with overlapping faces light purple, overlapping faces dark
-    // purple, touching faces orange, faces at fault red (drawn last, ringed).
-    std::vector<char> overlapping_chart(v.charts.size(), 0);
-    for (const auto& o : v.chart_overlaps) overlapping_chart[o.a] = overlapping_chart[o.b] = 1;
-    std::vector<std::array<std::uint8_t, 3>> colour(v.triangle_uv.size(), {170, 200, 230});
     std::vector<std::uint32_t> marked;
-    for (std::size_t t = 0; t < v.triangle_uv.size(); ++t) {
-      const std::uint32_t p = v.triangle_polygon[t];
-      const std::uint8_t f = v.face_faults[p];
-      if (overlapping_chart[v.chart_of_face[p]]) colour[t] = {215, 175, 225};
-      if (f & UvMapVerdict::kFaceTouches) colour[t] = {240, 150, 30};
-      if (f & UvMapVerdict::kFaceOverlaps) colour[t] = {140, 40, 160};
-      if (f & UvMapVerdict::kFaceBad) colour[t] = {220, 30, 30};
-      if (f) marked.push_back(static_cast<std::uint32_t>(t));
-    }
+    const auto colour = fault_colours(v, marked);
     const std::string name = std::filesystem::path(picture).filename().string();
     write_png(picture_out->stage(name), render_uv_layout(map.uv, v.triangle_uv, colour, marked));
     picture_out->commit(name);
   }
   if (json) {
-    nlohmann::json j;
-    j["file"] = file;
-    j["injective"] = v.injective;
-    j["arithmetic"] = v.arithmetic;
-    j["faces"] = map.polygon_count();
-    j["triangles"] = v.triangle_uv.size();
-    j["not_simple_polygons"] = v.not_simple_polygons;
-    j["zero_area"] = v.zero_area;
-    j["flipped"] = v.flipped;
-    j["overlapping_pairs"] = v.overlapping_pairs;
-    j["touching_pairs"] = v.touching_pairs;
-    j["pairs_capped"] = v.pairs_capped;  // the pair counts are lower bounds
-    j["touching_same_point_pairs"] = v.touching_same_point_pairs;
-    j["overlapping_chart_pairs"] = v.overlapping_chart_pairs;
-    j["touching_chart_pairs"] = v.touching_chart_pairs;
-    j["shared_uv_conflicts"] = v.shared_uv_conflicts;
-    j["bad_faces"] = v.bad_faces;
-    j["overlap_witnesses"] = v.overlap_witnesses;
-    j["touch_witnesses"] = v.touch_witnesses;
-    nlohmann::json overlaps = nlohmann::json::array();
-    for (const auto& o : v.chart_overlaps)
-      overlaps.push_back({{"chart_a", o.a}, {"chart_b", o.b}, {"face_pairs", o.face_pairs}, {"area", o.area},
-                          {"summary", describe_overlap(v, o)}});
-    j["chart_overlaps"] = overlaps;
-    nlohmann::json charts = nlohmann::json::array();
-    for (const auto& c : v.charts)
-      charts.push_back({{"faces", c.faces}, {"uv_vertices", c.uv_vertices}, {"flipped", c.flipped},
-                        {"zero_area", c.zero_area}, {"counter_clockwise", c.counter_clockwise},
-                        {"is_disc", c.is_disc}, {"boundary_loops", c.boundary_loops},
-                        {"euler_characteristic", c.euler_characteristic}, {"boundary_simple", c.boundary_simple},
-                        {"area", c.area}});
-    j["charts"] = charts;
+    nlohmann::json j = certify_json(file, map, v);
     if (quality) j["quality"] = nlohmann::json::parse(quality_text(q));
     std::cout << j.dump(2) << "\n";
   } else {
-    std::size_t discs = 0;
-    for (const auto& c : v.charts) discs += c.is_disc;
-    std::cout << file << ": " << (v.injective ? "injective" : "NOT injective") << " (exact, " << v.arithmetic
-              << ")\n"
-              << "  faces " << map.polygon_count() << " (" << v.triangle_uv.size() << " triangles), charts "
-              << v.charts.size() << " (" << discs << " discs)\n"
-              << "  zero-area triangles " << v.zero_area << ", flipped " << v.flipped;
-    if (v.not_simple_polygons) std::cout << ", polygons not simple in uv " << v.not_simple_polygons;
-    const char* at_least = v.pairs_capped ? "at least " : "";
-    std::cout << "\n  face pairs whose interiors overlap " << at_least << v.overlapping_pairs << " (" << at_least
-              << v.overlapping_chart_pairs << " pairs of charts), that only touch " << at_least << v.touching_pairs;
-    if (v.touching_pairs)
-      std::cout << " (" << v.touching_same_point_pairs
-                << " only where corners of one 3D position but distinct v meet: unwelded duplicates)";
-    std::cout << "\n";
-    if (v.pairs_capped)
-      std::cout << "  (the pair search stopped after " << UvMapVerdict::kPairCap
-                << " face pairs at fault: the counts are lower bounds, the verdict is not)\n";
-    if (v.shared_uv_conflicts) std::cout << "  vt used by more than one v: " << v.shared_uv_conflicts << "\n";
-    const std::size_t shown = std::min<std::size_t>(v.chart_overlaps.size(), 10);
-    for (std::size_t i = 0; i < shown; ++i) std::cout << "  " << describe_overlap(v, v.chart_overlaps[i]) << "\n";
-    if (v.chart_overlaps.size() > shown)
-      std::cout << "  ... and " << v.chart_overlaps.size() - shown << " more chart pairs (see --json)\n";
-    auto line_of = [&](std::uint32_t p) { return map.polygon_line[p]; };
-    if (!v.bad_faces.empty()) {
-      std::cout << "  bad faces (0-based, first " << v.bad_faces.size() << "):";
-      for (auto f : v.bad_faces) std::cout << " " << f << " (line " << line_of(f) << ")";
-      std::cout << "\n";
-    }
-    if (!v.overlap_witnesses.empty()) {
-      std::cout << "  overlapping face pairs (first " << v.overlap_witnesses.size() << "):";
-      for (const auto& w : v.overlap_witnesses) std::cout << " " << w[0] << "/" << w[1];
-      std::cout << "\n";
-    }
-    if (!v.touch_witnesses.empty()) {
-      std::cout << "  touching face pairs (first " << v.touch_witnesses.size() << "):";
-      for (const auto& w : v.touch_witnesses) std::cout << " " << w[0] << "/" << w[1];
-      std::cout << "\n";
-    }
+    print_certify(file, map, v);
     if (quality) print_quality(q, "polygons split by a fan, in doubles");
   }
   return v.injective ? 0 : 10;

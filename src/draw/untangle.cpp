@@ -41,120 +41,167 @@ double chi_second(double d, double eps) {
 }
 }  // namespace
 
-UntangleResult untangle_drawing(const Disc& disc, const BoundaryPlacement& placement, const Drawing& start,
-                                const UntangleOptions& o, const AcceptDrawing& accept, const Progress& progress) {
-  const auto t_start = std::chrono::steady_clock::now();
-  const auto& dd = disc.data();
-  const std::size_t nV = disc.vertex_count(), nF = dd.triangles.size();
-  if (!accept) throw InternalError("untangle_drawing: no certificate to accept the result");
-  if (start.uv.size() != nV || !start.exact_uv.empty())
-    throw InternalError("untangle_drawing: the start must be a double drawing of the disc");
-  UntangleResult res;
-  res.drawing = start;
-  const detail::RestShapes rs = detail::rest_shapes(disc, placement);
-  if (!rs.valid) return res;
+namespace {
+// The untangler's systems on one disc: the free coordinates (interior
+// vertices), the rest shapes, the pattern of the projected Hessian and its
+// factorization; the regularized energy and its Newton steps.
+class Untangler {
+ public:
+  Untangler(const Disc& disc, const detail::RestShapes& rs, const UntangleOptions& o, UntangleResult& res)
+      : disc_(disc), dd_(disc.data()), nV_(disc.vertex_count()), nF_(dd_.triangles.size()), rs_(rs), o_(o), res_(res) {
+    coord_.assign(2 * nV_, 0);
+    for (auto b : dd_.boundary) coord_[2 * b] = coord_[2 * b + 1] = detail::kFixed;
+    for (auto& c : coord_)
+      if (c != detail::kFixed) c = n_++;
+  }
+  std::uint32_t unknowns() const { return n_; }
 
-  std::vector<std::uint32_t> coord(2 * nV, 0);
-  for (auto b : dd.boundary) coord[2 * b] = coord[2 * b + 1] = detail::kFixed;
-  std::uint32_t n = 0;
-  for (auto& c : coord)
-    if (c != detail::kFixed) c = n++;
-  std::vector<double> y = detail::interleaved(start);
-  auto min_det = [&](const std::vector<double>& z) {
+  // The smallest determinant over the faces, and how many are not positive.
+  std::pair<double, std::size_t> min_det(const std::vector<double>& z) const {
     double m = std::numeric_limits<double>::infinity();
     std::size_t bad = 0;
-    for (std::size_t t = 0; t < nF; ++t) {
-      const double d = mul(detail::uv_edges(dd.triangles[t], z), rs.inverse[t]).det();
+    for (std::size_t t = 0; t < nF_; ++t) {
+      const double d = mul(detail::uv_edges(dd_.triangles[t], z), rs_.inverse[t]).det();
       m = std::min(m, d);
       bad += !(d > 0);
     }
     return std::pair{m, bad};
-  };
-  auto [dmin, bad] = min_det(y);
-  res.start_nonpositive = bad;
-  if (n == 0) return res;
+  }
 
-  // Energy only (for the line search).
-  auto energy = [&](const std::vector<double>& z, double eps) {
-    ++res.evaluations;
+  // The energy only (for the line search).
+  double energy(const std::vector<double>& z, double eps) {
+    ++res_.evaluations;
     double e = 0;
-    for (std::size_t t = 0; t < nF; ++t) {
-      const Mat2 J = mul(detail::uv_edges(dd.triangles[t], z), rs.inverse[t]);
+    for (std::size_t t = 0; t < nF_; ++t) {
+      const Mat2 J = mul(detail::uv_edges(dd_.triangles[t], z), rs_.inverse[t]);
       const double d = J.det();
-      e += rs.area[t] * (J.frob2() + d * d + 1) / (2 * chi(d, eps));
+      e += rs_.area[t] * (J.frob2() + d * d + 1) / (2 * chi(d, eps));
     }
     return e;
-  };
-  // Energy, gradient over the unknowns, and the projected Hessian into
-  // pattern.matrix (untangling_energy per face).
-  detail::Cholesky llt;
-  llt.set_threads(o.threads);
-  detail::FacePattern pattern = detail::ordered_face_pattern(disc, coord, n, llt, o.supernodal_unknowns);
-  Eigen::VectorXd g(n);
-  auto evaluate = [&](const std::vector<double>& z, double eps) {
-    ++res.evaluations;
-    g.setZero();
-    std::fill(pattern.matrix.valuePtr(), pattern.matrix.valuePtr() + pattern.matrix.nonZeros(), 0.0);
-    double e = 0;
-    for (std::size_t t = 0; t < nF; ++t) {
-      const Mat2 J = mul(detail::uv_edges(dd.triangles[t], z), rs.inverse[t]);
-      const FaceEnergy fe = untangling_energy({J.a, J.b, J.c, J.d}, eps);
-      e += rs.area[t] * fe.energy;
-      detail::add_face_terms(pattern, coord, t, dd.triangles[t], rs.inverse[t], rs.area[t], fe, g);
-    }
-    return e;
-  };
-  const std::vector<std::uint32_t> diagonal = detail::diagonal_slots(pattern.matrix);
+  }
 
-  double eps = std::max(1e-3, std::abs(std::min(dmin, 0.0)));
-  std::vector<double> trial(y.size());
-  int stuck = 0;  // rounds in a row whose non-positive triangles did not decrease
-  for (int round = 0; round < o.max_rounds; ++round) {
-    ++res.rounds;
+  // The minimization of one round at eps: projected Newton steps with an
+  // Armijo line search, from y (moved in place), until a step gains less
+  // than the tolerance or max_steps. Returns the energy reached.
+  double minimize(std::vector<double>& y, double eps) {
+    prepare();
     double E = 0;
-    const double E_before = energy(y, eps);
-    for (int step = 0; step < o.max_steps; ++step) {
+    for (int step = 0; step < o_.max_steps; ++step) {
       E = evaluate(y, eps);
-      // A small multiple of the mean diagonal keeps the projected Hessian
-      // (semidefinite) invertible; raised when the factorization fails.
-      double mean = 0;
-      for (std::uint32_t k = 0; k < n; ++k) mean += pattern.matrix.valuePtr()[diagonal[k]];
-      mean = std::max(mean / n, 1e-300);
-      double shift = 1e-8 * mean;
       Eigen::VectorXd dir;
-      for (int tries = 0; tries < 8; ++tries, shift *= 100) {
-        for (std::uint32_t k = 0; k < n; ++k) pattern.matrix.valuePtr()[diagonal[k]] += shift;
-        llt.factorize(pattern.matrix);
-        for (std::uint32_t k = 0; k < n; ++k) pattern.matrix.valuePtr()[diagonal[k]] -= shift;
-        if (llt.info() != Eigen::Success) continue;
-        dir = llt.solve(-g);
-        if (llt.info() == Eigen::Success && dir.allFinite()) break;
-        dir.resize(0);
-      }
-      if (dir.size() == 0) break;
-      const double slope = g.dot(dir);
+      if (!newton_direction(dir)) break;
+      const double slope = g_.dot(dir);
       if (!(slope < 0)) break;
       double s = 1, En = E;
       bool moved = false;
       for (int tries = 0; tries < 40; ++tries, s /= 2) {
-        trial = y;
-        for (std::size_t v = 0; v < 2 * nV; ++v)
-          if (coord[v] != detail::kFixed) trial[v] += s * dir[coord[v]];
-        En = energy(trial, eps);
+        trial_ = y;
+        for (std::size_t v = 0; v < 2 * nV_; ++v)
+          if (coord_[v] != detail::kFixed) trial_[v] += s * dir[coord_[v]];
+        En = energy(trial_, eps);
         if (En <= E + 1e-4 * s * slope) {
           moved = true;
           break;
         }
       }
       if (!moved) break;
-      ++res.steps;
-      y.swap(trial);
+      ++res_.steps;
+      y.swap(trial_);
       const double gain = E - En;
       E = En;
-      if (gain <= o.tolerance * std::abs(E)) break;
+      if (gain <= o_.tolerance * std::abs(E)) break;
     }
+    return E;
+  }
+
+ private:
+  // The pattern and its analysis, once.
+  void prepare() {
+    if (prepared_) return;
+    llt_.set_threads(o_.threads);
+    pattern_ = detail::ordered_face_pattern(disc_, coord_, n_, llt_, o_.supernodal_unknowns);
+    diagonal_ = detail::diagonal_slots(pattern_.matrix);
+    g_.resize(n_);
+    prepared_ = true;
+  }
+
+  // Energy, gradient over the unknowns, and the projected Hessian into the
+  // pattern's matrix (untangling_energy per face).
+  double evaluate(const std::vector<double>& z, double eps) {
+    ++res_.evaluations;
+    g_.setZero();
+    std::fill(pattern_.matrix.valuePtr(), pattern_.matrix.valuePtr() + pattern_.matrix.nonZeros(), 0.0);
+    double e = 0;
+    for (std::size_t t = 0; t < nF_; ++t) {
+      const Mat2 J = mul(detail::uv_edges(dd_.triangles[t], z), rs_.inverse[t]);
+      const FaceEnergy fe = untangling_energy({J.a, J.b, J.c, J.d}, eps);
+      e += rs_.area[t] * fe.energy;
+      detail::add_face_terms(pattern_, coord_, t, dd_.triangles[t], rs_.inverse[t], rs_.area[t], fe, g_);
+    }
+    return e;
+  }
+
+  // The Newton direction: a small multiple of the mean diagonal keeps the
+  // projected Hessian (semidefinite) invertible, raised when the
+  // factorization fails. False when none is found.
+  bool newton_direction(Eigen::VectorXd& dir) {
+    const std::uint32_t n = n_;
+    double mean = 0;
+    for (std::uint32_t k = 0; k < n; ++k) mean += pattern_.matrix.valuePtr()[diagonal_[k]];
+    mean = std::max(mean / n, 1e-300);
+    double shift = 1e-8 * mean;
+    for (int tries = 0; tries < 8; ++tries, shift *= 100) {
+      for (std::uint32_t k = 0; k < n; ++k) pattern_.matrix.valuePtr()[diagonal_[k]] += shift;
+      llt_.factorize(pattern_.matrix);
+      for (std::uint32_t k = 0; k < n; ++k) pattern_.matrix.valuePtr()[diagonal_[k]] -= shift;
+      if (llt_.info() != Eigen::Success) continue;
+      dir = llt_.solve(-g_);
+      if (llt_.info() == Eigen::Success && dir.allFinite()) return true;
+      dir.resize(0);
+    }
+    return false;
+  }
+
+  const Disc& disc_;
+  const DiscData& dd_;
+  const std::size_t nV_, nF_;
+  const detail::RestShapes& rs_;
+  const UntangleOptions& o_;
+  UntangleResult& res_;
+  std::vector<std::uint32_t> coord_;
+  std::uint32_t n_ = 0;
+  bool prepared_ = false;
+  detail::Cholesky llt_;
+  detail::FacePattern pattern_;
+  std::vector<std::uint32_t> diagonal_;
+  Eigen::VectorXd g_;
+  std::vector<double> trial_;
+};
+}  // namespace
+
+UntangleResult untangle_drawing(const Disc& disc, const BoundaryPlacement& placement, const Drawing& start,
+                                const UntangleOptions& o, const AcceptDrawing& accept, const Progress& progress) {
+  const auto t_start = std::chrono::steady_clock::now();
+  if (!accept) throw InternalError("untangle_drawing: no certificate to accept the result");
+  if (start.uv.size() != disc.vertex_count() || !start.exact_uv.empty())
+    throw InternalError("untangle_drawing: the start must be a double drawing of the disc");
+  UntangleResult res;
+  res.drawing = start;
+  const detail::RestShapes rs = detail::rest_shapes(disc, placement);
+  if (!rs.valid) return res;
+  Untangler u(disc, rs, o, res);
+  std::vector<double> y = detail::interleaved(start);
+  auto [dmin, bad] = u.min_det(y);
+  res.start_nonpositive = bad;
+  if (u.unknowns() == 0) return res;
+  double eps = std::max(1e-3, std::abs(std::min(dmin, 0.0)));
+  int stuck = 0;  // rounds in a row whose non-positive triangles did not decrease
+  for (int round = 0; round < o.max_rounds; ++round) {
+    ++res.rounds;
+    const double E_before = u.energy(y, eps);
+    const double E = u.minimize(y, eps);
     const std::size_t before = bad;
-    std::tie(dmin, bad) = min_det(y);
+    std::tie(dmin, bad) = u.min_det(y);
     if (progress)
       progress("round " + std::to_string(res.rounds) + ", " + std::to_string(res.steps) + " Newton steps, " +
                std::to_string(bad) + " triangles not yet positive");
