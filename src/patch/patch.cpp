@@ -9,6 +9,7 @@
 //             same cut edge (same surface vertices, opposite direction)
 #include "cutfold/patch/patch.hpp"
 
+#include <CGAL/Random.h>
 #include <CGAL/AABB_face_graph_triangle_primitive.h>
 #include <CGAL/AABB_traits.h>
 #include <CGAL/AABB_tree.h>
@@ -253,86 +254,68 @@ Tessellation tessellate(const std::vector<std::array<double, 3>>& net, int n, Pa
   return out;
 }
 
-PatchReport measure_patch(const UnfoldResult& u, const ControlNet& net, PatchSurface surface, const Tessellation& tess) {
-  PatchReport r;
+// Where each direction of the Hausdorff distance is worst, and why: the
+// point, its place in the square, the texture density there, and whether
+// it is at the cut, compressed, or detail the grid is too coarse for.
+void diagnose_worst(PatchReport& r, const UnfoldResult& u, const ControlNet& net, const Tessellation& tess,
+                    const std::vector<Vec3>& sp, const CgalMesh& original, const CgalMesh& patch, double diag) {
   const auto& d = u.disc.data();
-  const std::vector<Vec3> sp = surface_points_of_disc(u.disc);
-  Vec3 lo{1e300, 1e300, 1e300}, hi{-1e300, -1e300, -1e300};
-  for (const auto& p : sp)
-    for (int k = 0; k < 3; ++k) lo[k] = std::min(lo[k], p[k]), hi[k] = std::max(hi[k], p[k]);
-  r.diagonal = dist(lo, hi);
-  const double diag = r.diagonal > 0 ? r.diagonal : 1;
-
-  // ---- Hausdorff, both ways, by CGAL's sampling on the first mesh.
-  auto t0 = std::chrono::steady_clock::now();
-  namespace PMP = CGAL::Polygon_mesh_processing;
-  const CgalMesh original = cgal_mesh(sp, d.triangles);
-  const CgalMesh patch = cgal_mesh(tess.points, tess.faces);
-  r.hausdorff_samples = 40000;
-  const auto np = CGAL::parameters::number_of_points_on_faces(r.hausdorff_samples).random_seed(1);
-  r.patch_to_surface = PMP::approximate_Hausdorff_distance<CGAL::Sequential_tag>(patch, original, np) / diag;
-  r.surface_to_patch = PMP::approximate_Hausdorff_distance<CGAL::Sequential_tag>(original, patch, np) / diag;
-  r.two_sided = std::max(r.patch_to_surface, r.surface_to_patch);
-  r.target_met = r.two_sided <= r.target;
-  r.hausdorff_ms = ms_since(t0);
-
-  // ---- Where each direction is worst, and why.
-  t0 = std::chrono::steady_clock::now();
   const int n = net.n;
-  {
-    using Tree = CGAL::AABB_tree<CGAL::AABB_traits<K, CGAL::AABB_face_graph_triangle_primitive<CgalMesh>>>;
-    const auto& uv = u.drawing.uv;
-    const std::vector<double> ratio = face_area_ratios(u.disc, uv);  // texture density per disc face
-    auto finish = [&](PatchReport::Worst& w) {
-      const double e = std::min({w.square[0], 1 - w.square[0], w.square[1], 1 - w.square[1]});
-      w.boundary_cells = std::max(e, 0.0) * (n - 1);
-      w.cause = w.boundary_cells <= 1 ? "cut" : w.density < 0.25 ? "compressed" : "detail";
-    };
-    // The point farthest from `to`'s triangles, and its distance over the diagonal.
-    auto farthest = [&](const std::vector<Vec3>& points, const CgalMesh& to) {
-      Tree tree(faces(to).first, faces(to).second, to);
-      tree.accelerate_distance_queries();
-      std::pair<double, std::size_t> worst{0.0, 0};
-      for (std::size_t i = 0; i < points.size(); ++i) {
-        const Vec3& p = points[i];
-        const double e = std::sqrt(tree.squared_distance(K::Point_3(p[0], p[1], p[2])));
-        if (e > worst.first) worst = {e, i};  // the first of equals (a cut vertex's copies tie)
-      }
-      worst.first /= diag;
-      return worst;
-    };
-
-    // Surface -> patch: the density around a disc vertex is its faces'
-    // ratios weighted by their surface areas.
-    std::size_t v;
-    std::tie(r.worst_surface.distance, v) = farthest(sp, patch);
-    double weighted = 0, weight = 0;
-    for (std::size_t f = 0; f < d.triangles.size(); ++f) {
-      const auto& t = d.triangles[f];
-      if (t[0] != v && t[1] != v && t[2] != v) continue;
-      const double a = triangle_area(sp[t[0]], sp[t[1]], sp[t[2]]);
-      if (a > 0) weighted += ratio[f] * a, weight += a;
+  using Tree = CGAL::AABB_tree<CGAL::AABB_traits<K, CGAL::AABB_face_graph_triangle_primitive<CgalMesh>>>;
+  const auto& uv = u.drawing.uv;
+  const std::vector<double> ratio = face_area_ratios(u.disc, uv);  // texture density per disc face
+  auto finish = [&](PatchReport::Worst& w) {
+    const double e = std::min({w.square[0], 1 - w.square[0], w.square[1], 1 - w.square[1]});
+    w.boundary_cells = std::max(e, 0.0) * (n - 1);
+    w.cause = w.boundary_cells <= 1 ? "cut" : w.density < 0.25 ? "compressed" : "detail";
+  };
+  // The point farthest from `to`'s triangles, and its distance over the diagonal.
+  auto farthest = [&](const std::vector<Vec3>& points, const CgalMesh& to) {
+    Tree tree(faces(to).first, faces(to).second, to);
+    tree.accelerate_distance_queries();
+    std::pair<double, std::size_t> worst{0.0, 0};
+    for (std::size_t i = 0; i < points.size(); ++i) {
+      const Vec3& p = points[i];
+      const double e = std::sqrt(tree.squared_distance(K::Point_3(p[0], p[1], p[2])));
+      if (e > worst.first) worst = {e, i};  // the first of equals (a cut vertex's copies tie)
     }
-    r.worst_surface.point = sp[v];
-    r.worst_surface.square = uv[v];
-    r.worst_surface.density = weight > 0 ? weighted / weight : 0;
-    finish(r.worst_surface);
+    worst.first /= diag;
+    return worst;
+  };
 
-    // Patch -> surface: the map under (s, t), sampled at the nearest
-    // control point's face.
-    const int R = tess.resolution;
-    std::size_t q;
-    std::tie(r.worst_patch.distance, q) = farthest(tess.points, original);
-    r.worst_patch.point = tess.points[q];
-    const double s = static_cast<double>(q % R) / (R - 1), t = static_cast<double>(q / R) / (R - 1);
-    r.worst_patch.square = {s, t};
-    const std::size_t cp = static_cast<std::size_t>(std::lround(t * (n - 1))) * n + std::lround(s * (n - 1));
-    r.worst_patch.density = ratio[net.face[cp]];
-    finish(r.worst_patch);
+  // Surface -> patch: the density around a disc vertex is its faces'
+  // ratios weighted by their surface areas.
+  std::size_t v;
+  std::tie(r.worst_surface.distance, v) = farthest(sp, patch);
+  double weighted = 0, weight = 0;
+  for (std::size_t f = 0; f < d.triangles.size(); ++f) {
+    const auto& t = d.triangles[f];
+    if (t[0] != v && t[1] != v && t[2] != v) continue;
+    const double a = triangle_area(sp[t[0]], sp[t[1]], sp[t[2]]);
+    if (a > 0) weighted += ratio[f] * a, weight += a;
   }
-  r.diagnosis_ms = ms_since(t0);
+  r.worst_surface.point = sp[v];
+  r.worst_surface.square = uv[v];
+  r.worst_surface.density = weight > 0 ? weighted / weight : 0;
+  finish(r.worst_surface);
 
-  // ---- Spread of the control points.
+  // Patch -> surface: the map under (s, t), sampled at the nearest
+  // control point's face.
+  const int R = tess.resolution;
+  std::size_t q;
+  std::tie(r.worst_patch.distance, q) = farthest(tess.points, original);
+  r.worst_patch.point = tess.points[q];
+  const double s = static_cast<double>(q % R) / (R - 1), t = static_cast<double>(q / R) / (R - 1);
+  r.worst_patch.square = {s, t};
+  const std::size_t cp = static_cast<std::size_t>(std::lround(t * (n - 1))) * n + std::lround(s * (n - 1));
+  r.worst_patch.density = ratio[net.face[cp]];
+  finish(r.worst_patch);
+}
+
+// The spread of the control points: neighbour distances, and the surface
+// area farther than two median spacings from every control point.
+void measure_spread(PatchReport& r, const ControlNet& net, const DiscData& d, const std::vector<Vec3>& sp, double diag) {
+  const int n = net.n;
   std::vector<double> gaps;
   for (int j = 0; j < n; ++j)
     for (int i = 0; i < n; ++i) {
@@ -362,8 +345,13 @@ PatchReport measure_patch(const UnfoldResult& u, const ControlNet& net, PatchSur
   }
   r.far_area_share = total > 0 ? far / total : 0;
 
-  // ---- The gap along the cut: the patch at both sides of each cut edge.
-  t0 = std::chrono::steady_clock::now();
+}
+
+// The gap along the cut: the patch at both sides of each cut edge, at four
+// points along it.
+void measure_cut_gap(PatchReport& r, const UnfoldResult& u, const ControlNet& net, PatchSurface surface, double diag) {
+  const auto& d = u.disc.data();
+  const int n = net.n;
   const auto& B = d.boundary;
   std::map<std::pair<std::uint32_t, std::uint32_t>, std::size_t> edge_at;  // (surface a, surface b) -> boundary position
   for (std::size_t k = 0; k < B.size(); ++k)
@@ -385,6 +373,43 @@ PatchReport measure_patch(const UnfoldResult& u, const ControlNet& net, PatchSur
       ++r.gap_samples;
     }
   }
+}
+
+PatchReport measure_patch(const UnfoldResult& u, const ControlNet& net, PatchSurface surface, const Tessellation& tess) {
+  PatchReport r;
+  const auto& d = u.disc.data();
+  const std::vector<Vec3> sp = surface_points_of_disc(u.disc);
+  Vec3 lo{1e300, 1e300, 1e300}, hi{-1e300, -1e300, -1e300};
+  for (const auto& p : sp)
+    for (int k = 0; k < 3; ++k) lo[k] = std::min(lo[k], p[k]), hi[k] = std::max(hi[k], p[k]);
+  r.diagonal = dist(lo, hi);
+  const double diag = r.diagonal > 0 ? r.diagonal : 1;
+
+  // ---- Hausdorff, both ways, by CGAL's sampling on the first mesh.
+  auto t0 = std::chrono::steady_clock::now();
+  namespace PMP = CGAL::Polygon_mesh_processing;
+  const CgalMesh original = cgal_mesh(sp, d.triangles);
+  const CgalMesh patch = cgal_mesh(tess.points, tess.faces);
+  r.hausdorff_samples = 40000;
+  const auto np = CGAL::parameters::number_of_points_on_faces(r.hausdorff_samples).random_seed(1);
+  // CGAL 5.5 samples points on faces with its default random generator
+  // whatever the seed (random_seed reaches the other samplers only), so
+  // that generator is reseeded first: the same report on every run.
+  CGAL::get_default_random() = CGAL::Random(1);
+  r.patch_to_surface = PMP::approximate_Hausdorff_distance<CGAL::Sequential_tag>(patch, original, np) / diag;
+  CGAL::get_default_random() = CGAL::Random(2);
+  r.surface_to_patch = PMP::approximate_Hausdorff_distance<CGAL::Sequential_tag>(original, patch, np) / diag;
+  r.two_sided = std::max(r.patch_to_surface, r.surface_to_patch);
+  r.target_met = r.two_sided <= r.target;
+  r.hausdorff_ms = ms_since(t0);
+
+  // ---- Where each direction is worst, and why.
+  t0 = std::chrono::steady_clock::now();
+  diagnose_worst(r, u, net, tess, sp, original, patch, diag);
+  r.diagnosis_ms = ms_since(t0);
+  measure_spread(r, net, d, sp, diag);
+  t0 = std::chrono::steady_clock::now();
+  measure_cut_gap(r, u, net, surface, diag);
   r.evaluate_ms = ms_since(t0);
   return r;
 }

@@ -6,6 +6,8 @@
 // falling as the grid grows.
 #include <gtest/gtest.h>
 
+#include <CGAL/Random.h>
+
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -252,6 +254,19 @@ TEST(Patch, HausdorffFallsAsTheGridGrowsOnASmoothObject) {
     EXPECT_LT(r.two_sided, last) << "N = " << n;
     last = r.two_sided;
   }
+}
+
+// The Hausdorff sampling is seeded: a report is the same on every run,
+// whatever was drawn from CGAL's default random generator before.
+TEST(Patch, TheReportIsTheSameOnEveryRun) {
+  UnfoldResult u = unfold(load_connected_mesh(data("elk.off")));
+  ControlNet net = control_net(u, 20);
+  const Tessellation t = tessellate(net.points, 20, PatchSurface::Interpolating, 58);
+  const PatchReport first = measure_patch(u, net, PatchSurface::Interpolating, t);
+  for (int i = 0; i < 100; ++i) CGAL::get_default_random().get_double();
+  const PatchReport second = measure_patch(u, net, PatchSurface::Interpolating, t);
+  EXPECT_EQ(first.patch_to_surface, second.patch_to_surface);
+  EXPECT_EQ(first.surface_to_patch, second.surface_to_patch);
 }
 
 TEST(Patch, RefusesASmallGridAndAMoveOutsideTheNet) {
