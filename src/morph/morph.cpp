@@ -979,6 +979,82 @@ MorphRun make_morph(const ConnectedMesh& ma, const ConnectedMesh& mb, const Morp
   return run_morph(ma, mb, o, name, progress, nullptr);
 }
 
+// The frames strip: every frame from one camera, the square's
+// checkerboard on each so the correspondence shows.
+void write_frames_strip(const std::string& path, const MorphRun& r, const TexturedMesh& shape, const MorphOptions& o,
+                        const RenderOptions& ro) {
+  std::vector<std::vector<Vec3>> at(static_cast<std::size_t>(o.frames));
+  std::vector<FrameView> strip;
+  for (int k = 0; k < o.frames; ++k) {
+    at[static_cast<std::size_t>(k)] = frame_points(r.closed, static_cast<double>(k) / (o.frames - 1));
+    strip.push_back({&at[static_cast<std::size_t>(k)], nullptr});
+  }
+  write_png(path, render_frames(shape, strip, default_texture(), ro));
+}
+
+// The normals picture: five frames shaded by their vertex normals on a
+// plain material, the section 5.2 interpolation above, the linear one below.
+void write_normals_picture(const std::string& path, const MorphRun& r, const NormalEnds& ends,
+                           const TexturedMesh& shape, const RenderOptions& ro) {
+  Image plain;
+  plain.width = plain.height = 1;
+  plain.rgb = {230, 230, 230};
+  // Both rows share the five frames' positions and the ends' bases; a row's
+  // normals are made, drawn and dropped in turn, the ends' own normals not
+  // copied.
+  std::vector<std::vector<Vec3>> points;
+  for (int k = 0; k < 5; ++k) points.push_back(frame_points(r.closed, k / 4.0));
+  std::vector<Image> rows;
+  for (NormalInterpolation how : {NormalInterpolation::Frames, NormalInterpolation::Linear}) {
+    std::vector<std::vector<Vec3>> between;
+    for (int k = 1; k < 4; ++k)
+      between.push_back(frame_normals(r.closed, ends, r.normals_a, r.normals_b, points[k], k / 4.0, -1, how));
+    std::vector<FrameView> shaded{{&points[0], &r.normals_a}};
+    for (int k = 1; k < 4; ++k) shaded.push_back({&points[k], &between[k - 1]});
+    shaded.push_back({&points[4], &r.normals_b});
+    rows.push_back(render_frames(shape, shaded, plain, ro));
+  }
+  write_png(path, stack_vertically(rows));
+}
+
+// Every frame's OBJ, each made, written and dropped in turn.
+void write_frame_objs(const std::vector<std::string>& paths, const MorphRun& r, const NormalEnds& ends,
+                      const MorphOptions& o) {
+  for (int k = 0; k < o.frames; ++k) {
+    const double t = static_cast<double>(k) / (o.frames - 1);
+    MorphFrame f;
+    f.points = frame_points(r.closed, t);
+    f.normals = frame_normals(r.closed, ends, r.normals_a, r.normals_b, f.points, t,
+                              k == 0 ? 0 : k == o.frames - 1 ? 1 : -1, o.normals);
+    write_frame_obj(paths[static_cast<std::size_t>(k)], f, r.closed.triangles, k, t,
+                    r.seamless ? &r.overlay.uv : nullptr, &r.refinement.triangles);
+  }
+}
+
+// NAME.glb: the refinement's vertices, each with its point of the square
+// (the two sides of a seam are two glTF vertices with equal positions and
+// normals, as glTF splits vertices where the uv does), the checkerboard as
+// material, B as the morph target.
+void write_morph_glb(const std::string& path, const MorphRun& r) {
+  MorphMesh gl;
+  const std::size_t nv = r.closed_vertex.size();
+  gl.positions_a.resize(nv);
+  gl.positions_b.resize(nv);
+  gl.normals_a.resize(nv);
+  gl.normals_b.resize(nv);
+  for (std::size_t v = 0; v < nv; ++v) {
+    const std::uint32_t c = r.closed_vertex[v];
+    gl.positions_a[v] = r.closed.on_a[c];
+    gl.positions_b[v] = r.closed.on_b[c];
+    gl.normals_a[v] = r.normals_a[c];
+    gl.normals_b[v] = r.normals_b[c];
+  }
+  gl.triangles = r.refinement.triangles;
+  gl.uv = r.overlay.uv;
+  gl.texture_png = png_bytes(default_texture(512));
+  write_text_file(path, glb_morph(gl));
+}
+
 MorphRun morph(const ConnectedMesh& ma, const ConnectedMesh& mb, const std::string& name, const std::string& out_dir,
                const MorphOptions& o, const Progress& progress) {
   check_morph_options(o);
@@ -1001,72 +1077,12 @@ MorphRun morph(const ConnectedMesh& ma, const ConnectedMesh& mb, const std::stri
     shape.uv_faces = r.refinement.triangles;
     RenderOptions ro;
     ro.view_size = o.picture_size;
-    {
-      std::vector<std::vector<Vec3>> at(static_cast<std::size_t>(o.frames));
-      std::vector<FrameView> strip;
-      for (int k = 0; k < o.frames; ++k) {
-        at[static_cast<std::size_t>(k)] = frame_points(r.closed, static_cast<double>(k) / (o.frames - 1));
-        strip.push_back({&at[static_cast<std::size_t>(k)], nullptr});
-      }
-      write_png(strip_path, render_frames(shape, strip, default_texture(), ro));
-    }
-    // The normals picture: five frames shaded by their vertex normals on a
-    // plain material, the section 5.2 interpolation above, the linear one below.
-    Image plain;
-    plain.width = plain.height = 1;
-    plain.rgb = {230, 230, 230};
-    {
-      // Both rows share the five frames' positions and the ends' bases; a
-      // row's normals are made, drawn and dropped in turn, the ends' own
-      // normals not copied.
-      std::vector<std::vector<Vec3>> points;
-      for (int k = 0; k < 5; ++k) points.push_back(frame_points(r.closed, k / 4.0));
-      std::vector<Image> rows;
-      for (NormalInterpolation how : {NormalInterpolation::Frames, NormalInterpolation::Linear}) {
-        std::vector<std::vector<Vec3>> between;
-        for (int k = 1; k < 4; ++k)
-          between.push_back(frame_normals(r.closed, ends, r.normals_a, r.normals_b, points[k], k / 4.0, -1, how));
-        std::vector<FrameView> shaded{{&points[0], &r.normals_a}};
-        for (int k = 1; k < 4; ++k) shaded.push_back({&points[k], &between[k - 1]});
-        shaded.push_back({&points[4], &r.normals_b});
-        rows.push_back(render_frames(shape, shaded, plain, ro));
-      }
-      write_png(normals_path, stack_vertically(rows));
-    }
+    write_frames_strip(strip_path, r, shape, o, ro);
+    write_normals_picture(normals_path, r, ends, shape, ro);
     pictures_ms = ms_since(p0);
     const auto f0 = std::chrono::steady_clock::now();
-    for (int k = 0; k < o.frames; ++k) {
-      const double t = static_cast<double>(k) / (o.frames - 1);
-      MorphFrame f;
-      f.points = frame_points(r.closed, t);
-      f.normals = frame_normals(r.closed, ends, r.normals_a, r.normals_b, f.points, t,
-                                k == 0 ? 0 : k == o.frames - 1 ? 1 : -1, o.normals);
-      write_frame_obj(frame_paths[static_cast<std::size_t>(k)], f, r.closed.triangles, k, t,
-                      r.seamless ? &r.overlay.uv : nullptr, &r.refinement.triangles);
-    }
-    {
-      // The refinement's vertices, each with its point of the square (the
-      // two sides of a seam are two glTF vertices with equal positions and
-      // normals, as glTF splits vertices where the uv does), the
-      // checkerboard as material.
-      MorphMesh gl;
-      const std::size_t nv = r.closed_vertex.size();
-      gl.positions_a.resize(nv);
-      gl.positions_b.resize(nv);
-      gl.normals_a.resize(nv);
-      gl.normals_b.resize(nv);
-      for (std::size_t v = 0; v < nv; ++v) {
-        const std::uint32_t c = r.closed_vertex[v];
-        gl.positions_a[v] = r.closed.on_a[c];
-        gl.positions_b[v] = r.closed.on_b[c];
-        gl.normals_a[v] = r.normals_a[c];
-        gl.normals_b[v] = r.normals_b[c];
-      }
-      gl.triangles = r.refinement.triangles;
-      gl.uv = r.overlay.uv;
-      gl.texture_png = png_bytes(default_texture(512));
-      write_text_file(glb_path, glb_morph(gl));
-    }
+    write_frame_objs(frame_paths, r, ends, o);
+    write_morph_glb(glb_path, r);
     frames_ms = ms_since(f0);
   };
   MorphRun run = run_morph(ma, mb, o, name, progress, pictures_and_frames, false);

@@ -348,6 +348,92 @@ std::vector<std::string> texture_files(const std::string& name) {
           name + ".drawing.png", name + ".drawing.svg", name + ".exact-uv.txt", name + ".faces.txt", name + ".glb", name + ".certificate.json"};
 }
 
+// NAME.obj: v, vt, f v/vt, every number the shortest round-trip decimal,
+// read back and compared bit for bit with the certified doubles.
+void stage_obj(OutputSet& out, TextureRun& run, const ConnectedMesh& mesh, const std::string& name,
+               const TexturedMesh& tm, const std::string& material) {
+  const UnfoldResult& res = run.result;
+  const std::string cert_name = name + ".certificate.json";
+  std::ostringstream s;
+  write_obj(s, tm, material + ".mtl", "cutfold",
+            "cutfold texture map of " + mesh.source() + "\nuv certified bijective onto the " +
+                shape_name(res.placement.shape) + " (see " + cert_name + ")");
+  std::string text = s.str();
+  check_round_trip(text, res.drawing, name + ".obj");
+  run.obj_path = out.final_path(name + ".obj");
+  write_text_file(out.stage(name + ".obj"), text);
+}
+
+// NAME.exact-uv.txt, when the certified drawing is big-float.
+void stage_exact_uv(OutputSet& out, TextureRun& run, const std::string& name) {
+  const UnfoldResult& res = run.result;
+  std::string text = "cutfold exact-uv 1\n# one line per vt of " + name +
+                     ".obj, in order: U_MANTISSA U_EXPONENT V_MANTISSA V_EXPONENT,\n"
+                     "# each coordinate exactly MANTISSA * 2^EXPONENT\nvertices " +
+                     std::to_string(res.drawing.exact_uv.size()) + "\n";
+  for (const auto& uv : res.drawing.exact_uv) text += dyadic_text(uv[0]) + " " + dyadic_text(uv[1]) + "\n";
+  run.exact_uv_path = out.final_path(name + ".exact-uv.txt");
+  write_text_file(out.stage(name + ".exact-uv.txt"), text);
+}
+
+// NAME.faces.txt, when chords were split: the OBJ's faces refine the
+// input's, and this says which input polygon each lies in (the map per
+// input face).
+void stage_input_faces(OutputSet& out, TextureRun& run, const ConnectedMesh& mesh, const std::string& name) {
+  const UnfoldResult& res = run.result;
+  std::string text = "cutfold faces 1\n# one line per f of " + name + ".obj, in order: the 0-based polygon of " +
+                     mesh.source() + " it lies in (chords were split: " + res.chords_note + ")\nfaces " +
+                     std::to_string(res.disc.data().triangles.size()) + "\n";
+  for (std::uint32_t f : input_faces(mesh, res)) text += std::to_string(f) + "\n";
+  run.faces_path = out.final_path(name + ".faces.txt");
+  write_text_file(out.stage(name + ".faces.txt"), text);
+}
+
+// glTF, when the written uv are float32 values that certify: they go into
+// TEXCOORD_0 unchanged (the texture embedded upside down instead of v
+// flipped), so the GLB's numbers are the certified ones.
+void stage_glb(OutputSet& out, TextureRun& run, const std::string& name, const Image& tex) {
+  const UnfoldResult& res = run.result;
+  TexturedGlb g;
+  const auto& dd = res.disc.data();
+  for (auto sv : dd.surface_vertex) g.positions.push_back(dd.points[sv]);
+  g.uv = res.drawing.uv;
+  g.triangles = dd.triangles;
+  Image flipped = tex;
+  const std::size_t row = 3 * static_cast<std::size_t>(tex.width);
+  for (int y = 0; y < tex.height; ++y)
+    std::copy_n(tex.rgb.begin() + static_cast<std::ptrdiff_t>(row * static_cast<std::size_t>(tex.height - 1 - y)), row,
+                flipped.rgb.begin() + static_cast<std::ptrdiff_t>(row * static_cast<std::size_t>(y)));
+  g.texture_png = png_bytes(flipped);
+  const std::string bytes = glb_textured(g);
+  run.glb_path = out.final_path(name + ".glb");
+  std::ofstream glb(out.stage(name + ".glb"), std::ios::binary);
+  glb.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+  if (!glb) throw IoError(run.glb_path + ": cannot write", Location{run.glb_path});
+}
+
+// NAME.png (front and back views of the textured model) and NAME.drawing.png
+// and .svg (the planar drawing, faces coloured by area distortion).
+void stage_pictures(OutputSet& out, TextureRun& run, const std::string& name, const TexturedMesh& tm,
+                    const Image& tex, int picture_size) {
+  const UnfoldResult& res = run.result;
+  RenderOptions ro;
+  ro.view_size = picture_size;
+  run.picture_path = out.final_path(name + ".png");
+  write_png(out.stage(name + ".png"), render_front_back(tm, tex, ro));
+  const auto colours = area_ratio_colours(face_area_ratios(res.disc, res.drawing.uv));
+  std::vector<std::uint32_t> corners;
+  if (res.certificate.placement_checked && res.placement.shape == BoundaryShape::Square)
+    for (auto c : res.placement.corners) corners.push_back(res.disc.boundary()[c]);
+  run.drawing_picture_path = out.final_path(name + ".drawing.png");
+  write_png(out.stage(name + ".drawing.png"),
+            render_drawing(res.drawing.uv, res.disc.triangles(), colours, res.disc.boundary(), corners,
+                           std::max(400, picture_size)));
+  write_text_file(out.stage(name + ".drawing.svg"),
+                  drawing_svg(res.drawing.uv, res.disc.triangles(), colours, res.disc.boundary(), corners,
+                              res.drawing.method));
+}
+
 TextureRun texture(const ConnectedMesh& mesh, const std::string& name, const std::string& out_dir,
                    const TextureOptions& o, const RunContext& context) {
   // Every target is checked before any work: a run that would overwrite its
@@ -381,79 +467,16 @@ TextureRun texture(const ConnectedMesh& mesh, const std::string& name, const std
   TexturedMesh tm = textured_mesh(res.disc, res.drawing);
   const std::string material = material_file_stem(name);
   const std::string tex_name = material + "_texture.png";
-  {
-    std::ostringstream s;
-    write_obj(s, tm, material + ".mtl", "cutfold",
-              "cutfold texture map of " + mesh.source() + "\nuv certified bijective onto the " +
-                  shape_name(res.placement.shape) + " (see " + cert_name + ")");
-    std::string text = s.str();
-    check_round_trip(text, res.drawing, name + ".obj");
-    run.obj_path = out.final_path(name + ".obj");
-    write_text_file(out.stage(name + ".obj"), text);
-  }
-  if (!res.drawing.exact_uv.empty()) {
-    std::string text = "cutfold exact-uv 1\n# one line per vt of " + name +
-                       ".obj, in order: U_MANTISSA U_EXPONENT V_MANTISSA V_EXPONENT,\n"
-                       "# each coordinate exactly MANTISSA * 2^EXPONENT\nvertices " +
-                       std::to_string(res.drawing.exact_uv.size()) + "\n";
-    for (const auto& uv : res.drawing.exact_uv) text += dyadic_text(uv[0]) + " " + dyadic_text(uv[1]) + "\n";
-    run.exact_uv_path = out.final_path(name + ".exact-uv.txt");
-    write_text_file(out.stage(name + ".exact-uv.txt"), text);
-  }
-  // Chords split: the OBJ's faces refine the input's; which input polygon
-  // each lies in (the map per input face).
-  if (res.chords_split > 0) {
-    std::string text = "cutfold faces 1\n# one line per f of " + name + ".obj, in order: the 0-based polygon of " +
-                       mesh.source() + " it lies in (chords were split: " + res.chords_note + ")\nfaces " +
-                       std::to_string(res.disc.data().triangles.size()) + "\n";
-    for (std::uint32_t f : input_faces(mesh, res)) text += std::to_string(f) + "\n";
-    run.faces_path = out.final_path(name + ".faces.txt");
-    write_text_file(out.stage(name + ".faces.txt"), text);
-  }
+  stage_obj(out, run, mesh, name, tm, material);
+  if (!res.drawing.exact_uv.empty()) stage_exact_uv(out, run, name);
+  if (res.chords_split > 0) stage_input_faces(out, run, mesh, name);
   run.mtl_path = out.final_path(material + ".mtl");
   write_text_file(out.stage(material + ".mtl"),
              "newmtl cutfold\nKa 1 1 1\nKd 1 1 1\nKs 0 0 0\nillum 1\nmap_Kd " + tex_name + "\n");
   run.texture_path = out.final_path(tex_name);
   write_png(out.stage(tex_name), tex);
-  // glTF, when the written uv are float32 values that certify: they go into
-  // TEXCOORD_0 unchanged (the texture embedded upside down instead of v
-  // flipped), so the GLB's numbers are the certified ones.
-  if (res.float32_written && res.float32_bijective && res.drawing.exact_uv.empty()) {
-    TexturedGlb g;
-    const auto& dd = res.disc.data();
-    for (auto sv : dd.surface_vertex) g.positions.push_back(dd.points[sv]);
-    g.uv = res.drawing.uv;
-    g.triangles = dd.triangles;
-    Image flipped = tex;
-    const std::size_t row = 3 * static_cast<std::size_t>(tex.width);
-    for (int y = 0; y < tex.height; ++y)
-      std::copy_n(tex.rgb.begin() + static_cast<std::ptrdiff_t>(row * static_cast<std::size_t>(tex.height - 1 - y)), row,
-                  flipped.rgb.begin() + static_cast<std::ptrdiff_t>(row * static_cast<std::size_t>(y)));
-    g.texture_png = png_bytes(flipped);
-    const std::string bytes = glb_textured(g);
-    run.glb_path = out.final_path(name + ".glb");
-    std::ofstream glb(out.stage(name + ".glb"), std::ios::binary);
-    glb.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
-    if (!glb) throw IoError(run.glb_path + ": cannot write", Location{run.glb_path});
-  }
-  RenderOptions ro;
-  ro.view_size = o.picture_size;
-  run.picture_path = out.final_path(name + ".png");
-  write_png(out.stage(name + ".png"), render_front_back(tm, tex, ro));
-  {
-    // The planar drawing itself, faces coloured by area distortion.
-    const auto colours = area_ratio_colours(face_area_ratios(res.disc, res.drawing.uv));
-    std::vector<std::uint32_t> corners;
-    if (res.certificate.placement_checked && res.placement.shape == BoundaryShape::Square)
-      for (auto c : res.placement.corners) corners.push_back(res.disc.boundary()[c]);
-    run.drawing_picture_path = out.final_path(name + ".drawing.png");
-    write_png(out.stage(name + ".drawing.png"),
-              render_drawing(res.drawing.uv, res.disc.triangles(), colours, res.disc.boundary(), corners,
-                             std::max(400, o.picture_size)));
-    write_text_file(out.stage(name + ".drawing.svg"),
-                    drawing_svg(res.drawing.uv, res.disc.triangles(), colours, res.disc.boundary(), corners,
-                                res.drawing.method));
-  }
+  if (res.float32_written && res.float32_bijective && res.drawing.exact_uv.empty()) stage_glb(out, run, name, tex);
+  stage_pictures(out, run, name, tm, tex, o.picture_size);
   run.write_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   run.certificate_json = certificate_json(mesh, res, o, exact_uv_name, context.load_ms, run.write_ms).dump(2) + "\n";
   write_text_file(out.stage(cert_name), run.certificate_json);
