@@ -81,6 +81,17 @@ struct TutteSolver::Impl {
   bool lu_analysed = false;  // lu's symbolic analysis is of L's pattern (the same in every round)
   int stretch_iterations = 0;
 
+  // The constructor's steps (below): the unknowns, one of the three ways
+  // to weigh the rows, the order chosen for the next disc, and the
+  // stretch reweighting.
+  void number_unknowns(const DiscData& d, const BoundaryPlacement& placement, const TutteOrder* order,
+                       bool symmetric_weights);
+  void uniform_rows(const DiscData& d);
+  void length_rows(const DiscData& d);
+  void mean_value_rows(const DiscData& d);
+  void record_order(const DiscData& d, TutteOrder& order) const;
+  void reweight_by_stretch(const Disc& disc, int max_rounds, const std::function<Drawing()>& solve_double);
+
   Eigen::MatrixXd solve(const Eigen::MatrixXd& b) {
     if (!symmetric) return lu.solve(b);
     return carried ? Eigen::MatrixXd(llt_carried.solve(b)) : Eigen::MatrixXd(llt.solve(b));
@@ -155,25 +166,24 @@ double tan_half_angle(const std::array<double, 3>& p, const std::array<double, 3
 
 }  // namespace
 
-TutteSolver::TutteSolver(const Disc& disc, const BoundaryPlacement& placement, TutteWeights weights,
-                         TutteOrder* order)
-    : impl_(std::make_unique<Impl>()) {
-  Impl& s = *impl_;
-  const auto& d = disc.data();
-  s.method = std::string("tutte/") + weights_name(weights);
-  s.V = disc.vertex_count();
-  s.unknown.assign(s.V, kNone);
-  s.fixed_uv.assign(s.V, {0.0, 0.0});
-  std::vector<char> fixed(s.V, 0);
+// A disc vertex's point on the surface.
+const std::array<double, 3>& point_of(const DiscData& d, std::uint32_t v) { return d.points[d.surface_vertex[v]]; }
+
+// The unknowns: the interior vertices, in the carried order when there is
+// one, the boundary fixed on the placement.
+void TutteSolver::Impl::number_unknowns(const DiscData& d, const BoundaryPlacement& placement, const TutteOrder* order,
+                                        bool symmetric_weights) {
+  unknown.assign(V, kNone);
+  fixed_uv.assign(V, {0.0, 0.0});
+  std::vector<char> fixed(V, 0);
   for (std::size_t i = 0; i < d.boundary.size(); ++i) {
-    s.fixed_uv[d.boundary[i]] = placement.uv[i];
+    fixed_uv[d.boundary[i]] = placement.uv[i];
     fixed[d.boundary[i]] = 1;
   }
-  for (std::uint32_t v = 0; v < s.V; ++v)
-    if (!fixed[v]) s.interior.push_back(v);
-  const bool symmetric_weights = weights == TutteWeights::Uniform || weights == TutteWeights::Length;
-  s.carried = order && symmetric_weights && !order->rank.empty();
-  if (s.carried) {
+  for (std::uint32_t v = 0; v < V; ++v)
+    if (!fixed[v]) interior.push_back(v);
+  carried = order && symmetric_weights && !order->rank.empty();
+  if (carried) {
     // Vertices without a rank (chord midpoints: two interior neighbours
     // at most, so eliminating them first adds one fill entry each) go
     // first, the others in the carried order.
@@ -181,133 +191,156 @@ TutteSolver::TutteSolver(const Disc& disc, const BoundaryPlacement& placement, T
       const std::uint32_t p = d.surface_vertex[v];
       return p < d.mesh_vertices && p < order->rank.size() && order->rank[p] != kNone ? order->rank[p] + 1ull : 0;
     };
-    std::stable_sort(s.interior.begin(), s.interior.end(),
+    std::stable_sort(interior.begin(), interior.end(),
                      [&](std::uint32_t a, std::uint32_t b) { return key(a) < key(b); });
   }
-  for (std::uint32_t v : s.interior) s.unknown[v] = s.n++;
-  s.nbr.resize(s.n);
-  auto point = [&](std::uint32_t v) -> const std::array<double, 3>& { return d.points[d.surface_vertex[v]]; };
+  for (std::uint32_t v : interior) unknown[v] = n++;
+  nbr.resize(n);
+}
 
-  if (weights == TutteWeights::Uniform) {
-    // An interior vertex's link is one closed cycle, so each neighbour
-    // follows it in exactly one of its triangles: the rows come from the
-    // corners without sorting the edges (the augmentation draws a disc per
-    // round). Each row is put in increasing neighbour order, the order the
-    // edge list gave, so the sums and the drawing are the same.
-    for (const auto& t : d.triangles)
-      for (int k = 0; k < 3; ++k)
-        if (s.unknown[t[k]] != kNone) s.nbr[s.unknown[t[k]]].emplace_back(t[(k + 1) % 3], 1.0);
-    for (auto& row : s.nbr) std::sort(row.begin(), row.end());
-    s.symmetric = true;
-  } else if (weights == TutteWeights::Length) {
-    std::vector<std::pair<std::uint32_t, std::uint32_t>> edges;
-    edges.reserve(3 * d.triangles.size());
-    for (const auto& t : d.triangles)
-      for (int k = 0; k < 3; ++k) edges.emplace_back(std::min(t[k], t[(k + 1) % 3]), std::max(t[k], t[(k + 1) % 3]));
-    std::sort(edges.begin(), edges.end());
-    edges.erase(std::unique(edges.begin(), edges.end()), edges.end());
-    // Spring strength proportional to 3D length, scaled to mean 1 (the
-    // drawing does not change under scaling; the refinement's stopping
-    // rule is relative to weights of about 1).
-    std::vector<double> w(edges.size(), 1.0);
-    double mean = 0;
-    for (std::size_t e = 0; e < edges.size(); ++e) mean += w[e] = dist3(point(edges[e].first), point(edges[e].second));
-    mean /= static_cast<double>(std::max<std::size_t>(1, edges.size()));
-    for (double& x : w) x = mean > 0 ? std::max(x / mean, 1e-12) : 1.0;
-    for (std::size_t e = 0; e < edges.size(); ++e) {
-      auto [a, b] = edges[e];
-      if (s.unknown[a] != kNone) s.nbr[s.unknown[a]].emplace_back(b, w[e]);
-      if (s.unknown[b] != kNone) s.nbr[s.unknown[b]].emplace_back(a, w[e]);
-    }
-    s.symmetric = true;
-  } else {
-    // Floater's mean value weights: w_ij = (tan(a/2) + tan(b/2)) / |p_i - p_j|,
-    // a, b the angles at i of the two faces on edge ij; positive, not
-    // symmetric. Each row is scaled to sum 1 (same solution, weights about 1).
-    std::vector<std::vector<std::pair<std::uint32_t, double>>> acc(s.n);
-    for (const auto& t : d.triangles)
-      for (int k = 0; k < 3; ++k) {
-        std::uint32_t i = t[k], a = t[(k + 1) % 3], b = t[(k + 2) % 3];
-        if (s.unknown[i] == kNone) continue;
-        double th = tan_half_angle(point(i), point(a), point(b));
-        acc[s.unknown[i]].emplace_back(a, th);
-        acc[s.unknown[i]].emplace_back(b, th);
-      }
-    for (std::uint32_t i = 0; i < s.n; ++i) {
-      auto& l = acc[i];
-      std::sort(l.begin(), l.end());
-      std::vector<std::pair<std::uint32_t, double>> row;
-      for (std::size_t k = 0; k < l.size();) {
-        std::size_t m = k;
-        double sum = 0;
-        while (m < l.size() && l[m].first == l[k].first) sum += l[m++].second;
-        double len = dist3(point(s.interior[i]), point(l[k].first));
-        row.emplace_back(l[k].first, len > 0 ? sum / len : 1e12);
-        k = m;
-      }
-      double total = 0, mean = 0;
-      for (const auto& [v, w] : row) mean += w;
-      mean /= static_cast<double>(row.size());
-      for (auto& [v, w] : row) {
-        w = std::max(w, 1e-12 * mean);  // zero only for degenerate 3D faces
-        total += w;
-      }
-      for (auto& [v, w] : row) w /= total;
-      s.nbr[i] = std::move(row);
-    }
-    s.symmetric = false;
+// Uniform weights. An interior vertex's link is one closed cycle, so each
+// neighbour follows it in exactly one of its triangles: the rows come from
+// the corners without sorting the edges (the augmentation draws a disc per
+// round). Each row is put in increasing neighbour order, the order the edge
+// list gave, so the sums and the drawing are the same.
+void TutteSolver::Impl::uniform_rows(const DiscData& d) {
+  for (const auto& t : d.triangles)
+    for (int k = 0; k < 3; ++k)
+      if (unknown[t[k]] != kNone) nbr[unknown[t[k]]].emplace_back(t[(k + 1) % 3], 1.0);
+  for (auto& row : nbr) std::sort(row.begin(), row.end());
+  symmetric = true;
+}
+
+// Spring strength proportional to 3D length, scaled to mean 1 (the drawing
+// does not change under scaling; the refinement's stopping rule is
+// relative to weights of about 1).
+void TutteSolver::Impl::length_rows(const DiscData& d) {
+  auto point = [&](std::uint32_t v) -> const std::array<double, 3>& { return point_of(d, v); };
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> edges;
+  edges.reserve(3 * d.triangles.size());
+  for (const auto& t : d.triangles)
+    for (int k = 0; k < 3; ++k) edges.emplace_back(std::min(t[k], t[(k + 1) % 3]), std::max(t[k], t[(k + 1) % 3]));
+  std::sort(edges.begin(), edges.end());
+  edges.erase(std::unique(edges.begin(), edges.end()), edges.end());
+  std::vector<double> w(edges.size(), 1.0);
+  double mean = 0;
+  for (std::size_t e = 0; e < edges.size(); ++e) mean += w[e] = dist3(point(edges[e].first), point(edges[e].second));
+  mean /= static_cast<double>(std::max<std::size_t>(1, edges.size()));
+  for (double& x : w) x = mean > 0 ? std::max(x / mean, 1e-12) : 1.0;
+  for (std::size_t e = 0; e < edges.size(); ++e) {
+    auto [a, b] = edges[e];
+    if (unknown[a] != kNone) nbr[unknown[a]].emplace_back(b, w[e]);
+    if (unknown[b] != kNone) nbr[unknown[b]].emplace_back(a, w[e]);
   }
+  symmetric = true;
+}
+
+// Floater's mean value weights: w_ij = (tan(a/2) + tan(b/2)) / |p_i - p_j|,
+// a, b the angles at i of the two faces on edge ij; positive, not
+// symmetric. Each row is scaled to sum 1 (same solution, weights about 1).
+void TutteSolver::Impl::mean_value_rows(const DiscData& d) {
+  auto point = [&](std::uint32_t v) -> const std::array<double, 3>& { return point_of(d, v); };
+  std::vector<std::vector<std::pair<std::uint32_t, double>>> acc(n);
+  for (const auto& t : d.triangles)
+    for (int k = 0; k < 3; ++k) {
+      std::uint32_t i = t[k], a = t[(k + 1) % 3], b = t[(k + 2) % 3];
+      if (unknown[i] == kNone) continue;
+      double th = tan_half_angle(point(i), point(a), point(b));
+      acc[unknown[i]].emplace_back(a, th);
+      acc[unknown[i]].emplace_back(b, th);
+    }
+  for (std::uint32_t i = 0; i < n; ++i) {
+    auto& l = acc[i];
+    std::sort(l.begin(), l.end());
+    std::vector<std::pair<std::uint32_t, double>> row;
+    for (std::size_t k = 0; k < l.size();) {
+      std::size_t m = k;
+      double sum = 0;
+      while (m < l.size() && l[m].first == l[k].first) sum += l[m++].second;
+      double len = dist3(point(interior[i]), point(l[k].first));
+      row.emplace_back(l[k].first, len > 0 ? sum / len : 1e12);
+      k = m;
+    }
+    double total = 0, mean = 0;
+    for (const auto& [v, w] : row) mean += w;
+    mean /= static_cast<double>(row.size());
+    for (auto& [v, w] : row) {
+      w = std::max(w, 1e-12 * mean);  // zero only for degenerate 3D faces
+      total += w;
+    }
+    for (auto& [v, w] : row) w /= total;
+    nbr[i] = std::move(row);
+  }
+  symmetric = false;
+}
+
+// The order AMD chose, for the next disc cut from the same surface.
+void TutteSolver::Impl::record_order(const DiscData& d, TutteOrder& order) const {
+  const auto& position = llt.permutationP().indices();  // unknown i is eliminated position[i]-th
+  order.rank.assign(d.mesh_vertices, kNone);
+  for (std::uint32_t i = 0; i < n; ++i)
+    if (const std::uint32_t p = d.surface_vertex[interior[i]]; p < d.mesh_vertices)
+      order.rank[p] = static_cast<std::uint32_t>(position[i]);
+}
+
+// Yoshizawa, Belyaev and Seidel (2004): w_ij <- w_ij / sigma(j), sigma the
+// vertex's L2 stretch in the current drawing. Every iterate keeps positive
+// weights, so each is a Tutte drawing under Floater's theorem; the best by
+// total stretch is kept (at most max_rounds rounds).
+void TutteSolver::Impl::reweight_by_stretch(const Disc& disc, int max_rounds,
+                                            const std::function<Drawing()>& solve_double) {
+  auto total_stretch = [&](const std::vector<std::array<double, 2>>& uv, std::vector<double>& sigma) {
+    sigma = vertex_stretch(disc, uv);
+    for (double& x : sigma) x = std::clamp(x, 1e-6, 1e6);
+    double t = 0;
+    for (double x : sigma) t += x * x;
+    return t;
+  };
+  auto current = solve_double();
+  std::vector<double> sigma;
+  double best = total_stretch(current.uv, sigma);
+  auto best_nbr = nbr;
+  bool factored_best = true;  // the current factorization is of best_nbr
+  for (int round = 0; round < max_rounds; ++round) {
+    for (auto& row : nbr) {
+      double total = 0;
+      for (auto& [v, w] : row) total += w /= sigma[v];
+      for (auto& [v, w] : row) w /= total;
+    }
+    assemble_and_factor();
+    current = solve_double();
+    double t = total_stretch(current.uv, sigma);
+    if (!(t < best)) {
+      factored_best = false;
+      break;
+    }
+    best = t;
+    best_nbr = nbr;
+    stretch_iterations = round + 1;
+  }
+  if (!factored_best) {
+    nbr = std::move(best_nbr);
+    assemble_and_factor();
+  }
+}
+
+TutteSolver::TutteSolver(const Disc& disc, const BoundaryPlacement& placement, TutteWeights weights,
+                         TutteOrder* order)
+    : impl_(std::make_unique<Impl>()) {
+  Impl& s = *impl_;
+  const auto& d = disc.data();
+  s.method = std::string("tutte/") + weights_name(weights);
+  s.V = disc.vertex_count();
+  const bool symmetric_weights = weights == TutteWeights::Uniform || weights == TutteWeights::Length;
+  s.number_unknowns(d, placement, order, symmetric_weights);
+  if (weights == TutteWeights::Uniform) s.uniform_rows(d);
+  else if (weights == TutteWeights::Length) s.length_rows(d);
+  else s.mean_value_rows(d);
   if (s.n == 0) return;
   s.assemble_and_factor();
-  if (order && symmetric_weights && !s.carried) {
-    // The order AMD chose, for the next disc cut from the same surface.
-    const auto& position = s.llt.permutationP().indices();  // unknown i is eliminated position[i]-th
-    order->rank.assign(d.mesh_vertices, kNone);
-    for (std::uint32_t i = 0; i < s.n; ++i)
-      if (const std::uint32_t p = d.surface_vertex[s.interior[i]]; p < d.mesh_vertices)
-        order->rank[p] = static_cast<std::uint32_t>(position[i]);
-  }
-
-  if (weights == TutteWeights::Stretch || weights == TutteWeights::StretchOnce) {
-    // Yoshizawa, Belyaev and Seidel (2004): w_ij <- w_ij / sigma(j), sigma
-    // the vertex's L2 stretch in the current drawing. Every iterate keeps
-    // positive weights, so each is a Tutte drawing under Floater's theorem;
-    // the best by total stretch is kept (at most 6 rounds, or 1).
-    const int max_rounds = weights == TutteWeights::Stretch ? 6 : 1;
-    auto total_stretch = [&](const std::vector<std::array<double, 2>>& uv, std::vector<double>& sigma) {
-      sigma = vertex_stretch(disc, uv);
-      for (double& x : sigma) x = std::clamp(x, 1e-6, 1e6);
-      double t = 0;
-      for (double x : sigma) t += x * x;
-      return t;
-    };
-    auto current = solve_double();
-    std::vector<double> sigma;
-    double best = total_stretch(current.uv, sigma);
-    auto best_nbr = s.nbr;
-    bool factored_best = true;  // the current factorization is of best_nbr
-    for (int round = 0; round < max_rounds; ++round) {
-      for (auto& row : s.nbr) {
-        double total = 0;
-        for (auto& [v, w] : row) total += w /= sigma[v];
-        for (auto& [v, w] : row) w /= total;
-      }
-      s.assemble_and_factor();
-      current = solve_double();
-      double t = total_stretch(current.uv, sigma);
-      if (!(t < best)) {
-        factored_best = false;
-        break;
-      }
-      best = t;
-      best_nbr = s.nbr;
-      s.stretch_iterations = round + 1;
-    }
-    if (!factored_best) {
-      s.nbr = std::move(best_nbr);
-      s.assemble_and_factor();
-    }
-  }
+  if (order && symmetric_weights && !s.carried) s.record_order(d, *order);
+  if (weights == TutteWeights::Stretch || weights == TutteWeights::StretchOnce)
+    s.reweight_by_stretch(disc, weights == TutteWeights::Stretch ? 6 : 1, [this] { return solve_double(); });
 }
 
 TutteSolver::~TutteSolver() = default;
