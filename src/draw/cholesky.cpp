@@ -16,6 +16,7 @@
 
 #include <algorithm>
 #include <future>
+#include <optional>
 #include <queue>
 #include <utility>
 
@@ -29,30 +30,48 @@ Cholesky::~Cholesky() {
 
 Cholesky::Split Cholesky::split() const { return schedule_ ? schedule_->shares : Split{}; }
 
-void Cholesky::make_schedule() {
-  schedule_ = std::make_unique<Schedule>();
-  const cholmod_factor* L = this->m_cholmodFactor;
-  if (!L || L->is_super || L->xtype == CHOLMOD_PATTERN || L->itype != CHOLMOD_INT || L->n < 2) return;
-  const auto n = static_cast<std::size_t>(L->n);
+namespace {
+// The elimination tree of a simplicial factor and its costs (see the
+// glossary); nothing when it is not one (a parent before its child).
+struct EliminationTree {
+  std::size_t n = 0;
+  std::vector<long> parent, head, next;  // the tree, and its children lists
+  std::vector<double> cost, sub;
+  std::vector<std::size_t> first, size;
+  double total = 0;
+};
+
+std::optional<EliminationTree> elimination_tree(const cholmod_factor* L) {
+  EliminationTree t;
+  const auto n = t.n = static_cast<std::size_t>(L->n);
   const int* Lp = static_cast<const int*>(L->p);
   const int* Li = static_cast<const int*>(L->i);
   const int* Lnz = static_cast<const int*>(L->nz);
-  std::vector<long> parent(n, -1);
-  std::vector<double> cost(n, 1.0);
+  std::vector<long>& parent = t.parent;
+  std::vector<double>& cost = t.cost;
+  parent.assign(n, -1);
+  cost.assign(n, 1.0);
   for (std::size_t i = 0; i < n; ++i) {
     if (Lnz[i] > 1) parent[i] = Li[Lp[i] + 1];
     for (int j = 1; j < Lnz[i]; ++j) cost[static_cast<std::size_t>(Li[Lp[i] + j])] += j;
   }
-  std::vector<double> sub(cost);
-  std::vector<std::size_t> first(n), size(n, 1);
+  t.sub = cost;
+  std::vector<double>& sub = t.sub;
+  std::vector<std::size_t>& first = t.first;
+  std::vector<std::size_t>& size = t.size;
+  first.resize(n);
+  size.assign(n, 1);
   for (std::size_t i = 0; i < n; ++i) first[i] = i;
   // Children lists (head/next), and the subtrees bottom-up: a parent's row
   // is always after its children's.
-  std::vector<long> head(n, -1), next(n, -1);
+  std::vector<long>& head = t.head;
+  std::vector<long>& next = t.next;
+  head.assign(n, -1);
+  next.assign(n, -1);
   for (std::size_t i = n; i-- > 0;) {
     if (parent[i] < 0) continue;
     const auto p = static_cast<std::size_t>(parent[i]);
-    if (p <= i) return;  // not an elimination tree: no split
+    if (p <= i) return std::nullopt;  // not an elimination tree: no split
     next[i] = head[p];
     head[p] = static_cast<long>(i);
   }
@@ -63,14 +82,29 @@ void Cholesky::make_schedule() {
       size[p] += size[i];
       first[p] = std::min(first[p], first[i]);
     }
-  double total = 0;
-  for (double c : cost) total += c;
+  for (double c : cost) t.total += c;
 
-  // Open the most expensive subtree, root first, while the estimated time
-  // (the top rows, then the larger of the two threads' shares) can still
-  // fall. A share is estimated by dealing the frontier's largest subtrees
-  // out, largest first, to the lighter thread, and the rest as if it could
-  // be cut anywhere.
+  return t;
+}
+
+// The openings of the most expensive subtrees, root first, and how many of
+// them give the best estimated time (`best`).
+struct Opening {
+  std::vector<std::size_t> opened;
+  std::size_t best_opened = 0;
+  double best = 0;
+};
+
+// Open the most expensive subtree, root first, while the estimated time
+// (the top rows, then the larger of the two threads' shares) can still
+// fall. A share is estimated by dealing the frontier's largest subtrees
+// out, largest first, to the lighter thread, and the rest as if it could
+// be cut anywhere.
+Opening best_opening(const EliminationTree& t) {
+  const std::size_t n = t.n;
+  const auto &parent = t.parent, &head = t.head, &next = t.next;
+  const auto &cost = t.cost, &sub = t.sub;
+  const double total = t.total;
   using Entry = std::pair<double, std::size_t>;
   std::priority_queue<Entry> frontier;
   double frontier_cost = total, top_cost = 0;
@@ -93,9 +127,11 @@ void Cholesky::make_schedule() {
     const double hi = std::max(bin[0], bin[1]), lo = std::min(bin[0], bin[1]);
     return remainder <= hi - lo ? hi : (hi + lo + remainder) / 2;
   };
-  std::vector<std::size_t> opened;
-  double best = total;
-  std::size_t best_opened = 0;
+  Opening o;
+  std::vector<std::size_t>& opened = o.opened;
+  double& best = o.best;
+  best = total;
+  std::size_t& best_opened = o.best_opened;
   while (!frontier.empty() && top_cost < best) {
     const double estimate = top_cost + estimated_share();
     if (estimate < best) {
@@ -110,6 +146,26 @@ void Cholesky::make_schedule() {
     for (long c = head[r]; c >= 0; c = next[static_cast<std::size_t>(c)])
       frontier.push({sub[static_cast<std::size_t>(c)], static_cast<std::size_t>(c)});
   }
+  return o;
+}
+}  // namespace
+
+void Cholesky::make_schedule() {
+  schedule_ = std::make_unique<Schedule>();
+  const cholmod_factor* L = this->m_cholmodFactor;
+  if (!L || L->is_super || L->xtype == CHOLMOD_PATTERN || L->itype != CHOLMOD_INT || L->n < 2) return;
+  const std::optional<EliminationTree> tree = elimination_tree(L);
+  if (!tree) return;
+  const std::size_t n = tree->n;
+  const std::vector<long>& parent = tree->parent;
+  const std::vector<double>& sub = tree->sub;
+  const std::vector<std::size_t> &first = tree->first, &size = tree->size;
+  const double total = tree->total;
+  using Entry = std::pair<double, std::size_t>;
+  const Opening o = best_opening(*tree);
+  const double best = o.best;
+  const std::size_t best_opened = o.best_opened;
+  const std::vector<std::size_t>& opened = o.opened;
   // Worth a second thread only when it saves a sixth of the work.
   if (best > total * 5 / 6) return;
 

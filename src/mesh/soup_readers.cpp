@@ -495,10 +495,21 @@ class PlyBinary {
   bool big_;
 };
 
-void read_ply(PolygonSoup& soup, const std::string& text) {
-  // Header: line by line.
+// A PLY header, read line by line: its format, its elements with their
+// properties, where the body starts (`pos`) and the header's last line.
+struct PlyHeader {
+  std::string format;
+  std::vector<PlyElement> elements;
   std::size_t pos = 0;
   std::int64_t line = 0;
+};
+
+PlyHeader read_ply_header(const PolygonSoup& soup, const std::string& text) {
+  PlyHeader h;
+  std::size_t& pos = h.pos;
+  std::int64_t& line = h.line;
+  std::string& format = h.format;
+  std::vector<PlyElement>& elements = h.elements;
   auto getline = [&](std::string& out) {
     if (pos >= text.size()) parse_fail(soup.source, line, "PLY header has no end_header");
     std::size_t e = text.find('\n', pos);
@@ -511,8 +522,6 @@ void read_ply(PolygonSoup& soup, const std::string& text) {
   std::string l;
   getline(l);
   if (l != "ply") parse_fail(soup.source, 1, "expected 'ply' on the first line");
-  std::string format;
-  std::vector<PlyElement> elements;
   for (;;) {
     getline(l);
     std::istringstream is(l);
@@ -558,14 +567,16 @@ void read_ply(PolygonSoup& soup, const std::string& text) {
     }
   }
   if (format.empty()) parse_fail(soup.source, line, "PLY header has no format line");
+  return h;
+}
+
+// The elements' records, ASCII or binary: vertices into soup.points,
+// faces into its polygons, other elements read and skipped.
+void read_ply_body(PolygonSoup& soup, const std::string& text, const PlyHeader& h) {
+  const std::string& format = h.format;
+  const std::vector<PlyElement>& elements = h.elements;
+  const std::size_t pos = h.pos;
   const bool ascii = format == "ascii";
-  const std::size_t remaining = text.size() - pos;
-  for (const auto& el : elements) {
-    std::size_t min_bytes = 0;
-    for (const auto& pr : el.props) min_bytes += ascii ? 2 : ply_size(pr.is_list ? pr.count_type : pr.type);
-    check_count(soup.source, el.line, (quote_input(el.name) + " elements").c_str(), el.count, remaining,
-                std::max<std::size_t>(min_bytes, 1));
-  }
   bool seen_vertex = false;
   Scanner sc(soup.source, text, pos, false);
   PlyBinary bin(soup.source, text, pos, format == "binary_big_endian");
@@ -626,6 +637,19 @@ void read_ply(PolygonSoup& soup, const std::string& text) {
       }
     }
   }
+}
+
+void read_ply(PolygonSoup& soup, const std::string& text) {
+  const PlyHeader h = read_ply_header(soup, text);
+  const bool ascii = h.format == "ascii";
+  const std::size_t remaining = text.size() - h.pos;
+  for (const auto& el : h.elements) {
+    std::size_t min_bytes = 0;
+    for (const auto& pr : el.props) min_bytes += ascii ? 2 : ply_size(pr.is_list ? pr.count_type : pr.type);
+    check_count(soup.source, el.line, (quote_input(el.name) + " elements").c_str(), el.count, remaining,
+                std::max<std::size_t>(min_bytes, 1));
+  }
+  read_ply_body(soup, text, h);
 }
 
 // ---------------------------------------------------------------- STL

@@ -105,6 +105,64 @@ bool better(std::size_t starved, double l2, std::size_t best_starved, double bes
   return l2 < best_l2 * (1 - margin);
 }
 
+// Trees through the landmarks; landmarks too close to give the square's
+// corners a vertex each (two adjacent ones, say) get pairs of the automatic
+// set added, one at a time, until the trees can be placed (`added` marks
+// them). Rethrows Unsupported when none helps.
+Cuts trees_with_room(const ConnectedMesh& a, const ConnectedMesh& b, std::vector<std::array<std::uint32_t, 2>>& landmarks,
+                     std::vector<char>& added) {
+  std::vector<std::array<std::uint32_t, 2>> spare = automatic_landmarks(a, b);
+  for (std::size_t next = 0;; ++next) {
+    try {
+      return trees_through(a, b, landmarks);
+    } catch (const Unsupported&) {
+      while (next < spare.size()) {
+        bool repeats = false;
+        for (const auto& l : landmarks) repeats = repeats || l[0] == spare[next][0] || l[1] == spare[next][1];
+        if (!repeats) break;
+        ++next;
+      }
+      if (next >= spare.size() || landmarks.size() < 2) throw;
+      landmarks.push_back(spare[next]);
+      added.push_back(1);
+    }
+  }
+}
+
+// The worst extremity of a scored surface: stretches beyond 1e3 tie, the
+// farthest from its cut first.
+constexpr double kHopeless = 1e3;
+std::uint32_t worst_of(const Scored& sc) {
+  std::uint32_t arg = 0;
+  auto key = [&](std::uint32_t v) { return std::pair{std::min(sc.worst[v], kHopeless), sc.distance[v]}; };
+  for (std::uint32_t v = 1; v < sc.worst.size(); ++v)
+    if (key(v) > key(arg)) arg = v;
+  return arg;
+}
+
+// The next pair to try: the worst extremity of the surface with the larger
+// share of starved faces (then the worse extremity), and its partner on
+// the other surface (where the extremity's point of the square is, climbed
+// to the other's extremity). False when no extremity is left.
+bool next_pair(const ConnectedMesh& a, const ConnectedMesh& b, const Scored& sa, const Scored& sb, bool& from_a,
+               std::uint32_t& tip, std::uint32_t& partner) {
+  const std::uint32_t wa = worst_of(sa), wb = worst_of(sb);
+  const double share_a = sa.quality.starved_share, share_b = sb.quality.starved_share;
+  from_a = share_a != share_b ? share_a > share_b
+                              : std::min(sa.worst[wa], kHopeless) >= std::min(sb.worst[wb], kHopeless);
+  const Scored& from = from_a ? sa : sb;
+  const Scored& to = from_a ? sb : sa;
+  tip = from_a ? wa : wb;
+  if (!(from.worst[tip] > 0)) return false;
+  std::array<double, 2> at{0, 0};
+  const auto& fd = from.disc.data();
+  for (std::size_t v = 0; v < fd.surface_vertex.size(); ++v)
+    if (fd.surface_vertex[v] == tip) at = from.uv[v];
+  const ConnectedMesh& other = from_a ? b : a;
+  partner = climb(other.mesh(), to.distance, nearest_mesh_vertex(to, at));
+  return true;
+}
+
 }  // namespace
 
 ConsistentCuts consistent_cuts(const ConnectedMesh& a, const ConnectedMesh& b,
@@ -112,29 +170,7 @@ ConsistentCuts consistent_cuts(const ConnectedMesh& a, const ConnectedMesh& b,
                                const ConsistentCutOptions& options) {
   ConsistentCuts out;
   out.added.assign(landmarks.size(), 0);
-  // Landmarks too close to give the square's corners a vertex each (two
-  // adjacent ones, say) get pairs of the automatic set added, one at a time,
-  // until the trees can be placed.
-  Cuts chains;
-  {
-    std::vector<std::array<std::uint32_t, 2>> spare = automatic_landmarks(a, b);
-    for (std::size_t next = 0;; ++next) {
-      try {
-        chains = trees_through(a, b, landmarks);
-        break;
-      } catch (const Unsupported&) {
-        while (next < spare.size()) {
-          bool repeats = false;
-          for (const auto& l : landmarks) repeats = repeats || l[0] == spare[next][0] || l[1] == spare[next][1];
-          if (!repeats) break;
-          ++next;
-        }
-        if (next >= spare.size() || landmarks.size() < 2) throw;
-        landmarks.push_back(spare[next]);
-        out.added.push_back(1);
-      }
-    }
-  }
+  Cuts chains = trees_with_room(a, b, landmarks, out.added);
   out.landmarks = landmarks;
   if (options.max_added <= 0) {
     out.trees = std::move(chains.trees), out.walk = std::move(chains.walk);
@@ -150,32 +186,10 @@ ConsistentCuts consistent_cuts(const ConnectedMesh& a, const ConnectedMesh& b,
   std::vector<char> added = out.added;
   int since_best = 0;
   for (int round = 0; round < options.max_added && since_best < std::max(1, options.patience); ++round) {
-    // The worst extremity of either surface (stretches beyond 1e3 tie, the
-    // farthest from its cut first), and its partner on the other.
-    constexpr double kHopeless = 1e3;
-    auto worst_of = [&](const Scored& sc) {
-      std::uint32_t arg = 0;
-      auto key = [&](std::uint32_t v) { return std::pair{std::min(sc.worst[v], kHopeless), sc.distance[v]}; };
-      for (std::uint32_t v = 1; v < sc.worst.size(); ++v)
-        if (key(v) > key(arg)) arg = v;
-      return arg;
-    };
-    const std::uint32_t wa = worst_of(sa), wb = worst_of(sb);
-    // The surface with the larger share of starved faces (then the worse
-    // extremity) is the one to cut further.
-    const double share_a = sa.quality.starved_share, share_b = sb.quality.starved_share;
-    const bool from_a = share_a != share_b ? share_a > share_b
-                                           : std::min(sa.worst[wa], kHopeless) >= std::min(sb.worst[wb], kHopeless);
-    const Scored& from = from_a ? sa : sb;
+    bool from_a = true;
+    std::uint32_t tip = 0, partner = 0;
+    if (!next_pair(a, b, sa, sb, from_a, tip, partner)) break;
     const Scored& to = from_a ? sb : sa;
-    const std::uint32_t tip = from_a ? wa : wb;
-    if (!(from.worst[tip] > 0)) break;
-    std::array<double, 2> at{0, 0};
-    const auto& fd = from.disc.data();
-    for (std::size_t v = 0; v < fd.surface_vertex.size(); ++v)
-      if (fd.surface_vertex[v] == tip) at = from.uv[v];
-    const ConnectedMesh& other = from_a ? b : a;
-    const std::uint32_t partner = climb(other.mesh(), to.distance, nearest_mesh_vertex(to, at));
     std::array<std::uint32_t, 2> pair = from_a ? std::array<std::uint32_t, 2>{tip, partner}
                                                : std::array<std::uint32_t, 2>{partner, tip};
     if (to.distance[partner] == 0) {  // on the other cut already: not a candidate again
