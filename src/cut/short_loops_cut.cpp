@@ -169,10 +169,10 @@ CutGraph cut_from_edges(const ConnectedMesh& mesh, std::vector<char> in_cut, Cut
   return out;
 }
 
-CutGraph short_loops_cut(const ConnectedMesh& mesh) {
-  const SurfaceMesh& m = mesh.mesh();
-  const std::size_t nv = m.number_of_vertices();
-  // Roots: every boundary vertex, or the vertex nearest the bounding box's centre.
+namespace {
+// Roots of the shortest-path tree: every boundary vertex, or the vertex
+// nearest the bounding box's centre.
+std::vector<std::uint32_t> tree_roots(const SurfaceMesh& m) {
   std::vector<std::uint32_t> roots;
   for (E e : m.edges())
     if (m.is_border(e))
@@ -198,11 +198,16 @@ CutGraph short_loops_cut(const ConnectedMesh& mesh) {
     }
     roots.push_back(root);
   }
-  ShortestPaths sp = dijkstra(m, roots);
+  return roots;
+}
+
+// Tree-cotree: the cut is what neither the shortest-path tree T nor a
+// maximum spanning tree of the dual uses (before pruning).
+std::vector<char> tree_cotree_cut(const SurfaceMesh& m, const ShortestPaths& sp) {
+  const std::size_t nv = m.number_of_vertices();
   std::vector<char> in_tree(m.number_of_edges(), 0);
   for (std::size_t v = 0; v < nv; ++v)
     if (sp.parent[v] != kNone) in_tree[m.edge(H(sp.parent[v])).idx()] = 1;
-
   // Maximum spanning tree of the dual: edges inside the surface, not in T,
   // by decreasing d(u) + |uv| + d(v); then T's inner edges where needed.
   std::vector<std::pair<double, std::uint32_t>> order;
@@ -222,27 +227,36 @@ CutGraph short_loops_cut(const ConnectedMesh& mesh) {
                   static_cast<std::uint32_t>(m.face(m.halfedge(e, 1)).idx())))
       in_cut[ei] = 0;
   }
-  prune_dangling(m, in_cut);
+  return in_cut;
+}
 
+// Closed genus 0: slit along the shortest path between two far vertices.
+void slit_sphere(const SurfaceMesh& m, std::vector<char>& in_cut) {
+  std::uint32_t a = farthest(dijkstra(m, {0}));
+  ShortestPaths from_a = dijkstra(m, {a});
+  std::uint32_t b = farthest(from_a);
+  std::size_t n = mark_path(m, from_a, b, in_cut);
+  if (n < 2) {
+    // a and b adjacent (a tiny mesh): go on from b to a third vertex.
+    for (H h : CGAL::halfedges_around_source(V(b), m))
+      if (m.target(h) != V(a)) {
+        in_cut[m.edge(h).idx()] = 1;
+        break;
+      }
+  }
+}
+
+}  // namespace
+
+CutGraph short_loops_cut(const ConnectedMesh& mesh) {
+  const SurfaceMesh& m = mesh.mesh();
+  const ShortestPaths sp = dijkstra(m, tree_roots(m));
+  std::vector<char> in_cut = tree_cotree_cut(m, sp);
+  prune_dangling(m, in_cut);
   std::size_t cut_edges = 0;
   for (E e : m.edges()) cut_edges += in_cut[e.idx()];
-  bool slit = false;
-  if (cut_edges == 0) {
-    // Closed genus 0: slit along the shortest path between two far vertices.
-    std::uint32_t a = farthest(dijkstra(m, {0}));
-    ShortestPaths from_a = dijkstra(m, {a});
-    std::uint32_t b = farthest(from_a);
-    std::size_t n = mark_path(m, from_a, b, in_cut);
-    if (n < 2) {
-      // a and b adjacent (a tiny mesh): go on from b to a third vertex.
-      for (H h : CGAL::halfedges_around_source(V(b), m))
-        if (m.target(h) != V(a)) {
-          in_cut[m.edge(h).idx()] = 1;
-          break;
-        }
-    }
-    slit = true;
-  }
+  const bool slit = cut_edges == 0;
+  if (slit) slit_sphere(m, in_cut);
   CutGraph out = cut_from_edges(mesh, std::move(in_cut), CutMethod::ShortLoops);
   out.genus_zero_slit = slit;
   if (out.walk.size() < 4) {

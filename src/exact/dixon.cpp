@@ -139,47 +139,24 @@ bool reconstruct(const mpz_class& x, const mpz_class& m, const mpz_class& bound,
   return true;
 }
 
-}  // namespace
-
-ExactSolution solve_exact(const IntegerSystem& s, const std::vector<std::uint32_t>& order, double max_total_bits) {
-  const std::size_t n = s.n;
-  ExactSolution out;
-  out.numerator.assign(n, {});
-  out.denominator = 1;
-  if (n == 0) return out;
-  std::vector<std::uint32_t> pos(n);
-  for (std::uint32_t k = 0; k < n; ++k) pos[order[k]] = k;
-
-  // Hadamard bound of [A | b] (log2, with margin).
+// log2 of the Hadamard bound of [A | b] (with margin).
+double log2_hadamard(const IntegerSystem& s) {
   double log2h = 0;
-  for (std::size_t i = 0; i < n; ++i) {
+  for (std::size_t i = 0; i < s.n; ++i) {
     double sum = 0;
     for (const auto& [c, a] : s.rows[i]) sum += std::ldexp(1.0, 2 * static_cast<int>(mpz_sizeinbase(a.get_mpz_t(), 2)));
     for (int k = 0; k < 2; ++k) sum += std::ldexp(1.0, 2 * static_cast<int>(mpz_sizeinbase(s.rhs[i][k].get_mpz_t(), 2)));
     log2h += 0.5 * std::log2(sum);
   }
-  if (static_cast<double>(n) * 2 * log2h > max_total_bits)
-    throw Unsupported("solve_exact: the exact solution may need about " + std::to_string(static_cast<long>(2 * log2h)) +
-                      " bits per coordinate for " + std::to_string(n) + " unknowns, beyond the limit of " +
-                      std::to_string(static_cast<long>(max_total_bits)) + " bits in all");
-  static const u64 primes[] = {2147483629ull, 2147483587ull, 2147483579ull, 2147483563ull,
-                               2147483549ull, 2147483543ull, 2147483497ull, 2147483489ull};
-  ModLU lu;
-  lu.n = n;
-  bool ok = false;
-  for (u64 p : primes) {
-    lu.p = p;
-    if (lu.factor(s, pos)) {
-      ok = true;
-      break;
-    }
-  }
-  if (!ok) throw InternalError("solve_exact: every prime divides a pivot");
-  const u64 p = lu.p;
-  out.prime = p;
-  const std::size_t K = static_cast<std::size_t>(std::ceil((2 * log2h + 64) / std::log2(static_cast<double>(p)))) + 1;
-  out.lifting_steps = K;
+  return log2h;
+}
 
+// Dixon's lifting: K p-adic digits of each coordinate of A^-1 b, by the
+// LU modulo p; every residual must stay divisible by p.
+std::vector<std::vector<std::int32_t>> lift(const IntegerSystem& s, ModLU& lu, const std::vector<std::uint32_t>& pos,
+                                            std::size_t K) {
+  const std::size_t n = s.n;
+  const u64 p = lu.p;
   std::vector<std::vector<std::int32_t>> digits(2 * n, std::vector<std::int32_t>(K));
   std::vector<std::array<mpz_class, 2>> r = s.rhs;
   std::vector<u64> rm(n);
@@ -202,6 +179,14 @@ ExactSolution solve_exact(const IntegerSystem& s, const std::vector<std::uint32_
         mpz_divexact_ui(r[i][col].get_mpz_t(), acc.get_mpz_t(), static_cast<unsigned long>(p));
       }
     }
+  return digits;
+}
+
+// The solution from its digits: combined modulo M = p^K, then each
+// coordinate rationally reconstructed, the common denominator grown until
+// every numerator is within sqrt(M / 2).
+void reconstruct_solution(std::vector<std::vector<std::int32_t>> digits, u64 p, std::size_t K, ExactSolution& out) {
+  const std::size_t n = out.numerator.size();
   // Powers p^(2^j) for combining.
   std::vector<mpz_class> pw{mpz_class(static_cast<unsigned long>(p))};
   while ((std::size_t(1) << pw.size()) < K) pw.push_back(pw.back() * pw.back());
@@ -211,7 +196,7 @@ ExactSolution solve_exact(const IntegerSystem& s, const std::vector<std::uint32_
   mpz_sqrt(bound.get_mpz_t(), mpz_class(M / 2).get_mpz_t());
   std::vector<mpz_class> X(2 * n);
   for (std::size_t i = 0; i < 2 * n; ++i) X[i] = combine(digits[i], 0, K, pw);
-  digits.clear();
+  digits.clear();  // freed before the reconstruction's numbers grow
   // Denominator: grow it until every coordinate's numerator is in bounds.
   mpz_class D = 1, half = M / 2, num, den, t;
   for (std::size_t i = 0; i < 2 * n;) {
@@ -231,7 +216,13 @@ ExactSolution solve_exact(const IntegerSystem& s, const std::vector<std::uint32_
     i = 0;  // numerators must be recomputed with the new denominator
   }
   out.denominator = D;
-  // The exact check: A * N == D * b.
+}
+
+// The exact check: A * N == D * b.
+void check_solution(const IntegerSystem& s, const ExactSolution& out) {
+  const std::size_t n = s.n;
+  const mpz_class& D = out.denominator;
+  mpz_class acc;
   for (std::size_t i = 0; i < n; ++i)
     for (int col = 0; col < 2; ++col) {
       acc = 0;
@@ -239,6 +230,43 @@ ExactSolution solve_exact(const IntegerSystem& s, const std::vector<std::uint32_
       if (acc != D * s.rhs[i][col])
         throw InternalError("solve_exact: the reconstructed solution fails row " + std::to_string(i) + " exactly");
     }
+}
+
+}  // namespace
+
+ExactSolution solve_exact(const IntegerSystem& s, const std::vector<std::uint32_t>& order, double max_total_bits) {
+  const std::size_t n = s.n;
+  ExactSolution out;
+  out.numerator.assign(n, {});
+  out.denominator = 1;
+  if (n == 0) return out;
+  std::vector<std::uint32_t> pos(n);
+  for (std::uint32_t k = 0; k < n; ++k) pos[order[k]] = k;
+  const double log2h = log2_hadamard(s);
+  if (static_cast<double>(n) * 2 * log2h > max_total_bits)
+    throw Unsupported("solve_exact: the exact solution may need about " + std::to_string(static_cast<long>(2 * log2h)) +
+                      " bits per coordinate for " + std::to_string(n) + " unknowns, beyond the limit of " +
+                      std::to_string(static_cast<long>(max_total_bits)) + " bits in all");
+  static const u64 primes[] = {2147483629ull, 2147483587ull, 2147483579ull, 2147483563ull,
+                               2147483549ull, 2147483543ull, 2147483497ull, 2147483489ull};
+  ModLU lu;
+  lu.n = n;
+  bool ok = false;
+  for (u64 p : primes) {
+    lu.p = p;
+    if (lu.factor(s, pos)) {
+      ok = true;
+      break;
+    }
+  }
+  if (!ok) throw InternalError("solve_exact: every prime divides a pivot");
+  const u64 p = lu.p;
+  out.prime = p;
+  const std::size_t K = static_cast<std::size_t>(std::ceil((2 * log2h + 64) / std::log2(static_cast<double>(p)))) + 1;
+  out.lifting_steps = K;
+
+  reconstruct_solution(lift(s, lu, pos, K), p, K, out);
+  check_solution(s, out);
   return out;
 }
 

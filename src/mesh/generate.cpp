@@ -9,15 +9,16 @@
 
 namespace cutfold {
 
-PolygonSoup generate_plate_surface(const PlateOptions& o) {
-  if (o.genus < 0 || o.resolution < 1)
-    throw Unsupported("generate_plate_surface: expected genus >= 0 and resolution >= 1, found genus " +
-                      std::to_string(o.genus) + ", resolution " + std::to_string(o.resolution));
-  const int r = o.resolution, hole = 2 * r, wall = r;
-  const int W = std::max(1, o.genus) * (hole + wall) + wall - (o.genus == 0 ? hole : 0);
-  const int H = o.genus == 0 ? wall + 2 * r : hole + 2 * wall;
-  const int D = 2 * r;
-  auto solid = [&](int x, int y, int z) {
+namespace {
+// The plate's voxels: a W x H x D block with `genus` square holes through it.
+struct Plate {
+  const PlateOptions& o;
+  int r, hole, wall, W, H, D;
+  explicit Plate(const PlateOptions& opts)
+      : o(opts), r(opts.resolution), hole(2 * r), wall(r),
+        W(std::max(1, opts.genus) * (hole + wall) + wall - (opts.genus == 0 ? hole : 0)),
+        H(opts.genus == 0 ? wall + 2 * r : hole + 2 * wall), D(2 * r) {}
+  bool solid(int x, int y, int z) const {
     if (x < 0 || y < 0 || z < 0 || x >= W || y >= H || z >= D) return false;
     if (o.genus == 0) return true;
     if (y >= wall && y < wall + hole) {
@@ -25,20 +26,23 @@ PolygonSoup generate_plate_surface(const PlateOptions& o) {
       if (xx >= 0 && xx % (hole + wall) < hole && xx / (hole + wall) < o.genus) return false;
     }
     return true;
-  };
-  PolygonSoup soup;
-  soup.source = "plate(genus=" + std::to_string(o.genus) + ",resolution=" + std::to_string(r) +
-                ",seed=" + std::to_string(o.seed) + ")";
+  }
+};
+
+// For each voxel face between solid and empty, a quad whose corners run
+// counter-clockwise seen from outside, split into two triangles (along a
+// random diagonal with a seed); its corners are soup's points.
+std::vector<std::array<std::uint32_t, 3>> voxel_boundary(const Plate& plate, PolygonSoup& soup, std::mt19937_64& rng) {
+  const PlateOptions& o = plate.o;
+  const int W = plate.W, H = plate.H, D = plate.D;
+  auto solid = [&](int x, int y, int z) { return plate.solid(x, y, z); };
   std::map<std::array<int, 3>, std::uint32_t> index;
   auto vertex = [&](int x, int y, int z) {
     auto [it, inserted] = index.try_emplace({x, y, z}, static_cast<std::uint32_t>(soup.points.size()));
     if (inserted) soup.points.push_back({double(x), double(y), double(z)});
     return it->second;
   };
-  std::mt19937_64 rng(o.seed);
   std::vector<std::array<std::uint32_t, 3>> tris;
-  // For each voxel face between solid and empty, a quad whose corners run
-  // counter-clockwise seen from outside.
   static const int dirs[6][3] = {{1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}};
   for (int x = 0; x < W; ++x)
     for (int y = 0; y < H; ++y)
@@ -70,8 +74,13 @@ PolygonSoup generate_plate_surface(const PlateOptions& o) {
           }
         }
       }
-  // Taubin smoothing over the vertex graph.
-  const std::size_t n = soup.points.size();
+  return tris;
+}
+
+// Taubin smoothing (or plain Laplacian) over the vertex graph.
+void smooth(std::vector<std::array<double, 3>>& P, const std::vector<std::array<std::uint32_t, 3>>& tris,
+            const PlateOptions& o) {
+  const std::size_t n = P.size();
   std::vector<std::vector<std::uint32_t>> nb(n);
   for (const auto& t : tris)
     for (int k = 0; k < 3; ++k) {
@@ -82,7 +91,6 @@ PolygonSoup generate_plate_surface(const PlateOptions& o) {
     std::sort(l.begin(), l.end());
     l.erase(std::unique(l.begin(), l.end()), l.end());
   }
-  auto& P = soup.points;
   std::vector<std::array<double, 3>> Q(n);
   for (int it = 0; it < (o.taubin ? 2 : 1) * o.smoothing; ++it) {
     double f = !o.taubin ? 0.5 : it % 2 == 0 ? 0.5 : -0.53;
@@ -94,7 +102,16 @@ PolygonSoup generate_plate_surface(const PlateOptions& o) {
     }
     P.swap(Q);
   }
-  // Scale into about [-1, 1] and, with a seed, jitter, relabel and shuffle.
+}
+
+// Scaled into about [-1, 1] and, with a seed, jittered, relabelled and
+// shuffled; the triangles written into the soup.
+void finish(const Plate& plate, PolygonSoup& soup, std::vector<std::array<std::uint32_t, 3>>& tris,
+            std::mt19937_64& rng) {
+  const PlateOptions& o = plate.o;
+  const int r = plate.r, W = plate.W, H = plate.H, D = plate.D;
+  auto& P = soup.points;
+  const std::size_t n = P.size();
   double scale = 2.0 / std::max({W, H, D});
   std::uniform_real_distribution<double> jitter(-0.05 / r, 0.05 / r);
   for (auto& p : P) {
@@ -118,6 +135,21 @@ PolygonSoup generate_plate_surface(const PlateOptions& o) {
     soup.polygon_line.push_back(-1);
   }
   soup.point_line.assign(n, -1);
+}
+}  // namespace
+
+PolygonSoup generate_plate_surface(const PlateOptions& o) {
+  if (o.genus < 0 || o.resolution < 1)
+    throw Unsupported("generate_plate_surface: expected genus >= 0 and resolution >= 1, found genus " +
+                      std::to_string(o.genus) + ", resolution " + std::to_string(o.resolution));
+  const Plate plate(o);
+  PolygonSoup soup;
+  soup.source = "plate(genus=" + std::to_string(o.genus) + ",resolution=" + std::to_string(o.resolution) +
+                ",seed=" + std::to_string(o.seed) + ")";
+  std::mt19937_64 rng(o.seed);
+  std::vector<std::array<std::uint32_t, 3>> tris = voxel_boundary(plate, soup, rng);
+  smooth(soup.points, tris, o);
+  finish(plate, soup, tris, rng);
   return soup;
 }
 
