@@ -279,6 +279,81 @@ TreeWalk tree_walk(const ConnectedMesh& a, const LandmarkTree& ta, const Connect
                     "put there");
 }
 
+namespace {
+// Tree edge e's vertices' offsets along its seam interval (in ticks): by 3D
+// arc length, the edge's ends and its pins (the square's corners on it)
+// fixed, each pin taken by the vertex nearest its offset that leaves a tick
+// per edge to the previous pin and to the edge's end; then made strictly
+// increasing.
+std::vector<std::int64_t> edge_offsets(const DiscData& d, const LandmarkTree& tree, const TreeWalk& walk,
+                                       std::uint32_t e) {
+  std::vector<std::int64_t> off;
+  const auto& p = tree.edges[e].path;
+  const std::int64_t len = walk.seams[e].length;
+  const std::size_t n = p.size() - 1;
+  std::vector<double> s(p.size(), 0.0);
+  for (std::size_t j = 1; j < p.size(); ++j) {
+    const auto &x = d.points[p[j - 1]], &y = d.points[p[j]];
+    s[j] = s[j - 1] + std::hypot(y[0] - x[0], y[1] - x[1], y[2] - x[2]);
+  }
+  off.assign(p.size(), 0);
+  std::vector<char> pinned(p.size(), 0);
+  pinned[0] = pinned[n] = 1;
+  off[n] = len;
+  for (std::size_t j = 1; j < n; ++j)
+    off[j] = s[n] > 0 ? std::llround(s[j] / s[n] * static_cast<double>(len))
+                      : static_cast<std::int64_t>(j) * len / static_cast<std::int64_t>(n);
+  // The pins of this edge in order along it; each takes the vertex
+  // nearest its offset that leaves a tick per edge to the previous pin
+  // and to the edge's end.
+  std::vector<std::int64_t> pins;
+  for (const auto& pin : walk.pins)
+    if (pin.edge == e) pins.push_back(pin.offset);
+  std::sort(pins.begin(), pins.end());
+  pins.erase(std::unique(pins.begin(), pins.end()), pins.end());
+  // Each pin's vertex lies between the leftmost and the rightmost
+  // feasible choices (each leaving a tick per edge to its neighbouring
+  // pins and to the ends); the one nearest its offset is taken there.
+  const std::size_t m = pins.size();
+  std::vector<std::size_t> left(m), right(m);
+  for (std::size_t i = 0; i < m; ++i) {
+    const std::size_t lo = i == 0 ? 1 : left[i - 1] + 1;
+    std::size_t j = lo;
+    while (j < n && static_cast<std::int64_t>(n - j) > len - pins[i]) ++j;
+    if (i > 0) j = std::max(j, left[i - 1] + 1);
+    left[i] = j;
+  }
+  for (std::size_t i = m; i-- > 0;) {
+    std::size_t j = i + 1 == m ? n - 1 : right[i + 1] - 1;
+    while (j > 0 && static_cast<std::int64_t>(j) > pins[i] - (i == 0 ? 0 : 0)) --j;
+    right[i] = j;
+  }
+  std::size_t last_j = 0;
+  std::int64_t last_offset = 0;
+  for (std::size_t i = 0; i < m; ++i) {
+    const std::int64_t o = pins[i];
+    std::size_t best = 0;
+    for (std::size_t j = std::max(last_j + 1, left[i]); j <= right[i] && j < n; ++j) {
+      const bool fits = static_cast<std::int64_t>(j - last_j) <= o - last_offset &&
+                        static_cast<std::int64_t>(n - j) <= len - o;
+      if (fits && (best == 0 || std::llabs(off[j] - o) < std::llabs(off[best] - o))) best = j;
+    }
+    if (best == 0) throw InternalError("place_along_tree: no vertex of tree edge " + std::to_string(e) + " can take its corner");
+    off[best] = o;
+    pinned[best] = 1;
+    last_j = best;
+    last_offset = o;
+  }
+  for (std::size_t j = 1; j < n; ++j)
+    if (!pinned[j]) off[j] = std::max(off[j], off[j - 1] + 1);
+  for (std::size_t j = n - 1; j >= 1; --j)
+    if (!pinned[j]) off[j] = std::min(off[j], off[j + 1] - 1);
+  for (std::size_t j = 1; j <= n; ++j)
+    if (off[j] <= off[j - 1]) throw InternalError("place_along_tree: tree edge " + std::to_string(e) + " has too few ticks");
+  return off;
+}
+}  // namespace
+
 BoundaryPlacement place_along_tree(const Disc& disc, const LandmarkTree& tree, const TreeWalk& walk) {
   const DiscData& d = disc.data();
   const auto& B = disc.boundary();
@@ -290,71 +365,7 @@ BoundaryPlacement place_along_tree(const Disc& disc, const LandmarkTree& tree, c
   traversals(W, tree, walk.start_node, i0, &at);
   // Offsets per edge: by 3D arc length, pinned at the corners.
   std::vector<std::vector<std::int64_t>> offset(tree.edges.size());
-  for (std::uint32_t e = 0; e < tree.edges.size(); ++e) {
-    const auto& p = tree.edges[e].path;
-    const std::int64_t len = walk.seams[e].length;
-    const std::size_t n = p.size() - 1;
-    std::vector<double> s(p.size(), 0.0);
-    for (std::size_t j = 1; j < p.size(); ++j) {
-      const auto &x = d.points[p[j - 1]], &y = d.points[p[j]];
-      s[j] = s[j - 1] + std::hypot(y[0] - x[0], y[1] - x[1], y[2] - x[2]);
-    }
-    auto& off = offset[e];
-    off.assign(p.size(), 0);
-    std::vector<char> pinned(p.size(), 0);
-    pinned[0] = pinned[n] = 1;
-    off[n] = len;
-    for (std::size_t j = 1; j < n; ++j)
-      off[j] = s[n] > 0 ? std::llround(s[j] / s[n] * static_cast<double>(len))
-                        : static_cast<std::int64_t>(j) * len / static_cast<std::int64_t>(n);
-    // The pins of this edge in order along it; each takes the vertex
-    // nearest its offset that leaves a tick per edge to the previous pin
-    // and to the edge's end.
-    std::vector<std::int64_t> pins;
-    for (const auto& pin : walk.pins)
-      if (pin.edge == e) pins.push_back(pin.offset);
-    std::sort(pins.begin(), pins.end());
-    pins.erase(std::unique(pins.begin(), pins.end()), pins.end());
-    // Each pin's vertex lies between the leftmost and the rightmost
-    // feasible choices (each leaving a tick per edge to its neighbouring
-    // pins and to the ends); the one nearest its offset is taken there.
-    const std::size_t m = pins.size();
-    std::vector<std::size_t> left(m), right(m);
-    for (std::size_t i = 0; i < m; ++i) {
-      const std::size_t lo = i == 0 ? 1 : left[i - 1] + 1;
-      std::size_t j = lo;
-      while (j < n && static_cast<std::int64_t>(n - j) > len - pins[i]) ++j;
-      if (i > 0) j = std::max(j, left[i - 1] + 1);
-      left[i] = j;
-    }
-    for (std::size_t i = m; i-- > 0;) {
-      std::size_t j = i + 1 == m ? n - 1 : right[i + 1] - 1;
-      while (j > 0 && static_cast<std::int64_t>(j) > pins[i] - (i == 0 ? 0 : 0)) --j;
-      right[i] = j;
-    }
-    std::size_t last_j = 0;
-    std::int64_t last_offset = 0;
-    for (std::size_t i = 0; i < m; ++i) {
-      const std::int64_t o = pins[i];
-      std::size_t best = 0;
-      for (std::size_t j = std::max(last_j + 1, left[i]); j <= right[i] && j < n; ++j) {
-        const bool fits = static_cast<std::int64_t>(j - last_j) <= o - last_offset &&
-                          static_cast<std::int64_t>(n - j) <= len - o;
-        if (fits && (best == 0 || std::llabs(off[j] - o) < std::llabs(off[best] - o))) best = j;
-      }
-      if (best == 0) throw InternalError("place_along_tree: no vertex of tree edge " + std::to_string(e) + " can take its corner");
-      off[best] = o;
-      pinned[best] = 1;
-      last_j = best;
-      last_offset = o;
-    }
-    for (std::size_t j = 1; j < n; ++j)
-      if (!pinned[j]) off[j] = std::max(off[j], off[j - 1] + 1);
-    for (std::size_t j = n - 1; j >= 1; --j)
-      if (!pinned[j]) off[j] = std::min(off[j], off[j + 1] - 1);
-    for (std::size_t j = 1; j <= n; ++j)
-      if (off[j] <= off[j - 1]) throw InternalError("place_along_tree: tree edge " + std::to_string(e) + " has too few ticks");
-  }
+  for (std::uint32_t e = 0; e < tree.edges.size(); ++e) offset[e] = edge_offsets(d, tree, walk, e);
   BoundaryPlacement p;
   p.shape = BoundaryShape::Square;
   p.uv.resize(L);

@@ -42,23 +42,13 @@ std::size_t off_placement(const Disc& disc, const Drawing& drawing, const Bounda
 }
 }  // namespace
 
-Certificate certify_drawing(const Disc& disc, const Drawing& drawing, const BoundaryPlacement* placement) {
+namespace {
+// Every face's orientation, exactly on the drawing's own numbers (CGAL's
+// filtered orient2d for doubles, dyadics in GMP integers for big floats):
+// the positive, flipped and zero-area counts and the first bad faces.
+void check_faces(const Disc& disc, const Drawing& drawing, Certificate& c) {
   const auto& d = disc.data();
-  if (drawing.uv.size() != disc.vertex_count())
-    throw InternalError("certify_drawing: the drawing has " + std::to_string(drawing.uv.size()) +
-                        " positions for a disc of " + std::to_string(disc.vertex_count()) + " vertices");
-  Certificate c;
-  c.arithmetic = drawing.arithmetic;
-  c.predicate = "CGAL Epick orientation (interval filter, exact fallback)";
   auto pt = [&](std::uint32_t v) { return P2(drawing.uv[v][0], drawing.uv[v][1]); };
-  for (const auto& uv : drawing.uv)  // a double drawing only; big floats are finite by construction
-    if (!std::isfinite(uv[0]) || !std::isfinite(uv[1])) {
-      c.boundary_problem = "a coordinate is not finite";
-      c.faces_checked = d.triangles.size();
-      c.flipped = d.triangles.size();
-      return c;
-    }
-
   const bool exact = !drawing.exact_uv.empty();
   if (exact && drawing.exact_uv.size() != disc.vertex_count())
     throw InternalError("certify_drawing: the exact coordinates do not match the disc");
@@ -85,8 +75,13 @@ Certificate certify_drawing(const Disc& disc, const Drawing& drawing, const Boun
     }
   }
   c.faces_checked = d.triangles.size();
+}
 
-  // Boundary polygon: simple?
+// The boundary polygon: simple (a plane straight-line drawing of a cycle
+// exactly when it is simple), and counter-clockwise.
+void check_boundary(const Disc& disc, const Drawing& drawing, Certificate& c) {
+  const auto& d = disc.data();
+  auto pt = [&](std::uint32_t v) { return P2(drawing.uv[v][0], drawing.uv[v][1]); };
   const auto& B = d.boundary;
   const std::size_t n = B.size();
   c.boundary_vertices = n;
@@ -118,6 +113,27 @@ Certificate certify_drawing(const Disc& disc, const Drawing& drawing, const Boun
     c.boundary_ccw = CGAL::orientation(P[(m + n - 1) % n], P[m], P[(m + 1) % n]) == CGAL::LEFT_TURN;
     if (!c.boundary_ccw) c.boundary_problem = "the boundary polygon runs clockwise";
   }
+}
+}  // namespace
+
+Certificate certify_drawing(const Disc& disc, const Drawing& drawing, const BoundaryPlacement* placement) {
+  const auto& d = disc.data();
+  if (drawing.uv.size() != disc.vertex_count())
+    throw InternalError("certify_drawing: the drawing has " + std::to_string(drawing.uv.size()) +
+                        " positions for a disc of " + std::to_string(disc.vertex_count()) + " vertices");
+  Certificate c;
+  c.arithmetic = drawing.arithmetic;
+  c.predicate = "CGAL Epick orientation (interval filter, exact fallback)";
+  for (const auto& uv : drawing.uv)  // a double drawing only; big floats are finite by construction
+    if (!std::isfinite(uv[0]) || !std::isfinite(uv[1])) {
+      c.boundary_problem = "a coordinate is not finite";
+      c.faces_checked = d.triangles.size();
+      c.flipped = d.triangles.size();
+      return c;
+    }
+
+  check_faces(disc, drawing, c);
+  check_boundary(disc, drawing, c);
   c.bijective = c.zero_area == 0 && c.flipped == 0 && c.boundary_simple && c.boundary_ccw;
   if (placement) {
     c.placement_checked = true;
