@@ -91,6 +91,9 @@ struct TutteSolver::Impl {
   void mean_value_rows(const DiscData& d);
   void record_order(const DiscData& d, TutteOrder& order) const;
   void reweight_by_stretch(const Disc& disc, int max_rounds, const std::function<Drawing()>& solve_double);
+  // The drawing of the unknowns x (MPFR, 2 per unknown) at `bits`: their
+  // exact dyadics and nearest doubles, the boundary's doubles exactly.
+  Drawing bigfloat_drawing(MpfrArray& x, int bits) const;
 
   Eigen::MatrixXd solve(const Eigen::MatrixXd& b) {
     if (!symmetric) return lu.solve(b);
@@ -365,6 +368,28 @@ Drawing TutteSolver::solve_double(TutteStats* stats) {
   return out;
 }
 
+Drawing TutteSolver::Impl::bigfloat_drawing(MpfrArray& x, int bits) const {
+  Drawing out;
+  out.method = method;
+  out.arithmetic = "bigfloat";
+  out.bits = bits;
+  out.uv = fixed_uv;
+  out.exact_uv.resize(V);
+  for (std::uint32_t v = 0; v < V; ++v)
+    for (int k = 0; k < 2; ++k) {
+      std::uint32_t j = unknown[v];
+      if (j == kNone) {
+        out.exact_uv[v][k] = dyadic_from_double(fixed_uv[v][k]);
+      } else {
+        mpz_class m;
+        mpfr_exp_t e = mpfr_get_z_2exp(m.get_mpz_t(), x[2 * j + k]);
+        out.exact_uv[v][k] = Dyadic{m, static_cast<long>(e)};
+        out.uv[v][k] = mpfr_get_d(x[2 * j + k], MPFR_RNDN);
+      }
+    }
+  return out;
+}
+
 Drawing TutteSolver::refine(const Drawing& start, int bits, RefineStats* stats) {
   Impl& s = *impl_;
   if (start.uv.size() != s.V) throw InternalError("TutteSolver::refine: the start drawing has the wrong size");
@@ -430,24 +455,7 @@ Drawing TutteSolver::refine(const Drawing& start, int bits, RefineStats* stats) 
         mpfr_add(x[2 * i + k], x[2 * i + k], corr, MPFR_RNDN);
       }
   }
-  Drawing out;
-  out.method = s.method;
-  out.arithmetic = "bigfloat";
-  out.bits = bits;
-  out.uv = s.fixed_uv;
-  out.exact_uv.resize(s.V);
-  for (std::uint32_t v = 0; v < s.V; ++v)
-    for (int k = 0; k < 2; ++k) {
-      std::uint32_t j = s.unknown[v];
-      if (j == kNone) {
-        out.exact_uv[v][k] = dyadic_from_double(s.fixed_uv[v][k]);
-      } else {
-        mpz_class m;
-        mpfr_exp_t e = mpfr_get_z_2exp(m.get_mpz_t(), x[2 * j + k]);
-        out.exact_uv[v][k] = Dyadic{m, static_cast<long>(e)};
-        out.uv[v][k] = mpfr_get_d(x[2 * j + k], MPFR_RNDN);
-      }
-    }
+  Drawing out = s.bigfloat_drawing(x, bits);
   mpfr_clears(diff, term, corr, xj, static_cast<mpfr_ptr>(nullptr));
   if (stats) {
     stats->bits = bits;

@@ -56,6 +56,47 @@ std::vector<std::vector<std::uint32_t>> polylines(const SurfaceMesh& m, const Cu
   return out;
 }
 
+// The cut's picture: the mesh with the faces on a cut edge dark red, the
+// faces touching the cut red, the others grey (colours through a
+// three-band texture).
+Image cut_picture(const SurfaceMesh& m, const CutGraph& cut, int picture_size) {
+  Image tex;
+  tex.width = 48;
+  tex.height = 4;
+  tex.rgb.resize(3 * 48 * 4);
+  for (int y = 0; y < 4; ++y)
+    for (int x = 0; x < 48; ++x) {
+      std::uint8_t* p = tex.at(x, y);
+      if (x < 16) p[0] = 150, p[1] = 10, p[2] = 10;
+      else if (x < 32) p[0] = 235, p[1] = 70, p[2] = 60;
+      else p[0] = 205, p[1] = 205, p[2] = 200;
+    }
+  std::vector<char> on_cut(m.number_of_vertices(), 0);
+  for (auto h : cut.walk) on_cut[m.target(H(h)).idx()] = 1;
+  TexturedMesh tm;
+  for (auto v : m.vertices()) {
+    const auto& p = m.point(v);
+    tm.positions.push_back({p.x(), p.y(), p.z()});
+  }
+  tm.uv = {{1.0 / 6, 0.5}, {0.5, 0.5}, {5.0 / 6, 0.5}};
+  for (auto f : m.faces()) {
+    std::array<std::uint32_t, 3> t{};
+    int k = 0;
+    bool cut_edge = false, touches = false;
+    for (auto h : CGAL::halfedges_around_face(m.halfedge(f), m)) {
+      t[k++] = static_cast<std::uint32_t>(m.target(h).idx());
+      cut_edge |= cut.in_cut[m.edge(h).idx()] != 0;
+      touches |= on_cut[m.target(h).idx()] != 0;
+    }
+    std::uint32_t c = cut_edge ? 0 : touches ? 1 : 2;
+    tm.position_faces.push_back(t);
+    tm.uv_faces.push_back({c, c, c});
+  }
+  RenderOptions ro;
+  ro.view_size = picture_size;
+  return render_front_back(tm, tex, ro);
+}
+
 }  // namespace
 
 CutReport write_cut_report(const ConnectedMesh& mesh, const std::string& name, const std::string& out_dir,
@@ -95,45 +136,8 @@ CutReport write_cut_report(const ConnectedMesh& mesh, const std::string& name, c
     r.disc_obj_path = out.final_path(name + ".disc.obj");
     write_text_file(out.stage(name + ".disc.obj"), text);
   }
-  {
-    // Colours through a three-band texture: dark red, red, grey.
-    Image tex;
-    tex.width = 48;
-    tex.height = 4;
-    tex.rgb.resize(3 * 48 * 4);
-    for (int y = 0; y < 4; ++y)
-      for (int x = 0; x < 48; ++x) {
-        std::uint8_t* p = tex.at(x, y);
-        if (x < 16) p[0] = 150, p[1] = 10, p[2] = 10;
-        else if (x < 32) p[0] = 235, p[1] = 70, p[2] = 60;
-        else p[0] = 205, p[1] = 205, p[2] = 200;
-      }
-    std::vector<char> on_cut(m.number_of_vertices(), 0);
-    for (auto h : r.cut.walk) on_cut[m.target(H(h)).idx()] = 1;
-    TexturedMesh tm;
-    for (auto v : m.vertices()) {
-      const auto& p = m.point(v);
-      tm.positions.push_back({p.x(), p.y(), p.z()});
-    }
-    tm.uv = {{1.0 / 6, 0.5}, {0.5, 0.5}, {5.0 / 6, 0.5}};
-    for (auto f : m.faces()) {
-      std::array<std::uint32_t, 3> t{};
-      int k = 0;
-      bool cut_edge = false, touches = false;
-      for (auto h : CGAL::halfedges_around_face(m.halfedge(f), m)) {
-        t[k++] = static_cast<std::uint32_t>(m.target(h).idx());
-        cut_edge |= r.cut.in_cut[m.edge(h).idx()] != 0;
-        touches |= on_cut[m.target(h).idx()] != 0;
-      }
-      std::uint32_t c = cut_edge ? 0 : touches ? 1 : 2;
-      tm.position_faces.push_back(t);
-      tm.uv_faces.push_back({c, c, c});
-    }
-    RenderOptions ro;
-    ro.view_size = picture_size;
-    r.picture_path = out.final_path(name + ".cut.png");
-    write_png(out.stage(name + ".cut.png"), render_front_back(tm, tex, ro));
-  }
+  r.picture_path = out.final_path(name + ".cut.png");
+  write_png(out.stage(name + ".cut.png"), cut_picture(m, r.cut, picture_size));
   const Topology topo = topology_of(mesh.surface());
   nlohmann::json j;
   j["file"] = mesh.source();

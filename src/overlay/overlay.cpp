@@ -556,6 +556,55 @@ Overlay overlay_drawings(const Disc& a, const Drawing& da, const Disc& b, const 
   return out;
 }
 
+namespace {
+// Areal coordinates of p in triangle t of (disc, q): o_k over the total,
+// o_k the orientation of (corner k+1, corner k+2, p). Exact.
+std::array<mpq_class, 3> areal(const Tri& t, const std::vector<Point>& q, const Point& p) {
+  std::array<mpq_class, 3> w;
+  const mpq_class total = orient(q[t[0]], q[t[1]], q[t[2]]);
+  for (int k = 0; k < 3; ++k) w[k] = orient(q[t[(k + 1) % 3]], q[t[(k + 2) % 3]], p) / total;
+  return w;
+}
+
+int corner_of(const Tri& t, std::uint32_t v) {
+  for (int k = 0; k < 3; ++k)
+    if (t[k] == v) return k;
+  return -1;
+}
+
+// Coordinates in triangle t from the point's origin on this side: a corner
+// (v0, no edge), a point of the edge v0 v1 at w, or neither (then areal
+// coordinates of the point, which `point` makes only then).
+template <class MakePoint>
+std::array<mpq_class, 3> coordinates(const Tri& t, bool vertex, bool edge, std::uint32_t v0, std::uint32_t v1,
+                                     const mpq_class& w, const std::vector<Point>& q, const MakePoint& point) {
+  std::array<mpq_class, 3> x{0, 0, 0};
+  const int k0 = corner_of(t, v0), k1 = edge ? corner_of(t, v1) : -1;
+  if (vertex && k0 >= 0) {
+    x[k0] = 1;
+    return x;
+  }
+  if (edge && k0 >= 0 && k1 >= 0) {
+    x[k0] = 1 - w;
+    x[k1] = w;
+    return x;
+  }
+  return areal(t, q, point());
+}
+
+// The surface point at coordinates w in triangle t of d (doubles).
+std::array<double, 3> point_on(const Disc& d, const Tri& t, const std::array<mpq_class, 3>& w) {
+  const auto& data = d.data();
+  std::array<double, 3> x{0, 0, 0};
+  for (int k = 0; k < 3; ++k) {
+    const double wk = w[k].get_d();
+    const auto& P = data.points[data.surface_vertex[t[k]]];
+    for (int c = 0; c < 3; ++c) x[c] += wk * P[c];
+  }
+  return x;
+}
+}  // namespace
+
 CommonRefinement common_refinement(const Overlay& o, const Disc& a, const Drawing& da, const Disc& b,
                                    const Drawing& db, int threads) {
   if (o.origin.size() != o.uv.size()) throw InternalError("common_refinement: the overlay has no point origins");
@@ -567,46 +616,6 @@ CommonRefinement common_refinement(const Overlay& o, const Disc& a, const Drawin
   // Per point, the first overlay face that has it as a corner: the face
   // whose triangles of A and B its coordinates are in.
   std::vector<std::uint32_t> face_of(o.uv.size(), UINT32_MAX);
-  // Areal coordinates of p in triangle t of (disc, q): o_k over the total,
-  // o_k the orientation of (corner k+1, corner k+2, p). Exact.
-  auto areal = [](const Tri& t, const std::vector<Point>& q, const Point& p) {
-    std::array<mpq_class, 3> w;
-    const mpq_class total = orient(q[t[0]], q[t[1]], q[t[2]]);
-    for (int k = 0; k < 3; ++k) w[k] = orient(q[t[(k + 1) % 3]], q[t[(k + 2) % 3]], p) / total;
-    return w;
-  };
-  auto corner = [](const Tri& t, std::uint32_t v) {
-    for (int k = 0; k < 3; ++k)
-      if (t[k] == v) return k;
-    return -1;
-  };
-  // Coordinates in triangle t from the point's origin on this side: a
-  // corner (v0, no edge), a point of the edge v0 v1 at w, or neither.
-  auto coordinates = [&](const Tri& t, bool vertex, bool edge, std::uint32_t v0, std::uint32_t v1, const mpq_class& w,
-                         const std::vector<Point>& q, const auto& point) {
-    std::array<mpq_class, 3> x{0, 0, 0};
-    const int k0 = corner(t, v0), k1 = edge ? corner(t, v1) : -1;
-    if (vertex && k0 >= 0) {
-      x[k0] = 1;
-      return x;
-    }
-    if (edge && k0 >= 0 && k1 >= 0) {
-      x[k0] = 1 - w;
-      x[k1] = w;
-      return x;
-    }
-    return areal(t, q, point());
-  };
-  auto point_on = [](const Disc& d, const Tri& t, const std::array<mpq_class, 3>& w) {
-    const auto& data = d.data();
-    std::array<double, 3> x{0, 0, 0};
-    for (int k = 0; k < 3; ++k) {
-      const double wk = w[k].get_d();
-      const auto& P = data.points[data.surface_vertex[t[k]]];
-      for (int c = 0; c < 3; ++c) x[c] += wk * P[c];
-    }
-    return x;
-  };
   for (std::uint32_t f = 0; f < o.faces.size(); ++f) {
     const OverlayFace& face = o.faces[f];
     for (std::size_t k = 1; k + 1 < face.corners.size(); ++k) {
