@@ -65,7 +65,7 @@ int main(int argc, char** argv) {
     PatchOptions o;
     o.picture_size = 64;
     const auto dir = std::filesystem::temp_directory_path() / "cutfold-bench-patch";
-    PatchRun run = patch(mesh, "bench", dir.string(), o);
+    PatchResult run = patch(mesh, "bench", dir.string(), o);
     const double total = ms_since(t0);
     std::filesystem::remove_all(dir);
     char line[400];

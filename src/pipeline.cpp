@@ -72,7 +72,7 @@ struct DrawingMeasures {
 };
 DrawingMeasures measure_drawing(const Disc& disc, const BoundaryPlacement* placement, const Skeleton& skeleton,
                                 bool rotation_ok, bool write32, Drawing& drawing, Certificate& cert,
-                                StageTimes& times, GraphChecks& graph) {
+                                StageTimes& times, GraphVerdict& graph) {
   using clock = std::chrono::steady_clock;
   DrawingMeasures m;
   m.double_cert = cert;
@@ -101,7 +101,7 @@ DrawingMeasures measure_drawing(const Disc& disc, const BoundaryPlacement* place
   }
   times.certify += ms_since(t);
   t = clock::now();
-  EmbeddingCheck order = drawing_realizes_rotation(skeleton, drawing);
+  EmbeddingVerdict order = drawing_realizes_rotation(skeleton, drawing);
   graph.drawing_order_ms = ms_since(t);
   graph.embedding_verified = rotation_ok && order.ok;
   graph.embedding_method = "exact angular order of neighbours at every vertex equals the rotation system";
@@ -118,16 +118,16 @@ DrawingMeasures measure_drawing(const Disc& disc, const BoundaryPlacement* place
 struct SkeletonChecks {
   Skeleton skeleton;
   bool rotation_ok = false;
-  GraphChecks graph;
+  GraphVerdict graph;
 };
 SkeletonChecks check_skeleton(const Disc& disc, const UnfoldOptions& options) {
   using clock = std::chrono::steady_clock;
   SkeletonChecks out;
-  GraphChecks& graph = out.graph;
+  GraphVerdict& graph = out.graph;
   auto t = clock::now();
   out.skeleton = skeleton_of(disc);
   const Skeleton& skeleton = out.skeleton;
-  EmbeddingCheck rot = verify_rotation_system(skeleton);
+  EmbeddingVerdict rot = verify_rotation_system(skeleton);
   graph.rotation_ms = ms_since(t);
   out.rotation_ok = rot.ok;
   graph.planar = rot.ok;
@@ -135,7 +135,7 @@ SkeletonChecks check_skeleton(const Disc& disc, const UnfoldOptions& options) {
   if (!rot.ok) graph.problem = rot.problem;
   if (options.boyer_myrvold || skeleton.vertices <= options.boyer_myrvold_limit) {
     t = clock::now();
-    EmbeddingCheck boost_rot = verify_rotation_system_boost(skeleton);
+    EmbeddingVerdict boost_rot = verify_rotation_system_boost(skeleton);
     graph.planar = graph.planar && boost_rot.ok;
     graph.planar_method += "; boost::planar_face_traversal agrees";
     if (!boost_rot.ok && graph.problem.empty()) graph.problem = boost_rot.problem;
@@ -280,7 +280,7 @@ void replace_drawing(UnfoldResult& r, Drawing drawing, const UnfoldOptions& opti
   Certificate cert = certify_drawing(r.disc, drawing, placement);
   if (!cert.bijective) throw InternalError("replace_drawing: the new drawing is not certified");
   const Skeleton skeleton = skeleton_of(r.disc);
-  const EmbeddingCheck rot = verify_rotation_system(skeleton);
+  const EmbeddingVerdict rot = verify_rotation_system(skeleton);
   const bool write32 = options.float32 && drawing.exact_uv.empty();
   DrawingMeasures m = measure_drawing(r.disc, placement, skeleton, rot.ok, write32, drawing, cert, r.times, r.graph);
   r.drawing = std::move(drawing);

@@ -55,7 +55,7 @@ struct UnfoldOptions {
 
 // The three facts §2.2 rests on, each checked on the disc's skeleton (after
 // chord splitting), and the drawing's agreement with the embedding.
-struct GraphChecks {
+struct GraphVerdict {
   bool planar = false;               // the rotation system is a planar embedding (and Boyer-Myrvold agrees when run)
   std::string planar_method;
   bool boyer_myrvold_run = false;
@@ -86,7 +86,7 @@ struct UnfoldResult {
   // (what an OBJ can hold); otherwise equal to `certificate`.
   Certificate double_certificate;
   std::vector<LadderRung> ladder;  // every rung tried, in order
-  GraphChecks graph;
+  GraphVerdict graph;
   StageTimes times;
   std::vector<AugmentRound> augmentation;  // every path tried, in order
   OptimizeResult optimization;    // Optimized: iterations, energies (its drawing is moved to `drawing`)

@@ -97,7 +97,7 @@ void check_boundary(const Disc& disc, const Drawing& drawing, Certificate& c) {
   if (simple) {
     // The boundary polygon is a plane straight-line drawing of a cycle
     // exactly when it is simple.
-    StraightLineCheck sl = check_straight_line_drawing(polygon, sides);
+    StraightLineVerdict sl = check_straight_line_drawing(polygon, sides);
     simple = sl.plane;
     if (!simple) problem = "boundary polygon: " + sl.problem;
   }

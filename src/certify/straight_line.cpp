@@ -7,12 +7,12 @@
 
 namespace cutfold {
 
-StraightLineCheck check_straight_line_drawing(const std::vector<std::array<double, 2>>& pos,
+StraightLineVerdict check_straight_line_drawing(const std::vector<std::array<double, 2>>& pos,
                                               const std::vector<std::array<std::uint32_t, 2>>& edges) {
   using K = CGAL::Exact_predicates_inexact_constructions_kernel;
   using P = K::Point_2;
   using Box = CGAL::Box_intersection_d::Box_with_info_d<double, 2, std::size_t>;
-  StraightLineCheck r;
+  StraightLineVerdict r;
   // Distinct positions.
   std::vector<std::uint32_t> order(pos.size());
   for (std::uint32_t i = 0; i < order.size(); ++i) order[i] = i;

@@ -192,7 +192,7 @@ int run_texture(const std::string& file, const std::string& out, const TextureAr
   std::string name;
   RunContext context{terminal_progress()};
   const ConnectedMesh mesh = load_input(file, name, context.load_ms);
-  TextureRun run = texture(mesh, name, out, o, context);
+  TextureResult run = texture(mesh, name, out, o, context);
   end_progress(context.progress);
   const auto& c = run.result.certificate;
   const auto& q = run.result.quality;
@@ -256,7 +256,7 @@ int run_cut(const std::string& file, const std::string& out, int picture) {
     mesh.emplace(load_closed_mesh(file));
     name = std::filesystem::path(file).stem().string();
   }
-  CutReport r = write_cut_report(*mesh, name, out, {}, picture);
+  CutResult r = write_cut_report(*mesh, name, out, {}, picture);
   auto line = [](const char* what, const CutLength& c) {
     std::cout << "  " << what << c.edges << " edges, surface length " << c.length << "\n";
   };
@@ -477,7 +477,7 @@ int run_patch(const std::string& file, const std::string& out, const TextureArgs
   std::string name;
   RunContext context{terminal_progress()};
   const ConnectedMesh mesh = load_input(file, name, context.load_ms);
-  PatchRun run = patch(mesh, name, out, o, context);
+  PatchResult run = patch(mesh, name, out, o, context);
   end_progress(context.progress);
   const PatchReport& r = run.report;
   std::cout << "map: certified bijective (" << run.result.drawing.arithmetic << "), " << run.result.drawing.method
@@ -529,7 +529,7 @@ int run_morph(const std::string& file_a, const std::string& file_b, const std::s
   const ConnectedMesh a = load_input(file_a, name_a, ms);
   const ConnectedMesh b = load_input(file_b, name_b, ms);
   const Progress progress = terminal_progress();
-  MorphRun run = morph(a, b, name_a + "-" + name_b, out, o, progress);
+  MorphResult run = morph(a, b, name_a + "-" + name_b, out, o, progress);
   end_progress(progress);
   std::cout << "maps: both certified bijective (" << run.a.drawing.arithmetic << ", " << run.b.drawing.arithmetic
             << ")\n"

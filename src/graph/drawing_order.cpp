@@ -6,8 +6,8 @@ namespace cutfold {
 namespace {
 
 // The exact angular comparisons around a vertex.
-EmbeddingCheck check_orders(const Skeleton& s, const ExactPoints& num) {
-  EmbeddingCheck r;
+EmbeddingVerdict check_orders(const Skeleton& s, const ExactPoints& num) {
+  EmbeddingVerdict r;
   for (std::uint32_t v = 0; v < s.vertices; ++v) {
     const auto& rot = s.rotation[v];
     const std::size_t k = rot.size();
@@ -47,7 +47,7 @@ EmbeddingCheck check_orders(const Skeleton& s, const ExactPoints& num) {
 
 }  // namespace
 
-EmbeddingCheck drawing_realizes_rotation(const Skeleton& s, const Drawing& drawing) {
+EmbeddingVerdict drawing_realizes_rotation(const Skeleton& s, const Drawing& drawing) {
   if (!drawing.exact_uv.empty()) return check_orders(s, ExactPoints(drawing.exact_uv));
   return check_orders(s, ExactPoints(drawing.uv));
 }

@@ -36,8 +36,8 @@ bool same_cycle(const std::vector<std::uint32_t>& a, const std::vector<std::uint
 namespace {
 // Checks traced faces (vertex cycles) against the skeleton: Euler's
 // formula, every triangle once, the boundary once.
-EmbeddingCheck judge_faces(const Skeleton& s, const std::vector<std::vector<std::uint32_t>>& faces) {
-  EmbeddingCheck r;
+EmbeddingVerdict judge_faces(const Skeleton& s, const std::vector<std::vector<std::uint32_t>>& faces) {
+  EmbeddingVerdict r;
   r.faces_traced = faces.size();
   const long chi = static_cast<long>(s.vertices) - static_cast<long>(s.edges.size()) + static_cast<long>(faces.size());
   if (chi != 2) {
@@ -80,7 +80,7 @@ EmbeddingCheck judge_faces(const Skeleton& s, const std::vector<std::vector<std:
   return r;
 }
 
-bool rotation_lists_ok(const Skeleton& s, EmbeddingCheck& r) {
+bool rotation_lists_ok(const Skeleton& s, EmbeddingVerdict& r) {
   std::vector<std::uint32_t> deg(s.vertices, 0);
   for (const auto& e : s.edges) {
     ++deg[e[0]];
@@ -102,8 +102,8 @@ bool rotation_lists_ok(const Skeleton& s, EmbeddingCheck& r) {
 }
 }  // namespace
 
-EmbeddingCheck verify_rotation_system(const Skeleton& s) {
-  EmbeddingCheck r;
+EmbeddingVerdict verify_rotation_system(const Skeleton& s) {
+  EmbeddingVerdict r;
   if (!rotation_lists_ok(s, r)) return r;
   // Darts: dart 2e + k leaves edges[e][k]. pos[2e + k] is its place in the
   // rotation of its tail. The face to the left of u->w continues at w with
@@ -143,8 +143,8 @@ EmbeddingCheck verify_rotation_system(const Skeleton& s) {
   return judge_faces(s, faces);
 }
 
-EmbeddingCheck verify_rotation_system_boost(const Skeleton& s) {
-  EmbeddingCheck r;
+EmbeddingVerdict verify_rotation_system_boost(const Skeleton& s) {
+  EmbeddingVerdict r;
   if (!rotation_lists_ok(s, r)) return r;
   BoostSkeleton b = boost_skeleton(s);
   FaceCollector fc;

@@ -99,12 +99,12 @@ Image cut_picture(const SurfaceMesh& m, const CutGraph& cut, int picture_size) {
 
 }  // namespace
 
-CutReport write_cut_report(const ConnectedMesh& mesh, const std::string& name, const std::string& out_dir,
+CutResult write_cut_report(const ConnectedMesh& mesh, const std::string& name, const std::string& out_dir,
                            const CutOptions& options, int picture_size) {
   const SurfaceMesh& m = mesh.mesh();
   OutputSet out(out_dir, name, {name + ".cut.obj", name + ".disc.obj", name + ".cut.png", name + ".cut.json"},
                 OutputSetOptions{{mesh.source()}, {}});
-  CutReport r{find_cut(mesh, options)};
+  CutResult r{find_cut(mesh, options)};
   Disc disc = open_along_cut(mesh, r.cut);
 
   std::string verts;

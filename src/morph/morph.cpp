@@ -318,7 +318,7 @@ std::size_t crossing_bound(const UnfoldResult& a, const UnfoldResult& b, const M
 // MorphOptions::max_overlay_bits, and max_refinement_growth given the
 // crossings' estimate k (estimate_crossings, stopped past `bound`), before
 // the overlay: both bound work and output that nothing else would.
-void check_overlay_bounds(const MorphRun& run, const MorphOptions& o, const std::string& name, std::size_t k,
+void check_overlay_bounds(const MorphResult& run, const MorphOptions& o, const std::string& name, std::size_t k,
                           std::size_t bound) {
   for (const UnfoldResult* u : {&run.a, &run.b}) {
     const char* which = u == &run.a ? "A" : "B";
@@ -357,7 +357,7 @@ double bounding_box(const std::vector<Vec3>& p, Vec3& centre) {
   return norm(sub(hi, lo));
 }
 
-nlohmann::json landmarks_json(const MorphRun& run, const ConnectedMesh& ma, const ConnectedMesh& mb) {
+nlohmann::json landmarks_json(const MorphResult& run, const ConnectedMesh& ma, const ConnectedMesh& mb) {
   nlohmann::json pairs = nlohmann::json::array();
   for (const auto& l : run.landmarks)
     pairs.push_back({ma.surface().input_vertex()[l[0]], mb.surface().input_vertex()[l[1]]});
@@ -486,7 +486,7 @@ MorphPlan plan_morph(const ConnectedMesh& ma, const ConnectedMesh& mb, const Mor
 // every glued class made one vertex (the lowest index's positions),
 // vertices renumbered in order of first use. Throws InternalError when a
 // glued point is missing or a triangle would lose a corner.
-void weld_seams(MorphRun& run) {
+void weld_seams(MorphResult& run) {
   const Overlay& ov = run.overlay;
   const CommonRefinement& r = run.refinement;
   std::vector<char> bnd_a(run.a.disc.vertex_count(), 0), bnd_b(run.b.disc.vertex_count(), 0);
@@ -552,7 +552,7 @@ std::size_t open_edges_of(const std::vector<std::array<std::uint32_t, 3>>& tris)
 // surface) of the disc triangle holding it; its squared singular values
 // are the eigenvalues of G_A^-1 G_B, G = J^T J. Weights: the triangle's
 // area on A (its area in the square times sqrt(det G_A)).
-void composed_distortion(MorphRun& run) {
+void composed_distortion(MorphResult& run) {
   // Per disc triangle, once: G (3 entries) and its area in the square
   // (drawing_metrics); the surfaces' areas.
   const auto& ov = run.overlay;
@@ -587,7 +587,7 @@ void composed_distortion(MorphRun& run) {
 // The landmarks' error: the largest distance, over B's diagonal, from B's
 // landmark to the point of B the correspondence gives A's landmark (at
 // every disc copy of it). Before any alignment moves B.
-double landmark_error(const MorphRun& run) {
+double landmark_error(const MorphResult& run) {
   if (run.landmarks.empty()) return 0;
   const auto& da = run.a.disc.data();
   std::map<std::uint32_t, std::size_t> pair_of;  // A's mesh vertex -> landmark
@@ -605,7 +605,7 @@ double landmark_error(const MorphRun& run) {
 }
 
 // Moves B (refinement.on_b) by the plan's alignment; records it.
-void align_b(MorphRun& run, Alignment how) {
+void align_b(MorphResult& run, Alignment how) {
   run.aligned_by = how;
   Similarity s;
   if (how == Alignment::Box) {
@@ -739,7 +739,7 @@ ComposedOptimization compose(const MorphPlan& plan, const MorphOptions& o, const
 }
 
 // What the plan decided, recorded in the run.
-void take_plan(MorphRun& run, const MorphPlan& plan) {
+void take_plan(MorphResult& run, const MorphPlan& plan) {
   run.seamless = plan.consistent;
   run.seamed_because = plan.seamed_because;
   run.landmarks = plan.landmarks;
@@ -751,7 +751,7 @@ void take_plan(MorphRun& run, const MorphPlan& plan) {
 
 // The frames' triangulation: the refinement with each seam vertex welded
 // to its twin when the morph is seamless, else the refinement itself.
-void close_frames(MorphRun& run) {
+void close_frames(MorphResult& run) {
   if (run.seamless) {
     weld_seams(run);
   } else {
@@ -766,7 +766,7 @@ void close_frames(MorphRun& run) {
 
 // Per vertex of `closed` (twins are one surface point, so either's normal
 // is the same): the surface normals on A and B.
-void frame_normals(MorphRun& run) {
+void frame_normals(MorphResult& run) {
   const auto& rv = run.refinement.vertices;
   std::vector<std::uint32_t> fa(rv.size()), fb(rv.size());
   std::vector<Vec3> wa(rv.size()), wb(rv.size());
@@ -784,7 +784,7 @@ void frame_normals(MorphRun& run) {
 
 // The middle frame's self-intersections, as information (a closed frame
 // only: CGAL's test needs a manifold mesh).
-void middle_frame_self_intersections(MorphRun& run, const MorphOptions& o) {
+void middle_frame_self_intersections(MorphResult& run, const MorphOptions& o) {
   if (run.open_edges == 0 && o.self_intersections_up_to > 0 &&
       run.closed.triangles.size() <= o.self_intersections_up_to) {
     const FrameIntersections fi =
@@ -809,8 +809,8 @@ struct CheckedCorrespondence {
 // rationals, the largest table) are lent to the correspondence rather than
 // copied, and returned. NotCertified when it does not hold. Returns the
 // check's time.
-double check_correspondence(MorphRun& run, const ConnectedMesh& ma, const ConnectedMesh& mb, const std::string& name,
-                          std::launch policy, const std::function<void(const MorphRun&, const NormalEnds&)>& while_checking,
+double check_correspondence(MorphResult& run, const ConnectedMesh& ma, const ConnectedMesh& mb, const std::string& name,
+                          std::launch policy, const std::function<void(const MorphResult&, const NormalEnds&)>& while_checking,
                           const NormalEnds& ends) {
   std::vector<RefinementVertex> lent = std::move(run.refinement.vertices);
   run.refinement.vertices.clear();
@@ -851,7 +851,7 @@ double check_correspondence(MorphRun& run, const ConnectedMesh& ma, const Connec
 }
 
 // NAME.morph.json's text for a finished run.
-std::string morph_json(const MorphRun& run, const ConnectedMesh& ma, const ConnectedMesh& mb, const MorphOptions& o,
+std::string morph_json(const MorphResult& run, const ConnectedMesh& ma, const ConnectedMesh& mb, const MorphOptions& o,
                        const std::string& name, const MorphTimes& times) {
   nlohmann::json claims = nlohmann::json::object();
   for (const auto& [what, held] : run.correspondence.claims) claims[what] = held;
@@ -916,9 +916,9 @@ std::string morph_json(const MorphRun& run, const ConnectedMesh& ma, const Conne
 // its pictures and writes its frames there, one frame at a time, when
 // `keep_frames` is off; they are staged, and committed only after the
 // check holds).
-MorphRun run_morph(const ConnectedMesh& ma, const ConnectedMesh& mb, const MorphOptions& o, const std::string& name,
+MorphResult run_morph(const ConnectedMesh& ma, const ConnectedMesh& mb, const MorphOptions& o, const std::string& name,
                    const Progress& progress,
-                   const std::function<void(const MorphRun&, const NormalEnds&)>& while_checking,
+                   const std::function<void(const MorphResult&, const NormalEnds&)>& while_checking,
                    bool keep_frames = true) {
   check_morph_options(o);
   MorphPlan plan = plan_morph(ma, mb, o);
@@ -933,7 +933,7 @@ MorphRun run_morph(const ConnectedMesh& ma, const ConnectedMesh& mb, const Morph
   const std::size_t bound = crossing_bound(first, second, o);
   const std::size_t crossings_estimate = estimated_crossings(first, second, bound, progress);
   const ComposedOptimization composed = compose(plan, o, first, second, progress);
-  MorphRun run{std::move(first), std::move(second)};
+  MorphResult run{std::move(first), std::move(second)};
   run.composed_optimization = composed;
   run.rescue = rescue;
   take_plan(run, plan);
@@ -974,14 +974,14 @@ MorphRun run_morph(const ConnectedMesh& ma, const ConnectedMesh& mb, const Morph
 
 }  // namespace
 
-MorphRun make_morph(const ConnectedMesh& ma, const ConnectedMesh& mb, const MorphOptions& o, const std::string& name,
+MorphResult make_morph(const ConnectedMesh& ma, const ConnectedMesh& mb, const MorphOptions& o, const std::string& name,
                     const Progress& progress) {
   return run_morph(ma, mb, o, name, progress, nullptr);
 }
 
 // The frames strip: every frame from one camera, the square's
 // checkerboard on each so the correspondence shows.
-void write_frames_strip(const std::string& path, const MorphRun& r, const TexturedMesh& shape, const MorphOptions& o,
+void write_frames_strip(const std::string& path, const MorphResult& r, const TexturedMesh& shape, const MorphOptions& o,
                         const RenderOptions& ro) {
   std::vector<std::vector<Vec3>> at(static_cast<std::size_t>(o.frames));
   std::vector<FrameView> strip;
@@ -994,7 +994,7 @@ void write_frames_strip(const std::string& path, const MorphRun& r, const Textur
 
 // The normals picture: five frames shaded by their vertex normals on a
 // plain material, the section 5.2 interpolation above, the linear one below.
-void write_normals_picture(const std::string& path, const MorphRun& r, const NormalEnds& ends,
+void write_normals_picture(const std::string& path, const MorphResult& r, const NormalEnds& ends,
                            const TexturedMesh& shape, const RenderOptions& ro) {
   Image plain;
   plain.width = plain.height = 1;
@@ -1018,7 +1018,7 @@ void write_normals_picture(const std::string& path, const MorphRun& r, const Nor
 }
 
 // Every frame's OBJ, each made, written and dropped in turn.
-void write_frame_objs(const std::vector<std::string>& paths, const MorphRun& r, const NormalEnds& ends,
+void write_frame_objs(const std::vector<std::string>& paths, const MorphResult& r, const NormalEnds& ends,
                       const MorphOptions& o) {
   for (int k = 0; k < o.frames; ++k) {
     const double t = static_cast<double>(k) / (o.frames - 1);
@@ -1035,7 +1035,7 @@ void write_frame_objs(const std::vector<std::string>& paths, const MorphRun& r, 
 // (the two sides of a seam are two glTF vertices with equal positions and
 // normals, as glTF splits vertices where the uv does), the checkerboard as
 // material, B as the morph target.
-void write_morph_glb(const std::string& path, const MorphRun& r) {
+void write_morph_glb(const std::string& path, const MorphResult& r) {
   MorphMesh gl;
   const std::size_t nv = r.closed_vertex.size();
   gl.positions_a.resize(nv);
@@ -1055,7 +1055,7 @@ void write_morph_glb(const std::string& path, const MorphRun& r) {
   write_text_file(path, glb_morph(gl));
 }
 
-MorphRun morph(const ConnectedMesh& ma, const ConnectedMesh& mb, const std::string& name, const std::string& out_dir,
+MorphResult morph(const ConnectedMesh& ma, const ConnectedMesh& mb, const std::string& name, const std::string& out_dir,
                const MorphOptions& o, const Progress& progress) {
   check_morph_options(o);
   OutputSet out(out_dir, name, morph_files(name), o.output);  // every target checked before any work
@@ -1069,7 +1069,7 @@ MorphRun morph(const ConnectedMesh& ma, const ConnectedMesh& mb, const std::stri
   // it holds). Each frame is made, written and dropped in turn rather than
   // all kept (on a 50k-face pair the frames alone held 290 MB).
   double pictures_ms = 0, frames_ms = 0;
-  auto pictures_and_frames = [&](const MorphRun& r, const NormalEnds& ends) {
+  auto pictures_and_frames = [&](const MorphResult& r, const NormalEnds& ends) {
     const auto p0 = std::chrono::steady_clock::now();
     TexturedMesh shape;
     shape.uv = r.overlay.uv;
@@ -1085,7 +1085,7 @@ MorphRun morph(const ConnectedMesh& ma, const ConnectedMesh& mb, const std::stri
     write_morph_glb(glb_path, r);
     frames_ms = ms_since(f0);
   };
-  MorphRun run = run_morph(ma, mb, o, name, progress, pictures_and_frames, false);
+  MorphResult run = run_morph(ma, mb, o, name, progress, pictures_and_frames, false);
   nlohmann::json j = nlohmann::json::parse(run.json);
   // The correspondence file lends the refinement's exact vertices (the
   // largest table) rather than copying them.

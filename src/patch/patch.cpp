@@ -517,12 +517,12 @@ int checked_resolution(const PatchOptions& o) {
 
 }  // namespace
 
-PatchRun make_patch(const ConnectedMesh& mesh, const PatchOptions& o, const std::string& name,
+PatchResult make_patch(const ConnectedMesh& mesh, const PatchOptions& o, const std::string& name,
                     const RunContext& context) {
   const int n = o.grid;
   const int R = checked_resolution(o);
   auto t0 = std::chrono::steady_clock::now();
-  PatchRun run{unfold(mesh, o.unfold, context.progress)};
+  PatchResult run{unfold(mesh, o.unfold, context.progress)};
   const double unfold_ms = ms_since(t0);
   if (!run.result.certificate.bijective)
     throw NotCertified("patch: the map of " + name + " is not certified; no patch is written");
@@ -586,12 +586,12 @@ PatchRun make_patch(const ConnectedMesh& mesh, const PatchOptions& o, const std:
   return run;
 }
 
-PatchRun patch(const ConnectedMesh& mesh, const std::string& name, const std::string& out_dir, const PatchOptions& o,
+PatchResult patch(const ConnectedMesh& mesh, const std::string& name, const std::string& out_dir, const PatchOptions& o,
                const RunContext& context) {
   const int n = o.grid;
   checked_resolution(o);
   OutputSet out(out_dir, name, patch_files(name), o.output);  // checks every target before any work
-  PatchRun run = make_patch(mesh, o, name, context);
+  PatchResult run = make_patch(mesh, o, name, context);
   write_text_file(out.stage(name + ".patch-net.obj"), net_obj(run.net));
   write_text_file(out.stage(name + ".patch.obj"), surface_obj(run.surface, patch_surface_name(o.surface)));
   if (o.move)

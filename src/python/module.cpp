@@ -347,12 +347,12 @@ void def_patch(py::module_& m) {
         if (k == surfaces.end()) throw py::value_error("surface must be one of interpolating, bspline, bezier");
         o.surface = k->second;
         std::unique_ptr<ConnectedMesh> mesh;
-        std::unique_ptr<PatchRun> run;
+        std::unique_ptr<PatchResult> run;
         std::string cert;
         {
           py::gil_scoped_release nogil;
           mesh = std::make_unique<ConnectedMesh>(mesh_from_arrays(v, f, "arrays"));
-          run = std::make_unique<PatchRun>(make_patch(*mesh, o, "arrays"));
+          run = std::make_unique<PatchResult>(make_patch(*mesh, o, "arrays"));
           TextureOptions to;
           to.unfold = o.unfold;
           cert = certificate_text(*mesh, run->result, to);
@@ -408,7 +408,7 @@ MorphOptions morph_options(int frames, const std::string& normals, const std::st
 // A morph run as Python arrays: the refinement, the frames, both maps, the
 // report; only the correspondence outlives the run (the maps, the overlay
 // and the refinement's other tables are freed with it).
-PyMorph py_morph(const ConnectedMesh& a, const ConnectedMesh& b, MorphRun& run, const std::string& cert_a,
+PyMorph py_morph(const ConnectedMesh& a, const ConnectedMesh& b, MorphResult& run, const std::string& cert_a,
                  const std::string& cert_b) {
   PyMorph out;
   const auto& rv = run.refinement.vertices;
@@ -483,13 +483,13 @@ void def_morph(py::module_& m) {
         const MorphOptions o = morph_options(frames, normals, drawing, cut, weights, fit_b, threads, landmarks, seams,
                                              align, composed_iterations, max_refinement_growth);
         std::unique_ptr<ConnectedMesh> a, b;
-        std::shared_ptr<MorphRun> run;
+        std::shared_ptr<MorphResult> run;
         std::string cert_a, cert_b;
         {
           py::gil_scoped_release nogil;
           a = std::make_unique<ConnectedMesh>(mesh_from_arrays(va, fa, "A"));
           b = std::make_unique<ConnectedMesh>(mesh_from_arrays(vb, fb, "B"));
-          run = std::make_shared<MorphRun>(make_morph(*a, *b, o, "A-B"));
+          run = std::make_shared<MorphResult>(make_morph(*a, *b, o, "A-B"));
           TextureOptions to;
           to.unfold = o.unfold;
           cert_a = certificate_text(*a, run->a, to);

@@ -134,7 +134,7 @@ void add_chords(nlohmann::json& j, const UnfoldResult& r) {
 
 // §2.2's facts as checked on the skeleton.
 void add_graph_checks(nlohmann::json& j, const UnfoldResult& r) {
-  const GraphChecks& g = r.graph;
+  const GraphVerdict& g = r.graph;
   j["planar"] = g.planar;
   j["planar_method"] = g.planar_method;
   j["embedding_verified"] = g.embedding_verified;
@@ -350,7 +350,7 @@ std::vector<std::string> texture_files(const std::string& name) {
 
 // NAME.obj: v, vt, f v/vt, every number the shortest round-trip decimal,
 // read back and compared bit for bit with the certified doubles.
-void stage_obj(OutputSet& out, TextureRun& run, const ConnectedMesh& mesh, const std::string& name,
+void stage_obj(OutputSet& out, TextureResult& run, const ConnectedMesh& mesh, const std::string& name,
                const TexturedMesh& tm, const std::string& material) {
   const UnfoldResult& res = run.result;
   const std::string cert_name = name + ".certificate.json";
@@ -365,7 +365,7 @@ void stage_obj(OutputSet& out, TextureRun& run, const ConnectedMesh& mesh, const
 }
 
 // NAME.exact-uv.txt, when the certified drawing is big-float.
-void stage_exact_uv(OutputSet& out, TextureRun& run, const std::string& name) {
+void stage_exact_uv(OutputSet& out, TextureResult& run, const std::string& name) {
   const UnfoldResult& res = run.result;
   std::string text = "cutfold exact-uv 1\n# one line per vt of " + name +
                      ".obj, in order: U_MANTISSA U_EXPONENT V_MANTISSA V_EXPONENT,\n"
@@ -379,7 +379,7 @@ void stage_exact_uv(OutputSet& out, TextureRun& run, const std::string& name) {
 // NAME.faces.txt, when chords were split: the OBJ's faces refine the
 // input's, and this says which input polygon each lies in (the map per
 // input face).
-void stage_input_faces(OutputSet& out, TextureRun& run, const ConnectedMesh& mesh, const std::string& name) {
+void stage_input_faces(OutputSet& out, TextureResult& run, const ConnectedMesh& mesh, const std::string& name) {
   const UnfoldResult& res = run.result;
   std::string text = "cutfold faces 1\n# one line per f of " + name + ".obj, in order: the 0-based polygon of " +
                      mesh.source() + " it lies in (chords were split: " + res.chords_note + ")\nfaces " +
@@ -392,7 +392,7 @@ void stage_input_faces(OutputSet& out, TextureRun& run, const ConnectedMesh& mes
 // glTF, when the written uv are float32 values that certify: they go into
 // TEXCOORD_0 unchanged (the texture embedded upside down instead of v
 // flipped), so the GLB's numbers are the certified ones.
-void stage_glb(OutputSet& out, TextureRun& run, const std::string& name, const Image& tex) {
+void stage_glb(OutputSet& out, TextureResult& run, const std::string& name, const Image& tex) {
   const UnfoldResult& res = run.result;
   TexturedGlb g;
   const auto& dd = res.disc.data();
@@ -414,7 +414,7 @@ void stage_glb(OutputSet& out, TextureRun& run, const std::string& name, const I
 
 // NAME.png (front and back views of the textured model) and NAME.drawing.png
 // and .svg (the planar drawing, faces coloured by area distortion).
-void stage_pictures(OutputSet& out, TextureRun& run, const std::string& name, const TexturedMesh& tm,
+void stage_pictures(OutputSet& out, TextureResult& run, const std::string& name, const TexturedMesh& tm,
                     const Image& tex, int picture_size) {
   const UnfoldResult& res = run.result;
   RenderOptions ro;
@@ -434,7 +434,7 @@ void stage_pictures(OutputSet& out, TextureRun& run, const std::string& name, co
                               res.drawing.method));
 }
 
-TextureRun texture(const ConnectedMesh& mesh, const std::string& name, const std::string& out_dir,
+TextureResult texture(const ConnectedMesh& mesh, const std::string& name, const std::string& out_dir,
                    const TextureOptions& o, const RunContext& context) {
   // Every target is checked before any work: a run that would overwrite its
   // input, or a folder in the way of a file, fails at once.
@@ -447,7 +447,7 @@ TextureRun texture(const ConnectedMesh& mesh, const std::string& name, const std
   Image tex = o.image_path.empty() ? default_texture() : read_png(o.image_path);
   UnfoldResult r = unfold(mesh, o.unfold, context.progress);
   auto t0 = std::chrono::steady_clock::now();
-  TextureRun run{std::move(r)};
+  TextureResult run{std::move(r)};
   const std::string exact_uv_name = name + ".exact-uv.txt";
   const UnfoldResult& res = run.result;
   run.certificate_path = out.final_path(cert_name);

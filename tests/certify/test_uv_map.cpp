@@ -145,7 +145,7 @@ TEST(CertifyUvMap, CutfoldsOwnOutputsCertifyAndTheLadderSideFileIsRead) {
   ClosedMesh m = ClosedMesh::from(build_surface(double_torus()));
   TextureOptions o;
   o.picture_size = 64;
-  TextureRun run = texture(m, "dt", dir.string(), o);
+  TextureResult run = texture(m, "dt", dir.string(), o);
   UvMap map = read_uv_map(run.obj_path);
   UvMapVerdict v = certify_uv_map(map);
   EXPECT_TRUE(v.injective);

@@ -42,7 +42,7 @@ TEST(HardInputs, DefaultHoldsAClosedTubeInDoublesWhereThePaperNeedsBigFloats) {
   fs::path dir = fs::temp_directory_path() / ("cutfold-tube-" + std::to_string(::getpid()));
   TextureOptions o;
   o.picture_size = 64;
-  TextureRun run = texture(m, "tube", dir.string(), o);
+  TextureResult run = texture(m, "tube", dir.string(), o);
   EXPECT_EQ(run.result.drawing.arithmetic, "double");
   EXPECT_TRUE(run.exact_uv_path.empty());
   EXPECT_TRUE(run.result.float32_bijective);
@@ -61,7 +61,7 @@ TEST(HardInputs, DefaultHoldsNestedLayersInDoublesAndFloat32) {
     fs::path dir = fs::temp_directory_path() / ("cutfold-hard-default-" + std::to_string(::getpid()));
     TextureOptions o;
     o.picture_size = 64;
-    TextureRun run = texture(m, "nested", dir.string(), o);
+    TextureResult run = texture(m, "nested", dir.string(), o);
     ASSERT_TRUE(run.result.certificate.bijective);
     EXPECT_EQ(run.result.drawing.arithmetic, "double");
     EXPECT_TRUE(run.exact_uv_path.empty());
@@ -81,7 +81,7 @@ TEST(HardInputs, NestedLayersNeedBigFloatsAndCertify) {
     TextureOptions o;
     o.unfold = paper_method();
     o.picture_size = 64;
-    TextureRun run = texture(m, "nested", dir.string(), o);
+    TextureResult run = texture(m, "nested", dir.string(), o);
     ASSERT_TRUE(run.result.certificate.bijective);
     if (k >= 40) {
       EXPECT_EQ(run.result.drawing.arithmetic, "bigfloat");
@@ -180,12 +180,12 @@ TEST(HardInputs, EachRunReplacesEveryFileOfItsName) {
   TextureOptions o;
   o.picture_size = 64;
   o.unfold = paper_method();
-  TextureRun big = texture(m, "nested", dir.string(), o);
+  TextureResult big = texture(m, "nested", dir.string(), o);
   ASSERT_FALSE(big.exact_uv_path.empty()) << "the paper's method was expected to need big floats here";
   EXPECT_TRUE(fs::exists(dir / "nested.exact-uv.txt"));
 
   o.unfold = UnfoldOptions{};
-  TextureRun doubles = texture(m, "nested", dir.string(), o);
+  TextureResult doubles = texture(m, "nested", dir.string(), o);
   ASSERT_TRUE(doubles.exact_uv_path.empty());
   EXPECT_FALSE(fs::exists(dir / "nested.exact-uv.txt")) << "a side file of the earlier run was left";
   EXPECT_NE(read("nested.certificate.json").find("\"exact_uv_file\": null"), std::string::npos);
@@ -212,7 +212,7 @@ TEST(HardInputs, ExactRungCertifiesWhereRefinementIsSkipped) {
     o.unfold.draw.max_bits = 64;  // no refinement rung: doubles, then the exact rung
     o.unfold.draw.weights = w;
     o.picture_size = 64;
-    TextureRun run = texture(m, "nested", dir.string(), o);
+    TextureResult run = texture(m, "nested", dir.string(), o);
     ASSERT_TRUE(run.result.certificate.bijective);
     // The input is chosen so that doubles fail: the exact rung must be what certified.
     ASSERT_FALSE(run.result.ladder.front().bijective);

@@ -136,7 +136,7 @@ TEST(Fpp, TextureWritesACertifiedLatticeMapAndItsPicture) {
   o.picture_size = 64;
   PlateOptions p;
   p.genus = 3;
-  TextureRun run = texture(ClosedMesh::from(build_surface(generate_plate_surface(p))), "plate", dir.string(), o);
+  TextureResult run = texture(ClosedMesh::from(build_surface(generate_plate_surface(p))), "plate", dir.string(), o);
   EXPECT_TRUE(run.result.certificate.bijective);
   EXPECT_EQ(run.result.certificate.arithmetic, "integer lattice");
   EXPECT_TRUE(run.result.float32_written) << "lattice coordinates below 2^24 are float32 values";

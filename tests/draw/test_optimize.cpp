@@ -28,7 +28,7 @@ namespace fs = std::filesystem;
 
 namespace {
 // The written map, re-judged from the files by the independent checker.
-void expect_written_map_bijective(const TextureRun& run, const ConnectedMesh& m, bool closed) {
+void expect_written_map_bijective(const TextureResult& run, const ConnectedMesh& m, bool closed) {
   auto v = checker::check_map(checker::read_obj_map(run.obj_path, run.exact_uv_path));
   EXPECT_TRUE(v.bijective) << v.why;
   EXPECT_EQ(v.surface_closed, closed);
@@ -46,7 +46,7 @@ TEST(DefaultMap, ClosedGeneratedSurfacesCertifyInDoublesAndFloat32) {
     fs::path dir = fs::temp_directory_path() / ("cutfold-default-" + std::to_string(::getpid()));
     TextureOptions o;
     o.picture_size = 64;
-    TextureRun run = texture(m, "map", dir.string(), o);
+    TextureResult run = texture(m, "map", dir.string(), o);
     ASSERT_TRUE(run.result.certificate.bijective);
     EXPECT_EQ(run.result.drawing.arithmetic, "double");
     EXPECT_TRUE(run.exact_uv_path.empty());
@@ -78,7 +78,7 @@ TEST(DefaultMap, OpenGeneratedSurfacesCertify) {
       fs::path dir = fs::temp_directory_path() / ("cutfold-open-" + std::to_string(::getpid()));
       TextureOptions o;
       o.picture_size = 64;
-      TextureRun run = texture(m, "map", dir.string(), o);
+      TextureResult run = texture(m, "map", dir.string(), o);
       ASSERT_TRUE(run.result.certificate.bijective);
       EXPECT_TRUE(run.result.float32_bijective);
       EXPECT_TRUE(run.exact_uv_path.empty());
@@ -150,7 +150,7 @@ TEST(DefaultMap, CsgSolidsCertifyInDoublesAndFloat32WithFiniteDistortion) {
     fs::path dir = fs::temp_directory_path() / ("cutfold-csg-" + std::to_string(::getpid()));
     TextureOptions o;
     o.picture_size = 64;
-    TextureRun run = texture(m, name, dir.string(), o);
+    TextureResult run = texture(m, name, dir.string(), o);
     ASSERT_TRUE(run.result.certificate.bijective);
     EXPECT_TRUE(run.exact_uv_path.empty());
     EXPECT_TRUE(run.result.float32_bijective);

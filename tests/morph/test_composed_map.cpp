@@ -163,8 +163,8 @@ TEST(ComposedMap, CowToBullLowersTheComposedStretchAndKeepsTheSeams) {
   o.self_intersections_up_to = 0;
   MorphOptions off = o;
   off.composed.iterations = 0;
-  const MorphRun plain = make_morph(a, b, off);
-  const MorphRun lowered = make_morph(a, b, o);
+  const MorphResult plain = make_morph(a, b, off);
+  const MorphResult lowered = make_morph(a, b, o);
   ASSERT_TRUE(plain.seamless && lowered.seamless);
   EXPECT_FALSE(plain.composed_optimization.ran);
   ASSERT_TRUE(lowered.composed_optimization.ran);
@@ -197,7 +197,7 @@ TEST(ComposedMap, SeamedMorphsKeepBothMapsAsDrawn) {
   o.frames = 2;
   o.seams = SeamMode::Independent;
   o.self_intersections_up_to = 0;
-  const MorphRun run = make_morph(a, b, o);
+  const MorphResult run = make_morph(a, b, o);
   EXPECT_FALSE(run.seamless);
   EXPECT_FALSE(run.composed_optimization.ran);
 }

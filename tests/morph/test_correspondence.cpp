@@ -78,7 +78,7 @@ Fixture& morph_once() {
     MorphOptions o;
     o.frames = 2;
     o.picture_size = 64;
-    MorphRun run = morph(x->a, x->b, "sphere-elk", x->dir.string(), o);
+    MorphResult run = morph(x->a, x->b, "sphere-elk", x->dir.string(), o);
     EXPECT_TRUE(run.correspondence.holds) << run.correspondence.problem;
     x->file = run.correspondence_path;
     x->glb = run.glb_path;
@@ -411,11 +411,11 @@ TEST(Morph, InMemoryOnOneOrTwoThreadsAndFittedOntoAsBox) {
   o.unfold.draw.method = DrawingMethod::Tutte;
   o.unfold.draw.weights = TutteWeights::MeanValue;
   o.align = Alignment::None;
-  const MorphRun plain = make_morph(a, b, o);
+  const MorphResult plain = make_morph(a, b, o);
   EXPECT_TRUE(plain.correspondence.holds);
   EXPECT_TRUE(plain.frame_paths.empty());
   o.threads = 1;
-  const MorphRun serial = make_morph(a, b, o);
+  const MorphResult serial = make_morph(a, b, o);
   EXPECT_TRUE(serial.correspondence.holds);
   ASSERT_EQ(serial.frames.size(), plain.frames.size());
   // The frames, made half on each thread, are morph_frames' on one.
@@ -432,7 +432,7 @@ TEST(Morph, InMemoryOnOneOrTwoThreadsAndFittedOntoAsBox) {
   EXPECT_THROW(make_morph(a, b, o), Unsupported);
   o.threads = 2;
   o.align = Alignment::Box;
-  const MorphRun fitted = make_morph(a, b, o);
+  const MorphResult fitted = make_morph(a, b, o);
   EXPECT_TRUE(fitted.correspondence.holds);
   using P = std::array<double, 3>;
   auto box = [](const std::vector<P>& p, P& lo, P& hi) {

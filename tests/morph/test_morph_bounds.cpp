@@ -79,7 +79,7 @@ TEST(MorphBounds, AMapBeyondTheOverlaysBitsIsRefusedUpFront) {
   EXPECT_FALSE(fs::exists(dir));
   o.max_overlay_bits = MorphOptions{}.max_overlay_bits;
   o.self_intersections_up_to = 0;
-  const MorphRun run = make_morph(a, b, o);
+  const MorphResult run = make_morph(a, b, o);
   EXPECT_FALSE(run.a.drawing.exact_uv.empty()) << "A's map is big-float, so the bound above was tested";
   EXPECT_TRUE(run.correspondence.holds);
   fs::remove_all(dir);

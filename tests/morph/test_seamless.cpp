@@ -84,7 +84,7 @@ std::map<std::uint32_t, std::vector<std::int64_t>> copies_of(const UnfoldResult&
 // the points with other than two copies (the trees' nodes) sit at the same
 // ticks on A and on B, so both walks visit the same nodes in the same
 // order; every landmark is drawn at the same points on A and on B.
-void expect_consistent(const MorphRun& run) {
+void expect_consistent(const MorphResult& run) {
   const std::int64_t P = 4 * 16777216;
   std::vector<std::pair<std::int64_t, std::int64_t>> iv;
   for (const auto& s : run.seams) iv.push_back({s.forward, s.forward + s.length}), iv.push_back({s.backward, s.backward + s.length});
@@ -202,7 +202,7 @@ TEST(SeamlessMorph, GeneratedSpheresWithRandomLandmarks) {
       o.unfold.draw.weights = TutteWeights::MeanValue;
     }
     for (std::size_t i = 0; i < n; ++i) o.landmarks.pairs.push_back({pa[i], pb[i]});
-    const MorphRun run = make_morph(a, b, o);
+    const MorphResult run = make_morph(a, b, o);
     ASSERT_TRUE(run.seamless) << run.seamed_because << " landmarks " << pa[0] << "," << pb[0] << " " << pa[1] << "," << pb[1];
     EXPECT_TRUE(run.correspondence.holds) << run.correspondence.problem;
     EXPECT_EQ(run.correspondence.claims.size(), 13u);
@@ -243,7 +243,7 @@ TEST(SeamlessMorph, AutomaticLandmarksFindTheSameVerticesOnAMovedCopy) {
   for (const auto& p : auto_pairs) EXPECT_EQ(a.surface().input_vertex()[p[0]], b.surface().input_vertex()[p[1]]);
   MorphOptions o;
   o.frames = 2;
-  const MorphRun run = make_morph(a, b, o);
+  const MorphResult run = make_morph(a, b, o);
   EXPECT_TRUE(run.seamless);
   EXPECT_TRUE(run.automatic_landmarks);
   EXPECT_TRUE(run.correspondence.holds) << run.correspondence.problem;
@@ -299,7 +299,7 @@ TEST(SeamlessMorph, CowToBullWithLandmarksWritesClosedFrames) {
   o.consistent.max_added = 0;  // exactly the file's six
   const fs::path dir = fs::temp_directory_path() / "cutfold-seamless-cow-bull";
   fs::remove_all(dir);
-  const MorphRun run = morph(a, b, "cow-bull", dir.string(), o);
+  const MorphResult run = morph(a, b, "cow-bull", dir.string(), o);
   ASSERT_TRUE(run.seamless) << run.seamed_because;
   EXPECT_TRUE(run.correspondence.holds);
   EXPECT_EQ(run.landmark_error, 0.0);
@@ -338,7 +338,7 @@ TEST(SeamlessMorph, TamperedSeamsAndLandmarksAreRefused) {
   MorphOptions o;
   o.frames = 2;
   o.unfold.draw.method = DrawingMethod::Tutte;
-  const MorphRun run = make_morph(a, b, o);
+  const MorphResult run = make_morph(a, b, o);
   ASSERT_TRUE(run.seamless);
   Correspondence c = run.correspondence_file;
   c.vertices = run.refinement.vertices;
@@ -366,7 +366,7 @@ TEST(SeamlessMorph, TamperedSeamsAndLandmarksAreRefused) {
   {
     MorphOptions seamed = o;
     seamed.seams = SeamMode::Independent;
-    const MorphRun other = make_morph(a, b, seamed);
+    const MorphResult other = make_morph(a, b, seamed);
     Correspondence t = other.correspondence_file;
     t.vertices = other.refinement.vertices;
     t.seamless = true;
@@ -432,7 +432,7 @@ TEST(SeamlessMorph, IndependentSeamsKeepTheSeamedMorph) {
   o.frames = 2;
   o.seams = SeamMode::Independent;
   o.unfold.draw.method = DrawingMethod::Tutte;
-  const MorphRun run = make_morph(a, b, o);
+  const MorphResult run = make_morph(a, b, o);
   EXPECT_FALSE(run.seamless);
   EXPECT_TRUE(run.landmarks.empty());
   EXPECT_EQ(run.aligned_by, Alignment::None);
@@ -452,7 +452,7 @@ TEST(SeamlessMorph, IndependentSeamsKeepTheSeamedMorph) {
   MorphOptions c;
   c.frames = 2;
   c.unfold.draw.method = DrawingMethod::Tutte;
-  const MorphRun mixed = make_morph(a, t, c);
+  const MorphResult mixed = make_morph(a, t, c);
   EXPECT_FALSE(mixed.seamless);
   EXPECT_NE(mixed.seamed_because.find("genus-0"), std::string::npos) << mixed.seamed_because;
   EXPECT_TRUE(mixed.correspondence.holds);
@@ -537,7 +537,7 @@ TEST(SeamlessMorph, GlbCarriesUvAndPassesTheKhronosValidator) {
   o.unfold.draw.method = DrawingMethod::Tutte;
   const fs::path dir = fs::temp_directory_path() / "cutfold-seamless-glb";
   fs::remove_all(dir);
-  const MorphRun run = morph(a, b, "s-e", dir.string(), o);
+  const MorphResult run = morph(a, b, "s-e", dir.string(), o);
   ASSERT_TRUE(run.seamless);
   std::ifstream in(dir / "s-e.glb", std::ios::binary);
   const std::string glb((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
@@ -582,7 +582,7 @@ TEST(SeamlessMorph, EverySmallGenusZeroMeshOfTheDataSetOntoTheSphere) {
     o.threads = 1;
     o.unfold.draw.method = DrawingMethod::Tutte;
     o.unfold.draw.weights = TutteWeights::MeanValue;
-    const MorphRun run = make_morph(a, sphere, o);
+    const MorphResult run = make_morph(a, sphere, o);
     ++tried;
     if (!run.seamless) {
       seamed.push_back(file + ": " + run.seamed_because);

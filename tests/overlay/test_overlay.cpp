@@ -297,10 +297,10 @@ TEST(Morph, FramesRunFromAOntoBWithOneConnectivity) {
   MorphOptions o;
   o.frames = 4;
   o.picture_size = 64;
-  const MorphRun written = morph(a, b, "s-t", out.string(), o);
+  const MorphResult written = morph(a, b, "s-t", out.string(), o);
   EXPECT_TRUE(written.frames.empty()) << "morph() writes each frame and drops it";
   // The frames in memory (make_morph keeps them; the same run otherwise).
-  MorphRun run = make_morph(a, b, o, "s-t");
+  MorphResult run = make_morph(a, b, o, "s-t");
   run.frame_paths = written.frame_paths;
   run.strip_path = written.strip_path;
   ASSERT_EQ(run.frames.size(), 4u);
@@ -343,7 +343,7 @@ TEST(Morph, FramesRunFromAOntoBWithOneConnectivity) {
   }
   // Linear normals differ from the frames' only in between.
   o.normals = NormalInterpolation::Linear;
-  MorphRun lin = make_morph(a, b, o, "s-t");
+  MorphResult lin = make_morph(a, b, o, "s-t");
   EXPECT_EQ(lin.frames.front().normals, run.frames.front().normals);
   EXPECT_EQ(lin.frames.back().normals, run.frames.back().normals);
   EXPECT_NE(lin.frames[1].normals, run.frames[1].normals);

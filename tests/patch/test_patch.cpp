@@ -168,7 +168,7 @@ TEST(Patch, ControlPointsLieOnTheSurfaceAndTheBoundaryOnesOnTheCut) {
   o.grid = 40;
   o.picture_size = 64;
   o.move = PatchMove{10, 12, {1, 2, 3}};
-  PatchRun run = patch(m, "elk", dir.string(), o);
+  PatchResult run = patch(m, "elk", dir.string(), o);
   const auto net = obj_vertices(run.net_path);
   ASSERT_EQ(net.size(), 40u * 40u);
   const auto& d = run.result.disc.data();

@@ -21,7 +21,7 @@ TEST(Chain, GeneratedSurfacesGiveCertifiedFilesTheCheckerAccepts) {
     ClosedMesh m = ClosedMesh::from(build_surface(generate_plate_surface(c.options)));
     TextureOptions o;
     o.picture_size = 64;
-    TextureRun run = texture(m, "plate", dir.string(), o);
+    TextureResult run = texture(m, "plate", dir.string(), o);
     ASSERT_TRUE(run.result.certificate.bijective);
     auto map = checker::read_obj_map(run.obj_path, run.exact_uv_path);
     auto v = checker::check_map(map);

@@ -66,7 +66,7 @@ TEST_P(DataSet, BehavesAsListed) {
   fs::path dir = fs::temp_directory_path() / ("cutfold-data-" + std::to_string(::getpid()) + "-" + e.file);
   TextureOptions o;
   o.picture_size = 64;
-  TextureRun run = texture(m, "map", dir.string(), o);
+  TextureResult run = texture(m, "map", dir.string(), o);
   ASSERT_TRUE(run.result.certificate.bijective);
   // The written doubles hold the map (no side file needed), and so does
   // their rounding to float32, on every mesh of the data set.
@@ -82,7 +82,7 @@ TEST_P(DataSet, BehavesAsListed) {
     EXPECT_TRUE(run.result.double_certificate.bijective);
     EXPECT_NE(run.result.cut_fallback.find("starved"), std::string::npos);
   }
-  const GraphChecks& g = run.result.graph;
+  const GraphVerdict& g = run.result.graph;
   EXPECT_TRUE(g.planar) << g.problem;
   EXPECT_TRUE(g.embedding_verified) << g.problem;
   // A disc with chords is not 3-connected (each chord's ends are a

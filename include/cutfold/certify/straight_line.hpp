@@ -8,7 +8,7 @@
 
 namespace cutfold {
 
-struct StraightLineCheck {
+struct StraightLineVerdict {
   bool plane = false;
   std::string problem;  // the first two edges that meet, or two vertices at one point
 };
@@ -20,7 +20,7 @@ struct StraightLineCheck {
 // is_straight_line_drawing, which decides with doubles and a 1e-6
 // tolerance, it never rejects a valid drawing or accepts an invalid one.
 // Cost: O(E log E + k), k the number of box pairs.
-StraightLineCheck check_straight_line_drawing(const std::vector<std::array<double, 2>>& positions,
+StraightLineVerdict check_straight_line_drawing(const std::vector<std::array<double, 2>>& positions,
                                               const std::vector<std::array<std::uint32_t, 2>>& edges);
 
 }  // namespace cutfold

@@ -13,6 +13,6 @@ namespace cutfold {
 // half-plane and orient2d, on the drawing's own numbers (CGAL's exact
 // predicates for doubles, FixedPointSet for big floats: ExactPoints).
 // Cost: O(E) predicates.
-EmbeddingCheck drawing_realizes_rotation(const Skeleton& s, const Drawing& drawing);
+EmbeddingVerdict drawing_realizes_rotation(const Skeleton& s, const Drawing& drawing);
 
 }  // namespace cutfold

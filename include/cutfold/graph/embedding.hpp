@@ -9,7 +9,7 @@
 
 namespace cutfold {
 
-struct EmbeddingCheck {
+struct EmbeddingVerdict {
   bool ok = false;
   std::size_t faces_traced = 0;  // by boost::planar_face_traversal
   std::string problem;           // empty, or the first failure with its place
@@ -22,11 +22,11 @@ struct EmbeddingCheck {
 // triangles, each once. Then the rotation system is a planar embedding with
 // the boundary as outer face (proofs/skeleton_is_planar.md).
 // Cost: O(V + E) for the tracing on arrays, O(F log F) to match triangles.
-EmbeddingCheck verify_rotation_system(const Skeleton& s);
+EmbeddingVerdict verify_rotation_system(const Skeleton& s);
 
 // The same judgement on faces traced by boost::planar_face_traversal: the
 // cross-check (Boost's traversal keeps per-vertex sets and costs several
 // times the Tutte solve on 1e5-vertex discs).
-EmbeddingCheck verify_rotation_system_boost(const Skeleton& s);
+EmbeddingVerdict verify_rotation_system_boost(const Skeleton& s);
 
 }  // namespace cutfold

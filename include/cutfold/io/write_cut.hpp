@@ -7,7 +7,7 @@
 
 namespace cutfold {
 
-struct CutReport {
+struct CutResult {
   CutGraph cut;
   std::size_t polylines = 0;  // maximal paths of the cut between vertices of cut-degree other than 2, and closed loops
   std::string json{};         // what NAME.cut.json holds
@@ -21,7 +21,7 @@ struct CutReport {
 // cut red, the rest grey) and NAME.cut.json (the cut's length in edges and
 // in surface length after growing, after pruning and after switching).
 // Throws IoError on write failures.
-CutReport write_cut_report(const ConnectedMesh& mesh, const std::string& name, const std::string& out_dir,
+CutResult write_cut_report(const ConnectedMesh& mesh, const std::string& name, const std::string& out_dir,
                            const CutOptions& options = {}, int picture_size = 600);
 
 }  // namespace cutfold

@@ -103,7 +103,7 @@ std::vector<MorphFrame> morph_frames(const CommonRefinement& r, const std::vecto
                                      const std::vector<std::array<double, 3>>& normals_b, int frames,
                                      NormalInterpolation how);
 
-struct MorphRun {
+struct MorphResult {
   UnfoldResult a, b;
   ComposedOptimization composed_optimization{};  // B's drawing against A's metric (seamless morphs)
   Overlay overlay{};
@@ -167,7 +167,7 @@ std::vector<std::string> morph_files(const std::string& name);
 // is, and the correspondence is checked while the frames are interpolated (each
 // `progress` line of the two maps is prefixed "A: " or "B: " and the calls are
 // serialized).
-MorphRun make_morph(const ConnectedMesh& a, const ConnectedMesh& b, const MorphOptions& options = {},
+MorphResult make_morph(const ConnectedMesh& a, const ConnectedMesh& b, const MorphOptions& options = {},
                     const std::string& name = "A-B", const Progress& progress = {});
 
 // make_morph, then writes in out_dir (together or not at all; the
@@ -179,7 +179,7 @@ MorphRun make_morph(const ConnectedMesh& a, const ConnectedMesh& b, const MorphO
 // correspondence shows) and NAME.morph.json (both maps' verdicts, the
 // overlay's counts, bits and times). Throws NotCertified when a map is not
 // certified, Unsupported for fewer than 2 or more than 200 frames.
-MorphRun morph(const ConnectedMesh& a, const ConnectedMesh& b, const std::string& name, const std::string& out_dir,
+MorphResult morph(const ConnectedMesh& a, const ConnectedMesh& b, const std::string& name, const std::string& out_dir,
                const MorphOptions& options = {}, const Progress& progress = {});
 
 }  // namespace cutfold

@@ -132,7 +132,7 @@ std::string target_text(const PatchReport& report);
 PatchReport measure_patch(const UnfoldResult& unfolded, const ControlNet& net, PatchSurface surface,
                           const Tessellation& tess);
 
-struct PatchRun {  // aggregate: built from unfold()'s result
+struct PatchResult {  // aggregate: built from unfold()'s result
   UnfoldResult result;
   ControlNet net{};
   Tessellation surface{}, moved{};              // moved: empty without a move
@@ -150,7 +150,7 @@ std::vector<std::string> patch_files(const std::string& name);
 // as patch() does. Cost: unfold + O(N^2 x faces per cell + R^2 N) + the
 // Hausdorff sampling.
 // `context`: the progress lines, and the load time NAME.patch.json reports.
-PatchRun make_patch(const ConnectedMesh& mesh, const PatchOptions& options = {}, const std::string& name = "mesh",
+PatchResult make_patch(const ConnectedMesh& mesh, const PatchOptions& options = {}, const std::string& name = "mesh",
                     const RunContext& context = {});
 
 // make_patch, then writes in out_dir
@@ -161,7 +161,7 @@ PatchRun make_patch(const ConnectedMesh& mesh, const PatchOptions& options = {},
 // moved patch) and NAME.patch.json (grid, times, the report). Throws
 // NotCertified when the map is not certified (nothing written), Unsupported
 // for a grid below 4 or a move outside the net.
-PatchRun patch(const ConnectedMesh& mesh, const std::string& name, const std::string& out_dir,
+PatchResult patch(const ConnectedMesh& mesh, const std::string& name, const std::string& out_dir,
                const PatchOptions& options = {}, const RunContext& context = {});
 
 }  // namespace cutfold

@@ -17,7 +17,7 @@ struct TextureOptions {
   OutputSetOptions output;    // extra inputs to protect, and the test hook; the mesh and image are always protected
 };
 
-struct TextureRun {
+struct TextureResult {
   UnfoldResult result;
   std::string certificate_json{};  // what NAME.certificate.json holds
   double write_ms = 0;
@@ -48,7 +48,7 @@ struct TextureRun {
 // the image, or is a folder; IoError on write failures, leaving the folder
 // as it was.
 // `context`: the progress lines, and the load time the certificate reports.
-TextureRun texture(const ConnectedMesh& mesh, const std::string& name, const std::string& out_dir,
+TextureResult texture(const ConnectedMesh& mesh, const std::string& name, const std::string& out_dir,
                    const TextureOptions& options = {}, const RunContext& context = {});
 
 // What NAME.certificate.json holds for this map (texture writes it; the
