@@ -188,37 +188,27 @@ UnfoldResult draw_on_cut(const ConnectedMesh& mesh, CutGraph cut, std::vector<Au
   const bool write32 = options.float32 && drawn.optimized && drawn.drawing.exact_uv.empty();
   DrawingMeasures measured = measure_drawing(pd.disc, on_placement, checks.skeleton, checks.rotation_ok, write32,
                                              drawn.drawing, cert, times, checks.graph);
+  Drawing drawing = std::move(drawn.drawing);
+  drawn.drawing = Drawing{};
   drawn.optimization.drawing = Drawing{};  // moved to `drawing`
   std::string chords_note = pd.chords_split > 0 ? pd.chords_note : "";
   return UnfoldResult{std::move(cut),
+                      std::move(rounds),
+                      /*cut_fallback=*/"",
                       std::move(pd.disc),
+                      pd.chords,
                       pd.chords_split,
+                      std::move(chords_note),
                       std::move(pd.placement),
-                      std::move(drawn.drawing),
-                      drawn.stats,
+                      std::move(checks.graph),
+                      std::move(drawing),
+                      std::move(drawn),
                       std::move(cert),
                       std::move(measured.double_cert),
-                      std::move(drawn.ladder),
-                      std::move(checks.graph),
-                      times,
-                      std::move(rounds),
-                      std::move(drawn.optimization),
-                      drawn.optimized,
-                      drawn.relaxation,
-                      drawn.relaxed,
-                      drawn.lattice,
-                      drawn.chiba,
-                      drawn.btt,
                       measured.float32.bijective,
                       measured.float32_written,
                       std::move(measured.quality),
-                      std::move(drawn.untangling),
-                      drawn.untangle_ran,
-                      /*cut_fallback=*/"",
-                      drawn.retried,
-                      drawn.retry_kept,
-                      pd.chords,
-                      std::move(chords_note)};
+                      times};
 }
 }  // namespace
 
@@ -317,13 +307,13 @@ UnfoldResult unfold(const ConnectedMesh& mesh, const UnfoldOptions& options, con
   // drawing then often holds in doubles, is tried before giving up the
   // optimization. The certificate names the cut that was used.
   if (options.draw.method == DrawingMethod::Optimized && options.cut.method == CutMethod::ShortLoops &&
-      options.cut_fallback && !out.optimized && mesh.closed()) {
+      options.cut_fallback && !out.drawn.optimized && mesh.closed()) {
     say("cut: the short-loops cut's drawing does not hold in doubles; trying the paper's cut");
     UnfoldOptions paper = options;
     paper.cut.method = CutMethod::Paper;
     try {
       UnfoldResult alt = unfold(mesh, paper, progress);
-      if (alt.optimized && alt.certificate.bijective && alt.quality.starved_faces < out.quality.starved_faces) {
+      if (alt.drawn.optimized && alt.certificate.bijective && alt.quality.starved_faces < out.quality.starved_faces) {
         alt.cut_fallback = "the short-loops cut's drawing did not certify in doubles (" +
                            std::to_string(out.quality.starved_faces) + " starved faces); the paper's cut was used";
         return alt;

@@ -82,8 +82,8 @@ void closed_row(const std::string& name, const PolygonSoup& soup, TutteWeights w
     UnfoldResult r = unfold(m, o);
     double ms = ms_since(t);
     std::cout << "| " << name << " | " << weights_name(w) << " | " << m.mesh().number_of_vertices() << " | "
-              << (r.ladder.front().bijective ? "yes" : "no") << " | "
-              << (r.certificate.bijective ? r.ladder.back().arithmetic : "NOT CERTIFIED") << " | " << r.drawing.bits
+              << (r.drawn.ladder.front().bijective ? "yes" : "no") << " | "
+              << (r.certificate.bijective ? r.drawn.ladder.back().arithmetic : "NOT CERTIFIED") << " | " << r.drawing.bits
               << " | " << ms << " |\n";
   } catch (const Error& e) {
     std::cout << "| " << name << " | " << weights_name(w) << " | error: " << e.what() << " | | | | |\n";

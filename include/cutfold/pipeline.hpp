@@ -76,39 +76,29 @@ struct StageTimes {
 
 struct UnfoldResult {
   CutGraph cut;
+  std::vector<AugmentRound> augmentation;  // every path tried, in order
+  std::string cut_fallback;   // non-empty: why the paper's cut replaced the short-loops cut
   Disc disc;                  // after chord splitting
+  std::size_t chords = 0;     // the opened disc's chords (interior edges with both ends on the boundary)
   std::size_t chords_split = 0;  // chords split (their midpoints are new surface points)
+  std::string chords_note;    // when chords were split: why corners could not leave them alone
   BoundaryPlacement placement;
+  GraphVerdict graph;
   Drawing drawing;
-  TutteStats solve;
+  // The drawing stage's own result (draw_disc's, its drawing moved to
+  // `drawing`): the precision ladder, the Tutte solve's stats, and what the
+  // method ran (the optimizer, the untangler, the relaxation, the lattice,
+  // Chiba's or BTT's stats), each method's part filled by that method only.
+  DrawResult drawn;
   Certificate certificate;    // computed exactly on the drawing's own numbers
   // When the drawing is big-float: the certificate of its nearest doubles
   // (what an OBJ can hold); otherwise equal to `certificate`.
   Certificate double_certificate;
-  std::vector<LadderRung> ladder;  // every rung tried, in order
-  GraphVerdict graph;
-  StageTimes times;
-  std::vector<AugmentRound> augmentation;  // every path tried, in order
-  OptimizeResult optimization;    // Optimized: iterations, energies (its drawing is moved to `drawing`)
-  bool optimized = false;         // the optimizer ran
-  RelaxStats relaxation;          // Relax: sweeps and checkpoints
-  bool relaxed = false;           // the relaxation ran
-  LatticeStats lattice;           // Fpp: the grid and its scaling
-  ChibaStats chiba;               // Chiba (and Relax from Chiba): depth and bit length
-  BttStats btt;                   // Btt: grid, bends and the refinement of the disc
   // The written uv (the drawing's doubles) rounded to float32, certified:
   bool float32_bijective = false;
   bool float32_written = false;   // the doubles are float32 values (then `certificate` covers both)
   QualityReport quality;          // of the drawing's doubles (its surface_area: for seam length over sqrt(area))
-  // Optimized, when untangle_ran: no Tutte solve certified in doubles, or
-  // the optimizer stalled and the retry polished the start (retried).
-  UntangleResult untangling;
-  bool untangle_ran = false;
-  std::string cut_fallback;       // non-empty: why the paper's cut replaced the short-loops cut
-  bool retried = false;           // Optimized: the optimizer stalled above DrawOptions::retry_energy and the untangler polished the start
-  bool retry_kept = false;        // ... and the map optimized from the polished start was kept (lower energy)
-  std::size_t chords = 0;         // the opened disc's chords (interior edges with both ends on the boundary)
-  std::string chords_note;        // when chords were split: why corners could not leave them alone
+  StageTimes times;
 };
 
 // find_cut (-> augmentation: extend_cut while Tutte's L2 stretch improves)

@@ -175,10 +175,10 @@ void print_quality(const QualityReport& q, const std::string& what) {
 
 void print_quality(const UnfoldResult& r) {
   print_quality(r.quality, std::string("drawing ") + r.drawing.method);
-  if (r.lattice.grid_width > 0 || r.btt.grid_width > 0)
+  if (r.drawn.lattice.grid_width > 0 || r.drawn.btt.grid_width > 0)
     std::cout << "  " << std::left << std::setw(26) << "lattice grid"
-              << std::max(r.lattice.grid_width, r.btt.grid_width) << " x "
-              << std::max(r.lattice.grid_height, r.btt.grid_height) << " (integer units)\n";
+              << std::max(r.drawn.lattice.grid_width, r.drawn.btt.grid_width) << " x "
+              << std::max(r.drawn.lattice.grid_height, r.drawn.btt.grid_height) << " (integer units)\n";
 }
 
 int run_texture(const std::string& file, const std::string& out, const TextureArgs& a) {
@@ -233,9 +233,9 @@ int run_texture(const std::string& file, const std::string& out, const TextureAr
                                             : std::string())
             << "\n"
             << "drawing: " << run.result.drawing.method;
-  if (run.result.optimized)
-    std::cout << ", " << run.result.optimization.iterations << " certified iterations, energy "
-              << run.result.optimization.start_energy << " -> " << run.result.optimization.energy;
+  if (run.result.drawn.optimized)
+    std::cout << ", " << run.result.drawn.optimization.iterations << " certified iterations, energy "
+              << run.result.drawn.optimization.start_energy << " -> " << run.result.drawn.optimization.energy;
   std::cout << "\n"
             << "wrote " << run.obj_path << ", " << run.mtl_path << ", " << run.texture_path << ", "
             << run.picture_path << ", " << run.drawing_picture_path << " (and .svg), "

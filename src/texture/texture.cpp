@@ -54,7 +54,7 @@ void add_verdict(nlohmann::json& j, const UnfoldResult& r, const std::string& ex
   j["arithmetic"] = c.arithmetic;
   j["bits"] = r.drawing.bits;
   nlohmann::json ladder = nlohmann::json::array();
-  for (const auto& l : r.ladder)
+  for (const auto& l : r.drawn.ladder)
     ladder.push_back({{"arithmetic", l.arithmetic}, {"bits", l.bits}, {"iterations", l.iterations},
                       {"bijective", l.bijective}, {"flipped", l.flipped}, {"zero_area", l.zero_area},
                       {"ms", l.ms}});
@@ -88,8 +88,8 @@ void add_quality(nlohmann::json& j, const UnfoldResult& r) {
   j["quality"] = quality_json(r.quality);
   j["quality"]["faces_below_texel_share"] =
       r.quality.faces ? static_cast<double>(r.quality.faces_below_texel) / static_cast<double>(r.quality.faces) : 0.0;
-  j["quality"]["lattice_grid"] = r.lattice.grid_width > 0 ? nlohmann::json{r.lattice.grid_width, r.lattice.grid_height}
-                                 : r.btt.grid_width > 0   ? nlohmann::json{r.btt.grid_width, r.btt.grid_height}
+  j["quality"]["lattice_grid"] = r.drawn.lattice.grid_width > 0 ? nlohmann::json{r.drawn.lattice.grid_width, r.drawn.lattice.grid_height}
+                                 : r.drawn.btt.grid_width > 0   ? nlohmann::json{r.drawn.btt.grid_width, r.drawn.btt.grid_height}
                                                           : nlohmann::json(nullptr);
 }
 
@@ -150,8 +150,8 @@ void add_graph_checks(nlohmann::json& j, const UnfoldResult& r) {
 
 // Each drawing stage's own section: null when it did not run.
 nlohmann::json optimizer_json(const UnfoldResult& r, const OptimizeOptions& oo) {
-  if (!r.optimized) return nullptr;
-  const OptimizeResult& op = r.optimization;
+  if (!r.drawn.optimized) return nullptr;
+  const OptimizeResult& op = r.drawn.optimization;
   return {{"energy", "symmetric Dirichlet per unit area (4 = isometric)"},
           {"start_energy", json_number(op.start_energy)},
           {"energy_reached", json_number(op.energy)},
@@ -179,15 +179,15 @@ nlohmann::json optimizer_json(const UnfoldResult& r, const OptimizeOptions& oo) 
 }
 
 nlohmann::json untangling_json(const UnfoldResult& r) {
-  if (!r.untangle_ran) return nullptr;
-  const UntangleResult& u = r.untangling;
+  if (!r.drawn.untangle_ran) return nullptr;
+  const UntangleResult& u = r.drawn.untangling;
   return {{"energy", "regularized barrier (Garanzha et al. 2021)"},
           {"start_nonpositive_faces", u.start_nonpositive},
-          {"purpose", r.retried ? "polish: the optimizer stalled on the Tutte start"
+          {"purpose", r.drawn.retried ? "polish: the optimizer stalled on the Tutte start"
                                 : "untangle: no Tutte solve certified in doubles"},
           {"untangled", u.untangled},
           {"polished_rounds", u.polished},
-          {"polished_map_kept", r.retry_kept},
+          {"polished_map_kept", r.drawn.retry_kept},
           {"rounds", u.rounds},
           {"steps", u.steps},
           {"evaluations", u.evaluations},
@@ -195,52 +195,52 @@ nlohmann::json untangling_json(const UnfoldResult& r) {
 }
 
 nlohmann::json relaxation_json(const UnfoldResult& r, const DrawOptions& d) {
-  if (!r.relaxed) return nullptr;
+  if (!r.drawn.relaxed) return nullptr;
   return {{"springs", "zero rest length, stiffness proportional to 3D length (mean 1)"},
           {"first_guess", d.relax_start == RelaxStart::Chiba ? "chiba" : "tutte/uniform"},
-          {"sweeps", r.relaxation.sweeps},
-          {"checkpoints", r.relaxation.checkpoints},
-          {"rejected_by_certificate", r.relaxation.rejected},
-          {"last_move", r.relaxation.last_move},
-          {"converged", r.relaxation.converged},
+          {"sweeps", r.drawn.relaxation.sweeps},
+          {"checkpoints", r.drawn.relaxation.checkpoints},
+          {"rejected_by_certificate", r.drawn.relaxation.rejected},
+          {"last_move", r.drawn.relaxation.last_move},
+          {"converged", r.drawn.relaxation.converged},
           {"tolerance", d.relax.tolerance},
           {"max_sweeps", d.relax.max_sweeps}};
 }
 
 nlohmann::json lattice_json(const UnfoldResult& r, DrawingMethod m) {
   if (m != DrawingMethod::Fpp && m != DrawingMethod::Schnyder && m != DrawingMethod::WeightedSchnyder) return nullptr;
-  return {{"grid", {r.lattice.grid_width, r.lattice.grid_height}},
-          {"face_weight_total", r.lattice.total_weight},
-          {"u_scale_exponent", r.lattice.scale_exponent},
-          {"v_scale_exponent", r.lattice.scale_exponent_y},
-          {"mirrored", r.lattice.mirrored}};
+  return {{"grid", {r.drawn.lattice.grid_width, r.drawn.lattice.grid_height}},
+          {"face_weight_total", r.drawn.lattice.total_weight},
+          {"u_scale_exponent", r.drawn.lattice.scale_exponent},
+          {"v_scale_exponent", r.drawn.lattice.scale_exponent_y},
+          {"mirrored", r.drawn.lattice.mirrored}};
 }
 
 nlohmann::json btt_json(const UnfoldResult& r, DrawingMethod m) {
   if (m != DrawingMethod::Btt) return nullptr;
-  return {{"grid", {r.btt.grid_width, r.btt.grid_height}},
-          {"bends", r.btt.bends},
-          {"surface_points_added", r.btt.subdivision_points},
-          {"disc_vertices_added", r.btt.vertices_added},
-          {"triangles_added", r.btt.triangles_added},
-          {"steiner_points", r.btt.steiner_points},
-          {"u_scale_exponent", r.btt.scale_exponent},
-          {"v_scale_exponent", r.btt.scale_exponent_y},
-          {"mirrored", r.btt.mirrored},
-          {"ms", r.btt.ms}};
+  return {{"grid", {r.drawn.btt.grid_width, r.drawn.btt.grid_height}},
+          {"bends", r.drawn.btt.bends},
+          {"surface_points_added", r.drawn.btt.subdivision_points},
+          {"disc_vertices_added", r.drawn.btt.vertices_added},
+          {"triangles_added", r.drawn.btt.triangles_added},
+          {"steiner_points", r.drawn.btt.steiner_points},
+          {"u_scale_exponent", r.drawn.btt.scale_exponent},
+          {"v_scale_exponent", r.drawn.btt.scale_exponent_y},
+          {"mirrored", r.drawn.btt.mirrored},
+          {"ms", r.drawn.btt.ms}};
 }
 
 nlohmann::json chiba_json(const UnfoldResult& r, const DrawOptions& d) {
   if (d.method != DrawingMethod::Chiba && !(d.method == DrawingMethod::Relax && d.relax_start == RelaxStart::Chiba))
     return nullptr;
   return {{"placement", "quadratic Bezier arc, control point the removed corner"},
-          {"corners_removed", r.chiba.removed},
-          {"depth", r.chiba.depth},
-          {"max_mantissa_bits", r.chiba.max_bits},
-          {"min_exponent", r.chiba.min_exponent},
-          {"exact_doubles", r.chiba.exact_doubles},
-          {"peel_ms", r.chiba.peel_ms},
-          {"ms", r.chiba.ms}};
+          {"corners_removed", r.drawn.chiba.removed},
+          {"depth", r.drawn.chiba.depth},
+          {"max_mantissa_bits", r.drawn.chiba.max_bits},
+          {"min_exponent", r.drawn.chiba.min_exponent},
+          {"exact_doubles", r.drawn.chiba.exact_doubles},
+          {"peel_ms", r.drawn.chiba.peel_ms},
+          {"ms", r.drawn.chiba.ms}};
 }
 
 // The drawing: its method and the section of each stage that made it.
@@ -254,9 +254,9 @@ void add_drawing(nlohmann::json& j, const UnfoldResult& r, const DrawOptions& d)
                   {"lattice", lattice_json(r, d.method)},
                   {"btt", btt_json(r, d.method)},
                   {"chiba", chiba_json(r, d)},
-                  {"interior_vertices", r.solve.interior_vertices},
-                  {"nonzeros", r.solve.nonzeros},
-                  {"max_relative_residual", r.solve.max_residual}};
+                  {"interior_vertices", r.drawn.stats.interior_vertices},
+                  {"nonzeros", r.drawn.stats.nonzeros},
+                  {"max_relative_residual", r.drawn.stats.max_residual}};
 }
 
 // The input as read, the output as written, the stages' times.

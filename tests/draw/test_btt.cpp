@@ -61,7 +61,7 @@ TEST(Btt, MeshesOfCgalsDataSetAreCertifiedThroughThePipeline) {
     EXPECT_TRUE(r.certificate.bijective);
     EXPECT_EQ(r.certificate.arithmetic, "integer lattice");
     EXPECT_EQ(r.drawing.method, "btt");
-    EXPECT_GT(r.btt.vertices_added, 0u);
+    EXPECT_GT(r.drawn.btt.vertices_added, 0u);
     EXPECT_EQ(r.disc.vertex_count(), r.drawing.uv.size()) << "the result's disc is the refined one";
     EXPECT_TRUE(checker::check_map(obj_map(r.disc, r.drawing)).bijective);
   }

@@ -89,7 +89,7 @@ TEST(Chiba, MeshesOfCgalsDataSetAreCertifiedThroughThePipeline) {
     EXPECT_TRUE(r.certificate.bijective);
     EXPECT_EQ(r.certificate.arithmetic, r.drawing.arithmetic);
     EXPECT_EQ(r.drawing.method, "chiba");
-    expect_exact_and_bounded(r.disc, r.drawing, r.chiba);
+    expect_exact_and_bounded(r.disc, r.drawing, r.drawn.chiba);
   }
 }
 
@@ -148,8 +148,8 @@ TEST(Chiba, RelaxationStartsFromChibasDrawing) {
   EXPECT_TRUE(r.certificate.bijective);
   const checker::Verdict v = checker::check_map(obj_map(r.disc, r.drawing));  // not the pipeline's own word
   EXPECT_TRUE(v.bijective) << v.why;
-  EXPECT_TRUE(r.relaxed);
-  EXPECT_GT(r.chiba.removed, 0u) << "Chiba's drawing was the first guess";
+  EXPECT_TRUE(r.drawn.relaxed);
+  EXPECT_GT(r.drawn.chiba.removed, 0u) << "Chiba's drawing was the first guess";
   EXPECT_TRUE(r.drawing.method == "relax/length from chiba" || r.drawing.method == "relax/length refused, kept chiba")
       << r.drawing.method;
 }

@@ -215,8 +215,8 @@ TEST(HardInputs, ExactRungCertifiesWhereRefinementIsSkipped) {
     TextureResult run = texture(m, "nested", dir.string(), o);
     ASSERT_TRUE(run.result.certificate.bijective);
     // The input is chosen so that doubles fail: the exact rung must be what certified.
-    ASSERT_FALSE(run.result.ladder.front().bijective);
-    EXPECT_EQ(run.result.ladder.back().arithmetic, "rational");
+    ASSERT_FALSE(run.result.drawn.ladder.front().bijective);
+    EXPECT_EQ(run.result.drawn.ladder.back().arithmetic, "rational");
     auto v = checker::check_map(checker::read_obj_map(run.obj_path, run.exact_uv_path));
     EXPECT_TRUE(v.bijective) << v.why;
     fs::remove_all(dir);

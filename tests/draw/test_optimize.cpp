@@ -53,8 +53,8 @@ TEST(DefaultMap, ClosedGeneratedSurfacesCertifyInDoublesAndFloat32) {
     EXPECT_TRUE(run.result.float32_bijective);
     EXPECT_TRUE(run.result.float32_written);
     EXPECT_TRUE(run.result.certificate.boundary_on_placement);
-    EXPECT_TRUE(run.result.optimized);
-    EXPECT_LE(run.result.optimization.energy, run.result.optimization.start_energy);
+    EXPECT_TRUE(run.result.drawn.optimized);
+    EXPECT_LE(run.result.drawn.optimization.energy, run.result.drawn.optimization.start_energy);
     expect_written_map_bijective(run, m, true);
     fs::remove_all(dir);
   }
@@ -125,11 +125,11 @@ TEST(DefaultMap, StretchOnceStartIsNearerIsometricAndNeedsFewerIterations) {
   const UnfoldResult once = unfold(m, o);
   ASSERT_TRUE(mv.certificate.bijective);
   ASSERT_TRUE(once.certificate.bijective);
-  ASSERT_TRUE(mv.optimized && once.optimized);
+  ASSERT_TRUE(mv.drawn.optimized && once.drawn.optimized);
   EXPECT_EQ(once.drawing.method.find("optimized/symmetric-dirichlet from tutte/stretch-once"), 0u)
       << once.drawing.method;
-  EXPECT_LT(once.optimization.start_energy, mv.optimization.start_energy / 1000);
-  EXPECT_LT(once.optimization.iterations, mv.optimization.iterations);
+  EXPECT_LT(once.drawn.optimization.start_energy, mv.drawn.optimization.start_energy / 1000);
+  EXPECT_LT(once.drawn.optimization.iterations, mv.drawn.optimization.iterations);
   auto v = checker::check_map(obj_map(once.disc, once.drawing));
   EXPECT_TRUE(v.bijective) << v.why;
 }

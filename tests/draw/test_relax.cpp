@@ -61,8 +61,8 @@ TEST(Relax, RelaxedDrawingsOfGeneratedSurfacesCertify) {
     UnfoldResult r = unfold(ClosedMesh::from(build_surface(generate_plate_surface(po))), o);
     EXPECT_TRUE(r.certificate.bijective);
     EXPECT_TRUE(r.certificate.placement_checked);
-    EXPECT_TRUE(r.relaxed);
-    EXPECT_GT(r.relaxation.sweeps, 0);
+    EXPECT_TRUE(r.drawn.relaxed);
+    EXPECT_GT(r.drawn.relaxation.sweeps, 0);
     EXPECT_EQ(r.drawing.method, "relax/length from chiba");
   }
 }

@@ -78,7 +78,7 @@ TEST_P(DataSet, BehavesAsListed) {
     // The paper's cut replaced the short-loops cut only for an optimized
     // map in doubles.
     EXPECT_EQ(run.result.cut.method, CutMethod::Paper);
-    EXPECT_TRUE(run.result.optimized);
+    EXPECT_TRUE(run.result.drawn.optimized);
     EXPECT_TRUE(run.result.double_certificate.bijective);
     EXPECT_NE(run.result.cut_fallback.find("starved"), std::string::npos);
   }
