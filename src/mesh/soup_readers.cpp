@@ -282,6 +282,49 @@ void read_binary_off(PolygonSoup& soup, const std::string& text, std::size_t pos
   }
 }
 
+// ASCII OFF's vertex lines: x y z, then values of unknown width (normals,
+// colours with or without the C prefix, texture coordinates), ignored; a
+// notice when undeclared values are found.
+void read_off_vertices(PolygonSoup& soup, LineTokens& lt, std::int64_t nv, bool extras_declared) {
+  std::vector<std::string_view> tk;
+  std::size_t extra_lines = 0;
+  std::int64_t first_extra = -1;
+  for (std::int64_t i = 0; i < nv; ++i) {
+    if (!lt.next_line(tk))
+      parse_fail(soup.source, lt.line(), "the file ends after " + std::to_string(i) + " of " + std::to_string(nv) + " vertices");
+    if (tk.size() < 3)
+      parse_fail(soup.source, lt.line(),
+                 "vertex " + std::to_string(i) + " has " + std::to_string(tk.size()) +
+                     " values on its line; a vertex needs x y z (OFF is read one vertex per line)");
+    std::array<double, 3> p{};
+    for (int k = 0; k < 3; ++k) p[k] = lt.number(tk[k], "a vertex coordinate");
+    if (tk.size() > 3 && !extras_declared && extra_lines++ == 0) first_extra = lt.line();
+    soup.points.push_back(p);
+    soup.point_line.push_back(lt.line());
+  }
+  if (extra_lines)
+    soup.notices.push_back(std::to_string(extra_lines) + " vertex lines of this OFF file carry values after x y z " +
+                           "(colours without the C prefix?), ignored; the first is line " + std::to_string(first_extra));
+}
+
+// ASCII OFF's face lines: k, k indices, then optional colour values, ignored.
+void read_off_faces(PolygonSoup& soup, LineTokens& lt, std::int64_t nf) {
+  std::vector<std::string_view> tk;
+  std::vector<std::int64_t> idx;
+  for (std::int64_t f = 0; f < nf; ++f) {
+    if (!lt.next_line(tk))
+      parse_fail(soup.source, lt.line(), "the file ends after " + std::to_string(f) + " of " + std::to_string(nf) + " faces");
+    const std::int64_t k = lt.integer(tk[0], "face vertex count");
+    if (k < 0 || static_cast<std::uint64_t>(k) > tk.size() - 1)
+      parse_fail(soup.source, lt.line(),
+                 "face " + std::to_string(f) + " says " + std::to_string(k) + " vertices but its line has " +
+                     std::to_string(tk.size() - 1) + " indices");
+    idx.clear();
+    for (std::int64_t j = 0; j < k; ++j) idx.push_back(lt.integer(tk[1 + j], "vertex index"));
+    add_polygon(soup, idx, lt.line());  // values after the k indices: a face colour
+  }
+}
+
 void read_off(PolygonSoup& soup, const std::string& text) {
   Scanner sc(soup.source, text);
   std::string_view head = sc.next();
@@ -325,37 +368,8 @@ void read_off(PolygonSoup& soup, const std::string& text) {
   const std::int64_t nv = lt.integer(tk[0], "vertex count"), nf = lt.integer(tk[1], "face count");
   check_count(soup.source, count_line, "vertices", nv, lt.remaining(), 6);
   check_count(soup.source, count_line, "faces", nf, lt.remaining(), 6);
-  std::size_t extra_lines = 0;
-  std::int64_t first_extra = -1;
-  for (std::int64_t i = 0; i < nv; ++i) {
-    if (!lt.next_line(tk))
-      parse_fail(soup.source, lt.line(), "the file ends after " + std::to_string(i) + " of " + std::to_string(nv) + " vertices");
-    if (tk.size() < 3)
-      parse_fail(soup.source, lt.line(),
-                 "vertex " + std::to_string(i) + " has " + std::to_string(tk.size()) +
-                     " values on its line; a vertex needs x y z (OFF is read one vertex per line)");
-    std::array<double, 3> p{};
-    for (int k = 0; k < 3; ++k) p[k] = lt.number(tk[k], "a vertex coordinate");
-    if (tk.size() > 3 && !extras_declared && extra_lines++ == 0) first_extra = lt.line();
-    soup.points.push_back(p);
-    soup.point_line.push_back(lt.line());
-  }
-  if (extra_lines)
-    soup.notices.push_back(std::to_string(extra_lines) + " vertex lines of this OFF file carry values after x y z " +
-                           "(colours without the C prefix?), ignored; the first is line " + std::to_string(first_extra));
-  std::vector<std::int64_t> idx;
-  for (std::int64_t f = 0; f < nf; ++f) {
-    if (!lt.next_line(tk))
-      parse_fail(soup.source, lt.line(), "the file ends after " + std::to_string(f) + " of " + std::to_string(nf) + " faces");
-    const std::int64_t k = lt.integer(tk[0], "face vertex count");
-    if (k < 0 || static_cast<std::uint64_t>(k) > tk.size() - 1)
-      parse_fail(soup.source, lt.line(),
-                 "face " + std::to_string(f) + " says " + std::to_string(k) + " vertices but its line has " +
-                     std::to_string(tk.size() - 1) + " indices");
-    idx.clear();
-    for (std::int64_t j = 0; j < k; ++j) idx.push_back(lt.integer(tk[1 + j], "vertex index"));
-    add_polygon(soup, idx, lt.line());  // values after the k indices: a face colour
-  }
+  read_off_vertices(soup, lt, nv, extras_declared);
+  read_off_faces(soup, lt, nf);
   // More data after the declared faces is ignored, as other readers do
   // (CGAL's own prim.off has a face beyond its header's count), but never
   // without a word: a header that undercounts drops faces (a closed
