@@ -121,6 +121,7 @@ struct PyMap {
   bool on_input_mesh = false;
   py::object certificate;
   bool exact_side = false;
+  py::dict files;  // write_texture: what it wrote, by kind
 };
 
 
@@ -243,7 +244,10 @@ void def_texture(py::module_& m) {
       .def_readonly("point_of_uv", &PyMap::point_of_uv, "int64 (N,): the row of points each uv row sits on")
       .def_readonly("certificate", &PyMap::certificate, "dict: what NAME.certificate.json holds")
       .def_readonly("needs_exact_side_file", &PyMap::exact_side,
-                    "True when only exact coordinates certify (uv are their nearest doubles)");
+                    "True when only exact coordinates certify (uv are their nearest doubles)")
+      .def_readonly("files", &PyMap::files,
+                    "dict: the files write_texture wrote, by kind ('obj', 'mtl', 'texture', 'certificate', "
+                    "'picture', 'drawing_picture', and 'glb', 'exact_uv', 'faces' when written); empty from texture()");
 
   m.def(
       "texture",
@@ -269,6 +273,49 @@ void def_texture(py::module_& m) {
       py::arg("V"), py::arg("F"), py::arg("drawing") = "optimized", py::arg("boundary") = "square",
       py::arg("cut") = "short-loops", py::arg("weights") = "",
       "Maps the surface (V, F) onto the unit square, certified (as `cutfold texture`, writing nothing).");
+
+  m.def(
+      "write_texture",
+      [](const py::object& V, const py::object& F, const py::object& out_dir, const std::string& name,
+         const std::string& drawing, const std::string& boundary, const std::string& cut, const std::string& weights,
+         const py::object& image, int picture_size) {
+        auto v = rows<double, 3>(V, "V", 'f');
+        auto f = rows<std::int64_t, 3>(F, "F", 'i');
+        const std::string dir = path_arg(out_dir, "out_dir");
+        if (name.empty() || name.find('/') != std::string::npos || name.find('\0') != std::string::npos ||
+            name == "." || name == "..")
+          throw py::value_error("name must be a file name stem (no '/', not empty)");
+        if (picture_size < 64 || picture_size > 4096) throw py::value_error("picture_size must be in 64 .. 4096");
+        TextureOptions to;
+        to.unfold = options(drawing, boundary, cut, weights);
+        if (!image.is_none()) to.image_path = path_arg(image, "image");
+        to.picture_size = picture_size;
+        std::unique_ptr<ConnectedMesh> mesh;
+        std::unique_ptr<TextureResult> run;
+        {
+          py::gil_scoped_release nogil;
+          mesh = std::make_unique<ConnectedMesh>(mesh_from_arrays(v, f, name));
+          run = std::make_unique<TextureResult>(texture(*mesh, name, dir, to));
+        }
+        PyMap out = py_map(*mesh, run->result, run->certificate_json);
+        const std::pair<const char*, const std::string*> written[] = {
+            {"obj", &run->obj_path},          {"mtl", &run->mtl_path},         {"texture", &run->texture_path},
+            {"certificate", &run->certificate_path}, {"picture", &run->picture_path},
+            {"drawing_picture", &run->drawing_picture_path}, {"glb", &run->glb_path},
+            {"exact_uv", &run->exact_uv_path}, {"faces", &run->faces_path}};
+        for (const auto& [kind, path] : written)
+          if (!path->empty()) out.files[kind] = *path;
+        return out;
+      },
+      py::arg("V"), py::arg("F"), py::arg("out_dir"), py::arg("name") = "mesh", py::arg("drawing") = "optimized",
+      py::arg("boundary") = "square", py::arg("cut") = "short-loops", py::arg("weights") = "",
+      py::arg("image") = py::none(), py::arg("picture_size") = 600,
+      "Maps the surface (V, F) as texture() does and writes what `cutfold texture` writes into out_dir (a str or "
+      "path-like, created): NAME.obj, its MTL and texture image, NAME.certificate.json, NAME.png, NAME.drawing.png "
+      "and .svg, NAME.glb when the float32 uv certify, the exact side file or the faces file when needed; all "
+      "together or nothing. image: a PNG to map (default the checkerboard). Returns the Map, its `files` the paths "
+      "written. Raises NotCertifiedError (only the certificate is written), IoError for an unwritable folder or a "
+      "target that is an input, ValueError for bad options.");
 }
 
 // The exact verdict on any tool's map.

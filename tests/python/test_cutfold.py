@@ -385,3 +385,23 @@ def test_a_refined_disc_names_each_faces_input_polygon(tmp_path):
             off_plane = abs(np.dot(q - a, n)) / np.linalg.norm(n)
             worst = max(worst, -w.min(), abs(w.sum() - 1), off_plane / np.linalg.norm(b - a))
     assert worst < 1e-9, worst
+
+
+def test_write_texture_writes_what_the_command_writes(tmp_path):
+    # The files of `cutfold texture`, from arrays: the same map, vt for vt
+    # and f for f as the command's from the file, into a path-like folder.
+    V, F = cutfold.load(mesh("elk.off"))
+    m = cutfold.write_texture(V, F, tmp_path / "py", name="elk", picture_size=64)
+    for kind in ("obj", "mtl", "texture", "certificate", "picture", "drawing_picture", "glb"):
+        assert os.path.exists(m.files[kind]), kind
+    assert m.certificate["bijective"]
+    r = subprocess.run([CLI, "texture", mesh("elk.off"), "--out", str(tmp_path / "cli"), "--picture-size", "64"],
+                       capture_output=True, text=True)
+    assert r.returncode == 0, r.stderr
+
+    def lines(path, prefix):
+        return [l for l in open(path).read().splitlines() if l.startswith(prefix)]
+    for prefix in ("v ", "vt ", "f "):
+        assert lines(m.files["obj"], prefix) == lines(tmp_path / "cli" / "elk.obj", prefix), prefix
+    with pytest.raises(ValueError):
+        cutfold.write_texture(V, F, tmp_path / "bad", name="a/b")
