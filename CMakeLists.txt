@@ -100,6 +100,8 @@ if(CUTFOLD_BUILD_PYTHON)
   pybind11_add_module(cutfold_python NO_EXTRAS src/python/module.cpp)  # no LTO: the library is not built with it
   set_target_properties(cutfold_python PROPERTIES OUTPUT_NAME cutfold LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/python)
   target_link_libraries(cutfold_python PRIVATE cutfold)
+  # Its type stubs beside it (python/cutfold.pyi; a test holds them to the module).
+  configure_file(${CMAKE_SOURCE_DIR}/python/cutfold.pyi ${CMAKE_BINARY_DIR}/python/cutfold.pyi COPYONLY)
 endif()
 
 # The installed package: headers, the library, the command, and

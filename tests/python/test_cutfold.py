@@ -405,3 +405,36 @@ def test_write_texture_writes_what_the_command_writes(tmp_path):
         assert lines(m.files["obj"], prefix) == lines(tmp_path / "cli" / "elk.obj", prefix), prefix
     with pytest.raises(ValueError):
         cutfold.write_texture(V, F, tmp_path / "bad", name="a/b")
+
+
+def test_the_type_stubs_name_what_the_module_has():
+    # python/cutfold.pyi, beside the built module: every public name of the
+    # module and of its classes has a stub, nothing more, and each
+    # function's parameters are the module's, in order (from pybind11's
+    # signature line).
+    import ast
+    import re
+    stub_path = os.path.join(os.path.dirname(cutfold.__file__), "cutfold.pyi")
+    tree = ast.parse(open(stub_path).read())
+    top, classes, params = set(), {}, {}
+    for node in tree.body:
+        if isinstance(node, ast.ClassDef):
+            top.add(node.name)
+            classes[node.name] = {n.target.id for n in node.body if isinstance(n, ast.AnnAssign)} | \
+                                 {n.name for n in node.body if isinstance(n, ast.FunctionDef)}
+        elif isinstance(node, ast.FunctionDef):
+            top.add(node.name)
+            params.setdefault(node.name, []).append([a.arg for a in node.args.args])
+        elif isinstance(node, ast.AnnAssign):
+            top.add(node.target.id)
+    public = {n for n in dir(cutfold) if not n.startswith("_")} | {"__version__"}
+    aliases = {"PathArg", "ArrayLike", "Floats", "Ints"}
+    assert top - aliases == public, (sorted(public - top), sorted(top - aliases - public))
+    for name in ("Map", "Patch", "Morph"):
+        have = {a for a in dir(getattr(cutfold, name)) if not a.startswith("_")}
+        assert classes[name] == have, (name, sorted(have ^ classes[name]))
+    for name, overloads in params.items():
+        doc = getattr(cutfold, name).__doc__
+        found = [[p.split(":")[0].strip() for p in m.group(1).split(",") if p.strip()]
+                 for m in re.finditer(r"^(?:\d+\. )?" + name + r"\((.*)\) ->", doc, re.M)]
+        assert sorted(found) == sorted(overloads), (name, found, overloads)
