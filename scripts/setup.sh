@@ -1,6 +1,9 @@
 #!/usr/bin/env bash
 # Installs what cutfold needs (Debian 12 packages), unpacks CGAL's data set,
-# configures and builds. Safe to run again: it only does what is missing.
+# configures and builds: the targets named as arguments (the demo: the
+# command and the library it links), or everything (the tests, benchmarks
+# and Python module too). Safe to run again: it only does what is missing.
+#   bash scripts/setup.sh [TARGET...]
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 build="${CUTFOLD_BUILD_DIR:-$root/build}"
@@ -41,4 +44,8 @@ fi
 cmake_args=(-S "$root" -B "$build" -DCMAKE_BUILD_TYPE=Release)
 [[ "${CI:-}" == "true" ]] && cmake_args+=(-DCUTFOLD_WERROR=ON)
 cmake "${cmake_args[@]}" >/dev/null
-cmake --build "$build" -j2
+if (($# > 0)); then
+  cmake --build "$build" -j2 --target "$@"
+else
+  cmake --build "$build" -j2
+fi
