@@ -47,38 +47,14 @@ class CutScorer {
     Drawing d = tutte_drawing(pd.disc, pd.placement, options_.weights, nullptr, &order_);
     QualityReport q = measure_quality(pd.disc, d.uv);
     if (worst) {
-      worst_stretch(pd.disc, d, *worst);
       paths_ = searched.get();
-      keep_extremities(*worst);
+      *worst = extremity_stretch(mesh_, pd.disc, d.uv, paths_.distance);
     }
     return CutScore{q.starved_faces, q.degenerate_faces, q.l2_stretch};
   }
   PathsToCut& paths() { return paths_; }
 
  private:
-  // Per mesh vertex off the cut: the largest stretch of its disc copies.
-  void worst_stretch(const Disc& disc, const Drawing& d, std::vector<double>& worst) const {
-    const auto& dd = disc.data();
-    std::vector<double> vs = vertex_stretch(disc, d.uv);
-    worst.assign(mesh_.mesh().number_of_vertices(), 0.0);
-    for (std::size_t v = 0; v < vs.size(); ++v) {
-      const auto p = dd.surface_vertex[v];
-      if (p < dd.mesh_vertices) worst[p] = std::max(worst[p], vs[v]);
-    }
-  }
-  // Candidates are the surface's extremities as seen from the cut: the
-  // local maxima of the distance to it (a slit's tip, where Tutte's
-  // drawing is also squeezed, is never one).
-  void keep_extremities(std::vector<double>& worst) const {
-    const std::vector<double>& dist = paths_.distance;
-    const SurfaceMesh& m = mesh_.mesh();
-    for (auto v : m.vertices()) {
-      bool peak = dist[v.idx()] > 0;
-      for (auto h : CGAL::halfedges_around_target(v, m)) peak = peak && dist[m.source(h).idx()] <= dist[v.idx()];
-      if (!peak) worst[v.idx()] = -1;
-    }
-  }
-
   const ConnectedMesh& mesh_;
   AugmentPlacement placement_;
   const AugmentOptions& options_;
@@ -87,18 +63,38 @@ class CutScorer {
   TutteOrder order_;  // the first disc's elimination order, carried to the others
 };
 
-// The candidate of worst stretch; stretches beyond kHopeless (infinite
-// ones included, where doubles lost a face) tie, and the farthest from the
-// cut among them goes first.
-std::uint32_t worst_candidate(const std::vector<double>& worst, const PathsToCut& paths) {
-  constexpr double kHopeless = 1e3;
-  auto key = [&](std::uint32_t v) { return std::pair{std::min(worst[v], kHopeless), paths.distance[v]}; };
+}  // namespace
+
+std::vector<double> extremity_stretch(const ConnectedMesh& mesh, const Disc& disc,
+                                      const std::vector<std::array<double, 2>>& uv,
+                                      const std::vector<double>& distance) {
+  // Per mesh vertex off the cut: the largest stretch of its disc copies.
+  const auto& dd = disc.data();
+  const std::vector<double> vs = vertex_stretch(disc, uv);
+  const SurfaceMesh& m = mesh.mesh();
+  std::vector<double> worst(m.number_of_vertices(), 0.0);
+  for (std::size_t v = 0; v < vs.size(); ++v) {
+    const auto p = dd.surface_vertex[v];
+    if (p < dd.mesh_vertices) worst[p] = std::max(worst[p], vs[v]);
+  }
+  // Candidates are the surface's extremities as seen from the cut: the
+  // local maxima of the distance to it (a slit's tip, where Tutte's
+  // drawing is also squeezed, is never one).
+  for (auto v : m.vertices()) {
+    bool peak = distance[v.idx()] > 0;
+    for (auto h : CGAL::halfedges_around_target(v, m)) peak = peak && distance[m.source(h).idx()] <= distance[v.idx()];
+    if (!peak) worst[v.idx()] = -1;
+  }
+  return worst;
+}
+
+std::uint32_t worst_extremity(const std::vector<double>& worst, const std::vector<double>& distance) {
+  auto key = [&](std::uint32_t v) { return std::pair{std::min(worst[v], kHopelessStretch), distance[v]}; };
   std::uint32_t from = 0;
   for (std::uint32_t v = 1; v < worst.size(); ++v)
     if (key(v) > key(from)) from = v;
   return from;
 }
-}  // namespace
 
 CutGraph augment_cut(const ConnectedMesh& mesh, CutGraph cut, const AugmentPlacement& placement,
                      const AugmentOptions& o, int threads, std::vector<AugmentRound>& rounds,
@@ -109,7 +105,7 @@ CutGraph augment_cut(const ConnectedMesh& mesh, CutGraph cut, const AugmentPlace
   CutGraph best_cut = cut;
   int since_best = 0;
   for (int round = 0; round < o.max_paths && since_best < std::max(1, o.patience); ++round) {
-    const std::uint32_t from = worst_candidate(worst, scorer.paths());
+    const std::uint32_t from = worst_extremity(worst, scorer.paths().distance);
     if (worst.empty() || !(worst[from] > 0)) break;
     cut = extend_cut(mesh, cut, from, &scorer.paths());
     last = scorer.score(cut, &worst);

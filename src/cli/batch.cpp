@@ -311,27 +311,20 @@ std::vector<Input> read_list(const BatchArgs& a) {
 // line, from a run killed while appending, is cut off first, so it cannot
 // swallow the first new line; its input runs again).
 std::vector<Input> pending_inputs(const BatchArgs& a, const std::vector<Input>& inputs, const fs::path& results) {
-  std::error_code ec;
-  std::set<std::pair<std::size_t, std::string>> done;
-  {
-    std::ifstream prev(results, std::ios::binary);
-    const std::string text((std::istreambuf_iterator<char>(prev)), std::istreambuf_iterator<char>());
-    done = done_inputs(text, results.string(), a.command, a.args);
-  }
+  std::ifstream prev(results, std::ios::binary);  // no file yet: no text
+  const std::string text((std::istreambuf_iterator<char>(prev)), std::istreambuf_iterator<char>());
+  const std::set<std::pair<std::size_t, std::string>> done = done_inputs(text, results.string(), a.command, a.args);
   std::vector<Input> pending;
   for (const Input& in : inputs)
     if (!done.count({in.index, in.file})) pending.push_back(in);
-  if (fs::exists(results, ec)) {
-    std::ifstream prev(results, std::ios::binary);
-    const std::string text((std::istreambuf_iterator<char>(prev)), std::istreambuf_iterator<char>());
-    if (!text.empty() && text.back() != '\n') {
-      const auto nl = text.rfind('\n');
-      fs::resize_file(results, nl == std::string::npos ? 0 : nl + 1, ec);
-      if (ec) throw IoError("batch: cannot cut the torn last line of " + quote_input(results.string()) + ": " +
-                                ec.message(), {results.string()});
-      std::cerr << "cutfold: note: the last line of " << results.string() << " was torn (a run was stopped while "
-                << "writing it); it was cut off and its input runs again\n";
-    }
+  if (!text.empty() && text.back() != '\n') {
+    std::error_code ec;
+    const auto nl = text.rfind('\n');
+    fs::resize_file(results, nl == std::string::npos ? 0 : nl + 1, ec);
+    if (ec) throw IoError("batch: cannot cut the torn last line of " + quote_input(results.string()) + ": " +
+                              ec.message(), {results.string()});
+    std::cerr << "cutfold: note: the last line of " << results.string() << " was torn (a run was stopped while "
+              << "writing it); it was cut off and its input runs again\n";
   }
   return pending;
 }

@@ -84,11 +84,6 @@ struct TextureArgs {
 
 // The map's options as texture, patch and morph take them; the choices
 // are the library's name tables.
-std::vector<std::string> drawing_names() {
-  std::vector<std::string> out;
-  for (const auto& m : drawing_methods()) out.emplace_back(m.name);
-  return out;
-}
 
 UnfoldOptions unfold_options(const TextureArgs& a) {
   UnfoldOptions u;
@@ -131,21 +126,17 @@ OutputSetOptions output_options() {
   return o;
 }
 
-// The mesh named on the command line, or the built-in two-holed torus; its
-// NAME (the file's stem); the load time in ms.
-ConnectedMesh load_input(const std::string& file, std::string& name, double& load_ms) {
+// The mesh named on the command line, or the built-in two-holed torus, as
+// Mesh (ConnectedMesh; ClosedMesh for the paper's cut); its NAME (the
+// file's stem); the load time in ms. The reader's notices are printed.
+template <class Mesh = ConnectedMesh>
+Mesh load_input(const std::string& file, std::string& name, double& load_ms) {
   auto t0 = std::chrono::steady_clock::now();
-  std::optional<ConnectedMesh> mesh;
-  if (file.empty()) {
-    mesh.emplace(ConnectedMesh::from(build_surface(double_torus())));
-    name = "double-torus";
-  } else {
-    mesh.emplace(load_connected_mesh(file));
-    name = std::filesystem::path(file).stem().string();
-  }
+  Mesh mesh = Mesh::from(build_surface(file.empty() ? double_torus() : read_polygon_soup(file)));
+  name = file.empty() ? "double-torus" : std::filesystem::path(file).stem().string();
   load_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-  for (const auto& n : mesh->surface().report().notices) std::cerr << "cutfold: note: " << n << "\n";
-  return std::move(*mesh);
+  for (const auto& n : mesh.surface().report().notices) std::cerr << "cutfold: note: " << n << "\n";
+  return mesh;
 }
 
 // `texture --quality`: every measure of the quality stage, one per line,
@@ -247,20 +238,14 @@ int run_texture(const std::string& file, const std::string& out, const TextureAr
 }
 
 int run_cut(const std::string& file, const std::string& out, int picture) {
-  std::optional<ClosedMesh> mesh;
   std::string name;
-  if (file.empty()) {
-    mesh.emplace(ClosedMesh::from(build_surface(double_torus())));
-    name = "double-torus";
-  } else {
-    mesh.emplace(load_closed_mesh(file));
-    name = std::filesystem::path(file).stem().string();
-  }
-  CutResult r = write_cut_report(*mesh, name, out, {}, picture);
+  double load_ms = 0;
+  const ClosedMesh mesh = load_input<ClosedMesh>(file, name, load_ms);
+  CutResult r = write_cut_report(mesh, name, out, {}, picture);
   auto line = [](const char* what, const CutLength& c) {
     std::cout << "  " << what << c.edges << " edges, surface length " << c.length << "\n";
   };
-  std::cout << "cut of " << mesh->source() << ":\n";
+  std::cout << "cut of " << mesh.source() << ":\n";
   line("after growing    ", r.cut.after_growing);
   line("after pruning    ", r.cut.after_pruning);
   line("after switching  ", r.cut.after_switching);
@@ -648,7 +633,7 @@ void add_texture(CLI::App& app, CommandLine& c) {
                   "(Schnyder's face-counting drawing on the integer lattice), or weighted-schnyder (the same with faces "
                   "weighted by 3D area, so drawn area follows surface area), or btt (Battista-Tamassia-Tollis: a visibility "
                   "representation's polyline drawing on the lattice, its bends made vertices of the refined disc)")
-      ->check(CLI::IsMember(drawing_names()));
+      ->check(CLI::IsMember(drawing_method_names()));
   c.tex->add_flag("--quality", c.ta.quality, "print the full quality report (also in the certificate's \"quality\")");
   c.tex->add_option("--relax-start", c.ta.relax_start, "relax: the first guess, chiba (the paper's) or tutte (uniform)")
       ->check(CLI::IsMember(names_of(relax_start_names())))->capture_default_str();
@@ -694,7 +679,7 @@ void add_patch(CLI::App& app, CommandLine& c) {
   c.pat->add_option("--boundary", c.ta.boundary, "boundary shape")->check(CLI::IsMember(names_of(boundary_shape_names())))->capture_default_str();
   c.pat->add_option("--cut", c.ta.cut, "short-loops (default) or paper")->check(CLI::IsMember(names_of(cut_method_names())))
       ->capture_default_str();
-  c.pat->add_option("--drawing", c.ta.drawing, "as for texture")->check(CLI::IsMember(drawing_names()));
+  c.pat->add_option("--drawing", c.ta.drawing, "as for texture")->check(CLI::IsMember(drawing_method_names()));
   c.pat->add_option("--relax-start", c.ta.relax_start, "as for texture")->check(CLI::IsMember(names_of(relax_start_names())));
   c.pat->add_option("--weights", c.ta.weights, "as for texture")
       ->check(CLI::IsMember(names_of(tutte_weights_names())));
@@ -735,7 +720,7 @@ void add_morph(CLI::App& app, CommandLine& c) {
       ->check(CLI::IsMember({"frames", "linear"}))->capture_default_str();
   c.mor->add_option("--cut", c.ta.cut, "short-loops (default) or paper")->check(CLI::IsMember(names_of(cut_method_names())))
       ->capture_default_str();
-  c.mor->add_option("--drawing", c.ta.drawing, "as for texture")->check(CLI::IsMember(drawing_names()));
+  c.mor->add_option("--drawing", c.ta.drawing, "as for texture")->check(CLI::IsMember(drawing_method_names()));
   c.mor->add_option("--relax-start", c.ta.relax_start, "as for texture")->check(CLI::IsMember(names_of(relax_start_names())));
   c.mor->add_option("--weights", c.ta.weights, "as for texture")
       ->check(CLI::IsMember(names_of(tutte_weights_names())));

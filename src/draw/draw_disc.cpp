@@ -46,6 +46,12 @@ std::optional<DrawingMethod> parse_drawing_method(std::string_view name) {
   return std::nullopt;
 }
 
+std::vector<std::string> drawing_method_names() {
+  std::vector<std::string> out;
+  for (const auto& info : drawing_methods()) out.emplace_back(info.name);
+  return out;
+}
+
 const char* drawing_method_name(DrawingMethod m) { return drawing_method_info(m).name; }
 
 bool uses_placement(DrawingMethod m) { return drawing_method_info(m).uses_placement; }
@@ -57,6 +63,12 @@ const NameTable<RelaxStart>& relax_start_names() {
 
 namespace {
 using clock = std::chrono::steady_clock;
+
+// A drawing made in one step (a lattice, Chiba's, BTT's): its single rung.
+void single_rung(DrawResult& r) {
+  r.ladder = {{r.drawing.arithmetic, r.drawing.bits, 0, r.verdict.bijective, r.verdict.flipped, r.verdict.zero_area,
+               r.solve_ms + r.judge_ms}};
+}
 
 // One call of draw_disc: what every phase reads, and the result it builds.
 struct DrawingRun {
@@ -81,11 +93,6 @@ struct DrawingRun {
   // it (they time their own calls).
   AcceptDrawing accept() const {
     return [this](const Drawing& d) { return judge(d).bijective; };
-  }
-  // A drawing made in one step (a lattice, Chiba's): its single rung.
-  void one_rung() {
-    r.ladder = {{r.drawing.arithmetic, r.drawing.bits, 0, r.verdict.bijective, r.verdict.flipped, r.verdict.zero_area,
-                 r.solve_ms + r.judge_ms}};
   }
   // The untangler's settings for one of its two uses ("untangling" refused
   // doubles, "polishing" a start the optimizer stalled on).
@@ -123,7 +130,7 @@ void DrawingRun::lattice() {
   }
   r.solve_ms = ms_since(t);
   r.verdict = judged(r.drawing);
-  one_rung();
+  single_rung(r);
 }
 
 // Chiba's convex drawing on the placement: exact by construction (dyadic),
@@ -134,7 +141,7 @@ void DrawingRun::chiba() {
   r.drawing = chiba_drawing(disc, placement, &r.chiba);
   r.solve_ms = ms_since(t);
   r.verdict = judged(r.drawing);
-  one_rung();
+  single_rung(r);
   if (options.method == DrawingMethod::Relax && r.verdict.bijective) relax();
 }
 
@@ -323,8 +330,7 @@ DrawResult draw_disc(Disc& disc, const BoundaryPlacement& placement, const DrawO
   t = clock::now();
   r.verdict = judge(r.drawing);
   r.judge_ms = ms_since(t);
-  r.ladder = {{r.drawing.arithmetic, r.drawing.bits, 0, r.verdict.bijective, r.verdict.flipped, r.verdict.zero_area,
-               r.solve_ms + r.judge_ms}};
+  single_rung(r);
   return r;
 }
 

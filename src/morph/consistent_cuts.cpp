@@ -7,6 +7,7 @@
 //   best       the landmarks, cuts and score kept so far
 // Invariant: `best` holds trees grown alike on both surfaces through the
 // same landmarks, with the walk they share.
+#include "cutfold/augment/augment_cut.hpp"
 #include "cutfold/morph/consistent_cuts.hpp"
 
 #include <algorithm>
@@ -38,20 +39,8 @@ Scored score(const ConnectedMesh& mesh, const LandmarkTree& tree, const TreeWalk
   Drawing d = tutte_drawing(split.disc, p, TutteWeights::Uniform);
   Scored s{std::move(split.disc), std::move(d.uv), {}, {}, {}};
   s.quality = measure_quality(s.disc, s.uv);
-  const auto& dd = s.disc.data();
-  const std::vector<double> vs = vertex_stretch(s.disc, s.uv);
-  const SurfaceMesh& m = mesh.mesh();
-  s.worst.assign(m.number_of_vertices(), 0.0);
-  for (std::size_t v = 0; v < vs.size(); ++v) {
-    const auto p0 = dd.surface_vertex[v];
-    if (p0 < dd.mesh_vertices) s.worst[p0] = std::max(s.worst[p0], vs[v]);
-  }
   s.distance = paths_to_cut(mesh, tree.cut).distance;
-  for (auto v : m.vertices()) {
-    bool peak = s.distance[v.idx()] > 0;
-    for (auto h : CGAL::halfedges_around_target(v, m)) peak = peak && s.distance[m.source(h).idx()] <= s.distance[v.idx()];
-    if (!peak) s.worst[v.idx()] = -1;
-  }
+  s.worst = extremity_stretch(mesh, s.disc, s.uv, s.distance);
   return s;
 }
 
@@ -129,16 +118,6 @@ Cuts trees_with_room(const ConnectedMesh& a, const ConnectedMesh& b, std::vector
   }
 }
 
-// The worst extremity of a scored surface: stretches beyond 1e3 tie, the
-// farthest from its cut first.
-constexpr double kHopeless = 1e3;
-std::uint32_t worst_of(const Scored& sc) {
-  std::uint32_t arg = 0;
-  auto key = [&](std::uint32_t v) { return std::pair{std::min(sc.worst[v], kHopeless), sc.distance[v]}; };
-  for (std::uint32_t v = 1; v < sc.worst.size(); ++v)
-    if (key(v) > key(arg)) arg = v;
-  return arg;
-}
 
 // The next pair to try: the worst extremity of the surface with the larger
 // share of starved faces (then the worse extremity), and its partner on
@@ -146,10 +125,10 @@ std::uint32_t worst_of(const Scored& sc) {
 // to the other's extremity). False when no extremity is left.
 bool next_pair(const ConnectedMesh& a, const ConnectedMesh& b, const Scored& sa, const Scored& sb, bool& from_a,
                std::uint32_t& tip, std::uint32_t& partner) {
-  const std::uint32_t wa = worst_of(sa), wb = worst_of(sb);
+  const std::uint32_t wa = worst_extremity(sa.worst, sa.distance), wb = worst_extremity(sb.worst, sb.distance);
   const double share_a = sa.quality.starved_share, share_b = sb.quality.starved_share;
   from_a = share_a != share_b ? share_a > share_b
-                              : std::min(sa.worst[wa], kHopeless) >= std::min(sb.worst[wb], kHopeless);
+                              : std::min(sa.worst[wa], kHopelessStretch) >= std::min(sb.worst[wb], kHopelessStretch);
   const Scored& from = from_a ? sa : sb;
   const Scored& to = from_a ? sb : sa;
   tip = from_a ? wa : wb;

@@ -92,11 +92,7 @@ UnfoldOptions options(const std::string& drawing, const std::string& boundary, c
                       const std::string& weights) {
   UnfoldOptions o;
   const auto d = parse_drawing_method(drawing);
-  if (!d) {
-    std::vector<std::string> names;
-    for (const auto& m : drawing_methods()) names.emplace_back(m.name);
-    throw py::value_error("drawing must be one of " + choices(names));
-  }
+  if (!d) throw py::value_error("drawing must be one of " + choices(drawing_method_names()));
   o.draw.method = *d;
   const auto b = parse_name(boundary_shape_names(), boundary);
   if (!b) throw py::value_error("boundary must be " + choices(names_of(boundary_shape_names())));

@@ -3,11 +3,13 @@
 // each cut by drawing it: cut -> open -> place -> Tutte -> measure, repeated.
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <vector>
 
 #include "cutfold/boundary/place_boundary.hpp"
 #include "cutfold/core/progress.hpp"
+#include "cutfold/cut/disc.hpp"
 #include "cutfold/cut/find_cut.hpp"
 #include "cutfold/draw/tutte.hpp"
 
@@ -45,6 +47,23 @@ struct AugmentPlacement {
   bool corners_for_chords = true;
   bool drawing_keeps_chords = true;
 };
+
+// Per mesh vertex: the largest L2 stretch (vertex_stretch) of its disc
+// copies in the drawing `uv` of `disc`, where it is an extremity as seen
+// from the cut (a local maximum of `distance`, the distance to the cut),
+// and -1 elsewhere: the candidates a path to the cut may start from.
+// Cost: O(F).
+std::vector<double> extremity_stretch(const ConnectedMesh& mesh, const Disc& disc,
+                                      const std::vector<std::array<double, 2>>& uv,
+                                      const std::vector<double>& distance);
+
+// Stretches beyond this tie (infinite ones included, where doubles lost a
+// face): the surface is hopelessly squeezed there either way.
+constexpr double kHopelessStretch = 1e3;
+
+// The vertex of worst extremity_stretch, ties (stretches beyond
+// kHopelessStretch) going to the farthest from the cut. Cost: O(V).
+std::uint32_t worst_extremity(const std::vector<double>& worst, const std::vector<double>& distance);
 
 // Draws `cut` (uniform Tutte by default), finds the vertex of worst stretch
 // among the surface's extremities as seen from the cut (local maxima of the

@@ -16,11 +16,7 @@ inline Progress prefixed(const Progress& progress, std::string prefix) {
   return [progress, prefix = std::move(prefix)](const std::string& line) { progress(prefix + line); };
 }
 
-}  // namespace cutfold
-
-namespace cutfold {
-
-// What an application run (texture, patch, morph) is told by its caller
+// What an application run (texture, patch) is told by its caller
 // beside the options that decide the map: whom to tell what it is doing,
 // and what the caller measured before the run began.
 struct RunContext {

@@ -59,6 +59,7 @@ struct DrawingMethodInfo {
 const std::vector<DrawingMethodInfo>& drawing_methods();  // in the CLI's order, the default first
 const DrawingMethodInfo& drawing_method_info(DrawingMethod m);
 std::optional<DrawingMethod> parse_drawing_method(std::string_view name);
+std::vector<std::string> drawing_method_names();  // the registry's names, in its order
 
 const char* drawing_method_name(DrawingMethod m);
 
