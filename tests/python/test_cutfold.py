@@ -438,3 +438,15 @@ def test_the_type_stubs_name_what_the_module_has():
         found = [[p.split(":")[0].strip() for p in m.group(1).split(",") if p.strip()]
                  for m in re.finditer(r"^(?:\d+\. )?" + name + r"\((.*)\) ->", doc, re.M)]
         assert sorted(found) == sorted(overloads), (name, found, overloads)
+
+
+def test_how_it_works_lists_every_proof():
+    # docs/how-it-works.md's list of proofs/ names every note there, and
+    # only notes that exist.
+    import glob
+    import re
+    root = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+    text = open(os.path.join(root, "docs", "how-it-works.md")).read()
+    listed = set(re.findall(r"^- `proofs/([a-z0-9_]+\.md)`", text, re.M))
+    present = {os.path.basename(p) for p in glob.glob(os.path.join(root, "proofs", "*.md"))}
+    assert listed == present, (sorted(present - listed), sorted(listed - present))
