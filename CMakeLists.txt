@@ -35,13 +35,11 @@ find_package(PNG REQUIRED)
 find_package(CLI11 CONFIG REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(Threads REQUIRED)  # morph draws its two maps at once
-find_library(GMP_LIBRARY gmp REQUIRED)
-find_library(GMPXX_LIBRARY gmpxx REQUIRED)
-find_library(MPFR_LIBRARY mpfr REQUIRED)
-# SuiteSparse: CHOLMOD (sparse Cholesky) for the optimizer's systems, UMFPACK
-# (sparse LU) for the non-symmetric Tutte systems.
-find_library(CHOLMOD_LIBRARY cholmod REQUIRED)
-find_library(UMFPACK_LIBRARY umfpack REQUIRED)
+# GMP, MPFR and SuiteSparse (CHOLMOD, sparse Cholesky, for the optimizer's
+# systems; UMFPACK, sparse LU, for the non-symmetric Tutte systems) as
+# imported targets cutfold::gmp ... (the installed package finds them the
+# same way).
+include(cmake/cutfoldDependencies.cmake)
 find_path(CHOLMOD_INCLUDE_DIR cholmod.h PATH_SUFFIXES suitesparse REQUIRED)
 
 # The CGAL data set (Debian package libcgal-demo) is shipped as a tarball;
@@ -60,7 +58,7 @@ set_source_files_properties(src/draw/lattice.cpp PROPERTIES COMPILE_OPTIONS -Wno
 set_source_files_properties(src/api/arrays.cpp PROPERTIES COMPILE_DEFINITIONS CUTFOLD_VERSION="${PROJECT_VERSION}")
 set(CUTFOLD_THIRD_PARTY
     CGAL::CGAL Eigen3::Eigen PNG::PNG nlohmann_json::nlohmann_json Threads::Threads
-    ${MPFR_LIBRARY} ${GMPXX_LIBRARY} ${GMP_LIBRARY} ${CHOLMOD_LIBRARY} ${UMFPACK_LIBRARY})
+    cutfold::mpfr cutfold::gmpxx cutfold::gmp cutfold::cholmod cutfold::umfpack)
 include(cmake/layers.cmake)
 add_library(cutfold STATIC ${CUTFOLD_LAYER_OBJECTS})
 # Position independent, so that the Python module (a shared object) links it.
@@ -70,7 +68,7 @@ target_include_directories(cutfold PRIVATE ${CHOLMOD_INCLUDE_DIR})
 target_link_libraries(cutfold
   PUBLIC CGAL::CGAL
   PRIVATE Eigen3::Eigen PNG::PNG nlohmann_json::nlohmann_json Threads::Threads
-          ${MPFR_LIBRARY} ${GMPXX_LIBRARY} ${GMP_LIBRARY} ${CHOLMOD_LIBRARY} ${UMFPACK_LIBRARY})
+          cutfold::mpfr cutfold::gmpxx cutfold::gmp cutfold::cholmod cutfold::umfpack)
 
 # CGAL's exact overlay, the peer the tests check and the benchmarks measure
 # overlay_drawings against (peers/: neither the library, nor the tests, nor
@@ -102,6 +100,23 @@ if(CUTFOLD_BUILD_PYTHON)
   target_link_libraries(cutfold_python PRIVATE cutfold)
   # Its type stubs beside it (python/cutfold.pyi; a test holds them to the module).
   configure_file(${CMAKE_SOURCE_DIR}/python/cutfold.pyi ${CMAKE_BINARY_DIR}/python/cutfold.pyi COPYONLY)
+  # `cmake --install` puts the module and its stubs (component `python`)
+  # where the interpreter imports from: its platlib, taken relative to the
+  # install prefix when it lies under it (Debian's python3 and the prefix
+  # /usr/local: lib/python3.11/dist-packages), else the prefix's
+  # lib/pythonX.Y/site-packages.
+  execute_process(COMMAND ${Python_EXECUTABLE} -c "import sysconfig; print(sysconfig.get_path('platlib'))"
+                  OUTPUT_VARIABLE _platlib OUTPUT_STRIP_TRAILING_WHITESPACE)
+  cmake_path(IS_PREFIX CMAKE_INSTALL_PREFIX "${_platlib}" NORMALIZE _platlib_under_prefix)
+  if(_platlib_under_prefix)
+    cmake_path(RELATIVE_PATH _platlib BASE_DIRECTORY ${CMAKE_INSTALL_PREFIX} OUTPUT_VARIABLE _python_dir)
+  else()
+    set(_python_dir lib/python${Python_VERSION_MAJOR}.${Python_VERSION_MINOR}/site-packages)
+  endif()
+  set(CUTFOLD_PYTHON_INSTALL_DIR "${_python_dir}" CACHE PATH
+      "Where cmake --install puts the Python module (relative: under the install prefix)")
+  install(TARGETS cutfold_python LIBRARY DESTINATION ${CUTFOLD_PYTHON_INSTALL_DIR} COMPONENT python)
+  install(FILES ${CMAKE_SOURCE_DIR}/python/cutfold.pyi DESTINATION ${CUTFOLD_PYTHON_INSTALL_DIR} COMPONENT python)
 endif()
 
 # The installed package: headers, the library, the command, and
@@ -138,6 +153,7 @@ configure_package_config_file(cmake/cutfoldConfig.cmake.in ${CMAKE_BINARY_DIR}/c
                               INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/cutfold)
 write_basic_package_version_file(${CMAKE_BINARY_DIR}/cutfoldConfigVersion.cmake COMPATIBILITY SameMinorVersion)
 install(FILES ${CMAKE_BINARY_DIR}/cutfoldConfig.cmake ${CMAKE_BINARY_DIR}/cutfoldConfigVersion.cmake
+              cmake/cutfoldDependencies.cmake
         DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/cutfold)
 
 if(CUTFOLD_BUILD_TESTS)

@@ -43,6 +43,9 @@ fi
 
 cmake_args=(-S "$root" -B "$build" -DCMAKE_BUILD_TYPE=Release)
 [[ "${CI:-}" == "true" ]] && cmake_args+=(-DCUTFOLD_WERROR=ON)
+# The interpreter the Python module is for, when a new build folder is made
+# (pip's build backend names its own; CMake otherwise takes Debian's python3).
+[[ -n "${CUTFOLD_PYTHON:-}" && ! -f "$build/CMakeCache.txt" ]] && cmake_args+=("-DPython_EXECUTABLE=$CUTFOLD_PYTHON")
 cmake "${cmake_args[@]}" >/dev/null
 if (($# > 0)); then
   cmake --build "$build" -j2 --target "$@"

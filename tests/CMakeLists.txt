@@ -3,12 +3,12 @@ include(GoogleTest)
 
 add_library(cutfold_checker STATIC support/independent_checker.cpp support/overlap_checker.cpp)
 target_include_directories(cutfold_checker PUBLIC support)
-target_link_libraries(cutfold_checker PUBLIC ${GMPXX_LIBRARY} ${GMP_LIBRARY})
+target_link_libraries(cutfold_checker PUBLIC cutfold::gmpxx cutfold::gmp)
 
 function(cutfold_test name)
   add_executable(${name} ${ARGN})
   target_link_libraries(${name} PRIVATE cutfold cutfold_checker GTest::gtest GTest::gtest_main
-                        ${MPFR_LIBRARY} ${GMPXX_LIBRARY} ${GMP_LIBRARY})
+                        cutfold::mpfr cutfold::gmpxx cutfold::gmp)
   target_compile_definitions(${name} PRIVATE
     CUTFOLD_DATA_DIR="${CUTFOLD_DATA_DIR}"
     CUTFOLD_MANIFEST="${CMAKE_CURRENT_SOURCE_DIR}/data/cgal_meshes.txt"
@@ -63,7 +63,7 @@ if(CUTFOLD_FUZZ)
     target_compile_definitions(fuzz_${kind} PRIVATE CUTFOLD_FUZZ_KIND=${index})
     target_compile_options(fuzz_${kind} PRIVATE -fsanitize=fuzzer)
     target_link_options(fuzz_${kind} PRIVATE -fsanitize=fuzzer)
-    target_link_libraries(fuzz_${kind} PRIVATE cutfold_fuzz_one ${MPFR_LIBRARY} ${GMPXX_LIBRARY} ${GMP_LIBRARY})
+    target_link_libraries(fuzz_${kind} PRIVATE cutfold_fuzz_one cutfold::mpfr cutfold::gmpxx cutfold::gmp)
     math(EXPR index "${index} + 1")
   endforeach()
 endif()
@@ -82,6 +82,17 @@ add_test(NAME Install.ConsumerProjectFindsLinksAndRuns
          COMMAND ${CMAKE_COMMAND} -DBUILD=${CMAKE_BINARY_DIR} -DSRC=${CMAKE_SOURCE_DIR}
                  -DOUT=${CMAKE_BINARY_DIR}/consumer-test "-DFLAGS=${CMAKE_CXX_FLAGS}"
                  -P ${CMAKE_SOURCE_DIR}/tests/install/consumer.cmake)
+
+# The Python module installed by pip into a fresh venv and by cmake --install,
+# each imported from a folder of its own.
+if(CUTFOLD_BUILD_PYTHON)
+  foreach(_how pip cmake)
+    add_test(NAME Install.PythonBy_${_how}
+             COMMAND ${Python_EXECUTABLE} ${CMAKE_SOURCE_DIR}/tests/install/python_package.py ${_how}
+                     ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR})
+    set_tests_properties(Install.PythonBy_${_how} PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 900)
+  endforeach()
+endif()
 
 # The Python module's tests (pytest, Debian's python3-pytest).
 if(CUTFOLD_BUILD_PYTHON)

@@ -1,4 +1,4 @@
-# Installs the build tree into a fresh prefix, configures and builds
+# Installs the build tree into a fresh prefix, moves it, configures and builds
 # examples/consumer (a project of its own) against it with
 # find_package(cutfold 0.2 REQUIRED), runs it, and checks what it prints.
 #   cmake -DBUILD=... -DSRC=... -DOUT=... -DFLAGS=... -P consumer.cmake
@@ -36,7 +36,18 @@ foreach(h IN LISTS installed)
     endif()
   endforeach()
 endforeach()
-run(${CMAKE_COMMAND} -S "${SRC}/examples/consumer" -B "${OUT}/build" "-DCMAKE_PREFIX_PATH=${OUT}/prefix"
+# Relocatable: the package names no path of the machine that built it, and
+# a copy of the prefix in another folder (the original gone) still works.
+file(GLOB package_files "${OUT}/prefix/lib/cmake/cutfold/*.cmake")
+foreach(f IN LISTS package_files)
+  file(STRINGS "${f}" absolute REGEX "(\"|;|^)/(usr|home|work|tmp|opt)/")
+  if(absolute)
+    message(FATAL_ERROR "${f} names an absolute path: ${absolute}")
+  endif()
+endforeach()
+file(COPY "${OUT}/prefix/" DESTINATION "${OUT}/moved")
+file(REMOVE_RECURSE "${OUT}/prefix")
+run(${CMAKE_COMMAND} -S "${SRC}/examples/consumer" -B "${OUT}/build" "-DCMAKE_PREFIX_PATH=${OUT}/moved"
     "-DCMAKE_CXX_FLAGS=${FLAGS}" "-DCMAKE_EXE_LINKER_FLAGS=${FLAGS}")
 run(${CMAKE_COMMAND} --build "${OUT}/build" -j2)
 run("${OUT}/build/consumer")
@@ -46,7 +57,7 @@ if(NOT last_output MATCHES "cutfold 0\\.2\\.[0-9]+: bijective 1" OR NOT last_out
 endif()
 # A version the package does not satisfy is refused.
 file(WRITE "${OUT}/newer/CMakeLists.txt" "cmake_minimum_required(VERSION 3.20)\nproject(p LANGUAGES CXX)\nfind_package(cutfold 0.3 REQUIRED)\n")
-execute_process(COMMAND ${CMAKE_COMMAND} -S "${OUT}/newer" -B "${OUT}/newer/build" "-DCMAKE_PREFIX_PATH=${OUT}/prefix"
+execute_process(COMMAND ${CMAKE_COMMAND} -S "${OUT}/newer" -B "${OUT}/newer/build" "-DCMAKE_PREFIX_PATH=${OUT}/moved"
                 RESULT_VARIABLE rc OUTPUT_QUIET ERROR_QUIET)
 if(rc EQUAL 0)
   message(FATAL_ERROR "find_package(cutfold 0.3) accepted version 0.2")
