@@ -126,11 +126,12 @@ include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
 install(TARGETS cutfold EXPORT cutfoldTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(TARGETS cutfold_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
-# Only the public headers: cutfold/cutfold.hpp and what it includes,
+# Only the public headers: cutfold/cutfold.hpp (arrays, no CGAL),
+# cutfold/stages.hpp (the stage-level API) and what they include,
 # followed include by include (detail/ headers and the stages' internal
 # ones, which no public header includes, stay in the source tree).
 set(_public_headers "")
-set(_to_visit cutfold/cutfold.hpp)
+set(_to_visit cutfold/cutfold.hpp cutfold/stages.hpp)
 while(_to_visit)
   list(POP_FRONT _to_visit _header)
   if(_header IN_LIST _public_headers)

@@ -8,7 +8,7 @@
 #include <cstdlib>
 #include <string>
 
-#include "cutfold/cutfold.hpp"
+#include "cutfold/stages.hpp"
 #include "cutfold/mesh/soup.hpp"
 
 int main(int argc, char** argv) {

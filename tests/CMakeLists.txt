@@ -81,6 +81,7 @@ target_link_libraries(test_correspondence PRIVATE nlohmann_json::nlohmann_json)
 add_test(NAME Install.ConsumerProjectFindsLinksAndRuns
          COMMAND ${CMAKE_COMMAND} -DBUILD=${CMAKE_BINARY_DIR} -DSRC=${CMAKE_SOURCE_DIR}
                  -DOUT=${CMAKE_BINARY_DIR}/consumer-test "-DFLAGS=${CMAKE_CXX_FLAGS}"
+                 -DCXX=${CMAKE_CXX_COMPILER} -DDATA=${CUTFOLD_DATA_DIR}
                  -P ${CMAKE_SOURCE_DIR}/tests/install/consumer.cmake)
 
 # The Python module installed by pip into a fresh venv and by cmake --install,

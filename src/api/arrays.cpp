@@ -2,7 +2,7 @@
 // reader would have produced, after the checks a reader makes.
 #include <cmath>
 
-#include "cutfold/cutfold.hpp"
+#include "cutfold/stages.hpp"
 
 #ifndef CUTFOLD_VERSION
 #define CUTFOLD_VERSION "unknown"

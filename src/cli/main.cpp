@@ -18,7 +18,7 @@
 
 #include "batch.hpp"
 #include "cutfold/certify/uv_map.hpp"
-#include "cutfold/cutfold.hpp"
+#include "cutfold/stages.hpp"
 #include "cutfold/io/output_set.hpp"
 #include "cutfold/io/read_uv_map.hpp"
 #include "cutfold/error.hpp"

@@ -9,7 +9,7 @@
 #include <map>
 #include <memory>
 
-#include "cutfold/cutfold.hpp"
+#include "cutfold/stages.hpp"
 #include "cutfold/mesh/soup.hpp"
 
 namespace py = pybind11;
@@ -80,34 +80,11 @@ std::string path_arg(const py::object& p, const char* what) {
 
 py::object json_loads(const std::string& text) { return py::module_::import("json").attr("loads")(text); }
 
-// "a, b or c": a name table's names, for messages.
-std::string choices(const std::vector<std::string>& names) {
-  std::string out;
-  for (std::size_t k = 0; k < names.size(); ++k)
-    out += (k == 0 ? "" : k + 1 == names.size() ? " or " : ", ") + ("'" + names[k] + "'");
-  return out;
-}
-
+// The option names, read by the library (std::invalid_argument, which
+// pybind11 raises as ValueError, for a name it does not know).
 UnfoldOptions options(const std::string& drawing, const std::string& boundary, const std::string& cut,
                       const std::string& weights) {
-  UnfoldOptions o;
-  const auto d = parse_drawing_method(drawing);
-  if (!d) throw py::value_error("drawing must be one of " + choices(drawing_method_names()));
-  o.draw.method = *d;
-  const auto b = parse_name(boundary_shape_names(), boundary);
-  if (!b) throw py::value_error("boundary must be " + choices(names_of(boundary_shape_names())));
-  o.boundary = *b;
-  const auto c = parse_name(cut_method_names(), cut);
-  if (!c) throw py::value_error("cut must be " + choices(names_of(cut_method_names())));
-  o.cut.method = *c;
-  if (!weights.empty()) {
-    const auto w = parse_name(tutte_weights_names(), weights);
-    if (!w) throw py::value_error("weights must be one of " + choices(names_of(tutte_weights_names())));
-    o.draw.weights = *w;
-  } else if (o.draw.method == DrawingMethod::Tutte) {
-    o.draw.weights = TutteWeights::Uniform;  // as the command: the paper's weights
-  }
-  return o;
+  return unfold_options(MapOptions{drawing, boundary, cut, weights});
 }
 
 // What texture() returns: the map as arrays and its certificate.
@@ -121,30 +98,25 @@ struct PyMap {
 };
 
 
-// A certified map as arrays (copied out of the result), with its
+// A certified map as arrays (moved out of cutfold.hpp's Map), with its
 // certificate's text as a dict.
-PyMap py_map(const ConnectedMesh& mesh, const UnfoldResult& r, const std::string& cert) {
-  const auto& d = r.disc.data();
+PyMap py_map(Map&& m) {
   PyMap out;
-  std::vector<std::int64_t> input_face;
-  for (std::uint32_t f : input_faces(mesh, r)) input_face.push_back(f);
-  out.input_face = owned(std::move(input_face));
-  out.on_input_mesh = d.points.size() == d.mesh_vertices;
-  std::vector<std::array<std::int64_t, 3>> fuv;
-  for (const auto& t : d.triangles) fuv.push_back({t[0], t[1], t[2]});
-  std::vector<std::int64_t> vertex_of_uv, point_of_uv;
-  for (std::uint32_t s : d.surface_vertex) {
-    point_of_uv.push_back(s);
-    vertex_of_uv.push_back(d.input_vertex[s]);
-  }
-  out.exact_side = !r.drawing.exact_uv.empty();
-  out.uv = owned(std::vector<std::array<double, 2>>(r.drawing.uv));
-  out.points = owned(std::vector<std::array<double, 3>>(d.points));
-  out.fuv = owned(std::move(fuv));
-  out.vertex_of_uv = owned(std::move(vertex_of_uv));
-  out.point_of_uv = owned(std::move(point_of_uv));
-  out.certificate = json_loads(cert);
+  out.input_face = owned(std::move(m.input_face));
+  out.on_input_mesh = m.on_input_mesh;
+  out.exact_side = m.needs_exact_side_file;
+  out.uv = owned(std::move(m.uv));
+  out.points = owned(std::move(m.points));
+  out.fuv = owned(std::move(m.fuv));
+  out.vertex_of_uv = owned(std::move(m.vertex_of_uv));
+  out.point_of_uv = owned(std::move(m.point_of_uv));
+  out.certificate = json_loads(m.certificate_json);
+  for (const auto& [kind, path] : m.files) out.files[kind.c_str()] = path;
   return out;
+}
+
+PyMap py_map(const ConnectedMesh& mesh, const UnfoldResult& r, const std::string& cert) {
+  return py_map(map_of(mesh, r, cert));
 }
 
 // What patch() returns: the net, the surface over it and the report.
@@ -214,7 +186,7 @@ void def_load(py::module_& m) {
         MeshArrays a;
         {
           py::gil_scoped_release nogil;
-          a = mesh_arrays(build_surface(read_polygon_soup(path)));
+          a = load_mesh(path);
         }
         return py::make_tuple(owned(std::move(a.V)), owned(std::move(a.F)));
       },
@@ -249,22 +221,15 @@ void def_texture(py::module_& m) {
       "texture",
       [](const py::object& V, const py::object& F, const std::string& drawing, const std::string& boundary,
          const std::string& cut, const std::string& weights) {
-        auto v = rows<double, 3>(V, "V", 'f');
-        auto f = rows<std::int64_t, 3>(F, "F", 'i');
-        const UnfoldOptions o = options(drawing, boundary, cut, weights);
-        std::unique_ptr<ConnectedMesh> mesh;
-        std::unique_ptr<UnfoldResult> r;
-        std::string cert;
+        const MeshArrays mesh{rows<double, 3>(V, "V", 'f'), rows<std::int64_t, 3>(F, "F", 'i')};
+        const MapOptions o{drawing, boundary, cut, weights};
+        unfold_options(o);  // bad names raise ValueError before any work
+        Map m;
         {
           py::gil_scoped_release nogil;
-          mesh = std::make_unique<ConnectedMesh>(mesh_from_arrays(v, f, "arrays"));
-          r = std::make_unique<UnfoldResult>(unfold(*mesh, o));
-          if (!r->certificate.bijective) throw NotCertified("texture: the map is not a certified bijection; none is returned");
-          TextureOptions to;
-          to.unfold = o;
-          cert = certificate_text(*mesh, *r, to);
+          m = map_to_square(mesh, o);
         }
-        return py_map(*mesh, *r, cert);
+        return py_map(std::move(m));
       },
       py::arg("V"), py::arg("F"), py::arg("drawing") = "optimized", py::arg("boundary") = "square",
       py::arg("cut") = "short-loops", py::arg("weights") = "",
@@ -275,33 +240,16 @@ void def_texture(py::module_& m) {
       [](const py::object& V, const py::object& F, const py::object& out_dir, const std::string& name,
          const std::string& drawing, const std::string& boundary, const std::string& cut, const std::string& weights,
          const py::object& image, int picture_size) {
-        auto v = rows<double, 3>(V, "V", 'f');
-        auto f = rows<std::int64_t, 3>(F, "F", 'i');
+        const MeshArrays mesh{rows<double, 3>(V, "V", 'f'), rows<std::int64_t, 3>(F, "F", 'i')};
         const std::string dir = path_arg(out_dir, "out_dir");
-        if (name.empty() || name.find('/') != std::string::npos || name.find('\0') != std::string::npos ||
-            name == "." || name == "..")
-          throw py::value_error("name must be a file name stem (no '/', not empty)");
-        if (picture_size < 64 || picture_size > 4096) throw py::value_error("picture_size must be in 64 .. 4096");
-        TextureOptions to;
-        to.unfold = options(drawing, boundary, cut, weights);
-        if (!image.is_none()) to.image_path = path_arg(image, "image");
-        to.picture_size = picture_size;
-        std::unique_ptr<ConnectedMesh> mesh;
-        std::unique_ptr<TextureResult> run;
+        TextureFiles files{MapOptions{drawing, boundary, cut, weights}, name,
+                           image.is_none() ? std::string() : path_arg(image, "image"), picture_size};
+        Map m;
         {
           py::gil_scoped_release nogil;
-          mesh = std::make_unique<ConnectedMesh>(mesh_from_arrays(v, f, name));
-          run = std::make_unique<TextureResult>(texture(*mesh, name, dir, to));
+          m = write_texture(mesh, dir, files);
         }
-        PyMap out = py_map(*mesh, run->result, run->certificate_json);
-        const std::pair<const char*, const std::string*> written[] = {
-            {"obj", &run->obj_path},          {"mtl", &run->mtl_path},         {"texture", &run->texture_path},
-            {"certificate", &run->certificate_path}, {"picture", &run->picture_path},
-            {"drawing_picture", &run->drawing_picture_path}, {"glb", &run->glb_path},
-            {"exact_uv", &run->exact_uv_path}, {"faces", &run->faces_path}};
-        for (const auto& [kind, path] : written)
-          if (!path->empty()) out.files[kind] = *path;
-        return out;
+        return py_map(std::move(m));
       },
       py::arg("V"), py::arg("F"), py::arg("out_dir"), py::arg("name") = "mesh", py::arg("drawing") = "optimized",
       py::arg("boundary") = "square", py::arg("cut") = "short-loops", py::arg("weights") = "",

@@ -6,7 +6,7 @@
 #include <limits>
 
 #include "disc_map.hpp"
-#include "cutfold/cutfold.hpp"
+#include "cutfold/stages.hpp"
 
 using namespace cutfold;
 

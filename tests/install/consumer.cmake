@@ -1,7 +1,7 @@
 # Installs the build tree into a fresh prefix, moves it, configures and builds
 # examples/consumer (a project of its own) against it with
 # find_package(cutfold 0.2 REQUIRED), runs it, and checks what it prints.
-#   cmake -DBUILD=... -DSRC=... -DOUT=... -DFLAGS=... -P consumer.cmake
+#   cmake -DBUILD=... -DSRC=... -DOUT=... -DFLAGS=... -DCXX=... -DDATA=... -P consumer.cmake
 file(REMOVE_RECURSE "${OUT}")
 function(run)
   execute_process(COMMAND ${ARGN} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
@@ -54,6 +54,44 @@ run("${OUT}/build/consumer")
 message(STATUS "${last_output}")
 if(NOT last_output MATCHES "cutfold 0\\.2\\.[0-9]+: bijective 1" OR NOT last_output MATCHES "certify: injective 1, flipped: injective 0")
   message(FATAL_ERROR "unexpected output: ${last_output}")
+endif()
+run("${OUT}/build/consumer_stages")
+message(STATUS "${last_output}")
+if(NOT last_output MATCHES "stages: bijective 1" OR NOT last_output MATCHES "certify: injective 1, flipped: injective 0")
+  message(FATAL_ERROR "unexpected output: ${last_output}")
+endif()
+run("${OUT}/build/consumer_readme" WORKING_DIRECTORY "${DATA}")
+message(STATUS "${last_output}")
+if(NOT last_output MATCHES "^bijective 1 \\(")
+  message(FATAL_ERROR "unexpected output: ${last_output}")
+endif()
+# What the docs show is what was built: README.md's C++ block is readme.cpp,
+# docs/library.md's first is main.cpp.
+foreach(pair "README.md=readme.cpp" "docs/library.md=main.cpp")
+  string(REPLACE "=" ";" pair "${pair}")
+  list(GET pair 0 doc)
+  list(GET pair 1 source)
+  file(READ "${SRC}/${doc}" text)
+  string(FIND "${text}" "```cpp\n" start)
+  if(start EQUAL -1)
+    message(FATAL_ERROR "${doc} has no C++ block")
+  endif()
+  math(EXPR start "${start} + 7")
+  string(SUBSTRING "${text}" ${start} -1 text)
+  string(FIND "${text}" "```" end)
+  string(SUBSTRING "${text}" 0 ${end} block)
+  file(READ "${SRC}/examples/consumer/${source}" expected)
+  if(NOT block STREQUAL expected)
+    message(FATAL_ERROR "${doc}'s C++ block is not examples/consumer/${source} as it stands")
+  endif()
+endforeach()
+# cutfold.hpp keeps CGAL (and Eigen, Boost) out of the consumer: its
+# translation unit, preprocessed against the installed headers, opens none.
+run(${CXX} -std=c++20 -E -I "${OUT}/moved/include" "${SRC}/examples/consumer/main.cpp")
+string(REGEX MATCHALL "# [0-9]+ \"[^\"]*/(CGAL|Eigen|boost)/[^\"]*\"" heavy "${last_output}")
+if(heavy)
+  list(GET heavy 0 first)
+  message(FATAL_ERROR "the consumer of cutfold.hpp includes ${first}")
 endif()
 # A version the package does not satisfy is refused.
 file(WRITE "${OUT}/newer/CMakeLists.txt" "cmake_minimum_required(VERSION 3.20)\nproject(p LANGUAGES CXX)\nfind_package(cutfold 0.3 REQUIRED)\n")
