@@ -83,6 +83,7 @@ add_test(NAME Install.ConsumerProjectFindsLinksAndRuns
                  -DOUT=${CMAKE_BINARY_DIR}/consumer-test "-DFLAGS=${CMAKE_CXX_FLAGS}"
                  -DCXX=${CMAKE_CXX_COMPILER} -DDATA=${CUTFOLD_DATA_DIR}
                  -P ${CMAKE_SOURCE_DIR}/tests/install/consumer.cmake)
+set_tests_properties(Install.ConsumerProjectFindsLinksAndRuns PROPERTIES RESOURCE_LOCK cutfold_build_tree)
 
 # The Python module installed by pip into a fresh venv and by cmake --install,
 # each imported from a folder of its own.
@@ -91,7 +92,10 @@ if(CUTFOLD_BUILD_PYTHON)
     add_test(NAME Install.PythonBy_${_how}
              COMMAND ${Python_EXECUTABLE} ${CMAKE_SOURCE_DIR}/tests/install/python_package.py ${_how}
                      ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR})
-    set_tests_properties(Install.PythonBy_${_how} PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 900)
+    # pip's backend runs the set-up script, which reconfigures this build
+    # tree: never beside another test that installs from it.
+    set_tests_properties(Install.PythonBy_${_how} PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 900
+                         RESOURCE_LOCK cutfold_build_tree)
   endforeach()
 endif()
 

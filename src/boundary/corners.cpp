@@ -3,6 +3,7 @@
 #include "cutfold/boundary/corners.hpp"
 
 #include "cutfold/boundary/place_boundary.hpp"
+#include "cutfold/error.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -132,7 +133,79 @@ std::optional<std::array<std::size_t, 4>> corners_avoiding_chords(const Disc& di
     if (!moved) break;
   }
   if (bad == 0) return c;
-  return std::nullopt;
+  // The fewest corners that do it, when four or fewer, padded to four.
+  const CornersNeeded need = corners_needed(n, chords);
+  if (need.count > 4 || need.corners.size() != need.count) return std::nullopt;
+  std::vector<std::size_t> chosen = need.corners;
+  while (chosen.size() < 4) {
+    // Half-way (in positions) along the longest gap between chosen corners.
+    std::size_t best_gap = 0, at = 0;
+    for (std::size_t k = 0; k < chosen.size(); ++k) {
+      const std::size_t a = chosen[k], b = k + 1 < chosen.size() ? chosen[k + 1] : chosen[0] + n;
+      if (b - a > best_gap) best_gap = b - a, at = (a + (b - a) / 2) % n;
+    }
+    if (best_gap < 2 && !chosen.empty()) return std::nullopt;  // fewer than four positions: cannot happen for n >= 4
+    chosen.push_back(at);
+    std::sort(chosen.begin(), chosen.end());
+  }
+  std::array<std::size_t, 4> out{};
+  if (!distinct_sorted({chosen[0], chosen[1], chosen[2], chosen[3]}, out) || violated(out, chords) != 0)
+    throw InternalError("corners_avoiding_chords: the fewest corners do not separate every chord");
+  return out;
+}
+
+CornersNeeded corners_needed(std::size_t n, const std::vector<std::array<std::size_t, 2>>& chords) {
+  CornersNeeded out;
+  if (chords.empty()) return out;
+  // Both open arcs of each chord (i, j): positions i+1 .. j-1, and j+1 ..
+  // i-1 round the loop; as (first position, length).
+  struct Arc {
+    std::size_t first, length;
+  };
+  std::vector<Arc> arcs;
+  arcs.reserve(2 * chords.size());
+  for (const auto& [i, j] : chords) {
+    if (!(i < j && j < n) || j - i < 2 || n - (j - i) < 2)
+      throw InternalError("corners_needed: a chord whose arc holds no position");
+    arcs.push_back({i + 1, j - i - 1});
+    arcs.push_back({(j + 1) % n, n - (j - i) - 1});
+    out.ears += (j - i - 1 == 1) || (n - (j - i) - 1 == 1);
+  }
+  const Arc shortest = *std::min_element(arcs.begin(), arcs.end(),
+                                         [](const Arc& a, const Arc& b) { return a.length < b.length; });
+  const double work = static_cast<double>(shortest.length) * static_cast<double>(arcs.size());
+  const std::size_t stride = work > 5e7 ? static_cast<std::size_t>(std::ceil(work / 5e7)) : 1;
+  out.exact = stride == 1;
+  out.count = SIZE_MAX;
+  std::vector<std::pair<std::size_t, std::size_t>> line;  // (last, first), positions relative to p
+  for (std::size_t q = 0; q < shortest.length; q += stride) {
+    const std::size_t p = (shortest.first + q) % n;
+    line.clear();
+    for (const Arc& a : arcs) {
+      const std::size_t first = (a.first + n - p) % n;
+      if (first == 0 || first + a.length > n) continue;  // holds p
+      line.push_back({first + a.length - 1, first});
+    }
+    std::sort(line.begin(), line.end());
+    // Greedy on the line: each interval not yet holding a corner gets one
+    // at its right end (the ends of the chosen rise, so all are distinct).
+    std::vector<std::size_t> chosen{p};
+    bool placed = false;
+    std::size_t last = 0;
+    for (const auto& [end, first] : line) {
+      if (placed && first <= last) continue;
+      last = end;
+      placed = true;
+      chosen.push_back((p + end) % n);
+      if (chosen.size() >= out.count) break;  // no better than the best so far
+    }
+    if (chosen.size() < out.count) {
+      out.count = chosen.size();
+      out.corners = std::move(chosen);
+    }
+  }
+  std::sort(out.corners.begin(), out.corners.end());
+  return out;
 }
 
 }  // namespace cutfold

@@ -31,8 +31,12 @@ PlacedDisc place_disc(const ConnectedMesh& mesh, const CutGraph& cut, BoundarySh
       BoundaryPlacement placement = place_boundary(opened, shape, &*corners);
       return PlacedDisc{std::move(opened), 0, std::move(placement), chords.size(), "", open_ms, split_ms, ms_since(t)};
     }
-    note = "no four corners put the two ends of each of the " + std::to_string(chords.size()) +
-           " chords on different sides of the square (more than four ears, or chords that cross the quarters)";
+    const CornersNeeded need = corners_needed(opened.boundary().size(), chords);
+    note = "the " + std::to_string(chords.size()) + " chords need " + (need.exact ? "" : "about ") +
+           std::to_string(need.count) + " corners of the square to keep each off a side, not four (" +
+           std::to_string(need.ears) +
+           " of them cut off one triangle, an ear, whose apex must be a corner: where two cut paths meet across "
+           "one triangle, or at the surface's own boundary)";
   } else if (!chords.empty()) {
     note = placer                           ? "the boundary is placed by the caller (consistent cuts)"
            : shape != BoundaryShape::Square ? "the circle has no corners to choose"

@@ -2,7 +2,10 @@
 
 #include <gmpxx.h>
 
+#include <algorithm>
+#include <bit>
 #include <cmath>
+#include <random>
 #include <map>
 #include <numbers>
 #include <set>
@@ -196,4 +199,122 @@ TEST(CornersForChords, FiveEarsNeedFiveCornersSoNoneAreGiven) {
   const auto chords = boundary_chords(disc);
   ASSERT_EQ(chords.size(), 5u);
   EXPECT_FALSE(corners_avoiding_chords(disc, chords).has_value());
+}
+
+namespace {
+
+// A convex polygon of n vertices (on the unit circle, counter-clockwise)
+// triangulated at random: every diagonal is a chord.
+Disc triangulated_polygon(std::size_t n, std::mt19937& rng) {
+  DiscData d;
+  const double pi = std::numbers::pi;
+  for (std::size_t k = 0; k < n; ++k) {
+    d.points.push_back({std::cos(2 * pi * double(k) / double(n)), std::sin(2 * pi * double(k) / double(n)), 0});
+    d.boundary.push_back(static_cast<std::uint32_t>(k));
+    d.surface_vertex.push_back(static_cast<std::uint32_t>(k));
+    d.input_vertex.push_back(static_cast<std::uint32_t>(k));
+  }
+  std::vector<std::array<std::uint32_t, 2>> todo{{0, static_cast<std::uint32_t>(n - 1)}};
+  while (!todo.empty()) {
+    const auto [i, j] = todo.back();
+    todo.pop_back();
+    if (j - i < 2) continue;
+    const std::uint32_t k = i + 1 + static_cast<std::uint32_t>(rng() % (j - i - 1));
+    d.triangles.push_back({i, k, j});
+    todo.push_back({i, k});
+    todo.push_back({k, j});
+  }
+  d.mesh_vertices = static_cast<std::uint32_t>(n);
+  return Disc::make(d, "polygon");
+}
+
+// Whether both open arcs of every chord hold one of `corners` (positions).
+bool pierces(const std::vector<std::size_t>& corners, const std::vector<std::array<std::size_t, 2>>& chords) {
+  for (const auto& [i, j] : chords) {
+    bool inside = false, outside = false;
+    for (std::size_t c : corners) (c > i && c < j ? inside : outside) |= c != i && c != j;
+    if (!inside || !outside) return false;
+  }
+  return true;
+}
+
+}  // namespace
+
+TEST(CornersForChords, TheFewestCornersAreTheFewestAndFourAreFoundExactlyWhenTheyExist) {
+  // Independent: every subset of positions, smallest first.
+  std::mt19937 rng(7);
+  std::size_t feasible = 0, infeasible = 0;
+  for (std::size_t n = 5; n <= 14; ++n)
+    for (int trial = 0; trial < 60; ++trial) {
+      SCOPED_TRACE("n " + std::to_string(n) + " trial " + std::to_string(trial));
+      const Disc disc = triangulated_polygon(n, rng);
+      auto chords = boundary_chords(disc);
+      ASSERT_EQ(chords.size(), n - 3);  // every diagonal of the triangulation
+      // Keep a random subset, so that not every case is a full triangulation.
+      if (trial % 2 == 1)
+        chords.erase(std::remove_if(chords.begin(), chords.end(), [&](const auto&) { return rng() % 3 == 0; }),
+                     chords.end());
+      std::size_t fewest = n;
+      for (std::uint32_t mask = 0; mask < (1u << n); ++mask) {
+        const auto bits = static_cast<std::size_t>(std::popcount(mask));
+        if (bits >= fewest) continue;
+        std::vector<std::size_t> set;
+        for (std::size_t k = 0; k < n; ++k)
+          if (mask >> k & 1u) set.push_back(k);
+        if (pierces(set, chords)) fewest = bits;
+      }
+      const CornersNeeded need = corners_needed(n, chords);
+      EXPECT_TRUE(need.exact);
+      EXPECT_EQ(need.count, chords.empty() ? 0 : fewest);
+      EXPECT_EQ(need.corners.size(), need.count);
+      EXPECT_TRUE(pierces(need.corners, chords));
+      const auto corners = corners_avoiding_chords(disc, chords);
+      if (chords.empty()) continue;
+      EXPECT_EQ(corners.has_value(), fewest <= 4) << "fewest " << fewest;
+      if (corners) {
+        EXPECT_TRUE(pierces({corners->begin(), corners->end()}, chords));
+        ++feasible;
+      } else {
+        ++infeasible;
+      }
+    }
+  EXPECT_GT(feasible, 100u);
+  EXPECT_GT(infeasible, 20u);
+}
+
+TEST(CornersForChords, ThreeEarsBunchedOnALongBoundaryGetTheirCorners) {
+  // A convex 40-gon round a hub 40: ears (0, 1, 2), (2, 3, 4), (4, 5, 6)
+  // on the triangles (0, 2, 4), (0, 4, 6), and the rest a fan round the hub
+  // over 6 .. 39, 0. Corners must sit at 1, 3 and 5 (a quarter of the
+  // loop's length apart is far from that), the fourth in 7 .. 39.
+  const std::size_t n = 40;
+  DiscData d;
+  const double pi = std::numbers::pi;
+  for (std::size_t k = 0; k < n; ++k) {
+    d.points.push_back({std::cos(2 * pi * double(k) / double(n)), std::sin(2 * pi * double(k) / double(n)), 0});
+    d.boundary.push_back(static_cast<std::uint32_t>(k));
+  }
+  d.points.push_back({0.3, -0.3, 0});  // the hub
+  for (std::uint32_t v = 0; v <= n; ++v) {
+    d.surface_vertex.push_back(v);
+    d.input_vertex.push_back(v);
+  }
+  for (std::uint32_t e = 0; e < 3; ++e) d.triangles.push_back({2 * e, 2 * e + 1, 2 * e + 2});
+  d.triangles.push_back({0, 2, 4});
+  d.triangles.push_back({0, 4, 6});
+  const std::uint32_t hub = static_cast<std::uint32_t>(n);
+  for (std::uint32_t k = 6; k + 1 < n; ++k) d.triangles.push_back({hub, k, k + 1});
+  d.triangles.push_back({hub, static_cast<std::uint32_t>(n - 1), 0});
+  d.triangles.push_back({hub, 0, 6});
+  d.mesh_vertices = static_cast<std::uint32_t>(n + 1);
+  const Disc disc = Disc::make(d, "bunched ears");
+  const auto chords = boundary_chords(disc);
+  ASSERT_EQ(chords.size(), 5u);
+  EXPECT_EQ(corners_needed(n, chords).count, 4u);
+  const auto corners = corners_avoiding_chords(disc, chords);
+  ASSERT_TRUE(corners.has_value());
+  EXPECT_EQ((*corners)[0], 1u);
+  EXPECT_EQ((*corners)[1], 3u);
+  EXPECT_EQ((*corners)[2], 5u);
+  EXPECT_GE((*corners)[3], 7u);
 }
