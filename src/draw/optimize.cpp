@@ -479,6 +479,9 @@ OptimizerRun::Next OptimizerRun::slim_stopping_rules(double gain, double excess,
     if (best_ - E_ > o_.tolerance * std::max(best_ - isometric_, 1e-12)) {
       best_ = E_;
       stale_ = 0;
+    } else if (o_.degenerate_energy > 0 && best_ > o_.degenerate_energy) {
+      // A degenerate start whose energy climbs again: the caller polishes it.
+      if (++stale_ >= o_.patience) return Next::Stop;
     } else if (++stale_ >= 4 * o_.patience) {
       next_phase();
     }

@@ -33,6 +33,16 @@ struct OptimizeOptions {
   // that bound (well-conditioned systems from starts with tiny faces).
   // K = progressive_bound; 0 or 1: plain SLIM against the surface.
   double progressive_bound = 8;
+  // A progressive phase ends when its best energy has not improved for
+  // 4 x patience iterations. While that best is still above
+  // degenerate_energy (faces far below their share: a degenerate start),
+  // the whole run stops after `patience` such iterations: from such starts
+  // the energy climbs after its first gains and does not come back
+  // (eight.off subdivided 3 times: 1.1e8 down to 6.4e6 in 6 iterations,
+  // then 20 more up to 3e9, and two more cycles), and draw_disc then
+  // polishes the start instead (DrawOptions::retry_energy). The lowest
+  // certified iterate is returned, as always. 0: no such rule.
+  double degenerate_energy = 1e6;
   // Then projected Newton: once a SLIM iteration lowers the energy by less
   // than newton_switch of its excess over 4 while the energy is below
   // newton_below, the rest are Newton steps on the surface's energy with
