@@ -14,7 +14,9 @@ doubles and float32 certify. Writes benchmarks/results/texture_scaling.csv,
 docs/texture_scaling.md and docs/images/texture-scaling.svg (time against
 faces, both methods, log-log).
 
-    python3 benchmarks/texture_scaling.py [--build build] [--max-faces 1500000] [--timeout 1800]
+    /usr/bin/python3 benchmarks/texture_scaling.py [--build build] [--max-faces 1500000] [--timeout 1800]
+
+(Debian's python3: NumPy subdivides, the build's module reads the meshes.)
 """
 import argparse, csv, json, os, subprocess, sys, tempfile, time
 
