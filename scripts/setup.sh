@@ -12,7 +12,11 @@ packages=(build-essential cmake ccache libcgal-dev libcgal-demo libgmp-dev
           libmpfr-dev libsuitesparse-dev libboost-dev libboost-graph-dev libeigen3-dev libpng-dev
           libgtest-dev googletest libbenchmark-dev libcli11-dev
           nlohmann-json3-dev python3 python3-dev python3-numpy python3-pytest python3-pybind11 pybind11-dev
-          libtinyobjloader-dev)
+          libtinyobjloader-dev
+          # OpenBLAS (threaded): the BLAS under CHOLMOD's supernodal factorizations
+          # of large surfaces, which Debian's alternatives then pick over the
+          # reference BLAS (docs/decisions.md, "BLAS")
+          libopenblas0-pthread)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" \

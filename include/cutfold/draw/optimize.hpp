@@ -80,7 +80,7 @@ struct OptimizeOptions {
   // From this many unknowns on, each step's sparse Cholesky factorization
   // is CHOLMOD's supernodal one (dense blocks through whatever BLAS the
   // system has), below it the simplicial one; see docs/decisions.md.
-  std::uint32_t supernodal_unknowns = 200000;
+  std::uint32_t supernodal_unknowns = 400000;
   // 2: each simplicial factorization after the first computes two disjoint
   // subtrees of the elimination tree on two threads, then the rows above
   // them (the same factor bit for bit; docs/decisions.md); 1: one thread.

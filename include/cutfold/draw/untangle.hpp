@@ -23,7 +23,7 @@ struct UntangleOptions {
   // from 1e-3 to 1e-6 took 35 of its 80 steps) and the optimizer that
   // follows moves the vertices again anyway.
   double tolerance = 1e-3;
-  std::uint32_t supernodal_unknowns = 200000;  // as OptimizeOptions::supernodal_unknowns
+  std::uint32_t supernodal_unknowns = 400000;  // as OptimizeOptions::supernodal_unknowns
   int threads = 2;  // as OptimizeOptions::threads
   int patience = 10;    // stop after this many rounds in a row without fewer non-positive triangles
   // Rounds to go on after the first accepted drawing, each result judged

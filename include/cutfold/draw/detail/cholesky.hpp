@@ -20,7 +20,14 @@ namespace cutfold::detail {
 // 74 s; supernodal 70 s with Debian's reference BLAS, 33 s with OpenBLAS
 // (libopenblas0-serial), 27 s with its two-thread build. On armadillo.off
 // (52k unknowns) supernodal is 1.6x slower even with OpenBLAS (its
-// supernodes are small), hence simplicial below.
+// supernodes are small), hence simplicial below. Since the two-thread
+// split below, simplicial also beats supernodal on Debian's threaded
+// OpenBLAS (libopenblas0-pthread, which the set-up script installs) up to
+// 356k faces: 3.95 s against 5.28 s of factorization on bunny00.off
+// subdivided once (301k faces), 9.2 s against 16.8 s on elephant.off
+// subdivided three times (356k); at 1.2M faces (bunny00.off twice)
+// supernodal wins, 16.7 s against 25.7 s. Hence the switch at 400k
+// unknowns (docs/decisions.md, "BLAS").
 //
 // Two threads (set_threads(2)), simplicial: CHOLMOD computes L one row at
 // a time (cholmod_rowfac), and row k reads only the columns of its
