@@ -2,6 +2,7 @@
 
 #include <chrono>
 #include <future>
+#include <optional>
 #include <memory>
 
 #include "cutfold/error.hpp"
@@ -248,10 +249,31 @@ void DrawingRun::climb_ladder(TutteSolver& solver) {
 // starvation rounds after it.
 void DrawingRun::optimize(OptimizeOptions oo, std::future<OptimizerSystem>& system) {
   const auto t = clock::now();
-  r.optimization =
-      optimize_drawing(disc, placement, r.drawing, oo, system.get(), accept(), prefixed(progress, "drawing: optimizer "));
-  r.optimized = true;
   std::string from = std::string(r.untangling.untangled ? "untangled " : "") + "tutte/" + weights_name(r.weights);
+  // A start far above its faces' shares: polished before the first run.
+  std::optional<Drawing> polished_start;
+  if (options.untangle && !r.untangle_ran && options.polish_first_energy > 0 &&
+      disc.triangles().size() >= options.polish_first_faces) {
+    const double e = symmetric_dirichlet_energy(disc, placement, r.drawing);
+    if (e > options.polish_first_energy) {
+      say("drawing: the Tutte start has energy " + std::to_string(e) + "; polishing it with the untangler's energy");
+      UntangleOptions uo = untangler();
+      uo.polish_rounds = options.retry_polish_rounds;
+      UntangleResult polished = untangle(r.drawing, uo, "polishing");
+      r.polished_first = true;
+      r.untangle_ran = true;
+      if (polished.untangled) {
+        polished_start = std::move(polished.drawing);
+        r.retry_kept = true;
+        from = "polished " + from;
+      }
+      polished.drawing = Drawing{};
+      r.untangling = std::move(polished);
+    }
+  }
+  r.optimization = optimize_drawing(disc, placement, polished_start ? *polished_start : r.drawing, oo, system.get(),
+                                    accept(), prefixed(progress, "drawing: optimizer "));
+  r.optimized = true;
   if (options.untangle && !r.untangle_ran && r.optimization.energy > options.retry_energy &&
       r.optimization.start_energy > options.retry_start_energy)
     retry_after_stall(oo, from);

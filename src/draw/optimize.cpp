@@ -760,4 +760,20 @@ FaceEnergy symmetric_dirichlet(const std::array<double, 4>& j) {
   return out;
 }
 
+double symmetric_dirichlet_energy(const Disc& disc, const BoundaryPlacement& placement, const Drawing& drawing) {
+  const detail::RestShapes rest = detail::rest_shapes(disc, placement);
+  if (!rest.valid) return std::numeric_limits<double>::infinity();
+  const std::vector<double> y = detail::interleaved(drawing);
+  const auto& triangles = disc.data().triangles;
+  double e = 0;
+  for (std::size_t t = 0; t < triangles.size(); ++t) {
+    const detail::Mat2 J = detail::mul(detail::uv_edges(triangles[t], y), rest.inverse[t]);
+    const double det = J.det();
+    if (!(det > 0)) return std::numeric_limits<double>::infinity();
+    const double f = J.frob2();
+    e += rest.area[t] * (f + f / (det * det));
+  }
+  return e / rest.target;
+}
+
 }  // namespace cutfold

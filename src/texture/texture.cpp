@@ -183,8 +183,9 @@ nlohmann::json untangling_json(const UnfoldResult& r) {
   const UntangleResult& u = r.drawn.untangling;
   return {{"energy", "regularized barrier (Garanzha et al. 2021)"},
           {"start_nonpositive_faces", u.start_nonpositive},
-          {"purpose", r.drawn.retried ? "polish: the optimizer stalled on the Tutte start"
-                                : "untangle: no Tutte solve certified in doubles"},
+          {"purpose", r.drawn.polished_first ? "polish: the Tutte start of a large disc was far above its faces' shares"
+                      : r.drawn.retried      ? "polish: the optimizer stalled on the Tutte start"
+                                             : "untangle: no Tutte solve certified in doubles"},
           {"untangled", u.untangled},
           {"polished_rounds", u.polished},
           {"polished_map_kept", r.drawn.retry_kept},

@@ -107,6 +107,19 @@ struct DrawOptions {
   double retry_energy = 50;
   double retry_start_energy = 1e6;
   int retry_polish_rounds = 10;
+  // Optimized, on a disc of at least polish_first_faces faces: a Tutte
+  // start above polish_first_energy (symmetric Dirichlet per unit area;
+  // SLIM's ground, above Newton's OptimizeOptions::newton_below) is
+  // polished, as the retry does, before the optimizer's first run, which
+  // then starts from the polished drawing: the polish's Newton steps on
+  // the untangler's energy replace SLIM's progressive iterations. On
+  // eight.off subdivided 4 times (162k faces, start 1.9e4) the map took
+  // 12.2 s instead of 24.3 s, L2 1.537 against 1.533. Small discs keep
+  // SLIM from such starts: their iterations cost milliseconds, and over
+  // CGAL's data set polishing first was up to 5% worse in L2
+  // (degtri_sliding.off 1.126 against 1.070). 0: never.
+  double polish_first_energy = 1000;
+  std::size_t polish_first_faces = 100000;
   RelaxOptions relax;        // Relax: the stopping rule (the judge accepts its checkpoints)
   RelaxStart relax_start = RelaxStart::Chiba;
   // 2: Optimized prepares the optimizer's system (prepare_optimizer) on a
@@ -125,7 +138,8 @@ struct DrawResult {
   UntangleResult untangling;       // Optimized: when untangle_ran (its drawing moved to `drawing` when untangled)
   bool untangle_ran = false;
   bool retried = false;            // Optimized: the retry through the untangler ran (see DrawOptions::retry_energy)
-  bool retry_kept = false;         // ... and its map was kept
+  bool retry_kept = false;         // ... and its map was kept (or the polished start was used)
+  bool polished_first = false;     // Optimized: the start was polished before the first run (DrawOptions::polish_first_energy)
   LatticeStats lattice;            // Fpp, Schnyder, WeightedSchnyder: the grid
   RelaxStats relaxation;           // Relax: sweeps, checkpoints
   ChibaStats chiba;                // Chiba, and Relax from Chiba: depth, bits

@@ -227,6 +227,11 @@ OptimizeResult optimize_against_metric(const Disc& disc, const BoundaryPlacement
                                        const MetricOfDrawing& metric, const OptimizeOptions& options,
                                        const AcceptDrawing& accept, const Progress& progress = {});
 
+// The symmetric Dirichlet energy per unit area (4 = isometric) of a double
+// drawing, as optimize_drawing measures its iterates: infinite when a face
+// has no positive area. Cost: O(F).
+double symmetric_dirichlet_energy(const Disc& disc, const BoundaryPlacement& placement, const Drawing& drawing);
+
 // One face's symmetric Dirichlet energy f(J) = |J|^2 (1 + 1 / det(J)^2)
 // at a 2x2 Jacobian J = {a, b, c, d} (row-major, det J > 0), its gradient
 // in (a, b, c, d), and its Hessian made positive semidefinite, as the
