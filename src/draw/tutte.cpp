@@ -11,6 +11,7 @@
 #include <Eigen/Sparse>
 #include <Eigen/SparseCholesky>
 #include <Eigen/OrderingMethods>
+#include <Eigen/CholmodSupport>
 #include <Eigen/UmfPackSupport>
 #include <gmpxx.h>
 #include <algorithm>
@@ -77,6 +78,14 @@ struct TutteSolver::Impl {
   // in it, and Cholesky takes them as they are.
   bool carried = false;
   Eigen::SimplicialLLT<Eigen::SparseMatrix<double>, Eigen::Lower, Eigen::NaturalOrdering<int>> llt_carried;
+  // From kSupernodalUnknowns unknowns on, symmetric systems go to
+  // CHOLMOD's supernodal Cholesky (dense blocks through the BLAS): on
+  // bunny00.off subdivided twice (603k unknowns) 3.7 s against 6.4 s for
+  // the simplicial one with its ordering, on OpenBLAS; at 150k unknowns
+  // the simplicial one is as fast (0.67 s against 0.73 s). Its order is
+  // its own (none is carried to the next disc).
+  static constexpr std::uint32_t kSupernodalUnknowns = 300000;
+  std::unique_ptr<Eigen::CholmodSupernodalLLT<Eigen::SparseMatrix<double>, Eigen::Lower>> supernodal;
   Eigen::UmfPackLU<Eigen::SparseMatrix<double>> lu;
   bool lu_analysed = false;  // lu's symbolic analysis is of L's pattern (the same in every round)
   int stretch_iterations = 0;
@@ -97,6 +106,7 @@ struct TutteSolver::Impl {
 
   Eigen::MatrixXd solve(const Eigen::MatrixXd& b) {
     if (!symmetric) return lu.solve(b);
+    if (supernodal) return supernodal->solve(b);
     return carried ? Eigen::MatrixXd(llt_carried.solve(b)) : Eigen::MatrixXd(llt.solve(b));
   }
 
@@ -120,7 +130,11 @@ struct TutteSolver::Impl {
     L.resize(n, n);
     L.setFromTriplets(trip.begin(), trip.end());
     bool ok;
-    if (symmetric && carried) {
+    if (symmetric && n >= kSupernodalUnknowns) {
+      supernodal = std::make_unique<Eigen::CholmodSupernodalLLT<Eigen::SparseMatrix<double>, Eigen::Lower>>();
+      supernodal->compute(L);
+      ok = supernodal->info() == Eigen::Success;
+    } else if (symmetric && carried) {
       llt_carried.compute(L);
       ok = llt_carried.info() == Eigen::Success;
     } else if (symmetric) {
@@ -341,7 +355,7 @@ TutteSolver::TutteSolver(const Disc& disc, const BoundaryPlacement& placement, T
   else s.mean_value_rows(d);
   if (s.n == 0) return;
   s.assemble_and_factor();
-  if (order && symmetric_weights && !s.carried) s.record_order(d, *order);
+  if (order && symmetric_weights && !s.carried && !s.supernodal) s.record_order(d, *order);
   if (weights == TutteWeights::Stretch || weights == TutteWeights::StretchOnce)
     s.reweight_by_stretch(disc, weights == TutteWeights::Stretch ? 6 : 1, [this] { return solve_double(); });
 }
