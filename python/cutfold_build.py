@@ -95,10 +95,13 @@ def _metadata(project: dict) -> str:
     return "\n".join(lines) + "\n"
 
 
-def _write_wheel(wheel_directory: str, files: dict[str, bytes], executables: set[str]) -> str:
+def _dist(project: dict) -> str:
+    return f"{project['name']}-{project['version']}"
+
+
+def _write_wheel(wheel_directory: str, project: dict, files: dict[str, bytes], executables: set[str]) -> str:
     """Writes files (archive name -> contents) as a wheel; returns its name."""
-    project = _project()
-    dist = f"{project['name']}-{project['version']}"
+    dist = _dist(project)
     info = f"{dist}.dist-info"
     files = dict(files)
     files[f"{info}/METADATA"] = _metadata(project).encode()
@@ -133,15 +136,15 @@ def get_requires_for_build_editable(config_settings=None):
 def build_wheel(wheel_directory, config_settings=None, metadata_directory=None):
     """The module (with its type stubs) and the command `cutfold`."""
     module, command = _build()
-    dist = f"{_project()['name']}-{_project()['version']}"
-    script = f"{dist}.data/scripts/cutfold"
+    project = _project()
+    script = f"{_dist(project)}.data/scripts/cutfold"
     files = {module.name: module.read_bytes(), "cutfold.pyi": (ROOT / "python" / "cutfold.pyi").read_bytes(),
              script: command.read_bytes()}
-    return _write_wheel(wheel_directory, files, {script})
+    return _write_wheel(wheel_directory, project, files, {script})
 
 
 def build_editable(wheel_directory, config_settings=None, metadata_directory=None):
     """A .pth that puts the build folder's module on the path: a rebuild
     (`cmake --build build`) is seen without reinstalling."""
     module, _ = _build()
-    return _write_wheel(wheel_directory, {"cutfold_build_tree.pth": f"{module.parent}\n".encode()}, set())
+    return _write_wheel(wheel_directory, _project(), {"cutfold_build_tree.pth": f"{module.parent}\n".encode()}, set())

@@ -1,5 +1,4 @@
 // cutfold.hpp's maps as arrays, on the pipeline of stages.hpp.
-#include <memory>
 #include <stdexcept>
 #include <utility>
 
@@ -23,13 +22,6 @@ T parsed(const NameTable<T>& table, const std::string& name, const char* what, c
   if (!v) throw std::invalid_argument(std::string(what) + how + choices(names_of(table)));
   return *v;
 }
-
-// Runs the pipeline on the arrays; returns the mesh with the texture stage's
-// result (no files) when certified.
-struct Mapped {
-  std::unique_ptr<ConnectedMesh> mesh;
-  std::unique_ptr<TextureResult> run;
-};
 
 }  // namespace
 

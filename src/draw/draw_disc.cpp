@@ -105,6 +105,18 @@ struct DrawingRun {
   UntangleResult untangle(const Drawing& start, const UntangleOptions& uo, const char* what) const {
     return untangle_drawing(disc, placement, start, uo, accept(), prefixed(progress, std::string("drawing: ") + what + " "));
   }
+  // The Tutte start polished with the untangler's energy (retry_polish_rounds).
+  UntangleResult polish_tutte_start() const {
+    UntangleOptions uo = untangler();
+    uo.polish_rounds = options.retry_polish_rounds;
+    return untangle(r.drawing, uo, "polishing");
+  }
+  // The untangler's record kept for the report (its drawing dropped).
+  void keep_untangling(UntangleResult&& u) {
+    u.drawing = Drawing{};
+    r.untangling = std::move(u);
+    r.untangle_ran = true;
+  }
 
   void lattice();
   void chiba();
@@ -113,6 +125,7 @@ struct DrawingRun {
   void untangle_refused_doubles(const Drawing& first, const DrawVerdict& first_verdict);
   void climb_ladder(TutteSolver& solver);
   void optimize(OptimizeOptions oo, std::future<OptimizerSystem>& system);
+  std::optional<Drawing> polish_first(std::string& from);
   void retry_after_stall(const OptimizeOptions& oo, std::string& from);
   void feed_starved(const OptimizeOptions& oo);
 };
@@ -250,27 +263,7 @@ void DrawingRun::climb_ladder(TutteSolver& solver) {
 void DrawingRun::optimize(OptimizeOptions oo, std::future<OptimizerSystem>& system) {
   const auto t = clock::now();
   std::string from = std::string(r.untangling.untangled ? "untangled " : "") + "tutte/" + weights_name(r.weights);
-  // A start far above its faces' shares: polished before the first run.
-  std::optional<Drawing> polished_start;
-  if (options.untangle && !r.untangle_ran && options.polish_first_energy > 0 &&
-      disc.triangles().size() >= options.polish_first_faces) {
-    const double e = symmetric_dirichlet_energy(disc, placement, r.drawing);
-    if (e > options.polish_first_energy) {
-      say("drawing: the Tutte start has energy " + std::to_string(e) + "; polishing it with the untangler's energy");
-      UntangleOptions uo = untangler();
-      uo.polish_rounds = options.retry_polish_rounds;
-      UntangleResult polished = untangle(r.drawing, uo, "polishing");
-      r.polished_first = true;
-      r.untangle_ran = true;
-      if (polished.untangled) {
-        polished_start = std::move(polished.drawing);
-        r.retry_kept = true;
-        from = "polished " + from;
-      }
-      polished.drawing = Drawing{};
-      r.untangling = std::move(polished);
-    }
-  }
+  const std::optional<Drawing> polished_start = polish_first(from);
   r.optimization = optimize_drawing(disc, placement, polished_start ? *polished_start : r.drawing, oo, system.get(),
                                     accept(), prefixed(progress, "drawing: optimizer "));
   r.optimized = true;
@@ -289,12 +282,32 @@ void DrawingRun::optimize(OptimizeOptions oo, std::future<OptimizerSystem>& syst
 // SLIM stalled on a degenerate start: the untangler's regularized energy
 // lets the tiny faces grow; its polished result starts SLIM again, and the
 // map of lower energy is kept.
+// A large disc's start far above its faces' shares (DrawOptions::
+// polish_first_energy): polished before the first run, which starts from
+// the polished drawing when it held.
+std::optional<Drawing> DrawingRun::polish_first(std::string& from) {
+  if (!options.untangle || r.untangle_ran || options.polish_first_energy <= 0 ||
+      disc.triangles().size() < options.polish_first_faces)
+    return std::nullopt;
+  const double e = symmetric_dirichlet_energy(disc, placement, r.drawing);
+  if (!(e > options.polish_first_energy)) return std::nullopt;
+  say("drawing: the Tutte start has energy " + std::to_string(e) + "; polishing it with the untangler's energy");
+  UntangleResult polished = polish_tutte_start();
+  r.polished_first = true;
+  std::optional<Drawing> start;
+  if (polished.untangled) {
+    start = std::move(polished.drawing);
+    r.retry_kept = true;
+    from = "polished " + from;
+  }
+  keep_untangling(std::move(polished));
+  return start;
+}
+
 void DrawingRun::retry_after_stall(const OptimizeOptions& oo, std::string& from) {
   say("drawing: the optimizer stalled at energy " + std::to_string(r.optimization.energy) +
       "; polishing the Tutte drawing with the untangler's energy");
-  UntangleOptions uo = untangler();
-  uo.polish_rounds = options.retry_polish_rounds;
-  UntangleResult polished = untangle(r.drawing, uo, "polishing");
+  UntangleResult polished = polish_tutte_start();
   r.retried = true;
   if (polished.untangled) {
     OptimizeResult second =
@@ -305,9 +318,7 @@ void DrawingRun::retry_after_stall(const OptimizeOptions& oo, std::string& from)
       from = "polished " + from;
     }
   }
-  polished.drawing = Drawing{};
-  r.untangling = std::move(polished);
-  r.untangle_ran = true;
+  keep_untangling(std::move(polished));
 }
 
 // Starved faces left in the map kept (the quality report's count):

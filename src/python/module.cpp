@@ -80,13 +80,6 @@ std::string path_arg(const py::object& p, const char* what) {
 
 py::object json_loads(const std::string& text) { return py::module_::import("json").attr("loads")(text); }
 
-// The option names, read by the library (std::invalid_argument, which
-// pybind11 raises as ValueError, for a name it does not know).
-UnfoldOptions options(const std::string& drawing, const std::string& boundary, const std::string& cut,
-                      const std::string& weights) {
-  return unfold_options(MapOptions{drawing, boundary, cut, weights});
-}
-
 // What texture() returns: the map as arrays and its certificate.
 struct PyMap {
   py::array_t<double> uv, points;
@@ -328,7 +321,7 @@ void def_patch(py::module_& m) {
         auto v = rows<double, 3>(V, "V", 'f');
         auto f = rows<std::int64_t, 3>(F, "F", 'i');
         PatchOptions o;
-        o.unfold = options(drawing, "square", cut, weights);
+        o.unfold = unfold_options(MapOptions{drawing, "square", cut, weights});
         o.grid = grid;
         o.resolution = resolution;
         static const std::map<std::string, PatchSurface> surfaces{
@@ -373,7 +366,7 @@ MorphOptions morph_options(int frames, const std::string& normals, const std::st
                            const std::string& seams, const std::string& align, int composed_iterations,
                            double max_refinement_growth) {
   MorphOptions o;
-  o.unfold = options(drawing, "square", cut, weights);
+  o.unfold = unfold_options(MapOptions{drawing, "square", cut, weights});
   o.frames = frames;
   if (seams != "consistent" && seams != "independent")
     throw py::value_error("seams must be 'consistent' or 'independent'");
