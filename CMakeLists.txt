@@ -56,6 +56,21 @@ set(CUTFOLD_DATA_DIR "${CMAKE_BINARY_DIR}/cgal-data/data/meshes" CACHE PATH
 # Boost's chrobak_payne_drawing.hpp trips GCC 12's -Wmaybe-uninitialized.
 set_source_files_properties(src/draw/lattice.cpp PROPERTIES COMPILE_OPTIONS -Wno-maybe-uninitialized)
 set_source_files_properties(src/api/arrays.cpp PROPERTIES COMPILE_DEFINITIONS CUTFOLD_VERSION="${PROJECT_VERSION}")
+# The viewer pages (docs/viewer.md): the page's own script, src/io/viewer.js,
+# compiled in as a string; three.js (Debian's libjs-three) read from
+# CUTFOLD_THREE_DIR when a page is written.
+set(CUTFOLD_THREE_DIR "/usr/share/javascript/three" CACHE PATH "three.js (build/three.min.js, examples/js/controls/OrbitControls.js)")
+file(READ ${CMAKE_SOURCE_DIR}/src/io/viewer.js _viewer_js)
+string(FIND "${_viewer_js}" ")cfviewer\"" _viewer_delim)
+if(NOT _viewer_delim EQUAL -1)
+  message(FATAL_ERROR "src/io/viewer.js holds the raw string's delimiter")
+endif()
+file(CONFIGURE OUTPUT ${CMAKE_BINARY_DIR}/generated/viewer_js.inc
+     CONTENT "R\"cfviewer(@_viewer_js@)cfviewer\"" @ONLY)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/io/viewer.js)
+set_source_files_properties(src/io/viewer.cpp PROPERTIES
+  COMPILE_DEFINITIONS CUTFOLD_THREE_DIR="${CUTFOLD_THREE_DIR}"
+  INCLUDE_DIRECTORIES ${CMAKE_BINARY_DIR}/generated)
 set(CUTFOLD_THIRD_PARTY
     CGAL::CGAL Eigen3::Eigen PNG::PNG nlohmann_json::nlohmann_json Threads::Threads
     cutfold::mpfr cutfold::gmpxx cutfold::gmp cutfold::cholmod cutfold::umfpack)

@@ -18,9 +18,12 @@
 
 #include "batch.hpp"
 #include "cutfold/certify/uv_map.hpp"
+#include "cutfold/certify/verdict_report.hpp"
 #include "cutfold/stages.hpp"
 #include "cutfold/io/output_set.hpp"
 #include "cutfold/io/read_uv_map.hpp"
+#include "cutfold/io/viewer.hpp"
+#include "cutfold/io/write_texture.hpp"
 #include "cutfold/error.hpp"
 #include "cutfold/render/render.hpp"
 #include "cutfold/io/write_cut.hpp"
@@ -80,6 +83,8 @@ struct TextureArgs {
   std::string relax_start = "chiba";
   std::string chords = "corners";  // corners: chosen to leave chords alone where they can; split: the paper's Figure 7
   bool quality = false;  // texture: print the full quality report
+  bool viewer = false;   // texture, patch, morph: also write NAME.html
+  std::string projection;  // texture: a Figure 1 baseline instead of the map
 };
 
 // The map's options as texture, patch and morph take them; the choices
@@ -172,6 +177,24 @@ void print_quality(const UnfoldResult& r) {
               << std::max(r.drawn.lattice.grid_height, r.drawn.btt.grid_height) << " (integer units)\n";
 }
 
+// texture --projection's report: the baseline's exact verdict, what it
+// reuses, its stretch.
+int print_projection(const ProjectionResult& p) {
+  const ProjectionResult& run = p;
+  const UvMapVerdict& v = p.verdict;
+  const char* at_least = v.pairs_capped ? "at least " : "";
+  std::cout << name_in(projection_names(), p.projection) << " projection (a baseline of the paper's Figure 1): "
+            << (v.injective ? "injective" : "NOT injective") << " (exact, " << v.arithmetic << "): " << v.flipped
+            << " flipped and " << v.zero_area << " zero-area triangles, " << at_least << v.overlapping_pairs
+            << " overlapping face pairs; " << 100 * p.reused_share << "% of the uv area lies over other faces\n"
+            << "quality: L2 stretch " << p.quality.l2_stretch << ", Linf " << p.quality.linf_stretch << ", starved "
+            << p.quality.starved_faces << " (" << 100 * p.quality.starved_share << "%)\n"
+            << "wrote " << run.obj_path << ", " << run.mtl_path << ", " << run.texture_path << ", " << run.picture_path
+            << ", " << run.drawing_picture_path << " (faults marked), "
+            << (run.viewer_path.empty() ? "" : run.viewer_path + ", ") << run.certificate_path << "\n";
+  return 0;
+}
+
 int run_texture(const std::string& file, const std::string& out, const TextureArgs& a) {
   TextureOptions o;
   o.output = output_options();
@@ -180,9 +203,13 @@ int run_texture(const std::string& file, const std::string& out, const TextureAr
   o.unfold = unfold_options(a);
   o.image_path = image;
   o.picture_size = picture;
+  o.viewer = a.viewer;
   std::string name;
   RunContext context{terminal_progress()};
   const ConnectedMesh mesh = load_input(file, name, context.load_ms);
+  if (!a.projection.empty())
+    return print_projection(texture_by_projection(
+        mesh, name, out, parse_name(projection_names(), a.projection).value_or(Projection::Planar), o));
   TextureResult run = texture(mesh, name, out, o, context);
   end_progress(context.progress);
   const auto& c = run.result.certificate;
@@ -230,7 +257,8 @@ int run_texture(const std::string& file, const std::string& out, const TextureAr
   std::cout << "\n"
             << "wrote " << run.obj_path << ", " << run.mtl_path << ", " << run.texture_path << ", "
             << run.picture_path << ", " << run.drawing_picture_path << " (and .svg), "
-            << (run.glb_path.empty() ? "" : run.glb_path + ", ") << run.certificate_path << "\n";
+            << (run.glb_path.empty() ? "" : run.glb_path + ", ")
+            << (run.viewer_path.empty() ? "" : run.viewer_path + ", ") << run.certificate_path << "\n";
   if (material_file_stem(name) != name)
     std::cout << "note: the material files are named " << quote_input(material_file_stem(name))
               << " (spaces, control characters and # replaced by _): OBJ readers split mtllib and map_Kd at spaces\n";
@@ -254,90 +282,6 @@ int run_cut(const std::string& file, const std::string& out, int picture) {
   std::cout << "wrote " << r.cut_obj_path << ", " << r.disc_obj_path << ", " << r.picture_path << ", " << r.json_path
             << "\n";
   return 0;
-}
-
-// One line per chart pair with overlapping faces, the largest first.
-std::string describe_overlap(const UvMapVerdict& v, const ChartOverlap& o) {
-  const auto& A = v.charts[o.a];
-  const auto& B = v.charts[o.b];
-  auto chart = [](std::uint32_t id, const ChartReport& c) {
-    return "chart " + std::to_string(id) + " (" + std::to_string(c.faces) + " faces)";
-  };
-  std::ostringstream s;
-  s.precision(3);
-  if (o.a == o.b) {
-    s << chart(o.a, A) << " folds over itself: " << (v.pairs_capped ? "at least " : "") << o.face_pairs
-      << " face pairs overlap";
-    return s.str();
-  }
-  const double share_a = A.area > 0 ? o.area / A.area : 0, share_b = B.area > 0 ? o.area / B.area : 0;
-  if (share_a >= 0.99 && share_b >= 0.99)
-    s << chart(o.a, A) << " and " << chart(o.b, B) << " lie on each other";
-  else if (share_a >= 0.99)
-    s << chart(o.a, A) << " lies on " << chart(o.b, B);
-  else if (share_b >= 0.99)
-    s << chart(o.b, B) << " lies on " << chart(o.a, A);
-  else
-    s << chart(o.a, A) << " overlaps " << chart(o.b, B);
-  s << ": " << o.face_pairs << " face pairs, overlap area about " << o.area << " (" << 100 * share_a << "% of chart "
-    << o.a << ", " << 100 * share_b << "% of chart " << o.b << ")";
-  return s.str();
-}
-
-// certify --picture's colours: charts with overlapping faces light purple,
-// overlapping faces dark purple, touching faces orange, faces at fault red
-// (drawn last, ringed: `marked`).
-std::vector<std::array<std::uint8_t, 3>> fault_colours(const UvMapVerdict& v, std::vector<std::uint32_t>& marked) {
-  std::vector<char> overlapping_chart(v.charts.size(), 0);
-  for (const auto& o : v.chart_overlaps) overlapping_chart[o.a] = overlapping_chart[o.b] = 1;
-  std::vector<std::array<std::uint8_t, 3>> colour(v.triangle_uv.size(), {170, 200, 230});
-  for (std::size_t t = 0; t < v.triangle_uv.size(); ++t) {
-    const std::uint32_t p = v.triangle_polygon[t];
-    const std::uint8_t f = v.face_faults[p];
-    if (overlapping_chart[v.chart_of_face[p]]) colour[t] = {215, 175, 225};
-    if (f & UvMapVerdict::kFaceTouches) colour[t] = {240, 150, 30};
-    if (f & UvMapVerdict::kFaceOverlaps) colour[t] = {140, 40, 160};
-    if (f & UvMapVerdict::kFaceBad) colour[t] = {220, 30, 30};
-    if (f) marked.push_back(static_cast<std::uint32_t>(t));
-  }
-  return colour;
-}
-
-// certify --json's object.
-nlohmann::json certify_json(const std::string& file, const UvMap& map, const UvMapVerdict& v) {
-  nlohmann::json j;
-  j["file"] = file;
-  j["injective"] = v.injective;
-  j["arithmetic"] = v.arithmetic;
-  j["faces"] = map.polygon_count();
-  j["triangles"] = v.triangle_uv.size();
-  j["not_simple_polygons"] = v.not_simple_polygons;
-  j["zero_area"] = v.zero_area;
-  j["flipped"] = v.flipped;
-  j["overlapping_pairs"] = v.overlapping_pairs;
-  j["touching_pairs"] = v.touching_pairs;
-  j["pairs_capped"] = v.pairs_capped;  // the pair counts are lower bounds
-  j["touching_same_point_pairs"] = v.touching_same_point_pairs;
-  j["overlapping_chart_pairs"] = v.overlapping_chart_pairs;
-  j["touching_chart_pairs"] = v.touching_chart_pairs;
-  j["shared_uv_conflicts"] = v.shared_uv_conflicts;
-  j["bad_faces"] = v.bad_faces;
-  j["overlap_witnesses"] = v.overlap_witnesses;
-  j["touch_witnesses"] = v.touch_witnesses;
-  nlohmann::json overlaps = nlohmann::json::array();
-  for (const auto& o : v.chart_overlaps)
-    overlaps.push_back({{"chart_a", o.a}, {"chart_b", o.b}, {"face_pairs", o.face_pairs}, {"area", o.area},
-                        {"summary", describe_overlap(v, o)}});
-  j["chart_overlaps"] = overlaps;
-  nlohmann::json charts = nlohmann::json::array();
-  for (const auto& c : v.charts)
-    charts.push_back({{"faces", c.faces}, {"uv_vertices", c.uv_vertices}, {"flipped", c.flipped},
-                      {"zero_area", c.zero_area}, {"counter_clockwise", c.counter_clockwise},
-                      {"is_disc", c.is_disc}, {"boundary_loops", c.boundary_loops},
-                      {"euler_characteristic", c.euler_characteristic}, {"boundary_simple", c.boundary_simple},
-                      {"area", c.area}});
-  j["charts"] = charts;
-  return j;
 }
 
 // certify's report in words.
@@ -383,8 +327,51 @@ void print_certify(const std::string& file, const UvMap& map, const UvMapVerdict
   }
 }
 
+// certify --viewer's page: the layout, its faults listed (each bad face,
+// each witness pair), the verdict's counts as the legend.
+std::string certify_page(const std::string& file, const UvMap& map, const UvMapVerdict& v) {
+  CertifyView view;
+  view.title = "certify " + file;
+  const char* at_least = v.pairs_capped ? "at least " : "";
+  view.legend = {{"verdict", std::string(v.injective ? "injective" : "NOT injective") + " (exact, " + v.arithmetic + ")"},
+                 {"faces", std::to_string(map.polygon_count()) + " (" + std::to_string(v.triangle_uv.size()) + " triangles), " +
+                               std::to_string(v.charts.size()) + " charts"},
+                 {"flipped, zero-area", std::to_string(v.flipped) + ", " + std::to_string(v.zero_area)},
+                 {"overlapping face pairs", at_least + std::to_string(v.overlapping_pairs)},
+                 {"touching face pairs", at_least + std::to_string(v.touching_pairs)}};
+  view.uv = &map.uv;
+  view.triangles = &v.triangle_uv;
+  view.colours = fault_colours(v, view.fault_triangles);
+  std::vector<std::vector<std::uint32_t>> triangles_of(map.polygon_count());
+  for (std::size_t t = 0; t < v.triangle_polygon.size(); ++t)
+    triangles_of[v.triangle_polygon[t]].push_back(static_cast<std::uint32_t>(t));
+  auto face = [&](std::uint32_t p) {
+    return "face " + std::to_string(p) + (map.polygon_line[p] > 0 ? " (line " + std::to_string(map.polygon_line[p]) + ")" : "");
+  };
+  for (std::uint32_t p : v.bad_faces) view.faults.push_back({face(p) + ": flipped, zero area or not simple", triangles_of[p]});
+  auto pairs = [&](const std::vector<std::array<std::uint32_t, 2>>& w, const char* what) {
+    for (const auto& [a, b] : w) {
+      std::vector<std::uint32_t> t = triangles_of[a];
+      t.insert(t.end(), triangles_of[b].begin(), triangles_of[b].end());
+      view.faults.push_back({face(a) + " and " + face(b) + " " + what, t});
+    }
+  };
+  pairs(v.overlap_witnesses, "overlap");
+  pairs(v.touch_witnesses, "touch");
+  return viewer_page(view);
+}
+
 int run_certify(const std::string& file, const std::string& exact, const std::string& picture, bool json,
-                bool quality) {
+                bool quality, const std::string& viewer_dir) {
+  std::unique_ptr<OutputSet> page_out;
+  const std::string page_name = std::filesystem::path(file).stem().string() + ".certify.html";
+  if (!viewer_dir.empty()) {
+    if (const std::string problem = viewer_library_problem(); !problem.empty()) throw Unsupported(problem);
+    OutputSetOptions po = output_options();
+    po.inputs = {file};
+    if (!exact.empty()) po.inputs.push_back(exact);
+    page_out = std::make_unique<OutputSet>(viewer_dir, page_name, std::vector<std::string>{page_name}, po);
+  }
   // The picture goes through an output set like every other output: never
   // onto an input (the OBJ, the side file), staged, moved into place whole.
   std::unique_ptr<OutputSet> picture_out;
@@ -408,8 +395,13 @@ int run_certify(const std::string& file, const std::string& exact, const std::st
     write_png(picture_out->stage(name), render_uv_layout(map.uv, v.triangle_uv, colour, marked));
     picture_out->commit(name);
   }
+  if (page_out) {
+    write_text_file(page_out->stage(page_name), certify_page(file, map, v));
+    page_out->commit(page_name);
+    if (!json) std::cout << "wrote " << page_out->final_path(page_name) << "\n";
+  }
   if (json) {
-    nlohmann::json j = certify_json(file, map, v);
+    nlohmann::json j = nlohmann::json::parse(verdict_json(file, map, v));
     if (quality) j["quality"] = nlohmann::json::parse(quality_text(q));
     std::cout << j.dump(2) << "\n";
   } else {
@@ -458,6 +450,7 @@ int run_patch(const std::string& file, const std::string& out, const TextureArgs
               : pa.surface == "bspline" ? PatchSurface::BSpline
                                         : PatchSurface::Interpolating;
   o.picture_size = pa.picture;
+  o.viewer = ta.viewer;
   if (!pa.move.empty()) o.move = parse_move(pa.move);
   std::string name;
   RunContext context{terminal_progress()};
@@ -476,7 +469,8 @@ int run_patch(const std::string& file, const std::string& out, const TextureArgs
             << r.cut_gap << "\n"
             << "target: " << target_text(r) << "\n"
             << "wrote " << run.net_path << ", " << run.patch_path << (run.moved_path.empty() ? "" : ", " + run.moved_path)
-            << ", " << run.picture_path << ", " << run.json_path << "\n";
+            << ", " << run.picture_path << (run.viewer_path.empty() ? "" : ", " + run.viewer_path) << ", "
+            << run.json_path << "\n";
   return 0;
 }
 
@@ -509,6 +503,7 @@ int run_morph(const std::string& file_a, const std::string& file_b, const std::s
   o.frames = frames;
   o.normals = normals == "linear" ? NormalInterpolation::Linear : NormalInterpolation::Frames;
   o.picture_size = picture;
+  o.viewer = ta.viewer;
   std::string name_a, name_b;
   double ms = 0;
   const ConnectedMesh a = load_input(file_a, name_a, ms);
@@ -524,7 +519,8 @@ int run_morph(const std::string& file_a, const std::string& file_b, const std::s
             << "common refinement: " << run.refinement.triangles.size() << " triangles, one connectivity for A and B\n"
             << "wrote " << o.frames << " frames (" << run.frame_paths.front() << " .. " << run.frame_paths.back()
             << "), " << run.strip_path << ", " << run.correspondence_path << " (verified: "
-            << run.correspondence.claims.size() << " claims hold), " << run.json_path << "\n";
+            << run.correspondence.claims.size() << " claims hold), "
+            << (run.viewer_path.empty() ? "" : run.viewer_path + ", ") << run.json_path << "\n";
   if (run.seamless)
     std::cout << "seams: seamless (consistent cuts through " << run.landmarks.size()
               << (run.automatic_landmarks ? " automatic" : "") << " landmarks; every frame closed, "
@@ -654,6 +650,11 @@ void add_texture(CLI::App& app, CommandLine& c) {
       ->check(CLI::Range(1, 2))
       ->capture_default_str();
   c.tex->add_option("--picture-size", c.ta.picture, "pixels per view in NAME.png")->check(CLI::Range(64, 4096))->capture_default_str();
+  c.tex->add_flag("--viewer", c.ta.viewer, "also write NAME.html: the textured model and its uv layout in a browser page");
+  c.tex->add_option("--projection", c.ta.projection,
+                  "a baseline of the paper's Figure 1 instead of cutfold's map: planar, sphere or cube (Bier and "
+                  "Sloan's two-part mappings); written with its exact verdict, generally not injective")
+      ->check(CLI::IsMember(names_of(projection_names())));
 }
 
 void add_cut(CLI::App& app, CommandLine& c) {
@@ -685,6 +686,7 @@ void add_patch(CLI::App& app, CommandLine& c) {
       ->check(CLI::IsMember(names_of(tutte_weights_names())));
   c.pat->add_option("--picture-size", c.pa.picture, "pixels per view in NAME.patch.png")->check(CLI::Range(64, 4096))
       ->capture_default_str();
+  c.pat->add_flag("--viewer", c.ta.viewer, "also write NAME.patch.html: the object, the control net and the patch in a browser page");
 }
 
 void add_morph(CLI::App& app, CommandLine& c) {
@@ -730,6 +732,7 @@ void add_morph(CLI::App& app, CommandLine& c) {
       ->check(CLI::Range(1, 2))->capture_default_str();
   c.mor->add_option("--picture-size", c.ma.picture, "pixels per frame in NAME.frames.png")->check(CLI::Range(64, 4096))
       ->capture_default_str();
+  c.mor->add_flag("--viewer", c.ta.viewer, "also write NAME.html: a slider from A to B, both normal modes, the landmarks");
 }
 
 void add_verify_correspondence(CLI::App& app, CommandLine& c) {
@@ -747,6 +750,8 @@ void add_certify(CLI::App& app, CommandLine& c) {
   c.cert->add_option("FILE", c.file, "OBJ with vt and f v/vt")->required();
   c.cert->add_option("--exact", c.exact, "exact side file (cutfold exact-uv 1)");
   c.cert->add_option("--picture", c.uv_picture, "write the uv layout with the faces at fault marked to this PNG");
+  c.cert->add_flag("--viewer", c.ta.viewer, "also write NAME.certify.html in --out: the uv layout, every fault marked and listed");
+  c.cert->add_option("--out", c.out, "the folder of --viewer's page (created)")->capture_default_str();
   c.cert->add_flag("--json", c.json, "print JSON");
   c.cert->add_flag("--quality", c.certify_quality,
                  "also measure the map's distortion (L2 stretch, area and angle distortion, starved faces; in doubles, "
@@ -792,7 +797,7 @@ int dispatch(const CLI::App& app, CommandLine& c) {
   if (c.parse_only) return 0;  // batch checks its --args with it
   if (*c.info) return run_info(c.file, c.json);
   if (*c.cut) return run_cut(c.file, c.out, c.picture);
-  if (*c.cert) return run_certify(c.file, c.exact, c.uv_picture, c.json, c.certify_quality);
+  if (*c.cert) return run_certify(c.file, c.exact, c.uv_picture, c.json, c.certify_quality, c.ta.viewer ? c.out : "");
   if (*c.pat) return run_patch(c.file, c.out, c.ta, c.pa);
   if (*c.ver) return run_verify_correspondence(c.file, c.file_b, c.corr_file, c.json, c.areas);
   if (*c.mor) return run_morph(c.file, c.file_b, c.out, c.ta, c.ma);

@@ -7,6 +7,7 @@
 //   first[v]   the corner after v in the first refinement triangle holding v
 //              (the edge e of v's local basis)
 #include "cutfold/morph/morph.hpp"
+#include "cutfold/io/viewer.hpp"
 
 #include <chrono>
 #include <numeric>
@@ -263,6 +264,7 @@ std::vector<std::string> morph_files(const std::string& name) {
   f.push_back(name + ".normals.png");
   f.push_back(name + ".correspondence");
   f.push_back(name + ".glb");
+  f.push_back(name + ".html");
   f.push_back(name + ".morph.json");
   return f;
 }
@@ -1055,15 +1057,57 @@ void write_morph_glb(const std::string& path, const MorphResult& r) {
   write_text_file(path, glb_morph(gl));
 }
 
+// NAME.html: the slider from A to B, the normals of five frames in both
+// modes, the landmarks (B's moved as B is).
+void write_morph_page(const std::string& path, const std::string& name, const MorphResult& r, const NormalEnds& ends,
+                      const ConnectedMesh& ma, const ConnectedMesh& mb, const MorphOptions& o) {
+  MorphView v;
+  v.title = name + ": morph through the certified correspondence";
+  std::ostringstream l2;
+  l2.precision(4);
+  l2 << r.composed_l2;
+  v.legend = {{"seams", r.seamless ? "seamless: every frame closed" : "seamed: " + std::to_string(r.open_edges) + " open edges"},
+              {"common refinement", std::to_string(r.refinement.triangles.size()) + " triangles"},
+              {"composed map L2", l2.str()},
+              {"landmarks", std::to_string(r.landmarks.size()) + (r.automatic_landmarks ? " (automatic)" : "")},
+              {"alignment", alignment_name(r.aligned_by)}};
+  v.a = &r.closed.on_a;
+  v.b = &r.closed.on_b;
+  v.triangles = &r.closed.triangles;
+  v.normal_times = {0, 0.25, 0.5, 0.75, 1};
+  for (NormalInterpolation how : {NormalInterpolation::Frames, NormalInterpolation::Linear}) {
+    std::vector<std::vector<Vec3>> per_time;
+    for (std::size_t k = 0; k < v.normal_times.size(); ++k) {
+      const double t = v.normal_times[k];
+      per_time.push_back(frame_normals(r.closed, ends, r.normals_a, r.normals_b, frame_points(r.closed, t), t,
+                                       k == 0 ? 0 : k + 1 == v.normal_times.size() ? 1 : -1, how));
+    }
+    v.normals.emplace_back(how == NormalInterpolation::Frames ? "frames" : "linear", std::move(per_time));
+  }
+  v.normal_mode = o.normals == NormalInterpolation::Frames ? "frames" : "linear";
+  auto point = [](const ConnectedMesh& m, std::uint32_t i) {
+    const auto& p = m.mesh().point(SurfaceMesh::Vertex_index(i));
+    return Vec3{CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z())};
+  };
+  for (const auto& [ia, ib] : r.landmarks) {
+    const Vec3 pa = point(ma, ia), pb = r.alignment.apply(point(mb, ib));
+    v.landmarks.push_back({pa[0], pa[1], pa[2], pb[0], pb[1], pb[2]});
+  }
+  write_text_file(path, viewer_page(v));
+}
+
 MorphResult morph(const ConnectedMesh& ma, const ConnectedMesh& mb, const std::string& name, const std::string& out_dir,
                const MorphOptions& o, const Progress& progress) {
   check_morph_options(o);
+  if (o.viewer)
+    if (const std::string problem = viewer_library_problem(); !problem.empty()) throw Unsupported(problem);
   OutputSet out(out_dir, name, morph_files(name), o.output);  // every target checked before any work
   // Every target staged here (the OutputSet is used from this thread only).
   std::vector<std::string> frame_paths;
   for (int k = 0; k < o.frames; ++k) frame_paths.push_back(out.stage(name + ".frame-" + std::to_string(k) + ".obj"));
   const std::string correspondence_path = out.stage(name + ".correspondence"), glb_path = out.stage(name + ".glb");
   const std::string strip_path = out.stage(name + ".frames.png"), normals_path = out.stage(name + ".normals.png");
+  const std::string viewer_path = o.viewer ? out.stage(name + ".html") : std::string();
   // The pictures render and the frames are written while the
   // correspondence is checked (staged: they are moved into place only once
   // it holds). Each frame is made, written and dropped in turn rather than
@@ -1083,6 +1127,7 @@ MorphResult morph(const ConnectedMesh& ma, const ConnectedMesh& mb, const std::s
     const auto f0 = std::chrono::steady_clock::now();
     write_frame_objs(frame_paths, r, ends, o);
     write_morph_glb(glb_path, r);
+    if (o.viewer) write_morph_page(viewer_path, name, r, ends, ma, mb, o);
     frames_ms = ms_since(f0);
   };
   MorphResult run = run_morph(ma, mb, o, name, progress, pictures_and_frames, false);
@@ -1107,6 +1152,7 @@ MorphResult morph(const ConnectedMesh& ma, const ConnectedMesh& mb, const std::s
   run.json_path = dir + "/" + name + ".morph.json";
   run.correspondence_path = dir + "/" + name + ".correspondence";
   run.glb_path = dir + "/" + name + ".glb";
+  if (o.viewer) run.viewer_path = dir + "/" + name + ".html";
   return run;
 }
 

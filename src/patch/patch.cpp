@@ -9,6 +9,8 @@
 //             same cut edge (same surface vertices, opposite direction)
 #include "cutfold/patch/patch.hpp"
 
+#include "cutfold/io/viewer.hpp"
+
 #include <CGAL/Random.h>
 #include <CGAL/AABB_face_graph_triangle_primitive.h>
 #include <CGAL/AABB_traits.h>
@@ -441,7 +443,7 @@ std::string target_text(const PatchReport& r) {
 
 std::vector<std::string> patch_files(const std::string& name) {
   return {name + ".patch-net.obj", name + ".patch.obj", name + ".patch-moved.obj", name + ".patch.png",
-          name + ".patch.json"};
+          name + ".patch.html", name + ".patch.json"};
 }
 
 namespace {
@@ -590,6 +592,8 @@ PatchResult patch(const ConnectedMesh& mesh, const std::string& name, const std:
                const RunContext& context) {
   const int n = o.grid;
   checked_resolution(o);
+  if (o.viewer)
+    if (const std::string problem = viewer_library_problem(); !problem.empty()) throw Unsupported(problem);
   OutputSet out(out_dir, name, patch_files(name), o.output);  // checks every target before any work
   PatchResult run = make_patch(mesh, o, name, context);
   write_text_file(out.stage(name + ".patch-net.obj"), net_obj(run.net));
@@ -618,6 +622,28 @@ PatchResult patch(const ConnectedMesh& mesh, const std::string& name, const std:
   }
   write_png(out.stage(name + ".patch.png"),
             render_side_by_side(views, default_texture(), ro, facing ? &*facing : nullptr));
+  if (o.viewer) {
+    // The page: the object, the net, the patch; the point of the larger
+    // Hausdorff direction marked.
+    const PatchReport& r = run.report;
+    PatchView v;
+    v.title = name + ": " + std::string(patch_surface_name(o.surface)) + " patch, " + std::to_string(n) + " x " +
+              std::to_string(n) + " control net";
+    v.object = &views[0];
+    v.patch = &views[1];
+    v.grid = n;
+    v.net = run.net.points;
+    v.worst = (r.surface_to_patch >= r.patch_to_surface ? r.worst_surface : r.worst_patch).point;
+    std::ostringstream h;
+    h.precision(4);
+    h << r.two_sided << " (patch to surface " << r.patch_to_surface << ", surface to patch " << r.surface_to_patch << ")";
+    v.legend = {{"map", std::string("certified bijective (") + run.result.drawing.arithmetic + "), " + run.result.drawing.method},
+                {"Hausdorff / diagonal", h.str()},
+                {"target", r.target_met ? "met" : "not met"},
+                {"worst point", "red: where the larger direction is attained"}};
+    write_text_file(out.stage(name + ".patch.html"), viewer_page(v));
+    run.viewer_path = out.final_path(name + ".patch.html");
+  }
   write_text_file(out.stage(name + ".patch.json"), run.json);
   out.commit(name + ".patch.json");
   const std::string dir = out_dir.empty() ? "." : out_dir;

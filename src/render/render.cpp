@@ -13,8 +13,10 @@ namespace cutfold {
 namespace {
 
 std::array<double, 3> sample(const Image& t, double u, double v) {
-  u = std::clamp(u, 0.0, 1.0);
-  v = std::clamp(v, 0.0, 1.0);
+  // Outside the unit square the texture repeats (a sphere mapping's seam
+  // faces pass u = 1), as engines' default wrapping does.
+  if (u < 0 || u > 1) u -= std::floor(u);
+  if (v < 0 || v > 1) v -= std::floor(v);
   double x = u * (t.width - 1), y = (1.0 - v) * (t.height - 1);
   int x0 = static_cast<int>(x), y0 = static_cast<int>(y);
   int x1 = std::min(x0 + 1, t.width - 1), y1 = std::min(y0 + 1, t.height - 1);

@@ -8,10 +8,12 @@
 #include <cmath>
 #include <sstream>
 
+#include "cutfold/certify/verdict_report.hpp"
 #include "cutfold/error.hpp"
 #include "cutfold/exact/dyadic.hpp"
 #include "cutfold/io/output_set.hpp"
 #include "cutfold/io/write_gltf.hpp"
+#include "cutfold/io/viewer.hpp"
 #include "cutfold/io/write_texture.hpp"
 #include "cutfold/io/cut_json.hpp"
 #include "cutfold/render/image.hpp"
@@ -346,7 +348,8 @@ std::string material_file_stem(const std::string& name) {
 std::vector<std::string> texture_files(const std::string& name) {
   const std::string m = material_file_stem(name);
   return {name + ".obj",         m + ".mtl",             m + "_texture.png",         name + ".png",
-          name + ".drawing.png", name + ".drawing.svg", name + ".exact-uv.txt", name + ".faces.txt", name + ".glb", name + ".certificate.json"};
+          name + ".drawing.png", name + ".drawing.svg", name + ".exact-uv.txt", name + ".faces.txt", name + ".glb",
+          name + ".html",        name + ".certificate.json"};
 }
 
 // NAME.obj: v, vt, f v/vt, every number the shortest round-trip decimal,
@@ -435,6 +438,161 @@ void stage_pictures(OutputSet& out, TextureResult& run, const std::string& name,
                               res.drawing.method));
 }
 
+namespace {
+
+std::string figure(double x) {
+  std::ostringstream s;
+  s.precision(4);
+  s << x;
+  return s.str();
+}
+
+// NAME.html: the viewer page of the textured model.
+std::string stage_viewer(OutputSet& out, const std::string& name, const TexturedMesh& tm, const Image& tex,
+                         ViewerLegend legend, std::vector<std::uint32_t> faults = {}) {
+  TextureView v;
+  v.title = name;
+  v.legend = std::move(legend);
+  v.mesh = &tm;
+  v.texture_png = png_bytes(tex);
+  v.fault_triangles = std::move(faults);
+  write_text_file(out.stage(name + ".html"), viewer_page(v));
+  return out.final_path(name + ".html");
+}
+
+ViewerLegend map_legend(const UnfoldResult& r) {
+  const QualityReport& q = r.quality;
+  return {{"map", std::string("certified bijective (") + r.certificate.arithmetic + "), drawing " + r.drawing.method},
+          {"L2 stretch", figure(q.l2_stretch)},
+          {"Linf stretch", figure(q.linf_stretch)},
+          {"starved faces", std::to_string(q.starved_faces) + " of " + std::to_string(q.faces)},
+          {"seam length", figure(r.cut.final_cut.length / std::sqrt(q.surface_area)) + " sqrt(area), " +
+                              std::to_string(r.cut.final_cut.edges) + " edges"},
+          {"chords split", std::to_string(r.chords_split)}};
+}
+
+// The share of the uv area drawn over other faces (ProjectionResult).
+double reused_share(const UvMap& map, const UvMapVerdict& v, int n) {
+  double lo[2] = {HUGE_VAL, HUGE_VAL}, hi[2] = {-HUGE_VAL, -HUGE_VAL};
+  for (const auto& p : map.uv)
+    for (int k = 0; k < 2; ++k) lo[k] = std::min(lo[k], p[k]), hi[k] = std::max(hi[k], p[k]);
+  const double span = std::max({hi[0] - lo[0], hi[1] - lo[1], 1e-300});
+  std::vector<std::uint16_t> count(static_cast<std::size_t>(n) * n, 0);
+  for (const auto& t : v.triangle_uv) {
+    std::array<std::array<double, 2>, 3> p{};
+    for (int c = 0; c < 3; ++c)
+      for (int k = 0; k < 2; ++k) p[c][k] = (map.uv[t[c]][k] - lo[k]) / span * n;
+    const double area = (p[1][0] - p[0][0]) * (p[2][1] - p[0][1]) - (p[1][1] - p[0][1]) * (p[2][0] - p[0][0]);
+    if (area == 0) continue;
+    const int x0 = std::max(0, static_cast<int>(std::floor(std::min({p[0][0], p[1][0], p[2][0]}))));
+    const int x1 = std::min(n - 1, static_cast<int>(std::ceil(std::max({p[0][0], p[1][0], p[2][0]}))));
+    const int y0 = std::max(0, static_cast<int>(std::floor(std::min({p[0][1], p[1][1], p[2][1]}))));
+    const int y1 = std::min(n - 1, static_cast<int>(std::ceil(std::max({p[0][1], p[1][1], p[2][1]}))));
+    for (int y = y0; y <= y1; ++y)
+      for (int x = x0; x <= x1; ++x) {
+        const double cx = x + 0.5, cy = y + 0.5;
+        bool inside = true;
+        for (int c = 0; c < 3 && inside; ++c) {
+          const auto& a = p[c];
+          const auto& b = p[(c + 1) % 3];
+          const double s = (b[0] - a[0]) * (cy - a[1]) - (b[1] - a[1]) * (cx - a[0]);
+          inside = area > 0 ? s >= 0 : s <= 0;
+        }
+        auto& k = count[static_cast<std::size_t>(y) * n + x];
+        if (inside && k < 65535) ++k;
+      }
+  }
+  double drawn = 0, over = 0;
+  for (auto k : count) drawn += k, over += k > 1 ? k - 1 : 0;
+  return drawn > 0 ? over / drawn : 0;
+}
+
+TexturedMesh textured_mesh_of(const UvMap& map) {
+  TexturedMesh tm;
+  tm.positions = map.positions;
+  tm.uv = map.uv;
+  for (std::size_t p = 0; p < map.polygon_count(); ++p) {
+    const std::uint32_t o = map.polygon_offsets[p];
+    tm.position_faces.push_back({map.corner_v[o], map.corner_v[o + 1], map.corner_v[o + 2]});
+    tm.uv_faces.push_back({map.corner_vt[o], map.corner_vt[o + 1], map.corner_vt[o + 2]});
+  }
+  return tm;
+}
+
+}  // namespace
+
+ProjectionResult texture_by_projection(const ConnectedMesh& mesh, const std::string& name, const std::string& out_dir,
+                                       Projection projection, const TextureOptions& o) {
+  OutputSetOptions so = o.output;
+  so.inputs.push_back(mesh.source());
+  if (!o.image_path.empty()) so.inputs.push_back(o.image_path);
+  OutputSet out(out_dir, name, texture_files(name), so);
+  if (o.viewer)
+    if (const std::string problem = viewer_library_problem(); !problem.empty()) throw Unsupported(problem);
+  const Image tex = o.image_path.empty() ? default_texture() : read_png(o.image_path);
+  const auto t0 = std::chrono::steady_clock::now();
+  ProjectionResult pr;
+  ProjectionResult& run = pr;
+  pr.projection = projection;
+  pr.map = project(mesh.surface(), pr.projection);
+  pr.verdict = certify_uv_map(pr.map);
+  pr.quality = measure_quality(pr.map);
+  pr.reused_share = reused_share(pr.map, pr.verdict, pr.reuse_raster);
+  const std::string what = std::string(name_in(projection_names(), pr.projection)) + " projection";
+  const TexturedMesh tm = textured_mesh_of(pr.map);
+  const std::string material = material_file_stem(name);
+  const std::string tex_name = material + "_texture.png", cert_name = name + ".certificate.json";
+  std::ostringstream obj;
+  write_obj(obj, tm, material + ".mtl", "cutfold",
+            "uv of " + mesh.source() + " by the " + what + " (a baseline of the paper's Figure 1): " +
+                (pr.verdict.injective ? "injective" : "NOT injective") + " (see " + cert_name + ")");
+  run.obj_path = out.final_path(name + ".obj");
+  write_text_file(out.stage(name + ".obj"), obj.str());
+  run.mtl_path = out.final_path(material + ".mtl");
+  write_text_file(out.stage(material + ".mtl"),
+                  "newmtl cutfold\nKa 1 1 1\nKd 1 1 1\nKs 0 0 0\nillum 1\nmap_Kd " + tex_name + "\n");
+  run.texture_path = out.final_path(tex_name);
+  write_png(out.stage(tex_name), tex);
+  RenderOptions ro;
+  ro.view_size = o.picture_size;
+  run.picture_path = out.final_path(name + ".png");
+  write_png(out.stage(name + ".png"), render_front_back(tm, tex, ro));
+  std::vector<std::uint32_t> marked;
+  const auto colours = fault_colours(pr.verdict, marked);
+  run.drawing_picture_path = out.final_path(name + ".drawing.png");
+  write_png(out.stage(name + ".drawing.png"),
+            render_uv_layout(pr.map.uv, pr.verdict.triangle_uv, colours, marked, std::max(400, o.picture_size)));
+  if (o.viewer) {
+    const UvMapVerdict& v = pr.verdict;
+    ViewerLegend legend{{"map", what + ": " + (v.injective ? "injective" : "NOT injective") + " (exact)"},
+                        {"flipped, zero-area", std::to_string(v.flipped) + ", " + std::to_string(v.zero_area)},
+                        {"overlapping face pairs", (v.pairs_capped ? "at least " : "") + std::to_string(v.overlapping_pairs)},
+                        {"uv area reused", figure(100 * pr.reused_share) + "%"},
+                        {"L2 stretch", figure(pr.quality.l2_stretch)},
+                        {"starved faces", std::to_string(pr.quality.starved_faces) + " of " + std::to_string(pr.quality.faces)}};
+    // The faces at fault, as faces of the OBJ (its triangles are the map's polygons).
+    std::vector<std::uint32_t> faults;
+    for (std::size_t p = 0; p < v.face_faults.size() && faults.size() < 2000; ++p)
+      if (v.face_faults[p]) faults.push_back(static_cast<std::uint32_t>(p));
+    run.viewer_path = stage_viewer(out, name, tm, tex, std::move(legend), std::move(faults));
+  }
+  nlohmann::json j = nlohmann::json::parse(verdict_json(mesh.source(), pr.map, pr.verdict));
+  j["format"] = "cutfold-certificate 1";
+  j["projection"] = name_in(projection_names(), pr.projection);
+  j["baseline"] = "the paper's Figure 1: a simpler mapping cutfold's is compared with, written whatever its verdict";
+  j["reused_share"] = pr.reused_share;
+  j["reused_share_definition"] = "of the uv area counted with multiplicity, the share lying over other faces, at the pixel "
+                                 "centres of a " + std::to_string(pr.reuse_raster) + "^2 raster of the uv bounding box";
+  j["quality"] = quality_json(pr.quality);
+  j["timings_ms"] = {{"project_certify_write", std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count()}};
+  run.certificate_path = out.final_path(cert_name);
+  run.certificate_json = j.dump(2) + "\n";
+  write_text_file(out.stage(cert_name), run.certificate_json);
+  out.commit(cert_name);
+  return pr;
+}
+
+
 TextureResult texture(const ConnectedMesh& mesh, const std::string& name, const std::string& out_dir,
                    const TextureOptions& o, const RunContext& context) {
   // Every target is checked before any work: a run that would overwrite its
@@ -444,6 +602,8 @@ TextureResult texture(const ConnectedMesh& mesh, const std::string& name, const 
   if (!o.image_path.empty()) so.inputs.push_back(o.image_path);
   OutputSet out(out_dir, name, texture_files(name), so);
   const std::string cert_name = name + ".certificate.json";
+  if (o.viewer)
+    if (const std::string problem = viewer_library_problem(); !problem.empty()) throw Unsupported(problem);
   // Read the image first: a bad --image fails before any work or output.
   Image tex = o.image_path.empty() ? default_texture() : read_png(o.image_path);
   UnfoldResult r = unfold(mesh, o.unfold, context.progress);
@@ -478,6 +638,7 @@ TextureResult texture(const ConnectedMesh& mesh, const std::string& name, const 
   write_png(out.stage(tex_name), tex);
   if (res.float32_written && res.float32_bijective && res.drawing.exact_uv.empty()) stage_glb(out, run, name, tex);
   stage_pictures(out, run, name, tm, tex, o.picture_size);
+  if (o.viewer) run.viewer_path = stage_viewer(out, name, tm, tex, map_legend(res));
   run.write_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   run.certificate_json = certificate_json(mesh, res, o, exact_uv_name, context.load_ms, run.write_ms).dump(2) + "\n";
   write_text_file(out.stage(cert_name), run.certificate_json);

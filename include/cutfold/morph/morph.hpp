@@ -46,6 +46,7 @@ struct MorphOptions {
   NormalInterpolation normals = NormalInterpolation::Frames;
   UnfoldOptions unfold;                                   // both maps
   int picture_size = 240;                                 // pixels per frame in the strip
+  bool viewer = false;                                    // also NAME.html, the viewer page (docs/viewer.md)
   SeamMode seams = SeamMode::Consistent;                  // seamless where the surfaces allow it
   // Pairs of vertices (as the files number them) the correspondence sends
   // onto each other: with consistent seams, none (the automatic set:
@@ -112,6 +113,7 @@ struct MorphResult {
   std::string json{};
   std::vector<std::string> frame_paths{};
   std::string strip_path{}, json_path{}, correspondence_path{}, glb_path{};
+  std::string viewer_path{};  // NAME.html, with MorphOptions::viewer
   CorrespondenceVerdict correspondence{};  // verify_correspondence on what NAME.correspondence holds
   // What NAME.correspondence holds, but for its vertices, which are the
   // refinement's (write it with them put back: Correspondence::vertices).

@@ -39,6 +39,7 @@ struct PatchOptions {
   std::optional<PatchMove> move;                // also write the patch with this control point displaced
   UnfoldOptions unfold;                         // the map (drawing, cut, boundary)
   int picture_size = 500;                       // pixels per view in NAME.patch.png
+  bool viewer = false;                          // also NAME.patch.html, the viewer page (docs/viewer.md)
   OutputSetOptions output;
 };
 
@@ -139,6 +140,7 @@ struct PatchResult {  // aggregate: built from unfold()'s result
   PatchReport report{};
   std::string json{};                           // what NAME.patch.json holds
   std::string net_path{}, patch_path{}, moved_path{}, picture_path{}, json_path{};
+  std::string viewer_path{};                    // NAME.patch.html, with PatchOptions::viewer
 };
 
 // The files a patch run for NAME owns in its folder.

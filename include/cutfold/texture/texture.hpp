@@ -2,11 +2,14 @@
 // unit square, written as a textured OBJ with its certificate and a picture.
 #pragma once
 
+#include <optional>
 #include <string>
 
+#include "cutfold/certify/uv_map.hpp"
 #include "cutfold/core/progress.hpp"
 #include "cutfold/io/output_set.hpp"
 #include "cutfold/pipeline.hpp"
+#include "cutfold/texture/projection.hpp"
 
 namespace cutfold {
 
@@ -15,6 +18,26 @@ struct TextureOptions {
   std::string image_path;   // PNG to map; empty: default_texture()
   int picture_size = 600;   // pixels per view in NAME.png
   OutputSetOptions output;    // extra inputs to protect, and the test hook; the mesh and image are always protected
+  bool viewer = false;        // also NAME.html, the viewer page (docs/viewer.md)
+};
+
+// What a texture_by_projection run found and wrote: certify_uv_map's
+// verdict on the written map, its quality, and how much of the uv area is
+// drawn more than once.
+struct ProjectionResult {
+  Projection projection = Projection::Planar;
+  UvMap map;
+  UvMapVerdict verdict;
+  QualityReport quality;
+  // Of the uv area (counted with multiplicity), the share lying over other
+  // faces: sum over pixels of (faces covering it - 1) over sum of faces
+  // covering it, at pixel centres of a reuse_raster^2 raster of the uv
+  // bounding box. 0 for an injective map (up to edges through centres).
+  double reused_share = 0;
+  int reuse_raster = 1024;
+  std::string certificate_json{};
+  std::string obj_path{}, mtl_path{}, texture_path{}, picture_path{}, drawing_picture_path{}, viewer_path{},
+      certificate_path{};
 };
 
 struct TextureResult {
@@ -26,6 +49,7 @@ struct TextureResult {
   std::string exact_uv_path{};  // empty unless the map needed big floats
   std::string glb_path{};       // NAME.glb: the map as glTF (empty when the float32 uv did not certify)
   std::string faces_path{};     // NAME.faces.txt: empty unless chords were split (the input polygon of each face)
+  std::string viewer_path{};    // NAME.html, with TextureOptions::viewer
 };
 
 // Unfolds `mesh` and writes, in out_dir: NAME.obj (v, vt, f v/vt; every
@@ -50,6 +74,17 @@ struct TextureResult {
 // `context`: the progress lines, and the load time the certificate reports.
 TextureResult texture(const ConnectedMesh& mesh, const std::string& name, const std::string& out_dir,
                    const TextureOptions& options = {}, const RunContext& context = {});
+
+// texture --projection: a baseline of the paper's Figure 1 instead of
+// cutfold's map (projection.hpp), written whatever its verdict: NAME.obj,
+// the MTL and texture, NAME.png, NAME.drawing.png (the uv layout, faults
+// marked as certify --picture marks them), NAME.html with options.viewer,
+// and NAME.certificate.json (the verdict as certify --json gives it, the
+// quality, the reused share). The folder is owned as texture() owns it.
+// Nothing is thrown for a map that folds: the certificate says so.
+// Cost: O(F log F + k) for k face pairs at fault, plus the pictures.
+ProjectionResult texture_by_projection(const ConnectedMesh& mesh, const std::string& name, const std::string& out_dir,
+                                       Projection projection, const TextureOptions& options = {});
 
 // What NAME.certificate.json holds for this map (texture writes it; the
 // Python module returns it as a dict), without writing anything. Cost: O(F).
