@@ -13,6 +13,8 @@ packages=(build-essential cmake ccache libcgal-dev libcgal-demo libgmp-dev
           libgtest-dev googletest libbenchmark-dev libcli11-dev
           nlohmann-json3-dev python3 python3-dev python3-numpy python3-pytest python3-pybind11 pybind11-dev
           libtinyobjloader-dev
+          # three.js, which every viewer page (--viewer) inlines
+          libjs-three
           # OpenBLAS (threaded): the BLAS under CHOLMOD's supernodal factorizations
           # of large surfaces, which Debian's alternatives then pick over the
           # reference BLAS (docs/decisions.md, "BLAS")
@@ -29,6 +31,20 @@ if ((${#missing[@]})); then
   "${sudo_cmd[@]}" apt-get update -qq
   DEBIAN_FRONTEND=noninteractive "${sudo_cmd[@]}" apt-get install -y -qq \
     --no-install-recommends "${missing[@]}" >/dev/null
+fi
+
+# Optional, for the full build (the tests): Chromium, in which a test opens
+# the viewer pages headless; the test skips, saying so, without it.
+if (($# == 0)) && ! command -v chromium >/dev/null 2>&1; then
+  echo "setup: installing chromium (optional: the viewer pages' browser test)" >&2
+  sudo_cmd=()
+  [[ $(id -u) -ne 0 ]] && sudo_cmd=(sudo)
+  install_chromium() {
+    DEBIAN_FRONTEND=noninteractive timeout 900 "${sudo_cmd[@]}" apt-get install -y -qq --no-install-recommends \
+      chromium >/dev/null 2>&1
+  }
+  install_chromium || { "${sudo_cmd[@]}" apt-get update -qq >/dev/null 2>&1 && install_chromium; } \
+    || echo "setup: chromium could not be installed; the viewer pages' browser test will skip" >&2
 fi
 
 mkdir -p "$build"

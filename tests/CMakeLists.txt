@@ -23,7 +23,7 @@ cutfold_test(test_pipeline cut/test_cut.cpp boundary/test_boundary.cpp certify/t
 cutfold_test(test_graph graph/test_graph.cpp)
 cutfold_test(test_api api/test_arrays.cpp api/test_errors.cpp)
 target_compile_definitions(test_api PRIVATE CUTFOLD_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
-cutfold_test(test_uv_map certify/test_uv_map.cpp io/test_output_set.cpp)
+cutfold_test(test_uv_map certify/test_uv_map.cpp io/test_output_set.cpp texture/test_projection.cpp)
 target_compile_options(test_graph PRIVATE -Wno-maybe-uninitialized)
 cutfold_test(test_dataset texture/test_dataset.cpp)
 cutfold_test(test_cli texture/test_cli.cpp io/test_foreign_readers.cpp)
@@ -105,3 +105,10 @@ if(CUTFOLD_BUILD_PYTHON)
   set_tests_properties(Python.Pytest PROPERTIES
     ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python;CUTFOLD_CLI=$<TARGET_FILE:cutfold_cli>;CUTFOLD_DATA_DIR=${CUTFOLD_DATA_DIR}")
 endif()
+
+# The viewer pages of texture, patch, morph and certify in headless Chromium
+# (Debian's chromium; skipped, saying so, when it is not installed).
+add_test(NAME Viewer.PagesRenderInChromium
+         COMMAND ${Python3_EXECUTABLE} ${CMAKE_SOURCE_DIR}/tests/viewer/check_pages.py $<TARGET_FILE:cutfold_cli>
+                 ${CUTFOLD_DATA_DIR})
+set_tests_properties(Viewer.PagesRenderInChromium PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600)

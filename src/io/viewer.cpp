@@ -100,6 +100,10 @@ std::string script_text(const std::string& js, const std::string& what) {
   return js;
 }
 
+nlohmann::json camera_json(const PictureView& c) {
+  return {{"centre", c.centre}, {"from", c.from}, {"up", c.up}, {"radius", c.radius}};
+}
+
 nlohmann::json common(const std::string& kind, const std::string& title, const ViewerLegend& legend) {
   nlohmann::json j;
   j["kind"] = kind;
@@ -166,6 +170,7 @@ std::string viewer_page(const TextureView& v) {
   j["texture_png"] = base64(v.texture_png.data(), v.texture_png.size());
   j["fault_triangles"] = v.fault_triangles;
   j["square"] = true;
+  j["camera"] = camera_json(v.camera);
   return page(j, "<div id=\"view3d\"></div>\n<div id=\"view2d\"></div>\n");
 }
 
@@ -191,6 +196,7 @@ std::string viewer_page(const PatchView& v) {
   j["grid"] = v.grid;
   j["net"] = floats(v.net);
   j["worst"] = v.worst;
+  j["camera"] = camera_json(v.camera);
   return page(j, "<div id=\"view3d\"></div>\n<aside><div id=\"controls\"></div></aside>\n");
 }
 
@@ -209,6 +215,7 @@ std::string viewer_page(const MorphView& v) {
   j["normals"] = normals;
   j["normal_mode"] = v.normal_mode;
   j["landmarks"] = v.landmarks;
+  j["camera"] = camera_json(v.camera);
   return page(j, "<div id=\"view3d\"></div>\n<aside><b>A to B</b> <span id=\"t\"></span>"
                  "<input id=\"slider\" type=\"range\" min=\"0\" max=\"1\" step=\"0.001\" value=\"0\">"
                  "<div id=\"modes\"></div></aside>\n");

@@ -56,6 +56,8 @@
     const head = new THREE.DirectionalLight(0xffffff, 0.6);
     camera.add(head);
     scene.add(camera);
+    // OrbitControls turns about camera.up as it is when made.
+    if (data.camera) camera.up.fromArray(data.camera.up).normalize();
     const controls = new THREE.OrbitControls(camera, renderer.domElement);
     const view = { renderer: renderer, scene: scene, camera: camera, controls: controls };
     view.render = function () { renderer.render(scene, camera); };
@@ -67,13 +69,20 @@
       camera.updateProjectionMatrix();
       view.render();
     };
-    // Fits the camera to a box: +y up, looking along -z (OBJ's convention).
+    // Fits the camera to a box, looking as the pictures do (data.camera:
+    // from the axis of least spread, the world axis nearest up pointing up).
     view.fit = function (box) {
-      const centre = box.getCenter(new THREE.Vector3());
-      const radius = Math.max(box.getSize(new THREE.Vector3()).length() / 2, 1e-9);
+      let centre = box.getCenter(new THREE.Vector3());
+      let radius = Math.max(box.getSize(new THREE.Vector3()).length() / 2, 1e-9);
+      let from = new THREE.Vector3(0, 0, 1);
+      if (data.camera) {
+        centre = new THREE.Vector3().fromArray(data.camera.centre);
+        radius = Math.max(data.camera.radius, 1e-9);
+        from = new THREE.Vector3().fromArray(data.camera.from).normalize();
+      }
       camera.near = radius / 100;
       camera.far = radius * 100;
-      camera.position.set(centre.x, centre.y, centre.z + 3.2 * radius);
+      camera.position.copy(centre).addScaledVector(from, 3.8 * radius);
       camera.updateProjectionMatrix();
       controls.target.copy(centre);
       controls.update();
@@ -109,6 +118,7 @@
     m.visible = false;
     view.scene.add(m);
     return {
+      visible: function () { return m.visible; },
       show: function (positions, t) {
         if (t < 0) { m.visible = false; return; }
         const a = g.attributes.position.array;
@@ -130,7 +140,7 @@
     for (let i = 0; i < UV.length / 2; ++i)
       for (let k = 0; k < 2; ++k) { lo[k] = Math.min(lo[k], UV[2 * i + k]); hi[k] = Math.max(hi[k], UV[2 * i + k]); }
     if (data.square) { lo = [Math.min(lo[0], 0), Math.min(lo[1], 0)]; hi = [Math.max(hi[0], 1), Math.max(hi[1], 1)]; }
-    const view = { scale: 1, x: 0, y: 0, marked: -1, image: null, onhover: null, marks: [] };
+    const view = { scale: 1, x: 0, y: 0, marked: -1, image: null, onhover: null, marks: [], canvas: canvas };
     const G = 64, grid = [];
     for (let i = 0; i < G * G; ++i) grid.push([]);
     const span = [Math.max(hi[0] - lo[0], 1e-12), Math.max(hi[1] - lo[1], 1e-12)];
@@ -313,6 +323,14 @@
     };
     image.src = 'data:image/png;base64,' + data.texture_png;
     finish([v3, v2]);
+    if (query.has('selftest')) {
+      // As a user would: the pointer over the middle of the uv layout.
+      const c = v2.canvas;
+      c.dispatchEvent(new MouseEvent('mousemove', { clientX: c.getBoundingClientRect().left + c.width / 2,
+        clientY: c.getBoundingClientRect().top + c.height / 2 }));
+      state.selftest = { hovered: v2.marked, highlighted_3d: hi.visible() };
+      publish();
+    }
   }
 
   // ---- certify: the uv layout, every fault marked, a list to zoom to each.
@@ -336,10 +354,17 @@
         v2.fitTo([a[0] - pad, a[1] - pad], [b[0] + pad, b[1] + pad]);
         v2.mark(f.triangles[0]);
         state.zoomed_to = i;
+        state.zoom_scale = v2.scale;
         publish();
       });
     });
     finish([v2]);
+    if (query.has('selftest') && list.firstChild) {
+      const before = v2.scale;
+      list.firstChild.click();
+      state.selftest = { zoomed_to: state.zoomed_to, zoomed_in: v2.scale > before };
+      publish();
+    }
   }
 
   // ---- patch: the object, the control net and the patch surface.
@@ -370,7 +395,13 @@
     toggle('control net', true, function (on) { netLines.visible = on; v3.render(); });
     toggle('patch surface', true, function (on) { patch.visible = on; v3.render(); });
     toggle('worst Hausdorff point', true, function (on) { worst.visible = on; v3.render(); });
-    state.visible = function () { return [object.visible, netLines.visible, patch.visible]; };
+    if (query.has('selftest')) {
+      // As a user would: the patch surface toggled off.
+      const boxes = document.querySelectorAll('#controls input');
+      boxes[2].click();
+      state.selftest = { patch_visible: patch.visible, object_visible: object.visible };
+      publish();
+    }
     finish([v3]);
   }
 
@@ -424,7 +455,9 @@
       publish();
     }
     slider.addEventListener('input', function () { set(Number(slider.value)); });
-    set(0);
+    const start = Number(query.get('t'));  // ?t=0.5: the page opens at that frame
+    slider.value = String(start > 0 && start <= 1 ? start : 0);
+    set(Number(slider.value));
     finish([v3]);
     if (query.has('selftest')) {
       // As a user would: the slider moved to the middle.

@@ -1072,6 +1072,9 @@ void write_morph_page(const std::string& path, const std::string& name, const Mo
               {"landmarks", std::to_string(r.landmarks.size()) + (r.automatic_landmarks ? " (automatic)" : "")},
               {"alignment", alignment_name(r.aligned_by)}};
   v.a = &r.closed.on_a;
+  std::vector<Vec3> both = r.closed.on_a;
+  both.insert(both.end(), r.closed.on_b.begin(), r.closed.on_b.end());
+  v.camera = picture_view(both);
   v.b = &r.closed.on_b;
   v.triangles = &r.closed.triangles;
   v.normal_times = {0, 0.25, 0.5, 0.75, 1};

@@ -630,6 +630,7 @@ PatchResult patch(const ConnectedMesh& mesh, const std::string& name, const std:
     v.title = name + ": " + std::string(patch_surface_name(o.surface)) + " patch, " + std::to_string(n) + " x " +
               std::to_string(n) + " control net";
     v.object = &views[0];
+    v.camera = picture_view(views[0].positions);
     v.patch = &views[1];
     v.grid = n;
     v.net = run.net.points;

@@ -77,6 +77,18 @@ Camera fit_camera(const std::vector<std::array<double, 3>>& positions) { return 
 
 const std::vector<std::array<double, 3>> kNoNormals;
 
+}  // namespace
+
+PictureView picture_view(const std::vector<std::array<double, 3>>& positions) {
+  const Camera cam = fit_camera(positions);
+  PictureView v;
+  for (int k = 0; k < 3; ++k) v.centre[k] = cam.centre[k], v.from[k] = cam.axis[k], v.up[k] = cam.up[k];
+  v.radius = cam.radius;
+  return v;
+}
+
+namespace {
+
 // One S x S view of `mesh` (or of its faces and uv at `positions`, shaded by
 // `normals` when given) into `out` at column offset `x_offset`: front
 // (view 0) looks along -axis from +axis; back (1) from the other side,

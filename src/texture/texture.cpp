@@ -454,6 +454,7 @@ std::string stage_viewer(OutputSet& out, const std::string& name, const Textured
   v.title = name;
   v.legend = std::move(legend);
   v.mesh = &tm;
+  v.camera = picture_view(tm.positions);
   v.texture_png = png_bytes(tex);
   v.fault_triangles = std::move(faults);
   write_text_file(out.stage(name + ".html"), viewer_page(v));

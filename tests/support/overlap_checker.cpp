@@ -65,4 +65,27 @@ bool brute_force_injective(const SmallMap& m) {
   return true;
 }
 
+std::size_t brute_force_overlapping_pairs(const SmallMap& m) {
+  const std::size_t F = m.uv_faces.size();
+  std::vector<int> orient(F);
+  for (std::size_t f = 0; f < F; ++f) {
+    const auto& t = m.uv_faces[f];
+    orient[f] = sgn(cross(m.uv[t[0]], m.uv[t[1]], m.uv[t[2]]));
+  }
+  std::size_t pairs = 0;
+  for (std::size_t f = 0; f < F; ++f) {
+    if (orient[f] == 0) continue;
+    const std::array<P, 3> tf{m.uv[m.uv_faces[f][0]], m.uv[m.uv_faces[f][1]], m.uv[m.uv_faces[f][2]]};
+    for (std::size_t g = f + 1; g < F; ++g) {
+      if (orient[g] == 0) continue;
+      const std::vector<P> tg{m.uv[m.uv_faces[g][0]], m.uv[m.uv_faces[g][1]], m.uv[m.uv_faces[g][2]]};
+      const std::vector<P> c = clip(tg, tf, orient[f]);
+      mpq_class twice_area = 0;
+      for (std::size_t i = 0; i + 2 < c.size(); ++i) twice_area += cross(c[0], c[i + 1], c[i + 2]);
+      if (sgn(twice_area) != 0) ++pairs;
+    }
+  }
+  return pairs;
+}
+
 }  // namespace checker

@@ -21,3 +21,12 @@ struct SmallMap {
 bool brute_force_injective(const SmallMap& m);
 
 }  // namespace checker
+
+namespace checker {
+
+// The pairs of faces of nonzero area whose interiors overlap: the exact
+// intersection of the two closed triangles has positive area. Pairs with
+// a zero-area face are not counted. O(F^2): small maps only.
+std::size_t brute_force_overlapping_pairs(const SmallMap& m);
+
+}  // namespace checker

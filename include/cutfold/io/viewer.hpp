@@ -23,6 +23,7 @@ using ViewerLegend = std::vector<std::pair<std::string, std::string>>;
 // its uv layout over the texture; the face under the pointer highlighted
 // in both. `fault_triangles` (faces of `mesh`) are ringed in the layout.
 struct TextureView {
+  PictureView camera;  // the view the page opens with (picture_view)
   std::string title;
   ViewerLegend legend;
   const TexturedMesh* mesh = nullptr;
@@ -49,6 +50,7 @@ struct CertifyView {
 // patch: the object, the control net and the patch surface, each toggled,
 // and the point where the patch is farthest from the surface.
 struct PatchView {
+  PictureView camera;  // the view the page opens with (picture_view)
   std::string title;
   ViewerLegend legend;
   const TexturedMesh* object = nullptr;  // positions and position_faces
@@ -62,6 +64,7 @@ struct PatchView {
 // (A's and B's, linearly, as every frame), their normals at `normal_times`
 // in each mode, interpolated between; landmarks as (A's point, B's point).
 struct MorphView {
+  PictureView camera;  // the view the page opens with (picture_view)
   std::string title;
   ViewerLegend legend;
   const std::vector<std::array<double, 3>>* a = nullptr;

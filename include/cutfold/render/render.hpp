@@ -18,6 +18,17 @@ struct TexturedMesh {
   std::vector<std::array<std::uint32_t, 3>> uv_faces;  // same count and order as position_faces
 };
 
+// The pictures' one camera convention (NAME.png's front view) for a point
+// set: it looks from centre + from * distance towards the centre, `up` up;
+// `from` is the axis of least spread, the axis of most spread horizontal,
+// turned half round when that makes the world axis nearest `up` point up.
+// The viewer pages open with it. Cost: O(n).
+struct PictureView {
+  std::array<double, 3> centre{}, from{0, 0, 1}, up{0, 1, 0};
+  double radius = 1;  // the largest distance of a point from the centre
+};
+PictureView picture_view(const std::vector<std::array<double, 3>>& positions);
+
 struct RenderOptions {
   int view_size = 600;  // pixels per view (square)
 };
