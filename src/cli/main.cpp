@@ -348,7 +348,7 @@ std::string certify_page(const std::string& file, const UvMap& map, const UvMapV
   auto face = [&](std::uint32_t p) {
     return "face " + std::to_string(p) + (map.polygon_line[p] > 0 ? " (line " + std::to_string(map.polygon_line[p]) + ")" : "");
   };
-  for (std::uint32_t p : v.bad_faces) view.faults.push_back({face(p) + ": flipped, zero area or not simple", triangles_of[p]});
+  for (std::uint32_t p : v.bad_faces) view.faults.push_back({face(p) + ": a flipped or zero-area triangle, or not simple", triangles_of[p]});
   auto pairs = [&](const std::vector<std::array<std::uint32_t, 2>>& w, const char* what) {
     for (const auto& [a, b] : w) {
       std::vector<std::uint32_t> t = triangles_of[a];
