@@ -165,52 +165,66 @@
       view.draw();
     };
     view.fitAll = function () { view.fitTo(lo, hi); };
+    // The layout is drawn once per view change into `base`; the pointer's
+    // face is drawn over a copy of it (so hovering costs one triangle).
+    const base = document.createElement('canvas');
+    const bctx = base.getContext('2d');
+    let g = bctx;
     function path(t) {
-      ctx.beginPath();
+      g.beginPath();
       for (let c = 0; c < 3; ++c) {
         const s = toScreen(UV[2 * T[3 * t + c]], UV[2 * T[3 * t + c] + 1]);
-        if (c === 0) ctx.moveTo(s[0], s[1]); else ctx.lineTo(s[0], s[1]);
+        if (c === 0) g.moveTo(s[0], s[1]); else g.lineTo(s[0], s[1]);
       }
-      ctx.closePath();
+      g.closePath();
     }
     view.draw = function () {
-      ctx.fillStyle = '#ffffff';
-      ctx.fillRect(0, 0, canvas.width, canvas.height);
+      base.width = canvas.width;
+      base.height = canvas.height;
+      g = bctx;
+      g.fillStyle = '#ffffff';
+      g.fillRect(0, 0, base.width, base.height);
       if (view.image) {
         const a = toScreen(0, 1);
-        ctx.drawImage(view.image, a[0], a[1], view.scale, view.scale);
+        g.drawImage(view.image, a[0], a[1], view.scale, view.scale);
       }
-      ctx.strokeStyle = '#888888';
+      g.strokeStyle = '#888888';
       const s0 = toScreen(0, 1);
-      ctx.strokeRect(s0[0], s0[1], view.scale, view.scale);
-      ctx.lineWidth = 0.5;
+      g.strokeRect(s0[0], s0[1], view.scale, view.scale);
+      g.lineWidth = 0.5;
       for (let t = 0; t < n; ++t) {
         path(t);
         if (colour) {
-          ctx.fillStyle = 'rgb(' + colour[3 * t] + ',' + colour[3 * t + 1] + ',' + colour[3 * t + 2] + ')';
-          ctx.fill();
+          g.fillStyle = 'rgb(' + colour[3 * t] + ',' + colour[3 * t + 1] + ',' + colour[3 * t + 2] + ')';
+          g.fill();
         }
-        ctx.strokeStyle = view.image ? 'rgba(0,0,0,0.35)' : 'rgba(40,40,60,0.5)';
-        ctx.stroke();
+        g.strokeStyle = view.image ? 'rgba(0,0,0,0.35)' : 'rgba(40,40,60,0.5)';
+        g.stroke();
       }
       for (const m of view.marks) ring(m, '#d01010', 5);
+      view.compose();
+    };
+    view.compose = function () {
+      ctx.drawImage(base, 0, 0);
+      g = ctx;
       if (view.marked >= 0) {
         path(view.marked);
-        ctx.fillStyle = 'rgba(255,40,40,0.85)';
-        ctx.fill();
+        g.fillStyle = 'rgba(255,40,40,0.85)';
+        g.fill();
         ring(view.marked, '#ff0000', 8);
       }
+      g = bctx;
     };
     function ring(t, style, r) {
       let u = 0, v = 0;
       for (let c = 0; c < 3; ++c) { u += UV[2 * T[3 * t + c]] / 3; v += UV[2 * T[3 * t + c] + 1] / 3; }
       const s = toScreen(u, v);
-      ctx.beginPath();
-      ctx.arc(s[0], s[1], r, 0, 2 * Math.PI);
-      ctx.strokeStyle = style;
-      ctx.lineWidth = 1.5;
-      ctx.stroke();
-      ctx.lineWidth = 0.5;
+      g.beginPath();
+      g.arc(s[0], s[1], r, 0, 2 * Math.PI);
+      g.strokeStyle = style;
+      g.lineWidth = 1.5;
+      g.stroke();
+      g.lineWidth = 0.5;
     }
     view.triangleAt = function (u, v) {
       if (u < lo[0] || u > hi[0] || v < lo[1] || v > hi[1]) return -1;
@@ -224,7 +238,7 @@
       }
       return -1;
     };
-    view.mark = function (t) { if (t !== view.marked) { view.marked = t; view.draw(); } };
+    view.mark = function (t) { if (t !== view.marked) { view.marked = t; view.compose(); } };
     view.resize = function () {
       canvas.width = Math.max(container.clientWidth, 50);
       canvas.height = Math.max(container.clientHeight, 50);
@@ -302,14 +316,24 @@
     const hi = Highlight(v3, 0xff2020);
     const pos = g.attributes.position.array;
     const ray = new THREE.Raycaster();
+    // One pick per frame, however fast the pointer moves (a pick tests
+    // every face).
+    let pointer = null;
     v3.renderer.domElement.addEventListener('mousemove', function (e) {
-      const r = v3.renderer.domElement.getBoundingClientRect();
-      ray.setFromCamera(new THREE.Vector2((e.clientX - r.left) / r.width * 2 - 1, -(e.clientY - r.top) / r.height * 2 + 1), v3.camera);
-      const hit = ray.intersectObject(mesh)[0];
-      const t = hit ? hit.faceIndex : -1;
-      hi.show(pos, t);
-      v2.mark(t);
-      v3.render();
+      const first = pointer === null;
+      pointer = e;
+      if (!first) return;
+      requestAnimationFrame(function () {
+        const r = v3.renderer.domElement.getBoundingClientRect();
+        ray.setFromCamera(new THREE.Vector2((pointer.clientX - r.left) / r.width * 2 - 1,
+          -(pointer.clientY - r.top) / r.height * 2 + 1), v3.camera);
+        pointer = null;
+        const hit = ray.intersectObject(mesh)[0];
+        const t = hit ? hit.faceIndex : -1;
+        hi.show(pos, t);
+        v2.mark(t);
+        v3.render();
+      });
     });
     v2.onhover = function (t) { hi.show(pos, t); v3.render(); };
     state.faces = F.length / 3;
