@@ -85,7 +85,17 @@ struct TutteSolver::Impl {
   // the simplicial one is as fast (0.67 s against 0.73 s). Its order is
   // its own (none is carried to the next disc).
   static constexpr std::uint32_t kSupernodalUnknowns = 300000;
-  std::unique_ptr<Eigen::CholmodSupernodalLLT<Eigen::SparseMatrix<double>, Eigen::Lower>> supernodal;
+  // Its elimination order is CHOLMOD's own on the first disc (AMD, and
+  // METIS where AMD's fill is high: most of the analysis's time), and the
+  // carried one on the next (unknowns numbered in it, CHOLMOD told to keep
+  // it): the augmentation's discs differ from the first by the paths cut
+  // open, whose vertices leave the system, and an order restricted to a
+  // subgraph makes no more fill on it.
+  struct SupernodalLLT : Eigen::CholmodSupernodalLLT<Eigen::SparseMatrix<double>, Eigen::Lower> {
+    // Unknown Perm[k] is eliminated k-th.
+    const int* perm() const { return m_cholmodFactor ? static_cast<const int*>(m_cholmodFactor->Perm) : nullptr; }
+  };
+  std::unique_ptr<SupernodalLLT> supernodal;
   Eigen::UmfPackLU<Eigen::SparseMatrix<double>> lu;
   bool lu_analysed = false;  // lu's symbolic analysis is of L's pattern (the same in every round)
   int stretch_iterations = 0;
@@ -131,7 +141,11 @@ struct TutteSolver::Impl {
     L.setFromTriplets(trip.begin(), trip.end());
     bool ok;
     if (symmetric && n >= kSupernodalUnknowns) {
-      supernodal = std::make_unique<Eigen::CholmodSupernodalLLT<Eigen::SparseMatrix<double>, Eigen::Lower>>();
+      supernodal = std::make_unique<SupernodalLLT>();
+      if (carried) {
+        supernodal->cholmod().nmethods = 1;
+        supernodal->cholmod().method[0].ordering = CHOLMOD_NATURAL;
+      }
       supernodal->compute(L);
       ok = supernodal->info() == Eigen::Success;
     } else if (symmetric && carried) {
@@ -293,7 +307,15 @@ void TutteSolver::Impl::mean_value_rows(const DiscData& d) {
 
 // The order AMD chose, for the next disc cut from the same surface.
 void TutteSolver::Impl::record_order(const DiscData& d, TutteOrder& order) const {
-  const auto& position = llt.permutationP().indices();  // unknown i is eliminated position[i]-th
+  std::vector<std::uint32_t> position(n);  // unknown i is eliminated position[i]-th
+  if (supernodal) {
+    const int* perm = supernodal->perm();
+    if (!perm) return;
+    for (std::uint32_t k = 0; k < n; ++k) position[static_cast<std::uint32_t>(perm[k])] = k;
+  } else {
+    const auto& p = llt.permutationP().indices();
+    for (std::uint32_t i = 0; i < n; ++i) position[i] = static_cast<std::uint32_t>(p[i]);
+  }
   order.rank.assign(d.mesh_vertices, kNone);
   for (std::uint32_t i = 0; i < n; ++i)
     if (const std::uint32_t p = d.surface_vertex[interior[i]]; p < d.mesh_vertices)
@@ -355,7 +377,7 @@ TutteSolver::TutteSolver(const Disc& disc, const BoundaryPlacement& placement, T
   else s.mean_value_rows(d);
   if (s.n == 0) return;
   s.assemble_and_factor();
-  if (order && symmetric_weights && !s.carried && !s.supernodal) s.record_order(d, *order);
+  if (order && symmetric_weights && !s.carried) s.record_order(d, *order);
   if (weights == TutteWeights::Stretch || weights == TutteWeights::StretchOnce)
     s.reweight_by_stretch(disc, weights == TutteWeights::Stretch ? 6 : 1, [this] { return solve_double(); });
 }

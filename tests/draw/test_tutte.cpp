@@ -18,6 +18,7 @@
 #include "cutfold/draw/tutte.hpp"
 #include "disc_map.hpp"
 #include "generated.hpp"
+#include "shapes.hpp"
 #include "independent_checker.hpp"
 
 using namespace cutfold;
@@ -218,4 +219,33 @@ TEST(FacePattern, CouplesExactlyTheCoordinatesThatShareAFace) {
     const Eigen::SparseMatrix<double> full = A.selfadjointView<Eigen::Upper>();
     EXPECT_LT((full * x - b).norm(), 1e-10 * b.norm());
   }
+}
+
+// From 300k unknowns the uniform system goes to CHOLMOD's supernodal
+// Cholesky: its order is recorded too, and carried it gives the drawing a
+// fresh analysis gives.
+TEST(TutteOrder, SupernodalSystemsCarryTheirOrderToo) {
+  const Disc disc = strip_disc(560, 560, 1.0 / 560);  // 559^2 = 312k interior vertices
+  const BoundaryPlacement placement = place_boundary(disc, BoundaryShape::Square);
+  TutteOrder order;
+  const Drawing first = tutte_drawing(disc, placement, TutteWeights::Uniform, nullptr, &order);
+  ASSERT_EQ(order.rank.size(), disc.data().mesh_vertices);
+  std::vector<char> on_boundary(disc.vertex_count(), 0);
+  for (auto b : disc.boundary()) on_boundary[b] = 1;
+  std::vector<char> seen(disc.vertex_count(), 0);
+  std::size_t interior = 0;
+  for (std::uint32_t v = 0; v < disc.vertex_count(); ++v) {
+    if (on_boundary[v]) continue;
+    ++interior;
+    ASSERT_LT(order.rank[v], disc.vertex_count());
+    EXPECT_FALSE(seen[order.rank[v]]) << "two vertices at one position";
+    seen[order.rank[v]] = 1;
+  }
+  ASSERT_GT(interior, 300000u);
+  const Drawing carried = tutte_drawing(disc, placement, TutteWeights::Uniform, nullptr, &order);
+  double diff = 0;
+  for (std::size_t v = 0; v < first.uv.size(); ++v)
+    for (int k = 0; k < 2; ++k) diff = std::max(diff, std::abs(first.uv[v][k] - carried.uv[v][k]));
+  EXPECT_LT(diff, 1e-11);
+  EXPECT_LT(uniform_residual(disc, carried), 1e-12);
 }
