@@ -194,6 +194,7 @@ UnfoldResult draw_on_cut(const ConnectedMesh& mesh, CutGraph cut, std::vector<Au
   std::string chords_note = pd.chords_split > 0 ? pd.chords_note : "";
   return UnfoldResult{std::move(cut),
                       std::move(rounds),
+                      /*ear_repair=*/EarRepair{},
                       /*cut_fallback=*/"",
                       std::move(pd.disc),
                       pd.chords,
@@ -300,7 +301,29 @@ UnfoldResult unfold(const ConnectedMesh& mesh, const UnfoldOptions& options, con
     cut = augment_cut(mesh, std::move(cut), placement, options.augment, options.draw.threads, rounds, progress);
     times.augment = ms_since(t);
   }
+  // Junctions at ears moved along the cut where that lets four corners keep
+  // every chord off a side (the map then stays on the input mesh).
+  EarRepair ears;
+  if (options.cut.method == CutMethod::ShortLoops && options.corners_for_chords && options.repair_junction_ears &&
+      options.boundary == BoundaryShape::Square && drawing_method_info(options.draw.method).keeps_chords) {
+    t = clock::now();
+    // At most about 10^7 faces opened in all (240 cuts at 40k faces, 8 at 1.2M).
+    const std::size_t faces = std::max<std::size_t>(1, mesh.mesh().number_of_faces());
+    const int budget = static_cast<int>(std::min<std::size_t>(240, 10000000 / faces));
+    if (budget > 0) cut = repair_junction_ears(mesh, cut, &ears, 3, budget);
+    times.augment += ms_since(t);
+  }
   UnfoldResult out = draw_on_cut(mesh, std::move(cut), std::move(rounds), times, options, nullptr, progress);
+  out.ear_repair = ears;
+  if (out.chords_split > 0 && ears.tried > 0) {
+    std::ostringstream s;
+    s.precision(3);
+    s << "; moving the cut's junctions off ears (" << ears.tried << " cuts tried) brought the corners needed to "
+      << ears.corners_after;
+    if (ears.corners_after <= 4)
+      s << ", but with sides up to " << ears.side_imbalance << " times a quarter of the boundary (at most 1.5 is taken)";
+    out.chords_note += s.str();
+  }
   // The short-loops cut can leave regions whose every Tutte drawing is
   // beyond doubles and beyond the untangler (a system of loops far from
   // much of the surface); the paper's cut of a closed surface, whose

@@ -18,7 +18,7 @@ function(cutfold_test name)
 endfunction()
 
 cutfold_test(test_mesh mesh/test_readers.cpp mesh/test_build_surface.cpp topology/test_topology.cpp)
-cutfold_test(test_pipeline cut/test_cut.cpp boundary/test_boundary.cpp certify/test_certify.cpp
+cutfold_test(test_pipeline cut/test_cut.cpp boundary/test_boundary.cpp boundary/test_ear_repair.cpp certify/test_certify.cpp
              texture/test_chain.cpp)
 cutfold_test(test_graph graph/test_graph.cpp)
 cutfold_test(test_api api/test_arrays.cpp api/test_errors.cpp)

@@ -3,6 +3,7 @@
 #pragma once
 
 #include "cutfold/augment/augment_cut.hpp"
+#include "cutfold/augment/ear_repair.hpp"
 #include "cutfold/boundary/place_boundary.hpp"
 #include "cutfold/boundary/place_disc.hpp"
 #include "cutfold/boundary/split_chords.hpp"
@@ -46,6 +47,11 @@ struct UnfoldOptions {
   // input mesh; only where no such corners exist are chords split.
   // false: every chord split (the paper's Figure 7).
   bool corners_for_chords = true;
+  // With corners_for_chords, on the short-loops cut: when the chords would
+  // need more than four corners (ears where two cut paths meet), move those
+  // junctions along the cut until four suffice, where a few moves do it
+  // (repair_junction_ears); the cut is kept as it was otherwise.
+  bool repair_junction_ears = true;
   bool float32 = true;           // write uv rounded to float32 when that rounding certifies (then doubles and float32 are one certified map)
   // Boyer-Myrvold runs as a cross-check on skeletons of at most this many
   // vertices (it is far from linear on mesh graphs), or always when asked.
@@ -77,6 +83,7 @@ struct StageTimes {
 struct UnfoldResult {
   CutGraph cut;
   std::vector<AugmentRound> augmentation;  // every path tried, in order
+  EarRepair ear_repair;       // the junctions moved off ears so that four corners leave every chord alone
   std::string cut_fallback;   // non-empty: why the paper's cut replaced the short-loops cut
   Disc disc;                  // after chord splitting
   std::size_t chords = 0;     // the opened disc's chords (interior edges with both ends on the boundary)
