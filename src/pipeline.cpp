@@ -16,6 +16,9 @@
 #include "cutfold/graph/triconnectivity.hpp"
 
 namespace cutfold {
+
+// The largest surface whose cut repair_junction_ears tries to mend.
+constexpr std::size_t kEarRepairFaces = 200000;
 namespace {
 double ms_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
@@ -307,10 +310,12 @@ UnfoldResult unfold(const ConnectedMesh& mesh, const UnfoldOptions& options, con
   if (options.cut.method == CutMethod::ShortLoops && options.corners_for_chords && options.repair_junction_ears &&
       options.boundary == BoundaryShape::Square && drawing_method_info(options.draw.method).keeps_chords) {
     t = clock::now();
-    // At most about 10^7 faces opened in all (240 cuts at 40k faces, 8 at 1.2M).
+    // Each candidate opens the disc: at most about 10^7 faces opened in all
+    // (240 cuts up to 40k faces, 50 at 200k), and none above 200k faces,
+    // where even the first opening (to count the corners) costs seconds.
     const std::size_t faces = std::max<std::size_t>(1, mesh.mesh().number_of_faces());
-    const int budget = static_cast<int>(std::min<std::size_t>(240, 10000000 / faces));
-    if (budget > 0) cut = repair_junction_ears(mesh, cut, &ears, 3, budget);
+    if (faces <= kEarRepairFaces)
+      cut = repair_junction_ears(mesh, cut, &ears, 3, static_cast<int>(std::min<std::size_t>(240, 10000000 / faces)));
     times.augment += ms_since(t);
   }
   UnfoldResult out = draw_on_cut(mesh, std::move(cut), std::move(rounds), times, options, nullptr, progress);

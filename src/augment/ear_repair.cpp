@@ -177,7 +177,7 @@ CutGraph repair_junction_ears(const ConnectedMesh& mesh, const CutGraph& cut, Ea
   EarRepair r;
   Needs now = needs_of(mesh, cut);
   r.corners_before = r.corners_after = now.corners;
-  if (now.corners <= 4 || now.corners > 10) {
+  if (now.corners <= 4 || now.corners > 6) {
     if (report) *report = r;
     return cut;
   }

@@ -26,7 +26,7 @@ struct EarRepair {
 };
 
 // When the disc `cut` opens into needs more than four corners for its
-// chords (corners_needed) but at most four more, tries to bring it to four
+// chords (corners_needed) but at most six, tries to bring it to four
 // or fewer by moving the junctions at ears: per ear at a junction, one of
 // its two cut edges and the branch beyond it up to `tail` edges (through
 // vertices of that branch alone) leave the cut, and the branch's new end is
