@@ -67,7 +67,7 @@ double length(const SurfaceMesh& m, V a, V b) {
 
 class Repairer {
  public:
-  Repairer(const ConnectedMesh& mesh, int tail) : mesh_(mesh), m_(mesh.mesh()), tail_(tail) {}
+  Repairer(const ConnectedMesh& mesh, int tail) : m_(mesh.mesh()), tail_(tail) {}
 
   // The cut edges at v (surface boundary edges included).
   int cut_degree(const std::vector<char>& in_cut, V v) const {
@@ -165,7 +165,6 @@ class Repairer {
     return out;
   }
 
-  const ConnectedMesh& mesh_;
   const SurfaceMesh& m_;
   int tail_;
 };

@@ -180,7 +180,6 @@ void print_quality(const UnfoldResult& r) {
 // texture --projection's report: the baseline's exact verdict, what it
 // reuses, its stretch.
 int print_projection(const ProjectionResult& p) {
-  const ProjectionResult& run = p;
   const UvMapVerdict& v = p.verdict;
   const char* at_least = v.pairs_capped ? "at least " : "";
   std::cout << name_in(projection_names(), p.projection) << " projection (a baseline of the paper's Figure 1): "
@@ -189,9 +188,9 @@ int print_projection(const ProjectionResult& p) {
             << " overlapping face pairs; " << 100 * p.reused_share << "% of the uv area lies over other faces\n"
             << "quality: L2 stretch " << p.quality.l2_stretch << ", Linf " << p.quality.linf_stretch << ", starved "
             << p.quality.starved_faces << " (" << 100 * p.quality.starved_share << "%)\n"
-            << "wrote " << run.obj_path << ", " << run.mtl_path << ", " << run.texture_path << ", " << run.picture_path
-            << ", " << run.drawing_picture_path << " (faults marked), "
-            << (run.viewer_path.empty() ? "" : run.viewer_path + ", ") << run.certificate_path << "\n";
+            << "wrote " << p.obj_path << ", " << p.mtl_path << ", " << p.texture_path << ", " << p.picture_path
+            << ", " << p.drawing_picture_path << " (faults marked), "
+            << (p.viewer_path.empty() ? "" : p.viewer_path + ", ") << p.certificate_path << "\n";
   return 0;
 }
 

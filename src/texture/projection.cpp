@@ -178,8 +178,9 @@ const NameTable<Projection>& projection_names() {
   return table;
 }
 
-ProjectionFrame projection_frame(const Surface& surface) {
-  const Triangles t = triangles_of(surface);
+namespace {
+
+ProjectionFrame frame_of(const Triangles& t) {
   // Area-weighted moments of the triangles (each a uniform sheet).
   double area = 0;
   Vec3 c{};
@@ -221,9 +222,13 @@ ProjectionFrame projection_frame(const Surface& surface) {
   return fr;
 }
 
+}  // namespace
+
+ProjectionFrame projection_frame(const Surface& surface) { return frame_of(triangles_of(surface)); }
+
 UvMap project(const Surface& surface, Projection p) {
   const Triangles t = triangles_of(surface);
-  const std::vector<Vec3> q = in_frame(t, projection_frame(surface));
+  const std::vector<Vec3> q = in_frame(t, frame_of(t));
   switch (p) {
     case Projection::Planar: return planar(t, q, surface.source());
     case Projection::Sphere: return sphere(t, q, surface.source());

@@ -526,77 +526,95 @@ TexturedMesh textured_mesh_of(const UvMap& map) {
   return tm;
 }
 
+// What a texture run for NAME protects: the mesh and the image, besides
+// the caller's inputs.
+OutputSetOptions texture_output_options(const ConnectedMesh& mesh, const TextureOptions& o) {
+  OutputSetOptions so = o.output;
+  so.inputs.push_back(mesh.source());
+  if (!o.image_path.empty()) so.inputs.push_back(o.image_path);
+  return so;
+}
+
+// What a texture run reads before any work, so that a bad --image or a
+// missing three.js fails before any output: the image to map.
+Image texture_image(const TextureOptions& o) {
+  if (o.viewer)
+    if (const std::string problem = viewer_library_problem(); !problem.empty()) throw Unsupported(problem);
+  return o.image_path.empty() ? default_texture() : read_png(o.image_path);
+}
+
+// M.mtl and M_texture.png (M = material_file_stem(NAME)).
+void stage_material(OutputSet& out, const std::string& material, const Image& tex, std::string& mtl_path,
+                    std::string& texture_path) {
+  const std::string tex_name = material + "_texture.png";
+  mtl_path = out.final_path(material + ".mtl");
+  write_text_file(out.stage(material + ".mtl"),
+                  "newmtl cutfold\nKa 1 1 1\nKd 1 1 1\nKs 0 0 0\nillum 1\nmap_Kd " + tex_name + "\n");
+  texture_path = out.final_path(tex_name);
+  write_png(out.stage(tex_name), tex);
+}
+
 }  // namespace
 
 ProjectionResult texture_by_projection(const ConnectedMesh& mesh, const std::string& name, const std::string& out_dir,
                                        Projection projection, const TextureOptions& o) {
-  OutputSetOptions so = o.output;
-  so.inputs.push_back(mesh.source());
-  if (!o.image_path.empty()) so.inputs.push_back(o.image_path);
-  OutputSet out(out_dir, name, texture_files(name), so);
-  if (o.viewer)
-    if (const std::string problem = viewer_library_problem(); !problem.empty()) throw Unsupported(problem);
-  const Image tex = o.image_path.empty() ? default_texture() : read_png(o.image_path);
+  OutputSet out(out_dir, name, texture_files(name), texture_output_options(mesh, o));
+  const Image tex = texture_image(o);
   const auto t0 = std::chrono::steady_clock::now();
-  ProjectionResult pr;
-  ProjectionResult& run = pr;
-  pr.projection = projection;
-  pr.map = project(mesh.surface(), pr.projection);
-  pr.verdict = certify_uv_map(pr.map);
-  pr.quality = measure_quality(pr.map);
-  pr.reused_share = reused_share(pr.map, pr.verdict, pr.reuse_raster);
-  const std::string what = std::string(name_in(projection_names(), pr.projection)) + " projection";
-  const TexturedMesh tm = textured_mesh_of(pr.map);
+  ProjectionResult run;
+  run.projection = projection;
+  run.map = project(mesh.surface(), run.projection);
+  run.verdict = certify_uv_map(run.map);
+  run.quality = measure_quality(run.map);
+  run.reused_share = reused_share(run.map, run.verdict, run.reuse_raster);
+  const std::string what = std::string(name_in(projection_names(), run.projection)) + " projection";
+  const TexturedMesh tm = textured_mesh_of(run.map);
   const std::string material = material_file_stem(name);
-  const std::string tex_name = material + "_texture.png", cert_name = name + ".certificate.json";
+  const std::string cert_name = name + ".certificate.json";
   std::ostringstream obj;
   write_obj(obj, tm, material + ".mtl", "cutfold",
             "uv of " + mesh.source() + " by the " + what + " (a baseline of the paper's Figure 1): " +
-                (pr.verdict.injective ? "injective" : "NOT injective") + " (see " + cert_name + ")");
+                (run.verdict.injective ? "injective" : "NOT injective") + " (see " + cert_name + ")");
   run.obj_path = out.final_path(name + ".obj");
   write_text_file(out.stage(name + ".obj"), obj.str());
-  run.mtl_path = out.final_path(material + ".mtl");
-  write_text_file(out.stage(material + ".mtl"),
-                  "newmtl cutfold\nKa 1 1 1\nKd 1 1 1\nKs 0 0 0\nillum 1\nmap_Kd " + tex_name + "\n");
-  run.texture_path = out.final_path(tex_name);
-  write_png(out.stage(tex_name), tex);
+  stage_material(out, material, tex, run.mtl_path, run.texture_path);
   RenderOptions ro;
   ro.view_size = o.picture_size;
   run.picture_path = out.final_path(name + ".png");
   write_png(out.stage(name + ".png"), render_front_back(tm, tex, ro));
   std::vector<std::uint32_t> marked;
-  const auto colours = fault_colours(pr.verdict, marked);
+  const auto colours = fault_colours(run.verdict, marked);
   run.drawing_picture_path = out.final_path(name + ".drawing.png");
   write_png(out.stage(name + ".drawing.png"),
-            render_uv_layout(pr.map.uv, pr.verdict.triangle_uv, colours, marked, std::max(400, o.picture_size)));
+            render_uv_layout(run.map.uv, run.verdict.triangle_uv, colours, marked, std::max(400, o.picture_size)));
   if (o.viewer) {
-    const UvMapVerdict& v = pr.verdict;
+    const UvMapVerdict& v = run.verdict;
     ViewerLegend legend{{"map", what + ": " + (v.injective ? "injective" : "NOT injective") + " (exact)"},
                         {"flipped, zero-area", std::to_string(v.flipped) + ", " + std::to_string(v.zero_area)},
                         {"overlapping face pairs", (v.pairs_capped ? "at least " : "") + std::to_string(v.overlapping_pairs)},
-                        {"uv area reused", figure(100 * pr.reused_share) + "%"},
-                        {"L2 stretch", figure(pr.quality.l2_stretch)},
-                        {"starved faces", std::to_string(pr.quality.starved_faces) + " of " + std::to_string(pr.quality.faces)}};
+                        {"uv area reused", figure(100 * run.reused_share) + "%"},
+                        {"L2 stretch", figure(run.quality.l2_stretch)},
+                        {"starved faces", std::to_string(run.quality.starved_faces) + " of " + std::to_string(run.quality.faces)}};
     // The faces at fault, as faces of the OBJ (its triangles are the map's polygons).
     std::vector<std::uint32_t> faults;
     for (std::size_t p = 0; p < v.face_faults.size() && faults.size() < 2000; ++p)
       if (v.face_faults[p]) faults.push_back(static_cast<std::uint32_t>(p));
     run.viewer_path = stage_viewer(out, name, tm, tex, std::move(legend), std::move(faults));
   }
-  nlohmann::json j = nlohmann::json::parse(verdict_json(mesh.source(), pr.map, pr.verdict));
+  nlohmann::json j = nlohmann::json::parse(verdict_json(mesh.source(), run.map, run.verdict));
   j["format"] = "cutfold-certificate 1";
-  j["projection"] = name_in(projection_names(), pr.projection);
+  j["projection"] = name_in(projection_names(), run.projection);
   j["baseline"] = "the paper's Figure 1: a simpler mapping cutfold's is compared with, written whatever its verdict";
-  j["reused_share"] = pr.reused_share;
+  j["reused_share"] = run.reused_share;
   j["reused_share_definition"] = "of the uv area counted with multiplicity, the share lying over other faces, at the pixel "
-                                 "centres of a " + std::to_string(pr.reuse_raster) + "^2 raster of the uv bounding box";
-  j["quality"] = quality_json(pr.quality);
+                                 "centres of a " + std::to_string(run.reuse_raster) + "^2 raster of the uv bounding box";
+  j["quality"] = quality_json(run.quality);
   j["timings_ms"] = {{"project_certify_write", std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count()}};
   run.certificate_path = out.final_path(cert_name);
   run.certificate_json = j.dump(2) + "\n";
   write_text_file(out.stage(cert_name), run.certificate_json);
   out.commit(cert_name);
-  return pr;
+  return run;
 }
 
 
@@ -604,15 +622,9 @@ TextureResult texture(const ConnectedMesh& mesh, const std::string& name, const 
                    const TextureOptions& o, const RunContext& context) {
   // Every target is checked before any work: a run that would overwrite its
   // input, or a folder in the way of a file, fails at once.
-  OutputSetOptions so = o.output;
-  so.inputs.push_back(mesh.source());
-  if (!o.image_path.empty()) so.inputs.push_back(o.image_path);
-  OutputSet out(out_dir, name, texture_files(name), so);
+  OutputSet out(out_dir, name, texture_files(name), texture_output_options(mesh, o));
   const std::string cert_name = name + ".certificate.json";
-  if (o.viewer)
-    if (const std::string problem = viewer_library_problem(); !problem.empty()) throw Unsupported(problem);
-  // Read the image first: a bad --image fails before any work or output.
-  Image tex = o.image_path.empty() ? default_texture() : read_png(o.image_path);
+  const Image tex = texture_image(o);
   UnfoldResult r = unfold(mesh, o.unfold, context.progress);
   auto t0 = std::chrono::steady_clock::now();
   TextureResult run{std::move(r)};
@@ -634,15 +646,10 @@ TextureResult texture(const ConnectedMesh& mesh, const std::string& name, const 
   }
   TexturedMesh tm = textured_mesh(res.disc, res.drawing);
   const std::string material = material_file_stem(name);
-  const std::string tex_name = material + "_texture.png";
   stage_obj(out, run, mesh, name, tm, material);
   if (!res.drawing.exact_uv.empty()) stage_exact_uv(out, run, name);
   if (res.chords_split > 0) stage_input_faces(out, run, mesh, name);
-  run.mtl_path = out.final_path(material + ".mtl");
-  write_text_file(out.stage(material + ".mtl"),
-             "newmtl cutfold\nKa 1 1 1\nKd 1 1 1\nKs 0 0 0\nillum 1\nmap_Kd " + tex_name + "\n");
-  run.texture_path = out.final_path(tex_name);
-  write_png(out.stage(tex_name), tex);
+  stage_material(out, material, tex, run.mtl_path, run.texture_path);
   if (res.float32_written && res.float32_bijective && res.drawing.exact_uv.empty()) stage_glb(out, run, name, tex);
   stage_pictures(out, run, name, tm, tex, o.picture_size);
   if (o.viewer) run.viewer_path = stage_viewer(out, name, tm, tex, map_legend(res));
