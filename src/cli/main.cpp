@@ -179,7 +179,7 @@ void print_quality(const UnfoldResult& r) {
 
 // texture --projection's report: the baseline's exact verdict, what it
 // reuses, its stretch.
-int print_projection(const ProjectionResult& p) {
+int print_projection(const ProjectionResult& p, bool quality) {
   const UvMapVerdict& v = p.verdict;
   const char* at_least = v.pairs_capped ? "at least " : "";
   std::cout << name_in(projection_names(), p.projection) << " projection (a baseline of the paper's Figure 1): "
@@ -191,6 +191,7 @@ int print_projection(const ProjectionResult& p) {
             << "wrote " << p.obj_path << ", " << p.mtl_path << ", " << p.texture_path << ", " << p.picture_path
             << ", " << p.drawing_picture_path << " (faults marked), "
             << (p.viewer_path.empty() ? "" : p.viewer_path + ", ") << p.certificate_path << "\n";
+  if (quality) print_quality(p.quality, std::string(name_in(projection_names(), p.projection)) + " projection, in doubles");
   return 0;
 }
 
@@ -208,7 +209,7 @@ int run_texture(const std::string& file, const std::string& out, const TextureAr
   const ConnectedMesh mesh = load_input(file, name, context.load_ms);
   if (!a.projection.empty())
     return print_projection(texture_by_projection(
-        mesh, name, out, parse_name(projection_names(), a.projection).value_or(Projection::Planar), o));
+        mesh, name, out, parse_name(projection_names(), a.projection).value_or(Projection::Planar), o), a.quality);
   TextureResult run = texture(mesh, name, out, o, context);
   end_progress(context.progress);
   const auto& c = run.result.certificate;

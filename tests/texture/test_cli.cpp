@@ -247,6 +247,19 @@ TEST(Cli, CertifyQualityMeasuresAnyMap) {
   for (const auto& f : {good, bad}) fs::remove(f);
 }
 
+// texture --projection: exit 0 whatever the verdict, the verdict printed,
+// and --quality's full report as for a map.
+TEST(Cli, ProjectionBaselinePrintsItsVerdictAndQuality) {
+  const fs::path dir = temp("projection");
+  CommandResult r = run("texture " + std::string(CUTFOLD_DATA_DIR) + "/elk.off --out " + dir.string() +
+                        " --projection planar --quality --picture-size 64");
+  ASSERT_EQ(r.code, 0) << r.out;
+  EXPECT_NE(r.out.find("NOT injective"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("quality report"), std::string::npos) << r.out;
+  EXPECT_EQ(run("certify " + (dir / "elk.obj").string()).code, 10);
+  fs::remove_all(dir);
+}
+
 TEST(Cli, TextureRefusesToOverwriteItsInput) {
   // texture DIR/x.obj --out DIR would write DIR/x.obj: refused before any
   // work, the input untouched, nothing written.
