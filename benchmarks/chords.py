@@ -84,6 +84,23 @@ for mode in ("corners", "split"):
     md.append(f"| {mode} | {len(on_mesh[mode])} of {len(of(mode))} | {med(mode, 'l2'):.3g} | "
               f"{statistics.median(l2c) if l2c else float('nan'):.3g} | "
               f"{sum(1 for r in of(mode) if r.get('starved', 0) > 0)} |")
+def reason(why):
+    if "which no cut moves" in why:
+        return "impossible: more than four faces with two edges on the surface's own boundary, each an ear"
+    if "against" in why and "with the chords split" in why:
+        return "the cut moved off its ears maps with over 5% more L2 stretch than splitting"
+    if "times a quarter of the boundary" in why:
+        return "four corners would do, but with a side over 1.5 times a quarter of the boundary"
+    if "longer arcs" in why:
+        return "more than four corners still needed after the moves, for chords cutting off longer arcs (CAD meshes with long thin faces)"
+    return "ears left that no move within 10% more seam takes away (a coarse mesh)"
+split_rows = [r for r in of("corners") if r.get("split", 0) > 0]
+tally = {}
+for r in split_rows:
+    tally.setdefault(reason(r["why_split"]), []).append(r["mesh"])
+md += ["", f"The {len(split_rows)} meshes whose chords are still split, by reason:", "", "| reason | meshes |", "|---|---|"]
+for k, v in sorted(tally.items(), key=lambda kv: -len(kv[1])):
+    md.append(f"| {k} | {', '.join(v)} |")
 md += ["", "Where the corners could not leave the chords alone (the chords are split, and the report says why):", "",
        "| mesh | chords | why |", "|---|---|---|"]
 for r in of("corners"):
@@ -98,4 +115,12 @@ for m in with_chords:
 md.append("")
 with open(os.path.join(root, "docs", "chords_benchmark.md"), "w") as f:
     f.write("\n".join(md))
+# The count quoted in README.md and docs/cli.md, between markers.
+import re
+count = f"{len(on_mesh['corners'])} of {len(of('corners'))}"
+for doc in ("README.md", os.path.join("docs", "cli.md")):
+    path = os.path.join(root, doc)
+    text = open(path).read()
+    text = re.sub(r"<!-- chords:on-mesh -->.*?<!-- /chords -->", f"<!-- chords:on-mesh -->{count}<!-- /chords -->", text)
+    open(path, "w").write(text)
 print("\n".join(md))

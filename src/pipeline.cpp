@@ -5,6 +5,7 @@
 #include <future>
 #include <cstdio>
 #include <cmath>
+#include <optional>
 #include <sstream>
 
 #include "cutfold/draw/float32.hpp"
@@ -19,6 +20,11 @@ namespace cutfold {
 
 // The largest surface whose cut repair_junction_ears tries to mend.
 constexpr std::size_t kEarRepairFaces = 200000;
+// Up to this many faces the map on the repaired cut is weighed against the
+// split map of the cut as augmented, and loses when its L2 stretch is above
+// kEarRepairL2Tolerance times the split map's.
+constexpr std::size_t kEarRepairCompareFaces = 30000;
+constexpr double kEarRepairL2Tolerance = 1.05;
 namespace {
 double ms_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
@@ -285,6 +291,35 @@ void replace_drawing(UnfoldResult& r, Drawing drawing, const UnfoldOptions& opti
   r.quality = std::move(m.quality);
 }
 
+namespace {
+// Why moving the cut off its ears did not put the map on the input mesh,
+// appended to the chords' note.
+std::string ear_repair_note(const EarRepair& ears) {
+  std::ostringstream s;
+  s.precision(3);
+  if (ears.surface_ears > 4) {
+    s << "; " << ears.surface_ears
+      << " of the ears are faces with two edges on the surface's own boundary, which no cut moves, so no four "
+         "corners can do";
+    return s.str();
+  }
+  s << "; moving the cut off its ears (" << ears.ears_before << " to " << ears.ears_after
+    << " where the cut turns round one face";
+  if (ears.surface_ears > 0) s << ", and " << ears.surface_ears << " on the surface's own boundary";
+  s << ") brought the corners needed to " << ears.corners_after;
+  if (ears.compared && ears.corners_after <= 4)
+    s << ", but the map on that cut has L2 stretch " << ears.l2_on_mesh << " against " << ears.l2_split
+      << " with the chords split (up to 5% more is taken)";
+  else if (ears.corners_after <= 4)
+    s << ", but with sides up to " << ears.side_imbalance << " times a quarter of the boundary (at most 1.5 is taken)";
+  else if (ears.ears_after + ears.surface_ears < ears.corners_after)
+    s << " (the others for chords that cut off longer arcs), with no move lengthening the seams by more than 10%";
+  else
+    s << ", with no move lengthening the seams by more than 10%";
+  return s.str();
+}
+}  // namespace
+
 UnfoldResult unfold(const ConnectedMesh& mesh, const UnfoldOptions& options, const Progress& progress) {
   using clock = std::chrono::steady_clock;
   auto say = [&](const std::string& s) {
@@ -307,28 +342,46 @@ UnfoldResult unfold(const ConnectedMesh& mesh, const UnfoldOptions& options, con
   // Junctions at ears moved along the cut where that lets four corners keep
   // every chord off a side (the map then stays on the input mesh).
   EarRepair ears;
+  std::optional<CutGraph> unrepaired;  // the augmentation's cut, kept while a repaired one may lose to it
+  const std::size_t faces = std::max<std::size_t>(1, mesh.mesh().number_of_faces());
   if (options.cut.method == CutMethod::ShortLoops && options.corners_for_chords && options.repair_junction_ears &&
       options.boundary == BoundaryShape::Square && drawing_method_info(options.draw.method).keeps_chords) {
     t = clock::now();
-    // Each candidate opens the disc: at most about 10^7 faces opened in all
-    // (240 cuts up to 40k faces, 50 at 200k), and none above 200k faces,
-    // where even the first opening (to count the corners) costs seconds.
-    const std::size_t faces = std::max<std::size_t>(1, mesh.mesh().number_of_faces());
-    if (faces <= kEarRepairFaces)
-      cut = repair_junction_ears(mesh, cut, &ears, 3, static_cast<int>(std::min<std::size_t>(240, 10000000 / faces)));
+    // Phase two's candidates each open the disc: at most about 10^7 faces
+    // opened in all (240 cuts up to 40k faces, 50 at 200k), and none above
+    // 200k faces, where even the first opening (to count the corners)
+    // costs seconds.
+    if (faces <= kEarRepairFaces) {
+      CutGraph repaired =
+          repair_junction_ears(mesh, cut, &ears, 3, static_cast<int>(std::min<std::size_t>(240, 10000000 / faces)));
+      if (ears.repaired) {
+        if (faces <= kEarRepairCompareFaces) unrepaired = std::move(cut);
+        cut = std::move(repaired);
+      }
+    }
     times.augment += ms_since(t);
   }
-  UnfoldResult out = draw_on_cut(mesh, std::move(cut), std::move(rounds), times, options, nullptr, progress);
-  out.ear_repair = ears;
-  if (out.chords_split > 0 && ears.tried > 0) {
-    std::ostringstream s;
-    s.precision(3);
-    s << "; moving the cut's junctions off ears (" << ears.tried << " cuts tried) brought the corners needed to "
-      << ears.corners_after;
-    if (ears.corners_after <= 4)
-      s << ", but with sides up to " << ears.side_imbalance << " times a quarter of the boundary (at most 1.5 is taken)";
-    out.chords_note += s.str();
+  UnfoldResult out = draw_on_cut(mesh, unrepaired ? CutGraph(cut) : std::move(cut),
+                                 unrepaired ? rounds : std::move(rounds), times, options, nullptr, progress);
+  // On a small mesh the moved cut's map is weighed against the split one
+  // (both drawn, both certified): on a coarse mesh each move lengthens the
+  // seams by long edges and pins corners, and a map on the input mesh that
+  // stretches much more than the split one is not the better map.
+  if (unrepaired) {
+    say("cut: drawing the augmentation's cut too, its chords split, to weigh the two maps");
+    UnfoldResult split = draw_on_cut(mesh, std::move(*unrepaired), std::move(rounds), times, options, nullptr, progress);
+    ears.compared = true;
+    ears.l2_on_mesh = out.quality.l2_stretch;
+    ears.l2_split = split.quality.l2_stretch;
+    if (split.certificate.bijective && split.drawn.optimized == out.drawn.optimized &&
+        split.quality.starved_faces <= out.quality.starved_faces &&
+        out.quality.l2_stretch > kEarRepairL2Tolerance * split.quality.l2_stretch) {
+      ears.repaired = false;
+      out = std::move(split);
+    }
   }
+  out.ear_repair = ears;
+  if (out.chords_split > 0 && ears.corners_before > 4) out.chords_note += ear_repair_note(ears);
   // The short-loops cut can leave regions whose every Tutte drawing is
   // beyond doubles and beyond the untangler (a system of loops far from
   // much of the surface); the paper's cut of a closed surface, whose

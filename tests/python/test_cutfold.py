@@ -338,20 +338,22 @@ def test_the_map_sits_on_the_input_mesh_or_names_each_faces_polygon(tmp_path):
     assert (m.vertex_of_uv[m.fuv] == F).all()
     assert (m.input_face == np.arange(len(F))).all()
     assert cutfold.certify(V, F, m.uv, m.fuv)["injective"]
-    # elk: no four corners do it; the chords are split, and NAME.faces.txt
-    # names each OBJ face's input polygon, which holds its input vertices.
-    r = subprocess.run([CLI, "texture", mesh("elk.off"), "--out", str(tmp_path), "--picture-size", "64"],
+    # elephant-with-holes: no four corners do it (over a hundred faces with
+    # two edges on the surface's own boundary, each an ear no cut moves);
+    # the chords are split, and NAME.faces.txt names each OBJ face's input
+    # polygon, which holds its input vertices.
+    r = subprocess.run([CLI, "texture", mesh("elephant-with-holes.off"), "--out", str(tmp_path), "--picture-size", "64"],
                        capture_output=True, text=True)
     assert r.returncode == 0, r.stderr
     assert "each face's input polygon is in" in r.stdout
-    lines = (tmp_path / "elk.faces.txt").read_text().splitlines()
+    lines = (tmp_path / "elephant-with-holes.faces.txt").read_text().splitlines()
     assert lines[0] == "cutfold faces 1"
     body = [l for l in lines[1:] if not l.startswith("#")]
     assert body[0].startswith("faces ")
     polygon = [int(x) for x in body[1:]]
-    faces = [[int(c.split("/")[0]) - 1 for c in l.split()[1:]] for l in (tmp_path / "elk.obj").read_text().splitlines()
-             if l.startswith("f ")]
-    Ve, Fe = cutfold.load(mesh("elk.off"))
+    faces = [[int(c.split("/")[0]) - 1 for c in l.split()[1:]]
+             for l in (tmp_path / "elephant-with-holes.obj").read_text().splitlines() if l.startswith("f ")]
+    Ve, Fe = cutfold.load(mesh("elephant-with-holes.off"))
     assert len(faces) == len(polygon) == int(body[0].split()[1]) > len(Fe)
     for f, p in zip(faces, polygon):
         for v in f:
