@@ -23,7 +23,7 @@ cutfold_test(test_pipeline cut/test_cut.cpp boundary/test_boundary.cpp boundary/
 cutfold_test(test_graph graph/test_graph.cpp)
 cutfold_test(test_api api/test_arrays.cpp api/test_errors.cpp)
 target_compile_definitions(test_api PRIVATE CUTFOLD_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
-cutfold_test(test_uv_map certify/test_uv_map.cpp io/test_output_set.cpp texture/test_projection.cpp)
+cutfold_test(test_uv_map certify/test_uv_map.cpp certify/test_gutter.cpp io/test_output_set.cpp texture/test_projection.cpp)
 target_compile_options(test_graph PRIVATE -Wno-maybe-uninitialized)
 cutfold_test(test_dataset texture/test_dataset.cpp)
 cutfold_test(test_cli texture/test_cli.cpp io/test_foreign_readers.cpp)

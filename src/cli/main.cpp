@@ -17,6 +17,7 @@
 #include <nlohmann/json.hpp>
 
 #include "batch.hpp"
+#include "cutfold/certify/gutter.hpp"
 #include "cutfold/certify/uv_map.hpp"
 #include "cutfold/certify/verdict_report.hpp"
 #include "cutfold/stages.hpp"
@@ -361,8 +362,47 @@ std::string certify_page(const std::string& file, const UvMap& map, const UvMapV
   return viewer_page(view);
 }
 
+// certify --gutter's verdict in words.
+void print_gutter(const GutterVerdict& g) {
+  std::cout.precision(4);
+  std::cout << "atlas: " << g.charts << " chart" << (g.charts == 1 ? "" : "s") << ", gutter " << g.texels
+            << " texels at " << g.texture_size << " pixels: ";
+  if (g.ok) {
+    std::cout << (g.texels > 0 ? "no two charts closer (exact)" : "no two charts overlap (exact; touching is allowed)");
+  } else if (g.texels > 0) {
+    std::cout << "NOT held: " << (g.pairs_capped ? "at least " : "") << g.close_pairs
+              << " polygon pairs of different charts closer (polygons " << g.witnesses[0][0] << " and "
+              << g.witnesses[0][1] << ", 0-based, first)";
+  } else {
+    std::cout << "NOT held: " << g.close_pairs << " pairs of charts overlap";
+  }
+  std::cout << "; ";
+  if (std::isfinite(g.closest_texels))
+    std::cout << "the closest charts are " << g.closest_texels << " texels apart (polygons " << g.closest[0] << " and "
+              << g.closest[1] << ")\n";
+  else
+    std::cout << "no two charts within " << g.search_texels << " texels\n";
+}
+
+nlohmann::json gutter_json(const GutterVerdict& g) {
+  nlohmann::json w = nlohmann::json::array();
+  for (const auto& p : g.witnesses) w.push_back({p[0], p[1]});
+  return {{"texels", g.texels},
+          {"texture_size", g.texture_size},
+          {"held", g.ok},
+          {"charts", g.charts},
+          {"close_pairs", g.close_pairs},
+          {"pairs_capped", g.pairs_capped},
+          {"witnesses", w},
+          {"exact_pairs", g.exact_pairs},
+          {"search_texels", g.search_texels},
+          {"closest_texels", std::isfinite(g.closest_texels) ? nlohmann::json(g.closest_texels) : nlohmann::json(nullptr)},
+          {"closest_polygons", std::isfinite(g.closest_texels) ? nlohmann::json({g.closest[0], g.closest[1]})
+                                                                : nlohmann::json(nullptr)}};
+}
+
 int run_certify(const std::string& file, const std::string& exact, const std::string& picture, bool json,
-                bool quality, const std::string& viewer_dir) {
+                bool quality, const std::string& viewer_dir, std::optional<double> gutter, int texture_size) {
   std::unique_ptr<OutputSet> page_out;
   const std::string page_name = std::filesystem::path(file).stem().string() + ".certify.html";
   if (!viewer_dir.empty()) {
@@ -388,6 +428,8 @@ int run_certify(const std::string& file, const std::string& exact, const std::st
   if (!exact.empty()) read_exact_uv(exact, map);
   UvMapVerdict v = certify_uv_map(map);
   const QualityReport q = quality ? measure_quality(map) : QualityReport{};
+  const std::optional<GutterVerdict> atlas =
+      gutter ? std::optional<GutterVerdict>(check_gutter(map, v, *gutter, texture_size)) : std::nullopt;
   if (!picture.empty()) {
     std::vector<std::uint32_t> marked;
     const auto colour = fault_colours(v, marked);
@@ -403,12 +445,15 @@ int run_certify(const std::string& file, const std::string& exact, const std::st
   if (json) {
     nlohmann::json j = nlohmann::json::parse(verdict_json(file, map, v));
     if (quality) j["quality"] = nlohmann::json::parse(quality_text(q));
+    if (atlas) j["gutter"] = gutter_json(*atlas);
     std::cout << j.dump(2) << "\n";
   } else {
     print_certify(file, map, v);
     if (quality) print_quality(q, "polygons split by a fan, in doubles");
+    if (atlas) print_gutter(*atlas);
   }
-  return v.injective ? 0 : 10;
+  if (!v.injective) return 10;
+  return atlas && !atlas->ok ? 11 : 0;
 }
 
 struct PatchArgs {
@@ -596,6 +641,8 @@ struct CommandLine {
   cli::BatchArgs ba;
   std::string shard = "1/1", batch_args;
   bool json = false, areas = false, certify_quality = false;
+  std::optional<double> gutter;  // certify --gutter (texels)
+  int texture_size = 1024;       // certify --texture-size
   bool parse_only = false;  // hidden: parse the options, do nothing (batch's check of --args)
   int picture = 600;
   CLI::App *info = nullptr, *tex = nullptr, *cut = nullptr, *pat = nullptr, *mor = nullptr, *ver = nullptr,
@@ -756,6 +803,14 @@ void add_certify(CLI::App& app, CommandLine& c) {
   c.cert->add_flag("--quality", c.certify_quality,
                  "also measure the map's distortion (L2 stretch, area and angle distortion, starved faces; in doubles, "
                  "polygons split by a fan)");
+  auto* gutter = c.cert->add_option("--gutter", c.gutter,
+                                    "also judge the charts as an atlas: no two charts closer than this many texels "
+                                    "(0: touching allowed, overlapping not); exact; exit 11 when not held")
+                     ->check(CLI::NonNegativeNumber);
+  c.cert->add_option("--texture-size", c.texture_size, "the texture's size in pixels, for --gutter")
+      ->check(CLI::Range(1, 1 << 30))
+      ->needs(gutter)
+      ->capture_default_str();
 }
 
 void add_batch(CLI::App& app, CommandLine& c) {
@@ -797,7 +852,9 @@ int dispatch(const CLI::App& app, CommandLine& c) {
   if (c.parse_only) return 0;  // batch checks its --args with it
   if (*c.info) return run_info(c.file, c.json);
   if (*c.cut) return run_cut(c.file, c.out, c.picture);
-  if (*c.cert) return run_certify(c.file, c.exact, c.uv_picture, c.json, c.certify_quality, c.ta.viewer ? c.out : "");
+  if (*c.cert)
+    return run_certify(c.file, c.exact, c.uv_picture, c.json, c.certify_quality, c.ta.viewer ? c.out : "",
+                       c.gutter, c.texture_size);
   if (*c.pat) return run_patch(c.file, c.out, c.ta, c.pa);
   if (*c.ver) return run_verify_correspondence(c.file, c.file_b, c.corr_file, c.json, c.areas);
   if (*c.mor) return run_morph(c.file, c.file_b, c.out, c.ta, c.ma);

@@ -15,6 +15,7 @@
 #include <map>
 #include <nlohmann/json.hpp>
 #include <set>
+#include <cmath>
 #include <sstream>
 #include <vector>
 
@@ -763,4 +764,57 @@ TEST(Cli, BareCommandListsTheSubcommandsAndVersionNamesItself) {
   r = run("--version");
   EXPECT_EQ(r.code, 0);
   EXPECT_EQ(r.out.rfind("cutfold 0.", 0), 0u) << r.out;
+}
+
+// certify --gutter on an atlas of a real mesh: every face of elephant.off
+// its own chart (its 3D shape, scaled), one per cell of a grid at 1024
+// pixels, each at least 2 texels inside its cell's edges; the charts are
+// then at least 4 texels apart. Exit 0 with a gutter of 4, 11 with 12 (the
+// map itself stays injective), and the closest distance reported is
+// between the two.
+TEST(Cli, CertifyGutterJudgesAnAtlasOfARealMesh) {
+  std::ifstream in(std::string(CUTFOLD_DATA_DIR) + "/elephant.off");
+  std::string magic;
+  std::size_t nv = 0, nf = 0, ne = 0;
+  in >> magic >> nv >> nf >> ne;
+  std::vector<std::array<double, 3>> p(nv);
+  for (auto& q : p) in >> q[0] >> q[1] >> q[2];
+  std::ostringstream obj;
+  obj.precision(17);
+  for (const auto& q : p) obj << "v " << q[0] << ' ' << q[1] << ' ' << q[2] << '\n';
+  const int grid = static_cast<int>(std::ceil(std::sqrt(static_cast<double>(nf))));
+  const double cell = 1.0 / grid, inset = 2.0 / 1024;
+  std::ostringstream faces;
+  for (std::size_t f = 0; f < nf; ++f) {
+    int k, a, b, c;
+    in >> k >> a >> b >> c;
+    ASSERT_EQ(k, 3);
+    auto len = [&](int i, int j) { return std::hypot(p[i][0] - p[j][0], p[i][1] - p[j][1], p[i][2] - p[j][2]); };
+    const double ab = len(a, b), ac = len(a, c), bc = len(b, c);
+    const double cx = (ab * ab + ac * ac - bc * bc) / (2 * ab), cy = std::sqrt(std::max(0.0, ac * ac - cx * cx));
+    const double lo = std::min(0.0, cx), w = std::max(ab, cx) - lo, s = (cell - 2 * inset) / std::max(w, cy);
+    const double x0 = (f % grid) * cell + inset, y0 = (f / grid) * cell + inset;
+    obj << "vt " << x0 + (0 - lo) * s << ' ' << y0 << '\n'
+        << "vt " << x0 + (ab - lo) * s << ' ' << y0 << '\n'
+        << "vt " << x0 + (cx - lo) * s << ' ' << y0 + cy * s << '\n';
+    faces << "f " << a + 1 << '/' << 3 * f + 1 << ' ' << b + 1 << '/' << 3 * f + 2 << ' ' << c + 1 << '/' << 3 * f + 3
+          << '\n';
+  }
+  const fs::path atlas = temp("atlas.obj");
+  write(atlas, obj.str() + faces.str());
+  const CommandResult held = run("certify " + atlas.string() + " --gutter 3.9 --texture-size 1024");
+  EXPECT_EQ(held.code, 0) << held.out;
+  EXPECT_NE(held.out.find("no two charts closer (exact)"), std::string::npos) << held.out;
+  const CommandResult wide = run("certify " + atlas.string() + " --gutter 12 --texture-size 1024 --json");
+  EXPECT_EQ(wide.code, 11) << wide.out;
+  const auto j = nlohmann::json::parse(wide.out);
+  EXPECT_TRUE(j["injective"].get<bool>());
+  EXPECT_FALSE(j["gutter"]["held"].get<bool>());
+  EXPECT_EQ(j["gutter"]["charts"].get<std::size_t>(), nf);
+  EXPECT_GT(j["gutter"]["close_pairs"].get<std::size_t>(), 0u);
+  EXPECT_GE(j["gutter"]["closest_texels"].get<double>(), 3.9);
+  EXPECT_LT(j["gutter"]["closest_texels"].get<double>(), 12);
+  EXPECT_EQ(run("certify " + atlas.string() + " --texture-size 512").code, 2);  // --texture-size needs --gutter
+  EXPECT_EQ(run("certify " + atlas.string() + " --gutter -1").code, 2);
+  fs::remove(atlas);
 }
