@@ -90,8 +90,15 @@ def write_texture(V: ArrayLike, F: ArrayLike, out_dir: PathArg, name: str = "mes
                   image: Optional[PathArg] = None, picture_size: int = 600) -> Map:
     """Maps (V, F) as texture() does and writes what `cutfold texture` writes into out_dir."""
 
-def certify(V: ArrayLike, F: ArrayLike, UV: ArrayLike, FUV: ArrayLike) -> Dict[str, Any]:
-    """The exact injectivity verdict on any tool's uv map (as `cutfold certify`)."""
+def certify(V: ArrayLike, F: ArrayLike, UV: ArrayLike, FUV: ArrayLike, gutter: Optional[float] = None,
+            texture_size: int = 1024) -> Dict[str, Any]:
+    """The exact injectivity verdict on any tool's uv map (as `cutfold certify`).
+
+    V (n, 3) float64, F (m, 3) int, UV (k, 2) float64, FUV (m, 3) int: the surface and its uv per face corner.
+    gutter: texels at texture_size pixels; when given, the result's 'gutter' holds the atlas verdict of
+    `cutfold certify --gutter` (held, close_pairs, witnesses, closest_texels: inf when no two charts are
+    within search_texels). Raises ValueError for a negative gutter or a texture size below 1.
+    """
 
 @overload
 def quality(map: Map) -> Dict[str, Any]: ...

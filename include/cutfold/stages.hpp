@@ -18,6 +18,7 @@
 #include <string>
 #include <vector>
 
+#include "cutfold/certify/gutter.hpp"
 #include "cutfold/cutfold.hpp"
 #include "cutfold/mesh/surface.hpp"
 #include "cutfold/morph/morph.hpp"

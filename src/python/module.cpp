@@ -5,9 +5,11 @@
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
+#include <cmath>
 #include <cstring>
 #include <map>
 #include <memory>
+#include <optional>
 
 #include "cutfold/stages.hpp"
 #include "cutfold/mesh/soup.hpp"
@@ -259,12 +261,18 @@ void def_texture(py::module_& m) {
 void def_certify(py::module_& m) {
   m.def(
       "certify",
-      [](const py::object& V, const py::object& F, const py::object& UV, const py::object& FUV) {
+      [](const py::object& V, const py::object& F, const py::object& UV, const py::object& FUV,
+         const std::optional<double>& gutter, int texture_size) {
+        if (gutter && (!std::isfinite(*gutter) || *gutter < 0))
+          throw py::value_error("certify: gutter must be a number of texels >= 0");
+        if (texture_size < 1) throw py::value_error("certify: texture_size must be at least 1");
         ArraysMap a(V, F, UV, FUV);
         UvMapVerdict verdict;
+        std::optional<GutterVerdict> atlas;
         {
           py::gil_scoped_release nogil;
           verdict = certify_uv_map(a.map());
+          if (gutter) atlas = check_gutter(a.map(), verdict, *gutter, texture_size);
         }
         py::dict d;
         d["injective"] = verdict.injective;
@@ -275,10 +283,27 @@ void def_certify(py::module_& m) {
         d["overlapping_pairs"] = verdict.overlapping_pairs;
         d["pairs_capped"] = verdict.pairs_capped;
         d["charts"] = verdict.charts.size();
+        if (atlas) {
+          py::dict g;
+          g["held"] = atlas->ok;
+          g["texels"] = atlas->texels;
+          g["texture_size"] = atlas->texture_size;
+          g["close_pairs"] = atlas->close_pairs;
+          g["pairs_capped"] = atlas->pairs_capped;
+          g["closest_texels"] = atlas->closest_texels;  // inf: no two charts within search_texels
+          g["search_texels"] = atlas->search_texels;
+          py::list w;
+          for (const auto& p : atlas->witnesses) w.append(py::make_tuple(p[0], p[1]));
+          g["witnesses"] = w;
+          d["gutter"] = g;
+        }
         return d;
       },
-      py::arg("V"), py::arg("F"), py::arg("UV"), py::arg("FUV"),
-      "The exact injectivity verdict on any tool's uv map (as `cutfold certify`).");
+      py::arg("V"), py::arg("F"), py::arg("UV"), py::arg("FUV"), py::arg("gutter") = py::none(),
+      py::arg("texture_size") = 1024,
+      "The exact injectivity verdict on any tool's uv map (as `cutfold certify`); with gutter (texels at "
+      "texture_size pixels), also the atlas verdict of `cutfold certify --gutter` under 'gutter'. Raises "
+      "ValueError for a negative gutter or a texture size below 1.");
 }
 
 // The quality report, of a Map or of any tool's map.

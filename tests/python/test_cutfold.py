@@ -452,3 +452,21 @@ def test_how_it_works_lists_every_proof():
     listed = set(re.findall(r"^- `proofs/([a-z0-9_]+\.md)`", text, re.M))
     present = {os.path.basename(p) for p in glob.glob(os.path.join(root, "proofs", "*.md"))}
     assert listed == present, (sorted(present - listed), sorted(listed - present))
+
+
+def test_certify_judges_an_atlas_gutter_exactly():
+    # Two one-square charts; the second starts exactly 2 texels (at 1024)
+    # after the first ends, then one ulp closer.
+    def atlas(x):
+        V = np.array([[0, 0, 0], [1, 0, 0], [1, 1, 0], [0, 1, 0], [2, 0, 0], [3, 0, 0], [3, 1, 0], [2, 1, 0]], float)
+        F = np.array([[0, 1, 2], [0, 2, 3], [4, 5, 6], [4, 6, 7]])
+        UV = np.array([[0.125, 0.125], [0.375, 0.125], [0.375, 0.375], [0.125, 0.375],
+                       [x, 0.125], [x + 0.25, 0.125], [x + 0.25, 0.375], [x, 0.375]])
+        return V, F, UV, F.copy()
+    held = cutfold.certify(*atlas(0.375 + 2 / 1024), gutter=2, texture_size=1024)
+    assert held["injective"] and held["gutter"]["held"] and held["gutter"]["closest_texels"] == 2.0
+    inside = cutfold.certify(*atlas(np.nextafter(0.375 + 2 / 1024, 0)), gutter=2)
+    assert inside["injective"] and not inside["gutter"]["held"] and inside["gutter"]["close_pairs"] > 0
+    assert "gutter" not in cutfold.certify(*atlas(0.75))
+    with pytest.raises(ValueError):
+        cutfold.certify(*atlas(0.75), gutter=-1)
