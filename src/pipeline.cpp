@@ -18,7 +18,8 @@
 
 namespace cutfold {
 
-// The largest surface whose cut repair_junction_ears tries to mend.
+// The largest surface on which repair_junction_ears's phase two (a disc
+// opened per candidate) runs; phase one (local moves) runs at every size.
 constexpr std::size_t kEarRepairFaces = 200000;
 // Up to this many faces the map on the repaired cut is weighed against the
 // split map of the cut as augmented, and loses when its L2 stretch is above
@@ -349,15 +350,12 @@ UnfoldResult unfold(const ConnectedMesh& mesh, const UnfoldOptions& options, con
     t = clock::now();
     // Phase two's candidates each open the disc: at most about 10^7 faces
     // opened in all (240 cuts up to 40k faces, 50 at 200k), and none above
-    // 200k faces, where even the first opening (to count the corners)
-    // costs seconds.
-    if (faces <= kEarRepairFaces) {
-      CutGraph repaired =
-          repair_junction_ears(mesh, cut, &ears, 3, static_cast<int>(std::min<std::size_t>(240, 10000000 / faces)));
-      if (ears.repaired) {
-        if (faces <= kEarRepairCompareFaces) unrepaired = std::move(cut);
-        cut = std::move(repaired);
-      }
+    // 200k faces. Phase one's moves are local: every size.
+    const int openings = faces <= kEarRepairFaces ? static_cast<int>(std::min<std::size_t>(240, 10000000 / faces)) : 0;
+    CutGraph repaired = repair_junction_ears(mesh, cut, &ears, 3, openings);
+    if (ears.repaired) {
+      if (faces <= kEarRepairCompareFaces) unrepaired = std::move(cut);
+      cut = std::move(repaired);
     }
     times.augment += ms_since(t);
   }

@@ -501,7 +501,7 @@ CutGraph with_edges(const ConnectedMesh& mesh, const CutGraph& cut, std::vector<
 }  // namespace
 
 CutGraph repair_junction_ears(const ConnectedMesh& mesh, const CutGraph& cut, EarRepair* report, int tail,
-                              int budget, double max_imbalance, double max_growth) {
+                              int budget, double max_imbalance, double max_growth, std::size_t local_budget) {
   EarRepair r;
   Needs now = needs_of(mesh, cut);
   r.corners_before = r.corners_after = now.corners;
@@ -513,7 +513,7 @@ CutGraph repair_junction_ears(const ConnectedMesh& mesh, const CutGraph& cut, Ea
   // disc; the disc is opened once, after.
   CutGraph current = cut;
   const double longest_seam = cut.final_cut.length * max_growth;
-  const PhaseOne one = move_ears(mesh.mesh(), cut.in_cut, tail, static_cast<std::size_t>(budget) * 400,
+  const PhaseOne one = move_ears(mesh.mesh(), cut.in_cut, tail, local_budget,
                                  longest_seam - cut.final_cut.length);
   r.ears_before = one.ears_before;
   r.ears_after = one.ears_after;

@@ -60,10 +60,11 @@ struct EarRepair {
 // given (a partial repair would change the map and still split chords).
 // Any cut that opens the surface into a disc serves the map; the cut
 // returned is opened and checked again, and the drawing is certified.
-// Cost: phase one judges at most 400 `budget` moves, O(cut) each kept;
-// phase two at most `budget` openings of the disc, O(F log F) each.
+// Cost: two openings of the disc, O(F log F) each; phase one judges at
+// most `local_budget` moves, O(1) each, and walks the cut, O(cut), per
+// move it may keep; phase two at most `budget` more openings (0: none).
 CutGraph repair_junction_ears(const ConnectedMesh& mesh, const CutGraph& cut, EarRepair* report = nullptr,
                               int tail = 3, int budget = 240, double max_imbalance = 1.5,
-                              double max_growth = 1.1);
+                              double max_growth = 1.1, std::size_t local_budget = 100000);
 
 }  // namespace cutfold
