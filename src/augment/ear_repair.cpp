@@ -76,7 +76,7 @@ class Repairer {
     for (H h : CGAL::halfedges_around_target(m_.halfedge(v), m_)) k += in_cut[m_.edge(h).idx()];
     return k;
   }
-  bool on_surface_boundary(V v) const { return m_.is_border(v, false); }
+  bool on_surface_boundary(V v) const { return m_.is_border(v); }
 
   // Candidate cuts for the ear at apex b with chord ends a, c: the edge
   // b-x (x = a or c) and the branch beyond it through vertices of cut
@@ -249,6 +249,7 @@ class EarMover {
   };
   struct Applied {
     std::vector<std::uint32_t> flipped;  // edges whose flag changed, in order
+    int euler = 0;                       // the change in the cut graph's V - E
   };
 
   Applied apply(const Move& mv) {
@@ -261,7 +262,7 @@ class EarMover {
     while (!stack.empty()) {
       const V v(stack.back());
       stack.pop_back();
-      if (deg_[v.idx()] != 1 || m_.is_border(v, false)) continue;
+      if (deg_[v.idx()] != 1 || m_.is_border(v)) continue;
       for (H h : CGAL::halfedges_around_target(m_.halfedge(v), m_))
         if (in_cut_[m_.edge(h).idx()]) {
           flip_to(m_.edge(h).idx(), 0, a);
@@ -306,7 +307,7 @@ class EarMover {
     const H o = m_.next(h);
     // The path through b turns round the ear alone: take the ear's third
     // edge instead of its two (Figure 4b's step).
-    if (deg_[b.idx()] == 2 && !m_.is_border(b, false) && !m_.is_border(m_.edge(h)) && !m_.is_border(m_.edge(o))) {
+    if (deg_[b.idx()] == 2 && !m_.is_border(b) && !m_.is_border(m_.edge(h)) && !m_.is_border(m_.edge(o))) {
       const H third = m_.next(o);
       out.push_back({{{m_.edge(h).idx(), 0}, {m_.edge(o).idx(), 0}, {m_.edge(third).idx(), 1}},
                      edge_length(third) - edge_length(h) - edge_length(o)});
@@ -332,7 +333,7 @@ class EarMover {
         }
         revert(a);
         // Go on along the branch through a vertex of cut degree 2 only.
-        if (deg_[end.idx()] != 2 || m_.is_border(end, false)) break;
+        if (deg_[end.idx()] != 2 || m_.is_border(end)) break;
         H next = SurfaceMesh::null_halfedge();
         for (H g : CGAL::halfedges_around_source(end, m_))
           if (m_.edge(g) != m_.edge(along) && in_cut_[m_.edge(g).idx()]) next = g;
@@ -350,8 +351,13 @@ class EarMover {
     if (in_cut_[e] == value) return;
     in_cut_[e] = value;
     const int d = value ? 1 : -1;
-    deg_[m_.vertex(E(e), 0).idx()] += d;
-    deg_[m_.vertex(E(e), 1).idx()] += d;
+    a.euler -= d;  // an edge in: V - E falls by one
+    for (int k = 0; k < 2; ++k) {
+      int& dv = deg_[m_.vertex(E(e), k).idx()];
+      if (dv == 0 && d > 0) ++a.euler;  // a vertex joins the cut
+      dv += d;
+      if (dv == 0) --a.euler;           // a vertex leaves it
+    }
     sides_ += static_cast<std::size_t>(static_cast<long>(d) * (m_.is_border(E(e)) ? 1 : 2));
     a.flipped.push_back(e);
   }
@@ -467,7 +473,9 @@ PhaseOne move_ears(const SurfaceMesh& m, const std::vector<char>& in_cut, int ta
             const H h = m.halfedge(E(e), 0);
             start = m.is_border(h) ? m.opposite(h) : h;
           }
-        if (start != SurfaceMesh::null_halfedge() && mover.walk(start, nullptr)) {
+        // The cut graph's Euler characteristic kept and one walk round it:
+        // the complement is one disc (proofs/chord_free_disc.md).
+        if (a.euler == 0 && start != SurfaceMesh::null_halfedge() && mover.walk(start, nullptr)) {
           ++out.moved;
           out.added += moves[s.index].added;
           improved = true;
