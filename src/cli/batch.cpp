@@ -111,6 +111,10 @@ void summarize(const BatchArgs& a, const Running& r, nlohmann::json& j) {
                         {"faces", out.value("faces", 0)},
                         {"flipped", out.value("flipped", 0)},
                         {"overlapping_pairs", out.value("overlapping_pairs", 0)}};
+    if (out.contains("gutter") && out["gutter"].is_object())  // with --args "--gutter G"
+      j["certificate"]["gutter"] = {{"held", out["gutter"].value("held", false)},
+                                    {"close_pairs", out["gutter"].value("close_pairs", 0)},
+                                    {"closest_texels", out["gutter"].value("closest_texels", nlohmann::json())}};
     quality_summary(out, j);  // with --args "--quality"
   } else {
     j["info"] = {{"vertices", out.value("vertices", 0)},     {"faces", out.value("faces", 0)},

@@ -616,6 +616,42 @@ TEST(Cli, BatchCertifyRecordsQuality) {
   for (const auto& f : {good, bad, list}) fs::remove(f);
 }
 
+// batch --command certify --args "--gutter 2": each line carries the atlas
+// verdict; one held (two charts 4 texels apart at 1024), one not (1 texel).
+TEST(Cli, BatchCertifyRecordsTheGutter) {
+  const fs::path wide = temp("batchg-wide.obj"), close = temp("batchg-close.obj"), list = temp("batchg.txt");
+  auto atlas = [](double x) {
+    std::ostringstream o;
+    o.precision(17);
+    o << "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 2 0 0\nv 3 0 0\nv 3 1 0\n"
+      << "vt 0.125 0.125\nvt 0.375 0.125\nvt 0.375 0.375\nvt " << x << " 0.125\nvt " << x + 0.25 << " 0.125\nvt "
+      << x + 0.25 << " 0.375\nf 1/1 2/2 3/3\nf 4/4 5/5 6/6\n";
+    return o.str();
+  };
+  write(wide, atlas(0.375 + 4.0 / 1024));
+  write(close, atlas(0.375 + 1.0 / 1024));
+  write(list, wide.string() + "\n" + close.string() + "\n");
+  const fs::path dir = temp("batchg");
+  CommandResult r = run("batch " + list.string() + " --out " + dir.string() + " --command certify --args \"--gutter 2\"");
+  std::ifstream in(dir / "results.jsonl");
+  std::map<std::string, nlohmann::json> by_file;
+  for (std::string line; std::getline(in, line);) {
+    const nlohmann::json j = nlohmann::json::parse(line);
+    by_file[fs::path(j.at("file").get<std::string>()).filename().string()] = j;
+  }
+  ASSERT_EQ(by_file.size(), 2u) << r.out;
+  const nlohmann::json& w = by_file[wide.filename().string()];
+  EXPECT_EQ(w.at("exit_code").get<int>(), 0);
+  EXPECT_TRUE(w.at("certificate").at("gutter").at("held").get<bool>());
+  const nlohmann::json& c = by_file[close.filename().string()];
+  EXPECT_EQ(c.at("exit_code").get<int>(), 11);
+  EXPECT_TRUE(c.at("certificate").at("injective").get<bool>());
+  EXPECT_FALSE(c.at("certificate").at("gutter").at("held").get<bool>());
+  EXPECT_NEAR(c.at("certificate").at("gutter").at("closest_texels").get<double>(), 1.0, 1e-9);
+  fs::remove_all(dir);
+  for (const auto& f : {wide, close, list}) fs::remove(f);
+}
+
 // Bad --args, a resume with another command or other --args, and a
 // malformed --shard are one-line usage errors (exit 2) before any run.
 TEST(Cli, BatchRefusesBadArgsOtherRunsAndMalformedShardsUpFront) {
