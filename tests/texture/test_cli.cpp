@@ -49,6 +49,16 @@ void expect_checked(const fs::path& obj) {
       checker::check_map(checker::read_obj_map(obj.string(), fs::exists(side) ? side.string() : ""));
   EXPECT_TRUE(v.bijective) << obj << ": " << v.why;
 }
+// A batch's results.jsonl, one line per input, by the input's file name.
+std::map<std::string, nlohmann::json> results_by_file(const fs::path& dir) {
+  std::ifstream in(dir / "results.jsonl");
+  std::map<std::string, nlohmann::json> by_file;
+  for (std::string line; std::getline(in, line);) {
+    const nlohmann::json j = nlohmann::json::parse(line);
+    by_file[fs::path(j.at("file").get<std::string>()).filename().string()] = j;
+  }
+  return by_file;
+}
 }  // namespace
 
 TEST(Cli, DefaultTextureRunsAndWritesEverything) {
@@ -572,12 +582,7 @@ TEST(Cli, BatchTexturesRecordCertificatesAndTimeouts) {
   CommandResult r = run("batch " + list.string() + " --out " + dir.string() +
                         " --jobs 2 --timeout 0.5 --args \"--drawing tutte --picture-size 64\"");
   ASSERT_EQ(r.code, 0) << r.out;
-  std::ifstream in(dir / "results.jsonl");
-  std::map<std::string, nlohmann::json> by_file;
-  for (std::string line; std::getline(in, line);) {
-    const nlohmann::json j = nlohmann::json::parse(line);
-    by_file[fs::path(j.at("file").get<std::string>()).filename().string()] = j;
-  }
+  std::map<std::string, nlohmann::json> by_file = results_by_file(dir);
   ASSERT_EQ(by_file.size(), 2u);
   const nlohmann::json& cube = by_file["cube.off"];
   EXPECT_EQ(cube.at("status"), "ok");
@@ -599,12 +604,7 @@ TEST(Cli, BatchCertifyRecordsQuality) {
   write(list, good.string() + "\n" + bad.string() + "\n");
   const fs::path dir = temp("batchq");
   CommandResult r = run("batch " + list.string() + " --out " + dir.string() + " --command certify --args \"--quality\"");
-  std::ifstream in(dir / "results.jsonl");
-  std::map<std::string, nlohmann::json> by_file;
-  for (std::string line; std::getline(in, line);) {
-    const nlohmann::json j = nlohmann::json::parse(line);
-    by_file[fs::path(j.at("file").get<std::string>()).filename().string()] = j;
-  }
+  std::map<std::string, nlohmann::json> by_file = results_by_file(dir);
   ASSERT_EQ(by_file.size(), 2u) << r.out;
   const nlohmann::json& g = by_file[good.filename().string()];
   EXPECT_TRUE(g.at("certificate").at("injective").get<bool>());
@@ -633,12 +633,7 @@ TEST(Cli, BatchCertifyRecordsTheGutter) {
   write(list, wide.string() + "\n" + close.string() + "\n");
   const fs::path dir = temp("batchg");
   CommandResult r = run("batch " + list.string() + " --out " + dir.string() + " --command certify --args \"--gutter 2\"");
-  std::ifstream in(dir / "results.jsonl");
-  std::map<std::string, nlohmann::json> by_file;
-  for (std::string line; std::getline(in, line);) {
-    const nlohmann::json j = nlohmann::json::parse(line);
-    by_file[fs::path(j.at("file").get<std::string>()).filename().string()] = j;
-  }
+  std::map<std::string, nlohmann::json> by_file = results_by_file(dir);
   ASSERT_EQ(by_file.size(), 2u) << r.out;
   const nlohmann::json& w = by_file[wide.filename().string()];
   EXPECT_EQ(w.at("exit_code").get<int>(), 0);
