@@ -432,7 +432,18 @@ int run_certify(const std::string& file, const std::string& exact, const std::st
       gutter ? std::optional<GutterVerdict>(check_gutter(map, v, *gutter, texture_size)) : std::nullopt;
   if (!picture.empty()) {
     std::vector<std::uint32_t> marked;
-    const auto colour = fault_colours(v, marked);
+    auto colour = fault_colours(v, marked);
+    if (atlas && !atlas->witnesses.empty()) {
+      // The first polygon pairs closer than the gutter, yellow and ringed
+      // (faults of the map itself keep their colours).
+      std::vector<char> close(map.polygon_count(), 0);
+      for (const auto& w : atlas->witnesses) close[w[0]] = close[w[1]] = 1;
+      for (std::size_t t = 0; t < v.triangle_uv.size(); ++t)
+        if (close[v.triangle_polygon[t]] && !v.face_faults[v.triangle_polygon[t]]) {
+          colour[t] = {235, 205, 40};
+          marked.push_back(static_cast<std::uint32_t>(t));
+        }
+    }
     const std::string name = std::filesystem::path(picture).filename().string();
     write_png(picture_out->stage(name), render_uv_layout(map.uv, v.triangle_uv, colour, marked));
     picture_out->commit(name);

@@ -470,3 +470,30 @@ def test_certify_judges_an_atlas_gutter_exactly():
     assert "gutter" not in cutfold.certify(*atlas(0.75))
     with pytest.raises(ValueError):
         cutfold.certify(*atlas(0.75), gutter=-1)
+
+
+def test_certify_gutter_marks_the_close_charts_in_the_picture(tmp_path):
+    # The two-chart atlas one ulp inside a 2-texel gutter: certify --gutter
+    # --picture paints the close charts yellow; with a 1-texel gutter, held,
+    # nothing is yellow.
+    root = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+    sys.path.insert(0, os.path.join(root, "benchmarks"))
+    import pngs
+    x = float(np.nextafter(0.375 + 2 / 1024, 0))
+    obj = tmp_path / "atlas.obj"
+    obj.write_text("v 0 0 0\nv 1 0 0\nv 1 1 0\nv 2 0 0\nv 3 0 0\nv 3 1 0\n"
+                   "vt 0.125 0.125\nvt 0.375 0.125\nvt 0.375 0.375\n"
+                   f"vt {x!r} 0.125\nvt {x + 0.25!r} 0.125\nvt {x + 0.25!r} 0.375\n"
+                   "f 1/1 2/2 3/3\nf 4/4 5/5 6/6\n")
+
+    def yellow(gutter):
+        png = tmp_path / f"layout-{gutter}.png"
+        r = subprocess.run([CLI, "certify", str(obj), "--gutter", str(gutter), "--picture", str(png)],
+                           capture_output=True, text=True)
+        _, _, rows = pngs.read(str(png))
+        return r.returncode, sum(1 for row in rows for i in range(0, len(row), 3)
+                                 if tuple(row[i:i + 3]) == (235, 205, 40))
+    code, count = yellow(2)
+    assert code == 11 and count > 1000
+    code, count = yellow(1)
+    assert code == 0 and count == 0
