@@ -26,6 +26,10 @@ constexpr std::size_t kEarRepairFaces = 200000;
 // kEarRepairL2Tolerance times the split map's.
 constexpr std::size_t kEarRepairCompareFaces = 30000;
 constexpr double kEarRepairL2Tolerance = 1.05;
+// The repair's bounds: the longest side over a quarter of the boundary,
+// and the seams' length over the augmentation's.
+constexpr double kEarRepairMaxImbalance = 1.5;
+constexpr double kEarRepairMaxGrowth = 1.1;
 namespace {
 double ms_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
@@ -310,13 +314,14 @@ std::string ear_repair_note(const EarRepair& ears) {
   s << ") brought the corners needed to " << ears.corners_after;
   if (ears.compared && ears.corners_after <= 4)
     s << ", but the map on that cut has L2 stretch " << ears.l2_on_mesh << " against " << ears.l2_split
-      << " with the chords split (up to 5% more is taken)";
+      << " with the chords split (up to " << std::lround((kEarRepairL2Tolerance - 1) * 100) << "% more is taken)";
   else if (ears.corners_after <= 4)
-    s << ", but with sides up to " << ears.side_imbalance << " times a quarter of the boundary (at most 1.5 is taken)";
+    s << ", but with sides up to " << ears.side_imbalance << " times a quarter of the boundary (at most "
+      << kEarRepairMaxImbalance << " is taken)";
   else if (ears.ears_after + ears.surface_ears < ears.corners_after)
-    s << " (the others for chords that cut off longer arcs), with no move lengthening the seams by more than 10%";
-  else
-    s << ", with no move lengthening the seams by more than 10%";
+    s << " (the others for chords that cut off longer arcs)";
+  if (ears.corners_after > 4)
+    s << ", with no move lengthening the seams by more than " << std::lround((kEarRepairMaxGrowth - 1) * 100) << "%";
   return s.str();
 }
 }  // namespace
@@ -352,7 +357,8 @@ UnfoldResult unfold(const ConnectedMesh& mesh, const UnfoldOptions& options, con
     // opened in all (240 cuts up to 40k faces, 50 at 200k), and none above
     // 200k faces. Phase one's moves are local: every size.
     const int openings = faces <= kEarRepairFaces ? static_cast<int>(std::min<std::size_t>(240, 10000000 / faces)) : 0;
-    CutGraph repaired = repair_junction_ears(mesh, cut, &ears, 3, openings);
+    CutGraph repaired =
+        repair_junction_ears(mesh, cut, &ears, 3, openings, kEarRepairMaxImbalance, kEarRepairMaxGrowth);
     if (ears.repaired) {
       if (faces <= kEarRepairCompareFaces) unrepaired = std::move(cut);
       cut = std::move(repaired);

@@ -132,7 +132,7 @@ class Repairer {
       if (ring[near[i].idx()] < 3)
         for (V w : CGAL::vertices_around_target(m_.halfedge(near[i]), m_))
           if (ring[w.idx()] < 0) ring[w.idx()] = ring[near[i].idx()] + 1, near.push_back(w);
-    // Dijkstra from `end` through off-cut vertices within four rings of b.
+    // Dijkstra from `end` through off-cut vertices within three rings of b.
     std::vector<double> dist(m_.number_of_vertices(), HUGE_VAL);
     std::vector<V> from(m_.number_of_vertices());
     using Item = std::pair<double, std::uint32_t>;
@@ -421,9 +421,10 @@ class EarMover {
   int tail_;
 };
 
-// Phase one's greedy: per ear, the candidate that removes the most ears at
-// the vertices it touches (then the shortest), kept when the walk still
-// covers the cut; passes over the ears until one removes none. Returns the
+// Phase one's greedy: per ear, of the candidates that remove ears at the
+// vertices they touch, the one adding the least seam (then removing the
+// most) whose change of V - E is 0 and whose walk still covers the cut;
+// passes over the ears until one removes none. Returns the
 // cut's edges, and the junction ears before and after (the surface's own
 // ears not counted). At most `budget` candidates are judged.
 struct PhaseOne {
@@ -536,8 +537,9 @@ CutGraph repair_junction_ears(const ConnectedMesh& mesh, const CutGraph& cut, Ea
       current = std::move(c);
       now = std::move(n);
     } catch (const Error&) {
-      // Not a disc after all (the local checks are necessary, not
-      // sufficient, in the walk's eyes): phase two starts from the cut given.
+      // Every kept move keeps V - E and one walk, so the edges are a cut
+      // (proofs/chord_free_disc.md) and this is not expected; were they
+      // not, the cut given is kept and phase two starts from it.
     }
   }
   const Repairer repairer(mesh, tail);

@@ -44,14 +44,17 @@ struct EarRepair {
 // passes through the apex, the ear's third edge instead of its two; and
 // one of its two cut edges and the branch beyond it up to `tail` edges
 // (through vertices of that branch alone) out of the cut, the branch's new
-// end joined to a cut vertex within three rings by the shortest path
-// through vertices off the cut, spurs pruned. A move is judged by the ears
-// at the vertices it touches and kept when it removes some and the walk
-// still covers every cut side; passes go on while one removes an ear.
+// end joined to a cut vertex within four rings, one candidate per edge it
+// may arrive by (the shortest path through vertices off the cut to that
+// edge's other end), spurs pruned. A move is judged by the ears at the
+// vertices it touches; among those that remove some, the one adding the
+// least seam is kept when its change of the cut graph's V - E is 0 and the
+// walk still covers every cut side; passes go on while one removes an ear.
 // Phase two, when five or six corners are still needed or four make
-// unequal sides, opens the disc per candidate (the junction moves of phase
-// one) and keeps the one whose chords need the fewest corners, then the
-// one with the most equal sides.
+// unequal sides, opens the disc per candidate (a branch taken back and
+// rejoined by the shortest path to each cut vertex within three rings) and
+// keeps the one whose chords need the fewest corners, then the one with
+// the most equal sides.
 // No move or candidate may make the seams longer than `max_growth` times
 // the cut given (on a coarse mesh each move costs long edges, and a longer
 // seam is a more stretched map: splitting chords is then the better map).
