@@ -26,6 +26,8 @@ target_compile_definitions(test_api PRIVATE CUTFOLD_SOURCE_DIR="${CMAKE_SOURCE_D
 cutfold_test(test_uv_map certify/test_uv_map.cpp certify/test_gutter.cpp io/test_output_set.cpp texture/test_projection.cpp)
 target_compile_options(test_graph PRIVATE -Wno-maybe-uninitialized)
 cutfold_test(test_dataset texture/test_dataset.cpp)
+cutfold_test(test_atlas texture/test_atlas.cpp)
+add_dependencies(test_atlas cutfold_cli)
 cutfold_test(test_cli texture/test_cli.cpp io/test_foreign_readers.cpp)
 add_dependencies(test_cli cutfold_cli)
 # A reader that is not cutfold's, for what cutfold writes (scripts/setup.sh installs it).

@@ -2,6 +2,7 @@
 #include "cutfold/certify/verdict_report.hpp"
 
 #include <nlohmann/json.hpp>
+#include <cmath>
 #include <sstream>
 
 namespace cutfold {
@@ -83,6 +84,24 @@ std::string verdict_json(const std::string& file, const UvMap& map, const UvMapV
                       {"area", c.area}});
   j["charts"] = charts;
   return j.dump(2);
+}
+
+std::string gutter_json(const GutterVerdict& g) {
+  nlohmann::json w = nlohmann::json::array();
+  for (const auto& p : g.witnesses) w.push_back({p[0], p[1]});
+  const nlohmann::json j = {{"texels", g.texels},
+          {"texture_size", g.texture_size},
+          {"held", g.ok},
+          {"charts", g.charts},
+          {"close_pairs", g.close_pairs},
+          {"pairs_capped", g.pairs_capped},
+          {"witnesses", w},
+          {"exact_pairs", g.exact_pairs},
+          {"search_texels", g.search_texels},
+          {"closest_texels", std::isfinite(g.closest_texels) ? nlohmann::json(g.closest_texels) : nlohmann::json(nullptr)},
+          {"closest_polygons", std::isfinite(g.closest_texels) ? nlohmann::json({g.closest[0], g.closest[1]})
+                                                                : nlohmann::json(nullptr)}};
+  return j.dump();
 }
 
 }  // namespace cutfold

@@ -86,6 +86,10 @@ struct TextureArgs {
   bool quality = false;  // texture: print the full quality report
   bool viewer = false;   // texture, patch, morph: also write NAME.html
   std::string projection;  // texture: a Figure 1 baseline instead of the map
+  std::string charts;      // texture: "auto" or N, an atlas instead of one disc
+  double max_stretch = AtlasOptions{}.max_stretch;
+  double gutter = AtlasOptions{}.gutter;
+  int texture_size = AtlasOptions{}.texture_size;
 };
 
 // The map's options as texture, patch and morph take them; the choices
@@ -196,6 +200,53 @@ int print_projection(const ProjectionResult& p, bool quality) {
   return 0;
 }
 
+// certify --gutter's verdict in words.
+void print_gutter(const GutterVerdict& g) {
+  std::cout.precision(4);
+  std::cout << "atlas: " << g.charts << " chart" << (g.charts == 1 ? "" : "s") << ", gutter " << g.texels
+            << " texels at " << g.texture_size << " pixels: ";
+  if (g.ok) {
+    std::cout << (g.texels > 0 ? "no two charts closer (exact)" : "no two charts overlap (exact; touching is allowed)");
+  } else if (g.texels > 0) {
+    std::cout << "NOT held: " << (g.pairs_capped ? "at least " : "") << g.close_pairs
+              << " polygon pairs of different charts closer (polygons " << g.witnesses[0][0] << " and "
+              << g.witnesses[0][1] << ", 0-based, first)";
+  } else {
+    std::cout << "NOT held: " << g.close_pairs << " pairs of charts overlap";
+  }
+  std::cout << "; ";
+  if (std::isfinite(g.closest_texels))
+    std::cout << "the closest charts are " << g.closest_texels << " texels apart (polygons " << g.closest[0] << " and "
+              << g.closest[1] << ")\n";
+  else
+    std::cout << "no two charts within " << g.search_texels << " texels\n";
+}
+
+// texture --charts's report: the exact verdicts, the totals, the worst chart.
+int print_atlas(const AtlasTextureResult& run, bool quality) {
+  const Atlas& at = run.atlas;
+  const double root = std::sqrt(std::max(at.surface_area, 1e-300));
+  double worst = 0, median = 0;
+  std::vector<double> l2;
+  for (const auto& c : at.charts) worst = std::max(worst, c.l2_stretch), l2.push_back(c.l2_stretch);
+  std::sort(l2.begin(), l2.end());
+  if (!l2.empty()) median = l2[l2.size() / 2];
+  std::cout << "atlas of " << at.charts.size() << " charts: certified injective (exact, doubles), every chart "
+            << "positively oriented with a simple boundary; float32: "
+            << (at.verdict_float32.injective ? "injective" : "NOT injective") << "\n";
+  print_gutter(at.gutter);
+  std::cout << "quality: L2 stretch " << at.quality.l2_stretch << " (charts: median " << median << ", worst " << worst
+            << "), Linf " << at.quality.linf_stretch << ", starved " << at.quality.starved_faces << "\n"
+            << "seams: length " << at.seam_length / root << " sqrt(area); coverage " << 100 * at.coverage
+            << "% of the square; " << at.splits << " splits (" << at.disc_splits << " to make discs), " << at.merges
+            << " merges (of " << at.merges_tried << " tried)\n"
+            << "wrote " << run.obj_path << ", " << run.mtl_path << ", " << run.texture_path << ", " << run.picture_path
+            << ", " << run.drawing_picture_path << ", " << (run.viewer_path.empty() ? "" : run.viewer_path + ", ")
+            << run.certificate_path << "\n";
+  if (quality) print_quality(at.quality, "atlas, in doubles");
+  return 0;
+}
+
 int run_texture(const std::string& file, const std::string& out, const TextureArgs& a) {
   TextureOptions o;
   o.output = output_options();
@@ -211,6 +262,17 @@ int run_texture(const std::string& file, const std::string& out, const TextureAr
   if (!a.projection.empty())
     return print_projection(texture_by_projection(
         mesh, name, out, parse_name(projection_names(), a.projection).value_or(Projection::Planar), o), a.quality);
+  if (!a.charts.empty()) {
+    AtlasOptions ao;
+    ao.charts = a.charts == "auto" ? 0 : std::stoi(a.charts);
+    ao.max_stretch = a.max_stretch;
+    ao.gutter = a.gutter;
+    ao.texture_size = a.texture_size;
+    ao.threads = a.threads;
+    const AtlasTextureResult run = texture_atlas(mesh, name, out, ao, o, context);
+    end_progress(context.progress);
+    return print_atlas(run, a.quality);
+  }
   TextureResult run = texture(mesh, name, out, o, context);
   end_progress(context.progress);
   const auto& c = run.result.certificate;
@@ -362,44 +424,6 @@ std::string certify_page(const std::string& file, const UvMap& map, const UvMapV
   return viewer_page(view);
 }
 
-// certify --gutter's verdict in words.
-void print_gutter(const GutterVerdict& g) {
-  std::cout.precision(4);
-  std::cout << "atlas: " << g.charts << " chart" << (g.charts == 1 ? "" : "s") << ", gutter " << g.texels
-            << " texels at " << g.texture_size << " pixels: ";
-  if (g.ok) {
-    std::cout << (g.texels > 0 ? "no two charts closer (exact)" : "no two charts overlap (exact; touching is allowed)");
-  } else if (g.texels > 0) {
-    std::cout << "NOT held: " << (g.pairs_capped ? "at least " : "") << g.close_pairs
-              << " polygon pairs of different charts closer (polygons " << g.witnesses[0][0] << " and "
-              << g.witnesses[0][1] << ", 0-based, first)";
-  } else {
-    std::cout << "NOT held: " << g.close_pairs << " pairs of charts overlap";
-  }
-  std::cout << "; ";
-  if (std::isfinite(g.closest_texels))
-    std::cout << "the closest charts are " << g.closest_texels << " texels apart (polygons " << g.closest[0] << " and "
-              << g.closest[1] << ")\n";
-  else
-    std::cout << "no two charts within " << g.search_texels << " texels\n";
-}
-
-nlohmann::json gutter_json(const GutterVerdict& g) {
-  nlohmann::json w = nlohmann::json::array();
-  for (const auto& p : g.witnesses) w.push_back({p[0], p[1]});
-  return {{"texels", g.texels},
-          {"texture_size", g.texture_size},
-          {"held", g.ok},
-          {"charts", g.charts},
-          {"close_pairs", g.close_pairs},
-          {"pairs_capped", g.pairs_capped},
-          {"witnesses", w},
-          {"exact_pairs", g.exact_pairs},
-          {"search_texels", g.search_texels},
-          {"closest_texels", std::isfinite(g.closest_texels) ? nlohmann::json(g.closest_texels) : nlohmann::json(nullptr)},
-          {"closest_polygons", std::isfinite(g.closest_texels) ? nlohmann::json({g.closest[0], g.closest[1]})
-                                                                : nlohmann::json(nullptr)}};
-}
 
 int run_certify(const std::string& file, const std::string& exact, const std::string& picture, bool json,
                 bool quality, const std::string& viewer_dir, std::optional<double> gutter, int texture_size) {
@@ -456,7 +480,7 @@ int run_certify(const std::string& file, const std::string& exact, const std::st
   if (json) {
     nlohmann::json j = nlohmann::json::parse(verdict_json(file, map, v));
     if (quality) j["quality"] = nlohmann::json::parse(quality_text(q));
-    if (atlas) j["gutter"] = gutter_json(*atlas);
+    if (atlas) j["gutter"] = nlohmann::json::parse(gutter_json(*atlas));
     std::cout << j.dump(2) << "\n";
   } else {
     print_certify(file, map, v);
@@ -709,6 +733,26 @@ void add_texture(CLI::App& app, CommandLine& c) {
       ->capture_default_str();
   c.tex->add_option("--picture-size", c.ta.picture, "pixels per view in NAME.png")->check(CLI::Range(64, 4096))->capture_default_str();
   c.tex->add_flag("--viewer", c.ta.viewer, "also write NAME.html: the textured model and its uv layout in a browser page");
+  c.tex->add_option("--charts", c.ta.charts,
+                  "auto or N: an atlas of discs instead of one, each drawn with a free boundary and packed into the "
+                  "square with a gutter, certified exactly (auto: split until every chart's L2 stretch is at most "
+                  "--max-stretch; N: at most N charts, unless the surface's discs need more)")
+      ->check([](const std::string& v) {
+        if (v == "auto") return std::string();
+        try {
+          std::size_t used = 0;
+          const long n = std::stol(v, &used);
+          if (used == v.size() && n >= 1 && n <= 100000) return std::string();
+        } catch (const std::exception&) {
+        }
+        return std::string("--charts: auto or a count from 1 to 100000, not '") + v + "'";
+      });
+  c.tex->add_option("--max-stretch", c.ta.max_stretch, "--charts auto: each chart's L2 stretch target")
+      ->check(CLI::Range(1.0, 100.0))->capture_default_str();
+  c.tex->add_option("--gutter", c.ta.gutter, "--charts: texels kept between any two charts, at --texture-size (0: charts may touch)")
+      ->check(CLI::Range(0.0, 256.0))->capture_default_str();
+  c.tex->add_option("--texture-size", c.ta.texture_size, "--charts: the texture's size in pixels, for --gutter")
+      ->check(CLI::Range(8, 65536))->capture_default_str();
   c.tex->add_option("--projection", c.ta.projection,
                   "a baseline of the paper's Figure 1 instead of cutfold's map: planar, sphere or cube (Bier and "
                   "Sloan's two-part mappings); written with its exact verdict, generally not injective")

@@ -72,7 +72,9 @@ OptimizerSystem prepare_optimizer(const Disc& disc, const BoundaryPlacement& pla
   const auto& B = dd.boundary;
   const std::size_t nb = B.size();
   for (std::size_t i = 0; i < nb; ++i) coord[2 * B[i]] = coord[2 * B[i] + 1] = kNone;
-  if (o.slide_boundary && placement.shape == BoundaryShape::Square) {
+  if (o.free_boundary) {
+    for (std::size_t i = 1; i < nb; ++i) coord[2 * B[i]] = coord[2 * B[i] + 1] = 0;
+  } else if (o.slide_boundary && placement.shape == BoundaryShape::Square) {
     // Bottom and top (sides 0, 2) free u; right and left (1, 3) free v.
     const std::vector<int> side = square_sides(placement);
     for (std::size_t i = 0; i < nb; ++i)

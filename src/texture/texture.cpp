@@ -626,6 +626,124 @@ ProjectionResult texture_by_projection(const ConnectedMesh& mesh, const std::str
 }
 
 
+namespace {
+
+// Per triangle of the verdict, its chart's colour: hues a golden angle
+// apart, so neighbouring chart ids differ.
+std::vector<std::array<std::uint8_t, 3>> chart_colours(const Atlas& a) {
+  std::vector<std::array<std::uint8_t, 3>> out;
+  out.reserve(a.verdict.triangle_polygon.size());
+  for (std::uint32_t p : a.verdict.triangle_polygon) {
+    const double h = std::fmod(a.chart_of_face[p] * 0.618033988749895, 1.0) * 6;
+    const int i = static_cast<int>(h);
+    const double x = h - i;
+    const double rgb[6][3] = {{1, x, 0}, {1 - x, 1, 0}, {0, 1, x}, {0, 1 - x, 1}, {x, 0, 1}, {1, 0, 1 - x}};
+    std::array<std::uint8_t, 3> c{};
+    for (int k = 0; k < 3; ++k) c[k] = static_cast<std::uint8_t>(90 + 150 * rgb[i % 6][k]);
+    out.push_back(c);
+  }
+  return out;
+}
+
+nlohmann::json atlas_json(const Atlas& a, const AtlasOptions& ao) {
+  const double root = std::sqrt(std::max(a.surface_area, 1e-300));
+  nlohmann::json charts = nlohmann::json::array();
+  for (const auto& c : a.charts)
+    charts.push_back({{"faces", c.faces}, {"l2_stretch", json_number(c.l2_stretch)},
+                      {"linf_stretch", json_number(c.linf_stretch)}, {"area_share", c.area_share},
+                      {"uv_share", c.uv_share}, {"seam_length_over_sqrt_area", c.seam_length / root},
+                      {"optimizer_iterations", c.iterations}, {"quarter_turns", c.rotation}});
+  double worst = 0;
+  for (const auto& c : a.charts) worst = std::max(worst, c.l2_stretch);
+  return {{"certified", a.certified},
+          {"charts_asked", ao.charts > 0 ? nlohmann::json(ao.charts) : nlohmann::json("auto")},
+          {"max_stretch", ao.max_stretch},
+          {"charts", a.charts.size()},
+          {"segmentation", "recursive bisection of regions that are not discs or stretch above the target: two-proxy "
+                           "Lloyd iterations of Variational Shape Approximation (Cohen-Steiner, Alliez and Desbrun "
+                           "2004), stretch-driven as in Iso-charts (Zhou, Snyder, Guo and Shum 2004)"},
+          {"chart_drawing", "Tutte onto a circle, then the optimizer with a free boundary, every iterate certified "
+                            "(faces positive, boundary simple)"},
+          {"packing", "Tetris packing (Levy, Petitjean, Ray and Maillot 2002), footprints conservative, dilated by "
+                      "the gutter; the largest scale that fits"},
+          {"splits", a.splits},
+          {"splits_to_make_discs", a.disc_splits},
+          {"merges", a.merges},
+          {"merges_tried", a.merges_tried},
+          {"worst_chart_l2_stretch", json_number(worst)},
+          {"seam_length_over_sqrt_area", a.seam_length / root},
+          {"coverage", a.coverage},
+          {"gutter_texels", ao.gutter},
+          {"gutter_texels_packed", a.gutter_texels_packed},
+          {"texture_size", ao.texture_size},
+          {"pack_attempts", a.pack_attempts},
+          {"per_chart", charts}};
+}
+
+}  // namespace
+
+AtlasTextureResult texture_atlas(const ConnectedMesh& mesh, const std::string& name, const std::string& out_dir,
+                                 const AtlasOptions& ao, const TextureOptions& o, const RunContext& context) {
+  OutputSet out(out_dir, name, texture_files(name), texture_output_options(mesh, o));
+  const Image tex = texture_image(o);
+  AtlasTextureResult run;
+  run.atlas = make_atlas(mesh, ao, context.progress);
+  const Atlas& a = run.atlas;
+  const auto t0 = std::chrono::steady_clock::now();
+  const std::string cert_name = name + ".certificate.json";
+  nlohmann::json j = nlohmann::json::parse(verdict_json(mesh.source(), a.map, a.verdict));
+  j["format"] = "cutfold-certificate 1";
+  j["atlas"] = atlas_json(a, ao);
+  j["gutter"] = nlohmann::json::parse(gutter_json(a.gutter));
+  j["float32"] = {{"injective", a.verdict_float32.injective}, {"gutter_held", a.gutter_float32.ok}};
+  j["quality"] = quality_json(a.quality);
+  run.certificate_path = out.final_path(cert_name);
+  if (!a.certified) {
+    j["timings_ms"] = {{"segment_and_draw", a.draw_ms}, {"pack", a.pack_ms}, {"certify", a.certify_ms}};
+    run.certificate_json = j.dump(2) + "\n";
+    write_text_file(out.stage(cert_name), run.certificate_json);
+    out.commit(cert_name);
+    throw NotCertified("texture --charts: the atlas of " + mesh.source() + " did not certify (" +
+                           (a.verdict.injective ? "the gutter does not hold" : "not injective") +
+                           "); no map was written (see " + run.certificate_path + ")",
+                       Location{mesh.source()});
+  }
+  const TexturedMesh tm = textured_mesh_of(a.map);
+  const std::string material = material_file_stem(name);
+  std::ostringstream obj;
+  write_obj(obj, tm, material + ".mtl", "cutfold",
+            "cutfold atlas of " + mesh.source() + ": " + std::to_string(a.charts.size()) +
+                " charts, certified injective with a gutter of " + figure(ao.gutter) + " texels at " +
+                std::to_string(ao.texture_size) + " (see " + cert_name + ")");
+  Drawing written;
+  written.uv = a.map.uv;
+  check_round_trip(obj.str(), written, name + ".obj");
+  run.obj_path = out.final_path(name + ".obj");
+  write_text_file(out.stage(name + ".obj"), obj.str());
+  stage_material(out, material, tex, run.mtl_path, run.texture_path);
+  RenderOptions ro;
+  ro.view_size = o.picture_size;
+  run.picture_path = out.final_path(name + ".png");
+  write_png(out.stage(name + ".png"), render_front_back(tm, tex, ro));
+  run.drawing_picture_path = out.final_path(name + ".drawing.png");
+  write_png(out.stage(name + ".drawing.png"),
+            render_uv_layout(a.map.uv, a.verdict.triangle_uv, chart_colours(a), {}, std::max(400, o.picture_size)));
+  if (o.viewer) {
+    ViewerLegend legend{{"map", "atlas of " + std::to_string(a.charts.size()) + " charts: certified injective (exact)"},
+                        {"gutter", figure(ao.gutter) + " texels at " + std::to_string(ao.texture_size) + ": held (exact)"},
+                        {"coverage", figure(100 * a.coverage) + "%"},
+                        {"L2 stretch", figure(a.quality.l2_stretch)},
+                        {"seam length", figure(a.seam_length / std::sqrt(std::max(a.surface_area, 1e-300))) + " sqrt(area)"}};
+    run.viewer_path = stage_viewer(out, name, tm, tex, std::move(legend));
+  }
+  j["timings_ms"] = {{"segment_and_draw", a.draw_ms}, {"pack", a.pack_ms}, {"certify", a.certify_ms},
+                     {"write", std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count()}};
+  run.certificate_json = j.dump(2) + "\n";
+  write_text_file(out.stage(cert_name), run.certificate_json);
+  out.commit(cert_name);
+  return run;
+}
+
 TextureResult texture(const ConnectedMesh& mesh, const std::string& name, const std::string& out_dir,
                    const TextureOptions& o, const RunContext& context) {
   // Every target is checked before any work: a run that would overwrite its

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "cutfold/certify/gutter.hpp"
 #include "cutfold/certify/uv_map.hpp"
 
 namespace cutfold {
@@ -24,5 +25,11 @@ std::vector<std::array<std::uint8_t, 3>> fault_colours(const UvMapVerdict& v, st
 // certify --json's object as text: the verdict, its counts and witnesses,
 // per chart and per overlapping chart pair. Cost: O(charts + witnesses).
 std::string verdict_json(const std::string& file, const UvMap& map, const UvMapVerdict& v);
+
+// check_gutter's verdict as JSON text (certify --gutter --json's "gutter",
+// the atlas certificate's): the gutter asked, held, the close pairs and
+// witnesses, the closest charts in texels (null when none within the
+// search). Cost: O(witnesses).
+std::string gutter_json(const GutterVerdict& g);
 
 }  // namespace cutfold

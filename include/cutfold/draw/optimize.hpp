@@ -71,6 +71,15 @@ struct OptimizeOptions {
   // closed meshes (0.87x over the open ones), no map more than 0.3% worse.
   int newton_patience = 1;
   bool slide_boundary = true;  // square: non-corner boundary vertices move along their own side (a circle stays fixed)
+  // Every boundary vertex moves freely but the first of Disc::boundary(),
+  // which stays (translation fixed; the rotation, the energy's one other
+  // symmetry, is held by Newton's diagonal shift and SLIM's rotations):
+  // an atlas chart's drawing, whose boundary is its own. slide_boundary is
+  // then ignored. The placement only gives the start's boundary and the
+  // rest shapes' scale. The `accept` judge must then check the boundary is
+  // simple (certify_drawing without a placement): the flip-free step bound
+  // keeps faces positive, not the boundary from crossing itself.
+  bool free_boundary = false;
   // feed_starved_faces: at most this many rounds, each multiplying the
   // weight of the starved faces and of every face below 2/100 by
   // starved_boost (a boost of 4 took cheese.off's 179 starved faces to 4

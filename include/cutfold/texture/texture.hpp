@@ -5,6 +5,7 @@
 #include <optional>
 #include <string>
 
+#include "cutfold/atlas/atlas.hpp"
 #include "cutfold/certify/uv_map.hpp"
 #include "cutfold/core/progress.hpp"
 #include "cutfold/io/output_set.hpp"
@@ -85,6 +86,29 @@ TextureResult texture(const ConnectedMesh& mesh, const std::string& name, const 
 // Cost: O(F log F + k) for k face pairs at fault, plus the pictures.
 ProjectionResult texture_by_projection(const ConnectedMesh& mesh, const std::string& name, const std::string& out_dir,
                                        Projection projection, const TextureOptions& options = {});
+
+// texture --charts: an atlas (make_atlas) instead of one disc.
+struct AtlasTextureResult {
+  Atlas atlas;
+  std::string certificate_json{};
+  std::string obj_path{}, mtl_path{}, texture_path{}, picture_path{}, drawing_picture_path{}, viewer_path{},
+      certificate_path{};
+};
+
+// Makes the atlas and writes, in out_dir, what texture() writes for one
+// disc: NAME.obj (v the mesh's vertices, vt every chart's, each number the
+// shortest decimal that reads back as the certified double, checked),
+// the MTL and texture, NAME.png, NAME.drawing.png (the layout in the
+// square, each chart its colour), NAME.html with options.viewer, and
+// NAME.certificate.json (the exact verdicts on the written doubles: the
+// map's injectivity, the gutter, both again on float32; per chart its
+// stretch, area and seam; the atlas's totals and coverage). When the
+// atlas does not certify (injective with the gutter held), only the
+// certificate is written and NotCertified is thrown. The folder is owned
+// as texture() owns it. Cost: make_atlas's, plus the pictures.
+AtlasTextureResult texture_atlas(const ConnectedMesh& mesh, const std::string& name, const std::string& out_dir,
+                                 const AtlasOptions& atlas, const TextureOptions& options = {},
+                                 const RunContext& context = {});
 
 // What NAME.certificate.json holds for this map (texture writes it; the
 // Python module returns it as a dict), without writing anything. Cost: O(F).

@@ -1,0 +1,124 @@
+// make_atlas: a certified atlas of few charts (texture --charts): the
+// surface split into discs, each drawn with a free boundary, packed into
+// the unit square with a gutter, and the whole judged exactly on the
+// numbers it returns (docs/atlas.md, proofs/atlas_gutter.md).
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "cutfold/certify/gutter.hpp"
+#include "cutfold/certify/uv_map.hpp"
+#include "cutfold/core/progress.hpp"
+#include "cutfold/core/uv_map.hpp"
+#include "cutfold/quality/quality.hpp"
+
+namespace cutfold {
+
+class ConnectedMesh;
+
+struct AtlasOptions {
+  // 0 (auto): split while some chart's L2 stretch is above max_stretch, at
+  // most auto_chart_cap splits for stretch (splits that make discs are not
+  // counted: they are not optional). N > 0: split the chart of most excess
+  // stretch until there are N charts (or every chart is isometric to
+  // 1e-3); a surface whose discs need more charts than N gets what they need.
+  int charts = 0;
+  double max_stretch = 1.1;
+  int auto_chart_cap = 256;
+  double gutter = 2;          // texels between any two charts, at texture_size
+  int texture_size = 1024;    // pixels: the gutter in uv is gutter / texture_size
+  int threads = 2;            // charts drawn at once
+};
+
+// One chart: a disc of the surface, its drawing's distortion, its seam.
+struct AtlasChart {
+  std::size_t faces = 0;
+  double l2_stretch = 0, linf_stretch = 0;  // of its own drawing (measure_quality, uv scaled to its surface area)
+  double area_share = 0;    // its surface area over the surface's
+  double uv_share = 0;      // its uv area over the unit square's
+  double seam_length = 0;   // 3D length of its boundary edges that are seams (not the surface's own boundary)
+  int iterations = 0;       // certified optimizer iterations of its drawing
+  int rotation = 0;         // quarter turns the packing gave it
+};
+
+struct Atlas {
+  // The atlas as a file holds it: v = the mesh's vertices (mesh order), vt
+  // = each chart's vertices, one triangle per mesh face (mesh order).
+  UvMap map;
+  std::vector<std::uint32_t> chart_of_face;  // per mesh face
+  std::vector<AtlasChart> charts;
+  // The exact verdicts on map.uv, the doubles returned (and written): the
+  // map's injectivity (every chart positively oriented, every pair of
+  // faces apart) and the gutter between charts.
+  UvMapVerdict verdict;
+  GutterVerdict gutter;
+  // The same on map.uv rounded to float32.
+  UvMapVerdict verdict_float32;
+  GutterVerdict gutter_float32;
+  // verdict.injective, every chart counter-clockwise, as many charts as
+  // made, and gutter.ok: what texture --charts refuses to write without.
+  bool certified = false;
+  QualityReport quality;        // of the whole map, uv scaled to the surface's area
+  double seam_length = 0;       // 3D, each seam edge once
+  double surface_area = 0;
+  double coverage = 0;          // uv area of the charts over the unit square's
+  double gutter_texels_packed = 0;  // the gutter the packing kept (>= the one asked)
+  int splits = 0;               // charts split (for stretch or to make discs)
+  int disc_splits = 0;          // of them, splits of a region that was not a disc
+  int merges = 0, merges_tried = 0;
+  int opened_charts = 0;        // charts that are not discs on the surface, opened along a cut inside them (slits)  // auto: adjacent charts joined again (union a disc within the target), of the unions drawn
+  int pack_attempts = 0;        // packings tried in the scale search
+  double segment_ms = 0, draw_ms = 0, pack_ms = 0, certify_ms = 0;
+};
+
+// Splits the mesh into charts, each a disc, by recursive bisection: a
+// region that is not a disc, or whose certified free-boundary drawing
+// stretches more than the target, is split in two by two-proxy Lloyd
+// iterations of Variational Shape Approximation (Cohen-Steiner, Alliez
+// and Desbrun 2004: each face goes to the proxy normal it deviates least
+// from, grown from seeds by a priority queue, with a compactness term for
+// flat regions), the split chosen stretch-driven as in Iso-charts (Zhou,
+// Snyder, Guo and Shum 2004). Each chart is drawn by draw_disc (a Tutte
+// drawing onto a circle, then optimize_drawing with free_boundary), every
+// iterate certified bijective with a simple boundary. The charts are then
+// scaled to one texel density, turned to their least bounding rectangle
+// and packed into [0, 1]^2 by Tetris packing (Levy, Petitjean, Ray and
+// Maillot 2002: each chart dropped on the horizon where it wastes least),
+// footprints conservative and dilated by the gutter, the scale the largest
+// that fits (bisection). The returned map is judged by certify_uv_map and
+// check_gutter on its doubles and on their float32 rounding.
+// Throws std::invalid_argument for a negative chart count, a max_stretch
+// below 1, a negative gutter or a texture size below 8.
+// Cost: the drawings' (about log2 of the charts times a drawing of the
+// whole surface), plus packing O(charts x texture_size x chart width) per
+// scale tried, plus the certificates' O(F log F).
+Atlas make_atlas(const ConnectedMesh& mesh, const AtlasOptions& options = {}, const Progress& progress = {});
+
+// Packing alone, for charts already drawn (tests and make_atlas): per
+// chart its uv (any frame, counter-clockwise) and triangles, and its
+// surface area. Returns per chart the 2x3 affine map (a b c; d e f:
+// u' = a u + b v + c, v' = d u + e v + f) into [0, 1]^2, and the quarter
+// turns used. A chart's footprint is conservative, so charts packed at a
+// gutter of g texels are at least g / texture_size apart in exact
+// arithmetic up to the doubles' rounding of the map (which make_atlas's
+// exact check then judges).
+struct PackedChart {
+  std::array<double, 6> affine{};
+  int rotation = 0;
+};
+struct PackInput {
+  std::vector<std::array<double, 2>> uv;
+  std::vector<std::array<std::uint32_t, 3>> triangles;
+  double surface_area = 0;
+};
+struct PackResult {
+  std::vector<PackedChart> charts;
+  double coverage = 0;   // the charts' uv area over the square's
+  int attempts = 0;
+};
+PackResult pack_charts(const std::vector<PackInput>& charts, int gutter_cells, int texture_size);
+
+}  // namespace cutfold

@@ -1,0 +1,715 @@
+// make_atlas: charts by recursive bisection, each drawn with a free
+// boundary, packed, and the whole certified (atlas.hpp).
+//
+// Glossary:
+//   region    a set of mesh faces, edge-connected: a chart once it is a disc
+//             and drawn.
+//   proxy     a region's representative in Variational Shape Approximation:
+//             a unit normal and a centroid; a face's error against it is its
+//             area times |n_f - N|^2 + kCompactness |c_f - C|^2 / R^2
+//             (R: the region's box diagonal), so that flat regions split
+//             into compact halves.
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <future>
+#include <numeric>
+#include <optional>
+#include <map>
+#include <queue>
+#include <set>
+#include <sstream>
+#include <stdexcept>
+#include <unordered_map>
+
+#include "cutfold/atlas/atlas.hpp"
+#include "cutfold/boundary/place_boundary.hpp"
+#include "cutfold/certify/certify.hpp"
+#include "cutfold/core/union_find.hpp"
+#include "cutfold/cut/disc.hpp"
+#include "cutfold/cut/find_cut.hpp"
+#include "cutfold/cut/open_along_cut.hpp"
+#include "cutfold/draw/draw_disc.hpp"
+#include "cutfold/error.hpp"
+#include "cutfold/mesh/surface.hpp"
+
+namespace cutfold {
+namespace {
+
+constexpr std::uint32_t kNone = UINT32_MAX;
+constexpr double kCompactness = 0.1;
+constexpr int kLloydIterations = 6;
+
+double ms_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+}
+
+using Vec3 = std::array<double, 3>;
+
+Vec3 sub(const Vec3& a, const Vec3& b) { return {a[0] - b[0], a[1] - b[1], a[2] - b[2]}; }
+double dot(const Vec3& a, const Vec3& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
+double norm(const Vec3& a) { return std::sqrt(dot(a, a)); }
+
+// The mesh as the segmentation reads it: per face its vertices, the face
+// across each edge (edge k runs tri[k] -> tri[k + 1]; kNone on the
+// surface's boundary), unit normal, area and centroid.
+struct Faces {
+  std::vector<Vec3> points;
+  std::vector<std::array<std::uint32_t, 3>> tri, across;
+  std::vector<Vec3> normal, centroid;
+  std::vector<double> area;
+  double total_area = 0;
+};
+
+Faces faces_of(const SurfaceMesh& m) {
+  Faces f;
+  for (auto v : m.vertices()) {
+    const auto& p = m.point(v);
+    f.points.push_back({p.x(), p.y(), p.z()});
+  }
+  const std::size_t nF = m.number_of_faces();
+  f.tri.resize(nF), f.across.resize(nF), f.normal.resize(nF), f.centroid.resize(nF), f.area.resize(nF);
+  for (auto face : m.faces()) {
+    const std::size_t i = face.idx();
+    SurfaceMesh::Halfedge_index hs[3];
+    int k = 0;
+    for (auto h : CGAL::halfedges_around_face(m.halfedge(face), m)) {
+      hs[k] = h;
+      f.tri[i][k++] = static_cast<std::uint32_t>(m.target(h).idx());
+    }
+    for (k = 0; k < 3; ++k) {
+      const auto opp = m.opposite(hs[(k + 1) % 3]);
+      f.across[i][k] = m.is_border(opp) ? kNone : static_cast<std::uint32_t>(m.face(opp).idx());
+    }
+    const Vec3 &a = f.points[f.tri[i][0]], &b = f.points[f.tri[i][1]], &c = f.points[f.tri[i][2]];
+    const Vec3 e1 = sub(b, a), e2 = sub(c, a);
+    Vec3 n{e1[1] * e2[2] - e1[2] * e2[1], e1[2] * e2[0] - e1[0] * e2[2], e1[0] * e2[1] - e1[1] * e2[0]};
+    const double len = norm(n);
+    f.area[i] = len / 2;
+    f.total_area += f.area[i];
+    f.normal[i] = len > 0 ? Vec3{n[0] / len, n[1] / len, n[2] / len} : Vec3{0, 0, 0};
+    f.centroid[i] = {(a[0] + b[0] + c[0]) / 3, (a[1] + b[1] + c[1]) / 3, (a[2] + b[2] + c[2]) / 3};
+  }
+  return f;
+}
+
+// A chart's disc: the region's faces (triangle k is region face k) on
+// disc vertices, each a mesh vertex (mesh_vertex); a region that is a disc
+// on the surface has one disc vertex per mesh vertex, one opened along a
+// cut inside it has two or more along that cut (its slits).
+struct ChartDisc {
+  Disc disc;
+  std::vector<std::uint32_t> mesh_vertex;
+  double slit_length = 0;  // 3D length of the cut opened inside the region
+  bool opened = false;
+};
+
+// The region as a disc of its own vertices, when it is one (disc_problem).
+std::optional<ChartDisc> embedded_disc(const Faces& f, const std::vector<std::uint32_t>& region,
+                                       const std::vector<std::uint32_t>& input_vertex) {
+  std::vector<std::uint32_t> verts;
+  for (std::uint32_t t : region)
+    for (std::uint32_t v : f.tri[t]) verts.push_back(v);
+  std::sort(verts.begin(), verts.end());
+  verts.erase(std::unique(verts.begin(), verts.end()), verts.end());
+  DiscData d;
+  for (std::uint32_t t : region) {
+    std::array<std::uint32_t, 3> lt{};
+    for (int k = 0; k < 3; ++k)
+      lt[k] = static_cast<std::uint32_t>(std::lower_bound(verts.begin(), verts.end(), f.tri[t][k]) - verts.begin());
+    d.triangles.push_back(lt);
+  }
+  std::vector<std::uint32_t> loop;
+  if (!disc_problem(d.triangles, verts.size(), &loop).empty()) return std::nullopt;
+  d.boundary = std::move(loop);
+  d.surface_vertex.resize(verts.size());
+  std::iota(d.surface_vertex.begin(), d.surface_vertex.end(), 0u);
+  for (std::uint32_t v : verts) {
+    d.points.push_back(f.points[v]);
+    d.input_vertex.push_back(input_vertex[v]);
+  }
+  d.mesh_vertices = verts.size();
+  return ChartDisc{Disc::make(std::move(d), "make_atlas"), std::move(verts), 0, false};
+}
+
+// A region that is not a disc on the surface (several boundary loops,
+// handles, or faces meeting at a vertex only), opened into one the way the
+// whole surface is: its own surface (a vertex per fan of region faces
+// round it, so a pinch becomes two vertices), short_loops_cut on it (the
+// boundary loops joined by shortest paths, each handle cut by a short
+// loop: proofs/cut_is_a_disc.md), open_along_cut.
+// genus_only_zero: nothing (nullopt) for a region with handles.
+std::optional<ChartDisc> opened_disc(const Faces& f, const std::vector<std::uint32_t>& region,
+                                     const std::vector<std::uint32_t>& input_vertex, bool genus_only_zero) {
+  std::unordered_map<std::uint32_t, std::uint32_t> pos;
+  for (std::size_t k = 0; k < region.size(); ++k) pos[region[k]] = static_cast<std::uint32_t>(k);
+  // Corners glued across the region's own edges: one class per fan.
+  UnionFind corners(3 * region.size());
+  for (std::size_t k = 0; k < region.size(); ++k) {
+    const auto& t = f.tri[region[k]];
+    for (int e = 0; e < 3; ++e) {
+      const std::uint32_t nb = f.across[region[k]][e];
+      const auto it = nb == kNone ? pos.end() : pos.find(nb);
+      if (it == pos.end()) continue;
+      const auto& u = f.tri[nb];
+      for (int end = 0; end < 2; ++end) {
+        const std::uint32_t v = t[(e + end) % 3];
+        const int j = u[0] == v ? 0 : u[1] == v ? 1 : 2;
+        corners.unite(static_cast<std::uint32_t>(3 * k + (e + end) % 3), 3 * it->second + j);
+      }
+    }
+  }
+  PolygonSoup soup;
+  soup.source = "atlas region";
+  std::unordered_map<std::uint32_t, std::uint32_t> point_of_class;
+  std::vector<std::uint32_t> point_vertex;  // soup point -> mesh vertex
+  for (std::size_t k = 0; k < region.size(); ++k) {
+    for (int j = 0; j < 3; ++j) {
+      const std::uint32_t c = corners.find(static_cast<std::uint32_t>(3 * k + j));
+      auto [it, fresh] = point_of_class.emplace(c, static_cast<std::uint32_t>(soup.points.size()));
+      if (fresh) {
+        soup.points.push_back(f.points[f.tri[region[k]][j]]);
+        point_vertex.push_back(f.tri[region[k]][j]);
+      }
+      soup.indices.push_back(it->second);
+    }
+    soup.offsets.push_back(static_cast<std::uint32_t>(soup.indices.size()));
+    soup.polygon_line.push_back(-1);
+  }
+  const ConnectedMesh cm = ConnectedMesh::from(build_surface(soup));
+  if (genus_only_zero) {
+    // Euler characteristic and boundary loops of the region's surface.
+    const SurfaceMesh& m = cm.mesh();
+    std::size_t loops = 0;
+    std::vector<char> seen(m.number_of_halfedges(), 0);
+    for (auto h : m.halfedges()) {
+      if (!m.is_border(h) || seen[h.idx()]) continue;
+      ++loops;
+      for (auto g = h; !seen[g.idx()]; g = m.next(g)) seen[g.idx()] = 1;
+    }
+    const long euler = static_cast<long>(m.number_of_vertices()) - static_cast<long>(m.number_of_edges()) +
+                       static_cast<long>(m.number_of_faces());
+    // A closed region (the whole of a closed surface) is bisected instead:
+    // one slit in a sphere stretches any drawing.
+    if (loops == 0 || 2 - euler - static_cast<long>(loops) != 0) return std::nullopt;
+  }
+  const CutGraph cut = short_loops_cut(cm);
+  const Disc opened = open_along_cut(cm, cut);
+  const auto& od = opened.data();
+  DiscData d;
+  d.triangles.resize(region.size());
+  d.boundary = od.boundary;
+  std::vector<std::uint32_t> mesh_vertex(opened.vertex_count());
+  for (std::size_t v = 0; v < mesh_vertex.size(); ++v) {
+    mesh_vertex[v] = point_vertex[cm.surface().input_vertex()[od.surface_vertex[v]]];
+    d.points.push_back(f.points[mesh_vertex[v]]);
+    d.input_vertex.push_back(input_vertex[mesh_vertex[v]]);
+  }
+  // Each triangle in its region face's corner order (the region surface's
+  // halfedges may start a face at another corner).
+  for (std::size_t i = 0; i < od.triangles.size(); ++i) {
+    const std::uint32_t k = cm.surface().input_face()[i];
+    const auto& t = od.triangles[i];
+    int r = 0;
+    while (r < 3 && mesh_vertex[t[r]] != f.tri[region[k]][0]) ++r;
+    if (r == 3) throw InternalError("make_atlas: an opened region's face lost its corners");
+    d.triangles[k] = {t[r], t[(r + 1) % 3], t[(r + 2) % 3]};
+  }
+  d.surface_vertex.resize(mesh_vertex.size());
+  std::iota(d.surface_vertex.begin(), d.surface_vertex.end(), 0u);
+  d.mesh_vertices = mesh_vertex.size();
+  ChartDisc c{Disc::make(std::move(d), "make_atlas"), std::move(mesh_vertex), 0, true};
+  // The slits: region edges whose two faces have different disc vertices.
+  const auto& tris = c.disc.triangles();
+  for (std::size_t k = 0; k < region.size(); ++k)
+    for (int e = 0; e < 3; ++e) {
+      const std::uint32_t nb = f.across[region[k]][e];
+      const auto it = nb == kNone ? pos.end() : pos.find(nb);
+      if (it == pos.end() || it->second < k) continue;
+      const std::uint32_t a = f.tri[region[k]][e], b = f.tri[region[k]][(e + 1) % 3];
+      const auto& u = f.tri[nb];
+      const int ja = u[0] == a ? 0 : u[1] == a ? 1 : 2, jb = u[0] == b ? 0 : u[1] == b ? 1 : 2;
+      if (tris[k][e] != tris[it->second][ja] || tris[k][(e + 1) % 3] != tris[it->second][jb])
+        c.slit_length += norm(sub(f.points[a], f.points[b]));
+    }
+  return std::optional<ChartDisc>(std::move(c));
+}
+
+std::optional<ChartDisc> chart_disc(const Faces& f, const std::vector<std::uint32_t>& region,
+                                    const std::vector<std::uint32_t>& input_vertex) {
+  if (std::optional<ChartDisc> d = embedded_disc(f, region, input_vertex)) return d;
+  return opened_disc(f, region, input_vertex, true);
+}
+
+struct Proxy {
+  Vec3 normal{}, centroid{};
+};
+
+struct Region {
+  std::vector<std::uint32_t> faces;
+  double radius2 = 1;  // squared box diagonal, the compactness term's scale
+};
+
+double error_of(const Faces& f, std::uint32_t t, const Proxy& p, double radius2) {
+  const Vec3 dn = sub(f.normal[t], p.normal), dc = sub(f.centroid[t], p.centroid);
+  return f.area[t] * (dot(dn, dn) + kCompactness * dot(dc, dc) / radius2);
+}
+
+Proxy fit_proxy(const Faces& f, const std::vector<std::uint32_t>& faces, const Proxy& previous) {
+  Vec3 n{0, 0, 0}, c{0, 0, 0};
+  double a = 0;
+  for (std::uint32_t t : faces)
+    for (int k = 0; k < 3; ++k) n[k] += f.area[t] * f.normal[t][k], c[k] += f.area[t] * f.centroid[t][k], a += k == 0 ? f.area[t] : 0;
+  Proxy p = previous;
+  const double len = norm(n);
+  if (len > 0) p.normal = {n[0] / len, n[1] / len, n[2] / len};
+  if (a > 0) p.centroid = {c[0] / a, c[1] / a, c[2] / a};
+  return p;
+}
+
+// Grows two labels from their seeds over the region (faces marked `tag`
+// in `mark`), each face to the proxy it is reached from at least error
+// (Variational Shape Approximation's flooding).
+void flood(const Faces& f, const Region& r, const std::vector<std::uint32_t>& mark, std::uint32_t tag,
+                       const std::array<std::uint32_t, 2>& seed, const std::array<Proxy, 2>& proxy,
+                       std::vector<int>& label) {
+  using Entry = std::pair<double, std::pair<std::uint32_t, int>>;
+  std::priority_queue<Entry, std::vector<Entry>, std::greater<>> queue;
+  for (std::uint32_t t : r.faces) label[t] = -1;
+  for (int i = 0; i < 2; ++i) label[seed[i]] = i;
+  for (int i = 0; i < 2; ++i)
+    for (std::uint32_t nb : f.across[seed[i]])
+      if (nb != kNone && mark[nb] == tag && label[nb] < 0) queue.push({error_of(f, nb, proxy[i], r.radius2), {nb, i}});
+  while (!queue.empty()) {
+    const auto [t, i] = queue.top().second;
+    queue.pop();
+    if (label[t] >= 0) continue;
+    label[t] = i;
+    for (std::uint32_t nb : f.across[t])
+      if (nb != kNone && mark[nb] == tag && label[nb] < 0) queue.push({error_of(f, nb, proxy[i], r.radius2), {nb, i}});
+  }
+}
+
+// The flooded border between the two labels, straightened: a face with
+// two of its neighbours in the region on the other side (a tooth of the
+// border) changes sides, round after round until none does (at most 20
+// rounds; the seeds stay). Each change shortens the border by the tooth's
+// two edges against its one.
+void straighten(const Faces& f, const Region& r, const std::vector<std::uint32_t>& mark, std::uint32_t tag,
+                const std::array<std::uint32_t, 2>& seed, std::vector<int>& label) {
+  for (int round = 0; round < 20; ++round) {
+    bool changed = false;
+    for (std::uint32_t t : r.faces) {
+      if (t == seed[0] || t == seed[1]) continue;
+      int other = 0, same = 0;
+      for (std::uint32_t nb : f.across[t]) {
+        if (nb == kNone || mark[nb] != tag) continue;
+        (label[nb] == label[t] ? same : other) += 1;
+      }
+      if (other >= 2 && same <= 1) label[t] = 1 - label[t], changed = true;
+    }
+    if (!changed) break;
+  }
+}
+
+// Splits a region of two faces or more in two by two-proxy Lloyd
+// iterations: seeds at the face farthest (in the proxy error) from the
+// region's own proxy and the face farthest from that one's.
+std::array<Region, 2> bisect(const Faces& f, const Region& r, std::vector<std::uint32_t>& mark, std::uint32_t tag,
+                             std::vector<int>& label) {
+  for (std::uint32_t t : r.faces) mark[t] = tag;
+  const Proxy whole = fit_proxy(f, r.faces, Proxy{{0, 0, 1}, f.centroid[r.faces[0]]});
+  auto farthest = [&](const Proxy& p, std::uint32_t other) {
+    std::uint32_t best = r.faces[0] == other ? r.faces[1] : r.faces[0];
+    double e = -1;
+    for (std::uint32_t t : r.faces) {
+      const Vec3 dn = sub(f.normal[t], p.normal), dc = sub(f.centroid[t], p.centroid);
+      const double d = dot(dn, dn) + kCompactness * dot(dc, dc) / r.radius2;
+      if (t != other && d > e) e = d, best = t;
+    }
+    return best;
+  };
+  std::array<std::uint32_t, 2> seed{};
+  seed[0] = farthest(whole, kNone);
+  seed[1] = farthest(Proxy{f.normal[seed[0]], f.centroid[seed[0]]}, seed[0]);
+  std::array<Proxy, 2> proxy{Proxy{f.normal[seed[0]], f.centroid[seed[0]]}, Proxy{f.normal[seed[1]], f.centroid[seed[1]]}};
+  std::array<Region, 2> out;
+  for (int it = 0;; ++it) {
+    flood(f, r, mark, tag, seed, proxy, label);
+    for (auto& o : out) o.faces.clear();
+    for (std::uint32_t t : r.faces) out[label[t]].faces.push_back(t);
+    if (it + 1 == kLloydIterations) break;
+    for (int i = 0; i < 2; ++i) {
+      proxy[i] = fit_proxy(f, out[i].faces, proxy[i]);
+      double e = INFINITY;
+      for (std::uint32_t t : out[i].faces) {
+        const double d = error_of(f, t, proxy[i], r.radius2) / std::max(f.area[t], 1e-300);
+        if (d < e) e = d, seed[i] = t;
+      }
+    }
+  }
+  straighten(f, r, mark, tag, seed, label);
+  for (auto& o : out) o.faces.clear();
+  for (std::uint32_t t : r.faces) out[label[t]].faces.push_back(t);
+  for (std::uint32_t t : r.faces) mark[t] = kNone;
+  return out;
+}
+
+double radius2_of(const Faces& f, const std::vector<std::uint32_t>& faces) {
+  Vec3 lo{INFINITY, INFINITY, INFINITY}, hi{-INFINITY, -INFINITY, -INFINITY};
+  for (std::uint32_t t : faces)
+    for (std::uint32_t v : f.tri[t])
+      for (int k = 0; k < 3; ++k) lo[k] = std::min(lo[k], f.points[v][k]), hi[k] = std::max(hi[k], f.points[v][k]);
+  const Vec3 d = sub(hi, lo);
+  return std::max(dot(d, d), 1e-300);
+}
+
+// One chart's certified drawing: Tutte onto a circle, then the optimizer
+// with a free boundary, each iterate judged by certify_drawing without a
+// placement (faces positive, boundary simple and counter-clockwise).
+struct ChartDrawing {
+  bool certified = false;
+  std::vector<std::array<double, 2>> uv;
+  double l2 = INFINITY, linf = INFINITY;
+  int iterations = 0;
+};
+
+ChartDrawing draw_chart(const Disc& disc) {
+  ChartDrawing c;
+  const BoundaryPlacement circle = place_boundary(disc, BoundaryShape::Circle);
+  DrawOptions o;
+  o.method = DrawingMethod::Optimized;
+  o.optimize.free_boundary = true;
+  o.threads = 1;
+  o.optimize.threads = 1;
+  const DrawingJudge judge = [&disc](const Drawing& d) {
+    const Certificate cert = certify_drawing(disc, d, nullptr);
+    return DrawVerdict{cert.bijective, cert.flipped, cert.zero_area};
+  };
+  DrawResult r = draw_disc(disc, circle, o, judge);
+  if (!r.verdict.bijective || !r.drawing.exact_uv.empty()) return c;
+  c.certified = true;
+  c.uv = std::move(r.drawing.uv);
+  c.iterations = r.optimization.iterations;
+  const QualityReport q = measure_quality(disc, c.uv);
+  c.l2 = q.l2_stretch, c.linf = q.linf_stretch;
+  return c;
+}
+
+// A region on its way: made a disc and drawn, or to be split.
+struct Node {
+  Region region;
+  std::optional<ChartDisc> disc;
+  ChartDrawing drawing;
+  double excess = 0;  // area x (L2^2 - 1): what splitting it may save
+};
+
+
+// Draws every node of `nodes` that is a disc, `threads` at a time.
+void draw_all(std::vector<Node*>& nodes, int threads) {
+  std::size_t next = 0;
+  while (next < nodes.size()) {
+    std::vector<std::future<ChartDrawing>> running;
+    std::vector<Node*> which;
+    while (next < nodes.size() && static_cast<int>(running.size()) < std::max(1, threads)) {
+      Node* n = nodes[next++];
+      which.push_back(n);
+      running.push_back(std::async(std::launch::async, [n] { return draw_chart(n->disc->disc); }));
+    }
+    for (std::size_t i = 0; i < running.size(); ++i) which[i]->drawing = running[i].get();
+  }
+}
+
+struct Segmentation {
+  std::vector<Node> charts;
+  int splits = 0, disc_splits = 0, merges = 0, merges_tried = 0, opened = 0;
+};
+
+
+
+double area_of(const Faces& f, const std::vector<std::uint32_t>& faces) {
+  double a = 0;
+  for (std::uint32_t t : faces) a += f.area[t];
+  return a;
+}
+
+// Merging after the bisection (as D-Charts and Iso-charts merge): pairs of
+// adjacent charts, longest shared seam first, become one chart where their
+// union is a disc whose certified drawing stretches at most max_stretch.
+// Bisection made discs of regions that were not by splitting blindly, so
+// many neighbours can be joined again. Rounds of disjoint pairs, drawn
+// `threads` at a time, until no pair is left untried; a pair is tried once.
+void merge_charts(const Faces& f, const std::vector<std::uint32_t>& input_vertex, const AtlasOptions& o,
+                  Segmentation& s, const Progress& progress) {
+  std::vector<std::uint64_t> uid(s.charts.size());
+  std::iota(uid.begin(), uid.end(), 0u);
+  std::uint64_t next_uid = uid.size();
+  std::set<std::pair<std::uint64_t, std::uint64_t>> tried;
+  std::vector<std::uint32_t> chart_of(f.tri.size());
+  for (;;) {
+    for (std::size_t c = 0; c < s.charts.size(); ++c)
+      for (std::uint32_t t : s.charts[c].region.faces) chart_of[t] = static_cast<std::uint32_t>(c);
+    std::map<std::pair<std::uint32_t, std::uint32_t>, double> shared;
+    for (std::size_t t = 0; t < f.tri.size(); ++t)
+      for (int k = 0; k < 3; ++k) {
+        const std::uint32_t nb = f.across[t][k];
+        if (nb == kNone || chart_of[nb] <= chart_of[t]) continue;
+        shared[{chart_of[t], chart_of[nb]}] += norm(sub(f.points[f.tri[t][(k + 1) % 3]], f.points[f.tri[t][k]]));
+      }
+    std::vector<std::pair<double, std::pair<std::uint32_t, std::uint32_t>>> pairs;
+    for (const auto& [ab, len] : shared)
+      if (!tried.count({uid[ab.first], uid[ab.second]})) pairs.push_back({len, ab});
+    if (pairs.empty()) return;
+    std::sort(pairs.begin(), pairs.end(), [](const auto& x, const auto& y) { return x.first > y.first; });
+    std::vector<char> busy(s.charts.size(), 0);
+    std::vector<std::pair<std::uint32_t, std::uint32_t>> round;
+    std::vector<Node> unions;
+    for (const auto& [len, ab] : pairs) {
+      if (busy[ab.first] || busy[ab.second]) continue;
+      tried.insert({uid[ab.first], uid[ab.second]});
+      // A union's drawing restricted to either part is a drawing of that
+      // part, so the union stretches at least about as much as its parts
+      // together (exactly so for the energy, at the parts' optima): a pair
+      // already above the target together is not drawn.
+      const Node &na = s.charts[ab.first], &nb = s.charts[ab.second];
+      const double wa = area_of(f, na.region.faces), wb = area_of(f, nb.region.faces);
+      const double together = (wa * na.drawing.l2 * na.drawing.l2 + wb * nb.drawing.l2 * nb.drawing.l2) / std::max(wa + wb, 1e-300);
+      if (!(together <= o.max_stretch * o.max_stretch)) continue;
+      Region r;
+      r.faces = s.charts[ab.first].region.faces;
+      r.faces.insert(r.faces.end(), s.charts[ab.second].region.faces.begin(), s.charts[ab.second].region.faces.end());
+      std::optional<ChartDisc> d = chart_disc(f, r.faces, input_vertex);
+      // Only a union whose own cut is shorter than the border it removes.
+      const double slits = s.charts[ab.first].disc->slit_length + s.charts[ab.second].disc->slit_length;
+      if (!d || !(d->slit_length < slits + len)) continue;
+      busy[ab.first] = busy[ab.second] = 1;
+      round.push_back(ab);
+      r.radius2 = radius2_of(f, r.faces);
+      unions.push_back(Node{std::move(r), std::move(d), {}, 0});
+    }
+    s.merges_tried += static_cast<int>(unions.size());
+    if (progress) progress("atlas: trying " + std::to_string(unions.size()) + " merges of " + std::to_string(s.charts.size()) + " charts");
+    std::vector<Node*> to_draw;
+    for (Node& n : unions) to_draw.push_back(&n);
+    draw_all(to_draw, o.threads);
+    std::vector<char> gone(s.charts.size(), 0);
+    std::vector<Node> kept;
+    std::vector<std::uint64_t> kept_uid;
+    for (std::size_t i = 0; i < unions.size(); ++i) {
+      Node& n = unions[i];
+      if (!n.drawing.certified || !(n.drawing.l2 <= o.max_stretch)) continue;
+      gone[round[i].first] = gone[round[i].second] = 1;
+      n.excess = area_of(f, n.region.faces) * (n.drawing.l2 * n.drawing.l2 - 1);
+      kept.push_back(std::move(n));
+      kept_uid.push_back(next_uid++);
+      ++s.merges;
+    }
+    for (std::size_t c = 0; c < s.charts.size(); ++c)
+      if (!gone[c]) kept.push_back(std::move(s.charts[c])), kept_uid.push_back(uid[c]);
+    s.charts = std::move(kept);
+    uid = std::move(kept_uid);
+  }
+}
+
+// The recursive bisection: regions that are not discs, or whose drawing
+// did not certify in doubles, are split at once; then, as the options
+// say, the charts of most stretch.
+Segmentation segment(const Faces& f, const std::vector<std::uint32_t>& input_vertex, const AtlasOptions& o,
+                     const Progress& progress) {
+  Segmentation s;
+  std::vector<std::uint32_t> mark(f.tri.size(), kNone);
+  std::vector<int> label(f.tri.size(), -1);
+  std::uint32_t tag = 0;
+  std::vector<Region> pending(1);
+  pending[0].faces.resize(f.tri.size());
+  std::iota(pending[0].faces.begin(), pending[0].faces.end(), 0u);
+  // N: the count; auto: at most auto_chart_cap splits for stretch (those
+  // that make discs are not counted: they are not optional).
+  const std::size_t cap = o.charts > 0 ? static_cast<std::size_t>(o.charts) : SIZE_MAX;
+  int stretch_splits = 0;
+  auto split = [&](const Region& r, std::vector<Region>& into) {
+    ++s.splits;
+    for (Region& half : bisect(f, r, mark, tag++, label)) {
+      half.radius2 = radius2_of(f, half.faces);
+      into.push_back(std::move(half));
+    }
+  };
+  while (!pending.empty()) {
+    // Discs first: the others are split until they are.
+    std::vector<Node> fresh;
+    while (!pending.empty()) {
+      std::vector<Region> next;
+      for (Region& r : pending) {
+        if (r.radius2 == 1) r.radius2 = radius2_of(f, r.faces);
+        std::optional<ChartDisc> d = embedded_disc(f, r.faces, input_vertex);
+        if (!d && (d = opened_disc(f, r.faces, input_vertex, true))) ++s.opened;
+        if (d) fresh.push_back(Node{std::move(r), std::move(d), {}, 0});
+        else ++s.disc_splits, split(r, next);
+      }
+      pending = std::move(next);
+    }
+    std::vector<Node*> to_draw;
+    for (Node& n : fresh) to_draw.push_back(&n);
+    if (progress) progress("atlas: drawing " + std::to_string(fresh.size()) + " charts (" +
+                           std::to_string(s.charts.size() + fresh.size()) + " in all)");
+    draw_all(to_draw, o.threads);
+    for (Node& n : fresh) {
+      if (!n.drawing.certified && n.region.faces.size() > 1) {
+        split(n.region, pending);
+        continue;
+      }
+      const double l2 = n.drawing.l2;
+      double a = 0;
+      for (std::uint32_t t : n.region.faces) a += f.area[t];
+      n.excess = std::isfinite(l2) ? a * (l2 * l2 - 1) : INFINITY;
+      s.charts.push_back(std::move(n));
+    }
+    if (!pending.empty()) continue;
+    // Which charts to split for stretch: all above the target (auto), or
+    // the one of most excess (N), while the count allows.
+    std::vector<std::size_t> order(s.charts.size());
+    std::iota(order.begin(), order.end(), 0);
+    std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return s.charts[a].excess > s.charts[b].excess; });
+    std::vector<std::size_t> chosen;
+    std::size_t count = s.charts.size();
+    for (std::size_t i : order) {
+      const Node& n = s.charts[i];
+      if (count + 1 > cap || n.region.faces.size() < 2) continue;
+      if (o.charts == 0 && stretch_splits + static_cast<int>(chosen.size()) >= o.auto_chart_cap) break;
+      const bool over = o.charts > 0 ? n.drawing.l2 > 1.001 : n.drawing.l2 > o.max_stretch;
+      if (!over) continue;
+      chosen.push_back(i);
+      ++count;
+      if (o.charts > 0) break;
+    }
+    if (chosen.empty()) break;
+    stretch_splits += static_cast<int>(chosen.size());
+    std::sort(chosen.begin(), chosen.end());
+    for (std::size_t k = chosen.size(); k-- > 0;) {
+      split(s.charts[chosen[k]].region, pending);
+      s.charts.erase(s.charts.begin() + static_cast<std::ptrdiff_t>(chosen[k]));
+    }
+  }
+  if (o.charts == 0) merge_charts(f, input_vertex, o, s, progress);
+  return s;
+}
+
+float to_float(double x) { return static_cast<float>(x); }
+
+}  // namespace
+
+Atlas make_atlas(const ConnectedMesh& mesh, const AtlasOptions& o, const Progress& progress) {
+  if (o.charts < 0) throw std::invalid_argument("atlas: a negative chart count");
+  if (!(o.max_stretch >= 1)) throw std::invalid_argument("atlas: a stretch target below 1");
+  if (!(o.gutter >= 0) || !std::isfinite(o.gutter)) throw std::invalid_argument("atlas: a negative or non-finite gutter");
+  if (o.texture_size < 8) throw std::invalid_argument("atlas: a texture size below 8 pixels");
+  Atlas a;
+  auto t0 = std::chrono::steady_clock::now();
+  const Faces f = faces_of(mesh.mesh());
+  std::vector<std::uint32_t> input_vertex(f.points.size());
+  for (auto v : mesh.mesh().vertices()) input_vertex[v.idx()] = mesh.surface().input_vertex()[v.idx()];
+  Segmentation seg = segment(f, input_vertex, o, progress);
+  a.splits = seg.splits, a.disc_splits = seg.disc_splits, a.merges = seg.merges, a.merges_tried = seg.merges_tried;
+  a.draw_ms = ms_since(t0);  // segmentation and drawing interleave; segment_ms is the bisections' share
+  t0 = std::chrono::steady_clock::now();
+
+  // ---- The map as a file holds it, charts in order; then packing.
+  a.map.source = mesh.source();
+  a.map.positions = f.points;
+  a.chart_of_face.assign(f.tri.size(), kNone);
+  std::vector<PackInput> input(seg.charts.size());
+  std::vector<std::uint32_t> first_vt(seg.charts.size());
+  std::vector<int> rotation(seg.charts.size(), 0);
+  for (std::size_t c = 0; c < seg.charts.size(); ++c) {
+    const Node& n = seg.charts[c];
+    input[c].uv = n.drawing.uv;
+    input[c].triangles = n.disc->disc.triangles();
+    for (std::uint32_t t : n.region.faces) input[c].surface_area += f.area[t], a.chart_of_face[t] = static_cast<std::uint32_t>(c);
+  }
+  // The gutter in cells, one more each time the exact check finds the
+  // doubles' rounding closed it (never so far).
+  const int gutter_cells = static_cast<int>(std::ceil(o.gutter));
+  for (int extra = 0; extra < 3; ++extra) {
+    const auto tp = std::chrono::steady_clock::now();
+    const PackResult packed = pack_charts(input, gutter_cells + extra, o.texture_size);
+    a.pack_ms += ms_since(tp);
+    a.pack_attempts += packed.attempts;
+    a.coverage = packed.coverage;
+    a.gutter_texels_packed = gutter_cells + extra;
+    UvMap& m = a.map;
+    m.uv.clear();
+    m.uv_line.clear();
+    m.polygon_offsets = {0};
+    m.corner_v.clear(), m.corner_vt.clear(), m.polygon_line.clear();
+    for (std::size_t c = 0; c < seg.charts.size(); ++c) {
+      first_vt[c] = static_cast<std::uint32_t>(m.uv.size());
+      const auto& e = packed.charts[c].affine;
+      for (const auto& p : input[c].uv) m.uv.push_back({e[0] * p[0] + e[1] * p[1] + e[2], e[3] * p[0] + e[4] * p[1] + e[5]});
+      rotation[c] = packed.charts[c].rotation;
+    }
+    m.uv_line.assign(m.uv.size(), -1);
+    // Each mesh face's corners: its chart's local vertices, in the disc's order.
+    std::vector<std::uint32_t> local_face(f.tri.size());
+    for (std::size_t c = 0; c < seg.charts.size(); ++c)
+      for (std::size_t k = 0; k < seg.charts[c].region.faces.size(); ++k)
+        local_face[seg.charts[c].region.faces[k]] = static_cast<std::uint32_t>(k);
+    for (std::size_t t = 0; t < f.tri.size(); ++t) {
+      const std::uint32_t c = a.chart_of_face[t];
+      const auto& lt = seg.charts[c].disc->disc.triangles()[local_face[t]];
+      m.add_polygon({f.tri[t][0], f.tri[t][1], f.tri[t][2]},
+                    {first_vt[c] + lt[0], first_vt[c] + lt[1], first_vt[c] + lt[2]},
+                    mesh.surface().input_line()[t]);
+    }
+    const auto tc = std::chrono::steady_clock::now();
+    a.verdict = certify_uv_map(m);
+    a.gutter = check_gutter(m, a.verdict, o.gutter, o.texture_size);
+    a.certify_ms += ms_since(tc);
+    if (!a.verdict.injective || a.gutter.ok) break;
+  }
+  const auto tc = std::chrono::steady_clock::now();
+  UvMap m32 = a.map;
+  for (auto& p : m32.uv) p = {static_cast<double>(to_float(p[0])), static_cast<double>(to_float(p[1]))};
+  a.verdict_float32 = certify_uv_map(m32);
+  a.gutter_float32 = check_gutter(m32, a.verdict_float32, o.gutter, o.texture_size);
+  a.certify_ms += ms_since(tc);
+  bool all_ccw = true;
+  for (const auto& c : a.verdict.charts) all_ccw = all_ccw && c.counter_clockwise && c.flipped == 0;
+  a.certified = a.verdict.injective && all_ccw && a.verdict.charts.size() == seg.charts.size() && a.gutter.ok;
+
+  // ---- Reports.
+  a.quality = measure_quality(a.map);
+  a.surface_area = f.total_area;
+  a.charts.resize(seg.charts.size());
+  for (std::size_t c = 0; c < seg.charts.size(); ++c) {
+    const Node& n = seg.charts[c];
+    AtlasChart& r = a.charts[c];
+    r.faces = n.region.faces.size();
+    r.l2_stretch = n.drawing.l2, r.linf_stretch = n.drawing.linf;
+    r.area_share = input[c].surface_area / std::max(f.total_area, 1e-300);
+    r.iterations = n.drawing.iterations;
+    r.rotation = rotation[c];
+  }
+  for (std::size_t t = 0; t < f.tri.size(); ++t)
+    for (int k = 0; k < 3; ++k) {
+      const std::uint32_t nb = f.across[t][k];
+      if (nb == kNone || a.chart_of_face[nb] == a.chart_of_face[t]) continue;
+      const double len = norm(sub(f.points[f.tri[t][(k + 1) % 3]], f.points[f.tri[t][k]]));
+      a.charts[a.chart_of_face[t]].seam_length += len;
+      if (t < nb) a.seam_length += len;
+    }
+  for (std::size_t c = 0; c < seg.charts.size(); ++c) {
+    a.charts[c].seam_length += 2 * seg.charts[c].disc->slit_length;  // both sides of its own cut
+    a.seam_length += seg.charts[c].disc->slit_length;
+    a.opened_charts += seg.charts[c].disc->opened ? 1 : 0;
+    }
+  for (std::size_t t = 0; t < f.tri.size(); ++t) {
+    const auto& p = a.map.uv;
+    const std::uint32_t* vt = &a.map.corner_vt[a.map.polygon_offsets[t]];
+    const double ar = ((p[vt[1]][0] - p[vt[0]][0]) * (p[vt[2]][1] - p[vt[0]][1]) -
+                       (p[vt[1]][1] - p[vt[0]][1]) * (p[vt[2]][0] - p[vt[0]][0])) / 2;
+    a.charts[a.chart_of_face[t]].uv_share += ar;
+  }
+  return a;
+}
+
+}  // namespace cutfold

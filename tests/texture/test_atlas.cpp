@@ -1,0 +1,377 @@
+// texture --charts (make_atlas, pack_charts) against a checker that shares
+// no code with them: the written OBJ read by the independent checker's own
+// reader (its vt as exact rationals from the decimal text), every face's
+// orientation in GMP rationals, each chart's complex a disc counted from
+// its triangles, its boundary simple and every pair of triangles of
+// different charts at least the gutter apart, by CGAL's rational kernel.
+#include <gtest/gtest.h>
+
+#include <CGAL/Cartesian.h>
+#include <CGAL/Gmpq.h>
+#include <CGAL/intersections.h>
+#include <CGAL/squared_distance_2.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <numeric>
+#include <random>
+#include <set>
+#include <sstream>
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include "cutfold/atlas/atlas.hpp"
+#include "cutfold/mesh/surface.hpp"
+#include "cutfold/texture/texture.hpp"
+#include "independent_checker.hpp"
+#include "shapes.hpp"
+
+using namespace cutfold;
+namespace fs = std::filesystem;
+
+namespace {
+
+using RK = CGAL::Cartesian<CGAL::Gmpq>;
+
+RK::Point_2 point(const std::array<mpq_class, 2>& p) {
+  return RK::Point_2(CGAL::Gmpq(p[0].get_mpq_t()), CGAL::Gmpq(p[1].get_mpq_t()));
+}
+
+struct AtlasCheck {
+  bool ok = false;
+  std::string why;
+  std::size_t charts = 0;
+};
+
+// The whole atlas verdict from the OBJ's exact numbers alone.
+AtlasCheck check_atlas(const checker::ObjMap& m, double texels, int size) {
+  AtlasCheck r;
+  const std::size_t nF = m.ft.size();
+  // Every face strictly counter-clockwise, every vt in [0, 1]^2.
+  for (const auto& p : m.vt)
+    for (int k = 0; k < 2; ++k)
+      if (p[k] < 0 || p[k] > 1) return r.why = "a vt outside the unit square", r;
+  for (std::size_t f = 0; f < nF; ++f) {
+    const auto& a = m.vt[m.ft[f][0]];
+    const auto& b = m.vt[m.ft[f][1]];
+    const auto& c = m.vt[m.ft[f][2]];
+    const mpq_class det = (b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0]);
+    if (det <= 0) return r.why = "face " + std::to_string(f) + " not positive", r;
+  }
+  // Charts: faces joined by shared vt edges; each a disc (edges at most
+  // twice and oppositely, V - E + F = 1, boundary one cycle).
+  std::vector<std::size_t> parent(m.vt.size());
+  std::iota(parent.begin(), parent.end(), 0);
+  auto find = [&](std::size_t x) {
+    while (parent[x] != x) x = parent[x] = parent[parent[x]];
+    return x;
+  };
+  for (const auto& t : m.ft) parent[find(t[1])] = find(t[0]), parent[find(t[2])] = find(t[0]);
+  std::map<std::size_t, int> chart_id;
+  std::vector<int> chart_of(nF);
+  for (std::size_t f = 0; f < nF; ++f) {
+    const std::size_t root = find(m.ft[f][0]);
+    auto it = chart_id.emplace(root, static_cast<int>(chart_id.size())).first;
+    chart_of[f] = it->second;
+  }
+  r.charts = chart_id.size();
+  std::vector<std::map<std::pair<int, int>, int>> directed(r.charts);
+  std::vector<std::set<int>> verts(r.charts);
+  std::vector<std::size_t> faces(r.charts, 0);
+  for (std::size_t f = 0; f < nF; ++f) {
+    const int c = chart_of[f];
+    ++faces[c];
+    for (int k = 0; k < 3; ++k) {
+      verts[c].insert(m.ft[f][k]);
+      if (++directed[c][{m.ft[f][k], m.ft[f][(k + 1) % 3]}] > 1) return r.why = "an edge used twice one way", r;
+    }
+  }
+  std::vector<std::array<int, 2>> boundary;  // all charts' boundary edges
+  std::vector<int> boundary_chart;
+  for (std::size_t c = 0; c < r.charts; ++c) {
+    std::set<std::pair<int, int>> undirected;
+    std::map<int, int> next;
+    for (const auto& [e, n] : directed[c]) {
+      undirected.insert({std::min(e.first, e.second), std::max(e.first, e.second)});
+      if (!directed[c].count({e.second, e.first})) {
+        if (next.count(e.first)) return r.why = "a boundary vertex twice", r;
+        next[e.first] = e.second;
+        boundary.push_back({e.first, e.second});
+        boundary_chart.push_back(static_cast<int>(c));
+      }
+    }
+    const long euler = static_cast<long>(verts[c].size()) - static_cast<long>(undirected.size()) + static_cast<long>(faces[c]);
+    if (euler != 1) return r.why = "chart " + std::to_string(c) + " has Euler characteristic " + std::to_string(euler), r;
+    if (next.empty()) return r.why = "a chart without boundary", r;
+    std::size_t steps = 0;
+    for (int v = next.begin()->first;; ++steps) {
+      v = next.at(v);
+      if (v == next.begin()->first) break;
+      if (steps > next.size()) return r.why = "boundary not one cycle", r;
+    }
+    if (steps + 1 != next.size()) return r.why = "boundary of chart " + std::to_string(c) + " is several cycles", r;
+  }
+  // Pairs by boxes widened by the gutter (doubles of the exact values,
+  // widened a little more so none is missed).
+  const double g = texels / size;
+  struct Box {
+    double lo[2], hi[2];
+    std::size_t id;
+  };
+  auto box_of = [&](const std::vector<RK::Point_2>& pts, std::size_t id) {
+    Box b{{INFINITY, INFINITY}, {-INFINITY, -INFINITY}, id};
+    for (const auto& p : pts) {
+      const double x = CGAL::to_double(p.x()), y = CGAL::to_double(p.y());
+      b.lo[0] = std::min(b.lo[0], x - g - 1e-9), b.hi[0] = std::max(b.hi[0], x + g + 1e-9);
+      b.lo[1] = std::min(b.lo[1], y - g - 1e-9), b.hi[1] = std::max(b.hi[1], y + g + 1e-9);
+    }
+    return b;
+  };
+  std::vector<RK::Triangle_2> tri(nF);
+  std::vector<Box> boxes;
+  for (std::size_t f = 0; f < nF; ++f) {
+    tri[f] = RK::Triangle_2(point(m.vt[m.ft[f][0]]), point(m.vt[m.ft[f][1]]), point(m.vt[m.ft[f][2]]));
+    boxes.push_back(box_of({tri[f][0], tri[f][1], tri[f][2]}, f));
+  }
+  std::sort(boxes.begin(), boxes.end(), [](const Box& a, const Box& b) { return a.lo[0] < b.lo[0]; });
+  const CGAL::Gmpq gq = CGAL::Gmpq(texels) / CGAL::Gmpq(size);
+  for (std::size_t i = 0; i < boxes.size(); ++i)
+    for (std::size_t j = i + 1; j < boxes.size() && boxes[j].lo[0] <= boxes[i].hi[0]; ++j) {
+      const std::size_t a = boxes[i].id, b = boxes[j].id;
+      if (chart_of[a] == chart_of[b] || boxes[j].lo[1] > boxes[i].hi[1] || boxes[i].lo[1] > boxes[j].hi[1]) continue;
+      if (CGAL::squared_distance(tri[a], tri[b]) < gq * gq)
+        return r.why = "faces " + std::to_string(a) + " and " + std::to_string(b) + " closer than the gutter", r;
+    }
+  // Each chart's boundary simple: boundary segments of one chart meet only
+  // at their shared ends.
+  std::vector<RK::Segment_2> seg;
+  std::vector<Box> sboxes;
+  for (std::size_t k = 0; k < boundary.size(); ++k) {
+    seg.emplace_back(point(m.vt[boundary[k][0]]), point(m.vt[boundary[k][1]]));
+    Box b = box_of({seg.back().source(), seg.back().target()}, k);
+    for (int d = 0; d < 2; ++d) b.lo[d] += g, b.hi[d] -= g;
+    sboxes.push_back(b);
+  }
+  std::sort(sboxes.begin(), sboxes.end(), [](const Box& a, const Box& b) { return a.lo[0] < b.lo[0]; });
+  for (std::size_t i = 0; i < sboxes.size(); ++i)
+    for (std::size_t j = i + 1; j < sboxes.size() && sboxes[j].lo[0] <= sboxes[i].hi[0]; ++j) {
+      const std::size_t a = sboxes[i].id, b = sboxes[j].id;
+      if (boundary_chart[a] != boundary_chart[b]) continue;
+      const bool adjacent = boundary[a][1] == boundary[b][0] || boundary[b][1] == boundary[a][0];
+      if (adjacent) {
+        // Neighbours: they may share only their common end.
+        const auto x = CGAL::intersection(seg[a], seg[b]);
+        if (x && boost::get<RK::Segment_2>(&*x)) return r.why = "boundary segments overlap", r;
+        continue;
+      }
+      if (CGAL::do_intersect(seg[a], seg[b])) return r.why = "a chart's boundary is not simple", r;
+    }
+  r.ok = true;
+  return r;
+}
+
+fs::path temp_dir(const std::string& name) {
+  const fs::path d = fs::temp_directory_path() / ("cutfold_atlas_" + name + "_" + std::to_string(::getpid()));
+  fs::remove_all(d);
+  return d;
+}
+
+ConnectedMesh data_mesh(const std::string& name) {
+  return load_connected_mesh(std::string(CUTFOLD_DATA_DIR) + "/" + name);
+}
+
+// An open tube: `rings` rings of `seg` vertices, radius 1, spaced `step`.
+PolygonSoup tube_soup(int seg, int rings, double step) {
+  PolygonSoup s;
+  s.source = "tube";
+  const double pi = std::acos(-1.0);
+  for (int r = 0; r < rings; ++r)
+    for (int k = 0; k < seg; ++k) s.points.push_back({std::cos(2 * pi * k / seg), std::sin(2 * pi * k / seg), r * step});
+  auto at = [&](int r, int k) { return static_cast<std::uint32_t>(r * seg + (k % seg)); };
+  for (int r = 0; r + 1 < rings; ++r)
+    for (int k = 0; k < seg; ++k)
+      for (const auto& t : {std::array<std::uint32_t, 3>{at(r, k), at(r, k + 1), at(r + 1, k + 1)},
+                            std::array<std::uint32_t, 3>{at(r, k), at(r + 1, k + 1), at(r + 1, k)}}) {
+        s.indices.insert(s.indices.end(), t.begin(), t.end());
+        s.offsets.push_back(static_cast<std::uint32_t>(s.indices.size()));
+        s.polygon_line.push_back(-1);
+      }
+  return s;
+}
+
+// A flat n x n grid of squares, each split in two.
+PolygonSoup flat_grid_soup(int n) {
+  PolygonSoup s;
+  s.source = "grid";
+  for (int i = 0; i <= n; ++i)
+    for (int j = 0; j <= n; ++j) s.points.push_back({double(i), double(j) * 0.7, 0});
+  auto at = [&](int i, int j) { return static_cast<std::uint32_t>(i * (n + 1) + j); };
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < n; ++j)
+      for (const auto& t : {std::array<std::uint32_t, 3>{at(i, j), at(i + 1, j), at(i + 1, j + 1)},
+                            std::array<std::uint32_t, 3>{at(i, j), at(i + 1, j + 1), at(i, j + 1)}}) {
+        s.indices.insert(s.indices.end(), t.begin(), t.end());
+        s.offsets.push_back(static_cast<std::uint32_t>(s.indices.size()));
+        s.polygon_line.push_back(-1);
+      }
+  return s;
+}
+
+// Whether two closed triangles' interiors meet (their intersection has area).
+bool interiors_meet(const RK::Triangle_2& a, const RK::Triangle_2& b) {
+  const auto x = CGAL::intersection(a, b);
+  if (!x) return false;
+  if (boost::get<RK::Triangle_2>(&*x)) return true;
+  if (const auto* poly = boost::get<std::vector<RK::Point_2>>(&*x)) return poly->size() >= 3;
+  return false;
+}
+
+}  // namespace
+
+// Real meshes, closed and with boundary, genus 0 to 2: the written atlas
+// passes the independent check, every chart meets the stretch target and
+// no face is starved.
+TEST(Atlas, RealMeshesPassTheIndependentCheck) {
+  for (const char* name : {"elephant.off", "eight.off", "holes.off", "joint.off", "3torus.off"}) {
+    SCOPED_TRACE(name);
+    const ConnectedMesh mesh = data_mesh(name);
+    const fs::path out = temp_dir("real");
+    TextureOptions o;
+    o.picture_size = 64;
+    AtlasOptions ao;
+    const AtlasTextureResult run = texture_atlas(mesh, "m", out.string(), ao, o);
+    ASSERT_TRUE(run.atlas.certified);
+    const AtlasCheck c = check_atlas(checker::read_obj_map(run.obj_path), ao.gutter, ao.texture_size);
+    EXPECT_TRUE(c.ok) << c.why;
+    EXPECT_EQ(c.charts, run.atlas.charts.size());
+    for (const auto& chart : run.atlas.charts) EXPECT_LE(chart.l2_stretch, ao.max_stretch);
+    EXPECT_EQ(run.atlas.quality.starved_faces, 0u);
+    EXPECT_TRUE(run.atlas.verdict_float32.injective);
+    EXPECT_GT(run.atlas.coverage, 0.2);
+    fs::remove_all(out);
+  }
+}
+
+// Shapes whose best atlas is known: a flat plate is one isometric chart; an
+// open tube is no disc on the surface, but opened along one straight slit
+// it develops onto a rectangle; a closed capsule takes at least two.
+TEST(Atlas, GeneratedShapesGetTheirKnownChartCount) {
+  {
+    const ConnectedMesh plate = ConnectedMesh::from(build_surface(flat_grid_soup(12)));
+    const Atlas a = make_atlas(plate);
+    ASSERT_TRUE(a.certified);
+    EXPECT_EQ(a.charts.size(), 1u);
+  }
+  {
+    // Opened along one straight slit it is a rectangle: one chart, the
+    // slit as long as the tube (19 x 0.25), nearly isometric.
+    const ConnectedMesh tube = ConnectedMesh::from(build_surface(tube_soup(24, 20, 0.25)));
+    const Atlas a = make_atlas(tube);
+    ASSERT_TRUE(a.certified);
+    EXPECT_EQ(a.charts.size(), 1u);
+    EXPECT_EQ(a.opened_charts, 1);
+    EXPECT_NEAR(a.seam_length, 19 * 0.25, 1e-9);
+    for (const auto& c : a.charts) EXPECT_LT(c.l2_stretch, 1.02);
+  }
+  {
+    const ConnectedMesh capsule = ConnectedMesh::from(build_surface(capsule_soup(8)));
+    const Atlas a = make_atlas(capsule);
+    ASSERT_TRUE(a.certified);
+    EXPECT_GE(a.charts.size(), 2u);
+    for (const auto& c : a.charts) EXPECT_LE(c.l2_stretch, 1.1);
+  }
+}
+
+// --charts N: no more than N charts where discs allow it, each split
+// lowering the stretch; the same input gives the same atlas, bit for bit.
+TEST(Atlas, ACountIsHeldAndRunsRepeat) {
+  const ConnectedMesh mesh = data_mesh("elk.off");
+  AtlasOptions ao;
+  ao.charts = 6;
+  const Atlas a = make_atlas(mesh, ao);
+  ASSERT_TRUE(a.certified);
+  EXPECT_LE(a.charts.size(), 6u);
+  const Atlas b = make_atlas(mesh, ao);
+  EXPECT_EQ(a.map.uv, b.map.uv);
+  EXPECT_EQ(a.chart_of_face, b.chart_of_face);
+  ao.charts = 2;
+  const Atlas two = make_atlas(mesh, ao);
+  ASSERT_TRUE(two.certified);
+  EXPECT_LE(two.charts.size(), a.charts.size());
+  EXPECT_GE(two.quality.l2_stretch, a.quality.l2_stretch * 0.999);
+}
+
+// pack_charts alone, on random convex charts of many sizes and aspects: at
+// gutters of 0 to 4 texels, every chart in the square and every two
+// charts' triangles the gutter apart (CGAL's rational kernel).
+TEST(Atlas, PackingKeepsTheGutterOnRandomCharts) {
+  std::mt19937_64 rng(11);
+  std::uniform_real_distribution<double> u(0, 1);
+  const double pi = std::acos(-1.0);
+  for (int trial = 0; trial < 12; ++trial) {
+    std::vector<PackInput> charts(3 + trial % 9);
+    for (auto& c : charts) {
+      const int k = 3 + static_cast<int>(u(rng) * 9);
+      const double sx = 0.2 + 3 * u(rng), sy = 0.2 + u(rng), turn = u(rng) * pi;
+      c.uv.push_back({0, 0});
+      for (int i = 0; i < k; ++i) {
+        const double a = 2 * pi * i / k;
+        const double x = sx * std::cos(a), y = sy * std::sin(a);
+        c.uv.push_back({x * std::cos(turn) - y * std::sin(turn), x * std::sin(turn) + y * std::cos(turn)});
+      }
+      for (int i = 0; i < k; ++i) c.triangles.push_back({0, static_cast<std::uint32_t>(1 + i), static_cast<std::uint32_t>(1 + (i + 1) % k)});
+      c.surface_area = 0.5 + u(rng);
+    }
+    const int gutter = trial % 5, size = 256;
+    const PackResult p = pack_charts(charts, gutter, size);
+    ASSERT_EQ(p.charts.size(), charts.size());
+    EXPECT_GT(p.coverage, 0.15);
+    std::vector<std::vector<RK::Triangle_2>> placed(charts.size());
+    for (std::size_t c = 0; c < charts.size(); ++c) {
+      const auto& e = p.charts[c].affine;
+      std::vector<RK::Point_2> pts;
+      for (const auto& q : charts[c].uv) {
+        const double x = e[0] * q[0] + e[1] * q[1] + e[2], y = e[3] * q[0] + e[4] * q[1] + e[5];
+        ASSERT_TRUE(x >= 0 && x <= 1 && y >= 0 && y <= 1);
+        pts.emplace_back(x, y);
+      }
+      for (const auto& t : charts[c].triangles) placed[c].emplace_back(pts[t[0]], pts[t[1]], pts[t[2]]);
+    }
+    const CGAL::Gmpq g = CGAL::Gmpq(gutter) / CGAL::Gmpq(size);
+    for (std::size_t a = 0; a < charts.size(); ++a)
+      for (std::size_t b = a + 1; b < charts.size(); ++b)
+        for (const auto& ta : placed[a])
+          for (const auto& tb : placed[b]) {
+            const CGAL::Gmpq d2 = CGAL::squared_distance(ta, tb);
+            EXPECT_TRUE(gutter == 0 ? !interiors_meet(ta, tb) : d2 >= g * g)
+                << "trial " << trial << " charts " << a << " " << b;
+          }
+  }
+}
+
+// The command: texture --charts auto writes an atlas that certify --gutter
+// accepts, and the single-disc default is what it was without --charts.
+TEST(Atlas, TheCommandWritesWhatCertifyAccepts) {
+  const fs::path out = temp_dir("cli");
+  const std::string mesh = std::string(CUTFOLD_DATA_DIR) + "/elephant.off";
+  const std::string cli = CUTFOLD_CLI;
+  ASSERT_EQ(std::system((cli + " texture " + mesh + " --out " + out.string() + " --charts auto --picture-size 64 > " +
+                         (out.string() + ".log")).c_str()), 0);
+  for (const char* f : {"elephant.obj", "elephant.mtl", "elephant_texture.png", "elephant.png", "elephant.drawing.png",
+                        "elephant.certificate.json"})
+    EXPECT_TRUE(fs::exists(out / f)) << f;
+  EXPECT_EQ(std::system((cli + " certify " + (out / "elephant.obj").string() + " --gutter 2 --texture-size 1024 > /dev/null").c_str()), 0);
+  // A gutter far wider than packed is refused by certify: exit 11.
+  EXPECT_EQ(WEXITSTATUS(std::system((cli + " certify " + (out / "elephant.obj").string() +
+                                     " --gutter 40 --texture-size 1024 > /dev/null").c_str())), 11);
+  // A bad count is a usage error, and nothing is written.
+  const fs::path bad = temp_dir("bad");
+  EXPECT_NE(std::system((cli + " texture " + mesh + " --out " + bad.string() + " --charts many 2> /dev/null").c_str()), 0);
+  EXPECT_FALSE(fs::exists(bad));
+  fs::remove_all(out);
+  fs::remove(out.string() + ".log");
+}
