@@ -248,6 +248,7 @@ struct Proxy {
 struct Region {
   std::vector<std::uint32_t> faces;
   double radius2 = 1;  // squared box diagonal, the compactness term's scale
+  std::uint64_t id = 0;
 };
 
 double error_of(const Faces& f, std::uint32_t t, const Proxy& p, double radius2) {
@@ -423,7 +424,14 @@ void draw_all(std::vector<Node*>& nodes, int threads) {
 struct Segmentation {
   std::vector<Node> charts;
   int splits = 0, disc_splits = 0, merges = 0, merges_tried = 0, opened = 0;
+  std::uint64_t next_id = 1;  // of regions (the whole surface is 0)
+  double merge_ms = 0;
+  // Pairs of region ids whose union is known to stretch above the target:
+  // the halves of a chart split for stretch (their union is that chart).
+  std::set<std::pair<std::uint64_t, std::uint64_t>> known_unions;
 };
+
+std::pair<std::uint64_t, std::uint64_t> id_pair(std::uint64_t a, std::uint64_t b) { return {std::min(a, b), std::max(a, b)}; }
 
 
 
@@ -434,7 +442,7 @@ double area_of(const Faces& f, const std::vector<std::uint32_t>& faces) {
 }
 
 // Merging after the bisection (as D-Charts and Iso-charts merge): pairs of
-// adjacent charts, longest shared seam first, become one chart where their
+// adjacent charts, most shared seam per face first, become one chart where their
 // union is a disc whose certified drawing stretches at most max_stretch.
 // Bisection made discs of regions that were not by splitting blindly, so
 // many neighbours can be joined again. Rounds of disjoint pairs, drawn
@@ -442,9 +450,11 @@ double area_of(const Faces& f, const std::vector<std::uint32_t>& faces) {
 void merge_charts(const Faces& f, const std::vector<std::uint32_t>& input_vertex, const AtlasOptions& o,
                   Segmentation& s, const Progress& progress) {
   std::vector<std::uint64_t> uid(s.charts.size());
-  std::iota(uid.begin(), uid.end(), 0u);
-  std::uint64_t next_uid = uid.size();
-  std::set<std::pair<std::uint64_t, std::uint64_t>> tried;
+  for (std::size_t c = 0; c < uid.size(); ++c) uid[c] = s.charts[c].region.id;
+  std::set<std::pair<std::uint64_t, std::uint64_t>> tried = s.known_unions;
+  // Rounds stop once the unions drawn hold merge_budget times the surface's faces.
+  const double budget = o.merge_budget * static_cast<double>(f.tri.size());
+  double drawn = 0;
   std::vector<std::uint32_t> chart_of(f.tri.size());
   for (;;) {
     for (std::size_t c = 0; c < s.charts.size(); ++c)
@@ -456,17 +466,21 @@ void merge_charts(const Faces& f, const std::vector<std::uint32_t>& input_vertex
         if (nb == kNone || chart_of[nb] <= chart_of[t]) continue;
         shared[{chart_of[t], chart_of[nb]}] += norm(sub(f.points[f.tri[t][(k + 1) % 3]], f.points[f.tri[t][k]]));
       }
+    // The seam a union removes per face it costs to draw, most first.
     std::vector<std::pair<double, std::pair<std::uint32_t, std::uint32_t>>> pairs;
     for (const auto& [ab, len] : shared)
-      if (!tried.count({uid[ab.first], uid[ab.second]})) pairs.push_back({len, ab});
-    if (pairs.empty()) return;
+      if (!tried.count(id_pair(uid[ab.first], uid[ab.second])))
+        pairs.push_back({len / static_cast<double>(s.charts[ab.first].region.faces.size() +
+                                                   s.charts[ab.second].region.faces.size()), ab});
+    if (pairs.empty() || drawn > budget) return;
     std::sort(pairs.begin(), pairs.end(), [](const auto& x, const auto& y) { return x.first > y.first; });
     std::vector<char> busy(s.charts.size(), 0);
     std::vector<std::pair<std::uint32_t, std::uint32_t>> round;
     std::vector<Node> unions;
-    for (const auto& [len, ab] : pairs) {
+    for (const auto& [gain, ab] : pairs) {
       if (busy[ab.first] || busy[ab.second]) continue;
-      tried.insert({uid[ab.first], uid[ab.second]});
+      const double len = shared[ab];
+      tried.insert(id_pair(uid[ab.first], uid[ab.second]));
       // A union's drawing restricted to either part is a drawing of that
       // part, so the union stretches at least about as much as its parts
       // together (exactly so for the energy, at the parts' optima): a pair
@@ -484,6 +498,7 @@ void merge_charts(const Faces& f, const std::vector<std::uint32_t>& input_vertex
       if (!d || !(d->slit_length < slits + len)) continue;
       busy[ab.first] = busy[ab.second] = 1;
       round.push_back(ab);
+      drawn += r.faces.size();
       r.radius2 = radius2_of(f, r.faces);
       unions.push_back(Node{std::move(r), std::move(d), {}, 0});
     }
@@ -501,7 +516,8 @@ void merge_charts(const Faces& f, const std::vector<std::uint32_t>& input_vertex
       gone[round[i].first] = gone[round[i].second] = 1;
       n.excess = area_of(f, n.region.faces) * (n.drawing.l2 * n.drawing.l2 - 1);
       kept.push_back(std::move(n));
-      kept_uid.push_back(next_uid++);
+      n.region.id = s.next_id++;
+      kept_uid.push_back(n.region.id);
       ++s.merges;
     }
     for (std::size_t c = 0; c < s.charts.size(); ++c)
@@ -527,12 +543,17 @@ Segmentation segment(const Faces& f, const std::vector<std::uint32_t>& input_ver
   // that make discs are not counted: they are not optional).
   const std::size_t cap = o.charts > 0 ? static_cast<std::size_t>(o.charts) : SIZE_MAX;
   int stretch_splits = 0;
-  auto split = [&](const Region& r, std::vector<Region>& into) {
+  // for_stretch: r was drawn and stretched above the target (or did not
+  // certify), so its halves are not to be merged back.
+  auto split = [&](const Region& r, std::vector<Region>& into, bool for_stretch) {
     ++s.splits;
-    for (Region& half : bisect(f, r, mark, tag++, label)) {
+    std::array<Region, 2> halves = bisect(f, r, mark, tag++, label);
+    for (Region& half : halves) {
       half.radius2 = radius2_of(f, half.faces);
-      into.push_back(std::move(half));
+      half.id = s.next_id++;
     }
+    if (for_stretch) s.known_unions.insert(id_pair(halves[0].id, halves[1].id));
+    for (Region& half : halves) into.push_back(std::move(half));
   };
   while (!pending.empty()) {
     // Discs first: the others are split until they are.
@@ -544,7 +565,7 @@ Segmentation segment(const Faces& f, const std::vector<std::uint32_t>& input_ver
         std::optional<ChartDisc> d = embedded_disc(f, r.faces, input_vertex);
         if (!d && (d = opened_disc(f, r.faces, input_vertex, true))) ++s.opened;
         if (d) fresh.push_back(Node{std::move(r), std::move(d), {}, 0});
-        else ++s.disc_splits, split(r, next);
+        else ++s.disc_splits, split(r, next, false);
       }
       pending = std::move(next);
     }
@@ -555,7 +576,7 @@ Segmentation segment(const Faces& f, const std::vector<std::uint32_t>& input_ver
     draw_all(to_draw, o.threads);
     for (Node& n : fresh) {
       if (!n.drawing.certified && n.region.faces.size() > 1) {
-        split(n.region, pending);
+        split(n.region, pending, true);
         continue;
       }
       const double l2 = n.drawing.l2;
@@ -586,11 +607,13 @@ Segmentation segment(const Faces& f, const std::vector<std::uint32_t>& input_ver
     stretch_splits += static_cast<int>(chosen.size());
     std::sort(chosen.begin(), chosen.end());
     for (std::size_t k = chosen.size(); k-- > 0;) {
-      split(s.charts[chosen[k]].region, pending);
+      split(s.charts[chosen[k]].region, pending, true);
       s.charts.erase(s.charts.begin() + static_cast<std::ptrdiff_t>(chosen[k]));
     }
   }
+  const auto t0 = std::chrono::steady_clock::now();
   if (o.charts == 0) merge_charts(f, input_vertex, o, s, progress);
+  s.merge_ms = ms_since(t0);
   return s;
 }
 
@@ -610,7 +633,8 @@ Atlas make_atlas(const ConnectedMesh& mesh, const AtlasOptions& o, const Progres
   for (auto v : mesh.mesh().vertices()) input_vertex[v.idx()] = mesh.surface().input_vertex()[v.idx()];
   Segmentation seg = segment(f, input_vertex, o, progress);
   a.splits = seg.splits, a.disc_splits = seg.disc_splits, a.merges = seg.merges, a.merges_tried = seg.merges_tried;
-  a.draw_ms = ms_since(t0);  // segmentation and drawing interleave; segment_ms is the bisections' share
+  a.merge_ms = seg.merge_ms;
+  a.draw_ms = ms_since(t0) - a.merge_ms;  // bisections and the charts' drawings, interleaved
   t0 = std::chrono::steady_clock::now();
 
   // ---- The map as a file holds it, charts in order; then packing.
@@ -672,9 +696,20 @@ Atlas make_atlas(const ConnectedMesh& mesh, const AtlasOptions& o, const Progres
   a.verdict_float32 = certify_uv_map(m32);
   a.gutter_float32 = check_gutter(m32, a.verdict_float32, o.gutter, o.texture_size);
   a.certify_ms += ms_since(tc);
-  bool all_ccw = true;
-  for (const auto& c : a.verdict.charts) all_ccw = all_ccw && c.counter_clockwise && c.flipped == 0;
-  a.certified = a.verdict.injective && all_ccw && a.verdict.charts.size() == seg.charts.size() && a.gutter.ok;
+  auto holds = [&](const UvMapVerdict& v, const GutterVerdict& g) {
+    bool all_ccw = true;
+    for (const auto& c : v.charts) all_ccw = all_ccw && c.counter_clockwise && c.flipped == 0;
+    return v.injective && all_ccw && v.charts.size() == seg.charts.size() && g.ok;
+  };
+  a.certified = holds(a.verdict, a.gutter);
+  // The float32 rounding, where it holds too, is what is returned: then the
+  // doubles written are float32 values and both readings are one certified map.
+  if (o.float32 && a.certified && holds(a.verdict_float32, a.gutter_float32)) {
+    a.map = std::move(m32);
+    a.verdict = a.verdict_float32;
+    a.gutter = a.gutter_float32;
+    a.float32_written = true;
+  }
 
   // ---- Reports.
   a.quality = measure_quality(a.map);

@@ -307,17 +307,17 @@ PackResult pack_charts(const std::vector<PackInput>& charts, int gutter_cells, i
   std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
     return charts[a].surface_area > charts[b].surface_area;
   });
-  // The scale: at most what covers the whole square; down by a fifth
-  // until it fits, then bisected ten times.
-  double hi = texture_size / std::sqrt(std::max(total, 1e-300)), lo = hi * 0.8;
+  // The scale: at most what covers the whole square; from what covers 70%
+  // of it down by a tenth until it fits, then bisected five times.
+  double hi = texture_size / std::sqrt(std::max(total, 1e-300)), lo = hi * std::sqrt(0.7);
   Attempt best;
-  for (int k = 0; k < 60; ++k, hi = lo, lo *= 0.8) {
+  for (int k = 0; k < 200; ++k, hi = lo, lo *= 0.9) {
     ++r.attempts;
     best = pack_at(charts, to_surface, order, lo, gutter_cells, texture_size);
     if (best.fits) break;
   }
   if (!best.fits) throw std::invalid_argument("pack_charts: the charts do not fit at any scale tried");
-  for (int k = 0; k < 7; ++k) {
+  for (int k = 0; k < 5; ++k) {
     const double mid = (lo + hi) / 2;
     ++r.attempts;
     Attempt a = pack_at(charts, to_surface, order, mid, gutter_cells, texture_size);

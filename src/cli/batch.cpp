@@ -93,6 +93,19 @@ void summarize(const BatchArgs& a, const Running& r, nlohmann::json& j) {
     std::ifstream f(cert);
     const nlohmann::json c = nlohmann::json::parse(f, nullptr, false);
     if (c.is_discarded() || !c.is_object()) return;
+    if (c.contains("atlas") && c["atlas"].is_object()) {  // with --args "--charts ..."
+      const auto& at = c["atlas"];
+      j["certificate"] = {{"atlas_certified", at.value("certified", false)},
+                          {"injective", c.value("injective", false)},
+                          {"charts", at.value("charts", 0)},
+                          {"coverage", at.value("coverage", 0.0)},
+                          {"seam_length_over_sqrt_area", at.value("seam_length_over_sqrt_area", 0.0)},
+                          {"gutter_held", c.contains("gutter") ? c["gutter"].value("held", false) : false},
+                          {"float32_injective", c.contains("float32") ? c["float32"].value("injective", false) : false}};
+      quality_summary(c, j);
+      j["outputs"] = r.dir.string();
+      return;
+    }
     j["certificate"] = {{"bijective", c.value("bijective", false)},
                         {"arithmetic", c.value("arithmetic", "")},
                         {"faces", c.value("faces_checked", 0)},

@@ -233,7 +233,8 @@ int print_atlas(const AtlasTextureResult& run, bool quality) {
   if (!l2.empty()) median = l2[l2.size() / 2];
   std::cout << "atlas of " << at.charts.size() << " charts: certified injective (exact, doubles), every chart "
             << "positively oriented with a simple boundary; float32: "
-            << (at.verdict_float32.injective ? "injective" : "NOT injective") << "\n";
+            << (at.verdict_float32.injective ? "injective" : "NOT injective")
+            << (at.float32_written ? " (the written uv are float32 values)" : "") << "\n";
   print_gutter(at.gutter);
   std::cout << "quality: L2 stretch " << at.quality.l2_stretch << " (charts: median " << median << ", worst " << worst
             << "), Linf " << at.quality.linf_stretch << ", starved " << at.quality.starved_faces << "\n"

@@ -695,11 +695,12 @@ AtlasTextureResult texture_atlas(const ConnectedMesh& mesh, const std::string& n
   j["format"] = "cutfold-certificate 1";
   j["atlas"] = atlas_json(a, ao);
   j["gutter"] = nlohmann::json::parse(gutter_json(a.gutter));
-  j["float32"] = {{"injective", a.verdict_float32.injective}, {"gutter_held", a.gutter_float32.ok}};
+  j["float32"] = {{"injective", a.verdict_float32.injective}, {"gutter_held", a.gutter_float32.ok},
+                  {"written", a.float32_written}};
   j["quality"] = quality_json(a.quality);
   run.certificate_path = out.final_path(cert_name);
   if (!a.certified) {
-    j["timings_ms"] = {{"segment_and_draw", a.draw_ms}, {"pack", a.pack_ms}, {"certify", a.certify_ms}};
+    j["timings_ms"] = {{"split_and_draw", a.draw_ms}, {"merge", a.merge_ms}, {"pack", a.pack_ms}, {"certify", a.certify_ms}};
     run.certificate_json = j.dump(2) + "\n";
     write_text_file(out.stage(cert_name), run.certificate_json);
     out.commit(cert_name);
@@ -736,7 +737,7 @@ AtlasTextureResult texture_atlas(const ConnectedMesh& mesh, const std::string& n
                         {"seam length", figure(a.seam_length / std::sqrt(std::max(a.surface_area, 1e-300))) + " sqrt(area)"}};
     run.viewer_path = stage_viewer(out, name, tm, tex, std::move(legend));
   }
-  j["timings_ms"] = {{"segment_and_draw", a.draw_ms}, {"pack", a.pack_ms}, {"certify", a.certify_ms},
+  j["timings_ms"] = {{"split_and_draw", a.draw_ms}, {"merge", a.merge_ms}, {"pack", a.pack_ms}, {"certify", a.certify_ms},
                      {"write", std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count()}};
   run.certificate_json = j.dump(2) + "\n";
   write_text_file(out.stage(cert_name), run.certificate_json);

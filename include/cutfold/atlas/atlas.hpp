@@ -31,6 +31,13 @@ struct AtlasOptions {
   double gutter = 2;          // texels between any two charts, at texture_size
   int texture_size = 1024;    // pixels: the gutter in uv is gutter / texture_size
   int threads = 2;            // charts drawn at once
+  // auto: merge rounds end once the unions drawn (to try merging two charts)
+  // hold this many times the surface's faces: the merging's time bound.
+  double merge_budget = 3;
+  // Return (and write) the uv rounded to float32 when that rounding is
+  // certified too (injective, the gutter held): then the doubles and float32
+  // readings of the file are one certified map, as for one disc.
+  bool float32 = true;
 };
 
 // One chart: a disc of the surface, its drawing's distortion, its seam.
@@ -61,6 +68,7 @@ struct Atlas {
   // verdict.injective, every chart counter-clockwise, as many charts as
   // made, and gutter.ok: what texture --charts refuses to write without.
   bool certified = false;
+  bool float32_written = false;  // map.uv are float32 values (AtlasOptions::float32), verdicts on them
   QualityReport quality;        // of the whole map, uv scaled to the surface's area
   double seam_length = 0;       // 3D, each seam edge once
   double surface_area = 0;
@@ -71,7 +79,9 @@ struct Atlas {
   int merges = 0, merges_tried = 0;
   int opened_charts = 0;        // charts that are not discs on the surface, opened along a cut inside them (slits)  // auto: adjacent charts joined again (union a disc within the target), of the unions drawn
   int pack_attempts = 0;        // packings tried in the scale search
-  double segment_ms = 0, draw_ms = 0, pack_ms = 0, certify_ms = 0;
+  // draw_ms: the bisections and the drawings of their charts; merge_ms:
+  // the unions drawn to merge charts; then packing and the exact verdicts.
+  double draw_ms = 0, merge_ms = 0, pack_ms = 0, certify_ms = 0;
 };
 
 // Splits the mesh into charts, each a disc, by recursive bisection: a
