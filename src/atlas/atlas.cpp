@@ -12,6 +12,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <functional>
 #include <future>
 #include <numeric>
 #include <optional>
@@ -442,21 +443,28 @@ double area_of(const Faces& f, const std::vector<std::uint32_t>& faces) {
 }
 
 // Merging after the bisection (as D-Charts and Iso-charts merge): pairs of
-// adjacent charts, most shared seam per face first, become one chart where their
-// union is a disc whose certified drawing stretches at most max_stretch.
-// Bisection made discs of regions that were not by splitting blindly, so
-// many neighbours can be joined again. Rounds of disjoint pairs, drawn
-// `threads` at a time, until no pair is left untried; a pair is tried once.
+// adjacent charts, most shared seam per face of the union first, become one
+// chart where the union is a disc (or opens into one along a cut shorter
+// than the border it removes) whose certified drawing stretches at most
+// max_stretch. Bisection made discs of regions that were not by splitting
+// blindly, and stretch splits overshoot, so many neighbours can be joined
+// again. Rounds of disjoint pairs, drawn `threads` at a time, until no pair
+// is left untried or the unions drawn hold merge_budget times the
+// surface's faces; a pair is tried once, and the two halves of a stretch
+// split never (their union is the chart that was split).
+// down_to > 0 (--charts N): any union whose drawing certifies is taken,
+// regions with handles opened along their cut too, until down_to charts
+// remain, with no budget.
 void merge_charts(const Faces& f, const std::vector<std::uint32_t>& input_vertex, const AtlasOptions& o,
-                  Segmentation& s, const Progress& progress) {
-  std::vector<std::uint64_t> uid(s.charts.size());
-  for (std::size_t c = 0; c < uid.size(); ++c) uid[c] = s.charts[c].region.id;
-  std::set<std::pair<std::uint64_t, std::uint64_t>> tried = s.known_unions;
-  // Rounds stop once the unions drawn hold merge_budget times the surface's faces.
-  const double budget = o.merge_budget * static_cast<double>(f.tri.size());
+                  Segmentation& s, std::size_t down_to, const Progress& progress,
+                  const std::function<void(const Segmentation&)>& observe = {}) {
+  const bool forced = down_to > 0;
+  std::set<std::pair<std::uint64_t, std::uint64_t>> tried;
+  if (!forced) tried = s.known_unions;
+  const double budget = forced ? INFINITY : o.merge_budget * static_cast<double>(f.tri.size());
   double drawn = 0;
   std::vector<std::uint32_t> chart_of(f.tri.size());
-  for (;;) {
+  while (!forced || s.charts.size() > down_to) {
     for (std::size_t c = 0; c < s.charts.size(); ++c)
       for (std::uint32_t t : s.charts[c].region.faces) chart_of[t] = static_cast<std::uint32_t>(c);
     std::map<std::pair<std::uint32_t, std::uint32_t>, double> shared;
@@ -466,10 +474,10 @@ void merge_charts(const Faces& f, const std::vector<std::uint32_t>& input_vertex
         if (nb == kNone || chart_of[nb] <= chart_of[t]) continue;
         shared[{chart_of[t], chart_of[nb]}] += norm(sub(f.points[f.tri[t][(k + 1) % 3]], f.points[f.tri[t][k]]));
       }
-    // The seam a union removes per face it costs to draw, most first.
+    auto id_of = [&](std::uint32_t c) { return s.charts[c].region.id; };
     std::vector<std::pair<double, std::pair<std::uint32_t, std::uint32_t>>> pairs;
     for (const auto& [ab, len] : shared)
-      if (!tried.count(id_pair(uid[ab.first], uid[ab.second])))
+      if (!tried.count(id_pair(id_of(ab.first), id_of(ab.second))))
         pairs.push_back({len / static_cast<double>(s.charts[ab.first].region.faces.size() +
                                                    s.charts[ab.second].region.faces.size()), ab});
     if (pairs.empty() || drawn > budget) return;
@@ -477,31 +485,28 @@ void merge_charts(const Faces& f, const std::vector<std::uint32_t>& input_vertex
     std::vector<char> busy(s.charts.size(), 0);
     std::vector<std::pair<std::uint32_t, std::uint32_t>> round;
     std::vector<Node> unions;
+    // Forced: a quarter of the merges still wanted per round (at least
+    // one), the least stretched of twice as many unions (and two more).
+    const std::size_t wanted = forced ? std::max<std::size_t>(1, (s.charts.size() - down_to) / 4) : SIZE_MAX;
+    const std::size_t most = forced ? 2 * wanted + 2 : SIZE_MAX;
     for (const auto& [gain, ab] : pairs) {
+      if (unions.size() >= most) break;
       if (busy[ab.first] || busy[ab.second]) continue;
-      const double len = shared[ab];
-      tried.insert(id_pair(uid[ab.first], uid[ab.second]));
-      // A union's drawing restricted to either part is a drawing of that
-      // part, so the union stretches at least about as much as its parts
-      // together (exactly so for the energy, at the parts' optima): a pair
-      // already above the target together is not drawn.
-      const Node &na = s.charts[ab.first], &nb = s.charts[ab.second];
-      const double wa = area_of(f, na.region.faces), wb = area_of(f, nb.region.faces);
-      const double together = (wa * na.drawing.l2 * na.drawing.l2 + wb * nb.drawing.l2 * nb.drawing.l2) / std::max(wa + wb, 1e-300);
-      if (!(together <= o.max_stretch * o.max_stretch)) continue;
+      tried.insert(id_pair(id_of(ab.first), id_of(ab.second)));
       Region r;
       r.faces = s.charts[ab.first].region.faces;
       r.faces.insert(r.faces.end(), s.charts[ab.second].region.faces.begin(), s.charts[ab.second].region.faces.end());
-      std::optional<ChartDisc> d = chart_disc(f, r.faces, input_vertex);
-      // Only a union whose own cut is shorter than the border it removes.
+      std::optional<ChartDisc> d = embedded_disc(f, r.faces, input_vertex);
+      if (!d) d = opened_disc(f, r.faces, input_vertex, !forced);
       const double slits = s.charts[ab.first].disc->slit_length + s.charts[ab.second].disc->slit_length;
-      if (!d || !(d->slit_length < slits + len)) continue;
+      if (!d || (!forced && !(d->slit_length < slits + shared[ab]))) continue;
       busy[ab.first] = busy[ab.second] = 1;
       round.push_back(ab);
       drawn += r.faces.size();
       r.radius2 = radius2_of(f, r.faces);
       unions.push_back(Node{std::move(r), std::move(d), {}, 0});
     }
+    if (unions.empty()) continue;  // every pair was tried: the next round has fewer
     s.merges_tried += static_cast<int>(unions.size());
     if (progress) progress("atlas: trying " + std::to_string(unions.size()) + " merges of " + std::to_string(s.charts.size()) + " charts");
     std::vector<Node*> to_draw;
@@ -509,27 +514,33 @@ void merge_charts(const Faces& f, const std::vector<std::uint32_t>& input_vertex
     draw_all(to_draw, o.threads);
     std::vector<char> gone(s.charts.size(), 0);
     std::vector<Node> kept;
-    std::vector<std::uint64_t> kept_uid;
-    for (std::size_t i = 0; i < unions.size(); ++i) {
+    std::vector<std::size_t> order(unions.size());
+    std::iota(order.begin(), order.end(), 0);
+    std::stable_sort(order.begin(), order.end(), [&](std::size_t x, std::size_t y) { return unions[x].drawing.l2 < unions[y].drawing.l2; });
+    std::size_t taken = 0;
+    for (std::size_t i : order) {
       Node& n = unions[i];
-      if (!n.drawing.certified || !(n.drawing.l2 <= o.max_stretch)) continue;
+      if (!n.drawing.certified || (!forced && !(n.drawing.l2 <= o.max_stretch)) || taken >= wanted) continue;
+      ++taken;
       gone[round[i].first] = gone[round[i].second] = 1;
       n.excess = area_of(f, n.region.faces) * (n.drawing.l2 * n.drawing.l2 - 1);
-      kept.push_back(std::move(n));
       n.region.id = s.next_id++;
-      kept_uid.push_back(n.region.id);
+      kept.push_back(std::move(n));
       ++s.merges;
     }
     for (std::size_t c = 0; c < s.charts.size(); ++c)
-      if (!gone[c]) kept.push_back(std::move(s.charts[c])), kept_uid.push_back(uid[c]);
+      if (!gone[c]) kept.push_back(std::move(s.charts[c]));
     s.charts = std::move(kept);
-    uid = std::move(kept_uid);
+    if (observe && taken > 0) observe(s);
   }
 }
 
-// The recursive bisection: regions that are not discs, or whose drawing
-// did not certify in doubles, are split at once; then, as the options
-// say, the charts of most stretch.
+// The recursive bisection: regions that are not discs on the surface are
+// opened along their cut (genus 0 with boundary) or split; charts whose
+// drawing did not certify in doubles are split; then the charts above the
+// target (at most auto_chart_cap such splits), then merging. With --charts
+// N, charts are then merged down to N, or the chart of most excess
+// area x (L2^2 - 1) split until there are N.
 Segmentation segment(const Faces& f, const std::vector<std::uint32_t>& input_vertex, const AtlasOptions& o,
                      const Progress& progress) {
   Segmentation s;
@@ -539,10 +550,6 @@ Segmentation segment(const Faces& f, const std::vector<std::uint32_t>& input_ver
   std::vector<Region> pending(1);
   pending[0].faces.resize(f.tri.size());
   std::iota(pending[0].faces.begin(), pending[0].faces.end(), 0u);
-  // N: the count; auto: at most auto_chart_cap splits for stretch (those
-  // that make discs are not counted: they are not optional).
-  const std::size_t cap = o.charts > 0 ? static_cast<std::size_t>(o.charts) : SIZE_MAX;
-  int stretch_splits = 0;
   // for_stretch: r was drawn and stretched above the target (or did not
   // certify), so its halves are not to be merged back.
   auto split = [&](const Region& r, std::vector<Region>& into, bool for_stretch) {
@@ -555,65 +562,129 @@ Segmentation segment(const Faces& f, const std::vector<std::uint32_t>& input_ver
     if (for_stretch) s.known_unions.insert(id_pair(halves[0].id, halves[1].id));
     for (Region& half : halves) into.push_back(std::move(half));
   };
-  while (!pending.empty()) {
-    // Discs first: the others are split until they are.
-    std::vector<Node> fresh;
+  // Makes discs of the pending regions and draws them.
+  auto settle = [&] {
     while (!pending.empty()) {
-      std::vector<Region> next;
-      for (Region& r : pending) {
-        if (r.radius2 == 1) r.radius2 = radius2_of(f, r.faces);
-        std::optional<ChartDisc> d = embedded_disc(f, r.faces, input_vertex);
-        if (!d && (d = opened_disc(f, r.faces, input_vertex, true))) ++s.opened;
-        if (d) fresh.push_back(Node{std::move(r), std::move(d), {}, 0});
-        else ++s.disc_splits, split(r, next, false);
+      std::vector<Node> fresh;
+      while (!pending.empty()) {
+        std::vector<Region> next;
+        for (Region& r : pending) {
+          if (r.radius2 == 1) r.radius2 = radius2_of(f, r.faces);
+          std::optional<ChartDisc> d = embedded_disc(f, r.faces, input_vertex);
+          if (!d && (d = opened_disc(f, r.faces, input_vertex, true))) ++s.opened;
+          if (d) fresh.push_back(Node{std::move(r), std::move(d), {}, 0});
+          else ++s.disc_splits, split(r, next, false);
+        }
+        pending = std::move(next);
       }
-      pending = std::move(next);
-    }
-    std::vector<Node*> to_draw;
-    for (Node& n : fresh) to_draw.push_back(&n);
-    if (progress) progress("atlas: drawing " + std::to_string(fresh.size()) + " charts (" +
-                           std::to_string(s.charts.size() + fresh.size()) + " in all)");
-    draw_all(to_draw, o.threads);
-    for (Node& n : fresh) {
-      if (!n.drawing.certified && n.region.faces.size() > 1) {
-        split(n.region, pending, true);
-        continue;
+      std::vector<Node*> to_draw;
+      for (Node& n : fresh) to_draw.push_back(&n);
+      if (progress) progress("atlas: drawing " + std::to_string(fresh.size()) + " charts (" +
+                             std::to_string(s.charts.size() + fresh.size()) + " in all)");
+      draw_all(to_draw, o.threads);
+      for (Node& n : fresh) {
+        if (!n.drawing.certified && n.region.faces.size() > 1) {
+          split(n.region, pending, true);
+          continue;
+        }
+        const double l2 = n.drawing.l2;
+        n.excess = std::isfinite(l2) ? area_of(f, n.region.faces) * (l2 * l2 - 1) : INFINITY;
+        s.charts.push_back(std::move(n));
       }
-      const double l2 = n.drawing.l2;
-      double a = 0;
-      for (std::uint32_t t : n.region.faces) a += f.area[t];
-      n.excess = std::isfinite(l2) ? a * (l2 * l2 - 1) : INFINITY;
-      s.charts.push_back(std::move(n));
     }
-    if (!pending.empty()) continue;
-    // Which charts to split for stretch: all above the target (auto), or
-    // the one of most excess (N), while the count allows.
-    std::vector<std::size_t> order(s.charts.size());
-    std::iota(order.begin(), order.end(), 0);
-    std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return s.charts[a].excess > s.charts[b].excess; });
-    std::vector<std::size_t> chosen;
-    std::size_t count = s.charts.size();
-    for (std::size_t i : order) {
-      const Node& n = s.charts[i];
-      if (count + 1 > cap || n.region.faces.size() < 2) continue;
-      if (o.charts == 0 && stretch_splits + static_cast<int>(chosen.size()) >= o.auto_chart_cap) break;
-      const bool over = o.charts > 0 ? n.drawing.l2 > 1.001 : n.drawing.l2 > o.max_stretch;
-      if (!over) continue;
-      chosen.push_back(i);
-      ++count;
-      if (o.charts > 0) break;
-    }
-    if (chosen.empty()) break;
-    stretch_splits += static_cast<int>(chosen.size());
+  };
+  // Splits the charts `pick` chooses (indices into s.charts); false when none.
+  auto split_chosen = [&](std::vector<std::size_t> chosen) {
+    if (chosen.empty()) return false;
     std::sort(chosen.begin(), chosen.end());
     for (std::size_t k = chosen.size(); k-- > 0;) {
       split(s.charts[chosen[k]].region, pending, true);
       s.charts.erase(s.charts.begin() + static_cast<std::ptrdiff_t>(chosen[k]));
     }
-  }
+    settle();
+    return true;
+  };
+  auto by_excess = [&] {
+    std::vector<std::size_t> order(s.charts.size());
+    std::iota(order.begin(), order.end(), 0);
+    std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return s.charts[a].excess > s.charts[b].excess; });
+    return order;
+  };
+  // One pass at a stretch target, from the whole surface.
+  double merge_ms = 0;
+  auto pass = [&](double target) {
+    const int splits = s.splits, disc_splits = s.disc_splits, merges = s.merges, tried = s.merges_tried, opened = s.opened;
+    s = Segmentation{};
+    s.splits = splits, s.disc_splits = disc_splits, s.merges = merges, s.merges_tried = tried, s.opened = opened;
+    pending.assign(1, Region{});
+    pending[0].faces.resize(f.tri.size());
+    std::iota(pending[0].faces.begin(), pending[0].faces.end(), 0u);
+    settle();
+    int stretch_splits = 0;
+    for (;;) {
+      std::vector<std::size_t> chosen;
+      for (std::size_t i : by_excess())
+        if (s.charts[i].region.faces.size() > 1 && s.charts[i].drawing.l2 > target &&
+            stretch_splits + static_cast<int>(chosen.size()) < o.auto_chart_cap)
+          chosen.push_back(i);
+      stretch_splits += static_cast<int>(chosen.size());
+      if (!split_chosen(std::move(chosen))) break;
+    }
+    const auto t0 = std::chrono::steady_clock::now();
+    AtlasOptions at = o;
+    at.max_stretch = target;
+    merge_charts(f, input_vertex, at, s, 0, progress);
+    merge_ms += ms_since(t0);
+  };
+  pass(o.max_stretch);
   const auto t0 = std::chrono::steady_clock::now();
-  if (o.charts == 0) merge_charts(f, input_vertex, o, s, progress);
-  s.merge_ms = ms_since(t0);
+  if (o.charts > 0) {
+    // Too many charts: passes at a target twice as far from 1 each time
+    // (at most six), then merges of whatever certifies down to N; too
+    // few: the chart of most excess split until there are N.
+    const std::size_t n = static_cast<std::size_t>(o.charts);
+    if (s.charts.size() > n) {
+      // Both roads, the one of less stretch kept: merging the pass's charts
+      // (good for few charts: elk.off at 2, L2 1.44 against 2.17) and
+      // passes at looser targets (good for more: at 8, 1.30 against 2.24).
+      // Merging goes on below N (at most N is asked): the state of least
+      // stretch with at most N charts is kept.
+      auto stretch = [&](const Segmentation& g) {
+        double e = 0, a = 0;
+        for (const Node& c : g.charts) {
+          const double w = area_of(f, c.region.faces);
+          e += w * c.drawing.l2 * c.drawing.l2, a += w;
+        }
+        return a > 0 ? e / a : INFINITY;
+      };
+      std::optional<Segmentation> best;
+      Segmentation merging = s;
+      const int merges0 = s.merges, tried0 = s.merges_tried;
+      merge_charts(f, input_vertex, o, merging, 1, progress, [&](const Segmentation& g) {
+        if (g.charts.size() <= n && (!best || stretch(g) < stretch(*best))) best = g;
+      });
+      for (double t = o.max_stretch, k = 0; s.charts.size() > n && k < 6; ++k) pass(t = 1 + 2 * (t - 1));
+      if (s.charts.size() > n) merge_charts(f, input_vertex, o, s, n, progress);
+      // The counts are of both roads' work.
+      const int merges = s.merges + merging.merges - merges0, tried = s.merges_tried + merging.merges_tried - tried0;
+      if (best && stretch(*best) <= stretch(s)) {
+        Segmentation& merged = *best;
+        merged.splits = s.splits, merged.disc_splits = s.disc_splits, merged.opened = s.opened;
+        s = std::move(merged);
+      }
+      s.merges = merges, s.merges_tried = tried;
+    }
+    while (s.charts.size() < n) {
+      std::vector<std::size_t> chosen;
+      for (std::size_t i : by_excess())
+        if (s.charts[i].region.faces.size() > 1 && s.charts[i].drawing.l2 > 1.001) {
+          chosen.push_back(i);
+          break;
+        }
+      if (!split_chosen(std::move(chosen))) break;
+    }
+  }
+  s.merge_ms = merge_ms + ms_since(t0);
   return s;
 }
 
