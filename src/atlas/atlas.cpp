@@ -539,190 +539,198 @@ void merge_charts(const Faces& f, const std::vector<std::uint32_t>& input_vertex
 // opened along their cut (genus 0 with boundary) or split; charts whose
 // drawing did not certify in doubles are split; then the charts above the
 // target (at most auto_chart_cap such splits), then merging. With --charts
-// N, charts are then merged down to N, or the chart of most excess
-// area x (L2^2 - 1) split until there are N.
-Segmentation segment(const Faces& f, const std::vector<std::uint32_t>& input_vertex, const AtlasOptions& o,
-                     const Progress& progress) {
-  Segmentation s;
-  std::vector<std::uint32_t> mark(f.tri.size(), kNone);
-  std::vector<int> label(f.tri.size(), -1);
-  std::uint32_t tag = 0;
-  std::vector<Region> pending(1);
-  pending[0].faces.resize(f.tri.size());
-  std::iota(pending[0].faces.begin(), pending[0].faces.end(), 0u);
+// N, fit_count then brings the count to at most N.
+class Segmenter {
+ public:
+  Segmenter(const Faces& f, const std::vector<std::uint32_t>& input_vertex, const AtlasOptions& o,
+            const Progress& progress)
+      : f_(f), input_vertex_(input_vertex), o_(o), progress_(progress), mark_(f.tri.size(), kNone),
+        label_(f.tri.size(), -1) {}
+
+  Segmentation run() {
+    pass(o_.max_stretch);
+    if (o_.charts > 0) fit_count(static_cast<std::size_t>(o_.charts));
+    s_.merge_ms = merge_ms_;
+    return std::move(s_);
+  }
+
+ private:
   // for_stretch: r was drawn and stretched above the target (or did not
   // certify), so its halves are not to be merged back.
-  auto split = [&](const Region& r, std::vector<Region>& into, bool for_stretch) {
-    ++s.splits;
-    std::array<Region, 2> halves = bisect(f, r, mark, tag++, label);
+  void split(const Region& r, std::vector<Region>& into, bool for_stretch) {
+    ++s_.splits;
+    std::array<Region, 2> halves = bisect(f_, r, mark_, tag_++, label_);
     for (Region& half : halves) {
-      half.radius2 = radius2_of(f, half.faces);
-      half.id = s.next_id++;
+      half.radius2 = radius2_of(f_, half.faces);
+      half.id = s_.next_id++;
     }
-    if (for_stretch) s.known_unions.insert(id_pair(halves[0].id, halves[1].id));
+    if (for_stretch) s_.known_unions.insert(id_pair(halves[0].id, halves[1].id));
     for (Region& half : halves) into.push_back(std::move(half));
-  };
-  // Makes discs of the pending regions and draws them.
-  auto settle = [&] {
-    while (!pending.empty()) {
+  }
+
+  // Makes discs of the pending regions and draws them; those whose
+  // drawing does not certify in doubles are split and go round again.
+  void settle() {
+    while (!pending_.empty()) {
       std::vector<Node> fresh;
-      while (!pending.empty()) {
+      while (!pending_.empty()) {
         std::vector<Region> next;
-        for (Region& r : pending) {
-          if (r.radius2 == 1) r.radius2 = radius2_of(f, r.faces);
-          std::optional<ChartDisc> d = embedded_disc(f, r.faces, input_vertex);
-          if (!d && (d = opened_disc(f, r.faces, input_vertex, true))) ++s.opened;
+        for (Region& r : pending_) {
+          if (r.radius2 == 1) r.radius2 = radius2_of(f_, r.faces);
+          std::optional<ChartDisc> d = embedded_disc(f_, r.faces, input_vertex_);
+          if (!d && (d = opened_disc(f_, r.faces, input_vertex_, true))) ++s_.opened;
           if (d) fresh.push_back(Node{std::move(r), std::move(d), {}, 0});
-          else ++s.disc_splits, split(r, next, false);
+          else ++s_.disc_splits, split(r, next, false);
         }
-        pending = std::move(next);
+        pending_ = std::move(next);
       }
       std::vector<Node*> to_draw;
       for (Node& n : fresh) to_draw.push_back(&n);
-      if (progress) progress("atlas: drawing " + std::to_string(fresh.size()) + " charts (" +
-                             std::to_string(s.charts.size() + fresh.size()) + " in all)");
-      draw_all(to_draw, o.threads);
+      if (progress_) progress_("atlas: drawing " + std::to_string(fresh.size()) + " charts (" +
+                               std::to_string(s_.charts.size() + fresh.size()) + " in all)");
+      draw_all(to_draw, o_.threads);
       for (Node& n : fresh) {
         if (!n.drawing.certified && n.region.faces.size() > 1) {
-          split(n.region, pending, true);
+          split(n.region, pending_, true);
           continue;
         }
         const double l2 = n.drawing.l2;
-        n.excess = std::isfinite(l2) ? area_of(f, n.region.faces) * (l2 * l2 - 1) : INFINITY;
-        s.charts.push_back(std::move(n));
+        n.excess = std::isfinite(l2) ? area_of(f_, n.region.faces) * (l2 * l2 - 1) : INFINITY;
+        s_.charts.push_back(std::move(n));
       }
     }
-  };
-  // Splits the charts `pick` chooses (indices into s.charts); false when none.
-  auto split_chosen = [&](std::vector<std::size_t> chosen) {
+  }
+
+  // Splits the charts named (indices into the charts) and settles the
+  // halves; false when none is named.
+  bool split_chosen(std::vector<std::size_t> chosen) {
     if (chosen.empty()) return false;
     std::sort(chosen.begin(), chosen.end());
     for (std::size_t k = chosen.size(); k-- > 0;) {
-      split(s.charts[chosen[k]].region, pending, true);
-      s.charts.erase(s.charts.begin() + static_cast<std::ptrdiff_t>(chosen[k]));
+      split(s_.charts[chosen[k]].region, pending_, true);
+      s_.charts.erase(s_.charts.begin() + static_cast<std::ptrdiff_t>(chosen[k]));
     }
     settle();
     return true;
-  };
-  auto by_excess = [&] {
-    std::vector<std::size_t> order(s.charts.size());
+  }
+
+  std::vector<std::size_t> by_excess() const {
+    std::vector<std::size_t> order(s_.charts.size());
     std::iota(order.begin(), order.end(), 0);
-    std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return s.charts[a].excess > s.charts[b].excess; });
+    std::sort(order.begin(), order.end(),
+              [&](std::size_t a, std::size_t b) { return s_.charts[a].excess > s_.charts[b].excess; });
     return order;
-  };
-  // One pass at a stretch target, from the whole surface.
-  double merge_ms = 0;
-  auto pass = [&](double target) {
-    const int splits = s.splits, disc_splits = s.disc_splits, merges = s.merges, tried = s.merges_tried, opened = s.opened;
-    s = Segmentation{};
-    s.splits = splits, s.disc_splits = disc_splits, s.merges = merges, s.merges_tried = tried, s.opened = opened;
-    pending.assign(1, Region{});
-    pending[0].faces.resize(f.tri.size());
-    std::iota(pending[0].faces.begin(), pending[0].faces.end(), 0u);
+  }
+
+  void merge(Segmentation& g, const AtlasOptions& o, std::size_t down_to,
+             const std::function<void(const Segmentation&)>& observe = {}) {
+    const auto t0 = std::chrono::steady_clock::now();
+    merge_charts(f_, input_vertex_, o, g, down_to, progress_, observe);
+    merge_ms_ += ms_since(t0);
+  }
+
+  // One pass at a stretch target, from the whole surface (the counts of
+  // earlier passes kept).
+  void pass(double target) {
+    Segmentation fresh;
+    fresh.splits = s_.splits, fresh.disc_splits = s_.disc_splits, fresh.merges = s_.merges;
+    fresh.merges_tried = s_.merges_tried, fresh.opened = s_.opened;
+    s_ = std::move(fresh);
+    pending_.assign(1, Region{});
+    pending_[0].faces.resize(f_.tri.size());
+    std::iota(pending_[0].faces.begin(), pending_[0].faces.end(), 0u);
     settle();
-    int stretch_splits = 0;
-    for (;;) {
+    for (int stretch_splits = 0;;) {
       std::vector<std::size_t> chosen;
       for (std::size_t i : by_excess())
-        if (s.charts[i].region.faces.size() > 1 && s.charts[i].drawing.l2 > target &&
-            stretch_splits + static_cast<int>(chosen.size()) < o.auto_chart_cap)
+        if (s_.charts[i].region.faces.size() > 1 && s_.charts[i].drawing.l2 > target &&
+            stretch_splits + static_cast<int>(chosen.size()) < o_.auto_chart_cap)
           chosen.push_back(i);
       stretch_splits += static_cast<int>(chosen.size());
       if (!split_chosen(std::move(chosen))) break;
     }
-    const auto t0 = std::chrono::steady_clock::now();
-    AtlasOptions at = o;
+    AtlasOptions at = o_;
     at.max_stretch = target;
-    merge_charts(f, input_vertex, at, s, 0, progress);
-    merge_ms += ms_since(t0);
-  };
-  pass(o.max_stretch);
-  const auto t0 = std::chrono::steady_clock::now();
-  if (o.charts > 0) {
-    // Too many charts: passes at a target twice as far from 1 each time
-    // (at most six), then merges of whatever certifies down to N; too
-    // few: the chart of most excess split until there are N.
-    const std::size_t n = static_cast<std::size_t>(o.charts);
-    if (s.charts.size() > n) {
-      // Both roads, the one of less stretch kept: merging the pass's charts
-      // (good for few charts: elk.off at 2, L2 1.44 against 2.17) and
-      // passes at looser targets (good for more: at 8, 1.30 against 2.24).
-      // Merging goes on below N (at most N is asked): the state of least
-      // stretch with at most N charts is kept.
-      auto stretch = [&](const Segmentation& g) {
-        double e = 0, a = 0;
-        for (const Node& c : g.charts) {
-          const double w = area_of(f, c.region.faces);
-          e += w * c.drawing.l2 * c.drawing.l2, a += w;
-        }
-        return a > 0 ? e / a : INFINITY;
-      };
+    merge(s_, at, 0);
+  }
+
+  // The charts' area-weighted mean of L2^2: the atlas's L2^2.
+  double stretch(const Segmentation& g) const {
+    double e = 0, a = 0;
+    for (const Node& c : g.charts) {
+      const double w = area_of(f_, c.region.faces);
+      e += w * c.drawing.l2 * c.drawing.l2, a += w;
+    }
+    return a > 0 ? e / a : INFINITY;
+  }
+
+  // --charts N. Too many charts: both roads, the one of less stretch kept:
+  // merging the pass's charts on below N, whatever certifies, keeping the
+  // state of least stretch with at most N charts (good for few charts:
+  // elk.off at 2, L2 1.44 against 2.17), and passes at targets twice as
+  // far from 1 each time, at most six, then merging down to N (good for
+  // more: at 8, 1.30 against 2.24). Too few: the chart of most excess
+  // split until there are N.
+  void fit_count(std::size_t n) {
+    if (s_.charts.size() > n) {
       std::optional<Segmentation> best;
-      Segmentation merging = s;
-      const int merges0 = s.merges, tried0 = s.merges_tried;
-      merge_charts(f, input_vertex, o, merging, 1, progress, [&](const Segmentation& g) {
+      Segmentation merging = s_;
+      const int merges0 = s_.merges, tried0 = s_.merges_tried;
+      merge(merging, o_, 1, [&](const Segmentation& g) {
         if (g.charts.size() <= n && (!best || stretch(g) < stretch(*best))) best = g;
       });
-      for (double t = o.max_stretch, k = 0; s.charts.size() > n && k < 6; ++k) pass(t = 1 + 2 * (t - 1));
-      if (s.charts.size() > n) merge_charts(f, input_vertex, o, s, n, progress);
+      for (double t = o_.max_stretch, k = 0; s_.charts.size() > n && k < 6; ++k) pass(t = 1 + 2 * (t - 1));
+      if (s_.charts.size() > n) merge(s_, o_, n);
       // The counts are of both roads' work.
-      const int merges = s.merges + merging.merges - merges0, tried = s.merges_tried + merging.merges_tried - tried0;
-      if (best && stretch(*best) <= stretch(s)) {
-        Segmentation& merged = *best;
-        merged.splits = s.splits, merged.disc_splits = s.disc_splits, merged.opened = s.opened;
-        s = std::move(merged);
+      const int merges = s_.merges + merging.merges - merges0;
+      const int tried = s_.merges_tried + merging.merges_tried - tried0;
+      if (best && stretch(*best) <= stretch(s_)) {
+        best->splits = s_.splits, best->disc_splits = s_.disc_splits, best->opened = s_.opened;
+        s_ = std::move(*best);
       }
-      s.merges = merges, s.merges_tried = tried;
+      s_.merges = merges, s_.merges_tried = tried;
     }
-    while (s.charts.size() < n) {
+    while (s_.charts.size() < n) {
       std::vector<std::size_t> chosen;
       for (std::size_t i : by_excess())
-        if (s.charts[i].region.faces.size() > 1 && s.charts[i].drawing.l2 > 1.001) {
+        if (s_.charts[i].region.faces.size() > 1 && s_.charts[i].drawing.l2 > 1.001) {
           chosen.push_back(i);
           break;
         }
       if (!split_chosen(std::move(chosen))) break;
     }
   }
-  s.merge_ms = merge_ms + ms_since(t0);
-  return s;
-}
+
+  const Faces& f_;
+  const std::vector<std::uint32_t>& input_vertex_;
+  const AtlasOptions& o_;
+  const Progress& progress_;
+  Segmentation s_;
+  std::vector<std::uint32_t> mark_;
+  std::vector<int> label_;
+  std::uint32_t tag_ = 0;
+  std::vector<Region> pending_;
+  double merge_ms_ = 0;
+};
 
 float to_float(double x) { return static_cast<float>(x); }
 
-}  // namespace
-
-Atlas make_atlas(const ConnectedMesh& mesh, const AtlasOptions& o, const Progress& progress) {
-  if (o.charts < 0) throw std::invalid_argument("atlas: a negative chart count");
-  if (!(o.max_stretch >= 1)) throw std::invalid_argument("atlas: a stretch target below 1");
-  if (!(o.gutter >= 0) || !std::isfinite(o.gutter)) throw std::invalid_argument("atlas: a negative or non-finite gutter");
-  if (o.texture_size < 8) throw std::invalid_argument("atlas: a texture size below 8 pixels");
-  Atlas a;
-  auto t0 = std::chrono::steady_clock::now();
-  const Faces f = faces_of(mesh.mesh());
-  std::vector<std::uint32_t> input_vertex(f.points.size());
-  for (auto v : mesh.mesh().vertices()) input_vertex[v.idx()] = mesh.surface().input_vertex()[v.idx()];
-  Segmentation seg = segment(f, input_vertex, o, progress);
-  a.splits = seg.splits, a.disc_splits = seg.disc_splits, a.merges = seg.merges, a.merges_tried = seg.merges_tried;
-  a.merge_ms = seg.merge_ms;
-  a.draw_ms = ms_since(t0) - a.merge_ms;  // bisections and the charts' drawings, interleaved
-  t0 = std::chrono::steady_clock::now();
-
-  // ---- The map as a file holds it, charts in order; then packing.
+// The map as a file holds it (v the mesh's vertices, vt each chart's, one
+// triangle per mesh face), charts packed, and the exact verdicts on it:
+// the packing is redone with a gutter one cell wider (at most twice) when
+// the check finds the doubles' rounding closed it.
+void pack_and_judge(const ConnectedMesh& mesh, const Faces& f, const Segmentation& seg, const AtlasOptions& o,
+                    Atlas& a, std::vector<PackInput>& input, std::vector<int>& rotation) {
   a.map.source = mesh.source();
   a.map.positions = f.points;
   a.chart_of_face.assign(f.tri.size(), kNone);
-  std::vector<PackInput> input(seg.charts.size());
   std::vector<std::uint32_t> first_vt(seg.charts.size());
-  std::vector<int> rotation(seg.charts.size(), 0);
   for (std::size_t c = 0; c < seg.charts.size(); ++c) {
     const Node& n = seg.charts[c];
     input[c].uv = n.drawing.uv;
     input[c].triangles = n.disc->disc.triangles();
     for (std::uint32_t t : n.region.faces) input[c].surface_area += f.area[t], a.chart_of_face[t] = static_cast<std::uint32_t>(c);
   }
-  // The gutter in cells, one more each time the exact check finds the
-  // doubles' rounding closed it (never so far).
   const int gutter_cells = static_cast<int>(std::ceil(o.gutter));
   for (int extra = 0; extra < 3; ++extra) {
     const auto tp = std::chrono::steady_clock::now();
@@ -761,28 +769,12 @@ Atlas make_atlas(const ConnectedMesh& mesh, const AtlasOptions& o, const Progres
     a.certify_ms += ms_since(tc);
     if (!a.verdict.injective || a.gutter.ok) break;
   }
-  const auto tc = std::chrono::steady_clock::now();
-  UvMap m32 = a.map;
-  for (auto& p : m32.uv) p = {static_cast<double>(to_float(p[0])), static_cast<double>(to_float(p[1]))};
-  a.verdict_float32 = certify_uv_map(m32);
-  a.gutter_float32 = check_gutter(m32, a.verdict_float32, o.gutter, o.texture_size);
-  a.certify_ms += ms_since(tc);
-  auto holds = [&](const UvMapVerdict& v, const GutterVerdict& g) {
-    bool all_ccw = true;
-    for (const auto& c : v.charts) all_ccw = all_ccw && c.counter_clockwise && c.flipped == 0;
-    return v.injective && all_ccw && v.charts.size() == seg.charts.size() && g.ok;
-  };
-  a.certified = holds(a.verdict, a.gutter);
-  // The float32 rounding, where it holds too, is what is returned: then the
-  // doubles written are float32 values and both readings are one certified map.
-  if (o.float32 && a.certified && holds(a.verdict_float32, a.gutter_float32)) {
-    a.map = std::move(m32);
-    a.verdict = a.verdict_float32;
-    a.gutter = a.gutter_float32;
-    a.float32_written = true;
-  }
+}
 
-  // ---- Reports.
+// Per chart its stretch, areas and seam; the atlas's seam (each border
+// edge once, each chart's slits once).
+void report(const Faces& f, const Segmentation& seg, const std::vector<PackInput>& input,
+            const std::vector<int>& rotation, Atlas& a) {
   a.quality = measure_quality(a.map);
   a.surface_area = f.total_area;
   a.charts.resize(seg.charts.size());
@@ -807,7 +799,7 @@ Atlas make_atlas(const ConnectedMesh& mesh, const AtlasOptions& o, const Progres
     a.charts[c].seam_length += 2 * seg.charts[c].disc->slit_length;  // both sides of its own cut
     a.seam_length += seg.charts[c].disc->slit_length;
     a.opened_charts += seg.charts[c].disc->opened ? 1 : 0;
-    }
+  }
   for (std::size_t t = 0; t < f.tri.size(); ++t) {
     const auto& p = a.map.uv;
     const std::uint32_t* vt = &a.map.corner_vt[a.map.polygon_offsets[t]];
@@ -815,6 +807,51 @@ Atlas make_atlas(const ConnectedMesh& mesh, const AtlasOptions& o, const Progres
                        (p[vt[1]][1] - p[vt[0]][1]) * (p[vt[2]][0] - p[vt[0]][0])) / 2;
     a.charts[a.chart_of_face[t]].uv_share += ar;
   }
+}
+
+}  // namespace
+
+Atlas make_atlas(const ConnectedMesh& mesh, const AtlasOptions& o, const Progress& progress) {
+  if (o.charts < 0) throw std::invalid_argument("atlas: a negative chart count");
+  if (!(o.max_stretch >= 1)) throw std::invalid_argument("atlas: a stretch target below 1");
+  if (!(o.gutter >= 0) || !std::isfinite(o.gutter)) throw std::invalid_argument("atlas: a negative or non-finite gutter");
+  if (o.texture_size < 8) throw std::invalid_argument("atlas: a texture size below 8 pixels");
+  Atlas a;
+  auto t0 = std::chrono::steady_clock::now();
+  const Faces f = faces_of(mesh.mesh());
+  std::vector<std::uint32_t> input_vertex(f.points.size());
+  for (auto v : mesh.mesh().vertices()) input_vertex[v.idx()] = mesh.surface().input_vertex()[v.idx()];
+  Segmentation seg = Segmenter(f, input_vertex, o, progress).run();
+  a.splits = seg.splits, a.disc_splits = seg.disc_splits, a.merges = seg.merges, a.merges_tried = seg.merges_tried;
+  a.merge_ms = seg.merge_ms;
+  a.draw_ms = ms_since(t0) - a.merge_ms;  // bisections and the charts' drawings, interleaved
+  t0 = std::chrono::steady_clock::now();
+
+  std::vector<PackInput> input(seg.charts.size());
+  std::vector<int> rotation(seg.charts.size(), 0);
+  pack_and_judge(mesh, f, seg, o, a, input, rotation);
+  const auto tc = std::chrono::steady_clock::now();
+  UvMap m32 = a.map;
+  for (auto& p : m32.uv) p = {static_cast<double>(to_float(p[0])), static_cast<double>(to_float(p[1]))};
+  a.verdict_float32 = certify_uv_map(m32);
+  a.gutter_float32 = check_gutter(m32, a.verdict_float32, o.gutter, o.texture_size);
+  a.certify_ms += ms_since(tc);
+  auto holds = [&](const UvMapVerdict& v, const GutterVerdict& g) {
+    bool all_ccw = true;
+    for (const auto& c : v.charts) all_ccw = all_ccw && c.counter_clockwise && c.flipped == 0;
+    return v.injective && all_ccw && v.charts.size() == seg.charts.size() && g.ok;
+  };
+  a.certified = holds(a.verdict, a.gutter);
+  // The float32 rounding, where it holds too, is what is returned: then the
+  // doubles written are float32 values and both readings are one certified map.
+  if (o.float32 && a.certified && holds(a.verdict_float32, a.gutter_float32)) {
+    a.map = std::move(m32);
+    a.verdict = a.verdict_float32;
+    a.gutter = a.gutter_float32;
+    a.float32_written = true;
+  }
+
+  report(f, seg, input, rotation, a);
   return a;
 }
 
