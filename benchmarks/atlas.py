@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
-"""Atlases against one disc, over CGAL's closed meshes.
+"""Atlases against one disc, over CGAL's closed and open meshes.
 
-For every closed mesh of tests/data/cgal_meshes.txt, in the same run:
+For every closed and open mesh of tests/data/cgal_meshes.txt, in the same run:
 
   disc   `cutfold texture FILE` (the default: one disc onto the square);
   atlas  `cutfold texture FILE --charts auto` (charts of L2 <= 1.1 each,
@@ -32,8 +32,8 @@ exe = os.path.join(a.build, "cutfold")
 meshes = []
 for line in open(os.path.join(root, "tests", "data", "cgal_meshes.txt")):
     p = line.split()
-    if len(p) == 3 and p[0] == "closed" and (a.only is None or os.path.splitext(p[1])[0] in a.only):
-        meshes.append(p[1])
+    if len(p) == 3 and p[0] in ("closed", "open") and (a.only is None or os.path.splitext(p[1])[0] in a.only):
+        meshes.append((p[0], p[1]))
 
 
 def run(mesh, out, extra):
@@ -51,10 +51,10 @@ def run(mesh, out, extra):
 
 rows = []
 with tempfile.TemporaryDirectory() as tmp:
-    for mesh in meshes:
+    for family, mesh in meshes:
         code_d, sec_d, jd = run(mesh, os.path.join(tmp, "disc"), [])
         code_a, sec_a, ja = run(mesh, os.path.join(tmp, "atlas"), ["--charts", "auto"])
-        row = {"mesh": mesh, "disc_exit": code_d, "atlas_exit": code_a, "disc_seconds": sec_d, "atlas_seconds": sec_a,
+        row = {"family": family, "mesh": mesh, "disc_exit": code_d, "atlas_exit": code_a, "disc_seconds": sec_d, "atlas_seconds": sec_a,
                "time_ratio": round(sec_a / sec_d, 2) if sec_d > 0 else ""}
         if code_d == 0 and jd:
             row.update({"disc_l2": jd["quality"]["l2_stretch"],
@@ -68,7 +68,7 @@ with tempfile.TemporaryDirectory() as tmp:
         rows.append(row)
         print(row, flush=True)
 
-    pareto_meshes = [m for m in ("elephant.off", "bunny00.off", "cheese.off", "elk.off") if m in meshes]
+    pareto_meshes = [m for m in ("elephant.off", "bunny00.off", "cheese.off", "elk.off") if m in [x[1] for x in meshes]]
     pareto = {}
     for mesh in pareto_meshes:
         pts = []
@@ -79,7 +79,7 @@ with tempfile.TemporaryDirectory() as tmp:
                 print(mesh, pts[-1], flush=True)
         pareto[mesh] = pts
 
-keys = ["mesh", "disc_exit", "atlas_exit", "certified", "charts", "disc_l2", "atlas_l2", "worst_chart_l2", "disc_seam",
+keys = ["family", "mesh", "disc_exit", "atlas_exit", "certified", "charts", "disc_l2", "atlas_l2", "worst_chart_l2", "disc_seam",
         "seam", "coverage", "gutter_held", "float32", "starved", "disc_seconds", "atlas_seconds", "time_ratio"]
 os.makedirs(os.path.join(root, "benchmarks", "results"), exist_ok=True)
 with open(os.path.join(root, "benchmarks", "results", "atlas.csv"), "w", newline="") as f:
@@ -95,27 +95,33 @@ if a.only is None:
              "seam length / sqrt(area)", "L2 stretch",
              [(m, [(p[2], p[3]) for p in pts]) for m, pts in pareto.items()], logx=False)
     lines = ["# Atlases against one disc", "",
-             "Written by `benchmarks/atlas.py` (do not edit by hand): every closed mesh of CGAL's data set "
+             "Written by `benchmarks/atlas.py` (do not edit by hand): every closed and open mesh of CGAL's data set "
              "(tests/data/cgal_meshes.txt), `cutfold texture FILE` (one disc, the default) and "
              "`cutfold texture FILE --charts auto` (each chart's L2 at most 1.1, gutter 2 texels at 1024) in the "
-             "same run on this machine.", "",
-             "| measure | one disc | atlas |", "|---|---|---|",
-             "| meshes | %d | %d certified of %d |" % (len(rows), len(ok), len(rows)),
-             "| median L2 stretch | %s | %s |" % (fmt(med("disc_l2", [r for r in ok if "disc_l2" in r])), fmt(med("atlas_l2"))),
-             "| worst L2 stretch | %s | %s |" % (fmt(max((r["disc_l2"] for r in ok if "disc_l2" in r), default=float("nan"))),
-                                                 fmt(max((r["atlas_l2"] for r in ok), default=float("nan")))),
-             "| median seam length / sqrt(area) | %s | %s |" % (fmt(med("disc_seam", [r for r in ok if r.get("disc_seam") != ""])), fmt(med("seam"))),
-             "| median charts | 1 | %s |" % fmt(med("charts")),
-             "| median coverage of the square | 100%% | %.1f%% |" % (100 * med("coverage")),
-             "| gutter held (exact) | | %d of %d |" % (sum(1 for r in ok if r.get("gutter_held")), len(ok)),
-             "| float32 injective (exact) | | %d of %d |" % (sum(1 for r in ok if r.get("float32")), len(ok)),
-             "| median time, atlas / disc | 1 | %.2f |" % med("time_ratio", [r for r in ok if r.get("time_ratio") != ""]),
-             "", "## Per mesh", "",
-             "| mesh | charts | L2 disc | L2 atlas | worst chart | seam disc | seam atlas | coverage | float32 | disc s | atlas s | ratio |",
-             "|---|---|---|---|---|---|---|---|---|---|---|---|"]
+             "same run on this machine. Seam lengths are over sqrt(area); the disc's is its cut's, each edge once.", "",
+             "| measure | closed: one disc | closed: atlas | open: one disc | open: atlas |", "|---|---|---|---|---|"]
+    fam = {f: [r for r in rows if r["family"] == f] for f in ("closed", "open")}
+    okf = {f: [r for r in fam[f] if r.get("certified")] for f in fam}
+    def cells(label, disc, atlas):
+        return "| %s | %s | %s | %s | %s |" % ((label,) + tuple(x for f in ("closed", "open") for x in (disc(f), atlas(f))))
+    m = lambda k, rs: statistics.median(r[k] for r in rs if r.get(k) not in (None, "")) if any(r.get(k) not in (None, "") for r in rs) else float("nan")
+    lines += [cells("meshes", lambda f: str(len(fam[f])), lambda f: "%d certified" % len(okf[f])),
+              cells("median L2 stretch", lambda f: fmt(m("disc_l2", okf[f])), lambda f: fmt(m("atlas_l2", okf[f]))),
+              cells("worst L2 stretch", lambda f: fmt(max((r["disc_l2"] for r in okf[f] if "disc_l2" in r), default=float("nan"))),
+                    lambda f: fmt(max((r["atlas_l2"] for r in okf[f]), default=float("nan")))),
+              cells("median seam length", lambda f: fmt(m("disc_seam", okf[f])), lambda f: fmt(m("seam", okf[f]))),
+              cells("median charts", lambda f: "1", lambda f: fmt(m("charts", okf[f]))),
+              cells("median coverage of the square", lambda f: "100%", lambda f: "%.1f%%" % (100 * m("coverage", okf[f]))),
+              cells("gutter held (exact)", lambda f: "", lambda f: "%d of %d" % (sum(1 for r in okf[f] if r.get("gutter_held")), len(okf[f]))),
+              cells("float32 injective (exact)", lambda f: "", lambda f: "%d of %d" % (sum(1 for r in okf[f] if r.get("float32")), len(okf[f]))),
+              cells("median time, atlas / disc", lambda f: "1", lambda f: "%.2f" % m("time_ratio", okf[f])),
+              cells("worst time, atlas / disc", lambda f: "1", lambda f: "%.2f" % max((r["time_ratio"] for r in okf[f] if r.get("time_ratio") != ""), default=float("nan")))]
+    lines += ["", "## Per mesh", "",
+             "| family | mesh | charts | L2 disc | L2 atlas | worst chart | seam disc | seam atlas | coverage | float32 | disc s | atlas s | ratio |",
+             "|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
     for r in rows:
-        lines.append("| %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s |" % (
-            r["mesh"], r.get("charts", "—"), fmt(r.get("disc_l2", "—")), fmt(r.get("atlas_l2", "—")),
+        lines.append("| %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s |" % (
+            r["family"], r["mesh"], r.get("charts", "—"), fmt(r.get("disc_l2", "—")), fmt(r.get("atlas_l2", "—")),
             fmt(r.get("worst_chart_l2", "—")), r.get("disc_seam", "—"), r.get("seam", "—"),
             "%.1f%%" % (100 * r["coverage"]) if "coverage" in r else "—", r.get("float32", "—"), r["disc_seconds"],
             r["atlas_seconds"], r["time_ratio"]))

@@ -424,7 +424,7 @@ void draw_all(std::vector<Node*>& nodes, int threads) {
 
 struct Segmentation {
   std::vector<Node> charts;
-  int splits = 0, disc_splits = 0, merges = 0, merges_tried = 0, opened = 0;
+  int splits = 0, disc_splits = 0, merges = 0, merges_tried = 0, opened = 0, compact_splits = 0;
   std::uint64_t next_id = 1;  // of regions (the whole surface is 0)
   double merge_ms = 0;
   // Pairs of region ids whose union is known to stretch above the target:
@@ -550,6 +550,7 @@ class Segmenter {
   Segmentation run() {
     pass(o_.max_stretch);
     if (o_.charts > 0) fit_count(static_cast<std::size_t>(o_.charts));
+    else compact();
     s_.merge_ms = merge_ms_;
     return std::move(s_);
   }
@@ -629,6 +630,20 @@ class Segmenter {
     merge_ms_ += ms_since(t0);
   }
 
+  // Splits every chart above the target, round after round, until none is
+  // (or a pass has made auto_chart_cap such splits).
+  void split_over(double target) {
+    for (;;) {
+      std::vector<std::size_t> chosen;
+      for (std::size_t i : by_excess())
+        if (s_.charts[i].region.faces.size() > 1 && s_.charts[i].drawing.l2 > target &&
+            stretch_splits_ + static_cast<int>(chosen.size()) < o_.auto_chart_cap)
+          chosen.push_back(i);
+      stretch_splits_ += static_cast<int>(chosen.size());
+      if (!split_chosen(std::move(chosen))) break;
+    }
+  }
+
   // One pass at a stretch target, from the whole surface (the counts of
   // earlier passes kept).
   void pass(double target) {
@@ -640,18 +655,55 @@ class Segmenter {
     pending_[0].faces.resize(f_.tri.size());
     std::iota(pending_[0].faces.begin(), pending_[0].faces.end(), 0u);
     settle();
-    for (int stretch_splits = 0;;) {
-      std::vector<std::size_t> chosen;
-      for (std::size_t i : by_excess())
-        if (s_.charts[i].region.faces.size() > 1 && s_.charts[i].drawing.l2 > target &&
-            stretch_splits + static_cast<int>(chosen.size()) < o_.auto_chart_cap)
-          chosen.push_back(i);
-      stretch_splits += static_cast<int>(chosen.size());
-      if (!split_chosen(std::move(chosen))) break;
-    }
+    stretch_splits_ = 0;
+    split_over(target);
     AtlasOptions at = o_;
     at.max_stretch = target;
     merge(s_, at, 0);
+  }
+
+  // For the packing (auto): while the charts cover less than kCoverage of
+  // the square (estimated by packing on a raster a quarter as fine), the
+  // chart whose least bounding rectangle is the largest at one texel
+  // density (it bounds the scale every chart packs at: a star of limbs, or
+  // one of two round halves side by side) is split, and its halves where
+  // above the target; the split is kept when the estimate rises by
+  // kCoverageGain, else undone and the search ends (at most
+  // kCompactSplits kept).
+  static constexpr double kCoverage = 0.7, kCoverageGain = 0.02;
+  static constexpr int kCompactSplits = 6;
+  double estimated_coverage() const {
+    std::vector<PackInput> in;
+    for (const Node& n : s_.charts) in.push_back(PackInput{n.drawing.uv, n.disc->disc.triangles(), area_of(f_, n.region.faces)});
+    const int size = std::max(8, o_.texture_size / 4);
+    return pack_charts(in, static_cast<int>(std::ceil(o_.gutter / 4)), size).coverage;
+  }
+  void compact() {
+    double coverage = estimated_coverage();
+    for (int k = 0; k < kCompactSplits && coverage < kCoverage; ++k) {
+      std::vector<std::size_t> chosen;
+      double largest = 0;
+      for (std::size_t c = 0; c < s_.charts.size(); ++c) {
+        const Node& n = s_.charts[c];
+        if (n.region.faces.size() < 2) continue;
+        const double fill = rectangle_fill(PackInput{n.drawing.uv, n.disc->disc.triangles(), 0});
+        const double rectangle = area_of(f_, n.region.faces) / std::max(fill, 1e-12);
+        if (rectangle > largest) largest = rectangle, chosen.assign(1, c);
+      }
+      if (chosen.empty()) break;
+      Segmentation before = s_;
+      split_chosen(std::move(chosen));
+      split_over(o_.max_stretch);  // its halves, where above the target
+      const double now = estimated_coverage();
+      if (!(now > coverage + kCoverageGain)) {
+        const int splits = s_.splits;
+        s_ = std::move(before);
+        s_.splits = splits;
+        break;
+      }
+      coverage = now;
+      ++s_.compact_splits;
+    }
   }
 
   // The charts' area-weighted mean of L2^2: the atlas's L2^2.
@@ -711,6 +763,7 @@ class Segmenter {
   std::uint32_t tag_ = 0;
   std::vector<Region> pending_;
   double merge_ms_ = 0;
+  int stretch_splits_ = 0;  // in the current pass
 };
 
 float to_float(double x) { return static_cast<float>(x); }

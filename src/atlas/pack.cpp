@@ -53,7 +53,7 @@ std::vector<std::array<double, 2>> hull(std::vector<std::array<double, 2>> p) {
 
 // The rotation taking the chart's least-area bounding rectangle (one side
 // on a hull edge) to the axes.
-Affine2 least_rectangle_turn(const std::vector<std::array<double, 2>>& uv) {
+Affine2 least_rectangle_turn(const std::vector<std::array<double, 2>>& uv, double* rectangle_area = nullptr) {
   const auto h = hull(uv);
   Affine2 best{1, 0, 0, 1};
   double best_area = INFINITY;
@@ -71,6 +71,7 @@ Affine2 least_rectangle_turn(const std::vector<std::array<double, 2>>& uv) {
     const double area = (hi[0] - lo[0]) * (hi[1] - lo[1]);
     if (area < best_area) best_area = area, best = r;
   }
+  if (rectangle_area) *rectangle_area = std::isfinite(best_area) ? best_area : 0;
   return best;
 }
 
@@ -285,6 +286,13 @@ double uv_area(const PackInput& c) {
 }
 
 }  // namespace
+
+double rectangle_fill(const PackInput& chart) {
+  double rect = 0;
+  least_rectangle_turn(chart.uv, &rect);
+  const double a = uv_area(chart);
+  return rect > 0 && a > 0 ? a / rect : 1;
+}
 
 PackResult pack_charts(const std::vector<PackInput>& charts, int gutter_cells, int texture_size) {
   if (gutter_cells < 0 || texture_size < 8) throw std::invalid_argument("pack_charts: a negative gutter or a texture below 8 pixels");

@@ -231,7 +231,8 @@ int print_atlas(const AtlasTextureResult& run, bool quality) {
   for (const auto& c : at.charts) worst = std::max(worst, c.l2_stretch), l2.push_back(c.l2_stretch);
   std::sort(l2.begin(), l2.end());
   if (!l2.empty()) median = l2[l2.size() / 2];
-  std::cout << "atlas of " << at.charts.size() << " charts: certified injective (exact, doubles), every chart "
+  std::cout << "atlas of " << at.charts.size() << (at.charts.size() == 1 ? " chart" : " charts")
+            << ": certified injective (exact, doubles), every chart "
             << "positively oriented with a simple boundary; float32: "
             << (at.verdict_float32.injective ? "injective" : "NOT injective")
             << (at.float32_written ? " (the written uv are float32 values)" : "") << "\n";

@@ -131,4 +131,9 @@ struct PackResult {
 };
 PackResult pack_charts(const std::vector<PackInput>& charts, int gutter_cells, int texture_size);
 
+// The share of its least bounding rectangle (one side on a hull edge) a
+// chart's uv area fills: 1 for a rectangle, about 0.4 for a star. Cost:
+// O(n log n + h^2) for n uv points, h on the hull.
+double rectangle_fill(const PackInput& chart);
+
 }  // namespace cutfold
