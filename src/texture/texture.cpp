@@ -562,6 +562,21 @@ void stage_material(OutputSet& out, const std::string& material, const Image& te
   write_png(out.stage(tex_name), tex);
 }
 
+// NAME.obj (the text given), M.mtl, M_texture.png and NAME.png (the
+// textured surface from front and back): what a map given as a UvMap
+// writes (a Figure 1 baseline, an atlas).
+void stage_uv_map_files(OutputSet& out, const std::string& name, const std::string& obj_text, const TexturedMesh& tm,
+                        const Image& tex, const std::string& material, int picture_size, std::string& obj_path,
+                        std::string& mtl_path, std::string& texture_path, std::string& picture_path) {
+  obj_path = out.final_path(name + ".obj");
+  write_text_file(out.stage(name + ".obj"), obj_text);
+  stage_material(out, material, tex, mtl_path, texture_path);
+  RenderOptions ro;
+  ro.view_size = picture_size;
+  picture_path = out.final_path(name + ".png");
+  write_png(out.stage(name + ".png"), render_front_back(tm, tex, ro));
+}
+
 }  // namespace
 
 ProjectionResult texture_by_projection(const ConnectedMesh& mesh, const std::string& name, const std::string& out_dir,
@@ -583,13 +598,8 @@ ProjectionResult texture_by_projection(const ConnectedMesh& mesh, const std::str
   write_obj(obj, tm, material + ".mtl", "cutfold",
             "uv of " + mesh.source() + " by the " + what + " (a baseline of the paper's Figure 1): " +
                 (run.verdict.injective ? "injective" : "NOT injective") + " (see " + cert_name + ")");
-  run.obj_path = out.final_path(name + ".obj");
-  write_text_file(out.stage(name + ".obj"), obj.str());
-  stage_material(out, material, tex, run.mtl_path, run.texture_path);
-  RenderOptions ro;
-  ro.view_size = o.picture_size;
-  run.picture_path = out.final_path(name + ".png");
-  write_png(out.stage(name + ".png"), render_front_back(tm, tex, ro));
+  stage_uv_map_files(out, name, obj.str(), tm, tex, material, o.picture_size, run.obj_path, run.mtl_path,
+                     run.texture_path, run.picture_path);
   std::vector<std::uint32_t> marked;
   const auto colours = fault_colours(run.verdict, marked);
   run.drawing_picture_path = out.final_path(name + ".drawing.png");
@@ -719,13 +729,8 @@ AtlasTextureResult texture_atlas(const ConnectedMesh& mesh, const std::string& n
   Drawing written;
   written.uv = a.map.uv;
   check_round_trip(obj.str(), written, name + ".obj");
-  run.obj_path = out.final_path(name + ".obj");
-  write_text_file(out.stage(name + ".obj"), obj.str());
-  stage_material(out, material, tex, run.mtl_path, run.texture_path);
-  RenderOptions ro;
-  ro.view_size = o.picture_size;
-  run.picture_path = out.final_path(name + ".png");
-  write_png(out.stage(name + ".png"), render_front_back(tm, tex, ro));
+  stage_uv_map_files(out, name, obj.str(), tm, tex, material, o.picture_size, run.obj_path, run.mtl_path,
+                     run.texture_path, run.picture_path);
   run.drawing_picture_path = out.final_path(name + ".drawing.png");
   write_png(out.stage(name + ".drawing.png"),
             render_uv_layout(a.map.uv, a.verdict.triangle_uv, chart_colours(a), {}, std::max(400, o.picture_size)));
