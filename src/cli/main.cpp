@@ -243,7 +243,8 @@ int print_atlas(const AtlasTextureResult& run, bool quality) {
             << "% of the square; " << at.splits << " splits (" << at.disc_splits << " to make discs), " << at.merges
             << " merges (of " << at.merges_tried << " tried)\n"
             << "wrote " << run.obj_path << ", " << run.mtl_path << ", " << run.texture_path << ", " << run.picture_path
-            << ", " << run.drawing_picture_path << ", " << (run.viewer_path.empty() ? "" : run.viewer_path + ", ")
+            << ", " << run.drawing_picture_path << ", " << (run.glb_path.empty() ? "" : run.glb_path + ", ")
+            << (run.viewer_path.empty() ? "" : run.viewer_path + ", ")
             << run.certificate_path << "\n";
   if (quality) print_quality(at.quality, "atlas, in doubles");
   return 0;

@@ -410,13 +410,9 @@ void stage_input_faces(OutputSet& out, TextureResult& run, const ConnectedMesh& 
 // glTF, when the written uv are float32 values that certify: they go into
 // TEXCOORD_0 unchanged (the texture embedded upside down instead of v
 // flipped), so the GLB's numbers are the certified ones.
-void stage_glb(OutputSet& out, TextureResult& run, const std::string& name, const Image& tex) {
-  const UnfoldResult& res = run.result;
-  TexturedGlb g;
-  const auto& dd = res.disc.data();
-  for (auto sv : dd.surface_vertex) g.positions.push_back(dd.points[sv]);
-  g.uv = res.drawing.uv;
-  g.triangles = dd.triangles;
+// NAME.glb: the surface with its certified float32 uv and the texture
+// embedded (rows flipped: glTF's uv origin is the image's top left).
+std::string stage_glb(OutputSet& out, const std::string& name, TexturedGlb g, const Image& tex) {
   Image flipped = tex;
   const std::size_t row = 3 * static_cast<std::size_t>(tex.width);
   for (int y = 0; y < tex.height; ++y)
@@ -424,10 +420,21 @@ void stage_glb(OutputSet& out, TextureResult& run, const std::string& name, cons
                 flipped.rgb.begin() + static_cast<std::ptrdiff_t>(row * static_cast<std::size_t>(y)));
   g.texture_png = png_bytes(flipped);
   const std::string bytes = glb_textured(g);
-  run.glb_path = out.final_path(name + ".glb");
+  const std::string path = out.final_path(name + ".glb");
   std::ofstream glb(out.stage(name + ".glb"), std::ios::binary);
   glb.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
-  if (!glb) throw IoError(run.glb_path + ": cannot write", Location{run.glb_path});
+  if (!glb) throw IoError(path + ": cannot write", Location{path});
+  return path;
+}
+
+void stage_glb(OutputSet& out, TextureResult& run, const std::string& name, const Image& tex) {
+  const UnfoldResult& res = run.result;
+  TexturedGlb g;
+  const auto& dd = res.disc.data();
+  for (auto sv : dd.surface_vertex) g.positions.push_back(dd.points[sv]);
+  g.uv = res.drawing.uv;
+  g.triangles = dd.triangles;
+  run.glb_path = stage_glb(out, name, std::move(g), tex);
 }
 
 // NAME.png (front and back views of the textured model) and NAME.drawing.png
@@ -731,6 +738,18 @@ AtlasTextureResult texture_atlas(const ConnectedMesh& mesh, const std::string& n
   check_round_trip(obj.str(), written, name + ".obj");
   stage_uv_map_files(out, name, obj.str(), tm, tex, material, o.picture_size, run.obj_path, run.mtl_path,
                      run.texture_path, run.picture_path);
+  if (a.float32_written) {
+    // One glTF vertex per vt, at its v's position.
+    TexturedGlb g;
+    g.positions.resize(a.map.uv.size());
+    for (std::size_t k = 0; k < a.map.corner_vt.size(); ++k) g.positions[a.map.corner_vt[k]] = a.map.positions[a.map.corner_v[k]];
+    g.uv = a.map.uv;
+    for (std::size_t p = 0; p < a.map.polygon_count(); ++p) {
+      const std::uint32_t* vt = &a.map.corner_vt[a.map.polygon_offsets[p]];
+      g.triangles.push_back({vt[0], vt[1], vt[2]});
+    }
+    run.glb_path = stage_glb(out, name, std::move(g), tex);
+  }
   run.drawing_picture_path = out.final_path(name + ".drawing.png");
   write_png(out.stage(name + ".drawing.png"),
             render_uv_layout(a.map.uv, a.verdict.triangle_uv, chart_colours(a), {}, std::max(400, o.picture_size)));

@@ -15,6 +15,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <iostream>
 #include <map>
 #include <numeric>
 #include <random>
@@ -29,6 +30,7 @@
 #include "cutfold/texture/texture.hpp"
 #include "independent_checker.hpp"
 #include "shapes.hpp"
+#include "validate_glb.hpp"
 
 using namespace cutfold;
 namespace fs = std::filesystem;
@@ -362,8 +364,15 @@ TEST(Atlas, TheCommandWritesWhatCertifyAccepts) {
   ASSERT_EQ(std::system((cli + " texture " + mesh + " --out " + out.string() + " --charts auto --picture-size 64 > " +
                          (out.string() + ".log")).c_str()), 0);
   for (const char* f : {"elephant.obj", "elephant.mtl", "elephant_texture.png", "elephant.png", "elephant.drawing.png",
-                        "elephant.certificate.json"})
+                        "elephant.glb", "elephant.certificate.json"})
     EXPECT_TRUE(fs::exists(out / f)) << f;
+  // The glb (written since the float32 uv certify): the Khronos validator finds nothing.
+  if (const auto report = gltf_validator_report((out / "elephant.glb").string(), CUTFOLD_NODE_MODULES, CUTFOLD_SOURCE_DIR)) {
+    EXPECT_EQ(report->status, 0) << report->out;
+    EXPECT_NE(report->out.find("\"errors\":0,\"warnings\":0"), std::string::npos) << report->out;
+  } else {
+    std::cout << "[ SKIPPED  ] the glTF validator is not installed (scripts/setup.sh installs it where npm is)\n";
+  }
   EXPECT_EQ(std::system((cli + " certify " + (out / "elephant.obj").string() + " --gutter 2 --texture-size 1024 > /dev/null").c_str()), 0);
   // A gutter far wider than packed is refused by certify: exit 11.
   EXPECT_EQ(WEXITSTATUS(std::system((cli + " certify " + (out / "elephant.obj").string() +

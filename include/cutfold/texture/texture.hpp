@@ -93,13 +93,15 @@ struct AtlasTextureResult {
   std::string certificate_json{};
   std::string obj_path{}, mtl_path{}, texture_path{}, picture_path{}, drawing_picture_path{}, viewer_path{},
       certificate_path{};
+  std::string glb_path{};  // NAME.glb: empty unless the written uv are float32 values (Atlas::float32_written)
 };
 
 // Makes the atlas and writes, in out_dir, what texture() writes for one
 // disc: NAME.obj (v the mesh's vertices, vt every chart's, each number the
 // shortest decimal that reads back as the certified double, checked),
 // the MTL and texture, NAME.png, NAME.drawing.png (the layout in the
-// square, each chart its colour), NAME.html with options.viewer, and
+// square, each chart its colour), NAME.glb (when the written uv are float32
+// values, certified as such), NAME.html with options.viewer, and
 // NAME.certificate.json (the exact verdicts on the written doubles: the
 // map's injectivity, the gutter, both again on float32; per chart its
 // stretch, area and seam; the atlas's totals and coverage). When the
