@@ -236,11 +236,6 @@ std::optional<ChartDisc> opened_disc(const Faces& f, const std::vector<std::uint
   return std::optional<ChartDisc>(std::move(c));
 }
 
-std::optional<ChartDisc> chart_disc(const Faces& f, const std::vector<std::uint32_t>& region,
-                                    const std::vector<std::uint32_t>& input_vertex) {
-  if (std::optional<ChartDisc> d = embedded_disc(f, region, input_vertex)) return d;
-  return opened_disc(f, region, input_vertex, true);
-}
 
 struct Proxy {
   Vec3 normal{}, centroid{};
@@ -766,7 +761,15 @@ class Segmenter {
   int stretch_splits_ = 0;  // in the current pass
 };
 
-float to_float(double x) { return static_cast<float>(x); }
+// Each coordinate to its nearest float32 value. Written over the doubles as
+// a flat array: GCC 12.2 at -O2 and above compiles the same loop written
+// over the std::array elements (for (double& x : p) x = (double)(float)x)
+// to nothing (its forward propagation folds the round trip away; Debian
+// 12's compiler, -fno-tree-forwprop restores it).
+void round_to_float32_values(std::vector<std::array<double, 2>>& uv) {
+  double* x = uv.empty() ? nullptr : uv.front().data();
+  for (std::size_t k = 0; k < 2 * uv.size(); ++k) x[k] = static_cast<double>(static_cast<float>(x[k]));
+}
 
 // The map as a file holds it (v the mesh's vertices, vt each chart's, one
 // triangle per mesh face), charts packed, and the exact verdicts on it:
@@ -885,7 +888,7 @@ Atlas make_atlas(const ConnectedMesh& mesh, const AtlasOptions& o, const Progres
   pack_and_judge(mesh, f, seg, o, a, input, rotation);
   const auto tc = std::chrono::steady_clock::now();
   UvMap m32 = a.map;
-  for (auto& p : m32.uv) p = {static_cast<double>(to_float(p[0])), static_cast<double>(to_float(p[1]))};
+  round_to_float32_values(m32.uv);
   a.verdict_float32 = certify_uv_map(m32);
   a.gutter_float32 = check_gutter(m32, a.verdict_float32, o.gutter, o.texture_size);
   a.certify_ms += ms_since(tc);

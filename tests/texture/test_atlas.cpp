@@ -176,6 +176,18 @@ AtlasCheck check_atlas(const checker::ObjMap& m, double texels, int size) {
   return r;
 }
 
+// Whether an exact rational is a float32 value (24 significant bits, a
+// power-of-two denominator), decided in GMP integers: no float conversion
+// the compiler could fold.
+bool is_float32_value(const mpq_class& q) {
+  if (q == 0) return true;
+  const mpz_class den = q.get_den();
+  if (mpz_popcount(den.get_mpz_t()) != 1) return false;
+  mpz_class odd = abs(q.get_num());
+  while (mpz_even_p(odd.get_mpz_t())) odd /= 2;
+  return mpz_sizeinbase(odd.get_mpz_t(), 2) <= 24 && mpz_sizeinbase(den.get_mpz_t(), 2) <= 150;
+}
+
 fs::path temp_dir(const std::string& name) {
   const fs::path d = fs::temp_directory_path() / ("cutfold_atlas_" + name + "_" + std::to_string(::getpid()));
   fs::remove_all(d);
@@ -247,8 +259,26 @@ TEST(Atlas, RealMeshesPassTheIndependentCheck) {
     AtlasOptions ao;
     const AtlasTextureResult run = texture_atlas(mesh, "m", out.string(), ao, o);
     ASSERT_TRUE(run.atlas.certified);
-    const AtlasCheck c = check_atlas(checker::read_obj_map(run.obj_path), ao.gutter, ao.texture_size);
+    const checker::ObjMap written = checker::read_obj_map(run.obj_path);
+    const AtlasCheck c = check_atlas(written, ao.gutter, ao.texture_size);
     EXPECT_TRUE(c.ok) << c.why;
+    // Where the float32 rounding certified, the written decimals read back
+    // (strtod: the nearest double) as float32 values, judged exactly.
+    EXPECT_TRUE(run.atlas.float32_written);
+    std::ifstream obj(run.obj_path);
+    std::size_t vt = 0, not_float = 0;
+    for (std::string line; std::getline(obj, line);) {
+      if (line.rfind("vt ", 0) != 0) continue;
+      std::istringstream in(line.substr(3));
+      for (std::string word; in >> word;) {
+        mpq_class q;
+        mpq_set_d(q.get_mpq_t(), std::strtod(word.c_str(), nullptr));
+        not_float += !is_float32_value(q);
+      }
+      ++vt;
+    }
+    EXPECT_EQ(vt, written.vt.size());
+    EXPECT_EQ(not_float, 0u);
     EXPECT_EQ(c.charts, run.atlas.charts.size());
     for (const auto& chart : run.atlas.charts) EXPECT_LE(chart.l2_stretch, ao.max_stretch);
     EXPECT_EQ(run.atlas.quality.starved_faces, 0u);
