@@ -661,12 +661,13 @@ class Segmenter {
   // the square (estimated by packing on a raster a quarter as fine), the
   // chart whose least bounding rectangle is the largest at one texel
   // density (it bounds the scale every chart packs at: a star of limbs, or
-  // one of two round halves side by side) is split, and its halves where
-  // above the target; the split is kept when the estimate rises by
-  // kCoverageGain, else undone and the search ends (at most
-  // kCompactSplits kept).
+  // one of two long halves side by side) is split, and its halves where
+  // above the target. The charts as they were at the best estimate are
+  // kept: the search ends after kLookahead splits in a row that did not
+  // raise it by kCoverageGain (two long halves need a split each before
+  // either helps), or after kCompactSplits splits.
   static constexpr double kCoverage = 0.7, kCoverageGain = 0.02;
-  static constexpr int kCompactSplits = 6;
+  static constexpr int kCompactSplits = 8, kLookahead = 2;
   double estimated_coverage() const {
     std::vector<PackInput> in;
     for (const Node& n : s_.charts) in.push_back(PackInput{n.drawing.uv, n.disc->disc.triangles(), area_of(f_, n.region.faces)});
@@ -674,8 +675,11 @@ class Segmenter {
     return pack_charts(in, static_cast<int>(std::ceil(o_.gutter / 4)), size).coverage;
   }
   void compact() {
-    double coverage = estimated_coverage();
-    for (int k = 0; k < kCompactSplits && coverage < kCoverage; ++k) {
+    double best_coverage = estimated_coverage();
+    if (best_coverage >= kCoverage) return;
+    Segmentation best = s_;
+    int best_splits = 0;
+    for (int k = 1, misses = 0; k <= kCompactSplits && misses < kLookahead; ++k) {
       std::vector<std::size_t> chosen;
       double largest = 0;
       for (std::size_t c = 0; c < s_.charts.size(); ++c) {
@@ -685,20 +689,20 @@ class Segmenter {
         const double rectangle = area_of(f_, n.region.faces) / std::max(fill, 1e-12);
         if (rectangle > largest) largest = rectangle, chosen.assign(1, c);
       }
-      if (chosen.empty()) break;
-      Segmentation before = s_;
-      split_chosen(std::move(chosen));
+      if (!split_chosen(std::move(chosen))) break;
       split_over(o_.max_stretch);  // its halves, where above the target
       const double now = estimated_coverage();
-      if (!(now > coverage + kCoverageGain)) {
-        const int splits = s_.splits;
-        s_ = std::move(before);
-        s_.splits = splits;
-        break;
+      if (now > best_coverage + kCoverageGain) {
+        best_coverage = now, best = s_, best_splits = k, misses = 0;
+        if (now >= kCoverage) break;
+      } else {
+        ++misses;
       }
-      coverage = now;
-      ++s_.compact_splits;
     }
+    const int splits = s_.splits;
+    s_ = std::move(best);
+    s_.splits = splits;
+    s_.compact_splits = best_splits;
   }
 
   // The charts' area-weighted mean of L2^2: the atlas's L2^2.
