@@ -679,6 +679,15 @@ class Segmenter {
     if (best_coverage >= kCoverage) return;
     Segmentation best = s_;
     int best_splits = 0;
+    // A state is taken only while no chart stretches beyond the target (or
+    // beyond the worst chart before, where that was above it: a split whose
+    // halves could not all be brought within the target is no gain).
+    auto worst = [&] {
+      double w = 0;
+      for (const Node& n : s_.charts) w = std::max(w, n.drawing.l2);
+      return w;
+    };
+    const double allowed = std::max(o_.max_stretch, worst());
     for (int k = 1, misses = 0; k <= kCompactSplits && misses < kLookahead; ++k) {
       std::vector<std::size_t> chosen;
       double largest = 0;
@@ -692,7 +701,7 @@ class Segmenter {
       if (!split_chosen(std::move(chosen))) break;
       split_over(o_.max_stretch);  // its halves, where above the target
       const double now = estimated_coverage();
-      if (now > best_coverage + kCoverageGain) {
+      if (now > best_coverage + kCoverageGain && worst() <= allowed) {
         best_coverage = now, best = s_, best_splits = k, misses = 0;
         if (now >= kCoverage) break;
       } else {
