@@ -94,6 +94,9 @@ Faces faces_of(const SurfaceMesh& m) {
   return f;
 }
 
+// The corner (0, 1 or 2) of triangle t at vertex v, which it has.
+int corner_of(const std::array<std::uint32_t, 3>& t, std::uint32_t v) { return t[0] == v ? 0 : t[1] == v ? 1 : 2; }
+
 // A chart's disc: the region's faces (triangle k is region face k) on
 // disc vertices, each a mesh vertex (mesh_vertex); a region that is a disc
 // on the surface has one disc vertex per mesh vertex, one opened along a
@@ -155,8 +158,7 @@ std::optional<ChartDisc> opened_disc(const Faces& f, const std::vector<std::uint
       const auto& u = f.tri[nb];
       for (int end = 0; end < 2; ++end) {
         const std::uint32_t v = t[(e + end) % 3];
-        const int j = u[0] == v ? 0 : u[1] == v ? 1 : 2;
-        corners.unite(static_cast<std::uint32_t>(3 * k + (e + end) % 3), 3 * it->second + j);
+        corners.unite(static_cast<std::uint32_t>(3 * k + (e + end) % 3), 3 * it->second + corner_of(u, v));
       }
     }
   }
@@ -229,7 +231,7 @@ std::optional<ChartDisc> opened_disc(const Faces& f, const std::vector<std::uint
       if (it == pos.end() || it->second < k) continue;
       const std::uint32_t a = f.tri[region[k]][e], b = f.tri[region[k]][(e + 1) % 3];
       const auto& u = f.tri[nb];
-      const int ja = u[0] == a ? 0 : u[1] == a ? 1 : 2, jb = u[0] == b ? 0 : u[1] == b ? 1 : 2;
+      const int ja = corner_of(u, a), jb = corner_of(u, b);
       if (tris[k][e] != tris[it->second][ja] || tris[k][(e + 1) % 3] != tris[it->second][jb])
         c.slit_length += norm(sub(f.points[a], f.points[b]));
     }
@@ -247,9 +249,13 @@ struct Region {
   std::uint64_t id = 0;
 };
 
-double error_of(const Faces& f, std::uint32_t t, const Proxy& p, double radius2) {
+// A face's deviation from a proxy per unit area, and its error (times its area).
+double deviation(const Faces& f, std::uint32_t t, const Proxy& p, double radius2) {
   const Vec3 dn = sub(f.normal[t], p.normal), dc = sub(f.centroid[t], p.centroid);
-  return f.area[t] * (dot(dn, dn) + kCompactness * dot(dc, dc) / radius2);
+  return dot(dn, dn) + kCompactness * dot(dc, dc) / radius2;
+}
+double error_of(const Faces& f, std::uint32_t t, const Proxy& p, double radius2) {
+  return f.area[t] * deviation(f, t, p, radius2);
 }
 
 Proxy fit_proxy(const Faces& f, const std::vector<std::uint32_t>& faces, const Proxy& previous) {
@@ -320,8 +326,7 @@ std::array<Region, 2> bisect(const Faces& f, const Region& r, std::vector<std::u
     std::uint32_t best = r.faces[0] == other ? r.faces[1] : r.faces[0];
     double e = -1;
     for (std::uint32_t t : r.faces) {
-      const Vec3 dn = sub(f.normal[t], p.normal), dc = sub(f.centroid[t], p.centroid);
-      const double d = dot(dn, dn) + kCompactness * dot(dc, dc) / r.radius2;
+      const double d = deviation(f, t, p, r.radius2);
       if (t != other && d > e) e = d, best = t;
     }
     return best;
@@ -340,7 +345,7 @@ std::array<Region, 2> bisect(const Faces& f, const Region& r, std::vector<std::u
       proxy[i] = fit_proxy(f, out[i].faces, proxy[i]);
       double e = INFINITY;
       for (std::uint32_t t : out[i].faces) {
-        const double d = error_of(f, t, proxy[i], r.radius2) / std::max(f.area[t], 1e-300);
+        const double d = deviation(f, t, proxy[i], r.radius2);
         if (d < e) e = d, seed[i] = t;
       }
     }
@@ -393,6 +398,17 @@ ChartDrawing draw_chart(const Disc& disc) {
   return c;
 }
 
+double area_of(const Faces& f, const std::vector<std::uint32_t>& faces) {
+  double a = 0;
+  for (std::uint32_t t : faces) a += f.area[t];
+  return a;
+}
+
+// What splitting a drawn chart may save: area x (L2^2 - 1).
+double excess_of(const Faces& f, const std::vector<std::uint32_t>& faces, double l2) {
+  return std::isfinite(l2) ? area_of(f, faces) * (l2 * l2 - 1) : INFINITY;
+}
+
 // A region on its way: made a disc and drawn, or to be split.
 struct Node {
   Region region;
@@ -430,12 +446,6 @@ struct Segmentation {
 std::pair<std::uint64_t, std::uint64_t> id_pair(std::uint64_t a, std::uint64_t b) { return {std::min(a, b), std::max(a, b)}; }
 
 
-
-double area_of(const Faces& f, const std::vector<std::uint32_t>& faces) {
-  double a = 0;
-  for (std::uint32_t t : faces) a += f.area[t];
-  return a;
-}
 
 // Merging after the bisection (as D-Charts and Iso-charts merge): pairs of
 // adjacent charts, most shared seam per face of the union first, become one
@@ -518,7 +528,7 @@ void merge_charts(const Faces& f, const std::vector<std::uint32_t>& input_vertex
       if (!n.drawing.certified || (!forced && !(n.drawing.l2 <= o.max_stretch)) || taken >= wanted) continue;
       ++taken;
       gone[round[i].first] = gone[round[i].second] = 1;
-      n.excess = area_of(f, n.region.faces) * (n.drawing.l2 * n.drawing.l2 - 1);
+      n.excess = excess_of(f, n.region.faces, n.drawing.l2);
       n.region.id = s.next_id++;
       kept.push_back(std::move(n));
       ++s.merges;
@@ -590,8 +600,7 @@ class Segmenter {
           split(n.region, pending_, true);
           continue;
         }
-        const double l2 = n.drawing.l2;
-        n.excess = std::isfinite(l2) ? area_of(f_, n.region.faces) * (l2 * l2 - 1) : INFINITY;
+        n.excess = excess_of(f_, n.region.faces, n.drawing.l2);
         s_.charts.push_back(std::move(n));
       }
     }

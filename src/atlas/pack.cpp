@@ -80,16 +80,6 @@ Affine2 quarter_turns(int j) {
   return turns[j & 3];
 }
 
-// The turns tried per chart: kTurns steps of a full turn (the quarter
-// turns among them exact).
-constexpr int kTurns = 4;
-Affine2 turn_by(int j) {
-  if (j % (kTurns / 4) == 0) return quarter_turns(j / (kTurns / 4));
-  const double a = 2 * std::acos(-1.0) * j / kTurns;
-  return {std::cos(a), -std::sin(a), std::sin(a), std::cos(a)};
-}
-
-
 Affine2 compose(const Affine2& m, const Affine2& n) {  // m n
   return {m[0] * n[0] + m[1] * n[2], m[0] * n[1] + m[1] * n[3], m[2] * n[0] + m[3] * n[2], m[2] * n[1] + m[3] * n[3]};
 }
@@ -189,16 +179,25 @@ Footprint footprint(const PackInput& c, const Affine2& linear, int g) {
   return f;
 }
 
-// The texels taken: per row, for each column, how many free cells start
-// there (0 where taken) and the next free column at or after it.
+// The texels taken, and per row, for each column, how many free cells
+// start there (0 where taken) and the next free column at or after it.
 struct Raster {
   int size = 0;
-  std::vector<std::vector<int>> free_run, next_free;
-  explicit Raster(int n) : size(n), free_run(n, std::vector<int>(n)), next_free(n, std::vector<int>(n)) {
-    for (int y = 0; y < n; ++y) refresh(y, std::vector<char>(n, 0));
-  }
   std::vector<std::vector<char>> taken;
-  void refresh(int y, const std::vector<char>& row) {
+  std::vector<std::vector<int>> free_run, next_free;
+  explicit Raster(int n)
+      : size(n), taken(n, std::vector<char>(n, 0)), free_run(n, std::vector<int>(n)), next_free(n, std::vector<int>(n)) {
+    for (int y = 0; y < n; ++y) refresh(y);
+  }
+  // Takes the cells [x0, x1] of row y.
+  void take(int y, int x0, int x1) {
+    std::fill(taken[y].begin() + x0, taken[y].begin() + x1 + 1, 1);
+    refresh(y);
+  }
+
+ private:
+  void refresh(int y) {
+    const std::vector<char>& row = taken[y];
     int run = 0, next = size;
     for (int x = size - 1; x >= 0; --x) {
       run = row[x] ? 0 : run + 1;
@@ -249,12 +248,11 @@ Attempt pack_at(const std::vector<PackInput>& charts, const std::vector<Affine2>
   Attempt a;
   a.charts.resize(charts.size());
   Raster raster(size);
-  std::vector<std::vector<char>> taken(size, std::vector<char>(size, 0));
   for (std::size_t i : order) {
     int bx = 0, by = 0, turn = -1;
     Footprint chosen;
-    for (int j = 0; j < kTurns; ++j) {
-      Affine2 m = compose(turn_by(j), to_surface[i]);
+    for (int j = 0; j < 4; ++j) {
+      Affine2 m = compose(quarter_turns(j), to_surface[i]);
       for (double& e : m) e *= scale;
       Footprint f = footprint(charts[i], m, g);
       int x = 0, y = 0;
@@ -262,12 +260,8 @@ Attempt pack_at(const std::vector<PackInput>& charts, const std::vector<Affine2>
       if (turn < 0 || y < by || (y == by && x < bx)) bx = x, by = y, turn = j, chosen = std::move(f);
     }
     if (turn < 0) return a;
-    for (int row = 0; row < chosen.height; ++row) {
-      if (chosen.own[row].empty()) continue;
-      for (const auto& s : chosen.own[row])
-        for (int x = s[0]; x <= s[1]; ++x) taken[by + row][bx + x] = 1;
-      raster.refresh(by + row, taken[by + row]);
-    }
+    for (int row = 0; row < chosen.height; ++row)
+      for (const auto& s : chosen.own[row]) raster.take(by + row, bx + s[0], bx + s[1]);
     PackedChart& p = a.charts[i];
     p.rotation = turn;
     const Affine2& m = chosen.linear;
