@@ -24,6 +24,8 @@
 #include <unordered_map>
 
 #include "cutfold/atlas/atlas.hpp"
+
+#include "chart_disc.hpp"
 #include "cutfold/boundary/place_boundary.hpp"
 #include "cutfold/certify/certify.hpp"
 #include "cutfold/core/union_find.hpp"
@@ -37,207 +39,14 @@
 namespace cutfold {
 namespace {
 
-constexpr std::uint32_t kNone = UINT32_MAX;
+using namespace detail;
+
 constexpr double kCompactness = 0.1;
 constexpr int kLloydIterations = 6;
 
 double ms_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
 }
-
-using Vec3 = std::array<double, 3>;
-
-Vec3 sub(const Vec3& a, const Vec3& b) { return {a[0] - b[0], a[1] - b[1], a[2] - b[2]}; }
-double dot(const Vec3& a, const Vec3& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
-double norm(const Vec3& a) { return std::sqrt(dot(a, a)); }
-
-// The mesh as the segmentation reads it: per face its vertices, the face
-// across each edge (edge k runs tri[k] -> tri[k + 1]; kNone on the
-// surface's boundary), unit normal, area and centroid.
-struct Faces {
-  std::vector<Vec3> points;
-  std::vector<std::array<std::uint32_t, 3>> tri, across;
-  std::vector<Vec3> normal, centroid;
-  std::vector<double> area;
-  double total_area = 0;
-};
-
-Faces faces_of(const SurfaceMesh& m) {
-  Faces f;
-  for (auto v : m.vertices()) {
-    const auto& p = m.point(v);
-    f.points.push_back({p.x(), p.y(), p.z()});
-  }
-  const std::size_t nF = m.number_of_faces();
-  f.tri.resize(nF), f.across.resize(nF), f.normal.resize(nF), f.centroid.resize(nF), f.area.resize(nF);
-  for (auto face : m.faces()) {
-    const std::size_t i = face.idx();
-    SurfaceMesh::Halfedge_index hs[3];
-    int k = 0;
-    for (auto h : CGAL::halfedges_around_face(m.halfedge(face), m)) {
-      hs[k] = h;
-      f.tri[i][k++] = static_cast<std::uint32_t>(m.target(h).idx());
-    }
-    for (k = 0; k < 3; ++k) {
-      const auto opp = m.opposite(hs[(k + 1) % 3]);
-      f.across[i][k] = m.is_border(opp) ? kNone : static_cast<std::uint32_t>(m.face(opp).idx());
-    }
-    const Vec3 &a = f.points[f.tri[i][0]], &b = f.points[f.tri[i][1]], &c = f.points[f.tri[i][2]];
-    const Vec3 e1 = sub(b, a), e2 = sub(c, a);
-    Vec3 n{e1[1] * e2[2] - e1[2] * e2[1], e1[2] * e2[0] - e1[0] * e2[2], e1[0] * e2[1] - e1[1] * e2[0]};
-    const double len = norm(n);
-    f.area[i] = len / 2;
-    f.total_area += f.area[i];
-    f.normal[i] = len > 0 ? Vec3{n[0] / len, n[1] / len, n[2] / len} : Vec3{0, 0, 0};
-    f.centroid[i] = {(a[0] + b[0] + c[0]) / 3, (a[1] + b[1] + c[1]) / 3, (a[2] + b[2] + c[2]) / 3};
-  }
-  return f;
-}
-
-// The corner (0, 1 or 2) of triangle t at vertex v, which it has.
-int corner_of(const std::array<std::uint32_t, 3>& t, std::uint32_t v) { return t[0] == v ? 0 : t[1] == v ? 1 : 2; }
-
-// A chart's disc: the region's faces (triangle k is region face k) on
-// disc vertices, each a mesh vertex (mesh_vertex); a region that is a disc
-// on the surface has one disc vertex per mesh vertex, one opened along a
-// cut inside it has two or more along that cut (its slits).
-struct ChartDisc {
-  Disc disc;
-  std::vector<std::uint32_t> mesh_vertex;
-  double slit_length = 0;  // 3D length of the cut opened inside the region
-  bool opened = false;
-};
-
-// The region as a disc of its own vertices, when it is one (disc_problem).
-std::optional<ChartDisc> embedded_disc(const Faces& f, const std::vector<std::uint32_t>& region,
-                                       const std::vector<std::uint32_t>& input_vertex) {
-  std::vector<std::uint32_t> verts;
-  for (std::uint32_t t : region)
-    for (std::uint32_t v : f.tri[t]) verts.push_back(v);
-  std::sort(verts.begin(), verts.end());
-  verts.erase(std::unique(verts.begin(), verts.end()), verts.end());
-  DiscData d;
-  for (std::uint32_t t : region) {
-    std::array<std::uint32_t, 3> lt{};
-    for (int k = 0; k < 3; ++k)
-      lt[k] = static_cast<std::uint32_t>(std::lower_bound(verts.begin(), verts.end(), f.tri[t][k]) - verts.begin());
-    d.triangles.push_back(lt);
-  }
-  std::vector<std::uint32_t> loop;
-  if (!disc_problem(d.triangles, verts.size(), &loop).empty()) return std::nullopt;
-  d.boundary = std::move(loop);
-  d.surface_vertex.resize(verts.size());
-  std::iota(d.surface_vertex.begin(), d.surface_vertex.end(), 0u);
-  for (std::uint32_t v : verts) {
-    d.points.push_back(f.points[v]);
-    d.input_vertex.push_back(input_vertex[v]);
-  }
-  d.mesh_vertices = verts.size();
-  return ChartDisc{Disc::make(std::move(d), "make_atlas"), std::move(verts), 0, false};
-}
-
-// A region that is not a disc on the surface (several boundary loops,
-// handles, or faces meeting at a vertex only), opened into one the way the
-// whole surface is: its own surface (a vertex per fan of region faces
-// round it, so a pinch becomes two vertices), short_loops_cut on it (the
-// boundary loops joined by shortest paths, each handle cut by a short
-// loop: proofs/cut_is_a_disc.md), open_along_cut.
-// genus_only_zero: nothing (nullopt) for a region with handles.
-std::optional<ChartDisc> opened_disc(const Faces& f, const std::vector<std::uint32_t>& region,
-                                     const std::vector<std::uint32_t>& input_vertex, bool genus_only_zero) {
-  std::unordered_map<std::uint32_t, std::uint32_t> pos;
-  for (std::size_t k = 0; k < region.size(); ++k) pos[region[k]] = static_cast<std::uint32_t>(k);
-  // Corners glued across the region's own edges: one class per fan.
-  UnionFind corners(3 * region.size());
-  for (std::size_t k = 0; k < region.size(); ++k) {
-    const auto& t = f.tri[region[k]];
-    for (int e = 0; e < 3; ++e) {
-      const std::uint32_t nb = f.across[region[k]][e];
-      const auto it = nb == kNone ? pos.end() : pos.find(nb);
-      if (it == pos.end()) continue;
-      const auto& u = f.tri[nb];
-      for (int end = 0; end < 2; ++end) {
-        const std::uint32_t v = t[(e + end) % 3];
-        corners.unite(static_cast<std::uint32_t>(3 * k + (e + end) % 3), 3 * it->second + corner_of(u, v));
-      }
-    }
-  }
-  PolygonSoup soup;
-  soup.source = "atlas region";
-  std::unordered_map<std::uint32_t, std::uint32_t> point_of_class;
-  std::vector<std::uint32_t> point_vertex;  // soup point -> mesh vertex
-  for (std::size_t k = 0; k < region.size(); ++k) {
-    for (int j = 0; j < 3; ++j) {
-      const std::uint32_t c = corners.find(static_cast<std::uint32_t>(3 * k + j));
-      auto [it, fresh] = point_of_class.emplace(c, static_cast<std::uint32_t>(soup.points.size()));
-      if (fresh) {
-        soup.points.push_back(f.points[f.tri[region[k]][j]]);
-        point_vertex.push_back(f.tri[region[k]][j]);
-      }
-      soup.indices.push_back(it->second);
-    }
-    soup.offsets.push_back(static_cast<std::uint32_t>(soup.indices.size()));
-    soup.polygon_line.push_back(-1);
-  }
-  const ConnectedMesh cm = ConnectedMesh::from(build_surface(soup));
-  if (genus_only_zero) {
-    // Euler characteristic and boundary loops of the region's surface.
-    const SurfaceMesh& m = cm.mesh();
-    std::size_t loops = 0;
-    std::vector<char> seen(m.number_of_halfedges(), 0);
-    for (auto h : m.halfedges()) {
-      if (!m.is_border(h) || seen[h.idx()]) continue;
-      ++loops;
-      for (auto g = h; !seen[g.idx()]; g = m.next(g)) seen[g.idx()] = 1;
-    }
-    const long euler = static_cast<long>(m.number_of_vertices()) - static_cast<long>(m.number_of_edges()) +
-                       static_cast<long>(m.number_of_faces());
-    // A closed region (the whole of a closed surface) is bisected instead:
-    // one slit in a sphere stretches any drawing.
-    if (loops == 0 || 2 - euler - static_cast<long>(loops) != 0) return std::nullopt;
-  }
-  const CutGraph cut = short_loops_cut(cm);
-  const Disc opened = open_along_cut(cm, cut);
-  const auto& od = opened.data();
-  DiscData d;
-  d.triangles.resize(region.size());
-  d.boundary = od.boundary;
-  std::vector<std::uint32_t> mesh_vertex(opened.vertex_count());
-  for (std::size_t v = 0; v < mesh_vertex.size(); ++v) {
-    mesh_vertex[v] = point_vertex[cm.surface().input_vertex()[od.surface_vertex[v]]];
-    d.points.push_back(f.points[mesh_vertex[v]]);
-    d.input_vertex.push_back(input_vertex[mesh_vertex[v]]);
-  }
-  // Each triangle in its region face's corner order (the region surface's
-  // halfedges may start a face at another corner).
-  for (std::size_t i = 0; i < od.triangles.size(); ++i) {
-    const std::uint32_t k = cm.surface().input_face()[i];
-    const auto& t = od.triangles[i];
-    int r = 0;
-    while (r < 3 && mesh_vertex[t[r]] != f.tri[region[k]][0]) ++r;
-    if (r == 3) throw InternalError("make_atlas: an opened region's face lost its corners");
-    d.triangles[k] = {t[r], t[(r + 1) % 3], t[(r + 2) % 3]};
-  }
-  d.surface_vertex.resize(mesh_vertex.size());
-  std::iota(d.surface_vertex.begin(), d.surface_vertex.end(), 0u);
-  d.mesh_vertices = mesh_vertex.size();
-  ChartDisc c{Disc::make(std::move(d), "make_atlas"), std::move(mesh_vertex), 0, true};
-  // The slits: region edges whose two faces have different disc vertices.
-  const auto& tris = c.disc.triangles();
-  for (std::size_t k = 0; k < region.size(); ++k)
-    for (int e = 0; e < 3; ++e) {
-      const std::uint32_t nb = f.across[region[k]][e];
-      const auto it = nb == kNone ? pos.end() : pos.find(nb);
-      if (it == pos.end() || it->second < k) continue;
-      const std::uint32_t a = f.tri[region[k]][e], b = f.tri[region[k]][(e + 1) % 3];
-      const auto& u = f.tri[nb];
-      const int ja = corner_of(u, a), jb = corner_of(u, b);
-      if (tris[k][e] != tris[it->second][ja] || tris[k][(e + 1) % 3] != tris[it->second][jb])
-        c.slit_length += norm(sub(f.points[a], f.points[b]));
-    }
-  return std::optional<ChartDisc>(std::move(c));
-}
-
 
 struct Proxy {
   Vec3 normal{}, centroid{};
@@ -364,44 +173,6 @@ double radius2_of(const Faces& f, const std::vector<std::uint32_t>& faces) {
       for (int k = 0; k < 3; ++k) lo[k] = std::min(lo[k], f.points[v][k]), hi[k] = std::max(hi[k], f.points[v][k]);
   const Vec3 d = sub(hi, lo);
   return std::max(dot(d, d), 1e-300);
-}
-
-// One chart's certified drawing: Tutte onto a circle, then the optimizer
-// with a free boundary, each iterate judged by certify_drawing without a
-// placement (faces positive, boundary simple and counter-clockwise).
-struct ChartDrawing {
-  bool certified = false;
-  std::vector<std::array<double, 2>> uv;
-  double l2 = INFINITY, linf = INFINITY;
-  int iterations = 0;
-};
-
-ChartDrawing draw_chart(const Disc& disc) {
-  ChartDrawing c;
-  const BoundaryPlacement circle = place_boundary(disc, BoundaryShape::Circle);
-  DrawOptions o;
-  o.method = DrawingMethod::Optimized;
-  o.optimize.free_boundary = true;
-  o.threads = 1;
-  o.optimize.threads = 1;
-  const DrawingJudge judge = [&disc](const Drawing& d) {
-    const Certificate cert = certify_drawing(disc, d, nullptr);
-    return DrawVerdict{cert.bijective, cert.flipped, cert.zero_area};
-  };
-  DrawResult r = draw_disc(disc, circle, o, judge);
-  if (!r.verdict.bijective || !r.drawing.exact_uv.empty()) return c;
-  c.certified = true;
-  c.uv = std::move(r.drawing.uv);
-  c.iterations = r.optimization.iterations;
-  const QualityReport q = measure_quality(disc, c.uv);
-  c.l2 = q.l2_stretch, c.linf = q.linf_stretch;
-  return c;
-}
-
-double area_of(const Faces& f, const std::vector<std::uint32_t>& faces) {
-  double a = 0;
-  for (std::uint32_t t : faces) a += f.area[t];
-  return a;
 }
 
 // What splitting a drawn chart may save: area x (L2^2 - 1).

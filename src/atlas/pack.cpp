@@ -93,6 +93,8 @@ struct Footprint {
   int width = 0, height = 0;                             // of the dilated mask, in cells
   std::vector<std::vector<std::array<int, 2>>> spans;    // per dilated row: [first, last] columns
   std::vector<std::vector<std::array<int, 2>>> own;      // per row of the chart itself (undilated), shifted by g
+  std::vector<int> widest;          // per dilated row: its longest span
+  std::vector<int> rows_by_width;   // the rows, widest first
 };
 
 // Slack added on every side of each triangle before it is rasterized: the
@@ -116,19 +118,20 @@ bool strip_range(const std::array<const std::array<double, 2>*, 3>& v, double y0
   return lo <= hi;
 }
 
-std::vector<std::vector<std::array<int, 2>>> spans_of(const std::vector<std::vector<char>>& grid) {
-  std::vector<std::vector<std::array<int, 2>>> out(grid.size());
-  for (std::size_t y = 0; y < grid.size(); ++y) {
-    const auto& row = grid[y];
-    for (int x = 0; x < static_cast<int>(row.size());) {
-      if (!row[x]) { ++x; continue; }
-      int e = x;
-      while (e + 1 < static_cast<int>(row.size()) && row[e + 1]) ++e;
-      out[y].push_back({x, e});
-      x = e + 1;
-    }
+using Spans = std::vector<std::array<int, 2>>;  // [first, last] columns, sorted, apart
+
+// The union of the spans, clipped to [0, width), sorted and merged where
+// they meet or touch.
+void merge_spans(Spans& s, int width) {
+  for (auto& e : s) e[0] = std::max(e[0], 0), e[1] = std::min(e[1], width - 1);
+  s.erase(std::remove_if(s.begin(), s.end(), [](const std::array<int, 2>& e) { return e[0] > e[1]; }), s.end());
+  std::sort(s.begin(), s.end());
+  std::size_t k = 0;
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    if (k > 0 && s[i][0] <= s[k - 1][1] + 1) s[k - 1][1] = std::max(s[k - 1][1], s[i][1]);
+    else s[k++] = s[i];
   }
-  return out;
+  s.resize(k);
 }
 
 Footprint footprint(const PackInput& c, const Affine2& linear, int g) {
@@ -149,7 +152,8 @@ Footprint footprint(const PackInput& c, const Affine2& linear, int g) {
   }
   f.width = static_cast<int>(std::floor(hi[0] + kSlack)) + 1 + g;
   f.height = static_cast<int>(std::floor(hi[1] + kSlack)) + 1 + g;
-  std::vector<std::vector<char>> cells(f.height, std::vector<char>(f.width, 0));
+  // Each triangle's cells, row by row, as one span per row it meets.
+  f.own.assign(f.height, {});
   for (const auto& t : c.triangles) {
     const std::array<const std::array<double, 2>*, 3> v = {&q[t[0]], &q[t[1]], &q[t[2]]};
     double ymin = INFINITY, ymax = -INFINITY;
@@ -159,81 +163,108 @@ Footprint footprint(const PackInput& c, const Affine2& linear, int g) {
     for (int row = r0; row <= r1; ++row) {
       double xlo = 0, xhi = 0;
       if (!strip_range(v, row - kSlack, row + 1 + kSlack, xlo, xhi)) continue;
-      const int c0 = std::max(0, static_cast<int>(std::floor(xlo - kSlack)));
-      const int c1 = std::min(f.width - 1, static_cast<int>(std::floor(xhi + kSlack)));
-      for (int col = c0; col <= c1; ++col) cells[row][col] = 1;
+      f.own[row].push_back({static_cast<int>(std::floor(xlo - kSlack)), static_cast<int>(std::floor(xhi + kSlack))});
     }
   }
-  f.own = spans_of(cells);
-  // Dilated by g cells every way (a square of side 2g + 1): rows, then columns.
-  std::vector<std::vector<char>> wide(f.height, std::vector<char>(f.width, 0));
+  for (Spans& s : f.own) merge_spans(s, f.width);
+  // Dilated by g cells every way (a square of side 2g + 1): each span
+  // widened by g, then each row the union of the g rows either side.
+  std::vector<Spans> wide(f.own);
+  for (Spans& s : wide) {
+    for (auto& e : s) e[0] -= g, e[1] += g;
+    merge_spans(s, f.width);
+  }
+  f.spans.assign(f.height, {});
+  for (int y = 0; y < f.height; ++y) {
+    Spans& s = f.spans[y];
+    for (int d = std::max(0, y - g); d <= std::min(f.height - 1, y + g); ++d) s.insert(s.end(), wide[d].begin(), wide[d].end());
+    merge_spans(s, f.width);
+  }
+  f.widest.assign(f.height, 0);
   for (int y = 0; y < f.height; ++y)
-    for (const auto& s : f.own[y])
-      for (int x = std::max(0, s[0] - g); x <= std::min(f.width - 1, s[1] + g); ++x) wide[y][x] = 1;
-  std::vector<std::vector<char>> tall(f.height, std::vector<char>(f.width, 0));
-  for (int y = 0; y < f.height; ++y)
-    for (int x = 0; x < f.width; ++x)
-      if (wide[y][x])
-        for (int d = std::max(0, y - g); d <= std::min(f.height - 1, y + g); ++d) tall[d][x] = 1;
-  f.spans = spans_of(tall);
+    for (const auto& e : f.spans[y]) f.widest[y] = std::max(f.widest[y], e[1] - e[0] + 1);
+  f.rows_by_width.resize(f.height);
+  std::iota(f.rows_by_width.begin(), f.rows_by_width.end(), 0);
+  std::stable_sort(f.rows_by_width.begin(), f.rows_by_width.end(), [&](int a, int b) { return f.widest[a] > f.widest[b]; });
   return f;
 }
 
 // The texels taken, and per row, for each column, how many free cells
-// start there (0 where taken) and the next free column at or after it.
+// start there (0 where taken) and the next free column at or after it,
+// and the row's longest free run.
 struct Raster {
   int size = 0;
-  std::vector<std::vector<char>> taken;
-  std::vector<std::vector<int>> free_run, next_free;
+  std::vector<char> taken;
+  std::vector<int> free_run, next_free, longest;
   explicit Raster(int n)
-      : size(n), taken(n, std::vector<char>(n, 0)), free_run(n, std::vector<int>(n)), next_free(n, std::vector<int>(n)) {
-    for (int y = 0; y < n; ++y) refresh(y);
+      : size(n), taken(static_cast<std::size_t>(n) * n, 0), free_run(static_cast<std::size_t>(n) * n),
+        next_free(static_cast<std::size_t>(n) * n), longest(n, n) {
+    for (int y = 0; y < n; ++y)
+      for (int x = 0; x < n; ++x) at(free_run, y, x) = n - x, at(next_free, y, x) = x;
   }
+  int& at(std::vector<int>& a, int y, int x) { return a[static_cast<std::size_t>(y) * size + x]; }
+  int at(const std::vector<int>& a, int y, int x) const { return a[static_cast<std::size_t>(y) * size + x]; }
   // Takes the cells [x0, x1] of row y.
   void take(int y, int x0, int x1) {
-    std::fill(taken[y].begin() + x0, taken[y].begin() + x1 + 1, 1);
-    refresh(y);
-  }
-
- private:
-  void refresh(int y) {
-    const std::vector<char>& row = taken[y];
-    int run = 0, next = size;
+    char* row = &taken[static_cast<std::size_t>(y) * size];
+    std::fill(row + x0, row + x1 + 1, 1);
+    int run = 0, next = size, best = 0;
     for (int x = size - 1; x >= 0; --x) {
       run = row[x] ? 0 : run + 1;
       if (!row[x]) next = x;
-      free_run[y][x] = run;
-      next_free[y][x] = next;
+      at(free_run, y, x) = run;
+      at(next_free, y, x) = next;
+      best = std::max(best, run);
     }
+    longest[y] = best;
   }
 };
 
 // Bottom-left fill (Chazelle 1983's rule, on texels): the lowest row, then
-// the leftmost column, where the dilated mask meets no taken cell. A
-// failed span moves the column on past what blocked it.
-bool bottom_left(const Footprint& f, const Raster& r, int& x_out, int& y_out) {
+// the leftmost column, where the dilated mask meets no taken cell, of the
+// masks given (the chart at its quarter turns; the first of them on a
+// tie). A row whose longest free run is shorter than the mask's widest
+// span there rules its offset out at once; a failed span moves the column
+// on past what blocked it. Returns the mask's index, or -1.
+int bottom_left(const std::vector<Footprint>& masks, const Raster& r, int& x_out, int& y_out) {
   const int n = r.size;
-  if (f.width > n || f.height > n) return false;
-  for (int y0 = 0; y0 + f.height <= n; ++y0) {
-    int x0 = 0;
-    while (x0 + f.width <= n) {
-      int jump = 0;
-      for (int row = 0; row < f.height && !jump; ++row)
-        for (const auto& s : f.spans[row]) {
-          const int x = x0 + s[0], need = s[1] - s[0] + 1;
-          const int run = r.free_run[y0 + row][x];
-          if (run >= need) continue;
-          jump = run > 0 ? run + 1 : std::max(1, r.next_free[y0 + row][x] - x);
+  int max_height = 0;
+  for (const Footprint& f : masks) max_height = std::max(max_height, f.width <= n ? f.height : n + 1);
+  for (int y0 = 0; y0 < n; ++y0) {
+    int chosen = -1, chosen_x = 0;
+    for (std::size_t j = 0; j < masks.size(); ++j) {
+      const Footprint& f = masks[j];
+      if (f.width > n || y0 + f.height > n) continue;
+      bool possible = true;
+      for (int row : f.rows_by_width) {
+        if (f.widest[row] == 0) break;
+        if (r.longest[y0 + row] < f.widest[row]) { possible = false; break; }
+      }
+      if (!possible) continue;
+      int x0 = 0;
+      while (x0 + f.width <= n && (chosen < 0 || x0 < chosen_x)) {
+        int jump = 0;
+        for (int row = 0; row < f.height && !jump; ++row)
+          for (const auto& s : f.spans[row]) {
+            const int x = x0 + s[0], need = s[1] - s[0] + 1;
+            const int run = r.at(r.free_run, y0 + row, x);
+            if (run >= need) continue;
+            jump = run > 0 ? run + 1 : std::max(1, r.at(r.next_free, y0 + row, x) - x);
+            break;
+          }
+        if (!jump) {
+          chosen = static_cast<int>(j), chosen_x = x0;
           break;
         }
-      if (!jump) {
-        x_out = x0, y_out = y0;
-        return true;
+        x0 += jump;
       }
-      x0 += jump;
+    }
+    if (chosen >= 0) {
+      x_out = chosen_x, y_out = y0;
+      return chosen;
     }
   }
-  return false;
+  return -1;
 }
 
 struct Attempt {
@@ -249,17 +280,16 @@ Attempt pack_at(const std::vector<PackInput>& charts, const std::vector<Affine2>
   a.charts.resize(charts.size());
   Raster raster(size);
   for (std::size_t i : order) {
-    int bx = 0, by = 0, turn = -1;
-    Footprint chosen;
+    std::vector<Footprint> masks;
     for (int j = 0; j < 4; ++j) {
       Affine2 m = compose(quarter_turns(j), to_surface[i]);
       for (double& e : m) e *= scale;
-      Footprint f = footprint(charts[i], m, g);
-      int x = 0, y = 0;
-      if (!bottom_left(f, raster, x, y)) continue;
-      if (turn < 0 || y < by || (y == by && x < bx)) bx = x, by = y, turn = j, chosen = std::move(f);
+      masks.push_back(footprint(charts[i], m, g));
     }
+    int bx = 0, by = 0;
+    const int turn = bottom_left(masks, raster, bx, by);
     if (turn < 0) return a;
+    const Footprint& chosen = masks[turn];
     for (int row = 0; row < chosen.height; ++row)
       for (const auto& s : chosen.own[row]) raster.take(by + row, bx + s[0], bx + s[1]);
     PackedChart& p = a.charts[i];
