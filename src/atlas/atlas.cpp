@@ -26,6 +26,7 @@
 #include "cutfold/atlas/atlas.hpp"
 
 #include "chart_disc.hpp"
+#include "line_split.hpp"
 #include "cutfold/boundary/place_boundary.hpp"
 #include "cutfold/certify/certify.hpp"
 #include "cutfold/core/union_find.hpp"
@@ -207,6 +208,11 @@ void draw_all(std::vector<Node*>& nodes, int threads) {
 struct Segmentation {
   std::vector<Node> charts;
   int splits = 0, disc_splits = 0, merges = 0, merges_tried = 0, opened = 0, compact_splits = 0;
+  int line_splits = 0;  // of the compact splits, along a line of the chart's drawing
+  int relaxed_pieces = 0;  // their pieces optimized on (above the target restricted)
+  // The charts before the packing splits, when they made any: the packing
+  // at full resolution chooses (the splits were judged at a quarter of it).
+  std::vector<Node> uncompacted;
   std::uint64_t next_id = 1;  // of regions (the whole surface is 0)
   double merge_ms = 0;
   // Pairs of region ids whose union is known to stretch above the target:
@@ -217,6 +223,12 @@ struct Segmentation {
 std::pair<std::uint64_t, std::uint64_t> id_pair(std::uint64_t a, std::uint64_t b) { return {std::min(a, b), std::max(a, b)}; }
 
 
+
+std::vector<PackInput> pack_inputs(const Faces& f, const std::vector<Node>& charts) {
+  std::vector<PackInput> in;
+  for (const Node& n : charts) in.push_back(PackInput{n.drawing.uv, n.disc->disc.triangles(), area_of(f, n.region.faces)});
+  return in;
+}
 
 // Merging after the bisection (as D-Charts and Iso-charts merge): pairs of
 // adjacent charts, most shared seam per face of the union first, become one
@@ -448,15 +460,49 @@ class Segmenter {
   // either helps), or after kCompactSplits splits.
   static constexpr double kCoverage = 0.7, kCoverageGain = 0.02;
   static constexpr int kCompactSplits = 8, kLookahead = 2;
+  static constexpr std::size_t kLineCandidates = 3;
+
+  // Chart c replaced by the pieces of its line split, each drawn as the
+  // chart's drawing restricted to it (line_split.hpp), optimized on where
+  // that stretches beyond the target; false (nothing changed) when a piece
+  // still does.
+  bool take_line_split(std::size_t c, LineSplit&& line) {
+    std::vector<Node> pieces;
+    int relaxed = 0;
+    for (ChartPiece& p : line.pieces) {
+      Node m;
+      m.region.faces = std::move(p.faces);
+      m.region.radius2 = radius2_of(f_, m.region.faces);
+      m.region.id = s_.next_id++;
+      const QualityReport q = measure_quality(p.disc.disc, p.uv);
+      m.drawing.certified = true;
+      m.drawing.l2 = q.l2_stretch, m.drawing.linf = q.linf_stretch;
+      // A piece above the target is optimized on from its restricted drawing.
+      if (m.drawing.l2 > o_.max_stretch) {
+        ChartDrawing again = redraw_chart(p.disc.disc, p.uv);
+        if (again.certified && again.l2 < m.drawing.l2) m.drawing = std::move(again), ++relaxed;
+        if (m.drawing.l2 > o_.max_stretch) return false;
+      }
+      if (m.drawing.uv.empty()) m.drawing.uv = std::move(p.uv);
+      m.disc = std::move(p.disc);
+      m.excess = excess_of(f_, m.region.faces, m.drawing.l2);
+      pieces.push_back(std::move(m));
+    }
+    ++s_.splits, ++s_.line_splits;
+    s_.relaxed_pieces += relaxed;
+    s_.charts.erase(s_.charts.begin() + static_cast<std::ptrdiff_t>(c));
+    for (Node& m : pieces) s_.charts.push_back(std::move(m));
+    return true;
+  }
   double estimated_coverage() const {
-    std::vector<PackInput> in;
-    for (const Node& n : s_.charts) in.push_back(PackInput{n.drawing.uv, n.disc->disc.triangles(), area_of(f_, n.region.faces)});
+    const std::vector<PackInput> in = pack_inputs(f_, s_.charts);
     const int size = std::max(8, o_.texture_size / 4);
     return pack_charts(in, static_cast<int>(std::ceil(o_.gutter / 4)), size).coverage;
   }
   void compact() {
-    double best_coverage = estimated_coverage();
+    double best_coverage = estimated_coverage(), current = best_coverage;
     if (best_coverage >= kCoverage) return;
+    std::vector<Node> initial = s_.charts;
     Segmentation best = s_;
     int best_splits = 0;
     // A state is taken only while no chart stretches beyond the target (or
@@ -469,18 +515,35 @@ class Segmenter {
     };
     const double allowed = std::max(o_.max_stretch, worst());
     for (int k = 1, misses = 0; k <= kCompactSplits && misses < kLookahead; ++k) {
-      std::vector<std::size_t> chosen;
-      double largest = 0;
+      // The charts by their least rectangle at one texel density, largest first.
+      std::vector<std::pair<double, std::size_t>> by_rectangle;
       for (std::size_t c = 0; c < s_.charts.size(); ++c) {
         const Node& n = s_.charts[c];
         if (n.region.faces.size() < 2) continue;
         const double fill = rectangle_fill(PackInput{n.drawing.uv, n.disc->disc.triangles(), 0});
-        const double rectangle = area_of(f_, n.region.faces) / std::max(fill, 1e-12);
-        if (rectangle > largest) largest = rectangle, chosen.assign(1, c);
+        by_rectangle.push_back({area_of(f_, n.region.faces) / std::max(fill, 1e-12), c});
       }
-      if (!split_chosen(std::move(chosen))) break;
+      if (by_rectangle.empty()) break;
+      std::sort(by_rectangle.begin(), by_rectangle.end(), std::greater<>());
+      // Of the kLineCandidates largest, the line split whose packing is
+      // estimated best, where that gains kCoverageGain; else the largest
+      // bisected.
+      std::optional<Segmentation> lined;
+      double lined_coverage = current + kCoverageGain;
+      const Segmentation before = s_;
+      for (std::size_t i = 0; i < std::min(by_rectangle.size(), kLineCandidates); ++i) {
+        const Node& n = s_.charts[by_rectangle[i].second];
+        std::optional<LineSplit> l = line_split(f_, n.region.faces, *n.disc, n.drawing.uv);
+        if (!l || !take_line_split(by_rectangle[i].second, std::move(*l))) continue;
+        const double e = estimated_coverage();
+        if (e >= lined_coverage) lined_coverage = e, lined = std::move(s_);
+        s_ = before;
+      }
+      if (lined) s_ = std::move(*lined);
+      else if (!split_chosen({by_rectangle[0].second})) break;
       split_over(o_.max_stretch);  // its halves, where above the target
       const double now = estimated_coverage();
+      current = now;
       if (now > best_coverage + kCoverageGain && worst() <= allowed) {
         best_coverage = now, best = s_, best_splits = k, misses = 0;
         if (now >= kCoverage) break;
@@ -492,6 +555,7 @@ class Segmenter {
     s_ = std::move(best);
     s_.splits = splits;
     s_.compact_splits = best_splits;
+    if (best_splits > 0) s_.uncompacted = std::move(initial);
   }
 
   // The charts' area-weighted mean of L2^2: the atlas's L2^2.
@@ -568,8 +632,10 @@ void round_to_float32_values(std::vector<std::array<double, 2>>& uv) {
 // triangle per mesh face), charts packed, and the exact verdicts on it:
 // the packing is redone with a gutter one cell wider (at most twice) when
 // the check finds the doubles' rounding closed it.
+// `packed`: the packing at the asked gutter, when already made.
 void pack_and_judge(const ConnectedMesh& mesh, const Faces& f, const Segmentation& seg, const AtlasOptions& o,
-                    Atlas& a, std::vector<PackInput>& input, std::vector<int>& rotation) {
+                    Atlas& a, std::vector<PackInput>& input, std::vector<int>& rotation,
+                    std::optional<PackResult> packed_first) {
   a.map.source = mesh.source();
   a.map.positions = f.points;
   a.chart_of_face.assign(f.tri.size(), kNone);
@@ -583,7 +649,8 @@ void pack_and_judge(const ConnectedMesh& mesh, const Faces& f, const Segmentatio
   const int gutter_cells = static_cast<int>(std::ceil(o.gutter));
   for (int extra = 0; extra < 3; ++extra) {
     const auto tp = std::chrono::steady_clock::now();
-    const PackResult packed = pack_charts(input, gutter_cells + extra, o.texture_size);
+    const PackResult packed = extra == 0 && packed_first ? std::move(*packed_first)
+                                                         : pack_charts(input, gutter_cells + extra, o.texture_size);
     a.pack_ms += ms_since(tp);
     a.pack_attempts += packed.attempts;
     a.coverage = packed.coverage;
@@ -671,14 +738,34 @@ Atlas make_atlas(const ConnectedMesh& mesh, const AtlasOptions& o, const Progres
   std::vector<std::uint32_t> input_vertex(f.points.size());
   for (auto v : mesh.mesh().vertices()) input_vertex[v.idx()] = mesh.surface().input_vertex()[v.idx()];
   Segmentation seg = Segmenter(f, input_vertex, o, progress).run();
+  // With and without the packing splits, the better packing at full
+  // resolution (it is then the first packing tried below).
+  std::optional<PackResult> packed;
+  if (!seg.uncompacted.empty()) {
+    const int cells = static_cast<int>(std::ceil(o.gutter));
+    const auto tp = std::chrono::steady_clock::now();
+    PackResult with = pack_charts(pack_inputs(f, seg.charts), cells, o.texture_size);
+    PackResult without = pack_charts(pack_inputs(f, seg.uncompacted), cells, o.texture_size);
+    a.pack_attempts += with.attempts + without.attempts;
+    if (without.coverage > with.coverage) {
+      seg.charts = std::move(seg.uncompacted);
+      seg.compact_splits = seg.line_splits = seg.relaxed_pieces = 0;
+      packed = std::move(without);
+    } else {
+      packed = std::move(with);
+    }
+    packed->attempts = 0;  // counted above
+    a.pack_ms += ms_since(tp);
+  }
   a.splits = seg.splits, a.disc_splits = seg.disc_splits, a.merges = seg.merges, a.merges_tried = seg.merges_tried;
+  a.packing_splits = seg.compact_splits, a.line_splits = seg.line_splits;
   a.merge_ms = seg.merge_ms;
   a.draw_ms = ms_since(t0) - a.merge_ms;  // bisections and the charts' drawings, interleaved
   t0 = std::chrono::steady_clock::now();
 
   std::vector<PackInput> input(seg.charts.size());
   std::vector<int> rotation(seg.charts.size(), 0);
-  pack_and_judge(mesh, f, seg, o, a, input, rotation);
+  pack_and_judge(mesh, f, seg, o, a, input, rotation, std::move(packed));
   const auto tc = std::chrono::steady_clock::now();
   UvMap m32 = a.map;
   round_to_float32_values(m32.uv);

@@ -12,6 +12,7 @@
 #include "cutfold/cut/find_cut.hpp"
 #include "cutfold/cut/open_along_cut.hpp"
 #include "cutfold/draw/draw_disc.hpp"
+#include "cutfold/draw/optimize.hpp"
 #include "cutfold/error.hpp"
 #include "cutfold/quality/quality.hpp"
 
@@ -217,5 +218,45 @@ double area_of(const Faces& f, const std::vector<std::uint32_t>& faces) {
   return a;
 }
 
+
+}  // namespace cutfold::detail
+
+namespace cutfold::detail {
+
+ChartDrawing redraw_chart(const Disc& disc, std::vector<std::array<double, 2>> start) {
+  ChartDrawing c;
+  const BoundaryPlacement circle = place_boundary(disc, BoundaryShape::Circle);
+  // The start at the placement's area (the rest shapes' scale): a uniform
+  // scale, judged again below like every iterate.
+  auto polygon_area = [](const std::vector<std::array<double, 2>>& p) {
+    double a = 0;
+    for (std::size_t i = 0; i < p.size(); ++i) {
+      const auto &u = p[i], &w = p[(i + 1) % p.size()];
+      a += u[0] * w[1] - u[1] * w[0];
+    }
+    return a / 2;
+  };
+  std::vector<std::array<double, 2>> loop;
+  for (std::uint32_t v : disc.boundary()) loop.push_back(start[v]);
+  const double now = polygon_area(loop), want = polygon_area(circle.uv);
+  if (!(now > 0) || !(want > 0)) return c;
+  const double k = std::sqrt(want / now);
+  for (auto& p : start) p = {p[0] * k, p[1] * k};
+  const AcceptDrawing accept = [&disc](const Drawing& d) { return certify_drawing(disc, d, nullptr).bijective; };
+  Drawing d;
+  d.uv = std::move(start);
+  d.method = "restricted";
+  if (!accept(d)) return c;
+  OptimizeOptions o;
+  o.free_boundary = true;
+  o.threads = 1;
+  const OptimizeResult r = optimize_drawing(disc, circle, d, o, accept);
+  c.certified = true;
+  c.uv = r.drawing.uv;
+  c.iterations = r.iterations;
+  const QualityReport q = measure_quality(disc, c.uv);
+  c.l2 = q.l2_stretch, c.linf = q.linf_stretch;
+  return c;
+}
 
 }  // namespace cutfold::detail

@@ -82,6 +82,10 @@ struct ChartDrawing {
 
 ChartDrawing draw_chart(const Disc& disc);
 
+// The same optimizer from a drawing of the disc it is given (scaled to the
+// circle's area first): certified false when that start does not certify.
+ChartDrawing redraw_chart(const Disc& disc, std::vector<std::array<double, 2>> start);
+
 double area_of(const Faces& f, const std::vector<std::uint32_t>& faces);
 
 }  // namespace cutfold::detail

@@ -318,6 +318,11 @@ double rectangle_fill(const PackInput& chart) {
   return rect > 0 && a > 0 ? a / rect : 1;
 }
 
+double least_rectangle_angle(const std::vector<std::array<double, 2>>& uv) {
+  const Affine2 r = least_rectangle_turn(uv);
+  return std::atan2(-r[2], r[0]);  // the turn is by minus this angle
+}
+
 PackResult pack_charts(const std::vector<PackInput>& charts, int gutter_cells, int texture_size) {
   if (gutter_cells < 0 || texture_size < 8) throw std::invalid_argument("pack_charts: a negative gutter or a texture below 8 pixels");
   PackResult r;
@@ -358,6 +363,7 @@ PackResult pack_charts(const std::vector<PackInput>& charts, int gutter_cells, i
   }
   r.charts = std::move(best.charts);
   r.coverage = total * lo * lo / (static_cast<double>(texture_size) * texture_size);
+  r.scale = lo;
   return r;
 }
 

@@ -681,12 +681,15 @@ nlohmann::json atlas_json(const Atlas& a, const AtlasOptions& ao) {
                            "2004), stretch-driven as in Iso-charts (Zhou, Snyder, Guo and Shum 2004)"},
           {"chart_drawing", "Tutte onto a circle, then the optimizer with a free boundary, every iterate certified "
                             "(faces positive, boundary simple)"},
-          {"packing", "Tetris packing (Levy, Petitjean, Ray and Maillot 2002), footprints conservative, dilated by "
-                      "the gutter; the largest scale that fits"},
+          {"packing", "bottom-left fill (Chazelle 1983) on a texel raster, each chart at one texel density turned "
+                      "to its least bounding rectangle and its quarter turns tried, footprints conservative and "
+                      "dilated by the gutter; the largest scale that fits"},
           {"splits", a.splits},
           {"splits_to_make_discs", a.disc_splits},
           {"merges", a.merges},
           {"merges_tried", a.merges_tried},
+          {"packing_splits", a.packing_splits},
+          {"packing_splits_along_a_line", a.line_splits},
           {"worst_chart_l2_stretch", json_number(worst)},
           {"seam_length_over_sqrt_area", a.seam_length / root},
           {"coverage", a.coverage},

@@ -235,6 +235,24 @@ PolygonSoup flat_grid_soup(int n) {
   return s;
 }
 
+// A flat strip of w x h squares, each split in two.
+PolygonSoup strip_soup(int w, int h) {
+  PolygonSoup s;
+  s.source = "strip";
+  for (int i = 0; i <= w; ++i)
+    for (int j = 0; j <= h; ++j) s.points.push_back({double(i), double(j), 0});
+  auto at = [&](int i, int j) { return static_cast<std::uint32_t>(i * (h + 1) + j); };
+  for (int i = 0; i < w; ++i)
+    for (int j = 0; j < h; ++j)
+      for (const auto& t : {std::array<std::uint32_t, 3>{at(i, j), at(i + 1, j), at(i + 1, j + 1)},
+                            std::array<std::uint32_t, 3>{at(i, j), at(i + 1, j + 1), at(i, j + 1)}}) {
+        s.indices.insert(s.indices.end(), t.begin(), t.end());
+        s.offsets.push_back(static_cast<std::uint32_t>(s.indices.size()));
+        s.polygon_line.push_back(-1);
+      }
+  return s;
+}
+
 // Whether two closed triangles' interiors meet (their intersection has area).
 bool interiors_meet(const RK::Triangle_2& a, const RK::Triangle_2& b) {
   const auto x = CGAL::intersection(a, b);
@@ -316,6 +334,40 @@ TEST(Atlas, GeneratedShapesGetTheirKnownChartCount) {
     EXPECT_GE(a.charts.size(), 2u);
     for (const auto& c : a.charts) EXPECT_LE(c.l2_stretch, 1.1);
   }
+}
+
+// A chart that packs badly is cut along straight lines of its own drawing:
+// a flat strip four times as long as wide, one isometric chart that fills a
+// quarter of the square at most, is cut across into pieces that are
+// isometric too (its drawing restricted) and pack into far more of it, and
+// the atlas passes the independent check.
+TEST(Atlas, AStripIsCutAcrossIntoPiecesThatPackBetter) {
+  const PolygonSoup soup = strip_soup(32, 8);
+  const ConnectedMesh strip = ConnectedMesh::from(build_surface(soup));
+  const fs::path out = temp_dir("strip");
+  TextureOptions o;
+  o.picture_size = 64;
+  AtlasOptions ao;
+  const AtlasTextureResult run = texture_atlas(strip, "strip", out.string(), ao, o);
+  const Atlas& a = run.atlas;
+  ASSERT_TRUE(a.certified);
+  EXPECT_GE(a.charts.size(), 2u);
+  EXPECT_GE(a.line_splits, 1);
+  EXPECT_GE(a.packing_splits, a.line_splits);
+  for (const auto& c : a.charts) EXPECT_LT(c.l2_stretch, 1.0001);
+  // The strip as one chart, its own flat drawing, packed alone.
+  PackInput whole;
+  for (const auto& p : soup.points) whole.uv.push_back({p[0], p[1]});
+  for (std::size_t f = 0; 3 * f < soup.indices.size(); ++f)
+    whole.triangles.push_back({soup.indices[3 * f], soup.indices[3 * f + 1], soup.indices[3 * f + 2]});
+  whole.surface_area = 32 * 8;
+  const double alone = pack_charts({whole}, 2, ao.texture_size).coverage;
+  EXPECT_LT(alone, 0.25);
+  EXPECT_GT(a.coverage, 2 * alone);
+  const AtlasCheck c = check_atlas(checker::read_obj_map(run.obj_path), ao.gutter, ao.texture_size);
+  EXPECT_TRUE(c.ok) << c.why;
+  EXPECT_EQ(c.charts, a.charts.size());
+  fs::remove_all(out);
 }
 
 // --charts N: no more than N charts where discs allow it, each split

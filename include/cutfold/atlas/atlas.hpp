@@ -77,6 +77,10 @@ struct Atlas {
   int splits = 0;               // charts split (for stretch or to make discs)
   int disc_splits = 0;          // of them, splits of a region that was not a disc
   int merges = 0, merges_tried = 0;
+  // auto: splits kept for the packing (the estimated coverage rose), and of
+  // them those along a straight line of the chart's drawing (its pieces
+  // keep that drawing).
+  int packing_splits = 0, line_splits = 0;
   int opened_charts = 0;        // charts that are not discs on the surface, opened along a cut inside them (slits)  // auto: adjacent charts joined again (union a disc within the target), of the unions drawn
   int pack_attempts = 0;        // packings tried in the scale search
   // draw_ms: the bisections and the drawings of their charts; merge_ms:
@@ -93,11 +97,17 @@ struct Atlas {
 // flat regions), the split chosen stretch-driven as in Iso-charts (Zhou,
 // Snyder, Guo and Shum 2004). Each chart is drawn by draw_disc (a Tutte
 // drawing onto a circle, then optimize_drawing with free_boundary), every
-// iterate certified bijective with a simple boundary. The charts are then
+// iterate certified bijective with a simple boundary. With auto, the chart
+// that bounds the packing (largest least rectangle) is then split while a
+// packing at a quarter of the resolution gains: along a straight line of
+// its own drawing where that packs best (the pieces keep the drawing,
+// restricted), else bisected; the full-resolution packing then chooses
+// between the charts with and without these splits. The charts are then
 // scaled to one texel density, turned to their least bounding rectangle
-// and packed into [0, 1]^2 by Tetris packing (Levy, Petitjean, Ray and
-// Maillot 2002: each chart dropped on the horizon where it wastes least),
-// footprints conservative and dilated by the gutter, the scale the largest
+// and packed into [0, 1]^2 by bottom-left fill on a texel raster (Chazelle
+// 1983: each chart, largest first, at the lowest then leftmost place it
+// fits, of its four quarter turns), footprints conservative and dilated by
+// the gutter, the scale the largest
 // that fits (bisection). The returned map is judged by certify_uv_map and
 // check_gutter on its doubles and on their float32 rounding.
 // Throws std::invalid_argument for a negative chart count, a max_stretch
@@ -127,6 +137,7 @@ struct PackInput {
 struct PackResult {
   std::vector<PackedChart> charts;
   double coverage = 0;   // the charts' uv area over the square's
+  double scale = 0;      // texels per surface unit the charts were packed at
   int attempts = 0;
 };
 PackResult pack_charts(const std::vector<PackInput>& charts, int gutter_cells, int texture_size);
@@ -135,5 +146,8 @@ PackResult pack_charts(const std::vector<PackInput>& charts, int gutter_cells, i
 // chart's uv area fills: 1 for a rectangle, about 0.4 for a star. Cost:
 // O(n log n + h^2) for n uv points, h on the hull.
 double rectangle_fill(const PackInput& chart);
+
+// The direction of one side of that rectangle, in radians from the u axis.
+double least_rectangle_angle(const std::vector<std::array<double, 2>>& uv);
 
 }  // namespace cutfold
