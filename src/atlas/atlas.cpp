@@ -450,15 +450,21 @@ class Segmenter {
   }
 
   // For the packing (auto): while the charts cover less than kCoverage of
-  // the square (estimated by packing on a raster a quarter as fine), the
-  // chart whose least bounding rectangle is the largest at one texel
-  // density (it bounds the scale every chart packs at: a star of limbs, or
-  // one of two long halves side by side) is split, and its halves where
-  // above the target. The charts as they were at the best estimate are
-  // kept: the search ends after kLookahead splits in a row that did not
-  // raise it by kCoverageGain (two long halves need a split each before
-  // either helps), or after kCompactSplits splits.
-  static constexpr double kCoverage = 0.7, kCoverageGain = 0.02;
+  // the square (estimated by packing on a raster a quarter as fine), one
+  // of the charts whose least bounding rectangles are the largest at one
+  // texel density (they bound the scale every chart packs at: a star of
+  // limbs, or one of two long halves side by side) is split, along a line
+  // of its drawing or bisected, and its pieces where above the target. The
+  // charts as they were at the best estimate are kept: the search ends
+  // after kLookahead splits in a row that did not raise it by
+  // kCoverageGain (two long halves need a split each before either helps),
+  // or after kCompactSplits splits. A state is taken only while its seams
+  // stay within kSeamCap sqrt(area), or kSeamGrowth times the seams before
+  // where those were longer: bisected halves whose drawings stretch are
+  // split again and again, and took man.off from 34 charts to 102 (seams
+  // 11.1 to 24.4 sqrt(area)) for 67% coverage; within the cap, 47 charts,
+  // seams 16.6, 59%.
+  static constexpr double kCoverage = 0.7, kCoverageGain = 0.02, kSeamCap = 10, kSeamGrowth = 1.5;
   static constexpr int kCompactSplits = 8, kLookahead = 2;
   static constexpr std::size_t kLineCandidates = 3;
 
@@ -514,6 +520,23 @@ class Segmenter {
       return w;
     };
     const double allowed = std::max(o_.max_stretch, worst());
+    // The seams: each edge between two charts once, and each chart's slits.
+    auto seams = [&] {
+      std::vector<std::uint32_t> chart_of(f_.tri.size());
+      double length = 0;
+      for (std::size_t c = 0; c < s_.charts.size(); ++c) {
+        for (std::uint32_t t : s_.charts[c].region.faces) chart_of[t] = static_cast<std::uint32_t>(c);
+        length += s_.charts[c].disc->slit_length;
+      }
+      for (std::size_t t = 0; t < f_.tri.size(); ++t)
+        for (int k = 0; k < 3; ++k) {
+          const std::uint32_t nb = f_.across[t][k];
+          if (nb != kNone && nb > t && chart_of[nb] != chart_of[t])
+            length += norm(sub(f_.points[f_.tri[t][(k + 1) % 3]], f_.points[f_.tri[t][k]]));
+        }
+      return length / std::sqrt(std::max(f_.total_area, 1e-300));
+    };
+    const double seam_allowed = std::max(kSeamCap, kSeamGrowth * seams());
     for (int k = 1, misses = 0; k <= kCompactSplits && misses < kLookahead; ++k) {
       // The charts by their least rectangle at one texel density, largest first.
       std::vector<std::pair<double, std::size_t>> by_rectangle;
@@ -544,7 +567,7 @@ class Segmenter {
       split_over(o_.max_stretch);  // its halves, where above the target
       const double now = estimated_coverage();
       current = now;
-      if (now > best_coverage + kCoverageGain && worst() <= allowed) {
+      if (now > best_coverage + kCoverageGain && worst() <= allowed && seams() <= seam_allowed) {
         best_coverage = now, best = s_, best_splits = k, misses = 0;
         if (now >= kCoverage) break;
       } else {

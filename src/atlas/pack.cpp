@@ -4,9 +4,12 @@
 // Glossary:
 //   cell        one texel of the texture_size^2 raster of [0, 1]^2.
 //   footprint   the cells a chart's triangles touch (conservative: every
-//               point of a triangle lies in one of them), and the same
-//               dilated by g = gutter_cells cells every way.
-//   taken       the cells of the charts placed so far (undilated).
+//               point of a triangle lies in one of them): those its
+//               boundary edges touch and those whose centres are inside,
+//               as spans per row; and the same dilated by g = gutter_cells
+//               cells every way.
+//   taken       the cells of the charts placed so far (undilated), as
+//               spans per row.
 // A chart goes where its dilated footprint meets no taken cell, so any two
 // charts' cells are g + 1 apart in rows or in columns and their points at
 // least g cells apart: the gutter (docs/atlas.md).
@@ -134,7 +137,12 @@ void merge_spans(Spans& s, int width) {
   s.resize(k);
 }
 
-Footprint footprint(const PackInput& c, const Affine2& linear, int g) {
+// The chart's region, a disc (or discs) whose boundary edges do not cross,
+// is what its boundary encloses: the cells it touches are those its
+// boundary edges touch and those wholly inside, whose centres are inside
+// (even-odd along each row's centre line). outline: the boundary edges.
+Footprint footprint(const PackInput& c, const std::vector<std::array<std::uint32_t, 2>>& outline, const Affine2& linear,
+                    int g) {
   Footprint f;
   f.linear = linear;
   std::vector<std::array<double, 2>> q(c.uv.size());
@@ -152,18 +160,30 @@ Footprint footprint(const PackInput& c, const Affine2& linear, int g) {
   }
   f.width = static_cast<int>(std::floor(hi[0] + kSlack)) + 1 + g;
   f.height = static_cast<int>(std::floor(hi[1] + kSlack)) + 1 + g;
-  // Each triangle's cells, row by row, as one span per row it meets.
+  // Each boundary edge's cells, row by row (a degenerate triangle for
+  // strip_range), then the cells whose centres are inside.
   f.own.assign(f.height, {});
-  for (const auto& t : c.triangles) {
-    const std::array<const std::array<double, 2>*, 3> v = {&q[t[0]], &q[t[1]], &q[t[2]]};
-    double ymin = INFINITY, ymax = -INFINITY;
-    for (auto* p : v) ymin = std::min(ymin, (*p)[1]), ymax = std::max(ymax, (*p)[1]);
+  std::vector<std::vector<double>> crossings(f.height);
+  for (const auto& e : outline) {
+    const std::array<double, 2>&a = q[e[0]], &b = q[e[1]];
+    const std::array<const std::array<double, 2>*, 3> v = {&a, &b, &b};
+    const double ymin = std::min(a[1], b[1]), ymax = std::max(a[1], b[1]);
     const int r0 = std::max(0, static_cast<int>(std::floor(ymin - kSlack)));
     const int r1 = std::min(f.height - 1, static_cast<int>(std::floor(ymax + kSlack)));
     for (int row = r0; row <= r1; ++row) {
       double xlo = 0, xhi = 0;
-      if (!strip_range(v, row - kSlack, row + 1 + kSlack, xlo, xhi)) continue;
-      f.own[row].push_back({static_cast<int>(std::floor(xlo - kSlack)), static_cast<int>(std::floor(xhi + kSlack))});
+      if (strip_range(v, row - kSlack, row + 1 + kSlack, xlo, xhi))
+        f.own[row].push_back({static_cast<int>(std::floor(xlo - kSlack)), static_cast<int>(std::floor(xhi + kSlack))});
+      const double yc = row + 0.5;
+      if ((a[1] <= yc) != (b[1] <= yc)) crossings[row].push_back(a[0] + (yc - a[1]) * (b[0] - a[0]) / (b[1] - a[1]));
+    }
+  }
+  for (int row = 0; row < f.height; ++row) {
+    std::vector<double>& x = crossings[row];
+    std::sort(x.begin(), x.end());
+    for (std::size_t k = 0; k + 1 < x.size(); k += 2) {
+      const int c0 = static_cast<int>(std::ceil(x[k] - 0.5)), c1 = static_cast<int>(std::floor(x[k + 1] - 0.5));
+      if (c0 <= c1) f.own[row].push_back({c0, c1});
     }
   }
   for (Spans& s : f.own) merge_spans(s, f.width);
@@ -189,34 +209,33 @@ Footprint footprint(const PackInput& c, const Affine2& linear, int g) {
   return f;
 }
 
-// The texels taken, and per row, for each column, how many free cells
-// start there (0 where taken) and the next free column at or after it,
-// and the row's longest free run.
+// The texels taken, per row as sorted spans apart from each other, and
+// each row's longest free run. Nothing is stored per cell: a raster costs
+// what the charts placed on it cost, whatever its size.
 struct Raster {
   int size = 0;
-  std::vector<char> taken;
-  std::vector<int> free_run, next_free, longest;
-  explicit Raster(int n)
-      : size(n), taken(static_cast<std::size_t>(n) * n, 0), free_run(static_cast<std::size_t>(n) * n),
-        next_free(static_cast<std::size_t>(n) * n), longest(n, n) {
-    for (int y = 0; y < n; ++y)
-      for (int x = 0; x < n; ++x) at(free_run, y, x) = n - x, at(next_free, y, x) = x;
+  std::vector<Spans> taken;
+  std::vector<int> longest;
+  explicit Raster(int n) : size(n), taken(n), longest(n, n) {}
+  // How many free cells start at column x of row y (0 where taken), and
+  // the first free column at or after x (size if none).
+  void free_at(int y, int x, int& run, int& next) const {
+    const Spans& t = taken[y];
+    const auto it = std::lower_bound(t.begin(), t.end(), x, [](const std::array<int, 2>& s, int v) { return s[1] < v; });
+    if (it != t.end() && (*it)[0] <= x) {
+      run = 0, next = (*it)[1] + 1;
+      return;
+    }
+    run = (it == t.end() ? size : (*it)[0]) - x, next = x;
   }
-  int& at(std::vector<int>& a, int y, int x) { return a[static_cast<std::size_t>(y) * size + x]; }
-  int at(const std::vector<int>& a, int y, int x) const { return a[static_cast<std::size_t>(y) * size + x]; }
   // Takes the cells [x0, x1] of row y.
   void take(int y, int x0, int x1) {
-    char* row = &taken[static_cast<std::size_t>(y) * size];
-    std::fill(row + x0, row + x1 + 1, 1);
-    int run = 0, next = size, best = 0;
-    for (int x = size - 1; x >= 0; --x) {
-      run = row[x] ? 0 : run + 1;
-      if (!row[x]) next = x;
-      at(free_run, y, x) = run;
-      at(next_free, y, x) = next;
-      best = std::max(best, run);
-    }
-    longest[y] = best;
+    Spans& t = taken[y];
+    t.push_back({x0, x1});
+    merge_spans(t, size);
+    int best = 0, free_from = 0;
+    for (const auto& e : t) best = std::max(best, e[0] - free_from), free_from = e[1] + 1;
+    longest[y] = std::max(best, size - free_from);
   }
 };
 
@@ -228,8 +247,6 @@ struct Raster {
 // on past what blocked it. Returns the mask's index, or -1.
 int bottom_left(const std::vector<Footprint>& masks, const Raster& r, int& x_out, int& y_out) {
   const int n = r.size;
-  int max_height = 0;
-  for (const Footprint& f : masks) max_height = std::max(max_height, f.width <= n ? f.height : n + 1);
   for (int y0 = 0; y0 < n; ++y0) {
     int chosen = -1, chosen_x = 0;
     for (std::size_t j = 0; j < masks.size(); ++j) {
@@ -247,9 +264,10 @@ int bottom_left(const std::vector<Footprint>& masks, const Raster& r, int& x_out
         for (int row = 0; row < f.height && !jump; ++row)
           for (const auto& s : f.spans[row]) {
             const int x = x0 + s[0], need = s[1] - s[0] + 1;
-            const int run = r.at(r.free_run, y0 + row, x);
+            int run = 0, next = 0;
+            r.free_at(y0 + row, x, run, next);
             if (run >= need) continue;
-            jump = run > 0 ? run + 1 : std::max(1, r.at(r.next_free, y0 + row, x) - x);
+            jump = run > 0 ? run + 1 : std::max(1, next - x);
             break;
           }
         if (!jump) {
@@ -274,7 +292,8 @@ struct Attempt {
 
 // Every chart, largest first, at `scale` texels per surface unit, in the
 // turn of the four that lands lowest (then leftmost).
-Attempt pack_at(const std::vector<PackInput>& charts, const std::vector<Affine2>& to_surface,
+Attempt pack_at(const std::vector<PackInput>& charts, const std::vector<std::vector<std::array<std::uint32_t, 2>>>& outlines,
+                const std::vector<Affine2>& to_surface,
                 const std::vector<std::size_t>& order, double scale, int g, int size) {
   Attempt a;
   a.charts.resize(charts.size());
@@ -284,7 +303,7 @@ Attempt pack_at(const std::vector<PackInput>& charts, const std::vector<Affine2>
     for (int j = 0; j < 4; ++j) {
       Affine2 m = compose(quarter_turns(j), to_surface[i]);
       for (double& e : m) e *= scale;
-      masks.push_back(footprint(charts[i], m, g));
+      masks.push_back(footprint(charts[i], outlines[i], m, g));
     }
     int bx = 0, by = 0;
     const int turn = bottom_left(masks, raster, bx, by);
@@ -339,6 +358,23 @@ PackResult pack_charts(const std::vector<PackInput>& charts, int gutter_cells, i
     to_surface[i] = m;
     total += a > 0 && charts[i].surface_area > 0 ? charts[i].surface_area : std::max(a, 0.0);
   }
+  // Each chart's boundary: its edges that one triangle has.
+  std::vector<std::vector<std::array<std::uint32_t, 2>>> outlines(charts.size());
+  for (std::size_t i = 0; i < charts.size(); ++i) {
+    std::vector<std::array<std::uint32_t, 3>> e;  // lower end, upper end, direction
+    for (const auto& t : charts[i].triangles)
+      for (int k = 0; k < 3; ++k) {
+        const std::uint32_t a = t[k], b = t[(k + 1) % 3];
+        e.push_back({std::min(a, b), std::max(a, b), a < b ? 1u : 0u});
+      }
+    std::sort(e.begin(), e.end());
+    for (std::size_t k = 0; k < e.size();) {
+      std::size_t j = k;
+      while (j < e.size() && e[j][0] == e[k][0] && e[j][1] == e[k][1]) ++j;
+      if (j - k == 1) outlines[i].push_back({e[k][0], e[k][1]});
+      k = j;
+    }
+  }
   std::vector<std::size_t> order(charts.size());
   std::iota(order.begin(), order.end(), 0);
   std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
@@ -350,14 +386,14 @@ PackResult pack_charts(const std::vector<PackInput>& charts, int gutter_cells, i
   Attempt best;
   for (int k = 0; k < 200; ++k, hi = lo, lo *= 0.9) {
     ++r.attempts;
-    best = pack_at(charts, to_surface, order, lo, gutter_cells, texture_size);
+    best = pack_at(charts, outlines, to_surface, order, lo, gutter_cells, texture_size);
     if (best.fits) break;
   }
   if (!best.fits) throw std::invalid_argument("pack_charts: the charts do not fit at any scale tried");
   for (int k = 0; k < 5; ++k) {
     const double mid = (lo + hi) / 2;
     ++r.attempts;
-    Attempt a = pack_at(charts, to_surface, order, mid, gutter_cells, texture_size);
+    Attempt a = pack_at(charts, outlines, to_surface, order, mid, gutter_cells, texture_size);
     if (a.fits) lo = mid, best = std::move(a);
     else hi = mid;
   }
