@@ -43,6 +43,7 @@ namespace {
 using namespace detail;
 
 constexpr double kCompactness = 0.1;
+constexpr double kTinyShare = 1e-6;  // of the surface's area: a chart drawn round (round_chart)
 constexpr int kLloydIterations = 6;
 
 double ms_since(std::chrono::steady_clock::time_point t0) {
@@ -374,7 +375,9 @@ class Segmenter {
         pending_ = std::move(next);
       }
       std::vector<Node*> to_draw;
-      for (Node& n : fresh) to_draw.push_back(&n);
+      for (Node& n : fresh)
+        if (tiny(n)) n.drawing = round_chart(n.disc->disc);
+        else to_draw.push_back(&n);
       if (progress_) progress_("atlas: drawing " + std::to_string(fresh.size()) + " charts (" +
                                std::to_string(s_.charts.size() + fresh.size()) + " in all)");
       draw_all(to_draw, o_.threads);
@@ -388,6 +391,12 @@ class Segmenter {
       }
     }
   }
+
+  // A chart of next to no surface area (kTinyShare): drawn round and not
+  // split for stretch, which its slivers would drive down to single faces
+  // (a CSG solid's needle faces stretch without bound however drawn, and
+  // weigh nothing in the atlas's L2).
+  bool tiny(const Node& n) const { return area_of(f_, n.region.faces) < kTinyShare * f_.total_area; }
 
   // Splits the charts named (indices into the charts) and settles the
   // halves; false when none is named.
@@ -423,7 +432,7 @@ class Segmenter {
     for (;;) {
       std::vector<std::size_t> chosen;
       for (std::size_t i : by_excess())
-        if (s_.charts[i].region.faces.size() > 1 && s_.charts[i].drawing.l2 > target &&
+        if (s_.charts[i].region.faces.size() > 1 && s_.charts[i].drawing.l2 > target && !tiny(s_.charts[i]) &&
             stretch_splits_ + static_cast<int>(chosen.size()) < o_.auto_chart_cap)
           chosen.push_back(i);
       stretch_splits_ += static_cast<int>(chosen.size());
@@ -761,6 +770,18 @@ Atlas make_atlas(const ConnectedMesh& mesh, const AtlasOptions& o, const Progres
   std::vector<std::uint32_t> input_vertex(f.points.size());
   for (auto v : mesh.mesh().vertices()) input_vertex[v.idx()] = mesh.surface().input_vertex()[v.idx()];
   Segmentation seg = Segmenter(f, input_vertex, o, progress).run();
+  // A chart of next to no surface area (a lone sliver face of a CSG solid)
+  // packs at a few texels whatever its share (pack_charts); drawn round,
+  // not along its slivers, so that those texels hold a triangle and not a
+  // needle hundreds of texels long.
+  for (Segmentation* g : {&seg}) {
+    for (std::vector<Node>* charts : {&g->charts, &g->uncompacted})
+      for (Node& n : *charts)
+        if (area_of(f, n.region.faces) < kTinyShare * f.total_area) {
+          ChartDrawing round = round_chart(n.disc->disc);
+          if (round.certified) n.drawing = std::move(round);
+        }
+  }
   // With and without the packing splits, the better packing at full
   // resolution (it is then the first packing tried below).
   std::optional<PackResult> packed;

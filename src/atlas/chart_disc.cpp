@@ -223,6 +223,34 @@ double area_of(const Faces& f, const std::vector<std::uint32_t>& faces) {
 
 namespace cutfold::detail {
 
+ChartDrawing round_chart(const Disc& disc) {
+  ChartDrawing c;
+  // The boundary at equal angles (by arc length a sliver's short edge would
+  // get next to none: a needle again), a regular polygon: strictly convex.
+  BoundaryPlacement circle;
+  circle.shape = BoundaryShape::Circle;
+  const std::size_t nb = disc.boundary().size();
+  const double pi = std::acos(-1.0);
+  for (std::size_t i = 0; i < nb; ++i) {
+    const double t = 2 * pi * static_cast<double>(i) / static_cast<double>(nb);
+    circle.uv.push_back({0.5 + 0.5 * std::cos(t), 0.5 + 0.5 * std::sin(t)});
+  }
+  DrawOptions o;
+  o.method = DrawingMethod::Tutte;
+  o.threads = 1;
+  const DrawingJudge judge = [&disc](const Drawing& d) {
+    const Certificate cert = certify_drawing(disc, d, nullptr);
+    return DrawVerdict{cert.bijective, cert.flipped, cert.zero_area};
+  };
+  DrawResult r = draw_disc(disc, circle, o, judge);
+  if (!r.verdict.bijective || !r.drawing.exact_uv.empty()) return c;
+  c.certified = true;
+  c.uv = std::move(r.drawing.uv);
+  const QualityReport q = measure_quality(disc, c.uv);
+  c.l2 = q.l2_stretch, c.linf = q.linf_stretch;
+  return c;
+}
+
 ChartDrawing redraw_chart(const Disc& disc, std::vector<std::array<double, 2>> start) {
   ChartDrawing c;
   const BoundaryPlacement circle = place_boundary(disc, BoundaryShape::Circle);

@@ -82,6 +82,11 @@ struct ChartDrawing {
 
 ChartDrawing draw_chart(const Disc& disc);
 
+// Tutte's drawing onto the circle alone (uniform weights, no optimizer): a
+// round drawing whatever the surface's shape, for a chart of (almost) no
+// surface area, whose optimized drawing follows its slivers.
+ChartDrawing round_chart(const Disc& disc);
+
 // The same optimizer from a drawing of the disc it is given (scaled to the
 // circle's area first): certified false when that start does not certify.
 ChartDrawing redraw_chart(const Disc& disc, std::vector<std::array<double, 2>> start);

@@ -100,6 +100,9 @@ struct Footprint {
   std::vector<int> rows_by_width;   // the rows, widest first
 };
 
+// The least area, in cells, a chart is packed at.
+constexpr double kLeastCells = 4;
+
 // Slack added on every side of each triangle before it is rasterized: the
 // final uv are computed by another sequence of roundings than these.
 constexpr double kSlack = 1e-6;
@@ -293,16 +296,22 @@ struct Attempt {
 // Every chart, largest first, at `scale` texels per surface unit, in the
 // turn of the four that lands lowest (then leftmost).
 Attempt pack_at(const std::vector<PackInput>& charts, const std::vector<std::vector<std::array<std::uint32_t, 2>>>& outlines,
-                const std::vector<Affine2>& to_surface,
+                const std::vector<Affine2>& to_surface, const std::vector<double>& areas, const std::vector<double>& extents,
                 const std::vector<std::size_t>& order, double scale, int g, int size) {
   Attempt a;
   a.charts.resize(charts.size());
   Raster raster(size);
   for (std::size_t i : order) {
     std::vector<Footprint> masks;
+    // A chart of (almost) no surface area, such as a lone sliver face, at
+    // kLeastCells cells at least: at its share it would round to nothing.
+    const double cells = areas[i] * scale * scale;
+    // (Never beyond a quarter of the raster: a needle stays thin.)
+    double k = cells < kLeastCells && cells > 0 ? scale * std::sqrt(kLeastCells / cells) : scale;
+    if (k > scale && extents[i] > 0) k = std::max(scale, std::min(k, size / (4 * extents[i])));
     for (int j = 0; j < 4; ++j) {
       Affine2 m = compose(quarter_turns(j), to_surface[i]);
-      for (double& e : m) e *= scale;
+      for (double& e : m) e *= k;
       masks.push_back(footprint(charts[i], outlines[i], m, g));
     }
     int bx = 0, by = 0;
@@ -349,6 +358,7 @@ PackResult pack_charts(const std::vector<PackInput>& charts, int gutter_cells, i
   // Each chart to surface units (its uv area made its surface area), then
   // turned to its least rectangle.
   std::vector<Affine2> to_surface(charts.size());
+  std::vector<double> areas(charts.size()), extents(charts.size());  // in surface units: area, longest side
   double total = 0;
   for (std::size_t i = 0; i < charts.size(); ++i) {
     const double a = uv_area(charts[i]);
@@ -356,7 +366,14 @@ PackResult pack_charts(const std::vector<PackInput>& charts, int gutter_cells, i
     Affine2 m = least_rectangle_turn(charts[i].uv);
     for (double& e : m) e *= s;
     to_surface[i] = m;
-    total += a > 0 && charts[i].surface_area > 0 ? charts[i].surface_area : std::max(a, 0.0);
+    areas[i] = a > 0 && charts[i].surface_area > 0 ? charts[i].surface_area : std::max(a, 0.0);
+    double lo_[2] = {INFINITY, INFINITY}, hi_[2] = {-INFINITY, -INFINITY};
+    for (const auto& p : charts[i].uv) {
+      const auto q = (apply)(m, p);  // not std::apply (ADL)
+      for (int d = 0; d < 2; ++d) lo_[d] = std::min(lo_[d], q[d]), hi_[d] = std::max(hi_[d], q[d]);
+    }
+    extents[i] = charts[i].uv.empty() ? 0 : std::max(hi_[0] - lo_[0], hi_[1] - lo_[1]);
+    total += areas[i];
   }
   // Each chart's boundary: its edges that one triangle has.
   std::vector<std::vector<std::array<std::uint32_t, 2>>> outlines(charts.size());
@@ -386,14 +403,14 @@ PackResult pack_charts(const std::vector<PackInput>& charts, int gutter_cells, i
   Attempt best;
   for (int k = 0; k < 200; ++k, hi = lo, lo *= 0.9) {
     ++r.attempts;
-    best = pack_at(charts, outlines, to_surface, order, lo, gutter_cells, texture_size);
+    best = pack_at(charts, outlines, to_surface, areas, extents, order, lo, gutter_cells, texture_size);
     if (best.fits) break;
   }
   if (!best.fits) throw std::invalid_argument("pack_charts: the charts do not fit at any scale tried");
   for (int k = 0; k < 5; ++k) {
     const double mid = (lo + hi) / 2;
     ++r.attempts;
-    Attempt a = pack_at(charts, outlines, to_surface, order, mid, gutter_cells, texture_size);
+    Attempt a = pack_at(charts, outlines, to_surface, areas, extents, order, mid, gutter_cells, texture_size);
     if (a.fits) lo = mid, best = std::move(a);
     else hi = mid;
   }

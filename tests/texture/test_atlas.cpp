@@ -306,6 +306,36 @@ TEST(Atlas, RealMeshesPassTheIndependentCheck) {
   }
 }
 
+// CSG solids with sliver faces (needles of next to no area): each sliver
+// that would stretch any drawing without bound is a chart of its own,
+// drawn round and packed at a few texels rather than at its share (which
+// rounds to nothing), and the atlas certifies and passes the independent
+// check; every chart above the target is such a sliver.
+TEST(Atlas, CsgSliversGetChartsOfAFewTexels) {
+  for (const char* name : {"swordlike.off", "gear.off"}) {
+    SCOPED_TRACE(name);
+    const ConnectedMesh mesh = load_connected_mesh(std::string(CUTFOLD_SOURCE_DIR) + "/tests/data/csg/" + name);
+    const fs::path out = temp_dir("csg");
+    TextureOptions o;
+    o.picture_size = 64;
+    AtlasOptions ao;
+    const AtlasTextureResult run = texture_atlas(mesh, "m", out.string(), ao, o);
+    ASSERT_TRUE(run.atlas.certified);
+    const AtlasCheck c = check_atlas(checker::read_obj_map(run.obj_path), ao.gutter, ao.texture_size);
+    EXPECT_TRUE(c.ok) << c.why;
+    std::size_t slivers = 0;
+    for (const auto& chart : run.atlas.charts)
+      if (chart.l2_stretch > ao.max_stretch) {
+        EXPECT_LT(chart.area_share, 1e-6);
+        EXPECT_GT(chart.uv_share, 1.0 / (ao.texture_size * ao.texture_size));
+        ++slivers;
+      }
+    EXPECT_GE(slivers, 1u);
+    EXPECT_LT(run.atlas.quality.l2_stretch, 1.2);
+    fs::remove_all(out);
+  }
+}
+
 // Shapes whose best atlas is known: a flat plate is one isometric chart; an
 // open tube is no disc on the surface, but opened along one straight slit
 // it develops onto a rectangle; a closed capsule takes at least two.

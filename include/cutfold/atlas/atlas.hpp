@@ -124,7 +124,9 @@ Atlas make_atlas(const ConnectedMesh& mesh, const AtlasOptions& options = {}, co
 // turns used. A chart's footprint is conservative, so charts packed at a
 // gutter of g texels are at least g / texture_size apart in exact
 // arithmetic up to the doubles' rounding of the map (which make_atlas's
-// exact check then judges).
+// exact check then judges). A chart whose share would be under 4 cells
+// (a sliver face of a CSG solid) is packed at 4 cells, its longest side at
+// most a quarter of the texture: at its share its uv would round to nothing.
 struct PackedChart {
   std::array<double, 6> affine{};
   int rotation = 0;
