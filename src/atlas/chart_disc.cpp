@@ -190,19 +190,18 @@ double slit_length(const Faces& f, const std::vector<std::uint32_t>& region,
   return length;
 }
 
-ChartDrawing draw_chart(const Disc& disc) {
+namespace {
+
+// draw_disc onto the placement, every drawing judged by certify_drawing
+// without a placement (faces positive, boundary simple): the chart's
+// drawing, certified only when that holds in doubles.
+ChartDrawing drawn_chart(const Disc& disc, const BoundaryPlacement& placement, const DrawOptions& o) {
   ChartDrawing c;
-  const BoundaryPlacement circle = place_boundary(disc, BoundaryShape::Circle);
-  DrawOptions o;
-  o.method = DrawingMethod::Optimized;
-  o.optimize.free_boundary = true;
-  o.threads = 1;
-  o.optimize.threads = 1;
   const DrawingJudge judge = [&disc](const Drawing& d) {
     const Certificate cert = certify_drawing(disc, d, nullptr);
     return DrawVerdict{cert.bijective, cert.flipped, cert.zero_area};
   };
-  DrawResult r = draw_disc(disc, circle, o, judge);
+  DrawResult r = draw_disc(disc, placement, o, judge);
   if (!r.verdict.bijective || !r.drawing.exact_uv.empty()) return c;
   c.certified = true;
   c.uv = std::move(r.drawing.uv);
@@ -212,19 +211,18 @@ ChartDrawing draw_chart(const Disc& disc) {
   return c;
 }
 
-double area_of(const Faces& f, const std::vector<std::uint32_t>& faces) {
-  double a = 0;
-  for (std::uint32_t t : faces) a += f.area[t];
-  return a;
+}  // namespace
+
+ChartDrawing draw_chart(const Disc& disc) {
+  DrawOptions o;
+  o.method = DrawingMethod::Optimized;
+  o.optimize.free_boundary = true;
+  o.threads = 1;
+  o.optimize.threads = 1;
+  return drawn_chart(disc, place_boundary(disc, BoundaryShape::Circle), o);
 }
 
-
-}  // namespace cutfold::detail
-
-namespace cutfold::detail {
-
 ChartDrawing round_chart(const Disc& disc) {
-  ChartDrawing c;
   // The boundary at equal angles (by arc length a sliver's short edge would
   // get next to none: a needle again), a regular polygon: strictly convex.
   BoundaryPlacement circle;
@@ -238,18 +236,15 @@ ChartDrawing round_chart(const Disc& disc) {
   DrawOptions o;
   o.method = DrawingMethod::Tutte;
   o.threads = 1;
-  const DrawingJudge judge = [&disc](const Drawing& d) {
-    const Certificate cert = certify_drawing(disc, d, nullptr);
-    return DrawVerdict{cert.bijective, cert.flipped, cert.zero_area};
-  };
-  DrawResult r = draw_disc(disc, circle, o, judge);
-  if (!r.verdict.bijective || !r.drawing.exact_uv.empty()) return c;
-  c.certified = true;
-  c.uv = std::move(r.drawing.uv);
-  const QualityReport q = measure_quality(disc, c.uv);
-  c.l2 = q.l2_stretch, c.linf = q.linf_stretch;
-  return c;
+  return drawn_chart(disc, circle, o);
 }
+
+double area_of(const Faces& f, const std::vector<std::uint32_t>& faces) {
+  double a = 0;
+  for (std::uint32_t t : faces) a += f.area[t];
+  return a;
+}
+
 
 ChartDrawing redraw_chart(const Disc& disc, std::vector<std::array<double, 2>> start) {
   ChartDrawing c;

@@ -217,30 +217,12 @@ PolygonSoup tube_soup(int seg, int rings, double step) {
   return s;
 }
 
-// A flat n x n grid of squares, each split in two.
-PolygonSoup flat_grid_soup(int n) {
+// A flat grid of w x h squares (each split in two), rows dy apart.
+PolygonSoup grid_soup(int w, int h, double dy) {
   PolygonSoup s;
   s.source = "grid";
-  for (int i = 0; i <= n; ++i)
-    for (int j = 0; j <= n; ++j) s.points.push_back({double(i), double(j) * 0.7, 0});
-  auto at = [&](int i, int j) { return static_cast<std::uint32_t>(i * (n + 1) + j); };
-  for (int i = 0; i < n; ++i)
-    for (int j = 0; j < n; ++j)
-      for (const auto& t : {std::array<std::uint32_t, 3>{at(i, j), at(i + 1, j), at(i + 1, j + 1)},
-                            std::array<std::uint32_t, 3>{at(i, j), at(i + 1, j + 1), at(i, j + 1)}}) {
-        s.indices.insert(s.indices.end(), t.begin(), t.end());
-        s.offsets.push_back(static_cast<std::uint32_t>(s.indices.size()));
-        s.polygon_line.push_back(-1);
-      }
-  return s;
-}
-
-// A flat strip of w x h squares, each split in two.
-PolygonSoup strip_soup(int w, int h) {
-  PolygonSoup s;
-  s.source = "strip";
   for (int i = 0; i <= w; ++i)
-    for (int j = 0; j <= h; ++j) s.points.push_back({double(i), double(j), 0});
+    for (int j = 0; j <= h; ++j) s.points.push_back({double(i), double(j) * dy, 0});
   auto at = [&](int i, int j) { return static_cast<std::uint32_t>(i * (h + 1) + j); };
   for (int i = 0; i < w; ++i)
     for (int j = 0; j < h; ++j)
@@ -341,7 +323,7 @@ TEST(Atlas, CsgSliversGetChartsOfAFewTexels) {
 // it develops onto a rectangle; a closed capsule takes at least two.
 TEST(Atlas, GeneratedShapesGetTheirKnownChartCount) {
   {
-    const ConnectedMesh plate = ConnectedMesh::from(build_surface(flat_grid_soup(12)));
+    const ConnectedMesh plate = ConnectedMesh::from(build_surface(grid_soup(12, 12, 0.7)));
     const Atlas a = make_atlas(plate);
     ASSERT_TRUE(a.certified);
     EXPECT_EQ(a.charts.size(), 1u);
@@ -372,7 +354,7 @@ TEST(Atlas, GeneratedShapesGetTheirKnownChartCount) {
 // isometric too (its drawing restricted) and pack into far more of it, and
 // the atlas passes the independent check.
 TEST(Atlas, AStripIsCutAcrossIntoPiecesThatPackBetter) {
-  const PolygonSoup soup = strip_soup(32, 8);
+  const PolygonSoup soup = grid_soup(32, 8, 1);
   const ConnectedMesh strip = ConnectedMesh::from(build_surface(soup));
   const fs::path out = temp_dir("strip");
   TextureOptions o;
