@@ -210,7 +210,6 @@ struct Segmentation {
   std::vector<Node> charts;
   int splits = 0, disc_splits = 0, merges = 0, merges_tried = 0, opened = 0, compact_splits = 0;
   int line_splits = 0;  // of the compact splits, along a line of the chart's drawing
-  int relaxed_pieces = 0;  // their pieces optimized on (above the target restricted)
   // The charts before the packing splits, when they made any: the packing
   // at full resolution chooses (the splits were judged at a quarter of it).
   std::vector<Node> uncompacted;
@@ -483,7 +482,6 @@ class Segmenter {
   // still does.
   bool take_line_split(std::size_t c, LineSplit&& line) {
     std::vector<Node> pieces;
-    int relaxed = 0;
     for (ChartPiece& p : line.pieces) {
       Node m;
       m.region.faces = std::move(p.faces);
@@ -495,7 +493,7 @@ class Segmenter {
       // A piece above the target is optimized on from its restricted drawing.
       if (m.drawing.l2 > o_.max_stretch) {
         ChartDrawing again = redraw_chart(p.disc.disc, p.uv);
-        if (again.certified && again.l2 < m.drawing.l2) m.drawing = std::move(again), ++relaxed;
+        if (again.certified && again.l2 < m.drawing.l2) m.drawing = std::move(again);
         if (m.drawing.l2 > o_.max_stretch) return false;
       }
       if (m.drawing.uv.empty()) m.drawing.uv = std::move(p.uv);
@@ -504,7 +502,6 @@ class Segmenter {
       pieces.push_back(std::move(m));
     }
     ++s_.splits, ++s_.line_splits;
-    s_.relaxed_pieces += relaxed;
     s_.charts.erase(s_.charts.begin() + static_cast<std::ptrdiff_t>(c));
     for (Node& m : pieces) s_.charts.push_back(std::move(m));
     return true;
@@ -774,14 +771,12 @@ Atlas make_atlas(const ConnectedMesh& mesh, const AtlasOptions& o, const Progres
   // packs at a few texels whatever its share (pack_charts); drawn round,
   // not along its slivers, so that those texels hold a triangle and not a
   // needle hundreds of texels long.
-  for (Segmentation* g : {&seg}) {
-    for (std::vector<Node>* charts : {&g->charts, &g->uncompacted})
-      for (Node& n : *charts)
-        if (area_of(f, n.region.faces) < kTinyShare * f.total_area) {
-          ChartDrawing round = round_chart(n.disc->disc);
-          if (round.certified) n.drawing = std::move(round);
-        }
-  }
+  for (std::vector<Node>* charts : {&seg.charts, &seg.uncompacted})
+    for (Node& n : *charts)
+      if (area_of(f, n.region.faces) < kTinyShare * f.total_area) {
+        ChartDrawing round = round_chart(n.disc->disc);
+        if (round.certified) n.drawing = std::move(round);
+      }
   // With and without the packing splits, the better packing at full
   // resolution (it is then the first packing tried below).
   std::optional<PackResult> packed;
@@ -793,7 +788,7 @@ Atlas make_atlas(const ConnectedMesh& mesh, const AtlasOptions& o, const Progres
     a.pack_attempts += with.attempts + without.attempts;
     if (without.coverage > with.coverage) {
       seg.charts = std::move(seg.uncompacted);
-      seg.compact_splits = seg.line_splits = seg.relaxed_pieces = 0;
+      seg.compact_splits = seg.line_splits = 0;
       packed = std::move(without);
     } else {
       packed = std::move(with);

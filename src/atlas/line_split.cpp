@@ -154,15 +154,19 @@ std::optional<LineSplit> line_split(const Faces& f, const std::vector<std::uint3
   if (!(total > 0) || !(total_uv > 0)) return std::nullopt;
   const double density = total / total_uv;  // surface area per uv area
   // The sides of the drawing's least bounding rectangle (one on a hull
-  // edge): `axis` along the longer.
+  // edge): `axis` along the longer; `strip` when it is kStrip times the
+  // shorter.
   double axis = least_rectangle_angle(uv);
+  bool strip = false;
   {
     double lo[2] = {INFINITY, INFINITY}, hi[2] = {-INFINITY, -INFINITY};
     for (const UV& p : uv) {
       const double a = std::cos(axis) * p[0] + std::sin(axis) * p[1], b = -std::sin(axis) * p[0] + std::cos(axis) * p[1];
       lo[0] = std::min(lo[0], a), hi[0] = std::max(hi[0], a), lo[1] = std::min(lo[1], b), hi[1] = std::max(hi[1], b);
     }
-    if (hi[1] - lo[1] > hi[0] - lo[0]) axis += std::acos(0.0);
+    const double along = hi[0] - lo[0], across_ = hi[1] - lo[1];
+    if (across_ > along) axis += std::acos(0.0);
+    strip = std::max(along, across_) >= kStrip * std::min(along, across_);
   }
   std::vector<std::uint32_t> all(n), slot(uv.size(), kNoFace);
   std::iota(all.begin(), all.end(), 0u);
@@ -201,14 +205,6 @@ std::optional<LineSplit> line_split(const Faces& f, const std::vector<std::uint3
       if (d == 0 && q == 3) across = {std::move(pieces), after};  // across the long axis, at half the area
     }
   }
-  // The chart's own rectangle's sides, for the strip rule: its extent along
-  // the long axis and across it.
-  double lo[2] = {INFINITY, INFINITY}, hi[2] = {-INFINITY, -INFINITY};
-  for (const UV& p : uv) {
-    const double a = std::cos(axis) * p[0] + std::sin(axis) * p[1], b = -std::sin(axis) * p[0] + std::cos(axis) * p[1];
-    lo[0] = std::min(lo[0], a), hi[0] = std::max(hi[0], a), lo[1] = std::min(lo[1], b), hi[1] = std::max(hi[1], b);
-  }
-  const bool strip = hi[0] - lo[0] >= kStrip * (hi[1] - lo[1]);
   Candidate* chosen = nullptr;
   if (best.after <= (1 - kLeastGain) * before) chosen = &best;
   else if (strip && std::isfinite(across.after)) chosen = &across;

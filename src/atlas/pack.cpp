@@ -378,17 +378,14 @@ PackResult pack_charts(const std::vector<PackInput>& charts, int gutter_cells, i
   // Each chart's boundary: its edges that one triangle has.
   std::vector<std::vector<std::array<std::uint32_t, 2>>> outlines(charts.size());
   for (std::size_t i = 0; i < charts.size(); ++i) {
-    std::vector<std::array<std::uint32_t, 3>> e;  // lower end, upper end, direction
+    std::vector<std::array<std::uint32_t, 2>> e;  // lower end, upper end
     for (const auto& t : charts[i].triangles)
-      for (int k = 0; k < 3; ++k) {
-        const std::uint32_t a = t[k], b = t[(k + 1) % 3];
-        e.push_back({std::min(a, b), std::max(a, b), a < b ? 1u : 0u});
-      }
+      for (int k = 0; k < 3; ++k) e.push_back({std::min(t[k], t[(k + 1) % 3]), std::max(t[k], t[(k + 1) % 3])});
     std::sort(e.begin(), e.end());
     for (std::size_t k = 0; k < e.size();) {
       std::size_t j = k;
-      while (j < e.size() && e[j][0] == e[k][0] && e[j][1] == e[k][1]) ++j;
-      if (j - k == 1) outlines[i].push_back({e[k][0], e[k][1]});
+      while (j < e.size() && e[j] == e[k]) ++j;
+      if (j - k == 1) outlines[i].push_back(e[k]);
       k = j;
     }
   }
@@ -416,7 +413,6 @@ PackResult pack_charts(const std::vector<PackInput>& charts, int gutter_cells, i
   }
   r.charts = std::move(best.charts);
   r.coverage = total * lo * lo / (static_cast<double>(texture_size) * texture_size);
-  r.scale = lo;
   return r;
 }
 

@@ -139,7 +139,6 @@ struct PackInput {
 struct PackResult {
   std::vector<PackedChart> charts;
   double coverage = 0;   // the charts' uv area over the square's
-  double scale = 0;      // texels per surface unit the charts were packed at
   int attempts = 0;
 };
 PackResult pack_charts(const std::vector<PackInput>& charts, int gutter_cells, int texture_size);
