@@ -194,7 +194,12 @@ UnfoldResult draw_on_cut(const ConnectedMesh& mesh, CutGraph cut, std::vector<Au
     cert = certify_drawing(disc, d, on_placement);
     return DrawVerdict{cert.bijective, cert.flipped, cert.zero_area};
   };
-  DrawResult drawn = draw_disc(pd.disc, pd.placement, options.draw, judge, progress);  // btt refines pd.disc (the judge's `disc`)
+  // The multilevel start's proxy, judged the same way (its certificate not kept).
+  const DiscJudge proxy_judge = [&method](const Disc& proxy, const BoundaryPlacement& placement, const Drawing& d) {
+    const Certificate c = certify_drawing(proxy, d, method.uses_placement ? &placement : nullptr);
+    return DrawVerdict{c.bijective, c.flipped, c.zero_area};
+  };
+  DrawResult drawn = draw_disc(pd.disc, pd.placement, options.draw, judge, progress, proxy_judge);  // btt refines pd.disc (the judge's `disc`)
   times.solve = drawn.solve_ms;
   times.certify = drawn.judge_ms;
   times.untangle = drawn.untangle_ms;

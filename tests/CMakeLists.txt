@@ -41,7 +41,7 @@ target_compile_definitions(test_cli PRIVATE CUTFOLD_SOURCE_DIR="${CMAKE_SOURCE_D
 cutfold_test(test_hard_inputs draw/test_hard_inputs.cpp ${CMAKE_SOURCE_DIR}/benchmarks/hard/hard_inputs.cpp)
 target_include_directories(test_hard_inputs PRIVATE ${CMAKE_SOURCE_DIR}/benchmarks/hard)
 cutfold_test(test_usable_maps draw/test_optimize.cpp draw/test_cholesky.cpp draw/test_untangle.cpp quality/test_quality.cpp draw/test_lattice.cpp draw/test_relax.cpp draw/test_chiba.cpp draw/test_btt.cpp
-             draw/test_conformance.cpp draw/test_tutte.cpp)
+             draw/test_conformance.cpp draw/test_tutte.cpp draw/test_multilevel.cpp)
 # test_tutte.cpp checks the optimizer's private face pattern (src/draw/rest_shapes.hpp).
 target_include_directories(test_usable_maps PRIVATE ${CHOLMOD_INCLUDE_DIR})
 target_link_libraries(test_usable_maps PRIVATE Eigen3::Eigen)  # the face energy's test-side eigensolver

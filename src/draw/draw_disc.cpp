@@ -6,6 +6,7 @@
 #include <memory>
 
 #include "cutfold/error.hpp"
+#include "cutfold/draw/detail/rest_shapes.hpp"
 #include "cutfold/quality/quality.hpp"
 
 namespace cutfold {
@@ -78,6 +79,7 @@ struct DrawingRun {
   const DrawOptions& options;
   const DrawingJudge& judge;
   const Progress& progress;
+  const DiscJudge& proxy_judge;
   DrawResult r{};
 
   void say(const std::string& line) const {
@@ -125,6 +127,10 @@ struct DrawingRun {
   void untangle_refused_doubles(const Drawing& first, const DrawVerdict& first_verdict);
   void climb_ladder(TutteSolver& solver);
   void optimize(OptimizeOptions oo, std::future<OptimizerSystem>& system);
+  std::optional<Drawing> multilevel_start(std::string& from);
+  std::vector<char> nonpositive_faces(const Drawing& d) const;
+  std::vector<char> starved_or(const Drawing& d, const std::vector<char>& faces, double density) const;
+  void grow(std::vector<char>& in, int rings) const;
   std::optional<Drawing> polish_first(std::string& from);
   void retry_after_stall(const OptimizeOptions& oo, std::string& from);
   void feed_starved(const OptimizeOptions& oo);
@@ -263,9 +269,10 @@ void DrawingRun::climb_ladder(TutteSolver& solver) {
 void DrawingRun::optimize(OptimizeOptions oo, std::future<OptimizerSystem>& system) {
   const auto t = clock::now();
   std::string from = std::string(r.untangling.untangled ? "untangled " : "") + "tutte/" + weights_name(r.weights);
-  const std::optional<Drawing> polished_start = polish_first(from);
-  r.optimization = optimize_drawing(disc, placement, polished_start ? *polished_start : r.drawing, oo, system.get(),
-                                    accept(), prefixed(progress, "drawing: optimizer "));
+  std::optional<Drawing> start = multilevel_start(from);
+  if (!start) start = polish_first(from);
+  r.optimization = optimize_drawing(disc, placement, start ? *start : r.drawing, oo, system.get(), accept(),
+                                    prefixed(progress, "drawing: optimizer "));
   r.optimized = true;
   if (options.untangle && !r.untangle_ran && r.optimization.energy > options.retry_energy &&
       r.optimization.start_energy > options.retry_start_energy)
@@ -277,6 +284,122 @@ void DrawingRun::optimize(OptimizeOptions oo, std::future<OptimizerSystem>& syst
   // The judge's last call may have been on a refused candidate.
   r.verdict = judged(r.drawing);
   r.optimize_ms = ms_since(t);
+}
+
+// A large disc (docs/multilevel.md): a proxy of it (disc_proxy, in the
+// Tutte start), drawn and optimized by draw_disc as any disc, every drawing
+// judged by proxy_judge; its certified drawing carried to the disc
+// (carry_drawing). Where the carried doubles fold, the Tutte drawing with
+// the carried drawing's mean value coordinates as weights replaces it (an
+// embedding in exact arithmetic, whatever the folds); the faces that were
+// folded or are far below their share are then polished by the untangler
+// on the vertices near them alone. The result, when the judge accepts it;
+// else none (the Tutte start goes on, as for a small disc).
+std::optional<Drawing> DrawingRun::multilevel_start(std::string& from) {
+  const MultilevelOptions& mo = options.multilevel;
+  if (!proxy_judge || mo.from_faces == 0 || disc.triangles().size() < mo.from_faces) return std::nullopt;
+  MultilevelStats& m = r.multilevel;
+  m.ran = true;
+  auto t = clock::now();
+  ProxyAttempt attempt = disc_proxy(disc, placement, r.drawing, mo, options.optimize.slide_boundary);
+  if (attempt.proxy.empty()) {
+    m.why = "no proxy: " + attempt.why;
+    m.proxy_ms = ms_since(t);
+    return std::nullopt;
+  }
+  const DiscProxy& proxy = attempt.proxy.front();
+  m.proxy_vertices = proxy.disc.vertex_count();
+  m.proxy_faces = proxy.disc.triangles().size();
+  m.ring = proxy.ring;
+  m.flips = proxy.flips;
+  say("drawing: a proxy of " + std::to_string(m.proxy_faces) + " faces");
+  DrawOptions po = options;
+  po.multilevel.from_faces = 0;
+  const DrawingJudge judge_proxy = [&](const Drawing& d) { return proxy_judge(proxy.disc, proxy.placement, d); };
+  DrawResult pr = draw_disc(proxy.disc, proxy.placement, po, judge_proxy, prefixed(progress, "drawing: proxy, "));
+  m.proxy_ms = ms_since(t);
+  m.proxy_iterations = pr.optimization.iterations;
+  m.proxy_energy = pr.optimization.energy;
+  if (!pr.verdict.bijective || !pr.drawing.exact_uv.empty() || !pr.optimized) {
+    m.why = "the proxy's drawing did not certify in doubles";
+    return std::nullopt;
+  }
+  t = clock::now();
+  Drawing carried;
+  carried.uv = carry_drawing(disc, placement, r.drawing, proxy, pr.drawing.uv);
+  carried.method = "carried";
+  const std::vector<char> folded = nonpositive_faces(carried);
+  for (char f : folded) m.folded += f;
+  Drawing start = carried;
+  if (m.folded > 0) {
+    say("drawing: the carried drawing folds " + std::to_string(m.folded) +
+        " triangles; the Tutte drawing with its mean value coordinates");
+    TutteSolver toward(disc, carried, &m.refolded_rows);
+    start = toward.solve_double();
+    start.method = "carried";
+    if (!judged(start).bijective) {
+      m.why = "the Tutte drawing with the carried drawing's coordinates did not certify in doubles";
+      m.carry_ms = ms_since(t);
+      return std::nullopt;
+    }
+  }
+  std::vector<char> near = starved_or(start, folded, mo.starved_density);
+  std::size_t bad = 0;
+  for (char c : near) bad += c;
+  if (bad > 0) {
+    UntangleOptions uo = untangler();
+    grow(near, mo.repair_rings);
+    uo.movable = std::move(near);
+    uo.polish_rounds = mo.repair_polish_rounds;
+    for (char c : uo.movable) m.repaired_vertices += c;
+    UntangleResult u = untangle(start, uo, "repairing the carried drawing");
+    if (u.untangled) start = std::move(u.drawing);
+    m.repair_steps = u.steps;
+  }
+  m.carry_ms = ms_since(t);
+  m.carried = true;
+  from = "a proxy of " + std::to_string(m.proxy_faces) + " faces, carried";
+  return start;
+}
+
+// Per face: not positive in the doubles of d.
+std::vector<char> DrawingRun::nonpositive_faces(const Drawing& d) const {
+  const auto& T = disc.triangles();
+  std::vector<char> out(T.size(), 0);
+  for (std::size_t t = 0; t < T.size(); ++t) {
+    const auto &a = d.uv[T[t][0]], &b = d.uv[T[t][1]], &c = d.uv[T[t][2]];
+    out[t] = !((b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0]) > 0);
+  }
+  return out;
+}
+
+// Per vertex: on a face marked in `faces`, or on a face of d whose
+// symmetric Dirichlet density |J|^2 (1 + 1 / det^2) exceeds `density` (4 is
+// an isometry's), or that is not positive.
+std::vector<char> DrawingRun::starved_or(const Drawing& d, const std::vector<char>& faces, double density) const {
+  const auto& T = disc.triangles();
+  std::vector<char> in(disc.vertex_count(), 0);
+  const detail::RestShapes rs = detail::rest_shapes(disc, placement);
+  if (!rs.valid) return in;
+  const std::vector<double> y = detail::interleaved(d);
+  for (std::size_t t = 0; t < T.size(); ++t) {
+    const detail::Mat2 J = detail::mul(detail::uv_edges(T[t], y), rs.inverse[t]);
+    const double det = J.det();
+    if (faces[t] || !(det > 0) || J.frob2() * (1 + 1 / (det * det)) > density)
+      for (std::uint32_t v : T[t]) in[v] = 1;
+  }
+  return in;
+}
+
+// The marked vertices and those within `rings` edges of them.
+void DrawingRun::grow(std::vector<char>& in, int rings) const {
+  for (int k = 0; k < rings; ++k) {
+    std::vector<char> next = in;
+    for (const auto& t : disc.triangles())
+      if (in[t[0]] || in[t[1]] || in[t[2]])
+        for (std::uint32_t v : t) next[v] = 1;
+    in.swap(next);
+  }
 }
 
 // SLIM stalled on a degenerate start: the untangler's regularized energy
@@ -349,9 +472,9 @@ void DrawingRun::feed_starved(const OptimizeOptions& oo) {
 }  // namespace
 
 DrawResult draw_disc(Disc& disc, const BoundaryPlacement& placement, const DrawOptions& options,
-                     const DrawingJudge& judge, const Progress& progress) {
+                     const DrawingJudge& judge, const Progress& progress, const DiscJudge& proxy_judge) {
   if (!drawing_method_info(options.method).refines_disc)
-    return draw_disc(static_cast<const Disc&>(disc), placement, options, judge, progress);
+    return draw_disc(static_cast<const Disc&>(disc), placement, options, judge, progress, proxy_judge);
   if (progress) progress("drawing: Battista-Tamassia-Tollis visibility drawing");
   DrawResult r;
   auto t = clock::now();
@@ -368,10 +491,10 @@ DrawResult draw_disc(Disc& disc, const BoundaryPlacement& placement, const DrawO
 }
 
 DrawResult draw_disc(const Disc& disc, const BoundaryPlacement& placement, const DrawOptions& options,
-                     const DrawingJudge& judge, const Progress& progress) {
+                     const DrawingJudge& judge, const Progress& progress, const DiscJudge& proxy_judge) {
   if (drawing_method_info(options.method).refines_disc)
     throw InternalError("draw_disc: the btt drawing refines the disc; call the overload taking Disc&");
-  DrawingRun run{disc, placement, options, judge, progress};
+  DrawingRun run{disc, placement, options, judge, progress, proxy_judge};
   DrawResult& r = run.r;
   const DrawingMethod m = options.method;
   if (m == DrawingMethod::Fpp || m == DrawingMethod::Schnyder || m == DrawingMethod::WeightedSchnyder) {

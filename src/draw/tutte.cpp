@@ -108,6 +108,7 @@ struct TutteSolver::Impl {
   void uniform_rows(const DiscData& d);
   void length_rows(const DiscData& d);
   void mean_value_rows(const DiscData& d);
+  std::size_t target_rows(const DiscData& d, const std::vector<std::array<double, 2>>& x);
   void record_order(const DiscData& d, TutteOrder& order) const;
   void reweight_by_stretch(const Disc& disc, int max_rounds, const std::function<Drawing()>& solve_double);
   // The drawing of the unknowns x (MPFR, 2 per unknown) at `bits`: their
@@ -305,6 +306,66 @@ void TutteSolver::Impl::mean_value_rows(const DiscData& d) {
   symmetric = false;
 }
 
+// The mean value coordinates of the drawing x (Floater 2003) as each
+// interior vertex's weights, where the triangles round it are positive in
+// x: w_ij = (tan(a/2) + tan(b/2)) / |x_i - x_j|, a, b the angles at i in x
+// of the two faces on edge ij, each in (0, pi), so every weight is
+// positive and sum_j w_ij (x_j - x_i) = 0: x solves the row. Elsewhere the
+// surface's mean value weights (mean_value_rows). Each row scaled to sum
+// 1. Returns the number of rows of the second kind.
+std::size_t TutteSolver::Impl::target_rows(const DiscData& d, const std::vector<std::array<double, 2>>& x) {
+  mean_value_rows(d);
+  std::vector<char> folded(n, 0);
+  for (const auto& t : d.triangles) {
+    const auto &a = x[t[0]], &b = x[t[1]], &c = x[t[2]];
+    if ((b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0]) > 0) continue;
+    for (std::uint32_t v : t)
+      if (unknown[v] != kNone) folded[unknown[v]] = 1;
+  }
+  auto tan_half = [&](std::uint32_t i, std::uint32_t a, std::uint32_t b) {
+    const double u[2] = {x[a][0] - x[i][0], x[a][1] - x[i][1]}, v[2] = {x[b][0] - x[i][0], x[b][1] - x[i][1]};
+    const double cross = u[0] * v[1] - u[1] * v[0], dot = u[0] * v[0] + u[1] * v[1];
+    return cross / (std::hypot(u[0], u[1]) * std::hypot(v[0], v[1]) + dot);
+  };
+  std::vector<std::vector<std::pair<std::uint32_t, double>>> acc(n);
+  for (const auto& t : d.triangles)
+    for (int k = 0; k < 3; ++k) {
+      const std::uint32_t i = t[k], a = t[(k + 1) % 3], b = t[(k + 2) % 3];
+      if (unknown[i] == kNone || folded[unknown[i]]) continue;
+      const double th = tan_half(i, a, b);
+      acc[unknown[i]].emplace_back(a, th);
+      acc[unknown[i]].emplace_back(b, th);
+    }
+  std::size_t surface = 0;
+  for (std::uint32_t i = 0; i < n; ++i) {
+    if (folded[i]) {
+      ++surface;
+      continue;
+    }
+    auto& l = acc[i];
+    std::sort(l.begin(), l.end());
+    std::vector<std::pair<std::uint32_t, double>> row;
+    double total = 0;
+    for (std::size_t k = 0; k < l.size();) {
+      std::size_t m = k;
+      double sum = 0;
+      while (m < l.size() && l[m].first == l[k].first) sum += l[m++].second;
+      const std::uint32_t j = l[k].first;
+      const double w = sum / std::hypot(x[j][0] - x[interior[i]][0], x[j][1] - x[interior[i]][1]);
+      row.emplace_back(j, w);
+      total += w;
+      k = m;
+    }
+    if (!(total > 0) || !std::isfinite(total)) {
+      ++surface;
+      continue;
+    }
+    for (auto& [v, w] : row) w /= total;
+    nbr[i] = std::move(row);
+  }
+  return surface;
+}
+
 // The order AMD chose, for the next disc cut from the same surface.
 void TutteSolver::Impl::record_order(const DiscData& d, TutteOrder& order) const {
   std::vector<std::uint32_t> position(n);  // unknown i is eliminated position[i]-th
@@ -380,6 +441,22 @@ TutteSolver::TutteSolver(const Disc& disc, const BoundaryPlacement& placement, T
   if (order && symmetric_weights && !s.carried) s.record_order(d, *order);
   if (weights == TutteWeights::Stretch || weights == TutteWeights::StretchOnce)
     s.reweight_by_stretch(disc, weights == TutteWeights::Stretch ? 6 : 1, [this] { return solve_double(); });
+}
+
+TutteSolver::TutteSolver(const Disc& disc, const Drawing& target, std::size_t* surface_rows)
+    : impl_(std::make_unique<Impl>()) {
+  Impl& s = *impl_;
+  const auto& d = disc.data();
+  s.method = "tutte/target-mean-value";
+  s.V = disc.vertex_count();
+  if (target.uv.size() != s.V) throw InternalError("TutteSolver: the target is not a drawing of the disc");
+  BoundaryPlacement at_target;
+  for (std::uint32_t b : d.boundary) at_target.uv.push_back(target.uv[b]);
+  s.number_unknowns(d, at_target, nullptr, false);
+  const std::size_t surface = s.target_rows(d, target.uv);
+  if (surface_rows) *surface_rows = surface;
+  if (s.n == 0) return;
+  s.assemble_and_factor();
 }
 
 TutteSolver::~TutteSolver() = default;

@@ -51,8 +51,18 @@ class Untangler {
       : disc_(disc), dd_(disc.data()), nV_(disc.vertex_count()), nF_(dd_.triangles.size()), rs_(rs), o_(o), res_(res) {
     coord_.assign(2 * nV_, 0);
     for (auto b : dd_.boundary) coord_[2 * b] = coord_[2 * b + 1] = detail::kFixed;
+    if (!o.movable.empty())
+      for (std::size_t v = 0; v < nV_; ++v)
+        if (!o.movable[v]) coord_[2 * v] = coord_[2 * v + 1] = detail::kFixed;
     for (auto& c : coord_)
       if (c != detail::kFixed) c = n_++;
+    // The faces the unknowns move: all of them, or those with a movable
+    // vertex (the others' energy is a constant, left out of the sums).
+    for (std::size_t t = 0; t < nF_; ++t) {
+      bool moves = o.movable.empty();
+      for (std::uint32_t v : dd_.triangles[t]) moves = moves || coord_[2 * v] != detail::kFixed;
+      if (moves) faces_.push_back(static_cast<std::uint32_t>(t));
+    }
   }
   std::uint32_t unknowns() const { return n_; }
 
@@ -60,7 +70,7 @@ class Untangler {
   std::pair<double, std::size_t> min_det(const std::vector<double>& z) const {
     double m = std::numeric_limits<double>::infinity();
     std::size_t bad = 0;
-    for (std::size_t t = 0; t < nF_; ++t) {
+    for (std::uint32_t t : faces_) {
       const double d = mul(detail::uv_edges(dd_.triangles[t], z), rs_.inverse[t]).det();
       m = std::min(m, d);
       bad += !(d > 0);
@@ -72,7 +82,7 @@ class Untangler {
   double energy(const std::vector<double>& z, double eps) {
     ++res_.evaluations;
     double e = 0;
-    for (std::size_t t = 0; t < nF_; ++t) {
+    for (std::uint32_t t : faces_) {
       const Mat2 J = mul(detail::uv_edges(dd_.triangles[t], z), rs_.inverse[t]);
       const double d = J.det();
       e += rs_.area[t] * (J.frob2() + d * d + 1) / (2 * chi(d, eps));
@@ -132,7 +142,7 @@ class Untangler {
     g_.setZero();
     std::fill(pattern_.matrix.valuePtr(), pattern_.matrix.valuePtr() + pattern_.matrix.nonZeros(), 0.0);
     double e = 0;
-    for (std::size_t t = 0; t < nF_; ++t) {
+    for (std::uint32_t t : faces_) {
       const Mat2 J = mul(detail::uv_edges(dd_.triangles[t], z), rs_.inverse[t]);
       const FaceEnergy fe = untangling_energy({J.a, J.b, J.c, J.d}, eps);
       e += rs_.area[t] * fe.energy;
@@ -169,6 +179,7 @@ class Untangler {
   const UntangleOptions& o_;
   UntangleResult& res_;
   std::vector<std::uint32_t> coord_;
+  std::vector<std::uint32_t> faces_;  // the faces with a movable vertex
   std::uint32_t n_ = 0;
   bool prepared_ = false;
   detail::Cholesky llt_;

@@ -211,6 +211,27 @@ nlohmann::json untangling_json(const UnfoldResult& r) {
           {"ms", u.ms}};
 }
 
+// The optimizer's multilevel start (docs/multilevel.md); null when the
+// disc was below multilevel.from_faces.
+nlohmann::json multilevel_json(const UnfoldResult& r, const MultilevelOptions& o) {
+  const MultilevelStats& m = r.drawn.multilevel;
+  if (!m.ran) return nullptr;
+  return {{"from_faces", o.from_faces},
+          {"carried", m.carried},
+          {"why_not", m.carried ? nlohmann::json(nullptr) : nlohmann::json(m.why)},
+          {"proxy_vertices", m.proxy_vertices},
+          {"proxy_faces", m.proxy_faces},
+          {"ring", m.ring},
+          {"surface_delaunay_flips", m.flips},
+          {"proxy_iterations", m.proxy_iterations},
+          {"proxy_energy", json_number(m.proxy_energy)},
+          {"carried_folded_faces", m.folded},
+          {"tutte_repair_surface_rows", m.refolded_rows},
+          {"local_repair_vertices", m.repaired_vertices},
+          {"local_repair_newton_steps", m.repair_steps},
+          {"ms", {{"proxy", m.proxy_ms}, {"carry_and_repair", m.carry_ms}}}};
+}
+
 nlohmann::json relaxation_json(const UnfoldResult& r, const DrawOptions& d) {
   if (!r.drawn.relaxed) return nullptr;
   return {{"springs", "zero rest length, stiffness proportional to 3D length (mean 1)"},
@@ -267,6 +288,7 @@ void add_drawing(nlohmann::json& j, const UnfoldResult& r, const DrawOptions& d)
                   {"weights", weights_name(d.weights)},
                   {"optimizer", optimizer_json(r, d.optimize)},
                   {"untangling", untangling_json(r)},
+                  {"multilevel", multilevel_json(r, d.multilevel)},
                   {"relaxation", relaxation_json(r, d)},
                   {"lattice", lattice_json(r, d.method)},
                   {"btt", btt_json(r, d.method)},

@@ -19,6 +19,7 @@
 #include "cutfold/draw/chiba.hpp"
 #include "cutfold/core/drawing.hpp"
 #include "cutfold/draw/lattice.hpp"
+#include "cutfold/draw/multilevel.hpp"
 #include "cutfold/draw/optimize.hpp"
 #include "cutfold/draw/tutte.hpp"
 #include "cutfold/draw/untangle.hpp"
@@ -83,6 +84,10 @@ struct DrawVerdict {
   std::size_t flipped = 0, zero_area = 0;
 };
 using DrawingJudge = std::function<DrawVerdict(const Drawing&)>;
+// A judge of a drawing of any disc onto its placement, as the disc's own
+// judge: the multilevel start's proxy is judged by it (draw_disc's
+// proxy_judge).
+using DiscJudge = std::function<DrawVerdict(const Disc&, const BoundaryPlacement&, const Drawing&)>;
 
 struct DrawOptions {
   DrawingMethod method = DrawingMethod::Optimized;
@@ -120,6 +125,12 @@ struct DrawOptions {
   // (degtri_sliding.off 1.126 against 1.070). 0: never.
   double polish_first_energy = 1000;
   std::size_t polish_first_faces = 100000;
+  // Optimized, on a disc of at least multilevel.from_faces faces, when
+  // draw_disc has a proxy_judge: the optimizer starts from a proxy's
+  // optimized drawing carried to the disc (docs/multilevel.md), in place of
+  // the polished Tutte start; when the proxy or the carried drawing does
+  // not certify, the start is the Tutte drawing, as without it.
+  MultilevelOptions multilevel;
   RelaxOptions relax;        // Relax: the stopping rule (the judge accepts its checkpoints)
   RelaxStart relax_start = RelaxStart::Chiba;
   // 2: Optimized prepares the optimizer's system (prepare_optimizer) on a
@@ -140,6 +151,7 @@ struct DrawResult {
   bool retried = false;            // Optimized: the retry through the untangler ran (see DrawOptions::retry_energy)
   bool retry_kept = false;         // ... and its map was kept (or the polished start was used)
   bool polished_first = false;     // Optimized: the start was polished before the first run (DrawOptions::polish_first_energy)
+  MultilevelStats multilevel;      // Optimized: the multilevel start (DrawOptions::multilevel)
   LatticeStats lattice;            // Fpp, Schnyder, WeightedSchnyder: the grid
   RelaxStats relaxation;           // Relax: sweeps, checkpoints
   ChibaStats chiba;                // Chiba, and Relax from Chiba: depth, bits
@@ -166,15 +178,17 @@ struct DrawResult {
 // the judge refused. Cost: the method's, plus one judge call per rung or
 // iterate.
 // `progress` hears one line per step ("drawing: ...").
+// `proxy_judge` judges the multilevel start's proxy (DrawOptions::
+// multilevel); empty: no multilevel start.
 // Throws InternalError for Btt, which refines the disc: use the overload below.
 DrawResult draw_disc(const Disc& disc, const BoundaryPlacement& placement, const DrawOptions& options,
-                     const DrawingJudge& judge, const Progress& progress = {});
+                     const DrawingJudge& judge, const Progress& progress = {}, const DiscJudge& proxy_judge = {});
 
 // The same, and for Btt: btt_drawing, `disc` replaced by its refinement
 // (every bend a vertex) before the judge is called, so a judge that
 // refers to `disc` judges the drawing on the disc it belongs to; judged
 // once (proofs/btt_drawing.md).
 DrawResult draw_disc(Disc& disc, const BoundaryPlacement& placement, const DrawOptions& options,
-                     const DrawingJudge& judge, const Progress& progress = {});
+                     const DrawingJudge& judge, const Progress& progress = {}, const DiscJudge& proxy_judge = {});
 
 }  // namespace cutfold

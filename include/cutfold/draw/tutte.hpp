@@ -94,6 +94,19 @@ class TutteSolver {
  public:
   TutteSolver(const Disc& disc, const BoundaryPlacement& placement, TutteWeights weights,
               TutteOrder* order = nullptr);
+  // The system whose weights are the mean value coordinates of `target`,
+  // a double drawing of the disc (Floater, "Mean value coordinates",
+  // 2003): at each interior vertex whose triangles are all positive in
+  // `target`, its coordinates among its neighbours there (all positive,
+  // and `target` solves the row); at the others, the surface's mean value
+  // weights. The boundary is fixed where `target` has it. The solution is
+  // `target` (up to rounding) where `target` is an embedding and
+  // nothing folds; a fold is replaced by the convex-combination drawing
+  // round it. With the boundary on a convex polygon and no interior edge
+  // along a side, the exact solution is an embedding, as for any positive
+  // weights (proofs/tutte_floater.md). `surface_rows`: the vertices of the
+  // second kind. Cost: one sparse LU factorization (UMFPACK).
+  TutteSolver(const Disc& disc, const Drawing& target, std::size_t* surface_rows = nullptr);
   ~TutteSolver();
   TutteSolver(const TutteSolver&) = delete;
   TutteSolver& operator=(const TutteSolver&) = delete;

@@ -6,6 +6,7 @@
 #include <array>
 #include <cstdint>
 #include <functional>
+#include <vector>
 
 #include "cutfold/boundary/place_boundary.hpp"
 #include "cutfold/cut/disc.hpp"
@@ -32,6 +33,11 @@ struct UntangleOptions {
   // minimizer a start for the optimizer when Tutte's drawing is too
   // degenerate for it (0: stop at the first accepted drawing).
   int polish_rounds = 0;
+  // Per disc vertex, whether it may move (the boundary never does); empty:
+  // every interior vertex. With a mask, only the faces with a movable
+  // vertex enter the energy and the count of non-positive triangles: a
+  // local repair, whose systems are the region's.
+  std::vector<char> movable;
 };
 
 struct UntangleResult {
