@@ -6,9 +6,11 @@ The inputs are CGAL meshes midpoint-subdivided k times (each triangle
 becomes four; the shape is the same, the faces grow 4^k): bunny00.off (k
 = 0, 1, 2: 75k to 1.2M faces), eight.off (k = 3, 4, 5: 41k to 649k) and
 elephant.off (k = 2, 3, 4: 89k to 1.4M), those up to --max-faces. Each runs
-twice, one after the other: the default, and the paper's method (`--cut
-paper --weights uniform`: the paper's cut and one Tutte solve, the floor
-of any map of the surface). Collected per run: wall time, peak memory
+three times, one after the other: the default, the default with its
+optimizer started from the polished Tutte drawing instead of a proxy
+(`--multilevel 0`, the single-level optimizer), and the paper's method
+(`--cut paper --weights uniform`: the paper's cut and one Tutte solve, the
+floor of any map of the surface). Collected per run: wall time, peak memory
 (/usr/bin/time), the certificate's stage times, L2 stretch, whether the
 doubles and float32 certify. Writes benchmarks/results/texture_scaling.csv,
 docs/texture_scaling.md and docs/images/texture-scaling.svg (time against
@@ -83,9 +85,11 @@ def run(path, extra):
         certs = [f for f in os.listdir(out) if f.endswith(".certificate.json")]
         if r.returncode == 0 and certs:
             c = json.load(open(os.path.join(out, certs[0])))
+            ml = (c.get("drawing") or {}).get("multilevel")
             row.update(l2=c["quality"]["l2_stretch"], bijective=c["bijective"],
                        float32=c["float32_bijective"],
-                       stages={k: round(v) for k, v in c["timings_ms"].items()})
+                       stages={k: round(v) for k, v in c["timings_ms"].items()},
+                       proxy_faces=ml["proxy_faces"] if ml and ml["carried"] else None)
         return row
 
 
@@ -95,14 +99,16 @@ for name, levels in PLAN:
         path, faces = mesh_file(name, k)
         if faces > a.max_faces:
             continue
-        for method, extra in (("default", []), ("paper", ["--cut", "paper", "--weights", "uniform"])):
+        for method, extra in (("default", []), ("single-level", ["--multilevel", "0"]),
+                              ("paper", ["--cut", "paper", "--weights", "uniform"])):
             r = run(path, extra)
             r.update(mesh=name, subdivisions=k, faces=faces, method=method)
             print(r, flush=True)
             rows.append(r)
 
 os.makedirs(os.path.join(root, "benchmarks", "results"), exist_ok=True)
-fields = ["mesh", "subdivisions", "faces", "method", "exit", "seconds", "peak_kb", "l2", "bijective", "float32", "stages"]
+fields = ["mesh", "subdivisions", "faces", "method", "exit", "seconds", "peak_kb", "l2", "bijective", "float32",
+          "proxy_faces", "stages"]
 with open(os.path.join(root, "benchmarks", "results", "texture_scaling.csv"), "w", newline="") as f:
     w = csv.DictWriter(f, fieldnames=fields)
     w.writeheader()
@@ -119,33 +125,42 @@ def slowest(stages):
 
 lines = ["# How `texture` scales: the default against the paper's method", "",
          "Written by `benchmarks/texture_scaling.py` (do not edit by hand): CGAL meshes midpoint-subdivided k "
-         "times, each mapped by the default and by the paper's method (`--cut paper --weights uniform`) one after "
-         "the other on this machine. Peak memory is the process's maximum resident set.", "",
-         "| mesh | k | faces | paper (s) | default (s) | default / paper | default L2 | paper L2 | "
+         "times, each mapped by the default, by the default with the single-level optimizer (`--multilevel 0`: "
+         "started from the polished Tutte drawing, not from a proxy; docs/multilevel.md) and by the paper's method "
+         "(`--cut paper --weights uniform`), one after the other on this machine. Peak memory is the process's "
+         "maximum resident set. The proxy column gives the faces of the proxy the default started from (none: "
+         "the disc is below `--multilevel`, 150,000 faces by default).", "",
+         "| mesh | k | faces | paper (s) | default (s) | default / paper | single-level (s) | default / single-level | "
+         "default L2 | single-level L2 | paper L2 | proxy faces | "
          "default certified (doubles, float32) | default peak (bytes per face) | default's slowest stage |",
-         "|---|---|---|---|---|---|---|---|---|---|---|"]
+         "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
 series = {}
 for name, levels in PLAN:
     for k in levels:
         d = next((r for r in rows if r["mesh"] == name and r["subdivisions"] == k and r["method"] == "default"), None)
         p = next((r for r in rows if r["mesh"] == name and r["subdivisions"] == k and r["method"] == "paper"), None)
-        if not d or not p:
+        s1 = next((r for r in rows if r["mesh"] == name and r["subdivisions"] == k and r["method"] == "single-level"),
+                  None)
+        if not d or not p or not s1:
             continue
         ok = d["exit"] == 0 and p["exit"] == 0
         ratio = f"{d['seconds'] / p['seconds']:.1f}x" if ok else ""
+        ratio1 = f"{d['seconds'] / s1['seconds']:.2f}x" if d["exit"] == 0 and s1["exit"] == 0 else ""
         per_face = f"{1024 * d['peak_kb'] / d['faces']:.0f}" if d.get("peak_kb") else ""
         cert = f"{d.get('bijective')}, {d.get('float32')}" if d["exit"] == 0 else str(d["exit"])
         lines.append(f"| {name} | {k} | {d['faces']} | {p['seconds'] if p['exit'] == 0 else p['exit']} | "
                      f"{d['seconds'] if d['exit'] == 0 else d['exit']} | {ratio} | "
-                     f"{d.get('l2', float('nan')):.3f} | {p.get('l2', float('nan')):.3f} | {cert} | {per_face} | "
+                     f"{s1['seconds'] if s1['exit'] == 0 else s1['exit']} | {ratio1} | "
+                     f"{d.get('l2', float('nan')):.3f} | {s1.get('l2', float('nan')):.3f} | "
+                     f"{p.get('l2', float('nan')):.3f} | {d.get('proxy_faces') or 'none'} | {cert} | {per_face} | "
                      f"{slowest(d.get('stages'))} |")
-        for r in (d, p):
+        for r in (d, s1, p):
             if r["exit"] == 0:
                 series.setdefault(f"{os.path.splitext(name)[0]}, {r['method']}", []).append((r["faces"], r["seconds"]))
 lines += ["", "Time against faces: ![texture scaling](images/texture-scaling.svg)", ""]
 with open(os.path.join(root, "docs", "texture_scaling.md"), "w") as f:
     f.write("\n".join(lines))
 svg_plot(os.path.join(root, "docs", "images", "texture-scaling.svg"),
-         "cutfold texture: wall time against faces (default and the paper's method)", "faces", "seconds",
+         "cutfold texture: wall time against faces (default, single-level, the paper's method)", "faces", "seconds",
          sorted(series.items()))
 print("\n".join(lines))

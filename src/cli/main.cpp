@@ -80,6 +80,7 @@ struct TextureArgs {
   int picture = 600;
   int optimizer_iterations = -1;  // -1: the library's default
   int augment = -1;               // -1: the library's default
+  long long multilevel = -1;      // -1: the library's default
   int threads = DrawOptions{}.threads;
   std::string relax_start = "chiba";
   std::string chords = "corners";  // corners: chosen to leave chords alone where they can; split: the paper's Figure 7
@@ -108,6 +109,7 @@ UnfoldOptions unfold_options(const TextureArgs& a) {
   u.draw.relax_start = parse_name(relax_start_names(), a.relax_start).value_or(RelaxStart::Chiba);
   u.corners_for_chords = a.chords != "split";
   if (a.optimizer_iterations >= 0) u.draw.optimize.max_iterations = a.optimizer_iterations;
+  if (a.multilevel >= 0) u.draw.multilevel.from_faces = static_cast<std::size_t>(a.multilevel);
   if (a.augment >= 0) {
     u.augment.max_paths = a.augment;
     u.augment.enabled = a.augment > 0;
@@ -726,6 +728,14 @@ void add_texture(CLI::App& app, CommandLine& c) {
                   "optimized: the most certified optimizer iterations (default " +
                       std::to_string(OptimizeOptions{}.max_iterations) + ")")
       ->check(CLI::Range(0, 100000));
+  c.tex->add_option("--multilevel", c.ta.multilevel,
+                  "optimized: discs of at least this many faces whose Tutte start is degenerate (energy above " +
+                      std::to_string(static_cast<int>(DrawOptions{}.polish_first_energy)) +
+                      ") start the optimizer from a proxy of about " +
+                      std::to_string(MultilevelOptions{}.proxy_vertices) +
+                      " interior vertices, drawn, optimized and carried back (0: never; default " +
+                      std::to_string(MultilevelOptions{}.from_faces) + ")")
+      ->check(CLI::Range(0LL, 1000000000LL));
   c.tex->add_option("--augment", c.ta.augment,
                   "short-loops: the most paths added from the vertex of worst stretch to the cut (0: the loops alone; "
                   "default " + std::to_string(AugmentOptions{}.max_paths) + ")")

@@ -295,12 +295,18 @@ void DrawingRun::optimize(OptimizeOptions oo, std::future<OptimizerSystem>& syst
 // folded or are far below their share are then polished by the untangler
 // on the vertices near them alone. The result, when the judge accepts it;
 // else none (the Tutte start goes on, as for a small disc).
+// proofs/multilevel_start.md: why the judgements pass; they decide.
 std::optional<Drawing> DrawingRun::multilevel_start(std::string& from) {
   const MultilevelOptions& mo = options.multilevel;
   if (!proxy_judge || mo.from_faces == 0 || disc.triangles().size() < mo.from_faces) return std::nullopt;
+  // Only where the Tutte start is far above its faces' shares: from a
+  // start of moderate energy the disc's optimizer is as quick alone.
+  auto t = clock::now();
+  const double e = symmetric_dirichlet_energy(disc, placement, r.drawing);
+  if (!(e > options.polish_first_energy)) return std::nullopt;
   MultilevelStats& m = r.multilevel;
   m.ran = true;
-  auto t = clock::now();
+  m.start_energy = e;
   ProxyAttempt attempt = disc_proxy(disc, placement, r.drawing, mo, options.optimize.slide_boundary);
   if (attempt.proxy.empty()) {
     m.why = "no proxy: " + attempt.why;

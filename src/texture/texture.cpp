@@ -212,11 +212,12 @@ nlohmann::json untangling_json(const UnfoldResult& r) {
 }
 
 // The optimizer's multilevel start (docs/multilevel.md); null when the
-// disc was below multilevel.from_faces.
+// disc was below multilevel.from_faces or its Tutte start not degenerate.
 nlohmann::json multilevel_json(const UnfoldResult& r, const MultilevelOptions& o) {
   const MultilevelStats& m = r.drawn.multilevel;
   if (!m.ran) return nullptr;
   return {{"from_faces", o.from_faces},
+          {"tutte_start_energy", json_number(m.start_energy)},
           {"carried", m.carried},
           {"why_not", m.carried ? nlohmann::json(nullptr) : nlohmann::json(m.why)},
           {"proxy_vertices", m.proxy_vertices},

@@ -125,11 +125,12 @@ struct DrawOptions {
   // (degtri_sliding.off 1.126 against 1.070). 0: never.
   double polish_first_energy = 1000;
   std::size_t polish_first_faces = 100000;
-  // Optimized, on a disc of at least multilevel.from_faces faces, when
-  // draw_disc has a proxy_judge: the optimizer starts from a proxy's
-  // optimized drawing carried to the disc (docs/multilevel.md), in place of
-  // the polished Tutte start; when the proxy or the carried drawing does
-  // not certify, the start is the Tutte drawing, as without it.
+  // Optimized, on a disc of at least multilevel.from_faces faces whose
+  // Tutte start is above polish_first_energy, when draw_disc has a
+  // proxy_judge: the optimizer starts from a proxy's optimized drawing
+  // carried to the disc (docs/multilevel.md), in place of the polished
+  // Tutte start; when the proxy or the carried drawing does not certify,
+  // the polished start, as without it.
   MultilevelOptions multilevel;
   RelaxOptions relax;        // Relax: the stopping rule (the judge accepts its checkpoints)
   RelaxStart relax_start = RelaxStart::Chiba;

@@ -1,7 +1,8 @@
 // The optimizer's multilevel start: a proxy of the disc, a few tens of
 // thousands of faces, drawn and optimized on its own; its certified drawing
 // carried to every vertex of the disc as the start of the disc's own
-// optimizer (docs/multilevel.md).
+// optimizer (docs/multilevel.md). Nothing here is trusted: the judges
+// decide (proofs/multilevel_start.md).
 #pragma once
 
 #include <array>
@@ -18,8 +19,10 @@
 namespace cutfold {
 
 struct MultilevelOptions {
-  // Discs of at least this many faces start their optimizer from a proxy's
-  // drawing (0: never).
+  // Discs of at least this many faces whose Tutte start is above
+  // DrawOptions::polish_first_energy (the polish's trigger: faces far below
+  // their shares) start their optimizer from a proxy's drawing instead of
+  // the polished start (0: never).
   std::size_t from_faces = 150000;
   // The proxy's interior vertices, about: every boundary vertex of the
   // disc is one of the proxy's as well.
@@ -35,7 +38,8 @@ struct MultilevelOptions {
 
 // What the multilevel start did, for the report.
 struct MultilevelStats {
-  bool ran = false;      // the disc was large enough: a proxy was tried
+  bool ran = false;      // the disc was large enough and its Tutte start degenerate: a proxy was tried
+  double start_energy = 0;  // the Tutte start's symmetric Dirichlet energy per unit area
   bool carried = false;  // the optimizer started from the proxy's carried drawing
   std::size_t proxy_vertices = 0, proxy_faces = 0;
   int ring = 0;                   // DiscProxy::ring

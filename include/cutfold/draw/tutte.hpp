@@ -104,7 +104,8 @@ class TutteSolver {
   // nothing folds; a fold is replaced by the convex-combination drawing
   // round it. With the boundary on a convex polygon and no interior edge
   // along a side, the exact solution is an embedding, as for any positive
-  // weights (proofs/tutte_floater.md). `surface_rows`: the vertices of the
+  // weights (proofs/tutte_floater.md, proofs/multilevel_start.md §3).
+  // `surface_rows`: the vertices of the
   // second kind. Cost: one sparse LU factorization (UMFPACK).
   TutteSolver(const Disc& disc, const Drawing& target, std::size_t* surface_rows = nullptr);
   ~TutteSolver();
