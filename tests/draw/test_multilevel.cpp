@@ -29,15 +29,15 @@ using namespace cutfold;
 namespace fs = std::filesystem;
 
 namespace {
-// A generated plate with a few holes, opened, its chords split, on the
+// A generated plate of the given genus, opened, its chords split, on the
 // square, with its uniform Tutte drawing (certified).
 struct PlateDisc {
   Disc disc;
   BoundaryPlacement placement;
   Drawing drawing;
 };
-PlateDisc plate(int holes, int refinements, std::uint64_t seed) {
-  PlateDisc p{split_chords(opened_plate(holes, refinements, seed)).disc, {}, {}};
+PlateDisc plate(int genus, int resolution, std::uint64_t seed) {
+  PlateDisc p{split_chords(opened_plate(genus, resolution, seed)).disc, {}, {}};
   p.placement = place_boundary(p.disc, BoundaryShape::Square);
   p.drawing = tutte_drawing(p.disc, p.placement, TutteWeights::MeanValue);
   return p;
