@@ -340,8 +340,12 @@ std::optional<Drawing> DrawingRun::multilevel_start(std::string& from) {
   if (m.folded > 0) {
     say("drawing: the carried drawing folds " + std::to_string(m.folded) +
         " triangles; the Tutte drawing with its mean value coordinates");
-    TutteSolver toward(disc, carried, &m.refolded_rows);
-    start = toward.solve_double();
+    try {
+      TutteSolver toward(disc, carried, &m.refolded_rows);
+      start = toward.solve_double();
+    } catch (const Unsupported&) {
+      start = carried;  // its LU failed in doubles (weights of a degenerate surface): judged as folded below
+    }
     start.method = "carried";
     if (!judged(start).bijective) {
       m.why = "the Tutte drawing with the carried drawing's coordinates did not certify in doubles";
