@@ -129,7 +129,7 @@ lines = ["# How `texture` scales: the default against the paper's method", "",
          "started from the polished Tutte drawing, not from a proxy; docs/multilevel.md) and by the paper's method "
          "(`--cut paper --weights uniform`), one after the other on this machine. Peak memory is the process's "
          "maximum resident set. The proxy column gives the faces of the proxy the default started from (none: "
-         "the disc is below `--multilevel`, 150,000 faces by default).", "",
+         "the disc is below `--multilevel`, 100,000 faces by default, or its Tutte start is not degenerate).", "",
          "| mesh | k | faces | paper (s) | default (s) | default / paper | single-level (s) | default / single-level | "
          "default L2 | single-level L2 | paper L2 | proxy faces | "
          "default certified (doubles, float32) | default peak (bytes per face) | default's slowest stage |",
