@@ -6,6 +6,8 @@
 //                 apart (a vertex chosen blocks its ring-neighbourhood).
 #include "cutfold/draw/multilevel.hpp"
 
+#include "cutfold/draw/detail/rest_shapes.hpp"
+
 #include <CGAL/Delaunay_triangulation_2.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Triangulation_vertex_base_with_info_2.h>
@@ -27,27 +29,7 @@ using Delaunay = CGAL::Delaunay_triangulation_2<Kernel, Tds>;
 using Plane = CGAL::Triangulation_2<Kernel, Tds>;  // the proxy's triangulation once flipped (no longer Delaunay)
 constexpr std::uint32_t kNone = std::numeric_limits<std::uint32_t>::max();
 
-// The disc's vertex adjacency, compressed rows.
-struct Adjacency {
-  std::vector<std::uint32_t> start, next;
-};
-Adjacency adjacency(const Disc& disc) {
-  const std::size_t nV = disc.vertex_count();
-  Adjacency a;
-  std::vector<std::uint32_t> degree(nV + 1, 0);
-  for (const auto& t : disc.triangles())
-    for (int k = 0; k < 3; ++k) degree[t[k]] += 2;
-  a.start.assign(nV + 1, 0);
-  for (std::size_t v = 0; v < nV; ++v) a.start[v + 1] = a.start[v] + degree[v];
-  a.next.resize(a.start[nV]);
-  std::vector<std::uint32_t> fill(a.start.begin(), a.start.end() - 1);
-  for (const auto& t : disc.triangles())
-    for (int k = 0; k < 3; ++k) {
-      a.next[fill[t[k]]++] = t[(k + 1) % 3];
-      a.next[fill[t[k]]++] = t[(k + 2) % 3];
-    }
-  return a;  // each interior edge listed twice per end; harmless for a search
-}
+using detail::Adjacency;
 
 // The boundary positions the proxy keeps: all of them, or (`spaced`) the
 // corners and, between two corners, every (ring + 1)-th vertex, so that
@@ -98,7 +80,7 @@ std::vector<std::uint32_t> choose(const Disc& disc, const Adjacency& a, const st
       blocked[u] = 1;
       if (depth[u] == ring) continue;
       for (std::uint32_t i = a.start[u]; i < a.start[u + 1]; ++i) {
-        const std::uint32_t w = a.next[i];
+        const std::uint32_t w = a.nbr[i];
         if (depth[w] >= 0) continue;
         depth[w] = depth[u] + 1;
         queue.push_back(w);
@@ -182,7 +164,7 @@ ProxyAttempt disc_proxy(const Disc& disc, const BoundaryPlacement& placement, co
   const DiscData& dd = disc.data();
   const std::size_t nb = dd.boundary.size();
   spaced_boundary = spaced_boundary && placement.shape == BoundaryShape::Square;
-  const Adjacency a = adjacency(disc);
+  const Adjacency a = detail::vertex_adjacency(disc);
   // The smallest ring whose choice is within half again the target.
   std::vector<std::uint32_t> chosen;
   std::vector<std::size_t> kept;

@@ -60,14 +60,6 @@ RestShapes rest_shapes(const Disc& disc, const BoundaryPlacement& placement) {
   return r;
 }
 
-namespace {
-// Each disc vertex's neighbours, sorted, in one array: nbr[start[v]] ..
-// nbr[start[v + 1] - 1]. From the triangles' corners (each corner names
-// its two others), without a global sort.
-struct Adjacency {
-  std::vector<std::uint32_t> start, nbr;
-};
-
 Adjacency vertex_adjacency(const Disc& disc) {
   const auto& tris = disc.data().triangles;
   const std::size_t nV = disc.vertex_count();
@@ -92,6 +84,8 @@ Adjacency vertex_adjacency(const Disc& disc) {
   }
   return g;
 }
+
+namespace {
 
 // An n x n compressed column matrix of the given pattern, every value v.
 Eigen::SparseMatrix<double> pattern_matrix(Eigen::Index n, const std::vector<int>& outer, const std::vector<int>& inner,

@@ -89,6 +89,14 @@ struct RestShapes {
 // stays finite on positive uv triangles. Cost O(F).
 RestShapes rest_shapes(const Disc& disc, const BoundaryPlacement& placement);
 
+// Each disc vertex's neighbours, sorted, in one array: nbr[start[v]] ..
+// nbr[start[v + 1] - 1]. From the triangles' corners (each corner names
+// its two others), without a global sort. Cost O(F log degree).
+struct Adjacency {
+  std::vector<std::uint32_t> start, nbr;
+};
+Adjacency vertex_adjacency(const Disc& disc);
+
 // The unknowns' index of every interleaved coordinate (u of vertex v at
 // 2v, v at 2v + 1), or kFixed.
 inline constexpr std::uint32_t kFixed = UINT32_MAX;
