@@ -337,6 +337,7 @@ std::optional<Drawing> DrawingRun::multilevel_start(std::string& from) {
   const std::vector<char> folded = nonpositive_faces(carried);
   for (char f : folded) m.folded += f;
   Drawing start = carried;
+  bool accepted = false;  // the judge said yes to `start` (the optimizer's precondition)
   if (m.folded > 0) {
     say("drawing: the carried drawing folds " + std::to_string(m.folded) +
         " triangles; the Tutte drawing with its mean value coordinates");
@@ -352,6 +353,7 @@ std::optional<Drawing> DrawingRun::multilevel_start(std::string& from) {
       m.carry_ms = ms_since(t);
       return std::nullopt;
     }
+    accepted = true;
   }
   std::vector<char> near = starved_or(start, folded, mo.starved_density);
   std::size_t bad = 0;
@@ -363,8 +365,16 @@ std::optional<Drawing> DrawingRun::multilevel_start(std::string& from) {
     uo.polish_rounds = mo.repair_polish_rounds;
     for (char c : uo.movable) m.repaired_vertices += c;
     UntangleResult u = untangle(start, uo, "repairing the carried drawing");
-    if (u.untangled) start = std::move(u.drawing);
+    if (u.untangled) {
+      start = std::move(u.drawing);
+      accepted = true;
+    }
     m.repair_steps = u.steps;
+  }
+  if (!accepted && !judged(start).bijective) {
+    m.why = "the carried drawing did not certify";
+    m.carry_ms = ms_since(t);
+    return std::nullopt;
   }
   m.carry_ms = ms_since(t);
   m.carried = true;
