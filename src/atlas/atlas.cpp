@@ -210,9 +210,16 @@ struct Segmentation {
   std::vector<Node> charts;
   int splits = 0, disc_splits = 0, merges = 0, merges_tried = 0, opened = 0, compact_splits = 0;
   int line_splits = 0;  // of the compact splits, along a line of the chart's drawing
-  // The charts before the packing splits, when they made any: the packing
-  // at full resolution chooses (the splits were judged at a quarter of it).
-  std::vector<Node> uncompacted;
+  // When the packing splits made any: the last two earlier states the
+  // search took as its best, the latest first, then the charts before the
+  // splits. The
+  // packing at full resolution chooses among them and `charts` (the splits
+  // were judged at a quarter of it).
+  struct Stage {
+    std::vector<Node> charts;
+    int compact_splits = 0, line_splits = 0;
+  };
+  std::vector<Stage> earlier;
   std::uint64_t next_id = 1;  // of regions (the whole surface is 0)
   double merge_ms = 0;
   // Pairs of region ids whose union is known to stretch above the target:
@@ -457,12 +464,14 @@ class Segmenter {
     merge(s_, at, 0);
   }
 
-  // For the packing (auto): while the charts cover less than kCoverage of
-  // the square (estimated by packing on a raster a quarter as fine), one
-  // of the charts whose least bounding rectangles are the largest at one
-  // texel density (they bound the scale every chart packs at: a star of
-  // limbs, or one of two long halves side by side) is split, along a line
-  // of its drawing or bisected, and its pieces where above the target. The
+  // For the packing (auto): while the charts cover less than kAim of the
+  // square (estimated by packing on a raster a quarter as fine; covered()),
+  // one of the charts whose least bounding rectangles are the largest at
+  // one texel density (they bound the scale every chart packs at: a star
+  // of limbs, or one of two long halves side by side) is split, along a line of its drawing (the best of the kLineCandidates
+  // largest, where that raises the estimate by kLineGain) or bisected (the
+  // largest; a bisection whose halves, split again for stretch, go beyond
+  // the caps below is undone), and its pieces where above the target. The
   // charts as they were at the best estimate are kept: the search ends
   // after kLookahead splits in a row that did not raise it by
   // kCoverageGain (two long halves need a split each before either helps),
@@ -471,10 +480,11 @@ class Segmenter {
   // where those were longer: bisected halves whose drawings stretch are
   // split again and again, and took man.off from 34 charts to 102 (seams
   // 11.1 to 24.4 sqrt(area)) for 67% coverage; within the cap, 47 charts,
-  // seams 16.6, 59%.
-  static constexpr double kCoverage = 0.7, kCoverageGain = 0.02, kSeamCap = 10, kSeamGrowth = 1.5;
-  static constexpr int kCompactSplits = 8, kLookahead = 2;
-  static constexpr std::size_t kLineCandidates = 3;
+  // seams 16.6, 59%. The values: docs/decisions.md, "Atlases".
+  static constexpr double kAim = 0.7, kCoverage = 0.75, kEstimateLow = 0.05;
+  static constexpr double kCoverageGain = 0.005, kLineGain = 0.02, kSeamCap = 10, kSeamGrowth = 1.5;
+  static constexpr int kCompactSplits = 16, kLookahead = 4;
+  static constexpr std::size_t kLineCandidates = 5, kEarlierBests = 2;
 
   // Chart c replaced by the pieces of its line split, each drawn as the
   // chart's drawing restricted to it (line_split.hpp), optimized on where
@@ -511,9 +521,18 @@ class Segmenter {
     const int size = std::max(8, o_.texture_size / 4);
     return pack_charts(in, static_cast<int>(std::ceil(o_.gutter / 4)), size).coverage;
   }
+  // Whether the charts cover what the packing splits aim at: kAim of the
+  // square at full resolution. The estimate reads low (its one-cell gutter
+  // is twice the default's): at kCoverage it is taken at its word, and
+  // from kAim - kEstimateLow up the packing at full resolution decides.
+  bool covered(double estimate) const {
+    if (estimate >= kCoverage) return true;
+    if (estimate < kAim - kEstimateLow) return false;
+    return pack_charts(pack_inputs(f_, s_.charts), static_cast<int>(std::ceil(o_.gutter)), o_.texture_size).coverage >= kAim;
+  }
   void compact() {
     double best_coverage = estimated_coverage(), current = best_coverage;
-    if (best_coverage >= kCoverage) return;
+    if (covered(best_coverage)) return;
     std::vector<Node> initial = s_.charts;
     Segmentation best = s_;
     int best_splits = 0;
@@ -543,6 +562,8 @@ class Segmenter {
       return length / std::sqrt(std::max(f_.total_area, 1e-300));
     };
     const double seam_allowed = std::max(kSeamCap, kSeamGrowth * seams());
+    std::set<std::uint64_t> barred;  // charts (region ids) whose bisection went beyond the caps
+    std::vector<Segmentation::Stage> taken;  // the bests before `best`, the earliest first
     for (int k = 1, misses = 0; k <= kCompactSplits && misses < kLookahead; ++k) {
       // The charts by their least rectangle at one texel density, largest first.
       std::vector<std::pair<double, std::size_t>> by_rectangle;
@@ -555,10 +576,10 @@ class Segmenter {
       if (by_rectangle.empty()) break;
       std::sort(by_rectangle.begin(), by_rectangle.end(), std::greater<>());
       // Of the kLineCandidates largest, the line split whose packing is
-      // estimated best, where that gains kCoverageGain; else the largest
+      // estimated best, where that gains kLineGain; else the largest
       // bisected.
       std::optional<Segmentation> lined;
-      double lined_coverage = current + kCoverageGain;
+      double lined_coverage = current + kLineGain;
       const Segmentation before = s_;
       for (std::size_t i = 0; i < std::min(by_rectangle.size(), kLineCandidates); ++i) {
         const Node& n = s_.charts[by_rectangle[i].second];
@@ -568,14 +589,37 @@ class Segmenter {
         if (e >= lined_coverage) lined_coverage = e, lined = std::move(s_);
         s_ = before;
       }
-      if (lined) s_ = std::move(*lined);
-      else if (!split_chosen({by_rectangle[0].second})) break;
+      std::optional<std::uint64_t> bisected;
+      if (lined) {
+        s_ = std::move(*lined);
+      } else {
+        // The largest not barred below.
+        std::size_t c = s_.charts.size();
+        for (const auto& [size, i] : by_rectangle)
+          if (!barred.count(s_.charts[i].region.id)) {
+            c = i;
+            break;
+          }
+        if (c == s_.charts.size()) break;
+        bisected = s_.charts[c].region.id;
+        if (!split_chosen({c})) break;
+      }
       split_over(o_.max_stretch);  // its halves, where above the target
+      if (bisected && (worst() > allowed || seams() > seam_allowed)) {
+        // Beyond the caps (halves split again and again for stretch: man.off
+        // from 37 charts to 79, seams 13.1 to 20.8 sqrt(area)): undone, and
+        // that chart is not bisected again; a miss.
+        s_ = before;
+        barred.insert(*bisected);
+        ++misses;
+        continue;
+      }
       const double now = estimated_coverage();
       current = now;
       if (now > best_coverage + kCoverageGain && worst() <= allowed && seams() <= seam_allowed) {
+        if (best_splits > 0) taken.push_back({best.charts, best_splits, best.line_splits});
         best_coverage = now, best = s_, best_splits = k, misses = 0;
-        if (now >= kCoverage) break;
+        if (covered(now)) break;
       } else {
         ++misses;
       }
@@ -584,7 +628,13 @@ class Segmenter {
     s_ = std::move(best);
     s_.splits = splits;
     s_.compact_splits = best_splits;
-    if (best_splits > 0) s_.uncompacted = std::move(initial);
+    if (best_splits > 0) {
+      // The last kEarlierBests of them (each costs a packing at full resolution).
+      const std::size_t from = taken.size() - std::min(taken.size(), kEarlierBests);
+      s_.earlier.assign(std::make_move_iterator(taken.rbegin()),
+                        std::make_move_iterator(taken.rbegin() + static_cast<std::ptrdiff_t>(taken.size() - from)));
+      s_.earlier.push_back({std::move(initial), 0, 0});
+    }
   }
 
   // The charts' area-weighted mean of L2^2: the atlas's L2^2.
@@ -771,27 +821,31 @@ Atlas make_atlas(const ConnectedMesh& mesh, const AtlasOptions& o, const Progres
   // packs at a few texels whatever its share (pack_charts); drawn round,
   // not along its slivers, so that those texels hold a triangle and not a
   // needle hundreds of texels long.
-  for (std::vector<Node>* charts : {&seg.charts, &seg.uncompacted})
+  std::vector<std::vector<Node>*> states{&seg.charts};
+  for (Segmentation::Stage& e : seg.earlier) states.push_back(&e.charts);
+  for (std::vector<Node>* charts : states)
     for (Node& n : *charts)
       if (area_of(f, n.region.faces) < kTinyShare * f.total_area) {
         ChartDrawing round = round_chart(n.disc->disc);
         if (round.certified) n.drawing = std::move(round);
       }
-  // With and without the packing splits, the better packing at full
-  // resolution (it is then the first packing tried below).
+  // The state of the best packing at full resolution, with the packing
+  // splits or at an earlier best of their search or without them (it is
+  // then the first packing tried below); on a tie the later state.
   std::optional<PackResult> packed;
-  if (!seg.uncompacted.empty()) {
+  if (!seg.earlier.empty()) {
     const int cells = static_cast<int>(std::ceil(o.gutter));
     const auto tp = std::chrono::steady_clock::now();
-    PackResult with = pack_charts(pack_inputs(f, seg.charts), cells, o.texture_size);
-    PackResult without = pack_charts(pack_inputs(f, seg.uncompacted), cells, o.texture_size);
-    a.pack_attempts += with.attempts + without.attempts;
-    if (without.coverage > with.coverage) {
-      seg.charts = std::move(seg.uncompacted);
-      seg.compact_splits = seg.line_splits = 0;
-      packed = std::move(without);
-    } else {
-      packed = std::move(with);
+    packed = pack_charts(pack_inputs(f, seg.charts), cells, o.texture_size);
+    a.pack_attempts += packed->attempts;
+    for (Segmentation::Stage& e : seg.earlier) {
+      PackResult p = pack_charts(pack_inputs(f, e.charts), cells, o.texture_size);
+      a.pack_attempts += p.attempts;
+      if (p.coverage > packed->coverage) {
+        seg.charts = std::move(e.charts);
+        seg.compact_splits = e.compact_splits, seg.line_splits = e.line_splits;
+        packed = std::move(p);
+      }
     }
     packed->attempts = 0;  // counted above
     a.pack_ms += ms_since(tp);

@@ -221,15 +221,16 @@ struct Raster {
   std::vector<int> longest;
   explicit Raster(int n) : size(n), taken(n), longest(n, n) {}
   // How many free cells start at column x of row y (0 where taken), and
-  // the first free column at or after x (size if none).
-  void free_at(int y, int x, int& run, int& next) const {
+  // the first column past the taken span that ends them (the one x is in
+  // when taken; size + 1 when the row's end does).
+  void free_at(int y, int x, int& run, int& past) const {
     const Spans& t = taken[y];
     const auto it = std::lower_bound(t.begin(), t.end(), x, [](const std::array<int, 2>& s, int v) { return s[1] < v; });
-    if (it != t.end() && (*it)[0] <= x) {
-      run = 0, next = (*it)[1] + 1;
+    if (it == t.end()) {
+      run = size - x, past = size + 1;
       return;
     }
-    run = (it == t.end() ? size : (*it)[0]) - x, next = x;
+    run = std::max(0, (*it)[0] - x), past = (*it)[1] + 1;
   }
   // Takes the cells [x0, x1] of row y.
   void take(int y, int x0, int x1) {
@@ -261,18 +262,26 @@ int bottom_left(const std::vector<Footprint>& masks, const Raster& r, int& x_out
         if (r.longest[y0 + row] < f.widest[row]) { possible = false; break; }
       }
       if (!possible) continue;
-      int x0 = 0;
+      // Each jump is over offsets the blocking span rules out whatever
+      // the other rows hold, so the rows may be tried in any order: the
+      // row that blocked last first (it most often blocks again).
+      int x0 = 0, first = 0;
       while (x0 + f.width <= n && (chosen < 0 || x0 < chosen_x)) {
         int jump = 0;
-        for (int row = 0; row < f.height && !jump; ++row)
+        for (int k = 0; k < f.height && !jump; ++k) {
+          const int row = (first + k) % f.height;
           for (const auto& s : f.spans[row]) {
             const int x = x0 + s[0], need = s[1] - s[0] + 1;
-            int run = 0, next = 0;
-            r.free_at(y0 + row, x, run, next);
+            int run = 0, past = 0;
+            r.free_at(y0 + row, x, run, past);
             if (run >= need) continue;
-            jump = run > 0 ? run + 1 : std::max(1, next - x);
+            // Every start from x to the blocking span's end would cover a
+            // cell of it.
+            jump = past - x;
+            first = row;
             break;
           }
+        }
         if (!jump) {
           chosen = static_cast<int>(j), chosen_x = x0;
           break;
@@ -293,27 +302,15 @@ struct Attempt {
   std::vector<PackedChart> charts;
 };
 
-// Every chart, largest first, at `scale` texels per surface unit, in the
-// turn of the four that lands lowest (then leftmost).
-Attempt pack_at(const std::vector<PackInput>& charts, const std::vector<std::vector<std::array<std::uint32_t, 2>>>& outlines,
-                const std::vector<Affine2>& to_surface, const std::vector<double>& areas, const std::vector<double>& extents,
-                const std::vector<std::size_t>& order, double scale, int g, int size) {
+// The charts placed one after another in `order`, each by bottom-left
+// fill among its masks (its quarter turns, made on first use).
+template <class MasksOf>
+Attempt place(std::size_t n, const MasksOf& masks_of, const std::vector<std::size_t>& order, int size) {
   Attempt a;
-  a.charts.resize(charts.size());
+  a.charts.resize(n);
   Raster raster(size);
   for (std::size_t i : order) {
-    std::vector<Footprint> masks;
-    // A chart of (almost) no surface area, such as a lone sliver face, at
-    // kLeastCells cells at least: at its share it would round to nothing.
-    const double cells = areas[i] * scale * scale;
-    // (Never beyond a quarter of the raster: a needle stays thin.)
-    double k = cells < kLeastCells && cells > 0 ? scale * std::sqrt(kLeastCells / cells) : scale;
-    if (k > scale && extents[i] > 0) k = std::max(scale, std::min(k, size / (4 * extents[i])));
-    for (int j = 0; j < 4; ++j) {
-      Affine2 m = compose(quarter_turns(j), to_surface[i]);
-      for (double& e : m) e *= k;
-      masks.push_back(footprint(charts[i], outlines[i], m, g));
-    }
+    const std::vector<Footprint>& masks = masks_of(i);
     int bx = 0, by = 0;
     const int turn = bottom_left(masks, raster, bx, by);
     if (turn < 0) return a;
@@ -327,6 +324,34 @@ Attempt pack_at(const std::vector<PackInput>& charts, const std::vector<std::vec
                 m[2] / size, m[3] / size, (chosen.offset[1] + by) / size};
   }
   a.fits = true;
+  return a;
+}
+
+// Every chart at `scale` texels per surface unit, at its four quarter
+// turns, placed in each of the orders in turn until one fits (a chart's
+// masks are made once for all of them).
+Attempt pack_at(const std::vector<PackInput>& charts, const std::vector<std::vector<std::array<std::uint32_t, 2>>>& outlines,
+                const std::vector<Affine2>& to_surface, const std::vector<double>& areas, const std::vector<double>& extents,
+                const std::vector<std::vector<std::size_t>>& orders, double scale, int g, int size) {
+  std::vector<std::vector<Footprint>> masks(charts.size());
+  const auto masks_of = [&](std::size_t i) -> const std::vector<Footprint>& {
+    if (!masks[i].empty()) return masks[i];
+    // A chart of (almost) no surface area, such as a lone sliver face, at
+    // kLeastCells cells at least: at its share it would round to nothing.
+    const double cells = areas[i] * scale * scale;
+    // (Never beyond a quarter of the raster: a needle stays thin.)
+    double k = cells < kLeastCells && cells > 0 ? scale * std::sqrt(kLeastCells / cells) : scale;
+    if (k > scale && extents[i] > 0) k = std::max(scale, std::min(k, size / (4 * extents[i])));
+    for (int j = 0; j < 4; ++j) {
+      Affine2 m = compose(quarter_turns(j), to_surface[i]);
+      for (double& e : m) e *= k;
+      masks[i].push_back(footprint(charts[i], outlines[i], m, g));
+    }
+    return masks[i];
+  };
+  Attempt a;
+  for (const auto& order : orders)
+    if ((a = place(charts.size(), masks_of, order, size)).fits) break;
   return a;
 }
 
@@ -389,25 +414,44 @@ PackResult pack_charts(const std::vector<PackInput>& charts, int gutter_cells, i
       k = j;
     }
   }
-  std::vector<std::size_t> order(charts.size());
-  std::iota(order.begin(), order.end(), 0);
-  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
-    return charts[a].surface_area > charts[b].surface_area;
-  });
+  // The orders tried, largest first by: surface area, the least
+  // rectangle's longer side, its area, its shorter side (bottom-left fill
+  // depends on the order; each packs some sets of charts best).
+  std::vector<std::array<double, 2>> sides(charts.size());
+  for (std::size_t i = 0; i < charts.size(); ++i) {
+    double lo_[2] = {INFINITY, INFINITY}, hi_[2] = {-INFINITY, -INFINITY};
+    for (const auto& p : charts[i].uv) {
+      const auto q = (apply)(to_surface[i], p);
+      for (int d = 0; d < 2; ++d) lo_[d] = std::min(lo_[d], q[d]), hi_[d] = std::max(hi_[d], q[d]);
+    }
+    const double w = charts[i].uv.empty() ? 0 : hi_[0] - lo_[0], h = charts[i].uv.empty() ? 0 : hi_[1] - lo_[1];
+    sides[i] = {std::max(w, h), std::min(w, h)};
+  }
+  std::vector<std::vector<std::size_t>> orders;
+  for (int key = 0; key < 4; ++key) {
+    auto value = [&](std::size_t i) {
+      return key == 0 ? charts[i].surface_area : key == 1 ? sides[i][0] : key == 2 ? sides[i][0] * sides[i][1] : sides[i][1];
+    };
+    std::vector<std::size_t> order(charts.size());
+    std::iota(order.begin(), order.end(), 0);
+    std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return value(a) > value(b); });
+    if (std::find(orders.begin(), orders.end(), order) == orders.end()) orders.push_back(std::move(order));
+  }
   // The scale: at most what covers the whole square; from what covers 70%
-  // of it down by a tenth until it fits, then bisected five times.
+  // of it down by a tenth until it fits, then bisected seven times (to
+  // within 0.1%).
   double hi = texture_size / std::sqrt(std::max(total, 1e-300)), lo = hi * std::sqrt(0.7);
   Attempt best;
   for (int k = 0; k < 200; ++k, hi = lo, lo *= 0.9) {
     ++r.attempts;
-    best = pack_at(charts, outlines, to_surface, areas, extents, order, lo, gutter_cells, texture_size);
+    best = pack_at(charts, outlines, to_surface, areas, extents, orders, lo, gutter_cells, texture_size);
     if (best.fits) break;
   }
   if (!best.fits) throw std::invalid_argument("pack_charts: the charts do not fit at any scale tried");
-  for (int k = 0; k < 5; ++k) {
+  for (int k = 0; k < 7; ++k) {
     const double mid = (lo + hi) / 2;
     ++r.attempts;
-    Attempt a = pack_at(charts, outlines, to_surface, areas, extents, order, mid, gutter_cells, texture_size);
+    Attempt a = pack_at(charts, outlines, to_surface, areas, extents, orders, mid, gutter_cells, texture_size);
     if (a.fits) lo = mid, best = std::move(a);
     else hi = mid;
   }

@@ -318,15 +318,32 @@ TEST(Atlas, CsgSliversGetChartsOfAFewTexels) {
   }
 }
 
-// Shapes whose best atlas is known: a flat plate is one isometric chart; an
+// Shapes whose best atlas is known: a flat square plate is one isometric
+// chart, and a plate too long to cover 70% of the square alone is cut into
+// isometric pieces that cover more; an
 // open tube is no disc on the surface, but opened along one straight slit
 // it develops onto a rectangle; a closed capsule takes at least two.
 TEST(Atlas, GeneratedShapesGetTheirKnownChartCount) {
   {
-    const ConnectedMesh plate = ConnectedMesh::from(build_surface(grid_soup(12, 12, 0.7)));
+    // A flat square: one isometric chart that alone covers more than the
+    // packing splits aim at (70% of the square).
+    const ConnectedMesh plate = ConnectedMesh::from(build_surface(grid_soup(12, 12, 1.0)));
     const Atlas a = make_atlas(plate);
     ASSERT_TRUE(a.certified);
     EXPECT_EQ(a.charts.size(), 1u);
+    EXPECT_EQ(a.packing_splits, 0);
+    EXPECT_GT(a.coverage, 0.9);
+  }
+  {
+    // A flat 12 x 8.4 plate alone covers 1 / 1.43 of the square less its
+    // gutter, short of the aim: it is split towards it, each piece still
+    // isometric, and the pieces cover more.
+    const ConnectedMesh plate = ConnectedMesh::from(build_surface(grid_soup(12, 12, 0.7)));
+    const Atlas a = make_atlas(plate);
+    ASSERT_TRUE(a.certified);
+    EXPECT_GE(a.packing_splits, 1);
+    for (const auto& c : a.charts) EXPECT_LT(c.l2_stretch, 1.0001);
+    EXPECT_GT(a.coverage, 1 / 1.43);
   }
   {
     // Opened along one straight slit it is a rectangle: one chart, the

@@ -141,6 +141,9 @@ struct PackResult {
   double coverage = 0;   // the charts' uv area over the square's
   int attempts = 0;
 };
+// The charts are placed largest first by surface area, and where that
+// does not fit at a scale, by their least rectangle's longer side, its
+// area, then its shorter side; the scale is bisected to within 0.1%.
 PackResult pack_charts(const std::vector<PackInput>& charts, int gutter_cells, int texture_size);
 
 // The share of its least bounding rectangle (one side on a hull edge) a
