@@ -490,13 +490,14 @@ class Segmenter {
   // chart's drawing restricted to it (line_split.hpp), optimized on where
   // that stretches beyond the target; false (nothing changed) when a piece
   // still does.
-  bool take_line_split(std::size_t c, LineSplit&& line) {
+  // (On `s`, a copy of the state: the candidates are tried side by side.)
+  bool take_line_split(Segmentation& s, std::size_t c, LineSplit&& line) const {
     std::vector<Node> pieces;
     for (ChartPiece& p : line.pieces) {
       Node m;
       m.region.faces = std::move(p.faces);
       m.region.radius2 = radius2_of(f_, m.region.faces);
-      m.region.id = s_.next_id++;
+      m.region.id = s.next_id++;
       const QualityReport q = measure_quality(p.disc.disc, p.uv);
       m.drawing.certified = true;
       m.drawing.l2 = q.l2_stretch, m.drawing.linf = q.linf_stretch;
@@ -511,13 +512,14 @@ class Segmenter {
       m.excess = excess_of(f_, m.region.faces, m.drawing.l2);
       pieces.push_back(std::move(m));
     }
-    ++s_.splits, ++s_.line_splits;
-    s_.charts.erase(s_.charts.begin() + static_cast<std::ptrdiff_t>(c));
-    for (Node& m : pieces) s_.charts.push_back(std::move(m));
+    ++s.splits, ++s.line_splits;
+    s.charts.erase(s.charts.begin() + static_cast<std::ptrdiff_t>(c));
+    for (Node& m : pieces) s.charts.push_back(std::move(m));
     return true;
   }
-  double estimated_coverage() const {
-    const std::vector<PackInput> in = pack_inputs(f_, s_.charts);
+  double estimated_coverage() const { return estimated_coverage(s_); }
+  double estimated_coverage(const Segmentation& s) const {
+    const std::vector<PackInput> in = pack_inputs(f_, s.charts);
     const int size = std::max(8, o_.texture_size / 4);
     return pack_charts(in, static_cast<int>(std::ceil(o_.gutter / 4)), size).coverage;
   }
@@ -578,17 +580,34 @@ class Segmenter {
       // Of the kLineCandidates largest, the line split whose packing is
       // estimated best, where that gains kLineGain; else the largest
       // bisected.
+      // The candidates are split and estimated o_.threads at a time, each
+      // on its own copy of the state, and judged in order below: the same
+      // choice as one after another.
+      const Segmentation before = s_;
+      const std::size_t candidates = std::min(by_rectangle.size(), kLineCandidates);
+      std::vector<std::optional<std::pair<double, Segmentation>>> tried(candidates);
+      const auto attempt = [&](std::size_t i) -> std::optional<std::pair<double, Segmentation>> {
+        const std::size_t c = by_rectangle[i].second;
+        const Node& n = before.charts[c];
+        std::optional<LineSplit> l = line_split(f_, n.region.faces, *n.disc, n.drawing.uv);
+        if (!l) return std::nullopt;
+        Segmentation s = before;
+        if (!take_line_split(s, c, std::move(*l))) return std::nullopt;
+        const double e = estimated_coverage(s);
+        return std::make_pair(e, std::move(s));
+      };
+      const std::size_t threads = static_cast<std::size_t>(std::max(1, o_.threads));
+      for (std::size_t i = 0; i < candidates; i += threads) {
+        std::vector<std::future<std::optional<std::pair<double, Segmentation>>>> running;
+        for (std::size_t j = i + 1; j < std::min(candidates, i + threads); ++j)
+          running.push_back(std::async(std::launch::async, attempt, j));
+        tried[i] = attempt(i);
+        for (std::size_t j = i + 1; j < std::min(candidates, i + threads); ++j) tried[j] = running[j - i - 1].get();
+      }
       std::optional<Segmentation> lined;
       double lined_coverage = current + kLineGain;
-      const Segmentation before = s_;
-      for (std::size_t i = 0; i < std::min(by_rectangle.size(), kLineCandidates); ++i) {
-        const Node& n = s_.charts[by_rectangle[i].second];
-        std::optional<LineSplit> l = line_split(f_, n.region.faces, *n.disc, n.drawing.uv);
-        if (!l || !take_line_split(by_rectangle[i].second, std::move(*l))) continue;
-        const double e = estimated_coverage();
-        if (e >= lined_coverage) lined_coverage = e, lined = std::move(s_);
-        s_ = before;
-      }
+      for (auto& t : tried)
+        if (t && t->first >= lined_coverage) lined_coverage = t->first, lined = std::move(t->second);
       std::optional<std::uint64_t> bisected;
       if (lined) {
         s_ = std::move(*lined);
