@@ -166,7 +166,7 @@ Footprint footprint(const PackInput& c, const std::vector<std::array<std::uint32
   // Each boundary edge's cells, row by row (a degenerate triangle for
   // strip_range), then the cells whose centres are inside.
   f.own.assign(f.height, {});
-  std::vector<std::vector<double>> crossings(f.height);
+  std::vector<std::pair<int, double>> crossings;  // (row, x) of the centre lines
   for (const auto& e : outline) {
     const std::array<double, 2>&a = q[e[0]], &b = q[e[1]];
     const std::array<const std::array<double, 2>*, 3> v = {&a, &b, &b};
@@ -178,30 +178,33 @@ Footprint footprint(const PackInput& c, const std::vector<std::array<std::uint32
       if (strip_range(v, row - kSlack, row + 1 + kSlack, xlo, xhi))
         f.own[row].push_back({static_cast<int>(std::floor(xlo - kSlack)), static_cast<int>(std::floor(xhi + kSlack))});
       const double yc = row + 0.5;
-      if ((a[1] <= yc) != (b[1] <= yc)) crossings[row].push_back(a[0] + (yc - a[1]) * (b[0] - a[0]) / (b[1] - a[1]));
+      if ((a[1] <= yc) != (b[1] <= yc)) crossings.push_back({row, a[0] + (yc - a[1]) * (b[0] - a[0]) / (b[1] - a[1])});
     }
   }
-  for (int row = 0; row < f.height; ++row) {
-    std::vector<double>& x = crossings[row];
-    std::sort(x.begin(), x.end());
-    for (std::size_t k = 0; k + 1 < x.size(); k += 2) {
-      const int c0 = static_cast<int>(std::ceil(x[k] - 0.5)), c1 = static_cast<int>(std::floor(x[k + 1] - 0.5));
-      if (c0 <= c1) f.own[row].push_back({c0, c1});
+  // Each row's crossings in order, paired (even-odd).
+  std::sort(crossings.begin(), crossings.end());
+  for (std::size_t k = 0; k < crossings.size();) {
+    std::size_t end = k;
+    while (end < crossings.size() && crossings[end].first == crossings[k].first) ++end;
+    for (std::size_t j = k; j + 1 < end; j += 2) {
+      const int c0 = static_cast<int>(std::ceil(crossings[j].second - 0.5));
+      const int c1 = static_cast<int>(std::floor(crossings[j + 1].second - 0.5));
+      if (c0 <= c1) f.own[crossings[k].first].push_back({c0, c1});
     }
+    k = end;
   }
   for (Spans& s : f.own) merge_spans(s, f.width);
   // Dilated by g cells every way (a square of side 2g + 1): each span
-  // widened by g, then each row the union of the g rows either side.
-  std::vector<Spans> wide(f.own);
-  for (Spans& s : wide) {
-    for (auto& e : s) e[0] -= g, e[1] += g;
-    merge_spans(s, f.width);
-  }
+  // widened by g, then each row the union of the g rows either side (in
+  // one scratch row, then copied at its size).
   f.spans.assign(f.height, {});
+  Spans window;
   for (int y = 0; y < f.height; ++y) {
-    Spans& s = f.spans[y];
-    for (int d = std::max(0, y - g); d <= std::min(f.height - 1, y + g); ++d) s.insert(s.end(), wide[d].begin(), wide[d].end());
-    merge_spans(s, f.width);
+    window.clear();
+    for (int d = std::max(0, y - g); d <= std::min(f.height - 1, y + g); ++d)
+      for (const auto& e : f.own[d]) window.push_back({e[0] - g, e[1] + g});
+    merge_spans(window, f.width);
+    f.spans[y].assign(window.begin(), window.end());
   }
   f.widest.assign(f.height, 0);
   for (int y = 0; y < f.height; ++y)
