@@ -118,8 +118,10 @@ struct DrawOptions {
   // polished, as the retry does, before the optimizer's first run, which
   // then starts from the polished drawing: the polish's Newton steps on
   // the untangler's energy replace SLIM's progressive iterations. On
-  // eight.off subdivided 4 times (162k faces, start 1.9e4) the map took
-  // 12.2 s instead of 24.3 s, L2 1.537 against 1.533. Small discs keep
+  // eight.off subdivided 4 times (162k faces), whose Tutte start had
+  // energy 1.9e4 when this was measured (today's stretch-once start there
+  // is below the threshold), the map took 12.2 s instead of 24.3 s, L2
+  // 1.537 against 1.533. Small discs keep
   // SLIM from such starts: their iterations cost milliseconds, and over
   // CGAL's data set polishing first was up to 5% worse in L2
   // (degtri_sliding.off 1.126 against 1.070). 0: never.
