@@ -212,14 +212,16 @@ struct Segmentation {
   int line_splits = 0;  // of the compact splits, along a line of the chart's drawing
   // When the packing splits made any: the last two earlier states the
   // search took as its best, the latest first, then the charts before the
-  // splits. The
-  // packing at full resolution chooses among them and `charts` (the splits
-  // were judged at a quarter of it).
+  // splits. The packing at full resolution chooses among them and `charts`
+  // (the splits were judged at a quarter of it).
   struct Stage {
     std::vector<Node> charts;
     int compact_splits = 0, line_splits = 0;
   };
   std::vector<Stage> earlier;
+  // The packing at full resolution of `charts` as they are, when the search
+  // made it (it found them covering what it aims at).
+  std::optional<PackResult> packed;
   std::uint64_t next_id = 1;  // of regions (the whole surface is 0)
   double merge_ms = 0;
   // Pairs of region ids whose union is known to stretch above the target:
@@ -468,10 +470,11 @@ class Segmenter {
   // square (estimated by packing on a raster a quarter as fine; covered()),
   // one of the charts whose least bounding rectangles are the largest at
   // one texel density (they bound the scale every chart packs at: a star
-  // of limbs, or one of two long halves side by side) is split, along a line of its drawing (the best of the kLineCandidates
-  // largest, where that raises the estimate by kLineGain) or bisected (the
-  // largest; a bisection whose halves, split again for stretch, go beyond
-  // the caps below is undone), and its pieces where above the target. The
+  // of limbs, or one of two long halves side by side) is split, along a
+  // line of its drawing (the best of the kLineCandidates largest, where
+  // that raises the estimate by kLineGain) or bisected (the largest; a
+  // bisection whose halves, split again for stretch, go beyond the caps
+  // below is undone), and its pieces where above the target. The
   // charts as they were at the best estimate are kept: the search ends
   // after kLookahead splits in a row that did not raise it by
   // kCoverageGain (two long halves need a split each before either helps),
@@ -526,15 +529,19 @@ class Segmenter {
   // Whether the charts cover what the packing splits aim at: kAim of the
   // square at full resolution. The estimate reads low (its one-cell gutter
   // is twice the default's): at kCoverage it is taken at its word, and
-  // from kAim - kEstimateLow up the packing at full resolution decides.
-  bool covered(double estimate) const {
+  // from kAim - kEstimateLow up the packing at full resolution decides,
+  // kept in s.packed when it says yes (the search then ends at s).
+  bool covered(double estimate, Segmentation& s) const {
     if (estimate >= kCoverage) return true;
     if (estimate < kAim - kEstimateLow) return false;
-    return pack_charts(pack_inputs(f_, s_.charts), static_cast<int>(std::ceil(o_.gutter)), o_.texture_size).coverage >= kAim;
+    PackResult p = pack_charts(pack_inputs(f_, s.charts), static_cast<int>(std::ceil(o_.gutter)), o_.texture_size);
+    if (p.coverage < kAim) return false;
+    s.packed = std::move(p);
+    return true;
   }
   void compact() {
     double best_coverage = estimated_coverage(), current = best_coverage;
-    if (covered(best_coverage)) return;
+    if (covered(best_coverage, s_)) return;
     std::vector<Node> initial = s_.charts;
     Segmentation best = s_;
     int best_splits = 0;
@@ -565,7 +572,7 @@ class Segmenter {
     };
     const double seam_allowed = std::max(kSeamCap, kSeamGrowth * seams());
     std::set<std::uint64_t> barred;  // charts (region ids) whose bisection went beyond the caps
-    std::vector<Segmentation::Stage> taken;  // the bests before `best`, the earliest first
+    std::vector<Segmentation::Stage> taken;  // the last kEarlierBests bests before `best`, the earliest first
     for (int k = 1, misses = 0; k <= kCompactSplits && misses < kLookahead; ++k) {
       // The charts by their least rectangle at one texel density, largest first.
       std::vector<std::pair<double, std::size_t>> by_rectangle;
@@ -636,9 +643,12 @@ class Segmenter {
       const double now = estimated_coverage();
       current = now;
       if (now > best_coverage + kCoverageGain && worst() <= allowed && seams() <= seam_allowed) {
-        if (best_splits > 0) taken.push_back({best.charts, best_splits, best.line_splits});
+        if (best_splits > 0) {
+          if (taken.size() == kEarlierBests) taken.erase(taken.begin());
+          taken.push_back({std::move(best.charts), best_splits, best.line_splits});
+        }
         best_coverage = now, best = s_, best_splits = k, misses = 0;
-        if (covered(now)) break;
+        if (covered(now, best)) break;
       } else {
         ++misses;
       }
@@ -648,10 +658,8 @@ class Segmenter {
     s_.splits = splits;
     s_.compact_splits = best_splits;
     if (best_splits > 0) {
-      // The last kEarlierBests of them (each costs a packing at full resolution).
-      const std::size_t from = taken.size() - std::min(taken.size(), kEarlierBests);
-      s_.earlier.assign(std::make_move_iterator(taken.rbegin()),
-                        std::make_move_iterator(taken.rbegin() + static_cast<std::ptrdiff_t>(taken.size() - from)));
+      // (Each costs a packing at full resolution.)
+      s_.earlier.assign(std::make_move_iterator(taken.rbegin()), std::make_move_iterator(taken.rend()));
       s_.earlier.push_back({std::move(initial), 0, 0});
     }
   }
@@ -846,16 +854,18 @@ Atlas make_atlas(const ConnectedMesh& mesh, const AtlasOptions& o, const Progres
     for (Node& n : *charts)
       if (area_of(f, n.region.faces) < kTinyShare * f.total_area) {
         ChartDrawing round = round_chart(n.disc->disc);
-        if (round.certified) n.drawing = std::move(round);
+        if (!round.certified) continue;
+        n.drawing = std::move(round);
+        if (charts == &seg.charts) seg.packed.reset();  // packed with the drawing it had
       }
   // The state of the best packing at full resolution, with the packing
   // splits or at an earlier best of their search or without them (it is
   // then the first packing tried below); on a tie the later state.
-  std::optional<PackResult> packed;
+  std::optional<PackResult> packed = std::move(seg.packed);
   if (!seg.earlier.empty()) {
     const int cells = static_cast<int>(std::ceil(o.gutter));
     const auto tp = std::chrono::steady_clock::now();
-    packed = pack_charts(pack_inputs(f, seg.charts), cells, o.texture_size);
+    if (!packed) packed = pack_charts(pack_inputs(f, seg.charts), cells, o.texture_size);
     a.pack_attempts += packed->attempts;
     for (Segmentation::Stage& e : seg.earlier) {
       PackResult p = pack_charts(pack_inputs(f, e.charts), cells, o.texture_size);

@@ -334,7 +334,7 @@ Attempt place(std::size_t n, const MasksOf& masks_of, const std::vector<std::siz
 // turns, placed in each of the orders in turn until one fits (a chart's
 // masks are made once for all of them).
 Attempt pack_at(const std::vector<PackInput>& charts, const std::vector<std::vector<std::array<std::uint32_t, 2>>>& outlines,
-                const std::vector<Affine2>& to_surface, const std::vector<double>& areas, const std::vector<double>& extents,
+                const std::vector<Affine2>& to_surface, const std::vector<double>& areas, const std::vector<std::array<double, 2>>& sides,
                 const std::vector<std::vector<std::size_t>>& orders, double scale, int g, int size) {
   std::vector<std::vector<Footprint>> masks(charts.size());
   const auto masks_of = [&](std::size_t i) -> const std::vector<Footprint>& {
@@ -344,7 +344,7 @@ Attempt pack_at(const std::vector<PackInput>& charts, const std::vector<std::vec
     const double cells = areas[i] * scale * scale;
     // (Never beyond a quarter of the raster: a needle stays thin.)
     double k = cells < kLeastCells && cells > 0 ? scale * std::sqrt(kLeastCells / cells) : scale;
-    if (k > scale && extents[i] > 0) k = std::max(scale, std::min(k, size / (4 * extents[i])));
+    if (k > scale && sides[i][0] > 0) k = std::max(scale, std::min(k, size / (4 * sides[i][0])));
     for (int j = 0; j < 4; ++j) {
       Affine2 m = compose(quarter_turns(j), to_surface[i]);
       for (double& e : m) e *= k;
@@ -386,7 +386,8 @@ PackResult pack_charts(const std::vector<PackInput>& charts, int gutter_cells, i
   // Each chart to surface units (its uv area made its surface area), then
   // turned to its least rectangle.
   std::vector<Affine2> to_surface(charts.size());
-  std::vector<double> areas(charts.size()), extents(charts.size());  // in surface units: area, longest side
+  std::vector<double> areas(charts.size());  // in surface units
+  std::vector<std::array<double, 2>> sides(charts.size());  // of the least rectangle, in surface units: longer, shorter
   double total = 0;
   for (std::size_t i = 0; i < charts.size(); ++i) {
     const double a = uv_area(charts[i]);
@@ -400,7 +401,8 @@ PackResult pack_charts(const std::vector<PackInput>& charts, int gutter_cells, i
       const auto q = (apply)(m, p);  // not std::apply (ADL)
       for (int d = 0; d < 2; ++d) lo_[d] = std::min(lo_[d], q[d]), hi_[d] = std::max(hi_[d], q[d]);
     }
-    extents[i] = charts[i].uv.empty() ? 0 : std::max(hi_[0] - lo_[0], hi_[1] - lo_[1]);
+    const double w = charts[i].uv.empty() ? 0 : hi_[0] - lo_[0], h = charts[i].uv.empty() ? 0 : hi_[1] - lo_[1];
+    sides[i] = {std::max(w, h), std::min(w, h)};
     total += areas[i];
   }
   // Each chart's boundary: its edges that one triangle has.
@@ -420,16 +422,6 @@ PackResult pack_charts(const std::vector<PackInput>& charts, int gutter_cells, i
   // The orders tried, largest first by: surface area, the least
   // rectangle's longer side, its area, its shorter side (bottom-left fill
   // depends on the order; each packs some sets of charts best).
-  std::vector<std::array<double, 2>> sides(charts.size());
-  for (std::size_t i = 0; i < charts.size(); ++i) {
-    double lo_[2] = {INFINITY, INFINITY}, hi_[2] = {-INFINITY, -INFINITY};
-    for (const auto& p : charts[i].uv) {
-      const auto q = (apply)(to_surface[i], p);
-      for (int d = 0; d < 2; ++d) lo_[d] = std::min(lo_[d], q[d]), hi_[d] = std::max(hi_[d], q[d]);
-    }
-    const double w = charts[i].uv.empty() ? 0 : hi_[0] - lo_[0], h = charts[i].uv.empty() ? 0 : hi_[1] - lo_[1];
-    sides[i] = {std::max(w, h), std::min(w, h)};
-  }
   std::vector<std::vector<std::size_t>> orders;
   for (int key = 0; key < 4; ++key) {
     auto value = [&](std::size_t i) {
@@ -447,14 +439,14 @@ PackResult pack_charts(const std::vector<PackInput>& charts, int gutter_cells, i
   Attempt best;
   for (int k = 0; k < 200; ++k, hi = lo, lo *= 0.9) {
     ++r.attempts;
-    best = pack_at(charts, outlines, to_surface, areas, extents, orders, lo, gutter_cells, texture_size);
+    best = pack_at(charts, outlines, to_surface, areas, sides, orders, lo, gutter_cells, texture_size);
     if (best.fits) break;
   }
   if (!best.fits) throw std::invalid_argument("pack_charts: the charts do not fit at any scale tried");
   for (int k = 0; k < 7; ++k) {
     const double mid = (lo + hi) / 2;
     ++r.attempts;
-    Attempt a = pack_at(charts, outlines, to_surface, areas, extents, orders, mid, gutter_cells, texture_size);
+    Attempt a = pack_at(charts, outlines, to_surface, areas, sides, orders, mid, gutter_cells, texture_size);
     if (a.fits) lo = mid, best = std::move(a);
     else hi = mid;
   }
