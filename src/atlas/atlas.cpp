@@ -339,9 +339,10 @@ void merge_charts(const Faces& f, const std::vector<std::uint32_t>& input_vertex
 // N, fit_count then brings the count to at most N.
 class Segmenter {
  public:
+  // pack_cache: for the packings the search estimates coverage by.
   Segmenter(const Faces& f, const std::vector<std::uint32_t>& input_vertex, const AtlasOptions& o,
-            const Progress& progress)
-      : f_(f), input_vertex_(input_vertex), o_(o), progress_(progress), mark_(f.tri.size(), kNone),
+            const Progress& progress, PackCache& pack_cache)
+      : f_(f), input_vertex_(input_vertex), o_(o), progress_(progress), pack_cache_(pack_cache), mark_(f.tri.size(), kNone),
         label_(f.tri.size(), -1) {}
 
   Segmentation run() {
@@ -524,7 +525,7 @@ class Segmenter {
   double estimated_coverage(const Segmentation& s) const {
     const std::vector<PackInput> in = pack_inputs(f_, s.charts);
     const int size = std::max(8, o_.texture_size / 4);
-    return pack_charts(in, static_cast<int>(std::ceil(o_.gutter / 4)), size).coverage;
+    return pack_charts(in, static_cast<int>(std::ceil(o_.gutter / 4)), size, &pack_cache_).coverage;
   }
   // Whether the charts cover what the packing splits aim at: kAim of the
   // square at full resolution. The estimate reads low (its one-cell gutter
@@ -534,7 +535,7 @@ class Segmenter {
   bool covered(double estimate, Segmentation& s) const {
     if (estimate >= kCoverage) return true;
     if (estimate < kAim - kEstimateLow) return false;
-    PackResult p = pack_charts(pack_inputs(f_, s.charts), static_cast<int>(std::ceil(o_.gutter)), o_.texture_size);
+    PackResult p = pack_charts(pack_inputs(f_, s.charts), static_cast<int>(std::ceil(o_.gutter)), o_.texture_size, &pack_cache_);
     if (p.coverage < kAim) return false;
     s.packed = std::move(p);
     return true;
@@ -715,6 +716,7 @@ class Segmenter {
   const std::vector<std::uint32_t>& input_vertex_;
   const AtlasOptions& o_;
   const Progress& progress_;
+  PackCache& pack_cache_;
   Segmentation s_;
   std::vector<std::uint32_t> mark_;
   std::vector<int> label_;
@@ -741,7 +743,7 @@ void round_to_float32_values(std::vector<std::array<double, 2>>& uv) {
 // `packed`: the packing at the asked gutter, when already made.
 void pack_and_judge(const ConnectedMesh& mesh, const Faces& f, const Segmentation& seg, const AtlasOptions& o,
                     Atlas& a, std::vector<PackInput>& input, std::vector<int>& rotation,
-                    std::optional<PackResult> packed_first) {
+                    std::optional<PackResult> packed_first, PackCache& pack_cache) {
   a.map.source = mesh.source();
   a.map.positions = f.points;
   a.chart_of_face.assign(f.tri.size(), kNone);
@@ -756,7 +758,7 @@ void pack_and_judge(const ConnectedMesh& mesh, const Faces& f, const Segmentatio
   for (int extra = 0; extra < 3; ++extra) {
     const auto tp = std::chrono::steady_clock::now();
     const PackResult packed = extra == 0 && packed_first ? std::move(*packed_first)
-                                                         : pack_charts(input, gutter_cells + extra, o.texture_size);
+                                                         : pack_charts(input, gutter_cells + extra, o.texture_size, &pack_cache);
     a.pack_ms += ms_since(tp);
     a.pack_attempts += packed.attempts;
     a.coverage = packed.coverage;
@@ -843,7 +845,8 @@ Atlas make_atlas(const ConnectedMesh& mesh, const AtlasOptions& o, const Progres
   const Faces f = faces_of(mesh.mesh());
   std::vector<std::uint32_t> input_vertex(f.points.size());
   for (auto v : mesh.mesh().vertices()) input_vertex[v.idx()] = mesh.surface().input_vertex()[v.idx()];
-  Segmentation seg = Segmenter(f, input_vertex, o, progress).run();
+  PackCache pack_cache;
+  Segmentation seg = Segmenter(f, input_vertex, o, progress, pack_cache).run();
   // A chart of next to no surface area (a lone sliver face of a CSG solid)
   // packs at a few texels whatever its share (pack_charts); drawn round,
   // not along its slivers, so that those texels hold a triangle and not a
@@ -865,10 +868,10 @@ Atlas make_atlas(const ConnectedMesh& mesh, const AtlasOptions& o, const Progres
   if (!seg.earlier.empty()) {
     const int cells = static_cast<int>(std::ceil(o.gutter));
     const auto tp = std::chrono::steady_clock::now();
-    if (!packed) packed = pack_charts(pack_inputs(f, seg.charts), cells, o.texture_size);
+    if (!packed) packed = pack_charts(pack_inputs(f, seg.charts), cells, o.texture_size, &pack_cache);
     a.pack_attempts += packed->attempts;
     for (Segmentation::Stage& e : seg.earlier) {
-      PackResult p = pack_charts(pack_inputs(f, e.charts), cells, o.texture_size);
+      PackResult p = pack_charts(pack_inputs(f, e.charts), cells, o.texture_size, &pack_cache);
       a.pack_attempts += p.attempts;
       if (p.coverage > packed->coverage) {
         seg.charts = std::move(e.charts);
@@ -887,7 +890,7 @@ Atlas make_atlas(const ConnectedMesh& mesh, const AtlasOptions& o, const Progres
 
   std::vector<PackInput> input(seg.charts.size());
   std::vector<int> rotation(seg.charts.size(), 0);
-  pack_and_judge(mesh, f, seg, o, a, input, rotation, std::move(packed));
+  pack_and_judge(mesh, f, seg, o, a, input, rotation, std::move(packed), pack_cache);
   const auto tc = std::chrono::steady_clock::now();
   UvMap m32 = a.map;
   round_to_float32_values(m32.uv);

@@ -15,6 +15,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <future>
 #include <iostream>
 #include <map>
 #include <numeric>
@@ -418,27 +419,37 @@ TEST(Atlas, ACountIsHeldAndRunsRepeat) {
   EXPECT_GE(two.quality.l2_stretch, a.quality.l2_stretch * 0.999);
 }
 
+namespace {
+
+// A convex chart of 3 to 11 sides round its centre, of random size, aspect
+// and turn.
+PackInput random_convex_chart(std::mt19937_64& rng) {
+  std::uniform_real_distribution<double> u(0, 1);
+  const double pi = std::acos(-1.0);
+  PackInput c;
+  const int k = 3 + static_cast<int>(u(rng) * 9);
+  const double sx = 0.2 + 3 * u(rng), sy = 0.2 + u(rng), turn = u(rng) * pi;
+  c.uv.push_back({0, 0});
+  for (int i = 0; i < k; ++i) {
+    const double a = 2 * pi * i / k;
+    const double x = sx * std::cos(a), y = sy * std::sin(a);
+    c.uv.push_back({x * std::cos(turn) - y * std::sin(turn), x * std::sin(turn) + y * std::cos(turn)});
+  }
+  for (int i = 0; i < k; ++i) c.triangles.push_back({0, static_cast<std::uint32_t>(1 + i), static_cast<std::uint32_t>(1 + (i + 1) % k)});
+  c.surface_area = 0.5 + u(rng);
+  return c;
+}
+
+}  // namespace
+
 // pack_charts alone, on random convex charts of many sizes and aspects: at
 // gutters of 0 to 4 texels, every chart in the square and every two
 // charts' triangles the gutter apart (CGAL's rational kernel).
 TEST(Atlas, PackingKeepsTheGutterOnRandomCharts) {
   std::mt19937_64 rng(11);
-  std::uniform_real_distribution<double> u(0, 1);
-  const double pi = std::acos(-1.0);
   for (int trial = 0; trial < 12; ++trial) {
     std::vector<PackInput> charts(3 + trial % 9);
-    for (auto& c : charts) {
-      const int k = 3 + static_cast<int>(u(rng) * 9);
-      const double sx = 0.2 + 3 * u(rng), sy = 0.2 + u(rng), turn = u(rng) * pi;
-      c.uv.push_back({0, 0});
-      for (int i = 0; i < k; ++i) {
-        const double a = 2 * pi * i / k;
-        const double x = sx * std::cos(a), y = sy * std::sin(a);
-        c.uv.push_back({x * std::cos(turn) - y * std::sin(turn), x * std::sin(turn) + y * std::cos(turn)});
-      }
-      for (int i = 0; i < k; ++i) c.triangles.push_back({0, static_cast<std::uint32_t>(1 + i), static_cast<std::uint32_t>(1 + (i + 1) % k)});
-      c.surface_area = 0.5 + u(rng);
-    }
+    for (auto& c : charts) c = random_convex_chart(rng);
     const int gutter = trial % 5, size = 256;
     const PackResult p = pack_charts(charts, gutter, size);
     ASSERT_EQ(p.charts.size(), charts.size());
@@ -464,6 +475,51 @@ TEST(Atlas, PackingKeepsTheGutterOnRandomCharts) {
                 << "trial " << trial << " charts " << a << " " << b;
           }
   }
+}
+
+// A PackCache shared by packings of sets that share charts (as the atlas's
+// search packs them) changes no packing: each set packed through it, on
+// two threads at once and through a cache too small to keep anything,
+// gets the affine maps, turns and coverage it gets alone, bit for bit.
+// Among the sets, a chart with another's uv and triangles but another
+// surface area, and one with a single uv coordinate moved by an ulp.
+TEST(Atlas, APackCacheChangesNoPacking) {
+  std::mt19937_64 rng(5);
+  std::vector<PackInput> base(7);
+  for (auto& c : base) c = random_convex_chart(rng);
+  std::vector<std::vector<PackInput>> sets{base};
+  for (int k = 0; k < 5; ++k) {
+    std::vector<PackInput> s = sets.back();
+    s[static_cast<std::size_t>(k) % s.size()] = random_convex_chart(rng);
+    if (k % 2 == 0) s.push_back(random_convex_chart(rng));
+    sets.push_back(s);
+  }
+  std::vector<PackInput> other_area = base;
+  other_area[2].surface_area *= 2;
+  sets.push_back(other_area);
+  std::vector<PackInput> moved = base;
+  moved[3].uv[1][0] = std::nextafter(moved[3].uv[1][0], INFINITY);
+  sets.push_back(moved);
+  auto same = [](const PackResult& a, const PackResult& b) {
+    if (a.coverage != b.coverage || a.charts.size() != b.charts.size()) return false;
+    for (std::size_t c = 0; c < a.charts.size(); ++c)
+      if (a.charts[c].affine != b.charts[c].affine || a.charts[c].rotation != b.charts[c].rotation) return false;
+    return true;
+  };
+  for (const int size : {64, 256}) {
+    PackCache cache, tiny(1);
+    for (std::size_t i = 0; i < sets.size(); ++i) {
+      const PackResult alone = pack_charts(sets[i], 1, size);
+      // The same set through the cache, twice, and beside another set on a second thread.
+      auto beside = std::async(std::launch::async, [&] { return pack_charts(sets[(i + 1) % sets.size()], 1, size, &cache); });
+      EXPECT_TRUE(same(alone, pack_charts(sets[i], 1, size, &cache))) << "set " << i << " at " << size;
+      EXPECT_TRUE(same(alone, pack_charts(sets[i], 1, size, &cache))) << "set " << i << " at " << size << ", again";
+      EXPECT_TRUE(same(pack_charts(sets[(i + 1) % sets.size()], 1, size), beside.get())) << "set " << i + 1 << " beside";
+      EXPECT_TRUE(same(alone, pack_charts(sets[i], 1, size, &tiny))) << "set " << i << " through a tiny cache";
+    }
+  }
+  // The chart of twice the area is packed at another size: the cache kept them apart.
+  EXPECT_FALSE(same(pack_charts(base, 1, 256), pack_charts(other_area, 1, 256)));
 }
 
 // The command: texture --charts auto writes an atlas that certify --gutter

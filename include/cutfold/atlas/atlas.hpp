@@ -6,6 +6,7 @@
 
 #include <array>
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -141,10 +142,35 @@ struct PackResult {
   double coverage = 0;   // the charts' uv area over the square's
   int attempts = 0;
 };
+// What pack_charts works out per chart, kept for later calls on charts
+// of the same content (compared in full, not by a hash alone): its turn to
+// the least rectangle, its outline, and its footprints at each scale,
+// texture size and gutter tried. A search that packs set after set of
+// charts, most of them the same, makes each footprint once. The results
+// are those of packing without it. Safe to share between threads; what it
+// holds stays within about `budget_bytes` (it is emptied when it would
+// go beyond).
+class PackCache {
+ public:
+  explicit PackCache(std::size_t budget_bytes = std::size_t{1} << 29);
+  ~PackCache();
+  PackCache(const PackCache&) = delete;
+  PackCache& operator=(const PackCache&) = delete;
+  struct Impl;
+  Impl& impl() { return *impl_; }
+
+ private:
+  std::unique_ptr<Impl> impl_;
+};
+
 // The charts are placed largest first by surface area, and where that
 // does not fit at a scale, by their least rectangle's longer side, its
-// area, then its shorter side; the scale is bisected to within 0.1%.
-PackResult pack_charts(const std::vector<PackInput>& charts, int gutter_cells, int texture_size);
+// area, then its shorter side; the scale is bisected to within 0.1%,
+// from a first scale on a fixed grid (a 256th of an octave apart), so that
+// sets of charts of the same total area are tried at the same scales.
+// cache: may be null (nothing kept beyond the call).
+PackResult pack_charts(const std::vector<PackInput>& charts, int gutter_cells, int texture_size,
+                       PackCache* cache = nullptr);
 
 // The share of its least bounding rectangle (one side on a hull edge) a
 // chart's uv area fills: 1 for a rectangle, about 0.4 for a star. Cost:
