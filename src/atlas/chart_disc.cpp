@@ -2,6 +2,8 @@
 // region's disc, a chart's drawing.
 #include "chart_disc.hpp"
 
+#include <CGAL/box_intersection_d.h>
+
 #include <algorithm>
 #include <numeric>
 #include <unordered_map>
@@ -192,6 +194,66 @@ double slit_length(const Faces& f, const std::vector<std::uint32_t>& region,
 
 namespace {
 
+// The clearance asked of a chart's free boundary, as a share of its
+// drawing's box diagonal (chart_disc.hpp, boundary_clear).
+constexpr double kClearance = 1e-5;
+
+// The distance between segments ab and cd, which do not cross (doubles).
+double segment_distance(const std::array<double, 2>& a, const std::array<double, 2>& b, const std::array<double, 2>& c,
+                        const std::array<double, 2>& d) {
+  auto to_segment = [](const std::array<double, 2>& p, const std::array<double, 2>& u, const std::array<double, 2>& w) {
+    const double dx = w[0] - u[0], dy = w[1] - u[1], l = dx * dx + dy * dy;
+    const double t = l > 0 ? std::clamp(((p[0] - u[0]) * dx + (p[1] - u[1]) * dy) / l, 0.0, 1.0) : 0.0;
+    return std::hypot(p[0] - u[0] - t * dx, p[1] - u[1] - t * dy);
+  };
+  return std::min({to_segment(a, c, d), to_segment(b, c, d), to_segment(c, a, b), to_segment(d, a, b)});
+}
+
+}  // namespace
+
+bool boundary_clear(const Disc& disc, const std::vector<std::array<double, 2>>& uv) {
+  const auto& loop = disc.boundary();
+  const std::size_t n = loop.size();
+  if (n < 4) return true;
+  double lo[2] = {INFINITY, INFINITY}, hi[2] = {-INFINITY, -INFINITY};
+  for (const auto& p : uv)
+    for (int k = 0; k < 2; ++k) lo[k] = std::min(lo[k], p[k]), hi[k] = std::max(hi[k], p[k]);
+  const double clearance = kClearance * std::hypot(hi[0] - lo[0], hi[1] - lo[1]);
+  // Arc length along the loop up to each edge (edge i runs loop[i] -> loop[i + 1]).
+  std::vector<double> arc(n + 1, 0);
+  for (std::size_t i = 0; i < n; ++i) {
+    const auto &a = uv[loop[i]], &b = uv[loop[(i + 1) % n]];
+    arc[i + 1] = arc[i] + std::hypot(b[0] - a[0], b[1] - a[1]);
+  }
+  using Box = CGAL::Box_intersection_d::Box_with_info_d<double, 2, std::size_t>;
+  std::vector<Box> boxes;
+  boxes.reserve(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const auto &a = uv[loop[i]], &b = uv[loop[(i + 1) % n]];
+    double bl[2] = {std::min(a[0], b[0]) - clearance, std::min(a[1], b[1]) - clearance};
+    double bh[2] = {std::max(a[0], b[0]) + clearance, std::max(a[1], b[1]) + clearance};
+    boxes.emplace_back(bl, bh, i);
+  }
+  bool clear = true;
+  CGAL::box_self_intersection_d(
+      boxes.begin(), boxes.end(),
+      [&](const Box& x, const Box& y) {
+        if (!clear) return;
+        const std::size_t i = std::min(x.info(), y.info()), j = std::max(x.info(), y.info());
+        if (j == i + 1 || (i == 0 && j == n - 1)) return;  // adjacent: they share a vertex
+        // The boundary between them, the shorter way round: where it is
+        // short, the edges are near by the surface's own detail.
+        const double between = std::min(arc[j] - arc[i + 1], arc[n] - arc[j + 1] + arc[i]);
+        if (between <= 4 * clearance) return;
+        const std::size_t ni = (i + 1) % n, nj = (j + 1) % n;
+        if (segment_distance(uv[loop[i]], uv[loop[ni]], uv[loop[j]], uv[loop[nj]]) < clearance) clear = false;
+      },
+      std::ptrdiff_t(1), CGAL::Box_intersection_d::CLOSED);
+  return clear;
+}
+
+namespace {
+
 // draw_disc onto the placement, every drawing judged by certify_drawing
 // without a placement (faces positive, boundary simple): the chart's
 // drawing, certified only when that holds in doubles.
@@ -199,7 +261,7 @@ ChartDrawing drawn_chart(const Disc& disc, const BoundaryPlacement& placement, c
   ChartDrawing c;
   const DrawingJudge judge = [&disc](const Drawing& d) {
     const Certificate cert = certify_drawing(disc, d, nullptr);
-    return DrawVerdict{cert.bijective, cert.flipped, cert.zero_area};
+    return DrawVerdict{cert.bijective && boundary_clear(disc, d.uv), cert.flipped, cert.zero_area};
   };
   DrawResult r = draw_disc(disc, placement, o, judge);
   if (!r.verdict.bijective || !r.drawing.exact_uv.empty()) return c;
@@ -265,7 +327,9 @@ ChartDrawing redraw_chart(const Disc& disc, std::vector<std::array<double, 2>> s
   if (!(now > 0) || !(want > 0)) return c;
   const double k = std::sqrt(want / now);
   for (auto& p : start) p = {p[0] * k, p[1] * k};
-  const AcceptDrawing accept = [&disc](const Drawing& d) { return certify_drawing(disc, d, nullptr).bijective; };
+  const AcceptDrawing accept = [&disc](const Drawing& d) {
+    return certify_drawing(disc, d, nullptr).bijective && boundary_clear(disc, d.uv);
+  };
   Drawing d;
   d.uv = std::move(start);
   d.method = "restricted";

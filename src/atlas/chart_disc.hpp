@@ -82,6 +82,18 @@ struct ChartDrawing {
 
 ChartDrawing draw_chart(const Disc& disc);
 
+// Whether no two edges of the drawing's boundary come within 1e-5 of its
+// box diagonal of each other, in doubles, but where the boundary between
+// them is itself that short (the surface's own small detail). Every
+// drawing of a chart is judged by it too, after the certificate: a free
+// boundary that the optimizer presses against itself, each step held back
+// only by the certificate's simplicity, came within 1.4e-8 of itself on a
+// chart of refined_elephant.off, closer than the float32 rounding of the
+// packed atlas, which then overlapped. A margin, not a proof: the
+// certificate decides simplicity exactly, the atlas's float32 check the
+// rest.
+bool boundary_clear(const Disc& disc, const std::vector<std::array<double, 2>>& uv);
+
 // Tutte's drawing onto the circle alone (uniform weights, no optimizer): a
 // round drawing whatever the surface's shape, for a chart of (almost) no
 // surface area, whose optimized drawing follows its slivers.
