@@ -28,6 +28,7 @@ target_compile_options(test_graph PRIVATE -Wno-maybe-uninitialized)
 cutfold_test(test_dataset texture/test_dataset.cpp)
 cutfold_test(test_atlas texture/test_atlas.cpp)
 add_dependencies(test_atlas cutfold_cli)
+target_include_directories(test_atlas PRIVATE ${CMAKE_SOURCE_DIR}/src/atlas)  # chart_disc.hpp
 target_compile_definitions(test_atlas PRIVATE CUTFOLD_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
                            CUTFOLD_NODE_MODULES="${CMAKE_BINARY_DIR}/node/node_modules")
 cutfold_test(test_cli texture/test_cli.cpp io/test_foreign_readers.cpp)

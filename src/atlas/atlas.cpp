@@ -45,6 +45,7 @@ using namespace detail;
 constexpr double kCompactness = 0.1;
 constexpr double kTinyShare = 1e-6;  // of the surface's area: a chart drawn round (round_chart)
 constexpr int kLloydIterations = 6;
+constexpr double kLeastHalf = 0.05;  // of a region's area: a bisection's smaller half at least (Segmenter::split)
 
 double ms_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
@@ -60,13 +61,14 @@ struct Region {
   std::uint64_t id = 0;
 };
 
-// A face's deviation from a proxy per unit area, and its error (times its area).
-double deviation(const Faces& f, std::uint32_t t, const Proxy& p, double radius2) {
+// A face's deviation from a proxy per unit area, and its error (times its
+// area); `normals` 0: the compactness term alone.
+double deviation(const Faces& f, std::uint32_t t, const Proxy& p, double radius2, double normals = 1) {
   const Vec3 dn = sub(f.normal[t], p.normal), dc = sub(f.centroid[t], p.centroid);
-  return dot(dn, dn) + kCompactness * dot(dc, dc) / radius2;
+  return normals * dot(dn, dn) + kCompactness * dot(dc, dc) / radius2;
 }
-double error_of(const Faces& f, std::uint32_t t, const Proxy& p, double radius2) {
-  return f.area[t] * deviation(f, t, p, radius2);
+double error_of(const Faces& f, std::uint32_t t, const Proxy& p, double radius2, double normals = 1) {
+  return f.area[t] * deviation(f, t, p, radius2, normals);
 }
 
 Proxy fit_proxy(const Faces& f, const std::vector<std::uint32_t>& faces, const Proxy& previous) {
@@ -85,22 +87,22 @@ Proxy fit_proxy(const Faces& f, const std::vector<std::uint32_t>& faces, const P
 // in `mark`), each face to the proxy it is reached from at least error
 // (Variational Shape Approximation's flooding).
 void flood(const Faces& f, const Region& r, const std::vector<std::uint32_t>& mark, std::uint32_t tag,
-                       const std::array<std::uint32_t, 2>& seed, const std::array<Proxy, 2>& proxy,
-                       std::vector<int>& label) {
+           const std::array<std::uint32_t, 2>& seed, const std::array<Proxy, 2>& proxy, std::vector<int>& label,
+           double normals) {
   using Entry = std::pair<double, std::pair<std::uint32_t, int>>;
   std::priority_queue<Entry, std::vector<Entry>, std::greater<>> queue;
   for (std::uint32_t t : r.faces) label[t] = -1;
   for (int i = 0; i < 2; ++i) label[seed[i]] = i;
   for (int i = 0; i < 2; ++i)
     for (std::uint32_t nb : f.across[seed[i]])
-      if (nb != kNone && mark[nb] == tag && label[nb] < 0) queue.push({error_of(f, nb, proxy[i], r.radius2), {nb, i}});
+      if (nb != kNone && mark[nb] == tag && label[nb] < 0) queue.push({error_of(f, nb, proxy[i], r.radius2, normals), {nb, i}});
   while (!queue.empty()) {
     const auto [t, i] = queue.top().second;
     queue.pop();
     if (label[t] >= 0) continue;
     label[t] = i;
     for (std::uint32_t nb : f.across[t])
-      if (nb != kNone && mark[nb] == tag && label[nb] < 0) queue.push({error_of(f, nb, proxy[i], r.radius2), {nb, i}});
+      if (nb != kNone && mark[nb] == tag && label[nb] < 0) queue.push({error_of(f, nb, proxy[i], r.radius2, normals), {nb, i}});
   }
 }
 
@@ -128,16 +130,17 @@ void straighten(const Faces& f, const Region& r, const std::vector<std::uint32_t
 
 // Splits a region of two faces or more in two by two-proxy Lloyd
 // iterations: seeds at the face farthest (in the proxy error) from the
-// region's own proxy and the face farthest from that one's.
+// region's own proxy and the face farthest from that one's. normals 0:
+// by the compactness term alone (two compact halves, whatever the normals).
 std::array<Region, 2> bisect(const Faces& f, const Region& r, std::vector<std::uint32_t>& mark, std::uint32_t tag,
-                             std::vector<int>& label) {
+                             std::vector<int>& label, double normals = 1) {
   for (std::uint32_t t : r.faces) mark[t] = tag;
   const Proxy whole = fit_proxy(f, r.faces, Proxy{{0, 0, 1}, f.centroid[r.faces[0]]});
   auto farthest = [&](const Proxy& p, std::uint32_t other) {
     std::uint32_t best = r.faces[0] == other ? r.faces[1] : r.faces[0];
     double e = -1;
     for (std::uint32_t t : r.faces) {
-      const double d = deviation(f, t, p, r.radius2);
+      const double d = deviation(f, t, p, r.radius2, normals);
       if (t != other && d > e) e = d, best = t;
     }
     return best;
@@ -148,7 +151,7 @@ std::array<Region, 2> bisect(const Faces& f, const Region& r, std::vector<std::u
   std::array<Proxy, 2> proxy{Proxy{f.normal[seed[0]], f.centroid[seed[0]]}, Proxy{f.normal[seed[1]], f.centroid[seed[1]]}};
   std::array<Region, 2> out;
   for (int it = 0;; ++it) {
-    flood(f, r, mark, tag, seed, proxy, label);
+    flood(f, r, mark, tag, seed, proxy, label, normals);
     for (auto& o : out) o.faces.clear();
     for (std::uint32_t t : r.faces) out[label[t]].faces.push_back(t);
     if (it + 1 == kLloydIterations) break;
@@ -156,7 +159,7 @@ std::array<Region, 2> bisect(const Faces& f, const Region& r, std::vector<std::u
       proxy[i] = fit_proxy(f, out[i].faces, proxy[i]);
       double e = INFINITY;
       for (std::uint32_t t : out[i].faces) {
-        const double d = deviation(f, t, proxy[i], r.radius2);
+        const double d = deviation(f, t, proxy[i], r.radius2, normals);
         if (d < e) e = d, seed[i] = t;
       }
     }
@@ -359,6 +362,11 @@ class Segmenter {
   void split(const Region& r, std::vector<Region>& into, bool for_stretch) {
     ++s_.splits;
     std::array<Region, 2> halves = bisect(f_, r, mark_, tag_++, label_);
+    // A half of under kLeastHalf of the area (a fillet or a small face of
+    // another normal peeled off a CAD part, again and again) is no
+    // bisection: the region is split into two compact halves instead.
+    const double a0 = area_of(f_, halves[0].faces), a1 = area_of(f_, halves[1].faces);
+    if (std::min(a0, a1) < kLeastHalf * (a0 + a1)) halves = bisect(f_, r, mark_, tag_++, label_, 0);
     for (Region& half : halves) {
       half.radius2 = radius2_of(f_, half.faces);
       half.id = s_.next_id++;

@@ -26,6 +26,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include "chart_disc.hpp"  // boundary_clear (src/atlas)
 #include "cutfold/atlas/atlas.hpp"
 #include "cutfold/mesh/surface.hpp"
 #include "cutfold/texture/texture.hpp"
@@ -441,6 +442,69 @@ PackInput random_convex_chart(std::mt19937_64& rng) {
 }
 
 }  // namespace
+
+// A CAD part (anchor_dense.off, flat faces and fillets): bisection by
+// normals alone peeled a fillet or a small face off the chart above the
+// target, again and again (261 splits, 249 of them leaving a half under
+// 5% of the area, and charts still at L2 1.32); two compact halves
+// instead take few splits, and every chart reaches the target.
+TEST(Atlas, ACadPartIsBisectedNotPeeled) {
+  const ConnectedMesh mesh = data_mesh("anchor_dense.off");
+  const Atlas a = make_atlas(mesh);
+  ASSERT_TRUE(a.certified);
+  EXPECT_LE(a.splits, 60);
+  for (const auto& c : a.charts) EXPECT_LE(c.l2_stretch, 1.1);
+  EXPECT_TRUE(a.float32_written);
+}
+
+// boundary_clear on a strip of 60 quads drawn as a C: its two ends are
+// non-adjacent boundary edges with the whole strip's boundary between them.
+// At a gap of 1e-3 they are clear of each other, at 1e-7 (under 1e-5 of
+// the box diagonal, 5.7) not; the strip drawn straight with a first
+// segment of 1e-9 is clear, its end edges that near each other only by
+// that segment (the surface's own small detail).
+TEST(Atlas, AChartBoundaryPressedAgainstItselfIsNotClear) {
+  const std::uint32_t m = 60;
+  DiscData d;
+  for (std::uint32_t side = 0; side < 2; ++side)
+    for (std::uint32_t i = 0; i <= m; ++i) {
+      d.points.push_back({static_cast<double>(i), static_cast<double>(side), 0});
+      d.input_vertex.push_back(side * (m + 1) + i);
+      d.surface_vertex.push_back(side * (m + 1) + i);
+    }
+  const auto p = [](std::uint32_t i) { return i; };
+  const auto q = [m](std::uint32_t i) { return m + 1 + i; };
+  for (std::uint32_t i = 0; i < m; ++i) {
+    d.triangles.push_back({p(i), p(i + 1), q(i + 1)});
+    d.triangles.push_back({p(i), q(i + 1), q(i)});
+  }
+  for (std::uint32_t i = 0; i <= m; ++i) d.boundary.push_back(p(i));
+  for (std::uint32_t i = m + 1; i-- > 0;) d.boundary.push_back(q(i));
+  d.mesh_vertices = 2 * (m + 1);
+  const Disc disc = Disc::make(d, "strip");
+  const double pi = std::acos(-1.0);
+  // p on the circle of radius 2, q on that of radius 1, from angle 0 to 2 pi - gap.
+  auto c_drawing = [&](double gap) {
+    std::vector<std::array<double, 2>> uv(2 * (m + 1));
+    for (std::uint32_t i = 0; i <= m; ++i) {
+      const double t = (2 * pi - gap) * i / m;
+      uv[p(i)] = {2 * std::cos(t), 2 * std::sin(t)};
+      uv[q(i)] = {std::cos(t), std::sin(t)};
+    }
+    return uv;
+  };
+  EXPECT_TRUE(detail::boundary_clear(disc, c_drawing(0.5)));
+  EXPECT_TRUE(detail::boundary_clear(disc, c_drawing(1e-3)));
+  EXPECT_FALSE(detail::boundary_clear(disc, c_drawing(1e-7)));
+  std::vector<std::array<double, 2>> straight(2 * (m + 1));
+  for (std::uint32_t i = 0; i <= m; ++i) {
+    const double x = i == 0 ? 0 : i == 1 ? 1e-9 : static_cast<double>(i);
+    straight[p(i)] = {x, 0};
+    straight[q(i)] = {x, 1};
+  }
+  straight[q(1)] = {1, 1};  // the first quad a thin trapezoid: p1 is 1e-9 from p0
+  EXPECT_TRUE(detail::boundary_clear(disc, straight));
+}
 
 // pack_charts alone, on random convex charts of many sizes and aspects: at
 // gutters of 0 to 4 texels, every chart in the square and every two
