@@ -34,7 +34,7 @@ struct AtlasOptions {
   int threads = 2;            // charts drawn at once
   // auto: merge rounds end once the unions drawn (to try merging two charts)
   // hold this many times the surface's faces: the merging's time bound.
-  double merge_budget = 3;
+  double merge_budget = 1.5;
   // Return (and write) the uv rounded to float32 when that rounding is
   // certified too (injective, the gutter held): then the doubles and float32
   // readings of the file are one certified map, as for one disc.
