@@ -472,6 +472,7 @@ class Segmenter {
     split_over(target);
     AtlasOptions at = o_;
     at.max_stretch = target;
+    if (o_.charts > 0) at.merge_budget = o_.count_merge_budget;
     merge(s_, at, 0);
   }
 

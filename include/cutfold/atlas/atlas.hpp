@@ -34,7 +34,11 @@ struct AtlasOptions {
   int threads = 2;            // charts drawn at once
   // auto: merge rounds end once the unions drawn (to try merging two charts)
   // hold this many times the surface's faces: the merging's time bound.
+  // count_merge_budget: the same for the passes of --charts N, which join
+  // far more at their looser targets (elk.off at 6 charts: L2 1.84 with a
+  // budget of 1.5, more than at 2 charts, against 1.71 with 3).
   double merge_budget = 1.5;
+  double count_merge_budget = 3;
   // Return (and write) the uv rounded to float32 when that rounding is
   // certified too (injective, the gutter held): then the doubles and float32
   // readings of the file are one certified map, as for one disc.
