@@ -362,11 +362,13 @@ class Segmenter {
   void split(const Region& r, std::vector<Region>& into, bool for_stretch) {
     ++s_.splits;
     std::array<Region, 2> halves = bisect(f_, r, mark_, tag_++, label_);
-    // A half of under kLeastHalf of the area (a fillet or a small face of
-    // another normal peeled off a CAD part, again and again) is no
+    // auto: a half of under kLeastHalf of the area (a fillet or a small
+    // face of another normal peeled off a CAD part, again and again) is no
     // bisection: the region is split into two compact halves instead.
+    // (--charts N keeps the first: from compact halves, elephant.off at 2
+    // charts ended at 5, L2 2.17 against 1.27, its unions not certifying.)
     const double a0 = area_of(f_, halves[0].faces), a1 = area_of(f_, halves[1].faces);
-    if (std::min(a0, a1) < kLeastHalf * (a0 + a1)) halves = bisect(f_, r, mark_, tag_++, label_, 0);
+    if (o_.charts == 0 && std::min(a0, a1) < kLeastHalf * (a0 + a1)) halves = bisect(f_, r, mark_, tag_++, label_, 0);
     for (Region& half : halves) {
       half.radius2 = radius2_of(f_, half.faces);
       half.id = s_.next_id++;
