@@ -322,18 +322,12 @@ struct Raster {
   int size = 0;
   std::vector<Spans> taken;
   std::vector<int> longest;
-  explicit Raster(int n) : size(n), taken(n), longest(n, n) {}
-  // How many free cells start at column x of row y (0 where taken), and
-  // the first column past the taken span that ends them (the one x is in
-  // when taken; size + 1 when the row's end does).
-  void free_at(int y, int x, int& run, int& past) const {
-    const Spans& t = taken[y];
-    const auto it = std::lower_bound(t.begin(), t.end(), x, [](const std::array<int, 2>& s, int v) { return s[1] < v; });
-    if (it == t.end()) {
-      run = size - x, past = size + 1;
-      return;
-    }
-    run = std::max(0, (*it)[0] - x), past = (*it)[1] + 1;
+  // Empty, n by n (what the rows held before is cleared, their storage kept).
+  void reset(int n) {
+    size = n;
+    if (taken.size() < static_cast<std::size_t>(n)) taken.resize(n);
+    for (int y = 0; y < n; ++y) taken[y].clear();
+    longest.assign(n, n);
   }
   // Takes the cells [x0, x1] of row y.
   void take(int y, int x0, int x1) {
@@ -364,6 +358,12 @@ struct Raster {
 // on past what blocked it. Returns the mask's index, or -1.
 int bottom_left(const std::vector<Footprint>& masks, const Raster& r, int& x_out, int& y_out) {
   const int n = r.size;
+  // Per row of the mask, where in the raster row's spans its last query
+  // ended: the offsets tried at one y0 only grow, so each query walks on
+  // from there (a step or two) instead of searching the row again.
+  thread_local std::vector<std::size_t> cursor;
+  thread_local std::vector<std::uint32_t> stamp;
+  thread_local std::uint32_t now = 0;
   for (int y0 = 0; y0 < n; ++y0) {
     int chosen = -1, chosen_x = 0;
     for (std::size_t j = 0; j < masks.size(); ++j) {
@@ -375,6 +375,8 @@ int bottom_left(const std::vector<Footprint>& masks, const Raster& r, int& x_out
         if (r.longest[y0 + row] < f.widest[row]) { possible = false; break; }
       }
       if (!possible) continue;
+      if (cursor.size() < static_cast<std::size_t>(f.height)) cursor.resize(f.height), stamp.resize(f.height, 0);
+      if (++now == 0) std::fill(stamp.begin(), stamp.end(), 0), now = 1;
       // Each jump is over offsets the blocking span rules out whatever
       // the other rows hold, so the rows may be tried in any order: the
       // row that blocked last first (it most often blocks again).
@@ -382,18 +384,24 @@ int bottom_left(const std::vector<Footprint>& masks, const Raster& r, int& x_out
       while (x0 + f.width <= n && (chosen < 0 || x0 < chosen_x)) {
         int jump = 0;
         for (int k = 0; k < f.height && !jump; ++k) {
-          const int row = (first + k) % f.height;
+          int row = first + k;
+          if (row >= f.height) row -= f.height;
+          const Spans& t = r.taken[y0 + row];
+          std::size_t at = stamp[row] == now ? cursor[row] : 0;
+          stamp[row] = now;
           for (const Span* s = f.spans.begin(row); s != f.spans.end(row); ++s) {
-            const int x = x0 + (*s)[0], need = (*s)[1] - (*s)[0] + 1;
-            int run = 0, past = 0;
-            r.free_at(y0 + row, x, run, past);
-            if (run >= need) continue;
+            const int x = x0 + (*s)[0], last = x0 + (*s)[1];
+            // The first taken span of the row that ends at x or beyond.
+            while (at > 0 && t[at - 1][1] >= x) --at;
+            while (at < t.size() && t[at][1] < x) ++at;
+            if (at == t.size() || t[at][0] > last) continue;
             // Every start from x to the blocking span's end would cover a
             // cell of it.
-            jump = past - x;
+            jump = t[at][1] + 1 - x;
             first = row;
             break;
           }
+          cursor[row] = at;
         }
         if (!jump) {
           chosen = static_cast<int>(j), chosen_x = x0;
@@ -421,7 +429,8 @@ template <class MasksOf>
 Attempt place(std::size_t n, const MasksOf& masks_of, const std::vector<std::size_t>& order, int size) {
   Attempt a;
   a.charts.resize(n);
-  Raster raster(size);
+  thread_local Raster raster;  // (its rows' storage reused from packing to packing)
+  raster.reset(size);
   for (std::size_t i : order) {
     const std::vector<Footprint>& masks = masks_of(i);
     int bx = 0, by = 0;
