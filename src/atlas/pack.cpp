@@ -563,11 +563,26 @@ struct PackCache::Impl {
   std::mutex mutex;
   std::size_t budget = 0, bytes = 0;
   std::unordered_map<std::uint64_t, std::vector<std::shared_ptr<Prepared>>> charts;
+  // Whole packings, by their charts in order (each entry holds its charts,
+  // so no address in a key is reused while it stands), gutter and size.
+  using PackingKey = std::tuple<std::vector<const Prepared*>, int, int>;
+  std::map<PackingKey, std::pair<std::vector<std::shared_ptr<Prepared>>, PackResult>> packings;
 
   // Emptied when beyond the budget (what a running call holds stays alive).
   void account(std::size_t more) {
     bytes += more;
-    if (bytes > budget) charts.clear(), bytes = more;
+    if (bytes > budget) charts.clear(), packings.clear(), bytes = more;
+  }
+  std::optional<PackResult> packing(const PackingKey& key) {
+    std::lock_guard<std::mutex> lock(mutex);
+    const auto it = packings.find(key);
+    if (it == packings.end()) return std::nullopt;
+    return it->second.second;
+  }
+  void keep(PackingKey key, const std::vector<std::shared_ptr<Prepared>>& in, const PackResult& r) {
+    std::lock_guard<std::mutex> lock(mutex);
+    account(r.charts.size() * (sizeof(PackedChart) + 2 * sizeof(void*)));
+    packings.emplace(std::move(key), std::make_pair(in, r));
   }
   std::shared_ptr<Prepared> chart(const PackInput& c) {
     const std::uint64_t h = content_hash(c);
@@ -668,6 +683,14 @@ PackResult pack_charts(const std::vector<PackInput>& charts, int gutter_cells, i
     prepared.push_back(cache->impl().chart(c));
     total += prepared.back()->area;
   }
+  // The same charts in the same order packed before: its result again (the
+  // packing is a function of them, the gutter and the size), no attempt made.
+  PackCache::Impl::PackingKey key{{}, gutter_cells, texture_size};
+  for (const auto& p : prepared) std::get<0>(key).push_back(p.get());
+  if (std::optional<PackResult> known = cache->impl().packing(key)) {
+    known->attempts = 0;
+    return *known;
+  }
   // The orders tried, largest first by: surface area, the least
   // rectangle's longer side, its area, its shorter side (bottom-left fill
   // depends on the order; each packs some sets of charts best).
@@ -706,6 +729,7 @@ PackResult pack_charts(const std::vector<PackInput>& charts, int gutter_cells, i
   }
   r.charts = std::move(best.charts);
   r.coverage = total * lo * lo / (static_cast<double>(texture_size) * texture_size);
+  cache->impl().keep(std::move(key), prepared, r);
   return r;
 }
 
