@@ -21,6 +21,7 @@
 #include <set>
 #include <sstream>
 #include <stdexcept>
+#include <memory>
 #include <unordered_map>
 
 #include "cutfold/atlas/atlas.hpp"
@@ -44,6 +45,11 @@ using namespace detail;
 
 constexpr double kCompactness = 0.1;
 constexpr double kTinyShare = 1e-6;  // of the surface's area: a chart drawn round (round_chart)
+// An earlier state of the packing splits is packed at full resolution only
+// where its estimate comes within this of the last best's: over CGAL's
+// meshes, of 110 with earlier states, one further below won (anchor.off, by
+// 0.1 point of coverage, its estimate 3 points below); docs/decisions.md.
+constexpr double kEarlierMargin = 0.01;
 constexpr int kLloydIterations = 6;
 constexpr double kLeastHalf = 0.05;  // of a region's area: a bisection's smaller half at least (Segmenter::split)
 
@@ -55,10 +61,18 @@ struct Proxy {
   Vec3 normal{}, centroid{};
 };
 
+// The certified drawing of a chart split for stretch, on a disc with one
+// vertex per mesh vertex: where its pieces' drawings start.
+struct Start {
+  std::vector<std::uint32_t> mesh_vertex;
+  std::vector<std::array<double, 2>> uv;
+};
+
 struct Region {
   std::vector<std::uint32_t> faces;
   double radius2 = 1;  // squared box diagonal, the compactness term's scale
   std::uint64_t id = 0;
+  std::shared_ptr<const Start> start;  // of the chart it was split from, when there is one
 };
 
 // A face's deviation from a proxy per unit area, and its error (times its
@@ -194,6 +208,31 @@ struct Node {
 };
 
 
+// A node's drawing: where it was split from a drawn chart and is a disc
+// on the surface, from that chart's drawing restricted to it (a sub-disc
+// of an injective drawing, so injective: proofs/atlas_gutter.md, "A piece
+// of a chart"), optimized on; otherwise, or where that does not certify,
+// from Tutte's onto a circle.
+ChartDrawing draw_node(const Node& n) {
+  const Region& r = n.region;
+  if (r.start && !n.disc->opened) {
+    std::unordered_map<std::uint32_t, std::uint32_t> at;
+    for (std::uint32_t v = 0; v < r.start->mesh_vertex.size(); ++v) at.emplace(r.start->mesh_vertex[v], v);
+    std::vector<std::array<double, 2>> uv;
+    uv.reserve(n.disc->mesh_vertex.size());
+    for (std::uint32_t m : n.disc->mesh_vertex) {
+      const auto it = at.find(m);
+      if (it == at.end()) break;
+      uv.push_back(r.start->uv[it->second]);
+    }
+    if (uv.size() == n.disc->mesh_vertex.size()) {
+      ChartDrawing d = redraw_chart(n.disc->disc, std::move(uv));
+      if (d.certified) return d;
+    }
+  }
+  return draw_chart(n.disc->disc);
+}
+
 // Draws every node of `nodes` that is a disc, `threads` at a time.
 void draw_all(std::vector<Node*>& nodes, int threads) {
   std::size_t next = 0;
@@ -203,7 +242,7 @@ void draw_all(std::vector<Node*>& nodes, int threads) {
     while (next < nodes.size() && static_cast<int>(running.size()) < std::max(1, threads)) {
       Node* n = nodes[next++];
       which.push_back(n);
-      running.push_back(std::async(std::launch::async, [n] { return draw_chart(n->disc->disc); }));
+      running.push_back(std::async(std::launch::async, [n] { return draw_node(*n); }));
     }
     for (std::size_t i = 0; i < running.size(); ++i) which[i]->drawing = running[i].get();
   }
@@ -216,11 +255,14 @@ struct Segmentation {
   // When the packing splits made any: the last two earlier states the
   // search took as its best, the latest first, then the charts before the
   // splits. The packing at full resolution chooses among them and `charts`
-  // (the splits were judged at a quarter of it).
+  // (the splits were judged at a quarter of it), each with its estimate
+  // (the coverage packed at a quarter of the resolution).
   struct Stage {
     std::vector<Node> charts;
     int compact_splits = 0, line_splits = 0;
+    double estimate = 0;
   };
+  double estimate = 0;  // of `charts`, when there are earlier states
   std::vector<Stage> earlier;
   // The packing at full resolution of `charts` as they are, when the search
   // made it (it found them covering what it aims at).
@@ -372,6 +414,7 @@ class Segmenter {
     for (Region& half : halves) {
       half.radius2 = radius2_of(f_, half.faces);
       half.id = s_.next_id++;
+      half.start = r.start;
     }
     if (for_stretch) s_.known_unions.insert(id_pair(halves[0].id, halves[1].id));
     for (Region& half : halves) into.push_back(std::move(half));
@@ -423,7 +466,10 @@ class Segmenter {
     if (chosen.empty()) return false;
     std::sort(chosen.begin(), chosen.end());
     for (std::size_t k = chosen.size(); k-- > 0;) {
-      split(s_.charts[chosen[k]].region, pending_, true);
+      Node& c = s_.charts[chosen[k]];
+      if (c.drawing.certified && !c.disc->opened)
+        c.region.start = std::make_shared<const Start>(Start{c.disc->mesh_vertex, c.drawing.uv});
+      split(c.region, pending_, true);
       s_.charts.erase(s_.charts.begin() + static_cast<std::ptrdiff_t>(chosen[k]));
     }
     settle();
@@ -495,9 +541,15 @@ class Segmenter {
   // where those were longer: bisected halves whose drawings stretch are
   // split again and again, and took man.off from 34 charts to 102 (seams
   // 11.1 to 24.4 sqrt(area)) for 67% coverage; within the cap, 47 charts,
-  // seams 16.6, 59%. The values: docs/decisions.md, "Atlases".
+  // seams 16.6, 59%. Beyond the cap, a state is taken where it raises the
+  // estimate by kSeamWorth per sqrt(area) of seam it adds to the best
+  // state's (blade.off, a thin plate open at its two ends, drawn as one
+  // strip six times as long as wide, covered 15% of the square alone and
+  // 59% cut in two along its length, seams 2.5 to 11.2 sqrt(area);
+  // man.off's states beyond the cap gained about 1 point per sqrt(area)). The values: docs/decisions.md, "Atlases".
   static constexpr double kAim = 0.7, kCoverage = 0.75, kEstimateLow = 0.05;
   static constexpr double kCoverageGain = 0.005, kLineGain = 0.02, kSeamCap = 10, kSeamGrowth = 1.5;
+  static constexpr double kSeamWorth = 0.02;
   static constexpr int kCompactSplits = 16, kLookahead = 4;
   static constexpr std::size_t kLineCandidates = 5, kEarlierBests = 2;
 
@@ -555,6 +607,7 @@ class Segmenter {
     double best_coverage = estimated_coverage(), current = best_coverage;
     if (covered(best_coverage, s_)) return;
     std::vector<Node> initial = s_.charts;
+    const double initial_estimate = best_coverage;
     Segmentation best = s_;
     int best_splits = 0;
     // A state is taken only while no chart stretches beyond the target (or
@@ -583,6 +636,7 @@ class Segmenter {
       return length / std::sqrt(std::max(f_.total_area, 1e-300));
     };
     const double seam_allowed = std::max(kSeamCap, kSeamGrowth * seams());
+    double best_seams = seams();
     std::set<std::uint64_t> barred;  // charts (region ids) whose bisection went beyond the caps
     std::vector<Segmentation::Stage> taken;  // the last kEarlierBests bests before `best`, the earliest first
     for (int k = 1, misses = 0; k <= kCompactSplits && misses < kLookahead; ++k) {
@@ -654,25 +708,28 @@ class Segmenter {
       }
       const double now = estimated_coverage();
       current = now;
-      if (now > best_coverage + kCoverageGain && worst() <= allowed && seams() <= seam_allowed) {
+      const double seams_now = seams();
+      const bool seams_pay = seams_now <= seam_allowed || now - best_coverage >= kSeamWorth * (seams_now - best_seams);
+      if (now > best_coverage + kCoverageGain && worst() <= allowed && seams_pay) {
         if (best_splits > 0) {
           if (taken.size() == kEarlierBests) taken.erase(taken.begin());
-          taken.push_back({std::move(best.charts), best_splits, best.line_splits});
+          taken.push_back({std::move(best.charts), best_splits, best.line_splits, best_coverage});
         }
-        best_coverage = now, best = s_, best_splits = k, misses = 0;
+        best_coverage = now, best = s_, best_splits = k, misses = 0, best_seams = seams_now;
         if (covered(now, best)) break;
       } else {
         ++misses;
       }
     }
     const int splits = s_.splits;
+    best.estimate = best_coverage;
     s_ = std::move(best);
     s_.splits = splits;
     s_.compact_splits = best_splits;
     if (best_splits > 0) {
       // (Each costs a packing at full resolution.)
       s_.earlier.assign(std::make_move_iterator(taken.rbegin()), std::make_move_iterator(taken.rend()));
-      s_.earlier.push_back({std::move(initial), 0, 0});
+      s_.earlier.push_back({std::move(initial), 0, 0, initial_estimate});
     }
   }
 
@@ -874,7 +931,9 @@ Atlas make_atlas(const ConnectedMesh& mesh, const AtlasOptions& o, const Progres
       }
   // The state of the best packing at full resolution, with the packing
   // splits or at an earlier best of their search or without them (it is
-  // then the first packing tried below); on a tie the later state.
+  // then the first packing tried below); on a tie the later state. An
+  // earlier state whose estimate is more than kEarlierMargin below is not
+  // packed.
   std::optional<PackResult> packed = std::move(seg.packed);
   if (!seg.earlier.empty()) {
     const int cells = static_cast<int>(std::ceil(o.gutter));
@@ -882,6 +941,7 @@ Atlas make_atlas(const ConnectedMesh& mesh, const AtlasOptions& o, const Progres
     if (!packed) packed = pack_charts(pack_inputs(f, seg.charts), cells, o.texture_size, &pack_cache);
     a.pack_attempts += packed->attempts;
     for (Segmentation::Stage& e : seg.earlier) {
+      if (e.estimate < seg.estimate - kEarlierMargin) continue;
       PackResult p = pack_charts(pack_inputs(f, e.charts), cells, o.texture_size, &pack_cache);
       a.pack_attempts += p.attempts;
       if (p.coverage > packed->coverage) {

@@ -457,6 +457,21 @@ TEST(Atlas, ACadPartIsBisectedNotPeeled) {
   EXPECT_TRUE(a.float32_written);
 }
 
+// blade.off, a thin plate open at its two ends, is one chart drawn as a
+// strip six times as long as wide, which alone covers about 15% of the
+// square: the packing splits cut it although its seams then go beyond the
+// cap of 10 sqrt(area), for the coverage they buy.
+TEST(Atlas, SeamsBeyondTheCapAreTakenWhereTheyPay) {
+  const ConnectedMesh mesh = data_mesh("blade.off");
+  const Atlas a = make_atlas(mesh);
+  ASSERT_TRUE(a.certified);
+  EXPECT_GE(a.charts.size(), 2u);
+  EXPECT_GE(a.packing_splits, 1);
+  EXPECT_GT(a.seam_length / std::sqrt(a.surface_area), 10);
+  EXPECT_GT(a.coverage, 0.4);
+  for (const auto& c : a.charts) EXPECT_LE(c.l2_stretch, 1.1);
+}
+
 // boundary_clear on a strip of 60 quads drawn as a C: its two ends are
 // non-adjacent boundary edges with the whole strip's boundary between them.
 // At a gap of 1e-3 they are clear of each other, at 1e-7 (under 1e-5 of
@@ -546,7 +561,8 @@ TEST(Atlas, PackingKeepsTheGutterOnRandomCharts) {
 // two threads at once and through a cache too small to keep anything,
 // gets the affine maps, turns and coverage it gets alone, bit for bit.
 // Among the sets, a chart with another's uv and triangles but another
-// surface area, and one with a single uv coordinate moved by an ulp.
+// surface area, and one with a single uv coordinate moved by an ulp. A set
+// packed through the cache before is taken from it, no attempt made.
 TEST(Atlas, APackCacheChangesNoPacking) {
   std::mt19937_64 rng(5);
   std::vector<PackInput> base(7);
@@ -577,7 +593,9 @@ TEST(Atlas, APackCacheChangesNoPacking) {
       // The same set through the cache, twice, and beside another set on a second thread.
       auto beside = std::async(std::launch::async, [&] { return pack_charts(sets[(i + 1) % sets.size()], 1, size, &cache); });
       EXPECT_TRUE(same(alone, pack_charts(sets[i], 1, size, &cache))) << "set " << i << " at " << size;
-      EXPECT_TRUE(same(alone, pack_charts(sets[i], 1, size, &cache))) << "set " << i << " at " << size << ", again";
+      const PackResult again = pack_charts(sets[i], 1, size, &cache);
+      EXPECT_TRUE(same(alone, again)) << "set " << i << " at " << size << ", again";
+      EXPECT_EQ(again.attempts, 0) << "set " << i << " at " << size << " packed again, not taken from the cache";
       EXPECT_TRUE(same(pack_charts(sets[(i + 1) % sets.size()], 1, size), beside.get())) << "set " << i + 1 << " beside";
       EXPECT_TRUE(same(alone, pack_charts(sets[i], 1, size, &tiny))) << "set " << i << " through a tiny cache";
     }
