@@ -584,11 +584,12 @@ class Segmenter {
     for (Node& m : pieces) s.charts.push_back(std::move(m));
     return true;
   }
-  double estimated_coverage() const { return estimated_coverage(s_); }
-  double estimated_coverage(const Segmentation& s) const {
+  // threads: for the packing's orders (1 where the caller runs estimates side by side).
+  double estimated_coverage() const { return estimated_coverage(s_, o_.threads); }
+  double estimated_coverage(const Segmentation& s, int threads) const {
     const std::vector<PackInput> in = pack_inputs(f_, s.charts);
     const int size = std::max(8, o_.texture_size / 4);
-    return pack_charts(in, static_cast<int>(std::ceil(o_.gutter / 4)), size, &pack_cache_).coverage;
+    return pack_charts(in, static_cast<int>(std::ceil(o_.gutter / 4)), size, &pack_cache_, threads).coverage;
   }
   // Whether the charts cover what the packing splits aim at: kAim of the
   // square at full resolution. The estimate reads low (its one-cell gutter
@@ -598,7 +599,8 @@ class Segmenter {
   bool covered(double estimate, Segmentation& s) const {
     if (estimate >= kCoverage) return true;
     if (estimate < kAim - kEstimateLow) return false;
-    PackResult p = pack_charts(pack_inputs(f_, s.charts), static_cast<int>(std::ceil(o_.gutter)), o_.texture_size, &pack_cache_);
+    PackResult p = pack_charts(pack_inputs(f_, s.charts), static_cast<int>(std::ceil(o_.gutter)), o_.texture_size,
+                               &pack_cache_, o_.threads);
     if (p.coverage < kAim) return false;
     s.packed = std::move(p);
     return true;
@@ -659,22 +661,23 @@ class Segmenter {
       const Segmentation before = s_;
       const std::size_t candidates = std::min(by_rectangle.size(), kLineCandidates);
       std::vector<std::optional<std::pair<double, Segmentation>>> tried(candidates);
-      const auto attempt = [&](std::size_t i) -> std::optional<std::pair<double, Segmentation>> {
+      // (threads: for the estimate's packing, o_.threads where it runs alone.)
+      const auto attempt = [&](std::size_t i, int threads) -> std::optional<std::pair<double, Segmentation>> {
         const std::size_t c = by_rectangle[i].second;
         const Node& n = before.charts[c];
         std::optional<LineSplit> l = line_split(f_, n.region.faces, *n.disc, n.drawing.uv);
         if (!l) return std::nullopt;
         Segmentation s = before;
         if (!take_line_split(s, c, std::move(*l))) return std::nullopt;
-        const double e = estimated_coverage(s);
+        const double e = estimated_coverage(s, threads);
         return std::make_pair(e, std::move(s));
       };
       const std::size_t threads = static_cast<std::size_t>(std::max(1, o_.threads));
       for (std::size_t i = 0; i < candidates; i += threads) {
         std::vector<std::future<std::optional<std::pair<double, Segmentation>>>> running;
-        for (std::size_t j = i + 1; j < std::min(candidates, i + threads); ++j)
-          running.push_back(std::async(std::launch::async, attempt, j));
-        tried[i] = attempt(i);
+        const std::size_t end = std::min(candidates, i + threads);
+        for (std::size_t j = i + 1; j < end; ++j) running.push_back(std::async(std::launch::async, attempt, j, 1));
+        tried[i] = attempt(i, end == i + 1 ? o_.threads : 1);
         for (std::size_t j = i + 1; j < std::min(candidates, i + threads); ++j) tried[j] = running[j - i - 1].get();
       }
       std::optional<Segmentation> lined;
@@ -826,7 +829,8 @@ void pack_and_judge(const ConnectedMesh& mesh, const Faces& f, const Segmentatio
   for (int extra = 0; extra < 3; ++extra) {
     const auto tp = std::chrono::steady_clock::now();
     const PackResult packed = extra == 0 && packed_first ? std::move(*packed_first)
-                                                         : pack_charts(input, gutter_cells + extra, o.texture_size, &pack_cache);
+                                                         : pack_charts(input, gutter_cells + extra, o.texture_size,
+                                                                       &pack_cache, o.threads);
     a.pack_ms += ms_since(tp);
     a.pack_attempts += packed.attempts;
     a.coverage = packed.coverage;
@@ -938,11 +942,11 @@ Atlas make_atlas(const ConnectedMesh& mesh, const AtlasOptions& o, const Progres
   if (!seg.earlier.empty()) {
     const int cells = static_cast<int>(std::ceil(o.gutter));
     const auto tp = std::chrono::steady_clock::now();
-    if (!packed) packed = pack_charts(pack_inputs(f, seg.charts), cells, o.texture_size, &pack_cache);
+    if (!packed) packed = pack_charts(pack_inputs(f, seg.charts), cells, o.texture_size, &pack_cache, o.threads);
     a.pack_attempts += packed->attempts;
     for (Segmentation::Stage& e : seg.earlier) {
       if (e.estimate < seg.estimate - kEarlierMargin) continue;
-      PackResult p = pack_charts(pack_inputs(f, e.charts), cells, o.texture_size, &pack_cache);
+      PackResult p = pack_charts(pack_inputs(f, e.charts), cells, o.texture_size, &pack_cache, o.threads);
       a.pack_attempts += p.attempts;
       if (p.coverage > packed->coverage) {
         seg.charts = std::move(e.charts);

@@ -14,9 +14,11 @@
 // charts' cells are g + 1 apart in rows or in columns and their points at
 // least g cells apart: the gutter (docs/atlas.md).
 #include <algorithm>
+#include <atomic>
 #include <climits>
 #include <cmath>
 #include <cstring>
+#include <future>
 #include <map>
 #include <mutex>
 #include <numeric>
@@ -425,13 +427,16 @@ struct Attempt {
 
 // The charts placed one after another in `order`, each by bottom-left
 // fill among its masks (its quarter turns, made on first use).
-template <class MasksOf>
-Attempt place(std::size_t n, const MasksOf& masks_of, const std::vector<std::size_t>& order, int size) {
+// `give_up`: asked between charts; true ends the packing (not fitting).
+template <class MasksOf, class GiveUp>
+Attempt place(std::size_t n, const MasksOf& masks_of, const std::vector<std::size_t>& order, int size,
+              const GiveUp& give_up) {
   Attempt a;
   a.charts.resize(n);
   thread_local Raster raster;  // (its rows' storage reused from packing to packing)
   raster.reset(size);
   for (std::size_t i : order) {
+    if (give_up()) return a;
     const std::vector<Footprint>& masks = masks_of(i);
     int bx = 0, by = 0;
     const int turn = bottom_left(masks, raster, bx, by);
@@ -624,10 +629,13 @@ PackCache::~PackCache() = default;
 namespace {
 
 // Every chart at `scale` texels per surface unit, at its four quarter
-// turns, placed in each of the orders in turn until one fits (a chart's
-// masks are made once for all of them, and kept in the cache).
+// turns, placed in the orders from[0], from[0] + step, ... until one fits
+// or `fitted` names an order before the one at hand that did (a chart's
+// masks are made once for all of them, and kept in the cache). Returns
+// the attempt of the order that fitted, and sets `fitted` to it.
 Attempt pack_at(PackCache::Impl& cache, const std::vector<std::shared_ptr<Prepared>>& charts,
-                const std::vector<std::vector<std::size_t>>& orders, double scale, int g, int size) {
+                const std::vector<std::vector<std::size_t>>& orders, double scale, int g, int size,
+                std::size_t from, std::size_t step, std::atomic<std::size_t>& fitted) {
   std::vector<std::shared_ptr<const std::vector<Footprint>>> masks(charts.size());
   const auto masks_of = [&](std::size_t i) -> const std::vector<Footprint>& {
     if (masks[i]) return *masks[i];
@@ -651,10 +659,30 @@ Attempt pack_at(PackCache::Impl& cache, const std::vector<std::shared_ptr<Prepar
     });
     return *masks[i];
   };
-  Attempt a;
-  for (const auto& order : orders)
-    if ((a = place(charts.size(), masks_of, order, size)).fits) break;
-  return a;
+  for (std::size_t o = from; o < orders.size() && o < fitted.load(); o += step) {
+    Attempt a = place(charts.size(), masks_of, orders[o], size, [&] { return fitted.load() < o; });
+    if (!a.fits) continue;
+    for (std::size_t f = fitted.load(); o < f && !fitted.compare_exchange_weak(f, o);) {
+    }
+    return a;
+  }
+  return {};
+}
+
+// The first of the orders that fits at `scale`, as pack_at tries them one
+// after another; with two threads, the even orders on one and the odd on
+// the other, each giving up once an earlier order has fitted (the same
+// attempt either way: each order's packing depends on it alone).
+Attempt pack_at(PackCache::Impl& cache, const std::vector<std::shared_ptr<Prepared>>& charts,
+                const std::vector<std::vector<std::size_t>>& orders, double scale, int g, int size, int threads) {
+  std::atomic<std::size_t> fitted{orders.size()};
+  if (threads < 2 || orders.size() < 2) return pack_at(cache, charts, orders, scale, g, size, 0, 1, fitted);
+  auto odd = std::async(std::launch::async, [&] { return pack_at(cache, charts, orders, scale, g, size, 1, 2, fitted); });
+  Attempt even = pack_at(cache, charts, orders, scale, g, size, 0, 2, fitted);
+  Attempt other = odd.get();
+  const std::size_t f = fitted.load();
+  if (f == orders.size()) return {};
+  return f % 2 == 0 ? std::move(even) : std::move(other);
 }
 
 }  // namespace
@@ -671,7 +699,8 @@ double least_rectangle_angle(const std::vector<std::array<double, 2>>& uv) {
   return std::atan2(-r[2], r[0]);  // the turn is by minus this angle
 }
 
-PackResult pack_charts(const std::vector<PackInput>& charts, int gutter_cells, int texture_size, PackCache* cache) {
+PackResult pack_charts(const std::vector<PackInput>& charts, int gutter_cells, int texture_size, PackCache* cache,
+                       int threads) {
   if (gutter_cells < 0 || texture_size < 8) throw std::invalid_argument("pack_charts: a negative gutter or a texture below 8 pixels");
   PackResult r;
   if (charts.empty()) return r;
@@ -716,14 +745,14 @@ PackResult pack_charts(const std::vector<PackInput>& charts, int gutter_cells, i
   Attempt best;
   for (int k = 0; k < 200; ++k, hi = lo, lo *= 0.9) {
     ++r.attempts;
-    best = pack_at(cache->impl(), prepared, orders, lo, gutter_cells, texture_size);
+    best = pack_at(cache->impl(), prepared, orders, lo, gutter_cells, texture_size, threads);
     if (best.fits) break;
   }
   if (!best.fits) throw std::invalid_argument("pack_charts: the charts do not fit at any scale tried");
   for (int k = 0; k < 7; ++k) {
     const double mid = (lo + hi) / 2;
     ++r.attempts;
-    Attempt a = pack_at(cache->impl(), prepared, orders, mid, gutter_cells, texture_size);
+    Attempt a = pack_at(cache->impl(), prepared, orders, mid, gutter_cells, texture_size, threads);
     if (a.fits) lo = mid, best = std::move(a);
     else hi = mid;
   }

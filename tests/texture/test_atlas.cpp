@@ -562,7 +562,8 @@ TEST(Atlas, PackingKeepsTheGutterOnRandomCharts) {
 // gets the affine maps, turns and coverage it gets alone, bit for bit.
 // Among the sets, a chart with another's uv and triangles but another
 // surface area, and one with a single uv coordinate moved by an ulp. A set
-// packed through the cache before is taken from it, no attempt made.
+// packed through the cache before is taken from it, no attempt made; with
+// its orders tried two at a time it packs the same.
 TEST(Atlas, APackCacheChangesNoPacking) {
   std::mt19937_64 rng(5);
   std::vector<PackInput> base(7);
@@ -598,6 +599,7 @@ TEST(Atlas, APackCacheChangesNoPacking) {
       EXPECT_EQ(again.attempts, 0) << "set " << i << " at " << size << " packed again, not taken from the cache";
       EXPECT_TRUE(same(pack_charts(sets[(i + 1) % sets.size()], 1, size), beside.get())) << "set " << i + 1 << " beside";
       EXPECT_TRUE(same(alone, pack_charts(sets[i], 1, size, &tiny))) << "set " << i << " through a tiny cache";
+      EXPECT_TRUE(same(alone, pack_charts(sets[i], 1, size, nullptr, 2))) << "set " << i << ", its orders two at a time";
     }
   }
   // The chart of twice the area is packed at another size: the cache kept them apart.

@@ -172,9 +172,10 @@ class PackCache {
 // area, then its shorter side; the scale is bisected to within 0.1%,
 // from a first scale on a fixed grid (a 256th of an octave apart), so that
 // sets of charts of the same total area are tried at the same scales.
-// cache: may be null (nothing kept beyond the call).
+// cache: may be null (nothing kept beyond the call). threads: 2 or more
+// tries the orders two at a time (the same packing).
 PackResult pack_charts(const std::vector<PackInput>& charts, int gutter_cells, int texture_size,
-                       PackCache* cache = nullptr);
+                       PackCache* cache = nullptr, int threads = 1);
 
 // The share of its least bounding rectangle (one side on a hull edge) a
 // chart's uv area fills: 1 for a rectangle, about 0.4 for a star. Cost:
