@@ -467,7 +467,9 @@ class Segmenter {
     std::sort(chosen.begin(), chosen.end());
     for (std::size_t k = chosen.size(); k-- > 0;) {
       Node& c = s_.charts[chosen[k]];
-      if (c.drawing.certified && !c.disc->opened)
+      // (auto only: with --charts N, from halves drawn so, elk.off at 2
+      // charts ended at 5, L2 2.01 against 1.44.)
+      if (o_.charts == 0 && c.drawing.certified && !c.disc->opened)
         c.region.start = std::make_shared<const Start>(Start{c.disc->mesh_vertex, c.drawing.uv});
       split(c.region, pending_, true);
       s_.charts.erase(s_.charts.begin() + static_cast<std::ptrdiff_t>(chosen[k]));

@@ -416,7 +416,7 @@ TEST(Atlas, ACountIsHeldAndRunsRepeat) {
   ao.charts = 2;
   const Atlas two = make_atlas(mesh, ao);
   ASSERT_TRUE(two.certified);
-  EXPECT_LE(two.charts.size(), a.charts.size());
+  EXPECT_LE(two.charts.size(), 2u);
   EXPECT_GE(two.quality.l2_stretch, a.quality.l2_stretch * 0.999);
 }
 
