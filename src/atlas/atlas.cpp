@@ -20,8 +20,8 @@
 #include <queue>
 #include <set>
 #include <sstream>
-#include <stdexcept>
 #include <memory>
+#include <stdexcept>
 #include <unordered_map>
 
 #include "cutfold/atlas/atlas.hpp"
@@ -62,11 +62,8 @@ struct Proxy {
 };
 
 // The certified drawing of a chart split for stretch, on a disc with one
-// vertex per mesh vertex: where its pieces' drawings start.
-struct Start {
-  std::vector<std::uint32_t> mesh_vertex;
-  std::vector<std::array<double, 2>> uv;
-};
+// vertex per mesh vertex, by mesh vertex: where its pieces' drawings start.
+using Start = std::unordered_map<std::uint32_t, std::array<double, 2>>;
 
 struct Region {
   std::vector<std::uint32_t> faces;
@@ -216,14 +213,12 @@ struct Node {
 ChartDrawing draw_node(const Node& n) {
   const Region& r = n.region;
   if (r.start && !n.disc->opened) {
-    std::unordered_map<std::uint32_t, std::uint32_t> at;
-    for (std::uint32_t v = 0; v < r.start->mesh_vertex.size(); ++v) at.emplace(r.start->mesh_vertex[v], v);
     std::vector<std::array<double, 2>> uv;
     uv.reserve(n.disc->mesh_vertex.size());
     for (std::uint32_t m : n.disc->mesh_vertex) {
-      const auto it = at.find(m);
-      if (it == at.end()) break;
-      uv.push_back(r.start->uv[it->second]);
+      const auto it = r.start->find(m);
+      if (it == r.start->end()) break;
+      uv.push_back(it->second);
     }
     if (uv.size() == n.disc->mesh_vertex.size()) {
       ChartDrawing d = redraw_chart(n.disc->disc, std::move(uv));
@@ -469,8 +464,11 @@ class Segmenter {
       Node& c = s_.charts[chosen[k]];
       // (auto only: with --charts N, from halves drawn so, elk.off at 2
       // charts ended at 5, L2 2.01 against 1.44.)
-      if (o_.charts == 0 && c.drawing.certified && !c.disc->opened)
-        c.region.start = std::make_shared<const Start>(Start{c.disc->mesh_vertex, c.drawing.uv});
+      if (o_.charts == 0 && c.drawing.certified && !c.disc->opened) {
+        auto start = std::make_shared<Start>();
+        for (std::size_t v = 0; v < c.disc->mesh_vertex.size(); ++v) start->emplace(c.disc->mesh_vertex[v], c.drawing.uv[v]);
+        c.region.start = std::move(start);
+      }
       split(c.region, pending_, true);
       s_.charts.erase(s_.charts.begin() + static_cast<std::ptrdiff_t>(chosen[k]));
     }
@@ -548,7 +546,8 @@ class Segmenter {
   // state's (blade.off, a thin plate open at its two ends, drawn as one
   // strip six times as long as wide, covered 15% of the square alone and
   // 59% cut in two along its length, seams 2.5 to 11.2 sqrt(area);
-  // man.off's states beyond the cap gained about 1 point per sqrt(area)). The values: docs/decisions.md, "Atlases".
+  // man.off's states beyond the cap gained about 1 point per sqrt(area)).
+  // The values: docs/decisions.md, "Atlases".
   static constexpr double kAim = 0.7, kCoverage = 0.75, kEstimateLow = 0.05;
   static constexpr double kCoverageGain = 0.005, kLineGain = 0.02, kSeamCap = 10, kSeamGrowth = 1.5;
   static constexpr double kSeamWorth = 0.02;
@@ -680,7 +679,7 @@ class Segmenter {
         const std::size_t end = std::min(candidates, i + threads);
         for (std::size_t j = i + 1; j < end; ++j) running.push_back(std::async(std::launch::async, attempt, j, 1));
         tried[i] = attempt(i, end == i + 1 ? o_.threads : 1);
-        for (std::size_t j = i + 1; j < std::min(candidates, i + threads); ++j) tried[j] = running[j - i - 1].get();
+        for (std::size_t j = i + 1; j < end; ++j) tried[j] = running[j - i - 1].get();
       }
       std::optional<Segmentation> lined;
       double lined_coverage = current + kLineGain;
