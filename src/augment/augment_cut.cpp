@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "cutfold/boundary/place_disc.hpp"
+#include "cutfold/draw/growing_cut_tutte.hpp"
 #include "cutfold/quality/quality.hpp"
 
 namespace cutfold {
@@ -25,8 +26,8 @@ struct CutScore {
 };
 
 // Scores cuts one after another, carrying what the next needs: the paths
-// from each mesh vertex to the cut last scored, and the first disc's
-// elimination order.
+// from each mesh vertex to the cut last scored, and the factorization of
+// the discs' Tutte system.
 class CutScorer {
  public:
   CutScorer(const ConnectedMesh& mesh, const AugmentPlacement& placement, const AugmentOptions& options, int threads)
@@ -44,7 +45,9 @@ class CutScorer {
                             [&] { return paths_to_cut(mesh_, cut); });
     PlacedDisc pd = place_disc(mesh_, cut, placement_.shape, placement_.corners_for_chords,
                                placement_.drawing_keeps_chords);
-    Drawing d = tutte_drawing(pd.disc, pd.placement, options_.weights, nullptr, &order_);
+    Drawing d = options_.weights == TutteWeights::Uniform
+                    ? growing_.draw(pd.disc, pd.placement)
+                    : tutte_drawing(pd.disc, pd.placement, options_.weights, nullptr, &order_);
     QualityReport q = measure_quality(pd.disc, d.uv);
     if (worst) {
       paths_ = searched.get();
@@ -60,7 +63,11 @@ class CutScorer {
   const AugmentOptions& options_;
   int threads_;
   PathsToCut paths_;  // from each mesh vertex to the cut last scored
-  TutteOrder order_;  // the first disc's elimination order, carried to the others
+  // Uniform weights (the default): the first disc's factorization, its
+  // rows deleted as paths are cut open (GrowingCutTutte). Others: the
+  // first disc's elimination order, carried to the others.
+  GrowingCutTutte growing_;
+  TutteOrder order_;
 };
 
 }  // namespace
@@ -89,10 +96,18 @@ std::vector<double> extremity_stretch(const ConnectedMesh& mesh, const Disc& dis
 }
 
 std::uint32_t worst_extremity(const std::vector<double>& worst, const std::vector<double>& distance) {
-  auto key = [&](std::uint32_t v) { return std::pair{std::min(worst[v], kHopelessStretch), distance[v]}; };
+  // The worst stretch, then among the vertices within kStretchTie of it
+  // the farthest from the cut, then the first: which of two symmetric
+  // extremities goes first does not hang on the drawing's last bits.
+  double top = -1;
+  for (double w : worst) top = std::max(top, std::min(w, kHopelessStretch));
   std::uint32_t from = 0;
-  for (std::uint32_t v = 1; v < worst.size(); ++v)
-    if (key(v) > key(from)) from = v;
+  bool found = false;
+  for (std::uint32_t v = 0; v < worst.size(); ++v) {
+    if (!(std::min(worst[v], kHopelessStretch) >= top * (1 - kStretchTie))) continue;
+    if (!found || distance[v] > distance[from]) from = v;
+    found = true;
+  }
   return from;
 }
 

@@ -98,6 +98,11 @@ struct TutteSolver::Impl {
   std::unique_ptr<SupernodalLLT> supernodal;
   Eigen::UmfPackLU<Eigen::SparseMatrix<double>> lu;
   bool lu_analysed = false;  // lu's symbolic analysis is of L's pattern (the same in every round)
+  // The solution of the system last factorized, once solved: the stretch
+  // reweighting's last solve is the drawing tutte_drawing returns (0.75 s
+  // of UMFPACK solves at 603k unknowns).
+  int factorization = 0, solved = -1;
+  Eigen::MatrixXd x;
   int stretch_iterations = 0;
 
   // The constructor's steps (below): the unknowns, one of the three ways
@@ -123,6 +128,7 @@ struct TutteSolver::Impl {
 
   // L x = rhs from nbr: row i is sum_j w_ij (x_i - x_j) = 0, boundary x_j moved right.
   void assemble_and_factor() {
+    ++factorization;
     diag.assign(n, 0.0);
     rhs = Eigen::MatrixXd::Zero(n, 2);
     std::vector<Eigen::Triplet<double>> trip;
@@ -467,7 +473,11 @@ Drawing TutteSolver::solve_double(TutteStats* stats) {
   out.method = s.method;
   out.uv = s.fixed_uv;
   if (s.n == 0) return out;
-  Eigen::MatrixXd x = s.solve(s.rhs);
+  if (s.solved != s.factorization) {
+    s.x = s.solve(s.rhs);
+    s.solved = s.factorization;
+  }
+  const Eigen::MatrixXd& x = s.x;
   for (std::uint32_t i = 0; i < s.n; ++i) out.uv[s.interior[i]] = {x(i, 0), x(i, 1)};
   if (stats) {
     stats->interior_vertices = s.n;

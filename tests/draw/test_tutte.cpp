@@ -1,4 +1,5 @@
-// The Tutte system's carried elimination order (TutteOrder) and the
+// The Tutte system's carried elimination order (TutteOrder), the held
+// factorization of a growing cut's discs (GrowingCutTutte), and the
 // optimizer's face pattern with its vertex-level order, judged by checks
 // written here from the definitions: every interior vertex at the mean of
 // its neighbours, the independent checker's bijectivity, and the set of
@@ -15,7 +16,9 @@
 #include "cutfold/boundary/split_chords.hpp"
 #include "cutfold/cut/find_cut.hpp"
 #include "cutfold/cut/open_along_cut.hpp"
+#include "cutfold/draw/growing_cut_tutte.hpp"
 #include "cutfold/draw/tutte.hpp"
+#include "cutfold/mesh/surface.hpp"
 #include "disc_map.hpp"
 #include "generated.hpp"
 #include "shapes.hpp"
@@ -108,6 +111,126 @@ TEST(TutteOrder, CarriedToTheNextCutGivesTheSameDrawing) {
     }
   }
   EXPECT_GT(carried, 6);
+}
+
+namespace {
+// The cut `rounds` paths further, each from the vertex farthest from it.
+std::vector<CutGraph> growing_cuts(const ConnectedMesh& m, int rounds) {
+  std::vector<CutGraph> cuts{find_cut(m)};
+  for (int round = 0; round < rounds; ++round) {
+    const PathsToCut paths = paths_to_cut(m, cuts.back());
+    std::uint32_t far = 0;
+    for (std::uint32_t v = 0; v < paths.distance.size(); ++v)
+      if (paths.distance[v] > paths.distance[far]) far = v;
+    if (!(paths.distance[far] > 0)) break;
+    cuts.push_back(extend_cut(m, cuts.back(), far, &paths));
+  }
+  return cuts;
+}
+
+// Odd cuts are placed with their chords split (midpoints inside the disc),
+// even ones as opened.
+Placed place_alternating(const ConnectedMesh& m, const CutGraph& cut, std::size_t k) {
+  if (k % 2 == 1) return place(m, cut);
+  Disc d = open_along_cut(m, cut);
+  BoundaryPlacement p = place_boundary(d, BoundaryShape::Square);
+  return Placed{std::move(d), std::move(p)};
+}
+
+// The held factorization's drawing against a fresh one of the same disc,
+// and against the definition (every interior vertex at its neighbours' mean).
+void expect_as_fresh(GrowingCutTutte& growing, const Placed& p) {
+  const Drawing held = growing.draw(p.disc, p.placement);
+  const Drawing fresh = tutte_drawing(p.disc, p.placement, TutteWeights::Uniform);
+  ASSERT_EQ(held.uv.size(), fresh.uv.size());
+  double diff = 0;
+  for (std::size_t v = 0; v < fresh.uv.size(); ++v)
+    for (int k = 0; k < 2; ++k) diff = std::max(diff, std::abs(fresh.uv[v][k] - held.uv[v][k]));
+  EXPECT_LT(diff, 1e-10);
+  EXPECT_LT(uniform_residual(p.disc, held), 1e-12);
+}
+
+std::size_t interior_midpoints(const Disc& disc) {
+  std::vector<char> on_boundary(disc.vertex_count(), 0);
+  for (auto b : disc.boundary()) on_boundary[b] = 1;
+  std::size_t n = 0;
+  for (std::uint32_t v = 0; v < disc.vertex_count(); ++v)
+    n += !on_boundary[v] && disc.data().surface_vertex[v] >= disc.data().mesh_vertices;
+  return n;
+}
+}  // namespace
+
+// Each disc of a growing cut, from one factorization: the rows its new
+// paths took are deleted, chord midpoints enter through the Schur
+// complement, and the drawing is the fresh one's, on generated surfaces
+// and on real meshes.
+TEST(GrowingCutTutte, EachDiscOfAGrowingCutIsItsFreshTutteDrawing) {
+  std::vector<ConnectedMesh> meshes;
+  for (const auto& c : generated_cases())
+    if (c.options.resolution == 1 && c.options.seed == 11)
+      meshes.push_back(ClosedMesh::from(build_surface(generate_plate_surface(c.options))));
+  for (const char* name : {"elephant.off", "eight.off", "mushroom.off", "cow.off", "refined_elephant.off"})
+    meshes.push_back(load_connected_mesh(std::string(CUTFOLD_DATA_DIR) + "/" + name));
+  std::size_t with_midpoints = 0, deleted = 0, updates = 0;
+  for (const auto& m : meshes) {
+    const std::vector<CutGraph> cuts = growing_cuts(m, 4);
+    GrowingCutTutte growing;
+    for (std::size_t k = 0; k < cuts.size(); ++k) {
+      SCOPED_TRACE(std::to_string(m.mesh().number_of_vertices()) + " vertices, cut " + std::to_string(k));
+      const Placed p = place_alternating(m, cuts[k], k);
+      with_midpoints += interior_midpoints(p.disc) > 0;
+      expect_as_fresh(growing, p);
+    }
+    EXPECT_EQ(growing.stats().factorizations, 1u) << "one factorization serves every disc of the cut";
+    updates += growing.stats().midpoint_updates;
+    deleted += growing.stats().deleted_rows;
+  }
+  EXPECT_GT(with_midpoints, 10u);
+  EXPECT_GT(updates, 10u) << "most discs with midpoints are drawn through the held factor";
+  EXPECT_GT(deleted, 500u);
+}
+
+// A disc the held system cannot serve is factorized afresh and held in
+// its place: a cut that shrank (its vertices came back into the system)
+// and another surface.
+TEST(GrowingCutTutte, ADiscItCannotServeIsFactorizedAfresh) {
+  const ConnectedMesh m = load_connected_mesh(std::string(CUTFOLD_DATA_DIR) + "/elephant.off");
+  const std::vector<CutGraph> cuts = growing_cuts(m, 3);
+  ASSERT_EQ(cuts.size(), 4u);
+  GrowingCutTutte growing;
+  expect_as_fresh(growing, place_alternating(m, cuts[3], 0));
+  expect_as_fresh(growing, place_alternating(m, cuts[1], 0));
+  EXPECT_EQ(growing.stats().factorizations, 2u);
+  const std::size_t deleted = growing.stats().deleted_rows;
+  expect_as_fresh(growing, place_alternating(m, cuts[2], 1));
+  EXPECT_EQ(growing.stats().factorizations, 2u);
+  EXPECT_GT(growing.stats().deleted_rows, deleted);
+  PlateOptions o;
+  o.genus = 2;
+  const ClosedMesh other = ClosedMesh::from(build_surface(generate_plate_surface(o)));
+  expect_as_fresh(growing, place(other, find_cut(other)));
+  EXPECT_EQ(growing.stats().factorizations, 3u);
+}
+
+// Chord midpoints with no surface vertex inside (a strip one triangle
+// wide: every diagonal a chord) are the whole system; past the update's
+// rank the disc is drawn by tutte_drawing.
+TEST(GrowingCutTutte, MidpointsAloneAndPastTheUpdatesRank) {
+  const Disc strip = split_chords(strip_disc(20, 1, 0.05)).disc;
+  ASSERT_EQ(interior_midpoints(strip), 39u);  // 20 diagonals, 19 rungs
+  const Placed p{strip, place_boundary(strip, BoundaryShape::Square)};
+  GrowingCutTutte growing;
+  expect_as_fresh(growing, p);
+  EXPECT_EQ(growing.stats().midpoint_updates, 1u);
+  EXPECT_EQ(growing.stats().fresh_drawings, 0u);
+
+  const ConnectedMesh m = load_connected_mesh(std::string(CUTFOLD_DATA_DIR) + "/elephant.off");
+  const Placed split = place(m, find_cut(m));
+  ASSERT_GT(interior_midpoints(split.disc), 0u);
+  GrowingCutTutte rank_zero(0);
+  expect_as_fresh(rank_zero, split);
+  EXPECT_EQ(rank_zero.stats().fresh_drawings, 1u);
+  EXPECT_EQ(rank_zero.stats().midpoint_updates, 0u);
 }
 
 TEST(TutteOrder, OnlySymmetricWeightsUseIt) {

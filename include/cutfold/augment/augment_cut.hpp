@@ -61,8 +61,14 @@ std::vector<double> extremity_stretch(const ConnectedMesh& mesh, const Disc& dis
 // face): the surface is hopelessly squeezed there either way.
 constexpr double kHopelessStretch = 1e3;
 
+// Stretches within this relative distance of the worst tie: symmetric
+// extremities (a cube's corners) have the same stretch up to the
+// drawing's rounding.
+constexpr double kStretchTie = 1e-9;
+
 // The vertex of worst extremity_stretch, ties (stretches beyond
-// kHopelessStretch) going to the farthest from the cut. Cost: O(V).
+// kHopelessStretch, or within kStretchTie of the worst) going to the
+// farthest from the cut, then to the lowest index. Cost: O(V).
 std::uint32_t worst_extremity(const std::vector<double>& worst, const std::vector<double>& distance);
 
 // Draws `cut` (uniform Tutte by default), finds the vertex of worst stretch
