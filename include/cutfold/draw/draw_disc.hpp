@@ -121,12 +121,14 @@ struct DrawOptions {
   // eight.off subdivided 4 times (162k faces), whose Tutte start had
   // energy 1.9e4 when this was measured (today's stretch-once start there
   // is below the threshold), the map took 12.2 s instead of 24.3 s, L2
-  // 1.537 against 1.533. Small discs keep
+  // 1.537 against 1.533; on eight.off subdivided 3 times (41k faces) the
+  // optimizer took 1.8 s instead of 4.5 s, the same map (SLIM stalled and
+  // the retry polished). Small discs keep
   // SLIM from such starts: their iterations cost milliseconds, and over
   // CGAL's data set polishing first was up to 5% worse in L2
   // (degtri_sliding.off 1.126 against 1.070). 0: never.
   double polish_first_energy = 1000;
-  std::size_t polish_first_faces = 100000;
+  std::size_t polish_first_faces = 10000;
   // Optimized, on a disc of at least multilevel.from_faces faces whose
   // Tutte start is above polish_first_energy, when draw_disc has a
   // proxy_judge: the optimizer starts from a proxy's optimized drawing

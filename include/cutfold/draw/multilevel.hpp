@@ -23,7 +23,7 @@ struct MultilevelOptions {
   // DrawOptions::polish_first_energy (the polish's trigger: faces far below
   // their shares) start their optimizer from a proxy's drawing instead of
   // the polished start (0: never).
-  std::size_t from_faces = 100000;  // the polish's own threshold (DrawOptions::polish_first_faces)
+  std::size_t from_faces = 100000;
   // The proxy's interior vertices, about: every boundary vertex of the
   // disc is one of the proxy's as well.
   std::size_t proxy_vertices = 20000;
