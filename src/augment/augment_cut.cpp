@@ -48,11 +48,16 @@ class CutScorer {
     Drawing d = options_.weights == TutteWeights::Uniform
                     ? growing_.draw(pd.disc, pd.placement)
                     : tutte_drawing(pd.disc, pd.placement, options_.weights, nullptr, &order_);
-    QualityReport q = measure_quality(pd.disc, d.uv);
+    // The score and the extremities' stretch read the drawing alone: the
+    // score on the second thread (its search is done by now).
+    std::future<QualityReport> measured =
+        std::async(worst && threads_ > 1 ? std::launch::async : std::launch::deferred,
+                   [&] { return measure_quality(pd.disc, d.uv); });
     if (worst) {
       paths_ = searched.get();
       *worst = extremity_stretch(mesh_, pd.disc, d.uv, paths_.distance);
     }
+    const QualityReport q = measured.get();
     return CutScore{q.starved_faces, q.degenerate_faces, q.l2_stretch};
   }
   PathsToCut& paths() { return paths_; }

@@ -31,7 +31,7 @@ struct MultilevelOptions {
   // repair_rings edges of a face that folded, or whose symmetric Dirichlet
   // density exceeds starved_density (an isometry's is 4), with
   // repair_polish_rounds polish rounds.
-  double starved_density = 1e4;
+  double starved_density = 100;  // docs/multilevel.md, step 5
   int repair_rings = 3;
   int repair_polish_rounds = 5;
 };
