@@ -3,7 +3,8 @@
 // Glossary (the held system, that of the disc factorized last):
 //   index[p]    per surface vertex p: its unknown in the held system, or kNone
 //   nbr         per unknown: its neighbours among the unknowns (CSR, sorted)
-//   degree[u]   its number of neighbours in the disc: the diagonal
+//   degree[u]   its neighbours in the disc other than chord midpoints
+//               (its surface degree): the held diagonal
 //   active[u]   still an unknown (not lost to the boundary since)
 //   position[u] its row in L (CHOLMOD's permutation: L is the factor of
 //               P A P^T, row position[u] is unknown u's)
@@ -28,8 +29,8 @@ namespace cutfold {
 namespace {
 constexpr std::uint32_t kNone = UINT32_MAX;
 // Chord midpoints the Schur complement takes in (a dense block of their
-// size) and the rank of its update (a solve with as many more columns);
-// past either, tutte_drawing.
+// size); past them, or past the update's rank (most_update_rank: a solve
+// with as many more columns), tutte_drawing.
 constexpr std::size_t kMostMidpoints = 64;
 }  // namespace
 
