@@ -729,8 +729,8 @@ void add_texture(CLI::App& app, CommandLine& c) {
                       std::to_string(OptimizeOptions{}.max_iterations) + ")")
       ->check(CLI::Range(0, 100000));
   c.tex->add_option("--multilevel", c.ta.multilevel,
-                  "optimized: discs of at least this many faces whose Tutte start is degenerate (energy above " +
-                      std::to_string(static_cast<int>(DrawOptions{}.polish_first_energy)) +
+                  "optimized: discs of at least this many faces whose Tutte start is far from the optimum (energy above " +
+                      std::to_string(static_cast<int>(MultilevelOptions{}.from_energy)) +
                       ") start the optimizer from a proxy of about " +
                       std::to_string(MultilevelOptions{}.proxy_vertices) +
                       " interior vertices, drawn, optimized and carried back (0: never; default " +

@@ -299,11 +299,12 @@ void DrawingRun::optimize(OptimizeOptions oo, std::future<OptimizerSystem>& syst
 std::optional<Drawing> DrawingRun::multilevel_start(std::string& from) {
   const MultilevelOptions& mo = options.multilevel;
   if (!proxy_judge || mo.from_faces == 0 || disc.triangles().size() < mo.from_faces) return std::nullopt;
-  // Only where the Tutte start is far above its faces' shares: from a
-  // start of moderate energy the disc's optimizer is as quick alone.
+  // Only where the Tutte start is well above its faces' shares
+  // (MultilevelOptions::from_energy): from a start near the optimum the
+  // disc's optimizer is as quick alone.
   auto t = clock::now();
   const double e = symmetric_dirichlet_energy(disc, placement, r.drawing);
-  if (!(e > options.polish_first_energy)) return std::nullopt;
+  if (!(e > mo.from_energy)) return std::nullopt;
   MultilevelStats& m = r.multilevel;
   m.ran = true;
   m.start_energy = e;

@@ -53,13 +53,14 @@ std::string file_text(const std::string& path) {
 // The default texture map of a CGAL mesh, with the multilevel start from
 // `from_faces` faces on (0: off) and a proxy of about `proxy` interior
 // vertices, from any Tutte start above energy 8 (twice an isometry's; the
-// default asks for 1000, a degenerate start, and so does the polish of the
-// single-level run).
+// default asks for 15, and the polish of the single-level run for 1000, a
+// degenerate start).
 TextureResult map_of(const std::string& name, std::size_t from_faces, std::size_t proxy, const fs::path& dir) {
   TextureOptions o;
   o.picture_size = 64;
   o.unfold.draw.multilevel.from_faces = from_faces;
   o.unfold.draw.multilevel.proxy_vertices = proxy;
+  o.unfold.draw.multilevel.from_energy = 8;
   o.unfold.draw.polish_first_energy = 8;
   o.unfold.draw.polish_first_faces = std::numeric_limits<std::size_t>::max();  // the single-level run as by default
   return texture(load_connected_mesh(std::string(CUTFOLD_DATA_DIR) + "/" + name), "map", dir.string(), o);

@@ -19,11 +19,18 @@
 namespace cutfold {
 
 struct MultilevelOptions {
-  // Discs of at least this many faces whose Tutte start is above
-  // DrawOptions::polish_first_energy (the polish's trigger: faces far below
-  // their shares) start their optimizer from a proxy's drawing instead of
-  // the polished start (0: never).
+  // Discs of at least from_faces faces whose Tutte start is above
+  // from_energy (symmetric Dirichlet per unit area, an isometry's 4) start
+  // their optimizer from a proxy's drawing instead of the Tutte start, or
+  // of the polished one above DrawOptions::polish_first_energy (0: never).
+  // Measured one after the other (docs/multilevel.md): elephant.off
+  // subdivided 4 times (1.4M faces, start 18.7) took 5 Newton steps from
+  // the proxy instead of 10 (optimizer 76 s to 51 s, L2 1.368 to 1.367);
+  // eight.off subdivided 4 times (162k faces, start 12.9, below) would
+  // have lost 15% (3.7 s to 4.3 s), and bunny00.off subdivided twice
+  // (start 6.3) takes 3 steps alone.
   std::size_t from_faces = 100000;
+  double from_energy = 15;
   // The proxy's interior vertices, about: every boundary vertex of the
   // disc is one of the proxy's as well.
   std::size_t proxy_vertices = 20000;
