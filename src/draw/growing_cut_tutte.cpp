@@ -23,6 +23,7 @@
 #include <string>
 #include <vector>
 
+#include "cutfold/draw/tutte.hpp"
 #include "cutfold/error.hpp"
 
 namespace cutfold {
@@ -43,7 +44,6 @@ struct GrowingCutTutte::Impl {
   std::vector<char> active;
   std::vector<int> position, parent;
   std::uint32_t n = 0;
-  TutteOrder order;  // for the discs drawn by tutte_drawing
   GrowingCutStats stats;
   std::vector<std::uint32_t> slot;  // per held unknown: its disc vertex now, kNone if lost
   std::vector<int> mark;            // per row of L: the last deletion whose row pattern reached it

@@ -8,15 +8,14 @@
 #include "cutfold/boundary/place_boundary.hpp"
 #include "cutfold/core/drawing.hpp"
 #include "cutfold/cut/disc.hpp"
-#include "cutfold/draw/tutte.hpp"
 
 namespace cutfold {
 
 struct GrowingCutStats {
   std::size_t factorizations = 0;  // fresh Cholesky factorizations
   std::size_t deleted_rows = 0;    // rows taken out of a factorization (cholmod_rowdel)
-  std::size_t midpoint_updates = 0;  // discs whose chord midpoints entered as an update of the factor
-  std::size_t fresh_drawings = 0;    // discs drawn by tutte_drawing instead (more than 64 chord midpoints)
+  std::size_t midpoint_updates = 0;  // discs whose chord midpoints entered by Woodbury's identity
+  std::size_t fresh_drawings = 0;    // discs drawn by tutte_drawing instead (too many midpoints or too high a rank)
 };
 
 // The augmentation (augment_cut) draws the disc of every cut it tries,
@@ -39,8 +38,11 @@ struct GrowingCutStats {
 // vertex. A disc whose system is not a principal submatrix of the held
 // one (an interior vertex the held system had lost, or whose neighbours
 // differ: another surface, a cut that shrank) is factorized afresh and
-// held in its place; a disc with chord midpoints inside (they are not
-// surface vertices) is drawn by tutte_drawing, the held factor kept.
+// held in its place. Chord midpoints inside the disc (not surface
+// vertices, so never held) enter through their Schur complement, an
+// update of low rank applied by Woodbury's identity in the same solve;
+// past 64 midpoints or the update's rank limit the disc is drawn by
+// tutte_drawing, the held factor kept.
 // Cost of a later disc: the deletions, one solve (two triangular solves
 // with L), O(F) to check the rows and assemble the right-hand side.
 class GrowingCutTutte {
