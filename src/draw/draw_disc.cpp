@@ -543,6 +543,11 @@ DrawResult draw_disc(const Disc& disc, const BoundaryPlacement& placement, const
     run.untangle_refused_doubles(first, first_verdict);
   run.climb_ladder(*solver);
   if (m == DrawingMethod::Relax && r.verdict.bijective) run.relax();
+  // The optimizer does not go back to the Tutte system: its factorization
+  // (an LU of every interior vertex, for the stretch-once start) is freed
+  // before the optimizer's own factorization is made.
+  solver.reset();
+  first = Drawing{};
   if (m == DrawingMethod::Optimized && r.verdict.bijective && r.drawing.exact_uv.empty()) run.optimize(oo, system);
   return std::move(r);
 }
