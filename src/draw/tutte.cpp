@@ -21,6 +21,7 @@
 #include "cutfold/exact/dixon.hpp"
 #include "cutfold/error.hpp"
 #include "cutfold/quality/quality.hpp"
+#include "cutfold/draw/detail/blas_threads.hpp"
 
 namespace cutfold {
 
@@ -121,7 +122,10 @@ struct TutteSolver::Impl {
   Drawing bigfloat_drawing(MpfrArray& x, int bits) const;
 
   Eigen::MatrixXd solve(const Eigen::MatrixXd& b) {
-    if (!symmetric) return lu.solve(b);
+    if (!symmetric) {
+      const detail::OneBlasThread one_thread;  // as for the LU (assemble_and_factor)
+      return lu.solve(b);
+    }
     if (supernodal) return supernodal->solve(b);
     return carried ? Eigen::MatrixXd(llt_carried.solve(b)) : Eigen::MatrixXd(llt.solve(b));
   }
@@ -165,6 +169,7 @@ struct TutteSolver::Impl {
       // The reweighting rounds keep the pattern: UMFPACK's symbolic
       // analysis (its column order, a third of the first LU's time on
       // armadillo.off) is done once.
+      const detail::OneBlasThread one_thread;  // cutfold/draw/detail/blas_threads.hpp
       if (!lu_analysed) lu.analyzePattern(L);
       lu_analysed = true;
       lu.factorize(L);

@@ -2,12 +2,14 @@
 // the same solutions bit for bit as one thread, a residual checked here
 // on the full symmetric matrix, and a matrix that is not positive definite
 // refused wherever its bad row lies, with the next good one factorized.
+// Also the BLAS held to one thread for UMFPACK (detail/blas_threads.hpp).
 #include <gtest/gtest.h>
 
 #include <Eigen/Dense>
 #include <cmath>
 #include <random>
 
+#include "cutfold/draw/detail/blas_threads.hpp"
 #include "cutfold/draw/detail/rest_shapes.hpp"
 #include "cutfold/boundary/split_chords.hpp"
 #include "cutfold/cut/find_cut.hpp"
@@ -122,4 +124,29 @@ TEST(Cholesky, TwoThreadsRefuseAMatrixThatIsNotPositiveDefiniteWhereverItFails) 
     EXPECT_EQ(f->one.solve(b), f->two.solve(b));
   }
   EXPECT_TRUE(f->two.split().used);
+}
+
+// The BLAS held to one thread for a scope (UMFPACK's LU), and given back
+// its count when the scope ends, nested or not. Only OpenBLAS has a count
+// to hold; with another BLAS there is nothing to check.
+TEST(OneBlasThread, HoldsOneThreadAndGivesTheCountBack) {
+  using Get = int (*)();
+  using Set = void (*)(int);
+  auto get = reinterpret_cast<Get>(dlsym(RTLD_DEFAULT, "openblas_get_num_threads"));
+  auto set = reinterpret_cast<Set>(dlsym(RTLD_DEFAULT, "openblas_set_num_threads"));
+  if (!get || !set) GTEST_SKIP() << "the BLAS is not OpenBLAS";
+  const int before = get();
+  set(2);  // a count of two, whatever the machine's cores (OpenBLAS may cap it)
+  const int two = get();
+  {
+    const detail::OneBlasThread outer;
+    EXPECT_EQ(get(), 1);
+    {
+      const detail::OneBlasThread inner;
+      EXPECT_EQ(get(), 1);
+    }
+    EXPECT_EQ(get(), 1);
+  }
+  EXPECT_EQ(get(), two);
+  set(before);
 }
