@@ -3,6 +3,9 @@
 #include <unistd.h>
 #ifdef __GLIBC__
 #include <malloc.h>
+
+#include <cstdlib>
+#include <cstring>
 #endif
 
 #include <CLI/CLI.hpp>
@@ -931,8 +934,30 @@ int dispatch(const CLI::App& app, CommandLine& c) {
 
 }  // namespace
 
+#ifdef __GLIBC__
+// Transparent huge pages for every block malloc takes from the system
+// (glibc's tunable glibc.malloc.hugetlb=1: madvise(MADV_HUGEPAGE) on the
+// heap and on mmap'd blocks). A map of a million faces touches gigabytes of
+// fresh pages (the Tutte LU alone is 0.7 GB at 600k unknowns), and a page
+// fault per 4 KB page was a fifth of `texture`'s time on bunny00.off
+// subdivided twice: 45.6 s against 59.2 s (docs/decisions.md, "Huge
+// pages"). glibc reads its tunables when a process starts, so the command
+// starts itself again once with the tunable added; a GLIBC_TUNABLES that
+// already names glibc.malloc.hugetlb (=0 to turn this off) is left alone,
+// and where the new start fails the command goes on as it is.
+void start_again_with_huge_pages(char** argv) {
+  const char* tunables = std::getenv("GLIBC_TUNABLES");
+  if (tunables && std::strstr(tunables, "glibc.malloc.hugetlb")) return;
+  const std::string value = tunables && *tunables ? std::string(tunables) + ":glibc.malloc.hugetlb=1"
+                                                  : std::string("glibc.malloc.hugetlb=1");
+  if (setenv("GLIBC_TUNABLES", value.c_str(), 1) != 0) return;
+  execv("/proc/self/exe", argv);
+}
+#endif
+
 int main(int argc, char** argv) {
 #ifdef __GLIBC__
+  start_again_with_huge_pages(argv);
   // Freed blocks up to 32 MB stay in the heap for the next allocation rather
   // than going back to the system: the stages allocate and free tables of
   // many megabytes in turn (the cut's augmentation draws a disc per round),
