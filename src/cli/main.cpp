@@ -940,8 +940,8 @@ int dispatch(const CLI::App& app, CommandLine& c) {
 // heap and on mmap'd blocks). A map of a million faces touches gigabytes of
 // fresh pages (the Tutte LU alone is 0.7 GB at 600k unknowns), and a page
 // fault per 4 KB page was a fifth of `texture`'s time on bunny00.off
-// subdivided twice: 45.6 s against 59.2 s (docs/decisions.md, "Huge
-// pages"). glibc reads its tunables when a process starts, so the command
+// subdivided twice: 45.6 s against 59.2 s (docs/decisions.md, "Memory
+// and pages"). glibc reads its tunables when a process starts, so the command
 // starts itself again once with the tunable added; a GLIBC_TUNABLES that
 // already names glibc.malloc.hugetlb (=0 to turn this off) is left alone,
 // and where the new start fails the command goes on as it is.

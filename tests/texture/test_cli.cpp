@@ -95,6 +95,36 @@ TEST(Cli, TextureWithOneThreadWritesTheSameMap) {
   fs::remove_all(two);
 }
 
+// The command starts itself again with glibc's huge-page tunable added
+// (docs/cli.md, "Memory: huge pages"): whatever GLIBC_TUNABLES held, the
+// arguments (a folder name with a space), the map and the exit code of an
+// error come through the second start unchanged.
+TEST(Cli, TheStartWithHugePagesKeepsArgumentsMapsAndExitCodes) {
+  const std::string file = std::string(CUTFOLD_DATA_DIR) + "/elephant.off";
+  auto text = [](const fs::path& f) {
+    std::ifstream in(f);
+    return std::string((std::istreambuf_iterator<char>(in)), {});
+  };
+  std::string first;
+  int k = 0;
+  for (const std::string env : {"env -u GLIBC_TUNABLES", "env GLIBC_TUNABLES=glibc.malloc.hugetlb=0",
+                                "env GLIBC_TUNABLES=glibc.malloc.trim_threshold=1073741824"}) {
+    const fs::path dir = temp("huge pages " + std::to_string(k++));
+    const std::string cmd = env + " " + std::string(CUTFOLD_CLI) + " texture " + file +
+                            " --picture-size 64 --out '" + dir.string() + "' > /dev/null 2>&1";
+    ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd;
+    const std::string obj = text(dir / "elephant.obj");
+    EXPECT_GT(obj.size(), 1000u) << env;
+    if (first.empty()) first = obj;
+    EXPECT_EQ(obj, first) << env;
+    fs::remove_all(dir);
+    const std::string missing = env + " " + std::string(CUTFOLD_CLI) + " info /nonexistent/x.off > /dev/null 2>&1";
+    const int status = std::system(missing.c_str());
+    EXPECT_EQ(WIFEXITED(status) ? WEXITSTATUS(status) : -1, run("info /nonexistent/x.off").code) << env;
+    EXPECT_NE(run("info /nonexistent/x.off").code, 0);
+  }
+}
+
 TEST(Cli, InfoJson) {
   fs::path f = temp("t.off");
   write(f, "OFF\n4 4 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 2 1\n3 0 1 3\n3 1 2 3\n3 0 3 2\n");
