@@ -150,6 +150,9 @@ struct TutteSolver::Impl {
     }
     L.resize(n, n);
     L.setFromTriplets(trip.begin(), trip.end());
+    // The triplets (134 MB at 603k unknowns) are not kept through the
+    // factorization, the stage's peak of memory.
+    std::vector<Eigen::Triplet<double>>().swap(trip);
     bool ok;
     if (symmetric && n >= kSupernodalUnknowns) {
       supernodal = std::make_unique<SupernodalLLT>();
