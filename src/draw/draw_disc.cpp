@@ -4,6 +4,9 @@
 #include <future>
 #include <optional>
 #include <memory>
+#ifdef __GLIBC__
+#include <malloc.h>  // malloc_trim
+#endif
 
 #include "cutfold/error.hpp"
 #include "cutfold/draw/detail/rest_shapes.hpp"
@@ -548,6 +551,14 @@ DrawResult draw_disc(const Disc& disc, const BoundaryPlacement& placement, const
   // before the optimizer's own factorization is made.
   solver.reset();
   first = Drawing{};
+#ifdef __GLIBC__
+  // Its rows were many small blocks in malloc's heap, which glibc keeps
+  // for reuse rather than give back; the optimizer's own blocks are larger
+  // and come from elsewhere, so the freed ones are handed back here:
+  // bunny00.off subdivided twice peaked at 1.83 GB instead of 1.97 GB, in
+  // the same time (docs/decisions.md, "Memory and pages").
+  malloc_trim(0);
+#endif
   if (m == DrawingMethod::Optimized && r.verdict.bijective && r.drawing.exact_uv.empty()) run.optimize(oo, system);
   return std::move(r);
 }
