@@ -950,8 +950,14 @@ void start_again_with_huge_pages(char** argv) {
   if (tunables && std::strstr(tunables, "glibc.malloc.hugetlb")) return;
   const std::string value = tunables && *tunables ? std::string(tunables) + ":glibc.malloc.hugetlb=1"
                                                   : std::string("glibc.malloc.hugetlb=1");
+  // The executable's own path, not /proc/self/exe: the kernel names the
+  // process after the file started (ps, top and pkill see "cutfold").
+  char self[4096];
+  const ssize_t length = readlink("/proc/self/exe", self, sizeof self - 1);
+  if (length <= 0) return;
+  self[length] = '\0';
   if (setenv("GLIBC_TUNABLES", value.c_str(), 1) != 0) return;
-  execv("/proc/self/exe", argv);
+  execv(self, argv);
 }
 #endif
 
