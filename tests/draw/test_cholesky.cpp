@@ -7,7 +7,11 @@
 
 #include <Eigen/Dense>
 #include <cmath>
+#include <atomic>
+#include <memory>
 #include <random>
+#include <thread>
+#include <vector>
 
 #include "cutfold/draw/detail/blas_threads.hpp"
 #include "cutfold/draw/detail/rest_shapes.hpp"
@@ -147,6 +151,29 @@ TEST(OneBlasThread, HoldsOneThreadAndGivesTheCountBack) {
     }
     EXPECT_EQ(get(), 1);
   }
+  EXPECT_EQ(get(), two);
+  // Scopes that overlap without nesting, as two threads' do (a morph's two
+  // maps): the count comes back only when the last one ends.
+  {
+    auto first = std::make_unique<detail::OneBlasThread>();
+    auto second = std::make_unique<detail::OneBlasThread>();
+    first.reset();
+    EXPECT_EQ(get(), 1);
+    second.reset();
+    EXPECT_EQ(get(), two);
+  }
+  // And on two threads at once, many times: one thread inside, the count after.
+  std::vector<std::thread> threads;
+  std::atomic<int> wrong{0};
+  for (int k = 0; k < 2; ++k)
+    threads.emplace_back([&] {
+      for (int i = 0; i < 2000; ++i) {
+        const detail::OneBlasThread one;
+        if (get() != 1) ++wrong;
+      }
+    });
+  for (auto& t : threads) t.join();
+  EXPECT_EQ(wrong.load(), 0);
   EXPECT_EQ(get(), two);
   set(before);
 }

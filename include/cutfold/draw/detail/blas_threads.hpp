@@ -9,42 +9,67 @@
 // cores that spinning took the core from the thread preparing the
 // optimizer's system at the same time: at 603k unknowns (bunny00.off
 // subdivided twice) the first LU took 6.5 s with two BLAS threads and 3.1 s
-// with one, the second 3.1 s either way (docs/decisions.md, "BLAS").
+// with one, the second 3.1 s either way (docs/decisions.md, "Memory and pages").
 //
 // The BLAS is whatever libblas.so.3 Debian's alternatives chose; only
 // OpenBLAS has these entry points, so they are looked up at run time and a
 // reference BLAS (single-threaded anyway) is left alone. The thread count
-// is the process's, as OpenBLAS keeps it: it is restored when the scope
-// ends.
+// is the process's, as OpenBLAS keeps it: it is restored when the last
+// scope ends.
 #pragma once
 
 #include <dlfcn.h>
 
+#include <mutex>
+
 namespace cutfold::detail {
 
+// Scopes may overlap on several threads (a morph maps its two surfaces at
+// once): the first to enter holds the BLAS at one thread and the last to
+// leave gives the count back, so every LU inside any of them runs on one
+// thread and its result does not depend on the other thread's timing.
 class OneBlasThread {
  public:
   OneBlasThread() {
-    set_ = reinterpret_cast<Set>(dlsym(RTLD_DEFAULT, "openblas_set_num_threads"));
-    auto get = reinterpret_cast<Get>(dlsym(RTLD_DEFAULT, "openblas_get_num_threads"));
-    if (!set_ || !get) {
-      set_ = nullptr;
-      return;
+    static const Entry entry = find();
+    if (!entry.set) return;
+    entry_ = &entry;
+    std::lock_guard<std::mutex> lock(state().mutex);
+    if (state().holders++ == 0) {
+      state().before = entry.get();
+      if (state().before > 1) entry.set(1);
     }
-    before_ = get();
-    if (before_ > 1) set_(1);
   }
   ~OneBlasThread() {
-    if (set_ && before_ > 1) set_(before_);
+    if (!entry_) return;
+    std::lock_guard<std::mutex> lock(state().mutex);
+    if (--state().holders == 0 && state().before > 1) entry_->set(state().before);
   }
   OneBlasThread(const OneBlasThread&) = delete;
   OneBlasThread& operator=(const OneBlasThread&) = delete;
 
  private:
-  using Set = void (*)(int);
-  using Get = int (*)();
-  Set set_ = nullptr;
-  int before_ = 0;
+  struct Entry {
+    void (*set)(int) = nullptr;
+    int (*get)() = nullptr;
+  };
+  struct State {
+    std::mutex mutex;
+    int holders = 0;
+    int before = 0;
+  };
+  static Entry find() {
+    Entry e;
+    e.set = reinterpret_cast<void (*)(int)>(dlsym(RTLD_DEFAULT, "openblas_set_num_threads"));
+    e.get = reinterpret_cast<int (*)()>(dlsym(RTLD_DEFAULT, "openblas_get_num_threads"));
+    if (!e.set || !e.get) e = Entry{};
+    return e;
+  }
+  static State& state() {
+    static State s;
+    return s;
+  }
+  const Entry* entry_ = nullptr;
 };
 
 }  // namespace cutfold::detail
