@@ -14,6 +14,9 @@
 
 namespace cutfold {
 namespace {
+// Discs from this many vertices hand the Tutte start's freed rows back to
+// the system before the optimizer (draw_disc).
+constexpr std::size_t kTrimVertices = 100000;
 double ms_since(std::chrono::steady_clock::time_point t) {
   return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t).count();
 }
@@ -551,15 +554,18 @@ DrawResult draw_disc(const Disc& disc, const BoundaryPlacement& placement, const
   // before the optimizer's own factorization is made.
   solver.reset();
   first = Drawing{};
+  const bool optimizes = m == DrawingMethod::Optimized && r.verdict.bijective && r.drawing.exact_uv.empty();
 #ifdef __GLIBC__
   // Its rows were many small blocks in malloc's heap, which glibc keeps
   // for reuse rather than give back; the optimizer's own blocks are larger
-  // and come from elsewhere, so the freed ones are handed back here:
-  // bunny00.off subdivided twice peaked at 1.83 GB instead of 1.97 GB, in
-  // the same time (docs/decisions.md, "Memory and pages").
-  malloc_trim(0);
+  // and come from elsewhere, so on a large disc the freed ones are handed
+  // back here: bunny00.off subdivided twice peaked at 1.83 GB instead of
+  // 1.97 GB, in the same time (docs/decisions.md, "Memory and pages"). A
+  // small disc's rows are not worth the walk over the heap (an atlas draws
+  // hundreds of charts).
+  if (optimizes && disc.vertex_count() >= kTrimVertices) malloc_trim(0);
 #endif
-  if (m == DrawingMethod::Optimized && r.verdict.bijective && r.drawing.exact_uv.empty()) run.optimize(oo, system);
+  if (optimizes) run.optimize(oo, system);
   return std::move(r);
 }
 

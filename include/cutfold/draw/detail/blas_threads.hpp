@@ -31,45 +31,41 @@ namespace cutfold::detail {
 class OneBlasThread {
  public:
   OneBlasThread() {
-    static const Entry entry = find();
-    if (!entry.set) return;
-    entry_ = &entry;
-    std::lock_guard<std::mutex> lock(state().mutex);
-    if (state().holders++ == 0) {
-      state().before = entry.get();
-      if (state().before > 1) entry.set(1);
+    Blas& b = blas();
+    if (!b.set) return;
+    held_ = true;
+    std::lock_guard<std::mutex> lock(b.mutex);
+    if (b.holders++ == 0) {
+      b.before = b.get();
+      if (b.before > 1) b.set(1);
     }
   }
   ~OneBlasThread() {
-    if (!entry_) return;
-    std::lock_guard<std::mutex> lock(state().mutex);
-    if (--state().holders == 0 && state().before > 1) entry_->set(state().before);
+    if (!held_) return;
+    Blas& b = blas();
+    std::lock_guard<std::mutex> lock(b.mutex);
+    if (--b.holders == 0 && b.before > 1) b.set(b.before);
   }
   OneBlasThread(const OneBlasThread&) = delete;
   OneBlasThread& operator=(const OneBlasThread&) = delete;
 
  private:
-  struct Entry {
-    void (*set)(int) = nullptr;
-    int (*get)() = nullptr;
-  };
-  struct State {
+  // OpenBLAS's entry points (both or neither) and the process's one hold.
+  struct Blas {
+    void (*set)(int) = reinterpret_cast<void (*)(int)>(dlsym(RTLD_DEFAULT, "openblas_set_num_threads"));
+    int (*get)() = reinterpret_cast<int (*)()>(dlsym(RTLD_DEFAULT, "openblas_get_num_threads"));
     std::mutex mutex;
     int holders = 0;
     int before = 0;
+    Blas() {
+      if (!set || !get) set = nullptr;
+    }
   };
-  static Entry find() {
-    Entry e;
-    e.set = reinterpret_cast<void (*)(int)>(dlsym(RTLD_DEFAULT, "openblas_set_num_threads"));
-    e.get = reinterpret_cast<int (*)()>(dlsym(RTLD_DEFAULT, "openblas_get_num_threads"));
-    if (!e.set || !e.get) e = Entry{};
-    return e;
+  static Blas& blas() {
+    static Blas b;
+    return b;
   }
-  static State& state() {
-    static State s;
-    return s;
-  }
-  const Entry* entry_ = nullptr;
+  bool held_ = false;
 };
 
 }  // namespace cutfold::detail
