@@ -735,8 +735,9 @@ void add_texture(CLI::App& app, CommandLine& c) {
                   "optimized: discs of at least this many faces whose Tutte start is far from the optimum (energy above " +
                       std::to_string(static_cast<int>(MultilevelOptions{}.from_energy)) +
                       ") start the optimizer from a proxy of about " +
-                      std::to_string(MultilevelOptions{}.proxy_vertices) +
-                      " interior vertices, drawn, optimized and carried back (0: never; default " +
+                      std::to_string(MultilevelOptions{}.proxy_vertices) + " interior vertices (at most " +
+                      std::to_string(static_cast<int>(100 * MultilevelOptions{}.proxy_share)) +
+                      "% of the disc's), drawn, optimized and carried back (0: never; default " +
                       std::to_string(MultilevelOptions{}.from_faces) + ")")
       ->check(CLI::Range(0LL, 1000000000LL));
   c.tex->add_option("--augment", c.ta.augment,

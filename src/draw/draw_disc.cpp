@@ -1,8 +1,10 @@
 #include "cutfold/draw/draw_disc.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <future>
 #include <optional>
+#include <limits>
 #include <memory>
 #ifdef __GLIBC__
 #include <malloc.h>  // malloc_trim
@@ -136,6 +138,7 @@ struct DrawingRun {
   std::optional<Drawing> multilevel_start(std::string& from);
   std::vector<char> nonpositive_faces(const Drawing& d) const;
   std::vector<char> starved_or(const Drawing& d, const std::vector<char>& faces, double density) const;
+  bool repair_near(Drawing& d, const std::vector<char>& folded, MultilevelStats& m) const;
   void grow(std::vector<char>& in, int rings) const;
   std::optional<Drawing> polish_first(std::string& from);
   void retry_after_stall(const OptimizeOptions& oo, std::string& from);
@@ -345,41 +348,53 @@ std::optional<Drawing> DrawingRun::multilevel_start(std::string& from) {
   for (char f : folded) m.folded += f;
   Drawing start = carried;
   bool accepted = false;  // the judge said yes to `start` (the optimizer's precondition)
+  bool repaired = false;  // the local repair has run on `start`
   if (m.folded > 0) {
-    say("drawing: the carried drawing folds " + std::to_string(m.folded) +
-        " triangles; the Tutte drawing with its mean value coordinates");
-    try {
-      TutteSolver toward(disc, carried, &m.refolded_rows);
-      start = toward.solve_double();
-    } catch (const Unsupported&) {
-      start = carried;  // its LU failed in doubles (weights of a degenerate surface): judged as folded below
+    // On a large disc, a few folds (MultilevelOptions::local_folds) are
+    // first untangled where they are: a few small systems. Many, a smaller
+    // disc, or where the untangler gives up: the Tutte drawing with the
+    // carried drawing's mean value coordinates (an embedding whatever the
+    // folds), a solve of the whole disc, then repaired.
+    Drawing local = carried;
+    bool untangled_there = false;
+    if (m.folded <= mo.local_folds && disc.triangles().size() >= mo.local_folds_from_faces) {
+      say("drawing: the carried drawing folds " + std::to_string(m.folded) + " triangles; untangling them where they are");
+      untangled_there = repair_near(local, folded, m);
     }
-    start.method = "carried";
-    if (!judged(start).bijective) {
-      m.why = "the Tutte drawing with the carried drawing's coordinates did not certify in doubles";
-      m.carry_ms = ms_since(t);
-      return std::nullopt;
-    }
-    accepted = true;
-  }
-  std::vector<char> near = starved_or(start, folded, mo.starved_density);
-  std::size_t bad = 0;
-  for (char c : near) bad += c;
-  if (bad > 0) {
-    UntangleOptions uo = untangler();
-    grow(near, mo.repair_rings);
-    uo.movable = std::move(near);
-    uo.polish_rounds = mo.repair_polish_rounds;
-    for (char c : uo.movable) m.repaired_vertices += c;
-    UntangleResult u = untangle(start, uo, "repairing the carried drawing");
-    if (u.untangled) {
-      start = std::move(u.drawing);
+    if (untangled_there) {
+      start = std::move(local);
+      accepted = repaired = true;
+      m.fold_repair = "local";
+    } else {
+      say("drawing: the carried drawing folds " + std::to_string(m.folded) +
+          " triangles; the Tutte drawing with its mean value coordinates");
+      try {
+        TutteSolver toward(disc, carried, &m.refolded_rows);
+        start = toward.solve_double();
+      } catch (const Unsupported&) {
+        start = carried;  // its LU failed in doubles (weights of a degenerate surface): judged as folded below
+      }
+      start.method = "carried";
+      if (!judged(start).bijective) {
+        m.why = "the Tutte drawing with the carried drawing's coordinates did not certify in doubles";
+        m.carry_ms = ms_since(t);
+        return std::nullopt;
+      }
       accepted = true;
+      m.fold_repair = "tutte";
     }
-    m.repair_steps = u.steps;
   }
+  if (!repaired && repair_near(start, folded, m)) accepted = true;
   if (!accepted && !judged(start).bijective) {
     m.why = "the carried drawing did not certify";
+    m.carry_ms = ms_since(t);
+    return std::nullopt;
+  }
+  // A proxy whose optimizer stalled (its line search held back by a face
+  // it presses together) can carry a start worse than the Tutte start.
+  m.carried_energy = symmetric_dirichlet_energy(disc, placement, start);
+  if (!(m.carried_energy < e)) {
+    m.why = "the carried drawing's energy is not below the Tutte start's";
     m.carry_ms = ms_since(t);
     return std::nullopt;
   }
@@ -387,6 +402,44 @@ std::optional<Drawing> DrawingRun::multilevel_start(std::string& from) {
   m.carried = true;
   from = "a proxy of " + std::to_string(m.proxy_faces) + " faces, carried";
   return start;
+}
+
+// The untangler moving only the vertices within repair_rings edges of a
+// face of d that folded (marked in `folded`), is not positive, or is
+// crushed (symmetric Dirichlet density above starved_density). A fold can
+// move to the region's rim (a face with a vertex that may not move): then
+// again from where it stopped, the region grown round the faces still
+// folded and twice as wide, at most three attempts in all, while each
+// leaves fewer folds. True when the judge accepted the result, now d.
+bool DrawingRun::repair_near(Drawing& d, const std::vector<char>& folded, MultilevelStats& m) const {
+  const MultilevelOptions& mo = options.multilevel;
+  std::vector<char> near = starved_or(d, folded, mo.starved_density);
+  if (std::find(near.begin(), near.end(), 1) == near.end()) return false;
+  const std::vector<char> now = nonpositive_faces(d);
+  std::size_t before = static_cast<std::size_t>(std::count(now.begin(), now.end(), 1));
+  Drawing at = d;
+  int rings = mo.repair_rings;
+  for (int attempt = 0; attempt < 3; ++attempt, rings *= 2) {
+    UntangleOptions uo = untangler();
+    grow(near, rings);
+    uo.movable = std::move(near);
+    uo.polish_rounds = mo.repair_polish_rounds;
+    m.repaired_vertices =
+        std::max(m.repaired_vertices, static_cast<std::size_t>(std::count(uo.movable.begin(), uo.movable.end(), 1)));
+    UntangleResult u = untangle(at, uo, "repairing the carried drawing");
+    m.repair_steps += u.steps;
+    if (u.untangled) {
+      d = std::move(u.drawing);
+      return true;
+    }
+    at = std::move(u.drawing);
+    const std::vector<char> still = nonpositive_faces(at);
+    const auto folds = static_cast<std::size_t>(std::count(still.begin(), still.end(), 1));
+    if (folds >= before) break;
+    before = folds;
+    near = starved_or(at, still, mo.starved_density);
+  }
+  return false;
 }
 
 // Per face: not positive in the doubles of d.

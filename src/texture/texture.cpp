@@ -227,9 +227,11 @@ nlohmann::json multilevel_json(const UnfoldResult& r, const MultilevelOptions& o
           {"proxy_iterations", m.proxy_iterations},
           {"proxy_energy", json_number(m.proxy_energy)},
           {"carried_folded_faces", m.folded},
+          {"fold_repair", m.fold_repair.empty() ? nlohmann::json(nullptr) : nlohmann::json(m.fold_repair)},
           {"tutte_repair_surface_rows", m.refolded_rows},
           {"local_repair_vertices", m.repaired_vertices},
           {"local_repair_newton_steps", m.repair_steps},
+          {"carried_energy", m.carried_energy > 0 ? json_number(m.carried_energy) : nlohmann::json(nullptr)},
           {"ms", {{"proxy", m.proxy_ms}, {"carry_and_repair", m.carry_ms}}}};
 }
 

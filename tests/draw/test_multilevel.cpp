@@ -60,6 +60,7 @@ TextureResult map_of(const std::string& name, std::size_t from_faces, std::size_
   o.picture_size = 64;
   o.unfold.draw.multilevel.from_faces = from_faces;
   o.unfold.draw.multilevel.proxy_vertices = proxy;
+  o.unfold.draw.multilevel.proxy_share = 0;  // the stated size, not a share of the disc
   o.unfold.draw.multilevel.from_energy = 8;
   o.unfold.draw.polish_first_energy = 8;
   o.unfold.draw.polish_first_faces = std::numeric_limits<std::size_t>::max();  // the single-level run as by default
@@ -100,6 +101,43 @@ TEST(Multilevel, TheProxyIsADiscWithTheDiscsBoundaryAndCorners) {
     const auto verdict = checker::check_map(obj_map(x.disc, at));
     EXPECT_TRUE(verdict.bijective) << verdict.why;
   }
+}
+
+TEST(Multilevel, TheProxyIsAShareOfTheDiscAndRefusesAFaceFlatOnTheSurface) {
+  const PlateDisc p = plate(1, 3, 5);
+  const std::size_t interior = p.disc.vertex_count() - p.disc.boundary().size();
+  MultilevelOptions mo;
+  mo.proxy_vertices = interior;  // no cap but the share
+  mo.proxy_share = 0.1;
+  EXPECT_EQ(proxy_target(p.disc, mo), interior / 10);
+  ProxyAttempt a = disc_proxy(p.disc, p.placement, p.drawing, mo, true);
+  ASSERT_EQ(a.proxy.size(), 1u) << a.why;
+  EXPECT_FALSE(a.degenerate_face);
+  const DiscProxy& x = a.proxy.front();
+  EXPECT_LE(x.disc.vertex_count() - x.disc.boundary().size(), interior / 10 + interior / 20);
+  // Every proxy face spans area on the surface (its points' own triangle).
+  const auto& pd = x.disc.data();
+  double total = 0, least = std::numeric_limits<double>::infinity();
+  for (const auto& t : pd.triangles) {
+    const auto &a0 = pd.points[pd.surface_vertex[t[0]]], &a1 = pd.points[pd.surface_vertex[t[1]]],
+               &a2 = pd.points[pd.surface_vertex[t[2]]];
+    const double u[3] = {a1[0] - a0[0], a1[1] - a0[1], a1[2] - a0[2]}, v[3] = {a2[0] - a0[0], a2[1] - a0[1], a2[2] - a0[2]};
+    const double c[3] = {u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2], u[0] * v[1] - u[1] * v[0]};
+    const double area = std::sqrt(c[0] * c[0] + c[1] * c[1] + c[2] * c[2]);
+    total += area;
+    least = std::min(least, area);
+  }
+  EXPECT_GT(least, 1e-6 * total / static_cast<double>(pd.triangles.size()));
+  // The same disc with every surface point pressed onto one line: each
+  // proxy face is flat on the surface, on every ring tried, so no proxy,
+  // and why says so (the optimizer would press such a face to a point).
+  DiscData flat = p.disc.data();
+  for (auto& q : flat.points) q = {q[0] + 2 * q[1] + 3 * q[2], 0.0, 0.0};
+  const Disc line = Disc::make(std::move(flat), "test");
+  const ProxyAttempt b = disc_proxy(line, p.placement, p.drawing, mo, true);
+  EXPECT_TRUE(b.proxy.empty());
+  EXPECT_TRUE(b.degenerate_face);
+  EXPECT_NE(b.why.find("degenerate on the surface"), std::string::npos) << b.why;
 }
 
 TEST(Multilevel, CarryingTheDrawingsOwnPositionsGivesTheDrawingBack) {
@@ -169,7 +207,7 @@ TEST(Multilevel, RealMeshesStartedFromAProxyAreCertifiedAsGoodAndRepeatable) {
     EXPECT_FALSE(single.result.drawn.multilevel.ran);
     ASSERT_TRUE(m.ran);
     ASSERT_TRUE(m.carried) << m.why;
-    EXPECT_GT(m.proxy_faces, 2000u);
+    EXPECT_GT(m.proxy_faces, 1000u);  // about 3000, or fewer from a wider ring (a face flat on the surface refused)
     EXPECT_LT(m.proxy_faces, multi.result.disc.triangles().size() / 3);
     EXPECT_NE(multi.result.drawing.method.find("a proxy of"), std::string::npos) << multi.result.drawing.method;
     EXPECT_TRUE(multi.result.float32_bijective);
@@ -183,6 +221,40 @@ TEST(Multilevel, RealMeshesStartedFromAProxyAreCertifiedAsGoodAndRepeatable) {
     // The same map on a second run, byte for byte.
     const TextureResult again = map_of(name, 2000, 1500, dir / "again");
     EXPECT_EQ(file_text(multi.obj_path), file_text(again.obj_path));
+    fs::remove_all(dir);
+  }
+}
+
+TEST(Multilevel, FoldsUntangledWhereTheyAreGiveACertifiedRepeatableMap) {
+  // The default proxy of man.off (35k faces), whose carried drawing folds,
+  // with the folds untangled where they are first (by default only on
+  // discs of 200k faces or more, MultilevelOptions::local_folds_from_faces),
+  // and the repeated with the whole-disc Tutte repair alone: each written
+  // map passes the independent checker, and each is repeatable.
+  for (const bool local_first : {true, false}) {
+    SCOPED_TRACE(local_first ? "untangled where they are first" : "the Tutte repair");
+    const fs::path dir = fs::temp_directory_path() / ("cutfold-folds-" + std::to_string(::getpid()));
+    TextureOptions o;
+    o.picture_size = 64;
+    o.unfold.draw.multilevel.local_folds_from_faces = local_first ? 0 : std::numeric_limits<std::size_t>::max();
+    o.unfold.draw.multilevel.local_folds = std::numeric_limits<std::size_t>::max();
+    const auto mesh = load_connected_mesh(std::string(CUTFOLD_DATA_DIR) + "/man.off");
+    const TextureResult first = texture(mesh, "map", (dir / "first").string(), o);
+    const MultilevelStats& m = first.result.drawn.multilevel;
+    ASSERT_TRUE(m.ran);
+    ASSERT_TRUE(m.carried) << m.why;
+    ASSERT_GT(m.folded, 0u);
+    if (local_first) {
+      EXPECT_TRUE(m.fold_repair == "local" || m.fold_repair == "tutte") << m.fold_repair;
+    } else {
+      EXPECT_EQ(m.fold_repair, "tutte");
+    }
+    EXPECT_LT(m.carried_energy, m.start_energy);
+    const auto verdict = checker::check_map(checker::read_obj_map(first.obj_path, first.exact_uv_path));
+    EXPECT_TRUE(verdict.bijective) << verdict.why;
+    EXPECT_TRUE(first.result.float32_bijective);
+    const TextureResult again = texture(mesh, "map", (dir / "again").string(), o);
+    EXPECT_EQ(file_text(first.obj_path), file_text(again.obj_path));
     fs::remove_all(dir);
   }
 }

@@ -29,16 +29,27 @@ struct MultilevelOptions {
   // eight.off subdivided 4 times (162k faces, start 12.9, below) would
   // have lost 15% (3.7 s to 4.3 s), and bunny00.off subdivided twice
   // (start 6.3) takes 3 steps alone.
-  std::size_t from_faces = 100000;
-  double from_energy = 15;
+  std::size_t from_faces = 20000;
+  double from_energy = 6;
   // The proxy's interior vertices, about: every boundary vertex of the
   // disc is one of the proxy's as well.
   std::size_t proxy_vertices = 20000;
+  // ... and at most this share of the disc's interior vertices (0: no
+  // cap), so that a smaller disc gets a proxy in proportion.
+  double proxy_share = 0.1;
   // The carried drawing's repair: the untangler moves the vertices within
   // repair_rings edges of a face that folded, or whose symmetric Dirichlet
   // density exceeds starved_density (an isometry's is 4), with
   // repair_polish_rounds polish rounds.
   double starved_density = 100;  // docs/multilevel.md, step 5
+  // On a disc of at least local_folds_from_faces faces, at most
+  // local_folds folds are first untangled where they are (the untangler
+  // near them, its region grown where a fold reaches its rim), before the
+  // Tutte drawing with the carried drawing's coordinates, a solve of the
+  // whole disc (docs/multilevel.md, step 5). Below, that solve is cheap
+  // and the untangler, from folds ringed by crushed faces, often gives up.
+  std::size_t local_folds = 100;
+  std::size_t local_folds_from_faces = 200000;
   int repair_rings = 3;
   int repair_polish_rounds = 5;
 };
@@ -54,9 +65,11 @@ struct MultilevelStats {
   int proxy_iterations = 0;       // the proxy optimizer's certified iterations
   double proxy_energy = 0;        // its symmetric Dirichlet energy per unit area (4 = isometric)
   std::size_t folded = 0;         // triangles of the disc the carried doubles left non-positive
+  std::string fold_repair;        // how the folds were repaired: "local" (the untangler near them), "tutte" (the Tutte drawing with the carried drawing's coordinates, then locally); empty: no fold
   std::size_t refolded_rows = 0;  // ... and so the Tutte repair's rows with the surface's weights
   std::size_t repaired_vertices = 0;  // the vertices the local repair moved (0: none needed)
   int repair_steps = 0;           // its Newton steps
+  double carried_energy = 0;      // the repaired carried drawing's symmetric Dirichlet energy per unit area (kept only below start_energy)
   std::string why;                // when ran and not carried: why not
   double proxy_ms = 0, carry_ms = 0;  // the proxy (choose, triangulate, draw); carrying and repairing
 };
@@ -95,7 +108,12 @@ struct DiscProxy {
 struct ProxyAttempt {
   std::vector<DiscProxy> proxy;  // one or none
   std::string why;
+  bool degenerate_face = false;  // refused: a face degenerate on the surface (the next rings are tried)
 };
+// The proxy's interior vertices, about: MultilevelOptions::proxy_vertices,
+// at most proxy_share of the disc's.
+std::size_t proxy_target(const Disc& disc, const MultilevelOptions& options);
+
 ProxyAttempt disc_proxy(const Disc& disc, const BoundaryPlacement& placement, const Drawing& drawing,
                         const MultilevelOptions& options, bool spaced_boundary);
 
