@@ -6,17 +6,21 @@ The inputs are CGAL meshes midpoint-subdivided k times (each triangle
 becomes four; the shape is the same, the faces grow 4^k): bunny00.off (k
 = 0, 1, 2: 75k to 1.2M faces), eight.off (k = 3, 4, 5: 41k to 649k) and
 elephant.off (k = 2, 3, 4: 89k to 1.4M), those up to --max-faces. Each runs
-three times, one after the other: the default, the default with its
-optimizer started from the polished Tutte drawing instead of a proxy
-(`--multilevel 0`, the single-level optimizer), and the paper's method
-(`--cut paper --weights uniform`: the paper's cut and one Tutte solve, the
-floor of any map of the surface). Collected per run: wall time, peak memory
+three ways, one after the other: the default, the default with its
+optimizer started from the Tutte drawing (or the polished one) instead of
+a proxy (`--multilevel 0`, the single-level optimizer), and the paper's
+method (`--cut paper --weights uniform`: the paper's cut and one Tutte
+solve, the floor of any map of the surface). A mesh whose first round of
+the three took less than --repeat-below seconds (30) runs --repeats rounds
+(3) in turn, and per method the quickest run is kept: one run slowed by
+the machine moved a ratio by half. Collected per run: wall time, peak memory
 (/usr/bin/time), the certificate's stage times, L2 stretch, whether the
 doubles and float32 certify. Writes benchmarks/results/texture_scaling.csv,
 docs/texture_scaling.md and docs/images/texture-scaling.svg (time against
 faces, both methods, log-log).
 
     /usr/bin/python3 benchmarks/texture_scaling.py [--build build] [--max-faces 1500000] [--timeout 1800]
+        [--repeats 3] [--repeat-below 30]
 
 (Debian's python3: NumPy subdivides, the build's module reads the meshes.)
 """
@@ -31,6 +35,9 @@ ap = argparse.ArgumentParser()
 ap.add_argument("--build", default=os.path.join(root, "build"))
 ap.add_argument("--max-faces", type=int, default=1500000)
 ap.add_argument("--timeout", type=float, default=1800)
+ap.add_argument("--repeats", type=int, default=3, help="rounds of the three methods on a mesh whose first round is quick")
+ap.add_argument("--repeat-below", type=float, default=30,
+                help="seconds: a mesh whose first round of the three methods took less is run --repeats rounds")
 a = ap.parse_args()
 sys.path.insert(0, os.path.join(a.build, "python"))
 import cutfold  # noqa: E402  (the build's module reads the meshes)
@@ -93,22 +100,33 @@ def run(path, extra):
         return row
 
 
+METHODS = (("default", []), ("single-level", ["--multilevel", "0"]),
+           ("paper", ["--cut", "paper", "--weights", "uniform"]))
 rows = []
 for name, levels in PLAN:
     for k in levels:
         path, faces = mesh_file(name, k)
         if faces > a.max_faces:
             continue
-        for method, extra in (("default", []), ("single-level", ["--multilevel", "0"]),
-                              ("paper", ["--cut", "paper", "--weights", "uniform"])):
-            r = run(path, extra)
-            r.update(mesh=name, subdivisions=k, faces=faces, method=method)
-            print(r, flush=True)
-            rows.append(r)
+        # The three methods in turn, again while the first round took less
+        # than --repeat-below seconds, up to --repeats rounds; per method
+        # the quickest run is kept (one slowed run moves a ratio by half).
+        best = {}
+        for round_ in range(a.repeats):
+            for method, extra in METHODS:
+                r = run(path, extra)
+                r.update(mesh=name, subdivisions=k, faces=faces, method=method, runs=round_ + 1)
+                print(r, flush=True)
+                if method not in best or (r["exit"] == 0 and r["seconds"] < best[method]["seconds"]):
+                    best[method] = r
+                best[method]["runs"] = round_ + 1
+            if round_ == 0 and sum(best[m]["seconds"] for m, _ in METHODS) >= a.repeat_below:
+                break
+        rows.extend(best[m] for m, _ in METHODS)
 
 os.makedirs(os.path.join(root, "benchmarks", "results"), exist_ok=True)
-fields = ["mesh", "subdivisions", "faces", "method", "exit", "seconds", "peak_kb", "l2", "bijective", "float32",
-          "proxy_faces", "stages"]
+fields = ["mesh", "subdivisions", "faces", "method", "exit", "seconds", "runs", "peak_kb", "l2", "bijective",
+          "float32", "proxy_faces", "stages"]
 with open(os.path.join(root, "benchmarks", "results", "texture_scaling.csv"), "w", newline="") as f:
     w = csv.DictWriter(f, fieldnames=fields)
     w.writeheader()
@@ -127,13 +145,16 @@ lines = ["# How `texture` scales: the default against the paper's method", "",
          "Written by `benchmarks/texture_scaling.py` (do not edit by hand): CGAL meshes midpoint-subdivided k "
          "times, each mapped by the default, by the default with the single-level optimizer (`--multilevel 0`: "
          "started from the polished Tutte drawing, not from a proxy; docs/multilevel.md) and by the paper's method "
-         "(`--cut paper --weights uniform`), one after the other on this machine. Peak memory is the process's "
+         "(`--cut paper --weights uniform`), one after the other on this machine; a mesh whose first round of the "
+         f"three took less than {a.repeat_below:g} s ran {a.repeats} rounds in turn, and each time is the quickest "
+         "of its method's runs (the runs column). Peak memory is the process's "
          "maximum resident set. The proxy column gives the faces of the proxy the default started from (none: "
-         "the disc is below `--multilevel`, 100,000 faces by default, or its Tutte start is not degenerate).", "",
-         "| mesh | k | faces | paper (s) | default (s) | default / paper | single-level (s) | default / single-level | "
-         "default L2 | single-level L2 | paper L2 | proxy faces | "
+         "the disc is below `--multilevel`, 20,000 faces by default, its Tutte start is near the optimum, energy "
+         "6 or less, or the proxy was refused: docs/multilevel.md).", "",
+         "| mesh | k | faces | runs | paper (s) | default (s) | default / paper | single-level (s) | "
+         "default / single-level | default L2 | single-level L2 | paper L2 | proxy faces | "
          "default certified (doubles, float32) | default peak (bytes per face) | default's slowest stage |",
-         "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
+         "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
 series = {}
 for name, levels in PLAN:
     for k in levels:
@@ -148,7 +169,7 @@ for name, levels in PLAN:
         ratio1 = f"{d['seconds'] / s1['seconds']:.2f}x" if d["exit"] == 0 and s1["exit"] == 0 else ""
         per_face = f"{1024 * d['peak_kb'] / d['faces']:.0f}" if d.get("peak_kb") else ""
         cert = f"{d.get('bijective')}, {d.get('float32')}" if d["exit"] == 0 else str(d["exit"])
-        lines.append(f"| {name} | {k} | {d['faces']} | {p['seconds'] if p['exit'] == 0 else p['exit']} | "
+        lines.append(f"| {name} | {k} | {d['faces']} | {d.get('runs', 1)} | {p['seconds'] if p['exit'] == 0 else p['exit']} | "
                      f"{d['seconds'] if d['exit'] == 0 else d['exit']} | {ratio} | "
                      f"{s1['seconds'] if s1['exit'] == 0 else s1['exit']} | {ratio1} | "
                      f"{d.get('l2', float('nan')):.3f} | {s1.get('l2', float('nan')):.3f} | "

@@ -23,12 +23,12 @@ struct MultilevelOptions {
   // from_energy (symmetric Dirichlet per unit area, an isometry's 4) start
   // their optimizer from a proxy's drawing instead of the Tutte start, or
   // of the polished one above DrawOptions::polish_first_energy (0: never).
-  // Measured one after the other (docs/multilevel.md): elephant.off
-  // subdivided 4 times (1.4M faces, start 18.7) took 5 Newton steps from
-  // the proxy instead of 10 (optimizer 76 s to 51 s, L2 1.368 to 1.367);
-  // eight.off subdivided 4 times (162k faces, start 12.9, below) would
-  // have lost 15% (3.7 s to 4.3 s), and bunny00.off subdivided twice
-  // (start 6.3) takes 3 steps alone.
+  // Measured one after the other (docs/decisions.md, "Multilevel
+  // start"), with the proxy a tenth of the disc: eight.off subdivided 3
+  // times (41k faces, start 1.9e7) 0.95 s instead of 2.05 s with the
+  // polish; bunny00.off (75k, start 7.6) 1.42 s instead of 1.81 s;
+  // bunny00.off subdivided twice (1.2M, start 6.3) 40.8 s instead of
+  // 44.8 s; on CGAL's data set 7 maps change, L2 within 0.1%.
   std::size_t from_faces = 20000;
   double from_energy = 6;
   // The proxy's interior vertices, about: every boundary vertex of the
