@@ -279,6 +279,12 @@ void DrawingRun::optimize(OptimizeOptions oo, std::future<OptimizerSystem>& syst
   const auto t = clock::now();
   std::string from = std::string(r.untangling.untangled ? "untangled " : "") + "tutte/" + weights_name(r.weights);
   std::optional<Drawing> start = multilevel_start(from);
+#ifdef __GLIBC__
+  // The proxy's drawing and the fold repair's solve were freed as the
+  // start was made: handed back before the disc's own factorization (as
+  // the Tutte start's rows are, draw_disc).
+  if (r.multilevel.ran) malloc_trim(0);
+#endif
   if (!start) start = polish_first(from);
   r.optimization = optimize_drawing(disc, placement, start ? *start : r.drawing, oo, system.get(), accept(),
                                     prefixed(progress, "drawing: optimizer "));
