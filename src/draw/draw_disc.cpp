@@ -354,22 +354,19 @@ std::optional<Drawing> DrawingRun::multilevel_start(std::string& from) {
   for (char f : folded) m.folded += f;
   Drawing start = carried;
   bool accepted = false;  // the judge said yes to `start` (the optimizer's precondition)
-  bool repaired = false;  // the local repair has run on `start`
   if (m.folded > 0) {
     // On a large disc, a few folds (MultilevelOptions::local_folds) are
     // first untangled where they are: a few small systems. Many, a smaller
     // disc, or where the untangler gives up: the Tutte drawing with the
     // carried drawing's mean value coordinates (an embedding whatever the
     // folds), a solve of the whole disc, then repaired.
-    Drawing local = carried;
-    bool untangled_there = false;
+    bool untangled_there = false;  // repair_near changes `start` only when it is accepted
     if (m.folded <= mo.local_folds && disc.triangles().size() >= mo.local_folds_from_faces) {
       say("drawing: the carried drawing folds " + std::to_string(m.folded) + " triangles; untangling them where they are");
-      untangled_there = repair_near(local, folded, m);
+      untangled_there = repair_near(start, folded, m);
     }
     if (untangled_there) {
-      start = std::move(local);
-      accepted = repaired = true;
+      accepted = true;
       m.fold_repair = "local";
     } else {
       say("drawing: the carried drawing folds " + std::to_string(m.folded) +
@@ -390,7 +387,7 @@ std::optional<Drawing> DrawingRun::multilevel_start(std::string& from) {
       m.fold_repair = "tutte";
     }
   }
-  if (!repaired && repair_near(start, folded, m)) accepted = true;
+  if (m.fold_repair != "local" && repair_near(start, folded, m)) accepted = true;
   if (!accepted && !judged(start).bijective) {
     m.why = "the carried drawing did not certify";
     m.carry_ms = ms_since(t);

@@ -167,36 +167,17 @@ std::size_t proxy_target(const Disc& disc, const MultilevelOptions& options) {
 }
 
 namespace {
-// Whether a face of the proxy is degenerate on the surface: its chosen
-// points (nearly) collinear, below the rest shapes' floor (1e-6 of the
-// mean face area, detail::rest_shapes), where the optimizer would press
-// it to a point (its line search then stops short of that collapse at
-// every step). Straight cuts through flat regions (a subdivided or CAD
-// surface) make them.
-bool has_degenerate_face(const std::vector<std::array<std::uint32_t, 3>>& triangles,
-                         const std::vector<std::array<double, 3>>& point) {
-  std::vector<double> area(triangles.size());
-  double total = 0;
-  for (std::size_t t = 0; t < triangles.size(); ++t) {
-    const auto &p = point[triangles[t][0]], &q = point[triangles[t][1]], &r = point[triangles[t][2]];
-    const double u[3] = {q[0] - p[0], q[1] - p[1], q[2] - p[2]}, v[3] = {r[0] - p[0], r[1] - p[1], r[2] - p[2]};
-    const double x = u[1] * v[2] - u[2] * v[1], y = u[2] * v[0] - u[0] * v[2], z = u[0] * v[1] - u[1] * v[0];
-    total += area[t] = std::sqrt(x * x + y * y + z * z);
-  }
-  const double mean = total / static_cast<double>(std::max<std::size_t>(1, triangles.size()));
-  for (double a : area)
-    if (!(a > 1e-6 * mean)) return true;
-  return false;
-}
-
-// The proxy of ring `ring` (disc_proxy's steps 2 and on).
-ProxyAttempt proxy_at_ring(const Disc& disc, const BoundaryPlacement& placement, const Drawing& drawing,
-                           const Adjacency& a, int ring, std::size_t most_interior, bool spaced_boundary) {
+// The proxy of the vertices `chosen` with blocking radius `ring`, `kept`
+// the boundary positions among them (disc_proxy's steps 2 and on). A face
+// of (almost) zero area on the surface, collinear chosen points, is one
+// the rest shapes give their floor's tiny shape (detail::rest_shapes):
+// the optimizer would press it to a point, its line search stopping short
+// of that collapse at every step. Straight cuts through flat regions (a
+// subdivided or CAD surface) make them. Such a proxy is refused.
+ProxyAttempt proxy_at_ring(const Disc& disc, const BoundaryPlacement& placement, const Drawing& drawing, int ring,
+                           std::vector<std::size_t> kept, std::vector<std::uint32_t> chosen) {
   ProxyAttempt out;
   const DiscData& dd = disc.data();
-  const std::size_t nb = dd.boundary.size();
-  const std::vector<std::size_t> kept = boundary_kept(placement, nb, ring, spaced_boundary);
-  std::vector<std::uint32_t> chosen = choose(disc, a, kept, ring, kept.size() + most_interior);
   const std::size_t nk = kept.size();
 
   auto tri = std::make_shared<DiscProxy::Triangulation>();
@@ -236,11 +217,6 @@ ProxyAttempt proxy_at_ring(const Disc& disc, const BoundaryPlacement& placement,
   pd.triangles.reserve(tri->plane.number_of_faces());
   for (auto f = tri->plane.finite_faces_begin(); f != tri->plane.finite_faces_end(); ++f)
     pd.triangles.push_back({f->vertex(0)->info(), f->vertex(1)->info(), f->vertex(2)->info()});
-  if (has_degenerate_face(pd.triangles, point)) {
-    out.why = "a face of its triangulation is degenerate on the surface (collinear chosen points)";
-    out.degenerate_face = true;
-    return out;
-  }
   // The outer boundary must be the disc's loop: each boundary edge b_i ->
   // b_i+1 an edge of the triangulation with the outside on its right.
   std::vector<Plane::Vertex_handle> handle(chosen.size());
@@ -278,8 +254,14 @@ ProxyAttempt proxy_at_ring(const Disc& disc, const BoundaryPlacement& placement,
   pd.points = std::move(point);
   pd.input_vertex.assign(chosen.size(), -1);
   pd.mesh_vertices = chosen.size();
-  out.proxy.push_back(DiscProxy{Disc::make(std::move(pd), "disc_proxy"), std::move(pp), std::move(chosen),
-                                kept, ring, flips, std::move(tri)});
+  Disc proxy = Disc::make(std::move(pd), "disc_proxy");
+  if (const detail::RestShapes rs = detail::rest_shapes(proxy, pp); !rs.valid || rs.floored > 0) {
+    out.why = "a face of its triangulation is degenerate on the surface (collinear chosen points)";
+    out.degenerate_face = true;
+    return out;
+  }
+  out.proxy.push_back(DiscProxy{std::move(proxy), std::move(pp), std::move(chosen), std::move(kept), ring, flips,
+                                std::move(tri)});
   return out;
 }
 }  // namespace
@@ -291,17 +273,21 @@ ProxyAttempt disc_proxy(const Disc& disc, const BoundaryPlacement& placement, co
   const Adjacency a = detail::vertex_adjacency(disc);
   // The smallest ring whose choice is within half again the target.
   const std::size_t target = proxy_target(disc, options), most = target + target / 2;
+  std::vector<std::size_t> kept;
+  std::vector<std::uint32_t> chosen;
   int ring = 1;
-  for (; ring < 64; ++ring) {
-    const std::vector<std::size_t> kept = boundary_kept(placement, nb, ring, spaced_boundary);
-    if (choose(disc, a, kept, ring, kept.size() + most).size() <= kept.size() + most) break;
+  for (;; ++ring) {
+    kept = boundary_kept(placement, nb, ring, spaced_boundary);
+    chosen = choose(disc, a, kept, ring, kept.size() + most);
+    if (chosen.size() <= kept.size() + most || ring == 64) break;
   }
   // A proxy with a face degenerate on the surface: the next two rings
   // choose other points.
-  ProxyAttempt attempt;
-  for (int more = 0; more < 3; ++more) {
-    attempt = proxy_at_ring(disc, placement, drawing, a, ring + more, most, spaced_boundary);
-    if (!attempt.degenerate_face) break;
+  ProxyAttempt attempt = proxy_at_ring(disc, placement, drawing, ring, std::move(kept), std::move(chosen));
+  for (int more = 1; more < 3 && attempt.degenerate_face; ++more) {
+    kept = boundary_kept(placement, nb, ring + more, spaced_boundary);
+    chosen = choose(disc, a, kept, ring + more, kept.size() + most);
+    attempt = proxy_at_ring(disc, placement, drawing, ring + more, std::move(kept), std::move(chosen));
   }
   return attempt;
 }

@@ -47,6 +47,7 @@ RestShapes rest_shapes(const Disc& disc, const BoundaryPlacement& placement) {
     double x2 = flat[t][0] * scale, x3 = flat[t][1] * scale, y3 = flat[t][2] * scale;
     r.area[t] *= scale * scale;
     if (!(r.area[t] > 1e-6 * mean) || !(x2 > 0) || !(y3 > 0)) {
+      ++r.floored;
       r.area[t] = 1e-6 * mean;
       const double side = std::sqrt(4 * r.area[t] / std::sqrt(3.0));
       x2 = side;

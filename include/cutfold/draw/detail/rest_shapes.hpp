@@ -81,6 +81,7 @@ struct RestShapes {
   std::vector<Mat2> inverse;
   std::vector<double> area;  // rest area, in the placement's units
   double target = 0;         // the area the placement's boundary encloses
+  std::size_t floored = 0;   // faces of (almost) zero surface area given the floor's shape (below)
   bool valid = false;        // false when the surface or the placement has no area
 };
 
