@@ -21,6 +21,7 @@
 #include <set>
 #include <sstream>
 #include <memory>
+#include <mutex>
 #include <stdexcept>
 #include <unordered_map>
 
@@ -372,6 +373,39 @@ void merge_charts(const Faces& f, const std::vector<std::uint32_t>& input_vertex
   }
 }
 
+// What the packing splits' search reads of a chart, computed once while
+// the chart stands (a function of its faces and drawing, compared in full
+// on each lookup): the share of its least bounding rectangle it fills, and
+// its line split (made on first use; its candidates are tried side by
+// side, hence the lock). Without it each step of the search drew the same
+// 28 lines again across every chart it kept (bunny00.off: 180 ms a step
+// for one 38k-face chart).
+struct ChartFacts {
+  std::vector<std::uint32_t> faces;
+  std::vector<std::array<double, 2>> uv;
+  double fill = 1;
+  mutable std::mutex mutex;
+  mutable bool line_tried = false;
+  mutable std::optional<LineSplit> line;
+};
+
+class KnownCharts {
+ public:
+  const ChartFacts& of(const Node& n) {
+    auto& at = facts_[n.region.id];
+    if (!at || at->faces != n.region.faces || at->uv != n.drawing.uv) {
+      at = std::make_unique<ChartFacts>();
+      at->faces = n.region.faces;
+      at->uv = n.drawing.uv;
+      at->fill = rectangle_fill(PackInput{n.drawing.uv, n.disc->disc.triangles(), 0});
+    }
+    return *at;
+  }
+
+ private:
+  std::map<std::uint64_t, std::unique_ptr<ChartFacts>> facts_;
+};
+
 // The recursive bisection: regions that are not discs on the surface are
 // opened along their cut (genus 0 with boundary) or split; charts whose
 // drawing did not certify in doubles are split; then the charts above the
@@ -641,15 +675,17 @@ class Segmenter {
     const double seam_allowed = std::max(kSeamCap, kSeamGrowth * seams());
     double best_seams = seams();
     std::set<std::uint64_t> barred;  // charts (region ids) whose bisection went beyond the caps
+    KnownCharts known;
     std::vector<Segmentation::Stage> taken;  // the last kEarlierBests bests before `best`, the earliest first
     for (int k = 1, misses = 0; k <= kCompactSplits && misses < kLookahead; ++k) {
       // The charts by their least rectangle at one texel density, largest first.
       std::vector<std::pair<double, std::size_t>> by_rectangle;
+      std::vector<const ChartFacts*> facts_of(s_.charts.size(), nullptr);
       for (std::size_t c = 0; c < s_.charts.size(); ++c) {
         const Node& n = s_.charts[c];
         if (n.region.faces.size() < 2) continue;
-        const double fill = rectangle_fill(PackInput{n.drawing.uv, n.disc->disc.triangles(), 0});
-        by_rectangle.push_back({area_of(f_, n.region.faces) / std::max(fill, 1e-12), c});
+        facts_of[c] = &known.of(n);
+        by_rectangle.push_back({area_of(f_, n.region.faces) / std::max(facts_of[c]->fill, 1e-12), c});
       }
       if (by_rectangle.empty()) break;
       std::sort(by_rectangle.begin(), by_rectangle.end(), std::greater<>());
@@ -666,7 +702,12 @@ class Segmenter {
       const auto attempt = [&](std::size_t i, int threads) -> std::optional<std::pair<double, Segmentation>> {
         const std::size_t c = by_rectangle[i].second;
         const Node& n = before.charts[c];
-        std::optional<LineSplit> l = line_split(f_, n.region.faces, *n.disc, n.drawing.uv);
+        const ChartFacts& facts = *facts_of[c];
+        {
+          std::lock_guard<std::mutex> lock(facts.mutex);
+          if (!facts.line_tried) facts.line = line_split(f_, n.region.faces, *n.disc, n.drawing.uv), facts.line_tried = true;
+        }
+        std::optional<LineSplit> l = facts.line;
         if (!l) return std::nullopt;
         Segmentation s = before;
         if (!take_line_split(s, c, std::move(*l))) return std::nullopt;

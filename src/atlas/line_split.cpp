@@ -53,7 +53,7 @@ double uv_area(const std::vector<UV>& uv, const std::array<std::uint32_t, 3>& t)
 }
 
 // The faces given as a piece: its own disc vertices (the chart's, in the
-// order first met) and drawing, and its least rectangle's uv area.
+// order first met) and drawing.
 struct Renumbered {
   std::vector<std::array<std::uint32_t, 3>> tris;
   std::vector<std::uint32_t> chart_vertex;
@@ -80,12 +80,6 @@ Renumbered renumber(const std::vector<std::uint32_t>& faces, const std::vector<s
   return r;
 }
 
-double rectangle_uv_area(const Renumbered& r) {
-  double a = 0;
-  for (const auto& t : r.tris) a += uv_area(r.uv, t);
-  const double fill = rectangle_fill(PackInput{r.uv, r.tris, 0});
-  return a / std::max(fill, 1e-12);
-}
 
 // The pieces of a side assignment: connected components of one side, then
 // crumbs joined to the neighbouring piece they share most edges with.
@@ -168,9 +162,19 @@ std::optional<LineSplit> line_split(const Faces& f, const std::vector<std::uint3
     if (across_ > along) axis += std::acos(0.0);
     strip = std::max(along, across_) >= kStrip * std::min(along, across_);
   }
-  std::vector<std::uint32_t> all(n), slot(uv.size(), kNoFace);
-  std::iota(all.begin(), all.end(), 0u);
-  const double before = density * rectangle_uv_area(renumber(all, tris, uv, slot));
+  std::vector<std::uint32_t> slot(uv.size(), kNoFace);
+  // A piece's least rectangle: that of its boundary's vertices, the same
+  // hull as all its vertices' (the drawing restricted to it is injective,
+  // so every other vertex is strictly inside), in O(boundary) points
+  // instead of the piece's; divided as rectangle_fill does.
+  std::vector<UV> outline;
+  auto rectangle_of = [&](double uv_area_sum) {
+    const double rect = least_rectangle_area(outline);
+    const double fill = rect > 0 && uv_area_sum > 0 ? uv_area_sum / rect : 1;
+    return uv_area_sum / std::max(fill, 1e-12);
+  };
+  for (std::uint32_t v : disc.disc.boundary()) outline.push_back(uv[v]);
+  const double before = density * rectangle_of(total_uv);
 
   struct Candidate {
     std::vector<std::vector<std::uint32_t>> pieces;
@@ -178,7 +182,7 @@ std::optional<LineSplit> line_split(const Faces& f, const std::vector<std::uint3
   };
   Candidate best, across;
   const double pi = std::acos(-1.0);
-  std::vector<std::uint32_t> order(n);
+  std::vector<std::uint32_t> order(n), piece_of(n);
   std::vector<int> label(n);
   for (int d = 0; d < 4; ++d) {
     const double angle = axis + d * pi / 4;
@@ -193,16 +197,30 @@ std::optional<LineSplit> line_split(const Faces& f, const std::vector<std::uint3
       for (std::uint32_t k : order) label[k] = (run += area[k]) <= fraction * total ? 0 : 1;
       std::vector<std::vector<std::uint32_t>> pieces = pieces_of(label, nb, area, total);
       if (pieces.size() < 2) continue;
+      for (std::size_t p = 0; p < pieces.size(); ++p)
+        for (std::uint32_t k : pieces[p]) piece_of[k] = static_cast<std::uint32_t>(p);
       double after = 0;
+      for (std::size_t p = 0; p < pieces.size(); ++p) {
+        double a = 0;
+        outline.clear();
+        for (std::uint32_t k : pieces[p]) {
+          a += uv_area(uv, tris[k]);
+          for (int j = 0; j < 3; ++j)
+            if (nb[k][j] == kNoFace || piece_of[nb[k][j]] != p) outline.push_back(uv[tris[k][j]]), outline.push_back(uv[tris[k][(j + 1) % 3]]);
+        }
+        after += density * rectangle_of(a);
+      }
+      // Only a line that would be chosen needs its pieces to be discs.
+      const bool halfway = d == 0 && q == 3;
+      if (!(after < best.after) && !halfway) continue;
       bool discs = true;
       for (const auto& p : pieces) {
         const Renumbered r = renumber(p, tris, uv, slot);
         if (!disc_problem(r.tris, r.chart_vertex.size()).empty()) { discs = false; break; }
-        after += density * rectangle_uv_area(r);
       }
       if (!discs) continue;
       if (after < best.after) best = {pieces, after};
-      if (d == 0 && q == 3) across = {std::move(pieces), after};  // across the long axis, at half the area
+      if (halfway) across = {std::move(pieces), after};  // across the long axis, at half the area
     }
   }
   Candidate* chosen = nullptr;
@@ -212,7 +230,7 @@ std::optional<LineSplit> line_split(const Faces& f, const std::vector<std::uint3
 
   LineSplit out;
   out.rectangle_before = before, out.rectangle_after = chosen->after;
-  std::vector<std::uint32_t> piece_of(n, kNoFace);
+  std::fill(piece_of.begin(), piece_of.end(), kNoFace);
   for (std::size_t p = 0; p < chosen->pieces.size(); ++p)
     for (std::uint32_t k : chosen->pieces[p]) piece_of[k] = static_cast<std::uint32_t>(p);
   for (std::size_t k = 0; k < n; ++k)

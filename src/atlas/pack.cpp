@@ -694,6 +694,12 @@ double rectangle_fill(const PackInput& chart) {
   return rect > 0 && a > 0 ? a / rect : 1;
 }
 
+double least_rectangle_area(const std::vector<std::array<double, 2>>& points) {
+  double rect = 0;
+  least_rectangle_turn(points, &rect);
+  return rect;
+}
+
 double least_rectangle_angle(const std::vector<std::array<double, 2>>& uv) {
   const Affine2 r = least_rectangle_turn(uv);
   return std::atan2(-r[2], r[0]);  // the turn is by minus this angle

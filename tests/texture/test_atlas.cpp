@@ -606,6 +606,59 @@ TEST(Atlas, APackCacheChangesNoPacking) {
   EXPECT_FALSE(same(pack_charts(base, 1, 256), pack_charts(other_area, 1, 256)));
 }
 
+// least_rectangle_area against a brute force: every direction through two
+// of the points (the least rectangle has a side on a hull edge, a pair's
+// direction), each point projected on it and its normal. And the line
+// split's use of it: a drawn disc's least rectangle is its boundary's, the
+// interior vertices left out (the charts of elephant.off's atlas).
+TEST(Atlas, TheLeastRectangleIsTheBruteForcesAndItsBoundarysAlone) {
+  std::mt19937_64 rng(11);
+  std::uniform_real_distribution<double> u(-1, 1);
+  for (int trial = 0; trial < 60; ++trial) {
+    std::vector<std::array<double, 2>> p(3 + trial % 40);
+    for (auto& q : p) q = {u(rng), 0.3 * u(rng) + 0.2 * q[0]};
+    double brute = INFINITY;
+    for (const auto& a : p)
+      for (const auto& b : p) {
+        const double dx = b[0] - a[0], dy = b[1] - a[1], l = std::hypot(dx, dy);
+        if (!(l > 0)) continue;
+        double lo[2] = {INFINITY, INFINITY}, hi[2] = {-INFINITY, -INFINITY};
+        for (const auto& q : p) {
+          const double s = (q[0] * dx + q[1] * dy) / l, t = (q[1] * dx - q[0] * dy) / l;
+          lo[0] = std::min(lo[0], s), hi[0] = std::max(hi[0], s), lo[1] = std::min(lo[1], t), hi[1] = std::max(hi[1], t);
+        }
+        brute = std::min(brute, (hi[0] - lo[0]) * (hi[1] - lo[1]));
+      }
+    EXPECT_NEAR(least_rectangle_area(p), brute, 1e-12 * (1 + brute)) << "trial " << trial;
+  }
+  const Atlas a = make_atlas(data_mesh("elephant.off"), AtlasOptions{});
+  ASSERT_TRUE(a.certified);
+  std::size_t judged = 0;
+  for (std::size_t c = 0; c < a.charts.size(); ++c) {
+    // The chart's uv and the vertices on its boundary (an edge of one of its triangles).
+    std::map<std::pair<std::uint32_t, std::uint32_t>, int> edges;
+    std::set<std::uint32_t> used;
+    for (std::size_t p = 0; p < a.map.polygon_count(); ++p) {
+      if (a.chart_of_face[p] != c) continue;
+      const std::uint32_t* vt = &a.map.corner_vt[a.map.polygon_offsets[p]];
+      for (int k = 0; k < 3; ++k) {
+        used.insert(vt[k]);
+        ++edges[{std::min(vt[k], vt[(k + 1) % 3]), std::max(vt[k], vt[(k + 1) % 3])}];
+      }
+    }
+    std::vector<std::array<double, 2>> all, boundary;
+    for (std::uint32_t v : used) all.push_back(a.map.uv[v]);
+    std::set<std::uint32_t> on_boundary;
+    for (const auto& [e, count] : edges)
+      if (count == 1) on_boundary.insert(e.first), on_boundary.insert(e.second);
+    for (std::uint32_t v : on_boundary) boundary.push_back(a.map.uv[v]);
+    if (boundary.size() == all.size()) continue;
+    EXPECT_EQ(least_rectangle_area(all), least_rectangle_area(boundary)) << "chart " << c;
+    ++judged;
+  }
+  EXPECT_GT(judged, 3u);
+}
+
 // The command: texture --charts auto writes an atlas that certify --gutter
 // accepts, and the single-disc default is what it was without --charts.
 TEST(Atlas, TheCommandWritesWhatCertifyAccepts) {

@@ -182,6 +182,10 @@ PackResult pack_charts(const std::vector<PackInput>& charts, int gutter_cells, i
 // O(n log n + h^2) for n uv points, h on the hull.
 double rectangle_fill(const PackInput& chart);
 
+// The area of the least bounding rectangle (one side on a hull edge) of
+// the points. Cost: O(n log n + h^2).
+double least_rectangle_area(const std::vector<std::array<double, 2>>& points);
+
 // The direction of one side of that rectangle, in radians from the u axis.
 double least_rectangle_angle(const std::vector<std::array<double, 2>>& uv);
 
