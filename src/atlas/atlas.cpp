@@ -397,7 +397,7 @@ class KnownCharts {
       at = std::make_unique<ChartFacts>();
       at->faces = n.region.faces;
       at->uv = n.drawing.uv;
-      at->fill = rectangle_fill(PackInput{n.drawing.uv, n.disc->disc.triangles(), 0});
+      at->fill = rectangle_fill(PackInput{n.drawing.uv, n.disc->disc.triangles(), 0}, &n.disc->disc.boundary());
     }
     return *at;
   }

@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <numeric>
+#include <set>
 #include <unordered_map>
 
 #include "cutfold/boundary/place_boundary.hpp"
@@ -106,6 +107,38 @@ std::optional<ChartDisc> opened_disc(const Faces& f, const std::vector<std::uint
         corners.unite(static_cast<std::uint32_t>(3 * k + (e + end) % 3), 3 * it->second + corner_of(u, v));
       }
     }
+  }
+  if (genus_only_zero) {
+    // The region's surface's Euler characteristic and boundary loops from
+    // the fans alone (a vertex per corner class, each boundary edge from
+    // its first corner's class to its second's), before the surface is
+    // built: a closed region, or one with handles, is refused at once
+    // (refined_elephant.off: the whole surface's was built and refused in
+    // 73 ms).
+    std::unordered_map<std::uint32_t, std::uint32_t> vertex_of_class;
+    std::size_t boundary_edges = 0;
+    std::vector<std::pair<std::uint32_t, std::uint32_t>> boundary;  // class -> class
+    for (std::size_t k = 0; k < region.size(); ++k)
+      for (int e = 0; e < 3; ++e) {
+        vertex_of_class.emplace(corners.find(static_cast<std::uint32_t>(3 * k + e)), 0);
+        const std::uint32_t nb = f.across[region[k]][e];
+        if (nb != kNone && pos.count(nb)) continue;
+        ++boundary_edges;
+        boundary.push_back({corners.find(static_cast<std::uint32_t>(3 * k + e)),
+                            corners.find(static_cast<std::uint32_t>(3 * k + (e + 1) % 3))});
+      }
+    // Loops: the boundary edges joined where one ends at a class another starts at.
+    std::uint32_t id = 0;
+    for (auto& [c, v] : vertex_of_class) v = id++;
+    UnionFind joined(static_cast<std::uint32_t>(vertex_of_class.size()));
+    for (const auto& [a, b] : boundary) joined.unite(vertex_of_class[a], vertex_of_class[b]);
+    std::set<std::uint32_t> loop_roots;
+    for (const auto& [a, b] : boundary) loop_roots.insert(joined.find(vertex_of_class[a]));
+    const std::size_t loops = loop_roots.size();
+    const long faces = static_cast<long>(region.size());
+    const long edges = (3 * faces + static_cast<long>(boundary_edges)) / 2;
+    const long euler = static_cast<long>(vertex_of_class.size()) - edges + faces;
+    if (loops == 0 || 2 - euler - static_cast<long>(loops) != 0) return std::nullopt;
   }
   PolygonSoup soup;
   soup.source = "atlas region";

@@ -485,19 +485,6 @@ struct Prepared {
 Prepared prepare(const PackInput& c) {
   Prepared p;
   p.input = c;
-  const double a = uv_area(c);
-  const double s = a > 0 && c.surface_area > 0 ? std::sqrt(c.surface_area / a) : 1;
-  Affine2 m = least_rectangle_turn(c.uv);
-  for (double& e : m) e *= s;
-  p.to_surface = m;
-  p.area = a > 0 && c.surface_area > 0 ? c.surface_area : std::max(a, 0.0);
-  double lo[2] = {INFINITY, INFINITY}, hi[2] = {-INFINITY, -INFINITY};
-  for (const auto& u : c.uv) {
-    const auto q = (apply)(m, u);  // not std::apply (ADL)
-    for (int d = 0; d < 2; ++d) lo[d] = std::min(lo[d], q[d]), hi[d] = std::max(hi[d], q[d]);
-  }
-  const double w = c.uv.empty() ? 0 : hi[0] - lo[0], h = c.uv.empty() ? 0 : hi[1] - lo[1];
-  p.sides = {std::max(w, h), std::min(w, h)};
   std::vector<std::array<std::uint32_t, 2>> e;  // lower end, upper end
   for (const auto& t : c.triangles)
     for (int k = 0; k < 3; ++k) e.push_back({std::min(t[k], t[(k + 1) % 3]), std::max(t[k], t[(k + 1) % 3])});
@@ -537,6 +524,21 @@ Prepared prepare(const PackInput& c) {
         }
     }
   }
+  // Turned to the least rectangle of its boundary, which encloses it (the
+  // same hull as all its points', in fewer).
+  const double a = uv_area(c);
+  const double s = a > 0 && c.surface_area > 0 ? std::sqrt(c.surface_area / a) : 1;
+  Affine2 m = least_rectangle_turn(p.boundary.empty() ? c.uv : p.boundary);
+  for (double& x : m) x *= s;
+  p.to_surface = m;
+  p.area = a > 0 && c.surface_area > 0 ? c.surface_area : std::max(a, 0.0);
+  double lo[2] = {INFINITY, INFINITY}, hi[2] = {-INFINITY, -INFINITY};
+  for (const auto& u : c.uv) {
+    const auto q = (apply)(m, u);  // not std::apply (ADL)
+    for (int d = 0; d < 2; ++d) lo[d] = std::min(lo[d], q[d]), hi[d] = std::max(hi[d], q[d]);
+  }
+  const double w = c.uv.empty() ? 0 : hi[0] - lo[0], h = c.uv.empty() ? 0 : hi[1] - lo[1];
+  p.sides = {std::max(w, h), std::min(w, h)};
   return p;
 }
 
@@ -687,9 +689,16 @@ Attempt pack_at(PackCache::Impl& cache, const std::vector<std::shared_ptr<Prepar
 
 }  // namespace
 
-double rectangle_fill(const PackInput& chart) {
+double rectangle_fill(const PackInput& chart, const std::vector<std::uint32_t>* outline) {
   double rect = 0;
-  least_rectangle_turn(chart.uv, &rect);
+  if (outline) {
+    std::vector<std::array<double, 2>> points;
+    points.reserve(outline->size());
+    for (std::uint32_t v : *outline) points.push_back(chart.uv[v]);
+    least_rectangle_turn(points, &rect);
+  } else {
+    least_rectangle_turn(chart.uv, &rect);
+  }
   const double a = uv_area(chart);
   return rect > 0 && a > 0 ? a / rect : 1;
 }

@@ -123,8 +123,9 @@ struct Atlas {
 Atlas make_atlas(const ConnectedMesh& mesh, const AtlasOptions& options = {}, const Progress& progress = {});
 
 // Packing alone, for charts already drawn (tests and make_atlas): per
-// chart its uv (any frame, counter-clockwise) and triangles, and its
-// surface area. Returns per chart the 2x3 affine map (a b c; d e f:
+// chart its uv (any frame, counter-clockwise; a drawing its boundary
+// encloses, whose footprint and least rectangle are its boundary's) and
+// triangles, and its surface area. Returns per chart the 2x3 affine map (a b c; d e f:
 // u' = a u + b v + c, v' = d u + e v + f) into [0, 1]^2, and the quarter
 // turns used. A chart's footprint is conservative, so charts packed at a
 // gutter of g texels are at least g / texture_size apart in exact
@@ -178,9 +179,12 @@ PackResult pack_charts(const std::vector<PackInput>& charts, int gutter_cells, i
                        PackCache* cache = nullptr, int threads = 1);
 
 // The share of its least bounding rectangle (one side on a hull edge) a
-// chart's uv area fills: 1 for a rectangle, about 0.4 for a star. Cost:
-// O(n log n + h^2) for n uv points, h on the hull.
-double rectangle_fill(const PackInput& chart);
+// chart's uv area fills: 1 for a rectangle, about 0.4 for a star.
+// outline: the indices of the vertices on the chart's boundary, when the
+// caller has them; the hull is then theirs alone, the same as all the
+// points' for a chart its boundary encloses. Cost: O(n log n + h^2) for n
+// uv points (or outline vertices), h on the hull.
+double rectangle_fill(const PackInput& chart, const std::vector<std::uint32_t>* outline = nullptr);
 
 // The area of the least bounding rectangle (one side on a hull edge) of
 // the points. Cost: O(n log n + h^2).
