@@ -10,6 +10,7 @@
 //             (R: the region's box diagonal), so that flat regions split
 //             into compact halves.
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <functional>
@@ -229,19 +230,24 @@ ChartDrawing draw_node(const Node& n) {
   return draw_chart(n.disc->disc);
 }
 
-// Draws every node of `nodes` that is a disc, `threads` at a time.
+// Draws every node of `nodes` that is a disc, `threads` at a time: the
+// largest first, each thread taking the next as it finishes (a batch of
+// two waited for its larger chart: refined_elephant.off's first charts,
+// 25k and 8k faces side by side, left a core idle for a quarter of a
+// second). Each drawing is its node's alone, whatever the order.
 void draw_all(std::vector<Node*>& nodes, int threads) {
-  std::size_t next = 0;
-  while (next < nodes.size()) {
-    std::vector<std::future<ChartDrawing>> running;
-    std::vector<Node*> which;
-    while (next < nodes.size() && static_cast<int>(running.size()) < std::max(1, threads)) {
-      Node* n = nodes[next++];
-      which.push_back(n);
-      running.push_back(std::async(std::launch::async, [n] { return draw_node(*n); }));
-    }
-    for (std::size_t i = 0; i < running.size(); ++i) which[i]->drawing = running[i].get();
-  }
+  std::vector<Node*> order = nodes;
+  std::stable_sort(order.begin(), order.end(),
+                   [](const Node* a, const Node* b) { return a->region.faces.size() > b->region.faces.size(); });
+  std::atomic<std::size_t> next{0};
+  auto work = [&] {
+    for (std::size_t i; (i = next++) < order.size();) order[i]->drawing = draw_node(*order[i]);
+  };
+  std::vector<std::future<void>> helpers;
+  for (int t = 1; t < std::min<int>(std::max(1, threads), static_cast<int>(order.size())); ++t)
+    helpers.push_back(std::async(std::launch::async, work));
+  work();
+  for (auto& h : helpers) h.get();
 }
 
 struct Segmentation {
@@ -623,9 +629,15 @@ class Segmenter {
   double estimated_coverage() const { return estimated_coverage(s_, o_.threads); }
   double estimated_coverage(const Segmentation& s, int threads) const {
     const std::vector<PackInput> in = pack_inputs(f_, s.charts);
-    const int size = std::max(8, o_.texture_size / 4);
-    return pack_charts(in, static_cast<int>(std::ceil(o_.gutter / 4)), size, &pack_cache_, threads).coverage;
+    return pack_charts(in, estimate_gutter(), estimate_size(), &pack_cache_, threads).coverage;
   }
+  // Whether the estimate's packing places the charts at `coverage` (one
+  // attempt, not the search for the largest scale).
+  bool estimate_fits(const Segmentation& s, double coverage, int threads) const {
+    return charts_fit(pack_inputs(f_, s.charts), coverage, estimate_gutter(), estimate_size(), &pack_cache_, threads);
+  }
+  int estimate_size() const { return std::max(8, o_.texture_size / 4); }
+  int estimate_gutter() const { return static_cast<int>(std::ceil(o_.gutter / 4)); }
   // Whether the charts cover what the packing splits aim at: kAim of the
   // square at full resolution. The estimate reads low (its one-cell gutter
   // is twice the default's): at kCoverage it is taken at its word, and
@@ -711,7 +723,11 @@ class Segmenter {
         if (!l) return std::nullopt;
         Segmentation s = before;
         if (!take_line_split(s, c, std::move(*l))) return std::nullopt;
-        const double e = estimated_coverage(s, threads);
+        // Only a split whose charts pack at the gain asked for is estimated
+        // in full (most are not: a fifth of the packings of the search); a
+        // split that packs there covers at least that much.
+        if (!estimate_fits(s, current + kLineGain, threads)) return std::nullopt;
+        const double e = std::max(estimated_coverage(s, threads), current + kLineGain);
         return std::make_pair(e, std::move(s));
       };
       const std::size_t threads = static_cast<std::size_t>(std::max(1, o_.threads));
@@ -856,7 +872,7 @@ void round_to_float32_values(std::vector<std::array<double, 2>>& uv) {
 // `packed`: the packing at the asked gutter, when already made.
 void pack_and_judge(const ConnectedMesh& mesh, const Faces& f, const Segmentation& seg, const AtlasOptions& o,
                     Atlas& a, std::vector<PackInput>& input, std::vector<int>& rotation,
-                    std::optional<PackResult> packed_first, PackCache& pack_cache) {
+                    std::optional<PackResult> packed_first, PackCache& pack_cache, UvMap& m32) {
   a.map.source = mesh.source();
   a.map.positions = f.points;
   a.chart_of_face.assign(f.tri.size(), kNone);
@@ -901,9 +917,18 @@ void pack_and_judge(const ConnectedMesh& mesh, const Faces& f, const Segmentatio
                     {first_vt[c] + lt[0], first_vt[c] + lt[1], first_vt[c] + lt[2]},
                     mesh.surface().input_line()[t]);
     }
+    // The verdicts on the doubles, and beside them (a second thread) on
+    // their float32 rounding: each judges its own numbers alone.
     const auto tc = std::chrono::steady_clock::now();
+    m32 = m;
+    round_to_float32_values(m32.uv);
+    auto judge32 = std::async(o.threads > 1 ? std::launch::async : std::launch::deferred, [&] {
+      a.verdict_float32 = certify_uv_map(m32);
+      a.gutter_float32 = check_gutter(m32, a.verdict_float32, o.gutter, o.texture_size);
+    });
     a.verdict = certify_uv_map(m);
     a.gutter = check_gutter(m, a.verdict, o.gutter, o.texture_size);
+    judge32.get();
     a.certify_ms += ms_since(tc);
     if (!a.verdict.injective || a.gutter.ok) break;
   }
@@ -1007,13 +1032,8 @@ Atlas make_atlas(const ConnectedMesh& mesh, const AtlasOptions& o, const Progres
 
   std::vector<PackInput> input(seg.charts.size());
   std::vector<int> rotation(seg.charts.size(), 0);
-  pack_and_judge(mesh, f, seg, o, a, input, rotation, std::move(packed), pack_cache);
-  const auto tc = std::chrono::steady_clock::now();
-  UvMap m32 = a.map;
-  round_to_float32_values(m32.uv);
-  a.verdict_float32 = certify_uv_map(m32);
-  a.gutter_float32 = check_gutter(m32, a.verdict_float32, o.gutter, o.texture_size);
-  a.certify_ms += ms_since(tc);
+  UvMap m32;  // a.map's uv rounded to float32, judged in pack_and_judge
+  pack_and_judge(mesh, f, seg, o, a, input, rotation, std::move(packed), pack_cache, m32);
   auto holds = [&](const UvMapVerdict& v, const GutterVerdict& g) {
     bool all_ccw = true;
     for (const auto& c : v.charts) all_ccw = all_ccw && c.counter_clockwise && c.flipped == 0;

@@ -714,30 +714,25 @@ double least_rectangle_angle(const std::vector<std::array<double, 2>>& uv) {
   return std::atan2(-r[2], r[0]);  // the turn is by minus this angle
 }
 
-PackResult pack_charts(const std::vector<PackInput>& charts, int gutter_cells, int texture_size, PackCache* cache,
-                       int threads) {
-  if (gutter_cells < 0 || texture_size < 8) throw std::invalid_argument("pack_charts: a negative gutter or a texture below 8 pixels");
-  PackResult r;
-  if (charts.empty()) return r;
-  std::optional<PackCache> local;
-  if (!cache) cache = &local.emplace();
+namespace {
+
+// The charts as the cache holds them, and their total surface area.
+std::vector<std::shared_ptr<Prepared>> prepared_charts(const std::vector<PackInput>& charts, PackCache& cache,
+                                                       double& total) {
   std::vector<std::shared_ptr<Prepared>> prepared;
-  double total = 0;
+  total = 0;
   for (const PackInput& c : charts) {
-    prepared.push_back(cache->impl().chart(c));
+    prepared.push_back(cache.impl().chart(c));
     total += prepared.back()->area;
   }
-  // The same charts in the same order packed before: its result again (the
-  // packing is a function of them, the gutter and the size), no attempt made.
-  PackCache::Impl::PackingKey key{{}, gutter_cells, texture_size};
-  for (const auto& p : prepared) std::get<0>(key).push_back(p.get());
-  if (std::optional<PackResult> known = cache->impl().packing(key)) {
-    known->attempts = 0;
-    return *known;
-  }
-  // The orders tried, largest first by: surface area, the least
-  // rectangle's longer side, its area, its shorter side (bottom-left fill
-  // depends on the order; each packs some sets of charts best).
+  return prepared;
+}
+
+// The orders tried, largest first by: surface area, the least rectangle's
+// longer side, its area, its shorter side (bottom-left fill depends on the
+// order; each packs some sets of charts best).
+std::vector<std::vector<std::size_t>> packing_orders(const std::vector<PackInput>& charts,
+                                                     const std::vector<std::shared_ptr<Prepared>>& prepared) {
   std::vector<std::vector<std::size_t>> orders;
   for (int key = 0; key < 4; ++key) {
     auto value = [&](std::size_t i) {
@@ -749,6 +744,43 @@ PackResult pack_charts(const std::vector<PackInput>& charts, int gutter_cells, i
     std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return value(a) > value(b); });
     if (std::find(orders.begin(), orders.end(), order) == orders.end()) orders.push_back(std::move(order));
   }
+  return orders;
+}
+
+}  // namespace
+
+bool charts_fit(const std::vector<PackInput>& charts, double coverage, int gutter_cells, int texture_size,
+                PackCache* cache, int threads) {
+  if (gutter_cells < 0 || texture_size < 8) throw std::invalid_argument("charts_fit: a negative gutter or a texture below 8 pixels");
+  if (charts.empty()) return true;
+  if (!(coverage > 0)) return true;
+  std::optional<PackCache> local;
+  if (!cache) cache = &local.emplace();
+  double total = 0;
+  const std::vector<std::shared_ptr<Prepared>> prepared = prepared_charts(charts, *cache, total);
+  if (!(total > 0)) return true;
+  const double scale = texture_size * std::sqrt(coverage / total);
+  return pack_at(cache->impl(), prepared, packing_orders(charts, prepared), scale, gutter_cells, texture_size, threads).fits;
+}
+
+PackResult pack_charts(const std::vector<PackInput>& charts, int gutter_cells, int texture_size, PackCache* cache,
+                       int threads) {
+  if (gutter_cells < 0 || texture_size < 8) throw std::invalid_argument("pack_charts: a negative gutter or a texture below 8 pixels");
+  PackResult r;
+  if (charts.empty()) return r;
+  std::optional<PackCache> local;
+  if (!cache) cache = &local.emplace();
+  double total = 0;
+  const std::vector<std::shared_ptr<Prepared>> prepared = prepared_charts(charts, *cache, total);
+  // The same charts in the same order packed before: its result again (the
+  // packing is a function of them, the gutter and the size), no attempt made.
+  PackCache::Impl::PackingKey key{{}, gutter_cells, texture_size};
+  for (const auto& p : prepared) std::get<0>(key).push_back(p.get());
+  if (std::optional<PackResult> known = cache->impl().packing(key)) {
+    known->attempts = 0;
+    return *known;
+  }
+  const std::vector<std::vector<std::size_t>> orders = packing_orders(charts, prepared);
   // The scale: at most what covers the whole square, rounded up to the
   // grid of 2^(j / 256) (the charts' total area sums to the surface's up
   // to rounding, which then moves no scale tried); from what covers 70%

@@ -659,6 +659,29 @@ TEST(Atlas, TheLeastRectangleIsTheBruteForcesAndItsBoundarysAlone) {
   EXPECT_GT(judged, 3u);
 }
 
+// charts_fit, the search's one-attempt question, against pack_charts: the
+// charts fit at the coverage pack_charts found for them (the same orders
+// at the same scale), never beyond the whole square (their footprints'
+// cells are disjoint and hold their area), and through the cache as
+// without it.
+TEST(Atlas, ChartsFitWherePackChartsPackedThemAndNeverBeyondTheSquare) {
+  std::mt19937_64 rng(17);
+  PackCache cache;
+  for (int trial = 0; trial < 12; ++trial) {
+    std::vector<PackInput> charts(2 + trial % 9);
+    for (auto& c : charts) c = random_convex_chart(rng);
+    for (const int size : {64, 256}) {
+      const PackResult packed = pack_charts(charts, 1, size);
+      ASSERT_GT(packed.coverage, 0);
+      EXPECT_TRUE(charts_fit(charts, packed.coverage * (1 - 1e-9), 1, size)) << "trial " << trial << " at " << size;
+      EXPECT_TRUE(charts_fit(charts, packed.coverage * (1 - 1e-9), 1, size, &cache, 2)) << "trial " << trial << ", cached";
+      EXPECT_FALSE(charts_fit(charts, 1.01, 1, size)) << "trial " << trial << " at " << size;
+      EXPECT_FALSE(charts_fit(charts, 1.01, 1, size, &cache)) << "trial " << trial << ", cached";
+    }
+  }
+  EXPECT_TRUE(charts_fit({}, 0.5, 1, 64));
+}
+
 // The command: texture --charts auto writes an atlas that certify --gutter
 // accepts, and the single-disc default is what it was without --charts.
 TEST(Atlas, TheCommandWritesWhatCertifyAccepts) {

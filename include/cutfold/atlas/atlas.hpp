@@ -178,6 +178,14 @@ class PackCache {
 PackResult pack_charts(const std::vector<PackInput>& charts, int gutter_cells, int texture_size,
                        PackCache* cache = nullptr, int threads = 1);
 
+// Whether pack_charts's orders place the charts at the scale at which they
+// would cover `coverage` of the square (one attempt: the first order that
+// fits, else none): the question a search asks of a set of charts before
+// it packs them in full (make_atlas's packing splits: does a split raise
+// the coverage by at least so much?). The same cache as pack_charts's.
+bool charts_fit(const std::vector<PackInput>& charts, double coverage, int gutter_cells, int texture_size,
+                PackCache* cache = nullptr, int threads = 1);
+
 // The share of its least bounding rectangle (one side on a hull edge) a
 // chart's uv area fills: 1 for a rectangle, about 0.4 for a star.
 // outline: the indices of the vertices on the chart's boundary, when the
