@@ -14,7 +14,12 @@ Then the Pareto front for a few meshes: --charts N for N = 2 .. 64, L2
 against seam length, plotted. Writes benchmarks/results/atlas.csv,
 docs/atlas_benchmark.md and docs/atlas_pareto.svg.
 
-    python3 benchmarks/atlas.py [--build build] [--timeout 600] [--only NAME ...]
+A run whose first round takes under --repeat-below seconds is run
+--repeats times in all and its quickest round kept (both the disc and the
+atlas): at a few tenths of a second a round's time is mostly the machine's
+noise.
+
+    python3 benchmarks/atlas.py [--build build] [--timeout 600] [--repeats 3] [--repeat-below 2] [--only NAME ...]
 """
 import argparse, csv, json, os, statistics, subprocess, sys, tempfile, time
 
@@ -26,6 +31,8 @@ ap = argparse.ArgumentParser()
 ap.add_argument("--build", default=os.path.join(root, "build"))
 ap.add_argument("--timeout", type=float, default=600)
 ap.add_argument("--only", nargs="*", default=None)
+ap.add_argument("--repeats", type=int, default=3)
+ap.add_argument("--repeat-below", type=float, default=2.0)
 a = ap.parse_args()
 data = os.path.join(a.build, "cgal-data", "data", "meshes")
 exe = os.path.join(a.build, "cutfold")
@@ -49,11 +56,20 @@ def run(mesh, out, extra):
     return code, seconds, j
 
 
+def quickest(mesh, out, extra):
+    """run, again while the first round is quick: the quickest round's time (the result is the same every round)."""
+    code, seconds, j = run(mesh, out, extra)
+    if code == 0 and seconds < a.repeat_below:
+        for _ in range(a.repeats - 1):
+            seconds = min(seconds, run(mesh, out, extra)[1])
+    return code, seconds, j
+
+
 rows = []
 with tempfile.TemporaryDirectory() as tmp:
     for family, mesh in meshes:
-        code_d, sec_d, jd = run(mesh, os.path.join(tmp, "disc"), [])
-        code_a, sec_a, ja = run(mesh, os.path.join(tmp, "atlas"), ["--charts", "auto"])
+        code_d, sec_d, jd = quickest(mesh, os.path.join(tmp, "disc"), [])
+        code_a, sec_a, ja = quickest(mesh, os.path.join(tmp, "atlas"), ["--charts", "auto"])
         row = {"family": family, "mesh": mesh, "disc_exit": code_d, "atlas_exit": code_a, "disc_seconds": sec_d, "atlas_seconds": sec_a,
                "time_ratio": round(sec_a / sec_d, 2) if sec_d > 0 else ""}
         if code_d == 0 and jd:
@@ -98,7 +114,8 @@ if a.only is None:
              "Written by `benchmarks/atlas.py` (do not edit by hand): every closed and open mesh of CGAL's data set "
              "(tests/data/cgal_meshes.txt), `cutfold texture FILE` (one disc, the default) and "
              "`cutfold texture FILE --charts auto` (each chart's L2 at most 1.1, gutter 2 texels at 1024) in the "
-             "same run on this machine. Seam lengths are over sqrt(area); the disc's is its cut's, each edge once.", "",
+             "same run on this machine; a run whose first round took under %g s is the quickest of %d rounds. "
+             "Seam lengths are over sqrt(area); the disc's is its cut's, each edge once." % (a.repeat_below, a.repeats), "",
              "| measure | closed: one disc | closed: atlas | open: one disc | open: atlas |", "|---|---|---|---|---|"]
     fam = {f: [r for r in rows if r["family"] == f] for f in ("closed", "open")}
     okf = {f: [r for r in fam[f] if r.get("certified")] for f in fam}
@@ -115,7 +132,8 @@ if a.only is None:
               cells("gutter held (exact)", lambda f: "", lambda f: "%d of %d" % (sum(1 for r in okf[f] if r.get("gutter_held")), len(okf[f]))),
               cells("float32 injective (exact)", lambda f: "", lambda f: "%d of %d" % (sum(1 for r in okf[f] if r.get("float32")), len(okf[f]))),
               cells("median time, atlas / disc", lambda f: "1", lambda f: "%.2f" % m("time_ratio", okf[f])),
-              cells("worst time, atlas / disc", lambda f: "1", lambda f: "%.2f" % max((r["time_ratio"] for r in okf[f] if r.get("time_ratio") != ""), default=float("nan")))]
+              cells("worst time, atlas / disc", lambda f: "1", lambda f: "%.2f" % max((r["time_ratio"] for r in okf[f] if r.get("time_ratio") != ""), default=float("nan"))),
+              cells("meshes whose atlas takes over 2x the disc", lambda f: "", lambda f: "%d" % sum(1 for r in okf[f] if r.get("time_ratio") != "" and r["time_ratio"] > 2))]
     lines += ["", "## Per mesh", "",
              "| family | mesh | charts | L2 disc | L2 atlas | worst chart | seam disc | seam atlas | coverage | float32 | disc s | atlas s | ratio |",
              "|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
