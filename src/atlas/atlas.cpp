@@ -724,8 +724,8 @@ class Segmenter {
         Segmentation s = before;
         if (!take_line_split(s, c, std::move(*l))) return std::nullopt;
         // Only a split whose charts pack at the gain asked for is estimated
-        // in full (most are not: a fifth of the packings of the search); a
-        // split that packs there covers at least that much.
+        // in full (most do not, and a full estimate is about ten such
+        // attempts); a split that packs there covers at least that much.
         if (!estimate_fits(s, current + kLineGain, threads)) return std::nullopt;
         const double e = std::max(estimated_coverage(s, threads), current + kLineGain);
         return std::make_pair(e, std::move(s));

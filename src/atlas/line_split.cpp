@@ -80,7 +80,6 @@ Renumbered renumber(const std::vector<std::uint32_t>& faces, const std::vector<s
   return r;
 }
 
-
 // The pieces of a side assignment: connected components of one side, then
 // crumbs joined to the neighbouring piece they share most edges with.
 std::vector<std::vector<std::uint32_t>> pieces_of(std::vector<int> label, const std::vector<std::array<std::uint32_t, 3>>& nb,
