@@ -606,6 +606,25 @@ TEST(Atlas, APackCacheChangesNoPacking) {
   EXPECT_FALSE(same(pack_charts(base, 1, 256), pack_charts(other_area, 1, 256)));
 }
 
+// The atlas does not depend on the threads: its charts drawn in turn on
+// one, or on two each taking the next (largest first), and the float32
+// rounding judged after the doubles or beside them, give the same charts,
+// uv and verdicts (elk.off, whose search splits along lines and bisects).
+TEST(Atlas, OneThreadOrTwoGiveTheSameAtlas) {
+  const ConnectedMesh mesh = data_mesh("elk.off");
+  AtlasOptions one, two;
+  one.threads = 1;
+  two.threads = 2;
+  const Atlas a = make_atlas(mesh, one), b = make_atlas(mesh, two);
+  ASSERT_TRUE(a.certified);
+  EXPECT_EQ(a.map.uv, b.map.uv);
+  EXPECT_EQ(a.chart_of_face, b.chart_of_face);
+  EXPECT_EQ(a.float32_written, b.float32_written);
+  EXPECT_EQ(a.verdict_float32.injective, b.verdict_float32.injective);
+  EXPECT_EQ(a.gutter_float32.ok, b.gutter_float32.ok);
+  EXPECT_GT(a.charts.size(), 4u);
+}
+
 // least_rectangle_area against a brute force: every direction through two
 // of the points (the least rectangle has a side on a hull edge, a pair's
 // direction), each point projected on it and its normal. And the line
