@@ -138,6 +138,8 @@ std::optional<ChartDisc> opened_disc(const Faces& f, const std::vector<std::uint
     const long faces = static_cast<long>(region.size());
     const long edges = (3 * faces + static_cast<long>(boundary_edges)) / 2;
     const long euler = static_cast<long>(vertex_of_class.size()) - edges + faces;
+    // A closed region (the whole of a closed surface) is bisected instead:
+    // one slit in a sphere stretches any drawing.
     if (loops == 0 || 2 - euler - static_cast<long>(loops) != 0) return std::nullopt;
   }
   PolygonSoup soup;
@@ -158,22 +160,6 @@ std::optional<ChartDisc> opened_disc(const Faces& f, const std::vector<std::uint
     soup.polygon_line.push_back(-1);
   }
   const ConnectedMesh cm = ConnectedMesh::from(build_surface(soup));
-  if (genus_only_zero) {
-    // Euler characteristic and boundary loops of the region's surface.
-    const SurfaceMesh& m = cm.mesh();
-    std::size_t loops = 0;
-    std::vector<char> seen(m.number_of_halfedges(), 0);
-    for (auto h : m.halfedges()) {
-      if (!m.is_border(h) || seen[h.idx()]) continue;
-      ++loops;
-      for (auto g = h; !seen[g.idx()]; g = m.next(g)) seen[g.idx()] = 1;
-    }
-    const long euler = static_cast<long>(m.number_of_vertices()) - static_cast<long>(m.number_of_edges()) +
-                       static_cast<long>(m.number_of_faces());
-    // A closed region (the whole of a closed surface) is bisected instead:
-    // one slit in a sphere stretches any drawing.
-    if (loops == 0 || 2 - euler - static_cast<long>(loops) != 0) return std::nullopt;
-  }
   const CutGraph cut = short_loops_cut(cm);
   const Disc opened = open_along_cut(cm, cut);
   const auto& od = opened.data();

@@ -689,24 +689,19 @@ Attempt pack_at(PackCache::Impl& cache, const std::vector<std::shared_ptr<Prepar
 
 }  // namespace
 
-double rectangle_fill(const PackInput& chart, const std::vector<std::uint32_t>* outline) {
-  double rect = 0;
-  if (outline) {
-    std::vector<std::array<double, 2>> points;
-    points.reserve(outline->size());
-    for (std::uint32_t v : *outline) points.push_back(chart.uv[v]);
-    least_rectangle_turn(points, &rect);
-  } else {
-    least_rectangle_turn(chart.uv, &rect);
-  }
-  const double a = uv_area(chart);
-  return rect > 0 && a > 0 ? a / rect : 1;
-}
-
 double least_rectangle_area(const std::vector<std::array<double, 2>>& points) {
   double rect = 0;
   least_rectangle_turn(points, &rect);
   return rect;
+}
+
+double rectangle_fill(const PackInput& chart, const std::vector<std::uint32_t>* outline) {
+  std::vector<std::array<double, 2>> points;
+  if (outline)
+    for (std::uint32_t v : *outline) points.push_back(chart.uv[v]);
+  const double rect = least_rectangle_area(outline ? points : chart.uv);
+  const double a = uv_area(chart);
+  return rect > 0 && a > 0 ? a / rect : 1;
 }
 
 double least_rectangle_angle(const std::vector<std::array<double, 2>>& uv) {
