@@ -216,6 +216,7 @@ class OptimizerRun {
   Next slim_stopping_rules(double gain, double excess, bool on_surface);
   Next slim_iteration();
   void newton_steps();
+  double predicted_gain(Eigen::VectorXd& g);
   std::size_t starved_faces(const std::vector<double>& y, std::vector<char>* low) const;
   void starvation_rounds();
 
@@ -606,7 +607,8 @@ void OptimizerRun::newton_steps() {
     double step = std::min(1.0, 0.8 * flip_free_bound(x_, dir));
     bool kept = false;
     double Enew = E_;
-    for (int tries = 0; tries < 40 && step > 1e-14; ++tries, step /= 2) {
+    int tries = 0;
+    for (; tries < 40 && step > 1e-14; ++tries, step /= 2) {
       for (std::size_t c = 0; c < 2 * nV_; ++c) y_[c] = coord[c] == kNone ? x_[c] : x_[c] + step * dir[c];
       Enew = energy(y_);
       if (!(Enew < E_ && Enew <= E_ + 1e-4 * step * slope)) continue;
@@ -629,8 +631,39 @@ void OptimizerRun::newton_steps() {
       const double ratio = gain / previous_gain;
       if (gain * ratio / (1 - ratio) < o_.tolerance * std::max(E_ - isometric_, 1e-12)) break;
     }
+    // The next step's gain as this factorization predicts it, below the
+    // tolerance with room to spare: stop without it (newton_predicted_factor).
+    if (o_.newton_predicted_factor > 0 && tries == 0 && step == 1.0 &&
+        gain < 10 * o_.tolerance * std::max(excess, 1e-12) &&
+        o_.newton_predicted_factor * predicted_gain(g) < o_.tolerance * std::max(E_ - isometric_, 1e-12)) {
+      res_.newton_stopped_by_prediction = true;
+      break;
+    }
     previous_gain = gain;
   }
+}
+
+// The gain of the next Newton step as the last factorization predicts it
+// at the iterate x: its quadratic model's 1/2 g^T H^-1 g per unit area,
+// g the energy's gradient at x (into `g`). One gradient and one solve.
+double OptimizerRun::predicted_gain(Eigen::VectorXd& g) {
+  const auto t0 = std::chrono::steady_clock::now();
+  g.setZero();
+  for (std::size_t t = 0; t < nF_; ++t) {
+    const Mat2 J = mul(X_of(t, x_), D_[t]);
+    std::array<double, 4> df;
+    if (metric_of_) {
+      const Mat2 LJ = mul(left_x_[t], J);
+      df = pulled_back(symmetric_dirichlet({LJ.a, LJ.b, LJ.c, LJ.d}), left_x_[t]).gradient;
+    } else {
+      df = symmetric_dirichlet_gradient({J.a, J.b, J.c, J.d});
+    }
+    detail::add_face_gradient(sys_.coord, dd_.triangles[t], D_[t], area_[t], df, g);
+  }
+  const Eigen::VectorXd s = sys_.cholesky.solve(g);
+  res_.solve_ms += ms_since(t0);
+  const double p = 0.5 * g.dot(s) / target_;
+  return std::isfinite(p) ? p : std::numeric_limits<double>::infinity();
 }
 
 // The starved faces of y (uv share below 1/100 of their surface share; the
@@ -744,6 +777,17 @@ OptimizeResult run_optimizer(const Disc& disc, const BoundaryPlacement& placemen
 
 }  // namespace
 
+std::array<double, 4> symmetric_dirichlet_gradient(const std::array<double, 4>& j) {
+  // df = 2 (1 + d^-2) J - 2 a d^-3 C, a = |J|^2, d = det J, C = cof J.
+  const Mat2 J{j[0], j[1], j[2], j[3]};
+  const double d = J.det(), a = J.frob2();
+  const double id = 1 / d, id2 = id * id, id3 = id2 * id;
+  const double C[4] = {J.d, -J.c, -J.b, J.a};
+  std::array<double, 4> g;
+  for (int k = 0; k < 4; ++k) g[k] = 2 * (1 + id2) * j[k] - 2 * a * id3 * C[k];
+  return g;
+}
+
 FaceEnergy symmetric_dirichlet(const std::array<double, 4>& j) {
   // f = a (1 + d^-2) with a = |J|^2, d = det J, C = cof J (= dd/dJ):
   //   df = 2 (1 + d^-2) J - 2 a d^-3 C;
@@ -751,10 +795,9 @@ FaceEnergy symmetric_dirichlet(const std::array<double, 4>& j) {
   const Mat2 J{j[0], j[1], j[2], j[3]};
   const double d = J.det(), a = J.frob2();
   const double id = 1 / d, id2 = id * id, id3 = id2 * id;
-  const double C[4] = {J.d, -J.c, -J.b, J.a};
   FaceEnergy out;
   out.energy = a * (1 + id2);
-  for (int k = 0; k < 4; ++k) out.gradient[k] = 2 * (1 + id2) * j[k] - 2 * a * id3 * C[k];
+  out.gradient = symmetric_dirichlet_gradient(j);
   const Eigen::Matrix4d H =
       detail::projected_isotropic_hessian(J, {1 + id2, -2 * a * id3, 0, -2 * id3, 6 * a * id2 * id2});
   for (int r = 0; r < 4; ++r)

@@ -173,6 +173,8 @@ nlohmann::json optimizer_json(const UnfoldResult& r, const OptimizeOptions& oo) 
           {"energy_reached", json_number(op.energy)},
           {"iterations", op.iterations},
           {"newton_iterations", op.newton_iterations},
+          {"newton_stopped_by_prediction", op.newton_stopped_by_prediction},
+          {"newton_predicted_factor", oo.newton_predicted_factor},
           {"newton_switch", oo.newton_switch},
           {"newton_below", oo.newton_below},
           {"rejected_by_certificate", op.rejected},

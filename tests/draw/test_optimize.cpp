@@ -420,6 +420,44 @@ TEST(Optimizer, NewtonStopsOnlyWhenLittleIsLeftToGain) {
   EXPECT_EQ(runs, 3);
 }
 
+// The predicted stop (OptimizeOptions::newton_predicted_factor), from
+// starts near the optimum: where the last factorization's prediction of
+// the next step's gain ends the run, that step, taken by the run without
+// the rule, gains less than the tolerance of the excess; the rule saves
+// its factorization.
+TEST(Optimizer, ThePredictedStopSkipsOnlyAStepThatWouldGainLittle) {
+  int fired = 0, runs = 0;
+  for (int genus : {0, 1, 2, 3})
+    for (unsigned seed : {3u, 11u, 29u}) {
+      SCOPED_TRACE("genus " + std::to_string(genus) + ", seed " + std::to_string(seed));
+      Disc disc = split_chords(opened_plate(genus, 2, seed)).disc;
+      BoundaryPlacement place = place_boundary(disc, BoundaryShape::Square);
+      OptimizeOptions o;
+      const AcceptDrawing accept = [&](const Drawing& d) { return certify_drawing(disc, d, &place).bijective; };
+      // A start near the optimum, as the multilevel start's carried
+      // drawing is: the stretch-once start optimized to a loose tolerance.
+      o.tolerance = 0.05;
+      const Drawing start =
+          optimize_drawing(disc, place, tutte_drawing(disc, place, TutteWeights::StretchOnce), o, accept).drawing;
+      o.tolerance = OptimizeOptions{}.tolerance;
+      const OptimizeResult predicted = optimize_drawing(disc, place, start, o, accept);
+      o.newton_predicted_factor = 0;
+      const OptimizeResult stepped = optimize_drawing(disc, place, start, o, accept);
+      ++runs;
+      EXPECT_FALSE(stepped.newton_stopped_by_prediction);
+      if (!predicted.newton_stopped_by_prediction) {
+        EXPECT_EQ(predicted.energy, stepped.energy);  // the rule never asked: the same run
+        continue;
+      }
+      ++fired;
+      EXPECT_LT(predicted.newton_iterations, stepped.newton_iterations);
+      EXPECT_LE(stepped.energy, predicted.energy);
+      EXPECT_LT(predicted.energy - stepped.energy, o.tolerance * (predicted.energy - 4));
+    }
+  EXPECT_EQ(runs, 12);
+  EXPECT_GT(fired, 0);  // 2 of the 12 when written
+}
+
 namespace {
 // A flat strip of n x m unit cells, chord-split: a disc of boundary
 // 2 (n + m) around area n m, whose floor is far above 1 when n is far

@@ -70,6 +70,14 @@ struct OptimizeOptions {
   // are below `tolerance` of the excess: 0.90x the iterations over the
   // closed meshes (0.87x over the open ones), no map more than 0.3% worse.
   int newton_patience = 1;
+  // And it stops without the next factorization when the gain the next
+  // step would bring, predicted on the last factorization at the new
+  // iterate (half of g^T H^-1 g, one solve), times newton_predicted_factor
+  // is below `tolerance` of the excess: over CGAL's data set the next
+  // step's gain was 1 to 5 times that prediction. Asked only after a
+  // whole step whose gain was below 10 x tolerance of the excess; 0: never
+  // (docs/decisions.md, "Optimizer stopping rules").
+  double newton_predicted_factor = 5;
   bool slide_boundary = true;  // square: non-corner boundary vertices move along their own side (a circle stays fixed)
   // Every boundary vertex moves freely but the first of Disc::boundary(),
   // which stays (translation fixed; the rotation, the energy's one other
@@ -100,6 +108,7 @@ struct OptimizeResult {
   Drawing drawing;          // of the iterates `accept` said yes to (the start included), the one of lowest energy
   int iterations = 0;       // iterates kept
   int newton_iterations = 0;  // of them, the projected Newton steps
+  bool newton_stopped_by_prediction = false;  // the last step's predicted gain ended the run (newton_predicted_factor)
   int starved_rounds = 0;     // feed_starved_faces: rounds run (the last one undone when it did not help)
   std::size_t starved_faces_fed = 0;  // draw_disc: starved faces the rounds it kept took out of starvation
   int rejected = 0;         // steps `accept` refused (each was halved and retried)
@@ -257,5 +266,7 @@ struct FaceEnergy {
   std::array<double, 16> hessian{};  // row-major 4 x 4, symmetric, positive semidefinite
 };
 FaceEnergy symmetric_dirichlet(const std::array<double, 4>& J);
+// Its gradient alone. Cost: O(1).
+std::array<double, 4> symmetric_dirichlet_gradient(const std::array<double, 4>& J);
 
 }  // namespace cutfold

@@ -163,6 +163,16 @@ inline void add_face_terms(FacePattern& p, const std::vector<std::uint32_t>& coo
   }
 }
 
+// Adds w times one face's gradient in J alone, taken through J = X M
+// (jacobian_map) to its free coordinates, into g: add_face_terms without
+// the Hessian, for the Newton phase's predicted gain.
+inline void add_face_gradient(const std::vector<std::uint32_t>& coord, const std::array<std::uint32_t, 3>& tri,
+                              const Mat2& M, double w, const std::array<double, 4>& df, Eigen::VectorXd& g) {
+  const Eigen::Matrix<double, 6, 1> gx = w * jacobian_map(M).transpose() * Eigen::Map<const Eigen::Vector4d>(df.data());
+  for (int i = 0; i < 6; ++i)
+    if (const std::uint32_t ci = coord[2 * tri[i % 3] + i / 3]; ci != kFixed) g[ci] += gx[i];
+}
+
 // A double drawing's coordinates interleaved (u of vertex v at 2v, v at
 // 2v + 1), the optimizers' unknowns, and back.
 inline std::vector<double> interleaved(const Drawing& d) {
