@@ -171,6 +171,11 @@ SkeletonChecks check_skeleton(const Disc& disc, const UnfoldOptions& options) {
     graph.problem = tri.separation.size() == 2 ? "separation pair " + std::to_string(tri.separation[0]) + ", " +
                                                      std::to_string(tri.separation[1])
                                                : "fewer than 4 vertices";
+  // The drawn order's check (drawing_realizes_rotation) reads the rotation
+  // and the edges alone; the faces and the outer loop are not kept through
+  // the drawing (14 MB at 1.2M faces).
+  std::vector<std::array<std::uint32_t, 3>>().swap(out.skeleton.triangles);
+  std::vector<std::uint32_t>().swap(out.skeleton.outer);
   return out;
 }
 

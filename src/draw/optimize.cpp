@@ -7,7 +7,7 @@
 //   D[t]           2x2 rest matrix inverse of face t: J_t = X_t D[t], X_t
 //                  the uv edge vectors (x2 - x1, x3 - x1) as columns.
 //   area[t]        rest area of face t (surface scaled to the placement's area).
-//   slot[36 t + 6 i + j]  where the (i, j) entry of face t's 6x6 block goes in
+//   slot(t, i, j)  where the (i, j) entry of face t's 6x6 block goes in
 //                  the compressed matrix's value array (-1: a fixed coordinate).
 //   x              current doubles of every coordinate (fixed ones included).
 // Loop invariant: x is a drawing that options.accept said yes to.
@@ -194,10 +194,7 @@ class OptimizerRun {
         D_(rs_.inverse),
         area_(rs_.area),
         target_(rs_.target),
-        Dp_(D_),
-        areap_(area_),
-        logK_(std::log(o.progressive_bound)),
-        exponent_(nF_, 1.0) {}
+        logK_(std::log(o.progressive_bound)) {}
 
   OptimizeResult run(Run what, OptimizeResult res);
 
@@ -410,7 +407,6 @@ void OptimizerRun::slim_system(Eigen::VectorXd& rhs) {
   const std::vector<std::uint32_t>& coord = sys_.coord;
   detail::FacePattern& pattern = sys_.pattern;
   Eigen::SparseMatrix<double>& K = pattern.matrix;
-  const std::vector<int>& slot = pattern.slot;
   std::fill(K.valuePtr(), K.valuePtr() + K.nonZeros(), 0.0);
   rhs.setZero();
   for (std::size_t t = 0; t < nF_; ++t) {
@@ -449,7 +445,7 @@ void OptimizerRun::slim_system(Eigen::VectorXd& rhs) {
           if (cp == kNone) continue;
           rhs[cp] += areap_[t] * a[p] * b;
           for (int q = 0; q < 6; ++q) {
-            const int s = slot[36 * t + 6 * p + q];
+            const int s = pattern.slot(t, p, q);
             if (s >= 0) K.valuePtr()[s] += areap_[t] * a[p] * a[q];
           }
         }
@@ -738,6 +734,13 @@ OptimizeResult OptimizerRun::run(Run what, OptimizeResult res) {
   // Against another metric (optimize_against_metric), Newton alone.
   bool newton = metric_of_ || (o_.newton_from_start && o_.newton_switch > 0 && E_ < o_.newton_below);
   if (what == Run::Optimize) {
+    if (!newton) {
+      // SLIM's references, made only when SLIM runs: Newton from the start
+      // does without these 48 bytes a face.
+      Dp_ = D_;
+      areap_ = area_;
+      exponent_.assign(nF_, 1.0);
+    }
     for (int it = 0; it < o_.max_iterations && !newton; ++it) {
       const Next next = slim_iteration();
       if (next == Next::Stop) break;

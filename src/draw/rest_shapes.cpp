@@ -1,4 +1,5 @@
 #include "cutfold/draw/detail/rest_shapes.hpp"
+#include "cutfold/error.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -127,16 +128,19 @@ FacePattern face_pattern(const Disc& disc, const Adjacency& g, const std::vector
   }
   FacePattern p;
   p.matrix = pattern_matrix(n, outer, inner, 0.0);
-  p.slot.assign(36 * nF, -1);
+  if (inner.size() >= (std::size_t{1} << 30))
+    throw InternalError("face_pattern: more than 2^30 entries in the upper triangle");
+  p.pairs.assign(21 * nF, -1);
   auto index = [&](std::size_t t, int i) { return coord[2 * tris[t][i % 3] + i / 3]; };
   for (std::size_t t = 0; t < nF; ++t)
     for (int i = 0; i < 6; ++i)
-      for (int j = 0; j < 6; ++j) {
+      for (int j = i; j < 6; ++j) {
         const std::uint32_t ci = index(t, i), cj = index(t, j);
-        if (ci == kFixed || cj == kFixed || ci > cj) continue;
-        // Column cj, row ci, in the upper triangle.
-        const int* at = std::lower_bound(inner.data() + outer[cj], inner.data() + outer[cj + 1], static_cast<int>(ci));
-        p.slot[36 * t + 6 * i + j] = static_cast<int>(at - inner.data());
+        if (ci == kFixed || cj == kFixed) continue;
+        // Column max, row min, in the upper triangle.
+        const std::uint32_t r = std::min(ci, cj), c = std::max(ci, cj);
+        const int* at = std::lower_bound(inner.data() + outer[c], inner.data() + outer[c + 1], static_cast<int>(r));
+        p.pairs[21 * t + FacePattern::kPair[i][j]] = 2 * static_cast<int>(at - inner.data()) + (ci > cj ? 1 : 0);
       }
   return p;
 }

@@ -97,7 +97,16 @@ struct TutteSolver::Impl {
     const int* perm() const { return m_cholmodFactor ? static_cast<const int*>(m_cholmodFactor->Perm) : nullptr; }
   };
   std::unique_ptr<SupernodalLLT> supernodal;
-  Eigen::UmfPackLU<Eigen::SparseMatrix<double>> lu;
+  // UMFPACK's LU, whose numeric factorization can be freed on its own
+  // (the symbolic analysis kept for the next round).
+  struct LU : Eigen::UmfPackLU<Eigen::SparseMatrix<double>> {
+    void free_numeric() {
+      if (m_numeric) Eigen::umfpack_free_numeric(&m_numeric, double(), int());
+      m_numeric = nullptr;
+      m_factorizationIsOk = false;
+    }
+  };
+  LU lu;
   bool lu_analysed = false;  // lu's symbolic analysis is of L's pattern (the same in every round)
   // The solution of the system last factorized, once solved: the stretch
   // reweighting's last solve is the drawing tutte_drawing returns (0.75 s
@@ -131,28 +140,65 @@ struct TutteSolver::Impl {
   }
 
   // L x = rhs from nbr: row i is sum_j w_ij (x_i - x_j) = 0, boundary x_j moved right.
+  // L is written column by column where it lies, without triplets and
+  // the copies setFromTriplets makes of them (at 603k unknowns the
+  // triplets alone took 134 MB), and the last LU is freed first: an LU
+  // of every interior vertex beside the next system's assembly was the
+  // stage's peak of memory (docs/decisions.md, "Memory and pages").
   void assemble_and_factor() {
     ++factorization;
+    if (!symmetric) lu.free_numeric();
     diag.assign(n, 0.0);
     rhs = Eigen::MatrixXd::Zero(n, 2);
-    std::vector<Eigen::Triplet<double>> trip;
+    std::vector<int> count(n + 1, 0);  // entries per column, then each column's start
     for (std::uint32_t i = 0; i < n; ++i) {
+      ++count[i + 1];
+      for (const auto& [v, w] : nbr[i])
+        if (unknown[v] != kNone) ++count[unknown[v] + 1];
+    }
+    for (std::uint32_t j = 0; j < n; ++j) count[j + 1] += count[j];
+    L = Eigen::SparseMatrix<double>();  // its storage freed before the next is made
+    L.resize(n, n);
+    L.resizeNonZeros(count[n]);
+    int* outer = L.outerIndexPtr();
+    int* inner = L.innerIndexPtr();
+    double* value = L.valuePtr();
+    std::copy(count.begin(), count.end(), outer);
+    // Rows go into each column in increasing order, so every column is
+    // sorted; a row's repeated neighbour is summed, as setFromTriplets does.
+    for (std::uint32_t i = 0; i < n; ++i) {
+      auto put = [&](std::uint32_t j, double w) {
+        const int at = count[j];
+        if (at > outer[j] && inner[at - 1] == static_cast<int>(i)) {
+          value[at - 1] += w;
+          return;
+        }
+        inner[at] = static_cast<int>(i);
+        value[at] = w;
+        ++count[j];
+      };
       for (const auto& [v, w] : nbr[i]) {
         diag[i] += w;
         if (unknown[v] != kNone) {
-          trip.emplace_back(i, unknown[v], -w);
+          put(unknown[v], -w);
         } else {
           rhs(i, 0) += w * fixed_uv[v][0];
           rhs(i, 1) += w * fixed_uv[v][1];
         }
       }
-      trip.emplace_back(i, i, diag[i]);
+      put(i, diag[i]);
     }
-    L.resize(n, n);
-    L.setFromTriplets(trip.begin(), trip.end());
-    // The triplets (134 MB at 603k unknowns) are not kept through the
-    // factorization, the stage's peak of memory.
-    std::vector<Eigen::Triplet<double>>().swap(trip);
+    if (!std::equal(count.begin(), count.end() - 1, outer + 1)) {
+      // Repeated neighbours left gaps: close them.
+      int to = 0;
+      for (std::uint32_t j = 0; j < n; ++j) {
+        const int from = outer[j], end = count[j];
+        outer[j] = to;
+        for (int k = from; k < end; ++k, ++to) inner[to] = inner[k], value[to] = value[k];
+      }
+      outer[n] = to;
+      L.resizeNonZeros(to);
+    }
     bool ok;
     if (symmetric && n >= kSupernodalUnknowns) {
       supernodal = std::make_unique<SupernodalLLT>();
@@ -413,8 +459,16 @@ void TutteSolver::Impl::reweight_by_stretch(const Disc& disc, int max_rounds,
   auto current = solve_double();
   std::vector<double> sigma;
   double best = total_stretch(current.uv, sigma);
-  auto best_nbr = nbr;
-  bool factored_best = true;  // the current factorization is of best_nbr
+  // The best rows' weights alone, in row order (the rows' neighbours do
+  // not change): a third of a copy of the rows.
+  auto weights_of = [&] {
+    std::vector<double> w;
+    for (const auto& row : nbr)
+      for (const auto& e : row) w.push_back(e.second);
+    return w;
+  };
+  std::vector<double> best_w = weights_of();
+  bool factored_best = true;  // the current factorization is of best_w
   for (int round = 0; round < max_rounds; ++round) {
     for (auto& row : nbr) {
       double total = 0;
@@ -429,11 +483,14 @@ void TutteSolver::Impl::reweight_by_stretch(const Disc& disc, int max_rounds,
       break;
     }
     best = t;
-    best_nbr = nbr;
+    best_w = weights_of();
     stretch_iterations = round + 1;
   }
   if (!factored_best) {
-    nbr = std::move(best_nbr);
+    std::size_t k = 0;
+    for (auto& row : nbr)
+      for (auto& e : row) e.second = best_w[k++];
+    std::vector<double>().swap(best_w);
     assemble_and_factor();
   }
 }

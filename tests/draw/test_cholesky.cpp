@@ -47,7 +47,7 @@ void fill(detail::FacePattern& p, std::size_t faces, std::mt19937& rng, double s
     const Eigen::Matrix<double, 6, 6> M = B * B.transpose();
     for (int i = 0; i < 6; ++i)
       for (int j = 0; j < 6; ++j)
-        if (const int s = p.slot[36 * t + 6 * i + j]; s >= 0) x[s] += M(i, j);
+        if (const int s = p.slot(t, i, j); s >= 0) x[s] += M(i, j);
   }
   for (Eigen::Index c = 0; c < p.matrix.cols(); ++c) x[p.matrix.outerIndexPtr()[c + 1] - 1] += shift;
 }

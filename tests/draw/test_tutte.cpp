@@ -320,7 +320,7 @@ TEST(FacePattern, CouplesExactlyTheCoordinatesThatShareAFace) {
       for (int i = 0; i < 6; ++i)
         for (int j = 0; j < 6; ++j) {
           const auto a = renumbered[2 * tris[t][i % 3] + i / 3], b = renumbered[2 * tris[t][j % 3] + j / 3];
-          const int s = pattern.slot[36 * t + 6 * i + j];
+          const int s = pattern.slot(t, i, j);
           if (a == detail::kFixed || b == detail::kFixed || a > b) {
             EXPECT_EQ(s, -1);
             continue;
@@ -334,7 +334,7 @@ TEST(FacePattern, CouplesExactlyTheCoordinatesThatShareAFace) {
     for (std::size_t t = 0; t < tris.size(); ++t)
       for (int i = 0; i < 6; ++i)
         for (int j = 0; j < 6; ++j)
-          if (const int s = pattern.slot[36 * t + 6 * i + j]; s >= 0) A.valuePtr()[s] += i == j ? 40.0 : -1.0;
+          if (const int s = pattern.slot(t, i, j); s >= 0) A.valuePtr()[s] += i == j ? 40.0 : -1.0;
     chol.factorize(A);
     ASSERT_EQ(chol.info(), Eigen::Success);
     const Eigen::VectorXd b = Eigen::VectorXd::LinSpaced(n, -1.0, 2.0);

@@ -107,12 +107,24 @@ inline constexpr std::uint32_t kFixed = UINT32_MAX;
 // system): each face couples its six coordinates, laid out as u of its
 // corners 0, 1, 2, then v of its corners 0, 1, 2. `matrix` holds the upper
 // triangle (n x n, zero values, compressed; each column's diagonal entry
-// last); slot[36 t + 6 i + j] is where entry (i, j) of face t's 6x6 block
-// goes in matrix.valuePtr(), -1 when a coordinate is fixed or the entry is
-// below the diagonal.
+// last); slot(t, i, j) is where entry (i, j) of face t's 6x6 block goes
+// in matrix.valuePtr(), -1 when a coordinate is fixed or the entry is
+// below the diagonal. Each face keeps one int per pair of its coordinates
+// (21), not per entry (36): 60 bytes a face less, and at 1.2M faces 72 MB
+// less beside the Tutte start's LU (docs/decisions.md, "Memory and pages").
 struct FacePattern {
   Eigen::SparseMatrix<double> matrix;
-  std::vector<int> slot;
+  // Per face, per pair i <= j (kPair): 2 x the position of the pair's
+  // entry, plus 1 when that entry is (j, i)'s (coordinate j numbered
+  // first); -1 when a coordinate is fixed.
+  std::vector<int> pairs;
+  static constexpr int kPair[6][6] = {{0, 1, 2, 3, 4, 5},     {1, 6, 7, 8, 9, 10},     {2, 7, 11, 12, 13, 14},
+                                      {3, 8, 12, 15, 16, 17}, {4, 9, 13, 16, 18, 19}, {5, 10, 14, 17, 19, 20}};
+  int slot(std::size_t t, int i, int j) const {
+    const int e = pairs[21 * t + kPair[i][j]];
+    if (e < 0 || (i != j && ((e & 1) != 0) != (i > j))) return -1;
+    return e >> 1;
+  }
 };
 
 // The face pattern and the factorization `c`, set up (simplicial below
@@ -157,7 +169,7 @@ inline void add_face_terms(FacePattern& p, const std::vector<std::uint32_t>& coo
     if (ci == kFixed) continue;
     g[ci] += gx[i];
     for (int j = 0; j < 6; ++j) {
-      const int sl = p.slot[36 * t + 6 * i + j];
+      const int sl = p.slot(t, i, j);
       if (sl >= 0) values[sl] += Hx(i, j);
     }
   }
