@@ -165,39 +165,21 @@ struct TutteSolver::Impl {
     double* value = L.valuePtr();
     std::copy(count.begin(), count.end(), outer);
     // Rows go into each column in increasing order, so every column is
-    // sorted; a row's repeated neighbour is summed, as setFromTriplets does.
+    // sorted; a row's neighbours are distinct (each way of weighing the
+    // rows makes them so), so no entry is written twice.
     for (std::uint32_t i = 0; i < n; ++i) {
-      auto put = [&](std::uint32_t j, double w) {
-        const int at = count[j];
-        if (at > outer[j] && inner[at - 1] == static_cast<int>(i)) {
-          value[at - 1] += w;
-          return;
-        }
-        inner[at] = static_cast<int>(i);
-        value[at] = w;
-        ++count[j];
-      };
       for (const auto& [v, w] : nbr[i]) {
         diag[i] += w;
-        if (unknown[v] != kNone) {
-          put(unknown[v], -w);
+        if (const std::uint32_t j = unknown[v]; j != kNone) {
+          inner[count[j]] = static_cast<int>(i);
+          value[count[j]++] = -w;
         } else {
           rhs(i, 0) += w * fixed_uv[v][0];
           rhs(i, 1) += w * fixed_uv[v][1];
         }
       }
-      put(i, diag[i]);
-    }
-    if (!std::equal(count.begin(), count.end() - 1, outer + 1)) {
-      // Repeated neighbours left gaps: close them.
-      int to = 0;
-      for (std::uint32_t j = 0; j < n; ++j) {
-        const int from = outer[j], end = count[j];
-        outer[j] = to;
-        for (int k = from; k < end; ++k, ++to) inner[to] = inner[k], value[to] = value[k];
-      }
-      outer[n] = to;
-      L.resizeNonZeros(to);
+      inner[count[i]] = static_cast<int>(i);
+      value[count[i]++] = diag[i];
     }
     bool ok;
     if (symmetric && n >= kSupernodalUnknowns) {
@@ -299,7 +281,16 @@ void TutteSolver::Impl::uniform_rows(const DiscData& d) {
   for (const auto& t : d.triangles)
     for (int k = 0; k < 3; ++k)
       if (unknown[t[k]] != kNone) nbr[unknown[t[k]]].emplace_back(t[(k + 1) % 3], 1.0);
-  for (auto& row : nbr) std::sort(row.begin(), row.end());
+  // Each row's neighbours once, a repeated one's weights summed: every
+  // way of weighing the rows leaves them distinct (assemble_and_factor).
+  for (auto& row : nbr) {
+    std::sort(row.begin(), row.end());
+    std::size_t to = 0;
+    for (std::size_t k = 0; k < row.size(); ++k)
+      if (to > 0 && row[to - 1].first == row[k].first) row[to - 1].second += row[k].second;
+      else row[to++] = row[k];
+    row.resize(to);
+  }
   symmetric = true;
 }
 
